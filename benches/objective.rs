@@ -1,0 +1,31 @@
+//! Criterion benchmarks of the objective, the hot path of every job.
+//!
+//! `cargo bench --bench objective`. The first benchmark is the issue's
+//! reference case: N = 4 polar wheels, K = 360, heading, translational.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+
+use isocaster::{CasterParams, Metric, ObjectiveConfig, Steering, Workspace, model, objective};
+
+fn bench_objective(c: &mut Criterion) {
+    let p = CasterParams::thesis();
+    let cases: &[(&str, usize, Steering, Metric)] = &[
+        ("n4_k360_heading_translational", 4, Steering::Heading, Metric::Translational),
+        ("n3_k360_heading_translational", 3, Steering::Heading, Metric::Translational),
+        ("n7_k360_heading_translational_offgrid", 7, Steering::Heading, Metric::Translational),
+        ("n4_k360_common_translational", 4, Steering::Common, Metric::Translational),
+        ("n4_k360_heading_full", 4, Steering::Heading, Metric::Full),
+    ];
+    for &(name, n, steering, metric) in cases {
+        let cfg = ObjectiveConfig { steering, metric, ..Default::default() };
+        let betas = model::polar_angles(n);
+        let mut ws = Workspace::new(cfg.samples);
+        c.bench_function(name, |bch| {
+            bch.iter(|| objective::evaluate(black_box(&p), black_box(&betas), &cfg, &mut ws))
+        });
+    }
+}
+
+criterion_group!(benches, bench_objective);
+criterion_main!(benches);

@@ -1,0 +1,267 @@
+//! Wheel Jacobians of a powered caster module and of the base (SPEC 1,
+//! thesis 3.1–3.2).
+//!
+//! Joint vector `q = (sigma, rho, phi)`: virtual twist at the floor contact,
+//! wheel rolling angle, steering angle. Operational-space velocity
+//! `X_dot = (x_dot, y_dot, theta_dot)` of the base centre. Lengths in metres,
+//! angles in radians.
+
+use nalgebra::{DMatrix, Matrix2, Matrix2x3, Matrix3, Matrix3x2, SymmetricEigen, Vector2};
+
+use crate::model::CasterParams;
+
+/// Wheel Jacobian in the instantaneous contact frame {O} (thesis 3.3), with
+/// `r rho` held at the physical offset `b`:
+///
+/// ```text
+/// [ -h s(sigma+phi) - b s(sigma)   r c(sigma)   -h s(sigma+phi) ]
+/// [  h c(sigma+phi) + b c(sigma)   r s(sigma)    h c(sigma+phi) ]
+/// [  1                             0             1              ]
+/// ```
+#[must_use]
+pub fn jacobian_o(p: &CasterParams, sigma: f64, phi: f64) -> Matrix3<f64> {
+    let (ss, cs) = sigma.sin_cos();
+    let (ssp, csp) = (sigma + phi).sin_cos();
+    Matrix3::new(
+        -p.h * ssp - p.b * ss,
+        p.r * cs,
+        -p.h * ssp,
+        p.h * csp + p.b * cs,
+        p.r * ss,
+        p.h * csp,
+        1.0,
+        0.0,
+        1.0,
+    )
+}
+
+/// Wheel Jacobian in the end-effector frame {E} (thesis 3.5), independent of
+/// `sigma`:
+///
+/// ```text
+/// [ b s_phi       r c_phi   0 ]
+/// [ b c_phi + h  -r s_phi   h ]
+/// [ 1             0         1 ]
+/// ```
+#[must_use]
+pub fn jacobian_e(p: &CasterParams, phi: f64) -> Matrix3<f64> {
+    let (s, c) = phi.sin_cos();
+    Matrix3::new(
+        p.b * s,
+        p.r * c,
+        0.0,
+        p.b * c + p.h,
+        -p.r * s,
+        p.h,
+        1.0,
+        0.0,
+        1.0,
+    )
+}
+
+/// Rotation taking frame-{E} operational vectors of the wheel at `beta` into
+/// frame {B}: `blockdiag(Rot(-beta), 1)` (thesis 3.8, SPEC 1).
+#[must_use]
+pub fn rotation_b_e(beta: f64) -> Matrix3<f64> {
+    let (s, c) = beta.sin_cos();
+    Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// Jacobian of wheel `i` at placement `beta` in the common base frame {B}
+/// (thesis 3.9), mapping `(sigma_dot, rho_dot, phi_dot)` to
+/// `(x_dot, y_dot, theta_dot)`:
+///
+/// ```text
+/// [ h s_beta + b s_(beta+phi)    r c_(beta+phi)    h s_beta ]
+/// [ h c_beta + b c_(beta+phi)   -r s_(beta+phi)    h c_beta ]
+/// [ 1                            0                 1        ]
+/// ```
+#[must_use]
+pub fn jacobian_b(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
+    let (sb, cb) = beta.sin_cos();
+    let (sbp, cbp) = (beta + phi).sin_cos();
+    Matrix3::new(
+        p.h * sb + p.b * sbp,
+        p.r * cbp,
+        p.h * sb,
+        p.h * cb + p.b * cbp,
+        -p.r * sbp,
+        p.h * cb,
+        1.0,
+        0.0,
+        1.0,
+    )
+}
+
+/// Closed-form inverse of the frame-{B} wheel Jacobian (thesis 3.10); exists
+/// iff `r b != 0`:
+///
+/// ```text
+/// 1/(r b) [  r s_(beta+phi)   r c_(beta+phi)   -r h c_phi        ]
+///         [  b c_(beta+phi)  -b s_(beta+phi)    b h s_phi        ]
+///         [ -r s_(beta+phi)  -r c_(beta+phi)    r (b + h c_phi)  ]
+/// ```
+#[must_use]
+pub fn jacobian_b_inverse(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
+    let (s, c) = phi.sin_cos();
+    let (sbp, cbp) = (beta + phi).sin_cos();
+    let k = 1.0 / (p.r * p.b);
+    let (r, b, h) = (p.r, p.b, p.h);
+    Matrix3::new(
+        k * r * sbp,
+        k * r * cbp,
+        -k * r * h * c,
+        k * b * cbp,
+        -k * b * sbp,
+        k * b * h * s,
+        -k * r * sbp,
+        -k * r * cbp,
+        k * r * (b + h * c),
+    )
+}
+
+/// Actuated inverse kinematics of one wheel (thesis 3.11): the rows `rho`
+/// and `phi` of (3.10), `(rho_dot, phi_dot) = Jbar^-1 (x_dot, y_dot, theta_dot)`:
+///
+/// ```text
+/// 1/(r b) [  b c_(beta+phi)   -b s_(beta+phi)    b h s_phi        ]
+///         [ -r s_(beta+phi)   -r c_(beta+phi)    r (b + h c_phi)  ]
+/// ```
+#[must_use]
+pub fn actuated_inverse(p: &CasterParams, beta: f64, phi: f64) -> Matrix2x3<f64> {
+    let (s, c) = phi.sin_cos();
+    let (sbp, cbp) = (beta + phi).sin_cos();
+    actuated_inverse_sc(p, s, c, sbp, cbp)
+}
+
+/// [`actuated_inverse`] from precomputed `sin/cos` of `phi` and `beta + phi`.
+#[must_use]
+#[inline]
+pub fn actuated_inverse_sc(
+    p: &CasterParams,
+    s: f64,
+    c: f64,
+    sbp: f64,
+    cbp: f64,
+) -> Matrix2x3<f64> {
+    let (r, b, h) = (p.r, p.b, p.h);
+    Matrix2x3::new(
+        cbp / r,
+        -sbp / r,
+        h * s / r,
+        -sbp / b,
+        -cbp / b,
+        (b + h * c) / b,
+    )
+}
+
+/// Joint rates of one wheel for a body twist (thesis 3.12):
+/// `(rho_dot, phi_dot) = Jbar^-1(beta, phi) X_dot`.
+#[must_use]
+pub fn joint_rates(p: &CasterParams, beta: f64, phi: f64, twist: &[f64; 3]) -> [f64; 2] {
+    let j = actuated_inverse(p, beta, phi);
+    let x = nalgebra::Vector3::new(twist[0], twist[1], twist[2]);
+    let q = j * x;
+    [q[0], q[1]]
+}
+
+/// Augmented actuated inverse Jacobian (thesis 3.13): the `N` matrices of
+/// (3.11) stacked, `2N x 3`, rows `(rho_1, phi_1, rho_2, phi_2, ...)`.
+///
+/// # Panics
+/// If `betas` and `phis` differ in length.
+#[must_use]
+pub fn augmented_inverse(p: &CasterParams, betas: &[f64], phis: &[f64]) -> DMatrix<f64> {
+    assert_eq!(betas.len(), phis.len(), "one steering angle per wheel");
+    let n = betas.len();
+    let mut m = DMatrix::zeros(2 * n, 3);
+    for (i, (&beta, &phi)) in betas.iter().zip(phis).enumerate() {
+        let j = actuated_inverse(p, beta, phi);
+        m.view_mut((2 * i, 0), (2, 3)).copy_from(&j);
+    }
+    m
+}
+
+/// Forward kinematics of the base by the left pseudo-inverse of (3.13)
+/// (thesis 3.15): `J_LPI = (Jaug^-T Jaug^-1)^-1 Jaug^-T`, `3 x 2N`, mapping the
+/// stacked actuated rates to `(x_dot, y_dot, theta_dot)`.
+///
+/// Returns `None` when `Jaug^-1` is rank deficient (`r b = 0`).
+#[must_use]
+pub fn left_pseudo_inverse(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Option<DMatrix<f64>> {
+    let jinv = augmented_inverse(p, betas, phis);
+    let jt = jinv.transpose();
+    let gram = &jt * &jinv;
+    let gi = gram.try_inverse()?;
+    Some(gi * jt)
+}
+
+/// Forward kinematics of a single wheel by the right pseudo-inverse of (3.11)
+/// (thesis 3.17): `J_RPI = Jbar^-T (Jbar^-1 Jbar^-T)^-1`, `3 x 2`, mapping
+/// `(rho_dot, phi_dot)` to `(x_dot, y_dot, theta_dot)`.
+#[must_use]
+pub fn right_pseudo_inverse(p: &CasterParams, beta: f64, phi: f64) -> Matrix3x2<f64> {
+    let j = actuated_inverse(p, beta, phi);
+    let jt = j.transpose();
+    let g: Matrix2<f64> = j * jt;
+    let gi = g
+        .try_inverse()
+        .expect("Jbar^-1 has full row rank whenever r b != 0");
+    jt * gi
+}
+
+/// Condition number of a general matrix, `sigma_max / sigma_min` (thesis 3.18);
+/// infinite for a rank-deficient matrix.
+#[must_use]
+pub fn condition_number(m: &DMatrix<f64>) -> f64 {
+    let sv = m.clone().svd(false, false).singular_values;
+    let max = sv.iter().cloned().fold(0.0_f64, f64::max);
+    let min = sv.iter().cloned().fold(f64::INFINITY, f64::min);
+    if min <= 0.0 { f64::INFINITY } else { max / min }
+}
+
+/// A planar ellipse given by its principal directions (unit vectors) and
+/// semi-axis lengths, major axis first.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Ellipse {
+    /// Unit principal directions, `axes[0]` the major one.
+    pub axes: [[f64; 2]; 2],
+    /// Semi-axis lengths, `lengths[0] >= lengths[1]`.
+    pub lengths: [f64; 2],
+}
+
+impl Ellipse {
+    /// Ellipse whose semi-axes lie along the eigenvectors `v_i` of a symmetric
+    /// positive semi-definite 2x2 matrix `m`, of length `f(lambda_i)`.
+    #[must_use]
+    pub fn from_symmetric(m: &Matrix2<f64>, f: impl Fn(f64) -> f64) -> Ellipse {
+        let eig = SymmetricEigen::new(*m);
+        let l0 = f(eig.eigenvalues[0]);
+        let l1 = f(eig.eigenvalues[1]);
+        let v0: Vector2<f64> = eig.eigenvectors.column(0).into();
+        let v1: Vector2<f64> = eig.eigenvectors.column(1).into();
+        let (a, b) = if l0 >= l1 { ((l0, v0), (l1, v1)) } else { ((l1, v1), (l0, v0)) };
+        Ellipse {
+            axes: [[a.1[0], a.1[1]], [b.1[0], b.1[1]]],
+            lengths: [a.0, b.0],
+        }
+    }
+
+    /// Ratio of the major to the minor semi-axis.
+    #[must_use]
+    pub fn aspect(&self) -> f64 {
+        self.lengths[0] / self.lengths[1]
+    }
+}
+
+/// Velocity manipulability ellipse of a single wheel (thesis 3.19–3.21):
+/// the image of the unit circle of actuated rates `(rho_dot, phi_dot)` in the
+/// translational velocity plane. Principal axes along the eigenvectors `v_i` of
+/// `Jbar Jbar^T`, semi-axes `sqrt(lambda_i)`, with `Jbar` the translational rows
+/// of the right pseudo-inverse (3.17).
+#[must_use]
+pub fn velocity_ellipse(p: &CasterParams, beta: f64, phi: f64) -> Ellipse {
+    let j = right_pseudo_inverse(p, beta, phi);
+    let jv: Matrix2<f64> = j.fixed_view::<2, 2>(0, 0).into();
+    Ellipse::from_symmetric(&(jv * jv.transpose()), |l| l.max(0.0).sqrt())
+}

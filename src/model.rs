@@ -1,0 +1,134 @@
+//! The constant design data of a base: one caster module's parameters
+//! (SPEC 1, thesis Table 4.1) and the placement of the wheels.
+//!
+//! Everything here is immutable once validated; evaluation scratch space lives
+//! in [`crate::objective::Workspace`].
+
+use serde::{Deserialize, Serialize};
+
+/// Default width `w` of link 3 [m]; the thesis never gives it (SPEC errata).
+pub const DEFAULT_W: f64 = 0.1;
+
+fn default_w() -> f64 {
+    DEFAULT_W
+}
+
+/// Design parameters of one powered caster module (SPEC 1). SI units.
+///
+/// Every wheel of a base shares these parameters ("identical wheels").
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CasterParams {
+    /// Caster offset, steering axis to wheel axle [m].
+    pub b: f64,
+    /// Wheel radius [m].
+    pub r: f64,
+    /// Distance from the steering axis to the base centre ("radius of base") [m].
+    pub h: f64,
+    /// Wheel thickness [m].
+    pub t: f64,
+    /// Width of link 3 [m] (thesis silent; default 0.1 m).
+    #[serde(default = "default_w")]
+    pub w: f64,
+    /// Link 1 (wheel) mass [kg].
+    pub m1: f64,
+    /// Link 2 (wheel holder) mass [kg].
+    pub m2: f64,
+    /// Link 3 (the share of the base carried by this module) mass [kg].
+    pub m3: f64,
+}
+
+/// Names of the design parameters, in the order of [`CasterParams::get`].
+pub const PARAM_NAMES: [&str; 8] = ["b", "r", "h", "t", "w", "m1", "m2", "m3"];
+
+impl CasterParams {
+    /// The thesis's design (Figs. 4.12–4.19): b 0.02, r 0.06, h 0.325 m,
+    /// t 0.03 m, w 0.1 m, m 1 / 3 / 50 kg.
+    #[must_use]
+    pub fn thesis() -> Self {
+        CasterParams {
+            b: 0.02,
+            r: 0.06,
+            h: 0.325,
+            t: 0.03,
+            w: DEFAULT_W,
+            m1: 1.0,
+            m2: 3.0,
+            m3: 50.0,
+        }
+    }
+
+    /// Parameter by index into [`PARAM_NAMES`].
+    #[must_use]
+    pub fn get(&self, index: usize) -> f64 {
+        match index {
+            0 => self.b,
+            1 => self.r,
+            2 => self.h,
+            3 => self.t,
+            4 => self.w,
+            5 => self.m1,
+            6 => self.m2,
+            7 => self.m3,
+            _ => panic!("parameter index {index} out of range"),
+        }
+    }
+
+    /// Mutable parameter by index into [`PARAM_NAMES`].
+    pub fn get_mut(&mut self, index: usize) -> &mut f64 {
+        match index {
+            0 => &mut self.b,
+            1 => &mut self.r,
+            2 => &mut self.h,
+            3 => &mut self.t,
+            4 => &mut self.w,
+            5 => &mut self.m1,
+            6 => &mut self.m2,
+            7 => &mut self.m3,
+            _ => panic!("parameter index {index} out of range"),
+        }
+    }
+
+    /// Index of a parameter name in [`PARAM_NAMES`].
+    #[must_use]
+    pub fn index_of(name: &str) -> Option<usize> {
+        PARAM_NAMES.iter().position(|n| *n == name)
+    }
+
+    /// Parameter by name.
+    #[must_use]
+    pub fn by_name(&self, name: &str) -> Option<f64> {
+        Self::index_of(name).map(|i| self.get(i))
+    }
+
+    /// Checks that every parameter is finite and strictly positive; returns
+    /// the first offending key.
+    pub fn check(&self) -> Result<(), (&'static str, String)> {
+        for (i, name) in PARAM_NAMES.iter().enumerate() {
+            let v = self.get(i);
+            if !v.is_finite() {
+                return Err((name, format!("must be a finite number (got {v})")));
+            }
+            if v <= 0.0 {
+                return Err((name, format!("must be > 0 (got {v})")));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Wheel placement angles `beta_i` for `n` wheels in polar symmetry,
+/// `beta_i = 2 pi i / n`, i = 0 .. n-1 (SPEC 6).
+#[must_use]
+pub fn polar_angles(n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| std::f64::consts::TAU * i as f64 / n as f64)
+        .collect()
+}
+
+/// Position of the steering axis of a wheel placed at `beta` in frame {B}:
+/// `p = h (-cos beta, sin beta)` (SPEC 1, from `B_R_E = Rot(-beta)`).
+#[must_use]
+pub fn steering_axis_position(h: f64, beta: f64) -> [f64; 2] {
+    [-h * beta.cos(), h * beta.sin()]
+}

@@ -1,0 +1,440 @@
+//! The design objective: the condition number of the base's kinetic energy
+//! matrix sampled over steering angles (SPEC 2). This is the hot path of
+//! every job.
+//!
+//! For sample `k` the steering angles are `phi_i = a_k - beta_i` (`heading`:
+//! the base translates, every wheel rolls the same way) or `phi_i = a_k`
+//! (`common`), with `a_k = 2 pi k / K`. The metric is `kappa(Lambda_v,aug)`
+//! (`translational`) or `kappa(D Lambda_aug D)` (`full`), and the objective is
+//! `f = w_max max_k kappa_k + w_mean mean_k kappa_k`.
+//!
+//! [`evaluate`] is allocation free and calls no trigonometric function
+//! beyond two per wheel: the frame-{E} matrix `Lambda^E(phi)` is tabulated once
+//! per evaluation on the sample grid (half of it, by the symmetry
+//! `Lambda^E(-phi) = D1 Lambda^E(phi) D1`), and every wheel whose placement
+//! falls on the grid reads it with an index shift. A 2x2 symmetric matrix
+//! is carried as `m0 I + [[u, v], [v, -u]]`, so rotating it by `theta`
+//! rotates `(u, v)` by `2 theta` and its condition number is
+//! `(m0 + |(u, v)|) / (m0 - |(u, v)|)`.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::CasterParams;
+use crate::opspace::{self, Harmonics, LambdaSeries, Sym3, WheelKernel, kappa_from};
+
+/// Which kinetic energy matrix the condition number is taken of (SPEC 2).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Metric {
+    /// `kappa(Lambda_v,aug)`, the thesis's (4.19).
+    #[default]
+    Translational,
+    /// `kappa(D Lambda_aug D)`, `D = diag(1, 1, 1/L)`.
+    Full,
+}
+
+/// How the steering angles follow the sample angle `a_k` (SPEC 2).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Steering {
+    /// `phi_i = a_k - beta_i`: pure translation in direction `a_k`, every
+    /// wheel rolling the same way (thesis Figs. 4.15–4.19).
+    #[default]
+    Heading,
+    /// `phi_i = a_k` for every wheel (the Dynamically Isotropic Configuration theorem).
+    Common,
+}
+
+/// The objective's settings, validated (see [`crate::spec`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjectiveConfig {
+    pub metric: Metric,
+    pub steering: Steering,
+    /// Number of samples `K >= 1`.
+    pub samples: usize,
+    /// Weight of the worst case, `>= 0`.
+    pub w_max: f64,
+    /// Weight of the mean, `>= 0`.
+    pub w_mean: f64,
+    /// Characteristic length `L` of the `full` metric; `None` means `h`.
+    pub characteristic_length: Option<f64>,
+}
+
+impl Default for ObjectiveConfig {
+    fn default() -> Self {
+        ObjectiveConfig {
+            metric: Metric::Translational,
+            steering: Steering::Heading,
+            samples: 360,
+            w_max: 0.5,
+            w_mean: 0.5,
+            characteristic_length: None,
+        }
+    }
+}
+
+impl ObjectiveConfig {
+    /// Sample angle `a_k = 2 pi k / K` [rad].
+    #[must_use]
+    pub fn angle(&self, k: usize) -> f64 {
+        std::f64::consts::TAU * k as f64 / self.samples as f64
+    }
+
+    /// Steering angle of the wheel at `beta` for sample angle `a` (SPEC 2).
+    #[must_use]
+    pub fn steering_angle(&self, a: f64, beta: f64) -> f64 {
+        match self.steering {
+            Steering::Heading => a - beta,
+            Steering::Common => a,
+        }
+    }
+}
+
+/// The value of the objective for one design.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ObjectiveValue {
+    /// `max_k kappa_k`.
+    pub kappa_max: f64,
+    /// `mean_k kappa_k`.
+    pub kappa_mean: f64,
+    /// `w_max kappa_max + w_mean kappa_mean`.
+    pub objective: f64,
+    /// Index `k` of the worst sample.
+    pub worst_sample: usize,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct WheelSlot {
+    /// `cos 2 beta`, `sin 2 beta`, `cos beta`, `sin beta`.
+    c2: f64,
+    s2: f64,
+    cb: f64,
+    sb: f64,
+    /// Grid shift `m` with `phi = a_(k - m)`, when the wheel is on the grid.
+    shift: Option<usize>,
+}
+
+/// Scratch space of [`evaluate`] for a fixed number of samples: the sample
+/// grid's sines and cosines, the tables of `Lambda^E` and the per-sample sums.
+/// Build it once per thread and reuse it for every design.
+#[derive(Clone, Debug)]
+pub struct Workspace {
+    samples: usize,
+    cos_a: Vec<f64>,
+    sin_a: Vec<f64>,
+    harm: Vec<Harmonics>,
+    t_m0: Vec<f64>,
+    t_u: Vec<f64>,
+    t_v: Vec<f64>,
+    t3: Vec<Sym3>,
+    acc_m0: Vec<f64>,
+    acc_u: Vec<f64>,
+    acc_v: Vec<f64>,
+    acc3: Vec<Sym3>,
+    kappa: Vec<f64>,
+    wheels: Vec<WheelSlot>,
+}
+
+impl Workspace {
+    /// A workspace for `samples` steering samples (`K >= 1`).
+    ///
+    /// # Panics
+    /// If `samples == 0`.
+    #[must_use]
+    pub fn new(samples: usize) -> Self {
+        assert!(samples > 0, "at least one sample");
+        let (sin_a, cos_a): (Vec<f64>, Vec<f64>) = (0..samples)
+            .map(|k| (std::f64::consts::TAU * k as f64 / samples as f64).sin_cos())
+            .unzip();
+        let harm = (0..samples)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / samples as f64;
+                let (s1, c1) = a.sin_cos();
+                let (s2, c2) = (2.0 * a).sin_cos();
+                let (s3, c3) = (3.0 * a).sin_cos();
+                Harmonics {
+                    c: [c1, c2, c3],
+                    s: [s1, s2, s3],
+                }
+            })
+            .collect();
+        Workspace {
+            samples,
+            cos_a,
+            sin_a,
+            harm,
+            t_m0: vec![0.0; samples],
+            t_u: vec![0.0; samples],
+            t_v: vec![0.0; samples],
+            t3: Vec::new(),
+            acc_m0: vec![0.0; samples],
+            acc_u: vec![0.0; samples],
+            acc_v: vec![0.0; samples],
+            acc3: Vec::new(),
+            kappa: vec![0.0; samples],
+            wheels: Vec::with_capacity(16),
+        }
+    }
+
+    /// The number of samples `K`.
+    #[must_use]
+    pub fn samples(&self) -> usize {
+        self.samples
+    }
+
+    /// `kappa_k` of the last [`evaluate`], `k = 0 .. K-1`.
+    #[must_use]
+    pub fn kappas(&self) -> &[f64] {
+        &self.kappa
+    }
+
+    fn setup_wheels(&mut self, betas: &[f64], steering: Steering) {
+        let k = self.samples as f64;
+        self.wheels.clear();
+        for &beta in betas {
+            let (s2, c2) = (2.0 * beta).sin_cos();
+            let (sb, cb) = beta.sin_cos();
+            let shift = match steering {
+                Steering::Common => Some(0),
+                Steering::Heading => {
+                    let m = beta.rem_euclid(std::f64::consts::TAU) / std::f64::consts::TAU * k;
+                    let mr = m.round();
+                    if (m - mr).abs() < 1e-9 * k.max(1.0) {
+                        Some((mr as usize) % self.samples)
+                    } else {
+                        None
+                    }
+                }
+            };
+            self.wheels.push(WheelSlot {
+                c2,
+                s2,
+                cb,
+                sb,
+                shift,
+            });
+        }
+    }
+}
+
+/// Evaluates the objective of the base with identical modules `p` placed at
+/// `betas` (SPEC 2), leaving `kappa_k` in `ws` ([`Workspace::kappas`]).
+///
+/// # Panics
+/// If `ws` was built for another number of samples than `cfg.samples`.
+pub fn evaluate(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    ws: &mut Workspace,
+) -> ObjectiveValue {
+    assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
+    ws.setup_wheels(betas, cfg.steering);
+    let series = LambdaSeries::new(&WheelKernel::new(p));
+    match cfg.metric {
+        Metric::Translational => translational(&series, ws),
+        Metric::Full => full(&series, ws, cfg.characteristic_length.unwrap_or(p.h)),
+    }
+    summarize(cfg, &ws.kappa)
+}
+
+fn summarize(cfg: &ObjectiveConfig, kappa: &[f64]) -> ObjectiveValue {
+    let mut max = f64::NEG_INFINITY;
+    let mut worst = 0;
+    let mut sum = 0.0;
+    for (k, &x) in kappa.iter().enumerate() {
+        // NaN counts as the worst possible value.
+        let x = if x.is_nan() { f64::INFINITY } else { x };
+        if x > max {
+            max = x;
+            worst = k;
+        }
+        sum += x;
+    }
+    let mean = sum / kappa.len() as f64;
+    ObjectiveValue {
+        kappa_max: max,
+        kappa_mean: mean,
+        objective: cfg.w_max * max + cfg.w_mean * mean,
+        worst_sample: worst,
+    }
+}
+
+/// Tabulates `Lambda_v^E(a_j)` as `(m0, u, v)` on the whole grid, computing
+/// `j = 0 ..= K/2` and mirroring the rest (`v -> -v` under `phi -> -phi`).
+fn tabulate_translational(series: &LambdaSeries, ws: &mut Workspace) {
+    let k = ws.samples;
+    let half = k / 2;
+    for j in 0..=half.min(k - 1) {
+        let l = series.at(&ws.harm[j]).schur_xy();
+        ws.t_m0[j] = 0.5 * (l.xx + l.yy);
+        ws.t_u[j] = 0.5 * (l.xx - l.yy);
+        ws.t_v[j] = l.xy;
+    }
+    for j in half + 1..k {
+        ws.t_m0[j] = ws.t_m0[k - j];
+        ws.t_u[j] = ws.t_u[k - j];
+        ws.t_v[j] = -ws.t_v[k - j];
+    }
+}
+
+fn translational(series: &LambdaSeries, ws: &mut Workspace) {
+    let k = ws.samples;
+    if ws.wheels.iter().any(|w| w.shift.is_some()) {
+        tabulate_translational(series, ws);
+    }
+    ws.acc_m0.fill(0.0);
+    ws.acc_u.fill(0.0);
+    ws.acc_v.fill(0.0);
+    for w in &ws.wheels {
+        // Rotation by -beta turns (u, v) by -2 beta.
+        let (c2, s2) = (w.c2, w.s2);
+        match w.shift {
+            Some(m) => {
+                // Sample q reads table entry (q - m) mod K: two contiguous runs.
+                let (lo, hi) = (k - m, m);
+                accumulate(
+                    &mut ws.acc_m0[..hi],
+                    &mut ws.acc_u[..hi],
+                    &mut ws.acc_v[..hi],
+                    &ws.t_m0[lo..],
+                    &ws.t_u[lo..],
+                    &ws.t_v[lo..],
+                    c2,
+                    s2,
+                );
+                accumulate(
+                    &mut ws.acc_m0[hi..],
+                    &mut ws.acc_u[hi..],
+                    &mut ws.acc_v[hi..],
+                    &ws.t_m0[..lo],
+                    &ws.t_u[..lo],
+                    &ws.t_v[..lo],
+                    c2,
+                    s2,
+                );
+            }
+            None => {
+                // Off the grid: phi = a_q - beta by angle addition.
+                for q in 0..k {
+                    let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
+                    let c = ca * w.cb + sa * w.sb;
+                    let s = sa * w.cb - ca * w.sb;
+                    let l = series.at(&Harmonics::from_cs(c, s)).schur_xy();
+                    let m0 = 0.5 * (l.xx + l.yy);
+                    let u = 0.5 * (l.xx - l.yy);
+                    let v = l.xy;
+                    ws.acc_m0[q] += m0;
+                    ws.acc_u[q] += u * c2 + v * s2;
+                    ws.acc_v[q] += v * c2 - u * s2;
+                }
+            }
+        }
+    }
+    for q in 0..k {
+        // sqrt of the sum of squares, not hypot: no overflow is possible here
+        // and libm's hypot costs as much as the rest of the loop.
+        let (u, v) = (ws.acc_u[q], ws.acc_v[q]);
+        let rad = (u * u + v * v).sqrt();
+        ws.kappa[q] = kappa_from(ws.acc_m0[q] - rad, ws.acc_m0[q] + rad);
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn accumulate(
+    am: &mut [f64],
+    au: &mut [f64],
+    av: &mut [f64],
+    tm: &[f64],
+    tu: &[f64],
+    tv: &[f64],
+    c2: f64,
+    s2: f64,
+) {
+    let n = am.len();
+    let (au, av, tm, tu, tv) = (&mut au[..n], &mut av[..n], &tm[..n], &tu[..n], &tv[..n]);
+    for q in 0..n {
+        am[q] += tm[q];
+        au[q] += tu[q] * c2 + tv[q] * s2;
+        av[q] += tv[q] * c2 - tu[q] * s2;
+    }
+}
+
+/// Rotates a frame-{E} matrix into {B} for the wheel at `beta`:
+/// `T Lambda T^T`, `T = blockdiag(Rot(-beta), 1)`.
+#[inline]
+fn rotate3(l: &Sym3, w: &WheelSlot) -> Sym3 {
+    let m0 = 0.5 * (l.xx + l.yy);
+    let u = 0.5 * (l.xx - l.yy);
+    let v = l.xy;
+    let u2 = u * w.c2 + v * w.s2;
+    let v2 = v * w.c2 - u * w.s2;
+    Sym3 {
+        xx: m0 + u2,
+        yy: m0 - u2,
+        xy: v2,
+        xz: w.cb * l.xz + w.sb * l.yz,
+        yz: -w.sb * l.xz + w.cb * l.yz,
+        zz: l.zz,
+    }
+}
+
+fn full(series: &LambdaSeries, ws: &mut Workspace, length: f64) {
+    let k = ws.samples;
+    ws.t3.resize(k, Sym3::default());
+    ws.acc3.resize(k, Sym3::default());
+    if ws.wheels.iter().any(|w| w.shift.is_some()) {
+        let half = k / 2;
+        for j in 0..=half.min(k - 1) {
+            ws.t3[j] = series.at(&ws.harm[j]);
+        }
+        for j in half + 1..k {
+            let m = ws.t3[k - j];
+            ws.t3[j] = Sym3 {
+                xy: -m.xy,
+                xz: -m.xz,
+                ..m
+            };
+        }
+    }
+    ws.acc3.fill(Sym3::default());
+    for w in &ws.wheels {
+        for q in 0..k {
+            let l = match w.shift {
+                Some(m) => ws.t3[(q + k - m) % k],
+                None => {
+                    let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
+                    series.at(&Harmonics::from_cs(ca * w.cb + sa * w.sb, sa * w.cb - ca * w.sb))
+                }
+            };
+            let r = rotate3(&l, w);
+            let a = &mut ws.acc3[q];
+            a.xx += r.xx;
+            a.xy += r.xy;
+            a.xz += r.xz;
+            a.yy += r.yy;
+            a.yz += r.yz;
+            a.zz += r.zz;
+        }
+    }
+    for q in 0..k {
+        ws.kappa[q] = ws.acc3[q].scaled(length).kappa();
+    }
+}
+
+/// Reference value of `kappa_k` for the sample angle `a`, from the textbook
+/// formulas of [`crate::opspace`] (no tables, no shortcuts). Slow; for tests
+/// and for single look-ups.
+#[must_use]
+pub fn kappa_reference(p: &CasterParams, betas: &[f64], cfg: &ObjectiveConfig, a: f64) -> f64 {
+    let phis: Vec<f64> = betas.iter().map(|&b| cfg.steering_angle(a, b)).collect();
+    match cfg.metric {
+        Metric::Translational => {
+            opspace::Sym2::from_matrix(&opspace::lambda_v_aug(p, betas, &phis)).kappa()
+        }
+        Metric::Full => Sym3::from_matrix(&opspace::lambda_aug(p, betas, &phis))
+            .scaled(cfg.characteristic_length.unwrap_or(p.h))
+            .kappa(),
+    }
+}

@@ -1,0 +1,400 @@
+//! Operational-space kinetic energy matrices of one wheel and of the base as
+//! Khatib's augmented object (SPEC 2, thesis 4.2: 4.8–4.21).
+//!
+//! Frames: {E} is the end-effector frame of one module (thesis 3.5), {B} the
+//! common base frame (3.9). The kinetic energy matrix of wheel `i` in {B} is
+//! `Lambda_i = T_i Lambda^E(phi_i) T_i^T` with `T_i = blockdiag(Rot(-beta_i), 1)`,
+//! so everything reduces to the frame-{E} matrix, a function of `phi` alone.
+
+use nalgebra::{Matrix2, Matrix3};
+
+use crate::dynamics::InertiaCoeffs;
+use crate::kinematics::{self, Ellipse};
+use crate::model::CasterParams;
+
+/// A symmetric 2x2 matrix `[[xx, xy], [xy, yy]]`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sym2 {
+    pub xx: f64,
+    pub xy: f64,
+    pub yy: f64,
+}
+
+impl Sym2 {
+    /// From a (symmetric) nalgebra matrix; the lower triangle is ignored.
+    #[must_use]
+    pub fn from_matrix(m: &Matrix2<f64>) -> Self {
+        Sym2 {
+            xx: m[(0, 0)],
+            xy: m[(0, 1)],
+            yy: m[(1, 1)],
+        }
+    }
+
+    /// As an nalgebra matrix.
+    #[must_use]
+    pub fn to_matrix(&self) -> Matrix2<f64> {
+        Matrix2::new(self.xx, self.xy, self.xy, self.yy)
+    }
+
+    /// Eigenvalues `(lambda_min, lambda_max)` in closed form: `m0 -+ |(u, v)|`
+    /// with `m0 = tr/2`, `u = (xx - yy)/2`, `v = xy`.
+    #[must_use]
+    #[inline]
+    pub fn eigenvalues(&self) -> (f64, f64) {
+        let m0 = 0.5 * (self.xx + self.yy);
+        let u = 0.5 * (self.xx - self.yy);
+        let rad = (u * u + self.xy * self.xy).sqrt();
+        (m0 - rad, m0 + rad)
+    }
+
+    /// Condition number `lambda_max / lambda_min` (thesis 2.1, 3.18) of a
+    /// positive definite matrix; infinite when not positive definite.
+    #[must_use]
+    #[inline]
+    pub fn kappa(&self) -> f64 {
+        let (lo, hi) = self.eigenvalues();
+        kappa_from(lo, hi)
+    }
+
+    /// `R(theta) M R(theta)^T` for the rotation by `theta`.
+    #[must_use]
+    pub fn rotated(&self, theta: f64) -> Sym2 {
+        let (s, c) = theta.sin_cos();
+        let r = Matrix2::new(c, -s, s, c);
+        Sym2::from_matrix(&(r * self.to_matrix() * r.transpose()))
+    }
+
+    /// Sum of two matrices.
+    #[must_use]
+    pub fn add(&self, o: &Sym2) -> Sym2 {
+        Sym2 {
+            xx: self.xx + o.xx,
+            xy: self.xy + o.xy,
+            yy: self.yy + o.yy,
+        }
+    }
+
+    /// Inverse (closed form).
+    #[must_use]
+    pub fn inverse(&self) -> Sym2 {
+        let det = self.xx * self.yy - self.xy * self.xy;
+        Sym2 {
+            xx: self.yy / det,
+            xy: -self.xy / det,
+            yy: self.xx / det,
+        }
+    }
+}
+
+/// `hi / lo` for eigenvalues of a positive definite matrix, infinite otherwise.
+#[inline]
+#[must_use]
+pub fn kappa_from(lo: f64, hi: f64) -> f64 {
+    if lo > 0.0 && lo.is_finite() && hi.is_finite() {
+        hi / lo
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// A symmetric 3x3 matrix, upper triangle.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sym3 {
+    pub xx: f64,
+    pub xy: f64,
+    pub xz: f64,
+    pub yy: f64,
+    pub yz: f64,
+    pub zz: f64,
+}
+
+impl Sym3 {
+    /// From a (symmetric) matrix; the lower triangle is ignored.
+    #[must_use]
+    pub fn from_matrix(m: &Matrix3<f64>) -> Self {
+        Sym3 {
+            xx: m[(0, 0)],
+            xy: m[(0, 1)],
+            xz: m[(0, 2)],
+            yy: m[(1, 1)],
+            yz: m[(1, 2)],
+            zz: m[(2, 2)],
+        }
+    }
+
+    /// As an nalgebra matrix.
+    #[must_use]
+    pub fn to_matrix(&self) -> Matrix3<f64> {
+        Matrix3::new(
+            self.xx, self.xy, self.xz, self.xy, self.yy, self.yz, self.xz, self.yz, self.zz,
+        )
+    }
+
+    /// The translational block reduced by the rotational coordinate (Schur
+    /// complement of `zz`): the inverse of the top-left 2x2 block of `M^-1`.
+    /// Applied to `Lambda` it gives `Lambda_v = (J_v A^-1 J_v^T)^-1` (4.13).
+    #[must_use]
+    #[inline]
+    pub fn schur_xy(&self) -> Sym2 {
+        let iz = 1.0 / self.zz;
+        Sym2 {
+            xx: self.xx - self.xz * self.xz * iz,
+            xy: self.xy - self.xz * self.yz * iz,
+            yy: self.yy - self.yz * self.yz * iz,
+        }
+    }
+
+    /// The rotational entry reduced by the translational ones (Schur
+    /// complement of the top-left block): the inverse of the `zz` entry of
+    /// `M^-1`. Applied to `Lambda` it gives `Lambda_w = (J_w A^-1 J_w^T)^-1` (4.14).
+    #[must_use]
+    pub fn schur_z(&self) -> f64 {
+        let t = Sym2 {
+            xx: self.xx,
+            xy: self.xy,
+            yy: self.yy,
+        }
+        .inverse();
+        self.zz
+            - (self.xz * (t.xx * self.xz + t.xy * self.yz)
+                + self.yz * (t.xy * self.xz + t.yy * self.yz))
+    }
+
+    /// `D M D` with `D = diag(1, 1, 1/l)`: makes forces and moments, linear
+    /// and angular accelerations commensurate through a characteristic length.
+    #[must_use]
+    #[inline]
+    pub fn scaled(&self, l: f64) -> Sym3 {
+        let il = 1.0 / l;
+        Sym3 {
+            xz: self.xz * il,
+            yz: self.yz * il,
+            zz: self.zz * il * il,
+            ..*self
+        }
+    }
+
+    /// Condition number `lambda_max / lambda_min` (SPEC 2).
+    #[must_use]
+    pub fn kappa(&self) -> f64 {
+        let ev = self.to_matrix().symmetric_eigenvalues();
+        let lo = ev.min();
+        let hi = ev.max();
+        kappa_from(lo, hi)
+    }
+}
+
+/// Everything about one module that the frame-{E} kinetic energy matrix
+/// needs and that does not depend on the steering angle.
+#[derive(Clone, Copy, Debug)]
+pub struct WheelKernel {
+    ic: InertiaCoeffs,
+    h: f64,
+    inv_b: f64,
+    inv_r: f64,
+}
+
+impl WheelKernel {
+    /// Precomputes the kernel of module `p`.
+    #[must_use]
+    pub fn new(p: &CasterParams) -> Self {
+        WheelKernel {
+            ic: InertiaCoeffs::of(p),
+            h: p.h,
+            inv_b: 1.0 / p.b,
+            inv_r: 1.0 / p.r,
+        }
+    }
+
+    /// Frame-{E} operational-space kinetic energy matrix (thesis 4.8 with the
+    /// Jacobian 3.5), from `s = sin phi`, `c = cos phi`:
+    /// `Lambda^E = (E_J A^-1 E_J^T)^-1 = E_J^-T A E_J^-1`, with the closed-form
+    /// inverse `E_J^-1` of (3.10) at `beta = 0`. No trigonometry, no inverse.
+    #[must_use]
+    #[inline(always)]
+    pub fn lambda_e(&self, s: f64, c: f64) -> Sym3 {
+        let (ib, ir, h) = (self.inv_b, self.inv_r, self.h);
+        // Rows of E_J^-1: sigma_dot, rho_dot, phi_dot per unit (x_dot, y_dot, theta_dot).
+        let k1 = [s * ib, c * ib, -h * c * ib];
+        let k2 = [c * ir, -s * ir, h * s * ir];
+        let k3 = [-k1[0], -k1[1], 1.0 - k1[2]];
+        let ic = &self.ic;
+        let a11 = ic.a11 + ic.hb * c;
+        let a13 = ic.a33 + 0.5 * ic.hb * c;
+        let a12 = -ic.rh2 * s;
+        let (a22, a33) = (ic.a22, ic.a33);
+        // A K, column by column of K (= op-space axis m).
+        let mut ak = [[0.0; 3]; 3];
+        for m in 0..3 {
+            ak[0][m] = a11 * k1[m] + a12 * k2[m] + a13 * k3[m];
+            ak[1][m] = a12 * k1[m] + a22 * k2[m] + a12 * k3[m];
+            ak[2][m] = a13 * k1[m] + a12 * k2[m] + a33 * k3[m];
+        }
+        let e = |m: usize, n: usize| k1[m] * ak[0][n] + k2[m] * ak[1][n] + k3[m] * ak[2][n];
+        Sym3 {
+            xx: e(0, 0),
+            xy: e(0, 1),
+            xz: e(0, 2),
+            yy: e(1, 1),
+            yz: e(1, 2),
+            zz: e(2, 2),
+        }
+    }
+
+    /// Frame-{E} translational kinetic energy matrix `Lambda_v^E(phi)` (4.13).
+    #[must_use]
+    #[inline(always)]
+    pub fn lambda_v_e(&self, s: f64, c: f64) -> Sym2 {
+        self.lambda_e(s, c).schur_xy()
+    }
+}
+
+/// `Lambda^E(phi)` as a trigonometric polynomial. Every entry of
+/// `E_J^-T A E_J^-1` is a product of three factors of degree one in
+/// `(cos phi, sin phi)`, so it has degree three; by the symmetry
+/// `Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`, the entries
+/// `xx, yy, zz, yz` are even (cosines only) and `xy, xz` odd (sines only).
+/// The 22 coefficients are found exactly by an 8-point discrete Fourier
+/// transform of [`WheelKernel::lambda_e`]; evaluating the series costs 22
+/// multiply-adds and no division.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LambdaSeries {
+    /// Cosine coefficients `[c0, c1, c2, c3]` of `xx, yy, zz, yz`.
+    even: [[f64; 4]; 4],
+    /// Sine coefficients `[s1, s2, s3]` of `xy, xz`.
+    odd: [[f64; 3]; 2],
+}
+
+/// `cos n phi`, `sin n phi` for `n = 1, 2, 3`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Harmonics {
+    pub c: [f64; 3],
+    pub s: [f64; 3],
+}
+
+impl Harmonics {
+    /// From `cos phi`, `sin phi` by the multiple-angle formulas.
+    #[must_use]
+    #[inline(always)]
+    pub fn from_cs(c: f64, s: f64) -> Self {
+        let c2 = 2.0 * c * c - 1.0;
+        let s2 = 2.0 * s * c;
+        Harmonics {
+            c: [c, c2, c2 * c - s2 * s],
+            s: [s, s2, s2 * c + c2 * s],
+        }
+    }
+}
+
+impl LambdaSeries {
+    /// The series of `Lambda^E` of the module behind `kernel`.
+    #[must_use]
+    pub fn new(kernel: &WheelKernel) -> Self {
+        let mut even = [[0.0; 4]; 4];
+        let mut odd = [[0.0; 3]; 2];
+        for j in 0..8 {
+            let (s, c) = (std::f64::consts::TAU * j as f64 / 8.0).sin_cos();
+            let h = Harmonics::from_cs(c, s);
+            let l = kernel.lambda_e(s, c);
+            let ev = [l.xx, l.yy, l.zz, l.yz];
+            let od = [l.xy, l.xz];
+            for (e, &f) in even.iter_mut().zip(&ev) {
+                e[0] += f / 8.0;
+                for n in 0..3 {
+                    e[n + 1] += f * h.c[n] / 4.0;
+                }
+            }
+            for (o, &f) in odd.iter_mut().zip(&od) {
+                for n in 0..3 {
+                    o[n] += f * h.s[n] / 4.0;
+                }
+            }
+        }
+        LambdaSeries { even, odd }
+    }
+
+    /// `Lambda^E(phi)` from the harmonics of `phi`.
+    #[must_use]
+    #[inline(always)]
+    pub fn at(&self, h: &Harmonics) -> Sym3 {
+        let e = |i: usize| {
+            let a = &self.even[i];
+            a[0] + a[1] * h.c[0] + a[2] * h.c[1] + a[3] * h.c[2]
+        };
+        let o = |i: usize| {
+            let a = &self.odd[i];
+            a[0] * h.s[0] + a[1] * h.s[1] + a[2] * h.s[2]
+        };
+        Sym3 {
+            xx: e(0),
+            yy: e(1),
+            zz: e(2),
+            yz: e(3),
+            xy: o(0),
+            xz: o(1),
+        }
+    }
+}
+
+/// Operational-space kinetic energy matrix of wheel `i` in frame {B}
+/// (thesis 4.8, with the frame-{B} Jacobian 3.9; SPEC errata):
+/// `Lambda_i = (B_J_i A^-1 B_J_i^T)^-1`, 3x3, about the base centre.
+#[must_use]
+pub fn lambda(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
+    let (s, c) = phi.sin_cos();
+    let le = WheelKernel::new(p).lambda_e(s, c).to_matrix();
+    let t = kinematics::rotation_b_e(beta);
+    t * le * t.transpose()
+}
+
+/// Translational kinetic energy matrix of wheel `i` in {B} (thesis 4.13):
+/// `Lambda_v,i = (J_v A^-1 J_v^T)^-1`, `J_v` the top two rows of (3.9).
+#[must_use]
+pub fn lambda_v(p: &CasterParams, beta: f64, phi: f64) -> Matrix2<f64> {
+    let l = Sym3::from_matrix(&lambda(p, beta, phi));
+    l.schur_xy().to_matrix()
+}
+
+/// Rotational kinetic energy scalar of wheel `i` (thesis 4.14, 4.17):
+/// `Lambda_w,i = (J_w A^-1 J_w^T)^-1` with `J_w = [1 0 1]`; independent of `beta`.
+#[must_use]
+pub fn lambda_w(p: &CasterParams, phi: f64) -> f64 {
+    let (s, c) = phi.sin_cos();
+    WheelKernel::new(p).lambda_e(s, c).schur_z()
+}
+
+/// Augmented-object kinetic energy matrix of the base (thesis 4.9):
+/// `Lambda_aug = sum_i Lambda_i(beta_i, phi_i)`.
+#[must_use]
+pub fn lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix3<f64> {
+    betas
+        .iter()
+        .zip(phis)
+        .map(|(&b, &f)| lambda(p, b, f))
+        .fold(Matrix3::zeros(), |a, m| a + m)
+}
+
+/// Translational augmented matrix (thesis 4.19): `sum_i Lambda_v,i`.
+#[must_use]
+pub fn lambda_v_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix2<f64> {
+    betas
+        .iter()
+        .zip(phis)
+        .map(|(&b, &f)| lambda_v(p, b, f))
+        .fold(Matrix2::zeros(), |a, m| a + m)
+}
+
+/// Rotational augmented scalar (thesis 4.20): `sum_i Lambda_w,i`.
+#[must_use]
+pub fn lambda_w_aug(p: &CasterParams, phis: &[f64]) -> f64 {
+    phis.iter().map(|&f| lambda_w(p, f)).sum()
+}
+
+/// Inertia ellipse of a translational kinetic energy matrix (thesis 4.21):
+/// the curve `x^T Lambda x = 1`, principal directions along the eigenvectors
+/// of `Lambda`, semi-axes `1/sqrt(lambda)` (major axis = smallest eigenvalue).
+#[must_use]
+pub fn inertia_ellipse(lambda: &Matrix2<f64>) -> Ellipse {
+    Ellipse::from_symmetric(lambda, |l| 1.0 / l.sqrt())
+}
