@@ -10,12 +10,32 @@
 //! - [`dynamics`]: link inertias, `A(phi)`, `B`, `C` (thesis 4.1).
 //! - [`opspace`]: `Lambda_i`, the augmented object, ellipses (thesis 4.2).
 //! - [`objective`]: the sampled condition number objective (the hot path).
+//! - [`simulate`]: the kinematic simulation under a constant twist (SPEC 5, thesis 3.4).
+//! - [`sizing`]: motor sizing (SPEC 3, thesis Appendix A) and the constraints.
+//! - [`stability`]: the support-polygon stability margin (SPEC 4).
+//! - [`motors`]: the motor specification sheet (Markdown, CSV, JSON).
+//! - [`spec`]: the JSON file schema and its validation (SPEC 6).
+//! - [`evaluate`]: the full evaluation of a design (`isocaster evaluate`).
+//! - [`report`]: tables, summaries, exports and plots.
+//! - [`error`], [`io`]: errors with exit codes; atomic file output.
+//! - [`cli`], [`app`]: the command line and one function per command.
 
+pub mod app;
+pub mod cli;
 pub mod dynamics;
+pub mod error;
+pub mod evaluate;
+pub mod io;
 pub mod kinematics;
 pub mod model;
+pub mod motors;
 pub mod objective;
 pub mod opspace;
+pub mod report;
+pub mod simulate;
+pub mod sizing;
+pub mod spec;
+pub mod stability;
 
-pub use model::CasterParams;
+pub use model::{CasterParams, Design};
 pub use objective::{Metric, ObjectiveConfig, ObjectiveValue, Steering, Workspace};

@@ -132,3 +132,35 @@ pub fn polar_angles(n: usize) -> Vec<f64> {
 pub fn steering_axis_position(h: f64, beta: f64) -> [f64; 2] {
     [-h * beta.cos(), h * beta.sin()]
 }
+
+/// A validated design: everything needed to evaluate a base, built from a
+/// design, problem or result file by [`crate::spec::ProblemFile::validate`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Design {
+    /// The design's name (the file's `name`, or its stem).
+    pub name: String,
+    /// Parameters shared by every module.
+    pub caster: CasterParams,
+    /// Placement angles `beta_i` [rad], one per wheel.
+    pub betas: Vec<f64>,
+    /// How the objective is sampled and weighted.
+    pub objective: crate::objective::ObjectiveConfig,
+    /// Motor sizing inputs, when the file has a `sizing` block.
+    pub sizing: Option<crate::sizing::SizingSpec>,
+    /// `constraints.stability_margin_min`.
+    pub margin_min: Option<f64>,
+}
+
+impl Design {
+    /// Number of wheels `N`.
+    #[must_use]
+    pub fn wheel_count(&self) -> usize {
+        self.betas.len()
+    }
+
+    /// Placement angles in degrees.
+    #[must_use]
+    pub fn angles_deg(&self) -> Vec<f64> {
+        self.betas.iter().map(|b| b.to_degrees()).collect()
+    }
+}

@@ -33,6 +33,28 @@ pub enum Metric {
     Full,
 }
 
+impl Metric {
+    /// The name as written in files.
+    #[must_use]
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Metric::Translational => "translational",
+            Metric::Full => "full",
+        }
+    }
+}
+
+impl Steering {
+    /// The name as written in files.
+    #[must_use]
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Steering::Heading => "heading",
+            Steering::Common => "common",
+        }
+    }
+}
+
 /// How the steering angles follow the sample angle `a_k` (SPEC 2).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

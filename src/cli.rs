@@ -1,0 +1,64 @@
+//! Command-line definitions (clap). No logic here: see [`crate::app`].
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// Design omnidirectional mobile bases driven by powered caster wheels.
+///
+/// isocaster evaluates and optimises the dynamic isotropy of a base (the
+/// condition number of its operational-space kinetic energy matrix over
+/// steering angles), sizes its drive and steering motors, and exports motor
+/// specifications. Files are JSON (see SPEC.md); every command takes a
+/// design, problem or result file.
+#[derive(Debug, Parser)]
+#[command(name = "isocaster", version, propagate_version = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Output format of the motor specification sheet.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SheetFormat {
+    /// Markdown, for people.
+    Md,
+    /// CSV, one row per motor, for spreadsheets.
+    Csv,
+    /// JSON, for tools.
+    Json,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Evaluate a design: condition numbers over steering angles, motor
+    /// sizing, stability margin and constraints.
+    ///
+    /// Prints a readable summary; with --json, one JSON object with
+    /// metrics.kappa_max, metrics.kappa_mean, metrics.objective,
+    /// metrics.samples, sizing, stability_margin, constraints and feasible.
+    /// Exit 0 whether or not the design is feasible; 2 on bad input.
+    Evaluate {
+        /// Design, problem or result file (JSON).
+        file: PathBuf,
+        /// Print one JSON object instead of the summary.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print or write the motor specification sheet of a design.
+    ///
+    /// For the drive and the steering motor: load per wheel, forces, wheel
+    /// torques, gear stages and ratio, efficiency, safety factor, required
+    /// continuous and peak torque, speed and power, the rating, the margin
+    /// and pass/fail. The file must have a `sizing` block.
+    Motors {
+        /// Design, problem or result file (JSON) with a `sizing` block.
+        file: PathBuf,
+        /// Sheet format.
+        #[arg(long, value_enum, default_value_t = SheetFormat::Md)]
+        format: SheetFormat,
+        /// Write the sheet to this file (atomically) instead of stdout.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}

@@ -1,0 +1,99 @@
+//! The readable summary of an evaluation (`isocaster evaluate`).
+
+use std::fmt::Write;
+
+use super::table::{Table, num};
+use crate::evaluate::Evaluation;
+
+/// Multi-line human summary of an evaluation.
+#[must_use]
+pub fn evaluation_text(e: &Evaluation) -> String {
+    let mut s = String::new();
+    let d = &e.design;
+    let angles: Vec<String> = e.wheels.angles_deg.iter().map(|a| num(*a, 4)).collect();
+    let _ = writeln!(
+        s,
+        "{}: {} wheels at {} deg",
+        e.name,
+        e.wheels.count,
+        angles.join(", ")
+    );
+    let _ = writeln!(
+        s,
+        "  b {} m, r {} m, h {} m, t {} m, w {} m, m1 {} kg, m2 {} kg, m3 {} kg",
+        num(d.b, 4),
+        num(d.r, 4),
+        num(d.h, 4),
+        num(d.t, 4),
+        num(d.w, 4),
+        num(d.m1, 4),
+        num(d.m2, 4),
+        num(d.m3, 4)
+    );
+    let m = &e.metrics;
+    let _ = writeln!(
+        s,
+        "\nCondition number ({} metric, {} steering, {} samples)",
+        m.metric.as_str(),
+        m.steering.as_str(),
+        m.samples.len()
+    );
+    let _ = writeln!(s, "  kappa max   {}  (at {} deg)", num(m.kappa_max, 6), num(m.worst_angle_deg, 4));
+    let _ = writeln!(s, "  kappa mean  {}", num(m.kappa_mean, 6));
+    let _ = writeln!(s, "  kappa min   {}", num(m.kappa_min, 6));
+    let _ = writeln!(s, "  objective   {}", num(m.objective, 6));
+    if let Some(sz) = &e.sizing {
+        let _ = writeln!(
+            s,
+            "\nMotor sizing (load per wheel {} kg, W = {} N)",
+            num(sz.load_mass, 5),
+            num(sz.weight, 5)
+        );
+        let mut t = Table::new([
+            "motor",
+            "force N",
+            "wheel torque N m",
+            "gear",
+            "motor torque N m",
+            "peak N m",
+            "speed rpm",
+            "power W",
+        ]);
+        for (label, ms) in [("drive", &sz.drive), ("steer", &sz.steer)] {
+            t.row([
+                label.to_string(),
+                num(ms.force, 5),
+                num(ms.wheel_torque, 5),
+                num(ms.gear_ratio, 4),
+                num(ms.motor_torque, 5),
+                num(ms.motor_peak_torque, 5),
+                num(ms.motor_speed_rpm, 5),
+                num(ms.motor_power, 4),
+            ]);
+        }
+        for line in t.render().lines() {
+            let _ = writeln!(s, "  {line}");
+        }
+    }
+    let _ = writeln!(s, "\nStability margin  {}", num(e.stability_margin, 5));
+    if !e.constraints.is_empty() {
+        let _ = writeln!(s, "\nConstraints (g = required / rating - 1, satisfied when g <= 0)");
+        let mut t = Table::new(["constraint", "g", "satisfied"]);
+        for c in &e.constraints {
+            t.row([
+                c.name.clone(),
+                num(c.value, 4),
+                if c.satisfied { "yes" } else { "NO" }.to_string(),
+            ]);
+        }
+        for line in t.render().lines() {
+            let _ = writeln!(s, "  {line}");
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\nFeasible: {}",
+        if e.feasible { "yes" } else { "NO" }
+    );
+    s
+}

@@ -1,0 +1,644 @@
+//! Motor sizing (SPEC 3, thesis Appendix A) and the design constraints built
+//! on it (SPEC 3 and 4).
+//!
+//! - [`SizingSpec`] is the `sizing` block of a problem, design or result file
+//!   (serde, `deny_unknown_fields`), checked by [`SizingSpec::validate`].
+//! - [`size`] computes the drive and steering motor requirements of one wheel
+//!   (A.1–A.8 plus the acceleration extension of SPEC 3). It is allocation
+//!   free and costs a few dozen flops, so it can run on every optimiser
+//!   candidate.
+//! - [`constraints`] turns a [`Sizing`] and a stability margin into the
+//!   constraint values `g` (feasible when `g <= 0`) held in a [`Constraints`],
+//!   a fixed-size `Copy` value.
+//!
+//! Units are SI throughout, except motor and wheel speeds in rpm (keys ending
+//! `_rpm`) and the steering turn rate `turn_rate` in rev/s, as in the thesis.
+
+use serde::{Deserialize, Serialize};
+
+use crate::dynamics::LinkInertias;
+use crate::model::CasterParams;
+
+/// Default gravitational acceleration [m/s^2] (the thesis uses 9.8).
+pub const DEFAULT_G: f64 = 9.81;
+
+fn default_g() -> f64 {
+    DEFAULT_G
+}
+fn default_one() -> f64 {
+    1.0
+}
+fn default_true() -> bool {
+    true
+}
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
+/// How the load is shared among the wheels (SPEC 3).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LoadSharing {
+    /// The whole mass on one wheel: the thesis's conservative convention
+    /// (Appendix A states 25 kg per wheel but computes with 100 kg).
+    Single,
+    /// The mass divided equally among the `N` wheels.
+    #[default]
+    Equal,
+}
+
+impl LoadSharing {
+    /// The key as written in files: `"single"` or `"equal"`.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            LoadSharing::Single => "single",
+            LoadSharing::Equal => "equal",
+        }
+    }
+}
+
+/// A motor's rating, the `motor` block of `sizing.drive` or `sizing.steer`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorRating {
+    /// Rated (continuous) torque [N m].
+    pub rated_torque: f64,
+    /// Peak torque [N m]; `None` means `rated_torque`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub peak_torque: Option<f64>,
+    /// Maximum speed [rpm].
+    pub max_speed_rpm: f64,
+}
+
+impl MotorRating {
+    /// The peak torque, defaulting to the rated torque [N m].
+    #[must_use]
+    #[inline]
+    pub fn peak(&self) -> f64 {
+        self.peak_torque.unwrap_or(self.rated_torque)
+    }
+}
+
+/// The drive (rolling) motor's inputs, `sizing.drive` (SPEC 3, A.1, A.2, A.5, A.6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriveSpec {
+    /// Rolling resistance coefficient `C_r` (thesis 0.08).
+    pub rolling_coefficient: f64,
+    /// Maximum base speed `v_max` [m/s] (thesis 1.2).
+    pub v_max: f64,
+    /// Gear stage ratios, motor to wheel (thesis `[4, 3]`, total 12).
+    pub stages: Vec<f64>,
+    /// Gear train efficiency `eta` in (0, 1] (default 1, the thesis's).
+    #[serde(default = "default_one")]
+    pub efficiency: f64,
+    /// Safety factor on the motor torque (thesis 2; default 1).
+    #[serde(default = "default_one")]
+    pub safety_factor: f64,
+    /// Linear acceleration `a` [m/s^2] that sets the peak torque (default 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub acceleration: f64,
+    /// The motor's rating; `None`: no drive constraints.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motor: Option<MotorRating>,
+}
+
+/// The steering motor's inputs, `sizing.steer` (SPEC 3, A.3, A.4, A.7, A.8).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SteerSpec {
+    /// Friction coefficient `mu` between tyre and floor (thesis 0.8).
+    pub friction_coefficient: f64,
+    /// Swivel distance `d_swivel` [m]; `None` means the caster offset `b`
+    /// (the thesis uses 0.019 m with b = 0.02 m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub swivel_distance: Option<f64>,
+    /// Steering rate `n_turn` [rev/s] (thesis 0.5).
+    pub turn_rate: f64,
+    /// Gear stage ratios, motor to steering axis (thesis `[1.5, 50]`, total 75).
+    pub stages: Vec<f64>,
+    /// Gear train efficiency `eta` in (0, 1] (default 1, the thesis's).
+    #[serde(default = "default_one")]
+    pub efficiency: f64,
+    /// Safety factor on the motor torque (default 1, the thesis's).
+    #[serde(default = "default_one")]
+    pub safety_factor: f64,
+    /// Angular acceleration `alpha` about the steering axis [rad/s^2] that
+    /// sets the peak torque (default 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub angular_acceleration: f64,
+    /// The motor's rating; `None`: no steering constraints.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motor: Option<MotorRating>,
+}
+
+/// The `sizing` block (SPEC 3, SPEC 6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SizingSpec {
+    /// Gravitational acceleration [m/s^2] (default 9.81; thesis 9.8).
+    #[serde(default = "default_g")]
+    pub g: f64,
+    /// Payload carried by the base [kg] (thesis 100).
+    pub payload: f64,
+    /// `single` (whole mass on one wheel) or `equal` (default).
+    #[serde(default)]
+    pub load_sharing: LoadSharing,
+    /// Add the link masses `N (m1 + m2 + m3)` to the payload (default true).
+    #[serde(default = "default_true")]
+    pub include_link_masses: bool,
+    pub drive: DriveSpec,
+    pub steer: SteerSpec,
+}
+
+/// Product of gear stage ratios (1 for no stage).
+#[inline]
+fn product(stages: &[f64]) -> f64 {
+    stages.iter().product()
+}
+
+impl DriveSpec {
+    /// Total drive gear ratio `G_drive`, the product of the stages.
+    #[must_use]
+    #[inline]
+    pub fn gear_ratio(&self) -> f64 {
+        product(&self.stages)
+    }
+}
+
+impl SteerSpec {
+    /// Total steering gear ratio `G_steer`, the product of the stages.
+    #[must_use]
+    #[inline]
+    pub fn gear_ratio(&self) -> f64 {
+        product(&self.stages)
+    }
+}
+
+type KeyError = (String, String);
+
+fn err(key: &str, message: String) -> Result<(), KeyError> {
+    Err((format!("sizing.{key}"), message))
+}
+
+fn finite(key: &str, v: f64) -> Result<(), KeyError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        err(key, format!("must be a finite number (got {v})"))
+    }
+}
+
+fn positive(key: &str, v: f64) -> Result<(), KeyError> {
+    finite(key, v)?;
+    if v > 0.0 {
+        Ok(())
+    } else {
+        err(key, format!("must be > 0 (got {v})"))
+    }
+}
+
+fn non_negative(key: &str, v: f64) -> Result<(), KeyError> {
+    finite(key, v)?;
+    if v >= 0.0 {
+        Ok(())
+    } else {
+        err(key, format!("must be >= 0 (got {v})"))
+    }
+}
+
+fn efficiency(key: &str, v: f64) -> Result<(), KeyError> {
+    finite(key, v)?;
+    if v > 0.0 && v <= 1.0 {
+        Ok(())
+    } else {
+        err(key, format!("must be in (0, 1] (got {v})"))
+    }
+}
+
+fn stages(key: &str, s: &[f64]) -> Result<(), KeyError> {
+    if s.is_empty() {
+        return err(
+            key,
+            "must list at least one gear stage ratio (use [1] for a direct drive)".into(),
+        );
+    }
+    for (i, &v) in s.iter().enumerate() {
+        positive(&format!("{key}[{i}]"), v)?;
+    }
+    Ok(())
+}
+
+fn rating(key: &str, m: &MotorRating) -> Result<(), KeyError> {
+    positive(&format!("{key}.rated_torque"), m.rated_torque)?;
+    if let Some(pk) = m.peak_torque {
+        positive(&format!("{key}.peak_torque"), pk)?;
+        if pk < m.rated_torque {
+            return err(
+                &format!("{key}.peak_torque"),
+                format!(
+                    "must be >= rated_torque (got {pk} < {})",
+                    m.rated_torque
+                ),
+            );
+        }
+    }
+    positive(&format!("{key}.max_speed_rpm"), m.max_speed_rpm)
+}
+
+impl SizingSpec {
+    /// Checks every value of the block; on failure returns the key path from
+    /// the file root (`sizing.drive.stages[1]`) and what is wrong with it.
+    ///
+    /// Rules: every number finite; `g > 0`; `payload >= 0` (an empty base
+    /// is allowed); `rolling_coefficient`, `friction_coefficient`, `v_max`,
+    /// `turn_rate` > 0; `efficiency` in (0, 1]; `safety_factor > 0` (a
+    /// factor below 1, a derating, is accepted); at least one gear stage and
+    /// every stage > 0; `acceleration`, `angular_acceleration` >= 0;
+    /// `swivel_distance` > 0 when given; motor `rated_torque`,
+    /// `peak_torque`, `max_speed_rpm` > 0 and `peak_torque >= rated_torque`.
+    pub fn validate(&self) -> Result<(), (String, String)> {
+        positive("g", self.g)?;
+        non_negative("payload", self.payload)?;
+
+        let d = &self.drive;
+        positive("drive.rolling_coefficient", d.rolling_coefficient)?;
+        positive("drive.v_max", d.v_max)?;
+        stages("drive.stages", &d.stages)?;
+        efficiency("drive.efficiency", d.efficiency)?;
+        positive("drive.safety_factor", d.safety_factor)?;
+        non_negative("drive.acceleration", d.acceleration)?;
+        if let Some(m) = &d.motor {
+            rating("drive.motor", m)?;
+        }
+
+        let s = &self.steer;
+        positive("steer.friction_coefficient", s.friction_coefficient)?;
+        if let Some(ds) = s.swivel_distance {
+            positive("steer.swivel_distance", ds)?;
+        }
+        positive("steer.turn_rate", s.turn_rate)?;
+        stages("steer.stages", &s.stages)?;
+        efficiency("steer.efficiency", s.efficiency)?;
+        positive("steer.safety_factor", s.safety_factor)?;
+        non_negative("steer.angular_acceleration", s.angular_acceleration)?;
+        if let Some(m) = &s.motor {
+            rating("steer.motor", m)?;
+        }
+
+        // Products of valid stages can still overflow.
+        positive("drive.stages", d.gear_ratio())?;
+        positive("steer.stages", s.gear_ratio())?;
+        Ok(())
+    }
+}
+
+/// The requirements on one motor of one wheel (SPEC 3). Torques are in N m,
+/// speeds in rpm, powers in W; "wheel side" means after the gear train.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct MotorSizing {
+    /// Resisting force: `F_roll = C_r W` (A.1) or `F_steer = mu W` (A.3) [N].
+    pub force: f64,
+    /// Wheel-side load torque: `T_roll = F_roll r` (A.2) or
+    /// `T_steer = F_steer d_swivel` (A.4) [N m].
+    pub wheel_torque: f64,
+    /// Wheel-side acceleration torque [N m]: `m_load a r + I_spin a / r`
+    /// (drive) or `J_steer alpha` (steer); 0 by default.
+    pub acceleration_torque: f64,
+    /// The inertia the acceleration acts on [kg m^2]: `I_spin = m1 r^2 / 2`
+    /// (drive; the load mass enters separately) or
+    /// `J_steer = I1 + m1 b^2 + I2` (steer).
+    pub inertia: f64,
+    /// Total gear ratio `G`, product of the stages.
+    pub gear_ratio: f64,
+    /// Gear train efficiency `eta`.
+    pub efficiency: f64,
+    /// Safety factor `SF`.
+    pub safety_factor: f64,
+    /// Continuous motor torque before the safety factor, `T / (G eta)` [N m].
+    pub motor_torque_before_safety: f64,
+    /// Required continuous motor torque `T / (G eta) SF` (A.5, A.7) [N m].
+    pub motor_torque: f64,
+    /// Required peak motor torque `(T + T_acc) / (G eta) SF` [N m].
+    pub motor_peak_torque: f64,
+    /// Wheel-side speed [rpm]: `60 v_max / (2 pi r)` or `60 n_turn`.
+    pub wheel_speed_rpm: f64,
+    /// Required motor speed (A.6, A.8) [rpm].
+    pub motor_speed_rpm: f64,
+    /// Continuous mechanical power `motor_torque n 2 pi / 60` [W].
+    pub motor_power: f64,
+    /// Peak mechanical power `motor_peak_torque n 2 pi / 60` [W].
+    pub motor_peak_power: f64,
+    /// The motor's rating, when the file gives one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rating: Option<MotorRating>,
+}
+
+/// Motor sizing of one wheel of a base (SPEC 3).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Sizing {
+    /// `m_total = payload + N (m1 + m2 + m3)` (link masses only when
+    /// `include_link_masses`) [kg].
+    pub total_mass: f64,
+    /// Mass carried by the wheel, `m_total` (`single`) or `m_total / N`
+    /// (`equal`) [kg].
+    pub load_mass: f64,
+    /// Load on the wheel `W = g m_load` [N].
+    pub weight: f64,
+    pub drive: MotorSizing,
+    pub steer: MotorSizing,
+}
+
+const RPM_TO_RAD_S: f64 = std::f64::consts::TAU / 60.0;
+
+/// Motor sizing of one wheel of a base of `n_wheels` modules `p` (SPEC 3,
+/// thesis A.1–A.8 and the acceleration extension). The inputs are assumed
+/// valid ([`SizingSpec::validate`], [`CasterParams::check`]); `n_wheels = 0`
+/// is treated as 1. Allocation free.
+#[must_use]
+pub fn size(p: &CasterParams, n_wheels: usize, s: &SizingSpec) -> Sizing {
+    let n = n_wheels.max(1) as f64;
+    let total_mass = s.payload
+        + if s.include_link_masses {
+            n * (p.m1 + p.m2 + p.m3)
+        } else {
+            0.0
+        };
+    let load_mass = match s.load_sharing {
+        LoadSharing::Single => total_mass,
+        LoadSharing::Equal => total_mass / n,
+    };
+    let weight = s.g * load_mass;
+
+    // Drive (rolling) motor: A.1, A.2, A.5, A.6.
+    let d = &s.drive;
+    let g_drive = d.gear_ratio();
+    let f_roll = d.rolling_coefficient * weight;
+    let t_roll = f_roll * p.r;
+    let i_spin = 0.5 * p.m1 * p.r * p.r;
+    let t_acc = load_mass * d.acceleration * p.r + i_spin * d.acceleration / p.r;
+    let wheel_rpm = 60.0 * d.v_max / (std::f64::consts::TAU * p.r);
+    let drive = motor(
+        f_roll,
+        t_roll,
+        t_acc,
+        i_spin,
+        g_drive,
+        d.efficiency,
+        d.safety_factor,
+        wheel_rpm,
+        d.motor,
+    );
+
+    // Steering motor: A.3, A.4, A.7, A.8.
+    let st = &s.steer;
+    let g_steer = st.gear_ratio();
+    let f_steer = st.friction_coefficient * weight;
+    let t_steer = f_steer * st.swivel_distance.unwrap_or(p.b);
+    let li = LinkInertias::of(p);
+    let j_steer = li.i1 + p.m1 * p.b * p.b + li.i2;
+    let steer = motor(
+        f_steer,
+        t_steer,
+        j_steer * st.angular_acceleration,
+        j_steer,
+        g_steer,
+        st.efficiency,
+        st.safety_factor,
+        60.0 * st.turn_rate,
+        st.motor,
+    );
+
+    Sizing {
+        total_mass,
+        load_mass,
+        weight,
+        drive,
+        steer,
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn motor(
+    force: f64,
+    wheel_torque: f64,
+    acceleration_torque: f64,
+    inertia: f64,
+    gear_ratio: f64,
+    efficiency: f64,
+    safety_factor: f64,
+    wheel_speed_rpm: f64,
+    rating: Option<MotorRating>,
+) -> MotorSizing {
+    let ge = gear_ratio * efficiency;
+    let before = wheel_torque / ge;
+    let motor_torque = before * safety_factor;
+    let motor_peak_torque = (wheel_torque + acceleration_torque) / ge * safety_factor;
+    let motor_speed_rpm = wheel_speed_rpm * gear_ratio;
+    let omega = motor_speed_rpm * RPM_TO_RAD_S;
+    MotorSizing {
+        force,
+        wheel_torque,
+        acceleration_torque,
+        inertia,
+        gear_ratio,
+        efficiency,
+        safety_factor,
+        motor_torque_before_safety: before,
+        motor_torque,
+        motor_peak_torque,
+        wheel_speed_rpm,
+        motor_speed_rpm,
+        motor_power: motor_torque * omega,
+        motor_peak_power: motor_peak_torque * omega,
+        rating,
+    }
+}
+
+/// The constraints of a design (SPEC 3 and 4), in the order of [`ConstraintKind::ALL`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ConstraintKind {
+    DriveTorque,
+    DrivePeakTorque,
+    DriveSpeed,
+    SteerTorque,
+    SteerPeakTorque,
+    SteerSpeed,
+    StabilityMargin,
+}
+
+impl ConstraintKind {
+    /// Every kind, in report order.
+    pub const ALL: [ConstraintKind; 7] = [
+        ConstraintKind::DriveTorque,
+        ConstraintKind::DrivePeakTorque,
+        ConstraintKind::DriveSpeed,
+        ConstraintKind::SteerTorque,
+        ConstraintKind::SteerPeakTorque,
+        ConstraintKind::SteerSpeed,
+        ConstraintKind::StabilityMargin,
+    ];
+
+    /// The name used in reports and files (SPEC 3): `drive_torque`, ...
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            ConstraintKind::DriveTorque => "drive_torque",
+            ConstraintKind::DrivePeakTorque => "drive_peak_torque",
+            ConstraintKind::DriveSpeed => "drive_speed",
+            ConstraintKind::SteerTorque => "steer_torque",
+            ConstraintKind::SteerPeakTorque => "steer_peak_torque",
+            ConstraintKind::SteerSpeed => "steer_speed",
+            ConstraintKind::StabilityMargin => "stability_margin",
+        }
+    }
+
+    /// Position in [`ConstraintKind::ALL`].
+    #[must_use]
+    #[inline]
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The kind of a name from [`ConstraintKind::name`].
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+}
+
+/// The constraint values `g` of a design (feasible when `g <= 0`), one slot
+/// per [`ConstraintKind`], empty when that constraint does not apply.
+/// `Copy` and allocation free. A NaN value counts as infinitely violated.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Constraints {
+    values: [Option<f64>; 7],
+}
+
+/// One line of a constraint report (`evaluate --json`'s `constraints` list).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintReport {
+    pub name: String,
+    /// The constraint value `g` (feasible when `g <= 0`).
+    pub value: f64,
+    pub satisfied: bool,
+}
+
+#[inline]
+fn violation(g: f64) -> f64 {
+    if g.is_nan() { f64::INFINITY } else { g.max(0.0) }
+}
+
+#[inline]
+fn satisfied(g: f64, tol: f64) -> bool {
+    g <= tol // false for NaN
+}
+
+impl Constraints {
+    /// No constraint.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The value of `kind`, if it applies.
+    #[must_use]
+    #[inline]
+    pub fn get(&self, kind: ConstraintKind) -> Option<f64> {
+        self.values[kind.index()]
+    }
+
+    /// Sets (or with `None` clears) the value of `kind`.
+    #[inline]
+    pub fn set(&mut self, kind: ConstraintKind, g: Option<f64>) {
+        self.values[kind.index()] = g;
+    }
+
+    /// The constraints that apply, as `(kind, g)`, in report order.
+    pub fn iter(&self) -> impl Iterator<Item = (ConstraintKind, f64)> + '_ {
+        ConstraintKind::ALL
+            .into_iter()
+            .filter_map(|k| self.get(k).map(|g| (k, g)))
+    }
+
+    /// Number of constraints that apply.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.values.iter().filter(|v| v.is_some()).count()
+    }
+
+    /// True when no constraint applies.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// `max(0, g)` over the constraints that apply; 0 when none does,
+    /// infinity when a value is NaN.
+    #[must_use]
+    pub fn max_violation(&self) -> f64 {
+        self.iter().fold(0.0, |acc, (_, g)| acc.max(violation(g)))
+    }
+
+    /// The tightest constraint (largest `g`, NaN first), if any applies.
+    #[must_use]
+    pub fn worst(&self) -> Option<(ConstraintKind, f64)> {
+        let key = |g: f64| if g.is_nan() { f64::INFINITY } else { g };
+        self.iter().fold(None, |best, (k, g)| match best {
+            Some((_, bg)) if key(bg) >= key(g) => best,
+            _ => Some((k, g)),
+        })
+    }
+
+    /// True when every applicable `g <= tol` (and none is NaN).
+    #[must_use]
+    pub fn is_feasible(&self, tol: f64) -> bool {
+        self.iter().all(|(_, g)| satisfied(g, tol))
+    }
+
+    /// The applicable constraints as report lines, `satisfied` when `g <= tol`.
+    #[must_use]
+    pub fn report(&self, tol: f64) -> Vec<ConstraintReport> {
+        self.iter()
+            .map(|(k, g)| ConstraintReport {
+                name: k.name().to_string(),
+                value: g,
+                satisfied: satisfied(g, tol),
+            })
+            .collect()
+    }
+}
+
+/// The constraint values of a design (SPEC 3): for each motor with a rating,
+/// `g = required / rating - 1` for the continuous torque (vs `rated_torque`),
+/// the peak torque (vs `peak_torque`, default `rated_torque`) and the speed
+/// (vs `max_speed_rpm`); and, when `margin_min` is given, the stability
+/// constraint `g = (margin_min - margin) / margin_min` (SPEC 4).
+///
+/// `margin_min` should be > 0 (file validation rejects anything else);
+/// for `margin_min <= 0` the divisor is `|margin_min|` (1 when zero), so the
+/// sign of `g` still says whether `margin >= margin_min`. Allocation free.
+#[must_use]
+pub fn constraints(sizing: Option<&Sizing>, margin: f64, margin_min: Option<f64>) -> Constraints {
+    use ConstraintKind as K;
+    let mut c = Constraints::default();
+    if let Some(s) = sizing {
+        let mut motor = |m: &MotorSizing, torque: K, peak: K, speed: K| {
+            if let Some(r) = &m.rating {
+                c.set(torque, Some(m.motor_torque / r.rated_torque - 1.0));
+                c.set(peak, Some(m.motor_peak_torque / r.peak() - 1.0));
+                c.set(speed, Some(m.motor_speed_rpm / r.max_speed_rpm - 1.0));
+            }
+        };
+        motor(&s.drive, K::DriveTorque, K::DrivePeakTorque, K::DriveSpeed);
+        motor(&s.steer, K::SteerTorque, K::SteerPeakTorque, K::SteerSpeed);
+    }
+    if let Some(mmin) = margin_min {
+        let scale = if mmin == 0.0 { 1.0 } else { mmin.abs() };
+        c.set(K::StabilityMargin, Some((mmin - margin) / scale));
+    }
+    c
+}

@@ -1,0 +1,578 @@
+//! The one JSON schema of problem, design and result files (SPEC 6), and
+//! its validation into a [`Design`] with errors that name the key.
+//!
+//! Unknown keys are errors at every level (a typo must not pass silently).
+//! Serde alone does not say where a type error is; [`parse`] runs it through
+//! `serde_path_to_error` so every message carries its dotted key path.
+
+use std::fmt;
+use std::path::Path;
+
+use serde::de::{self, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::error::InputError;
+use crate::model::{CasterParams, Design, PARAM_NAMES, polar_angles};
+use crate::objective::{Metric, ObjectiveConfig, Steering};
+use crate::sizing::SizingSpec;
+
+/// Largest wheel count accepted.
+pub const MAX_WHEELS: usize = 64;
+/// Largest number of steering samples accepted.
+pub const MAX_SAMPLES: usize = 100_000;
+
+/// A problem, design or result file (SPEC 6). A design file is a problem
+/// file without `variables` and `solver`; a result file is a design file
+/// plus a `result` block.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProblemFile {
+    /// Name of the design; defaults to the file's stem.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    pub wheels: WheelsSpec,
+    pub design: CasterParams,
+    #[serde(default)]
+    pub objective: ObjectiveSpec,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sizing: Option<SizingSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub constraints: Option<ConstraintsSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub variables: Option<VariablesSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub solver: Option<SolverSpec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub result: Option<ResultBlock>,
+}
+
+/// `wheels`: how many identical modules and where.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WheelsSpec {
+    pub count: usize,
+    #[serde(default)]
+    pub placement: Placement,
+}
+
+/// `wheels.placement`: `"polar"` (`beta_i = 2 pi i / N`) or
+/// `{"angles_deg": [...]}` (one angle per wheel, degrees).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum Placement {
+    #[default]
+    Polar,
+    AnglesDeg(Vec<f64>),
+}
+
+impl Serialize for Placement {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        match self {
+            Placement::Polar => s.serialize_str("polar"),
+            Placement::AnglesDeg(a) => {
+                let mut m = s.serialize_map(Some(1))?;
+                m.serialize_entry("angles_deg", a)?;
+                m.end()
+            }
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Placement {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        const EXPECTED: &str = "\"polar\" or {\"angles_deg\": [...]}";
+        impl<'de> Visitor<'de> for V {
+            type Value = Placement;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str(EXPECTED)
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Placement, E> {
+                if v == "polar" {
+                    Ok(Placement::Polar)
+                } else {
+                    Err(E::custom(format!(
+                        "unknown placement `{v}`, expected {EXPECTED}"
+                    )))
+                }
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Placement, A::Error> {
+                let mut angles: Option<Vec<f64>> = None;
+                while let Some(key) = map.next_key::<String>()? {
+                    if key == "angles_deg" {
+                        if angles.is_some() {
+                            return Err(de::Error::duplicate_field("angles_deg"));
+                        }
+                        angles = Some(map.next_value()?);
+                    } else {
+                        return Err(de::Error::unknown_field(&key, &["angles_deg"]));
+                    }
+                }
+                angles
+                    .map(Placement::AnglesDeg)
+                    .ok_or_else(|| de::Error::missing_field("angles_deg"))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// `objective` (SPEC 2).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectiveSpec {
+    #[serde(default)]
+    pub metric: Metric,
+    #[serde(default)]
+    pub steering: Steering,
+    #[serde(default = "default_samples")]
+    pub samples: usize,
+    #[serde(default)]
+    pub weights: Weights,
+    /// `L` of the `full` metric [m]; defaults to `h`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub characteristic_length: Option<f64>,
+}
+
+fn default_samples() -> usize {
+    360
+}
+
+impl Default for ObjectiveSpec {
+    fn default() -> Self {
+        ObjectiveSpec {
+            metric: Metric::default(),
+            steering: Steering::default(),
+            samples: default_samples(),
+            weights: Weights::default(),
+            characteristic_length: None,
+        }
+    }
+}
+
+/// `objective.weights`: `f = max * kappa_max + mean * kappa_mean`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Weights {
+    #[serde(default = "half")]
+    pub max: f64,
+    #[serde(default = "half")]
+    pub mean: f64,
+}
+
+fn half() -> f64 {
+    0.5
+}
+
+impl Default for Weights {
+    fn default() -> Self {
+        Weights {
+            max: 0.5,
+            mean: 0.5,
+        }
+    }
+}
+
+/// `constraints`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintsSpec {
+    /// Smallest acceptable stability margin (SPEC 4), in `(0, 1)`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stability_margin_min: Option<f64>,
+}
+
+/// `variables`: the free design parameters with their bounds `[lo, hi]`,
+/// and whether the wheel placement is free.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariablesSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub b: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub r: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub t: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub w: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub m1: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub m2: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub m3: Option<[f64; 2]>,
+    /// Frees `beta_2 .. beta_N` in `[0, 2 pi)` (`beta_1 = 0` held).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub placement: bool,
+}
+
+impl VariablesSpec {
+    /// Bounds of the parameter with index `i` of [`PARAM_NAMES`], if free.
+    #[must_use]
+    pub fn bounds(&self, i: usize) -> Option<[f64; 2]> {
+        [
+            self.b, self.r, self.h, self.t, self.w, self.m1, self.m2, self.m3,
+        ][i]
+    }
+}
+
+/// `solver.name`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SolverName {
+    /// Global search by argmin's particle swarm (the default).
+    #[default]
+    ParticleSwarm,
+    /// argmin's Nelder-Mead simplex on a bounded parameterisation.
+    NelderMead,
+    /// argmin's simulated annealing on a bounded parameterisation.
+    SimulatedAnnealing,
+    /// argmin's L-BFGS on a smooth surrogate with finite-difference gradients.
+    Lbfgs,
+}
+
+impl SolverName {
+    /// The name as written in files and on the command line.
+    #[must_use]
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            SolverName::ParticleSwarm => "particle-swarm",
+            SolverName::NelderMead => "nelder-mead",
+            SolverName::SimulatedAnnealing => "simulated-annealing",
+            SolverName::Lbfgs => "lbfgs",
+        }
+    }
+
+    /// Parses a solver name.
+    pub fn parse(s: &str) -> Option<Self> {
+        [
+            SolverName::ParticleSwarm,
+            SolverName::NelderMead,
+            SolverName::SimulatedAnnealing,
+            SolverName::Lbfgs,
+        ]
+        .into_iter()
+        .find(|n| n.as_str() == s)
+    }
+}
+
+/// `solver`: which argmin solver and its settings (all optional).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SolverSpec {
+    #[serde(default)]
+    pub name: SolverName,
+    /// Seed of the whole job; every start derives its own from it.
+    #[serde(default)]
+    pub seed: u64,
+    /// Independent starts, run in parallel (default 4).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub restarts: Option<usize>,
+    /// Iteration limit of each start's global phase.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterations: Option<u64>,
+    /// Particles of the swarm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub population: Option<usize>,
+    /// Convergence tolerance (simplex standard deviation, gradient norm).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+    /// Initial temperature of simulated annealing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub temperature: Option<f64>,
+    /// Polish the best design of every start with a local constrained search.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub polish: Option<bool>,
+}
+
+/// The block that only result files carry (SPEC 6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ResultBlock {
+    pub solver: String,
+    pub seed: u64,
+    pub evaluations: u64,
+    pub wall_time_s: f64,
+    pub interrupted: bool,
+    pub feasible: bool,
+    #[serde(default)]
+    pub threads: usize,
+    #[serde(default)]
+    pub notes: Vec<String>,
+    #[serde(default)]
+    pub starts: Vec<StartSummary>,
+    /// The evaluation of the best design, as `evaluate --json` prints it.
+    pub evaluation: serde_json::Value,
+}
+
+/// One start of a multi-start job.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StartSummary {
+    pub start: usize,
+    pub seed: u64,
+    pub evaluations: u64,
+    pub objective: f64,
+    pub max_violation: f64,
+    pub feasible: bool,
+}
+
+/// Parses the text of a problem, design or result file. Errors name the
+/// key path (`design.b`, `wheels.placement.angles_deg[2]`, ...).
+pub fn parse(text: &str, file: &Path) -> Result<ProblemFile, InputError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    let parsed: Result<ProblemFile, _> = serde_path_to_error::deserialize(&mut de);
+    let pf = match parsed {
+        Ok(pf) => pf,
+        Err(e) => {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            return Err(json_error(file, &path, &inner));
+        }
+    };
+    // Trailing characters are caught by `end`.
+    de.end().map_err(|e| json_error(file, "", &e))?;
+    Ok(pf)
+}
+
+fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
+    use serde_json::error::Category;
+    let mut key = if path == "." { String::new() } else { path.to_string() };
+    let msg = e.to_string();
+    // Drop serde_json's " at line L column C" suffix for data errors: the key says where.
+    let bare = match msg.rfind(" at line ") {
+        Some(i) => msg[..i].to_string(),
+        None => msg.clone(),
+    };
+    match e.classify() {
+        Category::Syntax | Category::Eof | Category::Io => InputError::new(
+            file,
+            key,
+            format!(
+                "malformed JSON at line {}, column {}: {}",
+                e.line(),
+                e.column(),
+                bare
+            ),
+        ),
+        Category::Data => {
+            // "missing field `b`" names the key one level down.
+            if let Some(rest) = bare.strip_prefix("missing field `") {
+                if let Some(name) = rest.strip_suffix('`') {
+                    key = if key.is_empty() { name.to_string() } else { format!("{key}.{name}") };
+                    return InputError::new(file, key, "missing (required)");
+                }
+            }
+            if bare.starts_with("unknown field `") {
+                // The path already ends in the unknown key.
+                return InputError::new(file, key, format!("unknown key ({bare})"));
+            }
+            InputError::new(file, key, bare)
+        }
+    }
+}
+
+/// Reads and parses a file.
+pub fn read(path: &Path) -> Result<ProblemFile, InputError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| InputError::new(path, "", format!("cannot read: {e}")))?;
+    parse(&text, path)
+}
+
+/// Reads, parses and validates a file.
+pub fn load(path: &Path) -> Result<(ProblemFile, Design), InputError> {
+    let pf = read(path)?;
+    let d = pf.validate(path)?;
+    Ok((pf, d))
+}
+
+fn check_positive(file: &Path, key: &str, v: f64) -> Result<(), InputError> {
+    if !v.is_finite() {
+        Err(InputError::new(file, key, format!("must be a finite number (got {v})")))
+    } else if v <= 0.0 {
+        Err(InputError::new(file, key, format!("must be > 0 (got {v})")))
+    } else {
+        Ok(())
+    }
+}
+
+impl ProblemFile {
+    /// The design's name: `name`, or the file's stem.
+    #[must_use]
+    pub fn name_or_stem(&self, file: &Path) -> String {
+        self.name.clone().unwrap_or_else(|| {
+            file.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "design".to_string())
+        })
+    }
+
+    /// Validates everything a design needs (not `variables`/`solver`, see
+    /// [`ProblemFile::validate_problem`]).
+    pub fn validate(&self, file: &Path) -> Result<Design, InputError> {
+        let n = self.wheels.count;
+        if n < 2 {
+            return Err(InputError::new(
+                file,
+                "wheels.count",
+                format!("a base needs at least 2 wheels (got {n})"),
+            ));
+        }
+        if n > MAX_WHEELS {
+            return Err(InputError::new(
+                file,
+                "wheels.count",
+                format!("at most {MAX_WHEELS} wheels are supported (got {n})"),
+            ));
+        }
+        let betas = match &self.wheels.placement {
+            Placement::Polar => polar_angles(n),
+            Placement::AnglesDeg(a) => {
+                if a.len() != n {
+                    return Err(InputError::new(
+                        file,
+                        "wheels.placement.angles_deg",
+                        format!("has {} angles but wheels.count is {n}", a.len()),
+                    ));
+                }
+                for (i, &x) in a.iter().enumerate() {
+                    if !x.is_finite() {
+                        return Err(InputError::new(
+                            file,
+                            format!("wheels.placement.angles_deg[{i}]"),
+                            format!("must be a finite number (got {x})"),
+                        ));
+                    }
+                }
+                let betas: Vec<f64> = a.iter().map(|d| d.to_radians()).collect();
+                for i in 0..n {
+                    for j in 0..i {
+                        let d = (betas[i] - betas[j]).rem_euclid(std::f64::consts::TAU);
+                        if d < 1e-9 || std::f64::consts::TAU - d < 1e-9 {
+                            return Err(InputError::new(
+                                file,
+                                format!("wheels.placement.angles_deg[{i}]"),
+                                format!("wheel {} coincides with wheel {} ({} deg)", i + 1, j + 1, a[i]),
+                            ));
+                        }
+                    }
+                }
+                betas
+            }
+        };
+        if let Err((k, m)) = self.design.check() {
+            return Err(InputError::new(file, format!("design.{k}"), m));
+        }
+        let o = &self.objective;
+        if o.samples == 0 {
+            return Err(InputError::new(file, "objective.samples", "must be at least 1 (got 0)"));
+        }
+        if o.samples > MAX_SAMPLES {
+            return Err(InputError::new(
+                file,
+                "objective.samples",
+                format!("at most {MAX_SAMPLES} (got {})", o.samples),
+            ));
+        }
+        for (k, v) in [("objective.weights.max", o.weights.max), ("objective.weights.mean", o.weights.mean)] {
+            if !v.is_finite() || v < 0.0 {
+                return Err(InputError::new(file, k, format!("must be a finite number >= 0 (got {v})")));
+            }
+        }
+        if o.weights.max == 0.0 && o.weights.mean == 0.0 {
+            return Err(InputError::new(file, "objective.weights", "max and mean cannot both be 0"));
+        }
+        if let Some(l) = o.characteristic_length {
+            check_positive(file, "objective.characteristic_length", l)?;
+        }
+        if let Some(s) = &self.sizing {
+            s.validate().map_err(|(k, m)| InputError::new(file, k, m))?;
+        }
+        let margin_min = self.constraints.as_ref().and_then(|c| c.stability_margin_min);
+        if let Some(m) = margin_min {
+            if !m.is_finite() || m <= 0.0 || m >= 1.0 {
+                return Err(InputError::new(
+                    file,
+                    "constraints.stability_margin_min",
+                    format!("must be in (0, 1) (got {m})"),
+                ));
+            }
+        }
+        Ok(Design {
+            name: self.name_or_stem(file),
+            caster: self.design,
+            betas,
+            objective: ObjectiveConfig {
+                metric: o.metric,
+                steering: o.steering,
+                samples: o.samples,
+                w_max: o.weights.max,
+                w_mean: o.weights.mean,
+                characteristic_length: o.characteristic_length,
+            },
+            sizing: self.sizing.clone(),
+            margin_min,
+        })
+    }
+
+    /// Validates `variables` and `solver` on top of [`ProblemFile::validate`].
+    pub fn validate_problem(&self, file: &Path) -> Result<Design, InputError> {
+        let d = self.validate(file)?;
+        let Some(vars) = &self.variables else {
+            return Err(InputError::new(
+                file,
+                "variables",
+                "missing: a problem needs at least one free variable to optimise",
+            ));
+        };
+        let mut any = vars.placement;
+        for (i, name) in PARAM_NAMES.iter().enumerate() {
+            if let Some([lo, hi]) = vars.bounds(i) {
+                any = true;
+                let key = format!("variables.{name}");
+                if !lo.is_finite() || !hi.is_finite() {
+                    return Err(InputError::new(file, key, format!("bounds must be finite (got [{lo}, {hi}])")));
+                }
+                if lo <= 0.0 {
+                    return Err(InputError::new(
+                        file,
+                        key,
+                        format!("lower bound must be > 0, a length or mass cannot be {lo}"),
+                    ));
+                }
+                if lo >= hi {
+                    return Err(InputError::new(
+                        file,
+                        key,
+                        format!("bounds are inverted or empty: [{lo}, {hi}] (need lower < upper)"),
+                    ));
+                }
+            }
+        }
+        if !any {
+            return Err(InputError::new(file, "variables", "no free variable: name at least one parameter or \"placement\": true"));
+        }
+        if let Some(s) = &self.solver {
+            if s.restarts == Some(0) {
+                return Err(InputError::new(file, "solver.restarts", "must be at least 1 (got 0)"));
+            }
+            if s.iterations == Some(0) {
+                return Err(InputError::new(file, "solver.iterations", "must be at least 1 (got 0)"));
+            }
+            if let Some(p) = s.population {
+                if p < 2 {
+                    return Err(InputError::new(file, "solver.population", format!("must be at least 2 (got {p})")));
+                }
+            }
+            if let Some(t) = s.tolerance {
+                check_positive(file, "solver.tolerance", t)?;
+            }
+            if let Some(t) = s.temperature {
+                check_positive(file, "solver.temperature", t)?;
+            }
+        }
+        Ok(d)
+    }
+}

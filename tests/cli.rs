@@ -1,0 +1,166 @@
+//! Runs the real `isocaster` binary: exit codes, stderr, JSON output.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_isocaster"))
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).current_dir(root()).output().expect("run isocaster")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Every file of the bad-input corpus exits 2 with exactly one line on
+/// stderr that names the file and the offending key, and never panics.
+#[test]
+fn bad_inputs_exit_2_with_one_line_naming_file_and_key() {
+    let expected: std::collections::BTreeMap<String, String> = serde_json::from_str(
+        &std::fs::read_to_string(root().join("tests/bad_inputs.json")).unwrap(),
+    )
+    .unwrap();
+    let dir = root().join("tests/bad_inputs");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
+        let key = expected
+            .get(&stem)
+            .unwrap_or_else(|| panic!("no expectation for {stem} in tests/bad_inputs.json"));
+        let rel = Path::new("tests/bad_inputs").join(path.file_name().unwrap());
+        for cmd in ["evaluate", "motors"] {
+            let o = run(&[cmd, rel.to_str().unwrap()]);
+            let err = stderr(&o);
+            assert_eq!(o.status.code(), Some(2), "{cmd} {stem}: exit {:?}, stderr {err}", o.status);
+            assert_eq!(err.lines().count(), 1, "{cmd} {stem}: not one line: {err:?}");
+            assert!(err.starts_with("error: "), "{stem}: {err}");
+            assert!(err.contains(rel.to_str().unwrap()), "{stem}: file not named: {err}");
+            assert!(!err.contains("panicked"), "{stem}: {err}");
+            if !key.is_empty() {
+                assert!(err.contains(&format!(": {key}: ")), "{stem}: key `{key}` not named: {err}");
+            }
+            assert!(o.stdout.is_empty(), "{stem}: wrote to stdout");
+        }
+        seen += 1;
+    }
+    assert_eq!(seen, expected.len(), "corpus and expectations differ");
+}
+
+#[test]
+fn missing_file_exits_2() {
+    let o = run(&["evaluate", "no/such/file.json"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no/such/file.json"));
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    assert_eq!(run(&[]).status.code(), Some(2));
+    assert_eq!(run(&["frobnicate"]).status.code(), Some(2));
+    assert_eq!(run(&["evaluate"]).status.code(), Some(2));
+    assert_eq!(run(&["motors", "problems/thesis-appendix-a.json", "--format", "pdf"]).status.code(), Some(2));
+}
+
+#[test]
+fn help_explains_every_command() {
+    let o = run(&["--help"]);
+    assert_eq!(o.status.code(), Some(0));
+    let s = String::from_utf8_lossy(&o.stdout);
+    for c in ["evaluate", "motors"] {
+        assert!(s.contains(c), "--help lacks {c}");
+    }
+    let o = run(&["evaluate", "--help"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("--json"));
+}
+
+#[test]
+fn clap_definition_is_consistent() {
+    use clap::CommandFactory;
+    isocaster::cli::Cli::command().debug_assert();
+}
+
+#[derive(serde::Deserialize)]
+#[allow(dead_code)]
+struct Sample {
+    angle_rad: f64,
+    kappa: f64,
+}
+
+fn evaluate_json(file: &str) -> serde_json::Value {
+    let o = run(&["evaluate", file, "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).expect("stdout is one JSON object")
+}
+
+#[test]
+fn evaluate_json_has_the_spec_keys() {
+    let v = evaluate_json("problems/thesis-design.json");
+    let m = &v["metrics"];
+    let kmax = m["kappa_max"].as_f64().unwrap();
+    let kmean = m["kappa_mean"].as_f64().unwrap();
+    let obj = m["objective"].as_f64().unwrap();
+    assert!((obj - 0.5 * kmax - 0.5 * kmean).abs() < 1e-12);
+    let samples: Vec<Sample> = serde_json::from_value(m["samples"].clone()).unwrap();
+    assert_eq!(samples.len(), 360);
+    assert!((samples[90].angle_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    let max = samples.iter().map(|s| s.kappa).fold(0.0, f64::max);
+    assert_eq!(max, kmax);
+    // Four polar wheels, thesis design: worst at 0 deg, isotropic at 45 deg.
+    assert!(kmax > 1.1 && kmax < 1.3, "{kmax}");
+    let margin = v["stability_margin"].as_f64().unwrap();
+    assert!((margin - (0.325 / 2f64.sqrt() - 0.02) / 0.325).abs() < 1e-12);
+    assert!(v["feasible"].as_bool().unwrap());
+    assert!(v.get("sizing").is_none());
+}
+
+#[test]
+fn evaluate_json_with_sizing() {
+    let v = evaluate_json("problems/thesis-appendix-a.json");
+    let d = &v["sizing"]["drive"];
+    let s = &v["sizing"]["steer"];
+    for k in ["wheel_torque", "motor_torque", "motor_peak_torque", "motor_speed_rpm", "gear_ratio", "motor_power"] {
+        assert!(d[k].is_number(), "sizing.drive.{k}");
+        assert!(s[k].is_number(), "sizing.steer.{k}");
+    }
+    assert!((d["motor_torque"].as_f64().unwrap() - 4.9 / 12.0 * 2.0).abs() < 1e-9);
+    assert!((s["motor_speed_rpm"].as_f64().unwrap() - 2250.0).abs() < 1e-9);
+    let cons = v["constraints"].as_array().unwrap();
+    let names: Vec<&str> = cons.iter().map(|c| c["name"].as_str().unwrap()).collect();
+    for n in ["drive_torque", "drive_speed", "steer_torque", "steer_speed"] {
+        assert!(names.contains(&n), "{n} missing from {names:?}");
+    }
+    for c in cons {
+        assert_eq!(c["satisfied"].as_bool().unwrap(), c["value"].as_f64().unwrap() <= 1e-9);
+    }
+    assert!(v["feasible"].is_boolean());
+}
+
+#[test]
+fn evaluate_summary_is_readable() {
+    let o = run(&["evaluate", "problems/thesis-appendix-a.json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let s = String::from_utf8_lossy(&o.stdout);
+    for needle in ["kappa max", "kappa mean", "objective", "Motor sizing", "drive", "steer", "Stability margin", "Feasible"] {
+        assert!(s.contains(needle), "summary lacks {needle}:\n{s}");
+    }
+}
+
+#[test]
+fn every_shipped_problem_evaluates() {
+    for entry in std::fs::read_dir(root().join("problems")).unwrap() {
+        let p = entry.unwrap().path();
+        if p.extension().is_some_and(|e| e == "json") {
+            let rel = format!("problems/{}", p.file_name().unwrap().to_string_lossy());
+            let v = evaluate_json(&rel);
+            assert!(v["metrics"]["kappa_max"].as_f64().unwrap() >= 1.0, "{rel}");
+        }
+    }
+}
