@@ -16,6 +16,15 @@ use crate::spec::{self, ProblemFile};
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Evaluate { file, json } => cmd_evaluate(&file, json),
+        Command::Optimize {
+            file,
+            out,
+            seed,
+            solver,
+            threads,
+            quiet,
+            json,
+        } => cmd_optimize(&file, out.as_deref(), seed, solver.as_deref(), threads, quiet, json),
         Command::Motors { file, format, out } => cmd_motors(&file, format, out.as_deref()),
     }
 }
@@ -76,5 +85,139 @@ fn cmd_motors(file: &Path, format: SheetFormat, out: Option<&Path>) -> Result<()
         }
         None => print_stdout(&text)?,
     }
+    Ok(())
+}
+
+/// Set by the Ctrl-C handler; polled by running jobs.
+static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+fn install_interrupt_handler() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let _ = ctrlc::set_handler(|| {
+            INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst);
+        });
+    });
+}
+
+#[allow(clippy::too_many_arguments)]
+fn cmd_optimize(
+    file: &Path,
+    out: Option<&Path>,
+    seed: Option<u64>,
+    solver: Option<&str>,
+    threads: Option<usize>,
+    quiet: bool,
+    json: bool,
+) -> Result<()> {
+    use crate::optimize::{self, Job, Overrides, problem::Shared};
+    use std::io::IsTerminal;
+    use std::sync::atomic::Ordering;
+
+    let pf = spec::read(file)?;
+    let ov = Overrides {
+        seed,
+        solver: solver.and_then(crate::spec::SolverName::parse),
+    };
+    let job = Job::prepare(&pf, file, &ov)?;
+    if threads == Some(0) {
+        return Err(crate::error::Error::Usage("--threads must be at least 1".into()));
+    }
+    let dir = out
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| Path::new("results").join(&job.design.name));
+    if !quiet {
+        for n in &job.notes {
+            eprintln!("note: {n}");
+        }
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .context("cannot start worker threads")?;
+    install_interrupt_handler();
+    INTERRUPTED.store(false, Ordering::SeqCst);
+    let shared = Shared::new();
+    let show = !quiet && std::io::stderr().is_terminal();
+    let bar = if show {
+        let b = indicatif::ProgressBar::new(job.settings.restarts as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} [{elapsed_precise}] starts {pos}/{len} {wide_msg}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let res = std::thread::scope(|s| {
+        let h = s.spawn(|| pool.install(|| optimize::run(&job, &shared)));
+        while !h.is_finished() {
+            std::thread::sleep(std::time::Duration::from_millis(40));
+            if INTERRUPTED.load(Ordering::SeqCst) {
+                shared.interrupt.store(true, Ordering::SeqCst);
+            }
+            let best = shared.best();
+            bar.set_position(shared.starts_done.load(Ordering::Relaxed));
+            bar.set_message(format!(
+                "{} evaluations, best objective {}",
+                shared.evaluations.load(Ordering::Relaxed),
+                if best.is_finite() { format!("{best:.9}") } else { "(none feasible yet)".into() }
+            ));
+        }
+        h.join()
+    });
+    bar.finish_and_clear();
+    let res = res.map_err(|_| anyhow::anyhow!("the optimisation job failed"))?;
+    let (rf, e) = optimize::result::result_file(&pf, &job, &res);
+    write_result_dir(&dir, &rf, &e, &res)?;
+    if json {
+        print_stdout(&to_json(&rf)?)?;
+    }
+    if !quiet {
+        eprint!("{}", report::summary::optimize_text(&rf, &e, &res, &dir));
+    }
+    if res.interrupted {
+        return Err(anyhow::anyhow!(
+            "interrupted: the best design so far is in {}",
+            dir.join("result.json").display()
+        )
+        .into());
+    }
+    if !e.feasible {
+        return Err(anyhow::anyhow!(
+            "no feasible design found; the least infeasible (tightest: {}) is in {}",
+            e.tightest_constraint.as_deref().unwrap_or("?"),
+            dir.join("result.json").display()
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// Writes a job's files into `dir`, each atomically.
+fn write_result_dir(
+    dir: &Path,
+    rf: &ProblemFile,
+    e: &evaluate::Evaluation,
+    res: &crate::optimize::JobResult,
+) -> Result<()> {
+    write_atomic(&dir.join("result.json"), to_json(rf)?.as_bytes())?;
+    let hist = crate::optimize::result::history_csv(res).context("cannot write history.csv")?;
+    write_atomic(&dir.join("history.csv"), hist.as_bytes())?;
+    let d = rf
+        .validate(&dir.join("result.json"))
+        .map_err(|err| anyhow::anyhow!("internal: result does not validate: {err}"))?;
+    if let Some(spec) = &d.sizing {
+        let (sz, _m, c) = evaluate::constraints_of(&d.caster, &d.betas, Some(spec), d.margin_min);
+        let sz = sz.expect("sizing present");
+        let n = d.wheel_count();
+        let md = crate::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c);
+        write_atomic(&dir.join("motors.md"), md.as_bytes())?;
+        let csv = crate::motors::csv(&d.name, &d.caster, n, spec, &sz, &c).context("cannot write motors.csv")?;
+        write_atomic(&dir.join("motors.csv"), csv.as_bytes())?;
+    }
+    let _ = e;
     Ok(())
 }

@@ -31,6 +31,39 @@ pub enum SheetFormat {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Optimise a problem: find the best feasible design within its bounds.
+    ///
+    /// Runs `solver.restarts` independent starts in parallel (seeded from the
+    /// job seed, so the same problem and seed give the same result whatever
+    /// the number of threads), polishes each best onto its active
+    /// constraints, and writes DIR/result.json (the best design as a design
+    /// file plus a `result` block), history.csv, motors.md, motors.csv,
+    /// cnpp.svg and convergence.svg. Ctrl-C stops the job and writes the best
+    /// design found so far, marked `interrupted`. Exit 0 when a feasible
+    /// design was found, 1 when none was (the least infeasible is written) or
+    /// the job was interrupted, 2 on bad input.
+    Optimize {
+        /// Problem file (JSON) with `variables` (and optionally `solver`).
+        file: PathBuf,
+        /// Output directory [default: results/<problem name>/].
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Job seed (overrides solver.seed).
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Solver (overrides solver.name).
+        #[arg(long, value_parser = ["particle-swarm", "nelder-mead", "simulated-annealing", "lbfgs"])]
+        solver: Option<String>,
+        /// Worker threads [default: all cores].
+        #[arg(long)]
+        threads: Option<usize>,
+        /// No progress bar and no summary on stderr.
+        #[arg(long)]
+        quiet: bool,
+        /// Also print the result file to stdout.
+        #[arg(long)]
+        json: bool,
+    },
     /// Evaluate a design: condition numbers over steering angles, motor
     /// sizing, stability margin and constraints.
     ///

@@ -10,6 +10,7 @@
 //! - [`dynamics`]: link inertias, `A(phi)`, `B`, `C` (thesis 4.1).
 //! - [`opspace`]: `Lambda_i`, the augmented object, ellipses (thesis 4.2).
 //! - [`objective`]: the sampled condition number objective (the hot path).
+//! - [`optimize`]: optimisation jobs with argmin, multi-start, polish.
 //! - [`simulate`]: the kinematic simulation under a constant twist (SPEC 5, thesis 3.4).
 //! - [`sizing`]: motor sizing (SPEC 3, thesis Appendix A) and the constraints.
 //! - [`stability`]: the support-polygon stability margin (SPEC 4).
@@ -31,6 +32,7 @@ pub mod model;
 pub mod motors;
 pub mod objective;
 pub mod opspace;
+pub mod optimize;
 pub mod report;
 pub mod simulate;
 pub mod sizing;

@@ -189,7 +189,9 @@ pub fn csv(
         ];
         w.write_record(&fields)?;
     }
-    let bytes = w.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+    let bytes = w
+        .into_inner()
+        .map_err(|e| csv::Error::from(e.into_error()))?;
     Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
@@ -291,7 +293,8 @@ fn fmt_opt(v: Option<f64>) -> String {
 }
 
 fn fmt_pct(v: Option<f64>) -> String {
-    v.map(|x| format!("{:+.1} %", x)).unwrap_or_else(|| "—".into())
+    v.map(|x| format!("{:+.1} %", x))
+        .unwrap_or_else(|| "—".into())
 }
 
 /// The Markdown sheet: design parameters, sizing inputs, a summary table
@@ -321,7 +324,10 @@ pub fn markdown(
         o,
         "| motor | load per wheel [kg] | gear ratio | motor torque [N m] | peak torque [N m] | speed [rpm] | power [W] | rated torque [N m] | peak rating [N m] | max speed [rpm] | torque margin | peak margin | speed margin | result |"
     );
-    let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
+    let _ = writeln!(
+        o,
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"
+    );
     for r in &rs {
         let m = r.m;
         let _ = writeln!(
@@ -351,7 +357,12 @@ pub fn markdown(
     let _ = writeln!(o, "\n## Derivation\n");
     let _ = writeln!(o, "| quantity | drive | steer |");
     let _ = writeln!(o, "|---|---:|---:|");
-    line(&mut o, "load per wheel W [N]", fmt(sizing.weight), fmt(sizing.weight));
+    line(
+        &mut o,
+        "load per wheel W [N]",
+        fmt(sizing.weight),
+        fmt(sizing.weight),
+    );
     line(
         &mut o,
         "force: F_roll = C_r W, F_steer = mu W [N]",
@@ -376,10 +387,30 @@ pub fn markdown(
         fmt(d.m.inertia),
         fmt(s.m.inertia),
     );
-    line(&mut o, "gear stages", stages_text(d.stages), stages_text(s.stages));
-    line(&mut o, "gear ratio G", fmt(d.m.gear_ratio), fmt(s.m.gear_ratio));
-    line(&mut o, "efficiency eta", fmt(d.m.efficiency), fmt(s.m.efficiency));
-    line(&mut o, "safety factor SF", fmt(d.m.safety_factor), fmt(s.m.safety_factor));
+    line(
+        &mut o,
+        "gear stages",
+        stages_text(d.stages),
+        stages_text(s.stages),
+    );
+    line(
+        &mut o,
+        "gear ratio G",
+        fmt(d.m.gear_ratio),
+        fmt(s.m.gear_ratio),
+    );
+    line(
+        &mut o,
+        "efficiency eta",
+        fmt(d.m.efficiency),
+        fmt(s.m.efficiency),
+    );
+    line(
+        &mut o,
+        "safety factor SF",
+        fmt(d.m.safety_factor),
+        fmt(s.m.safety_factor),
+    );
     line(
         &mut o,
         "motor torque before SF, T / (G eta) [N m]",
@@ -424,7 +455,10 @@ pub fn markdown(
     );
 
     let _ = writeln!(o, "\n## Design parameters\n");
-    let _ = writeln!(o, "| b [m] | r [m] | h [m] | t [m] | w [m] | m1 [kg] | m2 [kg] | m3 [kg] | wheels |");
+    let _ = writeln!(
+        o,
+        "| b [m] | r [m] | h [m] | t [m] | w [m] | m1 [kg] | m2 [kg] | m3 [kg] | wheels |"
+    );
     let _ = writeln!(o, "|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     let _ = writeln!(
         o,
@@ -447,7 +481,11 @@ pub fn markdown(
         fmt(spec.g),
         fmt(spec.payload),
         spec.load_sharing.as_str(),
-        if spec.include_link_masses { "included" } else { "excluded" }
+        if spec.include_link_masses {
+            "included"
+        } else {
+            "excluded"
+        }
     );
     let _ = writeln!(
         o,
@@ -476,7 +514,10 @@ pub fn markdown(
 
     let _ = writeln!(o, "\n## Constraints\n");
     if constraints.is_empty() {
-        let _ = writeln!(o, "No constraint applies (no motor rating, no stability minimum).");
+        let _ = writeln!(
+            o,
+            "No constraint applies (no motor rating, no stability minimum)."
+        );
     } else {
         let _ = writeln!(o, "| constraint | g (met when <= 0) | satisfied |");
         let _ = writeln!(o, "|---|---:|---|");
@@ -492,7 +533,11 @@ pub fn markdown(
         let _ = writeln!(
             o,
             "\nFeasible: {}.",
-            if constraints.is_feasible(0.0) { "yes" } else { "no" }
+            if constraints.is_feasible(0.0) {
+                "yes"
+            } else {
+                "no"
+            }
         );
     }
     o

@@ -236,7 +236,10 @@ pub fn final_angles(sim: &Simulation) -> Vec<f64> {
 #[must_use]
 pub fn settle_time(sim: &Simulation, wheel: usize, target: f64, tol: f64) -> Option<f64> {
     let phi = &sim.wheels.get(wheel)?.phi;
-    let outside = phi.iter().rposition(|&x| !((x - target).abs() <= tol));
+    let outside = phi.iter().rposition(|&x| {
+        let e = (x - target).abs();
+        e.is_nan() || e > tol
+    });
     match outside {
         None => sim.time.first().copied(),
         Some(i) if i + 1 < phi.len() => sim.time.get(i + 1).copied(),

@@ -237,10 +237,7 @@ fn rating(key: &str, m: &MotorRating) -> Result<(), KeyError> {
         if pk < m.rated_torque {
             return err(
                 &format!("{key}.peak_torque"),
-                format!(
-                    "must be >= rated_torque (got {pk} < {})",
-                    m.rated_torque
-                ),
+                format!("must be >= rated_torque (got {pk} < {})", m.rated_torque),
             );
         }
     }
@@ -529,7 +526,11 @@ pub struct ConstraintReport {
 
 #[inline]
 fn violation(g: f64) -> f64 {
-    if g.is_nan() { f64::INFINITY } else { g.max(0.0) }
+    if g.is_nan() {
+        f64::INFINITY
+    } else {
+        g.max(0.0)
+    }
 }
 
 #[inline]

@@ -23,7 +23,12 @@ fn four() -> Vec<f64> {
 }
 
 fn run(twist: [f64; 3], phi0: Vec<f64>, duration: f64, steps: usize) -> Simulation {
-    let spec = SimulationSpec { twist, initial_phi: phi0, duration, steps };
+    let spec = SimulationSpec {
+        twist,
+        initial_phi: phi0,
+        duration,
+        steps,
+    };
     simulate(&thesis(), &four(), &spec).expect("valid simulation")
 }
 
@@ -143,7 +148,11 @@ fn pure_rotation_goes_to_arccos_minus_b_over_h() {
         let rd = sim.wheels[i].rho_dot.last().unwrap();
         assert!((rd - p.h * target.sin() * OMEGA / p.r).abs() < 1e-6);
         // Steering rate positive (counter-clockwise) throughout the approach.
-        assert!(sim.wheels[i].phi_dot[..sim.time.len() - 1].iter().all(|&x| x > 0.0));
+        assert!(
+            sim.wheels[i].phi_dot[..sim.time.len() - 1]
+                .iter()
+                .all(|&x| x > 0.0)
+        );
     }
     eprintln!("theta_dot: error {:.3e}", (fin[0] - target).abs());
     // The rest angle is not pi/2: the difference is ~ b/h, well above the tolerance.
@@ -151,7 +160,10 @@ fn pure_rotation_goes_to_arccos_minus_b_over_h() {
     // The approach is exponential with the time constant above: the error
     // after the transient decays by e per tc.
     let ts = settle_time(&sim, 0, target, 1e-3).unwrap();
-    eprintln!("theta_dot: enters the 1e-3 band at t = {ts:.4} s = {:.2} b/(h omega)", ts * p.h * OMEGA / p.b);
+    eprintln!(
+        "theta_dot: enters the 1e-3 band at t = {ts:.4} s = {:.2} b/(h omega)",
+        ts * p.h * OMEGA / p.b
+    );
     let err = |t: f64| {
         let k = sim.time.iter().position(|&x| x >= t).unwrap();
         (sim.wheels[0].phi[k] - target).abs()
@@ -177,10 +189,18 @@ fn wheel3_unstable_equilibrium() {
         for k in (0..n).step_by(50) {
             let tau = sim.time[k] / tb;
             let exact = 2.0 * ((d / 2.0).tan() * tau.exp()).atan();
-            assert!((w.phi[k] - exact).abs() < 1e-6 * exact.abs(), "k {k}: {} vs {exact}", w.phi[k]);
+            assert!(
+                (w.phi[k] - exact).abs() < 1e-6 * exact.abs(),
+                "k {k}: {} vs {exact}",
+                w.phi[k]
+            );
         }
         let rate = (w.phi[n - 1] / w.phi[n / 5]).ln() / (sim.time[n - 1] - sim.time[n / 5]) * tb;
-        eprintln!("wheel 3, phi0 = {d:e}: phi(5 b/v) = {:e} (x{:.3}), growth rate {rate:.6} v/b", w.phi[n - 1], w.phi[n - 1] / d);
+        eprintln!(
+            "wheel 3, phi0 = {d:e}: phi(5 b/v) = {:e} (x{:.3}), growth rate {rate:.6} v/b",
+            w.phi[n - 1],
+            w.phi[n - 1] / d
+        );
         assert!((rate - 1.0).abs() < 1e-3);
         assert!((w.phi[n - 1] / d - 5f64.exp()).abs() < 1e-3 * 5f64.exp());
     }
@@ -243,7 +263,10 @@ fn pure_y_velocity_matches_thesis_fig_3_13() {
         assert!(sim.wheels[2].phi_dot[k] > 0.0);
     }
     for k in 0..n {
-        assert!((sim.wheels[1].rho_dot[k] + V / p.r).abs() < 1e-9, "wheel 2 drives backwards");
+        assert!(
+            (sim.wheels[1].rho_dot[k] + V / p.r).abs() < 1e-9,
+            "wheel 2 drives backwards"
+        );
         for w in [0, 2, 3] {
             assert!(sim.wheels[w].rho_dot[k] > -1e-12);
         }
@@ -270,12 +293,20 @@ fn rk4_fourth_order_convergence() {
     let twist = [V, -0.3, 0.8];
     let t_end = 4.0 * tb;
     let mk = |steps| {
-        let spec = SimulationSpec { twist, initial_phi: phi0.clone(), duration: t_end, steps };
+        let spec = SimulationSpec {
+            twist,
+            initial_phi: phi0.clone(),
+            duration: t_end,
+            steps,
+        };
         simulate(&p, &betas, &spec).unwrap()
     };
     let reference = mk(1 << 15);
     let steps = [16usize, 32, 64, 128, 256];
-    let errs: Vec<f64> = steps.iter().map(|&s| max_state_error(&mk(s), &reference)).collect();
+    let errs: Vec<f64> = steps
+        .iter()
+        .map(|&s| max_state_error(&mk(s), &reference))
+        .collect();
     let ratios: Vec<f64> = errs.windows(2).map(|w| w[0] / w[1]).collect();
     let es: Vec<String> = errs.iter().map(|e| format!("{e:.3e}")).collect();
     eprintln!("RK4 (mixed twist): steps {steps:?} errors {es:?} ratios {ratios:.2?}");
@@ -306,7 +337,12 @@ fn rk4_fourth_order_convergence() {
 /// rates returns the applied twist.
 #[test]
 fn consistency_with_kinematics() {
-    let p = CasterParams { b: 0.035, r: 0.05, h: 0.28, ..CasterParams::thesis() };
+    let p = CasterParams {
+        b: 0.035,
+        r: 0.05,
+        h: 0.28,
+        ..CasterParams::thesis()
+    };
     let betas = vec![0.0, 1.9, 3.3, 4.4, 5.5];
     let twist = [0.4, -0.25, 0.9];
     let tb = p.b / 0.5;
@@ -369,28 +405,85 @@ fn consistency_with_kinematics() {
 fn errors() {
     let p = thesis();
     let b = four();
-    let ok = SimulationSpec { twist: [V, 0.0, 0.0], initial_phi: vec![0.0; 4], duration: 1.0, steps: 10 };
+    let ok = SimulationSpec {
+        twist: [V, 0.0, 0.0],
+        initial_phi: vec![0.0; 4],
+        duration: 1.0,
+        steps: 10,
+    };
     assert!(simulate(&p, &b, &ok).is_ok());
 
-    let e = simulate(&p, &b, &SimulationSpec { initial_phi: vec![0.0; 3], ..ok.clone() }).unwrap_err();
-    assert_eq!(e, SimulateError::WheelCountMismatch { expected: 4, got: 3 });
+    let e = simulate(
+        &p,
+        &b,
+        &SimulationSpec {
+            initial_phi: vec![0.0; 3],
+            ..ok.clone()
+        },
+    )
+    .unwrap_err();
+    assert_eq!(
+        e,
+        SimulateError::WheelCountMismatch {
+            expected: 4,
+            got: 3
+        }
+    );
     assert!(e.to_string().contains("initial_phi"));
 
-    let e = simulate(&p, &b, &SimulationSpec { steps: 0, ..ok.clone() }).unwrap_err();
+    let e = simulate(
+        &p,
+        &b,
+        &SimulationSpec {
+            steps: 0,
+            ..ok.clone()
+        },
+    )
+    .unwrap_err();
     assert_eq!(e, SimulateError::ZeroSteps);
 
     for d in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-        let e = simulate(&p, &b, &SimulationSpec { duration: d, ..ok.clone() }).unwrap_err();
+        let e = simulate(
+            &p,
+            &b,
+            &SimulationSpec {
+                duration: d,
+                ..ok.clone()
+            },
+        )
+        .unwrap_err();
         assert!(matches!(e, SimulateError::InvalidDuration(_)), "{d}: {e:?}");
         assert!(e.to_string().contains("duration"));
     }
 
-    let e = simulate(&p, &b, &SimulationSpec { twist: [0.0, f64::NAN, 0.0], ..ok.clone() }).unwrap_err();
+    let e = simulate(
+        &p,
+        &b,
+        &SimulationSpec {
+            twist: [0.0, f64::NAN, 0.0],
+            ..ok.clone()
+        },
+    )
+    .unwrap_err();
     assert!(matches!(e, SimulateError::NonFiniteTwist { index: 1, .. }));
 
-    let e = simulate(&p, &b, &SimulationSpec { initial_phi: vec![0.0, 0.0, f64::INFINITY, 0.0], ..ok.clone() })
-        .unwrap_err();
-    assert!(matches!(e, SimulateError::NonFiniteAngle { what: "initial_phi", index: 2, .. }));
+    let e = simulate(
+        &p,
+        &b,
+        &SimulationSpec {
+            initial_phi: vec![0.0, 0.0, f64::INFINITY, 0.0],
+            ..ok.clone()
+        },
+    )
+    .unwrap_err();
+    assert!(matches!(
+        e,
+        SimulateError::NonFiniteAngle {
+            what: "initial_phi",
+            index: 2,
+            ..
+        }
+    ));
 
     let bad = CasterParams { b: 0.0, ..p };
     let e = simulate(&bad, &b, &ok).unwrap_err();

@@ -97,3 +97,73 @@ pub fn evaluation_text(e: &Evaluation) -> String {
     );
     s
 }
+
+/// Summary of an optimisation job (printed on stderr).
+#[must_use]
+pub fn optimize_text(
+    rf: &crate::spec::ProblemFile,
+    e: &Evaluation,
+    res: &crate::optimize::JobResult,
+    dir: &std::path::Path,
+) -> String {
+    let mut s = String::new();
+    let r = rf.result.as_ref();
+    let _ = writeln!(
+        s,
+        "{}: {} starts, {} evaluations in {:.3} s on {} threads{}",
+        e.name,
+        res.starts.len(),
+        res.evaluations,
+        res.wall_time_s,
+        res.threads,
+        if res.interrupted { " (interrupted)" } else { "" }
+    );
+    let mut t = Table::new(["start", "evaluations", "objective", "feasible"]);
+    for st in &res.starts {
+        t.row([
+            st.start.to_string(),
+            st.evaluations.to_string(),
+            num(st.assessment.objective, 10),
+            if st.assessment.feasible() { "yes" } else { "no" }.to_string(),
+        ]);
+    }
+    for line in t.render().lines() {
+        let _ = writeln!(s, "  {line}");
+    }
+    let _ = writeln!(s, "\nBest design (start {}):", res.best().start);
+    let mut t = Table::new(["parameter", "value"]);
+    let d = &e.design;
+    for (k, v, u) in [
+        ("b", d.b, "m"),
+        ("r", d.r, "m"),
+        ("h", d.h, "m"),
+        ("t", d.t, "m"),
+        ("w", d.w, "m"),
+        ("m1", d.m1, "kg"),
+        ("m2", d.m2, "kg"),
+        ("m3", d.m3, "kg"),
+    ] {
+        t.row([k.to_string(), format!("{} {u}", num(v, 8))]);
+    }
+    let angles: Vec<String> = e.wheels.angles_deg.iter().map(|a| num(*a, 6)).collect();
+    t.row(["angles".to_string(), format!("{} deg", angles.join(", "))]);
+    t.row(["kappa max".to_string(), num(e.metrics.kappa_max, 10)]);
+    t.row(["kappa mean".to_string(), num(e.metrics.kappa_mean, 10)]);
+    t.row(["objective".to_string(), num(e.metrics.objective, 10)]);
+    t.row(["stability margin".to_string(), num(e.stability_margin, 6)]);
+    if let Some(c) = &e.tightest_constraint {
+        let g = e.constraints.iter().find(|x| &x.name == c).map(|x| x.value).unwrap_or(f64::NAN);
+        t.row(["tightest constraint".to_string(), format!("{c} (g = {})", num(g, 3))]);
+    }
+    t.row(["feasible".to_string(), if e.feasible { "yes" } else { "NO" }.to_string()]);
+    for line in t.render().lines() {
+        let _ = writeln!(s, "  {line}");
+    }
+    if let Some(r) = r {
+        for n in &r.notes {
+            let _ = writeln!(s, "note: {n}");
+        }
+    }
+    let _ = writeln!(s, "wrote {}", dir.join("result.json").display());
+    s
+}

@@ -1,0 +1,200 @@
+//! Optimisation jobs (`isocaster optimize`): argmin solvers over the free
+//! design parameters, multi-start in parallel with rayon, constraints by
+//! feasibility rules, and a local polish onto the active constraints.
+//!
+//! - [`space`]: free parameters, bounds, bounded parameterisation.
+//! - [`problem`]: the cost argmin sees; the per-start evaluator.
+//! - [`solvers`]: one start: swarm / simplex / annealing / L-BFGS, then polish.
+//! - [`result`]: the result file and the convergence history.
+//!
+//! A job is reproducible: the same problem and seed give the same result,
+//! bit for bit, whatever the number of threads (every start is sequential
+//! and seeded from the job seed; the best is chosen in start order).
+
+pub mod problem;
+pub mod result;
+pub mod solvers;
+pub mod space;
+
+use std::path::Path;
+use std::sync::atomic::Ordering;
+use std::time::Instant;
+
+use rayon::prelude::*;
+
+use crate::error::InputError;
+use crate::model::Design;
+use crate::spec::{ProblemFile, SolverName};
+use problem::{Evaluator, JobModel, Shared};
+use solvers::StartResult;
+use space::SearchSpace;
+
+/// Default number of independent starts.
+pub const DEFAULT_RESTARTS: usize = 4;
+/// Stability margin enforced when the placement is free and the problem
+/// gives no `constraints.stability_margin_min`.
+pub const DEFAULT_PLACEMENT_MARGIN: f64 = 0.1;
+
+/// Solver settings with every default filled in.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    pub solver: SolverName,
+    pub seed: u64,
+    pub restarts: usize,
+    pub iterations: u64,
+    pub population: usize,
+    pub tolerance: f64,
+    pub temperature: f64,
+    pub polish: bool,
+}
+
+/// Command-line overrides of the problem's `solver` block.
+#[derive(Clone, Debug, Default)]
+pub struct Overrides {
+    pub seed: Option<u64>,
+    pub solver: Option<SolverName>,
+}
+
+/// A validated job: the model of its evaluations and the solver settings.
+#[derive(Clone, Debug)]
+pub struct Job {
+    pub design: Design,
+    pub model: JobModel,
+    pub settings: Settings,
+    /// `x` of the problem's own design (clamped into the bounds).
+    pub x0: Vec<f64>,
+    /// What the job changed about the problem (clamped values, defaults).
+    pub notes: Vec<String>,
+}
+
+impl Job {
+    /// Validates a problem file into a job.
+    pub fn prepare(pf: &ProblemFile, file: &Path, ov: &Overrides) -> Result<Job, InputError> {
+        let mut design = pf.validate_problem(file)?;
+        let vars = pf.variables.clone().unwrap_or_default();
+        let space = SearchSpace::new(&vars, design.wheel_count());
+        let s = pf.solver.clone().unwrap_or_default();
+        let solver = ov.solver.unwrap_or(s.name);
+        let dim = space.dim();
+        let settings = Settings {
+            solver,
+            seed: ov.seed.unwrap_or(s.seed),
+            restarts: s.restarts.unwrap_or(DEFAULT_RESTARTS),
+            iterations: s.iterations.unwrap_or(match solver {
+                SolverName::ParticleSwarm => 150,
+                SolverName::NelderMead => 3000,
+                SolverName::SimulatedAnnealing => 20_000,
+                SolverName::Lbfgs => 100,
+            }),
+            population: s.population.unwrap_or((10 * dim).clamp(20, 60)),
+            tolerance: s.tolerance.unwrap_or(match solver {
+                SolverName::Lbfgs => 1e-10,
+                _ => 1e-12,
+            }),
+            temperature: s.temperature.unwrap_or(0.05),
+            polish: s.polish.unwrap_or(true),
+        };
+        let mut notes = Vec::new();
+        if vars.placement && design.margin_min.is_none() {
+            design.margin_min = Some(DEFAULT_PLACEMENT_MARGIN);
+            notes.push(format!(
+                "placement is free: stability margin of at least {DEFAULT_PLACEMENT_MARGIN} enforced (constraints.stability_margin_min)"
+            ));
+        }
+        let (x0, clamped) = space.encode(&design.caster, &design.betas);
+        for (name, was, now) in clamped {
+            notes.push(format!("design.{name} = {was} lies outside its bounds: start clamped to {now}"));
+        }
+        let model = JobModel {
+            base: design.caster,
+            betas: design.betas.clone(),
+            objective: design.objective,
+            sizing: design.sizing.clone(),
+            margin_min: design.margin_min,
+            space,
+        };
+        Ok(Job {
+            design,
+            model,
+            settings,
+            x0,
+            notes,
+        })
+    }
+
+    /// The design that `x` describes.
+    #[must_use]
+    pub fn design_at(&self, x: &[f64]) -> Design {
+        let mut d = self.design.clone();
+        self.model.space.decode(x, &mut d.caster, &mut d.betas);
+        d
+    }
+}
+
+/// The outcome of a job.
+#[derive(Clone, Debug)]
+pub struct JobResult {
+    /// Index into `starts` of the best start.
+    pub best: usize,
+    pub starts: Vec<StartResult>,
+    pub evaluations: u64,
+    pub wall_time_s: f64,
+    pub interrupted: bool,
+    pub threads: usize,
+}
+
+impl JobResult {
+    /// The best start.
+    #[must_use]
+    pub fn best(&self) -> &StartResult {
+        &self.starts[self.best]
+    }
+
+    /// Whether the best design is feasible.
+    #[must_use]
+    pub fn feasible(&self) -> bool {
+        self.best().assessment.feasible()
+    }
+}
+
+/// Runs every start of `job` in parallel on the current rayon pool.
+/// `shared` carries progress counters out and the interrupt flag in.
+pub fn run(job: &Job, shared: &Shared) -> JobResult {
+    let t0 = Instant::now();
+    let starts: Vec<StartResult> = (0..job.settings.restarts)
+        .into_par_iter()
+        .map(|i| {
+            let ev = Evaluator::new(&job.model, shared);
+            let r = solvers::run_start(&ev, &job.settings, i, &job.x0);
+            shared.starts_done.fetch_add(1, Ordering::Relaxed);
+            r
+        })
+        .collect();
+    let best = choose_best(&starts);
+    JobResult {
+        best,
+        evaluations: starts.iter().map(|s| s.evaluations).sum(),
+        starts,
+        wall_time_s: t0.elapsed().as_secs_f64(),
+        interrupted: shared.interrupted(),
+        threads: rayon::current_num_threads(),
+    }
+}
+
+/// Feasible before infeasible, then the lower objective (or violation);
+/// ties go to the earlier start.
+fn choose_best(starts: &[StartResult]) -> usize {
+    let key = |s: &StartResult| {
+        let a = &s.assessment;
+        if a.feasible() { (0, a.objective) } else { (1, a.violation) }
+    };
+    let mut best = 0;
+    for (i, s) in starts.iter().enumerate() {
+        let (c, v) = key(s);
+        let (cb, vb) = key(&starts[best]);
+        if c < cb || (c == cb && v < vb) {
+            best = i;
+        }
+    }
+    best
+}

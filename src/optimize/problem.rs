@@ -1,0 +1,419 @@
+//! The optimisation problem as argmin sees it: a cost of the parameter
+//! vector, with the constraints folded in by feasibility rules.
+//!
+//! Deb's feasibility rules as one scalar: a feasible design costs its
+//! objective; an infeasible one costs [`INFEASIBLE`] plus its total
+//! violation `sum max(0, g)`. Any feasible design beats any infeasible one,
+//! and among infeasible designs the less violating wins, so a solver that
+//! only compares costs (swarm, simplex, annealing) is driven into the
+//! feasible set and then along its boundary.
+
+use std::cell::RefCell;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+use argmin::core::{CostFunction, Error as ArgminError, Gradient};
+use rand::Rng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use super::space::SearchSpace;
+use crate::evaluate::constraints_of;
+use crate::model::CasterParams;
+use crate::objective::{self, ObjectiveConfig, Workspace};
+use crate::sizing::{ConstraintKind, Constraints, SizingSpec};
+
+/// Cost offset of every infeasible design.
+pub const INFEASIBLE: f64 = 1e9;
+/// Objective values are capped here so that costs stay finite.
+pub const OBJECTIVE_CAP: f64 = 1e8;
+
+/// The constant data of a job's evaluations.
+#[derive(Clone, Debug)]
+pub struct JobModel {
+    /// The design that the free parameters are written into.
+    pub base: CasterParams,
+    /// Placement of the wheels (overwritten when it is free).
+    pub betas: Vec<f64>,
+    pub objective: ObjectiveConfig,
+    pub sizing: Option<SizingSpec>,
+    pub margin_min: Option<f64>,
+    pub space: SearchSpace,
+}
+
+/// What one evaluation found.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Assessment {
+    pub objective: f64,
+    /// `sum max(0, g)` over the constraints.
+    pub violation: f64,
+    /// Largest `g` (may be negative).
+    pub max_g: f64,
+    /// The feasibility-rules cost.
+    pub cost: f64,
+}
+
+impl Assessment {
+    /// Feasible: every `g <= 0`.
+    #[must_use]
+    pub fn feasible(&self) -> bool {
+        self.violation <= 0.0
+    }
+}
+
+/// One improvement of a start's best: `(evaluations so far, assessment)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HistoryPoint {
+    pub evaluations: u64,
+    pub objective: f64,
+    pub violation: f64,
+}
+
+/// What all starts share: counters for the progress display and the
+/// interrupt flag.
+#[derive(Debug, Default)]
+pub struct Shared {
+    pub evaluations: AtomicU64,
+    /// Bits of the best feasible objective so far (`f64::to_bits`; positive
+    /// floats order like their bits).
+    pub best_bits: AtomicU64,
+    pub starts_done: AtomicU64,
+    pub interrupt: AtomicBool,
+}
+
+impl Shared {
+    /// Fresh counters.
+    #[must_use]
+    pub fn new() -> Self {
+        Shared {
+            best_bits: AtomicU64::new(f64::INFINITY.to_bits()),
+            ..Default::default()
+        }
+    }
+
+    /// Best feasible objective of any start so far.
+    #[must_use]
+    pub fn best(&self) -> f64 {
+        f64::from_bits(self.best_bits.load(Ordering::Relaxed))
+    }
+
+    /// Whether the job was asked to stop.
+    #[must_use]
+    pub fn interrupted(&self) -> bool {
+        self.interrupt.load(Ordering::Relaxed)
+    }
+}
+
+struct Scratch {
+    ws: Workspace,
+    caster: CasterParams,
+    betas: Vec<f64>,
+    x: Vec<f64>,
+}
+
+/// Best design of a start so far.
+#[derive(Clone, Debug)]
+pub struct Best {
+    pub x: Vec<f64>,
+    pub assessment: Assessment,
+}
+
+struct Tracker {
+    evaluations: u64,
+    best: Option<Best>,
+    history: Vec<HistoryPoint>,
+}
+
+/// Evaluates candidate parameter vectors of one start and remembers the best
+/// (so the best survives an interrupted solver). Not shared between threads.
+pub struct Evaluator<'a> {
+    pub model: &'a JobModel,
+    shared: &'a Shared,
+    scratch: RefCell<Scratch>,
+    tracker: RefCell<Tracker>,
+}
+
+impl<'a> Evaluator<'a> {
+    /// An evaluator for one start.
+    #[must_use]
+    pub fn new(model: &'a JobModel, shared: &'a Shared) -> Self {
+        Evaluator {
+            model,
+            shared,
+            scratch: RefCell::new(Scratch {
+                ws: Workspace::new(model.objective.samples),
+                caster: model.base,
+                betas: model.betas.clone(),
+                x: vec![0.0; model.space.dim()],
+            }),
+            tracker: RefCell::new(Tracker {
+                evaluations: 0,
+                best: None,
+                history: Vec::new(),
+            }),
+        }
+    }
+
+    /// Assesses `x` without counting or tracking it.
+    #[must_use]
+    pub fn assess(&self, x: &[f64]) -> Assessment {
+        self.assess_full(x).0
+    }
+
+    /// Assesses `x` and returns its constraint values too.
+    #[must_use]
+    pub fn assess_full(&self, x: &[f64]) -> (Assessment, Constraints) {
+        let mut guard = self.scratch.borrow_mut();
+        let s = &mut *guard;
+        self.model.space.decode(x, &mut s.caster, &mut s.betas);
+        assess_design_full(self.model, &s.caster, &s.betas, &mut s.ws)
+    }
+
+    /// Powell-Hestenes-Rockafellar augmented Lagrangian of `x` for the
+    /// constraints `g <= 0` with multipliers `lambda` (indexed by
+    /// [`ConstraintKind::index`]) and penalty `rho`:
+    /// `f + sum (max(0, lambda + rho g)^2 - lambda^2) / (2 rho)`.
+    /// Counts and tracks `x` by its feasibility-rules cost.
+    pub fn augmented_lagrangian(&self, x: &[f64], lambda: &[f64; 7], rho: f64) -> Result<f64, ArgminError> {
+        if self.shared.interrupted() {
+            return Err(ArgminError::msg("interrupted"));
+        }
+        let (a, c) = self.assess_full(x);
+        self.track(x, a);
+        let mut v = a.objective;
+        for (k, g) in c.iter() {
+            let l = lambda[k.index()];
+            let t = (l + rho * g).max(0.0);
+            v += (t * t - l * l) / (2.0 * rho);
+        }
+        Ok(if v.is_finite() { v } else { INFEASIBLE })
+    }
+
+    /// The cost of `x` ([`Assessment::cost`]); counts the evaluation and
+    /// tracks the best. Errors once the job is interrupted, which stops the
+    /// argmin executor running this start.
+    pub fn cost(&self, x: &[f64]) -> Result<f64, ArgminError> {
+        if self.shared.interrupted() {
+            return Err(ArgminError::msg("interrupted"));
+        }
+        Ok(self.cost_unchecked(x))
+    }
+
+    /// [`Evaluator::cost`] without the interrupt check.
+    pub fn cost_unchecked(&self, x: &[f64]) -> f64 {
+        let a = self.assess(x);
+        self.track(x, a);
+        a.cost
+    }
+
+    fn track(&self, x: &[f64], a: Assessment) {
+        self.shared.evaluations.fetch_add(1, Ordering::Relaxed);
+        let mut t = self.tracker.borrow_mut();
+        t.evaluations += 1;
+        let better = t.best.as_ref().is_none_or(|b| a.cost < b.assessment.cost);
+        if better {
+            t.best = Some(Best {
+                x: x.to_vec(),
+                assessment: a,
+            });
+            let evaluations = t.evaluations;
+            t.history.push(HistoryPoint {
+                evaluations,
+                objective: a.objective,
+                violation: a.violation,
+            });
+            if a.feasible() {
+                self.shared.best_bits.fetch_min(a.objective.to_bits(), Ordering::Relaxed);
+            }
+        }
+    }
+
+    /// The smooth surrogate of the cost used by gradient solvers: the worst
+    /// case replaced by a log-sum-exp (temperature `1/beta`), constraints by
+    /// a quadratic penalty. Tracks the true cost of `x` as a side effect.
+    pub fn smooth_cost(&self, x: &[f64], beta: f64, penalty: f64) -> Result<f64, ArgminError> {
+        if self.shared.interrupted() {
+            return Err(ArgminError::msg("interrupted"));
+        }
+        let mut guard = self.scratch.borrow_mut();
+        let s = &mut *guard;
+        self.model.space.decode(x, &mut s.caster, &mut s.betas);
+        let a = assess_design(self.model, &s.caster, &s.betas, &mut s.ws);
+        let k = s.ws.kappas();
+        let kmax = k.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        let lse = kmax + (k.iter().map(|&v| ((v - kmax) * beta).exp()).sum::<f64>()).ln() / beta;
+        let mean = k.iter().sum::<f64>() / k.len() as f64;
+        let cfg = &self.model.objective;
+        let (_, _, c) = constraints_of(&s.caster, &s.betas, self.model.sizing.as_ref(), self.model.margin_min);
+        let pen: f64 = c.iter().map(|(_, g)| g.max(0.0).powi(2)).sum();
+        drop(guard);
+        self.track(x, a);
+        let v = cfg.w_max * lse + cfg.w_mean * mean + penalty * pen;
+        Ok(if v.is_finite() { v.min(INFEASIBLE) } else { INFEASIBLE })
+    }
+
+    /// Evaluations made by this start.
+    #[must_use]
+    pub fn evaluations(&self) -> u64 {
+        self.tracker.borrow().evaluations
+    }
+
+    /// The best design so far.
+    #[must_use]
+    pub fn best(&self) -> Option<Best> {
+        self.tracker.borrow().best.clone()
+    }
+
+    /// The history of improvements.
+    #[must_use]
+    pub fn history(&self) -> Vec<HistoryPoint> {
+        self.tracker.borrow().history.clone()
+    }
+
+    /// Whether the job was interrupted.
+    #[must_use]
+    pub fn interrupted(&self) -> bool {
+        self.shared.interrupted()
+    }
+
+    /// `x` from the unbounded coordinates `z` (scratch-buffered).
+    fn with_z<T>(&self, z: &[f64], f: impl FnOnce(&[f64]) -> T) -> T {
+        let mut x = std::mem::take(&mut self.scratch.borrow_mut().x);
+        self.model.space.from_unbounded(z, &mut x);
+        let out = f(&x);
+        self.scratch.borrow_mut().x = x;
+        out
+    }
+}
+
+/// Objective, constraints and feasibility-rules cost of one design.
+pub fn assess_design(
+    m: &JobModel,
+    caster: &CasterParams,
+    betas: &[f64],
+    ws: &mut Workspace,
+) -> Assessment {
+    assess_design_full(m, caster, betas, ws).0
+}
+
+/// [`assess_design`] with the constraint values.
+pub fn assess_design_full(
+    m: &JobModel,
+    caster: &CasterParams,
+    betas: &[f64],
+    ws: &mut Workspace,
+) -> (Assessment, Constraints) {
+    let v = objective::evaluate(caster, betas, &m.objective, ws);
+    let (_, _, c) = constraints_of(caster, betas, m.sizing.as_ref(), m.margin_min);
+    let violation: f64 = c.iter().map(|(_, g)| g.max(0.0)).sum();
+    let max_g = c.iter().map(|(_, g)| g).fold(f64::NEG_INFINITY, f64::max);
+    let objective = if v.objective.is_finite() { v.objective.min(OBJECTIVE_CAP) } else { OBJECTIVE_CAP };
+    let cost = if violation > 0.0 {
+        INFEASIBLE + violation.min(INFEASIBLE)
+    } else {
+        objective
+    };
+    (
+        Assessment {
+            objective,
+            violation,
+            max_g,
+            cost,
+        },
+        c,
+    )
+}
+
+/// argmin problem in the bounded coordinates `x` (for the swarm).
+pub struct BoundedProblem<'e, 'a>(pub &'e Evaluator<'a>);
+
+impl CostFunction for BoundedProblem<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, x: &Self::Param) -> Result<f64, ArgminError> {
+        self.0.cost(x)
+    }
+}
+
+/// argmin problem in the unbounded coordinates `z` of
+/// [`SearchSpace::from_unbounded`] (for simplex, annealing and L-BFGS).
+pub struct UnboundedProblem<'e, 'a> {
+    pub eval: &'e Evaluator<'a>,
+    /// Random source of the annealing moves.
+    pub rng: RefCell<Xoshiro256PlusPlus>,
+    /// Log-sum-exp sharpness and penalty weight of the smooth surrogate.
+    pub smooth: (f64, f64),
+}
+
+impl CostFunction for UnboundedProblem<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, z: &Self::Param) -> Result<f64, ArgminError> {
+        self.eval.with_z(z, |x| self.eval.cost(x))
+    }
+}
+
+impl argmin::solver::simulatedannealing::Anneal for UnboundedProblem<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = Vec<f64>;
+    type Float = f64;
+    /// Moves one random coordinate by a uniform step of up to `extent / 10`
+    /// radians of the bounded parameterisation (temperature-scaled).
+    fn anneal(&self, z: &Vec<f64>, extent: f64) -> Result<Vec<f64>, ArgminError> {
+        let mut rng = self.rng.borrow_mut();
+        let mut out = z.clone();
+        let i = rng.random_range(0..z.len());
+        let step = (0.1 * extent).clamp(1e-6, 1.0);
+        out[i] += rng.random_range(-step..step);
+        Ok(out)
+    }
+}
+
+/// The augmented Lagrangian in `z`, for the polish's inner Nelder-Mead solves.
+pub struct LagrangianProblem<'e, 'a> {
+    pub eval: &'e Evaluator<'a>,
+    pub lambda: [f64; 7],
+    pub rho: f64,
+}
+
+impl CostFunction for LagrangianProblem<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, z: &Self::Param) -> Result<f64, ArgminError> {
+        self.eval
+            .with_z(z, |x| self.eval.augmented_lagrangian(x, &self.lambda, self.rho))
+    }
+}
+
+/// All constraint kinds, for iterating multipliers.
+pub const KINDS: [ConstraintKind; 7] = ConstraintKind::ALL;
+
+/// Cost of the smooth surrogate for L-BFGS, in `z`.
+pub struct SmoothProblem<'e, 'a>(pub &'e UnboundedProblem<'e, 'a>);
+
+impl CostFunction for SmoothProblem<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, z: &Self::Param) -> Result<f64, ArgminError> {
+        let (beta, pen) = self.0.smooth;
+        self.0.eval.with_z(z, |x| self.0.eval.smooth_cost(x, beta, pen))
+    }
+}
+
+impl Gradient for SmoothProblem<'_, '_> {
+    type Param = Vec<f64>;
+    type Gradient = Vec<f64>;
+    /// Central finite differences of the surrogate, step `1e-6` in `z`.
+    fn gradient(&self, z: &Self::Param) -> Result<Vec<f64>, ArgminError> {
+        let h = 1e-6;
+        let mut g = vec![0.0; z.len()];
+        let mut zp = z.clone();
+        for i in 0..z.len() {
+            zp[i] = z[i] + h;
+            let fp = self.cost(&zp)?;
+            zp[i] = z[i] - h;
+            let fm = self.cost(&zp)?;
+            zp[i] = z[i];
+            g[i] = (fp - fm) / (2.0 * h);
+        }
+        Ok(g)
+    }
+}

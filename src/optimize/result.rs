@@ -1,0 +1,77 @@
+//! The result of a job as a file (SPEC 6): the best design as a complete
+//! design file plus the `result` block, and the convergence history.
+
+use crate::evaluate::{self, Evaluation};
+use crate::spec::{Placement, ProblemFile, ResultBlock, StartSummary};
+
+use super::{Job, JobResult};
+
+/// The result file: a design file of the best design (valid input to
+/// `evaluate`, `compare` and `motors`) plus its `result` block.
+pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile, Evaluation) {
+    let best = res.best();
+    let d = job.design_at(&best.x);
+    let e = evaluate::evaluate(&d);
+    let mut out = pf.clone();
+    out.name = Some(job.design.name.clone());
+    out.design = d.caster;
+    if job.model.space.placement {
+        out.wheels.placement = Placement::AnglesDeg(d.angles_deg());
+        let mut c = out.constraints.clone().unwrap_or_default();
+        c.stability_margin_min = d.margin_min;
+        out.constraints = Some(c);
+    }
+    out.variables = None;
+    out.solver = None;
+    let mut notes = job.notes.clone();
+    if !res.feasible() {
+        notes.push("no feasible design found: this is the least infeasible one".to_string());
+    }
+    if res.interrupted {
+        notes.push("interrupted: the best design found before the interrupt".to_string());
+    }
+    out.result = Some(ResultBlock {
+        solver: job.settings.solver.as_str().to_string(),
+        seed: job.settings.seed,
+        evaluations: res.evaluations,
+        wall_time_s: res.wall_time_s,
+        interrupted: res.interrupted,
+        feasible: e.feasible,
+        threads: res.threads,
+        notes,
+        starts: res
+            .starts
+            .iter()
+            .map(|s| StartSummary {
+                start: s.start,
+                seed: s.seed,
+                evaluations: s.evaluations,
+                objective: s.assessment.objective,
+                max_violation: s.assessment.max_g.max(0.0),
+                feasible: s.assessment.feasible(),
+            })
+            .collect(),
+        evaluation: serde_json::to_value(&e).unwrap_or(serde_json::Value::Null),
+    });
+    (out, e)
+}
+
+/// `history.csv`: every improvement of every start's best, as
+/// `start,evaluation,objective,violation,feasible`.
+pub fn history_csv(res: &JobResult) -> Result<String, csv::Error> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(["start", "evaluation", "objective", "violation", "feasible"])?;
+    for s in &res.starts {
+        for h in &s.history {
+            w.write_record([
+                s.start.to_string(),
+                h.evaluations.to_string(),
+                h.objective.to_string(),
+                h.violation.to_string(),
+                (h.violation <= 0.0).to_string(),
+            ])?;
+        }
+    }
+    let bytes = w.into_inner().map_err(|e| csv::Error::from(e.into_error()))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}
