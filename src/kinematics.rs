@@ -186,14 +186,15 @@ pub fn augmented_inverse(p: &CasterParams, betas: &[f64], phis: &[f64]) -> DMatr
 /// (thesis 3.15): `J_LPI = (Jaug^-T Jaug^-1)^-1 Jaug^-T`, `3 x 2N`, mapping the
 /// stacked actuated rates to `(x_dot, y_dot, theta_dot)`.
 ///
+/// Computed from the thin QR factorisation `Jaug^-1 = Q R` as `R^-1 Q^T`,
+/// which equals (3.15) but loses only `kappa` rather than `kappa^2` digits.
 /// Returns `None` when `Jaug^-1` is rank deficient (`r b = 0`).
 #[must_use]
 pub fn left_pseudo_inverse(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Option<DMatrix<f64>> {
     let jinv = augmented_inverse(p, betas, phis);
-    let jt = jinv.transpose();
-    let gram = &jt * &jinv;
-    let gi = gram.try_inverse()?;
-    Some(gi * jt)
+    let qr = jinv.qr();
+    let rinv = qr.r().try_inverse()?;
+    Some(rinv * qr.q().transpose())
 }
 
 /// Forward kinematics of a single wheel by the right pseudo-inverse of (3.11)

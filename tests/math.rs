@@ -107,7 +107,11 @@ fn eig2(m: &Matrix2<f64>) -> [f64; 2] {
 }
 
 fn eig3(m: &Matrix3<f64>) -> [f64; 3] {
-    let mut e: Vec<f64> = SymmetricEigen::new(*m).eigenvalues.iter().copied().collect();
+    let mut e: Vec<f64> = SymmetricEigen::new(*m)
+        .eigenvalues
+        .iter()
+        .copied()
+        .collect();
     e.sort_by(f64::total_cmp);
     [e[0], e[1], e[2]]
 }
@@ -809,14 +813,20 @@ fn non_isotropic_configurations() {
     assert!(max > 1.0 + 1e-3, "two wheels at 180 deg: kappa_max {max}");
     for (q, &x) in kap.iter().enumerate() {
         let single = Sym2::from_matrix(&opspace::lambda_v(&p, 0.0, cfg.angle(q))).kappa();
-        assert!(rel_scalar(x, single) <= 1e-12, "sample {q}: {x} vs single wheel {single}");
+        assert!(
+            rel_scalar(x, single) <= 1e-12,
+            "sample {q}: {x} vs single wheel {single}"
+        );
     }
     let full = cfg_of(Metric::Full, Steering::Common, k);
     for betas in [vec![0.0, FRAC_PI_2], model::polar_angles(3)] {
         let kap = kappas_of(&p, &betas, &full);
         let max = kap.iter().copied().fold(0.0, f64::max);
         let min = kap.iter().copied().fold(f64::INFINITY, f64::min);
-        assert!(min > 1.0 + 1e-3, "full metric, betas {betas:?}: kappa_min {min}");
+        assert!(
+            min > 1.0 + 1e-3,
+            "full metric, betas {betas:?}: kappa_min {min}"
+        );
         assert!(max > 1.5, "full metric, betas {betas:?}: kappa_max {max}");
     }
 }
@@ -916,7 +926,10 @@ fn objective_summary_default_weights() {
     let p = CasterParams::thesis();
     let cfg = ObjectiveConfig::default();
     assert_eq!((cfg.w_max, cfg.w_mean, cfg.samples), (0.5, 0.5, 360));
-    assert_eq!((cfg.metric, cfg.steering), (Metric::Translational, Steering::Heading));
+    assert_eq!(
+        (cfg.metric, cfg.steering),
+        (Metric::Translational, Steering::Heading)
+    );
     let mut ws = Workspace::new(360);
     let v = objective::evaluate(&p, &model::polar_angles(4), &cfg, &mut ws);
     let kap = ws.kappas();
@@ -938,24 +951,40 @@ fn objective_summary_default_weights() {
 /// odd beats the next even count. (The thesis's "five is better than six and
 /// seven" is only half true: seven is slightly better than five.)
 #[test]
+#[allow(clippy::needless_range_loop)]
 fn thesis_fig_4_15_number_of_wheels() {
     let p = CasterParams::thesis();
     let cfg = ObjectiveConfig::default();
-    let kap: Vec<Vec<f64>> = (0..=8).map(|n| kappas_of(&p, &model::polar_angles(n.max(1)), &cfg)).collect();
+    let kap: Vec<Vec<f64>> = (0..=8)
+        .map(|n| kappas_of(&p, &model::polar_angles(n.max(1)), &cfg))
+        .collect();
     let kmax = |n: usize| kap[n].iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let kmin = |n: usize| kap[n].iter().copied().fold(f64::INFINITY, f64::min);
     for n in [3, 5, 6, 7] {
-        assert!(kmax(4) > kmax(n) + 0.05, "N=4 max {} vs N={n} max {}", kmax(4), kmax(n));
+        assert!(
+            kmax(4) > kmax(n) + 0.05,
+            "N=4 max {} vs N={n} max {}",
+            kmax(4),
+            kmax(n)
+        );
     }
     for q in 0..360 {
-        assert!(rel_scalar(kap[6][q], kap[3][q]) <= 1e-12, "sample {q}: N=6 {} vs N=3 {}", kap[6][q], kap[3][q]);
+        assert!(
+            rel_scalar(kap[6][q], kap[3][q]) <= 1e-12,
+            "sample {q}: N=6 {} vs N=3 {}",
+            kap[6][q],
+            kap[3][q]
+        );
         // Two polar wheels (0, pi) in the heading pattern are the single wheel.
         assert!(rel_scalar(kap[2][q], kap[1][q]) <= 1e-12);
     }
     assert!(kmax(3) < kmax(4) && kmax(5) < kmax(6) && kmax(7) < kmax(8));
     assert!(kmax(5) < kmax(6));
     assert!(kmax(7) < kmax(5), "N=7 {} vs N=5 {}", kmax(7), kmax(5));
-    assert!(kmax(7) - kmin(7) < kmax(5) - kmin(5), "N=7 varies less than N=5");
+    assert!(
+        kmax(7) - kmin(7) < kmax(5) - kmin(5),
+        "N=7 varies less than N=5"
+    );
     // Values for the record (thesis design, r = 0.06 m).
     assert!((kmax(4) - 1.181_710_311).abs() < 1e-8, "{}", kmax(4));
     assert!((kmax(3) - 1.114_442_295).abs() < 1e-8, "{}", kmax(3));
@@ -980,13 +1009,23 @@ fn thesis_fig_4_17_four_wheels() {
     let min = kap.iter().copied().fold(f64::INFINITY, f64::min);
     let max = kap.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     for q in [45, 135, 225, 315] {
-        assert!(rel_scalar(kap[q], closed) <= 1e-12, "sample {q}: {} vs closed form {closed}", kap[q]);
-        assert!(rel_scalar(kap[q], min) <= 1e-12, "sample {q} is not the minimum");
+        assert!(
+            rel_scalar(kap[q], closed) <= 1e-12,
+            "sample {q}: {} vs closed form {closed}",
+            kap[q]
+        );
+        assert!(
+            rel_scalar(kap[q], min) <= 1e-12,
+            "sample {q} is not the minimum"
+        );
         assert!(kap[q] > 1.03, "kappa at {q} deg is {} (thesis: 1)", kap[q]);
         assert!((kap[q] - 1.038_881_823).abs() < 1e-8);
     }
     for q in [0, 90, 180, 270] {
-        assert!(rel_scalar(kap[q], max) <= 1e-12, "sample {q} is not the maximum");
+        assert!(
+            rel_scalar(kap[q], max) <= 1e-12,
+            "sample {q} is not the maximum"
+        );
     }
 }
 
@@ -997,10 +1036,19 @@ fn thesis_fig_4_17_four_wheels() {
 #[test]
 fn thesis_single_wheel_mirror_about_90_degrees() {
     let p = CasterParams::thesis();
-    let kap = kappas_of(&p, &[0.0], &cfg_of(Metric::Translational, Steering::Common, 360));
+    let kap = kappas_of(
+        &p,
+        &[0.0],
+        &cfg_of(Metric::Translational, Steering::Common, 360),
+    );
     for q in 0..360 {
         let mirror = (540 - q) % 360; // pi - phi
-        assert!(rel_scalar(kap[q], kap[mirror]) <= 1e-12, "kappa({q}) {} vs kappa({mirror}) {}", kap[q], kap[mirror]);
+        assert!(
+            rel_scalar(kap[q], kap[mirror]) <= 1e-12,
+            "kappa({q}) {} vs kappa({mirror}) {}",
+            kap[q],
+            kap[mirror]
+        );
         assert!(rel_scalar(kap[q], kap[(360 - q) % 360]) <= 1e-12);
         let single = Sym2::from_matrix(&opspace::lambda_v(&p, 0.0, TAU * q as f64 / 360.0)).kappa();
         assert!(rel_scalar(kap[q], single) <= 1e-12);
