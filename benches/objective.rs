@@ -11,14 +11,38 @@ use isocaster::{CasterParams, Metric, ObjectiveConfig, Steering, Workspace, mode
 fn bench_objective(c: &mut Criterion) {
     let p = CasterParams::thesis();
     let cases: &[(&str, usize, Steering, Metric)] = &[
-        ("n4_k360_heading_translational", 4, Steering::Heading, Metric::Translational),
-        ("n3_k360_heading_translational", 3, Steering::Heading, Metric::Translational),
-        ("n7_k360_heading_translational_offgrid", 7, Steering::Heading, Metric::Translational),
-        ("n4_k360_common_translational", 4, Steering::Common, Metric::Translational),
+        (
+            "n4_k360_heading_translational",
+            4,
+            Steering::Heading,
+            Metric::Translational,
+        ),
+        (
+            "n3_k360_heading_translational",
+            3,
+            Steering::Heading,
+            Metric::Translational,
+        ),
+        (
+            "n7_k360_heading_translational_offgrid",
+            7,
+            Steering::Heading,
+            Metric::Translational,
+        ),
+        (
+            "n4_k360_common_translational",
+            4,
+            Steering::Common,
+            Metric::Translational,
+        ),
         ("n4_k360_heading_full", 4, Steering::Heading, Metric::Full),
     ];
     for &(name, n, steering, metric) in cases {
-        let cfg = ObjectiveConfig { steering, metric, ..Default::default() };
+        let cfg = ObjectiveConfig {
+            steering,
+            metric,
+            ..Default::default()
+        };
         let betas = model::polar_angles(n);
         let mut ws = Workspace::new(cfg.samples);
         c.bench_function(name, |bch| {
@@ -27,5 +51,23 @@ fn bench_objective(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench_objective);
+/// Sizing and constraints of one candidate: what the optimiser adds to
+/// every objective evaluation.
+fn bench_constraints(c: &mut Criterion) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/motor-limits.json");
+    let (_, d) = isocaster::spec::load(&path).expect("shipped problem");
+    let spec = d.sizing.clone();
+    c.bench_function("sizing_and_constraints", |bch| {
+        bch.iter(|| {
+            isocaster::evaluate::constraints_of(
+                black_box(&d.caster),
+                black_box(&d.betas),
+                spec.as_ref(),
+                d.margin_min,
+            )
+        })
+    });
+}
+
+criterion_group!(benches, bench_objective, bench_constraints);
 criterion_main!(benches);

@@ -4,7 +4,7 @@ use std::path::Path;
 
 use anyhow::Context;
 
-use crate::cli::{Cli, Command, SheetFormat};
+use crate::cli::{Cli, Command, SheetFormat, TableFormat};
 use crate::error::{InputError, Result};
 use crate::evaluate;
 use crate::io::{print_stdout, write_atomic};
@@ -24,8 +24,21 @@ pub fn run(cli: Cli) -> Result<()> {
             threads,
             quiet,
             json,
-        } => cmd_optimize(&file, out.as_deref(), seed, solver.as_deref(), threads, quiet, json),
+        } => cmd_optimize(
+            &file,
+            out.as_deref(),
+            seed,
+            solver.as_deref(),
+            threads,
+            quiet,
+            json,
+        ),
         Command::Motors { file, format, out } => cmd_motors(&file, format, out.as_deref()),
+        Command::Compare {
+            files,
+            json,
+            format,
+        } => cmd_compare(&files, json, format),
     }
 }
 
@@ -64,18 +77,48 @@ fn cmd_evaluate(file: &Path, json: bool) -> Result<()> {
     Ok(())
 }
 
+fn cmd_compare(files: &[std::path::PathBuf], json: bool, format: TableFormat) -> Result<()> {
+    if files.is_empty() {
+        return Err(crate::error::Error::Usage(
+            "compare needs at least one file".into(),
+        ));
+    }
+    let mut items = Vec::with_capacity(files.len());
+    for f in files {
+        let (_, d) = load(f)?;
+        items.push((f.display().to_string(), evaluate::evaluate(&d)));
+    }
+    let ranked = crate::compare::rank(items);
+    let text = if json {
+        to_json(&ranked)?
+    } else {
+        match format {
+            TableFormat::Text => crate::compare::text(&ranked),
+            TableFormat::Md => crate::compare::markdown(&ranked),
+            TableFormat::Csv => crate::compare::csv(&ranked).context("cannot write CSV")?,
+        }
+    };
+    Ok(print_stdout(&text)?)
+}
+
 fn cmd_motors(file: &Path, format: SheetFormat, out: Option<&Path>) -> Result<()> {
     let (_, d) = load(file)?;
     let Some(spec) = &d.sizing else {
-        return Err(InputError::new(file, "sizing", "missing: the motor sheet needs a `sizing` block").into());
+        return Err(InputError::new(
+            file,
+            "sizing",
+            "missing: the motor sheet needs a `sizing` block",
+        )
+        .into());
     };
     let (sz, _margin, c) = evaluate::constraints_of(&d.caster, &d.betas, Some(spec), d.margin_min);
     let sz = sz.expect("sizing present");
     let n = d.wheel_count();
     let text = match format {
         SheetFormat::Md => crate::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c),
-        SheetFormat::Csv => crate::motors::csv(&d.name, &d.caster, n, spec, &sz, &c)
-            .context("cannot write CSV")?,
+        SheetFormat::Csv => {
+            crate::motors::csv(&d.name, &d.caster, n, spec, &sz, &c).context("cannot write CSV")?
+        }
         SheetFormat::Json => to_json(&crate::motors::json(&d.name, &d.caster, n, spec, &sz, &c))?,
     };
     match out {
@@ -121,7 +164,9 @@ fn cmd_optimize(
     };
     let job = Job::prepare(&pf, file, &ov)?;
     if threads == Some(0) {
-        return Err(crate::error::Error::Usage("--threads must be at least 1".into()));
+        return Err(crate::error::Error::Usage(
+            "--threads must be at least 1".into(),
+        ));
     }
     let dir = out
         .map(Path::to_path_buf)
@@ -163,7 +208,11 @@ fn cmd_optimize(
             bar.set_message(format!(
                 "{} evaluations, best objective {}",
                 shared.evaluations.load(Ordering::Relaxed),
-                if best.is_finite() { format!("{best:.9}") } else { "(none feasible yet)".into() }
+                if best.is_finite() {
+                    format!("{best:.9}")
+                } else {
+                    "(none feasible yet)".into()
+                }
             ));
         }
         h.join()
@@ -215,9 +264,57 @@ fn write_result_dir(
         let n = d.wheel_count();
         let md = crate::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c);
         write_atomic(&dir.join("motors.md"), md.as_bytes())?;
-        let csv = crate::motors::csv(&d.name, &d.caster, n, spec, &sz, &c).context("cannot write motors.csv")?;
+        let csv = crate::motors::csv(&d.name, &d.caster, n, spec, &sz, &c)
+            .context("cannot write motors.csv")?;
         write_atomic(&dir.join("motors.csv"), csv.as_bytes())?;
     }
-    let _ = e;
+    let pts: Vec<(f64, f64)> = e
+        .metrics
+        .samples
+        .iter()
+        .map(|s| (s.angle_rad, s.kappa))
+        .collect();
+    let cnpp = report::plot::cnpp(
+        &format!(
+            "{}: condition number of Λ ({}, {} steering)",
+            e.name,
+            e.metrics.metric.as_str(),
+            e.metrics.steering.as_str()
+        ),
+        &[(
+            format!("best design, κ max {:.6}", e.metrics.kappa_max),
+            pts,
+        )],
+        None,
+    )?;
+    write_atomic(&dir.join("cnpp.svg"), cnpp.as_bytes())?;
+    let series: Vec<report::plot::Series> = res
+        .starts
+        .iter()
+        .map(|s| {
+            let pts = s
+                .history
+                .iter()
+                .filter(|h| h.violation <= 0.0)
+                .map(|h| (h.evaluations as f64, h.objective))
+                .collect();
+            (format!("start {}", s.start), pts)
+        })
+        .filter(|(_, p): &report::plot::Series| !p.is_empty())
+        .collect();
+    if !series.is_empty() {
+        let conv = report::plot::lines(
+            &format!("{}: best feasible objective per start", e.name),
+            "evaluations of the start",
+            "objective w_max κ_max + w_mean κ_mean",
+            &series,
+            &report::plot::LineOpts {
+                log_x: true,
+                markers: false,
+                ..Default::default()
+            },
+        )?;
+        write_atomic(&dir.join("convergence.svg"), conv.as_bytes())?;
+    }
     Ok(())
 }

@@ -18,6 +18,17 @@ pub struct Cli {
     pub command: Command,
 }
 
+/// Output format of a comparison.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TableFormat {
+    /// Aligned text, for the terminal.
+    Text,
+    /// Markdown.
+    Md,
+    /// CSV, one row per candidate.
+    Csv,
+}
+
 /// Output format of the motor specification sheet.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum SheetFormat {
@@ -77,6 +88,24 @@ pub enum Command {
         /// Print one JSON object instead of the summary.
         #[arg(long)]
         json: bool,
+    },
+    /// Compare candidate designs side by side, ranked.
+    ///
+    /// Evaluates each design, problem or result file and shows the design
+    /// parameters, wheels, kappa max and mean, objective, motor torques,
+    /// speeds and powers, stability margin, the tightest constraint and
+    /// feasibility; feasible designs rank first, then by objective, with the
+    /// difference from the best.
+    Compare {
+        /// Two or more files (one is allowed).
+        #[arg(required = true, num_args = 1..)]
+        files: Vec<PathBuf>,
+        /// Print JSON (a list in rank order) instead of a table.
+        #[arg(long)]
+        json: bool,
+        /// Table format.
+        #[arg(long, value_enum, default_value_t = TableFormat::Text)]
+        format: TableFormat,
     },
     /// Print or write the motor specification sheet of a design.
     ///

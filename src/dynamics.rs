@@ -122,17 +122,7 @@ pub fn centrifugal(p: &CasterParams, phi: f64) -> Matrix3<f64> {
     let (s, c) = phi.sin_cos();
     let hb2 = 0.5 * p.m3 * p.h * p.b;
     let hr2 = 0.5 * p.m3 * p.h * p.r;
-    Matrix3::new(
-        0.0,
-        0.0,
-        -hb2 * s,
-        0.0,
-        0.0,
-        -hr2 * c,
-        hb2 * s,
-        0.0,
-        0.0,
-    )
+    Matrix3::new(0.0, 0.0, -hb2 * s, 0.0, 0.0, -hr2 * c, hb2 * s, 0.0, 0.0)
 }
 
 /// Coriolis and centrifugal joint torques (thesis 4.3):

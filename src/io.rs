@@ -9,8 +9,12 @@ use anyhow::{Context, Result};
 /// directory, flushed and synced, then renamed over `path`. A job that is
 /// interrupted never leaves a half-written file behind.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create directory {}", dir.display()))?;
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("cannot create directory {}", dir.display()))?;
     let tmp = temp_path(path);
     let result = (|| -> Result<()> {
         let mut f = std::fs::File::create(&tmp)

@@ -137,13 +137,7 @@ pub fn actuated_inverse(p: &CasterParams, beta: f64, phi: f64) -> Matrix2x3<f64>
 /// [`actuated_inverse`] from precomputed `sin/cos` of `phi` and `beta + phi`.
 #[must_use]
 #[inline]
-pub fn actuated_inverse_sc(
-    p: &CasterParams,
-    s: f64,
-    c: f64,
-    sbp: f64,
-    cbp: f64,
-) -> Matrix2x3<f64> {
+pub fn actuated_inverse_sc(p: &CasterParams, s: f64, c: f64, sbp: f64, cbp: f64) -> Matrix2x3<f64> {
     let (r, b, h) = (p.r, p.b, p.h);
     Matrix2x3::new(
         cbp / r,
@@ -241,7 +235,11 @@ impl Ellipse {
         let l1 = f(eig.eigenvalues[1]);
         let v0: Vector2<f64> = eig.eigenvectors.column(0).into();
         let v1: Vector2<f64> = eig.eigenvectors.column(1).into();
-        let (a, b) = if l0 >= l1 { ((l0, v0), (l1, v1)) } else { ((l1, v1), (l0, v0)) };
+        let (a, b) = if l0 >= l1 {
+            ((l0, v0), (l1, v1))
+        } else {
+            ((l1, v1), (l0, v0))
+        };
         Ellipse {
             axes: [[a.1[0], a.1[1]], [b.1[0], b.1[1]]],
             lengths: [a.0, b.0],

@@ -17,12 +17,14 @@
 //! - [`motors`]: the motor specification sheet (Markdown, CSV, JSON).
 //! - [`spec`]: the JSON file schema and its validation (SPEC 6).
 //! - [`evaluate`]: the full evaluation of a design (`isocaster evaluate`).
+//! - [`compare`]: candidates side by side, ranked (`isocaster compare`).
 //! - [`report`]: tables, summaries, exports and plots.
 //! - [`error`], [`io`]: errors with exit codes; atomic file output.
 //! - [`cli`], [`app`]: the command line and one function per command.
 
 pub mod app;
 pub mod cli;
+pub mod compare;
 pub mod dynamics;
 pub mod error;
 pub mod evaluate;

@@ -427,7 +427,10 @@ fn full(series: &LambdaSeries, ws: &mut Workspace, length: f64) {
                 Some(m) => ws.t3[(q + k - m) % k],
                 None => {
                     let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
-                    series.at(&Harmonics::from_cs(ca * w.cb + sa * w.sb, sa * w.cb - ca * w.sb))
+                    series.at(&Harmonics::from_cs(
+                        ca * w.cb + sa * w.sb,
+                        sa * w.cb - ca * w.sb,
+                    ))
                 }
             };
             let r = rotate3(&l, w);

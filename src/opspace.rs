@@ -306,8 +306,8 @@ impl LambdaSeries {
                 }
             }
             for (o, &f) in odd.iter_mut().zip(&od) {
-                for n in 0..3 {
-                    o[n] += f * h.s[n] / 4.0;
+                for (on, sn) in o.iter_mut().zip(&h.s) {
+                    *on += f * sn / 4.0;
                 }
             }
         }

@@ -339,7 +339,11 @@ pub fn parse(text: &str, file: &Path) -> Result<ProblemFile, InputError> {
 
 fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
     use serde_json::error::Category;
-    let mut key = if path == "." { String::new() } else { path.to_string() };
+    let mut key = if path == "." {
+        String::new()
+    } else {
+        path.to_string()
+    };
     let msg = e.to_string();
     // Drop serde_json's " at line L column C" suffix for data errors: the key says where.
     let bare = match msg.rfind(" at line ") {
@@ -361,7 +365,11 @@ fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
             // "missing field `b`" names the key one level down.
             if let Some(rest) = bare.strip_prefix("missing field `") {
                 if let Some(name) = rest.strip_suffix('`') {
-                    key = if key.is_empty() { name.to_string() } else { format!("{key}.{name}") };
+                    key = if key.is_empty() {
+                        name.to_string()
+                    } else {
+                        format!("{key}.{name}")
+                    };
                     return InputError::new(file, key, "missing (required)");
                 }
             }
@@ -390,7 +398,11 @@ pub fn load(path: &Path) -> Result<(ProblemFile, Design), InputError> {
 
 fn check_positive(file: &Path, key: &str, v: f64) -> Result<(), InputError> {
     if !v.is_finite() {
-        Err(InputError::new(file, key, format!("must be a finite number (got {v})")))
+        Err(InputError::new(
+            file,
+            key,
+            format!("must be a finite number (got {v})"),
+        ))
     } else if v <= 0.0 {
         Err(InputError::new(file, key, format!("must be > 0 (got {v})")))
     } else {
@@ -454,7 +466,12 @@ impl ProblemFile {
                             return Err(InputError::new(
                                 file,
                                 format!("wheels.placement.angles_deg[{i}]"),
-                                format!("wheel {} coincides with wheel {} ({} deg)", i + 1, j + 1, a[i]),
+                                format!(
+                                    "wheel {} coincides with wheel {} ({} deg)",
+                                    i + 1,
+                                    j + 1,
+                                    a[i]
+                                ),
                             ));
                         }
                     }
@@ -467,7 +484,11 @@ impl ProblemFile {
         }
         let o = &self.objective;
         if o.samples == 0 {
-            return Err(InputError::new(file, "objective.samples", "must be at least 1 (got 0)"));
+            return Err(InputError::new(
+                file,
+                "objective.samples",
+                "must be at least 1 (got 0)",
+            ));
         }
         if o.samples > MAX_SAMPLES {
             return Err(InputError::new(
@@ -476,13 +497,24 @@ impl ProblemFile {
                 format!("at most {MAX_SAMPLES} (got {})", o.samples),
             ));
         }
-        for (k, v) in [("objective.weights.max", o.weights.max), ("objective.weights.mean", o.weights.mean)] {
+        for (k, v) in [
+            ("objective.weights.max", o.weights.max),
+            ("objective.weights.mean", o.weights.mean),
+        ] {
             if !v.is_finite() || v < 0.0 {
-                return Err(InputError::new(file, k, format!("must be a finite number >= 0 (got {v})")));
+                return Err(InputError::new(
+                    file,
+                    k,
+                    format!("must be a finite number >= 0 (got {v})"),
+                ));
             }
         }
         if o.weights.max == 0.0 && o.weights.mean == 0.0 {
-            return Err(InputError::new(file, "objective.weights", "max and mean cannot both be 0"));
+            return Err(InputError::new(
+                file,
+                "objective.weights",
+                "max and mean cannot both be 0",
+            ));
         }
         if let Some(l) = o.characteristic_length {
             check_positive(file, "objective.characteristic_length", l)?;
@@ -490,7 +522,10 @@ impl ProblemFile {
         if let Some(s) = &self.sizing {
             s.validate().map_err(|(k, m)| InputError::new(file, k, m))?;
         }
-        let margin_min = self.constraints.as_ref().and_then(|c| c.stability_margin_min);
+        let margin_min = self
+            .constraints
+            .as_ref()
+            .and_then(|c| c.stability_margin_min);
         if let Some(m) = margin_min {
             if !m.is_finite() || m <= 0.0 || m >= 1.0 {
                 return Err(InputError::new(
@@ -533,7 +568,11 @@ impl ProblemFile {
                 any = true;
                 let key = format!("variables.{name}");
                 if !lo.is_finite() || !hi.is_finite() {
-                    return Err(InputError::new(file, key, format!("bounds must be finite (got [{lo}, {hi}])")));
+                    return Err(InputError::new(
+                        file,
+                        key,
+                        format!("bounds must be finite (got [{lo}, {hi}])"),
+                    ));
                 }
                 if lo <= 0.0 {
                     return Err(InputError::new(
@@ -552,18 +591,34 @@ impl ProblemFile {
             }
         }
         if !any {
-            return Err(InputError::new(file, "variables", "no free variable: name at least one parameter or \"placement\": true"));
+            return Err(InputError::new(
+                file,
+                "variables",
+                "no free variable: name at least one parameter or \"placement\": true",
+            ));
         }
         if let Some(s) = &self.solver {
             if s.restarts == Some(0) {
-                return Err(InputError::new(file, "solver.restarts", "must be at least 1 (got 0)"));
+                return Err(InputError::new(
+                    file,
+                    "solver.restarts",
+                    "must be at least 1 (got 0)",
+                ));
             }
             if s.iterations == Some(0) {
-                return Err(InputError::new(file, "solver.iterations", "must be at least 1 (got 0)"));
+                return Err(InputError::new(
+                    file,
+                    "solver.iterations",
+                    "must be at least 1 (got 0)",
+                ));
             }
             if let Some(p) = s.population {
                 if p < 2 {
-                    return Err(InputError::new(file, "solver.population", format!("must be at least 2 (got {p})")));
+                    return Err(InputError::new(
+                        file,
+                        "solver.population",
+                        format!("must be at least 2 (got {p})"),
+                    ));
                 }
             }
             if let Some(t) = s.tolerance {

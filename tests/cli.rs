@@ -12,7 +12,11 @@ fn root() -> PathBuf {
 }
 
 fn run(args: &[&str]) -> Output {
-    bin().args(args).current_dir(root()).output().expect("run isocaster")
+    bin()
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("run isocaster")
 }
 
 fn stderr(o: &Output) -> String {
@@ -39,13 +43,28 @@ fn bad_inputs_exit_2_with_one_line_naming_file_and_key() {
         for cmd in ["evaluate", "motors"] {
             let o = run(&[cmd, rel.to_str().unwrap()]);
             let err = stderr(&o);
-            assert_eq!(o.status.code(), Some(2), "{cmd} {stem}: exit {:?}, stderr {err}", o.status);
-            assert_eq!(err.lines().count(), 1, "{cmd} {stem}: not one line: {err:?}");
+            assert_eq!(
+                o.status.code(),
+                Some(2),
+                "{cmd} {stem}: exit {:?}, stderr {err}",
+                o.status
+            );
+            assert_eq!(
+                err.lines().count(),
+                1,
+                "{cmd} {stem}: not one line: {err:?}"
+            );
             assert!(err.starts_with("error: "), "{stem}: {err}");
-            assert!(err.contains(rel.to_str().unwrap()), "{stem}: file not named: {err}");
+            assert!(
+                err.contains(rel.to_str().unwrap()),
+                "{stem}: file not named: {err}"
+            );
             assert!(!err.contains("panicked"), "{stem}: {err}");
             if !key.is_empty() {
-                assert!(err.contains(&format!(": {key}: ")), "{stem}: key `{key}` not named: {err}");
+                assert!(
+                    err.contains(&format!(": {key}: ")),
+                    "{stem}: key `{key}` not named: {err}"
+                );
             }
             assert!(o.stdout.is_empty(), "{stem}: wrote to stdout");
         }
@@ -66,7 +85,17 @@ fn usage_errors_exit_2() {
     assert_eq!(run(&[]).status.code(), Some(2));
     assert_eq!(run(&["frobnicate"]).status.code(), Some(2));
     assert_eq!(run(&["evaluate"]).status.code(), Some(2));
-    assert_eq!(run(&["motors", "problems/thesis-appendix-a.json", "--format", "pdf"]).status.code(), Some(2));
+    assert_eq!(
+        run(&[
+            "motors",
+            "problems/thesis-appendix-a.json",
+            "--format",
+            "pdf"
+        ])
+        .status
+        .code(),
+        Some(2)
+    );
 }
 
 #[test]
@@ -126,7 +155,14 @@ fn evaluate_json_with_sizing() {
     let v = evaluate_json("problems/thesis-appendix-a.json");
     let d = &v["sizing"]["drive"];
     let s = &v["sizing"]["steer"];
-    for k in ["wheel_torque", "motor_torque", "motor_peak_torque", "motor_speed_rpm", "gear_ratio", "motor_power"] {
+    for k in [
+        "wheel_torque",
+        "motor_torque",
+        "motor_peak_torque",
+        "motor_speed_rpm",
+        "gear_ratio",
+        "motor_power",
+    ] {
         assert!(d[k].is_number(), "sizing.drive.{k}");
         assert!(s[k].is_number(), "sizing.steer.{k}");
     }
@@ -138,7 +174,10 @@ fn evaluate_json_with_sizing() {
         assert!(names.contains(&n), "{n} missing from {names:?}");
     }
     for c in cons {
-        assert_eq!(c["satisfied"].as_bool().unwrap(), c["value"].as_f64().unwrap() <= 1e-9);
+        assert_eq!(
+            c["satisfied"].as_bool().unwrap(),
+            c["value"].as_f64().unwrap() <= 1e-9
+        );
     }
     assert!(v["feasible"].is_boolean());
 }
@@ -148,7 +187,16 @@ fn evaluate_summary_is_readable() {
     let o = run(&["evaluate", "problems/thesis-appendix-a.json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let s = String::from_utf8_lossy(&o.stdout);
-    for needle in ["kappa max", "kappa mean", "objective", "Motor sizing", "drive", "steer", "Stability margin", "Feasible"] {
+    for needle in [
+        "kappa max",
+        "kappa mean",
+        "objective",
+        "Motor sizing",
+        "drive",
+        "steer",
+        "Stability margin",
+        "Feasible",
+    ] {
         assert!(s.contains(needle), "summary lacks {needle}:\n{s}");
     }
 }

@@ -18,13 +18,27 @@ fn bin() -> Command {
 }
 
 /// The shipped optimisation problems (files with `variables`).
-const PROBLEMS: [&str; 5] = ["thesis-four-wheel", "three-wheel", "five-wheel", "free-placement", "motor-limits"];
+const PROBLEMS: [&str; 5] = [
+    "thesis-four-wheel",
+    "three-wheel",
+    "five-wheel",
+    "free-placement",
+    "motor-limits",
+];
 
 fn reference() -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(root().join("tests/reference_optima.json")).unwrap()).unwrap()
+    serde_json::from_str(
+        &std::fs::read_to_string(root().join("tests/reference_optima.json")).unwrap(),
+    )
+    .unwrap()
 }
 
-fn run_job(name: &str, restarts: Option<usize>, iterations: Option<u64>, threads: usize) -> (Job, optimize::JobResult) {
+fn run_job(
+    name: &str,
+    restarts: Option<usize>,
+    iterations: Option<u64>,
+    threads: usize,
+) -> (Job, optimize::JobResult) {
     let path = root().join(format!("problems/{name}.json"));
     let mut pf = spec::read(&path).unwrap();
     if let Some(s) = pf.solver.as_mut() {
@@ -37,7 +51,10 @@ fn run_job(name: &str, restarts: Option<usize>, iterations: Option<u64>, threads
     }
     let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
     let shared = Shared::new();
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
     let res = pool.install(|| optimize::run(&job, &shared));
     (job, res)
 }
@@ -66,7 +83,10 @@ fn shipped_problems_reach_the_long_search_optimum() {
         let best = res.best().assessment.objective;
         let want = r[name]["objective"].as_f64().unwrap();
         let rel = (best - want) / want;
-        assert!(rel.abs() <= 1e-6, "{name}: {best} vs reference {want} (rel {rel:e})");
+        assert!(
+            rel.abs() <= 1e-6,
+            "{name}: {best} vs reference {want} (rel {rel:e})"
+        );
     }
 }
 
@@ -122,7 +142,9 @@ fn grid_scan(job: &Job, n: usize) -> f64 {
     let mut best = f64::INFINITY;
     let mut idx = vec![0usize; dim];
     loop {
-        let x: Vec<f64> = (0..dim).map(|i| lo[i] + (hi[i] - lo[i]) * idx[i] as f64 / (n - 1) as f64).collect();
+        let x: Vec<f64> = (0..dim)
+            .map(|i| lo[i] + (hi[i] - lo[i]) * idx[i] as f64 / (n - 1) as f64)
+            .collect();
         let d = job.design_at(&x);
         let a = assess_design(&job.model, &d.caster, &d.betas, &mut ws);
         if a.feasible() {
@@ -152,7 +174,10 @@ fn same_seed_same_result_whatever_the_threads() {
         assert_eq!(a.evaluations, b.evaluations, "{name}");
         for (sa, sb) in a.starts.iter().zip(&b.starts) {
             assert_eq!(sa.x, sb.x);
-            assert_eq!(sa.assessment.objective.to_bits(), sb.assessment.objective.to_bits());
+            assert_eq!(
+                sa.assessment.objective.to_bits(),
+                sb.assessment.objective.to_bits()
+            );
         }
     }
 }
@@ -172,13 +197,24 @@ fn binary_runs_are_identical_with_one_and_two_threads() {
     for t in ["1", "2"] {
         let out = dir.path().join(t);
         let o = bin()
-            .args(["optimize", "problems/motor-limits.json", "--quiet", "--threads", t, "--out"])
+            .args([
+                "optimize",
+                "problems/motor-limits.json",
+                "--quiet",
+                "--threads",
+                t,
+                "--out",
+            ])
             .arg(&out)
             .output()
             .unwrap();
         assert_eq!(o.status.code(), Some(0), "{}", out_json(&o));
         let v = read_json(&out.join("result.json"));
-        designs.push((v["design"].clone(), v["wheels"].clone(), v["result"]["evaluations"].clone()));
+        designs.push((
+            v["design"].clone(),
+            v["wheels"].clone(),
+            v["result"]["evaluations"].clone(),
+        ));
     }
     assert_eq!(designs[0], designs[1]);
 }
@@ -188,12 +224,25 @@ fn optimize_writes_a_complete_result_directory() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("res");
     let o = bin()
-        .args(["optimize", "problems/thesis-four-wheel.json", "--quiet", "--json", "--out"])
+        .args([
+            "optimize",
+            "problems/thesis-four-wheel.json",
+            "--quiet",
+            "--json",
+            "--out",
+        ])
         .arg(&out)
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(0), "{}", out_json(&o));
-    for f in ["result.json", "history.csv", "motors.md", "motors.csv", "cnpp.svg", "convergence.svg"] {
+    for f in [
+        "result.json",
+        "history.csv",
+        "motors.md",
+        "motors.csv",
+        "cnpp.svg",
+        "convergence.svg",
+    ] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
     let stray: Vec<_> = std::fs::read_dir(&out)
@@ -217,39 +266,69 @@ fn optimize_writes_a_complete_result_directory() {
     // The result is a valid input to evaluate and motors, and evaluates to
     // what the job reported.
     let res_path = out.join("result.json");
-    let e = bin().args(["evaluate", "--json"]).arg(&res_path).output().unwrap();
+    let e = bin()
+        .args(["evaluate", "--json"])
+        .arg(&res_path)
+        .output()
+        .unwrap();
     assert_eq!(e.status.code(), Some(0), "{}", out_json(&e));
     let ev: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
     let a = ev["metrics"]["objective"].as_f64().unwrap();
     let b = r["evaluation"]["metrics"]["objective"].as_f64().unwrap();
     assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
     assert_eq!(ev["feasible"], true);
-    let m = bin().args(["motors", "--format", "csv"]).arg(&res_path).output().unwrap();
+    let m = bin()
+        .args(["motors", "--format", "csv"])
+        .arg(&res_path)
+        .output()
+        .unwrap();
     assert_eq!(m.status.code(), Some(0));
     // history.csv: header plus improvements, evaluations increasing per start.
     let hist = std::fs::read_to_string(out.join("history.csv")).unwrap();
     let mut rdr = csv::Reader::from_reader(hist.as_bytes());
     let headers = rdr.headers().unwrap().clone();
-    assert_eq!(headers.iter().collect::<Vec<_>>(), ["start", "evaluation", "objective", "violation", "feasible"]);
+    assert_eq!(
+        headers.iter().collect::<Vec<_>>(),
+        ["start", "evaluation", "objective", "violation", "feasible"]
+    );
     assert!(rdr.records().count() > 4);
 }
 
 #[test]
 fn every_solver_finds_a_feasible_design() {
     let dir = tempfile::tempdir().unwrap();
-    let best_pso = reference()["thesis-four-wheel"]["objective"].as_f64().unwrap();
-    for s in ["particle-swarm", "nelder-mead", "simulated-annealing", "lbfgs"] {
+    let best_pso = reference()["thesis-four-wheel"]["objective"]
+        .as_f64()
+        .unwrap();
+    for s in [
+        "particle-swarm",
+        "nelder-mead",
+        "simulated-annealing",
+        "lbfgs",
+    ] {
         let out = dir.path().join(s);
         let o = bin()
-            .args(["optimize", "problems/thesis-four-wheel.json", "--quiet", "--solver", s, "--out"])
+            .args([
+                "optimize",
+                "problems/thesis-four-wheel.json",
+                "--quiet",
+                "--solver",
+                s,
+                "--out",
+            ])
             .arg(&out)
             .output()
             .unwrap();
         assert_eq!(o.status.code(), Some(0), "{s}: {}", out_json(&o));
         let v = read_json(&out.join("result.json"));
         assert_eq!(v["result"]["solver"], s);
-        let obj = v["result"]["evaluation"]["metrics"]["objective"].as_f64().unwrap();
-        assert!((obj - best_pso) / best_pso < 1e-6, "{s}: {obj} vs {best_pso}");
+        let obj = v["result"]["evaluation"]["metrics"]["objective"]
+            .as_f64()
+            .unwrap();
+        assert!(
+            (obj - best_pso) / best_pso < 1e-6,
+            "{s}: {obj} vs {best_pso}"
+        );
     }
 }
 
@@ -264,23 +343,66 @@ fn write_problem(dir: &Path, name: &str, edit: impl FnOnce(&mut serde_json::Valu
 #[test]
 fn bad_problems_exit_2_naming_the_key_and_write_nothing() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: Vec<(&str, &str, Box<dyn FnOnce(&mut serde_json::Value)>)> = vec![
-        ("unknown_variable", "variables.x", Box::new(|v| v["variables"]["x"] = serde_json::json!([0.1, 0.2]))),
-        ("inverted_bounds", "variables.b", Box::new(|v| v["variables"]["b"] = serde_json::json!([0.1, 0.01]))),
-        ("nonpositive_bound", "variables.r", Box::new(|v| v["variables"]["r"] = serde_json::json!([0.0, 0.1]))),
-        ("unknown_solver", "solver.name", Box::new(|v| v["solver"]["name"] = serde_json::json!("genetic"))),
-        ("unknown_setting", "solver.generations", Box::new(|v| v["solver"]["generations"] = serde_json::json!(5))),
-        ("zero_restarts", "solver.restarts", Box::new(|v| v["solver"]["restarts"] = serde_json::json!(0))),
-        ("zero_iterations", "solver.iterations", Box::new(|v| v["solver"]["iterations"] = serde_json::json!(0))),
-        ("no_variables", "variables", Box::new(|v| {
-            v.as_object_mut().unwrap().remove("variables");
-        })),
-        ("empty_variables", "variables", Box::new(|v| v["variables"] = serde_json::json!({}))),
+    type Edit = Box<dyn FnOnce(&mut serde_json::Value)>;
+    let cases: Vec<(&str, &str, Edit)> = vec![
+        (
+            "unknown_variable",
+            "variables.x",
+            Box::new(|v| v["variables"]["x"] = serde_json::json!([0.1, 0.2])),
+        ),
+        (
+            "inverted_bounds",
+            "variables.b",
+            Box::new(|v| v["variables"]["b"] = serde_json::json!([0.1, 0.01])),
+        ),
+        (
+            "nonpositive_bound",
+            "variables.r",
+            Box::new(|v| v["variables"]["r"] = serde_json::json!([0.0, 0.1])),
+        ),
+        (
+            "unknown_solver",
+            "solver.name",
+            Box::new(|v| v["solver"]["name"] = serde_json::json!("genetic")),
+        ),
+        (
+            "unknown_setting",
+            "solver.generations",
+            Box::new(|v| v["solver"]["generations"] = serde_json::json!(5)),
+        ),
+        (
+            "zero_restarts",
+            "solver.restarts",
+            Box::new(|v| v["solver"]["restarts"] = serde_json::json!(0)),
+        ),
+        (
+            "zero_iterations",
+            "solver.iterations",
+            Box::new(|v| v["solver"]["iterations"] = serde_json::json!(0)),
+        ),
+        (
+            "no_variables",
+            "variables",
+            Box::new(|v| {
+                v.as_object_mut().unwrap().remove("variables");
+            }),
+        ),
+        (
+            "empty_variables",
+            "variables",
+            Box::new(|v| v["variables"] = serde_json::json!({})),
+        ),
     ];
     for (name, key, edit) in cases {
         let p = write_problem(dir.path(), name, edit);
         let out = dir.path().join(format!("out-{name}"));
-        let o = bin().args(["optimize", "--quiet"]).arg(&p).arg("--out").arg(&out).output().unwrap();
+        let o = bin()
+            .args(["optimize", "--quiet"])
+            .arg(&p)
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap();
         let err = out_json(&o);
         assert_eq!(o.status.code(), Some(2), "{name}: {err}");
         assert_eq!(err.lines().count(), 1, "{name}: {err}");
@@ -288,7 +410,15 @@ fn bad_problems_exit_2_naming_the_key_and_write_nothing() {
         assert!(err.contains(p.to_str().unwrap()), "{name}: {err}");
         assert!(!out.exists(), "{name}: wrote output");
     }
-    let o = bin().args(["optimize", "problems/thesis-four-wheel.json", "--solver", "genetic"]).output().unwrap();
+    let o = bin()
+        .args([
+            "optimize",
+            "problems/thesis-four-wheel.json",
+            "--solver",
+            "genetic",
+        ])
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2));
 }
 
@@ -300,12 +430,26 @@ fn start_outside_bounds_is_clamped_and_said() {
         v["solver"]["iterations"] = serde_json::json!(20);
     });
     let out = dir.path().join("out");
-    let o = bin().arg("optimize").arg(&p).arg("--out").arg(&out).output().unwrap();
+    let o = bin()
+        .arg("optimize")
+        .arg(&p)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(0), "{}", out_json(&o));
-    assert!(out_json(&o).contains("design.b = 0.5 lies outside its bounds"), "{}", out_json(&o));
+    assert!(
+        out_json(&o).contains("design.b = 0.5 lies outside its bounds"),
+        "{}",
+        out_json(&o)
+    );
     let v = read_json(&out.join("result.json"));
     let notes = v["result"]["notes"].as_array().unwrap();
-    assert!(notes.iter().any(|n| n.as_str().unwrap().contains("clamped")));
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.as_str().unwrap().contains("clamped"))
+    );
     assert!(v["design"]["b"].as_f64().unwrap() <= 0.1);
 }
 
@@ -317,7 +461,13 @@ fn impossible_constraints_exit_1_with_the_least_infeasible_design() {
         v["solver"]["iterations"] = serde_json::json!(30);
     });
     let out = dir.path().join("out");
-    let o = bin().args(["optimize", "--quiet"]).arg(&p).arg("--out").arg(&out).output().unwrap();
+    let o = bin()
+        .args(["optimize", "--quiet"])
+        .arg(&p)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(1), "{}", out_json(&o));
     assert!(out_json(&o).contains("no feasible design"));
     let v = read_json(&out.join("result.json"));
@@ -356,8 +506,14 @@ fn sigint_writes_the_best_design_so_far() {
         .spawn()
         .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1500));
-    assert!(child.try_wait().unwrap().is_none(), "job ended before the interrupt");
-    let st = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "job ended before the interrupt"
+    );
+    let st = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
     assert!(st.success());
     let t0 = std::time::Instant::now();
     let status = loop {
@@ -376,8 +532,17 @@ fn sigint_writes_the_best_design_so_far() {
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert!(names.iter().all(|n| !n.ends_with(".tmp") && !n.starts_with('.')), "{names:?}");
+    assert!(
+        names
+            .iter()
+            .all(|n| !n.ends_with(".tmp") && !n.starts_with('.')),
+        "{names:?}"
+    );
     // A valid input to evaluate.
-    let e = bin().arg("evaluate").arg(out.join("result.json")).output().unwrap();
+    let e = bin()
+        .arg("evaluate")
+        .arg(out.join("result.json"))
+        .output()
+        .unwrap();
     assert_eq!(e.status.code(), Some(0));
 }

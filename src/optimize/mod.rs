@@ -103,7 +103,9 @@ impl Job {
         }
         let (x0, clamped) = space.encode(&design.caster, &design.betas);
         for (name, was, now) in clamped {
-            notes.push(format!("design.{name} = {was} lies outside its bounds: start clamped to {now}"));
+            notes.push(format!(
+                "design.{name} = {was} lies outside its bounds: start clamped to {now}"
+            ));
         }
         let model = JobModel {
             base: design.caster,
@@ -186,7 +188,11 @@ pub fn run(job: &Job, shared: &Shared) -> JobResult {
 fn choose_best(starts: &[StartResult]) -> usize {
     let key = |s: &StartResult| {
         let a = &s.assessment;
-        if a.feasible() { (0, a.objective) } else { (1, a.violation) }
+        if a.feasible() {
+            (0, a.objective)
+        } else {
+            (1, a.violation)
+        }
     };
     let mut best = 0;
     for (i, s) in starts.iter().enumerate() {

@@ -172,7 +172,12 @@ impl<'a> Evaluator<'a> {
     /// [`ConstraintKind::index`]) and penalty `rho`:
     /// `f + sum (max(0, lambda + rho g)^2 - lambda^2) / (2 rho)`.
     /// Counts and tracks `x` by its feasibility-rules cost.
-    pub fn augmented_lagrangian(&self, x: &[f64], lambda: &[f64; 7], rho: f64) -> Result<f64, ArgminError> {
+    pub fn augmented_lagrangian(
+        &self,
+        x: &[f64],
+        lambda: &[f64; 7],
+        rho: f64,
+    ) -> Result<f64, ArgminError> {
         if self.shared.interrupted() {
             return Err(ArgminError::msg("interrupted"));
         }
@@ -221,7 +226,9 @@ impl<'a> Evaluator<'a> {
                 violation: a.violation,
             });
             if a.feasible() {
-                self.shared.best_bits.fetch_min(a.objective.to_bits(), Ordering::Relaxed);
+                self.shared
+                    .best_bits
+                    .fetch_min(a.objective.to_bits(), Ordering::Relaxed);
             }
         }
     }
@@ -242,12 +249,21 @@ impl<'a> Evaluator<'a> {
         let lse = kmax + (k.iter().map(|&v| ((v - kmax) * beta).exp()).sum::<f64>()).ln() / beta;
         let mean = k.iter().sum::<f64>() / k.len() as f64;
         let cfg = &self.model.objective;
-        let (_, _, c) = constraints_of(&s.caster, &s.betas, self.model.sizing.as_ref(), self.model.margin_min);
+        let (_, _, c) = constraints_of(
+            &s.caster,
+            &s.betas,
+            self.model.sizing.as_ref(),
+            self.model.margin_min,
+        );
         let pen: f64 = c.iter().map(|(_, g)| g.max(0.0).powi(2)).sum();
         drop(guard);
         self.track(x, a);
         let v = cfg.w_max * lse + cfg.w_mean * mean + penalty * pen;
-        Ok(if v.is_finite() { v.min(INFEASIBLE) } else { INFEASIBLE })
+        Ok(if v.is_finite() {
+            v.min(INFEASIBLE)
+        } else {
+            INFEASIBLE
+        })
     }
 
     /// Evaluations made by this start.
@@ -305,7 +321,11 @@ pub fn assess_design_full(
     let (_, _, c) = constraints_of(caster, betas, m.sizing.as_ref(), m.margin_min);
     let violation: f64 = c.iter().map(|(_, g)| g.max(0.0)).sum();
     let max_g = c.iter().map(|(_, g)| g).fold(f64::NEG_INFINITY, f64::max);
-    let objective = if v.objective.is_finite() { v.objective.min(OBJECTIVE_CAP) } else { OBJECTIVE_CAP };
+    let objective = if v.objective.is_finite() {
+        v.objective.min(OBJECTIVE_CAP)
+    } else {
+        OBJECTIVE_CAP
+    };
     let cost = if violation > 0.0 {
         INFEASIBLE + violation.min(INFEASIBLE)
     } else {
@@ -378,8 +398,9 @@ impl CostFunction for LagrangianProblem<'_, '_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, z: &Self::Param) -> Result<f64, ArgminError> {
-        self.eval
-            .with_z(z, |x| self.eval.augmented_lagrangian(x, &self.lambda, self.rho))
+        self.eval.with_z(z, |x| {
+            self.eval.augmented_lagrangian(x, &self.lambda, self.rho)
+        })
     }
 }
 
@@ -394,7 +415,9 @@ impl CostFunction for SmoothProblem<'_, '_> {
     type Output = f64;
     fn cost(&self, z: &Self::Param) -> Result<f64, ArgminError> {
         let (beta, pen) = self.0.smooth;
-        self.0.eval.with_z(z, |x| self.0.eval.smooth_cost(x, beta, pen))
+        self.0
+            .eval
+            .with_z(z, |x| self.0.eval.smooth_cost(x, beta, pen))
     }
 }
 

@@ -12,10 +12,10 @@ use argmin::solver::simulatedannealing::SimulatedAnnealing;
 use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
+use super::Settings;
 use super::problem::{
     BoundedProblem, Evaluator, HistoryPoint, LagrangianProblem, SmoothProblem, UnboundedProblem,
 };
-use super::Settings;
 use crate::spec::SolverName;
 
 /// The outcome of one start.
@@ -50,7 +50,10 @@ pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> S
     let start: Vec<f64> = if i == 0 {
         x0.to_vec()
     } else {
-        lo.iter().zip(&hi).map(|(l, h)| rng.random_range(*l..*h)).collect()
+        lo.iter()
+            .zip(&hi)
+            .map(|(l, h)| rng.random_range(*l..*h))
+            .collect()
     };
     let _ = ev.cost(&start);
     // Errors below come from an interrupt (the evaluator refuses to go on);
@@ -79,7 +82,10 @@ pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> S
             ) {
                 let sa = sa.with_stall_best(settings.iterations / 4 + 1);
                 let _ = Executor::new(up, sa)
-                    .configure(|s| s.param(space.to_unbounded(&start)).max_iters(settings.iterations))
+                    .configure(|s| {
+                        s.param(space.to_unbounded(&start))
+                            .max_iters(settings.iterations)
+                    })
                     .run();
             }
         }
@@ -144,7 +150,9 @@ fn nelder_mead(ev: &Evaluator, z0: &[f64], size: f64, tol: f64, iters: u64) -> R
         rng: RefCell::new(Xoshiro256PlusPlus::seed_from_u64(0)),
         smooth: (0.0, 0.0),
     };
-    let nm = NelderMead::new(simplex).with_sd_tolerance(tol).map_err(|_| ())?;
+    let nm = NelderMead::new(simplex)
+        .with_sd_tolerance(tol)
+        .map_err(|_| ())?;
     Executor::new(up, nm)
         .configure(|s| s.max_iters(iters))
         .run()
@@ -179,21 +187,29 @@ pub fn polish(ev: &Evaluator) {
             return;
         }
         let z0 = space.to_unbounded(&x);
-        let lp = LagrangianProblem { eval: ev, lambda, rho };
+        let lp = LagrangianProblem {
+            eval: ev,
+            lambda,
+            rho,
+        };
         let mut simplex = vec![z0.clone()];
         for i in 0..dim {
             let mut v = z0.clone();
             v[i] += if v[i] > 0.0 { -size } else { size };
             simplex.push(v);
         }
-        let Ok(nm) = NelderMead::new(simplex).with_sd_tolerance(1e-15) else { return };
+        let Ok(nm) = NelderMead::new(simplex).with_sd_tolerance(1e-15) else {
+            return;
+        };
         let Ok(res) = Executor::new(lp, nm)
             .configure(|s| s.max_iters(200 * dim as u64 + 200))
             .run()
         else {
             return;
         };
-        let Some(zb) = res.state().get_best_param() else { return };
+        let Some(zb) = res.state().get_best_param() else {
+            return;
+        };
         space.from_unbounded(zb, &mut x);
         let (a, c) = ev.assess_full(&x);
         for (k, g) in c.iter() {
@@ -205,7 +221,8 @@ pub fn polish(ev: &Evaluator) {
         }
         prev_violation = a.violation;
         size = (size * 0.5).max(1e-4);
-        if a.violation < 1e-13 && ev.best().is_some_and(|b| b.assessment.feasible()) && size <= 1e-3 {
+        if a.violation < 1e-13 && ev.best().is_some_and(|b| b.assessment.feasible()) && size <= 1e-3
+        {
             break;
         }
     }

@@ -32,7 +32,10 @@ impl SearchSpace {
     #[must_use]
     pub fn new(vars: &VariablesSpec, wheels: usize) -> Self {
         let params = (0..PARAM_NAMES.len())
-            .filter_map(|i| vars.bounds(i).map(|[lo, hi]| FreeParam { index: i, lo, hi }))
+            .filter_map(|i| {
+                vars.bounds(i)
+                    .map(|[lo, hi]| FreeParam { index: i, lo, hi })
+            })
             .collect();
         SearchSpace {
             params,
@@ -62,7 +65,11 @@ impl SearchSpace {
     /// Names of the coordinates of `x` (`b`, `r`, ..., `beta_2`, ...).
     #[must_use]
     pub fn names(&self) -> Vec<String> {
-        let mut n: Vec<String> = self.params.iter().map(|p| PARAM_NAMES[p.index].to_string()).collect();
+        let mut n: Vec<String> = self
+            .params
+            .iter()
+            .map(|p| PARAM_NAMES[p.index].to_string())
+            .collect();
         if self.placement {
             n.extend((2..=self.wheels).map(|i| format!("beta_{i}")));
         }
@@ -86,7 +93,11 @@ impl SearchSpace {
     /// `x` of a design, clamped into the bounds; also returns the names of
     /// the parameters that had to be clamped, with their original values.
     #[must_use]
-    pub fn encode(&self, caster: &CasterParams, betas: &[f64]) -> (Vec<f64>, Vec<(String, f64, f64)>) {
+    pub fn encode(
+        &self,
+        caster: &CasterParams,
+        betas: &[f64],
+    ) -> (Vec<f64>, Vec<(String, f64, f64)>) {
         let mut clamped = Vec::new();
         let mut x = Vec::with_capacity(self.dim());
         for p in &self.params {

@@ -1,4 +1,5 @@
 //! Output for people and machines: tables, summaries, file exports, plots.
 
+pub mod plot;
 pub mod summary;
 pub mod table;

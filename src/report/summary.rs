@@ -38,7 +38,12 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         m.steering.as_str(),
         m.samples.len()
     );
-    let _ = writeln!(s, "  kappa max   {}  (at {} deg)", num(m.kappa_max, 6), num(m.worst_angle_deg, 4));
+    let _ = writeln!(
+        s,
+        "  kappa max   {}  (at {} deg)",
+        num(m.kappa_max, 6),
+        num(m.worst_angle_deg, 4)
+    );
     let _ = writeln!(s, "  kappa mean  {}", num(m.kappa_mean, 6));
     let _ = writeln!(s, "  kappa min   {}", num(m.kappa_min, 6));
     let _ = writeln!(s, "  objective   {}", num(m.objective, 6));
@@ -77,7 +82,10 @@ pub fn evaluation_text(e: &Evaluation) -> String {
     }
     let _ = writeln!(s, "\nStability margin  {}", num(e.stability_margin, 5));
     if !e.constraints.is_empty() {
-        let _ = writeln!(s, "\nConstraints (g = required / rating - 1, satisfied when g <= 0)");
+        let _ = writeln!(
+            s,
+            "\nConstraints (g = required / rating - 1, satisfied when g <= 0)"
+        );
         let mut t = Table::new(["constraint", "g", "satisfied"]);
         for c in &e.constraints {
             t.row([
@@ -90,11 +98,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
             let _ = writeln!(s, "  {line}");
         }
     }
-    let _ = writeln!(
-        s,
-        "\nFeasible: {}",
-        if e.feasible { "yes" } else { "NO" }
-    );
+    let _ = writeln!(s, "\nFeasible: {}", if e.feasible { "yes" } else { "NO" });
     s
 }
 
@@ -116,7 +120,11 @@ pub fn optimize_text(
         res.evaluations,
         res.wall_time_s,
         res.threads,
-        if res.interrupted { " (interrupted)" } else { "" }
+        if res.interrupted {
+            " (interrupted)"
+        } else {
+            ""
+        }
     );
     let mut t = Table::new(["start", "evaluations", "objective", "feasible"]);
     for st in &res.starts {
@@ -124,14 +132,19 @@ pub fn optimize_text(
             st.start.to_string(),
             st.evaluations.to_string(),
             num(st.assessment.objective, 10),
-            if st.assessment.feasible() { "yes" } else { "no" }.to_string(),
+            if st.assessment.feasible() {
+                "yes"
+            } else {
+                "no"
+            }
+            .to_string(),
         ]);
     }
     for line in t.render().lines() {
         let _ = writeln!(s, "  {line}");
     }
     let _ = writeln!(s, "\nBest design (start {}):", res.best().start);
-    let mut t = Table::new(["parameter", "value"]);
+    let mut t = Table::new(["parameter", "value"]).align(1, super::table::Align::Left);
     let d = &e.design;
     for (k, v, u) in [
         ("b", d.b, "m"),
@@ -152,10 +165,21 @@ pub fn optimize_text(
     t.row(["objective".to_string(), num(e.metrics.objective, 10)]);
     t.row(["stability margin".to_string(), num(e.stability_margin, 6)]);
     if let Some(c) = &e.tightest_constraint {
-        let g = e.constraints.iter().find(|x| &x.name == c).map(|x| x.value).unwrap_or(f64::NAN);
-        t.row(["tightest constraint".to_string(), format!("{c} (g = {})", num(g, 3))]);
+        let g = e
+            .constraints
+            .iter()
+            .find(|x| &x.name == c)
+            .map(|x| x.value)
+            .unwrap_or(f64::NAN);
+        t.row([
+            "tightest constraint".to_string(),
+            format!("{c} (g = {})", num(g, 3)),
+        ]);
     }
-    t.row(["feasible".to_string(), if e.feasible { "yes" } else { "NO" }.to_string()]);
+    t.row([
+        "feasible".to_string(),
+        if e.feasible { "yes" } else { "NO" }.to_string(),
+    ]);
     for line in t.render().lines() {
         let _ = writeln!(s, "  {line}");
     }

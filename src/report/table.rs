@@ -58,13 +58,13 @@ impl Table {
         let mut out = String::new();
         let line = |out: &mut String, r: &[String]| {
             let mut s = String::new();
-            for i in 0..ncol {
+            for (i, (w, a)) in width.iter().zip(&self.align).enumerate() {
                 let c = r.get(i).map(String::as_str).unwrap_or("");
-                let pad = width[i] - c.chars().count();
+                let pad = w - c.chars().count();
                 if i > 0 {
                     s.push_str("  ");
                 }
-                match self.align[i] {
+                match a {
                     Align::Left => {
                         s.push_str(c);
                         s.push_str(&" ".repeat(pad));
