@@ -322,8 +322,5 @@ pub fn csv(c: &[Candidate]) -> Result<String, csv::Error> {
             x.feasible.to_string(),
         ])?;
     }
-    let bytes = w
-        .into_inner()
-        .map_err(|e| csv::Error::from(e.into_error()))?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+    crate::io::finish_csv(w)
 }

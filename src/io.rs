@@ -53,3 +53,11 @@ pub fn print_stdout(s: &str) -> Result<()> {
         Err(e) => Err(e).context("cannot write to stdout"),
     }
 }
+
+/// The text of a CSV writer that wrote into memory.
+pub fn finish_csv(w: csv::Writer<Vec<u8>>) -> Result<String, csv::Error> {
+    let bytes = w
+        .into_inner()
+        .map_err(|e| csv::Error::from(e.into_error()))?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
+}

@@ -189,10 +189,7 @@ pub fn csv(
         ];
         w.write_record(&fields)?;
     }
-    let bytes = w
-        .into_inner()
-        .map_err(|e| csv::Error::from(e.into_error()))?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+    crate::io::finish_csv(w)
 }
 
 fn num(x: f64) -> Value {

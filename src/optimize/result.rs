@@ -72,8 +72,5 @@ pub fn history_csv(res: &JobResult) -> Result<String, csv::Error> {
             ])?;
         }
     }
-    let bytes = w
-        .into_inner()
-        .map_err(|e| csv::Error::from(e.into_error()))?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
+    crate::io::finish_csv(w)
 }

@@ -1,0 +1,132 @@
+//! `isocaster compare`: ranking, formats, bad input.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn run(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_isocaster"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .unwrap()
+}
+
+fn objective(file: &str) -> f64 {
+    let o = run(&["evaluate", file, "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    v["metrics"]["objective"].as_f64().unwrap()
+}
+
+#[test]
+fn ranks_as_the_objectives_say() {
+    let files = [
+        "problems/thesis-design.json",
+        "problems/thesis-five-wheel.json",
+        "problems/thesis-three-wheel.json",
+    ];
+    let o = run(&[&["compare", "--json"][..], &files[..]].concat());
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v.len(), 3);
+    let mut want: Vec<(f64, &str)> = files.iter().map(|f| (objective(f), *f)).collect();
+    want.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (i, (obj, file)) in want.iter().enumerate() {
+        assert_eq!(v[i]["rank"], i + 1);
+        assert_eq!(v[i]["file"], *file);
+        assert_eq!(v[i]["objective"].as_f64().unwrap(), *obj);
+        let delta = v[i]["objective_delta"].as_f64().unwrap();
+        assert!((delta - (obj - want[0].0)).abs() < 1e-15);
+    }
+    // Thesis Fig. 4.15: five wheels beat three, three beat four.
+    assert_eq!(v[0]["wheels"], 5);
+    assert_eq!(v[2]["wheels"], 4);
+}
+
+#[test]
+fn an_infeasible_design_ranks_after_every_feasible_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut d: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("results/motor-limits/result.json")).unwrap(),
+    )
+    .unwrap();
+    // Best objective of all, but a steering motor that cannot turn it.
+    d["name"] = "too-weak".into();
+    d["sizing"]["steer"]["motor"]["rated_torque"] = 0.01.into();
+    let bad = dir.path().join("too-weak.json");
+    std::fs::write(&bad, serde_json::to_string(&d).unwrap()).unwrap();
+    let bad = bad.to_str().unwrap();
+    let o = run(&[
+        "compare",
+        "--json",
+        bad,
+        "problems/thesis-appendix-a.json",
+        "results/thesis-four-wheel/result.json",
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    let v: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v[2]["name"], "too-weak");
+    assert_eq!(v[2]["feasible"], false);
+    // Better objective than the feasible design ranked above it.
+    assert!(v[2]["objective"].as_f64().unwrap() < v[1]["objective"].as_f64().unwrap());
+    assert_eq!(v[2]["tightest_constraint"], "steer_torque");
+    assert!(v[0]["feasible"].as_bool().unwrap() && v[1]["feasible"].as_bool().unwrap());
+    // The text table shows it as not feasible, last.
+    let t = run(&["compare", bad, "problems/thesis-appendix-a.json"]);
+    let s = String::from_utf8_lossy(&t.stdout);
+    let feas = s.lines().find(|l| l.starts_with("feasible")).unwrap();
+    assert!(feas.trim_end().ends_with("NO"), "{feas}");
+}
+
+#[test]
+fn csv_and_markdown_formats() {
+    let files = [
+        "problems/thesis-design.json",
+        "problems/thesis-appendix-a.json",
+        "results/motor-limits/result.json",
+    ];
+    let o = run(&[&["compare", "--format", "csv"][..], &files[..]].concat());
+    assert_eq!(o.status.code(), Some(0));
+    let mut r = csv::Reader::from_reader(&o.stdout[..]);
+    let h = r.headers().unwrap().clone();
+    for col in [
+        "rank",
+        "name",
+        "kappa_max",
+        "objective",
+        "drive_motor_torque_nm",
+        "feasible",
+    ] {
+        assert!(h.iter().any(|c| c == col), "{col}");
+    }
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(rows.len(), 3);
+    let ranks: Vec<&str> = rows.iter().map(|x| x.get(0).unwrap()).collect();
+    assert_eq!(ranks, ["1", "2", "3"]);
+    let m = run(&[&["compare", "--format", "md"][..], &files[..]].concat());
+    let s = String::from_utf8_lossy(&m.stdout);
+    assert!(s.lines().next().unwrap().starts_with("| |"));
+    assert!(s.lines().any(|l| l.starts_with("| objective |")));
+}
+
+#[test]
+fn bad_input() {
+    assert_eq!(run(&["compare"]).status.code(), Some(2));
+    let o = run(&[
+        "compare",
+        "problems/thesis-design.json",
+        "tests/bad_inputs/b_zero.json",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(e.lines().count(), 1);
+    assert!(e.contains("tests/bad_inputs/b_zero.json: design.b"), "{e}");
+}
