@@ -39,6 +39,42 @@ pub fn run(cli: Cli) -> Result<()> {
             json,
             format,
         } => cmd_compare(&files, json, format),
+        Command::Sweep {
+            file,
+            x,
+            y,
+            metric,
+            out,
+            threads,
+            quiet,
+            json,
+        } => cmd_sweep(&SweepArgs {
+            file: &file,
+            x: x.as_deref(),
+            y: y.as_deref(),
+            metric,
+            out: out.as_deref(),
+            threads: threads.as_deref(),
+            quiet,
+            json,
+        }),
+        Command::Simulate {
+            file,
+            twist,
+            time,
+            steps,
+            initial_deg,
+            out,
+            json,
+        } => cmd_simulate(&SimulateArgs {
+            file: &file,
+            twist: twist.as_deref(),
+            time: time.as_deref(),
+            steps: &steps,
+            initial_deg: initial_deg.as_deref(),
+            out: out.as_deref(),
+            json,
+        }),
     }
 }
 
@@ -316,5 +352,381 @@ fn write_result_dir(
         )?;
         write_atomic(&dir.join("convergence.svg"), conv.as_bytes())?;
     }
+    Ok(())
+}
+
+// --- sweep and simulate ----------------------------------------------------
+
+/// Arguments of [`cmd_sweep`] as typed: they are parsed here, not by clap,
+/// so that every mistake is one line naming the flag (exit 2).
+struct SweepArgs<'a> {
+    file: &'a Path,
+    x: Option<&'a str>,
+    y: Option<&'a str>,
+    metric: crate::sweep::SweepMetric,
+    out: Option<&'a Path>,
+    threads: Option<&'a str>,
+    quiet: bool,
+    json: bool,
+}
+
+fn usage(msg: impl Into<String>) -> crate::error::Error {
+    crate::error::Error::Usage(msg.into())
+}
+
+fn cmd_sweep(a: &SweepArgs) -> Result<()> {
+    use crate::sweep::{self, Axis};
+    use std::io::IsTerminal;
+
+    let x = a.x.ok_or_else(|| {
+        usage("sweep: --x NAME:MIN:MAX:STEPS is required (e.g. --x b:0.01:0.1:20)")
+    })?;
+    let x = Axis::parse("--x", x).map_err(usage)?;
+    let y =
+        a.y.map(|s| Axis::parse("--y", s))
+            .transpose()
+            .map_err(usage)?;
+    if let Some(y) = &y {
+        if y.index == x.index {
+            return Err(usage(format!(
+                "--y: parameter `{}` is already swept by --x (choose another one)",
+                y.name
+            )));
+        }
+    }
+    let threads = match a.threads {
+        None => None,
+        Some(t) => match t.trim().parse::<usize>() {
+            Ok(n) if n >= 1 => Some(n),
+            _ => {
+                return Err(usage(format!(
+                    "--threads: must be an integer >= 1 (got `{t}`)"
+                )));
+            }
+        },
+    };
+    let (_, d) = load(a.file)?;
+    let dir = a
+        .out
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| Path::new("results").join(&d.name).join("sweep"));
+    let total = x.steps * y.as_ref().map_or(1, |y| y.steps);
+    let bar = if !a.quiet && std::io::stderr().is_terminal() {
+        let b = indicatif::ProgressBar::new(total as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{spinner} [{elapsed_precise}] {bar:30} {pos}/{len} grid points, eta {eta}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .context("cannot start worker threads")?;
+    let s = pool.install(|| sweep::run(&d, &x, y.as_ref(), a.metric, &|| bar.inc(1)));
+    bar.finish_and_clear();
+    let csv = sweep::csv(&s).context("cannot write sweep.csv")?;
+    write_atomic(&dir.join("sweep.csv"), csv.as_bytes())?;
+    let svg = sweep::svg(&s).context("cannot draw sweep.svg")?;
+    write_atomic(&dir.join("sweep.svg"), svg.as_bytes())?;
+    if a.json {
+        print_stdout(&to_json(&s)?)?;
+    }
+    if !a.quiet {
+        eprint!("{}", sweep::summary(&s));
+        eprintln!(
+            "wrote {} and {}",
+            dir.join("sweep.csv").display(),
+            dir.join("sweep.svg").display()
+        );
+    }
+    Ok(())
+}
+
+/// Arguments of [`cmd_simulate`] as typed (parsed here, see [`SweepArgs`]).
+struct SimulateArgs<'a> {
+    file: &'a Path,
+    twist: Option<&'a str>,
+    time: Option<&'a str>,
+    steps: &'a str,
+    initial_deg: Option<&'a str>,
+    out: Option<&'a Path>,
+    json: bool,
+}
+
+/// Most RK4 steps of `simulate` (the output holds every sample).
+const MAX_SIM_STEPS: usize = 1_000_000;
+
+/// Parses a comma-separated list of finite numbers given to `flag`.
+fn parse_numbers(flag: &str, s: &str) -> Result<Vec<f64>> {
+    s.split(',')
+        .map(|t| {
+            let t = t.trim();
+            let v: f64 = t.parse().map_err(|_| {
+                usage(format!(
+                    "{flag}: `{t}` in `{s}` is not a number (expected comma-separated numbers)"
+                ))
+            })?;
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(usage(format!("{flag}: `{t}` in `{s}` must be finite")))
+            }
+        })
+        .collect()
+}
+
+/// The simulation as CSV: `time [s]`, then per wheel `i` (1-based)
+/// `rho_dot_i [rad/s]`, `rho_i [rad]`, `phi_dot_i [rad/s]`, `phi_i [rad]`;
+/// one row per sample. Numbers read back exactly (shortest round-trip form,
+/// scientific notation for tiny magnitudes such as `6.1e-17`).
+fn simulation_csv(sim: &crate::simulate::Simulation) -> anyhow::Result<String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header = vec!["time".to_string()];
+    for i in 1..=sim.wheels.len() {
+        for c in ["rho_dot", "rho", "phi_dot", "phi"] {
+            header.push(format!("{c}_{i}"));
+        }
+    }
+    w.write_record(&header)?;
+    let mut row = Vec::with_capacity(header.len());
+    for (k, t) in sim.time.iter().enumerate() {
+        row.clear();
+        row.push(format!("{t:?}"));
+        for s in &sim.wheels {
+            for v in [s.rho_dot[k], s.rho[k], s.phi_dot[k], s.phi[k]] {
+                row.push(format!("{v:?}"));
+            }
+        }
+        w.write_record(&row)?;
+    }
+    let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(String::from_utf8(bytes)?)
+}
+
+fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
+    use crate::simulate::{self, SimulationSpec};
+    use report::plot::{self, Panel};
+
+    let twist_s = a
+        .twist
+        .ok_or_else(|| usage("simulate: --twist VX,VY,WZ is required (e.g. --twist 0.5,0,0)"))?;
+    let tw = parse_numbers("--twist", twist_s)?;
+    let [vx, vy, wz] = tw[..] else {
+        return Err(usage(format!(
+            "--twist: expected three numbers VX,VY,WZ (m/s, m/s, rad/s), got {} in `{twist_s}`",
+            tw.len()
+        )));
+    };
+    let time_s = a
+        .time
+        .ok_or_else(|| usage("simulate: --time T is required (seconds, e.g. --time 1)"))?;
+    let duration = match time_s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 => t,
+        _ => {
+            return Err(usage(format!(
+                "--time: must be a finite number of seconds > 0 (got `{time_s}`)"
+            )));
+        }
+    };
+    let steps = match a.steps.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_SIM_STEPS).contains(&n) => n,
+        _ => {
+            return Err(usage(format!(
+                "--steps: must be an integer between 1 and {MAX_SIM_STEPS} (got `{}`)",
+                a.steps
+            )));
+        }
+    };
+    let (_, d) = load(a.file)?;
+    let n = d.wheel_count();
+    let initial_deg = match a.initial_deg {
+        None => vec![0.0; n],
+        Some(s) => {
+            let v = parse_numbers("--initial-deg", s)?;
+            if v.len() != n {
+                return Err(usage(format!(
+                    "--initial-deg: gives {} angles but {} has {n} wheels (one angle per wheel)",
+                    v.len(),
+                    a.file.display()
+                )));
+            }
+            v
+        }
+    };
+    let spec = SimulationSpec {
+        twist: [vx, vy, wz],
+        initial_phi: initial_deg.iter().map(|x| x.to_radians()).collect(),
+        duration,
+        steps,
+    };
+    let sim = simulate::simulate(&d.caster, &d.betas, &spec)
+        .map_err(|e| usage(format!("simulate: {e}")))?;
+    let dir = a
+        .out
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| Path::new("results").join(&d.name).join("simulation"));
+
+    write_atomic(
+        &dir.join("simulation.csv"),
+        simulation_csv(&sim)
+            .context("cannot write simulation.csv")?
+            .as_bytes(),
+    )?;
+
+    // Plots: at most ~2000 points per series (the CSV has every sample).
+    let len = sim.time.len();
+    let stride = len.div_ceil(2000).max(1);
+    let idx: Vec<usize> = (0..len)
+        .step_by(stride)
+        .chain((len > 0 && (len - 1) % stride != 0).then_some(len - 1))
+        .collect();
+    let fmt = |v: f64| {
+        let s = format!("{v:.4}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    };
+    let series = |f: &dyn Fn(&simulate::WheelSeries, usize) -> f64| -> Vec<plot::Series> {
+        sim.wheels
+            .iter()
+            .zip(&d.betas)
+            .enumerate()
+            .map(|(i, (w, b))| {
+                (
+                    format!("wheel {} (β = {}°)", i + 1, fmt(b.to_degrees())),
+                    idx.iter().map(|&k| (sim.time[k], f(w, k))).collect(),
+                )
+            })
+            .collect()
+    };
+    let t_label = "time t [s]".to_string();
+    let panels = [
+        Panel {
+            title: "Drive rates".into(),
+            x_label: t_label.clone(),
+            y_label: "drive rate ρ̇ [rad/s]".into(),
+            series: series(&|w, k| w.rho_dot[k]),
+        },
+        Panel {
+            title: "Drive angles".into(),
+            x_label: t_label.clone(),
+            y_label: "drive angle ρ [rad]".into(),
+            series: series(&|w, k| w.rho[k]),
+        },
+        Panel {
+            title: "Steering rates".into(),
+            x_label: t_label.clone(),
+            y_label: "steering rate φ̇ [°/s]".into(),
+            series: series(&|w, k| w.phi_dot[k].to_degrees()),
+        },
+        Panel {
+            title: "Steering angles".into(),
+            x_label: t_label,
+            y_label: "steering angle φ [°]".into(),
+            series: series(&|w, k| w.phi[k].to_degrees()),
+        },
+    ];
+    let twist_text = format!(
+        "twist (ẋ, ẏ, θ̇) = ({} m/s, {} m/s, {} rad/s)",
+        fmt(vx),
+        fmt(vy),
+        fmt(wz)
+    );
+    let svg = plot::panels(
+        &format!("{}: {twist_text}, T = {} s", d.name, fmt(duration)),
+        &panels,
+    )
+    .context("cannot draw simulation.svg")?;
+    write_atomic(&dir.join("simulation.svg"), svg.as_bytes())?;
+    let finals = simulate::final_angles(&sim);
+    let base = plot::base_picture(
+        &format!(
+            "{}: wheels at t = 0 and {} s, twist ({}, {}, {})",
+            d.name,
+            fmt(duration),
+            fmt(vx),
+            fmt(vy),
+            fmt(wz)
+        ),
+        d.caster.h,
+        d.caster.b,
+        &d.betas,
+        &[
+            ("initial (t = 0)".to_string(), spec.initial_phi.clone()),
+            (format!("final (t = {} s)", fmt(duration)), finals.clone()),
+        ],
+    )
+    .context("cannot draw base.svg")?;
+    write_atomic(&dir.join("base.svg"), base.as_bytes())?;
+
+    #[derive(serde::Serialize)]
+    struct WheelFinal {
+        wheel: usize,
+        beta_deg: f64,
+        initial_deg: f64,
+        final_deg: f64,
+        final_rad: f64,
+        final_rho_rad: f64,
+    }
+    #[derive(serde::Serialize)]
+    struct SimulateReport<'a> {
+        name: &'a str,
+        twist: [f64; 3],
+        duration: f64,
+        steps: usize,
+        wheels: Vec<WheelFinal>,
+    }
+    let wheels: Vec<WheelFinal> = (0..n)
+        .map(|i| WheelFinal {
+            wheel: i + 1,
+            beta_deg: d.betas[i].to_degrees(),
+            initial_deg: initial_deg[i],
+            final_deg: finals[i].to_degrees(),
+            final_rad: finals[i],
+            final_rho_rad: sim.wheels[i].rho.last().copied().unwrap_or(f64::NAN),
+        })
+        .collect();
+    if a.json {
+        print_stdout(&to_json(&SimulateReport {
+            name: &d.name,
+            twist: spec.twist,
+            duration,
+            steps,
+            wheels,
+        })?)?;
+    } else {
+        let mut t = format!(
+            "{}: {twist_text} for {} s ({steps} RK4 steps)\n",
+            d.name,
+            fmt(duration)
+        );
+        t.push_str("wheel  beta [deg]  initial [deg]  final [deg]  rolled rho [rad]\n");
+        for w in &wheels {
+            // Three decimals, without a sign on a value that rounds to zero.
+            let f3 = |v: f64| {
+                let s = format!("{v:.3}");
+                match s.strip_prefix('-') {
+                    Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+                    _ => s,
+                }
+            };
+            t.push_str(&format!(
+                "{:>5}  {:>10}  {:>13}  {:>11}  {:>16}\n",
+                w.wheel,
+                f3(w.beta_deg),
+                f3(w.initial_deg),
+                f3(w.final_deg),
+                f3(w.final_rho_rad)
+            ));
+        }
+        print_stdout(&t)?;
+    }
+    eprintln!(
+        "wrote {}, simulation.svg and base.svg",
+        dir.join("simulation.csv").display()
+    );
     Ok(())
 }

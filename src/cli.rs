@@ -123,4 +123,99 @@ pub enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+    /// Sweep one or two design parameters over a grid and map the metrics.
+    ///
+    /// Each grid point is the file's design with the swept parameter(s)
+    /// replaced (wheels, objective, sizing and constraints kept). Per point:
+    /// kappa_max, kappa_mean and the objective (as `evaluate`), the
+    /// kinematic condition number, the stability margin, feasibility and the
+    /// tightest constraint. The kinematic condition number is the largest,
+    /// over the objective's steering samples, of the condition number
+    /// sigma_max / sigma_min of the augmented actuated inverse Jacobian
+    /// Jaug^-1 (thesis 3.13, 3.18), which equals that of the forward
+    /// kinematics J_LPI (3.15).
+    ///
+    /// Writes DIR/sweep.csv (a header, then one row per grid point, x outer
+    /// and y inner: x, [y], metric_<metric>, kappa_max, kappa_mean,
+    /// objective, kinematic, stability_margin, feasible,
+    /// tightest_constraint) and DIR/sweep.svg (a line plot for one axis, a
+    /// heatmap with the infeasible cells hatched for two). Grid points are
+    /// evaluated in parallel; the output does not depend on the number of
+    /// threads. Prints the best grid point on stderr. Exit 2 on bad input.
+    ///
+    /// Example: isocaster sweep problems/thesis-four-wheel.json --x
+    /// b:0.01:0.1:19 --y r:0.02:0.1:17 --metric kappa_max
+    Sweep {
+        /// Design, problem or result file (JSON).
+        file: PathBuf,
+        /// First axis (required): NAME:MIN:MAX:STEPS, NAME one of b, r, h,
+        /// t, w, m1, m2, m3 (metres or kg), 0 < MIN < MAX, STEPS >= 2 values
+        /// spaced linearly, both ends included.
+        #[arg(long, value_name = "NAME:MIN:MAX:STEPS")]
+        x: Option<String>,
+        /// Second axis, as --x (another parameter): a two-dimensional grid.
+        #[arg(long, value_name = "NAME:MIN:MAX:STEPS")]
+        y: Option<String>,
+        /// Value plotted and ranked by (the best point is its minimum).
+        #[arg(long, value_enum, default_value_t = crate::sweep::SweepMetric::Objective)]
+        metric: crate::sweep::SweepMetric,
+        /// Output directory [default: results/<name>/sweep/].
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Worker threads [default: all cores, or RAYON_NUM_THREADS].
+        #[arg(long, value_name = "N")]
+        threads: Option<String>,
+        /// No progress bar and no summary on stderr.
+        #[arg(long)]
+        quiet: bool,
+        /// Also print the sweep (axes, points, best) as JSON on stdout.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Simulate the base under a constant body twist (SPEC 5, thesis 3.4).
+    ///
+    /// Integrates every wheel's steering angle phi and rolling angle rho
+    /// under the actuated inverse kinematics (thesis 3.11-3.12) with RK4 at
+    /// a fixed step, from the given initial steering angles (rho starts at
+    /// 0). Writes DIR/simulation.csv (columns time [s], then per wheel i:
+    /// rho_dot_i [rad/s], rho_i [rad], phi_dot_i [rad/s], phi_i [rad]; one
+    /// row per sample, steps + 1 rows), DIR/simulation.svg (drive rates,
+    /// drive angles, steering rates, steering angles against time, as the
+    /// thesis's Figs. 3.11, 3.13, 3.15) and DIR/base.svg (the base from
+    /// above with the initial and final steering angles, Figs. 3.12, 3.14,
+    /// 3.16). Prints the final steering angles per wheel. Exit 2 on bad
+    /// input.
+    ///
+    /// Example: isocaster simulate problems/thesis-design.json --twist
+    /// 0.5,0,0 --time 0.6
+    Simulate {
+        /// Design, problem or result file (JSON).
+        file: PathBuf,
+        /// Body twist of the base centre in frame {B} (required): x_dot
+        /// [m/s], y_dot [m/s], theta_dot [rad/s], comma separated (e.g.
+        /// 0.5,0,0 or 0,0,1).
+        #[arg(long, value_name = "VX,VY,WZ", allow_hyphen_values = true)]
+        twist: Option<String>,
+        /// Simulated time T [s], > 0 (required).
+        #[arg(long, value_name = "T", allow_hyphen_values = true)]
+        time: Option<String>,
+        /// Number of RK4 steps (>= 1); the CSV has steps + 1 rows.
+        #[arg(
+            long,
+            value_name = "N",
+            default_value = "2000",
+            allow_hyphen_values = true
+        )]
+        steps: String,
+        /// Initial steering angles [deg], one per wheel, comma separated
+        /// [default: all 0, every wheel pointing at the base centre].
+        #[arg(long, value_name = "D1,D2,...", allow_hyphen_values = true)]
+        initial_deg: Option<String>,
+        /// Output directory [default: results/<name>/simulation/].
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print the final angles as JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
 }

@@ -12,6 +12,7 @@
 //! - [`objective`]: the sampled condition number objective (the hot path).
 //! - [`optimize`]: optimisation jobs with argmin, multi-start, polish.
 //! - [`simulate`]: the kinematic simulation under a constant twist (SPEC 5, thesis 3.4).
+//! - [`sweep`]: parameter sweeps over a grid of one or two design parameters.
 //! - [`sizing`]: motor sizing (SPEC 3, thesis Appendix A) and the constraints.
 //! - [`stability`]: the support-polygon stability margin (SPEC 4).
 //! - [`motors`]: the motor specification sheet (Markdown, CSV, JSON).
@@ -19,6 +20,7 @@
 //! - [`evaluate`]: the full evaluation of a design (`isocaster evaluate`).
 //! - [`compare`]: candidates side by side, ranked (`isocaster compare`).
 //! - [`report`]: tables, summaries, exports and plots.
+//! - [`reproduce`]: the thesis's figures and tables recomputed, with verdicts (`isocaster reproduce`).
 //! - [`error`], [`io`]: errors with exit codes; atomic file output.
 //! - [`cli`], [`app`]: the command line and one function per command.
 
@@ -36,10 +38,12 @@ pub mod objective;
 pub mod opspace;
 pub mod optimize;
 pub mod report;
+pub mod reproduce;
 pub mod simulate;
 pub mod sizing;
 pub mod spec;
 pub mod stability;
+pub mod sweep;
 
 pub use model::{CasterParams, Design};
 pub use objective::{Metric, ObjectiveConfig, ObjectiveValue, Steering, Workspace};

@@ -1,0 +1,705 @@
+//! Parameter sweeps (`isocaster sweep`): a design's metrics on a one- or
+//! two-dimensional grid of one or two design parameters (SPEC 1, 2, 3, 4).
+//!
+//! An axis is written `NAME:MIN:MAX:STEPS` ([`Axis::parse`]): `NAME` one of
+//! `b, r, h, t, w, m1, m2, m3` ([`crate::model::PARAM_NAMES`]), `0 < MIN <
+//! MAX` finite, `2 <= STEPS <= MAX_STEPS` values spaced linearly, both ends
+//! included ([`Axis::values`]). Each grid point is the file's design with the
+//! swept parameter(s) replaced and everything else (wheels, objective,
+//! sizing, constraints) kept; it records:
+//!
+//! - `kappa_max`, `kappa_mean`, `objective`: the file's objective (SPEC 2),
+//!   exactly as `isocaster evaluate` computes them;
+//! - `kinematic`: the **kinematic condition number** of the base, the
+//!   largest, over the objective's steering samples (same pattern and
+//!   sample count as the objective, SPEC 2), of the condition number
+//!   `sigma_max / sigma_min` (thesis 3.18) of the augmented actuated inverse
+//!   Jacobian `Jaug^-1` (2N x 3, thesis 3.13). The left pseudo-inverse
+//!   `J_LPI` (3.15) has the reciprocal singular values, hence the same
+//!   condition number. It is computed from the eigenvalues of the 3x3 Gram
+//!   matrix `Jaug^-T Jaug^-1 = sum_i Jbar_i^-T Jbar_i^-1` as
+//!   `sqrt(lambda_max / lambda_min)` (allocation free; agrees with
+//!   [`crate::kinematics::condition_number`] of
+//!   [`crate::kinematics::augmented_inverse`] to about `1e-16 kappa^2`
+//!   relative). Mixed units (rows `rho` scale with `1/r`, rows `phi` with
+//!   `1/b`), as in the thesis;
+//! - the stability margin (SPEC 4), feasibility and the tightest constraint
+//!   (SPEC 3, 4; a design without any applicable constraint is feasible,
+//!   as `evaluate` reports it);
+//! - `value`: the chosen [`SweepMetric`].
+//!
+//! The grid is evaluated in parallel with rayon, one
+//! [`crate::objective::Workspace`] per worker; every point is computed on
+//! its own and the results are collected in grid order, so the output does
+//! not depend on the number of threads. Grid order: for two axes, `x` is
+//! the outer index and `y` the inner one (point `ix * ny + iy`).
+
+use std::fmt::Write as _;
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::evaluate::{FEASIBILITY_TOL, constraints_of};
+use crate::kinematics::actuated_inverse;
+use crate::model::{CasterParams, Design, PARAM_NAMES};
+use crate::objective::{self, ObjectiveConfig, Workspace};
+
+/// Most values on one axis.
+pub const MAX_STEPS: usize = 1000;
+
+/// Which value the sweep plots and ranks by.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
+pub enum SweepMetric {
+    /// Worst condition number of the objective's metric over the samples.
+    #[value(alias = "kappa-max")]
+    KappaMax,
+    /// Mean condition number over the samples.
+    #[value(alias = "kappa-mean")]
+    KappaMean,
+    /// The file's objective, w_max kappa_max + w_mean kappa_mean.
+    #[default]
+    Objective,
+    /// Kinematic condition number: max over the steering samples of
+    /// kappa(Jaug^-1) (thesis 3.13, 3.18), equal to kappa(J_LPI).
+    Kinematic,
+}
+
+impl SweepMetric {
+    /// The name as written on the command line and in files.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SweepMetric::KappaMax => "kappa_max",
+            SweepMetric::KappaMean => "kappa_mean",
+            SweepMetric::Objective => "objective",
+            SweepMetric::Kinematic => "kinematic",
+        }
+    }
+
+    /// A readable label for plot axes and colour bars.
+    #[must_use]
+    pub fn label(self) -> &'static str {
+        match self {
+            SweepMetric::KappaMax => "κ max (worst condition number) [-]",
+            SweepMetric::KappaMean => "κ mean (mean condition number) [-]",
+            SweepMetric::Objective => "objective w_max κ_max + w_mean κ_mean [-]",
+            SweepMetric::Kinematic => "kinematic condition number max κ(J_aug⁻¹) [-]",
+        }
+    }
+
+    /// The metric's value at a grid point.
+    #[must_use]
+    pub fn of(self, p: &Point) -> f64 {
+        match self {
+            SweepMetric::KappaMax => p.kappa_max,
+            SweepMetric::KappaMean => p.kappa_mean,
+            SweepMetric::Objective => p.objective,
+            SweepMetric::Kinematic => p.kinematic,
+        }
+    }
+}
+
+/// One swept parameter: `steps` values from `min` to `max`, both included.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Axis {
+    /// Parameter key (SPEC 1).
+    pub name: &'static str,
+    /// Index into [`PARAM_NAMES`].
+    #[serde(skip)]
+    pub index: usize,
+    pub min: f64,
+    pub max: f64,
+    pub steps: usize,
+    /// `"m"` or `"kg"`.
+    pub unit: &'static str,
+}
+
+/// Unit of a design parameter (SPEC 1): masses in kg, lengths in m.
+#[must_use]
+pub fn unit_of(name: &str) -> &'static str {
+    if name.starts_with('m') { "kg" } else { "m" }
+}
+
+/// Meaning of a design parameter (SPEC 1), for axis labels.
+#[must_use]
+pub fn meaning_of(name: &str) -> &'static str {
+    match name {
+        "b" => "caster offset",
+        "r" => "wheel radius",
+        "h" => "base radius",
+        "t" => "wheel thickness",
+        "w" => "width of link 3",
+        "m1" => "wheel mass",
+        "m2" => "wheel holder mass",
+        "m3" => "base share mass",
+        _ => "",
+    }
+}
+
+impl Axis {
+    /// Parses `NAME:MIN:MAX:STEPS`. The error is one line starting with
+    /// `flag` (e.g. `--x: unknown parameter ...`).
+    ///
+    /// # Errors
+    /// On a malformed spec, an unknown parameter, a bound that is not a
+    /// finite number > 0, `MIN >= MAX`, or `STEPS` not an integer in
+    /// `2 ..= MAX_STEPS`.
+    pub fn parse(flag: &str, spec: &str) -> Result<Axis, String> {
+        let parts: Vec<&str> = spec.split(':').collect();
+        let [name, min, max, steps] = parts[..] else {
+            return Err(format!(
+                "{flag}: malformed axis `{spec}` (expected NAME:MIN:MAX:STEPS, e.g. b:0.01:0.1:20)"
+            ));
+        };
+        let name = name.trim();
+        let Some(index) = CasterParams::index_of(name) else {
+            return Err(format!(
+                "{flag}: unknown parameter `{name}` (expected one of {})",
+                PARAM_NAMES.join(", ")
+            ));
+        };
+        let bound = |what: &str, s: &str| -> Result<f64, String> {
+            let v: f64 = s.trim().parse().map_err(|_| {
+                format!("{flag}: {what} `{}` of `{spec}` is not a number", s.trim())
+            })?;
+            if !v.is_finite() || v <= 0.0 {
+                return Err(format!(
+                    "{flag}: {what} of `{spec}` must be a finite number > 0 (got {v}): `{name}` is a {}",
+                    if unit_of(name) == "kg" {
+                        "mass"
+                    } else {
+                        "length"
+                    }
+                ));
+            }
+            Ok(v)
+        };
+        let lo = bound("MIN", min)?;
+        let hi = bound("MAX", max)?;
+        if lo >= hi {
+            return Err(format!(
+                "{flag}: MIN must be less than MAX in `{spec}` (got {lo} >= {hi})"
+            ));
+        }
+        let n: usize = steps.trim().parse().map_err(|_| {
+            format!(
+                "{flag}: STEPS `{}` of `{spec}` must be an integer >= 2",
+                steps.trim()
+            )
+        })?;
+        if !(2..=MAX_STEPS).contains(&n) {
+            return Err(format!(
+                "{flag}: STEPS of `{spec}` must be between 2 and {MAX_STEPS} (got {n})"
+            ));
+        }
+        Ok(Axis {
+            name: PARAM_NAMES[index],
+            index,
+            min: lo,
+            max: hi,
+            steps: n,
+            unit: unit_of(name),
+        })
+    }
+
+    /// The `steps` values `min (1 - s) + max s`, `s = i / (steps - 1)`, each
+    /// rounded to 15 significant digits (so that 0.01 .. 0.1 in 10 steps
+    /// gives 0.03, not 0.030000000000000002; a change of at most 1e-15
+    /// relative); both ends exactly `min` and `max`.
+    #[must_use]
+    pub fn values(&self) -> Vec<f64> {
+        let last = self.steps - 1;
+        let d = last as f64;
+        (0..self.steps)
+            .map(|i| match i {
+                0 => self.min,
+                i if i == last => self.max,
+                _ => {
+                    let s = i as f64 / d;
+                    let v = self.min * (1.0 - s) + self.max * s;
+                    format!("{v:.14e}").parse().unwrap_or(v)
+                }
+            })
+            .collect()
+    }
+
+    /// Axis label with unit, e.g. `"b, caster offset [m]"`.
+    #[must_use]
+    pub fn label(&self) -> String {
+        format!("{}, {} [{}]", self.name, meaning_of(self.name), self.unit)
+    }
+}
+
+/// The metrics of one grid point.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Point {
+    /// Value of the x parameter.
+    pub x: f64,
+    /// Value of the y parameter (two-axis sweeps).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub y: Option<f64>,
+    /// The chosen [`SweepMetric`].
+    pub value: f64,
+    pub kappa_max: f64,
+    pub kappa_mean: f64,
+    pub objective: f64,
+    /// Kinematic condition number (module docs).
+    pub kinematic: f64,
+    pub stability_margin: f64,
+    /// Every applicable constraint satisfied (true when none applies).
+    pub feasible: bool,
+    /// The constraint with the largest `g`, when any applies.
+    pub tightest_constraint: Option<String>,
+}
+
+/// A finished sweep.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Sweep {
+    /// The design's name.
+    pub name: String,
+    pub metric: SweepMetric,
+    pub x: Axis,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub y: Option<Axis>,
+    /// True when any constraint applies to the design (motor ratings or a
+    /// stability margin minimum): then `feasible` can be false.
+    pub constrained: bool,
+    /// Grid points, x outer, y inner.
+    pub points: Vec<Point>,
+    /// Index of the best point: the smallest `value` among the feasible
+    /// points (among all when none is feasible), NaN last; ties to the first.
+    pub best: Option<usize>,
+}
+
+impl Sweep {
+    /// Number of values on the y axis (1 for a one-axis sweep).
+    #[must_use]
+    pub fn ny(&self) -> usize {
+        self.y.as_ref().map_or(1, |a| a.steps)
+    }
+
+    /// True when at least one point is feasible.
+    #[must_use]
+    pub fn any_feasible(&self) -> bool {
+        self.points.iter().any(|p| p.feasible)
+    }
+}
+
+/// Kinematic condition number of the base with modules `p` at `betas`
+/// (module docs): `max_k kappa(Jaug^-1(phi(a_k)))` over the steering
+/// samples of `cfg`. Infinite when `Jaug^-1` is rank deficient at a sample,
+/// NaN counted as infinite.
+#[must_use]
+pub fn kinematic_condition(p: &CasterParams, betas: &[f64], cfg: &ObjectiveConfig) -> f64 {
+    let mut worst: f64 = 0.0;
+    for k in 0..cfg.samples {
+        let a = cfg.angle(k);
+        let mut g = nalgebra::Matrix3::<f64>::zeros();
+        for &beta in betas {
+            let j = actuated_inverse(p, beta, cfg.steering_angle(a, beta));
+            g += j.transpose() * j;
+        }
+        let ev = nalgebra::SymmetricEigen::new(g).eigenvalues;
+        let hi = ev.max();
+        let lo = ev.min();
+        let kappa = if lo <= 0.0 || !lo.is_finite() || !hi.is_finite() {
+            f64::INFINITY
+        } else {
+            (hi / lo).sqrt()
+        };
+        let kappa = if kappa.is_nan() { f64::INFINITY } else { kappa };
+        worst = worst.max(kappa);
+    }
+    worst
+}
+
+/// Evaluates one design: the record of a grid point at `(x, y)`.
+fn point(
+    d: &Design,
+    caster: &CasterParams,
+    metric: SweepMetric,
+    x: f64,
+    y: Option<f64>,
+    ws: &mut Workspace,
+) -> Point {
+    let v = objective::evaluate(caster, &d.betas, &d.objective, ws);
+    let kinematic = kinematic_condition(caster, &d.betas, &d.objective);
+    let (_, margin, c) = constraints_of(caster, &d.betas, d.sizing.as_ref(), d.margin_min);
+    let mut p = Point {
+        x,
+        y,
+        value: f64::NAN,
+        kappa_max: v.kappa_max,
+        kappa_mean: v.kappa_mean,
+        objective: v.objective,
+        kinematic,
+        stability_margin: margin,
+        feasible: c.is_feasible(FEASIBILITY_TOL),
+        tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
+    };
+    p.value = metric.of(&p);
+    p
+}
+
+/// Runs a sweep of `d` over `x` (and `y`), in parallel on the current rayon
+/// pool; `on_point` is called once per finished point (from any worker),
+/// e.g. to advance a progress bar.
+///
+/// # Panics
+/// If `x` and `y` sweep the same parameter.
+pub fn run(
+    d: &Design,
+    x: &Axis,
+    y: Option<&Axis>,
+    metric: SweepMetric,
+    on_point: &(dyn Fn() + Sync),
+) -> Sweep {
+    if let Some(y) = y {
+        assert_ne!(x.index, y.index, "x and y sweep the same parameter");
+    }
+    let xs = x.values();
+    let ys = y.map(Axis::values);
+    let ny = ys.as_ref().map_or(1, Vec::len);
+    let total = xs.len() * ny;
+    let samples = d.objective.samples;
+    let points: Vec<Point> = (0..total)
+        .into_par_iter()
+        .map_init(
+            || Workspace::new(samples),
+            |ws, i| {
+                let (ix, iy) = (i / ny, i % ny);
+                let mut caster = d.caster;
+                *caster.get_mut(x.index) = xs[ix];
+                let yv = match (y, &ys) {
+                    (Some(ya), Some(ys)) => {
+                        *caster.get_mut(ya.index) = ys[iy];
+                        Some(ys[iy])
+                    }
+                    _ => None,
+                };
+                let p = point(d, &caster, metric, xs[ix], yv, ws);
+                on_point();
+                p
+            },
+        )
+        .collect();
+    let constrained = !constraints_of(&d.caster, &d.betas, d.sizing.as_ref(), d.margin_min)
+        .2
+        .is_empty();
+    let best = best_index(&points);
+    Sweep {
+        name: d.name.clone(),
+        metric,
+        x: x.clone(),
+        y: y.cloned(),
+        constrained,
+        points,
+        best,
+    }
+}
+
+fn best_index(points: &[Point]) -> Option<usize> {
+    let key = |p: &Point| {
+        if p.value.is_nan() {
+            f64::INFINITY
+        } else {
+            p.value
+        }
+    };
+    let pick = |feasible_only: bool| {
+        points
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| !feasible_only || p.feasible)
+            .fold(None::<(usize, f64)>, |best, (i, p)| match best {
+                Some((_, b)) if b <= key(p) => best,
+                _ => Some((i, key(p))),
+            })
+            .map(|(i, _)| i)
+    };
+    pick(true).or_else(|| pick(false))
+}
+
+/// The sweep as CSV: a header, then one row per grid point in grid order.
+/// Columns: the x parameter's name, the y parameter's name (two axes),
+/// `metric_<name>` (the chosen metric), `kappa_max`, `kappa_mean`,
+/// `objective`, `kinematic`, `stability_margin`, `feasible` (`true` /
+/// `false`), `tightest_constraint` (empty when none applies). Numbers are
+/// written with the shortest representation that reads back exactly
+/// (scientific notation for very small or large magnitudes; `inf`, `NaN`).
+///
+/// # Errors
+/// If the CSV writer fails.
+pub fn csv(s: &Sweep) -> anyhow::Result<String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header = vec![s.x.name.to_string()];
+    if let Some(y) = &s.y {
+        header.push(y.name.to_string());
+    }
+    header.push(format!("metric_{}", s.metric.as_str()));
+    for h in [
+        "kappa_max",
+        "kappa_mean",
+        "objective",
+        "kinematic",
+        "stability_margin",
+        "feasible",
+        "tightest_constraint",
+    ] {
+        header.push(h.to_string());
+    }
+    w.write_record(&header)?;
+    for p in &s.points {
+        let mut row = vec![format!("{:?}", p.x)];
+        if let Some(y) = p.y {
+            row.push(format!("{y:?}"));
+        }
+        for v in [
+            p.value,
+            p.kappa_max,
+            p.kappa_mean,
+            p.objective,
+            p.kinematic,
+            p.stability_margin,
+        ] {
+            row.push(format!("{v:?}"));
+        }
+        row.push(p.feasible.to_string());
+        row.push(p.tightest_constraint.clone().unwrap_or_default());
+        w.write_record(&row)?;
+    }
+    let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(String::from_utf8(bytes)?)
+}
+
+/// The sweep's figure: for one axis, the metric against the parameter
+/// (markers at the grid points; infeasible points, when there are any, as
+/// a second series "infeasible"); for two axes, a heatmap of the metric
+/// with a colour bar and, when constraints apply, the infeasible cells
+/// greyed and hatched. Logarithmic value scale when the finite values span
+/// more than two decades.
+///
+/// # Errors
+/// If drawing fails.
+pub fn svg(s: &Sweep) -> anyhow::Result<String> {
+    use crate::report::plot;
+    let n = s.points.len();
+    let n_feasible = s.points.iter().filter(|p| p.feasible).count();
+    let title = format!(
+        "{}: {} over {}{}{}",
+        s.name,
+        s.metric.as_str(),
+        s.x.name,
+        s.y.as_ref()
+            .map(|y| format!(" and {}", y.name))
+            .unwrap_or_default(),
+        if s.constrained {
+            format!(" ({n_feasible} of {n} feasible)")
+        } else {
+            String::new()
+        }
+    );
+    let finite: Vec<f64> = s
+        .points
+        .iter()
+        .map(|p| p.value)
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .collect();
+    let (lo, hi) = finite
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let log = finite.len() == s.points.len() && lo > 0.0 && hi / lo > 100.0;
+    match &s.y {
+        None => {
+            let all: Vec<(f64, f64)> = s.points.iter().map(|p| (p.x, p.value)).collect();
+            let main = if s.constrained && n_feasible == n {
+                format!("{} (every point feasible)", s.metric.as_str())
+            } else {
+                s.metric.as_str().to_string()
+            };
+            let mut series = vec![(main, all)];
+            if n_feasible < n {
+                // Markers only: a NaN after every point breaks the line.
+                let bad = s
+                    .points
+                    .iter()
+                    .filter(|p| !p.feasible)
+                    .flat_map(|p| [(p.x, p.value), (p.x, f64::NAN)])
+                    .collect();
+                series.push((format!("infeasible ({} of {n})", n - n_feasible), bad));
+            }
+            plot::lines(
+                &title,
+                &s.x.label(),
+                s.metric.label(),
+                &series,
+                &plot::LineOpts {
+                    log_y: log,
+                    markers: true,
+                    ..Default::default()
+                },
+            )
+        }
+        Some(y) => {
+            let xs = s.x.values();
+            let ys = y.values();
+            let ny = ys.len();
+            let z: Vec<Vec<f64>> = (0..ny)
+                .map(|iy| {
+                    (0..xs.len())
+                        .map(|ix| s.points[ix * ny + iy].value)
+                        .collect()
+                })
+                .collect();
+            let mask: Vec<Vec<bool>> = (0..ny)
+                .map(|iy| {
+                    (0..xs.len())
+                        .map(|ix| !s.points[ix * ny + iy].feasible)
+                        .collect()
+                })
+                .collect();
+            plot::heatmap_with(
+                &title,
+                &s.x.label(),
+                &y.label(),
+                &xs,
+                &ys,
+                &z,
+                s.metric.label(),
+                s.constrained.then_some(&mask[..]),
+                &plot::HeatmapOpts {
+                    log_z: log,
+                    z_range: None,
+                },
+            )
+        }
+    }
+}
+
+/// A short summary of the sweep for people (stderr): grid size, the best
+/// point and its metrics, how many points are feasible.
+#[must_use]
+pub fn summary(s: &Sweep) -> String {
+    let mut out = String::new();
+    let n = s.points.len();
+    let dims = match &s.y {
+        Some(y) => format!("{} x {} = {n} points", s.x.steps, y.steps),
+        None => format!("{n} points"),
+    };
+    let _ = writeln!(
+        out,
+        "sweep of {}: {dims}, metric {}",
+        s.name,
+        s.metric.as_str()
+    );
+    if s.constrained {
+        let f = s.points.iter().filter(|p| p.feasible).count();
+        let _ = writeln!(out, "feasible: {f} of {n}");
+    }
+    if let Some(i) = s.best {
+        let p = &s.points[i];
+        let mut at = format!("{} = {} {}", s.x.name, fmt(p.x), s.x.unit);
+        if let (Some(y), Some(yv)) = (&s.y, p.y) {
+            let _ = write!(at, ", {} = {} {}", y.name, fmt(yv), y.unit);
+        }
+        let which = if s.constrained && !s.any_feasible() {
+            "best (no point is feasible)"
+        } else if s.constrained {
+            "best feasible"
+        } else {
+            "best"
+        };
+        let _ = writeln!(
+            out,
+            "{which} ({}): {at}: kappa_max {}, kappa_mean {}, objective {}, kinematic {}, stability margin {}{}",
+            s.metric.as_str(),
+            fmt(p.kappa_max),
+            fmt(p.kappa_mean),
+            fmt(p.objective),
+            fmt(p.kinematic),
+            fmt(p.stability_margin),
+            p.tightest_constraint
+                .as_deref()
+                .map(|t| format!(", tightest {t}"))
+                .unwrap_or_default()
+        );
+    }
+    out
+}
+
+fn fmt(v: f64) -> String {
+    if v.is_finite() {
+        let s = format!("{v:.6}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        s.to_string()
+    } else {
+        v.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parse_and_values() {
+        let a = Axis::parse("--x", "b:0.01:0.1:10").unwrap();
+        assert_eq!((a.name, a.index, a.steps, a.unit), ("b", 0, 10, "m"));
+        let v = a.values();
+        assert_eq!(v.len(), 10);
+        assert_eq!(v[0], 0.01);
+        assert_eq!(v[9], 0.1);
+        assert!((v[1] - 0.02).abs() < 1e-15);
+        assert_eq!(Axis::parse("--y", "m3:10:50:2").unwrap().unit, "kg");
+    }
+
+    #[test]
+    fn parse_errors_name_the_flag() {
+        for (s, want) in [
+            ("q:1:2:3", "unknown parameter `q`"),
+            ("b:0.1:0.1:3", "MIN must be less than MAX"),
+            ("b:0.2:0.1:3", "MIN must be less than MAX"),
+            ("b:0.01:0.1:1", "between 2 and"),
+            ("b:0.01:0.1:2.5", "must be an integer"),
+            ("b:0.01:0.1", "malformed axis"),
+            ("b:x:0.1:3", "is not a number"),
+            ("b:-1:0.1:3", "finite number > 0"),
+            ("b:0.01:inf:3", "finite number > 0"),
+            ("b:0.01:NaN:3", "finite number > 0"),
+        ] {
+            let e = Axis::parse("--x", s).unwrap_err();
+            assert!(e.starts_with("--x: "), "{s}: {e}");
+            assert!(e.contains(want), "{s}: {e}");
+            assert!(!e.contains('\n'), "{s}: {e}");
+        }
+    }
+
+    #[test]
+    fn kinematic_matches_svd_of_augmented_inverse() {
+        let p = CasterParams::thesis();
+        let betas = crate::model::polar_angles(4);
+        for steering in [objective::Steering::Heading, objective::Steering::Common] {
+            let cfg = ObjectiveConfig {
+                samples: 36,
+                steering,
+                ..Default::default()
+            };
+            let mut want: f64 = 0.0;
+            for k in 0..cfg.samples {
+                let a = cfg.angle(k);
+                let phis: Vec<f64> = betas.iter().map(|&b| cfg.steering_angle(a, b)).collect();
+                let j = crate::kinematics::augmented_inverse(&p, &betas, &phis);
+                want = want.max(crate::kinematics::condition_number(&j));
+                let lpi = crate::kinematics::left_pseudo_inverse(&p, &betas, &phis).unwrap();
+                let c = crate::kinematics::condition_number(&lpi);
+                assert!((c / crate::kinematics::condition_number(&j) - 1.0).abs() < 1e-10);
+            }
+            let got = kinematic_condition(&p, &betas, &cfg);
+            assert!((got / want - 1.0).abs() < 1e-10, "{got} vs {want}");
+        }
+    }
+}
