@@ -75,7 +75,33 @@ pub fn run(cli: Cli) -> Result<()> {
             out: out.as_deref(),
             json,
         }),
+        Command::Reproduce { out, quiet, json } => cmd_reproduce(&out, quiet, json),
     }
+}
+
+fn cmd_reproduce(out: &Path, quiet: bool, json: bool) -> Result<()> {
+    let start = std::time::Instant::now();
+    let progress = |line: &str| {
+        if !quiet {
+            eprintln!("{line}");
+        }
+    };
+    let r = crate::reproduce::reproduce(out, &progress)?;
+    if !quiet {
+        let (agree, differ) = r.tally();
+        eprintln!(
+            "{} entries ({agree} agree, {differ} differ), {} files in {} ({:.2} s); see {}",
+            r.entries.len(),
+            r.files().len(),
+            out.display(),
+            start.elapsed().as_secs_f64(),
+            r.readme.display()
+        );
+    }
+    if json {
+        print_stdout(&to_json(&r.entries)?)?;
+    }
+    Ok(())
 }
 
 /// Turns a panic into one line on stderr and exit code 1 (no backtrace).
@@ -322,6 +348,10 @@ fn write_result_dir(
             pts,
         )],
         None,
+        match e.metrics.steering {
+            crate::objective::Steering::Heading => "heading a = β_i + φ_i [°]",
+            crate::objective::Steering::Common => "common steering angle φ [°]",
+        },
     )?;
     write_atomic(&dir.join("cnpp.svg"), cnpp.as_bytes())?;
     let series: Vec<report::plot::Series> = res

@@ -218,4 +218,25 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Recompute the thesis's figures and tables and compare them with its
+    /// claims.
+    ///
+    /// Writes, for every analysis of thesis chapters 3-4 and Appendix A, an
+    /// SVG plot and the CSV data behind it into DIR, and DIR/README.md with
+    /// one entry per figure or table: the thesis's claim, what isocaster
+    /// computes, and a verdict (agree / differ, with the reason). Needs no
+    /// input file. Prints one line per analysis on stderr and the tally at
+    /// the end.
+    Reproduce {
+        /// Output directory.
+        #[arg(long, default_value = "results/thesis")]
+        out: PathBuf,
+        /// No progress lines and no summary on stderr.
+        #[arg(long)]
+        quiet: bool,
+        /// Print the entries (id, title, files, claim, computed, verdict,
+        /// why, numbers) as JSON on stdout.
+        #[arg(long)]
+        json: bool,
+    },
 }

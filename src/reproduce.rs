@@ -98,7 +98,10 @@ impl Entry {
     /// A key number by name.
     #[must_use]
     pub fn number(&self, name: &str) -> Option<f64> {
-        self.numbers.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+        self.numbers
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| *v)
     }
 }
 
@@ -154,7 +157,10 @@ pub fn reproduce(out: &Path, progress: &dyn Fn(&str)) -> Result<Report> {
         .with_context(|| format!("cannot create directory {}", out.display()))?;
     type Analysis = fn(&Path) -> Result<Vec<Entry>>;
     let steps: [(&str, Analysis); 17] = [
-        ("Fig. 3.3: single-wheel kinematic condition number over b, r", fig3_3),
+        (
+            "Fig. 3.3: single-wheel kinematic condition number over b, r",
+            fig3_3,
+        ),
         ("Fig. 3.4: effect of the base radius h (kinematics)", fig3_4),
         ("Fig. 3.6: three, four and five wheels (kinematics)", fig3_6),
         ("Fig. 3.7: single-wheel velocity ellipses", fig3_7),
@@ -163,7 +169,10 @@ pub fn reproduce(out: &Path, progress: &dyn Fn(&str)) -> Result<Report> {
         ("Figs. 3.11-3.16: four-wheel simulations", figs3_11_16),
         ("Fig. 4.3: single-wheel kappa(Lambda_v) over b, r", fig4_3),
         ("Fig. 4.4: effect of the base radius h (dynamics)", fig4_4),
-        ("Figs. 4.6, 4.8, 4.10: kappa(Lambda_v,aug) of 3, 4, 5 wheels", figs4_6_8_10),
+        (
+            "Figs. 4.6, 4.8, 4.10: kappa(Lambda_v,aug) of 3, 4, 5 wheels",
+            figs4_6_8_10,
+        ),
         ("Figs. 4.12-4.14: inertia ellipses", figs4_12_14),
         ("Fig. 4.15: CNPP of two to seven wheels", fig4_15),
         ("Figs. 4.16, 4.17: four wheels", figs4_16_17),
@@ -276,7 +285,11 @@ fn sig(v: f64, digits: usize) -> String {
 /// A small deviation: `0` when exact, else two significant digits in
 /// scientific notation.
 fn tiny(v: f64) -> String {
-    if v == 0.0 { "0".to_string() } else { format!("{v:.1e}") }
+    if v == 0.0 {
+        "0".to_string()
+    } else {
+        format!("{v:.1e}")
+    }
 }
 
 fn deg(v: f64) -> String {
@@ -511,10 +524,11 @@ fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
         bj_mirror.push(grid_map(|b, r| kappa_bj(&with_br(&p0, b, r), PI - phi)));
     }
     let range_of = |zs: &[Vec<Vec<f64>>]| {
-        zs.iter().map(|z| min_max(z)).fold(
-            (f64::INFINITY, f64::NEG_INFINITY),
-            |(a, b), (c, d)| (a.min(c), b.max(d)),
-        )
+        zs.iter()
+            .map(|z| min_max(z))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
+                (a.min(c), b.max(d))
+            })
     };
     let (bj_lo, bj_hi) = range_of(&bj);
     let (rpi_lo, rpi_hi) = range_of(&rpi);
@@ -656,7 +670,9 @@ fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
 
 fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
     let p0 = CasterParams::thesis();
-    let hs: Vec<f64> = (0..=40).map(|k| (200.0 + 5.0 * k as f64) / 1000.0).collect();
+    let hs: Vec<f64> = (0..=40)
+        .map(|k| (200.0 + 5.0 * k as f64) / 1000.0)
+        .collect();
     let mut files = Files::new(out);
     let mut series: Vec<Series> = Vec::new();
     let mut rows = Vec::new();
@@ -891,10 +907,12 @@ fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
         ),
         verdict: Verdict::from_bool(hi / lo < 1.05 && lo > 1.05),
         why: format!(
-            "No isotropy: agree (aspect ≥ {lo}, since r ρ̇ and b φ̇ have different scales, r/b = 3). \
-             \"Does not vary\": the shape changes by {pct} % between 0° and 90° (semi-minor \
-             axis b-like at 0°, growing as h sin φ couples θ̇ in) — slight, as in Fig. 3.3, \
-             but not nil.",
+            "No isotropy: agree (aspect ≥ {lo}: the rolling rate moves the wheel by r ρ̇, the \
+             steering rate by about b φ̇, and r/b = 3). \"Does not vary\": the shape changes by \
+             {pct} % between 0° and 90°. The pseudo-inverse (3.17) shares each joint rate \
+             between translation and the rotation θ̇ by an amount that depends on φ: the \
+             semi-axes are r and b/(1 + (b + h)²) at φ = 0, r/(1 + h²) and b/(1 + b²) at \
+             φ = 90°. Slight, as in Fig. 3.3, but not nil.",
             lo = sig(lo, 3),
             pct = sig(100.0 * (hi / lo - 1.0), 2),
         ),
@@ -965,7 +983,9 @@ fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
         .map(|(&(l1, l2), label)| {
             (
                 label.to_string(),
-                t2s.iter().map(|&t| (t, two_link_kappa(l1, l2, t))).collect(),
+                t2s.iter()
+                    .map(|&t| (t, two_link_kappa(l1, l2, t)))
+                    .collect(),
             )
         })
         .collect();
@@ -973,11 +993,13 @@ fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
         "Fig. 3.9(a): CNPP of the two-link Jacobian (3.22), angle: θ2",
         &series,
         None,
+        "joint angle θ2 [°]",
     )?;
     let svg_b = plot::cnpp(
         "Fig. 3.9(b): the same, κ clipped at 10, angle: θ2",
         &series,
         Some(10.0),
+        "joint angle θ2 [°]",
     )?;
     files.svg("fig3_9a.svg", &svg_a)?;
     files.svg("fig3_9b.svg", &svg_b)?;
@@ -1007,10 +1029,14 @@ fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
             .into(),
         computed: format!(
             "θ1 = 0, θ2 sampled at 0.5°, 1.5°, … (0° and 180° themselves are singular: κ = {ks}). \
-             l1 = l2 = 1 m (the brief's choice): κ = {kn} at θ2 = 0.5°, smallest {k90} at \
+             l1 = l2 = 1 m (equal links): κ = {kn} at θ2 = 0.5°, smallest {k90} at \
              θ2 = ±90° — never isotropic. l1 = √2, l2 = 1 m (the classical isotropic arm): \
              κ = {ki} at θ2 = 135°, touching the unit circle.",
-            ks = if k_sing.is_finite() { sig(k_sing, 3) } else { "∞".into() },
+            ks = if k_sing.is_finite() {
+                sig(k_sing, 3)
+            } else {
+                "∞".into()
+            },
             kn = sig(k_near, 4),
             k90 = sig(k_eq90, 4),
             ki = sig(k_iso, 6),
@@ -1047,9 +1073,14 @@ fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
         "Fig. 3.10: kinematic CNPP of 1, 3, 4 wheels (3 and 4 coincide)",
         &series,
         None,
+        "steering angle φ [°]",
     )?;
     files.svg("fig3_10.svg", &svg)?;
-    let names = vec!["1 wheel (J_RPI)".into(), "3 wheels (J_LPI)".into(), "4 wheels (J_LPI)".into()];
+    let names = vec![
+        "1 wheel (J_RPI)".into(),
+        "3 wheels (J_LPI)".into(),
+        "4 wheels (J_LPI)".into(),
+    ];
     let s: Vec<Vec<(f64, f64)>> = series.iter().map(|s| s.1.clone()).collect();
     files.csv(
         "fig3_10.csv",
@@ -1357,10 +1388,12 @@ fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
         zs.push(grid_map(|b, r| kappa_lv(&with_br(&p0, b, r), phi)));
         mirrors.push(grid_map(|b, r| kappa_lv(&with_br(&p0, b, r), PI - phi)));
     }
-    let (lo, hi) = zs.iter().map(|z| min_max(z)).fold(
-        (f64::INFINITY, f64::NEG_INFINITY),
-        |(a, b), (c, d)| (a.min(c), b.max(d)),
-    );
+    let (lo, hi) = zs
+        .iter()
+        .map(|z| min_max(z))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
+            (a.min(c), b.max(d))
+        });
     for (i, &d) in STEER_DEG.iter().enumerate() {
         let svg = kappa_heatmap(
             &format!("Fig. 4.3: single wheel, κ(Λ_v) (4.13), φ = {d}°"),
@@ -1418,7 +1451,9 @@ fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
         let (a, b) = min_max(&zs[0]);
         b / a - 1.0
     };
-    let sensitive = spans[1..].iter().all(|(small, large)| small > &(4.0 * large));
+    let sensitive = spans[1..]
+        .iter()
+        .all(|(small, large)| small > &(4.0 * large));
     let mins: Vec<String> = zs
         .iter()
         .zip(STEER_DEG)
@@ -1454,7 +1489,9 @@ fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
              design (b 0.02, r 0.06): {tv}. Span of κ over b ≤ 0.05 m vs over b ≥ 0.05 m at \
              r 0.06 m: {sp}. Offset needed to come within 5 % of κ at b 0.1 m (φ = 90°): \
              b = {b1} at r 0.02, {b2} at r 0.06, {b3} at r 0.1 m. At φ = 0 the whole grid stays \
-             within {f0} % (κ 1.80–1.83). κ(φ) = κ(180° − φ) to {mir}.",
+             within {f0} % (κ {z0lo}–{z0hi}). κ(φ) = κ(180° − φ) to {mir}.",
+            z0lo = sig(min_max(&zs[0]).0, 3),
+            z0hi = sig(min_max(&zs[0]).1, 3),
             lo = sig(lo, 4),
             hi = sig(hi, 4),
             mins = mins.join("; "),
@@ -1485,7 +1522,9 @@ fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
 
 fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
     let p0 = CasterParams::thesis();
-    let hs: Vec<f64> = (0..=40).map(|k| (200.0 + 5.0 * k as f64) / 1000.0).collect();
+    let hs: Vec<f64> = (0..=40)
+        .map(|k| (200.0 + 5.0 * k as f64) / 1000.0)
+        .collect();
     let mut files = Files::new(out);
     let mut series: Vec<Series> = Vec::new();
     let mut rows = Vec::new();
@@ -1556,10 +1595,13 @@ fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
             .collect();
         all.push(zs);
     }
-    let (lo, hi) = all.iter().flatten().map(|z| min_max(z)).fold(
-        (f64::INFINITY, f64::NEG_INFINITY),
-        |(a, b), (c, d)| (a.min(c), b.max(d)),
-    );
+    let (lo, hi) = all
+        .iter()
+        .flatten()
+        .map(|z| min_max(z))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
+            (a.min(c), b.max(d))
+        });
     // Spread across the three directions, per cell: mean and max of max/min - 1.
     let spread = |zs: &[Vec<Vec<f64>>]| {
         let mut mx: f64 = 0.0;
@@ -1578,7 +1620,10 @@ fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
     let spreads: Vec<(f64, f64)> = all.iter().map(|zs| spread(zs)).collect();
     let least = spreads[2].0 < spreads[0].0 && spreads[2].0 < spreads[1].0;
     let mut entries = Vec::new();
-    for (k, (n, fig)) in [(3usize, "4.6"), (4, "4.8"), (5, "4.10")].into_iter().enumerate() {
+    for (k, (n, fig)) in [(3usize, "4.6"), (4, "4.8"), (5, "4.10")]
+        .into_iter()
+        .enumerate()
+    {
         let mut files = Files::new(out);
         let zs = &all[k];
         for (i, d) in dirs.iter().enumerate() {
@@ -1769,6 +1814,15 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             asp.iter().copied().fold(f64::NEG_INFINITY, f64::max),
         );
         let l0 = items[0].3;
+        let turn = items
+            .iter()
+            .map(|i| 90.0 - major_deg(&i.2).abs())
+            .fold(0.0, f64::max);
+        let major_lo = items
+            .iter()
+            .map(|i| i.2.lengths[0])
+            .fold(f64::INFINITY, f64::min);
+        let major_hi = items.iter().map(|i| i.2.lengths[0]).fold(0.0, f64::max);
         entries.push(Entry {
             id: "Fig. 4.12".into(),
             title: "Inertia ellipses of a single wheel at different steering angles".into(),
@@ -1781,30 +1835,36 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
                 .into(),
             computed: format!(
                 "Λ_v at φ = 0 (frame {{B}} of a wheel at β = 0) = [[{xx}, {xy}], [{xy}, {yy}]] kg: \
-                 Λ_xx {cmp} Λ_yy. Ellipse aspect (= √κ) from {lo} (φ = 0, κ {k0}) to {hi} \
-                 (φ = 90°, κ {k90}); major axis at {a0} (φ = 0), {a30} (30°), {a60} (60°), \
-                 {a90} (90°).",
+                 Λ_xx {cmp} Λ_yy. Ellipse aspect (= √κ) from {lo} (φ = {dlo}°, κ {k0}) to {hi} \
+                 (φ = {dhi}°, κ {k90}); the major axis (least inertia) stays along y, within \
+                 {turn} at every angle.",
+                turn = deg(turn.to_radians()),
                 xx = sig(l0[(0, 0)], 4),
                 xy = sig(l0[(0, 1)].abs().max(0.0), 2),
                 yy = sig(l0[(1, 1)], 4),
                 cmp = if l0[(0, 0)] > l0[(1, 1)] { ">" } else { "<" },
                 lo = sig(lo, 4),
                 hi = sig(hi, 4),
+                dlo = degs[asp.iter().position(|&v| v == lo).unwrap_or(0)],
+                dhi = degs[asp.iter().position(|&v| v == hi).unwrap_or(0)],
                 k0 = sig(lo * lo, 4),
                 k90 = sig(hi * hi, 4),
-                a0 = deg(major_deg(&items[0].2).to_radians()),
-                a30 = deg(major_deg(&items[1].2).to_radians()),
-                a60 = deg(major_deg(&items[2].2).to_radians()),
-                a90 = deg(major_deg(&items[3].2).to_radians()),
             ),
             verdict: Verdict::Differ,
             why: format!(
-                "The ellipse does vary with φ: its aspect changes by {pct} % (κ(Λ_v) 1.82 → 2.34, \
-                 as in Fig. 4.3) and its axes turn. At φ = 0 the x inertia is indeed the larger, \
-                 but a larger inertia means a smaller acceleration in that direction (the minor \
-                 axis of xᵀΛx = 1), the opposite of the thesis's conclusion — as its own next \
-                 paragraph says (\"larger inertia [...] hence harder to move\").",
-                pct = sig(100.0 * (hi / lo - 1.0), 2)
+                "Nearly, not exactly: the semi-axis along y is the same at every φ to \
+                 {maj} %, but the one along x shrinks by {min} % from 0° to 90° (κ(Λ_v) 1.82 → \
+                 2.34, Fig. 4.3), and the axes turn by up to {turn}. At φ = 0 the x inertia is \
+                 indeed the larger, but a larger inertia means a smaller acceleration in that \
+                 direction (the minor axis of xᵀΛx = 1), the opposite of the thesis's \
+                 conclusion — as its own next paragraph says (\"larger inertia [...] hence \
+                 harder to move\").",
+                maj = sig(100.0 * (major_hi / major_lo - 1.0), 2),
+                min = sig(
+                    100.0 * (1.0 - items[3].2.lengths[1] / items[0].2.lengths[1]),
+                    2
+                ),
+                turn = deg(turn.to_radians()),
             ),
             numbers: vec![
                 ("aspect_phi0".into(), asp[0]),
@@ -1825,13 +1885,23 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
         let mut kap = Vec::new();
         let single = opspace::lambda_v(&p, 0.0, 0.0);
         let es = opspace::inertia_ellipse(&single);
-        rows.push(ellipse_row("single wheel phi 0", [0.0, 0.0], &es, &[Sym2::from_matrix(&single).kappa()]));
+        rows.push(ellipse_row(
+            "single wheel phi 0",
+            [0.0, 0.0],
+            &es,
+            &[Sym2::from_matrix(&single).kappa()],
+        ));
         for d in [0.0, 22.5, 45.0] {
             let lv = opspace::lambda_v_aug(&p, &betas, &heading(&betas, f64::to_radians(d)));
             let e = opspace::inertia_ellipse(&lv);
             let k = Sym2::from_matrix(&lv).kappa();
             kap.push(k);
-            rows.push(ellipse_row(&format!("four wheels heading {d} deg"), [0.0, 0.0], &e, &[k]));
+            rows.push(ellipse_row(
+                &format!("four wheels heading {d} deg"),
+                [0.0, 0.0],
+                &e,
+                &[k],
+            ));
             items.push((format!("four wheels, heading {d}°"), [0.0, 0.0], e));
         }
         let svg = plot::ellipses(
@@ -1844,7 +1914,8 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
         files.csv("fig4_13.csv", &ell_header, &rows)?;
         entries.push(Entry {
             id: "Fig. 4.13".into(),
-            title: "Inertia ellipse for translational motion of the augmented four-wheel base".into(),
+            title: "Inertia ellipse for translational motion of the augmented four-wheel base"
+                .into(),
             files: files.take(),
             claim: "\"The minor principal axis of ellipsoid shows the direction that reflects \
                     larger inertia in the motion, hence harder to move in those directions. An \
@@ -1861,7 +1932,10 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             ),
             verdict: Verdict::Agree,
             why: "An illustration; the numbers are those of Fig. 4.17.".into(),
-            numbers: vec![("kappa_heading0".into(), kap[0]), ("kappa_heading45".into(), kap[2])],
+            numbers: vec![
+                ("kappa_heading0".into(), kap[0]),
+                ("kappa_heading45".into(), kap[2]),
+            ],
             extra: String::new(),
         });
     }
@@ -1948,7 +2022,10 @@ fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
     let p = CasterParams::thesis();
     let mut files = Files::new(out);
     let ns: Vec<usize> = (2..=8).collect();
-    let all: Vec<Vec<(f64, f64)>> = ns.iter().map(|&n| heading_cnpp(&p, &model::polar_angles(n))).collect();
+    let all: Vec<Vec<(f64, f64)>> = ns
+        .iter()
+        .map(|&n| heading_cnpp(&p, &model::polar_angles(n)))
+        .collect();
     let series: Vec<Series> = ns
         .iter()
         .zip(&all)
@@ -1959,6 +2036,7 @@ fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
         "Fig. 4.15: CNPP of κ(Λ_v,aug), 2–7 polar wheels (angle: heading)",
         &series,
         None,
+        "heading a = β_i + φ_i [°]",
     )?;
     files.svg("fig4_15.svg", &svg)?;
     // The polar plot starts at kappa = 0, which hides differences of a few
@@ -1966,7 +2044,12 @@ fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
     let three_to_seven: Vec<Series> = series
         .iter()
         .filter(|s| !s.0.starts_with('2'))
-        .map(|(l, pts)| (l.clone(), pts.iter().map(|&(a, k)| (a.to_degrees(), k)).collect()))
+        .map(|(l, pts)| {
+            (
+                l.clone(),
+                pts.iter().map(|&(a, k)| (a.to_degrees(), k)).collect(),
+            )
+        })
         .collect();
     let svg = plot::lines(
         "Fig. 4.15 (detail): 3–7 polar wheels against the heading",
@@ -2087,7 +2170,16 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
         files.svg("fig4_16.svg", &svg)?;
         files.csv(
             "fig4_16.csv",
-            &["label", "centre_x", "centre_y", "semi_major", "semi_minor", "aspect", "major_axis_deg", "kappa"],
+            &[
+                "label",
+                "centre_x",
+                "centre_y",
+                "semi_major",
+                "semi_minor",
+                "aspect",
+                "major_axis_deg",
+                "kappa",
+            ],
             &rows,
         )?;
         let k1 = Sym2::from_matrix(&mats[0]).kappa();
@@ -2118,7 +2210,11 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
             ),
             verdict: Verdict::from_bool((k13 / k1 - 1.0).abs() < 1e-9),
             why: String::new(),
-            numbers: vec![("kappa_wheel1".into(), k1), ("kappa_pair13".into(), k13), ("kappa_sum".into(), ks)],
+            numbers: vec![
+                ("kappa_wheel1".into(), k1),
+                ("kappa_pair13".into(), k13),
+                ("kappa_sum".into(), ks),
+            ],
             extra: String::new(),
         });
     }
@@ -2130,6 +2226,7 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
             "Fig. 4.17: CNPP of four polar wheels, κ(Λ_v,aug), heading",
             &[("four wheels, thesis design".to_string(), s.clone())],
             None,
+            "heading a = β_i + φ_i [°]",
         )?;
         files.svg("fig4_17.svg", &svg)?;
         files.csv(
@@ -2138,6 +2235,13 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
             &polar_rows(&["four wheels".to_string()], std::slice::from_ref(&s)),
         )?;
         let at = |d: usize| s[d].1;
+        let p_a = CasterParams { r: 0.0625, ..p };
+        let k45_a = objective::kappa_reference(
+            &p_a,
+            &betas,
+            &ObjectiveConfig::default(),
+            45f64.to_radians(),
+        );
         entries.push(Entry {
             id: "Fig. 4.17".into(),
             title: "CNPP of four wheels".into(),
@@ -2155,13 +2259,19 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
                 mean = sig(series_mean(&s), 5),
             ),
             verdict: Verdict::from_bool((at(45) - 1.0).abs() < 1e-3),
-            why: "At 45° the four wheels' sum is 2 [[t, 2xy], [2xy, t]] with [[xx, xy], [xy, yy]] \
-                  = Λ_v^E(45°) and t = xx + yy, so κ = (t + 2|xy|)/(t − 2|xy|): 1 only if \
-                  Λ_v^E(45°) is diagonal, which it is not for the thesis design (r 0.06 m; with \
-                  Appendix A's r 0.0625 m it is no better). The minima and maxima are where the \
-                  thesis puts them."
-                .into(),
-            numbers: vec![("kappa_45".into(), at(45)), ("kappa_0".into(), at(0))],
+            why: format!(
+                "At 45° the four wheels' sum is 2 [[t, 2xy], [2xy, t]] with [[xx, xy], [xy, yy]] \
+                 = Λ_v^E(45°) and t = xx + yy, so κ = (t + 2|xy|)/(t − 2|xy|): 1 only if \
+                 Λ_v^E(45°) is diagonal, which it is not for the thesis design (r 0.06 m; with \
+                 Appendix A's r 0.0625 m, κ(45°) = {k45a}). The minima and maxima are where the \
+                 thesis puts them.",
+                k45a = sig(k45_a, 6),
+            ),
+            numbers: vec![
+                ("kappa_45".into(), at(45)),
+                ("kappa_0".into(), at(0)),
+                ("kappa_45_r0625".into(), k45_a),
+            ],
             extra: String::new(),
         });
     }
@@ -2187,13 +2297,17 @@ fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
             })
             .collect();
         let unit = if key == "b" { "m" } else { "kg" };
-        let labels: Vec<String> = values.iter().map(|v| format!("{key} = {} {unit}", num(*v))).collect();
+        let labels: Vec<String> = values
+            .iter()
+            .map(|v| format!("{key} = {} {unit}", num(*v)))
+            .collect();
         let series: Vec<Series> = labels.iter().cloned().zip(curves.iter().cloned()).collect();
         let stem = format!("fig{}", fig.replace('.', "_"));
         let svg = plot::cnpp(
             &format!("Fig. {fig}: effect of {key} on the CNPP of four polar wheels"),
             &series,
             None,
+            "heading a = β_i + φ_i [°]",
         )?;
         files.svg(&format!("{stem}.svg"), &svg)?;
         files.csv(
@@ -2218,7 +2332,7 @@ fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
                  the steering joint is also increase\"",
                 Verdict::from_bool(better),
                 format!(
-                    "Steering torque grows with b (A.4, T = μ W b): at b 0.06 m it is three times \
+                    "Steering torque grows with b (A.4, T = μ W d_swivel, the swivel distance being about b): at b 0.06 m it is three times \
                      that at 0.02 m; κ_max falls from {a} to {c}.",
                     a = sig(maxes[0], 4),
                     c = sig(maxes[2], 4)
@@ -2269,7 +2383,7 @@ fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
     let t2s = two_link_angles();
     let arms = [
         (
-            "l 1/1 m, m 1/1 kg, I = m l²/12",
+            "l1 = l2 = 1 m, m1 = m2 = 1 kg",
             TwoLink {
                 l1: 1.0,
                 l2: 1.0,
@@ -2280,7 +2394,7 @@ fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
             },
         ),
         (
-            "l 1/1 m, m 1/13 kg, I = m l²/12",
+            "l1 = l2 = 1 m, m1 = 1, m2 = 13 kg",
             TwoLink {
                 l1: 1.0,
                 l2: 1.0,
@@ -2293,7 +2407,12 @@ fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
     ];
     let series: Vec<Series> = arms
         .iter()
-        .map(|(l, a)| (l.to_string(), t2s.iter().map(|&t| (t, a.kappa_lambda_v(t))).collect()))
+        .map(|(l, a)| {
+            (
+                l.to_string(),
+                t2s.iter().map(|&t| (t, a.kappa_lambda_v(t))).collect(),
+            )
+        })
         .collect();
     files.svg(
         "fig4_21a.svg",
@@ -2301,6 +2420,7 @@ fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
             "Fig. 4.21(a): CNPP of the two-link Λ_v (4.30), angle: θ2",
             &series,
             None,
+            "joint angle θ2 [°]",
         )?,
     )?;
     files.svg(
@@ -2309,6 +2429,7 @@ fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
             "Fig. 4.21(b): the same, κ clipped at 10, angle: θ2",
             &series,
             Some(10.0),
+            "joint angle θ2 [°]",
         )?,
     )?;
     let names: Vec<String> = arms.iter().map(|(l, _)| l.to_string()).collect();
@@ -2365,7 +2486,9 @@ fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
 fn table4_1(out: &Path) -> Result<Vec<Entry>> {
     let p = CasterParams::thesis();
     let mut files = Files::new(out);
-    let rows_def: [(&str, &str, Option<(f64, f64)>, &str, f64); 8] = [
+    /// (name, key, thesis range, unit, isocaster default)
+    type Row<'a> = (&'a str, &'a str, Option<(f64, f64)>, &'a str, f64);
+    let rows_def: [Row; 8] = [
         ("Offset", "b", Some((0.01, 0.1)), "m", p.b),
         ("Radius of wheel", "r", Some((0.01, 0.1)), "m", p.r),
         ("Thickness of wheel", "t", Some((0.025, 0.036)), "m", p.t),
@@ -2382,10 +2505,16 @@ fn table4_1(out: &Path) -> Result<Vec<Entry>> {
     let mut rows = Vec::new();
     let mut all_in = true;
     for (name, key, range, unit, def) in rows_def {
-        let (lo, hi) = range.map_or(("—".to_string(), "—".to_string()), |(a, b)| (num(a), num(b)));
+        let (lo, hi) = range.map_or(("—".to_string(), "—".to_string()), |(a, b)| {
+            (num(a), num(b))
+        });
         let inside = range.is_none_or(|(a, b)| def >= a && def <= b);
         all_in &= inside;
-        let _ = writeln!(md, "| {name} | `{key}` | {lo} | {hi} | {unit} | {} |", num(def));
+        let _ = writeln!(
+            md,
+            "| {name} | `{key}` | {lo} | {hi} | {unit} | {} |",
+            num(def)
+        );
         rows.push(vec![
             name.to_string(),
             key.to_string(),
@@ -2402,7 +2531,15 @@ fn table4_1(out: &Path) -> Result<Vec<Entry>> {
     );
     files.csv(
         "table4_1.csv",
-        &["parameter", "key", "min", "max", "unit", "isocaster_default", "default_in_range"],
+        &[
+            "parameter",
+            "key",
+            "min",
+            "max",
+            "unit",
+            "isocaster_default",
+            "default_in_range",
+        ],
         &rows,
     )?;
     Ok(vec![Entry {
@@ -2440,8 +2577,22 @@ fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
     let mut files = Files::new(out);
     // (key, quantity, equation, printed, computed, unit)
     let items: [(&str, &str, &str, f64, f64, &str); 9] = [
-        ("F_rolling", "rolling resistance F_rolling", "A.1", 78.4, z.drive.force, "N"),
-        ("T_rolling", "rolling torque T_rolling", "A.2", 4.9, z.drive.wheel_torque, "N m"),
+        (
+            "F_rolling",
+            "rolling resistance F_rolling",
+            "A.1",
+            78.4,
+            z.drive.force,
+            "N",
+        ),
+        (
+            "T_rolling",
+            "rolling torque T_rolling",
+            "A.2",
+            4.9,
+            z.drive.wheel_torque,
+            "N m",
+        ),
         (
             "drive_motor_torque_before_safety",
             "drive motor torque, before safety factor",
@@ -2458,9 +2609,30 @@ fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
             z.drive.motor_torque,
             "N m",
         ),
-        ("drive_motor_rpm", "drive motor speed", "A.6", 2200.0, z.drive.motor_speed_rpm, "rpm"),
-        ("F_steering", "friction force F_steering", "A.3", 784.0, z.steer.force, "N"),
-        ("T_steering", "steering torque T_steering", "A.4", 14.896, z.steer.wheel_torque, "N m"),
+        (
+            "drive_motor_rpm",
+            "drive motor speed",
+            "A.6",
+            2200.0,
+            z.drive.motor_speed_rpm,
+            "rpm",
+        ),
+        (
+            "F_steering",
+            "friction force F_steering",
+            "A.3",
+            784.0,
+            z.steer.force,
+            "N",
+        ),
+        (
+            "T_steering",
+            "steering torque T_steering",
+            "A.4",
+            14.896,
+            z.steer.wheel_torque,
+            "N m",
+        ),
         (
             "steer_motor_torque",
             "steering motor torque",
@@ -2469,7 +2641,14 @@ fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
             z.steer.motor_torque,
             "N m",
         ),
-        ("steer_motor_rpm", "steering motor speed", "A.8", 2250.0, z.steer.motor_speed_rpm, "rpm"),
+        (
+            "steer_motor_rpm",
+            "steering motor speed",
+            "A.8",
+            2250.0,
+            z.steer.motor_speed_rpm,
+            "rpm",
+        ),
     ];
     let mut rows = Vec::new();
     let mut md = String::from(
@@ -2486,7 +2665,11 @@ fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
             "| {name} | {eq} | {} | {} | {unit} | {} |",
             num(printed),
             sig(computed, 6),
-            if rel == 0.0 { "0".to_string() } else { format!("{rel:.1e}") }
+            if rel == 0.0 {
+                "0".to_string()
+            } else {
+                format!("{rel:.1e}")
+            }
         );
         rows.push(vec![
             key.to_string(),
@@ -2567,7 +2750,10 @@ fn anchor(id: &str) -> String {
 
 fn readme_text(entries: &[Entry]) -> String {
     let mut s = String::new();
-    let agree = entries.iter().filter(|e| e.verdict == Verdict::Agree).count();
+    let agree = entries
+        .iter()
+        .filter(|e| e.verdict == Verdict::Agree)
+        .count();
     let _ = write!(
         s,
         "# The thesis's figures and tables, recomputed\n\n\

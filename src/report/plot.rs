@@ -123,9 +123,17 @@ pub struct HeatmapOpts {
 /// at c)"). The radial range covers 1, the largest κ and the clip ring.
 /// NaN and, without a clip, infinite values break the curve.
 ///
+/// `angle_label` names the polar angle in the legend, e.g. `"steering
+/// angle φ [°]"` or `"joint angle θ2 [°]"`.
+///
 /// # Errors
 /// If `clip` is not a finite number > 0, or drawing fails.
-pub fn cnpp(title: &str, series: &[Series], clip: Option<f64>) -> Result<String> {
+pub fn cnpp(
+    title: &str,
+    series: &[Series],
+    clip: Option<f64>,
+    angle_label: &str,
+) -> Result<String> {
     if let Some(c) = clip {
         ensure!(
             c.is_finite() && c > 0.0,
@@ -286,7 +294,7 @@ pub fn cnpp(title: &str, series: &[Series], clip: Option<f64>) -> Result<String>
         }
         entries.push(LegendEntry::note(""));
         entries.push(LegendEntry::note("radius: condition number κ [-]"));
-        entries.push(LegendEntry::note("angle: steering angle φ [°]"));
+        entries.push(LegendEntry::note(&format!("angle: {angle_label}")));
         let (ox, oy) = body.get_base_pixel();
         draw_legend(
             root,
@@ -1989,7 +1997,13 @@ mod tests {
                 .map(|(a, k)| (a, k * 1.3))
                 .collect(),
         );
-        let svg = cnpp("CNPP test", &[s1.clone(), s2.clone()], Some(3.0)).unwrap();
+        let svg = cnpp(
+            "CNPP test",
+            &[s1.clone(), s2.clone()],
+            Some(3.0),
+            "steering angle φ [°]",
+        )
+        .unwrap();
         assert!(is_svg_with(&svg, "CNPP test"));
         assert!(svg.contains("isotropy (κ = 1)"));
         assert!(svg.contains("singular region (clipped at 3)"));
@@ -2080,7 +2094,7 @@ mod tests {
             ),
         ];
         for clip in [None, Some(10.0)] {
-            assert!(cnpp("nan cnpp", &s, clip).unwrap().starts_with("<svg"));
+            assert!(cnpp("nan cnpp", &s, clip, "φ").unwrap().starts_with("<svg"));
         }
         for log in [false, true] {
             let opts = LineOpts {
@@ -2174,9 +2188,9 @@ mod tests {
     #[test]
     fn empty_inputs_do_not_panic() {
         let empty: [Series; 0] = [];
-        assert!(cnpp("e", &empty, None).is_ok());
-        assert!(cnpp("e", &[("x".into(), vec![])], Some(10.0)).is_ok());
-        assert!(cnpp("e", &empty, Some(f64::NAN)).is_err());
+        assert!(cnpp("e", &empty, None, "φ").is_ok());
+        assert!(cnpp("e", &[("x".into(), vec![])], Some(10.0), "φ").is_ok());
+        assert!(cnpp("e", &empty, Some(f64::NAN), "φ").is_err());
         assert!(lines("e", "x", "y", &empty, &LineOpts::default()).is_ok());
         assert!(
             lines(
@@ -2226,7 +2240,13 @@ mod tests {
         ];
         put(
             "cnpp.svg",
-            cnpp("Condition number polar plot, single wheel", &s, None).unwrap(),
+            cnpp(
+                "Condition number polar plot, single wheel",
+                &s,
+                None,
+                "steering angle φ [°]",
+            )
+            .unwrap(),
         );
         let sing: Vec<(f64, f64)> = (0..=360)
             .map(|i| {
@@ -2240,6 +2260,7 @@ mod tests {
                 "CNPP with a singular region",
                 &[("base, θ̇ weighted".into(), sing)],
                 Some(10.0),
+                "steering angle φ [°]",
             )
             .unwrap(),
         );
