@@ -193,6 +193,30 @@ fn cmd_motors(file: &Path, format: SheetFormat, out: Option<&Path>) -> Result<()
     Ok(())
 }
 
+/// A progress bar on stderr, drawn only when stderr is a terminal and the
+/// command is not `--quiet`.
+fn progress_bar(quiet: bool, len: u64, template: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if quiet || !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let b = indicatif::ProgressBar::new(len);
+    b.set_style(
+        indicatif::ProgressStyle::with_template(template)
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    b
+}
+
+/// A rayon pool of `threads` workers (default: all cores, or
+/// `RAYON_NUM_THREADS`).
+fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
+    Ok(rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .context("cannot start worker threads")?)
+}
+
 /// Set by the Ctrl-C handler; polled by running jobs.
 static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
@@ -216,7 +240,6 @@ fn cmd_optimize(
     json: bool,
 ) -> Result<()> {
     use crate::optimize::{self, Job, Overrides, problem::Shared};
-    use std::io::IsTerminal;
     use std::sync::atomic::Ordering;
 
     let pf = spec::read(file)?;
@@ -238,26 +261,15 @@ fn cmd_optimize(
             eprintln!("note: {n}");
         }
     }
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .context("cannot start worker threads")?;
+    let pool = thread_pool(threads)?;
     install_interrupt_handler();
     INTERRUPTED.store(false, Ordering::SeqCst);
     let shared = Shared::new();
-    let show = !quiet && std::io::stderr().is_terminal();
-    let bar = if show {
-        let b = indicatif::ProgressBar::new(job.settings.restarts as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} [{elapsed_precise}] starts {pos}/{len} {wide_msg}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let bar = progress_bar(
+        quiet,
+        job.settings.restarts as u64,
+        "{spinner} [{elapsed_precise}] starts {pos}/{len} {wide_msg}",
+    );
     let res = std::thread::scope(|s| {
         let h = s.spawn(|| pool.install(|| optimize::run(&job, &shared)));
         while !h.is_finished() {
@@ -406,7 +418,6 @@ fn usage(msg: impl Into<String>) -> crate::error::Error {
 
 fn cmd_sweep(a: &SweepArgs) -> Result<()> {
     use crate::sweep::{self, Axis};
-    use std::io::IsTerminal;
 
     let x = a.x.ok_or_else(|| {
         usage("sweep: --x NAME:MIN:MAX:STEPS is required (e.g. --x b:0.01:0.1:20)")
@@ -441,22 +452,12 @@ fn cmd_sweep(a: &SweepArgs) -> Result<()> {
         .map(Path::to_path_buf)
         .unwrap_or_else(|| Path::new("results").join(&d.name).join("sweep"));
     let total = x.steps * y.as_ref().map_or(1, |y| y.steps);
-    let bar = if !a.quiet && std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(total as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{spinner} [{elapsed_precise}] {bar:30} {pos}/{len} grid points, eta {eta}",
-            )
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .context("cannot start worker threads")?;
+    let bar = progress_bar(
+        a.quiet,
+        total as u64,
+        "{spinner} [{elapsed_precise}] {bar:30} {pos}/{len} grid points, eta {eta}",
+    );
+    let pool = thread_pool(threads)?;
     let s = pool.install(|| sweep::run(&d, &x, y.as_ref(), a.metric, &|| bar.inc(1)));
     bar.finish_and_clear();
     let csv = sweep::csv(&s).context("cannot write sweep.csv")?;
