@@ -80,22 +80,100 @@ fn missing_file_exits_2() {
     assert!(stderr(&o).contains("no/such/file.json"));
 }
 
+/// Usage errors exit 2 with one line that names the offending argument.
 #[test]
-fn usage_errors_exit_2() {
+fn usage_errors_exit_2_with_one_line() {
     assert_eq!(run(&[]).status.code(), Some(2));
-    assert_eq!(run(&["frobnicate"]).status.code(), Some(2));
-    assert_eq!(run(&["evaluate"]).status.code(), Some(2));
-    assert_eq!(
-        run(&[
-            "motors",
-            "problems/thesis-appendix-a.json",
-            "--format",
-            "pdf"
-        ])
-        .status
-        .code(),
-        Some(2)
+    for (args, needle) in [
+        (&["frobnicate"][..], "frobnicate"),
+        (&["evaluate"][..], "<FILE>"),
+        (&["compare"][..], "<FILES>"),
+        (
+            &[
+                "motors",
+                "problems/thesis-appendix-a.json",
+                "--format",
+                "pdf",
+            ][..],
+            "'pdf'",
+        ),
+        (
+            &[
+                "optimize",
+                "problems/thesis-four-wheel.json",
+                "--solver",
+                "genetic",
+            ][..],
+            "'genetic'",
+        ),
+        (
+            &["evaluate", "--bogus", "problems/thesis-design.json"][..],
+            "--bogus",
+        ),
+        (
+            &[
+                "optimize",
+                "problems/thesis-four-wheel.json",
+                "--seed",
+                "-1",
+            ][..],
+            "-1",
+        ),
+    ] {
+        let o = run(args);
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {e}");
+        assert_eq!(e.lines().count(), 1, "{args:?}: {e:?}");
+        assert!(
+            e.starts_with("error: ") && e.contains(needle),
+            "{args:?}: {e}"
+        );
+    }
+}
+
+#[test]
+fn motors_without_sizing_exits_2() {
+    let o = run(&["motors", "problems/thesis-design.json"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("problems/thesis-design.json: sizing: missing"),
+        "{}",
+        stderr(&o)
     );
+}
+
+#[test]
+fn motors_formats_from_the_binary() {
+    let md = run(&["motors", "problems/thesis-appendix-a.json"]);
+    assert_eq!(md.status.code(), Some(0));
+    let md = String::from_utf8_lossy(&md.stdout);
+    assert!(
+        md.lines().any(|l| l.starts_with("| drive |"))
+            && md.lines().any(|l| l.starts_with("| steer |"))
+    );
+    let csv = run(&[
+        "motors",
+        "problems/thesis-appendix-a.json",
+        "--format",
+        "csv",
+    ]);
+    let mut r = csv::Reader::from_reader(&csv.stdout[..]);
+    assert_eq!(r.records().count(), 2);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sheet.json");
+    let j = run(&[
+        "motors",
+        "problems/thesis-appendix-a.json",
+        "--format",
+        "json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(j.status.code(), Some(0));
+    assert!(j.stdout.is_empty());
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["motors"].as_array().unwrap().len(), 2);
 }
 
 #[test]
