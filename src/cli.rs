@@ -1,5 +1,8 @@
 //! Command-line definitions (clap). No logic here: see [`crate::app`].
 
+// Doc comments here are clap's --help text, where `<name>` is a placeholder.
+#![allow(rustdoc::invalid_html_tags)]
+
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand, ValueEnum};

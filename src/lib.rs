@@ -24,6 +24,10 @@
 //! - [`error`], [`io`]: errors with exit codes; atomic file output.
 //! - [`cli`], [`app`]: the command line and one function per command.
 
+// Units are written in brackets (`[m]`, `[N m]`, `[rad/s]`) throughout the
+// docs, as engineers write them; they are not intra-doc links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 pub mod app;
 pub mod cli;
 pub mod compare;
