@@ -424,6 +424,22 @@ impl ProblemFile {
     /// Validates everything a design needs (not `variables`/`solver`, see
     /// [`ProblemFile::validate_problem`]).
     pub fn validate(&self, file: &Path) -> Result<Design, InputError> {
+        if let Some(name) = &self.name {
+            // The name becomes a directory under results/: keep it one path component.
+            if name.trim().is_empty()
+                || name == "."
+                || name == ".."
+                || name
+                    .chars()
+                    .any(|c| c == '/' || c == '\\' || c.is_control())
+            {
+                return Err(InputError::new(
+                    file,
+                    "name",
+                    format!("must be a plain name without path separators (got {name:?})"),
+                ));
+            }
+        }
         let n = self.wheels.count;
         if n < 2 {
             return Err(InputError::new(
