@@ -422,10 +422,13 @@ fn full(series: &LambdaSeries, ws: &mut Workspace, length: f64) {
     }
     ws.acc3.fill(Sym3::default());
     for w in &ws.wheels {
+        // Table index of sample q for a wheel shifted by m: q - m, wrapped
+        // without a division in the loop.
+        let back = w.shift.map(|m| k - m);
         for q in 0..k {
-            let l = match w.shift {
-                Some(m) => ws.t3[(q + k - m) % k],
-                None => {
+            let l = match (w.shift, back) {
+                (Some(m), Some(b)) => ws.t3[if q >= m { q - m } else { q + b }],
+                _ => {
                     let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
                     series.at(&Harmonics::from_cs(
                         ca * w.cb + sa * w.sb,

@@ -175,13 +175,125 @@ impl Sym3 {
         }
     }
 
+    /// Eigenvalues, ascending, by cyclic Jacobi rotations: each rotation
+    /// zeroes one off-diagonal entry exactly; sweeps stop when the
+    /// off-diagonal part is below rounding relative to the diagonal (at most
+    /// 10 sweeps, 3x3 needs 3 or 4). Accurate to a few ulps of the largest
+    /// eigenvalue (for positive definite matrices, of each eigenvalue),
+    /// allocation free and a fraction of the cost of a general solver.
+    #[must_use]
+    pub fn eigenvalues(&self) -> [f64; 3] {
+        let mut a = [
+            [self.xx, self.xy, self.xz],
+            [self.xy, self.yy, self.yz],
+            [self.xz, self.yz, self.zz],
+        ];
+        for _sweep in 0..10 {
+            let off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+            let diag = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2];
+            if off <= f64::EPSILON * f64::EPSILON * 1e-2 * diag || off == 0.0 {
+                break;
+            }
+            for (p, q, r) in [(0, 1, 2), (0, 2, 1), (1, 2, 0)] {
+                let apq = a[p][q];
+                if apq == 0.0 {
+                    continue;
+                }
+                let tau = (a[q][q] - a[p][p]) / (2.0 * apq);
+                let t = tau.signum() / (tau.abs() + (1.0 + tau * tau).sqrt());
+                let t = if tau == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = t * c;
+                a[p][p] -= t * apq;
+                a[q][q] += t * apq;
+                a[p][q] = 0.0;
+                a[q][p] = 0.0;
+                let (arp, arq) = (a[r][p], a[r][q]);
+                a[r][p] = c * arp - s * arq;
+                a[p][r] = a[r][p];
+                a[r][q] = s * arp + c * arq;
+                a[q][r] = a[r][q];
+            }
+        }
+        let mut ev = [a[0][0], a[1][1], a[2][2]];
+        ev.sort_by(f64::total_cmp);
+        ev
+    }
+
     /// Condition number `lambda_max / lambda_min` (SPEC 2).
     #[must_use]
     pub fn kappa(&self) -> f64 {
-        let ev = self.to_matrix().symmetric_eigenvalues();
-        let lo = ev.min();
-        let hi = ev.max();
-        kappa_from(lo, hi)
+        if !(self.xx.is_finite()
+            && self.xy.is_finite()
+            && self.xz.is_finite()
+            && self.yy.is_finite()
+            && self.yz.is_finite()
+            && self.zz.is_finite())
+        {
+            return f64::INFINITY;
+        }
+        let ev = self.eigenvalues();
+        kappa_from(ev[0], ev[2])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Jacobi eigenvalues agree with nalgebra's symmetric eigensolver, also
+    /// for nearly degenerate and badly scaled matrices.
+    #[test]
+    fn sym3_eigenvalues_match_nalgebra() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for case in 0..2000 {
+            let scale = 10f64.powi((case % 9) as i32 - 4);
+            let spread = [1.0, 1e-3, 1e-8, 0.0][case % 4];
+            // Q diag(l) Q^T with l near-degenerate for some cases.
+            let q = nalgebra::Rotation3::new(nalgebra::Vector3::new(
+                rnd() * 3.0,
+                rnd() * 3.0,
+                rnd() * 3.0,
+            ));
+            let l = nalgebra::Vector3::new(1.0 + spread * rnd(), 1.0 + spread * rnd(), 2.0 + rnd())
+                * scale;
+            let m = q.matrix() * nalgebra::Matrix3::from_diagonal(&l) * q.matrix().transpose();
+            let s = Sym3::from_matrix(&m);
+            let ours = s.eigenvalues();
+            let mut theirs: Vec<f64> = s
+                .to_matrix()
+                .symmetric_eigenvalues()
+                .iter()
+                .cloned()
+                .collect();
+            theirs.sort_by(f64::total_cmp);
+            let big = theirs[2].abs();
+            for k in 0..3 {
+                assert!(
+                    (ours[k] - theirs[k]).abs() <= 1e-13 * big,
+                    "case {case}: {ours:?} vs {theirs:?}"
+                );
+            }
+            let kappa = theirs[2] / theirs[0];
+            assert!((s.kappa() - kappa).abs() <= 1e-12 * kappa, "case {case}");
+        }
+        assert_eq!(Sym3::default().eigenvalues(), [0.0; 3]);
+        assert_eq!(
+            Sym3 {
+                xx: 2.0,
+                yy: 2.0,
+                zz: 2.0,
+                ..Default::default()
+            }
+            .kappa(),
+            1.0
+        );
     }
 }
 
