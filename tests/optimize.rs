@@ -18,8 +18,9 @@ fn bin() -> Command {
 }
 
 /// The shipped optimisation problems (files with `variables`).
-const PROBLEMS: [&str; 5] = [
+const PROBLEMS: [&str; 6] = [
     "thesis-four-wheel",
+    "table-4-1",
     "three-wheel",
     "five-wheel",
     "free-placement",
@@ -121,8 +122,8 @@ fn long_search_matches_reference() {
             .fold(0.0_f64, |m, o| m.max((o - best) / best));
         println!("  {name}: worst start is {spread:e} above the best");
         // Independent of the optimiser: no point of a grid over the free
-        // parameters (placement as given) is feasible and better.
-        if !job.model.space.placement {
+        // parameters (three at most) is feasible and better.
+        if job.model.space.dim() <= 3 {
             let scan = grid_scan(&job, 41);
             println!("  {name}: grid scan best {scan}");
             if scan < best - 1e-9 {
