@@ -1,19 +1,7 @@
 //! `isocaster compare`: ranking, formats, bad input.
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn run(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_isocaster"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .unwrap()
-}
+mod common;
+use common::*;
 
 fn objective(file: &str) -> f64 {
     let o = run(&["evaluate", file, "--json"]);

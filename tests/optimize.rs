@@ -1,21 +1,14 @@
 //! Optimisation jobs: optimality against a long search, feasibility,
 //! determinism across thread counts, interrupts, bad input.
 
+mod common;
+use common::*;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use isocaster::optimize::{self, Job, Overrides, problem::Shared};
 use isocaster::spec;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn bin() -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_isocaster"));
-    c.current_dir(root());
-    c
-}
 
 /// The shipped optimisation problems (files with `variables`).
 const PROBLEMS: [&str; 6] = [
@@ -183,10 +176,6 @@ fn same_seed_same_result_whatever_the_threads() {
     }
 }
 
-fn out_json(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 fn read_json(p: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
 }
@@ -209,7 +198,7 @@ fn binary_runs_are_identical_with_one_and_two_threads() {
             .arg(&out)
             .output()
             .unwrap();
-        assert_eq!(o.status.code(), Some(0), "{}", out_json(&o));
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
         let v = read_json(&out.join("result.json"));
         designs.push((
             v["design"].clone(),
@@ -235,7 +224,7 @@ fn optimize_writes_a_complete_result_directory() {
         .arg(&out)
         .output()
         .unwrap();
-    assert_eq!(o.status.code(), Some(0), "{}", out_json(&o));
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     for f in [
         "result.json",
         "history.csv",
@@ -272,7 +261,7 @@ fn optimize_writes_a_complete_result_directory() {
         .arg(&res_path)
         .output()
         .unwrap();
-    assert_eq!(e.status.code(), Some(0), "{}", out_json(&e));
+    assert_eq!(e.status.code(), Some(0), "{}", stderr(&e));
     let ev: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
     let a = ev["metrics"]["objective"].as_f64().unwrap();
     let b = r["evaluation"]["metrics"]["objective"].as_f64().unwrap();
@@ -320,7 +309,7 @@ fn every_solver_finds_a_feasible_design() {
             .arg(&out)
             .output()
             .unwrap();
-        assert_eq!(o.status.code(), Some(0), "{s}: {}", out_json(&o));
+        assert_eq!(o.status.code(), Some(0), "{s}: {}", stderr(&o));
         let v = read_json(&out.join("result.json"));
         assert_eq!(v["result"]["solver"], s);
         let obj = v["result"]["evaluation"]["metrics"]["objective"]
@@ -404,7 +393,7 @@ fn bad_problems_exit_2_naming_the_key_and_write_nothing() {
             .arg(&out)
             .output()
             .unwrap();
-        let err = out_json(&o);
+        let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{name}: {err}");
         assert_eq!(err.lines().count(), 1, "{name}: {err}");
         assert!(err.contains(&format!(": {key}: ")), "{name}: {err}");
@@ -438,11 +427,11 @@ fn start_outside_bounds_is_clamped_and_said() {
         .arg(&out)
         .output()
         .unwrap();
-    assert_eq!(o.status.code(), Some(0), "{}", out_json(&o));
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(
-        out_json(&o).contains("design.b = 0.5 lies outside its bounds"),
+        stderr(&o).contains("design.b = 0.5 lies outside its bounds"),
         "{}",
-        out_json(&o)
+        stderr(&o)
     );
     let v = read_json(&out.join("result.json"));
     let notes = v["result"]["notes"].as_array().unwrap();
@@ -469,8 +458,8 @@ fn impossible_constraints_exit_1_with_the_least_infeasible_design() {
         .arg(&out)
         .output()
         .unwrap();
-    assert_eq!(o.status.code(), Some(1), "{}", out_json(&o));
-    assert!(out_json(&o).contains("no feasible design"));
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("no feasible design"));
     let v = read_json(&out.join("result.json"));
     assert_eq!(v["result"]["feasible"], false);
     assert_eq!(v["result"]["evaluation"]["feasible"], false);

@@ -76,9 +76,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
                 num(ms.motor_power, 4),
             ]);
         }
-        for line in t.render().lines() {
-            let _ = writeln!(s, "  {line}");
-        }
+        s.push_str(&t.render_indented(2));
     }
     let _ = writeln!(s, "\nStability margin  {}", num(e.stability_margin, 5));
     if !e.constraints.is_empty() {
@@ -94,9 +92,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
                 if c.satisfied { "yes" } else { "NO" }.to_string(),
             ]);
         }
-        for line in t.render().lines() {
-            let _ = writeln!(s, "  {line}");
-        }
+        s.push_str(&t.render_indented(2));
     }
     let _ = writeln!(s, "\nFeasible: {}", if e.feasible { "yes" } else { "NO" });
     s
@@ -140,9 +136,7 @@ pub fn optimize_text(
             .to_string(),
         ]);
     }
-    for line in t.render().lines() {
-        let _ = writeln!(s, "  {line}");
-    }
+    s.push_str(&t.render_indented(2));
     let _ = writeln!(s, "\nBest design (start {}):", res.best().start);
     let mut t = Table::new(["parameter", "value"]).align(1, super::table::Align::Left);
     let d = &e.design;
@@ -180,9 +174,7 @@ pub fn optimize_text(
         "feasible".to_string(),
         if e.feasible { "yes" } else { "NO" }.to_string(),
     ]);
-    for line in t.render().lines() {
-        let _ = writeln!(s, "  {line}");
-    }
+    s.push_str(&t.render_indented(2));
     if let Some(r) = r {
         for n in &r.notes {
             let _ = writeln!(s, "note: {n}");

@@ -87,6 +87,18 @@ impl Table {
     }
 }
 
+impl Table {
+    /// [`Table::render`] with every line indented by `n` spaces.
+    #[must_use]
+    pub fn render_indented(&self, n: usize) -> String {
+        let pad = " ".repeat(n);
+        self.render()
+            .lines()
+            .map(|l| format!("{pad}{l}\n"))
+            .collect()
+    }
+}
+
 /// Formats a number with `sig` significant digits, plain or scientific,
 /// whichever reads better.
 #[must_use]
