@@ -69,6 +69,10 @@ pub struct MotorRating {
     pub peak_torque: Option<f64>,
     /// Maximum speed [rpm].
     pub max_speed_rpm: f64,
+    /// Rotor inertia about the motor shaft [kg m^2] (SPEC 7; default 0). Used
+    /// by the physical model and by the acceleration torque of its sizing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotor_inertia: Option<f64>,
 }
 
 impl MotorRating {
@@ -77,6 +81,13 @@ impl MotorRating {
     #[inline]
     pub fn peak(&self) -> f64 {
         self.peak_torque.unwrap_or(self.rated_torque)
+    }
+
+    /// The rotor inertia, defaulting to 0 [kg m^2].
+    #[must_use]
+    #[inline]
+    pub fn rotor(&self) -> f64 {
+        self.rotor_inertia.unwrap_or(0.0)
     }
 }
 
@@ -99,6 +110,11 @@ pub struct DriveSpec {
     /// Linear acceleration `a` [m/s^2] that sets the peak torque (default 0).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub acceleration: f64,
+    /// Coupling `C` of the drive motor to the steering rate (SPEC 7): the
+    /// drive rotor turns at `G_drive rho_dot + C phi_dot`. Non-zero when the
+    /// drive passes through the steering axis (default 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub coupling: f64,
     /// The motor's rating; `None`: no drive constraints.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub motor: Option<MotorRating>,
@@ -241,7 +257,11 @@ fn rating(key: &str, m: &MotorRating) -> Result<(), KeyError> {
             );
         }
     }
-    positive(&format!("{key}.max_speed_rpm"), m.max_speed_rpm)
+    positive(&format!("{key}.max_speed_rpm"), m.max_speed_rpm)?;
+    if let Some(j) = m.rotor_inertia {
+        non_negative(&format!("{key}.rotor_inertia"), j)?;
+    }
+    Ok(())
 }
 
 impl SizingSpec {
@@ -266,6 +286,7 @@ impl SizingSpec {
         efficiency("drive.efficiency", d.efficiency)?;
         positive("drive.safety_factor", d.safety_factor)?;
         non_negative("drive.acceleration", d.acceleration)?;
+        finite("drive.coupling", d.coupling)?;
         if let Some(m) = &d.motor {
             rating("drive.motor", m)?;
         }

@@ -356,6 +356,7 @@ fn constraint_violations() {
         rated_torque: 0.5,
         peak_torque: None,
         max_speed_rpm: 2000.0,
+        rotor_inertia: None,
     });
     s.steer.motor = None;
     let z = size(&p, 4, &s);
@@ -704,6 +705,7 @@ fn csv_sheet() {
         rated_torque: 0.1,
         peak_torque: None,
         max_speed_rpm: 3000.0,
+        rotor_inertia: None,
     });
     let z = size(&p, 4, &s);
     let c = sizing::constraints(Some(&z), 0.5, None);
