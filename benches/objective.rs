@@ -64,6 +64,7 @@ fn bench_constraints(c: &mut Criterion) {
                 black_box(&d.betas),
                 spec.as_ref(),
                 d.margin_min,
+                None,
             )
         })
     });

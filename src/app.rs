@@ -5,10 +5,10 @@ use std::path::Path;
 use anyhow::Context;
 
 use crate::cli::{Cli, Command, SheetFormat, TableFormat};
+use crate::design::Design;
 use crate::error::{InputError, Result};
 use crate::evaluate;
 use crate::io::{print_stdout, write_atomic};
-use crate::model::Design;
 use crate::report;
 use crate::spec::{self, ProblemFile};
 
@@ -173,7 +173,13 @@ fn cmd_motors(file: &Path, format: SheetFormat, out: Option<&Path>) -> Result<()
         )
         .into());
     };
-    let (sz, _margin, c) = evaluate::constraints_of(&d.caster, &d.betas, Some(spec), d.margin_min);
+    let (sz, _margin, c) = evaluate::constraints_of(
+        &d.caster,
+        &d.betas,
+        Some(spec),
+        d.margin_min,
+        d.physical.as_ref().map(|p| &p.data),
+    );
     let sz = sz.expect("sizing present");
     let n = d.wheel_count();
     let text = match format {
@@ -333,7 +339,13 @@ fn write_result_dir(
         .validate(&dir.join("result.json"))
         .map_err(|err| anyhow::anyhow!("internal: result does not validate: {err}"))?;
     if let Some(spec) = &d.sizing {
-        let (sz, _m, c) = evaluate::constraints_of(&d.caster, &d.betas, Some(spec), d.margin_min);
+        let (sz, _m, c) = evaluate::constraints_of(
+            &d.caster,
+            &d.betas,
+            Some(spec),
+            d.margin_min,
+            d.physical.as_ref().map(|p| &p.data),
+        );
         let sz = sz.expect("sizing present");
         let n = d.wheel_count();
         let md = crate::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c);

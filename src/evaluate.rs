@@ -3,9 +3,16 @@
 
 use serde::Serialize;
 
-use crate::model::{CasterParams, Design};
-use crate::objective::{self, Metric, ObjectiveValue, Steering, Workspace};
+use crate::design::Design;
+use crate::design::{ModelKind, PhysicalModel};
+use crate::model::CasterParams;
+use crate::objective::{self, InertiaModel, Metric, ObjectiveValue, Steering, Workspace};
 use crate::opspace;
+use crate::physical::{Equivalent, Physical};
+
+fn is_thesis(m: &ModelKind) -> bool {
+    *m == ModelKind::Thesis
+}
 use crate::sizing::{self, ConstraintReport, Constraints, Sizing};
 use crate::stability;
 
@@ -31,7 +38,9 @@ pub struct Metrics {
     /// Sample angle of the worst condition number [deg].
     pub worst_angle_deg: f64,
     /// Rotational kinetic energy of the base at the worst sample,
-    /// `Lambda_w,aug` (thesis 4.20) [kg m^2].
+    /// `Lambda_w,aug` (thesis 4.20) [kg m^2]; in the physical model the yaw
+    /// entry of `Lambda_aug` (the inertia a pure rotation about the base
+    /// centre sees).
     pub lambda_w_aug: f64,
     pub samples: Vec<Sample>,
 }
@@ -43,10 +52,66 @@ pub struct WheelsReport {
     pub angles_deg: Vec<f64>,
 }
 
+/// One body's share of the base's kinetic energy (physical model), as
+/// equivalent masses along and across one wheel at `phi = 0` and as yaw
+/// inertia about the base centre ([`Equivalent`]). Per caster except the
+/// chassis, which is the whole base's.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BodyReport {
+    pub body: String,
+    /// `true` for a per-caster body (counted `N` times in `Lambda_aug`).
+    pub per_caster: bool,
+    /// Equivalent mass along the rolling direction [kg].
+    pub mass_along: f64,
+    /// Equivalent mass across the wheel (the swivel direction) [kg].
+    pub mass_across: f64,
+    /// Yaw inertia about the base centre [kg m^2].
+    pub yaw_inertia: f64,
+}
+
+/// What makes up `Lambda_aug` in the physical model.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PhysicalReport {
+    pub bodies: Vec<BodyReport>,
+}
+
+impl PhysicalReport {
+    /// The breakdown of design `d`'s kinetic energy by body.
+    #[must_use]
+    pub fn of(d: &Design, pm: &PhysicalModel) -> Self {
+        let p = &d.caster;
+        let ch = pm.data.lambda_chassis();
+        let mut bodies = vec![BodyReport {
+            body: "chassis".into(),
+            per_caster: false,
+            mass_along: ch.xx,
+            mass_across: ch.yy,
+            yaw_inertia: ch.zz,
+        }];
+        for share in pm.data.body_shares(&pm.spec, p, &d.motor_rotors()) {
+            let e = Equivalent::of(p, &share.a);
+            bodies.push(BodyReport {
+                body: share.name,
+                per_caster: true,
+                mass_along: e.mass_along,
+                mass_across: e.mass_across,
+                yaw_inertia: e.yaw_inertia,
+            });
+        }
+        PhysicalReport { bodies }
+    }
+}
+
 /// Everything `evaluate` reports about a design.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
     pub name: String,
+    /// `physical` for the physical model (SPEC 7); absent for the thesis's.
+    #[serde(skip_serializing_if = "is_thesis")]
+    pub model: ModelKind,
+    /// The physical model's breakdown of `Lambda_aug` by body.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub physical: Option<PhysicalReport>,
     pub wheels: WheelsReport,
     pub design: CasterParams,
     pub metrics: Metrics,
@@ -66,8 +131,9 @@ pub fn constraints_of(
     betas: &[f64],
     sizing_spec: Option<&sizing::SizingSpec>,
     margin_min: Option<f64>,
+    physical: Option<&Physical>,
 ) -> (Option<Sizing>, f64, Constraints) {
-    let sz = sizing_spec.map(|s| sizing::size(caster, betas.len(), s));
+    let sz = sizing_spec.map(|s| sizing::size_model(caster, betas.len(), s, physical));
     let margin = stability::stability_margin(caster, betas);
     let c = sizing::constraints(sz.as_ref(), margin, margin_min);
     (sz, margin, c)
@@ -77,7 +143,9 @@ pub fn constraints_of(
 #[must_use]
 pub fn evaluate(d: &Design) -> Evaluation {
     let mut ws = Workspace::new(d.objective.samples);
-    let v: ObjectiveValue = objective::evaluate(&d.caster, &d.betas, &d.objective, &mut ws);
+    let model = d.inertia_model();
+    let v: ObjectiveValue =
+        objective::evaluate_model(&d.caster, &d.betas, &d.objective, &model, &mut ws);
     let samples: Vec<Sample> = ws
         .kappas()
         .iter()
@@ -94,10 +162,24 @@ pub fn evaluate(d: &Design) -> Evaluation {
         .iter()
         .map(|&b| d.objective.steering_angle(worst, b))
         .collect();
-    let lambda_w_aug = opspace::lambda_w_aug(&d.caster, &phis);
-    let (sz, margin, c) = constraints_of(&d.caster, &d.betas, d.sizing.as_ref(), d.margin_min);
+    let lambda_w_aug = match &model {
+        InertiaModel::Thesis => opspace::lambda_w_aug(&d.caster, &phis),
+        // The physical model: the yaw entry of Lambda_aug at the worst sample.
+        InertiaModel::Physical { .. } => {
+            objective::lambda_aug_model(&d.caster, &d.betas, &d.objective, &model, worst)[(2, 2)]
+        }
+    };
+    let (sz, margin, c) = constraints_of(
+        &d.caster,
+        &d.betas,
+        d.sizing.as_ref(),
+        d.margin_min,
+        d.physical.as_ref().map(|p| &p.data),
+    );
     Evaluation {
         name: d.name.clone(),
+        model: d.model(),
+        physical: d.physical.as_ref().map(|pm| PhysicalReport::of(d, pm)),
         wheels: WheelsReport {
             count: d.wheel_count(),
             angles_deg: d.angles_deg(),

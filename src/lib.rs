@@ -6,6 +6,8 @@
 //! the SPEC section and thesis equations it implements.
 //!
 //! - [`model`]: the constant design data (module parameters, wheel placement).
+//! - [`physical`]: the physical model's bodies and rotors (SPEC 7).
+//! - [`design`]: the validated design aggregate (model data, objective, sizing).
 //! - [`kinematics`]: wheel Jacobians and their inverses (thesis 3.1–3.2).
 //! - [`dynamics`]: link inertias, `A(phi)`, `B`, `C` (thesis 4.1).
 //! - [`opspace`]: `Lambda_i`, the augmented object, ellipses (thesis 4.2).
@@ -31,6 +33,7 @@
 pub mod app;
 pub mod cli;
 pub mod compare;
+pub mod design;
 pub mod dynamics;
 pub mod error;
 pub mod evaluate;
@@ -41,6 +44,7 @@ pub mod motors;
 pub mod objective;
 pub mod opspace;
 pub mod optimize;
+pub mod physical;
 pub mod report;
 pub mod reproduce;
 pub mod simulate;
@@ -49,5 +53,6 @@ pub mod spec;
 pub mod stability;
 pub mod sweep;
 
-pub use model::{CasterParams, Design};
+pub use design::Design;
+pub use model::CasterParams;
 pub use objective::{Metric, ObjectiveConfig, ObjectiveValue, Steering, Workspace};

@@ -1,8 +1,9 @@
 //! The constant design data of a base: one caster module's parameters
 //! (SPEC 1, thesis Table 4.1) and the placement of the wheels.
 //!
-//! Everything here is immutable once validated; evaluation scratch space lives
-//! in [`crate::objective::Workspace`].
+//! This is the bottom layer: it imports nothing of the crate. The validated
+//! design aggregate that combines these data with the objective, sizing and
+//! model settings is [`crate::design::Design`].
 
 use serde::{Deserialize, Serialize};
 
@@ -35,7 +36,14 @@ pub struct CasterParams {
     /// Link 2 (wheel holder) mass [kg].
     pub m2: f64,
     /// Link 3 (the share of the base carried by this module) mass [kg].
+    /// Thesis model only: the physical model's chassis replaces it, and a
+    /// physical design omits it (read as 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
     pub m3: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// Names of the design parameters, in the order of [`CasterParams::get`].
@@ -104,7 +112,15 @@ impl CasterParams {
     /// Checks that every parameter is finite and strictly positive; returns
     /// the first offending key.
     pub fn check(&self) -> Result<(), (&'static str, String)> {
-        for (i, name) in PARAM_NAMES.iter().enumerate() {
+        self.check_params(&PARAM_NAMES)
+    }
+
+    /// Checks the named parameters as [`CasterParams::check`] does.
+    pub fn check_params(&self, names: &[&'static str]) -> Result<(), (&'static str, String)> {
+        for &name in names {
+            let Some(i) = Self::index_of(name) else {
+                continue;
+            };
             let v = self.get(i);
             if !v.is_finite() {
                 return Err((name, format!("must be a finite number (got {v})")));
@@ -131,36 +147,4 @@ pub fn polar_angles(n: usize) -> Vec<f64> {
 #[must_use]
 pub fn steering_axis_position(h: f64, beta: f64) -> [f64; 2] {
     [-h * beta.cos(), h * beta.sin()]
-}
-
-/// A validated design: everything needed to evaluate a base, built from a
-/// design, problem or result file by [`crate::spec::ProblemFile::validate`].
-#[derive(Clone, Debug, PartialEq)]
-pub struct Design {
-    /// The design's name (the file's `name`, or its stem).
-    pub name: String,
-    /// Parameters shared by every module.
-    pub caster: CasterParams,
-    /// Placement angles `beta_i` [rad], one per wheel.
-    pub betas: Vec<f64>,
-    /// How the objective is sampled and weighted.
-    pub objective: crate::objective::ObjectiveConfig,
-    /// Motor sizing inputs, when the file has a `sizing` block.
-    pub sizing: Option<crate::sizing::SizingSpec>,
-    /// `constraints.stability_margin_min`.
-    pub margin_min: Option<f64>,
-}
-
-impl Design {
-    /// Number of wheels `N`.
-    #[must_use]
-    pub fn wheel_count(&self) -> usize {
-        self.betas.len()
-    }
-
-    /// Placement angles in degrees.
-    #[must_use]
-    pub fn angles_deg(&self) -> Vec<f64> {
-        self.betas.iter().map(|b| b.to_degrees()).collect()
-    }
 }

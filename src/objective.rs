@@ -20,7 +20,78 @@
 use serde::{Deserialize, Serialize};
 
 use crate::model::CasterParams;
-use crate::opspace::{self, Harmonics, LambdaSeries, Sym3, WheelKernel, kappa_from};
+use crate::opspace::{self, Harmonics, LambdaSeries, Sym2, Sym3, WheelKernel, kappa_from};
+use crate::physical::{self, MotorRotors, Physical, PhysicalKernel};
+
+/// Which kinetic energy a design is evaluated with: the thesis's chain
+/// (SPEC 1–2) or the physical model (SPEC 7) with its chassis, bodies and the
+/// sizing block's motor rotors. `Copy`: the optimiser holds one per job.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum InertiaModel {
+    /// `Lambda_aug = sum_i Lambda_i` (4.9); `translational` is
+    /// `kappa(Lambda_v,aug)` (4.19).
+    #[default]
+    Thesis,
+    /// `Lambda_aug = Lambda_chassis + sum_i (B_J_i^-1)^T A_phys B_J_i^-1`;
+    /// `translational` is `kappa` of its top-left 2x2 block (SPEC 7).
+    Physical {
+        physical: Physical,
+        motors: MotorRotors,
+    },
+}
+
+/// What the sample loops need of a model: the frame-{E} matrix of one
+/// wheel, its translational part, and a constant added in {B}.
+trait Kernel {
+    /// Whether `Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`,
+    /// so that half of the grid is enough.
+    const MIRROR: bool;
+    /// `Lambda^E` at the angle with harmonics `h`.
+    fn at(&self, h: &Harmonics) -> Sym3;
+    /// The translational matrix in {E}: `Lambda_v^E` (the Schur complement,
+    /// 4.13) for the thesis, the top-left block of `Lambda^E` for the
+    /// physical model.
+    fn xy(&self, h: &Harmonics) -> Sym2;
+    /// A matrix added to every sample's sum in {B} (the chassis).
+    fn offset(&self) -> Option<Sym3>;
+}
+
+impl Kernel for LambdaSeries {
+    const MIRROR: bool = true;
+    #[inline(always)]
+    fn at(&self, h: &Harmonics) -> Sym3 {
+        LambdaSeries::at(self, h)
+    }
+    #[inline(always)]
+    fn xy(&self, h: &Harmonics) -> Sym2 {
+        LambdaSeries::at(self, h).schur_xy()
+    }
+    #[inline(always)]
+    fn offset(&self) -> Option<Sym3> {
+        None
+    }
+}
+
+impl Kernel for PhysicalKernel {
+    const MIRROR: bool = false;
+    #[inline(always)]
+    fn at(&self, h: &Harmonics) -> Sym3 {
+        self.series.at(h)
+    }
+    #[inline(always)]
+    fn xy(&self, h: &Harmonics) -> Sym2 {
+        let l = self.series.at(h);
+        Sym2 {
+            xx: l.xx,
+            xy: l.xy,
+            yy: l.yy,
+        }
+    }
+    #[inline(always)]
+    fn offset(&self) -> Option<Sym3> {
+        Some(self.chassis)
+    }
+}
 
 /// Which kinetic energy matrix the condition number is taken of (SPEC 2).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -240,7 +311,8 @@ impl Workspace {
 }
 
 /// Evaluates the objective of the base with identical modules `p` placed at
-/// `betas` (SPEC 2), leaving `kappa_k` in `ws` ([`Workspace::kappas`]).
+/// `betas` in the thesis model (SPEC 2), leaving `kappa_k` in `ws`
+/// ([`Workspace::kappas`]).
 ///
 /// # Panics
 /// If `ws` was built for another number of samples than `cfg.samples`.
@@ -250,14 +322,43 @@ pub fn evaluate(
     cfg: &ObjectiveConfig,
     ws: &mut Workspace,
 ) -> ObjectiveValue {
+    evaluate_model(p, betas, cfg, &InertiaModel::Thesis, ws)
+}
+
+/// Evaluates the objective in either model (SPEC 2, SPEC 7), leaving
+/// `kappa_k` in `ws`.
+///
+/// # Panics
+/// If `ws` was built for another number of samples than `cfg.samples`.
+pub fn evaluate_model(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    model: &InertiaModel,
+    ws: &mut Workspace,
+) -> ObjectiveValue {
     assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
     ws.setup_wheels(betas, cfg.steering);
-    let series = LambdaSeries::new(&WheelKernel::new(p));
-    match cfg.metric {
-        Metric::Translational => translational(&series, ws),
-        Metric::Full => full(&series, ws, cfg.characteristic_length.unwrap_or(p.h)),
+    let length = cfg.characteristic_length.unwrap_or(p.h);
+    match model {
+        InertiaModel::Thesis => {
+            let series = LambdaSeries::new(&WheelKernel::new(p));
+            run(&series, cfg.metric, ws, length);
+        }
+        InertiaModel::Physical { physical, motors } => {
+            let kernel = physical.kernel(p, motors);
+            run(&kernel, cfg.metric, ws, length);
+        }
     }
     summarize(cfg, &ws.kappa)
+}
+
+#[inline(always)]
+fn run<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) {
+    match metric {
+        Metric::Translational => translational(kernel, ws),
+        Metric::Full => full(kernel, ws, length),
+    }
 }
 
 fn summarize(cfg: &ObjectiveConfig, kappa: &[f64]) -> ObjectiveValue {
@@ -282,25 +383,29 @@ fn summarize(cfg: &ObjectiveConfig, kappa: &[f64]) -> ObjectiveValue {
     }
 }
 
-/// Tabulates `Lambda_v^E(a_j)` as `(m0, u, v)` on the whole grid, computing
-/// `j = 0 ..= K/2` and mirroring the rest (`v -> -v` under `phi -> -phi`).
-fn tabulate_translational(series: &LambdaSeries, ws: &mut Workspace) {
+/// Tabulates the translational `Lambda^E(a_j)` as `(m0, u, v)` on the whole
+/// grid; for a mirror-symmetric kernel it computes `j = 0 ..= K/2` and
+/// mirrors the rest (`v -> -v` under `phi -> -phi`).
+fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) {
     let k = ws.samples;
     let half = k / 2;
-    for j in 0..=half.min(k - 1) {
-        let l = series.at(&ws.harm[j]).schur_xy();
+    let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
+    for j in 0..=last {
+        let l = series.xy(&ws.harm[j]);
         ws.t_m0[j] = 0.5 * (l.xx + l.yy);
         ws.t_u[j] = 0.5 * (l.xx - l.yy);
         ws.t_v[j] = l.xy;
     }
-    for j in half + 1..k {
-        ws.t_m0[j] = ws.t_m0[k - j];
-        ws.t_u[j] = ws.t_u[k - j];
-        ws.t_v[j] = -ws.t_v[k - j];
+    if K::MIRROR {
+        for j in half + 1..k {
+            ws.t_m0[j] = ws.t_m0[k - j];
+            ws.t_u[j] = ws.t_u[k - j];
+            ws.t_v[j] = -ws.t_v[k - j];
+        }
     }
 }
 
-fn translational(series: &LambdaSeries, ws: &mut Workspace) {
+fn translational<K: Kernel>(series: &K, ws: &mut Workspace) {
     let k = ws.samples;
     if ws.wheels.iter().any(|w| w.shift.is_some()) {
         tabulate_translational(series, ws);
@@ -342,7 +447,7 @@ fn translational(series: &LambdaSeries, ws: &mut Workspace) {
                     let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
                     let c = ca * w.cb + sa * w.sb;
                     let s = sa * w.cb - ca * w.sb;
-                    let l = series.at(&Harmonics::from_cs(c, s)).schur_xy();
+                    let l = series.xy(&Harmonics::from_cs(c, s));
                     let m0 = 0.5 * (l.xx + l.yy);
                     let u = 0.5 * (l.xx - l.yy);
                     let v = l.xy;
@@ -353,12 +458,17 @@ fn translational(series: &LambdaSeries, ws: &mut Workspace) {
             }
         }
     }
+    let (om, ou, ov) = match series.offset() {
+        Some(o) => (0.5 * (o.xx + o.yy), 0.5 * (o.xx - o.yy), o.xy),
+        None => (0.0, 0.0, 0.0),
+    };
     for q in 0..k {
         // sqrt of the sum of squares, not hypot: no overflow is possible here
         // and libm's hypot costs as much as the rest of the loop.
-        let (u, v) = (ws.acc_u[q], ws.acc_v[q]);
+        let (u, v) = (ws.acc_u[q] + ou, ws.acc_v[q] + ov);
+        let m0 = ws.acc_m0[q] + om;
         let rad = (u * u + v * v).sqrt();
-        ws.kappa[q] = kappa_from(ws.acc_m0[q] - rad, ws.acc_m0[q] + rad);
+        ws.kappa[q] = kappa_from(m0 - rad, m0 + rad);
     }
 }
 
@@ -402,25 +512,28 @@ fn rotate3(l: &Sym3, w: &WheelSlot) -> Sym3 {
     }
 }
 
-fn full(series: &LambdaSeries, ws: &mut Workspace, length: f64) {
+fn full<K: Kernel>(series: &K, ws: &mut Workspace, length: f64) {
     let k = ws.samples;
     ws.t3.resize(k, Sym3::default());
     ws.acc3.resize(k, Sym3::default());
     if ws.wheels.iter().any(|w| w.shift.is_some()) {
         let half = k / 2;
-        for j in 0..=half.min(k - 1) {
+        let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
+        for j in 0..=last {
             ws.t3[j] = series.at(&ws.harm[j]);
         }
-        for j in half + 1..k {
-            let m = ws.t3[k - j];
-            ws.t3[j] = Sym3 {
-                xy: -m.xy,
-                xz: -m.xz,
-                ..m
-            };
+        if K::MIRROR {
+            for j in half + 1..k {
+                let m = ws.t3[k - j];
+                ws.t3[j] = Sym3 {
+                    xy: -m.xy,
+                    xz: -m.xz,
+                    ..m
+                };
+            }
         }
     }
-    ws.acc3.fill(Sym3::default());
+    ws.acc3.fill(series.offset().unwrap_or_default());
     for w in &ws.wheels {
         // Table index of sample q for a wheel shifted by m: q - m, wrapped
         // without a division in the loop.
@@ -456,6 +569,50 @@ fn full(series: &LambdaSeries, ws: &mut Workspace, length: f64) {
 /// and for single look-ups.
 #[must_use]
 pub fn kappa_reference(p: &CasterParams, betas: &[f64], cfg: &ObjectiveConfig, a: f64) -> f64 {
+    kappa_reference_model(p, betas, cfg, &InertiaModel::Thesis, a)
+}
+
+/// `Lambda_aug` in {B} at the sample angle `a` in either model, from the
+/// textbook formulas (thesis: [`opspace::lambda_aug`]; physical:
+/// [`physical::lambda_aug`]).
+#[must_use]
+pub fn lambda_aug_model(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    model: &InertiaModel,
+    a: f64,
+) -> nalgebra::Matrix3<f64> {
+    let phis: Vec<f64> = betas.iter().map(|&b| cfg.steering_angle(a, b)).collect();
+    match model {
+        InertiaModel::Thesis => opspace::lambda_aug(p, betas, &phis),
+        InertiaModel::Physical { physical, motors } => {
+            physical::lambda_aug(p, physical, motors, betas, &phis)
+        }
+    }
+}
+
+/// Reference value of `kappa_k` in either model (SPEC 2, SPEC 7).
+#[must_use]
+pub fn kappa_reference_model(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    model: &InertiaModel,
+    a: f64,
+) -> f64 {
+    if let InertiaModel::Physical { .. } = model {
+        let l = Sym3::from_matrix(&lambda_aug_model(p, betas, cfg, model, a));
+        return match cfg.metric {
+            Metric::Translational => Sym2 {
+                xx: l.xx,
+                xy: l.xy,
+                yy: l.yy,
+            }
+            .kappa(),
+            Metric::Full => l.scaled(cfg.characteristic_length.unwrap_or(p.h)).kappa(),
+        };
+    }
     let phis: Vec<f64> = betas.iter().map(|&b| cfg.steering_angle(a, b)).collect();
     match cfg.metric {
         Metric::Translational => {

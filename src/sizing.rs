@@ -18,6 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::LinkInertias;
 use crate::model::CasterParams;
+use crate::physical::{MotorRotors, Physical};
 
 /// Default gravitational acceleration [m/s^2] (the thesis uses 9.8).
 pub const DEFAULT_G: f64 = 9.81;
@@ -192,6 +193,21 @@ impl SteerSpec {
     }
 }
 
+impl SizingSpec {
+    /// The two motors as rotating elements of the physical model (SPEC 7):
+    /// rotor inertias, gear ratios and the drive's coupling to the steering.
+    #[must_use]
+    pub fn motor_rotors(&self) -> MotorRotors {
+        MotorRotors {
+            drive_inertia: self.drive.motor.map_or(0.0, |m| m.rotor()),
+            drive_ratio: self.drive.gear_ratio(),
+            coupling: self.drive.coupling,
+            steer_inertia: self.steer.motor.map_or(0.0, |m| m.rotor()),
+            steer_ratio: self.steer.gear_ratio(),
+        }
+    }
+}
+
 type KeyError = (String, String);
 
 fn err(key: &str, message: String) -> Result<(), KeyError> {
@@ -351,12 +367,22 @@ pub struct MotorSizing {
     /// The motor's rating, when the file gives one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rating: Option<MotorRating>,
+    /// Motor-side torque that accelerates the motor's own rotor [N m]
+    /// (physical model: `J_d G_drive a / r` or `J_s G_steer alpha`, SPEC 7),
+    /// included in the peak torque before the safety factor; 0 otherwise.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub rotor_torque: f64,
+    /// The rotor inertia reflected to the wheel side, `J G^2` [kg m^2]
+    /// (physical model; 0 otherwise).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub reflected_inertia: f64,
 }
 
 /// Motor sizing of one wheel of a base (SPEC 3).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Sizing {
-    /// `m_total = payload + N (m1 + m2 + m3)` (link masses only when
+    /// `m_total = payload + N (m1 + m2 + m3)`, in the physical model
+    /// `payload + M + N (m1 + m2)` (link masses only when
     /// `include_link_masses`) [kg].
     pub total_mass: f64,
     /// Mass carried by the wheel, `m_total` (`single`) or `m_total / N`
@@ -371,33 +397,51 @@ pub struct Sizing {
 const RPM_TO_RAD_S: f64 = std::f64::consts::TAU / 60.0;
 
 /// Motor sizing of one wheel of a base of `n_wheels` modules `p` (SPEC 3,
-/// thesis A.1–A.8 and the acceleration extension). The inputs are assumed
-/// valid ([`SizingSpec::validate`], [`CasterParams::check`]); `n_wheels = 0`
-/// is treated as 1. Allocation free.
+/// thesis A.1–A.8 and the acceleration extension) in the thesis model. The
+/// inputs are assumed valid ([`SizingSpec::validate`], [`CasterParams::check`]);
+/// `n_wheels = 0` is treated as 1. Allocation free.
 #[must_use]
 pub fn size(p: &CasterParams, n_wheels: usize, s: &SizingSpec) -> Sizing {
+    size_model(p, n_wheels, s, None)
+}
+
+/// Motor sizing in either model: `physical` `None` is the thesis's (SPEC 3),
+/// otherwise SPEC 7's: `m_total = payload + M + N (m1 + m2)`, `I_spin` the
+/// wheel's spin inertia, `J_steer = I_w + m1 b^2 + I_f + m2 (b - e)^2`, the
+/// rotors' acceleration torques `J_d G_drive a / r` and `J_s G_steer alpha`
+/// added to the motor torque before the safety factor, and with a coupling
+/// `C` the drive motor's worst speed
+/// `60 / (2 pi) (G_drive v_max / r + |C| 2 pi n_turn)` [rpm]. Allocation free.
+#[must_use]
+pub fn size_model(
+    p: &CasterParams,
+    n_wheels: usize,
+    s: &SizingSpec,
+    physical: Option<&Physical>,
+) -> Sizing {
     let n = n_wheels.max(1) as f64;
-    let total_mass = s.payload
-        + if s.include_link_masses {
-            n * (p.m1 + p.m2 + p.m3)
-        } else {
-            0.0
-        };
+    let links = match physical {
+        None => n * (p.m1 + p.m2 + p.m3),
+        Some(ph) => ph.mass + n * (p.m1 + p.m2),
+    };
+    let total_mass = s.payload + if s.include_link_masses { links } else { 0.0 };
     let load_mass = match s.load_sharing {
         LoadSharing::Single => total_mass,
         LoadSharing::Equal => total_mass / n,
     };
     let weight = s.g * load_mass;
+    let caster = physical.map(|ph| ph.caster(p));
+    let rotors = s.motor_rotors();
 
     // Drive (rolling) motor: A.1, A.2, A.5, A.6.
     let d = &s.drive;
     let g_drive = d.gear_ratio();
     let f_roll = d.rolling_coefficient * weight;
     let t_roll = f_roll * p.r;
-    let i_spin = 0.5 * p.m1 * p.r * p.r;
+    let i_spin = caster.map_or(0.5 * p.m1 * p.r * p.r, |c| c.wheel_spin);
     let t_acc = load_mass * d.acceleration * p.r + i_spin * d.acceleration / p.r;
     let wheel_rpm = 60.0 * d.v_max / (std::f64::consts::TAU * p.r);
-    let drive = motor(
+    let mut drive = motor(
         f_roll,
         t_roll,
         t_acc,
@@ -414,9 +458,17 @@ pub fn size(p: &CasterParams, n_wheels: usize, s: &SizingSpec) -> Sizing {
     let g_steer = st.gear_ratio();
     let f_steer = st.friction_coefficient * weight;
     let t_steer = f_steer * st.swivel_distance.unwrap_or(p.b);
-    let li = LinkInertias::of(p);
-    let j_steer = li.i1 + p.m1 * p.b * p.b + li.i2;
-    let steer = motor(
+    let j_steer = match caster {
+        None => {
+            let li = LinkInertias::of(p);
+            li.i1 + p.m1 * p.b * p.b + li.i2
+        }
+        Some(c) => {
+            let off = p.b - c.e;
+            c.wheel_yaw + p.m1 * p.b * p.b + c.fork_yaw + p.m2 * off * off
+        }
+    };
+    let mut steer = motor(
         f_steer,
         t_steer,
         j_steer * st.angular_acceleration,
@@ -427,6 +479,35 @@ pub fn size(p: &CasterParams, n_wheels: usize, s: &SizingSpec) -> Sizing {
         60.0 * st.turn_rate,
         st.motor,
     );
+
+    if physical.is_some() {
+        // Rotor inertias (SPEC 7): motor-side torques, before the safety factor.
+        let add_rotor = |m: &mut MotorSizing, j: f64, motor_accel: f64| {
+            m.rotor_torque = j * motor_accel;
+            m.reflected_inertia = j * m.gear_ratio * m.gear_ratio;
+            m.motor_peak_torque += m.rotor_torque * m.safety_factor;
+            m.motor_peak_power = m.motor_peak_torque * m.motor_speed_rpm * RPM_TO_RAD_S;
+        };
+        add_rotor(
+            &mut drive,
+            rotors.drive_inertia,
+            g_drive * d.acceleration / p.r,
+        );
+        add_rotor(
+            &mut steer,
+            rotors.steer_inertia,
+            g_steer * st.angular_acceleration,
+        );
+        if d.coupling != 0.0 {
+            // Driving at full speed while steering at the full turn rate.
+            drive.motor_speed_rpm = 60.0 / std::f64::consts::TAU
+                * (g_drive * d.v_max / p.r
+                    + d.coupling.abs() * std::f64::consts::TAU * st.turn_rate);
+            let omega = drive.motor_speed_rpm * RPM_TO_RAD_S;
+            drive.motor_power = drive.motor_torque * omega;
+            drive.motor_peak_power = drive.motor_peak_torque * omega;
+        }
+    }
 
     Sizing {
         total_mass,
@@ -472,6 +553,8 @@ fn motor(
         motor_power: motor_torque * omega,
         motor_peak_power: motor_peak_torque * omega,
         rating,
+        rotor_torque: 0.0,
+        reflected_inertia: 0.0,
     }
 }
 

@@ -11,9 +11,11 @@ use std::path::Path;
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use crate::design::{Design, ModelKind, PhysicalModel};
 use crate::error::InputError;
-use crate::model::{CasterParams, Design, PARAM_NAMES, polar_angles};
+use crate::model::{CasterParams, PARAM_NAMES, polar_angles};
 use crate::objective::{Metric, ObjectiveConfig, Steering};
+use crate::physical::PhysicalSpec;
 use crate::sizing::SizingSpec;
 
 /// Largest wheel count accepted.
@@ -30,8 +32,17 @@ pub struct ProblemFile {
     /// Name of the design; defaults to the file's stem.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
+    /// Free text: where the numbers come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// `"thesis"` (default) or `"physical"` (SPEC 7).
+    #[serde(default, skip_serializing_if = "is_thesis")]
+    pub model: ModelKind,
     pub wheels: WheelsSpec,
     pub design: CasterParams,
+    /// The physical model's bodies (SPEC 7); only with `"model": "physical"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub physical: Option<PhysicalSpec>,
     #[serde(default)]
     pub objective: ObjectiveSpec,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -45,6 +56,21 @@ pub struct ProblemFile {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub result: Option<ResultBlock>,
 }
+
+fn is_thesis(m: &ModelKind) -> bool {
+    *m == ModelKind::Thesis
+}
+
+/// Longest `description` accepted [characters].
+pub const MAX_DESCRIPTION: usize = 10_000;
+
+/// The design parameters that the physical model uses (`m3` is the
+/// thesis's base share, replaced by `physical.chassis`).
+pub const PHYSICAL_PARAMS: [&str; 7] = ["b", "r", "h", "t", "w", "m1", "m2"];
+
+/// The design parameters that can be free in the physical model (`w` is
+/// only the thesis's link-3 width).
+pub const PHYSICAL_VARIABLES: [&str; 6] = ["b", "r", "h", "t", "m1", "m2"];
 
 /// `wheels`: how many identical modules and where.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -495,9 +521,16 @@ impl ProblemFile {
                 betas
             }
         };
-        if let Err((k, m)) = self.design.check() {
-            return Err(InputError::new(file, format!("design.{k}"), m));
+        if let Some(d) = &self.description {
+            if d.chars().count() > MAX_DESCRIPTION {
+                return Err(InputError::new(
+                    file,
+                    "description",
+                    format!("at most {MAX_DESCRIPTION} characters"),
+                ));
+            }
         }
+        let physical = self.validate_model(file)?;
         let o = &self.objective;
         if o.samples == 0 {
             return Err(InputError::new(
@@ -565,7 +598,79 @@ impl ProblemFile {
             },
             sizing: self.sizing.clone(),
             margin_min,
+            physical,
         })
+    }
+
+    /// Checks the design parameters and the `model`/`physical` keys
+    /// (SPEC 7): the thesis model needs `m3` and takes no physical-only key;
+    /// the physical model needs a `physical` block and takes no `m3`.
+    fn validate_model(&self, file: &Path) -> Result<Option<PhysicalModel>, InputError> {
+        let key_err = |(k, m): (&str, String)| InputError::new(file, format!("design.{k}"), m);
+        match self.model {
+            ModelKind::Thesis => {
+                if self.physical.is_some() {
+                    return Err(InputError::new(
+                        file,
+                        "physical",
+                        "only for \"model\": \"physical\" (this design uses the thesis model)",
+                    ));
+                }
+                if self.design.m3 == 0.0 {
+                    return Err(InputError::new(
+                        file,
+                        "design.m3",
+                        "missing (required by the thesis model: the base share carried by each module [kg])",
+                    ));
+                }
+                self.design.check().map_err(key_err)?;
+                if let Some(s) = &self.sizing {
+                    for (name, m) in [("drive", &s.drive.motor), ("steer", &s.steer.motor)] {
+                        if m.is_some_and(|m| m.rotor_inertia.is_some()) {
+                            return Err(InputError::new(
+                                file,
+                                format!("sizing.{name}.motor.rotor_inertia"),
+                                "only for \"model\": \"physical\" (the thesis model has no rotor inertia)",
+                            ));
+                        }
+                    }
+                    if s.drive.coupling != 0.0 {
+                        return Err(InputError::new(
+                            file,
+                            "sizing.drive.coupling",
+                            "only for \"model\": \"physical\"",
+                        ));
+                    }
+                }
+                Ok(None)
+            }
+            ModelKind::Physical => {
+                let Some(spec) = &self.physical else {
+                    return Err(InputError::new(
+                        file,
+                        "physical",
+                        "missing (required by \"model\": \"physical\": at least physical.chassis.mass and yaw_inertia)",
+                    ));
+                };
+                if self.design.m3 != 0.0 {
+                    return Err(InputError::new(
+                        file,
+                        "design.m3",
+                        "not used by the physical model (the base is physical.chassis): remove it",
+                    ));
+                }
+                self.design
+                    .check_params(&PHYSICAL_PARAMS)
+                    .map_err(key_err)?;
+                let data = spec
+                    .validate()
+                    .map_err(|(k, m)| InputError::new(file, k, m))?;
+                Ok(Some(PhysicalModel {
+                    spec: spec.clone(),
+                    data,
+                }))
+            }
+        }
     }
 
     /// Validates `variables` and `solver` on top of [`ProblemFile::validate`].
@@ -583,6 +688,13 @@ impl ProblemFile {
             if let Some([lo, hi]) = vars.bounds(i) {
                 any = true;
                 let key = format!("variables.{name}");
+                if self.model == ModelKind::Physical && !PHYSICAL_VARIABLES.contains(name) {
+                    return Err(InputError::new(
+                        file,
+                        key,
+                        "not a variable of the physical model (the base is physical.chassis)",
+                    ));
+                }
                 if !lo.is_finite() || !hi.is_finite() {
                     return Err(InputError::new(
                         file,

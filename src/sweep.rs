@@ -39,9 +39,10 @@ use std::fmt::Write as _;
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::design::Design;
 use crate::evaluate::{FEASIBILITY_TOL, constraints_of};
 use crate::kinematics::actuated_inverse;
-use crate::model::{CasterParams, Design, PARAM_NAMES};
+use crate::model::{CasterParams, PARAM_NAMES};
 use crate::objective::{self, ObjectiveConfig, Workspace};
 
 /// Most values on one axis.
@@ -323,9 +324,15 @@ fn point(
     y: Option<f64>,
     ws: &mut Workspace,
 ) -> Point {
-    let v = objective::evaluate(caster, &d.betas, &d.objective, ws);
+    let v = objective::evaluate_model(caster, &d.betas, &d.objective, &d.inertia_model(), ws);
     let kinematic = kinematic_condition(caster, &d.betas, &d.objective);
-    let (_, margin, c) = constraints_of(caster, &d.betas, d.sizing.as_ref(), d.margin_min);
+    let (_, margin, c) = constraints_of(
+        caster,
+        &d.betas,
+        d.sizing.as_ref(),
+        d.margin_min,
+        d.physical.as_ref().map(|p| &p.data),
+    );
     let mut p = Point {
         x,
         y,
@@ -384,9 +391,15 @@ pub fn run(
             },
         )
         .collect();
-    let constrained = !constraints_of(&d.caster, &d.betas, d.sizing.as_ref(), d.margin_min)
-        .2
-        .is_empty();
+    let constrained = !constraints_of(
+        &d.caster,
+        &d.betas,
+        d.sizing.as_ref(),
+        d.margin_min,
+        d.physical.as_ref().map(|p| &p.data),
+    )
+    .2
+    .is_empty();
     let best = best_index(&points);
     Sweep {
         name: d.name.clone(),

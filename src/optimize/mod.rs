@@ -22,8 +22,8 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
+use crate::design::Design;
 use crate::error::InputError;
-use crate::model::Design;
 use crate::spec::{ProblemFile, SolverName};
 use problem::{Evaluator, JobModel, Shared};
 use solvers::StartResult;
@@ -113,6 +113,8 @@ impl Job {
             objective: design.objective,
             sizing: design.sizing.clone(),
             margin_min: design.margin_min,
+            physical: design.physical.as_ref().map(|p| p.data),
+            inertia: design.inertia_model(),
             space,
         };
         Ok(Job {

@@ -18,7 +18,8 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use super::space::SearchSpace;
 use crate::evaluate::constraints_of;
 use crate::model::CasterParams;
-use crate::objective::{self, ObjectiveConfig, Workspace};
+use crate::objective::{self, InertiaModel, ObjectiveConfig, Workspace};
+use crate::physical::Physical;
 use crate::sizing::{ConstraintKind, Constraints, SizingSpec};
 
 /// Cost offset of every infeasible design.
@@ -36,6 +37,10 @@ pub struct JobModel {
     pub objective: ObjectiveConfig,
     pub sizing: Option<SizingSpec>,
     pub margin_min: Option<f64>,
+    /// The physical model's data (SPEC 7), `None` for the thesis model.
+    pub physical: Option<Physical>,
+    /// The kinetic energy model of every evaluation.
+    pub inertia: InertiaModel,
     pub space: SearchSpace,
 }
 
@@ -254,6 +259,7 @@ impl<'a> Evaluator<'a> {
             &s.betas,
             self.model.sizing.as_ref(),
             self.model.margin_min,
+            self.model.physical.as_ref(),
         );
         let pen: f64 = c.iter().map(|(_, g)| g.max(0.0).powi(2)).sum();
         drop(guard);
@@ -317,8 +323,14 @@ pub fn assess_design_full(
     betas: &[f64],
     ws: &mut Workspace,
 ) -> (Assessment, Constraints) {
-    let v = objective::evaluate(caster, betas, &m.objective, ws);
-    let (_, _, c) = constraints_of(caster, betas, m.sizing.as_ref(), m.margin_min);
+    let v = objective::evaluate_model(caster, betas, &m.objective, &m.inertia, ws);
+    let (_, _, c) = constraints_of(
+        caster,
+        betas,
+        m.sizing.as_ref(),
+        m.margin_min,
+        m.physical.as_ref(),
+    );
     let violation: f64 = c.iter().map(|(_, g)| g.max(0.0)).sum();
     let max_g = c.iter().map(|(_, g)| g).fold(f64::NEG_INFINITY, f64::max);
     let objective = if v.objective.is_finite() {

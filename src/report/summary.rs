@@ -18,18 +18,60 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         e.wheels.count,
         angles.join(", ")
     );
-    let _ = writeln!(
-        s,
-        "  b {} m, r {} m, h {} m, t {} m, w {} m, m1 {} kg, m2 {} kg, m3 {} kg",
-        num(d.b, 4),
-        num(d.r, 4),
-        num(d.h, 4),
-        num(d.t, 4),
-        num(d.w, 4),
-        num(d.m1, 4),
-        num(d.m2, 4),
-        num(d.m3, 4)
-    );
+    match &e.physical {
+        None => {
+            let _ = writeln!(
+                s,
+                "  b {} m, r {} m, h {} m, t {} m, w {} m, m1 {} kg, m2 {} kg, m3 {} kg",
+                num(d.b, 4),
+                num(d.r, 4),
+                num(d.h, 4),
+                num(d.t, 4),
+                num(d.w, 4),
+                num(d.m1, 4),
+                num(d.m2, 4),
+                num(d.m3, 4)
+            );
+        }
+        Some(ph) => {
+            let _ = writeln!(
+                s,
+                "  physical model (SPEC 7): b {} m, r {} m, h {} m, t {} m, wheel m1 {} kg, fork m2 {} kg",
+                num(d.b, 4),
+                num(d.r, 4),
+                num(d.h, 4),
+                num(d.t, 4),
+                num(d.m1, 4),
+                num(d.m2, 4),
+            );
+            let _ = writeln!(
+                s,
+                "\nWhat the base's kinetic energy is made of (equivalent masses seen by one wheel at phi = 0)"
+            );
+            let mut t = Table::new([
+                "body",
+                "counted",
+                "along wheel kg",
+                "across wheel kg",
+                "yaw about centre kg m^2",
+            ]);
+            let n = e.wheels.count;
+            for b in &ph.bodies {
+                t.row([
+                    b.body.clone(),
+                    if b.per_caster {
+                        format!("x {n}")
+                    } else {
+                        "once".to_string()
+                    },
+                    num(b.mass_along, 4),
+                    num(b.mass_across, 4),
+                    num(b.yaw_inertia, 4),
+                ]);
+            }
+            s.push_str(&t.render_indented(2));
+        }
+    }
     let m = &e.metrics;
     let _ = writeln!(
         s,

@@ -1,0 +1,115 @@
+//! The validated design aggregate: everything needed to evaluate a base,
+//! built from a design, problem or result file by
+//! [`crate::spec::ProblemFile::validate`].
+//!
+//! It sits above the model data ([`crate::model`], [`crate::physical`]), the
+//! objective and the sizing, and combines them; nothing below imports it.
+
+use crate::model::CasterParams;
+use crate::objective::{InertiaModel, ObjectiveConfig};
+use crate::physical::{MotorRotors, Physical, PhysicalSpec};
+use crate::sizing::SizingSpec;
+
+/// Which kinetic energy the design is evaluated with (`model`, SPEC 7).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ModelKind {
+    /// The thesis's chain (SPEC 1–2), the default.
+    #[default]
+    Thesis,
+    /// Chassis, forks, travelling wheels and rotors (SPEC 7).
+    Physical,
+}
+
+impl ModelKind {
+    /// The name as written in files.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            ModelKind::Thesis => "thesis",
+            ModelKind::Physical => "physical",
+        }
+    }
+}
+
+/// A validated design.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Design {
+    /// The design's name (the file's `name`, or its stem).
+    pub name: String,
+    /// Parameters shared by every module.
+    pub caster: CasterParams,
+    /// Placement angles `beta_i` [rad], one per wheel.
+    pub betas: Vec<f64>,
+    /// How the objective is sampled and weighted.
+    pub objective: ObjectiveConfig,
+    /// Motor sizing inputs, when the file has a `sizing` block.
+    pub sizing: Option<SizingSpec>,
+    /// `constraints.stability_margin_min`.
+    pub margin_min: Option<f64>,
+    /// The physical model's data, when `model` is `physical` (SPEC 7).
+    pub physical: Option<PhysicalModel>,
+}
+
+/// The `physical` block as written (for names in reports) and validated.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhysicalModel {
+    pub spec: PhysicalSpec,
+    pub data: Physical,
+}
+
+impl Design {
+    /// Number of wheels `N`.
+    #[must_use]
+    pub fn wheel_count(&self) -> usize {
+        self.betas.len()
+    }
+
+    /// Placement angles in degrees.
+    #[must_use]
+    pub fn angles_deg(&self) -> Vec<f64> {
+        self.betas.iter().map(|b| b.to_degrees()).collect()
+    }
+
+    /// Which model the design uses.
+    #[must_use]
+    pub fn model(&self) -> ModelKind {
+        if self.physical.is_some() {
+            ModelKind::Physical
+        } else {
+            ModelKind::Thesis
+        }
+    }
+
+    /// The motors of the sizing block as rotating elements (SPEC 7); zero
+    /// without sizing.
+    #[must_use]
+    pub fn motor_rotors(&self) -> MotorRotors {
+        self.sizing
+            .as_ref()
+            .map(SizingSpec::motor_rotors)
+            .unwrap_or_default()
+    }
+
+    /// The kinetic energy model the objective evaluates.
+    #[must_use]
+    pub fn inertia_model(&self) -> InertiaModel {
+        inertia_model(
+            self.physical.as_ref().map(|p| &p.data),
+            self.sizing.as_ref(),
+        )
+    }
+}
+
+/// The kinetic energy model of a design with physical data `physical`
+/// (`None`: the thesis's) and sizing block `sizing`.
+#[must_use]
+pub fn inertia_model(physical: Option<&Physical>, sizing: Option<&SizingSpec>) -> InertiaModel {
+    match physical {
+        None => InertiaModel::Thesis,
+        Some(p) => InertiaModel::Physical {
+            physical: *p,
+            motors: sizing.map(SizingSpec::motor_rotors).unwrap_or_default(),
+        },
+    }
+}

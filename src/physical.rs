@@ -1,0 +1,754 @@
+//! The physical model of a base (SPEC 7, `"model": "physical"`): the
+//! chassis as one rigid body, and per caster the fork, the wheel that
+//! travels with the base and spins, and rotating elements (motor rotors,
+//! gears, hubs) whose rates are fixed linear combinations of the joint rates.
+//!
+//! The thesis's chain (SPEC 1–2) has no rotor or gear inertia and a wheel
+//! whose mass does not travel. Here the kinetic energy of every body defines
+//! `Lambda_aug` through `T = 1/2 x_dot^T Lambda_aug x_dot`, with the joint
+//! rates of each caster from (3.10). In closed form (SPEC 7), in joint order
+//! `(sigma, rho, phi)`:
+//!
+//! ```text
+//! A_phys = diag(I_w + I_f + m2 e^2, (m1 + m2) r^2 + I_s, 0) + sum_k J_k g_k g_k^T,
+//!          g_k = (c_theta, c_rho, c_phi + c_theta)
+//! Lambda_chassis = [[M, 0, -M c_y], [0, M, M c_x], [-M c_y, M c_x, I_c + M |c|^2]]
+//! Lambda_aug = Lambda_chassis + sum_i (B_J_i^-1)^T A_phys (B_J_i^-1)
+//! ```
+//!
+//! `A_phys` does not depend on the steering angle, so the frame-{E} matrix
+//! `E_J^-T A_phys E_J^-1` is a trigonometric polynomial of degree two in
+//! `phi` ([`PhysicalSeries`]); unlike the thesis's it has no parity symmetry
+//! in general (a rotor driven by both the wheel and the steering, such as a
+//! coupled drive motor, couples `rho` with `phi`).
+//!
+//! Layering: this module sits beside [`crate::dynamics`]; it knows the caster
+//! parameters and the kinematics, not the sizing block. The two motors of the
+//! sizing block enter as a [`MotorRotors`] value that [`crate::sizing`] builds.
+
+use nalgebra::Matrix3;
+use serde::{Deserialize, Serialize};
+
+use crate::dynamics::LinkInertias;
+use crate::kinematics;
+use crate::model::CasterParams;
+use crate::opspace::{Harmonics, Sym3};
+
+/// Largest number of entries of `physical.rotors` accepted.
+pub const MAX_ROTORS: usize = 16;
+
+// ---------------------------------------------------------------------------
+// File schema (`physical` block, SPEC 7).
+
+/// `physical.chassis`: everything that moves with the base frame {B}.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ChassisSpec {
+    /// Mass `M` [kg] (frame, payload, steering housings), required.
+    pub mass: f64,
+    /// Yaw inertia `I_c` about its own centre of mass [kg m^2], required.
+    pub yaw_inertia: f64,
+    /// Centre of mass `c = (c_x, c_y)` in {B} [m] (default `[0, 0]`).
+    #[serde(default)]
+    pub com: [f64; 2],
+    /// Height `z_c` of the centre of mass above the floor [m]; needed by the
+    /// tip-over check (SPEC 8), no default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub com_height: Option<f64>,
+}
+
+/// `physical.fork`: link 2, whose heading is the wheel's heading.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ForkSpec {
+    /// Distance `e` of its centre of mass from the wheel axle along the
+    /// rolling direction towards the steering axis [m] (default `b`: on the
+    /// steering axis, as the thesis has it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub com_offset: Option<f64>,
+    /// Yaw inertia `I_f` about its centre of mass [kg m^2] (default the
+    /// thesis's `I2 = m2 (4 b^2 + r^2) / 12`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yaw_inertia: Option<f64>,
+}
+
+/// `physical.wheel`: link 1, mass `m1` at the axle.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WheelSpec {
+    /// Spin inertia `I_s` about the axle [kg m^2] (default `m1 r^2 / 2`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spin_inertia: Option<f64>,
+    /// Yaw inertia `I_w` about a vertical axis through the axle [kg m^2]
+    /// (default the thesis's `I1 = m1 (3 r^2 + t^2) / 12`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yaw_inertia: Option<f64>,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
+/// One entry of `physical.rotors`: a rotating element of every caster with
+/// inertia `J` about its own axis and absolute rate
+/// `omega = steer phi_dot + wheel rho_dot + chassis theta_dot`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RotorSpec {
+    /// A label for tables (default `rotor N`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Inertia `J_k` about its own axis [kg m^2].
+    pub inertia: f64,
+    /// `c_phi`: rate per unit steering rate (relative to the chassis).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub steer: f64,
+    /// `c_rho`: rate per unit wheel rate (relative to the fork).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub wheel: f64,
+    /// `c_theta`: rate per unit chassis yaw rate.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub chassis: f64,
+}
+
+/// The `physical` block (SPEC 7).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PhysicalSpec {
+    pub chassis: ChassisSpec,
+    #[serde(default)]
+    pub fork: ForkSpec,
+    #[serde(default)]
+    pub wheel: WheelSpec,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub rotors: Vec<RotorSpec>,
+}
+
+/// Largest length accepted anywhere in the model [m].
+pub const MAX_LENGTH: f64 = 100.0;
+/// Largest mass accepted [kg].
+pub const MAX_MASS: f64 = 1e6;
+/// Largest inertia accepted [kg m^2].
+pub const MAX_INERTIA: f64 = 1e6;
+/// Largest rate coefficient of a rotor accepted (a gear ratio).
+pub const MAX_COEFFICIENT: f64 = 1e5;
+
+type KeyError = (String, String);
+
+fn bounded(
+    key: &str,
+    v: f64,
+    lo: f64,
+    lo_strict: bool,
+    hi: f64,
+    what: &str,
+) -> Result<(), KeyError> {
+    let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
+    if ok {
+        Ok(())
+    } else {
+        let rel = if lo_strict { ">" } else { ">=" };
+        Err((
+            format!("physical.{key}"),
+            format!("must be a finite {what} {rel} {lo} and <= {hi} (got {v})"),
+        ))
+    }
+}
+
+impl PhysicalSpec {
+    /// Checks every value; on failure returns the key path from the file root
+    /// and what is wrong. Masses must be `> 0`, inertias `>= 0`, lengths
+    /// finite and at most [`MAX_LENGTH`], rotor coefficients finite.
+    pub fn validate(&self) -> Result<Physical, KeyError> {
+        let c = &self.chassis;
+        bounded("chassis.mass", c.mass, 0.0, true, MAX_MASS, "mass [kg]")?;
+        bounded(
+            "chassis.yaw_inertia",
+            c.yaw_inertia,
+            0.0,
+            false,
+            MAX_INERTIA,
+            "inertia [kg m^2]",
+        )?;
+        for (i, &x) in c.com.iter().enumerate() {
+            bounded(
+                &format!("chassis.com[{i}]"),
+                x,
+                -MAX_LENGTH,
+                false,
+                MAX_LENGTH,
+                "length [m]",
+            )?;
+        }
+        if let Some(z) = c.com_height {
+            bounded("chassis.com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
+        }
+        if let Some(e) = self.fork.com_offset {
+            bounded(
+                "fork.com_offset",
+                e,
+                -MAX_LENGTH,
+                false,
+                MAX_LENGTH,
+                "length [m]",
+            )?;
+        }
+        if let Some(j) = self.fork.yaw_inertia {
+            bounded(
+                "fork.yaw_inertia",
+                j,
+                0.0,
+                false,
+                MAX_INERTIA,
+                "inertia [kg m^2]",
+            )?;
+        }
+        if let Some(j) = self.wheel.spin_inertia {
+            bounded(
+                "wheel.spin_inertia",
+                j,
+                0.0,
+                false,
+                MAX_INERTIA,
+                "inertia [kg m^2]",
+            )?;
+        }
+        if let Some(j) = self.wheel.yaw_inertia {
+            bounded(
+                "wheel.yaw_inertia",
+                j,
+                0.0,
+                false,
+                MAX_INERTIA,
+                "inertia [kg m^2]",
+            )?;
+        }
+        if self.rotors.len() > MAX_ROTORS {
+            return Err((
+                "physical.rotors".into(),
+                format!(
+                    "at most {MAX_ROTORS} rotating elements (got {})",
+                    self.rotors.len()
+                ),
+            ));
+        }
+        let mut rotors = [Rotor::default(); MAX_ROTORS];
+        for (i, r) in self.rotors.iter().enumerate() {
+            let k = |f: &str| format!("rotors[{i}].{f}");
+            bounded(
+                &k("inertia"),
+                r.inertia,
+                0.0,
+                false,
+                MAX_INERTIA,
+                "inertia [kg m^2]",
+            )?;
+            for (f, v) in [
+                ("steer", r.steer),
+                ("wheel", r.wheel),
+                ("chassis", r.chassis),
+            ] {
+                bounded(
+                    &k(f),
+                    v,
+                    -MAX_COEFFICIENT,
+                    false,
+                    MAX_COEFFICIENT,
+                    "rate coefficient",
+                )?;
+            }
+            rotors[i] = Rotor {
+                inertia: r.inertia,
+                steer: r.steer,
+                wheel: r.wheel,
+                chassis: r.chassis,
+            };
+        }
+        Ok(Physical {
+            mass: c.mass,
+            yaw_inertia: c.yaw_inertia,
+            com: c.com,
+            com_height: c.com_height,
+            fork_offset: self.fork.com_offset,
+            fork_yaw: self.fork.yaw_inertia,
+            wheel_spin: self.wheel.spin_inertia,
+            wheel_yaw: self.wheel.yaw_inertia,
+            rotors,
+            n_rotors: self.rotors.len(),
+        })
+    }
+
+    /// The label of rotor `i` in tables.
+    #[must_use]
+    pub fn rotor_name(&self, i: usize) -> String {
+        self.rotors
+            .get(i)
+            .and_then(|r| r.name.clone())
+            .unwrap_or_else(|| format!("rotor {}", i + 1))
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Validated model data.
+
+/// A rotating element: inertia `J` and the rate coefficients
+/// `(c_phi, c_rho, c_theta)` = `(steer, wheel, chassis)` (SPEC 7).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rotor {
+    pub inertia: f64,
+    pub steer: f64,
+    pub wheel: f64,
+    pub chassis: f64,
+}
+
+impl Rotor {
+    /// The rate vector in joint space `(sigma, rho, phi)`:
+    /// `g = (c_theta, c_rho, c_phi + c_theta)`, since `theta_dot = sigma_dot + phi_dot`.
+    #[must_use]
+    #[inline]
+    pub fn g(&self) -> [f64; 3] {
+        [self.chassis, self.wheel, self.steer + self.chassis]
+    }
+
+    /// `J g g^T`, this element's share of `A_phys` (SPEC 7).
+    #[must_use]
+    pub fn joint_inertia(&self) -> [[f64; 3]; 3] {
+        let g = self.g();
+        let mut a = [[0.0; 3]; 3];
+        for (i, row) in a.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x = self.inertia * g[i] * g[j];
+            }
+        }
+        a
+    }
+}
+
+/// The motors of the sizing block as rotating elements (SPEC 7): the drive
+/// rotor turns at `G_drive rho_dot + C phi_dot`, the steering rotor at
+/// `G_steer phi_dot`. All zero when the file has no sizing or no rotor
+/// inertias.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MotorRotors {
+    /// `drive.motor.rotor_inertia` [kg m^2].
+    pub drive_inertia: f64,
+    /// `G_drive`.
+    pub drive_ratio: f64,
+    /// `drive.coupling` `C`.
+    pub coupling: f64,
+    /// `steer.motor.rotor_inertia` [kg m^2].
+    pub steer_inertia: f64,
+    /// `G_steer`.
+    pub steer_ratio: f64,
+}
+
+impl MotorRotors {
+    /// The drive motor's rotor as a [`Rotor`].
+    #[must_use]
+    pub fn drive(&self) -> Rotor {
+        Rotor {
+            inertia: self.drive_inertia,
+            steer: self.coupling,
+            wheel: self.drive_ratio,
+            chassis: 0.0,
+        }
+    }
+
+    /// The steering motor's rotor as a [`Rotor`].
+    #[must_use]
+    pub fn steer(&self) -> Rotor {
+        Rotor {
+            inertia: self.steer_inertia,
+            steer: self.steer_ratio,
+            wheel: 0.0,
+            chassis: 0.0,
+        }
+    }
+}
+
+/// The validated `physical` block, `Copy` and allocation free so that the
+/// optimiser can evaluate it millions of times. Defaults that depend on the
+/// design parameters (`e = b`, `I_f = I2`, ...) are resolved per design.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Physical {
+    /// Chassis mass `M` [kg].
+    pub mass: f64,
+    /// Chassis yaw inertia `I_c` about its centre of mass [kg m^2].
+    pub yaw_inertia: f64,
+    /// Chassis centre of mass `c` in {B} [m].
+    pub com: [f64; 2],
+    /// Height of the chassis centre of mass `z_c` [m].
+    pub com_height: Option<f64>,
+    fork_offset: Option<f64>,
+    fork_yaw: Option<f64>,
+    wheel_spin: Option<f64>,
+    wheel_yaw: Option<f64>,
+    rotors: [Rotor; MAX_ROTORS],
+    n_rotors: usize,
+}
+
+/// The inertial data of one caster with every default resolved.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CasterInertia {
+    /// Fork centre-of-mass offset `e` from the axle [m].
+    pub e: f64,
+    /// Fork yaw inertia `I_f` [kg m^2].
+    pub fork_yaw: f64,
+    /// Wheel yaw inertia `I_w` [kg m^2].
+    pub wheel_yaw: f64,
+    /// Wheel spin inertia `I_s` [kg m^2].
+    pub wheel_spin: f64,
+}
+
+/// One body's share of a caster's `A_phys`, for reports.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyShare {
+    /// `fork`, `wheel`, `drive motor rotor`, `steer motor rotor` or a rotor's name.
+    pub name: String,
+    /// Its joint-space inertia, `(sigma, rho, phi)`.
+    pub a: [[f64; 3]; 3],
+}
+
+impl Physical {
+    /// The entries of `physical.rotors`.
+    #[must_use]
+    pub fn rotors(&self) -> &[Rotor] {
+        &self.rotors[..self.n_rotors]
+    }
+
+    /// The per-caster inertial data of design `p`, defaults resolved:
+    /// `e = b`, `I_f = I2`, `I_w = I1`, `I_s = m1 r^2 / 2` (SPEC 7).
+    #[must_use]
+    pub fn caster(&self, p: &CasterParams) -> CasterInertia {
+        let li = LinkInertias::of(p);
+        CasterInertia {
+            e: self.fork_offset.unwrap_or(p.b),
+            fork_yaw: self.fork_yaw.unwrap_or(li.i2),
+            wheel_yaw: self.wheel_yaw.unwrap_or(li.i1),
+            wheel_spin: self.wheel_spin.unwrap_or(0.5 * p.m1 * p.r * p.r),
+        }
+    }
+
+    /// The fork's and the wheel's shares of `A_phys`:
+    /// `diag(I_f + m2 e^2, m2 r^2, 0)` and `diag(I_w, m1 r^2 + I_s, 0)`.
+    #[must_use]
+    pub fn link_shares(&self, p: &CasterParams) -> ([[f64; 3]; 3], [[f64; 3]; 3]) {
+        let ci = self.caster(p);
+        let mut fork = [[0.0; 3]; 3];
+        fork[0][0] = ci.fork_yaw + p.m2 * ci.e * ci.e;
+        fork[1][1] = p.m2 * p.r * p.r;
+        let mut wheel = [[0.0; 3]; 3];
+        wheel[0][0] = ci.wheel_yaw;
+        wheel[1][1] = p.m1 * p.r * p.r + ci.wheel_spin;
+        (fork, wheel)
+    }
+
+    /// Joint-space kinetic energy matrix of one caster (SPEC 7):
+    /// `A_phys = diag(I_w + I_f + m2 e^2, (m1 + m2) r^2 + I_s, 0) + sum_k J_k g_k g_k^T`,
+    /// the sum over `physical.rotors` and the two motors of `motors`.
+    #[must_use]
+    pub fn joint_inertia(&self, p: &CasterParams, motors: &MotorRotors) -> [[f64; 3]; 3] {
+        let (fork, wheel) = self.link_shares(p);
+        let mut a = [[0.0; 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] = fork[i][j] + wheel[i][j];
+            }
+        }
+        let extra = [motors.drive(), motors.steer()];
+        for r in self.rotors().iter().chain(&extra) {
+            let g = r.g();
+            for i in 0..3 {
+                for j in 0..3 {
+                    a[i][j] += r.inertia * g[i] * g[j];
+                }
+            }
+        }
+        a
+    }
+
+    /// Every body's share of `A_phys`, in the order fork, wheel,
+    /// `physical.rotors`, drive motor rotor, steering motor rotor (the motors
+    /// only when their inertia is not zero). Their sum is [`Physical::joint_inertia`].
+    #[must_use]
+    pub fn body_shares(
+        &self,
+        spec: &PhysicalSpec,
+        p: &CasterParams,
+        motors: &MotorRotors,
+    ) -> Vec<BodyShare> {
+        let (fork, wheel) = self.link_shares(p);
+        let mut out = vec![
+            BodyShare {
+                name: "fork".into(),
+                a: fork,
+            },
+            BodyShare {
+                name: "wheel".into(),
+                a: wheel,
+            },
+        ];
+        for (i, r) in self.rotors().iter().enumerate() {
+            out.push(BodyShare {
+                name: spec.rotor_name(i),
+                a: r.joint_inertia(),
+            });
+        }
+        if motors.drive_inertia > 0.0 {
+            out.push(BodyShare {
+                name: "drive motor rotor".into(),
+                a: motors.drive().joint_inertia(),
+            });
+        }
+        if motors.steer_inertia > 0.0 {
+            out.push(BodyShare {
+                name: "steer motor rotor".into(),
+                a: motors.steer().joint_inertia(),
+            });
+        }
+        out
+    }
+
+    /// The chassis's kinetic energy matrix about the base centre in {B}
+    /// (SPEC 7): `[[M, 0, -M c_y], [0, M, M c_x], [-M c_y, M c_x, I_c + M |c|^2]]`.
+    #[must_use]
+    pub fn lambda_chassis(&self) -> Sym3 {
+        let m = self.mass;
+        let [cx, cy] = self.com;
+        Sym3 {
+            xx: m,
+            xy: 0.0,
+            xz: -m * cy,
+            yy: m,
+            yz: m * cx,
+            zz: self.yaw_inertia + m * (cx * cx + cy * cy),
+        }
+    }
+
+    /// The thesis's N link-3 rods of design `p` at `betas` as one chassis
+    /// (SPEC 7's reduction fact): `M = N m3`, centre of mass at the mean of
+    /// `p_i / 2`, yaw inertia `sum (I3 + m3 |p_i / 2|^2) - M |c|^2`; the fork
+    /// on the steering axis with `I_f = I2`; no rotors; wheel inertias 0.
+    #[must_use]
+    pub fn thesis_equivalent(p: &CasterParams, betas: &[f64]) -> Physical {
+        let n = betas.len() as f64;
+        let li = LinkInertias::of(p);
+        let mut c = [0.0, 0.0];
+        let mut about_origin = 0.0;
+        for &beta in betas {
+            let q = crate::model::steering_axis_position(p.h, beta);
+            let half = [0.5 * q[0], 0.5 * q[1]];
+            c[0] += half[0] / n;
+            c[1] += half[1] / n;
+            about_origin += li.i3 + p.m3 * (half[0] * half[0] + half[1] * half[1]);
+        }
+        let mass = n * p.m3;
+        Physical {
+            mass,
+            yaw_inertia: about_origin - mass * (c[0] * c[0] + c[1] * c[1]),
+            com: c,
+            com_height: None,
+            fork_offset: Some(p.b),
+            fork_yaw: Some(li.i2),
+            wheel_spin: Some(0.0),
+            wheel_yaw: Some(0.0),
+            rotors: [Rotor::default(); MAX_ROTORS],
+            n_rotors: 0,
+        }
+    }
+
+    /// Builds a [`Physical`] directly (library use and tests); rotors beyond
+    /// [`MAX_ROTORS`] are an error.
+    pub fn new(
+        chassis: &ChassisSpec,
+        fork: &ForkSpec,
+        wheel: &WheelSpec,
+        rotors: &[Rotor],
+    ) -> Result<Physical, KeyError> {
+        let spec = PhysicalSpec {
+            chassis: chassis.clone(),
+            fork: fork.clone(),
+            wheel: wheel.clone(),
+            rotors: rotors
+                .iter()
+                .map(|r| RotorSpec {
+                    name: None,
+                    inertia: r.inertia,
+                    steer: r.steer,
+                    wheel: r.wheel,
+                    chassis: r.chassis,
+                })
+                .collect(),
+        };
+        spec.validate()
+    }
+
+    /// The evaluation kernel of design `p` with the sizing block's motors.
+    #[must_use]
+    pub fn kernel(&self, p: &CasterParams, motors: &MotorRotors) -> PhysicalKernel {
+        PhysicalKernel::new(p, &self.joint_inertia(p, motors), self.lambda_chassis())
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Operational space.
+
+/// Frame-{E} kinetic energy matrix of one caster with constant joint-space
+/// inertia `a` (SPEC 7): `E_J^-T A E_J^-1`, from `s = sin phi`,
+/// `c = cos phi`, with the rows of `E_J^-1` from (3.10) at `beta = 0`:
+/// `sigma_dot = (s, c, -h c) / b . x_dot`, `rho_dot = (c, -s, h s) / r . x_dot`,
+/// `phi_dot = theta_dot - sigma_dot`.
+#[must_use]
+#[inline(always)]
+pub fn lambda_e(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64, s: f64, c: f64) -> Sym3 {
+    let k1 = [s * inv_b, c * inv_b, -h * c * inv_b];
+    let k2 = [c * inv_r, -s * inv_r, h * s * inv_r];
+    let k3 = [-k1[0], -k1[1], 1.0 - k1[2]];
+    let mut ak = [[0.0; 3]; 3];
+    for m in 0..3 {
+        for (i, row) in a.iter().enumerate() {
+            ak[i][m] = row[0] * k1[m] + row[1] * k2[m] + row[2] * k3[m];
+        }
+    }
+    let e = |m: usize, n: usize| k1[m] * ak[0][n] + k2[m] * ak[1][n] + k3[m] * ak[2][n];
+    Sym3 {
+        xx: e(0, 0),
+        xy: e(0, 1),
+        xz: e(0, 2),
+        yy: e(1, 1),
+        yz: e(1, 2),
+        zz: e(2, 2),
+    }
+}
+
+/// `E_J^-T A_phys E_J^-1` as a trigonometric polynomial of degree two in
+/// `phi` (each entry is a quadratic form in the rows of `E_J^-1`, which are
+/// of degree one): coefficients `[c0, c1, s1, c2, s2]` of the entries
+/// `xx, xy, xz, yy, yz, zz`, found exactly by an 8-point discrete Fourier
+/// transform (no aliasing below degree four). Evaluating it costs 24
+/// multiply-adds.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PhysicalSeries {
+    coef: [[f64; 5]; 6],
+}
+
+impl PhysicalSeries {
+    /// The series of the caster with joint-space inertia `a`.
+    #[must_use]
+    pub fn new(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64) -> Self {
+        let mut coef = [[0.0; 5]; 6];
+        for j in 0..8 {
+            let (s, c) = (std::f64::consts::TAU * j as f64 / 8.0).sin_cos();
+            let hm = Harmonics::from_cs(c, s);
+            let l = lambda_e(a, inv_b, inv_r, h, s, c);
+            let f = [l.xx, l.xy, l.xz, l.yy, l.yz, l.zz];
+            for (cf, &v) in coef.iter_mut().zip(&f) {
+                cf[0] += v / 8.0;
+                cf[1] += v * hm.c[0] / 4.0;
+                cf[2] += v * hm.s[0] / 4.0;
+                cf[3] += v * hm.c[1] / 4.0;
+                cf[4] += v * hm.s[1] / 4.0;
+            }
+        }
+        PhysicalSeries { coef }
+    }
+
+    /// The frame-{E} matrix at the angle whose harmonics are `h`.
+    #[must_use]
+    #[inline(always)]
+    pub fn at(&self, h: &Harmonics) -> Sym3 {
+        let e = |i: usize| {
+            let a = &self.coef[i];
+            a[0] + a[1] * h.c[0] + a[2] * h.s[0] + a[3] * h.c[1] + a[4] * h.s[1]
+        };
+        Sym3 {
+            xx: e(0),
+            xy: e(1),
+            xz: e(2),
+            yy: e(3),
+            yz: e(4),
+            zz: e(5),
+        }
+    }
+}
+
+/// What the objective needs of a physical design: the frame-{E} series of
+/// one caster and the chassis matrix in {B}.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PhysicalKernel {
+    pub series: PhysicalSeries,
+    pub chassis: Sym3,
+}
+
+impl PhysicalKernel {
+    /// The kernel of design `p` with joint-space inertia `a` and chassis matrix `chassis`.
+    #[must_use]
+    pub fn new(p: &CasterParams, a: &[[f64; 3]; 3], chassis: Sym3) -> Self {
+        PhysicalKernel {
+            series: PhysicalSeries::new(a, 1.0 / p.b, 1.0 / p.r, p.h),
+            chassis,
+        }
+    }
+}
+
+fn to_matrix(a: &[[f64; 3]; 3]) -> Matrix3<f64> {
+    Matrix3::from_fn(|i, j| a[i][j])
+}
+
+/// `Lambda_aug` of a physical design in {B} from the textbook formula, no
+/// series and no shortcuts (SPEC 7): `Lambda_chassis + sum_i (B_J_i^-1)^T
+/// A_phys (B_J_i^-1)`, with `B_J_i^-1` from (3.10). For tests, reports and
+/// single look-ups.
+#[must_use]
+pub fn lambda_aug(
+    p: &CasterParams,
+    phys: &Physical,
+    motors: &MotorRotors,
+    betas: &[f64],
+    phis: &[f64],
+) -> Matrix3<f64> {
+    let a = to_matrix(&phys.joint_inertia(p, motors));
+    let mut l = phys.lambda_chassis().to_matrix();
+    for (&beta, &phi) in betas.iter().zip(phis) {
+        let ji = kinematics::jacobian_b_inverse(p, beta, phi);
+        l += ji.transpose() * a * ji;
+    }
+    l
+}
+
+/// One body's contribution to `Lambda_aug` seen from a caster at `phi = 0`,
+/// as equivalent quantities a designer can compare: the mass felt along the
+/// wheel (rolling direction, `x` of {E}), across it (`y` of {E}, the
+/// direction that swings the caster), and the yaw inertia about the base
+/// centre. From the columns of `E_J^-1` at `phi = 0`: along
+/// `(0, 1/r, 0)`, across `(1/b, 0, -1/b)`, yaw `(-h/b, 0, 1 + h/b)`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Equivalent {
+    /// `A_rho,rho / r^2` [kg].
+    pub mass_along: f64,
+    /// `(A_ss - 2 A_sp + A_pp) / b^2` [kg].
+    pub mass_across: f64,
+    /// `k^T A k`, `k = (-h/b, 0, 1 + h/b)` [kg m^2].
+    pub yaw_inertia: f64,
+}
+
+impl Equivalent {
+    /// The equivalent quantities of a joint-space share `a` of design `p`.
+    #[must_use]
+    pub fn of(p: &CasterParams, a: &[[f64; 3]; 3]) -> Self {
+        let quad = |k: [f64; 3]| {
+            let mut s = 0.0;
+            for i in 0..3 {
+                for j in 0..3 {
+                    s += k[i] * a[i][j] * k[j];
+                }
+            }
+            s
+        };
+        Equivalent {
+            mass_along: quad([0.0, 1.0 / p.r, 0.0]),
+            mass_across: quad([1.0 / p.b, 0.0, -1.0 / p.b]),
+            yaw_inertia: quad([-p.h / p.b, 0.0, 1.0 + p.h / p.b]),
+        }
+    }
+}
