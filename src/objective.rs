@@ -26,6 +26,9 @@ use crate::physical::{self, MotorRotors, Physical, PhysicalKernel};
 /// Which kinetic energy a design is evaluated with: the thesis's chain
 /// (SPEC 1–2) or the physical model (SPEC 7) with its chassis, bodies and the
 /// sizing block's motor rotors. `Copy`: the optimiser holds one per job.
+// The physical variant carries its rotors inline (no heap in the hot path);
+// a job builds one model and passes it by reference.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum InertiaModel {
     /// `Lambda_aug = sum_i Lambda_i` (4.9); `translational` is
