@@ -51,6 +51,29 @@ fn bench_objective(c: &mut Criterion) {
     }
 }
 
+/// The physical model (SPEC 7) in the reference setting: four polar
+/// wheels, K = 360, heading, translational, with both motors' rotors (the
+/// physical version of the thesis's four-wheel problem).
+fn bench_physical(c: &mut Criterion) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("problems/thesis-four-wheel-physical.json");
+    let (_, d) = isocaster::spec::load(&path).expect("shipped problem");
+    assert_eq!(d.objective.samples, 360);
+    let model = d.inertia_model();
+    let mut ws = Workspace::new(d.objective.samples);
+    c.bench_function("n4_k360_physical", |bch| {
+        bch.iter(|| {
+            objective::evaluate_model(
+                black_box(&d.caster),
+                black_box(&d.betas),
+                &d.objective,
+                &model,
+                &mut ws,
+            )
+        })
+    });
+}
+
 /// Sizing and constraints of one candidate: what the optimiser adds to
 /// every objective evaluation.
 fn bench_constraints(c: &mut Criterion) {
@@ -70,5 +93,5 @@ fn bench_constraints(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_objective, bench_constraints);
+criterion_group!(benches, bench_objective, bench_physical, bench_constraints);
 criterion_main!(benches);

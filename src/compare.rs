@@ -13,6 +13,8 @@ pub struct Candidate {
     pub rank: usize,
     pub file: String,
     pub name: String,
+    /// `thesis` or `physical` (SPEC 7).
+    pub model: String,
     pub wheels: usize,
     pub angles_deg: Vec<f64>,
     pub b: f64,
@@ -76,6 +78,7 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
                 rank: k + 1,
                 file: file.clone(),
                 name: e.name.clone(),
+                model: e.model.as_str().to_string(),
                 wheels: e.wheels.count,
                 angles_deg: e.wheels.angles_deg.clone(),
                 b: d.b,
@@ -118,6 +121,7 @@ fn rows(c: &[Candidate]) -> Vec<(String, Vec<String>)> {
     let mut r: Vec<(String, Vec<String>)> = vec![
         ("rank".into(), col(&|x| x.rank.to_string())),
         ("file".into(), col(&|x| x.file.clone())),
+        ("model".into(), col(&|x| x.model.clone())),
         ("wheels".into(), col(&|x| x.wheels.to_string())),
         (
             "angles deg".into(),
@@ -140,7 +144,18 @@ fn rows(c: &[Candidate]) -> Vec<(String, Vec<String>)> {
         ("m2", |x| x.m2, "kg"),
         ("m3", |x| x.m3, "kg"),
     ] {
-        r.push((format!("{k} {u}"), col(&|x| num(f(x), 6))));
+        // The physical model has no link 3: its w and m3 mean nothing.
+        let shown = |x: &Candidate| !(x.model == "physical" && (k == "w" || k == "m3"));
+        r.push((
+            format!("{k} {u}"),
+            col(&|x| {
+                if shown(x) {
+                    num(f(x), 6)
+                } else {
+                    "-".to_string()
+                }
+            }),
+        ));
     }
     r.push(("kappa max".into(), col(&|x| num(x.kappa_max, 7))));
     r.push(("kappa mean".into(), col(&|x| num(x.kappa_mean, 7))));

@@ -243,6 +243,8 @@ pub fn json(
                 "peak_torque_margin_pct": r.peak_margin,
                 "speed_margin_pct": r.speed_margin,
                 "pass": r.pass,
+                "rotor_torque_nm": num(m.rotor_torque),
+                "reflected_inertia_kgm2": num(m.reflected_inertia),
             })
         })
         .collect();
@@ -426,6 +428,27 @@ pub fn markdown(
         fmt(d.m.motor_peak_torque),
         fmt(s.m.motor_peak_torque),
     );
+    if d.m.reflected_inertia > 0.0 || s.m.reflected_inertia > 0.0 {
+        // Physical model (SPEC 7): the motors' own rotors.
+        line(
+            &mut o,
+            "rotor inertia J [kg m^2]",
+            fmt(spec.drive.motor.map_or(0.0, |m| m.rotor())),
+            fmt(spec.steer.motor.map_or(0.0, |m| m.rotor())),
+        );
+        line(
+            &mut o,
+            "reflected rotor inertia J G^2 (wheel side) [kg m^2]",
+            fmt(d.m.reflected_inertia),
+            fmt(s.m.reflected_inertia),
+        );
+        line(
+            &mut o,
+            "rotor acceleration torque J G a / r, J G alpha (motor side, in the peak) [N m]",
+            fmt(d.m.rotor_torque),
+            fmt(s.m.rotor_torque),
+        );
+    }
     line(
         &mut o,
         "wheel speed [rpm]",
@@ -450,6 +473,15 @@ pub fn markdown(
         fmt(d.m.motor_peak_power),
         fmt(s.m.motor_peak_power),
     );
+    if spec.drive.coupling != 0.0 {
+        let _ = writeln!(
+            o,
+            "\nThe drive passes through the steering axis (coupling C = {}): steering back-drives the wheel train, so the drive motor turns at G_drive v_max / r + |C| 2 pi n_turn at worst (driving at full speed while steering at the full turn rate): {} rpm instead of {} rpm.",
+            fmt(spec.drive.coupling),
+            fmt(d.m.motor_speed_rpm),
+            fmt(d.m.wheel_speed_rpm * d.m.gear_ratio),
+        );
+    }
 
     let _ = writeln!(o, "\n## Design parameters\n");
     let _ = writeln!(

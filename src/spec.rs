@@ -531,6 +531,7 @@ impl ProblemFile {
             }
         }
         let physical = self.validate_model(file)?;
+        self.validate_search(file)?;
         let o = &self.objective;
         if o.samples == 0 {
             return Err(InputError::new(
@@ -676,13 +677,26 @@ impl ProblemFile {
     /// Validates `variables` and `solver` on top of [`ProblemFile::validate`].
     pub fn validate_problem(&self, file: &Path) -> Result<Design, InputError> {
         let d = self.validate(file)?;
-        let Some(vars) = &self.variables else {
+        if self.variables.is_none() {
             return Err(InputError::new(
                 file,
                 "variables",
                 "missing: a problem needs at least one free variable to optimise",
             ));
-        };
+        }
+        Ok(d)
+    }
+
+    /// Checks `variables` and `solver` where the file has them (every
+    /// command reads them, so a bad problem is refused by all).
+    fn validate_search(&self, file: &Path) -> Result<(), InputError> {
+        if let Some(vars) = &self.variables {
+            self.validate_variables(file, vars)?;
+        }
+        self.validate_solver(file)
+    }
+
+    fn validate_variables(&self, file: &Path, vars: &VariablesSpec) -> Result<(), InputError> {
         let mut any = vars.placement;
         for (i, name) in PARAM_NAMES.iter().enumerate() {
             if let Some([lo, hi]) = vars.bounds(i) {
@@ -725,6 +739,10 @@ impl ProblemFile {
                 "no free variable: name at least one parameter or \"placement\": true",
             ));
         }
+        Ok(())
+    }
+
+    fn validate_solver(&self, file: &Path) -> Result<(), InputError> {
         if let Some(s) = &self.solver {
             if s.restarts == Some(0) {
                 return Err(InputError::new(
@@ -756,6 +774,6 @@ impl ProblemFile {
                 check_positive(file, "solver.temperature", t)?;
             }
         }
-        Ok(d)
+        Ok(())
     }
 }

@@ -36,7 +36,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         Some(ph) => {
             let _ = writeln!(
                 s,
-                "  physical model (SPEC 7): b {} m, r {} m, h {} m, t {} m, wheel m1 {} kg, fork m2 {} kg",
+                "  physical model: b {} m, r {} m, h {} m, t {} m, wheel m1 {} kg, fork m2 {} kg",
                 num(d.b, 4),
                 num(d.r, 4),
                 num(d.h, 4),
@@ -192,6 +192,10 @@ pub fn optimize_text(
         ("m2", d.m2, "kg"),
         ("m3", d.m3, "kg"),
     ] {
+        // The physical model has no link 3 (its chassis replaces w and m3).
+        if e.physical.is_some() && (k == "m3" || k == "w") {
+            continue;
+        }
         t.row([k.to_string(), format!("{} {u}", num(v, 8))]);
     }
     let angles: Vec<String> = e.wheels.angles_deg.iter().map(|a| num(*a, 6)).collect();
