@@ -459,6 +459,17 @@ fn cmd_sweep(a: &SweepArgs) -> Result<()> {
         },
     };
     let (_, d) = load(a.file)?;
+    if d.physical.is_some() {
+        for (flag, ax) in std::iter::once(("--x", &x)).chain(y.as_ref().map(|y| ("--y", y))) {
+            if !crate::spec::PHYSICAL_VARIABLES.contains(&ax.name) {
+                return Err(usage(format!(
+                    "{flag}: `{}` is not a parameter of the physical model (one of {})",
+                    ax.name,
+                    crate::spec::PHYSICAL_VARIABLES.join(", ")
+                )));
+            }
+        }
+    }
     let dir = a
         .out
         .map(Path::to_path_buf)
