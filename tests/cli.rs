@@ -272,3 +272,56 @@ fn every_shipped_problem_evaluates() {
         }
     }
 }
+
+/// A result re-optimises (SPEC 6): it keeps `variables` and `solver`, and
+/// its design seeds the first start, so the objective is the same or better.
+#[test]
+fn result_reoptimises_to_same_or_better() {
+    let tmp = tempfile::tempdir().unwrap();
+    for problem in [
+        "thesis-four-wheel",
+        "thesis-four-wheel-physical",
+        "free-placement",
+    ] {
+        let first = tmp.path().join(format!("{problem}-1"));
+        let second = tmp.path().join(format!("{problem}-2"));
+        let o = run(&[
+            "optimize",
+            &format!("problems/{problem}.json"),
+            "--out",
+            first.to_str().unwrap(),
+            "--quiet",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let result = first.join("result.json");
+        let o = run(&[
+            "optimize",
+            result.to_str().unwrap(),
+            "--out",
+            second.to_str().unwrap(),
+            "--quiet",
+            "--seed",
+            "7",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{problem}: {}", stderr(&o));
+        let obj = |p: &Path| -> f64 {
+            let v: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(p.join("result.json")).unwrap())
+                    .unwrap();
+            v["result"]["evaluation"]["metrics"]["objective"]
+                .as_f64()
+                .unwrap()
+        };
+        let (a, b) = (obj(&first), obj(&second));
+        assert!(
+            b <= a * (1.0 + 1e-12),
+            "{problem}: re-optimised {b} worse than {a}"
+        );
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&result).unwrap()).unwrap();
+        assert!(
+            v["variables"].is_object() && v["solver"].is_object(),
+            "{problem}"
+        );
+    }
+}

@@ -252,7 +252,10 @@ fn optimize_writes_a_complete_result_directory() {
     assert_eq!(r["feasible"], true);
     assert!(r["evaluations"].as_u64().unwrap() > 1000);
     assert_eq!(r["starts"].as_array().unwrap().len(), 4);
-    assert!(v.get("variables").is_none() && v.get("solver").is_none());
+    // SPEC 6: a result keeps the problem's variables and solver (it re-optimises).
+    assert_eq!(v["variables"]["b"], serde_json::json!([0.01, 0.1]));
+    assert_eq!(v["variables"]["m3"], serde_json::json!([10.0, 50.0]));
+    assert_eq!(v["solver"]["name"], "particle-swarm");
     // The result is a valid input to evaluate and motors, and evaluates to
     // what the job reported.
     let res_path = out.join("result.json");

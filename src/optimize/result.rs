@@ -7,7 +7,8 @@ use crate::spec::{Placement, ProblemFile, ResultBlock, StartSummary};
 use super::{Job, JobResult};
 
 /// The result file: a design file of the best design (valid input to
-/// `evaluate`, `compare` and `motors`) plus its `result` block.
+/// `evaluate`, `compare` and `motors`) plus its `result` block, keeping the
+/// problem's `variables` and `solver` so that it re-optimises.
 pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile, Evaluation) {
     let best = res.best();
     let d = job.design_at(&best.x);
@@ -21,8 +22,8 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
         c.stability_margin_min = d.margin_min;
         out.constraints = Some(c);
     }
-    out.variables = None;
-    out.solver = None;
+    // `variables` and `solver` stay (SPEC 6), so `optimize` of a result
+    // re-optimises it, its design seeding the first start.
     let mut notes = job.notes.clone();
     if !res.feasible() {
         notes.push("no feasible design found: this is the least infeasible one".to_string());
