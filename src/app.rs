@@ -558,8 +558,7 @@ fn simulation_csv(sim: &crate::simulate::Simulation) -> anyhow::Result<String> {
         }
         w.write_record(&row)?;
     }
-    let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
-    Ok(String::from_utf8(bytes)?)
+    Ok(crate::io::finish_csv(w)?)
 }
 
 fn cmd_simulate(a: &SimulateArgs) -> Result<()> {

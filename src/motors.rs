@@ -29,6 +29,7 @@ use std::fmt::Write as _;
 use serde_json::{Value, json};
 
 use crate::model::CasterParams;
+use crate::report::format;
 use crate::sizing::{ConstraintKind, Constraints, MotorSizing, Sizing, SizingSpec};
 
 /// Column names of the CSV sheet, in order; also the keys of each motor in
@@ -265,30 +266,8 @@ pub fn json(
     })
 }
 
-/// `x` to 5 significant digits, trailing zeros trimmed.
-fn fmt(x: f64) -> String {
-    if !x.is_finite() {
-        return x.to_string();
-    }
-    if x == 0.0 {
-        return "0".into();
-    }
-    let mag = x.abs().log10().floor() as i32;
-    let decimals = (4 - mag).clamp(0, 9) as usize;
-    let mut s = format!("{x:.decimals$}");
-    if s.contains('.') {
-        while s.ends_with('0') {
-            s.pop();
-        }
-        if s.ends_with('.') {
-            s.pop();
-        }
-    }
-    s
-}
-
 fn fmt_opt(v: Option<f64>) -> String {
-    v.map(fmt).unwrap_or_else(|| "—".into())
+    v.map(format::sheet).unwrap_or_else(|| "—".into())
 }
 
 fn fmt_pct(v: Option<f64>) -> String {
@@ -333,12 +312,12 @@ pub fn markdown(
             o,
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.motor,
-            fmt(r.load_mass),
-            fmt(m.gear_ratio),
-            fmt(m.motor_torque),
-            fmt(m.motor_peak_torque),
-            fmt(m.motor_speed_rpm),
-            fmt(m.motor_power),
+            format::sheet(r.load_mass),
+            format::sheet(m.gear_ratio),
+            format::sheet(m.motor_torque),
+            format::sheet(m.motor_peak_torque),
+            format::sheet(m.motor_speed_rpm),
+            format::sheet(m.motor_power),
             fmt_opt(r.rated),
             fmt_opt(r.peak),
             fmt_opt(r.max_speed),
@@ -359,32 +338,32 @@ pub fn markdown(
     line(
         &mut o,
         "load per wheel W [N]",
-        fmt(sizing.weight),
-        fmt(sizing.weight),
+        format::sheet(sizing.weight),
+        format::sheet(sizing.weight),
     );
     line(
         &mut o,
         "force: F_roll = C_r W, F_steer = mu W [N]",
-        fmt(d.m.force),
-        fmt(s.m.force),
+        format::sheet(d.m.force),
+        format::sheet(s.m.force),
     );
     line(
         &mut o,
         "wheel torque: T_roll = F r, T_steer = F d_swivel [N m]",
-        fmt(d.m.wheel_torque),
-        fmt(s.m.wheel_torque),
+        format::sheet(d.m.wheel_torque),
+        format::sheet(s.m.wheel_torque),
     );
     line(
         &mut o,
         "acceleration torque (wheel side) [N m]",
-        fmt(d.m.acceleration_torque),
-        fmt(s.m.acceleration_torque),
+        format::sheet(d.m.acceleration_torque),
+        format::sheet(s.m.acceleration_torque),
     );
     line(
         &mut o,
         "inertia: I_spin, J_steer [kg m^2]",
-        fmt(d.m.inertia),
-        fmt(s.m.inertia),
+        format::sheet(d.m.inertia),
+        format::sheet(s.m.inertia),
     );
     line(
         &mut o,
@@ -395,91 +374,91 @@ pub fn markdown(
     line(
         &mut o,
         "gear ratio G",
-        fmt(d.m.gear_ratio),
-        fmt(s.m.gear_ratio),
+        format::sheet(d.m.gear_ratio),
+        format::sheet(s.m.gear_ratio),
     );
     line(
         &mut o,
         "efficiency eta",
-        fmt(d.m.efficiency),
-        fmt(s.m.efficiency),
+        format::sheet(d.m.efficiency),
+        format::sheet(s.m.efficiency),
     );
     line(
         &mut o,
         "safety factor SF",
-        fmt(d.m.safety_factor),
-        fmt(s.m.safety_factor),
+        format::sheet(d.m.safety_factor),
+        format::sheet(s.m.safety_factor),
     );
     line(
         &mut o,
         "motor torque before SF, T / (G eta) [N m]",
-        fmt(d.m.motor_torque_before_safety),
-        fmt(s.m.motor_torque_before_safety),
+        format::sheet(d.m.motor_torque_before_safety),
+        format::sheet(s.m.motor_torque_before_safety),
     );
     line(
         &mut o,
         "continuous motor torque [N m]",
-        fmt(d.m.motor_torque),
-        fmt(s.m.motor_torque),
+        format::sheet(d.m.motor_torque),
+        format::sheet(s.m.motor_torque),
     );
     line(
         &mut o,
         "peak motor torque [N m]",
-        fmt(d.m.motor_peak_torque),
-        fmt(s.m.motor_peak_torque),
+        format::sheet(d.m.motor_peak_torque),
+        format::sheet(s.m.motor_peak_torque),
     );
     if d.m.reflected_inertia > 0.0 || s.m.reflected_inertia > 0.0 {
         // Physical model (SPEC 7): the motors' own rotors.
         line(
             &mut o,
             "rotor inertia J [kg m^2]",
-            fmt(spec.drive.motor.map_or(0.0, |m| m.rotor())),
-            fmt(spec.steer.motor.map_or(0.0, |m| m.rotor())),
+            format::sheet(spec.drive.motor.map_or(0.0, |m| m.rotor())),
+            format::sheet(spec.steer.motor.map_or(0.0, |m| m.rotor())),
         );
         line(
             &mut o,
             "reflected rotor inertia J G^2 (wheel side) [kg m^2]",
-            fmt(d.m.reflected_inertia),
-            fmt(s.m.reflected_inertia),
+            format::sheet(d.m.reflected_inertia),
+            format::sheet(s.m.reflected_inertia),
         );
         line(
             &mut o,
             "rotor acceleration torque J G a / r, J G alpha (motor side, in the peak) [N m]",
-            fmt(d.m.rotor_torque),
-            fmt(s.m.rotor_torque),
+            format::sheet(d.m.rotor_torque),
+            format::sheet(s.m.rotor_torque),
         );
     }
     line(
         &mut o,
         "wheel speed [rpm]",
-        fmt(d.m.wheel_speed_rpm),
-        fmt(s.m.wheel_speed_rpm),
+        format::sheet(d.m.wheel_speed_rpm),
+        format::sheet(s.m.wheel_speed_rpm),
     );
     line(
         &mut o,
         "motor speed [rpm]",
-        fmt(d.m.motor_speed_rpm),
-        fmt(s.m.motor_speed_rpm),
+        format::sheet(d.m.motor_speed_rpm),
+        format::sheet(s.m.motor_speed_rpm),
     );
     line(
         &mut o,
         "continuous power [W]",
-        fmt(d.m.motor_power),
-        fmt(s.m.motor_power),
+        format::sheet(d.m.motor_power),
+        format::sheet(s.m.motor_power),
     );
     line(
         &mut o,
         "peak power [W]",
-        fmt(d.m.motor_peak_power),
-        fmt(s.m.motor_peak_power),
+        format::sheet(d.m.motor_peak_power),
+        format::sheet(s.m.motor_peak_power),
     );
     if spec.drive.coupling != 0.0 {
         let _ = writeln!(
             o,
             "\nThe drive passes through the steering axis (coupling C = {}): steering back-drives the wheel train, so the drive motor turns at G_drive v_max / r + |C| 2 pi n_turn at worst (driving at full speed while steering at the full turn rate): {} rpm instead of {} rpm.",
-            fmt(spec.drive.coupling),
-            fmt(d.m.motor_speed_rpm),
-            fmt(d.m.wheel_speed_rpm * d.m.gear_ratio),
+            format::sheet(spec.drive.coupling),
+            format::sheet(d.m.motor_speed_rpm),
+            format::sheet(d.m.wheel_speed_rpm * d.m.gear_ratio),
         );
     }
 
@@ -492,14 +471,14 @@ pub fn markdown(
     let _ = writeln!(
         o,
         "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-        fmt(p.b),
-        fmt(p.r),
-        fmt(p.h),
-        fmt(p.t),
-        fmt(p.w),
-        fmt(p.m1),
-        fmt(p.m2),
-        fmt(p.m3),
+        format::sheet(p.b),
+        format::sheet(p.r),
+        format::sheet(p.h),
+        format::sheet(p.t),
+        format::sheet(p.w),
+        format::sheet(p.m1),
+        format::sheet(p.m2),
+        format::sheet(p.m3),
         n_wheels
     );
 
@@ -507,8 +486,8 @@ pub fn markdown(
     let _ = writeln!(
         o,
         "- g = {} m/s^2; payload {} kg; load sharing `{}`; link masses {}",
-        fmt(spec.g),
-        fmt(spec.payload),
+        format::sheet(spec.g),
+        format::sheet(spec.payload),
         spec.load_sharing.as_str(),
         if spec.include_link_masses {
             "included"
@@ -519,26 +498,26 @@ pub fn markdown(
     let _ = writeln!(
         o,
         "- total mass {} kg, {} kg on this wheel",
-        fmt(sizing.total_mass),
-        fmt(sizing.load_mass)
+        format::sheet(sizing.total_mass),
+        format::sheet(sizing.load_mass)
     );
     let _ = writeln!(
         o,
         "- drive: C_r = {}, v_max = {} m/s, acceleration {} m/s^2",
-        fmt(spec.drive.rolling_coefficient),
-        fmt(spec.drive.v_max),
-        fmt(spec.drive.acceleration)
+        format::sheet(spec.drive.rolling_coefficient),
+        format::sheet(spec.drive.v_max),
+        format::sheet(spec.drive.acceleration)
     );
     let swivel = match spec.steer.swivel_distance {
-        Some(ds) => format!("{} m", fmt(ds)),
-        None => format!("{} m (= b)", fmt(p.b)),
+        Some(ds) => format!("{} m", format::sheet(ds)),
+        None => format!("{} m (= b)", format::sheet(p.b)),
     };
     let _ = writeln!(
         o,
         "- steer: mu = {}, swivel distance {swivel}, turn rate {} rev/s, angular acceleration {} rad/s^2",
-        fmt(spec.steer.friction_coefficient),
-        fmt(spec.steer.turn_rate),
-        fmt(spec.steer.angular_acceleration)
+        format::sheet(spec.steer.friction_coefficient),
+        format::sheet(spec.steer.turn_rate),
+        format::sheet(spec.steer.angular_acceleration)
     );
 
     let _ = writeln!(o, "\n## Constraints\n");
@@ -555,7 +534,7 @@ pub fn markdown(
                 o,
                 "| {} | {} | {} |",
                 k.name(),
-                fmt(g),
+                format::sheet(g),
                 if g <= 0.0 { "yes" } else { "no" }
             );
         }

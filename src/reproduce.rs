@@ -40,7 +40,8 @@ use crate::kinematics::{self, Ellipse};
 use crate::model::{self, CasterParams};
 use crate::objective::{self, ObjectiveConfig, Workspace};
 use crate::opspace::{self, Sym2};
-use crate::report::plot::{self, HeatmapOpts, LineOpts, Panel, Series};
+use crate::report::format::{degrees, deviation, significant, ten_digits};
+use crate::report::plot::{self, Heatmap, LineOpts, Panel, Series};
 use crate::simulate::{self, Simulation, SimulationSpec};
 use crate::sizing;
 use crate::spec;
@@ -247,60 +248,14 @@ impl<'a> Files<'a> {
             ensure!(row.len() == header.len(), "{name}: ragged row");
             w.write_record(row)?;
         }
-        let bytes = w.into_inner().context("csv buffer")?;
-        write_atomic(&self.dir.join(name), &bytes)?;
+        let text = crate::io::finish_csv(w)?;
+        write_atomic(&self.dir.join(name), text.as_bytes())?;
         self.names.push(name.to_string());
         Ok(())
     }
 
     fn take(&mut self) -> Vec<String> {
         std::mem::take(&mut self.names)
-    }
-}
-
-/// A number for a CSV cell: 10 significant digits, shortest form.
-fn num(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
-    let r: f64 = format!("{v:.9e}").parse().unwrap_or(v);
-    format!("{r}")
-}
-
-/// A number for prose: `digits` significant digits (scientific notation
-/// below 1e-3).
-fn sig(v: f64, digits: usize) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
-    if v.abs() < 1e-3 {
-        let d = digits.saturating_sub(1);
-        return format!("{v:.d$e}");
-    }
-    let mag = v.abs().log10().floor() as i32;
-    let dec = (digits as i32 - 1 - mag).max(0) as usize;
-    format!("{v:.dec$}")
-}
-
-/// A small deviation: `0` when exact, else two significant digits in
-/// scientific notation.
-fn tiny(v: f64) -> String {
-    if v == 0.0 {
-        "0".to_string()
-    } else {
-        format!("{v:.1e}")
-    }
-}
-
-fn deg(v: f64) -> String {
-    let d = v.to_degrees();
-    if d.abs() < 0.005 {
-        return "0°".to_string();
-    }
-    if (d - d.round()).abs() < 1e-9 {
-        format!("{}°", d.round())
-    } else {
-        format!("{d:.2}°")
     }
 }
 
@@ -437,20 +392,18 @@ fn angles_deg(step: f64) -> Vec<f64> {
 
 fn kappa_heatmap(title: &str, z: &[Vec<f64>], z_label: &str, range: (f64, f64)) -> Result<String> {
     let g = br_grid();
-    plot::heatmap_with(
+    plot::heatmap(&Heatmap {
         title,
-        "offset b [m]",
-        "wheel radius r [m]",
-        &g,
-        &g,
+        x_label: "offset b [m]",
+        y_label: "wheel radius r [m]",
+        xs: &g,
+        ys: &g,
         z,
         z_label,
-        None,
-        &HeatmapOpts {
-            log_z: true,
-            z_range: Some(range),
-        },
-    )
+        mask: None,
+        log_z: true,
+        z_range: Some(range),
+    })
 }
 
 /// Long-format rows `b, r, <tag>, values...` of several grids.
@@ -460,8 +413,8 @@ fn grid_rows(tags: &[String], grids: &[Vec<&[Vec<f64>]>]) -> Vec<Vec<String>> {
     for (tag, set) in tags.iter().zip(grids) {
         for (ir, &r) in g.iter().enumerate() {
             for (ib, &b) in g.iter().enumerate() {
-                let mut row = vec![num(b), num(r), tag.clone()];
-                row.extend(set.iter().map(|z| num(z[ir][ib])));
+                let mut row = vec![ten_digits(b), ten_digits(r), tag.clone()];
+                row.extend(set.iter().map(|z| ten_digits(z[ir][ib])));
                 rows.push(row);
             }
         }
@@ -473,7 +426,11 @@ fn polar_rows(names: &[String], series: &[Vec<(f64, f64)>]) -> Vec<Vec<String>> 
     let mut rows = Vec::new();
     for (name, s) in names.iter().zip(series) {
         for &(a, k) in s {
-            rows.push(vec![name.clone(), num(a.to_degrees()), num(k)]);
+            rows.push(vec![
+                name.clone(),
+                ten_digits(a.to_degrees()),
+                ten_digits(k),
+            ]);
         }
     }
     rows
@@ -482,14 +439,14 @@ fn polar_rows(names: &[String], series: &[Vec<(f64, f64)>]) -> Vec<Vec<String>> 
 fn ellipse_row(label: &str, centre: [f64; 2], e: &Ellipse, extra: &[f64]) -> Vec<String> {
     let mut row = vec![
         label.to_string(),
-        num(centre[0]),
-        num(centre[1]),
-        num(e.lengths[0]),
-        num(e.lengths[1]),
-        num(e.aspect()),
-        num(e.axes[0][1].atan2(e.axes[0][0]).to_degrees()),
+        ten_digits(centre[0]),
+        ten_digits(centre[1]),
+        ten_digits(e.lengths[0]),
+        ten_digits(e.lengths[1]),
+        ten_digits(e.aspect()),
+        ten_digits(e.axes[0][1].atan2(e.axes[0][0]).to_degrees()),
     ];
-    row.extend(extra.iter().map(|&v| num(v)));
+    row.extend(extra.iter().map(|&v| ten_digits(v)));
     row
 }
 
@@ -549,7 +506,7 @@ fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
         (rpi_lo, rpi_hi),
     )?;
     files.svg("fig3_3_rpi_phi0.svg", &svg)?;
-    let tags: Vec<String> = STEER_DEG.iter().map(|d| num(*d)).collect();
+    let tags: Vec<String> = STEER_DEG.iter().map(|d| ten_digits(*d)).collect();
     let sets: Vec<Vec<&[Vec<f64>]>> = (0..4)
         .map(|i| vec![&bj[i][..], &bj_mirror[i][..], &rpi[i][..]])
         .collect();
@@ -611,21 +568,21 @@ fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
          The alternative, κ(J_RPI) of (3.17): {rlo} to {rhi}, ≈ max(r/b, b/r) ({r0} at the \
          thesis design, 0°): near 1 along r ≈ b, largest in the corners (b, r) = (0.01, 0.1) \
          and (0.1, 0.01), at most {rgood} in the good region and as low as {redge} on the edges.",
-        lo = sig(bj_lo, 4),
-        hi = sig(bj_hi, 4),
-        edge = sig(edge_min, 4),
-        good = sig(good_max, 4),
-        d0 = sig(at(&bj, 0), 4),
-        d30 = sig(at(&bj, 1), 4),
-        d60 = sig(at(&bj, 2), 4),
-        d90 = sig(at(&bj, 3), 4),
-        var = sig(100.0 * steer_var, 2),
-        mir = sig(100.0 * mirror, 2),
-        rlo = sig(rpi_lo, 4),
-        rhi = sig(rpi_hi, 4),
-        r0 = sig(at(&rpi, 0), 4),
-        rgood = sig(rpi_good_max, 3),
-        redge = sig(rpi_edge_min, 3),
+        lo = significant(bj_lo, 4),
+        hi = significant(bj_hi, 4),
+        edge = significant(edge_min, 4),
+        good = significant(good_max, 4),
+        d0 = significant(at(&bj, 0), 4),
+        d30 = significant(at(&bj, 1), 4),
+        d60 = significant(at(&bj, 2), 4),
+        d90 = significant(at(&bj, 3), 4),
+        var = significant(100.0 * steer_var, 2),
+        mir = significant(100.0 * mirror, 2),
+        rlo = significant(rpi_lo, 4),
+        rhi = significant(rpi_hi, 4),
+        r0 = significant(at(&rpi, 0), 4),
+        rgood = significant(rpi_good_max, 3),
+        redge = significant(rpi_edge_min, 3),
     );
     let agree = edge_min > good_max && steer_var < 0.15;
     Ok(vec![Entry {
@@ -652,8 +609,8 @@ fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
              that one (J_RPI at φ = 0 is drawn too, `fig3_3_rpi_phi0.svg`; the CSV has both at every angle). \"Exactly the same\" between \
              0–90° and 90–180° holds only approximately ({mir} %): κ(−φ) = κ(φ) is exact, but \
              φ → 180° − φ turns b + h cos φ into b − h cos φ.",
-            rgood = sig(rpi_good_max, 3),
-            mir = sig(100.0 * mirror, 2),
+            rgood = significant(rpi_good_max, 3),
+            mir = significant(100.0 * mirror, 2),
         ),
         numbers: vec![
             ("kappa_3_9_thesis_phi0".into(), at(&bj, 0)),
@@ -687,7 +644,12 @@ fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
             let (kb, kr) = (kappa_bj(&p, phi), kappa_rpi(&p, phi));
             pts.push((h, kb));
             rp.push(kr);
-            rows.push(vec![num(d), num(h), num(kb), num(kr)]);
+            rows.push(vec![
+                ten_digits(d),
+                ten_digits(h),
+                ten_digits(kb),
+                ten_digits(kr),
+            ]);
         }
         var_bj = var_bj.max(series_max(&pts) / series_min(&pts) - 1.0);
         let lo = rp.iter().copied().fold(f64::INFINITY, f64::min);
@@ -723,10 +685,10 @@ fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
             "At b 0.02, r 0.06 m, κ of (3.9) goes from {a} (h 0.2) to {b} (h 0.4) at φ = 0; \
              across h ∈ [0.2, 0.4] m it changes by at most {v} % at any of φ = 0, 30, 60, 90°. \
              κ(J_RPI) (3.17) changes by at most {vr} %.",
-            a = sig(at(0.2), 4),
-            b = sig(at(0.4), 4),
-            v = sig(100.0 * var_bj, 2),
-            vr = sig(100.0 * var_rpi, 2),
+            a = significant(at(0.2), 4),
+            b = significant(at(0.4), 4),
+            v = significant(100.0 * var_bj, 2),
+            vr = significant(100.0 * var_rpi, 2),
         ),
         verdict: Verdict::from_bool(var_bj < 0.25),
         why: String::new(),
@@ -769,8 +731,8 @@ fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
                 spread = spread.max((vals[0] / ref_vals[ir] - 1.0).abs());
             }
             pts.push((r, vals[0]));
-            let mut row = vec![num(n as f64), num(r)];
-            row.extend(vals.iter().map(|&v| num(v)));
+            let mut row = vec![ten_digits(n as f64), ten_digits(r)];
+            row.extend(vals.iter().map(|&v| ten_digits(v)));
             rows.push(row);
         }
         series.push((format!("{n} wheels"), pts));
@@ -826,13 +788,13 @@ fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
              heading either (at most {hv} across 0–90°). At r 0.06 m κ = {k}. With common \
              steering (φ_i = a) κ does vary with a ({c0} at 0°, {c90} at 90° for three wheels), \
              but is again the same for five ({c50}, {c590}).",
-            s = tiny(spread),
-            hv = tiny(heading_var),
-            k = sig(k_thesis, 5),
-            c0 = sig(c3_0, 5),
-            c90 = sig(c3_90, 5),
-            c50 = sig(c5_0, 5),
-            c590 = sig(c5_90, 5),
+            s = deviation(spread),
+            hv = deviation(heading_var),
+            k = significant(k_thesis, 5),
+            c0 = significant(c3_0, 5),
+            c90 = significant(c3_90, 5),
+            c50 = significant(c5_0, 5),
+            c590 = significant(c5_90, 5),
         ),
         verdict: Verdict::from_bool(spread < 1e-6),
         why: "Exactly, not almost: for N ≥ 3 polar wheels (3.13) gives \
@@ -898,12 +860,12 @@ fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
             "Translational rows of J_RPI (3.17), unit ball of (ρ̇, φ̇): semi-axes {a0} × {b0} m/s \
              at φ = 0 (major along x, the rolling direction r ρ̇) and {a90} × {b90} at φ = 90°; \
              aspect ratio from {lo} to {hi} over φ = 0–150°, major axis turning with the wheel.",
-            a0 = sig(e0.lengths[0], 4),
-            b0 = sig(e0.lengths[1], 4),
-            a90 = sig(e90.lengths[0], 4),
-            b90 = sig(e90.lengths[1], 4),
-            lo = sig(lo, 4),
-            hi = sig(hi, 4),
+            a0 = significant(e0.lengths[0], 4),
+            b0 = significant(e0.lengths[1], 4),
+            a90 = significant(e90.lengths[0], 4),
+            b90 = significant(e90.lengths[1], 4),
+            lo = significant(lo, 4),
+            hi = significant(hi, 4),
         ),
         verdict: Verdict::from_bool(hi / lo < 1.05 && lo > 1.05),
         why: format!(
@@ -913,8 +875,8 @@ fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
              between translation and the rotation θ̇ by an amount that depends on φ: the \
              semi-axes are r and b/(1 + (b + h)²) at φ = 0, r/(1 + h²) and b/(1 + b²) at \
              φ = 90°. Slight, as in Fig. 3.3, but not nil.",
-            lo = sig(lo, 3),
-            pct = sig(100.0 * (hi / lo - 1.0), 2),
+            lo = significant(lo, 3),
+            pct = significant(100.0 * (hi / lo - 1.0), 2),
         ),
         numbers: vec![("aspect_min".into(), lo), ("aspect_max".into(), hi)],
         extra: String::new(),
@@ -1005,7 +967,7 @@ fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
     files.svg("fig3_9b.svg", &svg_b)?;
     let names: Vec<String> = arms
         .iter()
-        .map(|&(l1, l2)| format!("l1={} l2={}", num(l1), num(l2)))
+        .map(|&(l1, l2)| format!("l1={} l2={}", ten_digits(l1), ten_digits(l2)))
         .collect();
     let s: Vec<Vec<(f64, f64)>> = series.iter().map(|s| s.1.clone()).collect();
     files.csv(
@@ -1033,13 +995,13 @@ fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
              θ2 = ±90° — never isotropic. l1 = √2, l2 = 1 m (the classical isotropic arm): \
              κ = {ki} at θ2 = 135°, touching the unit circle.",
             ks = if k_sing.is_finite() {
-                sig(k_sing, 3)
+                significant(k_sing, 3)
             } else {
                 "∞".into()
             },
-            kn = sig(k_near, 4),
-            k90 = sig(k_eq90, 4),
-            ki = sig(k_iso, 6),
+            kn = significant(k_near, 4),
+            k90 = significant(k_eq90, 4),
+            ki = significant(k_iso, 6),
         ),
         verdict: Verdict::from_bool(k_sing.is_infinite() && k_near > 100.0),
         why: "The thesis gives no link lengths; with l1 = l2 the arm is never isotropic, so the \
@@ -1108,19 +1070,19 @@ fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
             "Single wheel (polar angle φ): κ(J_RPI) from {lo1} (φ = 90°) to {hi1} (φ = 0°). \
              Three and four polar wheels (polar angle: heading a, φ_i = a − β_i): κ(J_LPI) = {k} \
              at every heading (flat to {f3} and {f4}).",
-            lo1 = sig(lo1, 4),
-            hi1 = sig(hi1, 4),
-            k = sig(series_mean(k3), 5),
-            f3 = tiny(flat3),
-            f4 = tiny(flat4),
+            lo1 = significant(lo1, 4),
+            hi1 = significant(hi1, 4),
+            k = significant(series_mean(k3), 5),
+            f3 = deviation(flat3),
+            f4 = deviation(flat4),
         ),
         verdict: Verdict::from_bool(flat3 < 1e-9 && flat4 < 1e-9 && hi1 / lo1 < 1.2),
         why: format!(
             "\"Slightly better\" is about uniformity only: the multi-wheel κ = {k} is larger than \
              the single wheel's ({lo1}–{hi1}), but constant, as the thesis says.",
-            k = sig(series_mean(k3), 4),
-            lo1 = sig(lo1, 3),
-            hi1 = sig(hi1, 3),
+            k = significant(series_mean(k3), 4),
+            lo1 = significant(lo1, 3),
+            hi1 = significant(hi1, 3),
         ),
         numbers: vec![
             ("single_min".into(), lo1),
@@ -1199,7 +1161,7 @@ fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
                 .enumerate()
                 .map(|(i, w)| {
                     (
-                        format!("wheel {} (β = {})", i + 1, deg(betas[i])),
+                        format!("wheel {} (β = {})", i + 1, degrees(betas[i])),
                         idx.iter().map(|&k| (sim.time[k], f(w)[k])).collect(),
                     )
                 })
@@ -1263,9 +1225,9 @@ fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
         let rows: Vec<Vec<String>> = idx
             .iter()
             .map(|&k| {
-                let mut row = vec![num(sim.time[k])];
+                let mut row = vec![ten_digits(sim.time[k])];
                 for w in &sim.wheels {
-                    row.extend([w.rho_dot[k], w.rho[k], w.phi_dot[k], w.phi[k]].map(num));
+                    row.extend([w.rho_dot[k], w.rho[k], w.phi_dot[k], w.phi[k]].map(ten_digits));
                 }
                 row
             })
@@ -1293,12 +1255,19 @@ fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
         let finals_txt = finals
             .iter()
             .enumerate()
-            .map(|(i, f)| format!("wheel {}: {} rad ({})", i + 1, sig(*f, 5), deg(*f)))
+            .map(|(i, f)| {
+                format!(
+                    "wheel {}: {} rad ({})",
+                    i + 1,
+                    significant(*f, 5),
+                    degrees(*f)
+                )
+            })
             .collect::<Vec<_>>()
             .join(", ");
         let rates_txt = rho_dot_final
             .iter()
-            .map(|r| sig(*r, 4))
+            .map(|r| significant(*r, 4))
             .collect::<Vec<_>>()
             .join(", ");
         let (computed, why, agree) = match what {
@@ -1308,19 +1277,19 @@ fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
                      every wheel settles at arccos(−b/h) = {s} rad ({sd}) within 1e-3 rad by \
                      t = {st} s, not at π/2 ({e} rad = {ed} away). Drive rates all {r0} rad/s \
                      (h θ̇ sin φ / r).",
-                    s = sig(stop, 6),
-                    sd = deg(stop),
-                    st = sig(settle_max, 3),
-                    e = sig(stop - FRAC_PI_2, 4),
-                    ed = deg(stop - FRAC_PI_2),
-                    r0 = sig(rho_dot_final[0], 4),
+                    s = significant(stop, 6),
+                    sd = degrees(stop),
+                    st = significant(settle_max, 3),
+                    e = significant(stop - FRAC_PI_2, 4),
+                    ed = degrees(stop - FRAC_PI_2),
+                    r0 = significant(rho_dot_final[0], 4),
                 ),
                 format!(
                     "The steering rate (3.12) is φ̇ = (b + h cos φ) θ̇ / b, which vanishes at \
                      cos φ = −b/h, i.e. {sd} for the thesis design; π/2 is the limit b ≪ h. The \
                      thesis read its final angles off the plot (as it says), where 3.5° is hard \
                      to see. The drive rates are equal, as claimed.",
-                    sd = deg(stop),
+                    sd = degrees(stop),
                 ),
                 err < 1e-3 && (stop - FRAC_PI_2).abs() < 1e-6,
             ),
@@ -1333,9 +1302,9 @@ fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
                          for ẏ); largest error {e} rad, every wheel within 1e-3 rad by \
                          t = {st} s = {stb} b/v. Final drive rates ρ̇ = {rates_txt} rad/s: \
                          wheel {w} drives backwards.",
-                        e = tiny(err),
-                        st = sig(settle_max, 3),
-                        stb = sig(settle_max * v / p.b, 3),
+                        e = deviation(err),
+                        st = significant(settle_max, 3),
+                        stb = significant(settle_max * v / p.b, 3),
                         w = neg + 1,
                     ),
                     format!(
@@ -1403,7 +1372,7 @@ fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
         )?;
         files.svg(&format!("fig4_3_phi{d}.svg"), &svg)?;
     }
-    let tags: Vec<String> = STEER_DEG.iter().map(|d| num(*d)).collect();
+    let tags: Vec<String> = STEER_DEG.iter().map(|d| ten_digits(*d)).collect();
     let sets: Vec<Vec<&[Vec<f64>]>> = (0..4).map(|i| vec![&zs[i][..], &mirrors[i][..]]).collect();
     files.csv(
         "fig4_3.csv",
@@ -1459,18 +1428,23 @@ fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
         .zip(STEER_DEG)
         .map(|(z, d)| {
             let (v, b, r) = argmin(z);
-            format!("{} at {d}° (b {}, r {})", sig(v, 4), num(b), num(r))
+            format!(
+                "{} at {d}° (b {}, r {})",
+                significant(v, 4),
+                ten_digits(b),
+                ten_digits(r)
+            )
         })
         .collect();
     let thesis_vals: Vec<String> = zs
         .iter()
         .zip(STEER_DEG)
-        .map(|(z, d)| format!("{} ({d}°)", sig(z[ir06][gi(0.02)], 4)))
+        .map(|(z, d)| format!("{} ({d}°)", significant(z[ir06][gi(0.02)], 4)))
         .collect();
     let spans_txt: Vec<String> = spans
         .iter()
         .zip(STEER_DEG)
-        .map(|((s, l), d)| format!("{} vs {} ({d}°)", sig(*s, 3), sig(*l, 3)))
+        .map(|((s, l), d)| format!("{} vs {} ({d}°)", significant(*s, 3), significant(*l, 3)))
         .collect();
     let agree = lo > 1.0 && increasing && sensitive && mirror < 1e-9;
     Ok(vec![Entry {
@@ -1490,25 +1464,25 @@ fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
              r 0.06 m: {sp}. Offset needed to come within 5 % of κ at b 0.1 m (φ = 90°): \
              b = {b1} at r 0.02, {b2} at r 0.06, {b3} at r 0.1 m. At φ = 0 the whole grid stays \
              within {f0} % (κ {z0lo}–{z0hi}). κ(φ) = κ(180° − φ) to {mir}.",
-            z0lo = sig(min_max(&zs[0]).0, 3),
-            z0hi = sig(min_max(&zs[0]).1, 3),
-            lo = sig(lo, 4),
-            hi = sig(hi, 4),
+            z0lo = significant(min_max(&zs[0]).0, 3),
+            z0hi = significant(min_max(&zs[0]).1, 3),
+            lo = significant(lo, 4),
+            hi = significant(hi, 4),
             mins = mins.join("; "),
             tv = thesis_vals.join(", "),
             sp = spans_txt.join(", "),
-            b1 = num(needed[0]),
-            b2 = num(needed[1]),
-            b3 = num(needed[2]),
-            f0 = sig(100.0 * flat0, 2),
-            mir = tiny(mirror),
+            b1 = ten_digits(needed[0]),
+            b2 = ten_digits(needed[1]),
+            b3 = ten_digits(needed[2]),
+            f0 = significant(100.0 * flat0, 2),
+            mir = deviation(mirror),
         ),
         verdict: Verdict::from_bool(agree),
         why: format!(
             "Every claim holds at φ = 30°, 60° and 90°, and the mirror symmetry is exact. The \
              exception is \"in all cases\": at φ = 0 κ hardly depends on b or r at all (it \
              varies by {f0} % over the grid).",
-            f0 = sig(100.0 * flat0, 2)
+            f0 = significant(100.0 * flat0, 2)
         ),
         numbers: vec![
             ("kappa_min".into(), lo),
@@ -1536,7 +1510,7 @@ fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
             .map(|&h| (h, kappa_lv(&CasterParams { h, ..p0 }, phi)))
             .collect();
         for &(h, k) in &pts {
-            rows.push(vec![num(d), num(h), num(k)]);
+            rows.push(vec![ten_digits(d), ten_digits(h), ten_digits(k)]);
         }
         var = var.max(series_max(&pts) / series_min(&pts) - 1.0);
         series.push((format!("φ = {d}°"), pts));
@@ -1564,13 +1538,13 @@ fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
         computed: format!(
             "κ(Λ_v) at φ = 0: {a} (h 0.2), {b} (h 0.325), {c} (h 0.4); at φ = 90°: {d}, {e}, {f}. \
              Largest change across h ∈ [0.2, 0.4] m at any of the four angles: {v} %.",
-            a = sig(at(0.2, 0.0), 4),
-            b = sig(at(0.325, 0.0), 4),
-            c = sig(at(0.4, 0.0), 4),
-            d = sig(at(0.2, 90.0), 4),
-            e = sig(at(0.325, 90.0), 4),
-            f = sig(at(0.4, 90.0), 4),
-            v = sig(100.0 * var, 2),
+            a = significant(at(0.2, 0.0), 4),
+            b = significant(at(0.325, 0.0), 4),
+            c = significant(at(0.4, 0.0), 4),
+            d = significant(at(0.2, 90.0), 4),
+            e = significant(at(0.325, 90.0), 4),
+            f = significant(at(0.4, 90.0), 4),
+            v = significant(100.0 * var, 2),
         ),
         verdict: Verdict::from_bool(var < 0.25),
         why: String::new(),
@@ -1641,7 +1615,7 @@ fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
             )?;
             files.svg(&format!("fig{}_dir{d}.svg", fig.replace('.', "_")), &svg)?;
         }
-        let tags: Vec<String> = dirs.iter().map(|d| num(*d)).collect();
+        let tags: Vec<String> = dirs.iter().map(|d| ten_digits(*d)).collect();
         let sets: Vec<Vec<&[Vec<f64>]>> = zs.iter().map(|z| vec![&z[..]]).collect();
         files.csv(
             &format!("fig{}.csv", fig.replace('.', "_")),
@@ -1658,13 +1632,13 @@ fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
         let corner_txt = corner
             .iter()
             .zip(dirs)
-            .map(|(v, d)| format!("{} ({d}°)", sig(*v, 4)))
+            .map(|(v, d)| format!("{} ({d}°)", significant(*v, 4)))
             .collect::<Vec<_>>()
             .join(", ");
         let thesis_txt = zs
             .iter()
             .zip(dirs)
-            .map(|(z, d)| format!("{} ({d}°)", sig(z[gi(0.06)][gi(0.02)], 4)))
+            .map(|(z, d)| format!("{} ({d}°)", significant(z[gi(0.06)][gi(0.02)], 4)))
             .collect::<Vec<_>>()
             .join(", ");
         let (sm, sx) = spreads[k];
@@ -1674,14 +1648,14 @@ fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
              {thesis_txt}; the smallest, {mn} at (b {mb}, r {mr}), is the same in every \
              direction. Spread across the three directions (max/min − 1 per cell): mean {m} %, \
              largest {x} % (three wheels {m3} %, four {m4} %, five {m5} %).",
-            mn = sig(mins[0].0, 4),
-            mb = num(mins[0].1),
-            mr = num(mins[0].2),
-            m = sig(100.0 * sm, 3),
-            x = sig(100.0 * sx, 3),
-            m3 = sig(100.0 * spreads[0].0, 3),
-            m4 = sig(100.0 * spreads[1].0, 3),
-            m5 = sig(100.0 * spreads[2].0, 3),
+            mn = significant(mins[0].0, 4),
+            mb = ten_digits(mins[0].1),
+            mr = ten_digits(mins[0].2),
+            m = significant(100.0 * sm, 3),
+            x = significant(100.0 * sx, 3),
+            m3 = significant(100.0 * spreads[0].0, 3),
+            m4 = significant(100.0 * spreads[1].0, 3),
+            m5 = significant(100.0 * spreads[2].0, 3),
         );
         let mut numbers = vec![
             ("spread_mean".into(), sm),
@@ -1718,9 +1692,9 @@ fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
                     computed,
                     " At r 0.09 m and the smallest offset (0.01 m) in the π/4 direction κ = {v} \
                      (0° and 90°: {v0}). 0° and 90° agree everywhere to {s}.",
-                    v = sig(v09, 4),
-                    v0 = sig(zs[0][i09][0], 4),
-                    s = tiny(same_0_90),
+                    v = significant(v09, 4),
+                    v0 = significant(zs[0][i09][0], 4),
+                    s = deviation(same_0_90),
                 );
                 numbers.push(("kappa_b001_r009_dir45".into(), v09));
                 (
@@ -1736,7 +1710,7 @@ fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
                          as claimed; its value at r 0.09 m is {v} rather than the 1.2 read off \
                          the thesis's plot. For four polar wheels 0° and 90° are the same \
                          direction by symmetry, so the \"two different directions\" are one.",
-                        v = sig(v09, 3)
+                        v = significant(v09, 3)
                     ),
                 )
             }
@@ -1838,17 +1812,17 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
                  Λ_xx {cmp} Λ_yy. Ellipse aspect (= √κ) from {lo} (φ = {dlo}°, κ {k0}) to {hi} \
                  (φ = {dhi}°, κ {k90}); the major axis (least inertia) stays along y, within \
                  {turn} at every angle.",
-                turn = deg(turn.to_radians()),
-                xx = sig(l0[(0, 0)], 4),
-                xy = sig(l0[(0, 1)].abs().max(0.0), 2),
-                yy = sig(l0[(1, 1)], 4),
+                turn = degrees(turn.to_radians()),
+                xx = significant(l0[(0, 0)], 4),
+                xy = significant(l0[(0, 1)].abs().max(0.0), 2),
+                yy = significant(l0[(1, 1)], 4),
                 cmp = if l0[(0, 0)] > l0[(1, 1)] { ">" } else { "<" },
-                lo = sig(lo, 4),
-                hi = sig(hi, 4),
+                lo = significant(lo, 4),
+                hi = significant(hi, 4),
                 dlo = degs[asp.iter().position(|&v| v == lo).unwrap_or(0)],
                 dhi = degs[asp.iter().position(|&v| v == hi).unwrap_or(0)],
-                k0 = sig(lo * lo, 4),
-                k90 = sig(hi * hi, 4),
+                k0 = significant(lo * lo, 4),
+                k90 = significant(hi * hi, 4),
             ),
             verdict: Verdict::Differ,
             why: format!(
@@ -1859,12 +1833,12 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
                  direction (the minor axis of xᵀΛx = 1), the opposite of the thesis's \
                  conclusion — as its own next paragraph says (\"larger inertia [...] hence \
                  harder to move\").",
-                maj = sig(100.0 * (major_hi / major_lo - 1.0), 2),
-                min = sig(
+                maj = significant(100.0 * (major_hi / major_lo - 1.0), 2),
+                min = significant(
                     100.0 * (1.0 - items[3].2.lengths[1] / items[0].2.lengths[1]),
                     2
                 ),
-                turn = deg(turn.to_radians()),
+                turn = degrees(turn.to_radians()),
             ),
             numbers: vec![
                 ("aspect_phi0".into(), asp[0]),
@@ -1926,9 +1900,9 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
                 "Λ_v,aug of four polar wheels, heading steering: κ = {a} (heading 0°), {b} \
                  (22.5°), {c} (45°); the four-wheel ellipse is about half the single wheel's \
                  (four times the inertia) and nearly round.",
-                a = sig(kap[0], 5),
-                b = sig(kap[1], 5),
-                c = sig(kap[2], 5),
+                a = significant(kap[0], 5),
+                b = significant(kap[1], 5),
+                c = significant(kap[2], 5),
             ),
             verdict: Verdict::Agree,
             why: "An illustration; the numbers are those of Fig. 4.17.".into(),
@@ -1965,7 +1939,7 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             let k = Sym2::from_matrix(&mats[i]).kappa();
             kap.push(k);
             rows.push(ellipse_row(label, c, e, &[k]));
-            items.push((format!("{label}: κ = {}", sig(k, 4)), c, *e));
+            items.push((format!("{label}: κ = {}", significant(k, 4)), c, *e));
         }
         let svg = plot::ellipses(
             "Fig. 4.14: inertia ellipses, every wheel at φ = 30°",
@@ -1990,11 +1964,11 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             computed: format!(
                 "φ = 30° for every wheel: κ = {a} (a), {b} (b), {c} (c), {d} (d); the 180° pair \
                  is the single wheel scaled by 1/{s} (= 1/√2).",
-                a = sig(kap[0], 6),
-                b = sig(kap[1], 6),
-                c = sig(kap[2], 12),
-                d = sig(kap[3], 12),
-                s = sig(size_ratio, 6),
+                a = significant(kap[0], 6),
+                b = significant(kap[1], 6),
+                c = significant(kap[2], 12),
+                d = significant(kap[3], 12),
+                s = significant(size_ratio, 6),
             ),
             verdict: Verdict::from_bool(same_shape && iso),
             why: "The Theorem holds for the 2x2 translational matrices Λ_v (4.13) with common \
@@ -2010,11 +1984,11 @@ fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
 fn cnpp_stats(s: &[(f64, f64)], digits: usize) -> String {
     format!(
         "max {} at {}, min {} at {}, mean {}",
-        sig(series_max(s), digits),
-        deg(series_arg(s, true)),
-        sig(series_min(s), digits),
-        deg(series_arg(s, false)),
-        sig(series_mean(s), digits)
+        significant(series_max(s), digits),
+        degrees(series_arg(s, true)),
+        significant(series_min(s), digits),
+        degrees(series_arg(s, false)),
+        significant(series_mean(s), digits)
     )
 }
 
@@ -2100,8 +2074,8 @@ fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
         computed: format!(
             "Thesis design, 360 headings: {stats}. Six equals three at every heading (to {s}). \
              Eight wheels: max {k8}.",
-            s = tiny(same_6_3),
-            k8 = sig(kmax(8), 5),
+            s = deviation(same_6_3),
+            k8 = significant(kmax(8), 5),
         ),
         verdict: Verdict::from_bool(agree),
         why: format!(
@@ -2111,13 +2085,13 @@ fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
              two polar wheels (the same curve as one wheel, max {k2}) are far worse than four, \
              so \"four is the worst\" holds only from three wheels up; and four wheels never \
              reach κ = 1 (min {kmin4}, Fig. 4.17).",
-            k4 = sig(kmax(4), 5),
-            k7 = sig(kmax(7), 6),
-            k5 = sig(kmax(5), 6),
-            sp7 = sig(kmax(7) - kmin(7), 3),
-            sp5 = sig(kmax(5) - kmin(5), 3),
-            k2 = sig(kmax(2), 4),
-            kmin4 = sig(kmin(4), 5),
+            k4 = significant(kmax(4), 5),
+            k7 = significant(kmax(7), 6),
+            k5 = significant(kmax(5), 6),
+            sp7 = significant(kmax(7) - kmin(7), 3),
+            sp5 = significant(kmax(5) - kmin(5), 3),
+            k2 = significant(kmax(2), 4),
+            kmin4 = significant(kmin(4), 5),
         ),
         numbers,
         extra: String::new(),
@@ -2150,15 +2124,15 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
             let label = format!(
                 "wheel {} (β {}, φ {}): κ {}",
                 i + 1,
-                deg(betas[i]),
-                deg(phis[i]),
-                sig(k, 4)
+                degrees(betas[i]),
+                degrees(phis[i]),
+                significant(k, 4)
             );
             rows.push(ellipse_row(&label, c, e, &[k]));
             items.push((label, c, *e));
         }
         let ks = Sym2::from_matrix(&sum).kappa();
-        let label = format!("sum Λ_v,aug: κ {}", sig(ks, 5));
+        let label = format!("sum Λ_v,aug: κ {}", significant(ks, 5));
         rows.push(ellipse_row(&label, [0.0, 0.0], &es, &[ks]));
         items.push((label, [0.0, 0.0], es));
         let svg = plot::ellipses(
@@ -2201,12 +2175,12 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
                 "Heading 0° (x): wheels 1 and 3 (φ = 0° and −180°) have κ = {k1} and {k3} and \
                  their Λ_v differ by {d13} (relative); the pair sums to κ = {k13}; wheels 2 and \
                  4 (φ = −90°, −270°) sum to κ = {k24}; all four give κ = {ks}.",
-                k1 = sig(k1, 6),
-                k3 = sig(k3, 6),
-                d13 = tiny(diff13),
-                k13 = sig(k13, 6),
-                k24 = sig(k24, 6),
-                ks = sig(ks, 6),
+                k1 = significant(k1, 6),
+                k3 = significant(k3, 6),
+                d13 = deviation(diff13),
+                k13 = significant(k13, 6),
+                k24 = significant(k24, 6),
+                ks = significant(ks, 6),
             ),
             verdict: Verdict::from_bool((k13 / k1 - 1.0).abs() < 1e-9),
             why: String::new(),
@@ -2254,9 +2228,9 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
             computed: format!(
                 "κ = {k45} at 45°, 135°, 225°, 315° (the minima) and {k0} at 0°, 90°, 180°, 270° \
                  (the maxima); mean {mean}.",
-                k45 = sig(at(45), 10),
-                k0 = sig(at(0), 10),
-                mean = sig(series_mean(&s), 5),
+                k45 = significant(at(45), 10),
+                k0 = significant(at(0), 10),
+                mean = significant(series_mean(&s), 5),
             ),
             verdict: Verdict::from_bool((at(45) - 1.0).abs() < 1e-3),
             why: format!(
@@ -2265,7 +2239,7 @@ fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
                  Λ_v^E(45°) is diagonal, which it is not for the thesis design (r 0.06 m; with \
                  Appendix A's r 0.0625 m, κ(45°) = {k45a}). The minima and maxima are where the \
                  thesis puts them.",
-                k45a = sig(k45_a, 6),
+                k45a = significant(k45_a, 6),
             ),
             numbers: vec![
                 ("kappa_45".into(), at(45)),
@@ -2299,7 +2273,7 @@ fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
         let unit = if key == "b" { "m" } else { "kg" };
         let labels: Vec<String> = values
             .iter()
-            .map(|v| format!("{key} = {} {unit}", num(*v)))
+            .map(|v| format!("{key} = {} {unit}", ten_digits(*v)))
             .collect();
         let series: Vec<Series> = labels.iter().cloned().zip(curves.iter().cloned()).collect();
         let stem = format!("fig{}", fig.replace('.', "_"));
@@ -2334,8 +2308,8 @@ fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
                 format!(
                     "Steering torque grows with b (A.4, T = μ W d_swivel, the swivel distance being about b): at b 0.06 m it is three times \
                      that at 0.02 m; κ_max falls from {a} to {c}.",
-                    a = sig(maxes[0], 4),
-                    c = sig(maxes[2], 4)
+                    a = significant(maxes[0], 4),
+                    c = significant(maxes[2], 4)
                 ),
             )
         } else {
@@ -2348,16 +2322,16 @@ fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
                 format!(
                     "Heavier is better (κ_max {a} → {c}), but \"achieve isotropy\" is loose: even \
                      at 50 kg κ stays between {m} and {c}.",
-                    a = sig(maxes[0], 4),
-                    c = sig(maxes[2], 4),
-                    m = sig(mins[2], 4)
+                    a = significant(maxes[0], 4),
+                    c = significant(maxes[2], 4),
+                    m = significant(mins[2], 4)
                 ),
             )
         };
         let mut numbers = Vec::new();
         for (v, (mx, mn)) in values.iter().zip(maxes.iter().zip(&mins)) {
-            numbers.push((format!("kappa_max_{key}_{}", num(*v)), *mx));
-            numbers.push((format!("kappa_min_{key}_{}", num(*v)), *mn));
+            numbers.push((format!("kappa_max_{key}_{}", ten_digits(*v)), *mx));
+            numbers.push((format!("kappa_min_{key}_{}", ten_digits(*v)), *mn));
         }
         entries.push(Entry {
             id: format!("Fig. {fig}"),
@@ -2458,12 +2432,12 @@ fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
              κ(Λ_v) = {ks} at θ2 = 0, {kn} at 0.5°, smallest {m0} at ±90° (it is \
              diag(m2 + I2/l2², m2 + m1 + I1/l1²) there). m2 = 13 kg instead, which makes those \
              equal: κ = {m1} at ±90° (sampled: {s1} at {a1}), infinite at 0° and 180°.",
-            ks = if k_sing.is_finite() { sig(k_sing, 3) } else { "∞".into() },
-            kn = sig(k_near, 4),
-            m0 = sig(series_min(s0), 4),
-            m1 = sig(arms[1].1.kappa_lambda_v(FRAC_PI_2), 12),
-            s1 = sig(series_min(s1), 6),
-            a1 = deg(series_arg(s1, false)),
+            ks = if k_sing.is_finite() { significant(k_sing, 3) } else { "∞".into() },
+            kn = significant(k_near, 4),
+            m0 = significant(series_min(s0), 4),
+            m1 = significant(arms[1].1.kappa_lambda_v(FRAC_PI_2), 12),
+            s1 = significant(series_min(s1), 6),
+            a1 = degrees(series_arg(s1, false)),
         ),
         verdict: Verdict::from_bool(k_near > 100.0),
         why: "The singularity is that of J_v (Λ_v = J_v^-T A J_v^-1 blows up), not of the joint \
@@ -2506,22 +2480,22 @@ fn table4_1(out: &Path) -> Result<Vec<Entry>> {
     let mut all_in = true;
     for (name, key, range, unit, def) in rows_def {
         let (lo, hi) = range.map_or(("—".to_string(), "—".to_string()), |(a, b)| {
-            (num(a), num(b))
+            (ten_digits(a), ten_digits(b))
         });
         let inside = range.is_none_or(|(a, b)| def >= a && def <= b);
         all_in &= inside;
         let _ = writeln!(
             md,
             "| {name} | `{key}` | {lo} | {hi} | {unit} | {} |",
-            num(def)
+            ten_digits(def)
         );
         rows.push(vec![
             name.to_string(),
             key.to_string(),
-            range.map_or(String::new(), |r| num(r.0)),
-            range.map_or(String::new(), |r| num(r.1)),
+            range.map_or(String::new(), |r| ten_digits(r.0)),
+            range.map_or(String::new(), |r| ten_digits(r.1)),
             unit.to_string(),
-            num(def),
+            ten_digits(def),
             inside.to_string(),
         ]);
     }
@@ -2663,8 +2637,8 @@ fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
         let _ = writeln!(
             md,
             "| {name} | {eq} | {} | {} | {unit} | {} |",
-            num(printed),
-            sig(computed, 6),
+            ten_digits(printed),
+            significant(computed, 6),
             if rel == 0.0 {
                 "0".to_string()
             } else {
@@ -2675,10 +2649,10 @@ fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
             key.to_string(),
             name.to_string(),
             eq.to_string(),
-            num(printed),
-            num(computed),
+            ten_digits(printed),
+            ten_digits(computed),
             unit.to_string(),
-            num(rel),
+            ten_digits(rel),
         ]);
         numbers.push((key.to_string(), computed));
     }
@@ -2697,8 +2671,8 @@ fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
     )?;
     let gears = format!(
         "gear ratios {} (drive, 4 × 3) and {} (steering, 1.5 × 50)",
-        num(z.drive.gear_ratio),
-        num(z.steer.gear_ratio)
+        ten_digits(z.drive.gear_ratio),
+        ten_digits(z.steer.gear_ratio)
     );
     numbers.push(("worst_relative_difference".into(), worst));
     Ok(vec![Entry {
@@ -2821,7 +2795,5 @@ mod tests {
         assert!(order_key("Fig. 4.21") < order_key("Table 4.1"));
         assert!(order_key("Figs. 3.11–3.12") < order_key("Fig. 4.3"));
         assert_eq!(anchor("Figs. 3.11–3.12"), "figs-311312");
-        assert_eq!(num(0.1 + 0.2), "0.3");
-        assert_eq!(sig(1.038_881_823, 4), "1.039");
     }
 }

@@ -44,6 +44,7 @@ use crate::evaluate::{FEASIBILITY_TOL, constraints_of};
 use crate::kinematics::actuated_inverse;
 use crate::model::{CasterParams, PARAM_NAMES};
 use crate::objective::{self, ObjectiveConfig, Workspace};
+use crate::report::format;
 
 /// Most values on one axis.
 pub const MAX_STEPS: usize = 1000;
@@ -482,8 +483,7 @@ pub fn csv(s: &Sweep) -> anyhow::Result<String> {
         row.push(p.tightest_constraint.clone().unwrap_or_default());
         w.write_record(&row)?;
     }
-    let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
-    Ok(String::from_utf8(bytes)?)
+    Ok(crate::io::finish_csv(w)?)
 }
 
 /// The sweep's figure: for one axis, the metric against the parameter
@@ -574,20 +574,18 @@ pub fn svg(s: &Sweep) -> anyhow::Result<String> {
                         .collect()
                 })
                 .collect();
-            plot::heatmap_with(
-                &title,
-                &s.x.label(),
-                &y.label(),
-                &xs,
-                &ys,
-                &z,
-                s.metric.label(),
-                s.constrained.then_some(&mask[..]),
-                &plot::HeatmapOpts {
-                    log_z: log,
-                    z_range: None,
-                },
-            )
+            plot::heatmap(&plot::Heatmap {
+                title: &title,
+                x_label: &s.x.label(),
+                y_label: &y.label(),
+                xs: &xs,
+                ys: &ys,
+                z: &z,
+                z_label: s.metric.label(),
+                mask: s.constrained.then_some(&mask[..]),
+                log_z: log,
+                z_range: None,
+            })
         }
     }
 }
@@ -614,9 +612,9 @@ pub fn summary(s: &Sweep) -> String {
     }
     if let Some(i) = s.best {
         let p = &s.points[i];
-        let mut at = format!("{} = {} {}", s.x.name, fmt(p.x), s.x.unit);
+        let mut at = format!("{} = {} {}", s.x.name, format::six_decimals(p.x), s.x.unit);
         if let (Some(y), Some(yv)) = (&s.y, p.y) {
-            let _ = write!(at, ", {} = {} {}", y.name, fmt(yv), y.unit);
+            let _ = write!(at, ", {} = {} {}", y.name, format::six_decimals(yv), y.unit);
         }
         let which = if s.constrained && !s.any_feasible() {
             "best (no point is feasible)"
@@ -629,11 +627,11 @@ pub fn summary(s: &Sweep) -> String {
             out,
             "{which} ({}): {at}: kappa_max {}, kappa_mean {}, objective {}, kinematic {}, stability margin {}{}",
             s.metric.as_str(),
-            fmt(p.kappa_max),
-            fmt(p.kappa_mean),
-            fmt(p.objective),
-            fmt(p.kinematic),
-            fmt(p.stability_margin),
+            format::six_decimals(p.kappa_max),
+            format::six_decimals(p.kappa_mean),
+            format::six_decimals(p.objective),
+            format::six_decimals(p.kinematic),
+            format::six_decimals(p.stability_margin),
             p.tightest_constraint
                 .as_deref()
                 .map(|t| format!(", tightest {t}"))
@@ -641,16 +639,6 @@ pub fn summary(s: &Sweep) -> String {
         );
     }
     out
-}
-
-fn fmt(v: f64) -> String {
-    if v.is_finite() {
-        let s = format!("{v:.6}");
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        s.to_string()
-    } else {
-        v.to_string()
-    }
 }
 
 #[cfg(test)]

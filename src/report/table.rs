@@ -100,24 +100,5 @@ impl Table {
 }
 
 /// Formats a number with `sig` significant digits, plain or scientific,
-/// whichever reads better.
-#[must_use]
-pub fn num(x: f64, sig: usize) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let mag = x.abs().log10().floor() as i32;
-    if !(-4..6).contains(&mag) {
-        return format!("{:.*e}", sig.saturating_sub(1), x);
-    }
-    let decimals = (sig as i32 - 1 - mag).max(0) as usize;
-    let s = format!("{x:.decimals$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
-}
+/// whichever reads better ([`crate::report::format::table`]).
+pub use super::format::table as num;

@@ -1,0 +1,315 @@
+//! Figures in equal aspect ratio: ellipses and the top view of the base.
+
+use super::*;
+
+/// Ellipses `(label, centre, ellipse)` (inertia or velocity ellipses, thesis
+/// Figs. 3.10, 4.13), each drawn as a closed polyline of 180 points
+/// `centre + l0 cos t a0 + l1 sin t a1` with its principal axes (major
+/// solid, minor dashed), in equal aspect ratio. Non-finite ellipses are
+/// skipped.
+///
+/// # Errors
+/// If drawing fails.
+pub fn ellipses(
+    title: &str,
+    items: &[(String, [f64; 2], Ellipse)],
+    x_label: &str,
+    y_label: &str,
+) -> Result<String> {
+    let ok = |c: &[f64; 2], e: &Ellipse| {
+        c.iter()
+            .chain(e.lengths.iter())
+            .chain(e.axes.iter().flatten())
+            .all(|v| v.is_finite())
+    };
+    let outline = |c: &[f64; 2], e: &Ellipse| -> Vec<(f64, f64)> {
+        let [l0, l1] = e.lengths;
+        let [a0, a1] = e.axes;
+        (0..=180)
+            .map(|i| {
+                let t = std::f64::consts::TAU * f64::from(i % 180) / 180.0;
+                let (s, co) = t.sin_cos();
+                (
+                    c[0] + l0 * co * a0[0] + l1 * s * a1[0],
+                    c[1] + l0 * co * a0[1] + l1 * s * a1[1],
+                )
+            })
+            .collect()
+    };
+    let mut bbox = BBox::new();
+    for (_, c, e) in items {
+        if ok(c, e) {
+            outline(c, e).iter().for_each(|&p| bbox.add(p));
+        }
+    }
+    let entries: Vec<LegendEntry> = if items.len() > 1 {
+        items
+            .iter()
+            .enumerate()
+            .map(|(i, (l, _, _))| LegendEntry::line(l, series_style(i)))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    render(DEFAULT_SIZE, |root| {
+        let body = draw_title(root, title, 20.0)?;
+        let mut chart = equal_aspect_chart(root, &body, bbox, x_label, y_label, &entries)?;
+        for (i, (_, c, e)) in items.iter().enumerate() {
+            if !ok(c, e) {
+                continue;
+            }
+            let style = series_style(i);
+            draw_polyline(&mut chart, &outline(c, e), &style)?;
+            let thin = style.color.stroke_width(1);
+            let seg = |k: usize| {
+                let (l, a) = (e.lengths[k], e.axes[k]);
+                vec![
+                    (c[0] - l * a[0], c[1] - l * a[1]),
+                    (c[0] + l * a[0], c[1] + l * a[1]),
+                ]
+            };
+            chart.draw_series(LineSeries::new(seg(0), thin))?;
+            chart.draw_series(DashedLineSeries::new(seg(1), 5, 4, thin))?;
+            chart.draw_series(std::iter::once(Circle::new(
+                (c[0], c[1]),
+                3,
+                style.color.filled(),
+            )))?;
+        }
+        if bbox.is_empty() {
+            no_data(&chart)?;
+        }
+        Ok(())
+    })
+}
+
+/// Top view of the base: the base circle of radius `h`, the steering axes
+/// at [`crate::model::steering_axis_position`], the frame {B} axes, and for
+/// each set `(label, phis)` of steering angles (e.g. "initial", "final")
+/// every wheel as a thick segment along its rolling direction centred at
+/// its contact point ([`crate::model::contact_point`]), joined to its steering axis by the
+/// caster link of length `b`. Wheels are numbered 1..N. Equal aspect ratio;
+/// lengths in metres. The drawn wheel length (0.3 h) is schematic.
+///
+/// # Errors
+/// If `h` is not finite and > 0, `b` not finite, a set has a different
+/// number of angles than `betas`, or drawing fails.
+pub fn base_picture(
+    title: &str,
+    h: f64,
+    b: f64,
+    betas: &[f64],
+    phi_sets: &[(String, Vec<f64>)],
+) -> Result<String> {
+    ensure!(
+        h.is_finite() && h > 0.0,
+        "base_picture: h must be finite and > 0, got {h}"
+    );
+    ensure!(b.is_finite(), "base_picture: b must be finite, got {b}");
+    for (label, phis) in phi_sets {
+        ensure!(
+            phis.len() == betas.len(),
+            "base_picture: set {label:?} has {} steering angles for {} wheels",
+            phis.len(),
+            betas.len()
+        );
+    }
+    let half = 0.15 * h;
+    let reach = h + b.abs() + half;
+    let lab_r = reach + 0.1 * h;
+    let mut bbox = BBox::new();
+    bbox.add((-lab_r - 0.06 * h, -lab_r - 0.06 * h));
+    bbox.add((lab_r + 0.06 * h, lab_r + 0.06 * h));
+
+    let mut entries = vec![
+        LegendEntry::line(
+            &format!("base, radius h = {} m", format::short(h)),
+            LineStyle {
+                color: RGBColor(100, 100, 100),
+                width: 2,
+                dashed: false,
+                marker: None,
+            },
+        ),
+        LegendEntry::line(
+            "steering axis",
+            LineStyle {
+                color: BLACK,
+                width: 0,
+                dashed: false,
+                marker: Some(Marker::Ring),
+            },
+        ),
+    ];
+    for (k, (label, _)) in phi_sets.iter().enumerate() {
+        entries.push(LegendEntry::line(
+            &format!("wheels: {label}"),
+            LineStyle {
+                color: PALETTE[k % PALETTE.len()],
+                width: wheel_width(k),
+                dashed: false,
+                marker: None,
+            },
+        ));
+    }
+    entries.push(LegendEntry::note(""));
+    entries.push(LegendEntry::note(&format!(
+        "caster offset b = {} m",
+        format::short(b)
+    )));
+    entries.push(LegendEntry::note("φ = 0: wheel points at centre"));
+
+    render(DEFAULT_SIZE, |root| {
+        let body = draw_title(root, title, 20.0)?;
+        let mut chart = equal_aspect_chart(root, &body, bbox, "x_B [m]", "y_B [m]", &entries)?;
+        let base = (0..=360)
+            .map(|i| {
+                let t = f64::from(i).to_radians();
+                (h * t.cos(), h * t.sin())
+            })
+            .collect::<Vec<_>>();
+        chart.draw_series(LineSeries::new(
+            base,
+            RGBColor(100, 100, 100).stroke_width(2),
+        ))?;
+        // Frame {B} at the centre.
+        let ax = 0.25 * h;
+        for (dir, name) in [((1.0, 0.0), "x_B"), ((0.0, 1.0), "y_B")] {
+            draw_arrow(&mut chart, (0.0, 0.0), (ax * dir.0, ax * dir.1), AXIS_GREY)?;
+            chart.plotting_area().draw(&Text::new(
+                name,
+                (
+                    ax * dir.0 * 1.15 + 0.02 * h * dir.1,
+                    ax * dir.1 * 1.15 + 0.02 * h,
+                ),
+                font(13.0)
+                    .color(&AXIS_GREY)
+                    .pos(Pos::new(HPos::Center, VPos::Bottom)),
+            ))?;
+        }
+        chart.draw_series(std::iter::once(Circle::new(
+            (0.0, 0.0),
+            3,
+            AXIS_GREY.filled(),
+        )))?;
+
+        for (k, (_, phis)) in phi_sets.iter().enumerate() {
+            let color = PALETTE[k % PALETTE.len()];
+            for (&beta, &phi) in betas.iter().zip(phis) {
+                if !(beta.is_finite() && phi.is_finite()) {
+                    continue;
+                }
+                let p = crate::model::steering_axis_position(h, beta);
+                let c = crate::model::contact_point(h, b, beta, phi);
+                // Rolling direction (along the link).
+                let (s, co) = (beta + phi).sin_cos();
+                let u = (co, -s);
+                chart.draw_series(LineSeries::new(
+                    vec![
+                        (c[0] - half * u.0, c[1] - half * u.1),
+                        (c[0] + half * u.0, c[1] + half * u.1),
+                    ],
+                    color.mix(0.85).stroke_width(wheel_width(k)),
+                ))?;
+                chart.draw_series(LineSeries::new(
+                    vec![(p[0], p[1]), (c[0], c[1])],
+                    BLACK.stroke_width(1),
+                ))?;
+            }
+        }
+        for (i, &beta) in betas.iter().enumerate() {
+            if !beta.is_finite() {
+                continue;
+            }
+            let p = crate::model::steering_axis_position(h, beta);
+            chart.draw_series(std::iter::once(Circle::new(
+                (p[0], p[1]),
+                4,
+                BLACK.stroke_width(2),
+            )))?;
+            let d = (p[0] / h, p[1] / h);
+            chart.plotting_area().draw(&Text::new(
+                format!("{}", i + 1),
+                (lab_r * d.0, lab_r * d.1),
+                font(15.0).pos(Pos::new(HPos::Center, VPos::Center)),
+            ))?;
+        }
+        Ok(())
+    })
+}
+
+/// Equal-aspect chart covering `bbox` (padded), with a legend column on
+/// the right when there are entries. Draws the mesh and the legend.
+pub(super) fn equal_aspect_chart<'a, 'b>(
+    root: &Area<'b>,
+    area: &'a Area<'b>,
+    bbox: BBox,
+    x_label: &str,
+    y_label: &str,
+    entries: &[LegendEntry],
+) -> Result<Chart<'a, 'b>> {
+    let fonts = Fonts::MAIN;
+    let (mut x0, mut x1, mut y0, mut y1) = if bbox.is_empty() {
+        (-1.0, 1.0, -1.0, 1.0)
+    } else {
+        let (x0, x1) = sane_range(bbox.x0, bbox.x1);
+        let (y0, y1) = sane_range(bbox.y0, bbox.y1);
+        let pad = 0.05 * (x1 - x0).max(y1 - y0);
+        (x0 - pad, x1 + pad, y0 - pad, y1 + pad)
+    };
+    let right = if entries.is_empty() {
+        0
+    } else {
+        legend_size(entries, fonts.legend, false).0 + 16
+    };
+    // First pass to learn the plot's pixel size; ticks of the final ranges
+    // are similar in width.
+    let probe_x = Axis::exact(x0, x1, 7);
+    let probe_y = Axis::exact(y0.min(x0), y1.max(x1), 7);
+    let probe = build_chart(area, &probe_x, &probe_y, &fonts, right)?;
+    let (pw, ph) = probe.plotting_area().dim_in_pixel();
+    drop(probe);
+    let (pw, ph) = (f64::from(pw.max(1)), f64::from(ph.max(1)));
+    let scale = ((x1 - x0) / pw).max((y1 - y0) / ph);
+    let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+    x0 = cx - scale * pw / 2.0;
+    x1 = cx + scale * pw / 2.0;
+    y0 = cy - scale * ph / 2.0;
+    y1 = cy + scale * ph / 2.0;
+    let xa = Axis::exact(x0, x1, 8);
+    let ya = Axis::exact(y0, y1, 8);
+    let mut chart = build_chart(area, &xa, &ya, &fonts, right)?;
+    draw_mesh(&mut chart, &xa, &ya, x_label, y_label, &fonts, true)?;
+    if !entries.is_empty() {
+        let (px, py) = chart.plotting_area().get_pixel_range();
+        draw_legend(root, (px.end + 16, py.start), entries, fonts.legend, false)?;
+    }
+    Ok(chart)
+}
+
+/// An arrow from `a` to `b` in data coordinates, with a pixel-sized head.
+pub(super) fn draw_arrow(
+    chart: &mut Chart<'_, '_>,
+    a: (f64, f64),
+    b: (f64, f64),
+    color: RGBColor,
+) -> Result<()> {
+    chart.draw_series(LineSeries::new(vec![a, b], color.stroke_width(2)))?;
+    let (pa, pb) = (chart.backend_coord(&a), chart.backend_coord(&b));
+    let (dx, dy) = (f64::from(pb.0 - pa.0), f64::from(pb.1 - pa.1));
+    let n = dx.hypot(dy);
+    if n > 0.0 {
+        let (ux, uy) = (dx / n, dy / n);
+        let p = |along: f64, side: f64| {
+            (
+                (-along * ux - side * uy).round() as i32,
+                (-along * uy + side * ux).round() as i32,
+            )
+        };
+        chart.plotting_area().draw(
+            &(EmptyElement::at(b)
+                + Polygon::new(vec![(0, 0), p(10.0, 4.0), p(10.0, -4.0)], color.filled())),
+        )?;
+    }
+    Ok(())
+}

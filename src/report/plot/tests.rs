@@ -1,0 +1,578 @@
+use super::*;
+use crate::model::CasterParams;
+use std::f64::consts::PI;
+
+fn is_svg_with(s: &str, title: &str) -> bool {
+    s.starts_with("<svg") && s.contains(title) && s.trim_end().ends_with("</svg>")
+}
+
+fn sample_kappa(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            (a, 1.5 + 0.8 * (2.0 * a).cos())
+        })
+        .collect()
+}
+
+#[test]
+fn ticks_and_numbers() {
+    assert_eq!(nice_step(0.23), 0.2);
+    assert_eq!(nice_step(0.4), 0.5);
+    assert_eq!(nice_step(1.0), 1.0);
+    assert_eq!(nice_step(1.7), 2.0);
+    assert_eq!(nice_step(8.0), 10.0);
+    let a = Axis::exact(0.0, 1.0, 5);
+    let labels: Vec<String> = a.major.iter().map(|&v| a.fmt(v)).collect();
+    assert_eq!(labels, ["0.0", "0.2", "0.4", "0.6", "0.8", "1.0"]);
+    let l = Axis::log10(-3.0, 2.0);
+    assert_eq!(l.major.len(), 6);
+    assert_eq!(l.fmt(-3.0), "0.001");
+    let l = Axis::log10(0.2, 0.8);
+    assert!(l.major.len() >= 2);
+}
+
+#[test]
+fn every_plot_is_svg_with_its_title() {
+    let s1 = ("wheel 1".to_string(), sample_kappa(72));
+    let s2 = (
+        "wheel 2".to_string(),
+        sample_kappa(72)
+            .into_iter()
+            .map(|(a, k)| (a, k * 1.3))
+            .collect(),
+    );
+    let svg = cnpp(
+        "CNPP test",
+        &[s1.clone(), s2.clone()],
+        Some(3.0),
+        "steering angle φ [°]",
+    )
+    .unwrap();
+    assert!(is_svg_with(&svg, "CNPP test"));
+    assert!(svg.contains("isotropy (κ = 1)"));
+    assert!(svg.contains("singular region (clipped at 3)"));
+
+    let opts = LineOpts {
+        log_y: true,
+        markers: true,
+        hline: Some((1.0, "κ = 1".into())),
+        ..LineOpts::default()
+    };
+    let svg = lines(
+        "Lines test",
+        "x [m]",
+        "κ [-]",
+        &[s1.clone(), s2.clone()],
+        &opts,
+    )
+    .unwrap();
+    assert!(is_svg_with(&svg, "Lines test"));
+    assert!(svg.contains("x [m]") && svg.contains("κ [-]"));
+
+    let p = Panel {
+        title: "Drive rates".into(),
+        x_label: "t [s]".into(),
+        y_label: "ρ̇ [rad/s]".into(),
+        series: vec![s1.clone()],
+    };
+    let svg = panels("Panels test", &[p.clone(), p.clone(), p.clone(), p]).unwrap();
+    assert!(is_svg_with(&svg, "Panels test") && svg.contains("Drive rates"));
+
+    let xs = [0.01, 0.02, 0.03];
+    let ys = [0.05, 0.06];
+    let z = vec![vec![1.0, 2.0, 3.0], vec![4.0, 5.0, 6.0]];
+    let mask = vec![vec![false, true, false], vec![false, false, false]];
+    let svg = heatmap(&Heatmap {
+        title: "Heatmap test",
+        x_label: "b [m]",
+        y_label: "r [m]",
+        xs: &xs,
+        ys: &ys,
+        z: &z,
+        z_label: "κ",
+        mask: Some(&mask),
+        ..Heatmap::default()
+    })
+    .unwrap();
+    assert!(is_svg_with(&svg, "Heatmap test") && svg.contains("infeasible"));
+
+    let e = Ellipse {
+        axes: [[1.0, 0.0], [0.0, 1.0]],
+        lengths: [2.0, 1.0],
+    };
+    let svg = ellipses(
+        "Ellipse test",
+        &[("a".into(), [0.0, 0.0], e), ("b".into(), [1.0, 1.0], e)],
+        "x [m]",
+        "y [m]",
+    )
+    .unwrap();
+    assert!(is_svg_with(&svg, "Ellipse test"));
+
+    let svg = base_picture(
+        "Base test",
+        0.325,
+        0.02,
+        &[0.0, 2.0 * PI / 3.0, 4.0 * PI / 3.0],
+        &[("initial".into(), vec![0.0; 3])],
+    )
+    .unwrap();
+    assert!(is_svg_with(&svg, "Base test") && svg.contains("wheels: initial"));
+}
+
+#[test]
+fn non_finite_values_are_skipped() {
+    let bad = vec![
+        (0.0, f64::NAN),
+        (0.5, 2.0),
+        (1.0, f64::INFINITY),
+        (1.5, 3.0),
+        (f64::NAN, 1.0),
+        (2.0, f64::NEG_INFINITY),
+        (2.5, 0.0),
+    ];
+    let s = [
+        ("bad".to_string(), bad.clone()),
+        (
+            "also".to_string(),
+            bad.iter().map(|&(x, y)| (x, -y)).collect(),
+        ),
+    ];
+    for clip in [None, Some(10.0)] {
+        assert!(cnpp("nan cnpp", &s, clip, "φ").unwrap().starts_with("<svg"));
+    }
+    for log in [false, true] {
+        let opts = LineOpts {
+            log_x: log,
+            log_y: log,
+            markers: true,
+            hline: Some((f64::NAN, "ref".into())),
+        };
+        assert!(
+            lines("nan lines", "x", "y", &s, &opts)
+                .unwrap()
+                .starts_with("<svg")
+        );
+    }
+    let p = Panel {
+        title: "p".into(),
+        x_label: "x".into(),
+        y_label: "y".into(),
+        series: s.to_vec(),
+    };
+    assert!(panels("nan panels", &[p]).unwrap().starts_with("<svg"));
+    let z = vec![vec![f64::NAN, 1.0], vec![f64::INFINITY, 2.0]];
+    assert!(
+        heatmap(&Heatmap {
+            title: "nan heat",
+            x_label: "x",
+            y_label: "y",
+            xs: &[0.0, 1.0],
+            ys: &[0.0, 1.0],
+            z: &z,
+            z_label: "z",
+            ..Heatmap::default()
+        })
+        .unwrap()
+        .starts_with("<svg")
+    );
+    let z = vec![vec![f64::NAN, f64::NAN], vec![f64::NAN, f64::NAN]];
+    assert!(
+        heatmap(&Heatmap {
+            title: "all nan heat",
+            x_label: "x",
+            y_label: "y",
+            xs: &[0.0, 1.0],
+            ys: &[0.0, 1.0],
+            z: &z,
+            z_label: "z",
+            ..Heatmap::default()
+        })
+        .is_ok()
+    );
+    let z = vec![vec![-1.0, 0.0], vec![1.0, 1e6]];
+    assert!(
+        heatmap(&Heatmap {
+            title: "log heat",
+            x_label: "x",
+            y_label: "y",
+            xs: &[0.0, 1.0],
+            ys: &[0.0, 1.0],
+            z: &z,
+            z_label: "z",
+            log_z: true,
+            ..Heatmap::default()
+        })
+        .is_ok()
+    );
+    let e = Ellipse {
+        axes: [[f64::NAN, 0.0], [0.0, 1.0]],
+        lengths: [1.0, f64::INFINITY],
+    };
+    assert!(
+        ellipses("nan ellipse", &[("e".into(), [0.0, 0.0], e)], "x", "y")
+            .unwrap()
+            .starts_with("<svg")
+    );
+    assert!(
+        base_picture(
+            "nan base",
+            0.3,
+            0.02,
+            &[0.0, f64::NAN],
+            &[("s".into(), vec![f64::NAN, 1.0])]
+        )
+        .is_ok()
+    );
+}
+
+#[test]
+fn empty_inputs_do_not_panic() {
+    let empty: [Series; 0] = [];
+    assert!(cnpp("e", &empty, None, "φ").is_ok());
+    assert!(cnpp("e", &[("x".into(), vec![])], Some(10.0), "φ").is_ok());
+    assert!(cnpp("e", &empty, Some(f64::NAN), "φ").is_err());
+    assert!(lines("e", "x", "y", &empty, &LineOpts::default()).is_ok());
+    assert!(
+        lines(
+            "e",
+            "x",
+            "y",
+            &[("x".into(), vec![])],
+            &LineOpts {
+                log_x: true,
+                ..LineOpts::default()
+            }
+        )
+        .is_ok()
+    );
+    assert!(panels("e", &[]).is_err());
+    assert!(panels("e", &[Panel::default()]).is_ok());
+    assert!(
+        heatmap(&Heatmap {
+            title: "e",
+            x_label: "x",
+            y_label: "y",
+            xs: &[],
+            ys: &[],
+            z: &[],
+            z_label: "z",
+            ..Heatmap::default()
+        })
+        .is_err()
+    );
+    assert!(
+        heatmap(&Heatmap {
+            title: "e",
+            x_label: "x",
+            y_label: "y",
+            xs: &[1.0],
+            ys: &[1.0],
+            z: &[vec![]],
+            z_label: "z",
+            ..Heatmap::default()
+        })
+        .is_err()
+    );
+    assert!(ellipses("e", &[], "x", "y").is_ok());
+    assert!(base_picture("e", 0.3, 0.02, &[], &[]).is_ok());
+    assert!(base_picture("e", 0.3, 0.02, &[0.0], &[("s".into(), vec![])]).is_err());
+    assert!(base_picture("e", 0.0, 0.02, &[0.0], &[]).is_err());
+}
+
+/// Writes one sample of every figure to `$TMPDIR/isocaster_plots/` for
+/// looking at: `cargo test --release --lib plot -- --ignored`.
+#[test]
+#[ignore = "writes sample figures to the temp directory"]
+fn write_samples() {
+    let dir = std::env::temp_dir().join("isocaster_plots");
+    std::fs::create_dir_all(&dir).unwrap();
+    let put = |name: &str, s: String| std::fs::write(dir.join(name), s).unwrap();
+    let p = CasterParams::thesis();
+    // Synthetic condition numbers over the steering angle.
+    let kappa = |amp: f64, lobes: f64, off: f64| -> Vec<(f64, f64)> {
+        (0..=360)
+            .map(|i| {
+                let phi = f64::from(i).to_radians();
+                (phi, 1.0 + off + amp * (0.5 + 0.5 * (lobes * phi).cos()))
+            })
+            .collect()
+    };
+    let s = vec![
+        ("b = 0.02 m, r = 0.06 m".to_string(), kappa(1.5, 2.0, 0.3)),
+        ("b = 0.05 m, r = 0.05 m".to_string(), kappa(0.8, 3.0, 0.1)),
+        ("b = 0.1 m, r = 0.02 m".to_string(), kappa(0.2, 1.0, 0.02)),
+    ];
+    put(
+        "cnpp.svg",
+        cnpp(
+            "Condition number polar plot, single wheel",
+            &s,
+            None,
+            "steering angle φ [°]",
+        )
+        .unwrap(),
+    );
+    let sing: Vec<(f64, f64)> = (0..=360)
+        .map(|i| {
+            let a = f64::from(i).to_radians();
+            (a, 1.2 + 0.3 * a.cos() + 2.0 / (a - PI).abs().max(1e-3))
+        })
+        .collect();
+    put(
+        "cnpp_clip.svg",
+        cnpp(
+            "CNPP with a singular region",
+            &[("base, θ̇ weighted".into(), sing)],
+            Some(10.0),
+            "steering angle φ [°]",
+        )
+        .unwrap(),
+    );
+    put(
+        "lines.svg",
+        lines(
+            "κ against steering angle",
+            "steering angle φ [°]",
+            "condition number κ [-]",
+            &s.iter()
+                .map(|(l, v)| {
+                    (
+                        l.clone(),
+                        v.iter().map(|&(a, k)| (a.to_degrees(), k)).collect(),
+                    )
+                })
+                .collect::<Vec<_>>(),
+            &LineOpts {
+                hline: Some((1.0, "isotropy (κ = 1)".into())),
+                ..LineOpts::default()
+            },
+        )
+        .unwrap(),
+    );
+    let conv: Vec<Series> = (0..5)
+        .map(|k| {
+            let pts = (1..=40)
+                .map(|i| {
+                    let e = f64::from(i) * 25.0;
+                    (
+                        e,
+                        1.0 + 10.0
+                            * f64::from(k + 1)
+                            * (-(e / (100.0 + 60.0 * f64::from(k)))).exp(),
+                    )
+                })
+                .collect();
+            (format!("start {}", k + 1), pts)
+        })
+        .collect();
+    put(
+        "convergence.svg",
+        lines(
+            "Convergence of the multi-start search",
+            "objective evaluations [-]",
+            "best objective [-]",
+            &conv,
+            &LineOpts {
+                log_y: true,
+                markers: true,
+                ..LineOpts::default()
+            },
+        )
+        .unwrap(),
+    );
+    let many: Vec<Series> = (0..20)
+        .map(|k| {
+            (
+                format!("start {}", k + 1),
+                (1..=30)
+                    .map(|i| (f64::from(i) * 10.0, 1.0 + f64::from(k) / f64::from(i)))
+                    .collect(),
+            )
+        })
+        .collect();
+    put(
+        "many.svg",
+        lines(
+            "Twenty starts",
+            "evaluations [-]",
+            "best objective [-]",
+            &many,
+            &LineOpts {
+                log_x: true,
+                ..LineOpts::default()
+            },
+        )
+        .unwrap(),
+    );
+    let t: Vec<f64> = (0..=200).map(|i| f64::from(i) * 0.05).collect();
+    let wheel = |f: &dyn Fn(f64, f64) -> f64| -> Vec<Series> {
+        (0..3)
+            .map(|w| {
+                let ph = f64::from(w) * 2.0 * PI / 3.0;
+                (
+                    format!("wheel {}", w + 1),
+                    t.iter().map(|&x| (x, f(x, ph))).collect(),
+                )
+            })
+            .collect()
+    };
+    let pan = vec![
+        Panel {
+            title: "Drive rates".into(),
+            x_label: "time t [s]".into(),
+            y_label: "ρ̇ [rad/s]".into(),
+            series: wheel(&|x, ph| 5.0 * (x + ph).sin()),
+        },
+        Panel {
+            title: "Drive angles".into(),
+            x_label: "time t [s]".into(),
+            y_label: "ρ [rad]".into(),
+            series: wheel(&|x, ph| 5.0 * (1.0 - (x + ph).cos())),
+        },
+        Panel {
+            title: "Steering rates".into(),
+            x_label: "time t [s]".into(),
+            y_label: "φ̇ [rad/s]".into(),
+            series: wheel(&|x, ph| (-x).exp() * (3.0 * x + ph).cos()),
+        },
+        Panel {
+            title: "Steering angles".into(),
+            x_label: "time t [s]".into(),
+            y_label: "φ [rad]".into(),
+            series: wheel(&|x, ph| ph + 0.5 * (1.0 - (-x).exp())),
+        },
+    ];
+    put(
+        "panels.svg",
+        panels("Simulation: constant twist (0.2 m/s, 0, 0.5 rad/s)", &pan).unwrap(),
+    );
+    let bs: Vec<f64> = (0..30).map(|i| 0.005 + 0.005 * f64::from(i)).collect();
+    let rs: Vec<f64> = (0..25).map(|i| 0.02 + 0.004 * f64::from(i)).collect();
+    let z: Vec<Vec<f64>> = rs
+        .iter()
+        .map(|&r| {
+            bs.iter()
+                .map(|&b| 1.0 + ((b - r) / 0.05).powi(2) + 0.1 / b)
+                .collect()
+        })
+        .collect();
+    let mask: Vec<Vec<bool>> = rs
+        .iter()
+        .map(|&r| bs.iter().map(|&b| b + r > 0.19).collect())
+        .collect();
+    put(
+        "heatmap.svg",
+        heatmap(&Heatmap {
+            title: "Objective over caster offset and wheel radius",
+            x_label: "caster offset b [m]",
+            y_label: "wheel radius r [m]",
+            xs: &bs,
+            ys: &rs,
+            z: &z,
+            z_label: "mean condition number κ [-]",
+            mask: Some(&mask),
+            ..Heatmap::default()
+        })
+        .unwrap(),
+    );
+    let cubed: Vec<Vec<f64>> = z
+        .iter()
+        .map(|r| r.iter().map(|v| v.powi(3)).collect())
+        .collect();
+    put(
+        "heatmap_log.svg",
+        heatmap(&Heatmap {
+            title: "Log colour scale",
+            x_label: "b [m]",
+            y_label: "r [m]",
+            xs: &bs,
+            ys: &rs,
+            z: &cubed,
+            z_label: "κ³ [-]",
+            log_z: true,
+            ..Heatmap::default()
+        })
+        .unwrap(),
+    );
+    let items: Vec<(String, [f64; 2], Ellipse)> = (0..3)
+        .map(|k| {
+            let phi = f64::from(k) * 0.8;
+            (
+                format!("φ = {:.1} rad", phi),
+                [0.0, 0.0],
+                crate::kinematics::velocity_ellipse(&p, 0.0, phi),
+            )
+        })
+        .collect();
+    put(
+        "ellipses.svg",
+        ellipses(
+            "Velocity ellipses of one wheel",
+            &items,
+            "ẋ [m/s]",
+            "ẏ [m/s]",
+        )
+        .unwrap(),
+    );
+    // Edge cases: no data, large and tiny numbers, a constant series.
+    put(
+        "edge_empty.svg",
+        lines(
+            "No data at all",
+            "x [-]",
+            "y [-]",
+            &[],
+            &LineOpts::default(),
+        )
+        .unwrap(),
+    );
+    let big: Vec<(f64, f64)> = (0..50)
+        .map(|i| (1e-5 * f64::from(i), 2e7 + 1e6 * f64::from(i).sqrt()))
+        .collect();
+    put(
+        "edge_sci.svg",
+        lines(
+            "Large and tiny numbers",
+            "time [s]",
+            "torque [N m]",
+            &[("big".into(), big)],
+            &LineOpts::default(),
+        )
+        .unwrap(),
+    );
+    let flat = vec![
+        ("flat".to_string(), vec![(0.0, 2.0), (1.0, 2.0), (2.0, 2.0)]),
+        ("point".to_string(), vec![(1.5, 2.0)]),
+    ];
+    put(
+        "edge_const.svg",
+        lines(
+            "Constant series",
+            "x [-]",
+            "y [-]",
+            &flat,
+            &LineOpts {
+                markers: true,
+                ..LineOpts::default()
+            },
+        )
+        .unwrap(),
+    );
+    let betas: Vec<f64> = (0..3).map(|i| f64::from(i) * 2.0 * PI / 3.0).collect();
+    put(
+        "base.svg",
+        base_picture(
+            "Base, three wheels",
+            0.325,
+            0.05,
+            &betas,
+            &[
+                ("initial".into(), vec![0.0; 3]),
+                ("final".into(), vec![0.6, -1.2, 2.0]),
+            ],
+        )
+        .unwrap(),
+    );
+}
