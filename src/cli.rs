@@ -160,7 +160,7 @@ pub enum Command {
         #[arg(long, value_name = "NAME:MIN:MAX:STEPS")]
         y: Option<String>,
         /// Value plotted and ranked by (the best point is its minimum).
-        #[arg(long, value_enum, default_value_t = crate::sweep::SweepMetric::Objective)]
+        #[arg(long, value_parser = sweep_metric_parser(), default_value = "objective")]
         metric: crate::sweep::SweepMetric,
         /// Output directory [default: results/<name>/sweep/].
         #[arg(long)]
@@ -242,4 +242,25 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+}
+
+/// The values of `sweep --metric`: the names of [`crate::sweep::SweepMetric`]
+/// with their descriptions, and the spelling with hyphens (`kappa-max`) as
+/// an alias.
+fn sweep_metric_parser() -> impl clap::builder::TypedValueParser<Value = crate::sweep::SweepMetric>
+{
+    use crate::sweep::SweepMetric;
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    let values = SweepMetric::ALL.map(|m| {
+        let v = PossibleValue::new(m.as_str()).help(m.description());
+        match m {
+            SweepMetric::KappaMax => v.alias("kappa-max"),
+            SweepMetric::KappaMean => v.alias("kappa-mean"),
+            SweepMetric::Objective | SweepMetric::Kinematic => v,
+        }
+    });
+    PossibleValuesParser::new(values).map(|name| {
+        let name = name.replace('-', "_");
+        SweepMetric::from_name(&name).expect("a listed metric")
+    })
 }

@@ -50,15 +50,12 @@ use crate::report::format;
 pub const MAX_STEPS: usize = 1000;
 
 /// Which value the sweep plots and ranks by.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
-#[value(rename_all = "snake_case")]
 pub enum SweepMetric {
     /// Worst condition number of the objective's metric over the samples.
-    #[value(alias = "kappa-max")]
     KappaMax,
     /// Mean condition number over the samples.
-    #[value(alias = "kappa-mean")]
     KappaMean,
     /// The file's objective, w_max kappa_max + w_mean kappa_mean.
     #[default]
@@ -69,6 +66,36 @@ pub enum SweepMetric {
 }
 
 impl SweepMetric {
+    /// Every metric, in the order the command line lists them.
+    pub const ALL: [SweepMetric; 4] = [
+        SweepMetric::KappaMax,
+        SweepMetric::KappaMean,
+        SweepMetric::Objective,
+        SweepMetric::Kinematic,
+    ];
+
+    /// The metric named `name` ([`SweepMetric::as_str`]).
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.as_str() == name)
+    }
+
+    /// One sentence saying what the metric is (the command line's help).
+    #[must_use]
+    pub fn description(self) -> &'static str {
+        match self {
+            SweepMetric::KappaMax => {
+                "Worst condition number of the objective's metric over the samples"
+            }
+            SweepMetric::KappaMean => "Mean condition number over the samples",
+            SweepMetric::Objective => "The file's objective, w_max kappa_max + w_mean kappa_mean",
+            SweepMetric::Kinematic => {
+                "Kinematic condition number: max over the steering samples of \
+                 kappa(Jaug^-1) (thesis 3.13, 3.18), equal to kappa(J_LPI)"
+            }
+        }
+    }
+
     /// The name as written on the command line and in files.
     #[must_use]
     pub fn as_str(self) -> &'static str {
