@@ -1,0 +1,252 @@
+//! Chapter 3, the four-wheel simulations: Figs. 3.11-3.16.
+
+use super::*;
+
+/// The four-wheel simulation of SPEC 5 under `twist` for `duration` s.
+pub(super) fn four_wheel_sim(p: &CasterParams, twist: [f64; 3], duration: f64) -> Result<Simulation> {
+    let betas = model::polar_angles(4);
+    let spec = SimulationSpec {
+        twist,
+        initial_phi: vec![0.0; 4],
+        duration,
+        steps: 1500,
+    };
+    Ok(simulate::simulate(p, &betas, &spec)?)
+}
+
+pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
+    let p = CasterParams::thesis();
+    let v = 0.1;
+    let omega = 0.3;
+    let duration = 3.0; // = 15 b / v, SPEC 5's settling horizon
+    let betas = model::polar_angles(4);
+    let stop = (-p.b / p.h).acos();
+    let cases = [
+        (
+            "3.11",
+            "3.12",
+            "x",
+            [v, 0.0, 0.0],
+            [0.0, -FRAC_PI_2, 0.0, FRAC_PI_2],
+            "\"apart from the driving velocity of the third wheel, the velocities of the other \
+             wheels are positive [...] the steering angle of third wheel remains at zero [...] \
+             steering velocity of fourth wheel is being positive, the velocity of second wheel \
+             is being negative [...] the steering angles of both wheels remain constant at −π/2 \
+             and π/2 respectively\"",
+        ),
+        (
+            "3.13",
+            "3.14",
+            "y",
+            [0.0, v, 0.0],
+            [-FRAC_PI_2, 0.0, FRAC_PI_2, 0.0],
+            "\"apart from the driving velocity of the second wheel, the velocities of the other \
+             wheels are positive [...] the steering angle of second wheel remains at zero [...] \
+             steering velocity of third wheel is being positive, the velocity of first wheel is \
+             being negative [...] remain constant at −π/2 and π/2 respectively\"",
+        ),
+        (
+            "3.15",
+            "3.16",
+            "rotation",
+            [0.0, 0.0, omega],
+            [stop; 4],
+            "\"driving velocities of all the wheels are the same [...] the steering angles of \
+             all the wheels remain at π/2 after being applied the angular velocity\"",
+        ),
+    ];
+    let mut entries = Vec::new();
+    for (fa, fb, what, twist, expected, claim) in cases {
+        let mut files = Files::new(out);
+        let sim = four_wheel_sim(&p, twist, duration)?;
+        let finals = simulate::final_angles(&sim);
+        // Decimate to 0.01 s for the plots and the CSV.
+        let every = 5;
+        let idx: Vec<usize> = (0..sim.time.len()).step_by(every).collect();
+        let wheel_series = |f: &dyn Fn(&simulate::WheelSeries) -> &Vec<f64>| -> Vec<Series> {
+            sim.wheels
+                .iter()
+                .enumerate()
+                .map(|(i, w)| {
+                    (
+                        format!("wheel {} (β = {})", i + 1, degrees(betas[i])),
+                        idx.iter().map(|&k| (sim.time[k], f(w)[k])).collect(),
+                    )
+                })
+                .collect()
+        };
+        let twist_txt = match what {
+            "x" => format!("ẋ = {v} m/s"),
+            "y" => format!("ẏ = {v} m/s"),
+            _ => format!("θ̇ = {omega} rad/s"),
+        };
+        let panels = [
+            Panel {
+                title: "drive rates".into(),
+                x_label: "time t [s]".into(),
+                y_label: "ρ̇ [rad/s]".into(),
+                series: wheel_series(&|w| &w.rho_dot),
+            },
+            Panel {
+                title: "drive angles".into(),
+                x_label: "time t [s]".into(),
+                y_label: "ρ [rad]".into(),
+                series: wheel_series(&|w| &w.rho),
+            },
+            Panel {
+                title: "steering rates".into(),
+                x_label: "time t [s]".into(),
+                y_label: "φ̇ [rad/s]".into(),
+                series: wheel_series(&|w| &w.phi_dot),
+            },
+            Panel {
+                title: "steering angles".into(),
+                x_label: "time t [s]".into(),
+                y_label: "φ [rad]".into(),
+                series: wheel_series(&|w| &w.phi),
+            },
+        ];
+        let stem_a = format!("fig{}", fa.replace('.', "_"));
+        let stem_b = format!("fig{}", fb.replace('.', "_"));
+        let svg = plot::panels(
+            &format!("Fig. {fa}: four polar wheels from φ = 0 under {twist_txt}, thesis design"),
+            &panels,
+        )?;
+        files.svg(&format!("{stem_a}.svg"), &svg)?;
+        let pic = plot::base_picture(
+            &format!("Fig. {fb}: initial and final steering, {twist_txt}"),
+            p.h,
+            p.b,
+            &betas,
+            &[
+                ("initial, φ = 0".to_string(), vec![0.0; 4]),
+                (format!("final, t = {duration} s"), finals.clone()),
+            ],
+        )?;
+        files.svg(&format!("{stem_b}.svg"), &pic)?;
+        let mut header = vec!["t_s".to_string()];
+        for i in 1..=4 {
+            for q in ["rho_dot", "rho", "phi_dot", "phi"] {
+                header.push(format!("wheel{i}_{q}"));
+            }
+        }
+        let rows: Vec<Vec<String>> = idx
+            .iter()
+            .map(|&k| {
+                let mut row = vec![ten_digits(sim.time[k])];
+                for w in &sim.wheels {
+                    row.extend([w.rho_dot[k], w.rho[k], w.phi_dot[k], w.phi[k]].map(ten_digits));
+                }
+                row
+            })
+            .collect();
+        let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
+        files.csv(&format!("{stem_a}.csv"), &hdr, &rows)?;
+
+        let err: f64 = finals
+            .iter()
+            .zip(&expected)
+            .map(|(f, e)| (f - e).abs())
+            .fold(0.0, f64::max);
+        let settle: Vec<Option<f64>> = (0..4)
+            .map(|i| simulate::settle_time(&sim, i, expected[i], 1e-3))
+            .collect();
+        let settle_max = settle
+            .iter()
+            .map(|s| s.unwrap_or(f64::INFINITY))
+            .fold(0.0, f64::max);
+        let rho_dot_final: Vec<f64> = sim
+            .wheels
+            .iter()
+            .map(|w| *w.rho_dot.last().unwrap_or(&f64::NAN))
+            .collect();
+        let finals_txt = finals
+            .iter()
+            .enumerate()
+            .map(|(i, f)| {
+                format!(
+                    "wheel {}: {} rad ({})",
+                    i + 1,
+                    significant(*f, 5),
+                    degrees(*f)
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        let rates_txt = rho_dot_final
+            .iter()
+            .map(|r| significant(*r, 4))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let (computed, why, agree) = match what {
+            "rotation" => (
+                format!(
+                    "{twist_txt} for {duration} s (RK4, 1500 steps): final angles {finals_txt}; \
+                     every wheel settles at arccos(−b/h) = {s} rad ({sd}) within 1e-3 rad by \
+                     t = {st} s, not at π/2 ({e} rad = {ed} away). Drive rates all {r0} rad/s \
+                     (h θ̇ sin φ / r).",
+                    s = significant(stop, 6),
+                    sd = degrees(stop),
+                    st = significant(settle_max, 3),
+                    e = significant(stop - FRAC_PI_2, 4),
+                    ed = degrees(stop - FRAC_PI_2),
+                    r0 = significant(rho_dot_final[0], 4),
+                ),
+                format!(
+                    "The steering rate (3.12) is φ̇ = (b + h cos φ) θ̇ / b, which vanishes at \
+                     cos φ = −b/h, i.e. {sd} for the thesis design; π/2 is the limit b ≪ h. The \
+                     thesis read its final angles off the plot (as it says), where 3.5° is hard \
+                     to see. The drive rates are equal, as claimed.",
+                    sd = degrees(stop),
+                ),
+                err < 1e-3 && (stop - FRAC_PI_2).abs() < 1e-6,
+            ),
+            _ => {
+                let neg = if what == "x" { 2 } else { 1 };
+                (
+                    format!(
+                        "{twist_txt} for {duration} s = 15 b/v (RK4, 1500 steps): final angles \
+                         {finals_txt} (SPEC 5: {{0, −π/2, 0, π/2}} for ẋ, {{−π/2, 0, π/2, 0}} \
+                         for ẏ); largest error {e} rad, every wheel within 1e-3 rad by \
+                         t = {st} s = {stb} b/v. Final drive rates ρ̇ = {rates_txt} rad/s: \
+                         wheel {w} drives backwards.",
+                        e = deviation(err),
+                        st = significant(settle_max, 3),
+                        stb = significant(settle_max * v / p.b, 3),
+                        w = neg + 1,
+                    ),
+                    format!(
+                        "Wheel {w} stays at 0 on an unstable equilibrium (φ̇ = v sin φ / b): \
+                         floating-point rounding grows at the rate v/b and would swing it to π \
+                         over a longer run, as a real caster does (SPEC 5); the thesis's plot \
+                         shows only the start.",
+                        w = neg + 1
+                    ),
+                    err < 1e-3 && rho_dot_final[neg] < 0.0,
+                )
+            }
+        };
+        entries.push(Entry {
+            id: format!("Figs. {fa}–{fb}"),
+            title: format!(
+                "Simulation of the four-wheel base under {twist_txt} from φ = 0: joint rates and \
+                 angles, and the initial and final steering"
+            ),
+            files: files.take(),
+            claim: claim.to_string(),
+            computed,
+            verdict: if what == "rotation" {
+                Verdict::Differ
+            } else {
+                Verdict::from_bool(agree)
+            },
+            why,
+            numbers: (0..4)
+                .map(|i| (format!("final_phi_wheel{}", i + 1), finals[i]))
+                .chain([("settle_time_s".to_string(), settle_max)])
+                .collect(),
+            extra: String::new(),
+        });
+    }
+    Ok(entries)
+}

@@ -1,0 +1,401 @@
+//! Chapter 4, Lambda_v of one wheel and of the augmented base over b and r
+//! and h: Figs. 4.3, 4.4, 4.6, 4.8, 4.10.
+
+use super::*;
+
+pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
+    let p0 = CasterParams::thesis();
+    let mut files = Files::new(out);
+    let mut zs = Vec::new();
+    let mut mirrors = Vec::new();
+    for &d in &STEER_DEG {
+        let phi = d.to_radians();
+        zs.push(grid_map(|b, r| kappa_lv(&with_br(&p0, b, r), phi)));
+        mirrors.push(grid_map(|b, r| kappa_lv(&with_br(&p0, b, r), PI - phi)));
+    }
+    let (lo, hi) = zs
+        .iter()
+        .map(|z| min_max(z))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
+            (a.min(c), b.max(d))
+        });
+    for (i, &d) in STEER_DEG.iter().enumerate() {
+        let svg = kappa_heatmap(
+            &format!("Fig. 4.3: single wheel, κ(Λ_v) (4.13), φ = {d}°"),
+            &zs[i],
+            "κ(Λ_v) [-]",
+            (lo, hi),
+        )?;
+        files.svg(&format!("fig4_3_phi{d}.svg"), &svg)?;
+    }
+    let tags: Vec<String> = STEER_DEG.iter().map(|d| ten_digits(*d)).collect();
+    let sets: Vec<Vec<&[Vec<f64>]>> = (0..4).map(|i| vec![&zs[i][..], &mirrors[i][..]]).collect();
+    files.csv(
+        "fig4_3.csv",
+        &[
+            "b_m",
+            "r_m",
+            "phi_deg",
+            "kappa_lambda_v",
+            "kappa_lambda_v_at_180_minus_phi",
+        ],
+        &grid_rows(&tags, &sets),
+    )?;
+    let g = br_grid();
+    let mut mirror: f64 = 0.0;
+    for i in 0..4 {
+        for ir in 0..g.len() {
+            for ib in 0..g.len() {
+                mirror = mirror.max((zs[i][ir][ib] / mirrors[i][ir][ib] - 1.0).abs());
+            }
+        }
+    }
+    // Sensitivity to b: the span of kappa over b <= 0.05 m and over
+    // b >= 0.05 m, at r = 0.06 m.
+    let ib05 = gi(0.05);
+    let ir06 = gi(0.06);
+    let span = |s: &[f64]| {
+        s.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            - s.iter().copied().fold(f64::INFINITY, f64::min)
+    };
+    let spans: Vec<(f64, f64)> = zs
+        .iter()
+        .map(|z| (span(&z[ir06][..=ib05]), span(&z[ir06][ib05..])))
+        .collect();
+    // The offset a wheel needs: the smallest b whose kappa is within 5 % of
+    // that at b = 0.1 m, per radius, at phi = 90 deg.
+    let z90 = &zs[3];
+    let b_needed = |r: f64| {
+        let row = &z90[gi(r)];
+        let target = 1.05 * row[row.len() - 1];
+        g[row.iter().position(|&v| v <= target).unwrap_or(g.len() - 1)]
+    };
+    let needed = [b_needed(0.02), b_needed(0.06), b_needed(0.1)];
+    let increasing = needed[0] < needed[1] && needed[1] < needed[2];
+    let flat0 = {
+        let (a, b) = min_max(&zs[0]);
+        b / a - 1.0
+    };
+    let sensitive = spans[1..]
+        .iter()
+        .all(|(small, large)| small > &(4.0 * large));
+    let mins: Vec<String> = zs
+        .iter()
+        .zip(STEER_DEG)
+        .map(|(z, d)| {
+            let (v, b, r) = argmin(z);
+            format!(
+                "{} at {d}° (b {}, r {})",
+                significant(v, 4),
+                ten_digits(b),
+                ten_digits(r)
+            )
+        })
+        .collect();
+    let thesis_vals: Vec<String> = zs
+        .iter()
+        .zip(STEER_DEG)
+        .map(|(z, d)| format!("{} ({d}°)", significant(z[ir06][gi(0.02)], 4)))
+        .collect();
+    let spans_txt: Vec<String> = spans
+        .iter()
+        .zip(STEER_DEG)
+        .map(|((s, l), d)| format!("{} vs {} ({d}°)", significant(*s, 3), significant(*l, 3)))
+        .collect();
+    let agree = lo > 1.0 && increasing && sensitive && mirror < 1e-9;
+    Ok(vec![Entry {
+        id: "Fig. 4.3".into(),
+        title: "Condition number of the single-wheel translational kinetic energy matrix Λ_v over b and r at four steering angles".into(),
+        files: files.take(),
+        claim: "\"the condition number varies with offset, radius of the wheel and steering \
+                angle. [...] In all cases, the condition number is sensitive to an offset value \
+                less than 0.05m and all the condition numbers are more than 1 [...] it is not \
+                possible to obtain the isotropy in the ranges of design parameters. [...] the \
+                need for the larger offset when the larger wheel is employed. [...] the plot of \
+                steering angle from 0° to 90° and from [90°] to 180° are the same\""
+            .into(),
+        computed: format!(
+            "κ(Λ_v) over the grid: {lo} to {hi}; smallest per angle: {mins}. At the thesis \
+             design (b 0.02, r 0.06): {tv}. Span of κ over b ≤ 0.05 m vs over b ≥ 0.05 m at \
+             r 0.06 m: {sp}. Offset needed to come within 5 % of κ at b 0.1 m (φ = 90°): \
+             b = {b1} at r 0.02, {b2} at r 0.06, {b3} at r 0.1 m. At φ = 0 the whole grid stays \
+             within {f0} % (κ {z0lo}–{z0hi}). κ(φ) = κ(180° − φ) to {mir}.",
+            z0lo = significant(min_max(&zs[0]).0, 3),
+            z0hi = significant(min_max(&zs[0]).1, 3),
+            lo = significant(lo, 4),
+            hi = significant(hi, 4),
+            mins = mins.join("; "),
+            tv = thesis_vals.join(", "),
+            sp = spans_txt.join(", "),
+            b1 = ten_digits(needed[0]),
+            b2 = ten_digits(needed[1]),
+            b3 = ten_digits(needed[2]),
+            f0 = significant(100.0 * flat0, 2),
+            mir = deviation(mirror),
+        ),
+        verdict: Verdict::from_bool(agree),
+        why: format!(
+            "Every claim holds at φ = 30°, 60° and 90°, and the mirror symmetry is exact. The \
+             exception is \"in all cases\": at φ = 0 κ hardly depends on b or r at all (it \
+             varies by {f0} % over the grid).",
+            f0 = significant(100.0 * flat0, 2)
+        ),
+        numbers: vec![
+            ("kappa_min".into(), lo),
+            ("kappa_thesis_phi0".into(), zs[0][ir06][gi(0.02)]),
+            ("kappa_thesis_phi90".into(), zs[3][ir06][gi(0.02)]),
+            ("mirror_deviation".into(), mirror),
+        ],
+        extra: String::new(),
+    }])
+}
+
+pub(super) fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
+    let p0 = CasterParams::thesis();
+    let hs: Vec<f64> = (0..=40)
+        .map(|k| (200.0 + 5.0 * k as f64) / 1000.0)
+        .collect();
+    let mut files = Files::new(out);
+    let mut series: Vec<Series> = Vec::new();
+    let mut rows = Vec::new();
+    let mut var: f64 = 0.0;
+    for &d in &STEER_DEG {
+        let phi = d.to_radians();
+        let pts: Vec<(f64, f64)> = hs
+            .iter()
+            .map(|&h| (h, kappa_lv(&CasterParams { h, ..p0 }, phi)))
+            .collect();
+        for &(h, k) in &pts {
+            rows.push(vec![ten_digits(d), ten_digits(h), ten_digits(k)]);
+        }
+        var = var.max(series_max(&pts) / series_min(&pts) - 1.0);
+        series.push((format!("φ = {d}°"), pts));
+    }
+    let svg = plot::lines(
+        "Fig. 4.4: effect of h on κ(Λ_v) of one wheel, thesis design",
+        "base radius h [m]",
+        "κ(Λ_v) [-]",
+        &series,
+        &LineOpts {
+            markers: true,
+            ..LineOpts::default()
+        },
+    )?;
+    files.svg("fig4_4.svg", &svg)?;
+    files.csv("fig4_4.csv", &["phi_deg", "h_m", "kappa_lambda_v"], &rows)?;
+    let at = |h: f64, d: f64| kappa_lv(&CasterParams { h, ..p0 }, f64::to_radians(d));
+    Ok(vec![Entry {
+        id: "Fig. 4.4".into(),
+        title: "Effect of the base radius h on κ(Λ_v) of one wheel".into(),
+        files: files.take(),
+        claim: "\"the radius of the mobile base make not much effect on the condition number of \
+                Λ_vi(q). We therefore chose [...] 0.325m\""
+            .into(),
+        computed: format!(
+            "κ(Λ_v) at φ = 0: {a} (h 0.2), {b} (h 0.325), {c} (h 0.4); at φ = 90°: {d}, {e}, {f}. \
+             Largest change across h ∈ [0.2, 0.4] m at any of the four angles: {v} %.",
+            a = significant(at(0.2, 0.0), 4),
+            b = significant(at(0.325, 0.0), 4),
+            c = significant(at(0.4, 0.0), 4),
+            d = significant(at(0.2, 90.0), 4),
+            e = significant(at(0.325, 90.0), 4),
+            f = significant(at(0.4, 90.0), 4),
+            v = significant(100.0 * var, 2),
+        ),
+        verdict: Verdict::from_bool(var < 0.25),
+        why: String::new(),
+        numbers: vec![("relative_variation".into(), var)],
+        extra: String::new(),
+    }])
+}
+
+pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
+    let p0 = CasterParams::thesis();
+    let dirs = [0.0, 45.0, 90.0];
+    let g = br_grid();
+    let mut all: Vec<Vec<Vec<Vec<f64>>>> = Vec::new();
+    for n in [3usize, 4, 5] {
+        let betas = model::polar_angles(n);
+        let zs: Vec<Vec<Vec<f64>>> = dirs
+            .iter()
+            .map(|d: &f64| {
+                let phis = heading(&betas, d.to_radians());
+                grid_map(|b, r| kappa_lv_aug(&with_br(&p0, b, r), &betas, &phis))
+            })
+            .collect();
+        all.push(zs);
+    }
+    let (lo, hi) = all
+        .iter()
+        .flatten()
+        .map(|z| min_max(z))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
+            (a.min(c), b.max(d))
+        });
+    // Spread across the three directions, per cell: mean and max of max/min - 1.
+    let spread = |zs: &[Vec<Vec<f64>>]| {
+        let mut mx: f64 = 0.0;
+        let mut sum = 0.0;
+        for ir in 0..g.len() {
+            for ib in 0..g.len() {
+                let v: Vec<f64> = zs.iter().map(|z| z[ir][ib]).collect();
+                let a = v.iter().copied().fold(f64::INFINITY, f64::min);
+                let b = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                mx = mx.max(b / a - 1.0);
+                sum += b / a - 1.0;
+            }
+        }
+        (sum / (g.len() * g.len()) as f64, mx)
+    };
+    let spreads: Vec<(f64, f64)> = all.iter().map(|zs| spread(zs)).collect();
+    let least = spreads[2].0 < spreads[0].0 && spreads[2].0 < spreads[1].0;
+    let mut entries = Vec::new();
+    for (k, (n, fig)) in [(3usize, "4.6"), (4, "4.8"), (5, "4.10")]
+        .into_iter()
+        .enumerate()
+    {
+        let mut files = Files::new(out);
+        let zs = &all[k];
+        for (i, d) in dirs.iter().enumerate() {
+            // kappa is close to 1 over most of the grid: colour by kappa - 1 on a
+            // log scale, which shows the structure (the CSV has kappa itself).
+            let zm1: Vec<Vec<f64>> = zs[i]
+                .iter()
+                .map(|row| row.iter().map(|v| v - 1.0).collect())
+                .collect();
+            let svg = kappa_heatmap(
+                &format!("Fig. {fig}: {n} polar wheels, κ(Λ_v,aug) (4.19), heading {d}°"),
+                &zm1,
+                "κ(Λ_v,aug) − 1 [-], log scale",
+                (lo - 1.0, hi - 1.0),
+            )?;
+            files.svg(&format!("fig{}_dir{d}.svg", fig.replace('.', "_")), &svg)?;
+        }
+        let tags: Vec<String> = dirs.iter().map(|d| ten_digits(*d)).collect();
+        let sets: Vec<Vec<&[Vec<f64>]>> = zs.iter().map(|z| vec![&z[..]]).collect();
+        files.csv(
+            &format!("fig{}.csv", fig.replace('.', "_")),
+            &["b_m", "r_m", "heading_deg", "kappa_lambda_v_aug"],
+            &grid_rows(&tags, &sets),
+        )?;
+        let mins: Vec<(f64, f64, f64)> = zs.iter().map(|z| argmin(z)).collect();
+        // The large-wheel, small-offset corner (b 0.01, r 0.1) the thesis talks about.
+        let (ic_r, ic_b) = (g.len() - 1, 0);
+        let corner: Vec<f64> = zs.iter().map(|z| z[ic_r][ic_b]).collect();
+        let best_dir = (0..3)
+            .min_by(|&i, &j| corner[i].total_cmp(&corner[j]))
+            .unwrap_or(0);
+        let corner_txt = corner
+            .iter()
+            .zip(dirs)
+            .map(|(v, d)| format!("{} ({d}°)", significant(*v, 4)))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let thesis_txt = zs
+            .iter()
+            .zip(dirs)
+            .map(|(z, d)| format!("{} ({d}°)", significant(z[gi(0.06)][gi(0.02)], 4)))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let (sm, sx) = spreads[k];
+        let mut computed = format!(
+            "κ is largest in the corner of large wheels and small offsets: at (b 0.01, r 0.1) \
+             κ = {corner_txt}. Elsewhere it is close to 1: at the thesis design (b 0.02, r 0.06) \
+             {thesis_txt}; the smallest, {mn} at (b {mb}, r {mr}), is the same in every \
+             direction. Spread across the three directions (max/min − 1 per cell): mean {m} %, \
+             largest {x} % (three wheels {m3} %, four {m4} %, five {m5} %).",
+            mn = significant(mins[0].0, 4),
+            mb = ten_digits(mins[0].1),
+            mr = ten_digits(mins[0].2),
+            m = significant(100.0 * sm, 3),
+            x = significant(100.0 * sx, 3),
+            m3 = significant(100.0 * spreads[0].0, 3),
+            m4 = significant(100.0 * spreads[1].0, 3),
+            m5 = significant(100.0 * spreads[2].0, 3),
+        );
+        let mut numbers = vec![
+            ("spread_mean".into(), sm),
+            ("spread_max".into(), sx),
+            ("kappa_corner_dir0".into(), corner[0]),
+            ("kappa_corner_dir45".into(), corner[1]),
+            ("kappa_corner_dir90".into(), corner[2]),
+        ];
+        let (claim, verdict, why): (String, Verdict, String) = match n {
+            3 => (
+                "\"the condition number [...] of three wheels mobile robot is small for large \
+                 wheel radius and small offset in x direction compare to those of two different \
+                 directions. It seems that the condition number is very sensitive to the \
+                 parameter variation but the variation of condition number is within the narrow \
+                 range. In the case of two other directions, this number is sensitive to \
+                 parameters within the range of offset value less than 0.04m and radius value \
+                 greater than 0.05m.\""
+                    .into(),
+                Verdict::from_bool(best_dir == 0),
+                "Directions: 0° (x), 45° and 90° (y). For three polar wheels the heading \
+                 pattern repeats every 120° and is mirror-symmetric, so 90° is the same as 30°."
+                    .into(),
+            ),
+            4 => {
+                let i09 = gi(0.09);
+                let v09 = zs[1][i09][0];
+                let same_0_90 = zs[0]
+                    .iter()
+                    .flatten()
+                    .zip(zs[2].iter().flatten())
+                    .map(|(a, b)| (a / b - 1.0).abs())
+                    .fold(0.0, f64::max);
+                let _ = write!(
+                    computed,
+                    " At r 0.09 m and the smallest offset (0.01 m) in the π/4 direction κ = {v} \
+                     (0° and 90°: {v0}). 0° and 90° agree everywhere to {s}.",
+                    v = significant(v09, 4),
+                    v0 = significant(zs[0][i09][0], 4),
+                    s = deviation(same_0_90),
+                );
+                numbers.push(("kappa_b001_r009_dir45".into(), v09));
+                (
+                    "\"the condition number [...] of four wheels mobile robot is small for large \
+                     wheel radius (i.e., 1.2 at r = 0.09m) and small offset in the direction of \
+                     π/4 compare to those of two different directions. [...] In the case of two \
+                     other directions, this number is sensitive to parameters within the range \
+                     of offset value less than 0.04m and radius value greater than 0.06m.\""
+                        .into(),
+                    Verdict::from_bool(best_dir == 1 && (v09 - 1.2).abs() < 0.1),
+                    format!(
+                        "The π/4 direction is by far the best for large wheels and small offsets, \
+                         as claimed; its value at r 0.09 m is {v} rather than the 1.2 read off \
+                         the thesis's plot. For four polar wheels 0° and 90° are the same \
+                         direction by symmetry, so the \"two different directions\" are one.",
+                        v = significant(v09, 3)
+                    ),
+                )
+            }
+            _ => (
+                "\"five wheels [...] is small for large wheel radius and small offset in x \
+                 direction compare to those of two different directions. [...] If compare to the \
+                 plots of three wheels and four wheels, the variation of the condition number is \
+                 not much in three different directions. Therefore, we can roughly conclude that \
+                 five wheels configuration is the best of three\""
+                    .into(),
+                Verdict::from_bool(best_dir == 0 && least),
+                "Spread = how much κ changes between the three directions, averaged over the \
+                 grid: five wheels vary least, as claimed."
+                    .into(),
+            ),
+        };
+        entries.push(Entry {
+            id: format!("Fig. {fig}"),
+            title: format!(
+                "Condition number of Λ_v,aug of {n} polar wheels over b and r in three directions"
+            ),
+            files: files.take(),
+            claim,
+            computed,
+            verdict,
+            why,
+            numbers,
+            extra: String::new(),
+        });
+    }
+    Ok(entries)
+}

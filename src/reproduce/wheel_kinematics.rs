@@ -1,0 +1,498 @@
+//! Chapter 3, kinematics of one wheel and of the base: Figs. 3.3, 3.4, 3.6,
+//! 3.7, 3.10.
+
+use super::*;
+
+pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
+    let p0 = CasterParams::thesis();
+    let mut files = Files::new(out);
+    let mut bj = Vec::new();
+    let mut rpi = Vec::new();
+    let mut bj_mirror = Vec::new();
+    for &d in &STEER_DEG {
+        let phi = d.to_radians();
+        bj.push(grid_map(|b, r| kappa_bj(&with_br(&p0, b, r), phi)));
+        rpi.push(grid_map(|b, r| kappa_rpi(&with_br(&p0, b, r), phi)));
+        bj_mirror.push(grid_map(|b, r| kappa_bj(&with_br(&p0, b, r), PI - phi)));
+    }
+    let range_of = |zs: &[Vec<Vec<f64>>]| {
+        zs.iter()
+            .map(|z| min_max(z))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
+                (a.min(c), b.max(d))
+            })
+    };
+    let (bj_lo, bj_hi) = range_of(&bj);
+    let (rpi_lo, rpi_hi) = range_of(&rpi);
+    for (i, &d) in STEER_DEG.iter().enumerate() {
+        let svg = kappa_heatmap(
+            &format!("Fig. 3.3: single wheel, κ of the Jacobian (3.9), φ = {d}°"),
+            &bj[i],
+            "κ(ᴮJ) (3.9) [-]",
+            (bj_lo, bj_hi),
+        )?;
+        files.svg(&format!("fig3_3_phi{d}.svg"), &svg)?;
+    }
+    // The alternative reading, J_RPI: one panel (it varies little with φ).
+    let svg = kappa_heatmap(
+        "Fig. 3.3 (other reading): one wheel, κ of J_RPI (3.17), φ = 0°",
+        &rpi[0],
+        "κ(J_RPI) (3.17) [-]",
+        (rpi_lo, rpi_hi),
+    )?;
+    files.svg("fig3_3_rpi_phi0.svg", &svg)?;
+    let tags: Vec<String> = STEER_DEG.iter().map(|d| ten_digits(*d)).collect();
+    let sets: Vec<Vec<&[Vec<f64>]>> = (0..4)
+        .map(|i| vec![&bj[i][..], &bj_mirror[i][..], &rpi[i][..]])
+        .collect();
+    files.csv(
+        "fig3_3.csv",
+        &[
+            "b_m",
+            "r_m",
+            "phi_deg",
+            "kappa_jacobian_3_9",
+            "kappa_jacobian_3_9_at_180_minus_phi",
+            "kappa_rpi_3_17",
+        ],
+        &grid_rows(&tags, &sets),
+    )?;
+
+    // The thesis's regions: sensitive for r < 0.02 or b < 0.02.
+    let g = br_grid();
+    let i02 = gi(0.02);
+    let mut good_max: f64 = 0.0;
+    let mut edge_min = f64::INFINITY;
+    let mut rpi_good_max: f64 = 0.0;
+    let mut rpi_edge_min = f64::INFINITY;
+    for (i, z) in bj.iter().enumerate() {
+        for ir in 0..g.len() {
+            for ib in 0..g.len() {
+                if ir >= i02 && ib >= i02 {
+                    good_max = good_max.max(z[ir][ib]);
+                    rpi_good_max = rpi_good_max.max(rpi[i][ir][ib]);
+                } else if ir == 0 || ib == 0 {
+                    edge_min = edge_min.min(z[ir][ib]);
+                    rpi_edge_min = rpi_edge_min.min(rpi[i][ir][ib]);
+                }
+            }
+        }
+    }
+    // Steering-angle variation and the 0–90 / 90–180 mirror.
+    let mut steer_var: f64 = 0.0;
+    let mut mirror: f64 = 0.0;
+    for ir in 0..g.len() {
+        for ib in 0..g.len() {
+            let vals: Vec<f64> = bj.iter().map(|z| z[ir][ib]).collect();
+            let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            steer_var = steer_var.max(hi / lo - 1.0);
+            for i in 0..4 {
+                mirror = mirror.max((bj[i][ir][ib] / bj_mirror[i][ir][ib] - 1.0).abs());
+            }
+        }
+    }
+    let (ib, ir) = (gi(0.02), gi(0.06));
+    let at = |zs: &[Vec<Vec<f64>>], i: usize| zs[i][ir][ib];
+    let computed = format!(
+        "κ of (3.9) over the grid and φ ∈ {{0, 30, 60, 90}}°: {lo} to {hi}. \
+         On the edges r = 0.01 m or b = 0.01 m it is at least {edge}; in the thesis's \
+         \"good region\" b, r ≥ 0.02 m at most {good}: large only near the b and r axes. At the thesis design (b 0.02, r 0.06): {d0} (0°), {d30} (30°), \
+         {d60} (60°), {d90} (90°); over the whole grid the four angles differ by at most \
+         {var} %. κ(φ) vs κ(180° − φ): at most {mir} % apart. \
+         The alternative, κ(J_RPI) of (3.17): {rlo} to {rhi}, ≈ max(r/b, b/r) ({r0} at the \
+         thesis design, 0°): near 1 along r ≈ b, largest in the corners (b, r) = (0.01, 0.1) \
+         and (0.1, 0.01), at most {rgood} in the good region and as low as {redge} on the edges.",
+        lo = significant(bj_lo, 4),
+        hi = significant(bj_hi, 4),
+        edge = significant(edge_min, 4),
+        good = significant(good_max, 4),
+        d0 = significant(at(&bj, 0), 4),
+        d30 = significant(at(&bj, 1), 4),
+        d60 = significant(at(&bj, 2), 4),
+        d90 = significant(at(&bj, 3), 4),
+        var = significant(100.0 * steer_var, 2),
+        mir = significant(100.0 * mirror, 2),
+        rlo = significant(rpi_lo, 4),
+        rhi = significant(rpi_hi, 4),
+        r0 = significant(at(&rpi, 0), 4),
+        rgood = significant(rpi_good_max, 3),
+        redge = significant(rpi_edge_min, 3),
+    );
+    let agree = edge_min > good_max && steer_var < 0.15;
+    Ok(vec![Entry {
+        id: "Fig. 3.3".into(),
+        title: "Condition number of the single wheel Jacobian over b and r at four steering angles"
+            .into(),
+        files: files.take(),
+        claim: "\"the condition number of the single wheel Jacobian varies with design parameters \
+                wheel radius and offset but varies slightly with steering angle. The pattern of \
+                the plot of condition number between 0° and 90° is exactly the same as that of \
+                between 90° and 180°. [...] sensitive only [in] two regions [...] small wheel \
+                radius (less than 0.02m) and entire offset, and [...] small offset (less than \
+                0.02m) and entire wheel radius. The good region [...] is b ≥ 0.02 (m) and r ≥ \
+                0.02 (m).\" (the thesis names \"the Jacobian matrix in (3.15)\")"
+            .into(),
+        computed,
+        verdict: Verdict::from_bool(agree),
+        why: format!(
+            "Which Jacobian: (3.15) is J_LPI, which does not exist for one wheel (its Gram \
+             matrix is 3x3 of rank 2); the single-wheel forward kinematics is J_RPI (3.17), but \
+             its κ ≈ max(r/b, b/r) is small for small b and small r together and large for \
+             r = 0.1, b = 0.02 ({rgood}), which contradicts the prose. The 3x3 wheel Jacobian \
+             (3.9) (= (3.5) up to a rotation) reproduces every sentence, so the plotted figure is \
+             that one (J_RPI at φ = 0 is drawn too, `fig3_3_rpi_phi0.svg`; the CSV has both at every angle). \"Exactly the same\" between \
+             0–90° and 90–180° holds only approximately ({mir} %): κ(−φ) = κ(φ) is exact, but \
+             φ → 180° − φ turns b + h cos φ into b − h cos φ.",
+            rgood = significant(rpi_good_max, 3),
+            mir = significant(100.0 * mirror, 2),
+        ),
+        numbers: vec![
+            ("kappa_3_9_thesis_phi0".into(), at(&bj, 0)),
+            ("kappa_3_9_thesis_phi90".into(), at(&bj, 3)),
+            ("kappa_3_9_edge_min".into(), edge_min),
+            ("kappa_3_9_good_max".into(), good_max),
+            ("kappa_rpi_thesis_phi0".into(), at(&rpi, 0)),
+            ("steering_variation".into(), steer_var),
+            ("mirror_deviation".into(), mirror),
+        ],
+        extra: String::new(),
+    }])
+}
+
+pub(super) fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
+    let p0 = CasterParams::thesis();
+    let hs: Vec<f64> = (0..=40)
+        .map(|k| (200.0 + 5.0 * k as f64) / 1000.0)
+        .collect();
+    let mut files = Files::new(out);
+    let mut series: Vec<Series> = Vec::new();
+    let mut rows = Vec::new();
+    let mut var_bj: f64 = 0.0;
+    let mut var_rpi: f64 = 0.0;
+    for &d in &STEER_DEG {
+        let phi = d.to_radians();
+        let mut pts = Vec::new();
+        let mut rp = Vec::new();
+        for &h in &hs {
+            let p = CasterParams { h, ..p0 };
+            let (kb, kr) = (kappa_bj(&p, phi), kappa_rpi(&p, phi));
+            pts.push((h, kb));
+            rp.push(kr);
+            rows.push(vec![
+                ten_digits(d),
+                ten_digits(h),
+                ten_digits(kb),
+                ten_digits(kr),
+            ]);
+        }
+        var_bj = var_bj.max(series_max(&pts) / series_min(&pts) - 1.0);
+        let lo = rp.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = rp.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        var_rpi = var_rpi.max(hi / lo - 1.0);
+        series.push((format!("φ = {d}°"), pts));
+    }
+    let at = |h: f64| kappa_bj(&CasterParams { h, ..p0 }, 0.0);
+    let svg = plot::lines(
+        "Fig. 3.4: effect of h on κ of the wheel Jacobian (3.9)",
+        "base radius h [m]",
+        "κ(ᴮJ) (3.9) [-]",
+        &series,
+        &LineOpts {
+            markers: true,
+            ..LineOpts::default()
+        },
+    )?;
+    files.svg("fig3_4.svg", &svg)?;
+    files.csv(
+        "fig3_4.csv",
+        &["phi_deg", "h_m", "kappa_jacobian_3_9", "kappa_rpi_3_17"],
+        &rows,
+    )?;
+    Ok(vec![Entry {
+        id: "Fig. 3.4".into(),
+        title: "Effect of the base radius h (0.2–0.4 m) on the kinematic condition number".into(),
+        files: files.take(),
+        claim: "\"the condition number of the wheel Jacobian does not vary much when the radius \
+                of the mobile robot varies.\""
+            .into(),
+        computed: format!(
+            "At b 0.02, r 0.06 m, κ of (3.9) goes from {a} (h 0.2) to {b} (h 0.4) at φ = 0; \
+             across h ∈ [0.2, 0.4] m it changes by at most {v} % at any of φ = 0, 30, 60, 90°. \
+             κ(J_RPI) (3.17) changes by at most {vr} %.",
+            a = significant(at(0.2), 4),
+            b = significant(at(0.4), 4),
+            v = significant(100.0 * var_bj, 2),
+            vr = significant(100.0 * var_rpi, 2),
+        ),
+        verdict: Verdict::from_bool(var_bj < 0.25),
+        why: String::new(),
+        numbers: vec![
+            ("relative_variation_3_9".into(), var_bj),
+            ("relative_variation_rpi".into(), var_rpi),
+        ],
+        extra: String::new(),
+    }])
+}
+
+pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
+    let p0 = CasterParams::thesis();
+    let mut files = Files::new(out);
+    let g = br_grid();
+    let mut series: Vec<Series> = Vec::new();
+    let mut rows = Vec::new();
+    let mut spread: f64 = 0.0; // across N at equal (r, heading)
+    let mut heading_var: f64 = 0.0; // across heading angles
+    let heads: Vec<f64> = [0.0, 15.0, 30.0, 45.0, 60.0, 90.0]
+        .iter()
+        .map(|d: &f64| d.to_radians())
+        .collect();
+    let mut ref_vals: Vec<f64> = Vec::new();
+    for (k, n) in [3usize, 4, 5].into_iter().enumerate() {
+        let betas = model::polar_angles(n);
+        let mut pts = Vec::new();
+        for (ir, &r) in g.iter().enumerate() {
+            let p = CasterParams { r, ..p0 };
+            let vals: Vec<f64> = heads
+                .iter()
+                .map(|&a| kappa_lpi(&p, &betas, &heading(&betas, a)))
+                .collect();
+            let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            heading_var = heading_var.max(hi / lo - 1.0);
+            if k == 0 {
+                ref_vals.push(vals[0]);
+            } else {
+                spread = spread.max((vals[0] / ref_vals[ir] - 1.0).abs());
+            }
+            pts.push((r, vals[0]));
+            let mut row = vec![ten_digits(n as f64), ten_digits(r)];
+            row.extend(vals.iter().map(|&v| ten_digits(v)));
+            rows.push(row);
+        }
+        series.push((format!("{n} wheels"), pts));
+    }
+    let betas3 = model::polar_angles(3);
+    let k_thesis = kappa_lpi(&p0, &betas3, &heading(&betas3, 0.0));
+    let betas5 = model::polar_angles(5);
+    let common = |d: f64| {
+        let a = d.to_radians();
+        (
+            kappa_lpi(&p0, &betas3, &[a; 3]),
+            kappa_lpi(&p0, &betas5, &[a; 5]),
+        )
+    };
+    let (c3_0, c5_0) = common(0.0);
+    let (c3_90, c5_90) = common(90.0);
+    let svg = plot::lines(
+        "Fig. 3.6: κ(J_LPI) (3.15), 3/4/5 polar wheels, b 0.02 m, any heading",
+        "wheel radius r [m]",
+        "κ(J_LPI) [-]",
+        &series,
+        &LineOpts {
+            markers: true,
+            ..LineOpts::default()
+        },
+    )?;
+    files.svg("fig3_6.svg", &svg)?;
+    files.csv(
+        "fig3_6.csv",
+        &[
+            "wheels",
+            "r_m",
+            "kappa_heading_0deg",
+            "kappa_heading_15deg",
+            "kappa_heading_30deg",
+            "kappa_heading_45deg",
+            "kappa_heading_60deg",
+            "kappa_heading_90deg",
+        ],
+        &rows,
+    )?;
+    Ok(vec![Entry {
+        id: "Fig. 3.6".into(),
+        title: "Kinematic condition number of three, four and five wheel configurations".into(),
+        files: files.take(),
+        claim: "\"the condition numbers of three different wheel configurations are almost the \
+                same.\""
+            .into(),
+        computed: format!(
+            "κ(J_LPI) of (3.15) (equal to κ of the stacked actuated inverse (3.13)) with heading \
+             steering, b 0.02, h 0.325 m, r 0.01–0.1 m: three, four and five polar wheels differ \
+             by at most {s} (relative) — they are identical — and κ does not depend on the \
+             heading either (at most {hv} across 0–90°). At r 0.06 m κ = {k}. With common \
+             steering (φ_i = a) κ does vary with a ({c0} at 0°, {c90} at 90° for three wheels), \
+             but is again the same for five ({c50}, {c590}).",
+            s = deviation(spread),
+            hv = deviation(heading_var),
+            k = significant(k_thesis, 5),
+            c0 = significant(c3_0, 5),
+            c90 = significant(c3_90, 5),
+            c50 = significant(c5_0, 5),
+            c590 = significant(c5_90, 5),
+        ),
+        verdict: Verdict::from_bool(spread < 1e-6),
+        why: "Exactly, not almost: for N ≥ 3 polar wheels (3.13) gives \
+              Jaug^-T Jaug^-1 = N × (a matrix that only rotates with the heading), because \
+              Σ cos(a − β_i) = Σ sin(a − β_i) = 0 and Σ cos²(a − β_i) = N/2, so κ is \
+              independent of N and of the heading."
+            .into(),
+        numbers: vec![
+            ("kappa_lpi_thesis".into(), k_thesis),
+            ("spread_across_n".into(), spread),
+            ("heading_variation".into(), heading_var),
+        ],
+        extra: String::new(),
+    }])
+}
+
+pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
+    let p = CasterParams::thesis();
+    let mut files = Files::new(out);
+    let degs = [0.0, 30.0, 60.0, 90.0, 120.0, 150.0];
+    let mut items = Vec::new();
+    let mut rows = Vec::new();
+    let mut aspects = Vec::new();
+    for &d in &degs {
+        let e = kinematics::velocity_ellipse(&p, 0.0, f64::to_radians(d));
+        aspects.push(e.aspect());
+        rows.push(ellipse_row(&format!("phi {d} deg"), [0.0, 0.0], &e, &[d]));
+        items.push((format!("φ = {d}°"), [0.0, 0.0], e));
+    }
+    let svg = plot::ellipses(
+        "Fig. 3.7: velocity ellipses (3.21) of one wheel, thesis design",
+        &items,
+        "ẋ [m/s per unit (ρ̇, φ̇)]",
+        "ẏ [m/s per unit (ρ̇, φ̇)]",
+    )?;
+    files.svg("fig3_7.svg", &svg)?;
+    files.csv(
+        "fig3_7.csv",
+        &[
+            "label",
+            "centre_x",
+            "centre_y",
+            "semi_major",
+            "semi_minor",
+            "aspect",
+            "major_axis_deg",
+            "phi_deg",
+        ],
+        &rows,
+    )?;
+    let lo = aspects.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = aspects.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let e0 = &items[0].2;
+    let e90 = &items[3].2;
+    Ok(vec![Entry {
+        id: "Fig. 3.7".into(),
+        title: "Velocity ellipses of a single wheel at several steering angles".into(),
+        files: files.take(),
+        claim: "\"the velocity ellipsoid of single wheel does not vary with steering angles and \
+                it has at all no isotropy configurations.\" (b 0.02, r 0.06, h 0.325 m)"
+            .into(),
+        computed: format!(
+            "Translational rows of J_RPI (3.17), unit ball of (ρ̇, φ̇): semi-axes {a0} × {b0} m/s \
+             at φ = 0 (major along x, the rolling direction r ρ̇) and {a90} × {b90} at φ = 90°; \
+             aspect ratio from {lo} to {hi} over φ = 0–150°, major axis turning with the wheel.",
+            a0 = significant(e0.lengths[0], 4),
+            b0 = significant(e0.lengths[1], 4),
+            a90 = significant(e90.lengths[0], 4),
+            b90 = significant(e90.lengths[1], 4),
+            lo = significant(lo, 4),
+            hi = significant(hi, 4),
+        ),
+        verdict: Verdict::from_bool(hi / lo < 1.05 && lo > 1.05),
+        why: format!(
+            "No isotropy: agree (aspect ≥ {lo}: the rolling rate moves the wheel by r ρ̇, the \
+             steering rate by about b φ̇, and r/b = 3). \"Does not vary\": the shape changes by \
+             {pct} % between 0° and 90°. The pseudo-inverse (3.17) shares each joint rate \
+             between translation and the rotation θ̇ by an amount that depends on φ: the \
+             semi-axes are r and b/(1 + (b + h)²) at φ = 0, r/(1 + h²) and b/(1 + b²) at \
+             φ = 90°. Slight, as in Fig. 3.3, but not nil.",
+            lo = significant(lo, 3),
+            pct = significant(100.0 * (hi / lo - 1.0), 2),
+        ),
+        numbers: vec![("aspect_min".into(), lo), ("aspect_max".into(), hi)],
+        extra: String::new(),
+    }])
+}
+
+pub(super) fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
+    let p = CasterParams::thesis();
+    let mut files = Files::new(out);
+    let angles = angles_deg(1.0);
+    let single: Vec<(f64, f64)> = angles.iter().map(|&a| (a, kappa_rpi(&p, a))).collect();
+    let mut series: Vec<Series> = vec![("single wheel, κ(J_RPI) (3.17)".into(), single)];
+    for n in [3usize, 4] {
+        let betas = model::polar_angles(n);
+        series.push((
+            format!("{n} wheels, κ(J_LPI) (3.15), heading"),
+            angles
+                .iter()
+                .map(|&a| (a, kappa_lpi(&p, &betas, &heading(&betas, a))))
+                .collect(),
+        ));
+    }
+    let svg = plot::cnpp(
+        "Fig. 3.10: kinematic CNPP of 1, 3, 4 wheels (3 and 4 coincide)",
+        &series,
+        None,
+        "steering angle φ [°]",
+    )?;
+    files.svg("fig3_10.svg", &svg)?;
+    let names = vec![
+        "1 wheel (J_RPI)".into(),
+        "3 wheels (J_LPI)".into(),
+        "4 wheels (J_LPI)".into(),
+    ];
+    let s: Vec<Vec<(f64, f64)>> = series.iter().map(|s| s.1.clone()).collect();
+    files.csv(
+        "fig3_10.csv",
+        &["configuration", "angle_deg", "kappa"],
+        &polar_rows(&names, &s),
+    )?;
+    let s1 = &series[0].1;
+    let (lo1, hi1) = (series_min(s1), series_max(s1));
+    let k3 = &series[1].1;
+    let k4 = &series[2].1;
+    let flat3 = series_max(k3) / series_min(k3) - 1.0;
+    let flat4 = series_max(k4) / series_min(k4) - 1.0;
+    Ok(vec![Entry {
+        id: "Fig. 3.10".into(),
+        title: "Kinematic CNPP of (a) one wheel, (b) three wheels, (c) four wheels".into(),
+        files: files.take(),
+        claim: "\"there is no isotropy condition or singular condition over the entire range of \
+                steering angle. [...] apart from the single wheel, performance of the mobile \
+                robot with three wheels or four wheel configurations are slightly better in the \
+                sense that their condition numbers span equally over the entire range of \
+                steering angle. In the case of single wheel, the condition numbers in x and y \
+                are slightly different\""
+            .into(),
+        computed: format!(
+            "Single wheel (polar angle φ): κ(J_RPI) from {lo1} (φ = 90°) to {hi1} (φ = 0°). \
+             Three and four polar wheels (polar angle: heading a, φ_i = a − β_i): κ(J_LPI) = {k} \
+             at every heading (flat to {f3} and {f4}).",
+            lo1 = significant(lo1, 4),
+            hi1 = significant(hi1, 4),
+            k = significant(series_mean(k3), 5),
+            f3 = deviation(flat3),
+            f4 = deviation(flat4),
+        ),
+        verdict: Verdict::from_bool(flat3 < 1e-9 && flat4 < 1e-9 && hi1 / lo1 < 1.2),
+        why: format!(
+            "\"Slightly better\" is about uniformity only: the multi-wheel κ = {k} is larger than \
+             the single wheel's ({lo1}–{hi1}), but constant, as the thesis says.",
+            k = significant(series_mean(k3), 4),
+            lo1 = significant(lo1, 3),
+            hi1 = significant(hi1, 3),
+        ),
+        numbers: vec![
+            ("single_min".into(), lo1),
+            ("single_max".into(), hi1),
+            ("three_wheels".into(), series_mean(k3)),
+            ("four_wheels".into(), series_mean(k4)),
+        ],
+        extra: String::new(),
+    }])
+}
