@@ -42,10 +42,7 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
         files.svg("fig4_12.svg", &svg)?;
         files.csv("fig4_12.csv", &ell_header, &rows)?;
         let asp: Vec<f64> = items.iter().map(|i| i.2.aspect()).collect();
-        let (lo, hi) = (
-            asp.iter().copied().fold(f64::INFINITY, f64::min),
-            asp.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        );
+        let (lo, hi) = (min_of(asp.iter().copied()), max_of(asp.iter().copied()));
         let l0 = items[0].3;
         let turn = items
             .iter()

@@ -43,34 +43,68 @@ impl<'a> Files<'a> {
 }
 
 /// The `b` (or `r`) grid of Table 4.1: 0.01 to 0.1 m in steps of 0.005 m.
-pub(super) fn br_grid() -> Vec<f64> {
+pub(super) fn offset_radius_grid() -> Vec<f64> {
     (0..=18).map(|k| (10.0 + 5.0 * k as f64) / 1000.0).collect()
 }
 
 /// `f(b, r)` over the grid, `z[ir][ib]` (rows: r, columns: b), in parallel.
-pub(super) fn grid_map(f: impl Fn(f64, f64) -> f64 + Sync) -> Vec<Vec<f64>> {
-    let g = br_grid();
+pub(super) fn grid_map(f: impl Fn(f64, f64) -> f64 + Sync) -> Grid {
+    let g = offset_radius_grid();
     g.par_iter()
         .map(|&r| g.iter().map(|&b| f(b, r)).collect())
         .collect()
 }
 
-pub(super) fn with_br(p: &CasterParams, b: f64, r: f64) -> CasterParams {
+/// `p` with offset `b` and wheel radius `r` [m]: one cell of the grid.
+pub(super) fn with_offset_radius(p: &CasterParams, b: f64, r: f64) -> CasterParams {
     CasterParams { b, r, ..*p }
 }
 
-pub(super) fn min_max(z: &[Vec<f64>]) -> (f64, f64) {
-    z.iter()
-        .flatten()
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+/// The smallest of `values` (`+inf` when there are none; NaN is skipped).
+pub(super) fn min_of(values: impl IntoIterator<Item = f64>) -> f64 {
+    values.into_iter().fold(f64::INFINITY, f64::min)
+}
+
+/// The largest of `values` (`-inf` when there are none; NaN is skipped).
+pub(super) fn max_of(values: impl IntoIterator<Item = f64>) -> f64 {
+    values.into_iter().fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// `(smallest, largest)` of `values`, as [`min_of`] and [`max_of`].
+pub(super) fn range_of(values: impl IntoIterator<Item = f64>) -> (f64, f64) {
+    values
+        .into_iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
             (lo.min(v), hi.max(v))
+        })
+}
+
+/// Relative spread `max / min - 1` of `values`.
+pub(super) fn spread(values: impl IntoIterator<Item = f64>) -> f64 {
+    let (lo, hi) = range_of(values);
+    hi / lo - 1.0
+}
+
+/// A grid `z[ir][ib]` over [`offset_radius_grid`] (rows: r, columns: b).
+pub(super) type Grid = Vec<Vec<f64>>;
+
+/// `(smallest, largest)` finite value of a grid `z[ir][ib]`.
+pub(super) fn min_max(z: &[Vec<f64>]) -> (f64, f64) {
+    range_of(z.iter().flatten().copied().filter(|v| v.is_finite()))
+}
+
+/// `(smallest, largest)` finite value over several grids.
+pub(super) fn grids_range<'a>(zs: impl IntoIterator<Item = &'a Grid>) -> (f64, f64) {
+    zs.into_iter()
+        .map(|z| min_max(z))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
+            (a.min(c), b.max(d))
         })
 }
 
 /// Value and `(b, r)` of the smallest cell.
 pub(super) fn argmin(z: &[Vec<f64>]) -> (f64, f64, f64) {
-    let g = br_grid();
+    let g = offset_radius_grid();
     let mut best = (f64::INFINITY, 0.0, 0.0);
     for (ir, row) in z.iter().enumerate() {
         for (ib, &v) in row.iter().enumerate() {
@@ -83,19 +117,21 @@ pub(super) fn argmin(z: &[Vec<f64>]) -> (f64, f64, f64) {
 }
 
 /// Index of a grid value.
-pub(super) fn gi(v: f64) -> usize {
-    br_grid()
+pub(super) fn grid_index(v: f64) -> usize {
+    offset_radius_grid()
         .iter()
         .position(|&g| (g - v).abs() < 1e-9)
         .expect("value on the grid")
 }
 
+/// The largest value of a series `(x, value)`.
 pub(super) fn series_max(s: &[(f64, f64)]) -> f64 {
-    s.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max)
+    max_of(s.iter().map(|p| p.1))
 }
 
+/// The smallest value of a series `(x, value)`.
 pub(super) fn series_min(s: &[(f64, f64)]) -> f64 {
-    s.iter().map(|p| p.1).fold(f64::INFINITY, f64::min)
+    min_of(s.iter().map(|p| p.1))
 }
 
 pub(super) fn series_mean(s: &[(f64, f64)]) -> f64 {
@@ -165,8 +201,130 @@ pub(super) fn angles_deg(step: f64) -> Vec<f64> {
     (0..n).map(|k| (k as f64 * step).to_radians()).collect()
 }
 
-pub(super) fn kappa_heatmap(title: &str, z: &[Vec<f64>], z_label: &str, range: (f64, f64)) -> Result<String> {
-    let g = br_grid();
+/// `kappa(p, phi)` over the b-r grid (the thesis design otherwise) at each
+/// steering angle of [`STEER_DEG`]; with `mirrored`, at 180° minus each.
+pub(super) fn steering_grids(
+    kappa: impl Fn(&CasterParams, f64) -> f64 + Sync,
+    mirrored: bool,
+) -> Vec<Grid> {
+    let p0 = CasterParams::thesis();
+    STEER_DEG
+        .iter()
+        .map(|d| {
+            let phi = if mirrored {
+                PI - d.to_radians()
+            } else {
+                d.to_radians()
+            };
+            grid_map(|b, r| kappa(&with_offset_radius(&p0, b, r), phi))
+        })
+        .collect()
+}
+
+/// The largest `|a / b - 1|` over corresponding cells of two sets of grids.
+pub(super) fn max_relative_deviation(a: &[Grid], b: &[Grid]) -> f64 {
+    max_of(a.iter().zip(b).flat_map(|(za, zb)| {
+        za.iter()
+            .flatten()
+            .zip(zb.iter().flatten())
+            .map(|(x, y)| (x / y - 1.0).abs())
+    }))
+}
+
+/// An h-sweep figure (Figs. 3.4, 4.4): condition numbers over the base
+/// radius h from 0.2 to 0.4 m in steps of 5 mm, one series per steering
+/// angle of [`STEER_DEG`], the thesis design otherwise.
+pub(super) struct HSweep<'a> {
+    /// File stem: `<stem>.svg` (the first κ against h) and `<stem>.csv`.
+    pub(super) stem: &'a str,
+    /// Figure title.
+    pub(super) title: &'a str,
+    /// y axis label (the first κ).
+    pub(super) y_label: &'a str,
+    /// The condition numbers `κ(p, phi)`, each with its CSV column name
+    /// (after `phi_deg`, `h_m`).
+    pub(super) kappas: &'a [(&'a str, fn(&CasterParams, f64) -> f64)],
+}
+
+impl HSweep<'_> {
+    /// The values of h [m].
+    pub(super) fn radii() -> Vec<f64> {
+        (0..=40)
+            .map(|k| (200.0 + 5.0 * k as f64) / 1000.0)
+            .collect()
+    }
+
+    /// Writes the figure and its CSV; returns, per κ, the largest relative
+    /// variation `max / min - 1` across h at any of the angles.
+    pub(super) fn write(&self, files: &mut Files<'_>) -> Result<Vec<f64>> {
+        let p0 = CasterParams::thesis();
+        let hs = Self::radii();
+        let mut series: Vec<Series> = Vec::new();
+        let mut rows = Vec::new();
+        let mut variation = vec![0.0_f64; self.kappas.len()];
+        for &d in &STEER_DEG {
+            let phi = d.to_radians();
+            let values: Vec<Vec<f64>> = hs
+                .iter()
+                .map(|&h| {
+                    let p = CasterParams { h, ..p0 };
+                    self.kappas.iter().map(|(_, k)| k(&p, phi)).collect()
+                })
+                .collect();
+            for (&h, ks) in hs.iter().zip(&values) {
+                let mut row = vec![ten_digits(d), ten_digits(h)];
+                row.extend(ks.iter().map(|&k| ten_digits(k)));
+                rows.push(row);
+            }
+            for (j, v) in variation.iter_mut().enumerate() {
+                *v = v.max(spread(values.iter().map(|ks| ks[j])));
+            }
+            let pts = hs.iter().zip(&values).map(|(&h, ks)| (h, ks[0])).collect();
+            series.push((format!("φ = {d}°"), pts));
+        }
+        let svg = plot::lines(
+            self.title,
+            "base radius h [m]",
+            self.y_label,
+            &series,
+            &LineOpts {
+                markers: true,
+                ..LineOpts::default()
+            },
+        )?;
+        files.svg(&format!("{}.svg", self.stem), &svg)?;
+        let mut header = vec!["phi_deg", "h_m"];
+        header.extend(self.kappas.iter().map(|(name, _)| *name));
+        files.csv(&format!("{}.csv", self.stem), &header, &rows)?;
+        Ok(variation)
+    }
+}
+
+/// One heatmap of κ per grid of `zs`, the grid `zs[i]` belonging to angle
+/// `degs[i]`, all sharing the colour range `range`; `name(d)` gives the
+/// figure's title and file name.
+pub(super) fn angle_heatmaps(
+    files: &mut Files<'_>,
+    degs: &[f64],
+    zs: &[Grid],
+    z_label: &str,
+    range: (f64, f64),
+    name: impl Fn(f64) -> (String, String),
+) -> Result<()> {
+    for (z, &d) in zs.iter().zip(degs) {
+        let (title, file) = name(d);
+        files.svg(&file, &kappa_heatmap(&title, z, z_label, range)?)?;
+    }
+    Ok(())
+}
+
+pub(super) fn kappa_heatmap(
+    title: &str,
+    z: &[Vec<f64>],
+    z_label: &str,
+    range: (f64, f64),
+) -> Result<String> {
+    let g = offset_radius_grid();
     plot::heatmap(&Heatmap {
         title,
         x_label: "offset b [m]",
@@ -183,7 +341,7 @@ pub(super) fn kappa_heatmap(title: &str, z: &[Vec<f64>], z_label: &str, range: (
 
 /// Long-format rows `b, r, <tag>, values...` of several grids.
 pub(super) fn grid_rows(tags: &[String], grids: &[Vec<&[Vec<f64>]>]) -> Vec<Vec<String>> {
-    let g = br_grid();
+    let g = offset_radius_grid();
     let mut rows = Vec::new();
     for (tag, set) in tags.iter().zip(grids) {
         for (ir, &r) in g.iter().enumerate() {
@@ -211,7 +369,12 @@ pub(super) fn polar_rows(names: &[String], series: &[Vec<(f64, f64)>]) -> Vec<Ve
     rows
 }
 
-pub(super) fn ellipse_row(label: &str, centre: [f64; 2], e: &Ellipse, extra: &[f64]) -> Vec<String> {
+pub(super) fn ellipse_row(
+    label: &str,
+    centre: [f64; 2],
+    e: &Ellipse,
+    extra: &[f64],
+) -> Vec<String> {
     let mut row = vec![
         label.to_string(),
         ten_digits(centre[0]),

@@ -25,13 +25,6 @@
 //!
 //! The run is deterministic and takes well under a second of computing;
 //! the grids are evaluated in parallel with rayon.
-use std::f64::consts::{FRAC_PI_2, PI};
-use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
-use anyhow::{Context, Result, ensure};
-use nalgebra::{DMatrix, Matrix2};
-use rayon::prelude::*;
-use serde::Serialize;
 use crate::io::write_atomic;
 use crate::kinematics::{self, Ellipse};
 use crate::model::{self, CasterParams};
@@ -42,6 +35,13 @@ use crate::report::plot::{self, Heatmap, LineOpts, Panel, Series};
 use crate::simulate::{self, Simulation, SimulationSpec};
 use crate::sizing;
 use crate::spec;
+use anyhow::{Context, Result, ensure};
+use nalgebra::{DMatrix, Matrix2};
+use rayon::prelude::*;
+use serde::Serialize;
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 /// Whether isocaster's numbers support the thesis's claim.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]

@@ -3,7 +3,11 @@
 use super::*;
 
 /// The four-wheel simulation of SPEC 5 under `twist` for `duration` s.
-pub(super) fn four_wheel_sim(p: &CasterParams, twist: [f64; 3], duration: f64) -> Result<Simulation> {
+pub(super) fn four_wheel_sim(
+    p: &CasterParams,
+    twist: [f64; 3],
+    duration: f64,
+) -> Result<Simulation> {
     let betas = model::polar_angles(4);
     let spec = SimulationSpec {
         twist,

@@ -4,30 +4,16 @@
 use super::*;
 
 pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
-    let p0 = CasterParams::thesis();
     let mut files = Files::new(out);
-    let mut zs = Vec::new();
-    let mut mirrors = Vec::new();
-    for &d in &STEER_DEG {
-        let phi = d.to_radians();
-        zs.push(grid_map(|b, r| kappa_lv(&with_br(&p0, b, r), phi)));
-        mirrors.push(grid_map(|b, r| kappa_lv(&with_br(&p0, b, r), PI - phi)));
-    }
-    let (lo, hi) = zs
-        .iter()
-        .map(|z| min_max(z))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
-            (a.min(c), b.max(d))
-        });
-    for (i, &d) in STEER_DEG.iter().enumerate() {
-        let svg = kappa_heatmap(
-            &format!("Fig. 4.3: single wheel, κ(Λ_v) (4.13), φ = {d}°"),
-            &zs[i],
-            "κ(Λ_v) [-]",
-            (lo, hi),
-        )?;
-        files.svg(&format!("fig4_3_phi{d}.svg"), &svg)?;
-    }
+    let zs = steering_grids(kappa_lv, false);
+    let mirrors = steering_grids(kappa_lv, true);
+    let (lo, hi) = grids_range(&zs);
+    angle_heatmaps(&mut files, &STEER_DEG, &zs, "κ(Λ_v) [-]", (lo, hi), |d| {
+        (
+            format!("Fig. 4.3: single wheel, κ(Λ_v) (4.13), φ = {d}°"),
+            format!("fig4_3_phi{d}.svg"),
+        )
+    })?;
     let tags: Vec<String> = STEER_DEG.iter().map(|d| ten_digits(*d)).collect();
     let sets: Vec<Vec<&[Vec<f64>]>> = (0..4).map(|i| vec![&zs[i][..], &mirrors[i][..]]).collect();
     files.csv(
@@ -41,22 +27,15 @@ pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
         ],
         &grid_rows(&tags, &sets),
     )?;
-    let g = br_grid();
-    let mut mirror: f64 = 0.0;
-    for i in 0..4 {
-        for ir in 0..g.len() {
-            for ib in 0..g.len() {
-                mirror = mirror.max((zs[i][ir][ib] / mirrors[i][ir][ib] - 1.0).abs());
-            }
-        }
-    }
+    let g = offset_radius_grid();
+    let mirror = max_relative_deviation(&zs, &mirrors);
     // Sensitivity to b: the span of kappa over b <= 0.05 m and over
     // b >= 0.05 m, at r = 0.06 m.
-    let ib05 = gi(0.05);
-    let ir06 = gi(0.06);
+    let ib05 = grid_index(0.05);
+    let ir06 = grid_index(0.06);
     let span = |s: &[f64]| {
-        s.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-            - s.iter().copied().fold(f64::INFINITY, f64::min)
+        let (lo, hi) = range_of(s.iter().copied());
+        hi - lo
     };
     let spans: Vec<(f64, f64)> = zs
         .iter()
@@ -66,7 +45,7 @@ pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
     // that at b = 0.1 m, per radius, at phi = 90 deg.
     let z90 = &zs[3];
     let b_needed = |r: f64| {
-        let row = &z90[gi(r)];
+        let row = &z90[grid_index(r)];
         let target = 1.05 * row[row.len() - 1];
         g[row.iter().position(|&v| v <= target).unwrap_or(g.len() - 1)]
     };
@@ -95,7 +74,7 @@ pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
     let thesis_vals: Vec<String> = zs
         .iter()
         .zip(STEER_DEG)
-        .map(|(z, d)| format!("{} ({d}°)", significant(z[ir06][gi(0.02)], 4)))
+        .map(|(z, d)| format!("{} ({d}°)", significant(z[ir06][grid_index(0.02)], 4)))
         .collect();
     let spans_txt: Vec<String> = spans
         .iter()
@@ -142,8 +121,8 @@ pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
         ),
         numbers: vec![
             ("kappa_min".into(), lo),
-            ("kappa_thesis_phi0".into(), zs[0][ir06][gi(0.02)]),
-            ("kappa_thesis_phi90".into(), zs[3][ir06][gi(0.02)]),
+            ("kappa_thesis_phi0".into(), zs[0][ir06][grid_index(0.02)]),
+            ("kappa_thesis_phi90".into(), zs[3][ir06][grid_index(0.02)]),
             ("mirror_deviation".into(), mirror),
         ],
         extra: String::new(),
@@ -152,37 +131,14 @@ pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
 
 pub(super) fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
     let p0 = CasterParams::thesis();
-    let hs: Vec<f64> = (0..=40)
-        .map(|k| (200.0 + 5.0 * k as f64) / 1000.0)
-        .collect();
     let mut files = Files::new(out);
-    let mut series: Vec<Series> = Vec::new();
-    let mut rows = Vec::new();
-    let mut var: f64 = 0.0;
-    for &d in &STEER_DEG {
-        let phi = d.to_radians();
-        let pts: Vec<(f64, f64)> = hs
-            .iter()
-            .map(|&h| (h, kappa_lv(&CasterParams { h, ..p0 }, phi)))
-            .collect();
-        for &(h, k) in &pts {
-            rows.push(vec![ten_digits(d), ten_digits(h), ten_digits(k)]);
-        }
-        var = var.max(series_max(&pts) / series_min(&pts) - 1.0);
-        series.push((format!("φ = {d}°"), pts));
+    let var = HSweep {
+        stem: "fig4_4",
+        title: "Fig. 4.4: effect of h on κ(Λ_v) of one wheel, thesis design",
+        y_label: "κ(Λ_v) [-]",
+        kappas: &[("kappa_lambda_v", kappa_lv)],
     }
-    let svg = plot::lines(
-        "Fig. 4.4: effect of h on κ(Λ_v) of one wheel, thesis design",
-        "base radius h [m]",
-        "κ(Λ_v) [-]",
-        &series,
-        &LineOpts {
-            markers: true,
-            ..LineOpts::default()
-        },
-    )?;
-    files.svg("fig4_4.svg", &svg)?;
-    files.csv("fig4_4.csv", &["phi_deg", "h_m", "kappa_lambda_v"], &rows)?;
+    .write(&mut files)?[0];
     let at = |h: f64, d: f64| kappa_lv(&CasterParams { h, ..p0 }, f64::to_radians(d));
     Ok(vec![Entry {
         id: "Fig. 4.4".into(),
@@ -212,7 +168,7 @@ pub(super) fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
 pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
     let p0 = CasterParams::thesis();
     let dirs = [0.0, 45.0, 90.0];
-    let g = br_grid();
+    let g = offset_radius_grid();
     let mut all: Vec<Vec<Vec<Vec<f64>>>> = Vec::new();
     for n in [3usize, 4, 5] {
         let betas = model::polar_angles(n);
@@ -220,29 +176,21 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
             .iter()
             .map(|d: &f64| {
                 let phis = heading(&betas, d.to_radians());
-                grid_map(|b, r| kappa_lv_aug(&with_br(&p0, b, r), &betas, &phis))
+                grid_map(|b, r| kappa_lv_aug(&with_offset_radius(&p0, b, r), &betas, &phis))
             })
             .collect();
         all.push(zs);
     }
-    let (lo, hi) = all
-        .iter()
-        .flatten()
-        .map(|z| min_max(z))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
-            (a.min(c), b.max(d))
-        });
+    let (lo, hi) = grids_range(all.iter().flatten());
     // Spread across the three directions, per cell: mean and max of max/min - 1.
     let spread = |zs: &[Vec<Vec<f64>>]| {
         let mut mx: f64 = 0.0;
         let mut sum = 0.0;
         for ir in 0..g.len() {
             for ib in 0..g.len() {
-                let v: Vec<f64> = zs.iter().map(|z| z[ir][ib]).collect();
-                let a = v.iter().copied().fold(f64::INFINITY, f64::min);
-                let b = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-                mx = mx.max(b / a - 1.0);
-                sum += b / a - 1.0;
+                let s = spread(zs.iter().map(|z| z[ir][ib]));
+                mx = mx.max(s);
+                sum += s;
             }
         }
         (sum / (g.len() * g.len()) as f64, mx)
@@ -294,7 +242,12 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
         let thesis_txt = zs
             .iter()
             .zip(dirs)
-            .map(|(z, d)| format!("{} ({d}°)", significant(z[gi(0.06)][gi(0.02)], 4)))
+            .map(|(z, d)| {
+                format!(
+                    "{} ({d}°)",
+                    significant(z[grid_index(0.06)][grid_index(0.02)], 4)
+                )
+            })
             .collect::<Vec<_>>()
             .join(", ");
         let (sm, sx) = spreads[k];
@@ -336,14 +289,9 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
                     .into(),
             ),
             4 => {
-                let i09 = gi(0.09);
+                let i09 = grid_index(0.09);
                 let v09 = zs[1][i09][0];
-                let same_0_90 = zs[0]
-                    .iter()
-                    .flatten()
-                    .zip(zs[2].iter().flatten())
-                    .map(|(a, b)| (a / b - 1.0).abs())
-                    .fold(0.0, f64::max);
+                let same_0_90 = max_relative_deviation(&zs[0..1], &zs[2..3]);
                 let _ = write!(
                     computed,
                     " At r 0.09 m and the smallest offset (0.01 m) in the π/4 direction κ = {v} \

@@ -4,35 +4,25 @@
 use super::*;
 
 pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
-    let p0 = CasterParams::thesis();
     let mut files = Files::new(out);
-    let mut bj = Vec::new();
-    let mut rpi = Vec::new();
-    let mut bj_mirror = Vec::new();
-    for &d in &STEER_DEG {
-        let phi = d.to_radians();
-        bj.push(grid_map(|b, r| kappa_bj(&with_br(&p0, b, r), phi)));
-        rpi.push(grid_map(|b, r| kappa_rpi(&with_br(&p0, b, r), phi)));
-        bj_mirror.push(grid_map(|b, r| kappa_bj(&with_br(&p0, b, r), PI - phi)));
-    }
-    let range_of = |zs: &[Vec<Vec<f64>>]| {
-        zs.iter()
-            .map(|z| min_max(z))
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (c, d)| {
-                (a.min(c), b.max(d))
-            })
-    };
-    let (bj_lo, bj_hi) = range_of(&bj);
-    let (rpi_lo, rpi_hi) = range_of(&rpi);
-    for (i, &d) in STEER_DEG.iter().enumerate() {
-        let svg = kappa_heatmap(
-            &format!("Fig. 3.3: single wheel, κ of the Jacobian (3.9), φ = {d}°"),
-            &bj[i],
-            "κ(ᴮJ) (3.9) [-]",
-            (bj_lo, bj_hi),
-        )?;
-        files.svg(&format!("fig3_3_phi{d}.svg"), &svg)?;
-    }
+    let bj = steering_grids(kappa_bj, false);
+    let rpi = steering_grids(kappa_rpi, false);
+    let bj_mirror = steering_grids(kappa_bj, true);
+    let (bj_lo, bj_hi) = grids_range(&bj);
+    let (rpi_lo, rpi_hi) = grids_range(&rpi);
+    angle_heatmaps(
+        &mut files,
+        &STEER_DEG,
+        &bj,
+        "κ(ᴮJ) (3.9) [-]",
+        (bj_lo, bj_hi),
+        |d| {
+            (
+                format!("Fig. 3.3: single wheel, κ of the Jacobian (3.9), φ = {d}°"),
+                format!("fig3_3_phi{d}.svg"),
+            )
+        },
+    )?;
     // The alternative reading, J_RPI: one panel (it varies little with φ).
     let svg = kappa_heatmap(
         "Fig. 3.3 (other reading): one wheel, κ of J_RPI (3.17), φ = 0°",
@@ -59,8 +49,8 @@ pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
     )?;
 
     // The thesis's regions: sensitive for r < 0.02 or b < 0.02.
-    let g = br_grid();
-    let i02 = gi(0.02);
+    let g = offset_radius_grid();
+    let i02 = grid_index(0.02);
     let mut good_max: f64 = 0.0;
     let mut edge_min = f64::INFINITY;
     let mut rpi_good_max: f64 = 0.0;
@@ -80,20 +70,14 @@ pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
     }
     // Steering-angle variation and the 0–90 / 90–180 mirror.
     let mut steer_var: f64 = 0.0;
-    let mut mirror: f64 = 0.0;
     for ir in 0..g.len() {
         for ib in 0..g.len() {
-            let vals: Vec<f64> = bj.iter().map(|z| z[ir][ib]).collect();
-            let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
-            let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            steer_var = steer_var.max(hi / lo - 1.0);
-            for i in 0..4 {
-                mirror = mirror.max((bj[i][ir][ib] / bj_mirror[i][ir][ib] - 1.0).abs());
-            }
+            steer_var = steer_var.max(spread(bj.iter().map(|z| z[ir][ib])));
         }
     }
-    let (ib, ir) = (gi(0.02), gi(0.06));
-    let at = |zs: &[Vec<Vec<f64>>], i: usize| zs[i][ir][ib];
+    let mirror = max_relative_deviation(&bj, &bj_mirror);
+    let (ib, ir) = (grid_index(0.02), grid_index(0.06));
+    let at = |zs: &[Grid], i: usize| zs[i][ir][ib];
     let computed = format!(
         "κ of (3.9) over the grid and φ ∈ {{0, 30, 60, 90}}°: {lo} to {hi}. \
          On the edges r = 0.01 m or b = 0.01 m it is at least {edge}; in the thesis's \
@@ -162,53 +146,19 @@ pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
 
 pub(super) fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
     let p0 = CasterParams::thesis();
-    let hs: Vec<f64> = (0..=40)
-        .map(|k| (200.0 + 5.0 * k as f64) / 1000.0)
-        .collect();
     let mut files = Files::new(out);
-    let mut series: Vec<Series> = Vec::new();
-    let mut rows = Vec::new();
-    let mut var_bj: f64 = 0.0;
-    let mut var_rpi: f64 = 0.0;
-    for &d in &STEER_DEG {
-        let phi = d.to_radians();
-        let mut pts = Vec::new();
-        let mut rp = Vec::new();
-        for &h in &hs {
-            let p = CasterParams { h, ..p0 };
-            let (kb, kr) = (kappa_bj(&p, phi), kappa_rpi(&p, phi));
-            pts.push((h, kb));
-            rp.push(kr);
-            rows.push(vec![
-                ten_digits(d),
-                ten_digits(h),
-                ten_digits(kb),
-                ten_digits(kr),
-            ]);
-        }
-        var_bj = var_bj.max(series_max(&pts) / series_min(&pts) - 1.0);
-        let lo = rp.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = rp.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        var_rpi = var_rpi.max(hi / lo - 1.0);
-        series.push((format!("φ = {d}°"), pts));
+    let variation = HSweep {
+        stem: "fig3_4",
+        title: "Fig. 3.4: effect of h on κ of the wheel Jacobian (3.9)",
+        y_label: "κ(ᴮJ) (3.9) [-]",
+        kappas: &[
+            ("kappa_jacobian_3_9", kappa_bj),
+            ("kappa_rpi_3_17", kappa_rpi),
+        ],
     }
+    .write(&mut files)?;
+    let (var_bj, var_rpi) = (variation[0], variation[1]);
     let at = |h: f64| kappa_bj(&CasterParams { h, ..p0 }, 0.0);
-    let svg = plot::lines(
-        "Fig. 3.4: effect of h on κ of the wheel Jacobian (3.9)",
-        "base radius h [m]",
-        "κ(ᴮJ) (3.9) [-]",
-        &series,
-        &LineOpts {
-            markers: true,
-            ..LineOpts::default()
-        },
-    )?;
-    files.svg("fig3_4.svg", &svg)?;
-    files.csv(
-        "fig3_4.csv",
-        &["phi_deg", "h_m", "kappa_jacobian_3_9", "kappa_rpi_3_17"],
-        &rows,
-    )?;
     Ok(vec![Entry {
         id: "Fig. 3.4".into(),
         title: "Effect of the base radius h (0.2–0.4 m) on the kinematic condition number".into(),
@@ -238,7 +188,7 @@ pub(super) fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
 pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
     let p0 = CasterParams::thesis();
     let mut files = Files::new(out);
-    let g = br_grid();
+    let g = offset_radius_grid();
     let mut series: Vec<Series> = Vec::new();
     let mut rows = Vec::new();
     let mut spread: f64 = 0.0; // across N at equal (r, heading)
@@ -257,8 +207,8 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
                 .iter()
                 .map(|&a| kappa_lpi(&p, &betas, &heading(&betas, a)))
                 .collect();
-            let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
-            let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let lo = min_of(vals.iter().copied());
+            let hi = max_of(vals.iter().copied());
             heading_var = heading_var.max(hi / lo - 1.0);
             if k == 0 {
                 ref_vals.push(vals[0]);
@@ -380,8 +330,8 @@ pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
         ],
         &rows,
     )?;
-    let lo = aspects.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = aspects.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let lo = min_of(aspects.iter().copied());
+    let hi = max_of(aspects.iter().copied());
     let e0 = &items[0].2;
     let e90 = &items[3].2;
     Ok(vec![Entry {
