@@ -42,17 +42,10 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
         files.svg("fig4_12.svg", &svg)?;
         files.csv("fig4_12.csv", &ell_header, &rows)?;
         let asp: Vec<f64> = items.iter().map(|i| i.2.aspect()).collect();
-        let (lo, hi) = (min_of(asp.iter().copied()), max_of(asp.iter().copied()));
+        let (lo, hi) = range_of(asp.iter().copied());
         let l0 = items[0].3;
-        let turn = items
-            .iter()
-            .map(|i| 90.0 - major_deg(&i.2).abs())
-            .fold(0.0, f64::max);
-        let major_lo = items
-            .iter()
-            .map(|i| i.2.lengths[0])
-            .fold(f64::INFINITY, f64::min);
-        let major_hi = items.iter().map(|i| i.2.lengths[0]).fold(0.0, f64::max);
+        let turn = max_of(items.iter().map(|i| 90.0 - major_deg(&i.2).abs()));
+        let (major_lo, major_hi) = range_of(items.iter().map(|i| i.2.lengths[0]));
         entries.push(Entry {
             id: "Fig. 4.12".into(),
             title: "Inertia ellipses of a single wheel at different steering angles".into(),
@@ -185,7 +178,7 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             mats.push(opspace::lambda_v_aug(&p, betas, &vec![phi; betas.len()]));
         }
         let ells: Vec<Ellipse> = mats.iter().map(opspace::inertia_ellipse).collect();
-        let step = 2.4 * ells.iter().map(|e| e.lengths[0]).fold(0.0, f64::max);
+        let step = 2.4 * max_of(ells.iter().map(|e| e.lengths[0]));
         let mut items = Vec::new();
         let mut rows = Vec::new();
         let mut kap = Vec::new();
@@ -251,13 +244,14 @@ pub(super) fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
         .filter(|(n, _)| **n <= 7)
         .map(|(n, s)| (format!("{n} wheels"), s.clone()))
         .collect();
-    let svg = plot::cnpp(
+    cnpp_figure(
+        &mut files,
+        "fig4_15.svg",
         "Fig. 4.15: CNPP of κ(Λ_v,aug), 2–7 polar wheels (angle: heading)",
         &series,
         None,
         "heading a = β_i + φ_i [°]",
     )?;
-    files.svg("fig4_15.svg", &svg)?;
     // The polar plot starts at kappa = 0, which hides differences of a few
     // per cent: the same curves against the heading, from three wheels up.
     let three_to_seven: Vec<Series> = series
@@ -286,11 +280,12 @@ pub(super) fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
     )?;
     let kmax = |n: usize| series_max(&all[n - 2]);
     let kmin = |n: usize| series_min(&all[n - 2]);
-    let same_6_3 = all[4]
-        .iter()
-        .zip(&all[1])
-        .map(|(a, b)| (a.1 / b.1 - 1.0).abs())
-        .fold(0.0, f64::max);
+    let same_6_3 = max_of(
+        all[4]
+            .iter()
+            .zip(&all[1])
+            .map(|(a, b)| (a.1 / b.1 - 1.0).abs()),
+    );
     let four_worst = [3, 5, 6, 7].iter().all(|&n| kmax(4) > kmax(n));
     let odd_better = kmax(3) < kmax(4) && kmax(5) < kmax(6) && kmax(7) < kmax(8);
     let five_vs = kmax(5) < kmax(6) && kmax(5) < kmax(7);
@@ -359,7 +354,7 @@ pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
         let sum = mats.iter().fold(Matrix2::zeros(), |a, m| a + m);
         let ells: Vec<Ellipse> = mats.iter().map(opspace::inertia_ellipse).collect();
         let es = opspace::inertia_ellipse(&sum);
-        let d = 2.6 * ells.iter().map(|e| e.lengths[0]).fold(0.0, f64::max);
+        let d = 2.6 * max_of(ells.iter().map(|e| e.lengths[0]));
         let mut items = Vec::new();
         let mut rows = Vec::new();
         for (i, e) in ells.iter().enumerate() {
@@ -441,13 +436,14 @@ pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
     {
         let mut files = Files::new(out);
         let s = heading_cnpp(&p, &betas);
-        let svg = plot::cnpp(
+        cnpp_figure(
+            &mut files,
+            "fig4_17.svg",
             "Fig. 4.17: CNPP of four polar wheels, κ(Λ_v,aug), heading",
             &[("four wheels, thesis design".to_string(), s.clone())],
             None,
             "heading a = β_i + φ_i [°]",
         )?;
-        files.svg("fig4_17.svg", &svg)?;
         files.csv(
             "fig4_17.csv",
             &["configuration", "heading_deg", "kappa_lambda_v_aug"],
@@ -522,13 +518,14 @@ pub(super) fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
             .collect();
         let series: Vec<Series> = labels.iter().cloned().zip(curves.iter().cloned()).collect();
         let stem = format!("fig{}", fig.replace('.', "_"));
-        let svg = plot::cnpp(
+        cnpp_figure(
+            &mut files,
+            &format!("{stem}.svg"),
             &format!("Fig. {fig}: effect of {key} on the CNPP of four polar wheels"),
             &series,
             None,
             "heading a = β_i + φ_i [°]",
         )?;
-        files.svg(&format!("{stem}.svg"), &svg)?;
         files.csv(
             &format!("{stem}.csv"),
             &["configuration", "heading_deg", "kappa_lambda_v_aug"],

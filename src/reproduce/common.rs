@@ -300,6 +300,20 @@ impl HSweep<'_> {
     }
 }
 
+/// Writes the condition number polar plot of `series` (`(angle [rad], κ)`
+/// per curve; polar angle named by `angle_label`, κ clipped at `clip` if
+/// given) as the file `name`.
+pub(super) fn cnpp_figure(
+    files: &mut Files<'_>,
+    name: &str,
+    title: &str,
+    series: &[Series],
+    clip: Option<f64>,
+    angle_label: &str,
+) -> Result<()> {
+    files.svg(name, &plot::cnpp(title, series, clip, angle_label)?)
+}
+
 /// One heatmap of κ per grid of `zs`, the grid `zs[i]` belonging to angle
 /// `degs[i]`, all sharing the colour range `range`; `name(d)` gives the
 /// figure's title and file name.

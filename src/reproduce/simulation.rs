@@ -147,18 +147,11 @@ pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
         let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
         files.csv(&format!("{stem_a}.csv"), &hdr, &rows)?;
 
-        let err: f64 = finals
-            .iter()
-            .zip(&expected)
-            .map(|(f, e)| (f - e).abs())
-            .fold(0.0, f64::max);
+        let err = max_of(finals.iter().zip(&expected).map(|(f, e)| (f - e).abs()));
         let settle: Vec<Option<f64>> = (0..4)
             .map(|i| simulate::settle_time(&sim, i, expected[i], 1e-3))
             .collect();
-        let settle_max = settle
-            .iter()
-            .map(|s| s.unwrap_or(f64::INFINITY))
-            .fold(0.0, f64::max);
+        let settle_max = max_of(settle.iter().map(|s| s.unwrap_or(f64::INFINITY)));
         let rho_dot_final: Vec<f64> = sim
             .wheels
             .iter()

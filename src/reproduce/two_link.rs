@@ -55,6 +55,44 @@ pub(super) fn two_link_angles() -> Vec<f64> {
     (0..360).map(|k| (k as f64 + 0.5).to_radians()).collect()
 }
 
+/// The two-link CNPP of `series` over θ2 (Fig. `fig` of the thesis, of
+/// `what`), in full (`fig<fig>a.svg`) and with κ clipped at 10
+/// (`fig<fig>b.svg`), and its CSV `fig<fig>.csv` with columns `arm`,
+/// `theta2_deg` and `kappa_column`, the curves named `names`.
+fn full_and_clipped(
+    files: &mut Files<'_>,
+    fig: &str,
+    what: &str,
+    series: &[Series],
+    names: &[String],
+    kappa_column: &str,
+) -> Result<()> {
+    let stem = format!("fig{}", fig.replace('.', "_"));
+    let angle = "joint angle θ2 [°]";
+    cnpp_figure(
+        files,
+        &format!("{stem}a.svg"),
+        &format!("Fig. {fig}(a): CNPP of {what}, angle: θ2"),
+        series,
+        None,
+        angle,
+    )?;
+    cnpp_figure(
+        files,
+        &format!("{stem}b.svg"),
+        &format!("Fig. {fig}(b): the same, κ clipped at 10, angle: θ2"),
+        series,
+        Some(10.0),
+        angle,
+    )?;
+    let curves: Vec<Vec<(f64, f64)>> = series.iter().map(|s| s.1.clone()).collect();
+    files.csv(
+        &format!("{stem}.csv"),
+        &["arm", "theta2_deg", kappa_column],
+        &polar_rows(names, &curves),
+    )
+}
+
 pub(super) fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
     let mut files = Files::new(out);
     let t2s = two_link_angles();
@@ -71,29 +109,17 @@ pub(super) fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
             )
         })
         .collect();
-    let svg_a = plot::cnpp(
-        "Fig. 3.9(a): CNPP of the two-link Jacobian (3.22), angle: θ2",
-        &series,
-        None,
-        "joint angle θ2 [°]",
-    )?;
-    let svg_b = plot::cnpp(
-        "Fig. 3.9(b): the same, κ clipped at 10, angle: θ2",
-        &series,
-        Some(10.0),
-        "joint angle θ2 [°]",
-    )?;
-    files.svg("fig3_9a.svg", &svg_a)?;
-    files.svg("fig3_9b.svg", &svg_b)?;
     let names: Vec<String> = arms
         .iter()
         .map(|&(l1, l2)| format!("l1={} l2={}", ten_digits(l1), ten_digits(l2)))
         .collect();
-    let s: Vec<Vec<(f64, f64)>> = series.iter().map(|s| s.1.clone()).collect();
-    files.csv(
-        "fig3_9.csv",
-        &["arm", "theta2_deg", "kappa_jv"],
-        &polar_rows(&names, &s),
+    full_and_clipped(
+        &mut files,
+        "3.9",
+        "the two-link Jacobian (3.22)",
+        &series,
+        &names,
+        "kappa_jv",
     )?;
     let k_eq90 = two_link_kappa(1.0, 1.0, FRAC_PI_2);
     let k_iso = two_link_kappa(2f64.sqrt(), 1.0, 135f64.to_radians());
@@ -171,30 +197,14 @@ pub(super) fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
             )
         })
         .collect();
-    files.svg(
-        "fig4_21a.svg",
-        &plot::cnpp(
-            "Fig. 4.21(a): CNPP of the two-link Λ_v (4.30), angle: θ2",
-            &series,
-            None,
-            "joint angle θ2 [°]",
-        )?,
-    )?;
-    files.svg(
-        "fig4_21b.svg",
-        &plot::cnpp(
-            "Fig. 4.21(b): the same, κ clipped at 10, angle: θ2",
-            &series,
-            Some(10.0),
-            "joint angle θ2 [°]",
-        )?,
-    )?;
     let names: Vec<String> = arms.iter().map(|(l, _)| l.to_string()).collect();
-    let s: Vec<Vec<(f64, f64)>> = series.iter().map(|s| s.1.clone()).collect();
-    files.csv(
-        "fig4_21.csv",
-        &["arm", "theta2_deg", "kappa_lambda_v"],
-        &polar_rows(&names, &s),
+    full_and_clipped(
+        &mut files,
+        "4.21",
+        "the two-link Λ_v (4.30)",
+        &series,
+        &names,
+        "kappa_lambda_v",
     )?;
     let a0 = &arms[0].1;
     let k_sing = a0.kappa_lambda_v(0.0);

@@ -183,7 +183,7 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
     }
     let (lo, hi) = grids_range(all.iter().flatten());
     // Spread across the three directions, per cell: mean and max of max/min - 1.
-    let spread = |zs: &[Vec<Vec<f64>>]| {
+    let direction_spread = |zs: &[Grid]| {
         let mut mx: f64 = 0.0;
         let mut sum = 0.0;
         for ir in 0..g.len() {
@@ -195,7 +195,7 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
         }
         (sum / (g.len() * g.len()) as f64, mx)
     };
-    let spreads: Vec<(f64, f64)> = all.iter().map(|zs| spread(zs)).collect();
+    let spreads: Vec<(f64, f64)> = all.iter().map(|zs| direction_spread(zs)).collect();
     let least = spreads[2].0 < spreads[0].0 && spreads[2].0 < spreads[1].0;
     let mut entries = Vec::new();
     for (k, (n, fig)) in [(3usize, "4.6"), (4, "4.8"), (5, "4.10")]

@@ -191,7 +191,7 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
     let g = offset_radius_grid();
     let mut series: Vec<Series> = Vec::new();
     let mut rows = Vec::new();
-    let mut spread: f64 = 0.0; // across N at equal (r, heading)
+    let mut across_n: f64 = 0.0; // across N at equal (r, heading)
     let mut heading_var: f64 = 0.0; // across heading angles
     let heads: Vec<f64> = [0.0, 15.0, 30.0, 45.0, 60.0, 90.0]
         .iter()
@@ -207,13 +207,11 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
                 .iter()
                 .map(|&a| kappa_lpi(&p, &betas, &heading(&betas, a)))
                 .collect();
-            let lo = min_of(vals.iter().copied());
-            let hi = max_of(vals.iter().copied());
-            heading_var = heading_var.max(hi / lo - 1.0);
+            heading_var = heading_var.max(spread(vals.iter().copied()));
             if k == 0 {
                 ref_vals.push(vals[0]);
             } else {
-                spread = spread.max((vals[0] / ref_vals[ir] - 1.0).abs());
+                across_n = across_n.max((vals[0] / ref_vals[ir] - 1.0).abs());
             }
             pts.push((r, vals[0]));
             let mut row = vec![ten_digits(n as f64), ten_digits(r)];
@@ -273,7 +271,7 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
              heading either (at most {hv} across 0–90°). At r 0.06 m κ = {k}. With common \
              steering (φ_i = a) κ does vary with a ({c0} at 0°, {c90} at 90° for three wheels), \
              but is again the same for five ({c50}, {c590}).",
-            s = deviation(spread),
+            s = deviation(across_n),
             hv = deviation(heading_var),
             k = significant(k_thesis, 5),
             c0 = significant(c3_0, 5),
@@ -281,7 +279,7 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
             c50 = significant(c5_0, 5),
             c590 = significant(c5_90, 5),
         ),
-        verdict: Verdict::from_bool(spread < 1e-6),
+        verdict: Verdict::from_bool(across_n < 1e-6),
         why: "Exactly, not almost: for N ≥ 3 polar wheels (3.13) gives \
               Jaug^-T Jaug^-1 = N × (a matrix that only rotates with the heading), because \
               Σ cos(a − β_i) = Σ sin(a − β_i) = 0 and Σ cos²(a − β_i) = N/2, so κ is \
@@ -289,7 +287,7 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
             .into(),
         numbers: vec![
             ("kappa_lpi_thesis".into(), k_thesis),
-            ("spread_across_n".into(), spread),
+            ("spread_across_n".into(), across_n),
             ("heading_variation".into(), heading_var),
         ],
         extra: String::new(),
@@ -330,8 +328,7 @@ pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
         ],
         &rows,
     )?;
-    let lo = min_of(aspects.iter().copied());
-    let hi = max_of(aspects.iter().copied());
+    let (lo, hi) = range_of(aspects.iter().copied());
     let e0 = &items[0].2;
     let e90 = &items[3].2;
     Ok(vec![Entry {
@@ -384,13 +381,14 @@ pub(super) fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
                 .collect(),
         ));
     }
-    let svg = plot::cnpp(
+    cnpp_figure(
+        &mut files,
+        "fig3_10.svg",
         "Fig. 3.10: kinematic CNPP of 1, 3, 4 wheels (3 and 4 coincide)",
         &series,
         None,
         "steering angle φ [°]",
     )?;
-    files.svg("fig3_10.svg", &svg)?;
     let names = vec![
         "1 wheel (J_RPI)".into(),
         "3 wheels (J_LPI)".into(),
@@ -406,8 +404,8 @@ pub(super) fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
     let (lo1, hi1) = (series_min(s1), series_max(s1));
     let k3 = &series[1].1;
     let k4 = &series[2].1;
-    let flat3 = series_max(k3) / series_min(k3) - 1.0;
-    let flat4 = series_max(k4) / series_min(k4) - 1.0;
+    let flat3 = spread(k3.iter().map(|p| p.1));
+    let flat4 = spread(k4.iter().map(|p| p.1));
     Ok(vec![Entry {
         id: "Fig. 3.10".into(),
         title: "Kinematic CNPP of (a) one wheel, (b) three wheels, (c) four wheels".into(),
