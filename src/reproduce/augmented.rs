@@ -46,17 +46,9 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
         let l0 = items[0].3;
         let turn = max_of(items.iter().map(|i| 90.0 - major_deg(&i.2).abs()));
         let (major_lo, major_hi) = range_of(items.iter().map(|i| i.2.lengths[0]));
-        entries.push(Entry {
-            id: "Fig. 4.12".into(),
-            title: "Inertia ellipses of a single wheel at different steering angles".into(),
-            files: files.take(),
-            claim: "\"the inertia ellipsoid does not vary with the steering angle. In the case \
-                    of the inertia ellipsoid at steering angle φ = 0, the inertia of the wheel in \
-                    x direction is larger than that of y direction, higher acceleration can \
-                    therefore be produced in this direction.\" (h 0.325, r 0.06, b 0.02 m, \
-                    m 1/3/50 kg)"
-                .into(),
-            computed: format!(
+        entries.push(claims::FIG4_12.entry(
+            files.take(),
+            format!(
                 "Λ_v at φ = 0 (frame {{B}} of a wheel at β = 0) = [[{xx}, {xy}], [{xy}, {yy}]] kg: \
                  Λ_xx {cmp} Λ_yy. Ellipse aspect (= √κ) from {lo} (φ = {dlo}°, κ {k0}) to {hi} \
                  (φ = {dhi}°, κ {k90}); the major axis (least inertia) stays along y, within \
@@ -73,8 +65,9 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
                 k0 = significant(lo * lo, 4),
                 k90 = significant(hi * hi, 4),
             ),
-            verdict: Verdict::Differ,
-            why: format!(
+            Verdict::Differ,
+        )
+        .with_why(format!(
                 "Nearly, not exactly: the semi-axis along y is the same at every φ to \
                  {maj} %, but the one along x shrinks by {min} % from 0° to 90° (κ(Λ_v) 1.82 → \
                  2.34, Fig. 4.3), and the axes turn by up to {turn}. At φ = 0 the x inertia is \
@@ -88,15 +81,13 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
                     2
                 ),
                 turn = degrees(turn.to_radians()),
-            ),
-            numbers: vec![
+            ))
+        .with_numbers(vec![
                 ("aspect_phi0".into(), asp[0]),
                 ("aspect_phi90".into(), asp[3]),
                 ("lambda_xx_phi0".into(), l0[(0, 0)]),
                 ("lambda_yy_phi0".into(), l0[(1, 1)]),
-            ],
-            extra: String::new(),
-        });
+            ]));
     }
 
     // Fig. 4.13: four-wheel augmented ellipse in translation.
@@ -135,32 +126,26 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
         )?;
         files.svg("fig4_13.svg", &svg)?;
         files.csv("fig4_13.csv", &ell_header, &rows)?;
-        entries.push(Entry {
-            id: "Fig. 4.13".into(),
-            title: "Inertia ellipse for translational motion of the augmented four-wheel base"
-                .into(),
-            files: files.take(),
-            claim: "\"The minor principal axis of ellipsoid shows the direction that reflects \
-                    larger inertia in the motion, hence harder to move in those directions. An \
-                    example [...] is shown in Figure 4.13 for translational motion for a mobile \
-                    base comprised of four sets of wheel module\""
-                .into(),
-            computed: format!(
-                "Λ_v,aug of four polar wheels, heading steering: κ = {a} (heading 0°), {b} \
+        entries.push(
+            claims::FIG4_13
+                .entry(
+                    files.take(),
+                    format!(
+                        "Λ_v,aug of four polar wheels, heading steering: κ = {a} (heading 0°), {b} \
                  (22.5°), {c} (45°); the four-wheel ellipse is about half the single wheel's \
                  (four times the inertia) and nearly round.",
-                a = significant(kap[0], 5),
-                b = significant(kap[1], 5),
-                c = significant(kap[2], 5),
-            ),
-            verdict: Verdict::Agree,
-            why: "An illustration; the numbers are those of Fig. 4.17.".into(),
-            numbers: vec![
-                ("kappa_heading0".into(), kap[0]),
-                ("kappa_heading45".into(), kap[2]),
-            ],
-            extra: String::new(),
-        });
+                        a = significant(kap[0], 5),
+                        b = significant(kap[1], 5),
+                        c = significant(kap[2], 5),
+                    ),
+                    Verdict::Agree,
+                )
+                .with_why("An illustration; the numbers are those of Fig. 4.17.")
+                .with_numbers(vec![
+                    ("kappa_heading0".into(), kap[0]),
+                    ("kappa_heading45".into(), kap[2]),
+                ]),
+        );
     }
 
     // Fig. 4.14: the Dynamically Isotropic Configuration theorem.
@@ -201,16 +186,9 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
         let same_shape = (kap[1] / kap[0] - 1.0).abs() < 1e-12;
         let size_ratio = ells[0].lengths[0] / ells[1].lengths[0];
         let iso = (kap[2] - 1.0).abs() < 1e-9 && (kap[3] - 1.0).abs() < 1e-9;
-        entries.push(Entry {
-            id: "Fig. 4.14".into(),
-            title: "Inertia ellipses of (a) one wheel, (b) two wheels at 180°, (c) two wheels at 90°, (d) three polar wheels, equal steering angles".into(),
-            files: files.take(),
-            claim: "\"when two wheels are augmented in 180° the resultant ellipsoid is the same \
-                    shape as single wheel only different in size [...] when two wheels are \
-                    augmented in 90° or more than two wheels are augmented with polar symmetry \
-                    the resultant ellipsoid becomes sphere.\" (all steering angles the same)"
-                .into(),
-            computed: format!(
+        entries.push(claims::FIG4_14.entry(
+            files.take(),
+            format!(
                 "φ = 30° for every wheel: κ = {a} (a), {b} (b), {c} (c), {d} (d); the 180° pair \
                  is the single wheel scaled by 1/{s} (= 1/√2).",
                 a = significant(kap[0], 6),
@@ -219,13 +197,11 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
                 d = significant(kap[3], 12),
                 s = significant(size_ratio, 6),
             ),
-            verdict: Verdict::from_bool(same_shape && iso),
-            why: "The Theorem holds for the 2x2 translational matrices Λ_v (4.13) with common \
-                  steering; the full 3x3 Λ is not isotropic there (SPEC 2)."
-                .into(),
-            numbers: (0..4).map(|i| (format!("kappa_{}", ["a", "b", "c", "d"][i]), kap[i])).collect(),
-            extra: String::new(),
-        });
+            Verdict::from_bool(same_shape && iso),
+        )
+        .with_why("The Theorem holds for the 2x2 translational matrices Λ_v (4.13) with common \
+                  steering; the full 3x3 Λ is not isotropic there (SPEC 2).")
+        .with_numbers((0..4).map(|i| (format!("kappa_{}", ["a", "b", "c", "d"][i]), kap[i])).collect()));
     }
     Ok(entries)
 }
@@ -300,25 +276,17 @@ pub(super) fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
     }
     numbers.push(("six_vs_three".into(), same_6_3));
     let agree = four_worst && odd_better && same_6_3 < 1e-12 && five_vs;
-    Ok(vec![Entry {
-        id: "Fig. 4.15".into(),
-        title: "Effect of the number of identical polar wheels on κ(Λ_v,aug) as a function of the steering (heading) angle".into(),
-        files: files.take(),
-        claim: "\"From isotropy point of view, odd number wheel configurations are better than \
-                even number configurations. As can be seen in the figure, the plot for six wheels \
-                is same as three wheels, and five wheels configuration is better than six wheels \
-                and seven wheels. Apart from the plot for the four wheels, the condition numbers \
-                for the rest of the wheel configurations are more than 1 but they are uniform [...] \
-                the worst case scenario is four wheels configuration.\""
-            .into(),
-        computed: format!(
+    Ok(vec![claims::FIG4_15.entry(
+        files.take(),
+        format!(
             "Thesis design, 360 headings: {stats}. Six equals three at every heading (to {s}). \
              Eight wheels: max {k8}.",
             s = deviation(same_6_3),
             k8 = significant(kmax(8), 5),
         ),
-        verdict: Verdict::from_bool(agree),
-        why: format!(
+        Verdict::from_bool(agree),
+    )
+    .with_why(format!(
             "Agree: six = three exactly; odd beats the next even count (3 < 4, 5 < 6, 7 < 8); \
              among N ≥ 3 four wheels are the worst (max {k4}). Differ: seven wheels (max {k7}, \
              spread {sp7}) are slightly better than five (max {k5}, spread {sp5}), not worse; \
@@ -332,10 +300,8 @@ pub(super) fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
             sp5 = significant(kmax(5) - kmin(5), 3),
             k2 = significant(kmax(2), 4),
             kmin4 = significant(kmin(4), 5),
-        ),
-        numbers,
-        extra: String::new(),
-    }])
+        ))
+    .with_numbers(numbers)])
 }
 
 pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
@@ -401,17 +367,9 @@ pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
         let k13 = Sym2::from_matrix(&(mats[0] + mats[2])).kappa();
         let k24 = Sym2::from_matrix(&(mats[1] + mats[3])).kappa();
         let diff13 = (mats[0] - mats[2]).norm() / mats[0].norm();
-        entries.push(Entry {
-            id: "Fig. 4.16".into(),
-            title: "Augmentation of the inertia ellipses of the four-wheel base".into(),
-            files: files.take(),
-            claim: "\"when four wheels mobile robot moves in x-direction the shape of an \
-                    ellipsoid of the wheel with steering angle 0° and the shape of an ellipsoid \
-                    of the wheel with steering angle 180° are the same. When these same shape \
-                    ellipsoids are added together the shape of resultant ellipsoid is same as two \
-                    ellipsoids but different in size.\""
-                .into(),
-            computed: format!(
+        entries.push(claims::FIG4_16.entry(
+            files.take(),
+            format!(
                 "Heading 0° (x): wheels 1 and 3 (φ = 0° and −180°) have κ = {k1} and {k3} and \
                  their Λ_v differ by {d13} (relative); the pair sums to κ = {k13}; wheels 2 and \
                  4 (φ = −90°, −270°) sum to κ = {k24}; all four give κ = {ks}.",
@@ -422,15 +380,13 @@ pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
                 k24 = significant(k24, 6),
                 ks = significant(ks, 6),
             ),
-            verdict: Verdict::from_bool((k13 / k1 - 1.0).abs() < 1e-9),
-            why: String::new(),
-            numbers: vec![
+            Verdict::from_bool((k13 / k1 - 1.0).abs() < 1e-9),
+        )
+        .with_numbers(vec![
                 ("kappa_wheel1".into(), k1),
                 ("kappa_pair13".into(), k13),
                 ("kappa_sum".into(), ks),
-            ],
-            extra: String::new(),
-        });
+            ]));
     }
     // Fig. 4.17: four-wheel CNPP.
     {
@@ -457,38 +413,30 @@ pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
             &ObjectiveConfig::default(),
             45f64.to_radians(),
         );
-        entries.push(Entry {
-            id: "Fig. 4.17".into(),
-            title: "CNPP of four wheels".into(),
-            files: files.take(),
-            claim: "\"the four wheel configuration achieves condition number of 1 only at ±45°, \
-                    and ±135° therefore the inertias ellipsoid are in circle shapes. At 0°, 90°, \
-                    180° and 270° the magnitudes of the condition numbers are more than \
-                    isotropic number 1\""
-                .into(),
-            computed: format!(
+        entries.push(claims::FIG4_17.entry(
+            files.take(),
+            format!(
                 "κ = {k45} at 45°, 135°, 225°, 315° (the minima) and {k0} at 0°, 90°, 180°, 270° \
                  (the maxima); mean {mean}.",
                 k45 = significant(at(45), 10),
                 k0 = significant(at(0), 10),
                 mean = significant(series_mean(&s), 5),
             ),
-            verdict: Verdict::from_bool((at(45) - 1.0).abs() < 1e-3),
-            why: format!(
+            Verdict::from_bool((at(45) - 1.0).abs() < 1e-3),
+        )
+        .with_why(format!(
                 "At 45° the four wheels' sum is 2 [[t, 2xy], [2xy, t]] with [[xx, xy], [xy, yy]] \
                  = Λ_v^E(45°) and t = xx + yy, so κ = (t + 2|xy|)/(t − 2|xy|): 1 only if \
                  Λ_v^E(45°) is diagonal, which it is not for the thesis design (r 0.06 m; with \
                  Appendix A's r 0.0625 m, κ(45°) = {k45a}). The minima and maxima are where the \
                  thesis puts them.",
                 k45a = significant(k45_a, 6),
-            ),
-            numbers: vec![
+            ))
+        .with_numbers(vec![
                 ("kappa_45".into(), at(45)),
                 ("kappa_0".into(), at(0)),
                 ("kappa_45_r0625".into(), k45_a),
-            ],
-            extra: String::new(),
-        });
+            ]));
     }
     Ok(entries)
 }

@@ -53,6 +53,7 @@ pub enum Verdict {
 }
 
 mod augmented;
+mod claims;
 mod common;
 mod simulation;
 mod tables;
@@ -108,6 +109,27 @@ pub struct Entry {
 }
 
 impl Entry {
+    /// The entry with `why` (a caveat, or why the numbers differ).
+    #[must_use]
+    pub(crate) fn with_why(mut self, why: impl Into<String>) -> Self {
+        self.why = why.into();
+        self
+    }
+
+    /// The entry with its key numbers.
+    #[must_use]
+    pub(crate) fn with_numbers(mut self, numbers: Vec<(String, f64)>) -> Self {
+        self.numbers = numbers;
+        self
+    }
+
+    /// The entry with Markdown placed after it (a table).
+    #[must_use]
+    pub(crate) fn with_extra(mut self, extra: String) -> Self {
+        self.extra = extra;
+        self
+    }
+
     /// A key number by name.
     #[must_use]
     pub fn number(&self, name: &str) -> Option<f64> {

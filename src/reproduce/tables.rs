@@ -61,26 +61,23 @@ pub(super) fn table4_1(out: &Path) -> Result<Vec<Entry>> {
         ],
         &rows,
     )?;
-    Ok(vec![Entry {
-        id: "Table 4.1".into(),
-        title: "The ranges of the parameters of interest".into(),
-        files: files.take(),
-        claim: "Ranges: b, r 0.01–0.1 m; t 0.025–0.036 m; h 0.2–0.4 m; m1 1–2.6 kg; m2 3–4.6 kg; \
-                m3 10–50 kg. The figures use h 0.325 m, r 0.06 m, b 0.02 m, m 1/3/50 kg \
-                (Fig. 4.12)."
-            .into(),
-        computed: "isocaster's `CasterParams::thesis()` is that design, with t 0.03 m (inside the \
+    Ok(vec![
+        claims::TABLE4_1
+            .entry(
+                files.take(),
+                "isocaster's `CasterParams::thesis()` is that design, with t 0.03 m (inside the \
                    range; the thesis never states t) and w 0.1 m (the thesis never gives the width \
                    of link 3, SPEC errata). The SPEC's Table 1 lists the same ranges."
-            .into(),
-        verdict: Verdict::from_bool(all_in),
-        why: "The thesis's plots use r 0.06 m but Appendix A sizes the motors for r 0.0625 m \
+                    .into(),
+                Verdict::from_bool(all_in),
+            )
+            .with_why(
+                "The thesis's plots use r 0.06 m but Appendix A sizes the motors for r 0.0625 m \
               (a 125 mm wheel); isocaster's thesis design keeps 0.06 m, \
-              `problems/thesis-appendix-a.json` 0.0625 m."
-            .into(),
-        numbers: vec![],
-        extra: md,
-    }])
+              `problems/thesis-appendix-a.json` 0.0625 m.",
+            )
+            .with_extra(md),
+    ])
 }
 
 pub(super) fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
@@ -220,31 +217,27 @@ pub(super) fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
         ten_digits(z.steer.gear_ratio)
     );
     numbers.push(("worst_relative_difference".into(), worst));
-    Ok(vec![Entry {
-        id: "Appendix A".into(),
-        title: "Motor sizing of the powered caster wheel (A.1–A.8)".into(),
-        files: files.take(),
-        claim: "F_rolling = 0.08 × 100 × 9.8 = 78.4 N; T_rolling = 78.4 × 0.0625 = 4.9 N m; \
-                drive motor 4.9/12 = 0.4083 N m, \"multiplied with safety factor of 2 [...] \
-                0.8166 N m\"; 60 (1.2/π × 0.125) × 12 = 2200 rpm; F_steering = 0.8 × 100 × 9.8 = \
-                784 N; T_steering = 784 × 0.019 = 14.896 N m; steering motor 14.896/75 = \
-                0.1986 N m; 60 (0.5 × 75) = 2250 rpm."
-            .into(),
-        computed: format!(
-            "`sizing::size` on `problems/thesis-appendix-a.json` (g 9.8, payload 100 kg, \
+    Ok(vec![
+        claims::APPENDIX_A
+            .entry(
+                files.take(),
+                format!(
+                    "`sizing::size` on `problems/thesis-appendix-a.json` (g 9.8, payload 100 kg, \
              load on one wheel, link masses excluded, r 0.0625 m, swivel distance 0.019 m, \
              {gears}): see the table; the largest relative difference is {w:.1e}.",
-            w = worst
-        ),
-        verdict: Verdict::from_bool(worst < 2e-4),
-        why: "Agree to the thesis's printing: 2200.2 rpm is printed 2200, and 0.81667 N m is \
+                    w = worst
+                ),
+                Verdict::from_bool(worst < 2e-4),
+            )
+            .with_why(
+                "Agree to the thesis's printing: 2200.2 rpm is printed 2200, and 0.81667 N m is \
               printed 0.8166 (truncated, not rounded). Conventions the thesis leaves implicit \
               (SPEC errata): it states 25 kg per wheel but computes with the whole 100 kg \
               (`load_sharing: single`); the swivel distance 0.019 m is not the design offset \
               0.02 m; the wheel radius 0.0625 m is not the 0.06 m of the chapter 4 plots; the \
-              steering motor gets no safety factor while the drive motor gets 2."
-            .into(),
-        numbers,
-        extra: md,
-    }])
+              steering motor gets no safety factor while the drive motor gets 2.",
+            )
+            .with_numbers(numbers)
+            .with_extra(md),
+    ])
 }

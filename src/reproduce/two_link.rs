@@ -125,17 +125,9 @@ pub(super) fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
     let k_iso = two_link_kappa(2f64.sqrt(), 1.0, 135f64.to_radians());
     let k_near = two_link_kappa(1.0, 1.0, 0.5f64.to_radians());
     let k_sing = two_link_kappa(1.0, 1.0, 0.0);
-    Ok(vec![Entry {
-        id: "Fig. 3.9".into(),
-        title: "CNPP of the two-link manipulator Jacobian (3.22), full and clipped at 10".into(),
-        files: files.take(),
-        claim: "\"the Jacobian matrix (3.22) is singular at 0° and 180° of second link \
-                therefore the condition number is very large at these angles. [...] we limited \
-                the condition number at singularity region to be of 10 in Figure (b) [...] the \
-                outer circle represents the singularity while inner unit circle represents the \
-                isotropy\""
-            .into(),
-        computed: format!(
+    Ok(vec![claims::FIG3_9.entry(
+        files.take(),
+        format!(
             "θ1 = 0, θ2 sampled at 0.5°, 1.5°, … (0° and 180° themselves are singular: κ = {ks}). \
              l1 = l2 = 1 m (equal links): κ = {kn} at θ2 = 0.5°, smallest {k90} at \
              θ2 = ±90° — never isotropic. l1 = √2, l2 = 1 m (the classical isotropic arm): \
@@ -149,16 +141,14 @@ pub(super) fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
             k90 = significant(k_eq90, 4),
             ki = significant(k_iso, 6),
         ),
-        verdict: Verdict::from_bool(k_sing.is_infinite() && k_near > 100.0),
-        why: "The thesis gives no link lengths; with l1 = l2 the arm is never isotropic, so the \
-              second arm (l1 = √2 l2) is drawn to show the unit circle being reached."
-            .into(),
-        numbers: vec![
+        Verdict::from_bool(k_sing.is_infinite() && k_near > 100.0),
+    )
+    .with_why("The thesis gives no link lengths; with l1 = l2 the arm is never isotropic, so the \
+              second arm (l1 = √2 l2) is drawn to show the unit circle being reached.")
+    .with_numbers(vec![
             ("kappa_l1_eq_l2_90deg".into(), k_eq90),
             ("kappa_isotropic_arm_135deg".into(), k_iso),
-        ],
-        extra: String::new(),
-    }])
+        ])])
 }
 
 pub(super) fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
@@ -211,15 +201,9 @@ pub(super) fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
     let k_near = a0.kappa_lambda_v(0.5f64.to_radians());
     let s0 = &series[0].1;
     let s1 = &series[1].1;
-    Ok(vec![Entry {
-        id: "Fig. 4.21".into(),
-        title: "CNPP of the two-link manipulator's translational kinetic energy matrix (4.28–4.30), full and clipped at 10".into(),
-        files: files.take(),
-        claim: "\"the inertia matrix is singular at 0° and at 180° of second link therefore the \
-                condition number is very large at these angles. [...] the outer circle \
-                represents the singularity while inner unit circle represents the isotropy\""
-            .into(),
-        computed: format!(
+    Ok(vec![claims::FIG4_21.entry(
+        files.take(),
+        format!(
             "Point masses at the link tips (Craig's model, as 4.28 reads) with I_zz = m l²/12 \
              about them; θ1 = 0, θ2 at half-degree offsets. l1 = l2 = 1 m, m1 = m2 = 1 kg: \
              κ(Λ_v) = {ks} at θ2 = 0, {kn} at 0.5°, smallest {m0} at ±90° (it is \
@@ -232,16 +216,14 @@ pub(super) fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
             s1 = significant(series_min(s1), 6),
             a1 = degrees(series_arg(s1, false)),
         ),
-        verdict: Verdict::from_bool(k_near > 100.0),
-        why: "The singularity is that of J_v (Λ_v = J_v^-T A J_v^-1 blows up), not of the joint \
+        Verdict::from_bool(k_near > 100.0),
+    )
+    .with_why("The singularity is that of J_v (Λ_v = J_v^-T A J_v^-1 blows up), not of the joint \
               inertia A, which stays positive definite. The thesis gives no masses, lengths or \
               inertias; whether the unit circle is reached depends on them: not for equal \
-              links and masses, exactly at ±90° for m2 = 13 m1."
-            .into(),
-        numbers: vec![
+              links and masses, exactly at ±90° for m2 = 13 m1.")
+    .with_numbers(vec![
             ("kappa_min_arm1".into(), series_min(s0)),
             ("kappa_arm2_90deg".into(), arms[1].1.kappa_lambda_v(FRAC_PI_2)),
-        ],
-        extra: String::new(),
-    }])
+        ])])
 }

@@ -82,51 +82,44 @@ pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
         .map(|((s, l), d)| format!("{} vs {} ({d}°)", significant(*s, 3), significant(*l, 3)))
         .collect();
     let agree = lo > 1.0 && increasing && sensitive && mirror < 1e-9;
-    Ok(vec![Entry {
-        id: "Fig. 4.3".into(),
-        title: "Condition number of the single-wheel translational kinetic energy matrix Λ_v over b and r at four steering angles".into(),
-        files: files.take(),
-        claim: "\"the condition number varies with offset, radius of the wheel and steering \
-                angle. [...] In all cases, the condition number is sensitive to an offset value \
-                less than 0.05m and all the condition numbers are more than 1 [...] it is not \
-                possible to obtain the isotropy in the ranges of design parameters. [...] the \
-                need for the larger offset when the larger wheel is employed. [...] the plot of \
-                steering angle from 0° to 90° and from [90°] to 180° are the same\""
-            .into(),
-        computed: format!(
-            "κ(Λ_v) over the grid: {lo} to {hi}; smallest per angle: {mins}. At the thesis \
+    Ok(vec![
+        claims::FIG4_3
+            .entry(
+                files.take(),
+                format!(
+                    "κ(Λ_v) over the grid: {lo} to {hi}; smallest per angle: {mins}. At the thesis \
              design (b 0.02, r 0.06): {tv}. Span of κ over b ≤ 0.05 m vs over b ≥ 0.05 m at \
              r 0.06 m: {sp}. Offset needed to come within 5 % of κ at b 0.1 m (φ = 90°): \
              b = {b1} at r 0.02, {b2} at r 0.06, {b3} at r 0.1 m. At φ = 0 the whole grid stays \
              within {f0} % (κ {z0lo}–{z0hi}). κ(φ) = κ(180° − φ) to {mir}.",
-            z0lo = significant(min_max(&zs[0]).0, 3),
-            z0hi = significant(min_max(&zs[0]).1, 3),
-            lo = significant(lo, 4),
-            hi = significant(hi, 4),
-            mins = mins.join("; "),
-            tv = thesis_vals.join(", "),
-            sp = spans_txt.join(", "),
-            b1 = ten_digits(needed[0]),
-            b2 = ten_digits(needed[1]),
-            b3 = ten_digits(needed[2]),
-            f0 = significant(100.0 * flat0, 2),
-            mir = deviation(mirror),
-        ),
-        verdict: Verdict::from_bool(agree),
-        why: format!(
-            "Every claim holds at φ = 30°, 60° and 90°, and the mirror symmetry is exact. The \
+                    z0lo = significant(min_max(&zs[0]).0, 3),
+                    z0hi = significant(min_max(&zs[0]).1, 3),
+                    lo = significant(lo, 4),
+                    hi = significant(hi, 4),
+                    mins = mins.join("; "),
+                    tv = thesis_vals.join(", "),
+                    sp = spans_txt.join(", "),
+                    b1 = ten_digits(needed[0]),
+                    b2 = ten_digits(needed[1]),
+                    b3 = ten_digits(needed[2]),
+                    f0 = significant(100.0 * flat0, 2),
+                    mir = deviation(mirror),
+                ),
+                Verdict::from_bool(agree),
+            )
+            .with_why(format!(
+                "Every claim holds at φ = 30°, 60° and 90°, and the mirror symmetry is exact. The \
              exception is \"in all cases\": at φ = 0 κ hardly depends on b or r at all (it \
              varies by {f0} % over the grid).",
-            f0 = significant(100.0 * flat0, 2)
-        ),
-        numbers: vec![
-            ("kappa_min".into(), lo),
-            ("kappa_thesis_phi0".into(), zs[0][ir06][grid_index(0.02)]),
-            ("kappa_thesis_phi90".into(), zs[3][ir06][grid_index(0.02)]),
-            ("mirror_deviation".into(), mirror),
-        ],
-        extra: String::new(),
-    }])
+                f0 = significant(100.0 * flat0, 2)
+            ))
+            .with_numbers(vec![
+                ("kappa_min".into(), lo),
+                ("kappa_thesis_phi0".into(), zs[0][ir06][grid_index(0.02)]),
+                ("kappa_thesis_phi90".into(), zs[3][ir06][grid_index(0.02)]),
+                ("mirror_deviation".into(), mirror),
+            ]),
+    ])
 }
 
 pub(super) fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
@@ -140,14 +133,9 @@ pub(super) fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
     }
     .write(&mut files)?[0];
     let at = |h: f64, d: f64| kappa_lv(&CasterParams { h, ..p0 }, f64::to_radians(d));
-    Ok(vec![Entry {
-        id: "Fig. 4.4".into(),
-        title: "Effect of the base radius h on κ(Λ_v) of one wheel".into(),
-        files: files.take(),
-        claim: "\"the radius of the mobile base make not much effect on the condition number of \
-                Λ_vi(q). We therefore chose [...] 0.325m\""
-            .into(),
-        computed: format!(
+    Ok(vec![claims::FIG4_4.entry(
+        files.take(),
+        format!(
             "κ(Λ_v) at φ = 0: {a} (h 0.2), {b} (h 0.325), {c} (h 0.4); at φ = 90°: {d}, {e}, {f}. \
              Largest change across h ∈ [0.2, 0.4] m at any of the four angles: {v} %.",
             a = significant(at(0.2, 0.0), 4),
@@ -158,11 +146,9 @@ pub(super) fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
             f = significant(at(0.4, 90.0), 4),
             v = significant(100.0 * var, 2),
         ),
-        verdict: Verdict::from_bool(var < 0.25),
-        why: String::new(),
-        numbers: vec![("relative_variation".into(), var)],
-        extra: String::new(),
-    }])
+        Verdict::from_bool(var < 0.25),
+    )
+    .with_numbers(vec![("relative_variation".into(), var)])])
 }
 
 pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {

@@ -104,22 +104,12 @@ pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
         redge = significant(rpi_edge_min, 3),
     );
     let agree = edge_min > good_max && steer_var < 0.15;
-    Ok(vec![Entry {
-        id: "Fig. 3.3".into(),
-        title: "Condition number of the single wheel Jacobian over b and r at four steering angles"
-            .into(),
-        files: files.take(),
-        claim: "\"the condition number of the single wheel Jacobian varies with design parameters \
-                wheel radius and offset but varies slightly with steering angle. The pattern of \
-                the plot of condition number between 0° and 90° is exactly the same as that of \
-                between 90° and 180°. [...] sensitive only [in] two regions [...] small wheel \
-                radius (less than 0.02m) and entire offset, and [...] small offset (less than \
-                0.02m) and entire wheel radius. The good region [...] is b ≥ 0.02 (m) and r ≥ \
-                0.02 (m).\" (the thesis names \"the Jacobian matrix in (3.15)\")"
-            .into(),
+    Ok(vec![claims::FIG3_3.entry(
+        files.take(),
         computed,
-        verdict: Verdict::from_bool(agree),
-        why: format!(
+        Verdict::from_bool(agree),
+    )
+    .with_why(format!(
             "Which Jacobian: (3.15) is J_LPI, which does not exist for one wheel (its Gram \
              matrix is 3x3 of rank 2); the single-wheel forward kinematics is J_RPI (3.17), but \
              its κ ≈ max(r/b, b/r) is small for small b and small r together and large for \
@@ -130,8 +120,8 @@ pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
              φ → 180° − φ turns b + h cos φ into b − h cos φ.",
             rgood = significant(rpi_good_max, 3),
             mir = significant(100.0 * mirror, 2),
-        ),
-        numbers: vec![
+        ))
+    .with_numbers(vec![
             ("kappa_3_9_thesis_phi0".into(), at(&bj, 0)),
             ("kappa_3_9_thesis_phi90".into(), at(&bj, 3)),
             ("kappa_3_9_edge_min".into(), edge_min),
@@ -139,9 +129,7 @@ pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
             ("kappa_rpi_thesis_phi0".into(), at(&rpi, 0)),
             ("steering_variation".into(), steer_var),
             ("mirror_deviation".into(), mirror),
-        ],
-        extra: String::new(),
-    }])
+        ])])
 }
 
 pub(super) fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
@@ -159,14 +147,9 @@ pub(super) fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
     .write(&mut files)?;
     let (var_bj, var_rpi) = (variation[0], variation[1]);
     let at = |h: f64| kappa_bj(&CasterParams { h, ..p0 }, 0.0);
-    Ok(vec![Entry {
-        id: "Fig. 3.4".into(),
-        title: "Effect of the base radius h (0.2–0.4 m) on the kinematic condition number".into(),
-        files: files.take(),
-        claim: "\"the condition number of the wheel Jacobian does not vary much when the radius \
-                of the mobile robot varies.\""
-            .into(),
-        computed: format!(
+    Ok(vec![claims::FIG3_4.entry(
+        files.take(),
+        format!(
             "At b 0.02, r 0.06 m, κ of (3.9) goes from {a} (h 0.2) to {b} (h 0.4) at φ = 0; \
              across h ∈ [0.2, 0.4] m it changes by at most {v} % at any of φ = 0, 30, 60, 90°. \
              κ(J_RPI) (3.17) changes by at most {vr} %.",
@@ -175,14 +158,12 @@ pub(super) fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
             v = significant(100.0 * var_bj, 2),
             vr = significant(100.0 * var_rpi, 2),
         ),
-        verdict: Verdict::from_bool(var_bj < 0.25),
-        why: String::new(),
-        numbers: vec![
+        Verdict::from_bool(var_bj < 0.25),
+    )
+    .with_numbers(vec![
             ("relative_variation_3_9".into(), var_bj),
             ("relative_variation_rpi".into(), var_rpi),
-        ],
-        extra: String::new(),
-    }])
+        ])])
 }
 
 pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
@@ -257,14 +238,9 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
         ],
         &rows,
     )?;
-    Ok(vec![Entry {
-        id: "Fig. 3.6".into(),
-        title: "Kinematic condition number of three, four and five wheel configurations".into(),
-        files: files.take(),
-        claim: "\"the condition numbers of three different wheel configurations are almost the \
-                same.\""
-            .into(),
-        computed: format!(
+    Ok(vec![claims::FIG3_6.entry(
+        files.take(),
+        format!(
             "κ(J_LPI) of (3.15) (equal to κ of the stacked actuated inverse (3.13)) with heading \
              steering, b 0.02, h 0.325 m, r 0.01–0.1 m: three, four and five polar wheels differ \
              by at most {s} (relative) — they are identical — and κ does not depend on the \
@@ -279,19 +255,17 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
             c50 = significant(c5_0, 5),
             c590 = significant(c5_90, 5),
         ),
-        verdict: Verdict::from_bool(across_n < 1e-6),
-        why: "Exactly, not almost: for N ≥ 3 polar wheels (3.13) gives \
+        Verdict::from_bool(across_n < 1e-6),
+    )
+    .with_why("Exactly, not almost: for N ≥ 3 polar wheels (3.13) gives \
               Jaug^-T Jaug^-1 = N × (a matrix that only rotates with the heading), because \
               Σ cos(a − β_i) = Σ sin(a − β_i) = 0 and Σ cos²(a − β_i) = N/2, so κ is \
-              independent of N and of the heading."
-            .into(),
-        numbers: vec![
+              independent of N and of the heading.")
+    .with_numbers(vec![
             ("kappa_lpi_thesis".into(), k_thesis),
             ("spread_across_n".into(), across_n),
             ("heading_variation".into(), heading_var),
-        ],
-        extra: String::new(),
-    }])
+        ])])
 }
 
 pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
@@ -331,14 +305,10 @@ pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
     let (lo, hi) = range_of(aspects.iter().copied());
     let e0 = &items[0].2;
     let e90 = &items[3].2;
-    Ok(vec![Entry {
-        id: "Fig. 3.7".into(),
-        title: "Velocity ellipses of a single wheel at several steering angles".into(),
-        files: files.take(),
-        claim: "\"the velocity ellipsoid of single wheel does not vary with steering angles and \
-                it has at all no isotropy configurations.\" (b 0.02, r 0.06, h 0.325 m)"
-            .into(),
-        computed: format!(
+    Ok(
+        vec![claims::FIG3_7.entry(
+        files.take(),
+        format!(
             "Translational rows of J_RPI (3.17), unit ball of (ρ̇, φ̇): semi-axes {a0} × {b0} m/s \
              at φ = 0 (major along x, the rolling direction r ρ̇) and {a90} × {b90} at φ = 90°; \
              aspect ratio from {lo} to {hi} over φ = 0–150°, major axis turning with the wheel.",
@@ -349,8 +319,9 @@ pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
             lo = significant(lo, 4),
             hi = significant(hi, 4),
         ),
-        verdict: Verdict::from_bool(hi / lo < 1.05 && lo > 1.05),
-        why: format!(
+        Verdict::from_bool(hi / lo < 1.05 && lo > 1.05),
+    )
+    .with_why(format!(
             "No isotropy: agree (aspect ≥ {lo}: the rolling rate moves the wheel by r ρ̇, the \
              steering rate by about b φ̇, and r/b = 3). \"Does not vary\": the shape changes by \
              {pct} % between 0° and 90°. The pseudo-inverse (3.17) shares each joint rate \
@@ -359,10 +330,9 @@ pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
              φ = 90°. Slight, as in Fig. 3.3, but not nil.",
             lo = significant(lo, 3),
             pct = significant(100.0 * (hi / lo - 1.0), 2),
-        ),
-        numbers: vec![("aspect_min".into(), lo), ("aspect_max".into(), hi)],
-        extra: String::new(),
-    }])
+        ))
+    .with_numbers(vec![("aspect_min".into(), lo), ("aspect_max".into(), hi)])],
+    )
 }
 
 pub(super) fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
@@ -406,18 +376,9 @@ pub(super) fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
     let k4 = &series[2].1;
     let flat3 = spread(k3.iter().map(|p| p.1));
     let flat4 = spread(k4.iter().map(|p| p.1));
-    Ok(vec![Entry {
-        id: "Fig. 3.10".into(),
-        title: "Kinematic CNPP of (a) one wheel, (b) three wheels, (c) four wheels".into(),
-        files: files.take(),
-        claim: "\"there is no isotropy condition or singular condition over the entire range of \
-                steering angle. [...] apart from the single wheel, performance of the mobile \
-                robot with three wheels or four wheel configurations are slightly better in the \
-                sense that their condition numbers span equally over the entire range of \
-                steering angle. In the case of single wheel, the condition numbers in x and y \
-                are slightly different\""
-            .into(),
-        computed: format!(
+    Ok(vec![claims::FIG3_10.entry(
+        files.take(),
+        format!(
             "Single wheel (polar angle φ): κ(J_RPI) from {lo1} (φ = 90°) to {hi1} (φ = 0°). \
              Three and four polar wheels (polar angle: heading a, φ_i = a − β_i): κ(J_LPI) = {k} \
              at every heading (flat to {f3} and {f4}).",
@@ -427,20 +388,19 @@ pub(super) fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
             f3 = deviation(flat3),
             f4 = deviation(flat4),
         ),
-        verdict: Verdict::from_bool(flat3 < 1e-9 && flat4 < 1e-9 && hi1 / lo1 < 1.2),
-        why: format!(
+        Verdict::from_bool(flat3 < 1e-9 && flat4 < 1e-9 && hi1 / lo1 < 1.2),
+    )
+    .with_why(format!(
             "\"Slightly better\" is about uniformity only: the multi-wheel κ = {k} is larger than \
              the single wheel's ({lo1}–{hi1}), but constant, as the thesis says.",
             k = significant(series_mean(k3), 4),
             lo1 = significant(lo1, 3),
             hi1 = significant(hi1, 3),
-        ),
-        numbers: vec![
+        ))
+    .with_numbers(vec![
             ("single_min".into(), lo1),
             ("single_max".into(), hi1),
             ("three_wheels".into(), series_mean(k3)),
             ("four_wheels".into(), series_mean(k4)),
-        ],
-        extra: String::new(),
-    }])
+        ])])
 }
