@@ -422,7 +422,7 @@ pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
                 k0 = significant(at(0), 10),
                 mean = significant(series_mean(&s), 5),
             ),
-            Verdict::from_bool((at(45) - 1.0).abs() < 1e-3),
+            Verdict::from_bool((at(45) - 1.0).abs() < claims::FIG4_17_ISOTROPY_TOLERANCE),
         )
         .with_why(format!(
                 "At 45° the four wheels' sum is 2 [[t, 2xy], [2xy, t]] with [[xx, xy], [xy, yy]] \
@@ -445,11 +445,11 @@ pub(super) fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
     let p0 = CasterParams::thesis();
     let betas = model::polar_angles(4);
     let mut entries = Vec::new();
-    let studies: [(&str, &str, Vec<f64>); 2] = [
-        ("4.18", "b", vec![0.02, 0.04, 0.06]),
-        ("4.19", "m3", vec![10.0, 30.0, 50.0]),
+    let studies: [(&Claim, &str, &str, Vec<f64>); 2] = [
+        (&claims::FIG4_18, "4.18", "b", vec![0.02, 0.04, 0.06]),
+        (&claims::FIG4_19, "4.19", "m3", vec![10.0, 30.0, 50.0]),
     ];
-    for (fig, key, values) in studies {
+    for (claim, fig, key, values) in studies {
         let mut files = Files::new(out);
         let curves: Vec<Vec<(f64, f64)>> = values
             .iter()
@@ -487,13 +487,9 @@ pub(super) fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
             .map(|(l, c)| format!("{l}: {}", cnpp_stats(c, 5)))
             .collect::<Vec<_>>()
             .join("; ");
-        let (claim, verdict, why) = if key == "b" {
+        let (verdict, why) = if key == "b" {
             let better = maxes[2] < maxes[1] && maxes[1] < maxes[0];
             (
-                "\"the length of offset b largely effects the isotropy of the mobile robot. In \
-                 particular, offset b of 0.06m can grantee better performance than that of \
-                 smaller one. However, [...] when offset is increased the require torque to drive \
-                 the steering joint is also increase\"",
                 Verdict::from_bool(better),
                 format!(
                     "Steering torque grows with b (A.4, T = μ W d_swivel, the swivel distance being about b): at b 0.06 m it is three times \
@@ -505,10 +501,7 @@ pub(super) fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
         } else {
             let better = maxes[2] < maxes[1] && maxes[1] < maxes[0];
             (
-                "\"with heavier mass of the link three, we can achieve isotropy of the mobile \
-                 robot. However, if the mass is heavy the require torque to drive this link will \
-                 be higher\"",
-                Verdict::from_bool(better && maxes[2] < 1.25),
+                Verdict::from_bool(better && maxes[2] < claims::FIG4_19_NEAR_ISOTROPY_MAX),
                 format!(
                     "Heavier is better (κ_max {a} → {c}), but \"achieve isotropy\" is loose: even \
                      at 50 kg κ stays between {m} and {c}.",
@@ -523,21 +516,16 @@ pub(super) fn figs4_18_19(out: &Path) -> Result<Vec<Entry>> {
             numbers.push((format!("kappa_max_{key}_{}", ten_digits(*v)), *mx));
             numbers.push((format!("kappa_min_{key}_{}", ten_digits(*v)), *mn));
         }
-        entries.push(Entry {
-            id: format!("Fig. {fig}"),
-            title: if key == "b" {
-                "Effect of the offset b on the four-wheel base".into()
-            } else {
-                "Effect of the mass of link three m3 on the four-wheel base".into()
-            },
-            files: files.take(),
-            claim: claim.into(),
-            computed: format!("Four polar wheels, otherwise the thesis design: {stats}."),
-            verdict,
-            why,
-            numbers,
-            extra: String::new(),
-        });
+        entries.push(
+            claim
+                .entry(
+                    files.take(),
+                    format!("Four polar wheels, otherwise the thesis design: {stats}."),
+                    verdict,
+                )
+                .with_why(why)
+                .with_numbers(numbers),
+        );
     }
     Ok(entries)
 }

@@ -62,6 +62,7 @@ mod wheel_dynamics;
 mod wheel_kinematics;
 
 use augmented::*;
+use claims::Claim;
 use common::*;
 use simulation::*;
 use tables::*;

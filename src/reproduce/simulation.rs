@@ -27,40 +27,32 @@ pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
     let stop = (-p.b / p.h).acos();
     let cases = [
         (
+            &claims::FIGS3_11_12,
             "3.11",
             "3.12",
             "x",
             [v, 0.0, 0.0],
             [0.0, -FRAC_PI_2, 0.0, FRAC_PI_2],
-            "\"apart from the driving velocity of the third wheel, the velocities of the other \
-             wheels are positive [...] the steering angle of third wheel remains at zero [...] \
-             steering velocity of fourth wheel is being positive, the velocity of second wheel \
-             is being negative [...] the steering angles of both wheels remain constant at −π/2 \
-             and π/2 respectively\"",
         ),
         (
+            &claims::FIGS3_13_14,
             "3.13",
             "3.14",
             "y",
             [0.0, v, 0.0],
             [-FRAC_PI_2, 0.0, FRAC_PI_2, 0.0],
-            "\"apart from the driving velocity of the second wheel, the velocities of the other \
-             wheels are positive [...] the steering angle of second wheel remains at zero [...] \
-             steering velocity of third wheel is being positive, the velocity of first wheel is \
-             being negative [...] remain constant at −π/2 and π/2 respectively\"",
         ),
         (
+            &claims::FIGS3_15_16,
             "3.15",
             "3.16",
             "rotation",
             [0.0, 0.0, omega],
             [stop; 4],
-            "\"driving velocities of all the wheels are the same [...] the steering angles of \
-             all the wheels remain at π/2 after being applied the angular velocity\"",
         ),
     ];
     let mut entries = Vec::new();
-    for (fa, fb, what, twist, expected, claim) in cases {
+    for (claim, fa, fb, what, twist, expected) in cases {
         let mut files = Files::new(out);
         let sim = four_wheel_sim(&p, twist, duration)?;
         let finals = simulate::final_angles(&sim);
@@ -149,7 +141,7 @@ pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
 
         let err = max_of(finals.iter().zip(&expected).map(|(f, e)| (f - e).abs()));
         let settle: Vec<Option<f64>> = (0..4)
-            .map(|i| simulate::settle_time(&sim, i, expected[i], 1e-3))
+            .map(|i| simulate::settle_time(&sim, i, expected[i], claims::FINAL_ANGLE_TOLERANCE))
             .collect();
         let settle_max = max_of(settle.iter().map(|s| s.unwrap_or(f64::INFINITY)));
         let rho_dot_final: Vec<f64> = sim
@@ -196,7 +188,7 @@ pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
                      to see. The drive rates are equal, as claimed.",
                     sd = degrees(stop),
                 ),
-                err < 1e-3 && (stop - FRAC_PI_2).abs() < 1e-6,
+                err < claims::FINAL_ANGLE_TOLERANCE && (stop - FRAC_PI_2).abs() < 1e-6,
             ),
             _ => {
                 let neg = if what == "x" { 2 } else { 1 };
@@ -219,31 +211,26 @@ pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
                          shows only the start.",
                         w = neg + 1
                     ),
-                    err < 1e-3 && rho_dot_final[neg] < 0.0,
+                    err < claims::FINAL_ANGLE_TOLERANCE && rho_dot_final[neg] < 0.0,
                 )
             }
         };
-        entries.push(Entry {
-            id: format!("Figs. {fa}–{fb}"),
-            title: format!(
-                "Simulation of the four-wheel base under {twist_txt} from φ = 0: joint rates and \
-                 angles, and the initial and final steering"
-            ),
-            files: files.take(),
-            claim: claim.to_string(),
-            computed,
-            verdict: if what == "rotation" {
-                Verdict::Differ
-            } else {
-                Verdict::from_bool(agree)
-            },
-            why,
-            numbers: (0..4)
-                .map(|i| (format!("final_phi_wheel{}", i + 1), finals[i]))
-                .chain([("settle_time_s".to_string(), settle_max)])
-                .collect(),
-            extra: String::new(),
-        });
+        let verdict = if what == "rotation" {
+            Verdict::Differ
+        } else {
+            Verdict::from_bool(agree)
+        };
+        entries.push(
+            claim
+                .entry(files.take(), computed, verdict)
+                .with_why(why)
+                .with_numbers(
+                    (0..4)
+                        .map(|i| (format!("final_phi_wheel{}", i + 1), finals[i]))
+                        .chain([("settle_time_s".to_string(), settle_max)])
+                        .collect(),
+                ),
+        );
     }
     Ok(entries)
 }

@@ -227,7 +227,7 @@ pub(super) fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
              {gears}): see the table; the largest relative difference is {w:.1e}.",
                     w = worst
                 ),
-                Verdict::from_bool(worst < 2e-4),
+                Verdict::from_bool(worst < claims::APPENDIX_A_RELATIVE_TOLERANCE),
             )
             .with_why(
                 "Agree to the thesis's printing: 2200.2 rpm is printed 2200, and 0.81667 N m is \

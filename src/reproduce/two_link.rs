@@ -141,7 +141,7 @@ pub(super) fn fig3_9(out: &Path) -> Result<Vec<Entry>> {
             k90 = significant(k_eq90, 4),
             ki = significant(k_iso, 6),
         ),
-        Verdict::from_bool(k_sing.is_infinite() && k_near > 100.0),
+        Verdict::from_bool(k_sing.is_infinite() && k_near > claims::SINGULAR_KAPPA_MIN),
     )
     .with_why("The thesis gives no link lengths; with l1 = l2 the arm is never isotropic, so the \
               second arm (l1 = √2 l2) is drawn to show the unit circle being reached.")
@@ -216,7 +216,7 @@ pub(super) fn fig4_21(out: &Path) -> Result<Vec<Entry>> {
             s1 = significant(series_min(s1), 6),
             a1 = degrees(series_arg(s1, false)),
         ),
-        Verdict::from_bool(k_near > 100.0),
+        Verdict::from_bool(k_near > claims::SINGULAR_KAPPA_MIN),
     )
     .with_why("The singularity is that of J_v (Λ_v = J_v^-T A J_v^-1 blows up), not of the joint \
               inertia A, which stays positive definite. The thesis gives no masses, lengths or \

@@ -46,7 +46,7 @@ pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
     let z90 = &zs[3];
     let b_needed = |r: f64| {
         let row = &z90[grid_index(r)];
-        let target = 1.05 * row[row.len() - 1];
+        let target = claims::FIG4_3_OFFSET_WITHIN * row[row.len() - 1];
         g[row.iter().position(|&v| v <= target).unwrap_or(g.len() - 1)]
     };
     let needed = [b_needed(0.02), b_needed(0.06), b_needed(0.1)];
@@ -57,7 +57,7 @@ pub(super) fn fig4_3(out: &Path) -> Result<Vec<Entry>> {
     };
     let sensitive = spans[1..]
         .iter()
-        .all(|(small, large)| small > &(4.0 * large));
+        .all(|(small, large)| small > &(claims::FIG4_3_SENSITIVITY_RATIO * large));
     let mins: Vec<String> = zs
         .iter()
         .zip(STEER_DEG)
@@ -146,7 +146,7 @@ pub(super) fn fig4_4(out: &Path) -> Result<Vec<Entry>> {
             f = significant(at(0.4, 90.0), 4),
             v = significant(100.0 * var, 2),
         ),
-        Verdict::from_bool(var < 0.25),
+        Verdict::from_bool(var < claims::H_VARIATION_MAX),
     )
     .with_numbers(vec![("relative_variation".into(), var)])])
 }
@@ -184,9 +184,13 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
     let spreads: Vec<(f64, f64)> = all.iter().map(|zs| direction_spread(zs)).collect();
     let least = spreads[2].0 < spreads[0].0 && spreads[2].0 < spreads[1].0;
     let mut entries = Vec::new();
-    for (k, (n, fig)) in [(3usize, "4.6"), (4, "4.8"), (5, "4.10")]
-        .into_iter()
-        .enumerate()
+    for (k, (n, fig, claim)) in [
+        (3usize, "4.6", &claims::FIG4_6),
+        (4, "4.8", &claims::FIG4_8),
+        (5, "4.10", &claims::FIG4_10),
+    ]
+    .into_iter()
+    .enumerate()
     {
         let mut files = Files::new(out);
         let zs = &all[k];
@@ -259,16 +263,8 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
             ("kappa_corner_dir45".into(), corner[1]),
             ("kappa_corner_dir90".into(), corner[2]),
         ];
-        let (claim, verdict, why): (String, Verdict, String) = match n {
+        let (verdict, why): (Verdict, String) = match n {
             3 => (
-                "\"the condition number [...] of three wheels mobile robot is small for large \
-                 wheel radius and small offset in x direction compare to those of two different \
-                 directions. It seems that the condition number is very sensitive to the \
-                 parameter variation but the variation of condition number is within the narrow \
-                 range. In the case of two other directions, this number is sensitive to \
-                 parameters within the range of offset value less than 0.04m and radius value \
-                 greater than 0.05m.\""
-                    .into(),
                 Verdict::from_bool(best_dir == 0),
                 "Directions: 0° (x), 45° and 90° (y). For three polar wheels the heading \
                  pattern repeats every 120° and is mirror-symmetric, so 90° is the same as 30°."
@@ -288,13 +284,10 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
                 );
                 numbers.push(("kappa_b001_r009_dir45".into(), v09));
                 (
-                    "\"the condition number [...] of four wheels mobile robot is small for large \
-                     wheel radius (i.e., 1.2 at r = 0.09m) and small offset in the direction of \
-                     π/4 compare to those of two different directions. [...] In the case of two \
-                     other directions, this number is sensitive to parameters within the range \
-                     of offset value less than 0.04m and radius value greater than 0.06m.\""
-                        .into(),
-                    Verdict::from_bool(best_dir == 1 && (v09 - 1.2).abs() < 0.1),
+                    Verdict::from_bool(
+                        best_dir == 1
+                            && (v09 - claims::FIG4_8_KAPPA_R009).abs() < claims::FIG4_8_READ_OFF,
+                    ),
                     format!(
                         "The π/4 direction is by far the best for large wheels and small offsets, \
                          as claimed; its value at r 0.09 m is {v} rather than the 1.2 read off \
@@ -305,31 +298,18 @@ pub(super) fn figs4_6_8_10(out: &Path) -> Result<Vec<Entry>> {
                 )
             }
             _ => (
-                "\"five wheels [...] is small for large wheel radius and small offset in x \
-                 direction compare to those of two different directions. [...] If compare to the \
-                 plots of three wheels and four wheels, the variation of the condition number is \
-                 not much in three different directions. Therefore, we can roughly conclude that \
-                 five wheels configuration is the best of three\""
-                    .into(),
                 Verdict::from_bool(best_dir == 0 && least),
                 "Spread = how much κ changes between the three directions, averaged over the \
                  grid: five wheels vary least, as claimed."
                     .into(),
             ),
         };
-        entries.push(Entry {
-            id: format!("Fig. {fig}"),
-            title: format!(
-                "Condition number of Λ_v,aug of {n} polar wheels over b and r in three directions"
-            ),
-            files: files.take(),
-            claim,
-            computed,
-            verdict,
-            why,
-            numbers,
-            extra: String::new(),
-        });
+        entries.push(
+            claim
+                .entry(files.take(), computed, verdict)
+                .with_why(why)
+                .with_numbers(numbers),
+        );
     }
     Ok(entries)
 }

@@ -103,7 +103,7 @@ pub(super) fn fig3_3(out: &Path) -> Result<Vec<Entry>> {
         rgood = significant(rpi_good_max, 3),
         redge = significant(rpi_edge_min, 3),
     );
-    let agree = edge_min > good_max && steer_var < 0.15;
+    let agree = edge_min > good_max && steer_var < claims::FIG3_3_STEERING_VARIATION_MAX;
     Ok(vec![claims::FIG3_3.entry(
         files.take(),
         computed,
@@ -158,7 +158,7 @@ pub(super) fn fig3_4(out: &Path) -> Result<Vec<Entry>> {
             v = significant(100.0 * var_bj, 2),
             vr = significant(100.0 * var_rpi, 2),
         ),
-        Verdict::from_bool(var_bj < 0.25),
+        Verdict::from_bool(var_bj < claims::H_VARIATION_MAX),
     )
     .with_numbers(vec![
             ("relative_variation_3_9".into(), var_bj),
@@ -255,7 +255,7 @@ pub(super) fn fig3_6(out: &Path) -> Result<Vec<Entry>> {
             c50 = significant(c5_0, 5),
             c590 = significant(c5_90, 5),
         ),
-        Verdict::from_bool(across_n < 1e-6),
+        Verdict::from_bool(across_n < claims::FIG3_6_SPREAD_MAX),
     )
     .with_why("Exactly, not almost: for N ≥ 3 polar wheels (3.13) gives \
               Jaug^-T Jaug^-1 = N × (a matrix that only rotates with the heading), because \
@@ -319,7 +319,9 @@ pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
             lo = significant(lo, 4),
             hi = significant(hi, 4),
         ),
-        Verdict::from_bool(hi / lo < 1.05 && lo > 1.05),
+        Verdict::from_bool(
+            hi / lo < claims::FIG3_7_SHAPE_RATIO_MAX && lo > claims::FIG3_7_ASPECT_MIN,
+        ),
     )
     .with_why(format!(
             "No isotropy: agree (aspect ≥ {lo}: the rolling rate moves the wheel by r ρ̇, the \
@@ -388,7 +390,11 @@ pub(super) fn fig3_10(out: &Path) -> Result<Vec<Entry>> {
             f3 = deviation(flat3),
             f4 = deviation(flat4),
         ),
-        Verdict::from_bool(flat3 < 1e-9 && flat4 < 1e-9 && hi1 / lo1 < 1.2),
+        Verdict::from_bool(
+            flat3 < claims::FIG3_10_FLAT_MAX
+                && flat4 < claims::FIG3_10_FLAT_MAX
+                && hi1 / lo1 < claims::FIG3_10_SINGLE_RATIO_MAX,
+        ),
     )
     .with_why(format!(
             "\"Slightly better\" is about uniformity only: the multi-wheel κ = {k} is larger than \
