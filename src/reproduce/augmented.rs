@@ -5,16 +5,7 @@ use super::*;
 
 pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
     let p = CasterParams::thesis();
-    let ell_header = [
-        "label",
-        "centre_x",
-        "centre_y",
-        "semi_major",
-        "semi_minor",
-        "aspect",
-        "major_axis_deg",
-        "kappa",
-    ];
+    let ell_header = ellipse_columns("kappa");
     let mut entries = Vec::new();
 
     // Fig. 4.12: one wheel at several steering angles.
@@ -348,20 +339,7 @@ pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
             "y [kg^-1/2]",
         )?;
         files.svg("fig4_16.svg", &svg)?;
-        files.csv(
-            "fig4_16.csv",
-            &[
-                "label",
-                "centre_x",
-                "centre_y",
-                "semi_major",
-                "semi_minor",
-                "aspect",
-                "major_axis_deg",
-                "kappa",
-            ],
-            &rows,
-        )?;
+        files.csv("fig4_16.csv", &ellipse_columns("kappa"), &rows)?;
         let k1 = Sym2::from_matrix(&mats[0]).kappa();
         let k3 = Sym2::from_matrix(&mats[2]).kappa();
         let k13 = Sym2::from_matrix(&(mats[0] + mats[2])).kappa();

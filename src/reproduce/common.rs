@@ -383,6 +383,21 @@ pub(super) fn polar_rows(names: &[String], series: &[Vec<(f64, f64)>]) -> Vec<Ve
     rows
 }
 
+/// The columns of [`ellipse_row`]: label, centre, semi-axes, aspect ratio,
+/// major-axis direction, then the `extra` column.
+pub(super) fn ellipse_columns(extra: &str) -> [&str; 8] {
+    [
+        "label",
+        "centre_x",
+        "centre_y",
+        "semi_major",
+        "semi_minor",
+        "aspect",
+        "major_axis_deg",
+        extra,
+    ]
+}
+
 pub(super) fn ellipse_row(
     label: &str,
     centre: [f64; 2],

@@ -76,32 +76,19 @@ pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
             "y" => format!("ẏ = {v} m/s"),
             _ => format!("θ̇ = {omega} rad/s"),
         };
-        let panels = [
-            Panel {
-                title: "drive rates".into(),
-                x_label: "time t [s]".into(),
-                y_label: "ρ̇ [rad/s]".into(),
-                series: wheel_series(&|w| &w.rho_dot),
-            },
-            Panel {
-                title: "drive angles".into(),
-                x_label: "time t [s]".into(),
-                y_label: "ρ [rad]".into(),
-                series: wheel_series(&|w| &w.rho),
-            },
-            Panel {
-                title: "steering rates".into(),
-                x_label: "time t [s]".into(),
-                y_label: "φ̇ [rad/s]".into(),
-                series: wheel_series(&|w| &w.phi_dot),
-            },
-            Panel {
-                title: "steering angles".into(),
-                x_label: "time t [s]".into(),
-                y_label: "φ [rad]".into(),
-                series: wheel_series(&|w| &w.phi),
-            },
+        type Field = fn(&simulate::WheelSeries) -> &Vec<f64>;
+        let quantities: [(&str, &str, Field); 4] = [
+            ("drive rates", "ρ̇ [rad/s]", |w| &w.rho_dot),
+            ("drive angles", "ρ [rad]", |w| &w.rho),
+            ("steering rates", "φ̇ [rad/s]", |w| &w.phi_dot),
+            ("steering angles", "φ [rad]", |w| &w.phi),
         ];
+        let panels = quantities.map(|(title, y_label, field)| Panel {
+            title: title.into(),
+            x_label: "time t [s]".into(),
+            y_label: y_label.into(),
+            series: wheel_series(&field),
+        });
         let stem_a = format!("fig{}", fa.replace('.', "_"));
         let stem_b = format!("fig{}", fb.replace('.', "_"));
         let svg = plot::panels(

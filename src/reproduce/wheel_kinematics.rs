@@ -288,20 +288,7 @@ pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
         "ẏ [m/s per unit (ρ̇, φ̇)]",
     )?;
     files.svg("fig3_7.svg", &svg)?;
-    files.csv(
-        "fig3_7.csv",
-        &[
-            "label",
-            "centre_x",
-            "centre_y",
-            "semi_major",
-            "semi_minor",
-            "aspect",
-            "major_axis_deg",
-            "phi_deg",
-        ],
-        &rows,
-    )?;
+    files.csv("fig3_7.csv", &ellipse_columns("phi_deg"), &rows)?;
     let (lo, hi) = range_of(aspects.iter().copied());
     let e0 = &items[0].2;
     let e90 = &items[3].2;
