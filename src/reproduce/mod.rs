@@ -25,6 +25,24 @@
 //!
 //! The run is deterministic and takes well under a second of computing;
 //! the grids are evaluated in parallel with rayon.
+//!
+//! Layout: `claims` holds what the thesis says (quotes, titles,
+//! thresholds) apart from the analyses that test it: `wheel_kinematics`
+//! (Figs. 3.3-3.10), `two_link` (3.9, 4.21), `simulation` (3.11-3.16),
+//! `wheel_dynamics` (4.3-4.10), `augmented` (4.12-4.19), `tables` (Table
+//! 4.1, Appendix A), on helpers in `common` (the b-r grid, h-sweeps, CNPP
+//! and heatmap figures, the files of an entry). This file has the entry
+//! types, the run and the README.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, ensure};
+use nalgebra::{DMatrix, Matrix2};
+use rayon::prelude::*;
+use serde::Serialize;
+
 use crate::io::write_atomic;
 use crate::kinematics::{self, Ellipse};
 use crate::model::{self, CasterParams};
@@ -35,22 +53,6 @@ use crate::report::plot::{self, Heatmap, LineOpts, Panel, Series};
 use crate::simulate::{self, Simulation, SimulationSpec};
 use crate::sizing;
 use crate::spec;
-use anyhow::{Context, Result, ensure};
-use nalgebra::{DMatrix, Matrix2};
-use rayon::prelude::*;
-use serde::Serialize;
-use std::f64::consts::{FRAC_PI_2, PI};
-use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
-/// Whether isocaster's numbers support the thesis's claim.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Verdict {
-    /// The claim holds for the recomputed numbers.
-    Agree,
-    /// The claim does not hold (or holds only in part); [`Entry::why`] says why.
-    Differ,
-}
 
 mod augmented;
 mod claims;
@@ -69,6 +71,16 @@ use tables::*;
 use two_link::*;
 use wheel_dynamics::*;
 use wheel_kinematics::*;
+
+/// Whether isocaster's numbers support the thesis's claim.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    /// The claim holds for the recomputed numbers.
+    Agree,
+    /// The claim does not hold (or holds only in part); [`Entry::why`] says why.
+    Differ,
+}
 
 impl Verdict {
     /// `"agree"` or `"differ"`.

@@ -18,13 +18,14 @@
 //! family and drawn by whatever renders the SVG; layout uses an estimate of
 //! the text width. Greek letters (κ, φ, β) and `°` are plain UTF-8 and
 //! render in any common sans-serif font.
-
 //!
-//! Layout, by concern: [`polar`] (CNPP), [`lines`] (line plots and panels),
-//! [`heatmap`], [`geometry`] (ellipses, the top view of the base); below
-//! them the primitives they share: `chart` (canvas, fonts, frames),
-//! `axis` (ticks and their labels), `legend`, `style` (palette, markers).
-//! Numbers in labels come from [`crate::report::format`].
+//! Layout, by concern: `polar` ([`cnpp`]), `lines` ([`lines()`],
+//! [`panels`]), `heatmap` ([`heatmap()`]), `geometry` ([`ellipses`],
+//! [`base_picture`]); below them the primitives they share: `chart`
+//! (canvas, fonts, frames), `axis` (ticks and their labels), `legend`,
+//! `style` (palette, markers). Numbers in labels come from
+//! [`crate::report::format`].
+
 use std::ops::Range;
 
 use anyhow::{Result, bail, ensure};
