@@ -231,6 +231,9 @@ pub(super) fn max_relative_deviation(a: &[Grid], b: &[Grid]) -> f64 {
     }))
 }
 
+/// A condition number of one wheel of a design at steering angle `phi`.
+pub(super) type KappaOf = fn(&CasterParams, f64) -> f64;
+
 /// An h-sweep figure (Figs. 3.4, 4.4): condition numbers over the base
 /// radius h from 0.2 to 0.4 m in steps of 5 mm, one series per steering
 /// angle of [`STEER_DEG`], the thesis design otherwise.
@@ -243,7 +246,7 @@ pub(super) struct HSweep<'a> {
     pub(super) y_label: &'a str,
     /// The condition numbers `κ(p, phi)`, each with its CSV column name
     /// (after `phi_deg`, `h_m`).
-    pub(super) kappas: &'a [(&'a str, fn(&CasterParams, f64) -> f64)],
+    pub(super) kappas: &'a [(&'a str, KappaOf)],
 }
 
 impl HSweep<'_> {
