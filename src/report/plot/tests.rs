@@ -6,6 +6,22 @@ fn is_svg_with(s: &str, title: &str) -> bool {
     s.starts_with("<svg") && s.contains(title) && s.trim_end().ends_with("</svg>")
 }
 
+/// A 2 x 2 heatmap of `z` titled `title`.
+fn small_heatmap(title: &str, z: &[Vec<f64>], log_z: bool) -> String {
+    heatmap(&Heatmap {
+        title,
+        x_label: "x",
+        y_label: "y",
+        xs: &[0.0, 1.0],
+        ys: &[0.0, 1.0],
+        z,
+        z_label: "z",
+        log_z,
+        ..Heatmap::default()
+    })
+    .unwrap()
+}
+
 fn sample_kappa(n: usize) -> Vec<(f64, f64)> {
     (0..n)
         .map(|i| {
@@ -163,49 +179,18 @@ fn non_finite_values_are_skipped() {
     };
     assert!(panels("nan panels", &[p]).unwrap().starts_with("<svg"));
     let z = vec![vec![f64::NAN, 1.0], vec![f64::INFINITY, 2.0]];
-    assert!(
-        heatmap(&Heatmap {
-            title: "nan heat",
-            x_label: "x",
-            y_label: "y",
-            xs: &[0.0, 1.0],
-            ys: &[0.0, 1.0],
-            z: &z,
-            z_label: "z",
-            ..Heatmap::default()
-        })
-        .unwrap()
-        .starts_with("<svg")
-    );
+    assert!(is_svg_with(
+        &small_heatmap("nan heat", &z, false),
+        "nan heat"
+    ));
     let z = vec![vec![f64::NAN, f64::NAN], vec![f64::NAN, f64::NAN]];
-    assert!(
-        heatmap(&Heatmap {
-            title: "all nan heat",
-            x_label: "x",
-            y_label: "y",
-            xs: &[0.0, 1.0],
-            ys: &[0.0, 1.0],
-            z: &z,
-            z_label: "z",
-            ..Heatmap::default()
-        })
-        .is_ok()
-    );
+    let svg = small_heatmap("all nan heat", &z, false);
+    assert!(is_svg_with(&svg, "all nan heat") && svg.contains("no data"));
     let z = vec![vec![-1.0, 0.0], vec![1.0, 1e6]];
-    assert!(
-        heatmap(&Heatmap {
-            title: "log heat",
-            x_label: "x",
-            y_label: "y",
-            xs: &[0.0, 1.0],
-            ys: &[0.0, 1.0],
-            z: &z,
-            z_label: "z",
-            log_z: true,
-            ..Heatmap::default()
-        })
-        .is_ok()
-    );
+    assert!(is_svg_with(
+        &small_heatmap("log heat", &z, true),
+        "log heat"
+    ));
     let e = Ellipse {
         axes: [[f64::NAN, 0.0], [0.0, 1.0]],
         lengths: [1.0, f64::INFINITY],
