@@ -235,7 +235,6 @@ fn install_interrupt_handler() {
     });
 }
 
-#[allow(clippy::too_many_arguments)]
 fn cmd_optimize(
     file: &Path,
     out: Option<&Path>,
