@@ -637,10 +637,7 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
         .step_by(stride)
         .chain((len > 0 && (len - 1) % stride != 0).then_some(len - 1))
         .collect();
-    let fmt = |v: f64| {
-        let s = format!("{v:.4}");
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    };
+    let fmt = |v: f64| crate::report::format::fixed_trimmed(v, 4);
     let series = |f: &dyn Fn(&simulate::WheelSeries, usize) -> f64| -> Vec<plot::Series> {
         sim.wheels
             .iter()

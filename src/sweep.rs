@@ -639,9 +639,20 @@ pub fn summary(s: &Sweep) -> String {
     }
     if let Some(i) = s.best {
         let p = &s.points[i];
-        let mut at = format!("{} = {} {}", s.x.name, format::six_decimals(p.x), s.x.unit);
+        let mut at = format!(
+            "{} = {} {}",
+            s.x.name,
+            format::fixed_trimmed(p.x, 6),
+            s.x.unit
+        );
         if let (Some(y), Some(yv)) = (&s.y, p.y) {
-            let _ = write!(at, ", {} = {} {}", y.name, format::six_decimals(yv), y.unit);
+            let _ = write!(
+                at,
+                ", {} = {} {}",
+                y.name,
+                format::fixed_trimmed(yv, 6),
+                y.unit
+            );
         }
         let which = if s.constrained && !s.any_feasible() {
             "best (no point is feasible)"
@@ -654,11 +665,11 @@ pub fn summary(s: &Sweep) -> String {
             out,
             "{which} ({}): {at}: kappa_max {}, kappa_mean {}, objective {}, kinematic {}, stability margin {}{}",
             s.metric.as_str(),
-            format::six_decimals(p.kappa_max),
-            format::six_decimals(p.kappa_mean),
-            format::six_decimals(p.objective),
-            format::six_decimals(p.kinematic),
-            format::six_decimals(p.stability_margin),
+            format::fixed_trimmed(p.kappa_max, 6),
+            format::fixed_trimmed(p.kappa_mean, 6),
+            format::fixed_trimmed(p.objective, 6),
+            format::fixed_trimmed(p.kinematic, 6),
+            format::fixed_trimmed(p.stability_margin, 6),
             p.tightest_constraint
                 .as_deref()
                 .map(|t| format!(", tightest {t}"))

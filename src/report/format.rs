@@ -119,12 +119,13 @@ pub fn sheet(x: f64) -> String {
     trim_zeros(format!("{x:.decimals$}"))
 }
 
-/// A parameter value in a sweep's labels: six decimals, trailing zeros and
-/// a trailing point dropped (`0.0125`, `10`).
+/// A value with at most `decimals` decimals, trailing zeros and a trailing
+/// point dropped: sweep labels use 6 (`0.0125`, `10`), the simulation's
+/// legend 4 (`90`, `33.3333`).
 #[must_use]
-pub fn six_decimals(v: f64) -> String {
+pub fn fixed_trimmed(v: f64, decimals: usize) -> String {
     if v.is_finite() {
-        trim_zeros(format!("{v:.6}"))
+        trim_zeros(format!("{v:.decimals$}"))
     } else {
         v.to_string()
     }
@@ -178,8 +179,9 @@ mod tests {
         assert_eq!(sheet(0.816_666_7), "0.81667");
         assert_eq!(sheet(2200.2), "2200.2");
         assert_eq!(sheet(0.0), "0");
-        assert_eq!(six_decimals(0.0125), "0.0125");
-        assert_eq!(six_decimals(10.0), "10");
+        assert_eq!(fixed_trimmed(0.0125, 6), "0.0125");
+        assert_eq!(fixed_trimmed(10.0, 6), "10");
+        assert_eq!(fixed_trimmed(100.0 / 3.0, 4), "33.3333");
         assert_eq!(trim_exponent("2.00e3"), "2e3");
     }
 }
