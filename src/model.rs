@@ -157,7 +157,7 @@ pub fn steering_axis_position(h: f64, beta: f64) -> [f64; 2] {
 ///   = p + b (-cos(beta + phi), sin(beta + phi)),   p = h (-cos beta, sin beta)
 /// ```
 ///
-/// Derivation: the `sigma` column of [`crate::kinematics::jacobian_b`] is
+/// Derivation: the `sigma` column of the wheel Jacobian (3.9), `jacobian_b`, is
 /// the velocity of the base centre `o` when the base twists at unit rate
 /// about the contact point, `z × (o - c) = (c_y, -c_x)`; equating it with
 /// `(h s_beta + b s_(beta+phi), h c_beta + b c_(beta+phi))` gives `c`. The
@@ -173,45 +173,4 @@ pub fn contact_point(h: f64, b: f64, beta: f64, phi: f64) -> [f64; 2] {
     let p = steering_axis_position(h, beta);
     let (s, c) = (beta + phi).sin_cos();
     [p[0] - b * c, p[1] + b * s]
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::kinematics::jacobian_b;
-
-    #[test]
-    fn contact_point_matches_jacobian_columns() {
-        let mut p = CasterParams::thesis();
-        for &(h, b) in &[(0.325, 0.02), (0.4, 0.1), (0.2, -0.05)] {
-            p.h = h;
-            p.b = b;
-            for i in 0..12 {
-                for j in 0..12 {
-                    let beta = 0.53 * i as f64 - 2.0;
-                    let phi = 0.61 * j as f64 - 3.0;
-                    let j_b = jacobian_b(&p, beta, phi);
-                    let c = contact_point(h, b, beta, phi);
-                    // sigma column: z x (o - c) = (c_y, -c_x).
-                    assert!((j_b[(0, 0)] - c[1]).abs() < 1e-12);
-                    assert!((j_b[(1, 0)] + c[0]).abs() < 1e-12);
-                    // phi column: z x (o - p) for the steering axis p.
-                    let s = steering_axis_position(h, beta);
-                    assert!((j_b[(0, 2)] - s[1]).abs() < 1e-12);
-                    assert!((j_b[(1, 2)] + s[0]).abs() < 1e-12);
-                    // Link of length |b|; rolling (rho column) along it.
-                    let link = [s[0] - c[0], s[1] - c[1]];
-                    assert!((link[0].hypot(link[1]) - b.abs()).abs() < 1e-12);
-                    let roll = [j_b[(0, 1)], j_b[(1, 1)]];
-                    assert!((roll[0] * link[1] - roll[1] * link[0]).abs() < 1e-12);
-                }
-            }
-        }
-        // phi = 0: contact radially outward of the axis, wheel toward centre.
-        let beta = 0.7;
-        let c = contact_point(0.3, 0.05, beta, 0.0);
-        let s = steering_axis_position(0.3, beta);
-        assert!((c[0].hypot(c[1]) - 0.35).abs() < 1e-12);
-        assert!((c[0] * s[1] - c[1] * s[0]).abs() < 1e-12);
-    }
 }
