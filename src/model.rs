@@ -148,3 +148,29 @@ pub fn polar_angles(n: usize) -> Vec<f64> {
 pub fn steering_axis_position(h: f64, beta: f64) -> [f64; 2] {
     [-h * beta.cos(), h * beta.sin()]
 }
+
+/// Position of the floor contact point of a wheel with steering axis at
+/// placement `beta` and steering angle `phi`, in frame {B}:
+///
+/// ```text
+/// c = ( -h cos(beta) - b cos(beta + phi),  h sin(beta) + b sin(beta + phi) )
+///   = p + b (-cos(beta + phi), sin(beta + phi)),   p = h (-cos beta, sin beta)
+/// ```
+///
+/// Derivation: the `sigma` column of the wheel Jacobian (3.9), `jacobian_b`, is
+/// the velocity of the base centre `o` when the base twists at unit rate
+/// about the contact point, `z × (o - c) = (c_y, -c_x)`; equating it with
+/// `(h s_beta + b s_(beta+phi), h c_beta + b c_(beta+phi))` gives `c`. The
+/// same reading of the `phi` column, `(h s_beta, h c_beta)`, gives the
+/// steering axis [`steering_axis_position`]. At `phi = 0`
+/// the contact point trails the steering axis radially outward by `b`,
+/// so the wheel plane (rolling direction `(c_(beta+phi), -s_(beta+phi))`,
+/// the `rho` column) points at the base centre (thesis Fig. 3.12). The link
+/// from the contact point to the steering axis, `(cos(beta+phi),
+/// -sin(beta+phi))`, is the direction "axis → centre" rotated by `-phi`.
+#[must_use]
+pub fn contact_point(h: f64, b: f64, beta: f64, phi: f64) -> [f64; 2] {
+    let p = steering_axis_position(h, beta);
+    let (s, c) = (beta + phi).sin_cos();
+    [p[0] - b * c, p[1] + b * s]
+}

@@ -44,20 +44,18 @@ use crate::evaluate::{FEASIBILITY_TOL, constraints_of};
 use crate::kinematics::actuated_inverse;
 use crate::model::{CasterParams, PARAM_NAMES};
 use crate::objective::{self, ObjectiveConfig, Workspace};
+use crate::report::format;
 
 /// Most values on one axis.
 pub const MAX_STEPS: usize = 1000;
 
 /// Which value the sweep plots and ranks by.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
-#[value(rename_all = "snake_case")]
 pub enum SweepMetric {
     /// Worst condition number of the objective's metric over the samples.
-    #[value(alias = "kappa-max")]
     KappaMax,
     /// Mean condition number over the samples.
-    #[value(alias = "kappa-mean")]
     KappaMean,
     /// The file's objective, w_max kappa_max + w_mean kappa_mean.
     #[default]
@@ -68,6 +66,36 @@ pub enum SweepMetric {
 }
 
 impl SweepMetric {
+    /// Every metric, in the order the command line lists them.
+    pub const ALL: [SweepMetric; 4] = [
+        SweepMetric::KappaMax,
+        SweepMetric::KappaMean,
+        SweepMetric::Objective,
+        SweepMetric::Kinematic,
+    ];
+
+    /// The metric named `name` ([`SweepMetric::as_str`]).
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.as_str() == name)
+    }
+
+    /// One sentence saying what the metric is (the command line's help).
+    #[must_use]
+    pub fn description(self) -> &'static str {
+        match self {
+            SweepMetric::KappaMax => {
+                "Worst condition number of the objective's metric over the samples"
+            }
+            SweepMetric::KappaMean => "Mean condition number over the samples",
+            SweepMetric::Objective => "The file's objective, w_max kappa_max + w_mean kappa_mean",
+            SweepMetric::Kinematic => {
+                "Kinematic condition number: max over the steering samples of \
+                 kappa(Jaug^-1) (thesis 3.13, 3.18), equal to kappa(J_LPI)"
+            }
+        }
+    }
+
     /// The name as written on the command line and in files.
     #[must_use]
     pub fn as_str(self) -> &'static str {
@@ -482,8 +510,7 @@ pub fn csv(s: &Sweep) -> anyhow::Result<String> {
         row.push(p.tightest_constraint.clone().unwrap_or_default());
         w.write_record(&row)?;
     }
-    let bytes = w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
-    Ok(String::from_utf8(bytes)?)
+    Ok(crate::io::finish_csv(w)?)
 }
 
 /// The sweep's figure: for one axis, the metric against the parameter
@@ -574,20 +601,18 @@ pub fn svg(s: &Sweep) -> anyhow::Result<String> {
                         .collect()
                 })
                 .collect();
-            plot::heatmap_with(
-                &title,
-                &s.x.label(),
-                &y.label(),
-                &xs,
-                &ys,
-                &z,
-                s.metric.label(),
-                s.constrained.then_some(&mask[..]),
-                &plot::HeatmapOpts {
-                    log_z: log,
-                    z_range: None,
-                },
-            )
+            plot::heatmap(&plot::Heatmap {
+                title: &title,
+                x_label: &s.x.label(),
+                y_label: &y.label(),
+                xs: &xs,
+                ys: &ys,
+                z: &z,
+                z_label: s.metric.label(),
+                mask: s.constrained.then_some(&mask[..]),
+                log_z: log,
+                z_range: None,
+            })
         }
     }
 }
@@ -614,9 +639,20 @@ pub fn summary(s: &Sweep) -> String {
     }
     if let Some(i) = s.best {
         let p = &s.points[i];
-        let mut at = format!("{} = {} {}", s.x.name, fmt(p.x), s.x.unit);
+        let mut at = format!(
+            "{} = {} {}",
+            s.x.name,
+            format::fixed_trimmed(p.x, 6),
+            s.x.unit
+        );
         if let (Some(y), Some(yv)) = (&s.y, p.y) {
-            let _ = write!(at, ", {} = {} {}", y.name, fmt(yv), y.unit);
+            let _ = write!(
+                at,
+                ", {} = {} {}",
+                y.name,
+                format::fixed_trimmed(yv, 6),
+                y.unit
+            );
         }
         let which = if s.constrained && !s.any_feasible() {
             "best (no point is feasible)"
@@ -629,11 +665,11 @@ pub fn summary(s: &Sweep) -> String {
             out,
             "{which} ({}): {at}: kappa_max {}, kappa_mean {}, objective {}, kinematic {}, stability margin {}{}",
             s.metric.as_str(),
-            fmt(p.kappa_max),
-            fmt(p.kappa_mean),
-            fmt(p.objective),
-            fmt(p.kinematic),
-            fmt(p.stability_margin),
+            format::fixed_trimmed(p.kappa_max, 6),
+            format::fixed_trimmed(p.kappa_mean, 6),
+            format::fixed_trimmed(p.objective, 6),
+            format::fixed_trimmed(p.kinematic, 6),
+            format::fixed_trimmed(p.stability_margin, 6),
             p.tightest_constraint
                 .as_deref()
                 .map(|t| format!(", tightest {t}"))
@@ -641,16 +677,6 @@ pub fn summary(s: &Sweep) -> String {
         );
     }
     out
-}
-
-fn fmt(v: f64) -> String {
-    if v.is_finite() {
-        let s = format!("{v:.6}");
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        s.to_string()
-    } else {
-        v.to_string()
-    }
 }
 
 #[cfg(test)]
