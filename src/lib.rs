@@ -16,6 +16,7 @@
 //! - [`simulate`]: the kinematic simulation under a constant twist (SPEC 5, thesis 3.4).
 //! - [`sweep`]: parameter sweeps over a grid of one or two design parameters.
 //! - [`sizing`]: motor sizing (SPEC 3, thesis Appendix A) and the constraints.
+//! - [`catalogue`]: catalogue motors on the DC-motor line and their ratings (SPEC 10).
 //! - [`stability`]: the support-polygon stability margin (SPEC 4).
 //! - [`motors`]: the motor specification sheet (Markdown, CSV, JSON).
 //! - [`spec`]: the JSON file schema and its validation (SPEC 6).
@@ -31,6 +32,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod app;
+pub mod catalogue;
 pub mod cli;
 pub mod compare;
 pub mod design;

@@ -16,6 +16,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::catalogue::{MotorChoice, MotorLine, MotorSpec, ResolvedMotor};
 use crate::dynamics::LinkInertias;
 use crate::model::CasterParams;
 use crate::physical::{MotorRotors, Physical};
@@ -59,7 +60,9 @@ impl LoadSharing {
     }
 }
 
-/// A motor's rating, the `motor` block of `sizing.drive` or `sizing.steer`.
+/// A motor's rating (SPEC 3): the ratings form of the `motor` block of
+/// `sizing.drive` or `sizing.steer` ([`MotorSpec`]), and the ratings a
+/// catalogue motor resolves to (SPEC 10, [`ResolvedMotor`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MotorRating {
@@ -116,9 +119,9 @@ pub struct DriveSpec {
     /// drive passes through the steering axis (default 0).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub coupling: f64,
-    /// The motor's rating; `None`: no drive constraints.
+    /// The motor: ratings or a catalogue motor (SPEC 10); `None`: no drive constraints.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub motor: Option<MotorRating>,
+    pub motor: Option<MotorSpec>,
 }
 
 /// The steering motor's inputs, `sizing.steer` (SPEC 3, A.3, A.4, A.7, A.8).
@@ -145,9 +148,9 @@ pub struct SteerSpec {
     /// sets the peak torque (default 0).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub angular_acceleration: f64,
-    /// The motor's rating; `None`: no steering constraints.
+    /// The motor: ratings or a catalogue motor (SPEC 10); `None`: no steering constraints.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub motor: Option<MotorRating>,
+    pub motor: Option<MotorSpec>,
 }
 
 /// The `sizing` block (SPEC 3, SPEC 6).
@@ -182,6 +185,13 @@ impl DriveSpec {
     pub fn gear_ratio(&self) -> f64 {
         product(&self.stages)
     }
+
+    /// The motor's ratings and line, when it has a resolved motor (SPEC 3, 10).
+    #[must_use]
+    #[inline]
+    pub fn resolved_motor(&self) -> Option<ResolvedMotor> {
+        self.motor.as_ref().and_then(MotorSpec::resolved)
+    }
 }
 
 impl SteerSpec {
@@ -191,6 +201,13 @@ impl SteerSpec {
     pub fn gear_ratio(&self) -> f64 {
         product(&self.stages)
     }
+
+    /// The motor's ratings and line, when it has a resolved motor (SPEC 3, 10).
+    #[must_use]
+    #[inline]
+    pub fn resolved_motor(&self) -> Option<ResolvedMotor> {
+        self.motor.as_ref().and_then(MotorSpec::resolved)
+    }
 }
 
 impl SizingSpec {
@@ -199,10 +216,10 @@ impl SizingSpec {
     #[must_use]
     pub fn motor_rotors(&self) -> MotorRotors {
         MotorRotors {
-            drive_inertia: self.drive.motor.map_or(0.0, |m| m.rotor()),
+            drive_inertia: self.drive.resolved_motor().map_or(0.0, |m| m.rating.rotor()),
             drive_ratio: self.drive.gear_ratio(),
             coupling: self.drive.coupling,
-            steer_inertia: self.steer.motor.map_or(0.0, |m| m.rotor()),
+            steer_inertia: self.steer.resolved_motor().map_or(0.0, |m| m.rating.rotor()),
             steer_ratio: self.steer.gear_ratio(),
         }
     }
@@ -280,6 +297,13 @@ fn rating(key: &str, m: &MotorRating) -> Result<(), KeyError> {
     Ok(())
 }
 
+fn motor_block(key: &str, m: &MotorSpec) -> Result<(), KeyError> {
+    match m.choice() {
+        MotorChoice::Rating(r) => rating(key, r),
+        _ => m.validate_block(&format!("sizing.{key}")),
+    }
+}
+
 impl SizingSpec {
     /// Checks every value of the block; on failure returns the key path from
     /// the file root (`sizing.drive.stages[1]`) and what is wrong with it.
@@ -290,7 +314,9 @@ impl SizingSpec {
     /// factor below 1, a derating, is accepted); at least one gear stage and
     /// every stage > 0; `acceleration`, `angular_acceleration` >= 0;
     /// `swivel_distance` > 0 when given; motor `rated_torque`,
-    /// `peak_torque`, `max_speed_rpm` > 0 and `peak_torque >= rated_torque`.
+    /// `peak_torque`, `max_speed_rpm` > 0 and `peak_torque >= rated_torque`;
+    /// a catalogue or datasheet motor as [`MotorSpec::validate_block`] says
+    /// (the catalogue itself is read by [`crate::catalogue::resolve_sizing`]).
     pub fn validate(&self) -> Result<(), (String, String)> {
         positive("g", self.g)?;
         non_negative("payload", self.payload)?;
@@ -304,7 +330,7 @@ impl SizingSpec {
         non_negative("drive.acceleration", d.acceleration)?;
         finite("drive.coupling", d.coupling)?;
         if let Some(m) = &d.motor {
-            rating("drive.motor", m)?;
+            motor_block("drive.motor", m)?;
         }
 
         let s = &self.steer;
@@ -318,7 +344,7 @@ impl SizingSpec {
         positive("steer.safety_factor", s.safety_factor)?;
         non_negative("steer.angular_acceleration", s.angular_acceleration)?;
         if let Some(m) = &s.motor {
-            rating("steer.motor", m)?;
+            motor_block("steer.motor", m)?;
         }
 
         // Products of valid stages can still overflow.
@@ -364,7 +390,8 @@ pub struct MotorSizing {
     pub motor_power: f64,
     /// Peak mechanical power `motor_peak_torque n 2 pi / 60` [W].
     pub motor_peak_power: f64,
-    /// The motor's rating, when the file gives one.
+    /// The motor's rating, when the file gives one (derived for a catalogue
+    /// motor, SPEC 10).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rating: Option<MotorRating>,
     /// Motor-side torque that accelerates the motor's own rotor [N m]
@@ -376,6 +403,10 @@ pub struct MotorSizing {
     /// (physical model; 0 otherwise).
     #[serde(skip_serializing_if = "is_zero")]
     pub reflected_inertia: f64,
+    /// The torque-speed line of a catalogue motor (SPEC 10): the speed
+    /// constraint is then the line check.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub line: Option<MotorLine>,
 }
 
 /// Motor sizing of one wheel of a base (SPEC 3).
@@ -450,7 +481,7 @@ pub fn size_model(
         d.efficiency,
         d.safety_factor,
         wheel_rpm,
-        d.motor,
+        d.resolved_motor(),
     );
 
     // Steering motor: A.3, A.4, A.7, A.8.
@@ -477,7 +508,7 @@ pub fn size_model(
         st.efficiency,
         st.safety_factor,
         60.0 * st.turn_rate,
-        st.motor,
+        st.resolved_motor(),
     );
 
     if physical.is_some() {
@@ -529,7 +560,7 @@ fn motor(
     efficiency: f64,
     safety_factor: f64,
     wheel_speed_rpm: f64,
-    rating: Option<MotorRating>,
+    motor: Option<ResolvedMotor>,
 ) -> MotorSizing {
     let ge = gear_ratio * efficiency;
     let before = wheel_torque / ge;
@@ -552,7 +583,8 @@ fn motor(
         motor_speed_rpm,
         motor_power: motor_torque * omega,
         motor_peak_power: motor_peak_torque * omega,
-        rating,
+        rating: motor.map(|m| m.rating),
+        line: motor.and_then(|m| m.line),
         rotor_torque: 0.0,
         reflected_inertia: 0.0,
     }
@@ -720,7 +752,9 @@ impl Constraints {
 /// The constraint values of a design (SPEC 3): for each motor with a rating,
 /// `g = required / rating - 1` for the continuous torque (vs `rated_torque`),
 /// the peak torque (vs `peak_torque`, default `rated_torque`) and the speed
-/// (vs `max_speed_rpm`); and, when `margin_min` is given, the stability
+/// (vs `max_speed_rpm`, or for a catalogue motor the line check of SPEC 10,
+/// [`MotorLine::speed_constraint`] at the continuous torque); and, when
+/// `margin_min` is given, the stability
 /// constraint `g = (margin_min - margin) / margin_min` (SPEC 4).
 ///
 /// `margin_min` should be > 0 (file validation rejects anything else);
@@ -735,7 +769,11 @@ pub fn constraints(sizing: Option<&Sizing>, margin: f64, margin_min: Option<f64>
             if let Some(r) = &m.rating {
                 c.set(torque, Some(m.motor_torque / r.rated_torque - 1.0));
                 c.set(peak, Some(m.motor_peak_torque / r.peak() - 1.0));
-                c.set(speed, Some(m.motor_speed_rpm / r.max_speed_rpm - 1.0));
+                let g_speed = match &m.line {
+                    Some(l) => l.speed_constraint(m.motor_speed_rpm, m.motor_torque),
+                    None => m.motor_speed_rpm / r.max_speed_rpm - 1.0,
+                };
+                c.set(speed, Some(g_speed));
             }
         };
         motor(&s.drive, K::DriveTorque, K::DrivePeakTorque, K::DriveSpeed);

@@ -11,6 +11,7 @@ use std::path::Path;
 use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use crate::catalogue::MotorChoice;
 use crate::design::{Design, ModelKind, PhysicalModel};
 use crate::error::InputError;
 use crate::model::{CasterParams, PARAM_NAMES, polar_angles};
@@ -569,9 +570,14 @@ impl ProblemFile {
         if let Some(l) = o.characteristic_length {
             check_positive(file, "objective.characteristic_length", l)?;
         }
-        if let Some(s) = &self.sizing {
-            s.validate().map_err(|(k, m)| InputError::new(file, k, m))?;
-        }
+        // Catalogue motors are read here, relative to the file (SPEC 10).
+        let sizing = match &self.sizing {
+            Some(s) => {
+                s.validate().map_err(|(k, m)| InputError::new(file, k, m))?;
+                Some(crate::catalogue::resolve_sizing(s, file)?)
+            }
+            None => None,
+        };
         let margin_min = self
             .constraints
             .as_ref()
@@ -597,7 +603,7 @@ impl ProblemFile {
                 w_mean: o.weights.mean,
                 characteristic_length: o.characteristic_length,
             },
-            sizing: self.sizing.clone(),
+            sizing,
             margin_min,
             physical,
         })
@@ -627,7 +633,11 @@ impl ProblemFile {
                 self.design.check().map_err(key_err)?;
                 if let Some(s) = &self.sizing {
                     for (name, m) in [("drive", &s.drive.motor), ("steer", &s.steer.motor)] {
-                        if m.is_some_and(|m| m.rotor_inertia.is_some()) {
+                        // A catalogue motor's datasheet inertia is simply unused here.
+                        let given = m.as_ref().is_some_and(|m| {
+                            matches!(m.choice(), MotorChoice::Rating(r) if r.rotor_inertia.is_some())
+                        });
+                        if given {
                             return Err(InputError::new(
                                 file,
                                 format!("sizing.{name}.motor.rotor_inertia"),

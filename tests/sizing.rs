@@ -352,12 +352,15 @@ fn constraint_values_thesis() {
 #[test]
 fn constraint_violations() {
     let (p, mut s) = thesis();
-    s.drive.motor = Some(MotorRating {
-        rated_torque: 0.5,
-        peak_torque: None,
-        max_speed_rpm: 2000.0,
-        rotor_inertia: None,
-    });
+    s.drive.motor = Some(
+        MotorRating {
+            rated_torque: 0.5,
+            peak_torque: None,
+            max_speed_rpm: 2000.0,
+            rotor_inertia: None,
+        }
+        .into(),
+    );
     s.steer.motor = None;
     let z = size(&p, 4, &s);
     let c = sizing::constraints(Some(&z), 0.1, Some(0.2));
@@ -701,12 +704,15 @@ fn csv_sheet() {
     // No rating: rating columns empty, pass "n/a"; a failing rating: "fail".
     let (p, mut s, _, _) = sheet_inputs();
     s.drive.motor = None;
-    s.steer.motor = Some(MotorRating {
-        rated_torque: 0.1,
-        peak_torque: None,
-        max_speed_rpm: 3000.0,
-        rotor_inertia: None,
-    });
+    s.steer.motor = Some(
+        MotorRating {
+            rated_torque: 0.1,
+            peak_torque: None,
+            max_speed_rpm: 3000.0,
+            rotor_inertia: None,
+        }
+        .into(),
+    );
     let z = size(&p, 4, &s);
     let c = sizing::constraints(Some(&z), 0.5, None);
     let text = motors::csv("x", &p, 4, &s, &z, &c).unwrap();

@@ -15,6 +15,9 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
     let mut out = pf.clone();
     out.name = Some(job.design.name.clone());
     out.design = d.caster;
+    // The design's sizing: catalogue motors inline (SPEC 10), so that the
+    // result evaluates without the catalogue file.
+    out.sizing = d.sizing.clone();
     if job.model.space.placement {
         out.wheels.placement = Placement::AnglesDeg(d.angles_deg());
         let mut c = out.constraints.clone().unwrap_or_default();

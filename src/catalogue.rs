@@ -1,0 +1,999 @@
+//! Motors from a catalogue (SPEC 10): datasheet figures on the DC-motor line
+//! and the ratings that sizing (SPEC 3), the physical model (SPEC 7) and the
+//! capability (SPEC 8) use.
+//!
+//! # The catalogue file
+//!
+//! A JSON object with an optional free-text `description` and a list of
+//! `motors`, each as its datasheet states it at a nominal voltage:
+//!
+//! ```json
+//! { "description": "FRC motors at 12 V",
+//!   "motors": [
+//!     { "name": "Kraken X60", "free_speed_rpm": 6000, "stall_torque": 7.09,
+//!       "stall_current": 366, "free_current": 2, "voltage": 12,
+//!       "rotor_inertia": 5.8e-5, "continuous_torque": 1.5, "mass": 0.54,
+//!       "source": "WCP Kraken X60 spec sheet" } ] }
+//! ```
+//!
+//! A bare list of motors (`[{...}, ...]`) is accepted too. Required per motor:
+//! `name` (unique, non-empty), `free_speed_rpm` [rpm], `stall_torque` [N m],
+//! `stall_current` [A], `free_current` [A], `voltage` [V]; optional
+//! `rotor_inertia` [kg m^2], `continuous_torque` [N m], `mass` [kg] and
+//! `source` (where the numbers come from). Unknown keys are errors. Every
+//! number is finite; `free_speed_rpm`, `stall_torque`, `stall_current`,
+//! `voltage`, `mass` and `continuous_torque` are > 0, `free_current` and
+//! `rotor_inertia` >= 0; `free_current < stall_current` and
+//! `continuous_torque < stall_torque`.
+//!
+//! # The motor block
+//!
+//! `sizing.drive.motor` and `sizing.steer.motor` ([`MotorSpec`]) take one of
+//! three forms:
+//!
+//! - ratings (SPEC 3): `{"rated_torque", "peak_torque", "max_speed_rpm", "rotor_inertia"}`;
+//! - a catalogue pick: `{"catalogue": "catalogues/frc-motors.json", "name": "Kraken X60",
+//!   "current_limit": 40, "continuous_current": 20}`, the path relative to
+//!   the problem file;
+//! - an inline datasheet: `{"name": "Kraken X60", "datasheet": {<the catalogue
+//!   keys but name>}, "current_limit": 40, "continuous_current": 20}`, which
+//!   is what results write so that they evaluate without the catalogue.
+//!
+//! `current_limit` [A] defaults to the stall current and must lie in
+//! `(free_current, stall_current]`; `continuous_current` [A] must lie in
+//! `(free_current, current_limit]` and is required unless the datasheet
+//! gives `continuous_torque`.
+//!
+//! # The DC-motor line and the derived ratings (SPEC 10)
+//!
+//! At the datasheet voltage ([`MotorLine`]):
+//!
+//! ```text
+//! k_t          = stall_torque / (stall_current - free_current)        [N m / A]
+//! torque at n  = stall_torque (1 - n / free_speed_rpm)                [N m]
+//! speed at T   = free_speed_rpm (1 - T / stall_torque)                [rpm]
+//! current at T = free_current + T / k_t                               [A]
+//! peak_torque  = min(stall_torque, k_t (current_limit - free_current))
+//! rated_torque = continuous_torque, or k_t (continuous_current - free_current)
+//! speed check  g = n / (free_speed_rpm (1 - T / stall_torque)) - 1   (infinite when T >= stall_torque)
+//! ```
+//!
+//! `rotor_inertia` comes from the datasheet, 0 when it gives none (the motor
+//! sheet says so).
+//!
+//! # Cost
+//!
+//! A motor block is resolved once, at validation ([`resolve_sizing`], called
+//! by `ProblemFile::validate`), into a [`ResolvedMotor`]: a small `Copy`
+//! value of ratings and line, so that [`crate::sizing::size`] and
+//! [`crate::sizing::constraints`] do no I/O and no allocation. A resolved
+//! catalogue pick becomes the inline form, so that the design's sizing block
+//! is self-contained. To try another motor (one candidate of a motor choice),
+//! swap the block: [`Catalogue::motor_spec`] gives the resolved inline block.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use serde::de::{self, MapAccess, SeqAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::error::InputError;
+use crate::sizing::{MotorRating, SizingSpec};
+
+/// A key path and what is wrong with it.
+pub type KeyError = (String, String);
+
+// ------------------------------------------------------------ datasheets --
+
+/// A motor's datasheet at its nominal voltage (SPEC 10): the catalogue keys
+/// without `name`, as the inline `datasheet` block holds them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Datasheet {
+    /// No-load speed [rpm].
+    pub free_speed_rpm: f64,
+    /// Torque at stall [N m].
+    pub stall_torque: f64,
+    /// Current at stall [A].
+    pub stall_current: f64,
+    /// Current at no load [A].
+    pub free_current: f64,
+    /// The voltage all the figures are stated at [V].
+    pub voltage: f64,
+    /// Rotor inertia about the shaft [kg m^2]; `None`: not published (taken as 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotor_inertia: Option<f64>,
+    /// Continuous (thermal) torque rating [N m], when the datasheet gives one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub continuous_torque: Option<f64>,
+    /// Motor mass [kg].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass: Option<f64>,
+    /// Where the numbers come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<String>,
+}
+
+/// One motor of a catalogue: its name and datasheet. In the file the
+/// datasheet keys sit beside `name`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "EntryFile", into = "EntryFile")]
+pub struct CatalogueMotor {
+    pub name: String,
+    pub datasheet: Datasheet,
+}
+
+/// The file form of a [`CatalogueMotor`]: name and datasheet keys flat.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct EntryFile {
+    name: String,
+    free_speed_rpm: f64,
+    stall_torque: f64,
+    stall_current: f64,
+    free_current: f64,
+    voltage: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    rotor_inertia: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    continuous_torque: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    mass: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    source: Option<String>,
+}
+
+impl From<EntryFile> for CatalogueMotor {
+    fn from(e: EntryFile) -> Self {
+        CatalogueMotor {
+            name: e.name,
+            datasheet: Datasheet {
+                free_speed_rpm: e.free_speed_rpm,
+                stall_torque: e.stall_torque,
+                stall_current: e.stall_current,
+                free_current: e.free_current,
+                voltage: e.voltage,
+                rotor_inertia: e.rotor_inertia,
+                continuous_torque: e.continuous_torque,
+                mass: e.mass,
+                source: e.source,
+            },
+        }
+    }
+}
+
+impl From<CatalogueMotor> for EntryFile {
+    fn from(m: CatalogueMotor) -> Self {
+        let d = m.datasheet;
+        EntryFile {
+            name: m.name,
+            free_speed_rpm: d.free_speed_rpm,
+            stall_torque: d.stall_torque,
+            stall_current: d.stall_current,
+            free_current: d.free_current,
+            voltage: d.voltage,
+            rotor_inertia: d.rotor_inertia,
+            continuous_torque: d.continuous_torque,
+            mass: d.mass,
+            source: d.source,
+        }
+    }
+}
+
+fn check_finite(key: &str, v: f64) -> Result<(), KeyError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err((
+            key.to_string(),
+            format!("must be a finite number (got {v})"),
+        ))
+    }
+}
+
+fn check_positive(key: &str, v: f64) -> Result<(), KeyError> {
+    check_finite(key, v)?;
+    if v > 0.0 {
+        Ok(())
+    } else {
+        Err((key.to_string(), format!("must be > 0 (got {v})")))
+    }
+}
+
+fn check_non_negative(key: &str, v: f64) -> Result<(), KeyError> {
+    check_finite(key, v)?;
+    if v >= 0.0 {
+        Ok(())
+    } else {
+        Err((key.to_string(), format!("must be >= 0 (got {v})")))
+    }
+}
+
+impl Datasheet {
+    /// Checks the figures; keys are `prefix.free_speed_rpm` and so on.
+    ///
+    /// Rules: every number finite; `free_speed_rpm`, `stall_torque`,
+    /// `stall_current`, `voltage` > 0; `free_current` >= 0 and below
+    /// `stall_current` (else `k_t` is not defined); `rotor_inertia` >= 0;
+    /// `continuous_torque` > 0 and below `stall_torque`; `mass` > 0.
+    pub fn validate(&self, prefix: &str) -> Result<(), KeyError> {
+        let k = |name: &str| {
+            if prefix.is_empty() {
+                name.to_string()
+            } else {
+                format!("{prefix}.{name}")
+            }
+        };
+        check_positive(&k("free_speed_rpm"), self.free_speed_rpm)?;
+        check_positive(&k("stall_torque"), self.stall_torque)?;
+        check_positive(&k("stall_current"), self.stall_current)?;
+        check_non_negative(&k("free_current"), self.free_current)?;
+        if self.free_current >= self.stall_current {
+            return Err((
+                k("free_current"),
+                format!(
+                    "must be below stall_current (got {} A >= {} A)",
+                    self.free_current, self.stall_current
+                ),
+            ));
+        }
+        check_positive(&k("voltage"), self.voltage)?;
+        if let Some(j) = self.rotor_inertia {
+            check_non_negative(&k("rotor_inertia"), j)?;
+        }
+        if let Some(t) = self.continuous_torque {
+            check_positive(&k("continuous_torque"), t)?;
+            if t >= self.stall_torque {
+                return Err((
+                    k("continuous_torque"),
+                    format!(
+                        "must be below stall_torque (got {t} N m >= {} N m)",
+                        self.stall_torque
+                    ),
+                ));
+            }
+        }
+        if let Some(m) = self.mass {
+            check_positive(&k("mass"), m)?;
+        }
+        Ok(())
+    }
+
+    /// Torque constant `k_t = stall_torque / (stall_current - free_current)` [N m / A] (SPEC 10).
+    #[must_use]
+    #[inline]
+    pub fn torque_constant(&self) -> f64 {
+        self.stall_torque / (self.stall_current - self.free_current)
+    }
+}
+
+// ------------------------------------------------------ the DC-motor line --
+
+/// The current settings of a catalogue motor: `current_limit` (default the
+/// stall current) and `continuous_current` [A].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CurrentLimits {
+    pub current_limit: Option<f64>,
+    pub continuous_current: Option<f64>,
+}
+
+impl CurrentLimits {
+    /// `current_limit` and `continuous_current` as given.
+    #[must_use]
+    pub fn new(current_limit: Option<f64>, continuous_current: Option<f64>) -> Self {
+        CurrentLimits {
+            current_limit,
+            continuous_current,
+        }
+    }
+
+    /// Checks the settings against the datasheet `ds`; keys are
+    /// `prefix.current_limit` / `prefix.continuous_current`.
+    ///
+    /// Rules: `current_limit` in `(free_current, stall_current]`;
+    /// `continuous_current` in `(free_current, current_limit]`, required when
+    /// the datasheet has no `continuous_torque`.
+    pub fn validate(&self, ds: &Datasheet, name: &str, prefix: &str) -> Result<(), KeyError> {
+        let k = |name: &str| {
+            if prefix.is_empty() {
+                name.to_string()
+            } else {
+                format!("{prefix}.{name}")
+            }
+        };
+        let limit = self.current_limit.unwrap_or(ds.stall_current);
+        if let Some(i) = self.current_limit {
+            let key = k("current_limit");
+            check_finite(&key, i)?;
+            if i <= ds.free_current || i > ds.stall_current {
+                return Err((
+                    key,
+                    format!(
+                        "must lie above the free current and at most the stall current of {name}, \
+                         ({} A, {} A] (got {i} A)",
+                        ds.free_current, ds.stall_current
+                    ),
+                ));
+            }
+        }
+        let key = k("continuous_current");
+        match self.continuous_current {
+            Some(i) => {
+                check_finite(&key, i)?;
+                if i <= ds.free_current || i > limit {
+                    return Err((
+                        key,
+                        format!(
+                            "must lie above the free current of {name} and at most the current \
+                             limit, ({} A, {limit} A] (got {i} A)",
+                            ds.free_current
+                        ),
+                    ));
+                }
+            }
+            None if ds.continuous_torque.is_none() => {
+                return Err((
+                    key,
+                    format!(
+                        "missing: required because the datasheet of {name} gives no \
+                         continuous_torque (rated torque = k_t (continuous_current - free_current))"
+                    ),
+                ));
+            }
+            None => {}
+        }
+        Ok(())
+    }
+}
+
+/// A catalogue motor's torque-speed line at its datasheet voltage and its
+/// current settings (SPEC 10). Speeds in rpm, torques in N m, currents in A.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct MotorLine {
+    pub free_speed_rpm: f64,
+    pub stall_torque: f64,
+    pub stall_current: f64,
+    pub free_current: f64,
+    /// The datasheet voltage [V].
+    pub voltage: f64,
+    /// `k_t = stall_torque / (stall_current - free_current)` [N m / A].
+    pub torque_constant: f64,
+    /// The current limit in effect (the stall current when not given) [A].
+    pub current_limit: f64,
+    /// The continuous current setting, when given [A].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub continuous_current: Option<f64>,
+    /// True when the datasheet gives `rotor_inertia`; false: taken as 0.
+    pub rotor_inertia_given: bool,
+}
+
+impl MotorLine {
+    /// The line of datasheet `ds` with the current settings `lim`. Assumes
+    /// validated inputs.
+    #[must_use]
+    pub fn new(ds: &Datasheet, lim: CurrentLimits) -> Self {
+        MotorLine {
+            free_speed_rpm: ds.free_speed_rpm,
+            stall_torque: ds.stall_torque,
+            stall_current: ds.stall_current,
+            free_current: ds.free_current,
+            voltage: ds.voltage,
+            torque_constant: ds.torque_constant(),
+            current_limit: lim.current_limit.unwrap_or(ds.stall_current),
+            continuous_current: lim.continuous_current,
+            rotor_inertia_given: ds.rotor_inertia.is_some(),
+        }
+    }
+
+    /// Most torque at speed `n`: `stall_torque (1 - n / free_speed_rpm)` [N m].
+    #[must_use]
+    #[inline]
+    pub fn torque_at_speed(&self, speed_rpm: f64) -> f64 {
+        self.stall_torque * (1.0 - speed_rpm / self.free_speed_rpm)
+    }
+
+    /// Most speed at torque `T`: `free_speed_rpm (1 - T / stall_torque)` [rpm]
+    /// (negative beyond the stall torque).
+    #[must_use]
+    #[inline]
+    pub fn speed_at_torque(&self, torque: f64) -> f64 {
+        self.free_speed_rpm * (1.0 - torque / self.stall_torque)
+    }
+
+    /// Current at torque `T`: `free_current + T / k_t` [A].
+    #[must_use]
+    #[inline]
+    pub fn current_at_torque(&self, torque: f64) -> f64 {
+        self.free_current + torque / self.torque_constant
+    }
+
+    /// Torque at current `I`: `k_t (I - free_current)` [N m].
+    #[must_use]
+    #[inline]
+    pub fn torque_at_current(&self, current: f64) -> f64 {
+        self.torque_constant * (current - self.free_current)
+    }
+
+    /// The peak torque: `min(stall_torque, k_t (current_limit - free_current))` [N m].
+    #[must_use]
+    #[inline]
+    pub fn peak_torque(&self) -> f64 {
+        self.stall_torque
+            .min(self.torque_at_current(self.current_limit))
+    }
+
+    /// The speed check under the line (SPEC 10): `g = n / (free_speed_rpm
+    /// (1 - T / stall_torque)) - 1` for the required speed `n` at the
+    /// continuous torque `T`; infinite when `T >= stall_torque`. Feasible
+    /// when `g <= 0`.
+    #[must_use]
+    #[inline]
+    pub fn speed_constraint(&self, speed_rpm: f64, torque: f64) -> f64 {
+        if torque >= self.stall_torque {
+            f64::INFINITY
+        } else {
+            speed_rpm / self.speed_at_torque(torque) - 1.0
+        }
+    }
+}
+
+/// A motor block resolved for sizing: the ratings sections 3, 7 and 8 use
+/// and, for a catalogue motor, its line. `Copy`, so the hot path reads it
+/// for free.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ResolvedMotor {
+    /// The ratings. For a catalogue motor (SPEC 10): `peak_torque =
+    /// min(stall_torque, k_t (current_limit - free_current))`, `rated_torque
+    /// = continuous_torque` or `k_t (continuous_current - free_current)`
+    /// (capped at the peak torque: the current limit caps every torque),
+    /// `max_speed_rpm = free_speed_rpm`, `rotor_inertia` from the datasheet.
+    pub rating: MotorRating,
+    /// The torque-speed line of a catalogue motor; `None` for ratings.
+    pub line: Option<MotorLine>,
+}
+
+impl ResolvedMotor {
+    /// The ratings of a datasheet with its current settings (SPEC 10).
+    /// Assumes validated inputs ([`Datasheet::validate`], [`CurrentLimits::validate`]).
+    #[must_use]
+    pub fn from_datasheet(ds: &Datasheet, lim: CurrentLimits) -> Self {
+        let line = MotorLine::new(ds, lim);
+        let peak = line.peak_torque();
+        let rated = match (ds.continuous_torque, lim.continuous_current) {
+            (Some(t), _) => t,
+            (None, Some(i)) => line.torque_at_current(i),
+            // Invalid (validation refuses it): no continuous rating at all.
+            (None, None) => f64::NAN,
+        };
+        ResolvedMotor {
+            rating: MotorRating {
+                rated_torque: rated.min(peak),
+                peak_torque: Some(peak),
+                max_speed_rpm: ds.free_speed_rpm,
+                rotor_inertia: ds.rotor_inertia,
+            },
+            line: Some(line),
+        }
+    }
+}
+
+impl From<MotorRating> for ResolvedMotor {
+    fn from(rating: MotorRating) -> Self {
+        ResolvedMotor { rating, line: None }
+    }
+}
+
+// ------------------------------------------------------------- catalogues --
+
+/// A catalogue file (SPEC 10): the motors and where they were read from.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Catalogue {
+    /// The file it was read from (as the error messages name it).
+    pub file: PathBuf,
+    /// Free text: what the catalogue holds and where it comes from.
+    pub description: Option<String>,
+    pub motors: Vec<CatalogueMotor>,
+}
+
+/// The file's object form.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CatalogueObject {
+    #[serde(default)]
+    description: Option<String>,
+    motors: Vec<CatalogueMotor>,
+}
+
+/// Either form of the file: an object or a bare list of motors.
+struct CatalogueFile {
+    description: Option<String>,
+    motors: Vec<CatalogueMotor>,
+    /// Key of the motor list: `motors` (object) or empty (list).
+    list_key: &'static str,
+}
+
+impl<'de> Deserialize<'de> for CatalogueFile {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = CatalogueFile;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str(
+                    "an object {\"description\": ..., \"motors\": [...]} or a list of motors",
+                )
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<CatalogueFile, A::Error> {
+                let mut motors = Vec::new();
+                while let Some(m) = seq.next_element()? {
+                    motors.push(m);
+                }
+                Ok(CatalogueFile {
+                    description: None,
+                    motors,
+                    list_key: "",
+                })
+            }
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<CatalogueFile, A::Error> {
+                let o = CatalogueObject::deserialize(de::value::MapAccessDeserializer::new(map))?;
+                Ok(CatalogueFile {
+                    description: o.description,
+                    motors: o.motors,
+                    list_key: "motors",
+                })
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// An error of file `file` from serde (through `serde_path_to_error`), with
+/// the key path and without serde_json's position suffix for data errors.
+fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
+    use serde_json::error::Category;
+    let key = if path == "." { "" } else { path };
+    let msg = e.to_string();
+    let bare = msg.rfind(" at line ").map_or(msg.as_str(), |i| &msg[..i]);
+    match e.classify() {
+        Category::Syntax | Category::Eof | Category::Io => InputError::new(
+            file,
+            key,
+            format!(
+                "malformed JSON at line {}, column {}: {bare}",
+                e.line(),
+                e.column()
+            ),
+        ),
+        Category::Data => {
+            if let Some(name) = bare
+                .strip_prefix("missing field `")
+                .and_then(|r| r.strip_suffix('`'))
+            {
+                let key = if key.is_empty() {
+                    name.to_string()
+                } else {
+                    format!("{key}.{name}")
+                };
+                return InputError::new(file, key, "missing (required)");
+            }
+            if bare.starts_with("unknown field `") {
+                return InputError::new(file, key, format!("unknown key ({bare})"));
+            }
+            InputError::new(file, key, bare)
+        }
+    }
+}
+
+impl Catalogue {
+    /// Parses and validates the text of a catalogue file. Errors name
+    /// `file` and the key (`motors[2].stall_current`).
+    ///
+    /// Beyond [`Datasheet::validate`] for every motor: names non-empty and
+    /// unique (exact match), at least one motor.
+    pub fn parse(text: &str, file: &Path) -> Result<Catalogue, InputError> {
+        let mut de = serde_json::Deserializer::from_str(text);
+        let parsed: Result<CatalogueFile, _> = serde_path_to_error::deserialize(&mut de);
+        let cf = match parsed {
+            Ok(cf) => cf,
+            Err(e) => {
+                let path = e.path().to_string();
+                return Err(json_error(file, &path, e.inner()));
+            }
+        };
+        de.end().map_err(|e| json_error(file, "", &e))?;
+        if cf.motors.is_empty() {
+            return Err(InputError::new(
+                file,
+                cf.list_key,
+                "lists no motor (need at least one)",
+            ));
+        }
+        for (i, m) in cf.motors.iter().enumerate() {
+            let at = format!("{}[{i}]", cf.list_key);
+            if m.name.trim().is_empty() {
+                return Err(InputError::new(
+                    file,
+                    format!("{at}.name"),
+                    "must not be empty",
+                ));
+            }
+            if let Some(j) = cf.motors[..i].iter().position(|o| o.name == m.name) {
+                return Err(InputError::new(
+                    file,
+                    format!("{at}.name"),
+                    format!(
+                        "duplicate motor name {:?} (also {}[{j}]); names must be unique",
+                        m.name, cf.list_key
+                    ),
+                ));
+            }
+            m.datasheet
+                .validate(&at)
+                .map_err(|(k, msg)| InputError::new(file, k, msg))?;
+        }
+        Ok(Catalogue {
+            file: file.to_path_buf(),
+            description: cf.description,
+            motors: cf.motors,
+        })
+    }
+
+    /// Reads, parses and validates a catalogue file ([`Catalogue::parse`]).
+    pub fn load(file: &Path) -> Result<Catalogue, InputError> {
+        let text = std::fs::read_to_string(file)
+            .map_err(|e| InputError::new(file, "", format!("cannot read catalogue: {e}")))?;
+        Catalogue::parse(&text, file)
+    }
+
+    /// The motor called `name` (exact match).
+    #[must_use]
+    pub fn get(&self, name: &str) -> Option<&CatalogueMotor> {
+        self.motors.iter().find(|m| m.name == name)
+    }
+
+    /// The names of the motors, in file order.
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.motors.iter().map(|m| m.name.as_str())
+    }
+
+    /// The motor `name` with the current settings `lim`, as an inline,
+    /// resolved motor block (the form results write). Errors: `(key,
+    /// message)` with `key` one of `name`, `current_limit`,
+    /// `continuous_current`; an unknown name lists the catalogue's names.
+    pub fn motor_spec(&self, name: &str, lim: CurrentLimits) -> Result<MotorSpec, KeyError> {
+        let m = self.get(name).ok_or_else(|| {
+            let names: Vec<String> = self.names().map(|n| format!("{n:?}")).collect();
+            (
+                "name".to_string(),
+                format!(
+                    "no motor {name:?} in catalogue {}; it lists {}",
+                    self.file.display(),
+                    names.join(", ")
+                ),
+            )
+        })?;
+        lim.validate(&m.datasheet, &m.name, "")?;
+        Ok(MotorSpec::datasheet(
+            m.name.clone(),
+            m.datasheet.clone(),
+            lim,
+        ))
+    }
+
+    /// The ratings and line of motor `name` with `current_limit` and
+    /// `continuous_current` (SPEC 10; see [`ResolvedMotor::from_datasheet`]).
+    /// Errors as [`Catalogue::motor_spec`].
+    pub fn resolve(
+        &self,
+        name: &str,
+        current_limit: Option<f64>,
+        continuous_current: Option<f64>,
+    ) -> Result<ResolvedMotor, KeyError> {
+        let spec = self.motor_spec(name, CurrentLimits::new(current_limit, continuous_current))?;
+        Ok(spec
+            .resolved()
+            .expect("an inline datasheet block is resolved"))
+    }
+}
+
+// ------------------------------------------------------- the motor block --
+
+/// What a motor block says (SPEC 3, SPEC 10).
+#[derive(Clone, Debug, PartialEq)]
+pub enum MotorChoice {
+    /// Ratings (SPEC 3).
+    Rating(MotorRating),
+    /// A motor of a catalogue file, the path as written (relative to the
+    /// problem file).
+    Catalogue {
+        catalogue: String,
+        name: String,
+        limits: CurrentLimits,
+    },
+    /// A motor with its datasheet inline.
+    Datasheet {
+        name: String,
+        datasheet: Datasheet,
+        limits: CurrentLimits,
+    },
+}
+
+/// The `motor` block of `sizing.drive` / `sizing.steer`: ratings, a
+/// catalogue pick or an inline datasheet (see the module docs), and its
+/// resolution into a [`ResolvedMotor`]. Ratings and inline datasheets are
+/// resolved when read; a catalogue pick when [`resolve_sizing`] reads the
+/// catalogue (until then [`MotorSpec::resolved`] is `None` and sizing sees
+/// no motor).
+///
+/// Ratings serialise exactly as [`MotorRating`] does.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotorSpec {
+    choice: MotorChoice,
+    resolved: Option<ResolvedMotor>,
+}
+
+impl From<MotorRating> for MotorSpec {
+    fn from(r: MotorRating) -> Self {
+        MotorSpec {
+            choice: MotorChoice::Rating(r),
+            resolved: Some(r.into()),
+        }
+    }
+}
+
+impl MotorSpec {
+    /// An inline datasheet block, resolved (no validation).
+    #[must_use]
+    pub fn datasheet(name: String, datasheet: Datasheet, limits: CurrentLimits) -> Self {
+        let resolved = Some(ResolvedMotor::from_datasheet(&datasheet, limits));
+        MotorSpec {
+            choice: MotorChoice::Datasheet {
+                name,
+                datasheet,
+                limits,
+            },
+            resolved,
+        }
+    }
+
+    /// A catalogue pick, not yet resolved.
+    #[must_use]
+    pub fn catalogue(catalogue: String, name: String, limits: CurrentLimits) -> Self {
+        MotorSpec {
+            choice: MotorChoice::Catalogue {
+                catalogue,
+                name,
+                limits,
+            },
+            resolved: None,
+        }
+    }
+
+    /// What the block says.
+    #[must_use]
+    pub fn choice(&self) -> &MotorChoice {
+        &self.choice
+    }
+
+    /// The ratings and line, once resolved.
+    #[must_use]
+    #[inline]
+    pub fn resolved(&self) -> Option<ResolvedMotor> {
+        self.resolved
+    }
+
+    /// The ratings (SPEC 3, or derived per SPEC 10), once resolved.
+    #[must_use]
+    #[inline]
+    pub fn rating(&self) -> Option<MotorRating> {
+        self.resolved.map(|r| r.rating)
+    }
+
+    /// The part name of a catalogue or datasheet motor.
+    #[must_use]
+    pub fn name(&self) -> Option<&str> {
+        match &self.choice {
+            MotorChoice::Rating(_) => None,
+            MotorChoice::Catalogue { name, .. } | MotorChoice::Datasheet { name, .. } => Some(name),
+        }
+    }
+
+    /// The datasheet of an inline (or resolved catalogue) motor.
+    #[must_use]
+    pub fn datasheet_ref(&self) -> Option<&Datasheet> {
+        match &self.choice {
+            MotorChoice::Datasheet { datasheet, .. } => Some(datasheet),
+            _ => None,
+        }
+    }
+
+    /// Checks what can be checked without reading a catalogue; keys start
+    /// with `key` (`sizing.drive.motor`). Ratings are checked by
+    /// [`SizingSpec::validate`]; an inline datasheet by
+    /// [`Datasheet::validate`] and [`CurrentLimits::validate`]; a catalogue
+    /// pick's path and numbers for being non-empty and finite.
+    pub fn validate_block(&self, key: &str) -> Result<(), KeyError> {
+        match &self.choice {
+            MotorChoice::Rating(_) => Ok(()),
+            MotorChoice::Datasheet {
+                name,
+                datasheet,
+                limits,
+            } => {
+                if name.trim().is_empty() {
+                    return Err((format!("{key}.name"), "must not be empty".into()));
+                }
+                datasheet.validate(&format!("{key}.datasheet"))?;
+                limits.validate(datasheet, name, key)
+            }
+            MotorChoice::Catalogue {
+                catalogue,
+                name,
+                limits,
+            } => {
+                if catalogue.trim().is_empty() {
+                    return Err((
+                        format!("{key}.catalogue"),
+                        "must name a catalogue file".into(),
+                    ));
+                }
+                if name.trim().is_empty() {
+                    return Err((format!("{key}.name"), "must not be empty".into()));
+                }
+                if let Some(i) = limits.current_limit {
+                    check_positive(&format!("{key}.current_limit"), i)?;
+                }
+                if let Some(i) = limits.continuous_current {
+                    check_positive(&format!("{key}.continuous_current"), i)?;
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// This block with a catalogue pick read from its catalogue (the path
+    /// relative to the directory of `file`, the problem file) and made
+    /// inline; other forms unchanged. Errors name the problem file and
+    /// `key.catalogue` / `key.name` / `key.current_limit` /
+    /// `key.continuous_current`, or the catalogue file and its key.
+    pub fn resolve(&self, file: &Path, key: &str) -> Result<MotorSpec, InputError> {
+        let MotorChoice::Catalogue {
+            catalogue,
+            name,
+            limits,
+        } = &self.choice
+        else {
+            return Ok(self.clone());
+        };
+        let dir = file.parent().unwrap_or(Path::new(""));
+        let path = dir.join(catalogue);
+        let cat = match std::fs::read_to_string(&path) {
+            Ok(text) => Catalogue::parse(&text, &path).map_err(|e| InputError {
+                message: format!(
+                    "{} (the catalogue of {}, {key}.catalogue)",
+                    e.message,
+                    file.display()
+                ),
+                ..e
+            })?,
+            Err(e) => {
+                return Err(InputError::new(
+                    file,
+                    format!("{key}.catalogue"),
+                    format!("cannot read catalogue {}: {e}", path.display()),
+                ));
+            }
+        };
+        cat.motor_spec(name, *limits)
+            .map_err(|(k, m)| InputError::new(file, format!("{key}.{k}"), m))
+    }
+}
+
+/// Every key a motor block may hold, of any form; the form is told by the
+/// keys present.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MotorBlock {
+    rated_torque: Option<f64>,
+    peak_torque: Option<f64>,
+    max_speed_rpm: Option<f64>,
+    rotor_inertia: Option<f64>,
+    catalogue: Option<String>,
+    name: Option<String>,
+    datasheet: Option<Datasheet>,
+    current_limit: Option<f64>,
+    continuous_current: Option<f64>,
+}
+
+impl<'de> Deserialize<'de> for MotorSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let b = MotorBlock::deserialize(d)?;
+        let catalogue_form = b.catalogue.is_some()
+            || b.datasheet.is_some()
+            || b.name.is_some()
+            || b.current_limit.is_some()
+            || b.continuous_current.is_some();
+        if !catalogue_form {
+            let rating = MotorRating {
+                rated_torque: b
+                    .rated_torque
+                    .ok_or_else(|| de::Error::missing_field("rated_torque"))?,
+                peak_torque: b.peak_torque,
+                max_speed_rpm: b
+                    .max_speed_rpm
+                    .ok_or_else(|| de::Error::missing_field("max_speed_rpm"))?,
+                rotor_inertia: b.rotor_inertia,
+            };
+            return Ok(rating.into());
+        }
+        for (k, given) in [
+            ("rated_torque", b.rated_torque.is_some()),
+            ("peak_torque", b.peak_torque.is_some()),
+            ("max_speed_rpm", b.max_speed_rpm.is_some()),
+            ("rotor_inertia", b.rotor_inertia.is_some()),
+        ] {
+            if given {
+                return Err(de::Error::custom(format!(
+                    "`{k}` is a rating key: a catalogue or datasheet motor takes its ratings \
+                     from the datasheet (give either ratings, or `name` with `catalogue` or `datasheet`)"
+                )));
+            }
+        }
+        let name = b.name.ok_or_else(|| de::Error::missing_field("name"))?;
+        let limits = CurrentLimits::new(b.current_limit, b.continuous_current);
+        match (b.catalogue, b.datasheet) {
+            (Some(c), None) => Ok(MotorSpec::catalogue(c, name, limits)),
+            (None, Some(ds)) => Ok(MotorSpec::datasheet(name, ds, limits)),
+            (Some(_), Some(_)) => Err(de::Error::custom(
+                "give either `catalogue` (a catalogue file) or `datasheet` (inline), not both",
+            )),
+            (None, None) => Err(de::Error::custom(
+                "a named motor needs `catalogue` (a catalogue file) or `datasheet` (inline figures)",
+            )),
+        }
+    }
+}
+
+impl Serialize for MotorSpec {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let (head, name, limits) = match &self.choice {
+            MotorChoice::Rating(r) => return r.serialize(s),
+            MotorChoice::Catalogue {
+                catalogue,
+                name,
+                limits,
+            } => (Some(catalogue), name, limits),
+            MotorChoice::Datasheet { name, limits, .. } => (None, name, limits),
+        };
+        let mut m = s.serialize_map(None)?;
+        if let Some(c) = head {
+            m.serialize_entry("catalogue", c)?;
+        }
+        m.serialize_entry("name", name)?;
+        if let MotorChoice::Datasheet { datasheet, .. } = &self.choice {
+            m.serialize_entry("datasheet", datasheet)?;
+        }
+        if let Some(i) = limits.current_limit {
+            m.serialize_entry("current_limit", &i)?;
+        }
+        if let Some(i) = limits.continuous_current {
+            m.serialize_entry("continuous_current", &i)?;
+        }
+        m.end()
+    }
+}
+
+/// The sizing block with every catalogue pick read and made inline
+/// ([`MotorSpec::resolve`]), for the validated design: `file` is the problem
+/// file (catalogue paths are relative to its directory). Assumes
+/// [`SizingSpec::validate`] passed.
+pub fn resolve_sizing(spec: &SizingSpec, file: &Path) -> Result<SizingSpec, InputError> {
+    let mut out = spec.clone();
+    if let Some(m) = &spec.drive.motor {
+        out.drive.motor = Some(m.resolve(file, "sizing.drive.motor")?);
+    }
+    if let Some(m) = &spec.steer.motor {
+        out.steer.motor = Some(m.resolve(file, "sizing.steer.motor")?);
+    }
+    Ok(out)
+}
