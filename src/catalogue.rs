@@ -997,3 +997,59 @@ pub fn resolve_sizing(spec: &SizingSpec, file: &Path) -> Result<SizingSpec, Inpu
     }
     Ok(out)
 }
+
+// ------------------------------------------------- operating points (sheet) --
+
+/// A catalogue motor's operating points on its line, for the motor sheet and
+/// plot (SPEC 10): the continuous point (the required continuous torque at
+/// the required speed) and the peak point (the required peak torque at rest,
+/// where SPEC 8 rates the peak torque). Torques in N m, speeds in rpm,
+/// currents in A, margins in percent (positive: headroom; `None` when
+/// infinite or undefined).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LinePoints {
+    /// Required continuous torque `T` [N m].
+    pub continuous_torque: f64,
+    /// Required speed `n` [rpm].
+    pub continuous_speed_rpm: f64,
+    /// Current at `T`: `free_current + T / k_t` [A].
+    pub continuous_current: f64,
+    /// Speed on the line at `T`: `free_speed_rpm (1 - T / stall_torque)` [rpm].
+    pub line_speed_rpm: f64,
+    /// Margin to the line, `(line_speed / n - 1) 100` [%].
+    pub line_speed_margin_pct: Option<f64>,
+    /// Required peak torque `T_pk` (at rest) [N m].
+    pub peak_torque: f64,
+    /// Current at `T_pk` [A].
+    pub peak_current: f64,
+    /// The torque at the current limit, `min(stall_torque, k_t (current_limit - free_current))` [N m].
+    pub current_limit_torque: f64,
+    /// Margin to the current limit, `(current_limit / I(T_pk) - 1) 100` [%].
+    pub current_limit_margin_pct: Option<f64>,
+}
+
+fn pct(ratio: f64) -> Option<f64> {
+    let p = (ratio - 1.0) * 100.0;
+    p.is_finite().then_some(p)
+}
+
+impl MotorLine {
+    /// The operating points of a motor that must give `torque` continuously
+    /// at `speed_rpm` and `peak_torque` at rest ([`LinePoints`]).
+    #[must_use]
+    pub fn points(&self, torque: f64, peak_torque: f64, speed_rpm: f64) -> LinePoints {
+        let line_speed = self.speed_at_torque(torque);
+        let peak_current = self.current_at_torque(peak_torque);
+        LinePoints {
+            continuous_torque: torque,
+            continuous_speed_rpm: speed_rpm,
+            continuous_current: self.current_at_torque(torque),
+            line_speed_rpm: line_speed,
+            line_speed_margin_pct: pct(line_speed / speed_rpm),
+            peak_torque,
+            peak_current,
+            current_limit_torque: self.peak_torque(),
+            current_limit_margin_pct: pct(self.current_limit / peak_current),
+        }
+    }
+}

@@ -16,6 +16,8 @@
 //!   `rated_torque`) and the speed (vs `max_speed_rpm`); positive means
 //!   headroom. It is empty (CSV) / `null` (JSON) / `—` (Markdown) when the
 //!   motor has no rating or the requirement is zero (infinite margin).
+//!   For a catalogue motor the speed rating is the speed on its line at the
+//!   continuous torque, `free_speed_rpm (1 - T / stall_torque)` (SPEC 10).
 //! - `pass` is `"pass"` when every constraint of the motor is met (`g <= 0`,
 //!   taken from the [`Constraints`] given, or from the rating when those hold
 //!   none for the motor), `"fail"` otherwise, and `"n/a"` when the motor has
@@ -23,11 +25,23 @@
 //! - `gear_stages` is written `4x3` in CSV and Markdown, an array in JSON.
 //! - CSV and JSON numbers are written in full precision (shortest
 //!   round-trip form); Markdown rounds to 5 significant digits.
+//!
+//! A catalogue motor (SPEC 10) adds its part: the part name and source, the
+//! operating points on its torque-speed line (continuous: the required
+//! torque at the required speed; peak: the required peak torque at rest),
+//! the current at each, the margins to the line and to the current limit,
+//! the rotor inertia (0 when the datasheet has none, said so) and the
+//! reflected inertia `J G^2`. Markdown gets a "Catalogue motors" section,
+//! CSV the columns [`CATALOGUE_COLUMNS`] after the others (only when either
+//! motor is a catalogue motor; empty for the other), JSON a `catalogue`
+//! object with those keys in the motor's entry. Without a catalogue motor
+//! the sheets are exactly as before.
 
 use std::fmt::Write as _;
 
 use serde_json::{Value, json};
 
+use crate::catalogue::{LinePoints, MotorLine, MotorSpec};
 use crate::model::CasterParams;
 use crate::sizing::{ConstraintKind, Constraints, MotorSizing, Sizing, SizingSpec};
 
@@ -58,6 +72,97 @@ pub const CSV_COLUMNS: [&str; 23] = [
     "speed_margin_pct",
     "pass",
 ];
+
+/// Columns of a catalogue motor (SPEC 10), after [`CSV_COLUMNS`] in the CSV
+/// sheet when either motor is one; the keys of the motor's `catalogue`
+/// object in the JSON sheet. Its `reflected_inertia_kgm2` is `J G^2` of the
+/// datasheet's rotor inertia whichever the model (the motor's own
+/// `reflected_inertia_kgm2` is what the physical model uses, 0 in the
+/// thesis model).
+pub const CATALOGUE_COLUMNS: [&str; 17] = [
+    "part",
+    "source",
+    "voltage_v",
+    "torque_constant_nm_per_a",
+    "stall_torque_nm",
+    "free_speed_rpm",
+    "current_limit_a",
+    "continuous_current_a",
+    "continuous_point_current_a",
+    "line_speed_rpm",
+    "line_speed_margin_pct",
+    "peak_point_current_a",
+    "current_limit_torque_nm",
+    "current_limit_margin_pct",
+    "rotor_inertia_kgm2",
+    "rotor_inertia_given",
+    "reflected_inertia_kgm2",
+];
+
+/// A catalogue motor's part of the sheet.
+struct CatalogueRow<'a> {
+    motor: &'static str,
+    part: &'a str,
+    source: Option<&'a str>,
+    line: MotorLine,
+    points: LinePoints,
+    /// Rotor inertia `J` [kg m^2] (0 when the datasheet has none).
+    rotor: f64,
+    /// Reflected rotor inertia `J G^2` [kg m^2].
+    reflected: f64,
+}
+
+fn catalogue_row<'a>(
+    motor: &'static str,
+    spec: Option<&'a MotorSpec>,
+    m: &MotorSizing,
+) -> Option<CatalogueRow<'a>> {
+    let line = m.line?;
+    let spec = spec?;
+    let rotor = m.rating.map_or(0.0, |r| r.rotor());
+    Some(CatalogueRow {
+        motor,
+        part: spec.name().unwrap_or(""),
+        source: spec.datasheet_ref().and_then(|d| d.source.as_deref()),
+        line,
+        points: line.points(m.motor_torque, m.motor_peak_torque, m.motor_speed_rpm),
+        rotor,
+        reflected: rotor * m.gear_ratio * m.gear_ratio,
+    })
+}
+
+fn catalogue_rows<'a>(spec: &'a SizingSpec, sizing: &Sizing) -> [Option<CatalogueRow<'a>>; 2] {
+    [
+        catalogue_row("drive", spec.drive.motor.as_ref(), &sizing.drive),
+        catalogue_row("steer", spec.steer.motor.as_ref(), &sizing.steer),
+    ]
+}
+
+impl CatalogueRow<'_> {
+    /// The values of [`CATALOGUE_COLUMNS`], as JSON.
+    fn values(&self) -> [Value; 17] {
+        let p = &self.points;
+        [
+            json!(self.part),
+            json!(self.source),
+            num(self.line.voltage),
+            num(self.line.torque_constant),
+            num(self.line.stall_torque),
+            num(self.line.free_speed_rpm),
+            num(self.line.current_limit),
+            json!(self.line.continuous_current),
+            num(p.continuous_current),
+            num(p.line_speed_rpm),
+            json!(p.line_speed_margin_pct),
+            num(p.peak_current),
+            num(p.current_limit_torque),
+            json!(p.current_limit_margin_pct),
+            num(self.rotor),
+            json!(self.line.rotor_inertia_given),
+            num(self.reflected),
+        ]
+    }
+}
 
 /// One motor's line of the sheet.
 struct Row<'a> {
@@ -102,7 +207,11 @@ fn rows<'a>(spec: &'a SizingSpec, sizing: &'a Sizing, c: &Constraints) -> [Row<'
         };
         let rated = r.map(|r| r.rated_torque);
         let peak = r.map(|r| r.peak());
-        let max_speed = r.map(|r| r.max_speed_rpm);
+        // A catalogue motor's speed limit is the line at the continuous torque (SPEC 10).
+        let max_speed = match m.line {
+            Some(l) if r.is_some() => Some(l.speed_at_torque(m.motor_torque)),
+            _ => r.map(|r| r.max_speed_rpm),
+        };
         Row {
             motor,
             load_mass: sizing.load_mass,
@@ -158,9 +267,15 @@ pub fn csv(
     constraints: &Constraints,
 ) -> Result<String, csv::Error> {
     let _ = (name, p, n_wheels);
+    let cat = catalogue_rows(spec, sizing);
+    let with_catalogue = cat.iter().any(Option::is_some);
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(CSV_COLUMNS)?;
-    for r in rows(spec, sizing, constraints) {
+    if with_catalogue {
+        w.write_record(CSV_COLUMNS.iter().chain(CATALOGUE_COLUMNS.iter()))?;
+    } else {
+        w.write_record(CSV_COLUMNS)?;
+    }
+    for (r, c) in rows(spec, sizing, constraints).iter().zip(&cat) {
         let m = r.m;
         let fields: [String; 23] = [
             r.motor.to_string(),
@@ -187,9 +302,26 @@ pub fn csv(
             opt_text(r.speed_margin),
             r.pass.to_string(),
         ];
-        w.write_record(&fields)?;
+        if with_catalogue {
+            let extra: Vec<String> = match c {
+                Some(c) => c.values().iter().map(csv_field).collect(),
+                None => vec![String::new(); CATALOGUE_COLUMNS.len()],
+            };
+            w.write_record(fields.iter().chain(extra.iter()))?;
+        } else {
+            w.write_record(&fields)?;
+        }
     }
     crate::io::finish_csv(w)
+}
+
+/// A JSON value as a CSV field: strings bare, null empty.
+fn csv_field(v: &Value) -> String {
+    match v {
+        Value::Null => String::new(),
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
 }
 
 fn num(x: f64) -> Value {
@@ -203,7 +335,8 @@ fn num(x: f64) -> Value {
 /// { "name", "wheels": N, "design": {b, r, h, t, w, m1, m2, m3},
 ///   "sizing": <the sizing block as in files>,
 ///   "load": {"total_mass_kg", "load_per_wheel_kg", "weight_n", "load_sharing"},
-///   "motors": [ {<CSV_COLUMNS keys>, "gear_stages": [..]}, .. ],
+///   "motors": [ {<CSV_COLUMNS keys>, "gear_stages": [..],
+///                "catalogue": {<CATALOGUE_COLUMNS keys>} (catalogue motors only)}, .. ],
 ///   "constraints": [ {"name", "value", "satisfied"} ], "feasible": bool }
 /// ```
 #[must_use]
@@ -215,11 +348,13 @@ pub fn json(
     sizing: &Sizing,
     constraints: &Constraints,
 ) -> Value {
+    let cat = catalogue_rows(spec, sizing);
     let motors: Vec<Value> = rows(spec, sizing, constraints)
         .iter()
-        .map(|r| {
+        .zip(&cat)
+        .map(|(r, c)| {
             let m = r.m;
-            json!({
+            let mut v = json!({
                 "motor": r.motor,
                 "load_per_wheel_kg": num(r.load_mass),
                 "weight_n": num(r.weight),
@@ -245,7 +380,16 @@ pub fn json(
                 "pass": r.pass,
                 "rotor_torque_nm": num(m.rotor_torque),
                 "reflected_inertia_kgm2": num(m.reflected_inertia),
-            })
+            });
+            if let Some(c) = c {
+                let obj: serde_json::Map<String, Value> = CATALOGUE_COLUMNS
+                    .iter()
+                    .map(|k| k.to_string())
+                    .zip(c.values())
+                    .collect();
+                v["catalogue"] = Value::Object(obj);
+            }
+            v
         })
         .collect();
     json!({
@@ -294,6 +438,87 @@ fn fmt_opt(v: Option<f64>) -> String {
 fn fmt_pct(v: Option<f64>) -> String {
     v.map(|x| format!("{:+.1} %", x))
         .unwrap_or_else(|| "—".into())
+}
+
+/// The "Catalogue motors" section of the Markdown sheet (nothing without a
+/// catalogue motor).
+fn catalogue_markdown(o: &mut String, cat: &[Option<CatalogueRow<'_>>; 2]) {
+    let rows: Vec<&CatalogueRow<'_>> = cat.iter().flatten().collect();
+    if rows.is_empty() {
+        return;
+    }
+    let _ = writeln!(o, "\n## Catalogue motors\n");
+    let _ = writeln!(
+        o,
+        "| motor | part | voltage [V] | k_t [N m/A] | stall torque [N m] | free speed [rpm] | current limit [A] | continuous current [A] | rotor inertia J [kg m^2] | reflected J G^2 [kg m^2] |"
+    );
+    let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for c in &rows {
+        let l = &c.line;
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            c.motor,
+            c.part,
+            fmt(l.voltage),
+            fmt(l.torque_constant),
+            fmt(l.stall_torque),
+            fmt(l.free_speed_rpm),
+            fmt(l.current_limit),
+            fmt_opt(l.continuous_current),
+            if l.rotor_inertia_given {
+                fmt(c.rotor)
+            } else {
+                "0 (not in the datasheet)".to_string()
+            },
+            fmt(c.reflected),
+        );
+    }
+    let _ = writeln!(
+        o,
+        "\nOperating points on the torque-speed line `n = free_speed (1 - T / stall_torque)`, current `I = free_current + T / k_t`; the peak point is at rest, where the peak torque is rated.\n"
+    );
+    let _ = writeln!(
+        o,
+        "| operating point | torque [N m] | speed [rpm] | current [A] | line speed at this torque [rpm] | margin to the line | torque at the current limit [N m] | margin to the current limit |"
+    );
+    let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|");
+    for c in &rows {
+        let p = &c.points;
+        let _ = writeln!(
+            o,
+            "| {} continuous | {} | {} | {} | {} | {} | — | — |",
+            c.motor,
+            fmt(p.continuous_torque),
+            fmt(p.continuous_speed_rpm),
+            fmt(p.continuous_current),
+            fmt(p.line_speed_rpm),
+            fmt_pct(p.line_speed_margin_pct),
+        );
+        let _ = writeln!(
+            o,
+            "| {} peak | {} | 0 | {} | {} | — | {} | {} |",
+            c.motor,
+            fmt(p.peak_torque),
+            fmt(p.peak_current),
+            fmt(c.line.speed_at_torque(p.peak_torque)),
+            fmt(p.current_limit_torque),
+            fmt_pct(p.current_limit_margin_pct),
+        );
+    }
+    let _ = writeln!(o);
+    for c in &rows {
+        if let Some(src) = c.source {
+            let _ = writeln!(o, "- {} ({}): {src}", c.part, c.motor);
+        }
+        if !c.line.rotor_inertia_given {
+            let _ = writeln!(
+                o,
+                "- {} ({}): the datasheet gives no rotor inertia; taken as 0 (add `rotor_inertia` to the catalogue for the physical model and the acceleration torque)",
+                c.part, c.motor
+            );
+        }
+    }
 }
 
 /// The Markdown sheet: design parameters, sizing inputs, a summary table
@@ -348,6 +573,8 @@ pub fn markdown(
             r.pass,
         );
     }
+
+    catalogue_markdown(&mut o, &catalogue_rows(spec, sizing));
 
     let [d, s] = &rs;
     let line = |o: &mut String, q: &str, a: String, b: String| {
@@ -433,8 +660,8 @@ pub fn markdown(
         line(
             &mut o,
             "rotor inertia J [kg m^2]",
-            fmt(spec.drive.motor.map_or(0.0, |m| m.rotor())),
-            fmt(spec.steer.motor.map_or(0.0, |m| m.rotor())),
+            fmt(spec.drive.resolved_motor().map_or(0.0, |m| m.rating.rotor())),
+            fmt(spec.steer.resolved_motor().map_or(0.0, |m| m.rating.rotor())),
         );
         line(
             &mut o,
