@@ -554,9 +554,10 @@ fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
     let msg = e.to_string();
     let bare = msg.rfind(" at line ").map_or(msg.as_str(), |i| &msg[..i]);
     match e.classify() {
+        // Line and column say where; the key path of a syntax error is partial.
         Category::Syntax | Category::Eof | Category::Io => InputError::new(
             file,
-            key,
+            "",
             format!(
                 "malformed JSON at line {}, column {}: {bare}",
                 e.line(),

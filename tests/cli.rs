@@ -17,6 +17,9 @@ fn bad_inputs_exit_2_with_one_line_naming_file_and_key() {
     let mut seen = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
+        if path.is_dir() {
+            continue; // catalogues/: files the corpus's problems refer to
+        }
         let stem = path.file_stem().unwrap().to_string_lossy().into_owned();
         let key = expected
             .get(&stem)

@@ -1,5 +1,6 @@
 //! Output for people and machines: tables, summaries, file exports, plots.
 
+pub mod motor_plot;
 pub mod plot;
 pub mod summary;
 pub mod table;
