@@ -656,11 +656,11 @@ impl Catalogue {
         self.motors.iter().map(|m| m.name.as_str())
     }
 
-    /// The motor `name` with the current settings `lim`, as an inline,
-    /// resolved motor block (the form results write). Errors: `(key,
-    /// message)` with `key` one of `name`, `current_limit`,
-    /// `continuous_current`; an unknown name lists the catalogue's names.
-    pub fn motor_spec(&self, name: &str, lim: CurrentLimits) -> Result<MotorSpec, KeyError> {
+    /// The motor `name` with the current settings `lim`, checked
+    /// ([`CurrentLimits::validate`]). Errors: `(key, message)` with `key` one
+    /// of `name`, `current_limit`, `continuous_current`; an unknown name
+    /// lists the catalogue's names.
+    fn pick(&self, name: &str, lim: CurrentLimits) -> Result<&CatalogueMotor, KeyError> {
         let m = self.get(name).ok_or_else(|| {
             let names: Vec<String> = self.names().map(|n| format!("{n:?}")).collect();
             (
@@ -673,6 +673,15 @@ impl Catalogue {
             )
         })?;
         lim.validate(&m.datasheet, &m.name, "")?;
+        Ok(m)
+    }
+
+    /// The motor `name` with the current settings `lim`, as an inline,
+    /// resolved motor block (the form results write): swap it into
+    /// `sizing.drive.motor` or `sizing.steer.motor` to try that motor.
+    /// Errors as [`Catalogue::resolve`].
+    pub fn motor_spec(&self, name: &str, lim: CurrentLimits) -> Result<MotorSpec, KeyError> {
+        let m = self.pick(name, lim)?;
         Ok(MotorSpec::datasheet(
             m.name.clone(),
             m.datasheet.clone(),
@@ -680,19 +689,21 @@ impl Catalogue {
         ))
     }
 
-    /// The ratings and line of motor `name` with `current_limit` and
-    /// `continuous_current` (SPEC 10; see [`ResolvedMotor::from_datasheet`]).
-    /// Errors as [`Catalogue::motor_spec`].
+    /// The ratings and line of motor `name` with `current_limit` (default
+    /// the stall current) and `continuous_current` (SPEC 10; see
+    /// [`ResolvedMotor::from_datasheet`]). Errors: `(key, message)` with
+    /// `key` one of `name` (an unknown name; the message lists the
+    /// catalogue's names), `current_limit`, `continuous_current` (outside
+    /// the ranges of [`CurrentLimits::validate`]).
     pub fn resolve(
         &self,
         name: &str,
         current_limit: Option<f64>,
         continuous_current: Option<f64>,
     ) -> Result<ResolvedMotor, KeyError> {
-        let spec = self.motor_spec(name, CurrentLimits::new(current_limit, continuous_current))?;
-        Ok(spec
-            .resolved()
-            .expect("an inline datasheet block is resolved"))
+        let lim = CurrentLimits::new(current_limit, continuous_current);
+        let m = self.pick(name, lim)?;
+        Ok(ResolvedMotor::from_datasheet(&m.datasheet, lim))
     }
 }
 
