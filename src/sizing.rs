@@ -216,10 +216,16 @@ impl SizingSpec {
     #[must_use]
     pub fn motor_rotors(&self) -> MotorRotors {
         MotorRotors {
-            drive_inertia: self.drive.resolved_motor().map_or(0.0, |m| m.rating.rotor()),
+            drive_inertia: self
+                .drive
+                .resolved_motor()
+                .map_or(0.0, |m| m.rating.rotor()),
             drive_ratio: self.drive.gear_ratio(),
             coupling: self.drive.coupling,
-            steer_inertia: self.steer.resolved_motor().map_or(0.0, |m| m.rating.rotor()),
+            steer_inertia: self
+                .steer
+                .resolved_motor()
+                .map_or(0.0, |m| m.rating.rotor()),
             steer_ratio: self.steer.gear_ratio(),
         }
     }

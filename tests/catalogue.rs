@@ -534,3 +534,50 @@ fn catalogue_error_messages() {
         &["motors[2].name: duplicate motor name \"NEO\" (also motors[0])"],
     );
 }
+
+/// The catalogue's rotor inertia feeds the physical model (SPEC 7): the
+/// TidyBot++-class base with Kraken X60s from the catalogue (absolute path)
+/// has the same `Lambda` metrics as with ratings carrying the Kraken's
+/// 5.8e-5 kg m^2, and differs from a catalogue motor without an inertia.
+#[test]
+fn catalogue_inertia_feeds_the_physical_model() {
+    let path = root().join("problems/tidybot-class.json");
+    let mut v: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let cat = root().join("problems/catalogues/frc-motors.json");
+    let dir = tempfile::tempdir().unwrap();
+    let eval = |v: &Value, name: &str| {
+        let f = dir.path().join(name);
+        std::fs::write(&f, v.to_string()).unwrap();
+        let (_, d) = spec::load(&f).unwrap();
+        isocaster::evaluate::evaluate(&d)
+    };
+    let with_ratings = eval(&v, "ratings.json");
+    for (m, lim, cont) in [("drive", 60.0, 10.0), ("steer", 40.0, 40.0)] {
+        v["sizing"][m]["motor"] = json!({"catalogue": cat.to_str().unwrap(), "name": "Kraken X60",
+                                         "current_limit": lim, "continuous_current": cont});
+    }
+    let with_catalogue = eval(&v, "catalogue.json");
+    assert_eq!(
+        with_catalogue.metrics.kappa_max,
+        with_ratings.metrics.kappa_max
+    );
+    assert_eq!(
+        with_catalogue.metrics.kappa_mean,
+        with_ratings.metrics.kappa_mean
+    );
+    // Kraken X60 at 40 A: peak k_t (40 - 2) = 7.09 / 364 * 38 = 0.740164835164835 N m.
+    let sz = with_catalogue.sizing.unwrap();
+    rel(
+        sz.steer.rating.unwrap().peak(),
+        0.740_164_835_164_835,
+        1e-14,
+    );
+    rel(sz.drive.reflected_inertia, 5.8e-5 * 8.14 * 8.14, 1e-14);
+
+    for m in ["drive", "steer"] {
+        v["sizing"][m]["motor"]["name"] = json!("NEO");
+    }
+    let without = eval(&v, "neo.json");
+    assert!(without.metrics.kappa_max != with_ratings.metrics.kappa_max);
+    assert_eq!(without.sizing.unwrap().drive.reflected_inertia, 0.0);
+}

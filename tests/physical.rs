@@ -607,7 +607,7 @@ fn physical_sizing() {
     let ci = pm.data.caster(p);
     let gd = s.drive.gear_ratio();
     let a = s.drive.acceleration;
-    let jd = s.drive.motor.unwrap().rotor();
+    let jd = s.drive.resolved_motor().unwrap().rating.rotor();
     let eta = s.drive.efficiency;
     let sf = s.drive.safety_factor;
     let t_roll = s.drive.rolling_coefficient * s.g * m_load * p.r;
@@ -621,7 +621,7 @@ fn physical_sizing() {
     assert!(rel(z.drive.motor_speed_rpm, want_rpm) < 1e-13);
     // Steering: J_steer = I_w + m1 b^2 + I_f + m2 (b - e)^2, plus J_s G alpha.
     let gs = s.steer.gear_ratio();
-    let js = s.steer.motor.unwrap().rotor();
+    let js = s.steer.resolved_motor().unwrap().rating.rotor();
     let j_steer = ci.wheel_yaw + p.m1 * p.b * p.b + ci.fork_yaw + p.m2 * (p.b - ci.e).powi(2);
     assert!(rel(z.steer.inertia, j_steer) < 1e-14);
     let alpha = s.steer.angular_acceleration;
