@@ -227,6 +227,7 @@ fn energy_by_bodies(
     };
     let mut t =
         0.5 * ph.mass * d2(pp.chassis, pm.chassis) + 0.5 * ph.yaw_inertia * d1(pp.theta, pm.theta);
+    #[allow(clippy::needless_range_loop)] // i indexes the poses' several per-caster arrays
     for i in 0..betas.len() {
         t += 0.5 * p.m2 * d2(pp.fork[i], pm.fork[i]);
         t += 0.5 * ci.fork_yaw * d1(pp.heading[i], pm.heading[i]);
