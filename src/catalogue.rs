@@ -682,11 +682,7 @@ impl Catalogue {
     /// Errors as [`Catalogue::resolve`].
     pub fn motor_spec(&self, name: &str, lim: CurrentLimits) -> Result<MotorSpec, KeyError> {
         let m = self.pick(name, lim)?;
-        Ok(MotorSpec::datasheet(
-            m.name.clone(),
-            m.datasheet.clone(),
-            lim,
-        ))
+        Ok(MotorSpec::inline(m.name.clone(), m.datasheet.clone(), lim))
     }
 
     /// The ratings and line of motor `name` with `current_limit` (default
@@ -755,7 +751,7 @@ impl From<MotorRating> for MotorSpec {
 impl MotorSpec {
     /// An inline datasheet block, resolved (no validation).
     #[must_use]
-    pub fn datasheet(name: String, datasheet: Datasheet, limits: CurrentLimits) -> Self {
+    pub fn inline(name: String, datasheet: Datasheet, limits: CurrentLimits) -> Self {
         let resolved = Some(ResolvedMotor::from_datasheet(&datasheet, limits));
         MotorSpec {
             choice: MotorChoice::Datasheet {
@@ -811,7 +807,7 @@ impl MotorSpec {
 
     /// The datasheet of an inline (or resolved catalogue) motor.
     #[must_use]
-    pub fn datasheet_ref(&self) -> Option<&Datasheet> {
+    pub fn datasheet(&self) -> Option<&Datasheet> {
         match &self.choice {
             MotorChoice::Datasheet { datasheet, .. } => Some(datasheet),
             _ => None,
@@ -954,7 +950,7 @@ impl<'de> Deserialize<'de> for MotorSpec {
         let limits = CurrentLimits::new(b.current_limit, b.continuous_current);
         match (b.catalogue, b.datasheet) {
             (Some(c), None) => Ok(MotorSpec::catalogue(c, name, limits)),
-            (None, Some(ds)) => Ok(MotorSpec::datasheet(name, ds, limits)),
+            (None, Some(ds)) => Ok(MotorSpec::inline(name, ds, limits)),
             (Some(_), Some(_)) => Err(de::Error::custom(
                 "give either `catalogue` (a catalogue file) or `datasheet` (inline), not both",
             )),

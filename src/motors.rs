@@ -123,7 +123,7 @@ fn catalogue_row<'a>(
     Some(CatalogueRow {
         motor,
         part: spec.name().unwrap_or(""),
-        source: spec.datasheet_ref().and_then(|d| d.source.as_deref()),
+        source: spec.datasheet().and_then(|d| d.source.as_deref()),
         line,
         points: line.points(m.motor_torque, m.motor_peak_torque, m.motor_speed_rpm),
         rotor,

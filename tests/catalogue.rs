@@ -116,11 +116,11 @@ fn continuous_torque_from_the_datasheet() {
     ds.validate("x").unwrap();
     let lim = CurrentLimits::new(Some(30.0), None);
     lim.validate(&ds, "CIM", "x").unwrap();
-    let m = MotorSpec::datasheet("CIM".into(), ds.clone(), lim);
+    let m = MotorSpec::inline("CIM".into(), ds.clone(), lim);
     let r = m.resolved().unwrap();
     rel(r.rating.rated_torque, 0.45, 1e-15);
     rel(r.rating.peak(), 0.512_805_923_616_524, 1e-14);
-    let r = MotorSpec::datasheet("CIM".into(), ds, CurrentLimits::new(Some(20.0), None))
+    let r = MotorSpec::inline("CIM".into(), ds, CurrentLimits::new(Some(20.0), None))
         .resolved()
         .unwrap();
     rel(r.rating.peak(), 0.324_964_925_954_793, 1e-14);
@@ -379,6 +379,16 @@ fn motor_sheet_of_catalogue_motors() {
     assert!(md.contains("| steer | NEO |"), "{md}");
     assert!(md.contains("| drive continuous |") && md.contains("| steer peak |"));
     assert!(md.contains("NEO (steer): the datasheet gives no rotor inertia; taken as 0"));
+    // Every table line of a table has the same number of cells as its header.
+    let mut cells = None;
+    for l in md.lines() {
+        if l.starts_with('|') {
+            let n = l.matches('|').count();
+            assert_eq!(*cells.get_or_insert(n), n, "{l}");
+        } else {
+            cells = None;
+        }
+    }
 
     let o = run(&[
         "motors",
