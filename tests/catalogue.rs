@@ -591,3 +591,97 @@ fn catalogue_inertia_feeds_the_physical_model() {
     assert!(without.metrics.kappa_max != with_ratings.metrics.kappa_max);
     assert_eq!(without.sizing.unwrap().drive.reflected_inertia, 0.0);
 }
+
+/// The optimiser lands on the binding constraints (g within 1e-9 of 0): the
+/// drive's speed line (below the free speed: the line, not the free speed,
+/// binds; the wheel radius is pushed down until it does) and the steering
+/// motor's current limit (30 A continuous and limit: the peak torque
+/// `k_t (30 - 1.3) = 3.28 / 179.7 * 28.7 = 0.523850862548692 N m` binds,
+/// far below the 3.28 N m stall). The result carries both motors inline
+/// and evaluates on its own.
+#[test]
+fn optimiser_lands_on_the_line_and_the_current_limit() {
+    let mut v: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("problems/catalogue-motors.json")).unwrap(),
+    )
+    .unwrap();
+    let cat = root().join("problems/catalogues/frc-motors.json");
+    v["name"] = json!("binding");
+    v["variables"] = json!({"b": [0.01, 0.1], "r": [0.02, 0.1]});
+    v["solver"] = json!({"name": "particle-swarm", "seed": 5, "restarts": 2, "iterations": 60});
+    v["sizing"]["drive"]["v_max"] = json!(3.0);
+    v["sizing"]["steer"]["angular_acceleration"] = json!(200.0);
+    for m in ["drive", "steer"] {
+        v["sizing"][m]["motor"]["catalogue"] = json!(cat.to_str().unwrap());
+    }
+    v["sizing"]["steer"]["motor"]["current_limit"] = json!(30.0);
+    v["sizing"]["steer"]["motor"]["continuous_current"] = json!(30.0);
+    let dir = tempfile::tempdir().unwrap();
+    let problem = dir.path().join("binding.json");
+    std::fs::write(&problem, v.to_string()).unwrap();
+    let out = dir.path().join("out");
+    let o = run(&[
+        "optimize",
+        problem.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(out.join("result.json")).unwrap();
+    assert!(
+        !text.contains("\"catalogue\""),
+        "result refers to the catalogue"
+    );
+    let r: Value = serde_json::from_str(&text).unwrap();
+    let e = &r["result"]["evaluation"];
+    let g = |name: &str| {
+        e["constraints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["name"] == name)
+            .unwrap()["value"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(
+        g("drive_speed").abs() < 1e-9,
+        "drive_speed {}",
+        g("drive_speed")
+    );
+    assert!(
+        g("steer_peak_torque").abs() < 1e-9,
+        "steer_peak_torque {}",
+        g("steer_peak_torque")
+    );
+    let d = &e["sizing"]["drive"];
+    let n = d["motor_speed_rpm"].as_f64().unwrap();
+    let t = d["motor_torque"].as_f64().unwrap();
+    // The free-speed check alone would leave 4 % and more.
+    assert!(n / 6000.0 - 1.0 < -0.04, "n = {n}");
+    rel(n, 6000.0 * (1.0 - t / 7.09), 1e-9);
+    let s = &e["sizing"]["steer"];
+    rel(
+        s["rating"]["peak_torque"].as_f64().unwrap(),
+        0.523_850_862_548_692,
+        1e-13,
+    );
+    rel(
+        s["motor_peak_torque"].as_f64().unwrap(),
+        0.523_850_862_548_692,
+        1e-9,
+    );
+    let md = std::fs::read_to_string(out.join("motors.md")).unwrap();
+    assert!(md.contains("## Catalogue motors"));
+
+    // The result evaluates without the catalogue, to the same constraints.
+    let o = run(&[
+        "evaluate",
+        out.join("result.json").to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let again: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(again["constraints"], e["constraints"]);
+}
