@@ -660,8 +660,14 @@ pub fn markdown(
         line(
             &mut o,
             "rotor inertia J [kg m^2]",
-            fmt(spec.drive.resolved_motor().map_or(0.0, |m| m.rating.rotor())),
-            fmt(spec.steer.resolved_motor().map_or(0.0, |m| m.rating.rotor())),
+            fmt(spec
+                .drive
+                .resolved_motor()
+                .map_or(0.0, |m| m.rating.rotor())),
+            fmt(spec
+                .steer
+                .resolved_motor()
+                .map_or(0.0, |m| m.rating.rotor())),
         );
         line(
             &mut o,
