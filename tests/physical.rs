@@ -227,8 +227,7 @@ fn energy_by_bodies(
     };
     let mut t =
         0.5 * ph.mass * d2(pp.chassis, pm.chassis) + 0.5 * ph.yaw_inertia * d1(pp.theta, pm.theta);
-    // `i` indexes a dozen per-wheel arrays at once.
-    #[allow(clippy::needless_range_loop)]
+    #[allow(clippy::needless_range_loop)] // i indexes the poses' several per-caster arrays
     for i in 0..betas.len() {
         t += 0.5 * p.m2 * d2(pp.fork[i], pm.fork[i]);
         t += 0.5 * ci.fork_yaw * d1(pp.heading[i], pm.heading[i]);
@@ -609,7 +608,7 @@ fn physical_sizing() {
     let ci = pm.data.caster(p);
     let gd = s.drive.gear_ratio();
     let a = s.drive.acceleration;
-    let jd = s.drive.motor.unwrap().rotor();
+    let jd = s.drive.resolved_motor().unwrap().rating.rotor();
     let eta = s.drive.efficiency;
     let sf = s.drive.safety_factor;
     let t_roll = s.drive.rolling_coefficient * s.g * m_load * p.r;
@@ -623,7 +622,7 @@ fn physical_sizing() {
     assert!(rel(z.drive.motor_speed_rpm, want_rpm) < 1e-13);
     // Steering: J_steer = I_w + m1 b^2 + I_f + m2 (b - e)^2, plus J_s G alpha.
     let gs = s.steer.gear_ratio();
-    let js = s.steer.motor.unwrap().rotor();
+    let js = s.steer.resolved_motor().unwrap().rating.rotor();
     let j_steer = ci.wheel_yaw + p.m1 * p.b * p.b + ci.fork_yaw + p.m2 * (p.b - ci.e).powi(2);
     assert!(rel(z.steer.inertia, j_steer) < 1e-14);
     let alpha = s.steer.angular_acceleration;

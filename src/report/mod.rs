@@ -1,6 +1,7 @@
 //! Output for people and machines: tables, summaries, file exports, plots.
 
 pub mod format;
+pub mod motor_plot;
 pub mod plot;
 pub mod summary;
 pub mod table;
