@@ -11,6 +11,7 @@
 //! - [`kinematics`]: wheel Jacobians and their inverses (thesis 3.1–3.2).
 //! - [`dynamics`]: link inertias, `A(phi)`, `B`, `C` (thesis 4.1).
 //! - [`opspace`]: `Lambda_i`, the augmented object, ellipses (thesis 4.2).
+//! - [`capability`]: the acceleration zonotope, tipping, inertia matching (SPEC 8, 9).
 //! - [`objective`]: the sampled condition number objective (the hot path).
 //! - [`optimize`]: optimisation jobs with argmin, multi-start, polish.
 //! - [`simulate`]: the kinematic simulation under a constant twist (SPEC 5, thesis 3.4).
@@ -31,6 +32,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod app;
+pub mod capability;
 pub mod cli;
 pub mod compare;
 pub mod design;

@@ -1,0 +1,596 @@
+//! The capability of a design over the steering samples of SPEC 2 (SPEC 8):
+//! per-sample `linear_min`, `angular_min`, `linear_along` and their minima
+//! with the worst sample.
+//!
+//! Sample `k` has the angle `a_k = 2 pi k / K` and the steering angles
+//! `phi_i = a_k - beta_i` (`heading`) or `phi_i = a_k` (`common`); in the
+//! heading pattern every wheel rolls along `u_k = (cos a_k, -sin a_k)`
+//! (SPEC 1: `beta_i + phi_i = a_k`), the direction of `linear_along`
+//! (`None` for `common`, SPEC 8).
+//!
+//! The kinetic energy matrix comes from the model: [`evaluate_with`] takes
+//! any `Lambda_aug(phis)` (e.g. the physical model's), [`evaluate_thesis`]
+//! uses the thesis's `sum_i Lambda_i` (SPEC 2) without trigonometry in the
+//! loop. Both share one allocation-free loop ([`Workspace`]).
+//!
+//! # Symmetry shortcuts (heading pattern)
+//!
+//! Let `T = blockdiag(Rot(-delta), 1)` and `S = diag(1, -1, -1)` (the mirror
+//! `y -> -y`, `theta -> -theta`).
+//!
+//! - **Rotation.** From (3.9), `B_J(beta + delta, phi) = T B_J(beta, phi)`, so
+//!   the wheel wrenches turn by `T` and, when the model is equivariant
+//!   (`Lambda_aug` of the turned base is `T Lambda_aug T^T`: the thesis's, a
+//!   physical model with its centre of mass at the centre), so do the
+//!   generators, `a' = T a`, and `Z' = T Z`. Rotation about `z` keeps
+//!   `|(n_x, n_y)|`, `|n_z|` and turns `u_k` with the base. With polar
+//!   wheels (`beta_i = beta_0 + 2 pi i / N`) the heading sample `a + 2 pi / N`
+//!   is sample `a` turned by `2 pi / N`, so when `N` divides `K` every value
+//!   has period `P = K / N` in `k`.
+//! - **Mirror.** From (3.9), `S B_J(beta, phi) Q = B_J(-beta, -phi)` with
+//!   `Q = diag(-1, 1, -1)` on `(sigma, rho, phi)`, so a joint torque
+//!   `(0, tau_rho, tau_phi)` at `(-beta, -phi)` gives `S` times the wrench of
+//!   `(0, tau_rho, -tau_phi)` at `(beta, phi)`. The steering generator only
+//!   changes sign; the drive generator `(G, C)` becomes `(G, -C)`: the same
+//!   zonotope only when the coupling `C = 0`. With `Lambda_aug(-beta, -phi) = S Lambda_aug S`
+//!   (the thesis's `A(-phi) = Q A(phi) Q`), `Z' = S Z`, and `S` keeps all
+//!   three values and maps `u_k` to `u_(-k)`. When the placement is its own
+//!   mirror image (`{-beta_i} = {beta_i}`), sample `-a` is the mirror of
+//!   sample `a`: the values satisfy `v(k) = v(K - k)`.
+//!
+//! Together (polar wheels with `beta_0 = 0`, `C = 0`): only `k = 0 ..= P/2`
+//! is computed. The caller states which symmetry its model has
+//! ([`ModelSymmetry`]); the geometric conditions (pattern, placement, `K`,
+//! `C`) are checked here. The tests compare the shortcut with the full loop.
+
+use std::f64::consts::TAU;
+
+use nalgebra::Matrix3;
+
+use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_generators};
+use crate::model::CasterParams;
+use crate::objective::{ObjectiveConfig, Steering};
+use crate::opspace::{Sym3, WheelKernel};
+
+/// Tolerance [rad] of the placement tests of the symmetry shortcuts.
+const ANGLE_TOL: f64 = 1e-12;
+
+/// Which steering samples are evaluated (SPEC 2): the pattern and `K`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SamplingPlan {
+    /// `heading` or `common`.
+    pub steering: Steering,
+    /// Number of samples `K >= 1`.
+    pub samples: usize,
+}
+
+impl SamplingPlan {
+    /// The plan of an objective configuration (its pattern and `K`).
+    #[must_use]
+    pub fn of(cfg: &ObjectiveConfig) -> SamplingPlan {
+        SamplingPlan {
+            steering: cfg.steering,
+            samples: cfg.samples,
+        }
+    }
+
+    /// Sample angle `a_k = 2 pi k / K` [rad] (SPEC 2).
+    #[must_use]
+    pub fn angle(&self, k: usize) -> f64 {
+        TAU * k as f64 / self.samples as f64
+    }
+
+    /// Steering angles `phi_i` of sample `k` (SPEC 2), one per `beta`.
+    #[must_use]
+    pub fn steering_angles(&self, betas: &[f64], k: usize) -> Vec<f64> {
+        let a = self.angle(k);
+        betas
+            .iter()
+            .map(|&b| match self.steering {
+                Steering::Heading => a - b,
+                Steering::Common => a,
+            })
+            .collect()
+    }
+
+    /// Direction of `linear_along` at sample `k`, `(cos a_k, -sin a_k)` in
+    /// the heading pattern (SPEC 8), `None` for `common`.
+    #[must_use]
+    pub fn direction(&self, k: usize) -> Option<[f64; 2]> {
+        match self.steering {
+            Steering::Heading => {
+                let (s, c) = self.angle(k).sin_cos();
+                Some([c, -s])
+            }
+            Steering::Common => None,
+        }
+    }
+}
+
+/// The symmetries of a model's `Lambda_aug` (see the module doc): what the
+/// caller of [`evaluate_with`] vouches for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ModelSymmetry {
+    /// None assumed: every sample is computed.
+    #[default]
+    None,
+    /// Turning the base by `T` turns `Lambda_aug` to `T Lambda_aug T^T`
+    /// (centre of mass at the base centre).
+    Rotation,
+    /// Rotation, and `Lambda_aug(-beta, -phi) = S Lambda_aug(beta, phi) S`
+    /// (the thesis's model; a physical model with its centre of mass at the
+    /// centre and no rotor whose rate mixes `rho_dot` with `phi_dot` or
+    /// `theta_dot`, since the mirror keeps `rho_dot` and reverses the others).
+    RotationMirror,
+}
+
+/// A minimum over the samples and where it is attained.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Extreme {
+    /// The minimum (NaN when some sample is NaN).
+    pub value: f64,
+    /// The first sample index `k` attaining it.
+    pub sample: usize,
+}
+
+impl Extreme {
+    /// Minimum of `values` and its first index; a NaN counts as the worst value.
+    #[must_use]
+    pub fn min_of(values: &[f64]) -> Extreme {
+        let mut best = Extreme {
+            value: f64::INFINITY,
+            sample: 0,
+        };
+        for (k, &v) in values.iter().enumerate() {
+            if v.is_nan() {
+                return Extreme {
+                    value: v,
+                    sample: k,
+                };
+            }
+            if v < best.value {
+                best = Extreme {
+                    value: v,
+                    sample: k,
+                };
+            }
+        }
+        best
+    }
+}
+
+/// The capability of a design (SPEC 8): each value's minimum over the samples.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct CapabilityValue {
+    /// `min_k linear_min` [m/s^2].
+    pub linear_min: Extreme,
+    /// `min_k angular_min` [rad/s^2].
+    pub angular_min: Extreme,
+    /// `min_k linear_along` [m/s^2] (heading pattern; `None` for `common`).
+    pub linear_along: Option<Extreme>,
+}
+
+/// Sines and cosines of one wheel at one sample: `phi` and `beta + phi`.
+#[derive(Clone, Copy, Debug, Default)]
+struct WheelTrig {
+    s: f64,
+    c: f64,
+    sbp: f64,
+    cbp: f64,
+}
+
+/// Scratch space and per-sample results of [`evaluate_with`] and
+/// [`evaluate_thesis`] for a fixed `K`. Build once per thread and reuse.
+#[derive(Clone, Debug)]
+pub struct Workspace {
+    samples: usize,
+    sin_a: Vec<f64>,
+    cos_a: Vec<f64>,
+    linear: Vec<f64>,
+    angular: Vec<f64>,
+    along: Vec<f64>,
+    tip: Vec<f64>,
+    has_along: bool,
+    phis: Vec<f64>,
+    trig: Vec<WheelTrig>,
+    gens: Vec<[f64; 3]>,
+}
+
+impl Workspace {
+    /// A workspace for `samples` steering samples.
+    ///
+    /// # Panics
+    /// If `samples == 0`.
+    #[must_use]
+    pub fn new(samples: usize) -> Workspace {
+        assert!(samples > 0, "at least one sample");
+        let (sin_a, cos_a) = (0..samples)
+            .map(|k| (TAU * k as f64 / samples as f64).sin_cos())
+            .unzip();
+        Workspace {
+            samples,
+            sin_a,
+            cos_a,
+            linear: vec![0.0; samples],
+            angular: vec![0.0; samples],
+            along: vec![0.0; samples],
+            tip: vec![0.0; samples],
+            has_along: false,
+            phis: Vec::with_capacity(8),
+            trig: Vec::with_capacity(8),
+            gens: Vec::with_capacity(MAX_STACK_GENERATORS),
+        }
+    }
+
+    /// The number of samples `K`.
+    #[must_use]
+    pub fn samples(&self) -> usize {
+        self.samples
+    }
+
+    /// `linear_min` per sample [m/s^2] of the last evaluation.
+    #[must_use]
+    pub fn linear_min(&self) -> &[f64] {
+        &self.linear
+    }
+
+    /// `angular_min` per sample [rad/s^2] of the last evaluation.
+    #[must_use]
+    pub fn angular_min(&self) -> &[f64] {
+        &self.angular
+    }
+
+    /// `linear_along` per sample [m/s^2] of the last evaluation (heading only).
+    #[must_use]
+    pub fn linear_along(&self) -> Option<&[f64]> {
+        self.has_along.then_some(&self.along[..])
+    }
+
+    /// The tip-over limit per sample [m/s^2] of the last
+    /// [`super::tipping::evaluate`].
+    #[must_use]
+    pub fn tip_over(&self) -> &[f64] {
+        &self.tip
+    }
+
+    pub(super) fn tip_mut(&mut self) -> &mut Vec<f64> {
+        &mut self.tip
+    }
+
+    /// Fills `phis` and `trig` for sample `k` without trigonometric calls
+    /// (angle addition from the tabulated `a_k` and the wheels' `beta`).
+    fn set_sample(&mut self, betas: &[f64], beta_sc: &[(f64, f64)], steering: Steering, k: usize) {
+        let (sa, ca) = (self.sin_a[k], self.cos_a[k]);
+        let a = TAU * k as f64 / self.samples as f64;
+        self.phis.clear();
+        self.trig.clear();
+        for (&beta, &(sb, cb)) in betas.iter().zip(beta_sc) {
+            let t = match steering {
+                // phi = a - beta, beta + phi = a.
+                Steering::Heading => WheelTrig {
+                    s: sa * cb - ca * sb,
+                    c: ca * cb + sa * sb,
+                    sbp: sa,
+                    cbp: ca,
+                },
+                // phi = a, beta + phi = a + beta.
+                Steering::Common => WheelTrig {
+                    s: sa,
+                    c: ca,
+                    sbp: sa * cb + ca * sb,
+                    cbp: ca * cb - sa * sb,
+                },
+            };
+            self.phis.push(match steering {
+                Steering::Heading => a - beta,
+                Steering::Common => a,
+            });
+            self.trig.push(t);
+        }
+    }
+}
+
+/// Which samples need computing: `rep(k)` is the sample whose values sample
+/// `k` shares (the module doc's symmetries), `k` itself when none applies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Reduction {
+    period: usize,
+    mirror: bool,
+}
+
+impl Reduction {
+    fn rep(&self, k: usize) -> usize {
+        let r = k % self.period;
+        if self.mirror {
+            r.min((self.period - r) % self.period)
+        } else {
+            r
+        }
+    }
+}
+
+/// Angle `x` reduced to `(-pi, pi]`.
+fn wrap(x: f64) -> f64 {
+    let y = x.rem_euclid(TAU);
+    if y > std::f64::consts::PI { y - TAU } else { y }
+}
+
+/// Whether `betas` are `beta_0 + 2 pi i / N`, `i = 0 .. N-1`, in some
+/// order (to [`ANGLE_TOL`]).
+fn is_polar(betas: &[f64]) -> bool {
+    let n = betas.len();
+    let step = TAU / n as f64;
+    let mut seen = vec![false; n];
+    betas.iter().all(|&b| {
+        let x = (b - betas[0]).rem_euclid(TAU) / step;
+        let i = x.round();
+        (x - i).abs() * step <= ANGLE_TOL && !std::mem::replace(&mut seen[(i as usize) % n], true)
+    })
+}
+
+/// Whether `{-beta_i} = {beta_i}` modulo `2 pi` (to [`ANGLE_TOL`]).
+fn is_mirror_symmetric(betas: &[f64]) -> bool {
+    betas
+        .iter()
+        .all(|&b| betas.iter().any(|&c| wrap(b + c).abs() <= ANGLE_TOL))
+}
+
+fn reduction(
+    betas: &[f64],
+    plan: &SamplingPlan,
+    tr: &Transmission,
+    symmetry: ModelSymmetry,
+) -> Reduction {
+    let k = plan.samples;
+    let none = Reduction {
+        period: k,
+        mirror: false,
+    };
+    if plan.steering != Steering::Heading || betas.is_empty() || symmetry == ModelSymmetry::None {
+        return none;
+    }
+    let n = betas.len();
+    let period = if k % n == 0 && is_polar(betas) {
+        k / n
+    } else {
+        k
+    };
+    let mirror = symmetry == ModelSymmetry::RotationMirror
+        && tr.coupling == 0.0
+        && is_mirror_symmetric(betas);
+    Reduction { period, mirror }
+}
+
+/// Closed-form inverse of a symmetric positive definite 3x3 matrix (adjugate
+/// over determinant); `None` unless the determinant is finite and `> 0`.
+#[inline]
+fn inverse_sym3(l: &Sym3) -> Option<Sym3> {
+    let c_xx = l.yy * l.zz - l.yz * l.yz;
+    let c_xy = l.xz * l.yz - l.xy * l.zz;
+    let c_xz = l.xy * l.yz - l.xz * l.yy;
+    let det = l.xx * c_xx + l.xy * c_xy + l.xz * c_xz;
+    if !(det > 0.0 && det.is_finite()) {
+        return None;
+    }
+    let id = 1.0 / det;
+    Some(Sym3 {
+        xx: c_xx * id,
+        xy: c_xy * id,
+        xz: c_xz * id,
+        yy: (l.xx * l.zz - l.xz * l.xz) * id,
+        yz: (l.xy * l.xz - l.xx * l.yz) * id,
+        zz: (l.xx * l.yy - l.xy * l.xy) * id,
+    })
+}
+
+#[inline(always)]
+fn mul_sym3(m: &Sym3, v: [f64; 3]) -> [f64; 3] {
+    [
+        m.xx * v[0] + m.xy * v[1] + m.xz * v[2],
+        m.xy * v[0] + m.yy * v[1] + m.yz * v[2],
+        m.xz * v[0] + m.yz * v[1] + m.zz * v[2],
+    ]
+}
+
+/// `T Lambda T^T` with `T = blockdiag(Rot(-beta), 1)` (thesis 4.8 in {B}),
+/// from `sin beta`, `cos beta`.
+#[inline]
+fn rotate(l: &Sym3, sb: f64, cb: f64) -> Sym3 {
+    let (cc, ss, cs) = (cb * cb, sb * sb, cb * sb);
+    Sym3 {
+        xx: cc * l.xx + 2.0 * cs * l.xy + ss * l.yy,
+        xy: cs * (l.yy - l.xx) + (cc - ss) * l.xy,
+        yy: ss * l.xx - 2.0 * cs * l.xy + cc * l.yy,
+        xz: cb * l.xz + sb * l.yz,
+        yz: -sb * l.xz + cb * l.yz,
+        zz: l.zz,
+    }
+}
+
+/// The capability of the base of modules `p` at `betas` over the samples of
+/// `plan` (SPEC 8), with `Lambda_aug` from `lambda_aug(phis)` (about the base
+/// centre, in {B}, for the steering angles `phis`, one per wheel): per-sample
+/// values in `ws`, minima returned. `symmetry` is what the model guarantees
+/// (module doc); the shortcuts it allows are applied only where the
+/// placement, pattern, `K` and coupling permit. A sample whose `Lambda_aug`
+/// is not positive definite gives NaN.
+///
+/// # Panics
+/// If `ws` was built for another `K`.
+pub fn evaluate_with(
+    p: &CasterParams,
+    betas: &[f64],
+    plan: &SamplingPlan,
+    tr: &Transmission,
+    symmetry: ModelSymmetry,
+    ws: &mut Workspace,
+    mut lambda_aug: impl FnMut(&[f64]) -> Matrix3<f64>,
+) -> CapabilityValue {
+    run(p, betas, plan, tr, symmetry, ws, |phis, _, _| {
+        Sym3::from_matrix(&lambda_aug(phis))
+    })
+}
+
+/// [`evaluate_with`] for the thesis's model, `Lambda_aug = sum_i Lambda_i`
+/// (SPEC 2, thesis 4.9), which has both symmetries: `Lambda_i` from the
+/// frame-{E} closed form ([`WheelKernel::lambda_e`]) turned into {B}, with no
+/// trigonometric call in the loop.
+///
+/// # Panics
+/// If `ws` was built for another `K`.
+pub fn evaluate_thesis(
+    p: &CasterParams,
+    betas: &[f64],
+    plan: &SamplingPlan,
+    tr: &Transmission,
+    ws: &mut Workspace,
+) -> CapabilityValue {
+    let kernel = WheelKernel::new(p);
+    run(
+        p,
+        betas,
+        plan,
+        tr,
+        ModelSymmetry::RotationMirror,
+        ws,
+        |_, trig, beta_sc| {
+            let mut acc = Sym3::default();
+            for (t, &(sb, cb)) in trig.iter().zip(beta_sc) {
+                let l = rotate(&kernel.lambda_e(t.s, t.c), sb, cb);
+                acc.xx += l.xx;
+                acc.xy += l.xy;
+                acc.xz += l.xz;
+                acc.yy += l.yy;
+                acc.yz += l.yz;
+                acc.zz += l.zz;
+            }
+            acc
+        },
+    )
+}
+
+/// The thesis's `Lambda_aug` as [`evaluate_thesis`] computes it, for the
+/// steering angles `phis` (tests compare it with [`crate::opspace::lambda_aug`]).
+#[must_use]
+pub fn thesis_lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix3<f64> {
+    let kernel = WheelKernel::new(p);
+    let mut acc = Sym3::default();
+    for (&b, &f) in betas.iter().zip(phis) {
+        let (s, c) = f.sin_cos();
+        let (sb, cb) = b.sin_cos();
+        let l = rotate(&kernel.lambda_e(s, c), sb, cb);
+        acc.xx += l.xx;
+        acc.xy += l.xy;
+        acc.xz += l.xz;
+        acc.yy += l.yy;
+        acc.yz += l.yz;
+        acc.zz += l.zz;
+    }
+    acc.to_matrix()
+}
+
+fn run(
+    p: &CasterParams,
+    betas: &[f64],
+    plan: &SamplingPlan,
+    tr: &Transmission,
+    symmetry: ModelSymmetry,
+    ws: &mut Workspace,
+    mut lambda_of: impl FnMut(&[f64], &[WheelTrig], &[(f64, f64)]) -> Sym3,
+) -> CapabilityValue {
+    assert_eq!(ws.samples, plan.samples, "workspace built for another K");
+    let k_all = plan.samples;
+    let red = reduction(betas, plan, tr, symmetry);
+    let beta_sc: Vec<(f64, f64)> = betas.iter().map(|b| b.sin_cos()).collect();
+    let (td_rho, td_phi) = tr.drive_joint_torques();
+    let ts_phi = tr.steer_joint_torque();
+    let (ir, ib, h, b) = (1.0 / p.r, 1.0 / p.b, p.h, p.b);
+    let heading = plan.steering == Steering::Heading;
+    ws.has_along = heading;
+    for k in 0..k_all {
+        if red.rep(k) != k {
+            continue;
+        }
+        ws.set_sample(betas, &beta_sc, plan.steering, k);
+        let lam = lambda_of(&ws.phis, &ws.trig, &beta_sc);
+        let dir = heading.then(|| [ws.cos_a[k], -ws.sin_a[k]]);
+        let value = match inverse_sym3(&lam) {
+            Some(li) => {
+                ws.gens.clear();
+                for t in &ws.trig {
+                    // Rows rho and phi of B_J_i^-1 (thesis 3.10).
+                    let rho = [t.cbp * ir, -t.sbp * ir, h * t.s * ir];
+                    let phi = [-t.sbp * ib, -t.cbp * ib, (b + h * t.c) * ib];
+                    let wd = [
+                        td_rho * rho[0] + td_phi * phi[0],
+                        td_rho * rho[1] + td_phi * phi[1],
+                        td_rho * rho[2] + td_phi * phi[2],
+                    ];
+                    let wsr = [ts_phi * phi[0], ts_phi * phi[1], ts_phi * phi[2]];
+                    ws.gens.push(mul_sym3(&li, wd));
+                    ws.gens.push(mul_sym3(&li, wsr));
+                }
+                sample_from_generators(&ws.gens, dir)
+            }
+            None => SampleCapability {
+                linear_min: f64::NAN,
+                angular_min: f64::NAN,
+                linear_along: dir.map(|_| f64::NAN),
+            },
+        };
+        ws.linear[k] = value.linear_min;
+        ws.angular[k] = value.angular_min;
+        ws.along[k] = value.linear_along.unwrap_or(f64::NAN);
+    }
+    for k in 0..k_all {
+        let r = red.rep(k);
+        if r != k {
+            ws.linear[k] = ws.linear[r];
+            ws.angular[k] = ws.angular[r];
+            ws.along[k] = ws.along[r];
+        }
+    }
+    CapabilityValue {
+        linear_min: Extreme::min_of(&ws.linear),
+        angular_min: Extreme::min_of(&ws.angular),
+        linear_along: heading.then(|| Extreme::min_of(&ws.along)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polar_and_mirror_placement_tests() {
+        let polar4 = crate::model::polar_angles(4);
+        assert!(is_polar(&polar4));
+        assert!(is_mirror_symmetric(&polar4));
+        let shifted: Vec<f64> = polar4.iter().map(|b| b + 0.3).collect();
+        assert!(is_polar(&shifted));
+        assert!(!is_mirror_symmetric(&shifted));
+        assert!(!is_polar(&[0.0, 1.0, 2.0]));
+        assert!(!is_polar(&[0.0, 0.0, TAU / 3.0]));
+        assert!(is_mirror_symmetric(&[0.0, 1.0, -1.0]));
+        let r = Reduction {
+            period: 90,
+            mirror: true,
+        };
+        assert_eq!(r.rep(0), 0);
+        assert_eq!(r.rep(45), 45);
+        assert_eq!(r.rep(46), 44);
+        assert_eq!(r.rep(90), 0);
+        assert_eq!(r.rep(359), 1);
+    }
+
+    #[test]
+    fn symmetric_inverse_matches_nalgebra() {
+        let m = Matrix3::new(4.0, 0.7, -0.3, 0.7, 3.0, 0.2, -0.3, 0.2, 0.9);
+        let ours = inverse_sym3(&Sym3::from_matrix(&m))
+            .expect("SPD")
+            .to_matrix();
+        let theirs = m.try_inverse().expect("SPD");
+        assert!((ours - theirs).norm() <= 1e-14 * theirs.norm());
+        assert!(inverse_sym3(&Sym3::default()).is_none());
+    }
+}

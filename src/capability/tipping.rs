@@ -1,0 +1,71 @@
+//! Tip-over limit of the base (SPEC 8).
+//!
+//! The contact point of wheel `i` is `c_i = p_i - b (cos(beta_i + phi_i), -sin(beta_i + phi_i))`
+//! with the steering axis `p_i = h (-cos beta_i, sin beta_i)` (SPEC 1). Under
+//! a horizontal acceleration `a` the zero-moment point moves from the centre
+//! of mass `c` to `c - (z_c / g) a`; the base does not tip while it stays in
+//! the convex hull of the contact points. So at each sample the largest
+//! acceleration in every direction is `a_tip = g d / z_c`, `d` the signed
+//! distance from `c` to the nearest hull edge (SPEC 4's convention: negative
+//! outside the hull; two wheels span only a segment, so `d <= 0`).
+
+use super::design::{Extreme, SamplingPlan, Workspace};
+use crate::model::{CasterParams, steering_axis_position};
+use crate::stability::{convex_hull, signed_distance};
+
+/// What tipping needs beyond the geometry (SPEC 8).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tipping {
+    /// Centre of mass `c = (c_x, c_y)` in {B} [m]: the chassis's in the
+    /// physical model, `(0, 0)` in the thesis's (SPEC 8).
+    pub com: [f64; 2],
+    /// Height `z_c` of the centre of mass above the floor [m]
+    /// (`physical.chassis.com_height`).
+    pub com_height: f64,
+    /// Gravitational acceleration `g` [m/s^2].
+    pub g: f64,
+}
+
+/// Floor contact points `c_i = p_i - b (cos(beta_i + phi_i), -sin(beta_i + phi_i))`
+/// [m] in {B} (SPEC 8), one per wheel.
+#[must_use]
+pub fn contact_points(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Vec<[f64; 2]> {
+    betas
+        .iter()
+        .zip(phis)
+        .map(|(&beta, &phi)| {
+            let a = steering_axis_position(p.h, beta);
+            let (s, c) = (beta + phi).sin_cos();
+            [a[0] - p.b * c, a[1] + p.b * s]
+        })
+        .collect()
+}
+
+/// The tip-over acceleration at one configuration, `a_tip = g d / z_c`
+/// [m/s^2] (SPEC 8), `d` the signed distance from the centre of mass to the
+/// hull of the [`contact_points`] ([`crate::stability::signed_distance`]).
+#[must_use]
+pub fn tip_over_at(p: &CasterParams, betas: &[f64], phis: &[f64], tip: &Tipping) -> f64 {
+    let hull = convex_hull(&contact_points(p, betas, phis));
+    tip.g * signed_distance(&hull, tip.com) / tip.com_height
+}
+
+/// `a_tip` at every sample of `plan` (left in [`Workspace::tip_over`]) and
+/// its minimum, `acceleration.tip_over` (SPEC 8).
+///
+/// # Panics
+/// If `ws` was built for another `K`.
+pub fn evaluate(
+    p: &CasterParams,
+    betas: &[f64],
+    plan: &SamplingPlan,
+    tip: &Tipping,
+    ws: &mut Workspace,
+) -> Extreme {
+    assert_eq!(ws.samples(), plan.samples, "workspace built for another K");
+    let out = ws.tip_mut();
+    for (k, v) in out.iter_mut().enumerate() {
+        *v = tip_over_at(p, betas, &plan.steering_angles(betas, k), tip);
+    }
+    Extreme::min_of(out)
+}
