@@ -1,0 +1,1013 @@
+//! Acceleration capability, tipping and inertia matching (SPEC 8, 9).
+//!
+//! The facet formula of SPEC 8 is checked against an independent route: the
+//! largest acceleration along a direction `v`, `max t` such that `t v` is in
+//! the zonotope `{ sum lambda_j a_j : |lambda_j| <= 1 }`, solved as a linear
+//! program (microlp). It is at least the facet value along every direction
+//! and equals it (1e-9 relative) where the facet formula attains its
+//! minimum. The symmetry shortcuts of `capability::design` are checked
+//! against the full loop, and the symmetries themselves are checked without
+//! them. Tolerances: 1e-12 relative between two evaluations of the same
+//! formula, 1e-9 against the LP.
+
+use std::f64::consts::{FRAC_PI_4, PI, SQRT_2, TAU};
+
+use isocaster::capability::{
+    self, Facets, ModelSymmetry, SampleCapability, SamplingPlan, Tipping, Transmission, Workspace,
+    design, matching, section_polygon, tipping,
+};
+use isocaster::kinematics;
+use isocaster::model::{self, CasterParams};
+use isocaster::objective::Steering;
+use isocaster::opspace;
+use microlp::{ComparisonOp, OptimizationDirection, Problem};
+use nalgebra::{Matrix3, Vector3};
+use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
+
+// ---------------------------------------------------------------------------
+// Helpers
+// ---------------------------------------------------------------------------
+
+/// Designs drawn from the ranges of thesis Table 4.1 (w: 0.05–0.2 m).
+fn design_strategy() -> impl Strategy<Value = CasterParams> {
+    (
+        0.01..0.1f64,
+        0.01..0.1f64,
+        0.2..0.4f64,
+        0.025..0.036f64,
+        0.05..0.2f64,
+        1.0..2.6f64,
+        3.0..4.6f64,
+        10.0..50.0f64,
+    )
+        .prop_map(|(b, r, h, t, w, m1, m2, m3)| CasterParams {
+            b,
+            r,
+            h,
+            t,
+            w,
+            m1,
+            m2,
+            m3,
+        })
+}
+
+/// Transmissions around the thesis's (G 12 and 75), with or without coupling.
+fn transmission_strategy() -> impl Strategy<Value = Transmission> {
+    (
+        3.0..40.0f64,
+        0.4..1.0f64,
+        prop_oneof![Just(0.0), -3.0..3.0f64],
+        0.1..3.0f64,
+        10.0..120.0f64,
+        0.4..1.0f64,
+        0.05..1.5f64,
+    )
+        .prop_map(|(gd, ed, c, td, gs, es, ts)| Transmission {
+            drive_ratio: gd,
+            drive_efficiency: ed,
+            coupling: c,
+            drive_peak_torque: td,
+            steer_ratio: gs,
+            steer_efficiency: es,
+            steer_peak_torque: ts,
+        })
+}
+
+/// `cases` per property (`PROPTEST_CASES` overrides it); failures are kept
+/// in `proptest-regressions/capability.txt`.
+fn config(cases: u32) -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(cases);
+    ProptestConfig {
+        cases,
+        failure_persistence: Some(Box::new(FileFailurePersistence::Direct(
+            "proptest-regressions/capability.txt",
+        ))),
+        ..ProptestConfig::default()
+    }
+}
+
+/// The thesis's transmission (SPEC 3) with 1 N m drive and 0.2 N m steering peaks.
+fn thesis_transmission() -> Transmission {
+    Transmission {
+        drive_ratio: 12.0,
+        drive_efficiency: 0.9,
+        coupling: 0.0,
+        drive_peak_torque: 1.0,
+        steer_ratio: 75.0,
+        steer_efficiency: 0.7,
+        steer_peak_torque: 0.2,
+    }
+}
+
+fn rel_err(a: f64, b: f64) -> f64 {
+    if a == b {
+        0.0
+    } else {
+        (a - b).abs() / b.abs().max(a.abs())
+    }
+}
+
+fn assert_rel(a: f64, b: f64, tol: f64, what: &str) {
+    assert!(
+        rel_err(a, b) <= tol,
+        "{what}: {a} vs {b} (relative {:.3e} > {tol:.0e})",
+        rel_err(a, b)
+    );
+}
+
+/// `B_J_i^-1` of every wheel (thesis 3.10).
+fn jinvs(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Vec<Matrix3<f64>> {
+    betas
+        .iter()
+        .zip(phis)
+        .map(|(&b, &f)| kinematics::jacobian_b_inverse(p, b, f))
+        .collect()
+}
+
+/// Generators of the thesis model's zonotope at steering angles `phis`.
+fn thesis_generators(
+    p: &CasterParams,
+    betas: &[f64],
+    phis: &[f64],
+    tr: &Transmission,
+) -> Vec<Vector3<f64>> {
+    let lam = opspace::lambda_aug(p, betas, phis);
+    capability::generators(&lam, &jinvs(p, betas, phis), tr).expect("Lambda_aug is SPD")
+}
+
+fn as_arrays(g: &[Vector3<f64>]) -> Vec<[f64; 3]> {
+    g.iter().map(|a| [a.x, a.y, a.z]).collect()
+}
+
+/// The independent route: `max t` such that `t v = sum_j lambda_j a_j`,
+/// `|lambda_j| <= 1`, as a linear program in `(lambda, t)`.
+fn lp_reach(gens: &[Vector3<f64>], v: [f64; 3]) -> f64 {
+    let mut lp = Problem::new(OptimizationDirection::Maximize);
+    let lambdas: Vec<_> = gens.iter().map(|_| lp.add_var(0.0, (-1.0, 1.0))).collect();
+    let t = lp.add_var(1.0, (0.0, f64::INFINITY));
+    for row in 0..3 {
+        let mut expr: Vec<_> = lambdas
+            .iter()
+            .zip(gens)
+            .map(|(&l, a)| (l, a[row]))
+            .collect();
+        expr.push((t, -v[row]));
+        lp.add_constraint(&expr[..], ComparisonOp::Eq, 0.0);
+    }
+    lp.solve()
+        .expect("the LP is feasible (t = 0) and bounded")
+        .into_solution()
+        .expect("solved to optimality")
+        .objective()
+}
+
+/// The facet values and the LP agree: at least the facet value along every
+/// direction, equal along the minimising one, and exact along `u`.
+fn check_against_lp(gens: &[Vector3<f64>], u: [f64; 2], label: &str) -> Facets {
+    let f = capability::facets(gens, Some(u));
+    let fast = capability::sample_from_generators(&as_arrays(gens), Some(u));
+    assert_rel(fast.linear_min, f.linear.value, 1e-12, "fast linear_min");
+    assert_rel(fast.angular_min, f.angular.value, 1e-12, "fast angular_min");
+    assert_rel(
+        fast.linear_along.expect("direction given"),
+        f.along.expect("direction given").value,
+        1e-12,
+        "fast linear_along",
+    );
+    let lin = f.linear.value;
+    assert!(lin > 0.0 && lin.is_finite(), "{label}: linear_min {lin}");
+    // Equal along the minimising face's planar normal.
+    let n = f.linear.normal;
+    let nn = n.x.hypot(n.y);
+    let worst = lp_reach(gens, [n.x / nn, n.y / nn, 0.0]);
+    assert_rel(
+        worst,
+        lin,
+        1e-9,
+        &format!("{label}: LP at the worst direction"),
+    );
+    // At least it along every direction.
+    for i in 0..24 {
+        let (s, c) = (TAU * i as f64 / 24.0 + 0.1).sin_cos();
+        let reach = lp_reach(gens, [c, s, 0.0]);
+        assert!(
+            reach >= lin * (1.0 - 1e-9),
+            "{label}: LP {reach} below linear_min {lin} at direction {i}"
+        );
+    }
+    assert_rel(
+        lp_reach(gens, [0.0, 0.0, 1.0]),
+        f.angular.value,
+        1e-9,
+        &format!("{label}: LP pure theta_ddot"),
+    );
+    assert_rel(
+        lp_reach(gens, [u[0], u[1], 0.0]),
+        f.along.expect("direction given").value,
+        1e-9,
+        &format!("{label}: LP along u"),
+    );
+    f
+}
+
+/// Golden-section maximum of a unimodal `f` on `[lo, hi]`.
+fn golden_max(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let mut x1 = hi - g * (hi - lo);
+    let mut x2 = lo + g * (hi - lo);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..200 {
+        if f1 < f2 {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + g * (hi - lo);
+            f2 = f(x2);
+        } else {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - g * (hi - lo);
+            f1 = f(x1);
+        }
+        if hi - lo <= 1e-12 * hi {
+            break;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+// ---------------------------------------------------------------------------
+// The facet formula (SPEC 8) against the linear program
+// ---------------------------------------------------------------------------
+
+proptest! {
+    #![proptest_config(config(24))]
+
+    /// Random designs, placements, steering angles and transmissions.
+    #[test]
+    fn facet_formula_matches_linear_program(
+        p in design_strategy(),
+        tr in transmission_strategy(),
+        n in 2usize..=5,
+        betas_raw in proptest::collection::vec(0.0..TAU, 5),
+        phis_raw in proptest::collection::vec(-PI..PI, 5),
+        polar in any::<bool>(),
+        dir in 0.0..TAU,
+    ) {
+        let betas: Vec<f64> = if polar { model::polar_angles(n) } else { betas_raw[..n].to_vec() };
+        let phis = &phis_raw[..n];
+        let gens = thesis_generators(&p, &betas, phis, &tr);
+        let (s, c) = dir.sin_cos();
+        check_against_lp(&gens, [c, s], "random");
+        // The per-sample entry point from Lambda_aug and the Jacobians.
+        let lam = opspace::lambda_aug(&p, &betas, phis);
+        let one = capability::sample(&lam, &jinvs(&p, &betas, phis), &tr, Some([c, s]));
+        let f = capability::facets(&gens, Some([c, s]));
+        prop_assert!(rel_err(one.linear_min, f.linear.value) <= 1e-12);
+        prop_assert!(rel_err(one.angular_min, f.angular.value) <= 1e-12);
+    }
+}
+
+/// At heading samples where two wheels' drive generators are parallel to
+/// rounding (`a_k = beta_i` with four polar wheels: `sin(0 - pi)` is 1.2e-16,
+/// not 0), the near-parallel pair is skipped and the value is still the LP's.
+#[test]
+fn near_parallel_generators_at_heading_samples() {
+    let p = CasterParams::thesis();
+    let tr = thesis_transmission();
+    let betas = model::polar_angles(4);
+    for &a in &[0.0, PI / 2.0, PI, 3.0 * PI / 2.0, 0.3] {
+        let phis: Vec<f64> = betas.iter().map(|b| a - b).collect();
+        let gens = thesis_generators(&p, &betas, &phis, &tr);
+        check_against_lp(&gens, [a.cos(), -a.sin()], &format!("heading a = {a}"));
+    }
+}
+
+/// Exactly parallel and zero generators: a repeated generator and a zero
+/// one change nothing that the LP sees.
+#[test]
+fn exactly_parallel_and_zero_generators() {
+    let p = CasterParams {
+        b: 0.035,
+        r: 0.07,
+        ..CasterParams::thesis()
+    };
+    let betas = [0.2, 2.1, 4.0];
+    let phis = [0.4, -1.1, 2.5];
+    let tr = thesis_transmission();
+    let mut gens = thesis_generators(&p, &betas, &phis, &tr);
+    let base = check_against_lp(&gens, [0.6, 0.8], "base");
+    // Doubling generator 0 into two identical halves keeps the zonotope.
+    let half = gens[0] * 0.5;
+    gens[0] = half;
+    gens.push(half);
+    gens.push(Vector3::zeros());
+    let split = check_against_lp(&gens, [0.6, 0.8], "split");
+    assert_rel(split.linear.value, base.linear.value, 1e-12, "split linear");
+    assert_rel(
+        split.angular.value,
+        base.angular.value,
+        1e-12,
+        "split angular",
+    );
+    // A zero steering torque: N drive generators and N zero ones.
+    let no_steer = Transmission {
+        steer_peak_torque: 0.0,
+        ..tr
+    };
+    let gens = thesis_generators(&p, &betas, &phis, &no_steer);
+    check_against_lp(&gens, [0.6, 0.8], "no steering torque");
+}
+
+/// A box: generators along the axes, with horizontal faces (`n_xy = 0`)
+/// that must not bound planar accelerations.
+#[test]
+fn box_zonotope_closed_form() {
+    let gens = [
+        Vector3::new(2.5, 0.0, 0.0),
+        Vector3::new(0.0, 3.5, 0.0),
+        Vector3::new(0.0, 0.0, 7.5),
+    ];
+    let (s, c) = (PI / 6.0).sin_cos();
+    let f = capability::facets(&gens, Some([c, -s]));
+    assert_eq!(f.linear.value, 2.5);
+    assert_eq!(f.angular.value, 7.5);
+    // Along (cos 30°, -sin 30°): min(2.5 / cos 30°, 3.5 / sin 30°).
+    assert_rel(f.along.expect("given").value, 2.5 / c, 1e-15, "along");
+    let fast = capability::sample_from_generators(&as_arrays(&gens), Some([c, -s]));
+    assert_eq!(fast.linear_min, 2.5);
+    assert_eq!(fast.angular_min, 7.5);
+    assert_rel(
+        fast.linear_along.expect("given"),
+        2.5 / c,
+        1e-15,
+        "fast along",
+    );
+    // Sheared copy: still the LP's values.
+    let sheared: Vec<Vector3<f64>> = vec![
+        Vector3::new(2.5, 0.4, 0.3),
+        Vector3::new(-0.7, 3.5, 1.1),
+        Vector3::new(0.2, -0.9, 7.5),
+        Vector3::new(1.3, 1.7, -2.9),
+    ];
+    check_against_lp(&sheared, [c, -s], "sheared");
+}
+
+/// Generators that do not span R^3 give 0 for every value (SPEC 8).
+#[test]
+fn non_spanning_generators_give_zero() {
+    let planar = [
+        Vector3::new(1.5, 0.2, 0.0),
+        Vector3::new(-0.3, 2.5, 0.0),
+        Vector3::new(0.7, 0.9, 0.0),
+    ];
+    let tilted: Vec<Vector3<f64>> = planar
+        .iter()
+        .map(|a| Vector3::new(a.x, a.y, 0.3 * a.x - 0.8 * a.y))
+        .collect();
+    let line = [Vector3::new(1.0, 2.0, 3.0), Vector3::new(-2.0, -4.0, -6.0)];
+    for gens in [&planar[..], &tilted[..], &line[..], &[][..]] {
+        let expect = SampleCapability {
+            linear_min: 0.0,
+            angular_min: 0.0,
+            linear_along: Some(0.0),
+        };
+        assert_eq!(
+            capability::sample_from_generators(&as_arrays(gens), Some([1.0, 0.0])),
+            expect
+        );
+        let f = capability::facets(gens, Some([1.0, 0.0]));
+        assert_eq!(
+            (f.linear.value, f.angular.value, f.along.map(|a| a.value)),
+            (0.0, 0.0, Some(0.0))
+        );
+        assert!(section_polygon(gens).is_empty());
+    }
+    // Zero peak torques: no capability.
+    let p = CasterParams::thesis();
+    let betas = model::polar_angles(3);
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: 12,
+    };
+    let mut ws = Workspace::new(12);
+    let v = design::evaluate_thesis(
+        &p,
+        &betas,
+        &plan,
+        &thesis_transmission().with_torques_scaled(0.0),
+        &mut ws,
+    );
+    assert_eq!(v.linear_min.value, 0.0);
+    assert_eq!(v.angular_min.value, 0.0);
+}
+
+// ---------------------------------------------------------------------------
+// Design level: the fast thesis path and the symmetry shortcuts
+// ---------------------------------------------------------------------------
+
+fn full_loop(
+    p: &CasterParams,
+    betas: &[f64],
+    plan: &SamplingPlan,
+    tr: &Transmission,
+) -> (capability::CapabilityValue, Workspace) {
+    let mut ws = Workspace::new(plan.samples);
+    let v = design::evaluate_with(p, betas, plan, tr, ModelSymmetry::None, &mut ws, |phis| {
+        opspace::lambda_aug(p, betas, phis)
+    });
+    (v, ws)
+}
+
+fn assert_same_samples(a: &Workspace, b: &Workspace, tol: f64, what: &str) {
+    for k in 0..a.samples() {
+        assert_rel(
+            a.linear_min()[k],
+            b.linear_min()[k],
+            tol,
+            &format!("{what} linear k={k}"),
+        );
+        assert_rel(
+            a.angular_min()[k],
+            b.angular_min()[k],
+            tol,
+            &format!("{what} angular k={k}"),
+        );
+        match (a.linear_along(), b.linear_along()) {
+            (Some(x), Some(y)) => assert_rel(x[k], y[k], tol, &format!("{what} along k={k}")),
+            (None, None) => {}
+            _ => panic!("{what}: linear_along present in one only"),
+        }
+    }
+}
+
+/// The thesis path (tabulated trigonometry, closed-form `Lambda_aug`, and
+/// the symmetry shortcuts where they apply) equals the full loop on the
+/// textbook `opspace::lambda_aug` at every sample, and the full loop equals
+/// the literal per-sample route through `kinematics::jacobian_b_inverse`.
+#[test]
+fn thesis_path_and_shortcuts_equal_the_full_loop() {
+    let p = CasterParams {
+        b: 0.031,
+        r: 0.052,
+        h: 0.27,
+        ..CasterParams::thesis()
+    };
+    let coupled = Transmission {
+        coupling: 1.7,
+        ..thesis_transmission()
+    };
+    let placements: Vec<Vec<f64>> = vec![
+        model::polar_angles(3),
+        model::polar_angles(4),
+        model::polar_angles(5),
+        model::polar_angles(4).iter().map(|b| b + 0.4).collect(),
+        vec![0.0, 1.9, 4.1],
+        vec![0.0, 2.0, -2.0],
+        model::polar_angles(2),
+    ];
+    for betas in &placements {
+        for steering in [Steering::Heading, Steering::Common] {
+            for k in [360usize, 60, 7] {
+                for tr in [thesis_transmission(), coupled] {
+                    let plan = SamplingPlan {
+                        steering,
+                        samples: k,
+                    };
+                    let mut ws = Workspace::new(k);
+                    let fast = design::evaluate_thesis(&p, betas, &plan, &tr, &mut ws);
+                    let (full, ws_full) = full_loop(&p, betas, &plan, &tr);
+                    let what = format!("{betas:?} {steering:?} K={k} C={}", tr.coupling);
+                    assert_same_samples(&ws, &ws_full, 1e-11, &what);
+                    assert_rel(fast.linear_min.value, full.linear_min.value, 1e-11, &what);
+                    assert_rel(fast.angular_min.value, full.angular_min.value, 1e-11, &what);
+                    assert_eq!(fast.linear_along.is_some(), steering == Steering::Heading);
+                    // Literal route at a few samples.
+                    for s in [0, k / 3, k - 1] {
+                        let phis = plan.steering_angles(betas, s);
+                        let lam = opspace::lambda_aug(&p, betas, &phis);
+                        let one = capability::sample(
+                            &lam,
+                            &jinvs(&p, betas, &phis),
+                            &tr,
+                            plan.direction(s),
+                        );
+                        assert_rel(ws_full.linear_min()[s], one.linear_min, 1e-12, &what);
+                        assert_rel(ws_full.angular_min()[s], one.angular_min, 1e-12, &what);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `thesis_lambda_aug` (what the fast path uses) is `opspace::lambda_aug`.
+#[test]
+fn thesis_lambda_aug_matches_opspace() {
+    let p = CasterParams::thesis();
+    let betas = [0.0, 1.3, 2.9, 4.4];
+    for i in 0..50 {
+        let phis: Vec<f64> = (0..4).map(|w| 0.37 * i as f64 - 1.1 * w as f64).collect();
+        let a = design::thesis_lambda_aug(&p, &betas, &phis);
+        let b = opspace::lambda_aug(&p, &betas, &phis);
+        assert!((a - b).norm() <= 1e-13 * b.norm(), "{a} vs {b}");
+    }
+}
+
+/// The symmetries themselves, computed without the shortcuts: with N polar
+/// wheels in the heading pattern every value has period K/N; with no drive
+/// coupling also `v(k) = v(K - k)`; the coupling breaks the mirror but not
+/// the rotation. Within a period the values do vary in general (see
+/// `heading_capability_is_drive_limited` for why
+/// `linear_min` is often constant all the same).
+#[test]
+fn polar_heading_symmetries() {
+    let p = CasterParams {
+        b: 0.04,
+        r: 0.05,
+        ..CasterParams::thesis()
+    };
+    let k = 120;
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: k,
+    };
+    for n in [3usize, 4, 5] {
+        let betas = model::polar_angles(n);
+        let period = k / n;
+        for c in [0.0, 1.7] {
+            let tr = Transmission {
+                coupling: c,
+                ..thesis_transmission()
+            };
+            let (_, ws) = full_loop(&p, &betas, &plan, &tr);
+            let along = ws.linear_along().expect("heading");
+            let mut mirror_gap = 0.0_f64;
+            for s in 0..k {
+                let t = (s + period) % k;
+                assert_rel(
+                    ws.linear_min()[t],
+                    ws.linear_min()[s],
+                    1e-12,
+                    "rotation linear",
+                );
+                assert_rel(
+                    ws.angular_min()[t],
+                    ws.angular_min()[s],
+                    1e-12,
+                    "rotation angular",
+                );
+                assert_rel(along[t], along[s], 1e-12, "rotation along");
+                let m = (k - s) % k;
+                mirror_gap = mirror_gap.max(rel_err(ws.linear_min()[m], ws.linear_min()[s]));
+                mirror_gap = mirror_gap.max(rel_err(ws.angular_min()[m], ws.angular_min()[s]));
+                mirror_gap = mirror_gap.max(rel_err(along[m], along[s]));
+            }
+            if c == 0.0 {
+                assert!(mirror_gap <= 1e-12, "N={n}: mirror gap {mirror_gap:e}");
+            } else {
+                assert!(
+                    mirror_gap > 1e-3,
+                    "N={n}: coupling should break the mirror ({mirror_gap:e})"
+                );
+            }
+            // The period is the whole story: angular_min varies within it.
+            let ang = &ws.angular_min()[..period];
+            let lo = ang.iter().cloned().fold(f64::INFINITY, f64::min);
+            let hi = ang.iter().cloned().fold(0.0, f64::max);
+            assert!(
+                hi > lo * 1.01,
+                "N={n}: angular_min varies within a period ({lo}, {hi})"
+            );
+        }
+    }
+}
+
+/// What "linear_min does not depend on the heading sample" really is. In
+/// the heading pattern a translation along the rolling direction `u_k` only
+/// turns the wheels (`q_dot = (0, v / r, 0)`), so by (3.10) and (4.2)
+/// `Lambda_aug u_k = N (m2 + m3) u_k + (0, 0, h (m2 + m3 / 2) sum_i sin phi_i)`:
+/// the N drive motors at full torque give the force, and the moment vanishes
+/// for polar wheels (`sum_i sin(a_k - beta_i) = 0`). So with polar wheels and no
+/// coupling `linear_along = eta_d G_drive T_d / (r (m2 + m3))` at every sample,
+/// however weak the steering motors. Otherwise (irregular placement, or a
+/// coupling whose side force must be cancelled) the steering motors have to
+/// help: strong ones keep that value, weak ones do not. With the thesis-like
+/// transmission the rolling direction is also the weakest one for N >= 3, so
+/// `linear_min` is that constant; with two wheels a side direction is weaker.
+#[test]
+fn heading_capability_is_drive_limited() {
+    let p = CasterParams {
+        b: 0.04,
+        r: 0.05,
+        ..CasterParams::thesis()
+    };
+    let k = 72;
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: k,
+    };
+    let placements = [
+        model::polar_angles(3),
+        model::polar_angles(4),
+        model::polar_angles(5),
+        vec![0.0, 1.9, 4.1],
+        model::polar_angles(2),
+    ];
+    let min_of = |v: &[f64]| v.iter().cloned().fold(f64::INFINITY, f64::min);
+    for (i, betas) in placements.iter().enumerate() {
+        let polar = i != 3;
+        for c in [0.0, 1.7] {
+            let tr = Transmission {
+                coupling: c,
+                ..thesis_transmission()
+            };
+            let closed =
+                tr.drive_efficiency * tr.drive_ratio * tr.drive_peak_torque / (p.r * (p.m2 + p.m3));
+            let mut ws = Workspace::new(k);
+            design::evaluate_thesis(&p, betas, &plan, &tr, &mut ws);
+            let along = ws.linear_along().expect("heading");
+            for s in 0..k {
+                assert_rel(along[s], closed, 1e-12, "drive-limited along");
+                if betas.len() >= 3 {
+                    assert_rel(
+                        ws.linear_min()[s],
+                        closed,
+                        1e-12,
+                        "N >= 3: along is the weakest",
+                    );
+                }
+            }
+            if betas.len() == 2 {
+                let lo = min_of(ws.linear_min());
+                assert!(
+                    lo < closed * 0.995,
+                    "two wheels: a weaker side direction ({lo} vs {closed})"
+                );
+            }
+            let weak = Transmission {
+                steer_peak_torque: 0.002,
+                ..tr
+            };
+            design::evaluate_thesis(&p, betas, &plan, &weak, &mut ws);
+            let along = ws.linear_along().expect("heading");
+            if polar && c == 0.0 {
+                for &x in along {
+                    assert_rel(x, closed, 1e-12, "polar, uncoupled: steering not needed");
+                }
+            } else {
+                let lo = min_of(along);
+                assert!(
+                    lo < closed * 0.99,
+                    "{betas:?} C={c}, weak steering: {lo} vs {closed}"
+                );
+            }
+        }
+    }
+}
+
+/// Doubling both peak torques doubles every capability; doubling every
+/// mass halves it (the thesis's `A` is linear in the masses); neither moves
+/// the tip-over limit, which depends on geometry alone.
+#[test]
+fn scaling_laws() {
+    let p = CasterParams {
+        b: 0.027,
+        r: 0.045,
+        h: 0.31,
+        ..CasterParams::thesis()
+    };
+    let heavy = CasterParams {
+        m1: 2.0 * p.m1,
+        m2: 2.0 * p.m2,
+        m3: 2.0 * p.m3,
+        ..p
+    };
+    let tr = Transmission {
+        coupling: 0.8,
+        ..thesis_transmission()
+    };
+    let betas = [0.0, 2.0, 4.3];
+    for steering in [Steering::Heading, Steering::Common] {
+        let plan = SamplingPlan {
+            steering,
+            samples: 90,
+        };
+        let mut w1 = Workspace::new(90);
+        let mut w2 = Workspace::new(90);
+        let mut w3 = Workspace::new(90);
+        let v1 = design::evaluate_thesis(&p, &betas, &plan, &tr, &mut w1);
+        let v2 = design::evaluate_thesis(&p, &betas, &plan, &tr.with_torques_scaled(2.0), &mut w2);
+        let v3 = design::evaluate_thesis(&heavy, &betas, &plan, &tr, &mut w3);
+        for s in 0..90 {
+            assert_rel(
+                w2.linear_min()[s],
+                2.0 * w1.linear_min()[s],
+                1e-13,
+                "torque linear",
+            );
+            assert_rel(
+                w2.angular_min()[s],
+                2.0 * w1.angular_min()[s],
+                1e-13,
+                "torque angular",
+            );
+            assert_rel(
+                w3.linear_min()[s],
+                0.5 * w1.linear_min()[s],
+                1e-13,
+                "mass linear",
+            );
+            assert_rel(
+                w3.angular_min()[s],
+                0.5 * w1.angular_min()[s],
+                1e-13,
+                "mass angular",
+            );
+            if let (Some(a1), Some(a2), Some(a3)) =
+                (w1.linear_along(), w2.linear_along(), w3.linear_along())
+            {
+                assert_rel(a2[s], 2.0 * a1[s], 1e-13, "torque along");
+                assert_rel(a3[s], 0.5 * a1[s], 1e-13, "mass along");
+            }
+        }
+        assert_eq!(v2.linear_min.sample, v1.linear_min.sample);
+        assert_eq!(v3.angular_min.sample, v1.angular_min.sample);
+        let tip = Tipping {
+            com: [0.01, -0.02],
+            com_height: 0.4,
+            g: 9.81,
+        };
+        let t1 = tipping::evaluate(&p, &betas, &plan, &tip, &mut w1);
+        let t3 = tipping::evaluate(&heavy, &betas, &plan, &tip, &mut w3);
+        assert_eq!(t1, t3);
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Tipping (SPEC 8)
+// ---------------------------------------------------------------------------
+
+/// Four polar wheels, all steered to `phi = 0`: the contact points form a
+/// square of circumradius `h + b`, so `a_tip = g (h + b) / (sqrt 2 z_c)`,
+/// and moving the centre of mass by `delta` towards an edge takes exactly
+/// `g delta / z_c` off it.
+#[test]
+fn tipping_closed_form_square() {
+    let p = CasterParams::thesis();
+    let betas = model::polar_angles(4);
+    let phis = [0.0; 4];
+    let (g, zc) = (9.81, 0.45);
+    let at = |com: [f64; 2]| {
+        tipping::tip_over_at(
+            &p,
+            &betas,
+            &phis,
+            &Tipping {
+                com,
+                com_height: zc,
+                g,
+            },
+        )
+    };
+    let centred = at([0.0, 0.0]);
+    assert_rel(centred, g * (p.h + p.b) / (SQRT_2 * zc), 1e-14, "square");
+    for delta in [0.013, 0.05, 0.11] {
+        let (s, c) = FRAC_PI_4.sin_cos();
+        let moved = at([delta * c, delta * s]);
+        assert_rel(
+            centred - moved,
+            g * delta / zc,
+            1e-12,
+            "moved towards an edge",
+        );
+    }
+    // Outside the hull: negative, the distance to the nearest vertex.
+    let far = at([2.0 * (p.h + p.b), 0.0]);
+    assert_rel(far, -g * (p.h + p.b) / zc, 1e-14, "outside");
+    // Two wheels span a segment: never positive.
+    for a in [0.0, 0.7, 2.0] {
+        let v = tipping::tip_over_at(
+            &p,
+            &model::polar_angles(2),
+            &[a, a],
+            &Tipping {
+                com: [0.0, 0.0],
+                com_height: zc,
+                g,
+            },
+        );
+        assert!(v <= 0.0, "two wheels: {v}");
+    }
+}
+
+proptest! {
+    #![proptest_config(config(64))]
+
+    /// Random designs, placements and steering: moving the centre of mass
+    /// by `delta` along the outward normal of its nearest hull edge lowers
+    /// `a_tip` by exactly `g delta / z_c` (SPEC 8's closed form `g d / z_c`).
+    #[test]
+    fn tipping_moves_by_g_delta_over_zc(
+        p in design_strategy(),
+        gaps in proptest::collection::vec(0.3..2.0f64, 4),
+        phis in proptest::collection::vec(-PI..PI, 4),
+        com in (-0.03..0.03f64, -0.03..0.03f64),
+        zc in 0.1..1.0f64,
+        frac in 0.05..0.9f64,
+    ) {
+        // Four wheels with gaps below pi (centre inside the support).
+        let total: f64 = gaps.iter().sum();
+        let mut betas = vec![0.0];
+        for gp in &gaps[..3] {
+            betas.push(betas.last().copied().unwrap_or(0.0) + gp / total * TAU);
+        }
+        let pts = tipping::contact_points(&p, &betas, &phis);
+        let hull = isocaster::stability::convex_hull(&pts);
+        let c0 = [com.0, com.1];
+        let d0 = isocaster::stability::signed_distance(&hull, c0);
+        prop_assume!(hull.len() >= 3 && d0 > 0.01);
+        // Nearest edge and its outward normal.
+        let m = hull.len();
+        let (mut best, mut normal) = (f64::INFINITY, [0.0, 0.0]);
+        for i in 0..m {
+            let (a, b) = (hull[i], hull[(i + 1) % m]);
+            let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+            let len = ex.hypot(ey);
+            let nrm = [ey / len, -ex / len]; // outward for a counter-clockwise hull
+            let dist = (a[0] - c0[0]) * nrm[0] + (a[1] - c0[1]) * nrm[1];
+            if dist < best {
+                best = dist;
+                normal = nrm;
+            }
+        }
+        prop_assert!(rel_err(best, d0) <= 1e-12);
+        let tip = |c: [f64; 2]| tipping::tip_over_at(&p, &betas, &phis, &Tipping { com: c, com_height: zc, g: 9.81 });
+        let delta = frac * d0;
+        let moved = tip([c0[0] + delta * normal[0], c0[1] + delta * normal[1]]);
+        prop_assert!(rel_err(tip(c0) - moved, 9.81 * delta / zc) <= 1e-9,
+            "{} vs {}", tip(c0) - moved, 9.81 * delta / zc);
+    }
+}
+
+/// The design-level tip-over minimum is the minimum of the per-sample values.
+#[test]
+fn tipping_over_the_samples() {
+    let p = CasterParams::thesis();
+    let betas = model::polar_angles(3);
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: 36,
+    };
+    let tip = Tipping {
+        com: [0.02, 0.01],
+        com_height: 0.5,
+        g: 9.81,
+    };
+    let mut ws = Workspace::new(36);
+    let e = tipping::evaluate(&p, &betas, &plan, &tip, &mut ws);
+    let vals: Vec<f64> = (0..36)
+        .map(|k| tipping::tip_over_at(&p, &betas, &plan.steering_angles(&betas, k), &tip))
+        .collect();
+    assert_eq!(ws.tip_over(), &vals[..]);
+    let min = vals.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert_eq!(e.value, min);
+    assert_eq!(vals[e.sample], min);
+    // Three polar wheels: the hull of the contact points is a triangle whose
+    // inradius is below h/2 + b; positive, finite.
+    assert!(min > 0.0 && min < 9.81 * (p.h / 2.0 + p.b) / 0.5 + 1e-9);
+}
+
+// ---------------------------------------------------------------------------
+// The section polygon
+// ---------------------------------------------------------------------------
+
+/// The polygon's nearest edge is at `linear_min` from the origin, its
+/// vertices are on the zonotope's boundary (the LP reaches exactly them),
+/// and it is convex and counter-clockwise.
+#[test]
+fn section_polygon_is_the_zero_angular_section() {
+    let p = CasterParams::thesis();
+    let tr = Transmission {
+        coupling: 0.9,
+        ..thesis_transmission()
+    };
+    let cases: Vec<(Vec<f64>, Vec<f64>)> = vec![
+        (model::polar_angles(4), vec![0.3, -1.27, -2.84, -4.41]),
+        (vec![0.0, 2.2, 4.0], vec![1.0, -0.5, 2.0]),
+        (model::polar_angles(2), vec![0.4, 0.4]),
+    ];
+    for (betas, phis) in cases {
+        let gens = thesis_generators(&p, &betas, &phis, &tr);
+        let poly = section_polygon(&gens);
+        assert!(poly.len() >= 4, "{poly:?}");
+        let lin = capability::facets(&gens, None).linear.value;
+        let m = poly.len();
+        let mut inradius = f64::INFINITY;
+        let mut area = 0.0;
+        for i in 0..m {
+            let (a, b) = (poly[i], poly[(i + 1) % m]);
+            let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+            let cr = a[0] * b[1] - a[1] * b[0];
+            area += 0.5 * cr;
+            inradius = inradius.min(cr / ex.hypot(ey));
+            let c = poly[(i + 2) % m];
+            let turn = ex * (c[1] - b[1]) - ey * (c[0] - b[0]);
+            assert!(turn >= -1e-12 * lin * lin, "not convex at {i}");
+            let r = a[0].hypot(a[1]);
+            let reach = lp_reach(&gens, [a[0] / r, a[1] / r, 0.0]);
+            assert_rel(reach, r, 1e-9, "vertex on the boundary");
+        }
+        assert!(area > 0.0, "counter-clockwise");
+        assert_rel(inradius, lin, 1e-9, "inradius is linear_min");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Inertia matching (SPEC 9)
+// ---------------------------------------------------------------------------
+
+/// One axis: the maximiser of `a(G)` is `G* = r sqrt(m / J)` (1e-6 relative)
+/// and the maximum `a* = T / (2 sqrt(m J))`.
+#[test]
+fn inertia_matching_one_axis() {
+    for &(m, j, r, t) in &[
+        (35.0, 8.5e-5, 0.05, 0.7),
+        (120.0, 4.8e-4, 0.0625, 2.3),
+        (12.5, 1.7e-5, 0.03, 0.15),
+    ] {
+        let g_star = golden_max(
+            |g| matching::one_axis_acceleration(m, j, r, t, g),
+            1.0,
+            2000.0,
+        );
+        assert_rel(g_star, matching::matched_ratio(m, j, r), 1e-6, "G*");
+        let a_star = matching::one_axis_acceleration(m, j, r, t, matching::matched_ratio(m, j, r));
+        assert_rel(a_star, matching::matched_acceleration(m, j, t), 1e-14, "a*");
+        // Reflected rotor inertia equals the mass there.
+        let gs = matching::matched_ratio(m, j, r);
+        assert_rel(j * gs * gs / (r * r), m, 1e-14, "J G*^2 / r^2 = m");
+    }
+}
+
+/// The whole base, SPEC 7's closed form with a chassis of mass `M` at the
+/// centre and each caster's drive and steering rotors (massless wheels):
+/// with N polar wheels at heading sample 0 every wheel pushes along x, and
+/// `linear_along` is the one-axis law with `m = M / N` for every `G`, so it
+/// peaks at `G* = r sqrt(M / (N J))`.
+#[test]
+fn inertia_matching_whole_base() {
+    let p = CasterParams {
+        b: 0.02,
+        r: 0.055,
+        h: 0.25,
+        ..CasterParams::thesis()
+    };
+    let (mass, yaw, jd, js) = (60.0, 3.1, 9.0e-5, 7.0e-5);
+    let betas = model::polar_angles(4);
+    let phis: Vec<f64> = betas.iter().map(|b| -b).collect();
+    let lambda_of = |gd: f64, tr: &Transmission| {
+        let mut lam = Matrix3::from_diagonal(&Vector3::new(mass, mass, yaw));
+        for j in jinvs(&p, &betas, &phis) {
+            // A_phys = sum_k J_k g_k g_k^T (SPEC 7): drive rotor at G rho_dot,
+            // steering rotor at G_s phi_dot (relative rates; c_theta = 0).
+            let gdv = Vector3::new(0.0, gd, 0.0);
+            let gsv = Vector3::new(0.0, 0.0, tr.steer_ratio);
+            let a = gdv * gdv.transpose() * jd + gsv * gsv.transpose() * js;
+            lam += j.transpose() * a * j;
+        }
+        lam
+    };
+    let along = |gd: f64| {
+        let tr = Transmission {
+            drive_ratio: gd,
+            ..thesis_transmission()
+        };
+        let lam = lambda_of(gd, &tr);
+        capability::sample(&lam, &jinvs(&p, &betas, &phis), &tr, Some([1.0, 0.0]))
+            .linear_along
+            .expect("direction given")
+    };
+    let t_wheel = thesis_transmission().drive_efficiency * thesis_transmission().drive_peak_torque;
+    for gd in [4.0, 17.0, 60.0] {
+        assert_rel(
+            along(gd),
+            matching::one_axis_acceleration(mass / 4.0, jd, p.r, t_wheel, gd),
+            1e-12,
+            "whole base = one axis",
+        );
+    }
+    let g_star = golden_max(along, 1.0, 500.0);
+    assert_rel(
+        g_star,
+        matching::matched_ratio(mass / 4.0, jd, p.r),
+        1e-6,
+        "whole-base G*",
+    );
+}
