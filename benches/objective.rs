@@ -1,7 +1,8 @@
 //! Criterion benchmarks of the objective, the hot path of every job.
 //!
 //! `cargo bench --bench objective`. The first benchmark is the issue's
-//! reference case: N = 4 polar wheels, K = 360, heading, translational.
+//! reference case: N = 4 polar wheels, K = 360, heading, translational;
+//! `n4_k360_capability` (SPEC 8) is measured against it.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -93,5 +94,50 @@ fn bench_constraints(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_objective, bench_physical, bench_constraints);
+/// SPEC 8 capability over K = 360 heading samples, four polar wheels, the
+/// thesis's model and transmission: to be compared with
+/// `n4_k360_heading_translational` of the same run.
+fn bench_capability(c: &mut Criterion) {
+    use isocaster::capability::{SamplingPlan, Transmission, Workspace, design};
+    let p = CasterParams::thesis();
+    let betas = model::polar_angles(4);
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: 360,
+    };
+    let tr = Transmission {
+        drive_ratio: 12.0,
+        drive_efficiency: 1.0,
+        coupling: 0.0,
+        drive_peak_torque: 0.8,
+        steer_ratio: 75.0,
+        steer_efficiency: 1.0,
+        steer_peak_torque: 0.2,
+    };
+    let mut ws = Workspace::new(360);
+    c.bench_function("n4_k360_capability", |bch| {
+        bch.iter(|| design::evaluate_thesis(black_box(&p), black_box(&betas), &plan, &tr, &mut ws))
+    });
+    let coupled = Transmission {
+        coupling: 1.5,
+        ..tr
+    };
+    c.bench_function("n4_k360_capability_coupled", |bch| {
+        bch.iter(|| {
+            design::evaluate_thesis(black_box(&p), black_box(&betas), &plan, &coupled, &mut ws)
+        })
+    });
+    c.bench_function("n7_k360_capability_offgrid", |bch| {
+        let betas = model::polar_angles(7);
+        bch.iter(|| design::evaluate_thesis(black_box(&p), black_box(&betas), &plan, &tr, &mut ws))
+    });
+}
+
+criterion_group!(
+    benches,
+    bench_objective,
+    bench_physical,
+    bench_constraints,
+    bench_capability
+);
 criterion_main!(benches);

@@ -274,6 +274,39 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(config(32))]
+
+    /// The O(N^2) heading route of the design-level loop (wrench space, no
+    /// inverse) equals the generic one, `capability::sample` from
+    /// `opspace::lambda_aug` and `kinematics::jacobian_b_inverse`, at every
+    /// sample of random designs, placements and transmissions.
+    #[test]
+    fn heading_route_equals_generic_route(
+        p in design_strategy(),
+        tr in transmission_strategy(),
+        n in 1usize..=6,
+        betas_raw in proptest::collection::vec(0.0..TAU, 6),
+        polar in any::<bool>(),
+    ) {
+        let betas: Vec<f64> = if polar { model::polar_angles(n) } else { betas_raw[..n].to_vec() };
+        let plan = SamplingPlan { steering: Steering::Heading, samples: 24 };
+        let (_, ws) = full_loop(&p, &betas, &plan, &tr);
+        for k in 0..24 {
+            let phis = plan.steering_angles(&betas, k);
+            let lam = opspace::lambda_aug(&p, &betas, &phis);
+            let one = capability::sample(&lam, &jinvs(&p, &betas, &phis), &tr, plan.direction(k));
+            prop_assert!(rel_err(ws.linear_min()[k], one.linear_min) <= 1e-11,
+                "k={k}: {} vs {}", ws.linear_min()[k], one.linear_min);
+            prop_assert!(rel_err(ws.angular_min()[k], one.angular_min) <= 1e-11,
+                "k={k}: {} vs {}", ws.angular_min()[k], one.angular_min);
+            let along = ws.linear_along().expect("heading")[k];
+            prop_assert!(rel_err(along, one.linear_along.expect("heading")) <= 1e-11,
+                "k={k}: {} vs {:?}", along, one.linear_along);
+        }
+    }
+}
+
 /// At heading samples where two wheels' drive generators are parallel to
 /// rounding (`a_k = beta_i` with four polar wheels: `sin(0 - pi)` is 1.2e-16,
 /// not 0), the near-parallel pair is skipped and the value is still the LP's.

@@ -47,10 +47,11 @@ use std::f64::consts::TAU;
 
 use nalgebra::Matrix3;
 
+use super::heading::{self, Moments};
 use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_generators};
 use crate::model::CasterParams;
 use crate::objective::{ObjectiveConfig, Steering};
-use crate::opspace::{Sym3, WheelKernel};
+use crate::opspace::{Harmonics, LambdaSeries, Sym3, WheelKernel};
 
 /// Tolerance [rad] of the placement tests of the symmetry shortcuts.
 const ANGLE_TOL: f64 = 1e-12;
@@ -194,6 +195,7 @@ pub struct Workspace {
     phis: Vec<f64>,
     trig: Vec<WheelTrig>,
     gens: Vec<[f64; 3]>,
+    moments: Vec<Moments>,
 }
 
 impl Workspace {
@@ -219,6 +221,7 @@ impl Workspace {
             phis: Vec::with_capacity(8),
             trig: Vec::with_capacity(8),
             gens: Vec::with_capacity(MAX_STACK_GENERATORS),
+            moments: Vec::with_capacity(8),
         }
     }
 
@@ -383,6 +386,15 @@ fn inverse_sym3(l: &Sym3) -> Option<Sym3> {
     })
 }
 
+/// Sylvester's criterion: every leading minor finite and `> 0`.
+#[inline]
+fn positive_definite(l: &Sym3) -> bool {
+    let m2 = l.xx * l.yy - l.xy * l.xy;
+    let det = l.xx * (l.yy * l.zz - l.yz * l.yz) - l.xy * (l.xy * l.zz - l.xz * l.yz)
+        + l.xz * (l.xy * l.yz - l.xz * l.yy);
+    l.xx > 0.0 && m2 > 0.0 && det > 0.0 && det.is_finite()
+}
+
 #[inline(always)]
 fn mul_sym3(m: &Sym3, v: [f64; 3]) -> [f64; 3] {
     [
@@ -433,8 +445,8 @@ pub fn evaluate_with(
 
 /// [`evaluate_with`] for the thesis's model, `Lambda_aug = sum_i Lambda_i`
 /// (SPEC 2, thesis 4.9), which has both symmetries: `Lambda_i` from the
-/// frame-{E} closed form ([`WheelKernel::lambda_e`]) turned into {B}, with no
-/// trigonometric call in the loop.
+/// frame-{E} closed form as its exact trigonometric series
+/// ([`LambdaSeries`]) turned into {B}, with no trigonometric call in the loop.
 ///
 /// # Panics
 /// If `ws` was built for another `K`.
@@ -445,7 +457,7 @@ pub fn evaluate_thesis(
     tr: &Transmission,
     ws: &mut Workspace,
 ) -> CapabilityValue {
-    let kernel = WheelKernel::new(p);
+    let series = LambdaSeries::new(&WheelKernel::new(p));
     run(
         p,
         betas,
@@ -456,7 +468,7 @@ pub fn evaluate_thesis(
         |_, trig, beta_sc| {
             let mut acc = Sym3::default();
             for (t, &(sb, cb)) in trig.iter().zip(beta_sc) {
-                let l = rotate(&kernel.lambda_e(t.s, t.c), sb, cb);
+                let l = rotate(&series.at(&Harmonics::from_cs(t.c, t.s)), sb, cb);
                 acc.xx += l.xx;
                 acc.xy += l.xy;
                 acc.xz += l.xz;
@@ -473,12 +485,12 @@ pub fn evaluate_thesis(
 /// steering angles `phis` (tests compare it with [`crate::opspace::lambda_aug`]).
 #[must_use]
 pub fn thesis_lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix3<f64> {
-    let kernel = WheelKernel::new(p);
+    let series = LambdaSeries::new(&WheelKernel::new(p));
     let mut acc = Sym3::default();
     for (&b, &f) in betas.iter().zip(phis) {
         let (s, c) = f.sin_cos();
         let (sb, cb) = b.sin_cos();
-        let l = rotate(&kernel.lambda_e(s, c), sb, cb);
+        let l = rotate(&series.at(&Harmonics::from_cs(c, s)), sb, cb);
         acc.xx += l.xx;
         acc.xy += l.xy;
         acc.xz += l.xz;
@@ -487,6 +499,15 @@ pub fn thesis_lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matri
         acc.zz += l.zz;
     }
     acc.to_matrix()
+}
+
+/// NaN for every value: `Lambda_aug` was not positive definite.
+fn nan_sample(dir: Option<[f64; 2]>) -> SampleCapability {
+    SampleCapability {
+        linear_min: f64::NAN,
+        angular_min: f64::NAN,
+        linear_along: dir.map(|_| f64::NAN),
+    }
 }
 
 fn run(
@@ -514,29 +535,38 @@ fn run(
         ws.set_sample(betas, &beta_sc, plan.steering, k);
         let lam = lambda_of(&ws.phis, &ws.trig, &beta_sc);
         let dir = heading.then(|| [ws.cos_a[k], -ws.sin_a[k]]);
-        let value = match inverse_sym3(&lam) {
-            Some(li) => {
-                ws.gens.clear();
+        let value = if heading {
+            // O(N^2) in wrench space, no inverse (see `heading`).
+            if !positive_definite(&lam) {
+                nan_sample(dir)
+            } else {
+                ws.moments.clear();
                 for t in &ws.trig {
-                    // Rows rho and phi of B_J_i^-1 (thesis 3.10).
-                    let rho = [t.cbp * ir, -t.sbp * ir, h * t.s * ir];
-                    let phi = [-t.sbp * ib, -t.cbp * ib, (b + h * t.c) * ib];
-                    let wd = [
-                        td_rho * rho[0] + td_phi * phi[0],
-                        td_rho * rho[1] + td_phi * phi[1],
-                        td_rho * rho[2] + td_phi * phi[2],
-                    ];
-                    let wsr = [ts_phi * phi[0], ts_phi * phi[1], ts_phi * phi[2]];
-                    ws.gens.push(mul_sym3(&li, wd));
-                    ws.gens.push(mul_sym3(&li, wsr));
+                    ws.moments.push(heading::moments(t.s, t.c, h, p.r, b, tr));
                 }
-                sample_from_generators(&ws.gens, dir)
+                heading::sample(&lam, &ws.moments, (ws.cos_a[k], ws.sin_a[k]), p.r, b, tr)
             }
-            None => SampleCapability {
-                linear_min: f64::NAN,
-                angular_min: f64::NAN,
-                linear_along: dir.map(|_| f64::NAN),
-            },
+        } else {
+            match inverse_sym3(&lam) {
+                Some(li) => {
+                    ws.gens.clear();
+                    for t in &ws.trig {
+                        // Rows rho and phi of B_J_i^-1 (thesis 3.10).
+                        let rho = [t.cbp * ir, -t.sbp * ir, h * t.s * ir];
+                        let phi = [-t.sbp * ib, -t.cbp * ib, (b + h * t.c) * ib];
+                        let wd = [
+                            td_rho * rho[0] + td_phi * phi[0],
+                            td_rho * rho[1] + td_phi * phi[1],
+                            td_rho * rho[2] + td_phi * phi[2],
+                        ];
+                        let wsr = [ts_phi * phi[0], ts_phi * phi[1], ts_phi * phi[2]];
+                        ws.gens.push(mul_sym3(&li, wd));
+                        ws.gens.push(mul_sym3(&li, wsr));
+                    }
+                    sample_from_generators(&ws.gens, dir)
+                }
+                None => nan_sample(dir),
+            }
         };
         ws.linear[k] = value.linear_min;
         ws.angular[k] = value.angular_min;

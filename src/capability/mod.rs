@@ -38,17 +38,19 @@
 //! - A face with `(n_x, n_y) = 0` is horizontal: it does not bound planar
 //!   accelerations (`d / 0 = +inf`), likewise `n_z = 0` for `angular_min`
 //!   and `n . u = 0` for `linear_along`.
-//! - Generators that do not span `R^3` (every triple product below `1e-12`
-//!   of `max |a|^3`) give 0 for all three values (SPEC 8).
+//! - Generators that do not span `R^3` (every `d_jl`, a sum of triple
+//!   products, below `1e-12 max |a|^3`) give 0 for all three values (SPEC 8).
 //!
 //! Layout: this file holds the transmission, the generators and the
-//! per-sample values; [`design`] samples a design over the steering
+//! per-sample values; `heading` the same values in `O(N^2)` at heading
+//! samples (where all wheels roll the same way); [`design`] samples a design over the steering
 //! patterns of SPEC 2 (with the symmetry shortcuts proved in its docs);
 //! [`tipping`] the tip-over limit; [`section`] the polygon of planar
 //! accelerations for `capability.svg`; [`matching`] SPEC 9's one-axis
 //! inertia matching.
 
 pub mod design;
+mod heading;
 pub mod matching;
 pub mod section;
 pub mod tipping;
@@ -66,7 +68,7 @@ pub use tipping::{Tipping, contact_points};
 pub const PARALLEL_EPS: f64 = 1e-12;
 
 /// Relative threshold below which the generators count as not spanning
-/// `R^3`: every `|det(a_j, a_l, a_m)| <= SPAN_EPS max_m |a_m|^3`.
+/// `R^3`: every `d_jl = sum_m |det(a_j, a_l, a_m)| <= SPAN_EPS max_m |a_m|^3`.
 pub const SPAN_EPS: f64 = 1e-12;
 
 /// The transmission and motor limits of one caster (SPEC 8; every caster
@@ -210,8 +212,9 @@ pub struct Facets {
     pub along: Option<Facet>,
 }
 
-/// Do the generators span `R^3`? (Some triple product above
-/// [`SPAN_EPS`] `max |a|^3`.) The literal test, `O(G^3)`.
+/// Do the generators span `R^3`? Some pair not parallel to rounding
+/// ([`PARALLEL_EPS`]) has `d_jl = sum_m |det(a_j, a_l, a_m)|` above
+/// [`SPAN_EPS`] `max |a|^3`. The literal test, `O(G^3)`.
 #[must_use]
 pub fn spans(gens: &[Vector3<f64>]) -> bool {
     let amax = gens.iter().map(|a| a.norm()).fold(0.0, f64::max);
@@ -219,9 +222,10 @@ pub fn spans(gens: &[Vector3<f64>]) -> bool {
     for j in 0..gens.len() {
         for l in j + 1..gens.len() {
             let n = gens[j].cross(&gens[l]);
-            for m in l + 1..gens.len() {
-                dmax = dmax.max(n.dot(&gens[m]).abs());
+            if n.norm() <= PARALLEL_EPS * gens[j].norm() * gens[l].norm() {
+                continue;
             }
+            dmax = dmax.max(gens.iter().map(|a| n.dot(a).abs()).sum());
         }
     }
     dmax > SPAN_EPS * amax * amax * amax
@@ -290,32 +294,26 @@ pub const MAX_STACK_GENERATORS: usize = 16;
 /// with `linear_along` along `direction` when given (a unit vector in the
 /// plane, e.g. `(cos a_k, -sin a_k)` for heading sample `a_k`).
 ///
-/// The fast form of [`facets`], same formulas and thresholds: every triple
-/// product `det(a_j, a_l, a_m) = (a_j x a_l) . a_m`, `j < l < m`, is computed
-/// once and added to the three sums `d_jl`, `d_jm`, `d_lm` it belongs to, and
-/// the minima `d / sqrt(q)` are compared as `d^2 q' < d'^2 q` without a
-/// division or square root in the loop. `O(G^3 / 6)`; allocation free for up to
-/// [`MAX_STACK_GENERATORS`] generators.
+/// The fast form of [`facets`], same formulas and thresholds: the generators
+/// are held as padded columns `x, y, z` so that `d_jl = sum_m |n . a_m|` is a
+/// four-lane loop, and the minima `d / sqrt(q)` are compared as
+/// `d^2 q' < d'^2 q`, without a division or square root in the loop.
+/// `O(G^3 / 2)`; allocation free for up to [`MAX_STACK_GENERATORS`] generators.
 #[must_use]
 pub fn sample_from_generators(gens: &[[f64; 3]], direction: Option<[f64; 2]>) -> SampleCapability {
-    let g = gens.len();
-    let pairs = g * g.saturating_sub(1) / 2;
-    if g <= MAX_STACK_GENERATORS {
-        let mut n = [[0.0; 3]; MAX_STACK_GENERATORS * (MAX_STACK_GENERATORS - 1) / 2];
-        let mut d = [0.0; MAX_STACK_GENERATORS * (MAX_STACK_GENERATORS - 1) / 2];
-        let mut ok = [false; MAX_STACK_GENERATORS * (MAX_STACK_GENERATORS - 1) / 2];
-        kernel(
-            gens,
-            direction,
-            &mut n[..pairs],
-            &mut d[..pairs],
-            &mut ok[..pairs],
-        )
-    } else {
-        let mut n = vec![[0.0; 3]; pairs];
-        let mut d = vec![0.0; pairs];
-        let mut ok = vec![false; pairs];
-        kernel(gens, direction, &mut n, &mut d, &mut ok)
+    match gens.len() {
+        0..=4 => padded::<4>(gens, direction),
+        5..=8 => padded::<8>(gens, direction),
+        9..=12 => padded::<12>(gens, direction),
+        13..=16 => padded::<16>(gens, direction),
+        g => {
+            let l = g.div_ceil(4) * 4;
+            let (mut x, mut y, mut z) = (vec![0.0; l], vec![0.0; l], vec![0.0; l]);
+            for (i, a) in gens.iter().enumerate() {
+                (x[i], y[i], z[i]) = (a[0], a[1], a[2]);
+            }
+            kernel(g, &x, &y, &z, direction)
+        }
     }
 }
 
@@ -340,20 +338,6 @@ pub fn sample(
             linear_along: direction.map(|_| f64::NAN),
         },
     }
-}
-
-#[inline(always)]
-fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-#[inline(always)]
-fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Best `d / sqrt(q)` so far, kept as `(d, q)`; starts at `+inf` (`(1, 0)`).
@@ -386,16 +370,27 @@ impl Best {
     }
 }
 
-/// The loop of [`sample_from_generators`] on caller-provided scratch of one
-/// entry per pair (pairs in row-major upper-triangular order).
+/// [`kernel`] on stack columns padded with zero generators to `L`, a
+/// multiple of four (a zero generator adds nothing to any `d_jl`).
+#[inline]
+fn padded<const L: usize>(gens: &[[f64; 3]], direction: Option<[f64; 2]>) -> SampleCapability {
+    let (mut x, mut y, mut z) = ([0.0; L], [0.0; L], [0.0; L]);
+    for (i, a) in gens.iter().enumerate() {
+        (x[i], y[i], z[i]) = (a[0], a[1], a[2]);
+    }
+    kernel(gens.len(), &x, &y, &z, direction)
+}
+
+/// The loop of [`sample_from_generators`]: `g` generators in the columns
+/// `x, y, z` (length a multiple of four, zero past `g`).
+#[inline(always)]
 fn kernel(
-    gens: &[[f64; 3]],
+    g: usize,
+    x: &[f64],
+    y: &[f64],
+    z: &[f64],
     direction: Option<[f64; 2]>,
-    n: &mut [[f64; 3]],
-    d: &mut [f64],
-    ok: &mut [bool],
 ) -> SampleCapability {
-    let g = gens.len();
     let zero = SampleCapability {
         linear_min: 0.0,
         angular_min: 0.0,
@@ -404,58 +399,48 @@ fn kernel(
     if g < 3 {
         return zero;
     }
+    let norm2 = |i: usize| x[i] * x[i] + y[i] * y[i] + z[i] * z[i];
     let mut amax2 = 0.0_f64;
-    for a in gens {
-        amax2 = amax2.max(dot(a, a));
+    for i in 0..g {
+        amax2 = amax2.max(norm2(i));
     }
-    // Cross products and the parallel test.
-    let mut p = 0;
-    for j in 0..g {
-        let nj = dot(&gens[j], &gens[j]);
-        for l in j + 1..g {
-            let c = cross(&gens[j], &gens[l]);
-            ok[p] = dot(&c, &c) > PARALLEL_EPS * PARALLEL_EPS * nj * dot(&gens[l], &gens[l]);
-            n[p] = c;
-            d[p] = 0.0;
-            p += 1;
-        }
-    }
-    // Triple products, each once, into the three sums they belong to.
-    // Pair (j, l) sits at row_start(j) + l - j - 1.
-    let row = |j: usize| j * (2 * g - j - 1) / 2;
-    let mut dmax = 0.0_f64;
-    for j in 0..g {
-        let rj = row(j);
-        for l in j + 1..g {
-            let rl = row(l);
-            let pjl = rj + l - j - 1;
-            let c = n[pjl];
-            let mut s = 0.0;
-            for m in l + 1..g {
-                let t = dot(&c, &gens[m]).abs();
-                dmax = dmax.max(t);
-                s += t;
-                d[rj + m - j - 1] += t;
-                d[rl + m - l - 1] += t;
-            }
-            d[pjl] += s;
-        }
-    }
-    if dmax <= SPAN_EPS * amax2 * amax2.sqrt() {
-        return zero;
-    }
-    let (mut lin, mut ang, mut alo) = (Best::INF, Best::INF, Best::INF);
     let u = direction.unwrap_or([0.0, 0.0]);
-    for p in 0..n.len() {
-        if !ok[p] {
-            continue;
+    let (mut lin, mut ang, mut alo) = (Best::INF, Best::INF, Best::INF);
+    let mut dmax = 0.0_f64;
+    let eps2 = PARALLEL_EPS * PARALLEL_EPS;
+    for j in 0..g {
+        let (xj, yj, zj) = (x[j], y[j], z[j]);
+        let nj = eps2 * norm2(j);
+        for l in j + 1..g {
+            let (xl, yl, zl) = (x[l], y[l], z[l]);
+            let n0 = yj * zl - zj * yl;
+            let n1 = zj * xl - xj * zl;
+            let n2 = xj * yl - yj * xl;
+            if !(n0 * n0 + n1 * n1 + n2 * n2 > nj * norm2(l)) {
+                continue;
+            }
+            let mut acc = [0.0; 4];
+            for ((cx, cy), cz) in x
+                .chunks_exact(4)
+                .zip(y.chunks_exact(4))
+                .zip(z.chunks_exact(4))
+            {
+                for i in 0..4 {
+                    acc[i] += (n0 * cx[i] + n1 * cy[i] + n2 * cz[i]).abs();
+                }
+            }
+            let d = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+            if d > dmax {
+                dmax = d;
+            }
+            lin.offer(d, n0 * n0 + n1 * n1);
+            ang.offer(d, n2 * n2);
+            let nu = n0 * u[0] + n1 * u[1];
+            alo.offer(d, nu * nu);
         }
-        let c = n[p];
-        let dp = d[p];
-        lin.offer(dp, c[0] * c[0] + c[1] * c[1]);
-        ang.offer(dp, c[2] * c[2]);
-        let nu = c[0] * u[0] + c[1] * u[1];
-        alo.offer(dp, nu * nu);
+    }
+    if !(dmax > SPAN_EPS * amax2 * amax2.sqrt()) {
+        return zero;
     }
     SampleCapability {
         linear_min: lin.value(),
