@@ -666,15 +666,10 @@ fn heading_capability_is_drive_limited() {
             let mut ws = Workspace::new(k);
             design::evaluate_thesis(&p, betas, &plan, &tr, &mut ws);
             let along = ws.linear_along().expect("heading");
-            for s in 0..k {
-                assert_rel(along[s], closed, 1e-12, "drive-limited along");
+            for (&a, &lin) in along.iter().zip(ws.linear_min()) {
+                assert_rel(a, closed, 1e-12, "drive-limited along");
                 if betas.len() >= 3 {
-                    assert_rel(
-                        ws.linear_min()[s],
-                        closed,
-                        1e-12,
-                        "N >= 3: along is the weakest",
-                    );
+                    assert_rel(lin, closed, 1e-12, "N >= 3: along is the weakest");
                 }
             }
             if betas.len() == 2 {
@@ -1043,4 +1038,63 @@ fn inertia_matching_whole_base() {
         1e-6,
         "whole-base G*",
     );
+}
+
+/// `capability.svg` of a real design at its worst sample: the polygon, the
+/// `linear_min` and tip-over circles, the sample angle in the title.
+#[test]
+fn capability_svg_of_the_worst_sample() {
+    use isocaster::report::capability_plot::{CapabilityFigure, capability_svg};
+    let p = CasterParams::thesis();
+    let betas = vec![0.0, 1.9, 4.1];
+    let tr = thesis_transmission();
+    let plan = SamplingPlan {
+        steering: Steering::Common,
+        samples: 72,
+    };
+    let mut ws = Workspace::new(72);
+    let v = design::evaluate_thesis(&p, &betas, &plan, &tr, &mut ws);
+    let tip = Tipping {
+        com: [0.0, 0.0],
+        com_height: 0.6,
+        g: 9.81,
+    };
+    tipping::evaluate(&p, &betas, &plan, &tip, &mut ws);
+    let k = v.linear_min.sample;
+    let phis = plan.steering_angles(&betas, k);
+    let poly = section_polygon(&thesis_generators(&p, &betas, &phis, &tr));
+    let svg = capability_svg(&CapabilityFigure {
+        name: "three-irregular",
+        sample_angle: plan.angle(k),
+        steering: "common",
+        polygon: &poly,
+        linear_min: v.linear_min.value,
+        tip_over: Some(ws.tip_over()[k]),
+    })
+    .expect("renders");
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert!(svg.contains(&format!("a = {:.1}°", plan.angle(k).to_degrees())));
+    assert!(svg.contains(&format!("linear_min = {:.3}", v.linear_min.value)));
+    assert!(svg.contains("tip-over limit"));
+}
+
+/// A non-finite generator gives NaN, not a silent +inf or 0; the design
+/// minimum then reports NaN as the worst value.
+#[test]
+fn non_finite_input_gives_nan() {
+    let gens = [[1.0, 0.0, 0.0], [0.0, f64::NAN, 0.0], [0.0, 0.0, 1.0]];
+    let v = capability::sample_from_generators(&gens, Some([1.0, 0.0]));
+    assert!(v.linear_min.is_nan() && v.angular_min.is_nan());
+    assert!(v.linear_along.expect("given").is_nan());
+    let singular = Matrix3::zeros();
+    let p = CasterParams::thesis();
+    let one = capability::sample(
+        &singular,
+        &jinvs(&p, &[0.0], &[0.0]),
+        &thesis_transmission(),
+        None,
+    );
+    assert!(one.linear_min.is_nan());
+    let e = capability::Extreme::min_of(&[3.0, f64::NAN, 1.0]);
+    assert!(e.value.is_nan() && e.sample == 1);
 }

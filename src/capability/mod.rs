@@ -299,6 +299,7 @@ pub const MAX_STACK_GENERATORS: usize = 16;
 /// four-lane loop, and the minima `d / sqrt(q)` are compared as
 /// `d^2 q' < d'^2 q`, without a division or square root in the loop.
 /// `O(G^3 / 2)`; allocation free for up to [`MAX_STACK_GENERATORS`] generators.
+/// A non-finite generator gives NaN for every value.
 #[must_use]
 pub fn sample_from_generators(gens: &[[f64; 3]], direction: Option<[f64; 2]>) -> SampleCapability {
     match gens.len() {
@@ -404,6 +405,13 @@ fn kernel(
     for i in 0..g {
         amax2 = amax2.max(norm2(i));
     }
+    if !amax2.is_finite() || (0..g).any(|i| norm2(i).is_nan()) {
+        return SampleCapability {
+            linear_min: f64::NAN,
+            angular_min: f64::NAN,
+            linear_along: direction.map(|_| f64::NAN),
+        };
+    }
     let u = direction.unwrap_or([0.0, 0.0]);
     let (mut lin, mut ang, mut alo) = (Best::INF, Best::INF, Best::INF);
     let mut dmax = 0.0_f64;
@@ -416,7 +424,7 @@ fn kernel(
             let n0 = yj * zl - zj * yl;
             let n1 = zj * xl - xj * zl;
             let n2 = xj * yl - yj * xl;
-            if !(n0 * n0 + n1 * n1 + n2 * n2 > nj * norm2(l)) {
+            if n0 * n0 + n1 * n1 + n2 * n2 <= nj * norm2(l) {
                 continue;
             }
             let mut acc = [0.0; 4];
@@ -439,7 +447,7 @@ fn kernel(
             alo.offer(d, nu * nu);
         }
     }
-    if !(dmax > SPAN_EPS * amax2 * amax2.sqrt()) {
+    if dmax <= SPAN_EPS * amax2 * amax2.sqrt() {
         return zero;
     }
     SampleCapability {

@@ -1,5 +1,6 @@
 //! Output for people and machines: tables, summaries, file exports, plots.
 
+pub mod capability_plot;
 pub mod format;
 pub mod plot;
 pub mod summary;
