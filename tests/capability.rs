@@ -1098,3 +1098,112 @@ fn non_finite_input_gives_nan() {
     let e = capability::Extreme::min_of(&[3.0, f64::NAN, 1.0]);
     assert!(e.value.is_nan() && e.sample == 1);
 }
+
+/// The physical model (SPEC 7) through the closure interface: its
+/// `Lambda_aug` plugs into `evaluate_with`; with the chassis centred the
+/// rotation shortcut equals the full loop, and the LP agrees at a sample.
+/// With a rotor mixing `rho_dot` and `theta_dot` (a hub, as on the XR4000)
+/// `Lambda_aug` has no mirror symmetry, which is why the caller states the
+/// symmetry its model has.
+#[test]
+fn physical_model_through_the_closure() {
+    use isocaster::physical::{
+        self, ChassisSpec, ForkSpec, MotorRotors, PhysicalSpec, RotorSpec, WheelSpec,
+    };
+    let p = CasterParams {
+        b: 0.0199,
+        r: 0.055,
+        h: 0.2159,
+        m1: 0.05,
+        m2: 2.72,
+        ..CasterParams::thesis()
+    };
+    let spec = PhysicalSpec {
+        chassis: ChassisSpec {
+            mass: 50.8,
+            yaw_inertia: 2.1 + 4.0 * (0.022 + 5.2 * 0.2159 * 0.2159),
+            com: [0.0, 0.0],
+            com_height: Some(0.4),
+        },
+        fork: ForkSpec {
+            com_offset: Some(0.0099),
+            yaw_inertia: Some(3.32e-3),
+        },
+        wheel: WheelSpec {
+            spin_inertia: Some(4.0e-4),
+            yaw_inertia: Some(0.0),
+        },
+        rotors: vec![RotorSpec {
+            name: Some("hub".into()),
+            inertia: 4.78e-4,
+            steer: -1.0,
+            wheel: -2.0,
+            chassis: 1.0,
+        }],
+    };
+    let phys = spec.validate().expect("valid");
+    let tr = Transmission {
+        drive_ratio: 85.0 / 35.0 * 2.0,
+        drive_efficiency: 0.85,
+        coupling: 0.0,
+        drive_peak_torque: 0.9,
+        steer_ratio: 4.0,
+        steer_efficiency: 0.85,
+        steer_peak_torque: 0.6,
+    };
+    let motors = MotorRotors {
+        drive_inertia: 8.53e-5,
+        drive_ratio: tr.drive_ratio,
+        coupling: tr.coupling,
+        steer_inertia: 7.11e-5,
+        steer_ratio: tr.steer_ratio,
+    };
+    let betas = model::polar_angles(4);
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: 72,
+    };
+    let lam = |phis: &[f64]| physical::lambda_aug(&p, &phys, &motors, &betas, phis);
+    let mut full = Workspace::new(72);
+    let mut rot = Workspace::new(72);
+    let v_full = design::evaluate_with(&p, &betas, &plan, &tr, ModelSymmetry::None, &mut full, lam);
+    let v_rot = design::evaluate_with(
+        &p,
+        &betas,
+        &plan,
+        &tr,
+        ModelSymmetry::Rotation,
+        &mut rot,
+        lam,
+    );
+    assert_same_samples(&rot, &full, 1e-11, "physical rotation shortcut");
+    assert_rel(
+        v_rot.angular_min.value,
+        v_full.angular_min.value,
+        1e-11,
+        "physical angular",
+    );
+    // The hub's rate mixes rho_dot with theta_dot: Lambda_aug at sample -k
+    // is not S Lambda_aug(k) S, so this model may only claim `Rotation`.
+    let lk = physical::lambda_aug(&p, &phys, &motors, &betas, &plan.steering_angles(&betas, 5));
+    let lm = physical::lambda_aug(
+        &p,
+        &phys,
+        &motors,
+        &betas,
+        &plan.steering_angles(&betas, 67),
+    );
+    let s_mat = Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, -1.0));
+    assert!((s_mat * lk * s_mat - lm).norm() > 1e-3 * lk.norm());
+    let k = 7;
+    let phis = plan.steering_angles(&betas, k);
+    let l = physical::lambda_aug(&p, &phys, &motors, &betas, &phis);
+    let gens = capability::generators(&l, &jinvs(&p, &betas, &phis), &tr).expect("SPD");
+    let f = check_against_lp(&gens, plan.direction(k).expect("heading"), "physical");
+    assert_rel(
+        full.linear_min()[k],
+        f.linear.value,
+        1e-11,
+        "physical linear",
+    );
+}
