@@ -175,6 +175,7 @@ fn poses(
 /// angles `phis`, summed body by body; every velocity and rate from central
 /// differences of [`poses`] along the motion (joint rates from 3.10).
 #[allow(clippy::too_many_arguments)]
+#[allow(clippy::needless_range_loop)] // wheel i indexes six parallel arrays
 fn energy_by_bodies(
     p: &CasterParams,
     betas: &[f64],
