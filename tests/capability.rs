@@ -1207,3 +1207,45 @@ fn physical_model_through_the_closure() {
         "physical linear",
     );
 }
+
+/// The transmission of a `sizing` block (SPEC 3, 8): gear ratios as stage
+/// products, peak torques defaulting to the rated ones, coupling; `None`
+/// unless both motors are rated.
+#[test]
+fn transmission_from_sizing() {
+    let json = r#"{
+        "g": 9.8, "payload": 100.0,
+        "drive": { "rolling_coefficient": 0.08, "v_max": 1.2, "stages": [4, 3],
+                   "efficiency": 0.9, "coupling": 1.25,
+                   "motor": { "rated_torque": 0.6, "peak_torque": 1.8, "max_speed_rpm": 3000 } },
+        "steer": { "friction_coefficient": 0.8, "turn_rate": 0.5, "stages": [1.5, 50],
+                   "efficiency": 0.7,
+                   "motor": { "rated_torque": 0.25, "max_speed_rpm": 3000 } }
+    }"#;
+    let spec: isocaster::sizing::SizingSpec = serde_json::from_str(json).expect("valid sizing");
+    let tr = Transmission::from_sizing(&spec).expect("both motors rated");
+    assert_eq!(
+        tr,
+        Transmission {
+            drive_ratio: 12.0,
+            drive_efficiency: 0.9,
+            coupling: 1.25,
+            drive_peak_torque: 1.8,
+            steer_ratio: 75.0,
+            steer_efficiency: 0.7,
+            steer_peak_torque: 0.25,
+        }
+    );
+    let (t_rho, t_phi) = tr.drive_joint_torques();
+    assert_rel(t_rho, 0.9 * 12.0 * 1.8, 1e-15, "tau_rho");
+    assert_rel(t_phi, 0.9 * 1.25 * 1.8, 1e-15, "tau_phi of the drive");
+    assert_rel(
+        tr.steer_joint_torque(),
+        0.7 * 75.0 * 0.25,
+        1e-15,
+        "tau_phi of the steer",
+    );
+    let mut unrated = spec.clone();
+    unrated.steer.motor = None;
+    assert!(Transmission::from_sizing(&unrated).is_none());
+}
