@@ -1063,6 +1063,10 @@ fn capability_svg_of_the_worst_sample() {
     let k = v.linear_min.sample;
     let phis = plan.steering_angles(&betas, k);
     let poly = section_polygon(&thesis_generators(&p, &betas, &phis, &tr));
+    let via_design = design::section_at(&p, &betas, &plan, &tr, k, |phis| {
+        opspace::lambda_aug(&p, &betas, phis)
+    });
+    assert_eq!(poly, via_design);
     let svg = capability_svg(&CapabilityFigure {
         name: "three-irregular",
         sample_angle: plan.angle(k),

@@ -501,6 +501,31 @@ pub fn thesis_lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matri
     acc.to_matrix()
 }
 
+/// The section of the zonotope at `theta_ddot = 0` at sample `k` of `plan`
+/// (SPEC 8, for `capability.svg`), with `Lambda_aug` from `lambda_aug(phis)`
+/// as in [`evaluate_with`]: the vertices of [`super::section_polygon`]
+/// [m/s^2], counter-clockwise; empty when `Lambda_aug` is singular or the
+/// motors do not span the accelerations.
+#[must_use]
+pub fn section_at(
+    p: &CasterParams,
+    betas: &[f64],
+    plan: &SamplingPlan,
+    tr: &Transmission,
+    k: usize,
+    lambda_aug: impl FnOnce(&[f64]) -> Matrix3<f64>,
+) -> Vec<[f64; 2]> {
+    let phis = plan.steering_angles(betas, k);
+    let jinvs: Vec<Matrix3<f64>> = betas
+        .iter()
+        .zip(&phis)
+        .map(|(&b, &f)| crate::kinematics::jacobian_b_inverse(p, b, f))
+        .collect();
+    super::generators(&lambda_aug(&phis), &jinvs, tr)
+        .map(|g| super::section_polygon(&g))
+        .unwrap_or_default()
+}
+
 /// NaN for every value: `Lambda_aug` was not positive definite.
 fn nan_sample(dir: Option<[f64; 2]>) -> SampleCapability {
     SampleCapability {
