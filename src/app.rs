@@ -244,7 +244,7 @@ fn cmd_optimize(
     quiet: bool,
     json: bool,
 ) -> Result<()> {
-    use crate::optimize::{self, Job, Overrides, problem::Shared};
+    use crate::optimize::{self, Overrides, problem::Shared};
     use std::sync::atomic::Ordering;
 
     let pf = spec::read(file)?;
@@ -252,7 +252,8 @@ fn cmd_optimize(
         seed,
         solver: solver.and_then(crate::spec::SolverName::parse),
     };
-    let job = Job::prepare(&pf, file, &ov)?;
+    let plan = optimize::choice::Plan::prepare(&pf, file, &ov)?;
+    let job = &plan.entries[0].2;
     if threads == Some(0) {
         return Err(crate::error::Error::Usage(
             "--threads must be at least 1".into(),
@@ -272,11 +273,11 @@ fn cmd_optimize(
     let shared = Shared::new();
     let bar = progress_bar(
         quiet,
-        job.settings.restarts as u64,
+        plan.total_starts() as u64,
         "{spinner} [{elapsed_precise}] starts {pos}/{len} {wide_msg}",
     );
     let res = std::thread::scope(|s| {
-        let h = s.spawn(|| pool.install(|| optimize::run(&job, &shared)));
+        let h = s.spawn(|| pool.install(|| optimize::choice::run_plan(&plan, &shared)));
         while !h.is_finished() {
             std::thread::sleep(std::time::Duration::from_millis(40));
             if INTERRUPTED.load(Ordering::SeqCst) {
@@ -297,14 +298,14 @@ fn cmd_optimize(
         h.join()
     });
     bar.finish_and_clear();
-    let res = res.map_err(|_| anyhow::anyhow!("the optimisation job failed"))?;
-    let (rf, e) = optimize::result::result_file(&pf, &job, &res);
-    write_result_dir(&dir, &rf, &e, &res)?;
+    let plan_res = res.map_err(|_| anyhow::anyhow!("the optimisation job failed"))?;
+    let (rf, e, res) = optimize::choice::result_file(&plan, &plan_res);
+    write_result_dir(&dir, &rf, &e, res)?;
     if json {
         print_stdout(&to_json(&rf)?)?;
     }
     if !quiet {
-        eprint!("{}", report::summary::optimize_text(&rf, &e, &res, &dir));
+        eprint!("{}", report::summary::optimize_text(&rf, &e, res, &dir));
     }
     if res.interrupted {
         return Err(anyhow::anyhow!(
@@ -348,6 +349,10 @@ fn write_result_dir(
         let sz = sz.expect("sizing present");
         let n = d.wheel_count();
         let md = crate::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c);
+        let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {
+            Some(r) => md + &report::summary::candidates_markdown(&r.candidates),
+            None => md,
+        };
         write_atomic(&dir.join("motors.md"), md.as_bytes())?;
         let csv = crate::motors::csv(&d.name, &d.caster, n, spec, &sz, &c)
             .context("cannot write motors.csv")?;

@@ -233,6 +233,65 @@ pub struct VariablesSpec {
     /// Frees `beta_2 .. beta_N` in `[0, 2 pi)` (`beta_1 = 0` held).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub placement: bool,
+    /// The drive motor chosen from its catalogue (SPEC 10): names, or `"all"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drive_motor: Option<MotorNames>,
+    /// The steering motor chosen from its catalogue (SPEC 10).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steer_motor: Option<MotorNames>,
+}
+
+/// Largest number of motor names a `variables.*_motor` list may hold.
+pub const MAX_MOTOR_CHOICES: usize = 64;
+
+/// `variables.drive_motor` / `steer_motor`: a list of catalogue names or
+/// `"all"` (every motor of the catalogue).
+#[derive(Clone, Debug, PartialEq)]
+pub enum MotorNames {
+    All,
+    List(Vec<String>),
+}
+
+impl Serialize for MotorNames {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            MotorNames::All => s.serialize_str("all"),
+            MotorNames::List(v) => v.serialize(s),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for MotorNames {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        const EXPECTED: &str = "a list of catalogue motor names or \"all\"";
+        impl<'de> Visitor<'de> for V {
+            type Value = MotorNames;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str(EXPECTED)
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<MotorNames, E> {
+                if v == "all" {
+                    Ok(MotorNames::All)
+                } else {
+                    Err(E::custom(format!("expected {EXPECTED} (got \"{v}\")")))
+                }
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<MotorNames, A::Error> {
+                let mut v = Vec::new();
+                while let Some(name) = seq.next_element::<String>()? {
+                    if v.len() >= MAX_MOTOR_CHOICES {
+                        return Err(de::Error::custom(format!(
+                            "at most {MAX_MOTOR_CHOICES} motor names"
+                        )));
+                    }
+                    v.push(name);
+                }
+                Ok(MotorNames::List(v))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 impl VariablesSpec {
@@ -332,6 +391,9 @@ pub struct ResultBlock {
     pub starts: Vec<StartSummary>,
     /// The evaluation of the best design, as `evaluate --json` prints it.
     pub evaluation: serde_json::Value,
+    /// With motors as variables (SPEC 10): every combination, ranked.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub candidates: Vec<crate::optimize::choice::CandidateSummary>,
 }
 
 /// One start of a multi-start job.
@@ -707,6 +769,7 @@ impl ProblemFile {
     }
 
     fn validate_variables(&self, file: &Path, vars: &VariablesSpec) -> Result<(), InputError> {
+        crate::optimize::choice::validate_choices(self, file, vars)?;
         let mut any = vars.placement;
         for (i, name) in PARAM_NAMES.iter().enumerate() {
             if let Some([lo, hi]) = vars.bounds(i) {
@@ -746,7 +809,7 @@ impl ProblemFile {
             return Err(InputError::new(
                 file,
                 "variables",
-                "no free variable: name at least one parameter or \"placement\": true",
+                "no free variable: name at least one parameter or \"placement\": true (a motor choice is optimised over continuous variables, so it needs one too)",
             ));
         }
         Ok(())

@@ -11,6 +11,7 @@
 //! bit for bit, whatever the number of threads (every start is sequential
 //! and seeded from the job seed; the best is chosen in start order).
 
+pub mod choice;
 pub mod problem;
 pub mod result;
 pub mod solvers;

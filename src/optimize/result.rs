@@ -56,6 +56,7 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
             })
             .collect(),
         evaluation: serde_json::to_value(&e).unwrap_or(serde_json::Value::Null),
+        candidates: Vec::new(),
     });
     (out, e)
 }

@@ -221,11 +221,87 @@ pub fn optimize_text(
         if e.feasible { "yes" } else { "NO" }.to_string(),
     ]);
     s.push_str(&t.render_indented(2));
+    if let Some(r) = r.filter(|r| !r.candidates.is_empty()) {
+        s.push_str(&candidates_text(&r.candidates));
+    }
     if let Some(r) = r {
         for n in &r.notes {
             let _ = writeln!(s, "note: {n}");
         }
     }
     let _ = writeln!(s, "wrote {}", dir.join("result.json").display());
+    s
+}
+
+/// The ranking of motor combinations (SPEC 10), as a table.
+#[must_use]
+pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\nMotor combinations, best first (each optimised over the continuous variables):"
+    );
+    let mut t = Table::new([
+        "rank",
+        "drive motor",
+        "steer motor",
+        "objective",
+        "feasible",
+        "tightest constraint",
+    ])
+    .align(1, super::table::Align::Left)
+    .align(2, super::table::Align::Left);
+    for x in c {
+        t.row([
+            x.rank.to_string(),
+            x.motors
+                .drive_motor
+                .clone()
+                .unwrap_or_else(|| "(fixed)".into()),
+            x.motors
+                .steer_motor
+                .clone()
+                .unwrap_or_else(|| "(fixed)".into()),
+            num(x.objective, 8),
+            if x.feasible { "yes" } else { "NO" }.to_string(),
+            match (&x.tightest_constraint, x.tightest_value) {
+                (Some(n), Some(g)) => format!("{n} (g = {})", num(g, 3)),
+                _ => "-".to_string(),
+            },
+        ]);
+    }
+    s.push_str(&t.render_indented(2));
+    s
+}
+
+/// The ranking of motor combinations as a Markdown section.
+#[must_use]
+pub fn candidates_markdown(c: &[crate::optimize::choice::CandidateSummary]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "\n## Motor combinations\n");
+    let _ = writeln!(
+        s,
+        "Every combination of the listed motors, each optimised over the continuous variables; best first (feasible before infeasible, then by objective).\n"
+    );
+    let _ = writeln!(
+        s,
+        "| rank | drive motor | steer motor | objective | feasible | tightest constraint (g) |"
+    );
+    let _ = writeln!(s, "|---:|---|---|---:|---|---|");
+    for x in c {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {} | {} |",
+            x.rank,
+            x.motors.drive_motor.as_deref().unwrap_or("(fixed)"),
+            x.motors.steer_motor.as_deref().unwrap_or("(fixed)"),
+            num(x.objective, 8),
+            if x.feasible { "yes" } else { "no" },
+            match (&x.tightest_constraint, x.tightest_value) {
+                (Some(n), Some(g)) => format!("{n} ({})", num(g, 3)),
+                _ => "-".to_string(),
+            }
+        );
+    }
     s
 }

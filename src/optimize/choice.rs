@@ -1,0 +1,304 @@
+//! The motors as design variables (SPEC 10): `variables.drive_motor` and
+//! `variables.steer_motor` list catalogue names (or `"all"`); every
+//! combination is a job of its own over the continuous variables, the jobs
+//! run in parallel, and the best feasible one is the result, with every
+//! combination ranked in `result.candidates`.
+//!
+//! A combination is the problem file with `sizing.drive.motor` /
+//! `sizing.steer.motor` set to that catalogue pick (the block's current
+//! limits kept), validated like any problem, so each job sees exactly the
+//! motor a user would get by writing its name into the file.
+
+use std::path::Path;
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use super::{Job, JobResult, Overrides, problem::Shared};
+use crate::catalogue::{Catalogue, MotorChoice, MotorSpec};
+use crate::error::InputError;
+use crate::spec::{MotorNames, ProblemFile, VariablesSpec};
+
+/// Largest number of motor combinations one problem may ask for.
+pub const MAX_COMBINATIONS: usize = 256;
+
+/// One combination of motors: the part names (`None` where that motor is
+/// not a variable).
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Combination {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drive_motor: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steer_motor: Option<String>,
+}
+
+impl Combination {
+    /// `drive / steer` for tables.
+    #[must_use]
+    pub fn label(&self) -> String {
+        format!(
+            "{} / {}",
+            self.drive_motor.as_deref().unwrap_or("(fixed)"),
+            self.steer_motor.as_deref().unwrap_or("(fixed)")
+        )
+    }
+}
+
+/// One line of `result.candidates`: a combination, its best objective,
+/// feasibility and tightest constraint; ranked feasible first, then by
+/// objective (ties in combination order).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CandidateSummary {
+    pub rank: usize,
+    #[serde(flatten)]
+    pub motors: Combination,
+    pub objective: f64,
+    pub feasible: bool,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tightest_constraint: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tightest_value: Option<f64>,
+}
+
+/// The jobs of a problem: one per motor combination (a single one when no
+/// motor is a variable).
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// `(combination, its problem file, its job)`, in combination order
+    /// (drive names outer, steering names inner, each in list order).
+    pub entries: Vec<(Combination, ProblemFile, Job)>,
+}
+
+/// The catalogue a motor block picks from, and the names a list means.
+fn names_of(
+    pf: &ProblemFile,
+    file: &Path,
+    which: &str,
+    names: &MotorNames,
+) -> Result<(String, crate::catalogue::CurrentLimits, Vec<String>), InputError> {
+    let key = format!("variables.{which}_motor");
+    let block = pf.sizing.as_ref().and_then(|s| match which {
+        "drive" => s.drive.motor.as_ref(),
+        _ => s.steer.motor.as_ref(),
+    });
+    let Some(MotorChoice::Catalogue {
+        catalogue, limits, ..
+    }) = block.map(MotorSpec::choice)
+    else {
+        return Err(InputError::new(
+            file,
+            key,
+            format!(
+                "needs sizing.{which}.motor to pick from a catalogue ({{\"catalogue\": ..., \"name\": ..., \"current_limit\": ...}}): the names are looked up there"
+            ),
+        ));
+    };
+    let path = file.parent().unwrap_or(Path::new("")).join(catalogue);
+    let cat = Catalogue::load(&path)?;
+    let list: Vec<String> = match names {
+        MotorNames::All => cat.names().map(str::to_string).collect(),
+        MotorNames::List(v) => v.clone(),
+    };
+    if list.is_empty() {
+        return Err(InputError::new(file, key, "lists no motor"));
+    }
+    for (i, n) in list.iter().enumerate() {
+        if list[..i].contains(n) {
+            return Err(InputError::new(
+                file,
+                format!("{key}[{i}]"),
+                format!("`{n}` is listed twice"),
+            ));
+        }
+        // Resolving checks the name and the block's current limits for this motor.
+        if let Err((k, m)) = cat.motor_spec(n, *limits) {
+            let k = if k == "name" {
+                format!("{key}[{i}]")
+            } else {
+                format!("sizing.{which}.motor.{k} (with {key}[{i}] = {n:?})")
+            };
+            return Err(InputError::new(file, k, m));
+        }
+    }
+    Ok((catalogue.clone(), *limits, list))
+}
+
+/// Checks `variables.drive_motor` / `steer_motor` (called by file
+/// validation, so a bad list is refused before any work).
+pub fn validate_choices(
+    pf: &ProblemFile,
+    file: &Path,
+    vars: &VariablesSpec,
+) -> Result<(), InputError> {
+    let mut count = 1usize;
+    for (which, names) in [("drive", &vars.drive_motor), ("steer", &vars.steer_motor)] {
+        if let Some(names) = names {
+            count = count.saturating_mul(names_of(pf, file, which, names)?.2.len());
+        }
+    }
+    if count > MAX_COMBINATIONS {
+        return Err(InputError::new(
+            file,
+            "variables",
+            format!("{count} motor combinations: at most {MAX_COMBINATIONS}"),
+        ));
+    }
+    Ok(())
+}
+
+impl Plan {
+    /// The jobs of problem `pf` (read from `file`).
+    pub fn prepare(pf: &ProblemFile, file: &Path, ov: &Overrides) -> Result<Plan, InputError> {
+        let vars = pf.variables.clone().unwrap_or_default();
+        if vars.drive_motor.is_none() && vars.steer_motor.is_none() {
+            return Ok(Plan {
+                entries: vec![(
+                    Combination::default(),
+                    pf.clone(),
+                    Job::prepare(pf, file, ov)?,
+                )],
+            });
+        }
+        let pick = |which: &str,
+                    names: &Option<MotorNames>|
+         -> Result<Vec<Option<MotorSpec>>, InputError> {
+            match names {
+                None => Ok(vec![None]),
+                Some(n) => {
+                    let (cat, lim, list) = names_of(pf, file, which, n)?;
+                    Ok(list
+                        .into_iter()
+                        .map(|name| Some(MotorSpec::catalogue(cat.clone(), name, lim)))
+                        .collect())
+                }
+            }
+        };
+        let drives = pick("drive", &vars.drive_motor)?;
+        let steers = pick("steer", &vars.steer_motor)?;
+        let mut entries = Vec::with_capacity(drives.len() * steers.len());
+        for d in &drives {
+            for s in &steers {
+                let mut p = pf.clone();
+                let sizing = p
+                    .sizing
+                    .as_mut()
+                    .expect("checked: the motors come from the sizing block");
+                if let Some(d) = d {
+                    sizing.drive.motor = Some(d.clone());
+                }
+                if let Some(s) = s {
+                    sizing.steer.motor = Some(s.clone());
+                }
+                let combo = Combination {
+                    drive_motor: d.as_ref().and_then(|m| m.name().map(str::to_string)),
+                    steer_motor: s.as_ref().and_then(|m| m.name().map(str::to_string)),
+                };
+                let job = Job::prepare(&p, file, ov)?;
+                entries.push((combo, p, job));
+            }
+        }
+        Ok(Plan { entries })
+    }
+
+    /// Whether the motors are variables (more than the problem's own job).
+    #[must_use]
+    pub fn is_choice(&self) -> bool {
+        self.entries.len() > 1 || self.entries[0].0 != Combination::default()
+    }
+
+    /// Starts over all jobs (for progress).
+    #[must_use]
+    pub fn total_starts(&self) -> usize {
+        self.entries.iter().map(|e| e.2.settings.restarts).sum()
+    }
+}
+
+/// The outcome of every job of a plan.
+#[derive(Clone, Debug)]
+pub struct PlanResult {
+    /// Index of the chosen entry.
+    pub best: usize,
+    pub results: Vec<JobResult>,
+    pub candidates: Vec<CandidateSummary>,
+}
+
+/// Runs every job of `plan` in parallel (each job's starts in parallel
+/// too) and chooses the best: feasible first, then the lower objective,
+/// ties in combination order. Deterministic: each job is, and the choice
+/// depends only on their results.
+pub fn run_plan(plan: &Plan, shared: &Shared) -> PlanResult {
+    let results: Vec<JobResult> = plan
+        .entries
+        .par_iter()
+        .map(|(_, _, job)| super::run(job, shared))
+        .collect();
+    let mut order: Vec<usize> = (0..results.len()).collect();
+    order.sort_by(|&i, &j| {
+        let (a, b) = (&results[i].best().assessment, &results[j].best().assessment);
+        (!a.feasible())
+            .cmp(&!b.feasible())
+            .then(a.objective.total_cmp(&b.objective))
+            .then(i.cmp(&j))
+    });
+    let candidates = order
+        .iter()
+        .enumerate()
+        .map(|(rank, &i)| {
+            let (combo, _, job) = &plan.entries[i];
+            let best = results[i].best();
+            let d = job.design_at(&best.x);
+            let (_, _, c) = crate::evaluate::constraints_of(
+                &d.caster,
+                &d.betas,
+                d.sizing.as_ref(),
+                d.margin_min,
+                d.physical.as_ref().map(|p| &p.data),
+            );
+            let worst = c.worst();
+            CandidateSummary {
+                rank: rank + 1,
+                motors: combo.clone(),
+                objective: best.assessment.objective,
+                feasible: best.assessment.feasible(),
+                tightest_constraint: worst.map(|(k, _)| k.name().to_string()),
+                tightest_value: worst.map(|(_, g)| g),
+            }
+        })
+        .collect();
+    PlanResult {
+        best: order[0],
+        results,
+        candidates,
+    }
+}
+
+/// The result file of a plan: the chosen job's (see
+/// [`super::result::result_file`]), with `result.candidates` ranking every
+/// combination. The motor variables are dropped from its `variables` (its
+/// motors are written inline, with their datasheets, so it evaluates without
+/// the catalogue); re-optimising it keeps the chosen motors.
+pub fn result_file<'a>(
+    plan: &Plan,
+    pr: &'a PlanResult,
+) -> (ProblemFile, crate::evaluate::Evaluation, &'a JobResult) {
+    let (combo, pf, job) = &plan.entries[pr.best];
+    let res = &pr.results[pr.best];
+    let (mut rf, e) = super::result::result_file(pf, job, res);
+    if plan.is_choice() {
+        if let Some(v) = rf.variables.as_mut() {
+            v.drive_motor = None;
+            v.steer_motor = None;
+        }
+        if let Some(r) = rf.result.as_mut() {
+            r.candidates = pr.candidates.clone();
+            r.notes.push(format!(
+                "motors chosen from {} combinations: {} (result.candidates ranks them all); re-optimising this result keeps these motors",
+                plan.entries.len(),
+                combo.label()
+            ));
+        }
+    }
+    (rf, e, res)
+}

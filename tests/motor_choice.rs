@@ -1,0 +1,241 @@
+//! The motors as design variables (SPEC 10): every combination optimised,
+//! the best feasible chosen, all ranked; checked against independent jobs
+//! with each motor written into the file by hand.
+
+mod common;
+use common::*;
+
+use isocaster::optimize::choice::{Plan, run_plan};
+use isocaster::optimize::{self, Job, Overrides, problem::Shared};
+use isocaster::spec;
+use serde_json::{Value, json};
+
+/// A small choice problem: the TidyBot-class base with two drive and two
+/// steering candidates and two continuous variables.
+fn problem() -> Value {
+    let mut v: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("problems/tidybot-motor-choice.json")).unwrap(),
+    )
+    .unwrap();
+    v["variables"]["drive_motor"] = json!(["NEO", "Kraken X60"]);
+    v["variables"]["steer_motor"] = json!(["Falcon 500", "NEO Vortex"]);
+    v["solver"] = json!({"name": "particle-swarm", "seed": 5, "restarts": 2, "iterations": 60});
+    v
+}
+
+fn write(dir: &std::path::Path, name: &str, v: &Value) -> std::path::PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, serde_json::to_string_pretty(v).unwrap()).unwrap();
+    p
+}
+
+/// The plan's ranking equals independent jobs with each combination
+/// written into the problem by hand (same seed), and the chosen one is the
+/// best of them.
+#[test]
+fn choice_matches_brute_force_over_combinations() {
+    // Files next to the shipped catalogue, so its relative path resolves.
+    let dir = tempfile::tempdir_in(root().join("problems")).unwrap();
+    let cat_rel = "../catalogues/frc-motors.json";
+    let mut v = problem();
+    v["sizing"]["drive"]["motor"]["catalogue"] = json!(cat_rel);
+    v["sizing"]["steer"]["motor"]["catalogue"] = json!(cat_rel);
+    let path = write(dir.path(), "choice.json", &v);
+    let pf = spec::read(&path).unwrap();
+    let plan = Plan::prepare(&pf, &path, &Overrides::default()).unwrap();
+    assert_eq!(plan.entries.len(), 4);
+    let pr = run_plan(&plan, &Shared::new());
+    let mut brute = Vec::new();
+    for d in ["NEO", "Kraken X60"] {
+        for s in ["Falcon 500", "NEO Vortex"] {
+            let mut one = v.clone();
+            one["variables"]
+                .as_object_mut()
+                .unwrap()
+                .remove("drive_motor");
+            one["variables"]
+                .as_object_mut()
+                .unwrap()
+                .remove("steer_motor");
+            one["sizing"]["drive"]["motor"]["name"] = json!(d);
+            one["sizing"]["steer"]["motor"]["name"] = json!(s);
+            let p = write(dir.path(), &format!("{d}-{s}.json"), &one);
+            let pf1 = spec::read(&p).unwrap();
+            let job = Job::prepare(&pf1, &p, &Overrides::default()).unwrap();
+            let r = optimize::run(&job, &Shared::new());
+            brute.push((d, s, r.best().assessment.objective, r.feasible()));
+        }
+    }
+    for c in &pr.candidates {
+        let (_, _, obj, feas) = brute
+            .iter()
+            .find(|(d, s, _, _)| {
+                c.motors.drive_motor.as_deref() == Some(*d)
+                    && c.motors.steer_motor.as_deref() == Some(*s)
+            })
+            .expect("every combination ranked");
+        assert_eq!(c.objective, *obj, "{:?}", c.motors);
+        assert_eq!(c.feasible, *feas);
+    }
+    let best = brute
+        .iter()
+        .filter(|b| b.3)
+        .min_by(|a, b| a.2.total_cmp(&b.2))
+        .unwrap();
+    let chosen = &plan.entries[pr.best].0;
+    assert_eq!(chosen.drive_motor.as_deref(), Some(best.0));
+    assert_eq!(chosen.steer_motor.as_deref(), Some(best.1));
+    assert_eq!(pr.candidates[0].rank, 1);
+    assert!(
+        pr.candidates
+            .windows(2)
+            .all(|w| !w[0].feasible <= !w[1].feasible)
+    );
+    // The objectives differ between combinations (the motors' rotor
+    // inertias and torques matter), so the test can tell them apart.
+    assert!(brute.iter().any(|b| b.2 != brute[0].2));
+}
+
+/// The same choice for a seed on one thread and on two.
+#[test]
+fn choice_is_deterministic_and_thread_independent() {
+    let dir = tempfile::tempdir_in(root().join("problems")).unwrap();
+    let mut v = problem();
+    v["sizing"]["drive"]["motor"]["catalogue"] = json!("../catalogues/frc-motors.json");
+    v["sizing"]["steer"]["motor"]["catalogue"] = json!("../catalogues/frc-motors.json");
+    let path = write(dir.path(), "choice.json", &v);
+    let pf = spec::read(&path).unwrap();
+    let plan = Plan::prepare(&pf, &path, &Overrides::default()).unwrap();
+    let run_with = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| run_plan(&plan, &Shared::new()))
+    };
+    let (a, b) = (run_with(1), run_with(2));
+    assert_eq!(a.candidates, b.candidates);
+    assert_eq!(a.best, b.best);
+    for (x, y) in a.results.iter().zip(&b.results) {
+        assert_eq!(x.best().x, y.best().x);
+    }
+}
+
+/// The binary writes the ranking into result.json and motors.md, and the
+/// result evaluates without the catalogue (its motors inline).
+#[test]
+fn optimize_writes_candidates_and_a_self_contained_result() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tempfile::tempdir_in(root().join("problems")).unwrap();
+    let mut v = problem();
+    v["sizing"]["drive"]["motor"]["catalogue"] = json!("../catalogues/frc-motors.json");
+    v["sizing"]["steer"]["motor"]["catalogue"] = json!("../catalogues/frc-motors.json");
+    let path = write(dir.path(), "choice.json", &v);
+    let out = tmp.path().join("out");
+    let o = run(&[
+        "optimize",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let c = r["result"]["candidates"].as_array().unwrap();
+    assert_eq!(c.len(), 4);
+    assert_eq!(c[0]["rank"], 1);
+    assert_eq!(r["sizing"]["drive"]["motor"]["name"], c[0]["drive_motor"]);
+    assert!(r["sizing"]["drive"]["motor"]["datasheet"].is_object());
+    assert!(r["variables"].get("drive_motor").is_none());
+    let md = std::fs::read_to_string(out.join("motors.md")).unwrap();
+    assert!(md.contains("## Motor combinations"), "{md}");
+    // Moved away from every catalogue, it still evaluates and re-optimises.
+    let moved = tmp.path().join("moved.json");
+    std::fs::copy(out.join("result.json"), &moved).unwrap();
+    let o = run(&["evaluate", moved.to_str().unwrap(), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let e: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(
+        e["metrics"]["objective"].as_f64(),
+        r["result"]["evaluation"]["metrics"]["objective"].as_f64()
+    );
+    let o = run(&[
+        "optimize",
+        moved.to_str().unwrap(),
+        "--out",
+        tmp.path().join("re").to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+}
+
+/// Bad motor lists exit 2 naming the key, before any work.
+#[test]
+fn bad_motor_lists_exit_2_naming_the_key() {
+    let dir = tempfile::tempdir_in(root().join("problems")).unwrap();
+    let base = {
+        let mut v = problem();
+        v["sizing"]["drive"]["motor"]["catalogue"] = json!("../catalogues/frc-motors.json");
+        v["sizing"]["steer"]["motor"]["catalogue"] = json!("../catalogues/frc-motors.json");
+        v
+    };
+    let cases: Vec<(&str, Box<dyn Fn(&mut Value)>, &str)> = vec![
+        (
+            "unknown",
+            Box::new(|v: &mut Value| v["variables"]["drive_motor"] = json!(["NEO", "Kraken X99"])),
+            "variables.drive_motor[1]",
+        ),
+        (
+            "twice",
+            Box::new(|v: &mut Value| v["variables"]["steer_motor"] = json!(["NEO", "NEO"])),
+            "variables.steer_motor[1]",
+        ),
+        (
+            "word",
+            Box::new(|v: &mut Value| v["variables"]["drive_motor"] = json!("every")),
+            "variables.drive_motor",
+        ),
+        (
+            "empty",
+            Box::new(|v: &mut Value| v["variables"]["drive_motor"] = json!([])),
+            "variables.drive_motor",
+        ),
+        (
+            "ratings",
+            Box::new(|v: &mut Value| {
+                v["sizing"]["drive"]["motor"] = json!({"rated_torque": 0.2, "max_speed_rpm": 6000})
+            }),
+            "variables.drive_motor",
+        ),
+        (
+            "limit",
+            Box::new(|v: &mut Value| {
+                // 200 A is within the Falcon 500's stall current (257 A), not the NEO's (181 A).
+                v["variables"]["steer_motor"] = json!(["Falcon 500", "NEO"]);
+                v["sizing"]["steer"]["motor"]["current_limit"] = json!(200)
+            }),
+            "sizing.steer.motor",
+        ),
+    ];
+    for (name, edit, key) in cases {
+        let mut v = base.clone();
+        edit(&mut v);
+        let p = write(dir.path(), &format!("{name}.json"), &v);
+        let o = run(&[
+            "optimize",
+            p.to_str().unwrap(),
+            "--out",
+            dir.path().join("o").to_str().unwrap(),
+            "--quiet",
+        ]);
+        let e = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{name}: {e}");
+        assert_eq!(e.trim_end().lines().count(), 1, "{name}: {e}");
+        assert!(e.contains(key), "{name}: expected {key} in {e}");
+        assert!(
+            !dir.path().join("o").join("result.json").exists(),
+            "{name}: work was done"
+        );
+    }
+}
