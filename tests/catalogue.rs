@@ -56,9 +56,16 @@ fn neo_ratings_by_hand() {
     rel(r.rating.peak(), 0.706_377_295_492_488, 1e-14);
     rel(r.rating.rated_torque, 0.341_324_429_604_897, 1e-14);
     rel(r.rating.max_speed_rpm, 5880.0, 1e-15);
+    // The shipped catalogue's estimate (scaled from the Kraken X60).
+    rel(r.rating.rotor(), 2.68e-5, 1e-15);
+    assert!(l.rotor_inertia_given);
     // No rotor inertia in the datasheet: 0, and the line says so.
-    assert_eq!(r.rating.rotor(), 0.0);
-    assert!(!l.rotor_inertia_given);
+    let bare = Catalogue::load(&root().join("tests/fixtures/motors-datasheet-only.json"))
+        .unwrap()
+        .resolve("NEO", Some(40.0), Some(20.0))
+        .unwrap();
+    assert_eq!(bare.rating.rotor(), 0.0);
+    assert!(!bare.line.unwrap().rotor_inertia_given);
     rel(l.current_at_torque(0.5), 28.693_292_682_926_8, 1e-14);
     rel(l.speed_at_torque(0.5), 4_983.658_536_585_37, 1e-14);
     rel(l.torque_at_speed(4_983.658_536_585_37), 0.5, 1e-12);
@@ -378,7 +385,22 @@ fn motor_sheet_of_catalogue_motors() {
     assert!(md.contains("| drive | Kraken X60 |"), "{md}");
     assert!(md.contains("| steer | NEO |"), "{md}");
     assert!(md.contains("| drive continuous |") && md.contains("| steer peak |"));
-    assert!(md.contains("NEO (steer): the datasheet gives no rotor inertia; taken as 0"));
+    assert!(!md.contains("gives no rotor inertia"), "{md}");
+    // A datasheet without a rotor inertia: the sheet says it is taken as 0.
+    let mut v: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("problems/catalogue-motors.json")).unwrap(),
+    )
+    .unwrap();
+    let fixture = root().join("tests/fixtures/motors-datasheet-only.json");
+    for m in ["drive", "steer"] {
+        v["sizing"][m]["motor"]["catalogue"] = json!(fixture.to_str().unwrap());
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("bare.json");
+    std::fs::write(&f, v.to_string()).unwrap();
+    let o = run(&["motors", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("NEO (steer): the datasheet gives no rotor inertia; taken as 0"));
     // Every table line of a table has the same number of cells as its header.
     let mut cells = None;
     for l in md.lines() {
@@ -441,7 +463,7 @@ fn motor_sheet_of_catalogue_motors() {
         5.8e-5 * 6.75 * 6.75,
         1e-14,
     );
-    assert_eq!(v["motors"][1]["catalogue"]["rotor_inertia_given"], false);
+    assert_eq!(v["motors"][1]["catalogue"]["rotor_inertia_given"], true); // the NEO estimate
 
     let o = run(&[
         "motors",
@@ -476,9 +498,11 @@ fn torque_speed_plot() {
         assert!(svg.contains("torque-speed line at 12 V"), "{which}");
         assert!(svg.contains("current limit"), "{which}");
         assert!(svg.contains("continuous:") && svg.contains("peak, at rest"));
-        if which == "steer" {
-            assert!(svg.contains("rotor inertia not in the datasheet"));
-        }
+        // The shipped NEO carries an (estimated) rotor inertia.
+        assert!(
+            !svg.contains("rotor inertia not in the datasheet"),
+            "{which}"
+        );
         if let Some(dir) = std::env::var_os("ISOCASTER_PLOT_DIR") {
             std::fs::write(Path::new(&dir).join(format!("motor-{which}.svg")), &svg).unwrap();
         }
@@ -584,8 +608,10 @@ fn catalogue_inertia_feeds_the_physical_model() {
     );
     rel(sz.drive.reflected_inertia, 5.8e-5 * 8.14 * 8.14, 1e-14);
 
+    let bare = root().join("tests/fixtures/motors-datasheet-only.json");
     for m in ["drive", "steer"] {
         v["sizing"][m]["motor"]["name"] = json!("NEO");
+        v["sizing"][m]["motor"]["catalogue"] = json!(bare.to_str().unwrap());
     }
     let without = eval(&v, "neo.json");
     assert!(without.metrics.kappa_max != with_ratings.metrics.kappa_max);

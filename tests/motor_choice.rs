@@ -180,7 +180,8 @@ fn bad_motor_lists_exit_2_naming_the_key() {
         v["sizing"]["steer"]["motor"]["catalogue"] = json!("../catalogues/frc-motors.json");
         v
     };
-    let cases: Vec<(&str, Box<dyn Fn(&mut Value)>, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut Value)>;
+    let cases: Vec<(&str, Edit, &str)> = vec![
         (
             "unknown",
             Box::new(|v: &mut Value| v["variables"]["drive_motor"] = json!(["NEO", "Kraken X99"])),
