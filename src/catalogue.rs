@@ -63,7 +63,7 @@
 //!
 //! # Cost
 //!
-//! A motor block is resolved once, at validation ([`resolve_sizing`], called
+//! A motor block is resolved once, at validation ([`crate::spec::resolve_sizing`], called
 //! by `ProblemFile::validate`), into a [`ResolvedMotor`]: a small `Copy`
 //! value of ratings and line, so that [`crate::sizing::size`] and
 //! [`crate::sizing::constraints`] do no I/O and no allocation. A resolved
@@ -78,7 +78,41 @@ use serde::de::{self, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::error::InputError;
-use crate::sizing::{MotorRating, SizingSpec};
+
+/// A motor's rating (SPEC 3): the ratings form of the `motor` block of
+/// `sizing.drive` or `sizing.steer` ([`MotorSpec`]), and the ratings a
+/// catalogue motor resolves to (SPEC 10, [`ResolvedMotor`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorRating {
+    /// Rated (continuous) torque [N m].
+    pub rated_torque: f64,
+    /// Peak torque [N m]; `None` means `rated_torque`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub peak_torque: Option<f64>,
+    /// Maximum speed [rpm].
+    pub max_speed_rpm: f64,
+    /// Rotor inertia about the motor shaft [kg m^2] (SPEC 7; default 0). Used
+    /// by the physical model and by the acceleration torque of its sizing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotor_inertia: Option<f64>,
+}
+
+impl MotorRating {
+    /// The peak torque, defaulting to the rated torque [N m].
+    #[must_use]
+    #[inline]
+    pub fn peak(&self) -> f64 {
+        self.peak_torque.unwrap_or(self.rated_torque)
+    }
+
+    /// The rotor inertia, defaulting to 0 [kg m^2].
+    #[must_use]
+    #[inline]
+    pub fn rotor(&self) -> f64 {
+        self.rotor_inertia.unwrap_or(0.0)
+    }
+}
 
 /// A key path and what is wrong with it.
 pub type KeyError = (String, String);
@@ -728,7 +762,7 @@ pub enum MotorChoice {
 /// The `motor` block of `sizing.drive` / `sizing.steer`: ratings, a
 /// catalogue pick or an inline datasheet (see the module docs), and its
 /// resolution into a [`ResolvedMotor`]. Ratings and inline datasheets are
-/// resolved when read; a catalogue pick when [`resolve_sizing`] reads the
+/// resolved when read; a catalogue pick when [`crate::spec::resolve_sizing`] reads the
 /// catalogue (until then [`MotorSpec::resolved`] is `None` and sizing sees
 /// no motor).
 ///
@@ -989,21 +1023,6 @@ impl Serialize for MotorSpec {
         }
         m.end()
     }
-}
-
-/// The sizing block with every catalogue pick read and made inline
-/// ([`MotorSpec::resolve`]), for the validated design: `file` is the problem
-/// file (catalogue paths are relative to its directory). Assumes
-/// [`SizingSpec::validate`] passed.
-pub fn resolve_sizing(spec: &SizingSpec, file: &Path) -> Result<SizingSpec, InputError> {
-    let mut out = spec.clone();
-    if let Some(m) = &spec.drive.motor {
-        out.drive.motor = Some(m.resolve(file, "sizing.drive.motor")?);
-    }
-    if let Some(m) = &spec.steer.motor {
-        out.steer.motor = Some(m.resolve(file, "sizing.steer.motor")?);
-    }
-    Ok(out)
 }
 
 // ------------------------------------------------- operating points (sheet) --

@@ -60,40 +60,7 @@ impl LoadSharing {
     }
 }
 
-/// A motor's rating (SPEC 3): the ratings form of the `motor` block of
-/// `sizing.drive` or `sizing.steer` ([`MotorSpec`]), and the ratings a
-/// catalogue motor resolves to (SPEC 10, [`ResolvedMotor`]).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MotorRating {
-    /// Rated (continuous) torque [N m].
-    pub rated_torque: f64,
-    /// Peak torque [N m]; `None` means `rated_torque`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub peak_torque: Option<f64>,
-    /// Maximum speed [rpm].
-    pub max_speed_rpm: f64,
-    /// Rotor inertia about the motor shaft [kg m^2] (SPEC 7; default 0). Used
-    /// by the physical model and by the acceleration torque of its sizing.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub rotor_inertia: Option<f64>,
-}
-
-impl MotorRating {
-    /// The peak torque, defaulting to the rated torque [N m].
-    #[must_use]
-    #[inline]
-    pub fn peak(&self) -> f64 {
-        self.peak_torque.unwrap_or(self.rated_torque)
-    }
-
-    /// The rotor inertia, defaulting to 0 [kg m^2].
-    #[must_use]
-    #[inline]
-    pub fn rotor(&self) -> f64 {
-        self.rotor_inertia.unwrap_or(0.0)
-    }
-}
+pub use crate::catalogue::MotorRating;
 
 /// The drive (rolling) motor's inputs, `sizing.drive` (SPEC 3, A.1, A.2, A.5, A.6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -322,7 +289,7 @@ impl SizingSpec {
     /// `swivel_distance` > 0 when given; motor `rated_torque`,
     /// `peak_torque`, `max_speed_rpm` > 0 and `peak_torque >= rated_torque`;
     /// a catalogue or datasheet motor as [`MotorSpec::validate_block`] says
-    /// (the catalogue itself is read by [`crate::catalogue::resolve_sizing`]).
+    /// (the catalogue itself is read by [`crate::spec::resolve_sizing`]).
     pub fn validate(&self) -> Result<(), (String, String)> {
         positive("g", self.g)?;
         non_negative("payload", self.payload)?;

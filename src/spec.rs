@@ -636,7 +636,7 @@ impl ProblemFile {
         let sizing = match &self.sizing {
             Some(s) => {
                 s.validate().map_err(|(k, m)| InputError::new(file, k, m))?;
-                Some(crate::catalogue::resolve_sizing(s, file)?)
+                Some(resolve_sizing(s, file)?)
             }
             None => None,
         };
@@ -849,4 +849,19 @@ impl ProblemFile {
         }
         Ok(())
     }
+}
+
+/// The sizing block with every catalogue pick read and made inline
+/// ([`crate::catalogue::MotorSpec::resolve`]), for the validated design: `file` is the problem
+/// file (catalogue paths are relative to its directory). Assumes
+/// [`SizingSpec::validate`] passed.
+pub fn resolve_sizing(spec: &SizingSpec, file: &Path) -> Result<SizingSpec, InputError> {
+    let mut out = spec.clone();
+    if let Some(m) = &spec.drive.motor {
+        out.drive.motor = Some(m.resolve(file, "sizing.drive.motor")?);
+    }
+    if let Some(m) = &spec.steer.motor {
+        out.steer.motor = Some(m.resolve(file, "sizing.steer.motor")?);
+    }
+    Ok(out)
 }
