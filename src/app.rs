@@ -8,7 +8,7 @@ use crate::cli::{Cli, Command, SheetFormat, TableFormat};
 use crate::design::Design;
 use crate::error::{InputError, Result};
 use crate::evaluate;
-use crate::io::{print_stdout, write_atomic};
+use crate::io::{OutputDir, print_stdout, write_atomic};
 use crate::report;
 use crate::spec::{self, ProblemFile};
 
@@ -104,18 +104,21 @@ fn cmd_reproduce(out: &Path, quiet: bool, json: bool) -> Result<()> {
     Ok(())
 }
 
-/// Turns a panic into one line on stderr and exit code 1 (no backtrace).
+/// Silences the default panic report (message and backtrace): the binary
+/// reports a panic once, from the main thread, after the unwinding has
+/// cleaned up (see `main.rs` and [`panic_message`]).
 pub fn install_panic_hook() {
-    std::panic::set_hook(Box::new(|info| {
-        let msg = info
-            .payload()
-            .downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| info.payload().downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "unknown".to_string());
-        eprintln!("error: internal error: {msg} (please report this)");
-        std::process::exit(1);
-    }));
+    std::panic::set_hook(Box::new(|_| {}));
+}
+
+/// The message of a panic payload.
+#[must_use]
+pub fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown".to_string())
 }
 
 fn load(file: &Path) -> Result<(ProblemFile, Design)> {
@@ -214,6 +217,9 @@ fn progress_bar(quiet: bool, len: u64, template: &str) -> indicatif::ProgressBar
     b
 }
 
+/// Most worker threads of `--threads`.
+pub const MAX_THREADS: usize = 1024;
+
 /// A rayon pool of `threads` workers (default: all cores, or
 /// `RAYON_NUM_THREADS`).
 fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
@@ -223,16 +229,28 @@ fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool> {
         .context("cannot start worker threads")?)
 }
 
-/// Set by the Ctrl-C handler; polled by running jobs.
+/// Set by the signal handler; polled by running jobs.
 static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
 
-fn install_interrupt_handler() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        let _ = ctrlc::set_handler(|| {
+/// Catches SIGINT (Ctrl-C), SIGTERM (a scheduler, `kill`) and SIGHUP (a
+/// closed terminal) alike: each sets [`INTERRUPTED`], which `optimize`,
+/// `sweep` and `simulate` poll. A second signal does not kill the job
+/// either; it finishes its cleanup and exits 1.
+fn install_interrupt_handler() -> Result<()> {
+    static ONCE: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    ONCE.get_or_init(|| {
+        ctrlc::set_handler(|| {
             INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst);
-        });
-    });
+        })
+        .map_err(|e| e.to_string())
+    })
+    .clone()
+    .map_err(|e| anyhow::anyhow!("cannot install the signal handler: {e}").into())
+}
+
+/// The error of a job stopped by a signal (exit 1).
+fn interrupted_error(what: &str) -> crate::error::Error {
+    anyhow::anyhow!("interrupted: {what}").into()
 }
 
 fn cmd_optimize(
@@ -247,6 +265,8 @@ fn cmd_optimize(
     use crate::optimize::{self, Job, Overrides, problem::Shared};
     use std::sync::atomic::Ordering;
 
+    install_interrupt_handler()?;
+    INTERRUPTED.store(false, Ordering::SeqCst);
     let pf = spec::read(file)?;
     let ov = Overrides {
         seed,
@@ -258,17 +278,26 @@ fn cmd_optimize(
             "--threads must be at least 1".into(),
         ));
     }
+    if let Some(t) = threads.filter(|&t| t > MAX_THREADS) {
+        return Err(usage(format!("--threads: at most {MAX_THREADS} (got {t})")));
+    }
     let dir = out
         .map(Path::to_path_buf)
         .unwrap_or_else(|| Path::new("results").join(&job.design.name));
+    let owned = OutputDir::claim(
+        &dir,
+        if out.is_some() {
+            "--out"
+        } else {
+            "output directory"
+        },
+    )?;
     if !quiet {
         for n in &job.notes {
             eprintln!("note: {n}");
         }
     }
     let pool = thread_pool(threads)?;
-    install_interrupt_handler();
-    INTERRUPTED.store(false, Ordering::SeqCst);
     let shared = Shared::new();
     let bar = progress_bar(
         quiet,
@@ -297,9 +326,10 @@ fn cmd_optimize(
         h.join()
     });
     bar.finish_and_clear();
-    let res = res.map_err(|_| anyhow::anyhow!("the optimisation job failed"))?;
+    // A panic of the job is reported by main, once, after unwinding.
+    let res = res.unwrap_or_else(|payload| std::panic::resume_unwind(payload));
     let (rf, e) = optimize::result::result_file(&pf, &job, &res);
-    write_result_dir(&dir, &rf, &e, &res)?;
+    write_result_dir(&owned, &rf, &e, &res)?;
     if json {
         print_stdout(&to_json(&rf)?)?;
     }
@@ -324,13 +354,27 @@ fn cmd_optimize(
     Ok(())
 }
 
-/// Writes a job's files into `dir`, each atomically.
+/// Every file `optimize` can write into its output directory.
+const OPTIMIZE_OUTPUTS: [&str; 6] = [
+    "result.json",
+    "history.csv",
+    "motors.md",
+    "motors.csv",
+    "cnpp.svg",
+    "convergence.svg",
+];
+
+/// Writes a job's files into `owned`, each atomically, and removes the
+/// outputs of an earlier run that this one does not write (e.g. an old
+/// `motors.md` beside a new result without sizing).
 fn write_result_dir(
-    dir: &Path,
+    owned: &OutputDir,
     rf: &ProblemFile,
     e: &evaluate::Evaluation,
     res: &crate::optimize::JobResult,
 ) -> Result<()> {
+    let dir = owned.path();
+    let mut written = vec!["result.json", "history.csv", "cnpp.svg"];
     write_atomic(&dir.join("result.json"), to_json(rf)?.as_bytes())?;
     let hist = crate::optimize::result::history_csv(res).context("cannot write history.csv")?;
     write_atomic(&dir.join("history.csv"), hist.as_bytes())?;
@@ -352,6 +396,7 @@ fn write_result_dir(
         let csv = crate::motors::csv(&d.name, &d.caster, n, spec, &sz, &c)
             .context("cannot write motors.csv")?;
         write_atomic(&dir.join("motors.csv"), csv.as_bytes())?;
+        written.extend(["motors.md", "motors.csv"]);
     }
     let pts: Vec<(f64, f64)> = e
         .metrics
@@ -404,7 +449,9 @@ fn write_result_dir(
             },
         )?;
         write_atomic(&dir.join("convergence.svg"), conv.as_bytes())?;
+        written.push("convergence.svg");
     }
+    owned.remove_stale(&OPTIMIZE_OUTPUTS, &written);
     Ok(())
 }
 
@@ -449,14 +496,26 @@ fn cmd_sweep(a: &SweepArgs) -> Result<()> {
     let threads = match a.threads {
         None => None,
         Some(t) => match t.trim().parse::<usize>() {
-            Ok(n) if n >= 1 => Some(n),
+            Ok(n) if (1..=MAX_THREADS).contains(&n) => Some(n),
             _ => {
                 return Err(usage(format!(
-                    "--threads: must be an integer >= 1 (got `{t}`)"
+                    "--threads: must be an integer from 1 to {MAX_THREADS} (got `{}`)",
+                    crate::error::quote(t)
                 )));
             }
         },
     };
+    let total = x.steps * y.as_ref().map_or(1, |y| y.steps);
+    if total > sweep::MAX_POINTS {
+        return Err(usage(format!(
+            "--y: the grid has {} x {} = {total} points, at most {} are allowed (fewer STEPS)",
+            x.steps,
+            y.as_ref().map_or(1, |y| y.steps),
+            sweep::MAX_POINTS
+        )));
+    }
+    install_interrupt_handler()?;
+    INTERRUPTED.store(false, std::sync::atomic::Ordering::SeqCst);
     let (_, d) = load(a.file)?;
     if d.physical.is_some() {
         for (flag, ax) in std::iter::once(("--x", &x)).chain(y.as_ref().map(|y| ("--y", y))) {
@@ -469,19 +528,56 @@ fn cmd_sweep(a: &SweepArgs) -> Result<()> {
             }
         }
     }
+    // Every grid point must lie in the model's domain: check the corners.
+    for xv in [x.min, x.max] {
+        for yv in y
+            .as_ref()
+            .map_or(vec![None], |y| vec![Some(y.min), Some(y.max)])
+        {
+            let mut c = d.caster;
+            *c.get_mut(x.index) = xv;
+            if let (Some(ya), Some(v)) = (&y, yv) {
+                *c.get_mut(ya.index) = v;
+            }
+            if let Err((k, m)) = c.check() {
+                let flag = match &y {
+                    Some(ya) if ya.name == k => "--y",
+                    _ => "--x",
+                };
+                return Err(usage(format!(
+                    "{flag}: the grid reaches a design outside the model's domain ({k}: {m})"
+                )));
+            }
+        }
+    }
     let dir = a
         .out
         .map(Path::to_path_buf)
         .unwrap_or_else(|| Path::new("results").join(&d.name).join("sweep"));
-    let total = x.steps * y.as_ref().map_or(1, |y| y.steps);
+    let _owned = OutputDir::claim(
+        &dir,
+        if a.out.is_some() {
+            "--out"
+        } else {
+            "output directory"
+        },
+    )?;
     let bar = progress_bar(
         a.quiet,
         total as u64,
         "{spinner} [{elapsed_precise}] {bar:30} {pos}/{len} grid points, eta {eta}",
     );
     let pool = thread_pool(threads)?;
-    let s = pool.install(|| sweep::run(&d, &x, y.as_ref(), a.metric, &|| bar.inc(1)));
+    let s = pool
+        .install(|| sweep::run_until(&d, &x, y.as_ref(), a.metric, &|| bar.inc(1), &INTERRUPTED));
     bar.finish_and_clear();
+    // A partial grid is discarded: the directory keeps what it had before.
+    let Some(s) = s else {
+        return Err(interrupted_error(&format!(
+            "the sweep was stopped; nothing was written to {}",
+            crate::error::quote_path(&dir)
+        )));
+    };
     let csv = sweep::csv(&s).context("cannot write sweep.csv")?;
     write_atomic(&dir.join("sweep.csv"), csv.as_bytes())?;
     let svg = sweep::svg(&s).context("cannot draw sweep.svg")?;
@@ -512,7 +608,10 @@ struct SimulateArgs<'a> {
 }
 
 /// Most RK4 steps of `simulate` (the output holds every sample).
-const MAX_SIM_STEPS: usize = 1_000_000;
+pub const MAX_SIM_STEPS: usize = 1_000_000;
+/// Most wheel samples (`steps x wheels`) of `simulate`: simulation.csv stays
+/// within ~100 MB.
+pub const MAX_SIM_VALUES: usize = 1_000_000;
 
 /// Parses a comma-separated list of finite numbers given to `flag`.
 fn parse_numbers(flag: &str, s: &str) -> Result<Vec<f64>> {
@@ -585,6 +684,8 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
             )));
         }
     };
+    install_interrupt_handler()?;
+    INTERRUPTED.store(false, std::sync::atomic::Ordering::SeqCst);
     let steps = match a.steps.trim().parse::<usize>() {
         Ok(n) if (1..=MAX_SIM_STEPS).contains(&n) => n,
         _ => {
@@ -596,6 +697,21 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     };
     let (_, d) = load(a.file)?;
     let n = d.wheel_count();
+    if steps.saturating_mul(n) > MAX_SIM_VALUES {
+        return Err(usage(format!(
+            "--steps: {steps} steps x {n} wheels exceeds {MAX_SIM_VALUES} wheel samples \
+             (at most {} steps for {n} wheels)",
+            MAX_SIM_VALUES / n
+        )));
+    }
+    let min_steps = simulate::min_stable_steps(&d.caster, &[vx, vy, wz], duration);
+    if (steps as f64) < min_steps {
+        return Err(usage(format!(
+            "--steps: {steps} RK4 steps are too few for a stable step: this twist and \
+             --time need at least {min_steps} (step dt <= {} b / (|v| + h |w|))",
+            simulate::STABLE_STEP
+        )));
+    }
     let initial_deg = match a.initial_deg {
         None => vec![0.0; n],
         Some(s) => {
@@ -616,12 +732,29 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
         duration,
         steps,
     };
-    let sim = simulate::simulate(&d.caster, &d.betas, &spec)
-        .map_err(|e| usage(format!("simulate: {e}")))?;
     let dir = a
         .out
         .map(Path::to_path_buf)
         .unwrap_or_else(|| Path::new("results").join(&d.name).join("simulation"));
+    let _owned = OutputDir::claim(
+        &dir,
+        if a.out.is_some() {
+            "--out"
+        } else {
+            "output directory"
+        },
+    )?;
+    // An interrupted simulation is discarded: the directory keeps what it had.
+    let sim = match simulate::simulate_until(&d.caster, &d.betas, &spec, &INTERRUPTED) {
+        Ok(sim) => sim,
+        Err(simulate::SimulateError::Interrupted) => {
+            return Err(interrupted_error(&format!(
+                "the simulation was stopped; nothing was written to {}",
+                crate::error::quote_path(&dir)
+            )));
+        }
+        Err(e) => return Err(usage(format!("simulate: {e}"))),
+    };
 
     write_atomic(
         &dir.join("simulation.csv"),

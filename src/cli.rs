@@ -14,6 +14,12 @@ use clap::{Parser, Subcommand, ValueEnum};
 /// steering angles), sizes its drive and steering motors, and exports motor
 /// specifications. Files are JSON (see SPEC.md); every command takes a
 /// design, problem or result file.
+///
+/// Limits: files up to 16 MiB, 2-64 wheels, up to 100000 samples, 1000
+/// restarts, 1e9 iterations, 10000 particles; lengths in [1e-6, 100] m,
+/// masses in [1e-6, 1e6] kg, ratios of lengths (and of masses) up to 1e6.
+/// SIGINT, SIGTERM and SIGHUP stop `optimize` (best design so far written,
+/// exit 1), `sweep` and `simulate` (partial output discarded, exit 1).
 #[derive(Debug, Parser)]
 #[command(name = "isocaster", version, propagate_version = true)]
 pub struct Cli {
@@ -52,8 +58,11 @@ pub enum Command {
     /// the number of threads), polishes each best onto its active
     /// constraints, and writes DIR/result.json (the best design as a design
     /// file plus a `result` block), history.csv, motors.md, motors.csv,
-    /// cnpp.svg and convergence.svg. Ctrl-C stops the job and writes the best
-    /// design found so far, marked `interrupted`. Exit 0 when a feasible
+    /// cnpp.svg and convergence.svg (and removes those of an earlier run that
+    /// this one does not write). Ctrl-C, SIGTERM or SIGHUP stops the job and
+    /// writes the best design of the starts that ran, marked `interrupted`.
+    /// Limits: solver.restarts <= 1000, solver.iterations <= 1e9,
+    /// solver.population <= 10000. Exit 0 when a feasible
     /// design was found, 1 when none was (the least infeasible is written) or
     /// the job was interrupted, 2 on bad input.
     Optimize {
@@ -144,7 +153,9 @@ pub enum Command {
     /// tightest_constraint) and DIR/sweep.svg (a line plot for one axis, a
     /// heatmap with the infeasible cells hatched for two). Grid points are
     /// evaluated in parallel; the output does not depend on the number of
-    /// threads. Prints the best grid point on stderr. Exit 2 on bad input.
+    /// threads. Prints the best grid point on stderr. At most 40000 grid
+    /// points. A signal (Ctrl-C, SIGTERM, SIGHUP) stops the sweep, writes
+    /// nothing and exits 1. Exit 2 on bad input.
     ///
     /// Example: isocaster sweep problems/thesis-four-wheel.json --x
     /// b:0.01:0.1:19 --y r:0.02:0.1:17 --metric kappa_max
@@ -186,8 +197,9 @@ pub enum Command {
     /// drive angles, steering rates, steering angles against time, as the
     /// thesis's Figs. 3.11, 3.13, 3.15) and DIR/base.svg (the base from
     /// above with the initial and final steering angles, Figs. 3.12, 3.14,
-    /// 3.16). Prints the final steering angles per wheel. Exit 2 on bad
-    /// input.
+    /// 3.16). Prints the final steering angles per wheel. A signal (Ctrl-C,
+    /// SIGTERM, SIGHUP) stops the run, writes nothing and exits 1. Exit 2
+    /// on bad input.
     ///
     /// Example: isocaster simulate problems/thesis-design.json --twist
     /// 0.5,0,0 --time 0.6
@@ -202,7 +214,9 @@ pub enum Command {
         /// Simulated time T [s], > 0 (required).
         #[arg(long, value_name = "T", allow_hyphen_values = true)]
         time: Option<String>,
-        /// Number of RK4 steps (>= 1); the CSV has steps + 1 rows.
+        /// Number of RK4 steps; the CSV has steps + 1 rows. At least the
+        /// stable minimum dt (|v| + h |w|) / b <= 1 (the error message gives
+        /// it), at most 1000000 and steps x wheels <= 1000000.
         #[arg(
             long,
             value_name = "N",

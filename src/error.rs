@@ -38,15 +38,47 @@ impl InputError {
 
 impl fmt::Display for InputError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let file = quote_path(&self.file);
         if self.key.is_empty() {
-            write!(f, "{}: {}", self.file.display(), self.message)
+            write!(f, "{file}: {}", self.message)
         } else {
-            write!(f, "{}: {}: {}", self.file.display(), self.key, self.message)
+            write!(f, "{file}: {}: {}", self.key, self.message)
         }
     }
 }
 
 impl std::error::Error for InputError {}
+
+/// A path as messages show it: as is, unless it holds a control character
+/// (a newline, a tab, an escape) or is not UTF-8; then escaped like a Rust
+/// string (`a\nb`), so that every error stays one line.
+#[must_use]
+pub fn quote_path(p: &Path) -> String {
+    quote(&p.to_string_lossy())
+}
+
+/// [`quote_path`] for any text taken from the user (a name, a flag's value).
+#[must_use]
+pub fn quote(s: &str) -> String {
+    if s.chars().any(|c| c.is_control() || c == '\u{fffd}') {
+        s.escape_debug().to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+/// A number as messages and notes show it: the shortest form that reads
+/// back exactly, in scientific notation below `1e-4` and from `1e9` in
+/// magnitude (`1e-300`, not 300 zeros), `inf` / `NaN` as such.
+#[must_use]
+pub fn compact(v: f64) -> String {
+    let a = v.abs();
+    if v.is_finite() && v != 0.0 && !(1e-4..1e9).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
 
 /// Any error of a command.
 #[derive(Debug, thiserror::Error)]

@@ -200,6 +200,7 @@ pub fn evaluate(d: &Design) -> Evaluation {
         stability_margin: margin,
         constraints: c.report(FEASIBILITY_TOL),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
-        feasible: c.is_feasible(FEASIBILITY_TOL),
+        // A design whose objective is not a finite number is never feasible.
+        feasible: c.is_feasible(FEASIBILITY_TOL) && v.objective.is_finite(),
     }
 }

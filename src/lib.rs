@@ -41,6 +41,7 @@ pub mod design;
 pub mod dynamics;
 pub mod error;
 pub mod evaluate;
+pub mod exact;
 pub mod io;
 pub mod kinematics;
 pub mod model;
@@ -55,6 +56,7 @@ pub mod simulate;
 pub mod sizing;
 pub mod spec;
 pub mod stability;
+pub mod strict;
 pub mod sweep;
 
 pub use design::Design;

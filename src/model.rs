@@ -7,6 +7,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::error::compact;
+
 /// Default width `w` of link 3 [m]; the thesis never gives it (SPEC errata).
 pub const DEFAULT_W: f64 = 0.1;
 
@@ -109,8 +111,8 @@ impl CasterParams {
         Self::index_of(name).map(|i| self.get(i))
     }
 
-    /// Checks that every parameter is finite and strictly positive; returns
-    /// the first offending key.
+    /// Checks that every parameter is finite, strictly positive and inside
+    /// the model's domain ([`check_domain`]); returns the first offending key.
     pub fn check(&self) -> Result<(), (&'static str, String)> {
         self.check_params(&PARAM_NAMES)
     }
@@ -123,14 +125,73 @@ impl CasterParams {
             };
             let v = self.get(i);
             if !v.is_finite() {
-                return Err((name, format!("must be a finite number (got {v})")));
+                return Err((
+                    name,
+                    format!("must be a finite number (got {})", compact(v)),
+                ));
             }
             if v <= 0.0 {
-                return Err((name, format!("must be > 0 (got {v})")));
+                return Err((name, format!("must be > 0 (got {})", compact(v))));
             }
         }
-        Ok(())
+        let v: [f64; 8] = std::array::from_fn(|i| self.get(i));
+        check_domain(&v, &v)
     }
+}
+
+/// Shortest and longest length of the model's domain [m].
+pub const LENGTH_RANGE: [f64; 2] = [1e-6, 100.0];
+/// Lightest and heaviest mass of the model's domain [kg].
+pub const MASS_RANGE: [f64; 2] = [1e-6, 1e6];
+/// Largest ratio of two lengths (so `b / h >= 1e-6`), and of two masses, of
+/// the model's domain.
+pub const MAX_RATIO: f64 = 1e6;
+
+/// Checks the domain in which the model is meaningful and its condition
+/// numbers are computed to 1e-9 relative: every length (b, r, h, t, w) in
+/// [`LENGTH_RANGE`], every mass (m1, m2, m3) in [`MASS_RANGE`], the longest
+/// length at most [`MAX_RATIO`] times the shortest, the heaviest mass at
+/// most [`MAX_RATIO`] times the lightest. `lo` and `hi` bound each
+/// parameter (equal for one design; a search box for a problem).
+pub fn check_domain(lo: &[f64; 8], hi: &[f64; 8]) -> Result<(), (&'static str, String)> {
+    for (group, range, unit) in [(0..5, LENGTH_RANGE, "m"), (5..8, MASS_RANGE, "kg")] {
+        for i in group.clone() {
+            let name = PARAM_NAMES[i];
+            if lo[i] < range[0] || hi[i] > range[1] {
+                let v = if lo[i] < range[0] { lo[i] } else { hi[i] };
+                return Err((
+                    name,
+                    format!(
+                        "{} {unit} is outside the model's domain [{}, {}] {unit}",
+                        compact(v),
+                        compact(range[0]),
+                        compact(range[1])
+                    ),
+                ));
+            }
+        }
+        let (imax, max) = group
+            .clone()
+            .map(|i| (i, hi[i]))
+            .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+        for i in group {
+            if lo[i] * MAX_RATIO < max {
+                return Err((
+                    PARAM_NAMES[i],
+                    format!(
+                        "{} {unit} is less than {} of {} = {} {unit}: outside the model's domain \
+                         (ratios of lengths, and of masses, at most {})",
+                        compact(lo[i]),
+                        compact(1.0 / MAX_RATIO),
+                        PARAM_NAMES[imax],
+                        compact(max),
+                        compact(MAX_RATIO)
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Wheel placement angles `beta_i` for `n` wheels in polar symmetry,

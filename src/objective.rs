@@ -55,6 +55,9 @@ trait Kernel {
     /// 4.13) for the thesis, the top-left block of `Lambda^E` for the
     /// physical model.
     fn xy(&self, h: &Harmonics) -> Sym2;
+    /// [`Kernel::xy`] with the `zz` entry of `Lambda^E` (for the error bound
+    /// of the Schur complement; infinite when there is none).
+    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64);
     /// A matrix added to every sample's sum in {B} (the chassis).
     fn offset(&self) -> Option<Sym3>;
 }
@@ -68,6 +71,11 @@ impl Kernel for LambdaSeries {
     #[inline(always)]
     fn xy(&self, h: &Harmonics) -> Sym2 {
         LambdaSeries::at(self, h).schur_xy()
+    }
+    #[inline(always)]
+    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64) {
+        let l = LambdaSeries::at(self, h);
+        (l.schur_xy(), l.zz)
     }
     #[inline(always)]
     fn offset(&self) -> Option<Sym3> {
@@ -89,6 +97,10 @@ impl Kernel for PhysicalKernel {
             xy: l.xy,
             yy: l.yy,
         }
+    }
+    #[inline(always)]
+    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64) {
+        (self.xy(h), f64::INFINITY)
     }
     #[inline(always)]
     fn offset(&self) -> Option<Sym3> {
@@ -228,6 +240,10 @@ pub struct Workspace {
     acc_v: Vec<f64>,
     acc3: Vec<Sym3>,
     kappa: Vec<f64>,
+    /// Smallest eigenvalue of every sample (fast path).
+    lo: Vec<f64>,
+    /// Samples the fast path could not vouch for (see [`evaluate_model`]).
+    flag: Vec<bool>,
     wheels: Vec<WheelSlot>,
 }
 
@@ -268,6 +284,8 @@ impl Workspace {
             acc_v: vec![0.0; samples],
             acc3: Vec::new(),
             kappa: vec![0.0; samples],
+            lo: vec![0.0; samples],
+            flag: vec![false; samples],
             wheels: Vec::with_capacity(16),
         }
     }
@@ -276,6 +294,14 @@ impl Workspace {
     #[must_use]
     pub fn samples(&self) -> usize {
         self.samples
+    }
+
+    /// How many samples the last evaluation recomputed in double-double
+    /// (0 for the designs of the shipped problems: their fast path vouches
+    /// for every sample).
+    #[must_use]
+    pub fn refined(&self) -> usize {
+        self.flag.iter().filter(|&&f| f).count()
     }
 
     /// `kappa_k` of the last [`evaluate`], `k = 0 .. K-1`.
@@ -346,21 +372,167 @@ pub fn evaluate_model(
     match model {
         InertiaModel::Thesis => {
             let series = LambdaSeries::new(&WheelKernel::new(p));
-            run(&series, cfg.metric, ws, length);
+            let zz_min = run(&series, cfg.metric, ws, length);
+            // Absolute error bound of the fast path's matrices (see
+            // `ROUNDING`): a sample whose smallest eigenvalue is below
+            // `threshold` may be off by more than `TOLERANCE` relative and
+            // is recomputed in double-double.
+            let [xx, yy, zz, xz, yz] = series.entry_bounds();
+            let n = betas.len() as f64;
+            // `Lambda^E = K^T A K` is formed from `A K`, whose terms cancel
+            // when `A` is nearly singular (a heavy base share far out): its
+            // rounding is of the order of `|A| |K|^2`, `K = E_J^-1` (entries
+            // up to `(b + h) / b`, `h / r`, `1 / b`, `1 / r`).
+            let ic = crate::dynamics::InertiaCoeffs::of(p);
+            let a_norm = ic.a11 + ic.hb + ic.a22 + 2.0 * ic.a33 + 2.0 * ic.rh2;
+            let k_max = ((p.b + p.h) / p.b)
+                .max(p.h / p.r)
+                .max(1.0 / p.b)
+                .max(1.0 / p.r);
+            let ak = a_norm * k_max * k_max;
+            let delta = match cfg.metric {
+                Metric::Translational => {
+                    // The Schur complement `xx - xz^2 / zz` also carries the
+                    // errors of `xz^2 / zz`, amplified where `zz` is small.
+                    let schur = (xz * xz + yz * yz) / zz_min * (1.0 + zz / zz_min);
+                    ROUNDING * n * (xx + yy + schur + ak)
+                }
+                Metric::Full => {
+                    let il = 1.0 / length;
+                    ROUNDING
+                        * n
+                        * (xx + yy + zz * il * il + 2.0 * (xz + yz) * il + ak * (1.0 + il).powi(2))
+                }
+            };
+            let threshold = 2.0 * delta / TOLERANCE;
+            let mut flagged = false;
+            for q in 0..ws.samples {
+                // Also NaN and non-finite values.
+                let f = ws.lo[q].is_nan() || ws.lo[q] <= threshold || !ws.kappa[q].is_finite();
+                ws.flag[q] = f;
+                flagged |= f;
+            }
+            if flagged {
+                refine(p, cfg, ws);
+            }
         }
         InertiaModel::Physical { physical, motors } => {
+            // No Schur complement: the translational block is read directly
+            // (the double-double path covers the thesis model only).
             let kernel = physical.kernel(p, motors);
             run(&kernel, cfg.metric, ws, length);
+            ws.flag.fill(false);
         }
     }
     summarize(cfg, &ws.kappa)
 }
 
+/// Runs the fast path; returns the smallest `zz` of `Lambda^E` met by the
+/// translational metric (infinite otherwise).
 #[inline(always)]
-fn run<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) {
+fn run<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
     match metric {
         Metric::Translational => translational(kernel, ws),
-        Metric::Full => full(kernel, ws, length),
+        Metric::Full => {
+            full(kernel, ws, length);
+            f64::INFINITY
+        }
+    }
+}
+
+/// [`evaluate`] with every sample computed in double-double (the path that
+/// `evaluate` takes for the samples its fast path cannot vouch for): a
+/// reference for tests, some 100 times slower.
+///
+/// # Panics
+/// As [`evaluate`].
+pub fn evaluate_exact(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    ws: &mut Workspace,
+) -> ObjectiveValue {
+    assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
+    ws.setup_wheels(betas, cfg.steering);
+    ws.flag.fill(true);
+    refine(p, cfg, ws);
+    summarize(cfg, &ws.kappa)
+}
+
+/// Relative accuracy that every `kappa_k` is computed to (the fast path's
+/// error bound is held 10 times below the promised 1e-9).
+pub const TOLERANCE: f64 = 1e-10;
+
+/// Rounding error of the fast path's per-wheel matrices, in units of the
+/// bound on their entries (`f64::EPSILON` times a safety factor of 2). Over
+/// 3000 random designs across the domain the fast path's worst error at a
+/// factor of 1 was 8.7e-12 relative (below `TOLERANCE`); the bound first
+/// failed at a factor of 1e-3: a margin of about 1000
+/// (`fast_path_agrees_with_double_double_across_the_domain`).
+const ROUNDING: f64 = 2.0 * f64::EPSILON;
+
+/// Recomputes in double-double ([`crate::exact`]) every sample that the
+/// fast path flagged: those whose smallest eigenvalue is not above the
+/// threshold that the error bound sets, or that came out non-finite. The
+/// steering angles (as sines and cosines) are those of the fast path.
+fn refine(p: &CasterParams, cfg: &ObjectiveConfig, ws: &mut Workspace) {
+    use crate::exact::{Dd, KernelDd, kappa2, kappa3, schur_xy};
+    let kernel = KernelDd::new(p);
+    let k = ws.samples;
+    let l = cfg.characteristic_length.unwrap_or(p.h);
+    let il = Dd::from(1.0) / Dd::from(l);
+    for q in 0..k {
+        if !ws.flag[q] {
+            continue;
+        }
+        let mut acc2 = [Dd::default(); 3];
+        let mut acc3 = [Dd::default(); 6];
+        for w in &ws.wheels {
+            let (s, c) = match w.shift {
+                Some(m) => {
+                    let j = (q + k - m) % k;
+                    (ws.sin_a[j], ws.cos_a[j])
+                }
+                None => {
+                    let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
+                    (sa * w.cb - ca * w.sb, ca * w.cb + sa * w.sb)
+                }
+            };
+            let le = kernel.lambda_e(s, c);
+            match cfg.metric {
+                Metric::Translational => {
+                    let [m0, u, v] = schur_xy(&le);
+                    acc2[0] = acc2[0] + m0;
+                    acc2[1] = acc2[1] + u * w.c2 + v * w.s2;
+                    acc2[2] = acc2[2] + v * w.c2 - u * w.s2;
+                }
+                Metric::Full => {
+                    let [xx, xy, xz, yy, yz, zz] = le;
+                    let m0 = (xx + yy) * 0.5;
+                    let u = (xx - yy) * 0.5;
+                    let u2 = u * w.c2 + xy * w.s2;
+                    let v2 = xy * w.c2 - u * w.s2;
+                    let r = [
+                        m0 + u2,
+                        v2,
+                        xz * w.cb + yz * w.sb,
+                        m0 - u2,
+                        yz * w.cb - xz * w.sb,
+                        zz,
+                    ];
+                    for (a, x) in acc3.iter_mut().zip(r) {
+                        *a = *a + x;
+                    }
+                }
+            }
+        }
+        ws.kappa[q] = match cfg.metric {
+            Metric::Translational => kappa2(&acc2),
+            Metric::Full => {
+                let [xx, xy, xz, yy, yz, zz] = acc3;
+                kappa3(&[xx, xy, xz * il, yy, yz * il, zz * il * il])
+            }
+        };
     }
 }
 
@@ -389,12 +561,14 @@ fn summarize(cfg: &ObjectiveConfig, kappa: &[f64]) -> ObjectiveValue {
 /// Tabulates the translational `Lambda^E(a_j)` as `(m0, u, v)` on the whole
 /// grid; for a mirror-symmetric kernel it computes `j = 0 ..= K/2` and
 /// mirrors the rest (`v -> -v` under `phi -> -phi`).
-fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) {
+fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
     let k = ws.samples;
     let half = k / 2;
     let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
+    let mut zz_min = f64::INFINITY;
     for j in 0..=last {
-        let l = series.xy(&ws.harm[j]);
+        let (l, zz) = series.xy_zz(&ws.harm[j]);
+        zz_min = zz_min.min(zz);
         ws.t_m0[j] = 0.5 * (l.xx + l.yy);
         ws.t_u[j] = 0.5 * (l.xx - l.yy);
         ws.t_v[j] = l.xy;
@@ -406,12 +580,14 @@ fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) {
             ws.t_v[j] = -ws.t_v[k - j];
         }
     }
+    zz_min
 }
 
-fn translational<K: Kernel>(series: &K, ws: &mut Workspace) {
+fn translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
     let k = ws.samples;
+    let mut zz_min = f64::INFINITY;
     if ws.wheels.iter().any(|w| w.shift.is_some()) {
-        tabulate_translational(series, ws);
+        zz_min = tabulate_translational(series, ws);
     }
     ws.acc_m0.fill(0.0);
     ws.acc_u.fill(0.0);
@@ -450,7 +626,8 @@ fn translational<K: Kernel>(series: &K, ws: &mut Workspace) {
                     let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
                     let c = ca * w.cb + sa * w.sb;
                     let s = sa * w.cb - ca * w.sb;
-                    let l = series.xy(&Harmonics::from_cs(c, s));
+                    let (l, zz) = series.xy_zz(&Harmonics::from_cs(c, s));
+                    zz_min = zz_min.min(zz);
                     let m0 = 0.5 * (l.xx + l.yy);
                     let u = 0.5 * (l.xx - l.yy);
                     let v = l.xy;
@@ -471,8 +648,10 @@ fn translational<K: Kernel>(series: &K, ws: &mut Workspace) {
         let (u, v) = (ws.acc_u[q] + ou, ws.acc_v[q] + ov);
         let m0 = ws.acc_m0[q] + om;
         let rad = (u * u + v * v).sqrt();
+        ws.lo[q] = m0 - rad;
         ws.kappa[q] = kappa_from(m0 - rad, m0 + rad);
     }
+    zz_min
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -563,7 +742,21 @@ fn full<K: Kernel>(series: &K, ws: &mut Workspace, length: f64) {
         }
     }
     for q in 0..k {
-        ws.kappa[q] = ws.acc3[q].scaled(length).kappa();
+        let m = ws.acc3[q].scaled(length);
+        let finite = m.xx.is_finite()
+            && m.xy.is_finite()
+            && m.xz.is_finite()
+            && m.yy.is_finite()
+            && m.yz.is_finite()
+            && m.zz.is_finite();
+        let (lo, kappa) = if finite {
+            let ev = m.eigenvalues();
+            (ev[0], kappa_from(ev[0], ev[2]))
+        } else {
+            (f64::NAN, f64::INFINITY)
+        };
+        ws.kappa[q] = kappa;
+        ws.lo[q] = lo;
     }
 }
 

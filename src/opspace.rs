@@ -426,6 +426,17 @@ impl LambdaSeries {
         LambdaSeries { even, odd }
     }
 
+    /// Bounds on `|xx|, |yy|, |zz|, |xz|, |yz|` of `Lambda^E(phi)` over every
+    /// `phi`: the sums of the magnitudes of their coefficients. They set the
+    /// scale of the rounding errors of [`LambdaSeries::at`] and of the Schur
+    /// complement taken from it.
+    #[must_use]
+    pub fn entry_bounds(&self) -> [f64; 5] {
+        let e = |i: usize| self.even[i].iter().map(|c| c.abs()).sum::<f64>();
+        let o = |i: usize| self.odd[i].iter().map(|c| c.abs()).sum::<f64>();
+        [e(0), e(1), e(2), o(1), e(3)]
+    }
+
     /// `Lambda^E(phi)` from the harmonics of `phi`.
     #[must_use]
     #[inline(always)]

@@ -109,6 +109,9 @@ pub enum SimulateError {
         /// The offending value.
         value: f64,
     },
+    /// The simulation was stopped (by a signal) before its end.
+    #[error("interrupted")]
+    Interrupted,
     /// A design parameter is not finite and positive (the actuated inverse
     /// (3.11) needs `r b != 0`).
     #[error("design parameter `{key}` {message}")]
@@ -152,6 +155,20 @@ pub fn simulate(
     p: &CasterParams,
     betas: &[f64],
     spec: &SimulationSpec,
+) -> Result<Simulation, SimulateError> {
+    simulate_until(p, betas, spec, &std::sync::atomic::AtomicBool::new(false))
+}
+
+/// [`simulate`] that gives up, with [`SimulateError::Interrupted`], soon
+/// after `stop` is set (by a signal handler; polled every 4096 steps).
+///
+/// # Errors
+/// As [`simulate`], and [`SimulateError::Interrupted`].
+pub fn simulate_until(
+    p: &CasterParams,
+    betas: &[f64],
+    spec: &SimulationSpec,
+    stop: &std::sync::atomic::AtomicBool,
 ) -> Result<Simulation, SimulateError> {
     if spec.initial_phi.len() != betas.len() {
         return Err(SimulateError::WheelCountMismatch {
@@ -198,7 +215,10 @@ pub fn simulate(
         let mut rho = 0.0;
         // k1 of the coming step = the rates at the current sample.
         let mut k1 = rates(p, sb, cb, tw, phi);
-        for _ in 0..n {
+        for step in 0..n {
+            if step % 4096 == 0 && stop.load(std::sync::atomic::Ordering::Relaxed) {
+                return Err(SimulateError::Interrupted);
+            }
             series.phi.push(phi);
             series.rho.push(rho);
             series.rho_dot.push(k1.0);
@@ -217,6 +237,22 @@ pub fn simulate(
         wheels.push(series);
     }
     Ok(Simulation { time, wheels })
+}
+
+/// Bound on the RK4 step for a twist: `dt * L <= STABLE_STEP`, where
+/// `L = (|(x_dot, y_dot)| + h |theta_dot|) / b` bounds `|d phi_dot / d phi|`
+/// (3.12), the stiffness of the steering dynamics. RK4 is stable for
+/// `|dt lambda|` up to about 2.8; the bound keeps a margin below it.
+pub const STABLE_STEP: f64 = 1.0;
+
+/// The fewest steps over `duration` for which the fixed RK4 step stays
+/// within [`STABLE_STEP`] (at least 1). Far past it (e.g. `v dt / b = 25`)
+/// RK4 is unstable and the angles it gives are meaningless (wheel 2 ended
+/// at -1422 deg instead of -90 deg).
+#[must_use]
+pub fn min_stable_steps(p: &CasterParams, twist: &[f64; 3], duration: f64) -> f64 {
+    let l = (twist[0].hypot(twist[1]) + p.h * twist[2].abs()) / p.b;
+    (duration * l / STABLE_STEP).ceil().max(1.0)
 }
 
 /// Steering angles `phi_i(T)` [rad] at the last sample, one per wheel

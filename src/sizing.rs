@@ -241,7 +241,10 @@ fn finite(key: &str, v: f64) -> Result<(), KeyError> {
     if v.is_finite() {
         Ok(())
     } else {
-        err(key, format!("must be a finite number (got {v})"))
+        err(
+            key,
+            format!("must be a finite number (got {})", crate::error::compact(v)),
+        )
     }
 }
 
@@ -250,7 +253,10 @@ fn positive(key: &str, v: f64) -> Result<(), KeyError> {
     if v > 0.0 {
         Ok(())
     } else {
-        err(key, format!("must be > 0 (got {v})"))
+        err(
+            key,
+            format!("must be > 0 (got {})", crate::error::compact(v)),
+        )
     }
 }
 
@@ -259,7 +265,10 @@ fn non_negative(key: &str, v: f64) -> Result<(), KeyError> {
     if v >= 0.0 {
         Ok(())
     } else {
-        err(key, format!("must be >= 0 (got {v})"))
+        err(
+            key,
+            format!("must be >= 0 (got {})", crate::error::compact(v)),
+        )
     }
 }
 
@@ -268,7 +277,10 @@ fn efficiency(key: &str, v: f64) -> Result<(), KeyError> {
     if v > 0.0 && v <= 1.0 {
         Ok(())
     } else {
-        err(key, format!("must be in (0, 1] (got {v})"))
+        err(
+            key,
+            format!("must be in (0, 1] (got {})", crate::error::compact(v)),
+        )
     }
 }
 

@@ -13,7 +13,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::catalogue::MotorChoice;
 use crate::design::{Design, ModelKind, PhysicalModel};
-use crate::error::InputError;
+use crate::error::{InputError, compact};
 use crate::model::{CasterParams, PARAM_NAMES, polar_angles};
 use crate::objective::{Metric, ObjectiveConfig, Steering};
 use crate::physical::PhysicalSpec;
@@ -349,8 +349,12 @@ pub struct StartSummary {
 /// Parses the text of a problem, design or result file. Errors name the
 /// key path (`design.b`, `wheels.placement.angles_deg[2]`, ...).
 pub fn parse(text: &str, file: &Path) -> Result<ProblemFile, InputError> {
+    // A UTF-8 byte order mark (some Windows editors write one) is not JSON.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut de = serde_json::Deserializer::from_str(text);
-    let parsed: Result<ProblemFile, _> = serde_path_to_error::deserialize(&mut de);
+    // Structs only from objects, at every level (see `strict`).
+    let parsed: Result<ProblemFile, _> =
+        serde_path_to_error::deserialize(crate::strict::Strict(&mut de));
     let pf = match parsed {
         Ok(pf) => pf,
         Err(e) => {
@@ -371,7 +375,7 @@ fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
     } else {
         path.to_string()
     };
-    let msg = e.to_string();
+    let msg = crate::strict::humanize(&e.to_string());
     // Drop serde_json's " at line L column C" suffix for data errors: the key says where.
     let bare = match msg.rfind(" at line ") {
         Some(i) => msg[..i].to_string(),
@@ -409,10 +413,39 @@ fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
     }
 }
 
-/// Reads and parses a file.
+/// Largest input file accepted [bytes]: no design, problem or result file
+/// comes near it, and it bounds what reading a file can allocate.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+
+/// Reads and parses a file (at most [`MAX_FILE_BYTES`]).
 pub fn read(path: &Path) -> Result<ProblemFile, InputError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| InputError::new(path, "", format!("cannot read: {e}")))?;
+    use std::io::Read;
+    let cannot = |e: std::io::Error| InputError::new(path, "", format!("cannot read: {e}"));
+    let f = std::fs::File::open(path).map_err(cannot)?;
+    if f.metadata().is_ok_and(|m| m.is_dir()) {
+        return Err(InputError::new(path, "", "cannot read: it is a directory"));
+    }
+    let mut bytes = Vec::new();
+    f.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(InputError::new(
+            path,
+            "",
+            format!("too large (at most {} MiB)", MAX_FILE_BYTES >> 20),
+        ));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
+        InputError::new(
+            path,
+            "",
+            format!(
+                "not UTF-8 text (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })?;
     parse(&text, path)
 }
 
@@ -423,15 +456,42 @@ pub fn load(path: &Path) -> Result<(ProblemFile, Design), InputError> {
     Ok((pf, d))
 }
 
+/// Longest `name` [bytes] (it names a directory, with room for suffixes).
+pub const MAX_NAME_BYTES: usize = 200;
+
+/// Whether `name` can name a directory under `results/`: not empty, not
+/// `.`, `..` or only dots, no path separator or control character, at most
+/// [`MAX_NAME_BYTES`].
+#[must_use]
+pub fn is_plain_name(name: &str) -> bool {
+    !name.trim().is_empty()
+        && !name.chars().all(|c| c == '.')
+        && name.len() <= MAX_NAME_BYTES
+        && !name
+            .chars()
+            .any(|c| c == '/' || c == '\\' || c.is_control())
+}
+
+/// Most independent starts of a job (`solver.restarts`).
+pub const MAX_RESTARTS: usize = 1000;
+/// Most iterations of a start's global phase (`solver.iterations`).
+pub const MAX_ITERATIONS: u64 = 1_000_000_000;
+/// Most particles of the swarm (`solver.population`).
+pub const MAX_POPULATION: usize = 10_000;
+
 fn check_positive(file: &Path, key: &str, v: f64) -> Result<(), InputError> {
     if !v.is_finite() {
         Err(InputError::new(
             file,
             key,
-            format!("must be a finite number (got {v})"),
+            format!("must be a finite number (got {})", compact(v)),
         ))
     } else if v <= 0.0 {
-        Err(InputError::new(file, key, format!("must be > 0 (got {v})")))
+        Err(InputError::new(
+            file,
+            key,
+            format!("must be > 0 (got {})", compact(v)),
+        ))
     } else {
         Ok(())
     }
@@ -451,21 +511,22 @@ impl ProblemFile {
     /// Validates everything a design needs (not `variables`/`solver`, see
     /// [`ProblemFile::validate_problem`]).
     pub fn validate(&self, file: &Path) -> Result<Design, InputError> {
-        if let Some(name) = &self.name {
-            // The name becomes a directory under results/: keep it one path component.
-            if name.trim().is_empty()
-                || name == "."
-                || name == ".."
-                || name
-                    .chars()
-                    .any(|c| c == '/' || c == '\\' || c.is_control())
-            {
-                return Err(InputError::new(
-                    file,
-                    "name",
-                    format!("must be a plain name without path separators (got {name:?})"),
-                ));
-            }
+        // The name becomes a directory under results/: keep it one plain path
+        // component, whether it is given or taken from the file's stem.
+        let name = self.name_or_stem(file);
+        if !is_plain_name(&name) {
+            let msg = if self.name.is_some() {
+                format!(
+                    "must be a plain name of at most {MAX_NAME_BYTES} bytes without path \
+                     separators (got {name:?})"
+                )
+            } else {
+                format!(
+                    "missing, and the file's stem {name:?} is not a plain name (it would \
+                     name the output directory): give a `name`"
+                )
+            };
+            return Err(InputError::new(file, "name", msg));
         }
         let n = self.wheels.count;
         if n < 2 {
@@ -497,7 +558,7 @@ impl ProblemFile {
                         return Err(InputError::new(
                             file,
                             format!("wheels.placement.angles_deg[{i}]"),
-                            format!("must be a finite number (got {x})"),
+                            format!("must be a finite number (got {})", compact(x)),
                         ));
                     }
                 }
@@ -556,7 +617,7 @@ impl ProblemFile {
                 return Err(InputError::new(
                     file,
                     k,
-                    format!("must be a finite number >= 0 (got {v})"),
+                    format!("must be a finite number >= 0 (got {})", compact(v)),
                 ));
             }
         }
@@ -587,12 +648,12 @@ impl ProblemFile {
                 return Err(InputError::new(
                     file,
                     "constraints.stability_margin_min",
-                    format!("must be in (0, 1) (got {m})"),
+                    format!("must be in (0, 1) (got {})", compact(m)),
                 ));
             }
         }
-        Ok(Design {
-            name: self.name_or_stem(file),
+        let design = Design {
+            name,
             caster: self.design,
             betas,
             objective: ObjectiveConfig {
@@ -606,7 +667,11 @@ impl ProblemFile {
             sizing,
             margin_min,
             physical,
-        })
+        };
+        if let Some(r) = &self.result {
+            check_evaluation(file, &r.evaluation, &design)?;
+        }
+        Ok(design)
     }
 
     /// Checks the design parameters and the `model`/`physical` keys
@@ -723,21 +788,32 @@ impl ProblemFile {
                     return Err(InputError::new(
                         file,
                         key,
-                        format!("bounds must be finite (got [{lo}, {hi}])"),
+                        format!(
+                            "bounds must be finite (got [{}, {}])",
+                            compact(lo),
+                            compact(hi)
+                        ),
                     ));
                 }
                 if lo <= 0.0 {
                     return Err(InputError::new(
                         file,
                         key,
-                        format!("lower bound must be > 0, a length or mass cannot be {lo}"),
+                        format!(
+                            "lower bound must be > 0, a length or mass cannot be {}",
+                            compact(lo)
+                        ),
                     ));
                 }
                 if lo >= hi {
                     return Err(InputError::new(
                         file,
                         key,
-                        format!("bounds are inverted or empty: [{lo}, {hi}] (need lower < upper)"),
+                        format!(
+                            "bounds are inverted or empty: [{}, {}] (need lower < upper)",
+                            compact(lo),
+                            compact(hi)
+                        ),
                     ));
                 }
             }
@@ -749,32 +825,62 @@ impl ProblemFile {
                 "no free variable: name at least one parameter or \"placement\": true",
             ));
         }
+        // Every design of the search box must lie in the model's domain.
+        let lo: [f64; 8] =
+            std::array::from_fn(|i| vars.bounds(i).map_or(self.design.get(i), |b| b[0]));
+        let hi: [f64; 8] =
+            std::array::from_fn(|i| vars.bounds(i).map_or(self.design.get(i), |b| b[1]));
+        if let Err((k, m)) = crate::model::check_domain(&lo, &hi) {
+            let key = if vars
+                .bounds(CasterParams::index_of(k).unwrap_or(0))
+                .is_some()
+            {
+                format!("variables.{k}")
+            } else {
+                format!("design.{k}")
+            };
+            return Err(InputError::new(
+                file,
+                key,
+                format!("the bounds reach a design outside the model's domain ({m})"),
+            ));
+        }
         Ok(())
     }
 
     fn validate_solver(&self, file: &Path) -> Result<(), InputError> {
         if let Some(s) = &self.solver {
-            if s.restarts == Some(0) {
-                return Err(InputError::new(
-                    file,
+            let limits = [
+                (
                     "solver.restarts",
-                    "must be at least 1 (got 0)",
-                ));
-            }
-            if s.iterations == Some(0) {
-                return Err(InputError::new(
-                    file,
-                    "solver.iterations",
-                    "must be at least 1 (got 0)",
-                ));
-            }
-            if let Some(p) = s.population {
-                if p < 2 {
-                    return Err(InputError::new(
-                        file,
-                        "solver.population",
-                        format!("must be at least 2 (got {p})"),
-                    ));
+                    s.restarts.map(|v| v as u64),
+                    1,
+                    MAX_RESTARTS as u64,
+                ),
+                ("solver.iterations", s.iterations, 1, MAX_ITERATIONS),
+                (
+                    "solver.population",
+                    s.population.map(|v| v as u64),
+                    2,
+                    MAX_POPULATION as u64,
+                ),
+            ];
+            for (key, v, min, max) in limits {
+                if let Some(v) = v {
+                    if v < min {
+                        return Err(InputError::new(
+                            file,
+                            key,
+                            format!("must be at least {min} (got {v})"),
+                        ));
+                    }
+                    if v > max {
+                        return Err(InputError::new(
+                            file,
+                            key,
+                            format!("must be at most {max} (got {v})"),
+                        ));
+                    }
                 }
             }
             if let Some(t) = s.tolerance {
@@ -785,5 +891,71 @@ impl ProblemFile {
             }
         }
         Ok(())
+    }
+}
+
+/// Checks `result.evaluation` against the evaluation of the file's own
+/// design: the same keys at every level, each with a value of the same kind
+/// (object, array, string, boolean; a number or `null`, which is how JSON
+/// writes a non-finite number), every element of an array shaped like the
+/// first one computed. Values are not compared: a result file whose design
+/// was edited by hand still reads.
+fn check_evaluation(
+    file: &Path,
+    got: &serde_json::Value,
+    design: &Design,
+) -> Result<(), InputError> {
+    let want = serde_json::to_value(crate::evaluate::evaluate(design)).unwrap_or_default();
+    shape_matches(got, &want, "result.evaluation")
+        .map_err(|(key, msg)| InputError::new(file, key, msg))
+}
+
+fn kind(v: &serde_json::Value) -> &'static str {
+    use serde_json::Value;
+    match v {
+        Value::Null | Value::Number(_) => "a number",
+        Value::Bool(_) => "a boolean",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+fn shape_matches(
+    got: &serde_json::Value,
+    want: &serde_json::Value,
+    key: &str,
+) -> Result<(), (String, String)> {
+    use serde_json::Value;
+    match (got, want) {
+        (Value::Object(g), Value::Object(w)) => {
+            for k in g.keys() {
+                if !w.contains_key(k) {
+                    return Err((format!("{key}.{k}"), "unknown key".into()));
+                }
+            }
+            for (k, wv) in w {
+                match g.get(k) {
+                    Some(gv) => shape_matches(gv, wv, &format!("{key}.{k}"))?,
+                    None => return Err((format!("{key}.{k}"), "missing (required)".into())),
+                }
+            }
+            Ok(())
+        }
+        (Value::Array(g), Value::Array(w)) => {
+            if let Some(w0) = w.first() {
+                for (i, gv) in g.iter().enumerate() {
+                    shape_matches(gv, w0, &format!("{key}[{i}]"))?;
+                }
+            }
+            Ok(())
+        }
+        // `tightest_constraint` is a string or null.
+        (Value::Null, Value::String(_)) | (Value::String(_), Value::Null) => Ok(()),
+        (g, w) if kind(g) == kind(w) => Ok(()),
+        (g, w) => Err((
+            key.to_string(),
+            format!("expected {}, got {}", kind(w), kind(g)),
+        )),
     }
 }

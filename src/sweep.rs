@@ -48,6 +48,9 @@ use crate::report::format;
 
 /// Most values on one axis.
 pub const MAX_STEPS: usize = 1000;
+/// Most grid points of a sweep (`STEPS` of --x times `STEPS` of --y): keeps
+/// sweep.csv within ~10 MB and the heatmap sweep.svg within ~6 MB.
+pub const MAX_POINTS: usize = 40_000;
 
 /// Which value the sweep plots and ranks by.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
@@ -195,7 +198,8 @@ impl Axis {
             })?;
             if !v.is_finite() || v <= 0.0 {
                 return Err(format!(
-                    "{flag}: {what} of `{spec}` must be a finite number > 0 (got {v}): `{name}` is a {}",
+                    "{flag}: {what} of `{spec}` must be a finite number > 0 (got {}): `{name}` is a {}",
+                    crate::error::compact(v),
                     if unit_of(name) == "kg" {
                         "mass"
                     } else {
@@ -209,7 +213,9 @@ impl Axis {
         let hi = bound("MAX", max)?;
         if lo >= hi {
             return Err(format!(
-                "{flag}: MIN must be less than MAX in `{spec}` (got {lo} >= {hi})"
+                "{flag}: MIN must be less than MAX in `{spec}` (got {} >= {})",
+                crate::error::compact(lo),
+                crate::error::compact(hi)
             ));
         }
         let n: usize = steps.trim().parse().map_err(|_| {
@@ -390,6 +396,24 @@ pub fn run(
     metric: SweepMetric,
     on_point: &(dyn Fn() + Sync),
 ) -> Sweep {
+    let never = std::sync::atomic::AtomicBool::new(false);
+    run_until(d, x, y, metric, on_point, &never).expect("a sweep that is never stopped finishes")
+}
+
+/// [`run`] that gives up as soon as `stop` is set (by a signal handler):
+/// the workers finish the point they are on and start no other; `None`
+/// then, since a partial grid is not a sweep.
+///
+/// # Panics
+/// If `x` and `y` sweep the same parameter.
+pub fn run_until(
+    d: &Design,
+    x: &Axis,
+    y: Option<&Axis>,
+    metric: SweepMetric,
+    on_point: &(dyn Fn() + Sync),
+    stop: &std::sync::atomic::AtomicBool,
+) -> Option<Sweep> {
     if let Some(y) = y {
         assert_ne!(x.index, y.index, "x and y sweep the same parameter");
     }
@@ -403,6 +427,9 @@ pub fn run(
         .map_init(
             || Workspace::new(samples),
             |ws, i| {
+                if stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    return None;
+                }
                 let (ix, iy) = (i / ny, i % ny);
                 let mut caster = d.caster;
                 *caster.get_mut(x.index) = xs[ix];
@@ -415,10 +442,13 @@ pub fn run(
                 };
                 let p = point(d, &caster, metric, xs[ix], yv, ws);
                 on_point();
-                p
+                Some(p)
             },
         )
-        .collect();
+        .collect::<Option<Vec<Point>>>()?;
+    if stop.load(std::sync::atomic::Ordering::Relaxed) {
+        return None;
+    }
     let constrained = !constraints_of(
         &d.caster,
         &d.betas,
@@ -429,7 +459,7 @@ pub fn run(
     .2
     .is_empty();
     let best = best_index(&points);
-    Sweep {
+    Some(Sweep {
         name: d.name.clone(),
         metric,
         x: x.clone(),
@@ -437,7 +467,7 @@ pub fn run(
         constrained,
         points,
         best,
-    }
+    })
 }
 
 fn best_index(points: &[Point]) -> Option<usize> {

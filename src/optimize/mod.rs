@@ -4,7 +4,9 @@
 //!
 //! - [`space`]: free parameters, bounds, bounded parameterisation.
 //! - [`problem`]: the cost argmin sees; the per-start evaluator.
-//! - [`solvers`]: one start: swarm / simplex / annealing / L-BFGS, then polish.
+//! - [`solvers`]: one start: swarm / simplex / annealing / L-BFGS (a file
+//!   each), then polish.
+//! - [`progress`]: the argmin observer that publishes a start's progress.
 //! - [`result`]: the result file and the convergence history.
 //!
 //! A job is reproducible: the same problem and seed give the same result,
@@ -12,6 +14,7 @@
 //! and seeded from the job seed; the best is chosen in start order).
 
 pub mod problem;
+pub mod progress;
 pub mod result;
 pub mod solvers;
 pub mod space;
@@ -104,7 +107,9 @@ impl Job {
         let (x0, clamped) = space.encode(&design.caster, &design.betas);
         for (name, was, now) in clamped {
             notes.push(format!(
-                "design.{name} = {was} lies outside its bounds: start clamped to {now}"
+                "design.{name} = {} lies outside its bounds: start clamped to {}",
+                crate::error::compact(was),
+                crate::error::compact(now)
             ));
         }
         let model = JobModel {
@@ -140,7 +145,10 @@ impl Job {
 pub struct JobResult {
     /// Index into `starts` of the best start.
     pub best: usize,
+    /// The starts that ran, in start order (all of them unless interrupted).
     pub starts: Vec<StartResult>,
+    /// The starts the job was asked for (`solver.restarts`).
+    pub planned_starts: usize,
     pub evaluations: u64,
     pub wall_time_s: f64,
     pub interrupted: bool,
@@ -165,7 +173,7 @@ impl JobResult {
 /// `shared` carries progress counters out and the interrupt flag in.
 pub fn run(job: &Job, shared: &Shared) -> JobResult {
     let t0 = Instant::now();
-    let starts: Vec<StartResult> = (0..job.settings.restarts)
+    let ran: Vec<Option<StartResult>> = (0..job.settings.restarts)
         .into_par_iter()
         .map(|i| {
             let ev = Evaluator::new(&job.model, shared);
@@ -174,9 +182,22 @@ pub fn run(job: &Job, shared: &Shared) -> JobResult {
             r
         })
         .collect();
+    // Only the starts that ran count; interrupted before any did, the job's
+    // answer is the problem's own design, evaluated (past the interrupt).
+    let mut starts: Vec<StartResult> = ran.into_iter().flatten().collect();
+    if starts.is_empty() {
+        let ev = Evaluator::new(&job.model, shared);
+        ev.cost_unchecked(&job.x0);
+        starts.push(solvers::finish_start(
+            &ev,
+            0,
+            solvers::start_seed(job.settings.seed, 0),
+        ));
+    }
     let best = choose_best(&starts);
     JobResult {
         best,
+        planned_starts: job.settings.restarts,
         evaluations: starts.iter().map(|s| s.evaluations).sum(),
         starts,
         wall_time_s: t0.elapsed().as_secs_f64(),

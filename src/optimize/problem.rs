@@ -9,6 +9,7 @@
 //! feasible set and then along its boundary.
 
 use std::cell::RefCell;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 use argmin::core::{CostFunction, Error as ArgminError, Gradient};
@@ -72,10 +73,15 @@ pub struct HistoryPoint {
     pub violation: f64,
 }
 
-/// What all starts share: counters for the progress display and the
-/// interrupt flag.
+/// What all starts share: counters for the progress display (published by
+/// the [`super::progress::Progress`] observers) and the interrupt flag.
+/// Cheap to clone (one `Arc`); dereferences to its [`Counters`].
+#[derive(Clone, Debug)]
+pub struct Shared(Arc<Counters>);
+
+/// The counters of [`Shared`].
 #[derive(Debug, Default)]
-pub struct Shared {
+pub struct Counters {
     pub evaluations: AtomicU64,
     /// Bits of the best feasible objective so far (`f64::to_bits`; positive
     /// floats order like their bits).
@@ -84,16 +90,37 @@ pub struct Shared {
     pub interrupt: AtomicBool,
 }
 
+impl Default for Shared {
+    fn default() -> Self {
+        Shared::new()
+    }
+}
+
+impl std::ops::Deref for Shared {
+    type Target = Counters;
+    fn deref(&self) -> &Counters {
+        &self.0
+    }
+}
+
 impl Shared {
     /// Fresh counters.
     #[must_use]
     pub fn new() -> Self {
-        Shared {
+        Shared(Arc::new(Counters {
             best_bits: AtomicU64::new(f64::INFINITY.to_bits()),
             ..Default::default()
-        }
+        }))
     }
 
+    /// The counters, for an observer (which must own what it holds).
+    #[must_use]
+    pub fn counters(&self) -> Arc<Counters> {
+        Arc::clone(&self.0)
+    }
+}
+
+impl Counters {
     /// Best feasible objective of any start so far.
     #[must_use]
     pub fn best(&self) -> f64 {
@@ -134,6 +161,8 @@ pub struct Evaluator<'a> {
     shared: &'a Shared,
     scratch: RefCell<Scratch>,
     tracker: RefCell<Tracker>,
+    /// Evaluations of this start that observers have published.
+    published: Arc<AtomicU64>,
 }
 
 impl<'a> Evaluator<'a> {
@@ -154,6 +183,33 @@ impl<'a> Evaluator<'a> {
                 best: None,
                 history: Vec::new(),
             }),
+            published: Arc::new(AtomicU64::new(0)),
+        }
+    }
+
+    /// A progress observer for an executor running on this evaluator;
+    /// `cost_is_objective` when the executor's cost is [`Evaluator::cost`].
+    #[must_use]
+    pub fn observer(&self, cost_is_objective: bool) -> super::progress::Progress {
+        super::progress::Progress::new(
+            self.shared.counters(),
+            Arc::clone(&self.published),
+            cost_is_objective,
+        )
+    }
+
+    /// Publishes what no observer saw (evaluations outside executors, such
+    /// as the compass search) and the start's best feasible objective.
+    pub fn publish_rest(&self) {
+        let t = self.tracker.borrow();
+        let seen = self.published.swap(t.evaluations, Ordering::Relaxed);
+        self.shared
+            .evaluations
+            .fetch_add(t.evaluations.saturating_sub(seen), Ordering::Relaxed);
+        if let Some(b) = t.best.as_ref().filter(|b| b.assessment.feasible()) {
+            self.shared
+                .best_bits
+                .fetch_min(b.assessment.objective.to_bits(), Ordering::Relaxed);
         }
     }
 
@@ -215,7 +271,6 @@ impl<'a> Evaluator<'a> {
     }
 
     fn track(&self, x: &[f64], a: Assessment) {
-        self.shared.evaluations.fetch_add(1, Ordering::Relaxed);
         let mut t = self.tracker.borrow_mut();
         t.evaluations += 1;
         let better = t.best.as_ref().is_none_or(|b| a.cost < b.assessment.cost);
@@ -230,11 +285,6 @@ impl<'a> Evaluator<'a> {
                 objective: a.objective,
                 violation: a.violation,
             });
-            if a.feasible() {
-                self.shared
-                    .best_bits
-                    .fetch_min(a.objective.to_bits(), Ordering::Relaxed);
-            }
         }
     }
 
@@ -331,11 +381,19 @@ pub fn assess_design_full(
         m.margin_min,
         m.physical.as_ref(),
     );
-    let violation: f64 = c.iter().map(|(_, g)| g.max(0.0)).sum();
-    let max_g = c.iter().map(|(_, g)| g).fold(f64::NEG_INFINITY, f64::max);
+    // A NaN constraint counts as violated by INFEASIBLE (`f64::max` would
+    // drop it), and so does an objective that is not a finite number: such
+    // a design is never feasible, however its constraints come out.
+    let clean = |g: f64| if g.is_nan() { INFEASIBLE } else { g };
+    let mut violation: f64 = c.iter().map(|(_, g)| clean(g).max(0.0)).sum();
+    let max_g = c
+        .iter()
+        .map(|(_, g)| clean(g))
+        .fold(f64::NEG_INFINITY, f64::max);
     let objective = if v.objective.is_finite() {
         v.objective.min(OBJECTIVE_CAP)
     } else {
+        violation += INFEASIBLE;
         OBJECTIVE_CAP
     };
     let cost = if violation > 0.0 {

@@ -31,8 +31,17 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
     if !res.feasible() {
         notes.push("no feasible design found: this is the least infeasible one".to_string());
     }
+    for s in &res.starts {
+        if let Some(e) = &s.solver_error {
+            notes.push(format!("start {}: the solver stopped early: {e}", s.start));
+        }
+    }
     if res.interrupted {
-        notes.push("interrupted: the best design found before the interrupt".to_string());
+        notes.push(format!(
+            "interrupted: the best design found before the interrupt ({} of {} starts ran)",
+            res.starts.len(),
+            res.planned_starts
+        ));
     }
     out.result = Some(ResultBlock {
         solver: job.settings.solver.as_str().to_string(),

@@ -1,0 +1,118 @@
+//! One start of a job: a global or local argmin solver, then a local polish
+//! that drives the best design onto its active constraints.
+
+mod annealing;
+mod lbfgs;
+mod nelder_mead;
+mod polish;
+mod swarm;
+
+use rand::{Rng, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+use super::Settings;
+use super::problem::{Evaluator, HistoryPoint};
+use crate::spec::SolverName;
+pub use polish::polish;
+
+/// The outcome of one start.
+#[derive(Clone, Debug)]
+pub struct StartResult {
+    pub start: usize,
+    pub seed: u64,
+    pub evaluations: u64,
+    pub x: Vec<f64>,
+    pub assessment: super::problem::Assessment,
+    pub history: Vec<HistoryPoint>,
+    /// The error that stopped the start's solver or polish early, other
+    /// than an interrupt (e.g. a failed line search); the best so far stands.
+    pub solver_error: Option<String>,
+}
+
+/// The seed of start `i` of a job seeded with `seed` (SplitMix64 of both).
+#[must_use]
+pub fn start_seed(seed: u64, i: usize) -> u64 {
+    let mut z = seed ^ (i as u64 + 1).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Runs start `i`: from `x0` (the problem's design, clamped) for start 0
+/// and from a seeded random point otherwise. `None` when the job was
+/// interrupted before the start made its first evaluation (a start that
+/// never ran has no result).
+pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> Option<StartResult> {
+    let seed = start_seed(settings.seed, i);
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
+    let space = &ev.model.space;
+    let (lo, hi) = space.bounds();
+    // Every start knows the problem's own design.
+    if ev.cost(x0).is_err() {
+        return None;
+    }
+    let start: Vec<f64> = if i == 0 {
+        x0.to_vec()
+    } else {
+        lo.iter()
+            .zip(&hi)
+            .map(|(l, h)| rng.random_range(*l..*h))
+            .collect()
+    };
+    if ev.cost(&start).is_err() {
+        // Interrupted: the problem's own design stands.
+        return Some(finish_start(ev, i, seed));
+    }
+    let outcome = match settings.solver {
+        SolverName::ParticleSwarm => swarm::run(
+            ev,
+            settings,
+            lo,
+            hi,
+            Xoshiro256PlusPlus::seed_from_u64(rng.random()),
+        ),
+        SolverName::NelderMead => nelder_mead::run(
+            ev,
+            &space.to_unbounded(&start),
+            0.5,
+            settings.tolerance,
+            settings.iterations,
+        ),
+        SolverName::SimulatedAnnealing => {
+            let moves = rng.random();
+            let accept = rng.random();
+            annealing::run(ev, settings, space.to_unbounded(&start), moves, accept)
+        }
+        SolverName::Lbfgs => lbfgs::run(ev, settings, space.to_unbounded(&start)),
+    };
+    // The polish starts from the best so far, whatever stopped the solver.
+    let polished = if settings.polish { polish(ev) } else { Ok(()) };
+    // An interrupt shows as an error of the executor: not the solver's.
+    let solver_error = [outcome, polished]
+        .into_iter()
+        .find_map(Result::err)
+        .filter(|_| !ev.interrupted())
+        .map(|e| e.to_string());
+    let mut r = finish_start(ev, i, seed);
+    r.solver_error = solver_error;
+    Some(r)
+}
+
+/// The result of start `i` (seeded `seed`) from what its evaluator tracked.
+///
+/// # Panics
+/// If the evaluator made no evaluation.
+#[must_use]
+pub fn finish_start(ev: &Evaluator, i: usize, seed: u64) -> StartResult {
+    ev.publish_rest();
+    let best = ev.best().expect("at least one evaluation");
+    StartResult {
+        start: i,
+        seed,
+        evaluations: ev.evaluations(),
+        x: best.x,
+        assessment: best.assessment,
+        history: ev.history(),
+        solver_error: None,
+    }
+}
