@@ -539,7 +539,12 @@ fn cmd_sweep(a: &SweepArgs) -> Result<()> {
             if let (Some(ya), Some(v)) = (&y, yv) {
                 *c.get_mut(ya.index) = v;
             }
-            if let Err((k, m)) = c.check() {
+            let checked = if d.physical.is_some() {
+                c.check_params(&crate::spec::PHYSICAL_PARAMS)
+            } else {
+                c.check()
+            };
+            if let Err((k, m)) = checked {
                 let flag = match &y {
                     Some(ya) if ya.name == k => "--y",
                     _ => "--x",

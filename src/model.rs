@@ -1,7 +1,8 @@
 //! The constant design data of a base: one caster module's parameters
 //! (SPEC 1, thesis Table 4.1) and the placement of the wheels.
 //!
-//! This is the bottom layer: it imports nothing of the crate. The validated
+//! This is the bottom layer: it imports nothing of the crate but the number
+//! formatting of its messages ([`crate::error::compact`]). The validated
 //! design aggregate that combines these data with the objective, sizing and
 //! model settings is [`crate::design::Design`].
 
@@ -135,7 +136,7 @@ impl CasterParams {
             }
         }
         let v: [f64; 8] = std::array::from_fn(|i| self.get(i));
-        check_domain(&v, &v)
+        check_domain_of(names, &v, &v)
     }
 }
 
@@ -146,16 +147,36 @@ pub const MASS_RANGE: [f64; 2] = [1e-6, 1e6];
 /// Largest ratio of two lengths (so `b / h >= 1e-6`), and of two masses, of
 /// the model's domain.
 pub const MAX_RATIO: f64 = 1e6;
+/// Largest ratio of two masses of the model's domain (a nearly massless
+/// wheel, as in `problems/xr4000.json`, is allowed).
+pub const MAX_MASS_RATIO: f64 = 1e9;
 
 /// Checks the domain in which the model is meaningful and its condition
 /// numbers are computed to 1e-9 relative: every length (b, r, h, t, w) in
 /// [`LENGTH_RANGE`], every mass (m1, m2, m3) in [`MASS_RANGE`], the longest
 /// length at most [`MAX_RATIO`] times the shortest, the heaviest mass at
-/// most [`MAX_RATIO`] times the lightest. `lo` and `hi` bound each
+/// most [`MAX_MASS_RATIO`] times the lightest. `lo` and `hi` bound each
 /// parameter (equal for one design; a search box for a problem).
 pub fn check_domain(lo: &[f64; 8], hi: &[f64; 8]) -> Result<(), (&'static str, String)> {
-    for (group, range, unit) in [(0..5, LENGTH_RANGE, "m"), (5..8, MASS_RANGE, "kg")] {
-        for i in group.clone() {
+    check_domain_of(&PARAM_NAMES, lo, hi)
+}
+
+/// [`check_domain`] of the parameters `names` only (the physical model
+/// has no `w`, `m3`).
+pub fn check_domain_of(
+    names: &[&'static str],
+    lo: &[f64; 8],
+    hi: &[f64; 8],
+) -> Result<(), (&'static str, String)> {
+    for (group, range, unit, ratio) in [
+        (0..5, LENGTH_RANGE, "m", MAX_RATIO),
+        (5..8, MASS_RANGE, "kg", MAX_MASS_RATIO),
+    ] {
+        let group: Vec<usize> = group.filter(|&i| names.contains(&PARAM_NAMES[i])).collect();
+        if group.is_empty() {
+            continue;
+        }
+        for &i in &group {
             let name = PARAM_NAMES[i];
             if lo[i] < range[0] || hi[i] > range[1] {
                 let v = if lo[i] < range[0] { lo[i] } else { hi[i] };
@@ -171,21 +192,22 @@ pub fn check_domain(lo: &[f64; 8], hi: &[f64; 8]) -> Result<(), (&'static str, S
             }
         }
         let (imax, max) = group
-            .clone()
-            .map(|i| (i, hi[i]))
+            .iter()
+            .map(|&i| (i, hi[i]))
             .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
-        for i in group {
-            if lo[i] * MAX_RATIO < max {
+        for &i in &group {
+            if lo[i] * ratio < max {
                 return Err((
                     PARAM_NAMES[i],
                     format!(
                         "{} {unit} is less than {} of {} = {} {unit}: outside the model's domain \
-                         (ratios of lengths, and of masses, at most {})",
+                         (ratios of lengths at most {}, of masses at most {})",
                         compact(lo[i]),
-                        compact(1.0 / MAX_RATIO),
+                        compact(1.0 / ratio),
                         PARAM_NAMES[imax],
                         compact(max),
-                        compact(MAX_RATIO)
+                        compact(MAX_RATIO),
+                        compact(MAX_MASS_RATIO)
                     ),
                 ));
             }

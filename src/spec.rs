@@ -830,7 +830,12 @@ impl ProblemFile {
             std::array::from_fn(|i| vars.bounds(i).map_or(self.design.get(i), |b| b[0]));
         let hi: [f64; 8] =
             std::array::from_fn(|i| vars.bounds(i).map_or(self.design.get(i), |b| b[1]));
-        if let Err((k, m)) = crate::model::check_domain(&lo, &hi) {
+        let names: &[&'static str] = if self.model == ModelKind::Physical {
+            &PHYSICAL_PARAMS
+        } else {
+            &PARAM_NAMES
+        };
+        if let Err((k, m)) = crate::model::check_domain_of(names, &lo, &hi) {
             let key = if vars
                 .bounds(CasterParams::index_of(k).unwrap_or(0))
                 .is_some()

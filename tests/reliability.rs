@@ -74,7 +74,8 @@ fn kappa_at_tiny_offsets_matches_the_high_precision_reference() {
 
 /// The fast path and the double-double path agree to 1e-9 relative on
 /// every sample of random designs across the whole domain (lengths 1e-6 to
-/// 100 m, masses 1e-6 to 1e6 kg, ratios up to 1e6), for both metrics and
+/// 100 m, masses 1e-6 to 1e6 kg, length ratios up to 1e6, mass ratios up
+/// to 1e9), for both metrics and
 /// both steering modes, on and off the sample grid: where the fast path's
 /// error bound does not vouch for a sample, `evaluate` recomputes it.
 #[test]
@@ -89,13 +90,13 @@ fn fast_path_agrees_with_double_double_across_the_domain() {
     let mut cases = 0;
     let mut worst = 0.0_f64;
     while cases < 1000 {
-        // Log-uniform within a window of 6 decades placed in the range.
-        let window = |lo: f64, hi: f64, r: &mut dyn FnMut() -> f64| {
-            let base = lo.log10() + r() * (hi.log10() - lo.log10() - 6.0).max(0.0);
-            move |r: &mut dyn FnMut() -> f64| 10f64.powf(base + 6.0 * r())
+        // Log-uniform within a window of `dec` decades placed in the range.
+        let window = |lo: f64, hi: f64, r: &mut dyn FnMut() -> f64, dec: f64| {
+            let base = lo.log10() + r() * (hi.log10() - lo.log10() - dec).max(0.0);
+            move |r: &mut dyn FnMut() -> f64| 10f64.powf(base + dec * r())
         };
-        let len = window(1e-6, 100.0, &mut rnd);
-        let mass = window(1e-6, 1e6, &mut rnd);
+        let len = window(1e-6, 100.0, &mut rnd, 6.0);
+        let mass = window(1e-6, 1e6, &mut rnd, 9.0);
         let p = CasterParams {
             b: len(&mut rnd),
             r: len(&mut rnd),
@@ -738,7 +739,14 @@ fn messages_stay_one_short_line() {
 fn shipped_designs_take_the_fast_path() {
     for entry in std::fs::read_dir(root().join("problems")).unwrap() {
         let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "json") {
+            continue;
+        }
         let (pf, d) = isocaster::spec::load(&path).unwrap();
+        if d.physical.is_some() {
+            // The physical model has no Schur complement and no refinement.
+            continue;
+        }
         // The design and the two extreme corners of the search box.
         let vars = pf.variables.clone().unwrap_or_default();
         let corner = |end: usize| {
