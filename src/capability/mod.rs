@@ -99,7 +99,10 @@ impl Transmission {
     /// default to the rated torques (SPEC 3).
     #[must_use]
     pub fn from_sizing(s: &SizingSpec) -> Option<Transmission> {
-        let (dm, sm) = (s.drive.resolved_motor()?.rating, s.steer.resolved_motor()?.rating);
+        let (dm, sm) = (
+            s.drive.resolved_motor()?.rating,
+            s.steer.resolved_motor()?.rating,
+        );
         Some(Transmission {
             drive_ratio: s.drive.gear_ratio(),
             drive_efficiency: s.drive.efficiency,
