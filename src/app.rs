@@ -33,12 +33,23 @@ pub fn run(cli: Cli) -> Result<()> {
             quiet,
             json,
         ),
-        Command::Motors { file, format, out } => cmd_motors(&file, format, out.as_deref()),
+        Command::Motors {
+            file,
+            format,
+            json,
+            out,
+            quiet,
+        } => cmd_motors(
+            &file,
+            if json { SheetFormat::Json } else { format },
+            out.as_deref(),
+            quiet,
+        ),
         Command::Compare {
             files,
             json,
             format,
-        } => cmd_compare(&files, json, format),
+        } => cmd_compare(&files, if json { TableFormat::Json } else { format }),
         Command::Sweep {
             file,
             x,
@@ -66,6 +77,7 @@ pub fn run(cli: Cli) -> Result<()> {
             initial_deg,
             out,
             json,
+            quiet,
         } => cmd_simulate(&SimulateArgs {
             file: &file,
             twist: twist.as_deref(),
@@ -74,9 +86,51 @@ pub fn run(cli: Cli) -> Result<()> {
             initial_deg: initial_deg.as_deref(),
             out: out.as_deref(),
             json,
+            quiet,
         }),
         Command::Reproduce { out, quiet, json } => cmd_reproduce(&out, quiet, json),
+        Command::Init {
+            file,
+            model,
+            force,
+            quiet,
+        } => cmd_init(&file, model, force, quiet),
     }
+}
+
+/// `isocaster init`: a complete problem file of the chosen model.
+fn cmd_init(file: &Path, model: crate::cli::InitModel, force: bool, quiet: bool) -> Result<()> {
+    use crate::design::ModelKind;
+    if !force && file.exists() {
+        return Err(usage(format!(
+            "init: {} exists (use --force to overwrite it)",
+            file.display()
+        )));
+    }
+    let kind = match model {
+        crate::cli::InitModel::Thesis => ModelKind::Thesis,
+        crate::cli::InitModel::Physical => ModelKind::Physical,
+    };
+    // The name must be a plain name (it becomes a directory under results/).
+    let name = file
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| crate::spec::is_plain_name(s))
+        .unwrap_or("my-base");
+    let text = crate::template::problem_text(kind, name);
+    // The template must read back: a broken template is a bug, not bad input.
+    crate::spec::parse(&text, file)
+        .and_then(|pf| pf.validate_problem(file))
+        .map_err(|e| anyhow::anyhow!("internal: the init template does not validate: {e}"))?;
+    write_atomic(file, text.as_bytes())?;
+    if !quiet {
+        eprintln!(
+            "wrote {} ({} model; every key is described in docs/FILES.md)",
+            file.display(),
+            kind.as_str()
+        );
+    }
+    Ok(())
 }
 
 fn cmd_reproduce(out: &Path, quiet: bool, json: bool) -> Result<()> {
@@ -139,7 +193,7 @@ fn cmd_evaluate(file: &Path, json: bool) -> Result<()> {
     Ok(())
 }
 
-fn cmd_compare(files: &[std::path::PathBuf], json: bool, format: TableFormat) -> Result<()> {
+fn cmd_compare(files: &[std::path::PathBuf], format: TableFormat) -> Result<()> {
     if files.is_empty() {
         return Err(crate::error::Error::Usage(
             "compare needs at least one file".into(),
@@ -151,19 +205,16 @@ fn cmd_compare(files: &[std::path::PathBuf], json: bool, format: TableFormat) ->
         items.push((f.display().to_string(), evaluate::evaluate(&d)));
     }
     let ranked = crate::compare::rank(items);
-    let text = if json {
-        to_json(&ranked)?
-    } else {
-        match format {
-            TableFormat::Text => crate::compare::text(&ranked),
-            TableFormat::Md => crate::compare::markdown(&ranked),
-            TableFormat::Csv => crate::compare::csv(&ranked).context("cannot write CSV")?,
-        }
+    let text = match format {
+        TableFormat::Text => crate::compare::text(&ranked),
+        TableFormat::Md => crate::compare::markdown(&ranked),
+        TableFormat::Csv => crate::compare::csv(&ranked).context("cannot write CSV")?,
+        TableFormat::Json => to_json(&ranked)?,
     };
     Ok(print_stdout(&text)?)
 }
 
-fn cmd_motors(file: &Path, format: SheetFormat, out: Option<&Path>) -> Result<()> {
+fn cmd_motors(file: &Path, format: SheetFormat, out: Option<&Path>, quiet: bool) -> Result<()> {
     let (_, d) = load(file)?;
     let Some(spec) = &d.sizing else {
         return Err(InputError::new(
@@ -190,9 +241,16 @@ fn cmd_motors(file: &Path, format: SheetFormat, out: Option<&Path>) -> Result<()
         SheetFormat::Json => to_json(&crate::motors::json(&d.name, &d.caster, n, spec, &sz, &c))?,
     };
     match out {
-        Some(path) => {
-            write_atomic(path, text.as_bytes())?;
-            eprintln!("wrote {}", path.display());
+        Some(dir) => {
+            let path = dir.join(match format {
+                SheetFormat::Md => "motors.md",
+                SheetFormat::Csv => "motors.csv",
+                SheetFormat::Json => "motors.json",
+            });
+            write_atomic(&path, text.as_bytes())?;
+            if !quiet {
+                eprintln!("wrote {}", path.display());
+            }
         }
         None => print_stdout(&text)?,
     }
@@ -514,6 +572,7 @@ struct SimulateArgs<'a> {
     initial_deg: Option<&'a str>,
     out: Option<&'a Path>,
     json: bool,
+    quiet: bool,
 }
 
 /// Most RK4 steps of `simulate` (the output holds every sample).
@@ -743,6 +802,9 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
             final_rho_rad: sim.wheels[i].rho.last().copied().unwrap_or(f64::NAN),
         })
         .collect();
+    if a.quiet {
+        return Ok(());
+    }
     if a.json {
         print_stdout(&to_json(&SimulateReport {
             name: &d.name,

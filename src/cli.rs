@@ -12,8 +12,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 /// isocaster evaluates and optimises the dynamic isotropy of a base (the
 /// condition number of its operational-space kinetic energy matrix over
 /// steering angles), sizes its drive and steering motors, and exports motor
-/// specifications. Files are JSON (see SPEC.md); every command takes a
-/// design, problem or result file.
+/// specifications. Files are JSON, every key described in docs/FILES.md;
+/// `isocaster init FILE` writes a complete problem file to start from. Every
+/// command but `init` and `reproduce` takes a design, problem or result file.
 #[derive(Debug, Parser)]
 #[command(name = "isocaster", version, propagate_version = true)]
 pub struct Cli {
@@ -30,6 +31,8 @@ pub enum TableFormat {
     Md,
     /// CSV, one row per candidate.
     Csv,
+    /// JSON, a list in rank order (as `--json`).
+    Json,
 }
 
 /// Output format of the motor specification sheet.
@@ -45,7 +48,8 @@ pub enum SheetFormat {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Optimise a problem: find the best feasible design within its bounds.
+    /// Optimise a problem: find the best feasible design within its bounds
+    /// (`optimise` is accepted too).
     ///
     /// Runs `solver.restarts` independent starts in parallel (seeded from the
     /// job seed, so the same problem and seed give the same result whatever
@@ -56,11 +60,12 @@ pub enum Command {
     /// design found so far, marked `interrupted`. Exit 0 when a feasible
     /// design was found, 1 when none was (the least infeasible is written) or
     /// the job was interrupted, 2 on bad input.
+    #[command(alias = "optimise")]
     Optimize {
         /// Problem file (JSON) with `variables` (and optionally `solver`).
         file: PathBuf,
         /// Output directory [default: results/<problem name>/].
-        #[arg(long)]
+        #[arg(short, long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Job seed (overrides solver.seed).
         #[arg(long)]
@@ -68,11 +73,11 @@ pub enum Command {
         /// Solver (overrides solver.name).
         #[arg(long, value_parser = ["particle-swarm", "nelder-mead", "simulated-annealing", "lbfgs"])]
         solver: Option<String>,
-        /// Worker threads [default: all cores].
-        #[arg(long)]
+        /// Worker threads [default: all cores, or RAYON_NUM_THREADS].
+        #[arg(long, value_name = "N")]
         threads: Option<usize>,
         /// No progress bar and no summary on stderr.
-        #[arg(long)]
+        #[arg(short, long)]
         quiet: bool,
         /// Also print the result file to stdout.
         #[arg(long)]
@@ -103,7 +108,8 @@ pub enum Command {
         /// Two or more files (one is allowed).
         #[arg(required = true, num_args = 1..)]
         files: Vec<PathBuf>,
-        /// Print JSON (a list in rank order) instead of a table.
+        /// Print JSON (a list in rank order) instead of a table: the same
+        /// as `--format json`.
         #[arg(long)]
         json: bool,
         /// Table format.
@@ -116,15 +122,25 @@ pub enum Command {
     /// torques, gear stages and ratio, efficiency, safety factor, required
     /// continuous and peak torque, speed and power, the rating, the margin
     /// and pass/fail. The file must have a `sizing` block.
+    ///
+    /// Prints the sheet on stdout; with --out DIR, writes it (atomically) to
+    /// DIR/motors.md, DIR/motors.csv or DIR/motors.json instead.
     Motors {
         /// Design, problem or result file (JSON) with a `sizing` block.
         file: PathBuf,
         /// Sheet format.
         #[arg(long, value_enum, default_value_t = SheetFormat::Md)]
         format: SheetFormat,
-        /// Write the sheet to this file (atomically) instead of stdout.
+        /// Print the sheet as JSON: the same as `--format json`.
         #[arg(long)]
+        json: bool,
+        /// Output directory: write DIR/motors.<md|csv|json> instead of
+        /// printing the sheet.
+        #[arg(short, long, value_name = "DIR")]
         out: Option<PathBuf>,
+        /// With --out: do not say on stderr which file was written.
+        #[arg(short, long)]
+        quiet: bool,
     },
     /// Sweep one or two design parameters over a grid and map the metrics.
     ///
@@ -151,9 +167,10 @@ pub enum Command {
     Sweep {
         /// Design, problem or result file (JSON).
         file: PathBuf,
-        /// First axis (required): NAME:MIN:MAX:STEPS, NAME one of b, r, h,
-        /// t, w, m1, m2, m3 (metres or kg), 0 < MIN < MAX, STEPS >= 2 values
-        /// spaced linearly, both ends included.
+        /// First axis (required): NAME:MIN:MAX:STEPS, NAME a design
+        /// parameter (b, r, h, t, w [m]; m1, m2, m3 [kg]; see docs/FILES.md),
+        /// 0 < MIN < MAX, STEPS >= 2 values spaced linearly, both ends
+        /// included.
         #[arg(long, value_name = "NAME:MIN:MAX:STEPS")]
         x: Option<String>,
         /// Second axis, as --x (another parameter): a two-dimensional grid.
@@ -163,13 +180,13 @@ pub enum Command {
         #[arg(long, value_parser = sweep_metric_parser(), default_value = "objective")]
         metric: crate::sweep::SweepMetric,
         /// Output directory [default: results/<name>/sweep/].
-        #[arg(long)]
+        #[arg(short, long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Worker threads [default: all cores, or RAYON_NUM_THREADS].
         #[arg(long, value_name = "N")]
         threads: Option<String>,
         /// No progress bar and no summary on stderr.
-        #[arg(long)]
+        #[arg(short, long)]
         quiet: bool,
         /// Also print the sweep (axes, points, best) as JSON on stdout.
         #[arg(long)]
@@ -215,11 +232,14 @@ pub enum Command {
         #[arg(long, value_name = "D1,D2,...", allow_hyphen_values = true)]
         initial_deg: Option<String>,
         /// Output directory [default: results/<name>/simulation/].
-        #[arg(long)]
+        #[arg(short, long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Print the final angles as JSON instead of a table.
         #[arg(long)]
         json: bool,
+        /// Print nothing (the files are still written).
+        #[arg(short, long)]
+        quiet: bool,
     },
     /// Recompute the thesis's figures and tables and compare them with its
     /// claims.
@@ -232,16 +252,44 @@ pub enum Command {
     /// the end.
     Reproduce {
         /// Output directory.
-        #[arg(long, default_value = "results/thesis")]
+        #[arg(short, long, value_name = "DIR", default_value = "results/thesis")]
         out: PathBuf,
         /// No progress lines and no summary on stderr.
-        #[arg(long)]
+        #[arg(short, long)]
         quiet: bool,
         /// Print the entries (id, title, files, claim, computed, verdict,
         /// why, numbers) as JSON on stdout.
         #[arg(long)]
         json: bool,
     },
+    /// Write a complete problem file to start from.
+    ///
+    /// Every key of the chosen model with its default (or a typical value)
+    /// filled in, and a `description` saying what to edit; it evaluates and
+    /// optimises as it is. Every key is described in docs/FILES.md. Refuses
+    /// to overwrite an existing file (exit 2) unless --force.
+    Init {
+        /// The problem file to write (JSON).
+        file: PathBuf,
+        /// Dynamic model of the file: the thesis's or the physical one.
+        #[arg(long, value_enum, default_value_t = InitModel::Thesis)]
+        model: InitModel,
+        /// Overwrite FILE if it exists.
+        #[arg(long)]
+        force: bool,
+        /// Do not say on stderr which file was written.
+        #[arg(short, long)]
+        quiet: bool,
+    },
+}
+
+/// The model of `isocaster init`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum InitModel {
+    /// The thesis's model: each module carries a share m3 of the base.
+    Thesis,
+    /// The physical model (a chassis body, rotor inertias).
+    Physical,
 }
 
 /// The values of `sweep --metric`: the names of [`crate::sweep::SweepMetric`]

@@ -134,20 +134,21 @@ fn rows(c: &[Candidate]) -> Vec<(String, Vec<String>)> {
             }),
         ),
     ];
-    for (k, f, u) in [
-        ("b", (|x: &Candidate| x.b) as fn(&Candidate) -> f64, "m"),
-        ("r", |x| x.r, "m"),
-        ("h", |x| x.h, "m"),
-        ("t", |x| x.t, "m"),
-        ("w", |x| x.w, "m"),
-        ("m1", |x| x.m1, "kg"),
-        ("m2", |x| x.m2, "kg"),
-        ("m3", |x| x.m3, "kg"),
-    ] {
+    let params: [fn(&Candidate) -> f64; 8] = [
+        |x| x.b,
+        |x| x.r,
+        |x| x.h,
+        |x| x.t,
+        |x| x.w,
+        |x| x.m1,
+        |x| x.m2,
+        |x| x.m3,
+    ];
+    for (p, f) in crate::model::PARAMS.iter().zip(params) {
         // The physical model has no link 3: its w and m3 mean nothing.
-        let shown = |x: &Candidate| !(x.model == "physical" && (k == "w" || k == "m3"));
+        let shown = |x: &Candidate| p.physical || x.model != "physical";
         r.push((
-            format!("{k} {u}"),
+            format!("{} {}", p.name, p.unit),
             col(&|x| {
                 if shown(x) {
                     num(f(x), 6)

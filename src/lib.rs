@@ -25,6 +25,7 @@
 //! - [`compare`]: candidates side by side, ranked (`isocaster compare`).
 //! - [`report`]: tables, summaries, exports and plots.
 //! - [`reproduce`]: the thesis's figures and tables recomputed, with verdicts (`isocaster reproduce`).
+//! - [`template`]: the problem files `isocaster init` writes.
 //! - [`error`], [`io`]: errors with exit codes; atomic file output.
 //! - [`cli`], [`app`]: the command line and one function per command.
 
@@ -56,6 +57,7 @@ pub mod sizing;
 pub mod spec;
 pub mod stability;
 pub mod sweep;
+pub mod template;
 
 pub use design::Design;
 pub use model::CasterParams;

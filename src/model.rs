@@ -46,8 +46,130 @@ fn is_zero(x: &f64) -> bool {
     *x == 0.0
 }
 
-/// Names of the design parameters, in the order of [`CasterParams::get`].
-pub const PARAM_NAMES: [&str; 8] = ["b", "r", "h", "t", "w", "m1", "m2", "m3"];
+/// One design parameter of [`CasterParams`]: the single table that
+/// validation, summaries, `compare`, `sweep` axes and the file reference
+/// (`docs/FILES.md`) read (SPEC 1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Param {
+    /// Key in `design` and `variables` (`b`, `m1`, ...).
+    pub name: &'static str,
+    /// Unit: `m` or `kg`.
+    pub unit: &'static str,
+    /// What it is, in a few words (axis labels).
+    pub meaning: &'static str,
+    /// A sentence for the file reference.
+    pub description: &'static str,
+    /// Default when the key is omitted, if it has one.
+    pub default: Option<f64>,
+    /// Valid values, as the reference states them.
+    pub range: &'static str,
+    /// Models that use it: `thesis, physical` or `thesis`.
+    pub models: &'static str,
+    /// `true` when the physical model uses it.
+    pub physical: bool,
+}
+
+/// The design parameters, in the order of [`CasterParams::get`].
+pub const PARAMS: [Param; 8] = [
+    Param {
+        name: "b",
+        unit: "m",
+        meaning: "caster offset",
+        description: "caster offset: horizontal distance from the steering axis to the wheel axle",
+        default: None,
+        range: "finite, > 0",
+        models: "thesis, physical",
+        physical: true,
+    },
+    Param {
+        name: "r",
+        unit: "m",
+        meaning: "wheel radius",
+        description: "wheel radius",
+        default: None,
+        range: "finite, > 0",
+        models: "thesis, physical",
+        physical: true,
+    },
+    Param {
+        name: "h",
+        unit: "m",
+        meaning: "base radius",
+        description: "distance from the base centre to each steering axis (radius of the base)",
+        default: None,
+        range: "finite, > 0",
+        models: "thesis, physical",
+        physical: true,
+    },
+    Param {
+        name: "t",
+        unit: "m",
+        meaning: "wheel thickness",
+        description: "wheel thickness (tyre width), enters the wheel's yaw inertia",
+        default: None,
+        range: "finite, > 0",
+        models: "thesis, physical",
+        physical: true,
+    },
+    Param {
+        name: "w",
+        unit: "m",
+        meaning: "width of link 3",
+        description: "width of link 3, the rod of base carried by one module (thesis model; the thesis never gives it)",
+        default: Some(DEFAULT_W),
+        range: "finite, > 0",
+        models: "thesis",
+        physical: false,
+    },
+    Param {
+        name: "m1",
+        unit: "kg",
+        meaning: "wheel mass",
+        description: "mass of link 1, the wheel, per module",
+        default: None,
+        range: "finite, > 0",
+        models: "thesis, physical",
+        physical: true,
+    },
+    Param {
+        name: "m2",
+        unit: "kg",
+        meaning: "wheel holder mass",
+        description: "mass of link 2, the wheel holder (fork), per module",
+        default: None,
+        range: "finite, > 0",
+        models: "thesis, physical",
+        physical: true,
+    },
+    Param {
+        name: "m3",
+        unit: "kg",
+        meaning: "base share mass",
+        description: "mass of link 3, the share of the base carried by ONE module: a 4-wheel base with m3 = 50 kg has a 200 kg platform (thesis model only; the physical model uses physical.chassis and refuses m3)",
+        default: None,
+        range: "finite, > 0; required by the thesis model",
+        models: "thesis",
+        physical: false,
+    },
+];
+
+/// Names of the design parameters, in the order of [`CasterParams::get`]
+/// (the `name` column of [`PARAMS`]).
+pub const PARAM_NAMES: [&str; 8] = {
+    let mut n = [""; 8];
+    let mut i = 0;
+    while i < PARAMS.len() {
+        n[i] = PARAMS[i].name;
+        i += 1;
+    }
+    n
+};
+
+/// The row of [`PARAMS`] named `name`.
+#[must_use]
+pub fn param(name: &str) -> Option<&'static Param> {
+    PARAMS.iter().find(|p| p.name == name)
+}
 
 impl CasterParams {
     /// The thesis's design (Figs. 4.12–4.19): b 0.02, r 0.06, h 0.325 m,

@@ -408,6 +408,19 @@ pub struct StartSummary {
     pub feasible: bool,
 }
 
+/// Whether `name` is a valid `name` of a file: one path component (it
+/// becomes a directory under `results/`), not empty, `.` or `..`, without
+/// separators or control characters.
+#[must_use]
+pub fn is_plain_name(name: &str) -> bool {
+    !(name.trim().is_empty()
+        || name == "."
+        || name == ".."
+        || name
+            .chars()
+            .any(|c| c == '/' || c == '\\' || c.is_control()))
+}
+
 /// Parses the text of a problem, design or result file. Errors name the
 /// key path (`design.b`, `wheels.placement.angles_deg[2]`, ...).
 pub fn parse(text: &str, file: &Path) -> Result<ProblemFile, InputError> {
@@ -515,13 +528,7 @@ impl ProblemFile {
     pub fn validate(&self, file: &Path) -> Result<Design, InputError> {
         if let Some(name) = &self.name {
             // The name becomes a directory under results/: keep it one path component.
-            if name.trim().is_empty()
-                || name == "."
-                || name == ".."
-                || name
-                    .chars()
-                    .any(|c| c == '/' || c == '\\' || c.is_control())
-            {
+            if !is_plain_name(name) {
                 return Err(InputError::new(
                     file,
                     "name",

@@ -145,26 +145,18 @@ pub struct Axis {
     pub unit: &'static str,
 }
 
-/// Unit of a design parameter (SPEC 1): masses in kg, lengths in m.
+/// Unit of a design parameter (SPEC 1), from [`crate::model::PARAMS`]:
+/// masses in kg, lengths in m.
 #[must_use]
 pub fn unit_of(name: &str) -> &'static str {
-    if name.starts_with('m') { "kg" } else { "m" }
+    crate::model::param(name).map_or("m", |p| p.unit)
 }
 
-/// Meaning of a design parameter (SPEC 1), for axis labels.
+/// Meaning of a design parameter (SPEC 1), for axis labels, from
+/// [`crate::model::PARAMS`].
 #[must_use]
 pub fn meaning_of(name: &str) -> &'static str {
-    match name {
-        "b" => "caster offset",
-        "r" => "wheel radius",
-        "h" => "base radius",
-        "t" => "wheel thickness",
-        "w" => "width of link 3",
-        "m1" => "wheel mass",
-        "m2" => "wheel holder mass",
-        "m3" => "base share mass",
-        _ => "",
-    }
+    crate::model::param(name).map_or("", |p| p.meaning)
 }
 
 impl Axis {

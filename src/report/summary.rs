@@ -152,12 +152,13 @@ pub fn optimize_text(
     let r = rf.result.as_ref();
     let _ = writeln!(
         s,
-        "{}: {} starts, {} evaluations in {:.3} s on {} threads{}",
+        "{}: {} starts, {} evaluations in {:.3} s on {} thread{}{}",
         e.name,
         res.starts.len(),
         res.evaluations,
         res.wall_time_s,
         res.threads,
+        if res.threads == 1 { "" } else { "s" },
         if res.interrupted {
             " (interrupted)"
         } else {
@@ -182,21 +183,12 @@ pub fn optimize_text(
     let _ = writeln!(s, "\nBest design (start {}):", res.best().start);
     let mut t = Table::new(["parameter", "value"]).align(1, super::table::Align::Left);
     let d = &e.design;
-    for (k, v, u) in [
-        ("b", d.b, "m"),
-        ("r", d.r, "m"),
-        ("h", d.h, "m"),
-        ("t", d.t, "m"),
-        ("w", d.w, "m"),
-        ("m1", d.m1, "kg"),
-        ("m2", d.m2, "kg"),
-        ("m3", d.m3, "kg"),
-    ] {
+    for (i, p) in crate::model::PARAMS.iter().enumerate() {
         // The physical model has no link 3 (its chassis replaces w and m3).
-        if e.physical.is_some() && (k == "m3" || k == "w") {
+        if e.physical.is_some() && !p.physical {
             continue;
         }
-        t.row([k.to_string(), format!("{} {u}", num(v, 8))]);
+        t.row([p.name.to_string(), format!("{} {}", num(d.get(i), 8), p.unit)]);
     }
     let angles: Vec<String> = e.wheels.angles_deg.iter().map(|a| num(*a, 6)).collect();
     t.row(["angles".to_string(), format!("{} deg", angles.join(", "))]);

@@ -1,0 +1,217 @@
+//! The problem files that `isocaster init` writes: every key of a model
+//! with its default (or, where a key has none, a typical value), and a
+//! `description` saying what to edit. Each key is described in
+//! `docs/FILES.md`; both templates evaluate and optimise as they are.
+
+use crate::design::ModelKind;
+
+/// The name the templates carry; [`problem_text`] replaces it.
+const NAME: &str = "my-base";
+
+/// The thesis-model template: the thesis's four-wheel base (Table 4.1,
+/// Appendix A) with b, r and m3 free.
+const THESIS: &str = r#"{
+  "name": "my-base",
+  "description": "Written by `isocaster init` (thesis model): the thesis's four-wheel base with its Appendix A motors; every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2, m3 in kg; m3 is the share of the base carried by EACH module, so 4 wheels x 50 kg = a 200 kg platform), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. Keys at their default may be deleted.",
+  "model": "thesis",
+  "wheels": {
+    "count": 4,
+    "placement": "polar"
+  },
+  "design": {
+    "b": 0.02,
+    "r": 0.0625,
+    "h": 0.325,
+    "t": 0.03,
+    "w": 0.1,
+    "m1": 1.0,
+    "m2": 3.0,
+    "m3": 50.0
+  },
+  "objective": {
+    "metric": "translational",
+    "steering": "heading",
+    "samples": 360,
+    "weights": {
+      "max": 0.5,
+      "mean": 0.5
+    },
+    "characteristic_length": 0.325
+  },
+  "sizing": {
+    "g": 9.81,
+    "payload": 100.0,
+    "load_sharing": "equal",
+    "include_link_masses": true,
+    "drive": {
+      "rolling_coefficient": 0.08,
+      "v_max": 1.2,
+      "stages": [4, 3],
+      "efficiency": 1.0,
+      "safety_factor": 2.0,
+      "acceleration": 0.0,
+      "motor": {
+        "rated_torque": 1.0,
+        "peak_torque": 1.0,
+        "max_speed_rpm": 3000
+      }
+    },
+    "steer": {
+      "friction_coefficient": 0.8,
+      "swivel_distance": 0.019,
+      "turn_rate": 0.5,
+      "stages": [1.5, 50],
+      "efficiency": 1.0,
+      "safety_factor": 1.0,
+      "angular_acceleration": 0.0,
+      "motor": {
+        "rated_torque": 1.0,
+        "peak_torque": 1.0,
+        "max_speed_rpm": 3000
+      }
+    }
+  },
+  "constraints": {
+    "stability_margin_min": 0.25
+  },
+  "variables": {
+    "b": [0.01, 0.1],
+    "r": [0.03, 0.1],
+    "m3": [10, 50],
+    "placement": false
+  },
+  "solver": {
+    "name": "particle-swarm",
+    "seed": 0,
+    "restarts": 4,
+    "iterations": 150,
+    "population": 30,
+    "tolerance": 1e-12,
+    "temperature": 0.05,
+    "polish": true
+  }
+}
+"#;
+
+/// The physical-model template: the same base with a 200 kg chassis,
+/// rotor inertias and one extra rotating element.
+const PHYSICAL: &str = r#"{
+  "name": "my-base",
+  "description": "Written by `isocaster init` (physical model): a four-wheel base whose chassis (physical.chassis: frame, payload, housings) is one 200 kg body, with realistic motor rotor inertias; every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2 in kg per module), physical (masses in kg, inertias in kg m^2, lengths in m), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. physical.fork and physical.wheel hold the defaults computed for b 0.02, r 0.0625, t 0.03, m1 1, m2 3: delete them to have them recomputed when you change those. Keys at their default may be deleted.",
+  "model": "physical",
+  "wheels": {
+    "count": 4,
+    "placement": "polar"
+  },
+  "design": {
+    "b": 0.02,
+    "r": 0.0625,
+    "h": 0.325,
+    "t": 0.03,
+    "w": 0.1,
+    "m1": 1.0,
+    "m2": 3.0
+  },
+  "physical": {
+    "chassis": {
+      "mass": 200.0,
+      "yaw_inertia": 12.5,
+      "com": [0.0, 0.0],
+      "com_height": 0.3
+    },
+    "fork": {
+      "com_offset": 0.02,
+      "yaw_inertia": 0.0013765625
+    },
+    "wheel": {
+      "spin_inertia": 0.001953125,
+      "yaw_inertia": 0.0010515625
+    },
+    "rotors": [
+      {
+        "name": "drive idler",
+        "inertia": 1e-6,
+        "steer": 0.0,
+        "wheel": 4.0,
+        "chassis": 0.0
+      }
+    ]
+  },
+  "objective": {
+    "metric": "translational",
+    "steering": "heading",
+    "samples": 360,
+    "weights": {
+      "max": 0.5,
+      "mean": 0.5
+    },
+    "characteristic_length": 0.325
+  },
+  "sizing": {
+    "g": 9.81,
+    "payload": 100.0,
+    "load_sharing": "equal",
+    "include_link_masses": true,
+    "drive": {
+      "rolling_coefficient": 0.08,
+      "v_max": 1.2,
+      "stages": [4, 3],
+      "efficiency": 1.0,
+      "safety_factor": 2.0,
+      "acceleration": 0.0,
+      "coupling": 0.0,
+      "motor": {
+        "rated_torque": 1.0,
+        "peak_torque": 1.0,
+        "max_speed_rpm": 3000,
+        "rotor_inertia": 0.00012
+      }
+    },
+    "steer": {
+      "friction_coefficient": 0.8,
+      "swivel_distance": 0.019,
+      "turn_rate": 0.5,
+      "stages": [1.5, 50],
+      "efficiency": 1.0,
+      "safety_factor": 1.0,
+      "angular_acceleration": 0.0,
+      "motor": {
+        "rated_torque": 1.0,
+        "peak_torque": 1.0,
+        "max_speed_rpm": 3000,
+        "rotor_inertia": 1.8e-5
+      }
+    }
+  },
+  "constraints": {
+    "stability_margin_min": 0.25
+  },
+  "variables": {
+    "b": [0.01, 0.1],
+    "r": [0.03, 0.1],
+    "placement": false
+  },
+  "solver": {
+    "name": "particle-swarm",
+    "seed": 0,
+    "restarts": 4,
+    "iterations": 150,
+    "population": 30,
+    "tolerance": 1e-12,
+    "temperature": 0.05,
+    "polish": true
+  }
+}
+"#;
+
+/// The text of the template of `model`, named `name` (a plain name, as
+/// `name` of a problem file must be).
+#[must_use]
+pub fn problem_text(model: ModelKind, name: &str) -> String {
+    let text = match model {
+        ModelKind::Thesis => THESIS,
+        ModelKind::Physical => PHYSICAL,
+    };
+    let quoted = serde_json::to_string(name).unwrap_or_else(|_| format!("\"{NAME}\""));
+    text.replacen(&format!("\"name\": \"{NAME}\""), &format!("\"name\": {quoted}"), 1)
+}
