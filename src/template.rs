@@ -1,4 +1,7 @@
-//! The problem files that `isocaster init` writes: every key of a model
+//! The problem files that `isocaster init` writes, and the parameter table
+//! of the file reference (`docs/FILES.md`, checked by a test).
+//!
+//! The templates hold every key of a model
 //! with its default (or, where a key has none, a typical value), and a
 //! `description` saying what to edit. Each key is described in
 //! `docs/FILES.md`; both templates evaluate and optimise as they are.
@@ -214,4 +217,21 @@ pub fn problem_text(model: ModelKind, name: &str) -> String {
     };
     let quoted = serde_json::to_string(name).unwrap_or_else(|_| format!("\"{NAME}\""));
     text.replacen(&format!("\"name\": \"{NAME}\""), &format!("\"name\": {quoted}"), 1)
+}
+
+/// The design-parameter table of `docs/FILES.md`, one Markdown row per
+/// entry of [`crate::model::PARAMS`] after a header.
+#[must_use]
+pub fn params_markdown() -> String {
+    let mut s = String::from(
+        "| key | unit | meaning | default | valid range | models |\n|---|---|---|---|---|---|\n",
+    );
+    for p in &crate::model::PARAMS {
+        let default = p.default.map_or("required".to_string(), |d| format!("{d}"));
+        s.push_str(&format!(
+            "| `design.{}` | {} | {} | {} | {} | {} |\n",
+            p.name, p.unit, p.description, default, p.range, p.models
+        ));
+    }
+    s
 }

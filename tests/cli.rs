@@ -145,20 +145,73 @@ fn motors_formats_from_the_binary() {
     let mut r = csv::Reader::from_reader(&csv.stdout[..]);
     assert_eq!(r.records().count(), 2);
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("sheet.json");
+    // --out is a directory: the sheet gets its own name inside it.
+    let out = dir.path().join("sheets");
     let j = run(&[
         "motors",
         "problems/thesis-appendix-a.json",
-        "--format",
-        "json",
-        "--out",
+        "--json",
+        "-o",
         out.to_str().unwrap(),
     ]);
     assert_eq!(j.status.code(), Some(0));
     assert!(j.stdout.is_empty());
+    assert!(stderr(&j).contains("motors.json"), "{}", stderr(&j));
     let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(out.join("motors.json")).unwrap()).unwrap();
     assert_eq!(v["motors"].as_array().unwrap().len(), 2);
+    // --quiet says nothing; --format csv writes motors.csv beside it.
+    let q = run(&[
+        "motors",
+        "problems/thesis-appendix-a.json",
+        "--format",
+        "csv",
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(q.status.code(), Some(0));
+    assert!(q.stderr.is_empty(), "{}", stderr(&q));
+    let mut r = csv::Reader::from_path(out.join("motors.csv")).unwrap();
+    assert_eq!(r.records().count(), 2);
+    // --json and --format json print the same.
+    let a = run(&["motors", "problems/thesis-appendix-a.json", "--json"]);
+    let b = run(&["motors", "problems/thesis-appendix-a.json", "--format", "json"]);
+    assert_eq!(a.stdout, b.stdout);
+    assert!(a.stdout.starts_with(b"{"));
+}
+
+#[test]
+fn compare_json_flag_is_format_json() {
+    let files = ["problems/thesis-design.json", "problems/thesis-four-wheel.json"];
+    let a = run(&[&["compare", "--json"][..], &files[..]].concat());
+    let b = run(&[&["compare", "--format", "json"][..], &files[..]].concat());
+    assert_eq!(a.status.code(), Some(0), "{}", stderr(&a));
+    assert_eq!(a.stdout, b.stdout);
+    let v: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    assert_eq!(v.as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn optimise_is_an_alias_and_threads_are_counted_in_the_singular() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "optimise",
+        "problems/thesis-four-wheel.json",
+        "-o",
+        dir.path().to_str().unwrap(),
+        "--threads",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains(" on 1 thread"), "{e}");
+    assert!(!e.contains("1 threads"), "{e}");
+    assert!(dir.path().join("result.json").exists());
+    let h = run(&["optimize", "--help"]);
+    let h = String::from_utf8_lossy(&h.stdout);
+    assert!(h.contains("RAYON_NUM_THREADS"), "{h}");
+    assert!(h.contains("-o, --out") && h.contains("-q, --quiet"), "{h}");
 }
 
 #[test]
@@ -166,8 +219,19 @@ fn help_explains_every_command() {
     let o = run(&["--help"]);
     assert_eq!(o.status.code(), Some(0));
     let s = String::from_utf8_lossy(&o.stdout);
-    for c in ["evaluate", "motors"] {
+    for c in [
+        "optimize", "evaluate", "compare", "motors", "sweep", "simulate", "reproduce", "init",
+    ] {
         assert!(s.contains(c), "--help lacks {c}");
+    }
+    // Users have docs/FILES.md, not SPEC.md.
+    assert!(s.contains("docs/FILES.md"), "{s}");
+    for c in [
+        "optimize", "evaluate", "compare", "motors", "sweep", "simulate", "reproduce", "init",
+    ] {
+        let o = run(&[c, "--help"]);
+        let h = String::from_utf8_lossy(&o.stdout);
+        assert!(!h.contains("SPEC.md"), "{c} --help points to SPEC.md");
     }
     let o = run(&["evaluate", "--help"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("--json"));
@@ -327,4 +391,59 @@ fn result_reoptimises_to_same_or_better() {
             "{problem}"
         );
     }
+}
+
+#[test]
+fn init_writes_problems_that_evaluate_and_optimise() {
+    let dir = tempfile::tempdir().unwrap();
+    for (model, physical) in [("thesis", false), ("physical", true)] {
+        let file = dir.path().join(format!("base-{model}.json"));
+        let f = file.to_str().unwrap();
+        let o = run(&["init", f, "--model", model]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        assert!(stderr(&o).contains("docs/FILES.md"));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        assert_eq!(v["name"], format!("base-{model}"));
+        assert_eq!(v["model"], model);
+        assert!(v["description"].as_str().unwrap().contains("docs/FILES.md"));
+        assert_eq!(v["physical"].is_object(), physical);
+        assert_eq!(v["design"]["m3"].is_number(), !physical);
+
+        let e = run(&["evaluate", f, "--json"]);
+        assert_eq!(e.status.code(), Some(0), "{}", stderr(&e));
+        let e: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
+        assert_eq!(e["feasible"], true, "{model}: {e}");
+        assert_eq!(e["constraints"].as_array().unwrap().len(), 7);
+
+        let out = dir.path().join(format!("out-{model}"));
+        let o = run(&["optimize", f, "-o", out.to_str().unwrap(), "-q"]);
+        assert_eq!(o.status.code(), Some(0), "{model}: {}", stderr(&o));
+        let r: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap())
+                .unwrap();
+        assert_eq!(r["result"]["feasible"], true);
+        // The optimum is no worse than the template's own design.
+        let best = r["result"]["evaluation"]["metrics"]["objective"]
+            .as_f64()
+            .unwrap();
+        let start = e["metrics"]["objective"].as_f64().unwrap();
+        assert!(best <= start + 1e-12, "{model}: {best} > {start}");
+    }
+}
+
+#[test]
+fn init_refuses_to_overwrite_without_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("mine.json");
+    std::fs::write(&file, "{\"keep\": true}").unwrap();
+    let f = file.to_str().unwrap();
+    let o = run(&["init", f]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--force"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "{\"keep\": true}");
+    let o = run(&["init", f, "--force", "--model", "physical", "-q"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(o.stderr.is_empty());
+    assert!(std::fs::read_to_string(&file).unwrap().contains("\"physical\""));
 }
