@@ -599,8 +599,9 @@ fn parse_numbers(flag: &str, s: &str) -> Result<Vec<f64>> {
 
 /// The simulation as CSV: `time [s]`, then per wheel `i` (1-based)
 /// `rho_dot_i [rad/s]`, `rho_i [rad]`, `phi_dot_i [rad/s]`, `phi_i [rad]`;
-/// one row per sample. Numbers read back exactly (shortest round-trip form,
-/// scientific notation for tiny magnitudes such as `6.1e-17`).
+/// one row per sample. Numbers to 10 significant digits
+/// ([`crate::report::format::csv_cell`], scientific for tiny magnitudes
+/// such as `6.1e-17`).
 fn simulation_csv(sim: &crate::simulate::Simulation) -> anyhow::Result<String> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let mut header = vec!["time".to_string()];
@@ -613,10 +614,10 @@ fn simulation_csv(sim: &crate::simulate::Simulation) -> anyhow::Result<String> {
     let mut row = Vec::with_capacity(header.len());
     for (k, t) in sim.time.iter().enumerate() {
         row.clear();
-        row.push(format!("{t:?}"));
+        row.push(crate::report::format::csv_cell(*t));
         for s in &sim.wheels {
             for v in [s.rho_dot[k], s.rho[k], s.phi_dot[k], s.phi[k]] {
-                row.push(format!("{v:?}"));
+                row.push(crate::report::format::csv_cell(v));
             }
         }
         w.write_record(&row)?;

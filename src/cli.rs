@@ -192,7 +192,7 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Simulate the base under a constant body twist (SPEC 5, thesis 3.4).
+    /// Simulate the base under a constant body twist (thesis 3.4).
     ///
     /// Integrates every wheel's steering angle phi and rolling angle rho
     /// under the actuated inverse kinematics (thesis 3.11-3.12) with RK4 at

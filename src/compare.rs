@@ -1,6 +1,7 @@
 //! Candidate designs side by side (`isocaster compare`): evaluated, ranked
 //! feasible first and then by objective, with differences from the best.
 
+use crate::report::format::csv_cell;
 use serde::Serialize;
 
 use crate::evaluate::Evaluation;
@@ -299,7 +300,7 @@ pub fn csv(c: &[Candidate]) -> Result<String, csv::Error> {
         "tightest_value",
         "feasible",
     ])?;
-    let o = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+    let o = |v: Option<f64>| v.map(csv_cell).unwrap_or_default();
     for x in c {
         w.write_record([
             x.rank.to_string(),
@@ -308,22 +309,22 @@ pub fn csv(c: &[Candidate]) -> Result<String, csv::Error> {
             x.wheels.to_string(),
             x.angles_deg
                 .iter()
-                .map(|a| a.to_string())
+                .map(|a| csv_cell(*a))
                 .collect::<Vec<_>>()
                 .join(" "),
-            x.b.to_string(),
-            x.r.to_string(),
-            x.h.to_string(),
-            x.t.to_string(),
-            x.w.to_string(),
-            x.m1.to_string(),
-            x.m2.to_string(),
-            x.m3.to_string(),
-            x.kappa_max.to_string(),
-            x.kappa_mean.to_string(),
-            x.objective.to_string(),
-            x.objective_delta.to_string(),
-            x.objective_delta_pct.to_string(),
+            csv_cell(x.b),
+            csv_cell(x.r),
+            csv_cell(x.h),
+            csv_cell(x.t),
+            csv_cell(x.w),
+            csv_cell(x.m1),
+            csv_cell(x.m2),
+            csv_cell(x.m3),
+            csv_cell(x.kappa_max),
+            csv_cell(x.kappa_mean),
+            csv_cell(x.objective),
+            csv_cell(x.objective_delta),
+            csv_cell(x.objective_delta_pct),
             o(x.drive_motor_torque),
             o(x.drive_motor_peak_torque),
             o(x.drive_motor_speed_rpm),
@@ -332,7 +333,7 @@ pub fn csv(c: &[Candidate]) -> Result<String, csv::Error> {
             o(x.steer_motor_peak_torque),
             o(x.steer_motor_speed_rpm),
             o(x.steer_motor_power),
-            x.stability_margin.to_string(),
+            csv_cell(x.stability_margin),
             x.tightest_constraint.clone().unwrap_or_default(),
             o(x.tightest_value),
             x.feasible.to_string(),

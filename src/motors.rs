@@ -23,8 +23,9 @@
 //!   none for the motor), `"fail"` otherwise, and `"n/a"` when the motor has
 //!   no rating. Rating columns are then empty / `null`.
 //! - `gear_stages` is written `4x3` in CSV and Markdown, an array in JSON.
-//! - CSV and JSON numbers are written in full precision (shortest
-//!   round-trip form); Markdown rounds to 5 significant digits.
+//! - JSON numbers are written in full precision (shortest round-trip
+//!   form); CSV rounds to 10 significant digits
+//!   ([`crate::report::format::csv_cell`]), Markdown to 5.
 //!
 //! A catalogue motor (SPEC 10) adds its part: the part name and source, the
 //! operating points on its torque-speed line (continuous: the required
@@ -253,7 +254,7 @@ fn stages_text(stages: &[f64]) -> String {
 }
 
 fn opt_text(v: Option<f64>) -> String {
-    v.map(|x| x.to_string()).unwrap_or_default()
+    v.map(format::csv_cell).unwrap_or_default()
 }
 
 /// The CSV sheet: a header of [`CSV_COLUMNS`] and one row per motor
@@ -280,21 +281,21 @@ pub fn csv(
         let m = r.m;
         let fields: [String; 23] = [
             r.motor.to_string(),
-            r.load_mass.to_string(),
-            r.weight.to_string(),
-            m.force.to_string(),
-            m.wheel_torque.to_string(),
-            m.acceleration_torque.to_string(),
+            format::csv_cell(r.load_mass),
+            format::csv_cell(r.weight),
+            format::csv_cell(m.force),
+            format::csv_cell(m.wheel_torque),
+            format::csv_cell(m.acceleration_torque),
             stages_text(r.stages),
-            m.gear_ratio.to_string(),
-            m.efficiency.to_string(),
-            m.safety_factor.to_string(),
-            m.motor_torque_before_safety.to_string(),
-            m.motor_torque.to_string(),
-            m.motor_peak_torque.to_string(),
-            m.motor_speed_rpm.to_string(),
-            m.motor_power.to_string(),
-            m.motor_peak_power.to_string(),
+            format::csv_cell(m.gear_ratio),
+            format::csv_cell(m.efficiency),
+            format::csv_cell(m.safety_factor),
+            format::csv_cell(m.motor_torque_before_safety),
+            format::csv_cell(m.motor_torque),
+            format::csv_cell(m.motor_peak_torque),
+            format::csv_cell(m.motor_speed_rpm),
+            format::csv_cell(m.motor_power),
+            format::csv_cell(m.motor_peak_power),
             opt_text(r.rated),
             opt_text(r.peak),
             opt_text(r.max_speed),
@@ -321,6 +322,7 @@ fn csv_field(v: &Value) -> String {
     match v {
         Value::Null => String::new(),
         Value::String(s) => s.clone(),
+        Value::Number(n) => n.as_f64().map_or_else(|| n.to_string(), format::csv_cell),
         other => other.to_string(),
     }
 }

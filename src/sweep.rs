@@ -43,6 +43,7 @@ use crate::design::Design;
 use crate::evaluate::{FEASIBILITY_TOL, constraints_of};
 use crate::kinematics::actuated_inverse;
 use crate::model::{CasterParams, PARAM_NAMES};
+use crate::report::format::csv_cell;
 use crate::objective::{self, ObjectiveConfig, Workspace};
 use crate::report::format;
 
@@ -484,9 +485,9 @@ pub fn csv(s: &Sweep) -> anyhow::Result<String> {
     }
     w.write_record(&header)?;
     for p in &s.points {
-        let mut row = vec![format!("{:?}", p.x)];
+        let mut row = vec![csv_cell(p.x)];
         if let Some(y) = p.y {
-            row.push(format!("{y:?}"));
+            row.push(csv_cell(y));
         }
         for v in [
             p.value,
@@ -496,7 +497,7 @@ pub fn csv(s: &Sweep) -> anyhow::Result<String> {
             p.kinematic,
             p.stability_margin,
         ] {
-            row.push(format!("{v:?}"));
+            row.push(csv_cell(v));
         }
         row.push(p.feasible.to_string());
         row.push(p.tightest_constraint.clone().unwrap_or_default());

@@ -484,7 +484,7 @@ fn motor_sheet_of_catalogue_motors() {
     let col = |name: &str| headers.iter().position(|h| h == name).unwrap();
     assert_eq!(&rows[1][col("part")], "NEO");
     // The speed rating of a catalogue motor is the line at its torque.
-    rel(rows[0][col("max_speed_rpm")].parse().unwrap(), line, 1e-14);
+    rel(rows[0][col("max_speed_rpm")].parse().unwrap(), line, 1e-9);
 }
 
 #[test]

@@ -231,7 +231,7 @@ fn help_explains_every_command() {
     ] {
         let o = run(&[c, "--help"]);
         let h = String::from_utf8_lossy(&o.stdout);
-        assert!(!h.contains("SPEC.md"), "{c} --help points to SPEC.md");
+        assert!(!h.contains("SPEC"), "{c} --help points to SPEC, which users do not have");
     }
     let o = run(&["evaluate", "--help"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("--json"));
@@ -446,4 +446,69 @@ fn init_refuses_to_overwrite_without_force() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(o.stderr.is_empty());
     assert!(std::fs::read_to_string(&file).unwrap().contains("\"physical\""));
+}
+
+/// Significant digits of a CSV number cell (`0.0625` has 3, `1.5e-6` 2).
+fn significant_digits(cell: &str) -> usize {
+    let mantissa = cell.split(['e', 'E']).next().unwrap();
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    digits.trim_start_matches('0').trim_end_matches('0').len().max(1)
+}
+
+#[test]
+fn csv_cells_have_readable_digits_and_json_keeps_full_precision() {
+    assert_eq!(significant_digits("0.0625"), 3);
+    assert_eq!(significant_digits("3.375077995e-12"), 10);
+    assert_eq!(significant_digits("119.99999999999999"), 17);
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let p = "problems/thesis-four-wheel.json";
+    let o = run(&["optimize", p, "-o", d.to_str().unwrap(), "-q"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let sw = d.join("sweep");
+    let o = run(&[
+        "sweep", p, "--x", "b:0.01:0.1:7", "--y", "r:0.02:0.1:3", "-o",
+        sw.to_str().unwrap(), "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let sim = d.join("sim");
+    let o = run(&[
+        "simulate", p, "--twist", "0.5,0,0.3", "--time", "0.3", "--steps", "30", "-o",
+        sim.to_str().unwrap(), "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(o.stdout.is_empty(), "--quiet prints nothing");
+    let cmp = run(&["compare", "--format", "csv", p, "problems/thesis-design.json"]);
+    let cmp_path = d.join("compare.csv");
+    std::fs::write(&cmp_path, &cmp.stdout).unwrap();
+    let mut cells = 0;
+    for f in [
+        d.join("history.csv"),
+        d.join("motors.csv"),
+        sw.join("sweep.csv"),
+        sim.join("simulation.csv"),
+        cmp_path,
+    ] {
+        let mut r = csv::Reader::from_path(&f).unwrap();
+        for rec in r.records() {
+            for cell in rec.unwrap().iter() {
+                for word in cell.split(' ') {
+                    if word.parse::<f64>().is_ok_and(f64::is_finite) {
+                        cells += 1;
+                        assert!(
+                            significant_digits(word) <= 10 && word.len() <= 16,
+                            "{}: `{word}`",
+                            f.display()
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(cells > 200, "only {cells} numbers checked");
+    // JSON keeps the full double.
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("result.json")).unwrap()).unwrap();
+    let k = r["result"]["evaluation"]["metrics"]["kappa_max"].as_f64().unwrap();
+    assert!(format!("{k}").len() > 12, "kappa_max {k} is not a full double");
 }

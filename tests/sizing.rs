@@ -681,13 +681,14 @@ fn csv_sheet() {
     assert_eq!(&rows[0][col("motor")], "drive");
     assert_eq!(&rows[1][col("motor")], "steer");
     let f = |r: &csv::StringRecord, name: &str| r[col(name)].parse::<f64>().unwrap();
-    rel(f(&rows[0], "motor_torque_nm"), 0.816_666_666_666_7, 1e-12);
-    rel(f(&rows[0], "gear_ratio"), 12.0, 1e-12);
+    // CSV cells carry 10 significant digits.
+    rel(f(&rows[0], "motor_torque_nm"), 0.816_666_666_666_7, 1e-9);
+    rel(f(&rows[0], "gear_ratio"), 12.0, 1e-9);
     assert_eq!(&rows[0][col("gear_stages")], "4x3");
     assert_eq!(&rows[1][col("gear_stages")], "1.5x50");
-    rel(f(&rows[1], "motor_speed_rpm"), 2250.0, 1e-12);
-    rel(f(&rows[1], "wheel_torque_nm"), 14.896, 1e-12);
-    rel(f(&rows[0], "load_per_wheel_kg"), 100.0, 1e-12);
+    rel(f(&rows[1], "motor_speed_rpm"), 2250.0, 1e-9);
+    rel(f(&rows[1], "wheel_torque_nm"), 14.896, 1e-9);
+    rel(f(&rows[0], "load_per_wheel_kg"), 100.0, 1e-9);
     rel(
         f(&rows[0], "torque_margin_pct"),
         (1.27 / (4.9 / 6.0) - 1.0) * 100.0,

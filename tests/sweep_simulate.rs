@@ -116,8 +116,9 @@ fn sweep_two_axes_writes_steps_squared_rows_and_a_heatmap() {
     // x outer, y inner.
     for (i, r) in rows.iter().enumerate() {
         let (ix, iy) = (i / 4, i % 4);
-        assert!((num(r, 0) - (0.01 + 0.0225 * ix as f64)).abs() < 1e-15);
-        assert!((num(r, 1) - (0.02 + 0.08 / 3.0 * iy as f64)).abs() < 1e-15);
+        // CSV cells carry 10 significant digits.
+        assert!((num(r, 0) - (0.01 + 0.0225 * ix as f64)).abs() < 1e-11);
+        assert!((num(r, 1) - (0.02 + 0.08 / 3.0 * iy as f64)).abs() < 1e-11);
         assert_eq!(num(r, 2), num(r, col(&h, "kappa_max")));
     }
     // This problem has motor ratings: some points are infeasible and the
@@ -174,7 +175,8 @@ fn sweep_values_agree_with_evaluate_at_three_grid_points() {
         let close = |name: &str, want: f64| {
             let got = num(r, col(&h, name));
             assert!(
-                (got - want).abs() <= 1e-12,
+                // The CSV's 10 digits of b and m3 move the point by 1e-10.
+                (got - want).abs() <= 1e-8,
                 "point {i} {name}: sweep {got} vs evaluate {want}"
             );
         };
@@ -216,7 +218,8 @@ fn sweep_values_agree_with_evaluate_at_three_grid_points() {
             .fold(0.0_f64, f64::max);
         let got = num(r, col(&h, "kinematic"));
         assert!(
-            (got / want - 1.0).abs() < 1e-10,
+            // 10 digits in the CSV, of the value and of the point.
+            (got / want - 1.0).abs() < 1e-8,
             "point {i} kinematic: {got} vs {want}"
         );
     }
@@ -292,8 +295,8 @@ fn sweep_json_prints_the_grid() {
     let pts = j["points"].as_array().unwrap();
     assert_eq!(pts.len(), 5);
     let (h, rows) = read_csv(&out.join("sweep.csv"));
-    // serde_json's default float parser may be 1 ulp off: compare to 1e-15.
-    let same = |a: f64, b: f64| (a - b).abs() <= 1e-15 * b.abs();
+    // JSON keeps full precision, the CSV 10 significant digits.
+    let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs();
     for (p, r) in pts.iter().zip(&rows) {
         assert!(same(p["x"].as_f64().unwrap(), num(r, 0)));
         assert!(same(
@@ -530,7 +533,7 @@ fn simulate_rotation_takes_every_wheel_to_arccos_minus_b_over_h() {
     assert_eq!(w.len(), 4);
     for (k, x) in w.iter().enumerate() {
         assert_eq!(x["wheel"], k + 1);
-        assert!((x["final_rad"].as_f64().unwrap() - phis[k]).abs() < 1e-15);
+        assert!((x["final_rad"].as_f64().unwrap() - phis[k]).abs() < 1e-9);
         assert!((x["final_deg"].as_f64().unwrap() - want.to_degrees()).abs() < 0.06);
     }
     assert_eq!(j["steps"], 3000);
@@ -560,10 +563,9 @@ fn simulate_starts_from_the_initial_angles() {
     assert_eq!(h.len(), 1 + 4 * 3);
     let first = &rows[0];
     for (i, d) in [-30.0_f64, 0.0, 45.0].into_iter().enumerate() {
-        assert_eq!(
-            num(first, col(&h, &format!("phi_{}", i + 1))),
-            d.to_radians()
-        );
+        // 10 significant digits in the CSV.
+        let phi = num(first, col(&h, &format!("phi_{}", i + 1)));
+        assert!((phi - d.to_radians()).abs() <= 1e-10, "{phi}");
         assert_eq!(num(first, col(&h, &format!("rho_{}", i + 1))), 0.0);
     }
     assert_eq!(num(first, 0), 0.0);

@@ -71,8 +71,8 @@ pub fn history_csv(res: &JobResult) -> Result<String, csv::Error> {
             w.write_record([
                 s.start.to_string(),
                 h.evaluations.to_string(),
-                h.objective.to_string(),
-                h.violation.to_string(),
+                crate::report::format::csv_cell(h.objective),
+                crate::report::format::csv_cell(h.violation),
                 (h.violation <= 0.0).to_string(),
             ])?;
         }

@@ -19,6 +19,25 @@ pub fn ten_digits(v: f64) -> String {
     format!("{r}")
 }
 
+/// A cell of a CSV file for people and spreadsheets (sweep.csv,
+/// motors.csv, history.csv, simulation.csv, compare's CSV): rounded to 10
+/// significant digits as [`ten_digits`], so `119.99999999999999` prints
+/// `120` and `180.00000000257` prints `180`; magnitudes below 1e-4 or from
+/// 1e15 up in scientific notation (`3.375077995e-12`). JSON files keep full
+/// precision. Zero and non-finite values print as they are.
+#[must_use]
+pub fn csv_cell(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let r: f64 = format!("{v:.9e}").parse().unwrap_or(v);
+    if r.abs() < 1e-4 || r.abs() >= 1e15 {
+        format!("{r:e}")
+    } else {
+        format!("{r}")
+    }
+}
+
 /// A computed value in prose (the README of `isocaster reproduce`):
 /// `digits` significant digits with trailing zeros kept (`1.0390`), in
 /// scientific notation below 1e-3 (`2.500e-4`). Zero and non-finite values
@@ -183,5 +202,12 @@ mod tests {
         assert_eq!(fixed_trimmed(10.0, 6), "10");
         assert_eq!(fixed_trimmed(100.0 / 3.0, 4), "33.3333");
         assert_eq!(trim_exponent("2.00e3"), "2e3");
+        assert_eq!(csv_cell(119.999_999_999_999_99), "120");
+        assert_eq!(csv_cell(180.000_000_002_57), "180");
+        assert_eq!(csv_cell(0.000_000_000_003_375_077_994_860_476), "3.375077995e-12");
+        assert_eq!(csv_cell(-0.816_666_666_666_7), "-0.8166666667");
+        assert_eq!(csv_cell(1.013_876_971_234), "1.013876971");
+        assert_eq!(csv_cell(0.0), "0");
+        assert_eq!(csv_cell(2e15), "2e15");
     }
 }
