@@ -188,7 +188,9 @@ fn cmd_evaluate(file: &Path, json: bool) -> Result<()> {
     if json {
         print_stdout(&to_json(&e)?)?;
     } else {
-        print_stdout(&report::summary::evaluation_text(&e))?;
+        let mut text = report::summary::evaluation_text(&e);
+        text.push_str(&report::summary::assumptions_text(&d));
+        print_stdout(&text)?;
     }
     Ok(())
 }

@@ -1043,7 +1043,7 @@ pub struct LinePoints {
     pub continuous_current: f64,
     /// Speed on the line at `T`: `free_speed_rpm (1 - T / stall_torque)` [rpm].
     pub line_speed_rpm: f64,
-    /// Margin to the line, `(line_speed / n - 1) 100` [%].
+    /// Margin to the line, `(1 - n / line_speed) 100` [%] (= -100 g).
     pub line_speed_margin_pct: Option<f64>,
     /// Required peak torque `T_pk` (at rest) [N m].
     pub peak_torque: f64,
@@ -1051,12 +1051,14 @@ pub struct LinePoints {
     pub peak_current: f64,
     /// The torque at the current limit, `min(stall_torque, k_t (current_limit - free_current))` [N m].
     pub current_limit_torque: f64,
-    /// Margin to the current limit, `(current_limit / I(T_pk) - 1) 100` [%].
+    /// Margin to the current limit, `(1 - I(T_pk) / current_limit) 100` [%].
     pub current_limit_margin_pct: Option<f64>,
 }
 
 fn pct(ratio: f64) -> Option<f64> {
-    let p = (ratio - 1.0) * 100.0;
+    // The motor sheet's one convention: the share of the limit left unused,
+    // `1 - required / limit` (= -g of the matching constraint).
+    let p = (1.0 - 1.0 / ratio) * 100.0;
     p.is_finite().then_some(p)
 }
 

@@ -11,11 +11,13 @@
 //! columns).
 //!
 //! Conventions:
-//! - margin in percent = `(rating / required - 1) * 100` for the continuous
-//!   torque (vs `rated_torque`), the peak torque (vs `peak_torque`, default
-//!   `rated_torque`) and the speed (vs `max_speed_rpm`); positive means
-//!   headroom. It is empty (CSV) / `null` (JSON) / `—` (Markdown) when the
-//!   motor has no rating or the requirement is zero (infinite margin).
+//! - margin in percent = `(1 - required / rating) * 100`, the share of the
+//!   rating left unused, for the continuous torque (vs `rated_torque`), the
+//!   peak torque (vs `peak_torque`, default `rated_torque`) and the speed
+//!   (vs `max_speed_rpm`): exactly `-100 g` of the matching constraint
+//!   `g = required / rating - 1`, so one number is shown two ways and a
+//!   negative margin fails. It is empty (CSV) / `null` (JSON) / `—`
+//!   (Markdown) when the motor has no rating.
 //!   For a catalogue motor the speed rating is the speed on its line at the
 //!   continuous torque, `free_speed_rpm (1 - T / stall_torque)` (SPEC 10).
 //! - `pass` is `"pass"` when every constraint of the motor is met (`g <= 0`,
@@ -182,10 +184,14 @@ struct Row<'a> {
     pass: &'static str,
 }
 
-/// Margin in percent, `(rating / required - 1) * 100`; `None` when infinite
-/// or undefined.
+/// The sentence that says how margins and constraint values relate, on the
+/// motor sheet and in `evaluate`'s summary.
+pub const MARGIN_CONVENTION: &str = "Margin = 1 - required / rating, the share of the rating left unused; it is -g of the constraint g = required / rating - 1 (a torque margin of +40.1 % is g = -0.401), and a negative margin (g > 0) fails.";
+
+/// Margin in percent, `(1 - required / rating) * 100` (`-100 g`); `None`
+/// without a rating or when undefined.
 fn margin_pct(rating: Option<f64>, required: f64) -> Option<f64> {
-    let pct = (rating? / required - 1.0) * 100.0;
+    let pct = (1.0 - required / rating?) * 100.0;
     pct.is_finite().then_some(pct)
 }
 
@@ -525,6 +531,7 @@ pub fn markdown(
     );
 
     let _ = writeln!(o, "## Summary\n");
+    let _ = writeln!(o, "{MARGIN_CONVENTION}\n");
     let _ = writeln!(
         o,
         "| motor | load per wheel [kg] | gear ratio | motor torque [N m] | peak torque [N m] | speed [rpm] | power [W] | rated torque [N m] | peak rating [N m] | max speed [rpm] | torque margin | peak margin | speed margin | result |"
@@ -764,6 +771,7 @@ pub fn markdown(
             "No constraint applies (no motor rating, no stability minimum)."
         );
     } else {
+        let _ = writeln!(o, "{MARGIN_CONVENTION}\n");
         let _ = writeln!(o, "| constraint | g (met when <= 0) | satisfied |");
         let _ = writeln!(o, "|---|---:|---|");
         for (k, g) in constraints.iter() {

@@ -449,12 +449,12 @@ fn motor_sheet_of_catalogue_motors() {
     rel(c["line_speed_rpm"].as_f64().unwrap(), line, 1e-14);
     rel(
         c["line_speed_margin_pct"].as_f64().unwrap(),
-        (line / n - 1.0) * 100.0,
+        (1.0 - n / line) * 100.0,
         1e-12,
     );
     rel(
         c["current_limit_margin_pct"].as_f64().unwrap(),
-        (80.0 / (2.0 + t_pk / kt) - 1.0) * 100.0,
+        (1.0 - (2.0 + t_pk / kt) / 80.0) * 100.0,
         1e-12,
     );
     // Reflected inertia J G^2 = 5.8e-5 * 6.75^2.

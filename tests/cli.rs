@@ -512,3 +512,63 @@ fn csv_cells_have_readable_digits_and_json_keeps_full_precision() {
     let k = r["result"]["evaluation"]["metrics"]["kappa_max"].as_f64().unwrap();
     assert!(format!("{k}").len() > 12, "kappa_max {k} is not a full double");
 }
+
+#[test]
+fn evaluate_says_which_defaults_it_relies_on() {
+    let o = run(&["evaluate", "problems/thesis-four-wheel.json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let s = String::from_utf8_lossy(&o.stdout);
+    let (_, d) = s.split_once("Defaults this answer relies on").expect("a defaults section");
+    for want in [
+        "sizing.drive.efficiency 1: lossless gears",
+        "sizing.steer.safety_factor 1: no safety factor",
+        "sizing.drive.motor.peak_torque not given: peak rating = rated torque",
+        "sizing.drive.acceleration 0 m/s^2",
+    ] {
+        assert!(d.contains(want), "lacks {want}: {d}");
+    }
+    // Set in the file: not a default (safety factor 2, swivel distance, stability).
+    assert!(!d.contains("sizing.drive.safety_factor"), "{d}");
+    assert!(!d.contains("swivel_distance"), "{d}");
+    assert!(!d.contains("stability"), "{d}");
+    let o = run(&["evaluate", "problems/thesis-design.json"]);
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.contains("no stability constraint") && s.contains("no motor is sized"), "{s}");
+    // The physical model: rotor inertia 0 when a rating gives none.
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("p.json");
+    let mut v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("problems/thesis-four-wheel-physical.json")).unwrap(),
+    )
+    .unwrap();
+    v["sizing"]["steer"]["motor"]
+        .as_object_mut()
+        .unwrap()
+        .remove("rotor_inertia");
+    std::fs::write(&f, v.to_string()).unwrap();
+    let o = run(&["evaluate", f.to_str().unwrap()]);
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.contains("sizing.steer.motor.rotor_inertia not given: rotor inertia 0 kg m^2"), "{s}");
+    assert!(!s.contains("sizing.drive.motor.rotor_inertia"), "{s}");
+}
+
+#[test]
+fn margin_and_g_are_one_convention() {
+    let o = run(&["motors", "results/thesis-four-wheel/result.json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let md = String::from_utf8_lossy(&o.stdout);
+    let o = run(&["evaluate", "results/thesis-four-wheel/result.json", "--json"]);
+    let e: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let g = e["constraints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == "drive_torque")
+        .unwrap()["value"]
+        .as_f64()
+        .unwrap();
+    assert!(g < -0.1, "{g}");
+    let drive = md.lines().find(|l| l.starts_with("| drive | ")).unwrap();
+    assert!(drive.contains(&format!("{:+.1} %", -100.0 * g)), "{drive} vs g = {g}");
+    assert!(md.contains("Margin = 1 - required / rating"), "{md}");
+}

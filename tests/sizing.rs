@@ -691,12 +691,12 @@ fn csv_sheet() {
     rel(f(&rows[0], "load_per_wheel_kg"), 100.0, 1e-9);
     rel(
         f(&rows[0], "torque_margin_pct"),
-        (1.27 / (4.9 / 6.0) - 1.0) * 100.0,
+        (1.0 - (4.9 / 6.0) / 1.27) * 100.0,
         1e-9,
     );
     rel(
         f(&rows[1], "speed_margin_pct"),
-        (3000.0 / 2250.0 - 1.0) * 100.0,
+        (1.0 - 2250.0 / 3000.0) * 100.0,
         1e-9,
     );
     assert_eq!(&rows[0][col("pass")], "pass");

@@ -124,7 +124,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
     if !e.constraints.is_empty() {
         let _ = writeln!(
             s,
-            "\nConstraints (g = required / rating - 1, satisfied when g <= 0)"
+            "\nConstraints (g = required / rating - 1, satisfied when g <= 0; the motor sheet's margin is -g)"
         );
         let mut t = Table::new(["constraint", "g", "satisfied"]);
         for c in &e.constraints {
@@ -294,6 +294,84 @@ pub fn candidates_markdown(c: &[crate::optimize::choice::CandidateSummary]) -> S
                 _ => "-".to_string(),
             }
         );
+    }
+    s
+}
+
+/// The defaults that a design relies on where they change the answer
+/// (`isocaster evaluate` prints them after the summary): gear efficiency 1,
+/// safety factor 1, no acceleration, peak = rated torque, rotor inertia 0
+/// (physical model), swivel distance = `b`, no motor (no constraint), no
+/// stability constraint. Values written in the file but equal to the
+/// default are listed too: they are the same assumption. Empty when none
+/// applies.
+#[must_use]
+pub fn assumptions_text(d: &crate::design::Design) -> String {
+    use crate::catalogue::MotorChoice;
+    let mut items: Vec<String> = Vec::new();
+    match &d.sizing {
+        None => items.push("no `sizing` block: no motor is sized and no motor constraint applies".into()),
+        Some(sz) => {
+            let physical = d.physical.is_some();
+            let motors = [
+                ("drive", sz.drive.efficiency, sz.drive.safety_factor, sz.drive.acceleration, "sizing.drive.acceleration 0 m/s^2: the peak torque is the continuous one", &sz.drive.motor),
+                ("steer", sz.steer.efficiency, sz.steer.safety_factor, sz.steer.angular_acceleration, "sizing.steer.angular_acceleration 0 rad/s^2: the peak torque is the continuous one", &sz.steer.motor),
+            ];
+            for (name, eta, sf, acc, acc_text, motor) in motors {
+                if eta == 1.0 {
+                    items.push(format!("sizing.{name}.efficiency 1: lossless gears"));
+                }
+                if sf == 1.0 {
+                    items.push(format!("sizing.{name}.safety_factor 1: no safety factor"));
+                }
+                if acc == 0.0 {
+                    items.push(acc_text.to_string());
+                }
+                match motor.as_ref().map(|m| m.choice()) {
+                    None => items.push(format!(
+                        "no sizing.{name}.motor: no {name} motor constraint"
+                    )),
+                    Some(MotorChoice::Rating(r)) => {
+                        if r.peak_torque.is_none() {
+                            items.push(format!(
+                                "sizing.{name}.motor.peak_torque not given: peak rating = rated torque"
+                            ));
+                        }
+                        if physical && r.rotor_inertia.is_none() {
+                            items.push(format!(
+                                "sizing.{name}.motor.rotor_inertia not given: rotor inertia 0 kg m^2"
+                            ));
+                        }
+                    }
+                    Some(_) => {
+                        let ds = motor.as_ref().and_then(|m| m.datasheet());
+                        if physical && ds.is_some_and(|ds| ds.rotor_inertia.is_none()) {
+                            items.push(format!(
+                                "the {name} motor's datasheet gives no rotor_inertia: rotor inertia 0 kg m^2"
+                            ));
+                        }
+                    }
+                }
+            }
+            if sz.steer.swivel_distance.is_none() {
+                items.push(format!(
+                    "sizing.steer.swivel_distance not given: the caster offset b = {} m",
+                    num(d.caster.b, 6)
+                ));
+            }
+        }
+    }
+    if d.margin_min.is_none() {
+        items.push("no constraints.stability_margin_min: no stability constraint".into());
+    }
+    if items.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from(
+        "\nDefaults this answer relies on (set the keys if they do not hold; see docs/FILES.md)\n",
+    );
+    for i in items {
+        let _ = writeln!(s, "  - {i}");
     }
     s
 }
