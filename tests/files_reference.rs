@@ -11,10 +11,11 @@ use std::collections::BTreeSet;
 use isocaster::catalogue::{CatalogueMotor, CurrentLimits, Datasheet, MotorSpec};
 use isocaster::design::ModelKind;
 use isocaster::model::CasterParams;
+use isocaster::optimize::choice::{CandidateSummary, Combination};
 use isocaster::physical::{ChassisSpec, ForkSpec, PhysicalSpec, RotorSpec, WheelSpec};
 use isocaster::sizing::{DriveSpec, LoadSharing, MotorRating, SizingSpec, SteerSpec};
 use isocaster::spec::{
-    ConstraintsSpec, ObjectiveSpec, Placement, ProblemFile, ResultBlock, SolverName, SolverSpec,
+    ConstraintsSpec, MotorNames, ObjectiveSpec, Placement, ProblemFile, ResultBlock, SolverName, SolverSpec,
     StartSummary, VariablesSpec, WheelsSpec, Weights,
 };
 use serde_json::Value;
@@ -176,6 +177,8 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
             m2: Some([1.0, 5.0]),
             m3: Some([10.0, 50.0]),
             placement: true,
+            drive_motor: Some(MotorNames::All),
+            steer_motor: Some(MotorNames::List(vec!["NEO".into()])),
         }),
         solver: Some(SolverSpec {
             name: SolverName::NelderMead,
@@ -205,6 +208,17 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
                 feasible: true,
             }],
             evaluation: serde_json::json!({}),
+            candidates: vec![CandidateSummary {
+                rank: 1,
+                motors: Combination {
+                    drive_motor: Some("NEO".into()),
+                    steer_motor: Some("NEO".into()),
+                },
+                objective: 1.1,
+                feasible: true,
+                tightest_constraint: Some("drive_speed".into()),
+                tightest_value: Some(-0.1),
+            }],
         }),
     }
 }
@@ -267,6 +281,8 @@ fn every_schema_key_is_in_the_reference() {
         "sizing.steer.motor.datasheet.free_speed_rpm",
         "sizing.drive.motor.catalogue",
         "result.starts[].max_violation",
+        "result.candidates[].steer_motor",
+        "variables.drive_motor",
         "variables.placement",
         "wheels.placement.angles_deg",
     ] {
