@@ -43,9 +43,9 @@ use crate::design::Design;
 use crate::evaluate::{FEASIBILITY_TOL, constraints_of};
 use crate::kinematics::actuated_inverse;
 use crate::model::{CasterParams, PARAM_NAMES};
-use crate::report::format::csv_cell;
 use crate::objective::{self, ObjectiveConfig, Workspace};
 use crate::report::format;
+use crate::report::format::csv_cell;
 
 /// Most values on one axis.
 pub const MAX_STEPS: usize = 1000;

@@ -216,7 +216,11 @@ pub fn problem_text(model: ModelKind, name: &str) -> String {
         ModelKind::Physical => PHYSICAL,
     };
     let quoted = serde_json::to_string(name).unwrap_or_else(|_| format!("\"{NAME}\""));
-    text.replacen(&format!("\"name\": \"{NAME}\""), &format!("\"name\": {quoted}"), 1)
+    text.replacen(
+        &format!("\"name\": \"{NAME}\""),
+        &format!("\"name\": {quoted}"),
+        1,
+    )
 }
 
 /// The design-parameter table of `docs/FILES.md`, one Markdown row per

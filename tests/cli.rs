@@ -176,14 +176,22 @@ fn motors_formats_from_the_binary() {
     assert_eq!(r.records().count(), 2);
     // --json and --format json print the same.
     let a = run(&["motors", "problems/thesis-appendix-a.json", "--json"]);
-    let b = run(&["motors", "problems/thesis-appendix-a.json", "--format", "json"]);
+    let b = run(&[
+        "motors",
+        "problems/thesis-appendix-a.json",
+        "--format",
+        "json",
+    ]);
     assert_eq!(a.stdout, b.stdout);
     assert!(a.stdout.starts_with(b"{"));
 }
 
 #[test]
 fn compare_json_flag_is_format_json() {
-    let files = ["problems/thesis-design.json", "problems/thesis-four-wheel.json"];
+    let files = [
+        "problems/thesis-design.json",
+        "problems/thesis-four-wheel.json",
+    ];
     let a = run(&[&["compare", "--json"][..], &files[..]].concat());
     let b = run(&[&["compare", "--format", "json"][..], &files[..]].concat());
     assert_eq!(a.status.code(), Some(0), "{}", stderr(&a));
@@ -220,18 +228,35 @@ fn help_explains_every_command() {
     assert_eq!(o.status.code(), Some(0));
     let s = String::from_utf8_lossy(&o.stdout);
     for c in [
-        "optimize", "evaluate", "compare", "motors", "sweep", "simulate", "reproduce", "init",
+        "optimize",
+        "evaluate",
+        "compare",
+        "motors",
+        "sweep",
+        "simulate",
+        "reproduce",
+        "init",
     ] {
         assert!(s.contains(c), "--help lacks {c}");
     }
     // Users have docs/FILES.md, not SPEC.md.
     assert!(s.contains("docs/FILES.md"), "{s}");
     for c in [
-        "optimize", "evaluate", "compare", "motors", "sweep", "simulate", "reproduce", "init",
+        "optimize",
+        "evaluate",
+        "compare",
+        "motors",
+        "sweep",
+        "simulate",
+        "reproduce",
+        "init",
     ] {
         let o = run(&[c, "--help"]);
         let h = String::from_utf8_lossy(&o.stdout);
-        assert!(!h.contains("SPEC"), "{c} --help points to SPEC, which users do not have");
+        assert!(
+            !h.contains("SPEC"),
+            "{c} --help points to SPEC, which users do not have"
+        );
     }
     let o = run(&["evaluate", "--help"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("--json"));
@@ -445,14 +470,22 @@ fn init_refuses_to_overwrite_without_force() {
     let o = run(&["init", f, "--force", "--model", "physical", "-q"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(o.stderr.is_empty());
-    assert!(std::fs::read_to_string(&file).unwrap().contains("\"physical\""));
+    assert!(
+        std::fs::read_to_string(&file)
+            .unwrap()
+            .contains("\"physical\"")
+    );
 }
 
 /// Significant digits of a CSV number cell (`0.0625` has 3, `1.5e-6` 2).
 fn significant_digits(cell: &str) -> usize {
     let mantissa = cell.split(['e', 'E']).next().unwrap();
     let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
-    digits.trim_start_matches('0').trim_end_matches('0').len().max(1)
+    digits
+        .trim_start_matches('0')
+        .trim_end_matches('0')
+        .len()
+        .max(1)
 }
 
 #[test]
@@ -467,18 +500,40 @@ fn csv_cells_have_readable_digits_and_json_keeps_full_precision() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let sw = d.join("sweep");
     let o = run(&[
-        "sweep", p, "--x", "b:0.01:0.1:7", "--y", "r:0.02:0.1:3", "-o",
-        sw.to_str().unwrap(), "-q",
+        "sweep",
+        p,
+        "--x",
+        "b:0.01:0.1:7",
+        "--y",
+        "r:0.02:0.1:3",
+        "-o",
+        sw.to_str().unwrap(),
+        "-q",
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let sim = d.join("sim");
     let o = run(&[
-        "simulate", p, "--twist", "0.5,0,0.3", "--time", "0.3", "--steps", "30", "-o",
-        sim.to_str().unwrap(), "-q",
+        "simulate",
+        p,
+        "--twist",
+        "0.5,0,0.3",
+        "--time",
+        "0.3",
+        "--steps",
+        "30",
+        "-o",
+        sim.to_str().unwrap(),
+        "-q",
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(o.stdout.is_empty(), "--quiet prints nothing");
-    let cmp = run(&["compare", "--format", "csv", p, "problems/thesis-design.json"]);
+    let cmp = run(&[
+        "compare",
+        "--format",
+        "csv",
+        p,
+        "problems/thesis-design.json",
+    ]);
     let cmp_path = d.join("compare.csv");
     std::fs::write(&cmp_path, &cmp.stdout).unwrap();
     let mut cells = 0;
@@ -509,8 +564,13 @@ fn csv_cells_have_readable_digits_and_json_keeps_full_precision() {
     // JSON keeps the full double.
     let r: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(d.join("result.json")).unwrap()).unwrap();
-    let k = r["result"]["evaluation"]["metrics"]["kappa_max"].as_f64().unwrap();
-    assert!(format!("{k}").len() > 12, "kappa_max {k} is not a full double");
+    let k = r["result"]["evaluation"]["metrics"]["kappa_max"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        format!("{k}").len() > 12,
+        "kappa_max {k} is not a full double"
+    );
 }
 
 #[test]
@@ -518,7 +578,9 @@ fn evaluate_says_which_defaults_it_relies_on() {
     let o = run(&["evaluate", "problems/thesis-four-wheel.json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let s = String::from_utf8_lossy(&o.stdout);
-    let (_, d) = s.split_once("Defaults this answer relies on").expect("a defaults section");
+    let (_, d) = s
+        .split_once("Defaults this answer relies on")
+        .expect("a defaults section");
     for want in [
         "sizing.drive.efficiency 1: lossless gears",
         "sizing.steer.safety_factor 1: no safety factor",
@@ -533,7 +595,10 @@ fn evaluate_says_which_defaults_it_relies_on() {
     assert!(!d.contains("stability"), "{d}");
     let o = run(&["evaluate", "problems/thesis-design.json"]);
     let s = String::from_utf8_lossy(&o.stdout);
-    assert!(s.contains("no stability constraint") && s.contains("no motor is sized"), "{s}");
+    assert!(
+        s.contains("no stability constraint") && s.contains("no motor is sized"),
+        "{s}"
+    );
     // The physical model: rotor inertia 0 when a rating gives none.
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("p.json");
@@ -548,7 +613,10 @@ fn evaluate_says_which_defaults_it_relies_on() {
     std::fs::write(&f, v.to_string()).unwrap();
     let o = run(&["evaluate", f.to_str().unwrap()]);
     let s = String::from_utf8_lossy(&o.stdout);
-    assert!(s.contains("sizing.steer.motor.rotor_inertia not given: rotor inertia 0 kg m^2"), "{s}");
+    assert!(
+        s.contains("sizing.steer.motor.rotor_inertia not given: rotor inertia 0 kg m^2"),
+        "{s}"
+    );
     assert!(!s.contains("sizing.drive.motor.rotor_inertia"), "{s}");
 }
 
@@ -557,7 +625,11 @@ fn margin_and_g_are_one_convention() {
     let o = run(&["motors", "results/thesis-four-wheel/result.json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let md = String::from_utf8_lossy(&o.stdout);
-    let o = run(&["evaluate", "results/thesis-four-wheel/result.json", "--json"]);
+    let o = run(&[
+        "evaluate",
+        "results/thesis-four-wheel/result.json",
+        "--json",
+    ]);
     let e: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let g = e["constraints"]
         .as_array()
@@ -569,6 +641,9 @@ fn margin_and_g_are_one_convention() {
         .unwrap();
     assert!(g < -0.1, "{g}");
     let drive = md.lines().find(|l| l.starts_with("| drive | ")).unwrap();
-    assert!(drive.contains(&format!("{:+.1} %", -100.0 * g)), "{drive} vs g = {g}");
+    assert!(
+        drive.contains(&format!("{:+.1} %", -100.0 * g)),
+        "{drive} vs g = {g}"
+    );
     assert!(md.contains("Margin = 1 - required / rating"), "{md}");
 }

@@ -15,8 +15,8 @@ use isocaster::optimize::choice::{CandidateSummary, Combination};
 use isocaster::physical::{ChassisSpec, ForkSpec, PhysicalSpec, RotorSpec, WheelSpec};
 use isocaster::sizing::{DriveSpec, LoadSharing, MotorRating, SizingSpec, SteerSpec};
 use isocaster::spec::{
-    ConstraintsSpec, MotorNames, ObjectiveSpec, Placement, ProblemFile, ResultBlock, SolverName, SolverSpec,
-    StartSummary, VariablesSpec, WheelsSpec, Weights,
+    ConstraintsSpec, MotorNames, ObjectiveSpec, Placement, ProblemFile, ResultBlock, SolverName,
+    SolverSpec, StartSummary, VariablesSpec, Weights, WheelsSpec,
 };
 use serde_json::Value;
 
@@ -313,7 +313,10 @@ fn every_catalogue_key_is_in_the_reference() {
             missing.push(k.clone());
         }
     }
-    assert!(missing.is_empty(), "catalogue keys not described: {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "catalogue keys not described: {missing:?}"
+    );
     assert!(doc.contains("description"));
 }
 
@@ -326,7 +329,11 @@ fn the_parameter_table_is_the_library_s() {
         "docs/FILES.md's parameter table differs from the library's; it is:\n{table}"
     );
     for p in &isocaster::model::PARAMS {
-        assert!(doc.contains(&format!("`variables.{}`", p.name)), "{}", p.name);
+        assert!(
+            doc.contains(&format!("`variables.{}`", p.name)),
+            "{}",
+            p.name
+        );
     }
 }
 
@@ -341,14 +348,22 @@ fn the_reference_examples_are_the_init_templates_and_valid_problems() {
     let mut models = Vec::new();
     for kind in [ModelKind::Thesis, ModelKind::Physical] {
         let text = isocaster::template::problem_text(kind, "my-base");
-        assert!(blocks.contains(&text.as_str()), "{} example differs from init", kind.as_str());
+        assert!(
+            blocks.contains(&text.as_str()),
+            "{} example differs from init",
+            kind.as_str()
+        );
         let file = common::root().join("problems/x.json");
         let pf = isocaster::spec::parse(&text, &file).unwrap();
         let d = pf.validate_problem(&file).unwrap();
         assert_eq!(d.physical.is_some(), kind == ModelKind::Physical);
         // The template sets every key the schema has for its model.
         let mut have = BTreeSet::new();
-        keys(&serde_json::from_str::<Value>(&text).unwrap(), "", &mut have);
+        keys(
+            &serde_json::from_str::<Value>(&text).unwrap(),
+            "",
+            &mut have,
+        );
         models.push((kind, have));
     }
     let all = schema_keys();

@@ -188,7 +188,10 @@ pub fn optimize_text(
         if e.physical.is_some() && !p.physical {
             continue;
         }
-        t.row([p.name.to_string(), format!("{} {}", num(d.get(i), 8), p.unit)]);
+        t.row([
+            p.name.to_string(),
+            format!("{} {}", num(d.get(i), 8), p.unit),
+        ]);
     }
     let angles: Vec<String> = e.wheels.angles_deg.iter().map(|a| num(*a, 6)).collect();
     t.row(["angles".to_string(), format!("{} deg", angles.join(", "))]);
@@ -310,12 +313,27 @@ pub fn assumptions_text(d: &crate::design::Design) -> String {
     use crate::catalogue::MotorChoice;
     let mut items: Vec<String> = Vec::new();
     match &d.sizing {
-        None => items.push("no `sizing` block: no motor is sized and no motor constraint applies".into()),
+        None => items
+            .push("no `sizing` block: no motor is sized and no motor constraint applies".into()),
         Some(sz) => {
             let physical = d.physical.is_some();
             let motors = [
-                ("drive", sz.drive.efficiency, sz.drive.safety_factor, sz.drive.acceleration, "sizing.drive.acceleration 0 m/s^2: the peak torque is the continuous one", &sz.drive.motor),
-                ("steer", sz.steer.efficiency, sz.steer.safety_factor, sz.steer.angular_acceleration, "sizing.steer.angular_acceleration 0 rad/s^2: the peak torque is the continuous one", &sz.steer.motor),
+                (
+                    "drive",
+                    sz.drive.efficiency,
+                    sz.drive.safety_factor,
+                    sz.drive.acceleration,
+                    "sizing.drive.acceleration 0 m/s^2: the peak torque is the continuous one",
+                    &sz.drive.motor,
+                ),
+                (
+                    "steer",
+                    sz.steer.efficiency,
+                    sz.steer.safety_factor,
+                    sz.steer.angular_acceleration,
+                    "sizing.steer.angular_acceleration 0 rad/s^2: the peak torque is the continuous one",
+                    &sz.steer.motor,
+                ),
             ];
             for (name, eta, sf, acc, acc_text, motor) in motors {
                 if eta == 1.0 {
