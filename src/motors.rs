@@ -11,11 +11,13 @@
 //! columns).
 //!
 //! Conventions:
-//! - margin in percent = `(rating / required - 1) * 100` for the continuous
-//!   torque (vs `rated_torque`), the peak torque (vs `peak_torque`, default
-//!   `rated_torque`) and the speed (vs `max_speed_rpm`); positive means
-//!   headroom. It is empty (CSV) / `null` (JSON) / `—` (Markdown) when the
-//!   motor has no rating or the requirement is zero (infinite margin).
+//! - margin in percent = `(1 - required / rating) * 100`, the share of the
+//!   rating left unused, for the continuous torque (vs `rated_torque`), the
+//!   peak torque (vs `peak_torque`, default `rated_torque`) and the speed
+//!   (vs `max_speed_rpm`): exactly `-100 g` of the matching constraint
+//!   `g = required / rating - 1`, so one number is shown two ways and a
+//!   negative margin fails. It is empty (CSV) / `null` (JSON) / `—`
+//!   (Markdown) when the motor has no rating.
 //!   For a catalogue motor the speed rating is the speed on its line at the
 //!   continuous torque, `free_speed_rpm (1 - T / stall_torque)` (SPEC 10).
 //! - `pass` is `"pass"` when every constraint of the motor is met (`g <= 0`,
@@ -23,8 +25,9 @@
 //!   none for the motor), `"fail"` otherwise, and `"n/a"` when the motor has
 //!   no rating. Rating columns are then empty / `null`.
 //! - `gear_stages` is written `4x3` in CSV and Markdown, an array in JSON.
-//! - CSV and JSON numbers are written in full precision (shortest
-//!   round-trip form); Markdown rounds to 5 significant digits.
+//! - JSON numbers are written in full precision (shortest round-trip
+//!   form); CSV rounds to 10 significant digits
+//!   ([`crate::report::format::csv_cell`]), Markdown to 5.
 //!
 //! A catalogue motor (SPEC 10) adds its part: the part name and source, the
 //! operating points on its torque-speed line (continuous: the required
@@ -181,10 +184,14 @@ struct Row<'a> {
     pass: &'static str,
 }
 
-/// Margin in percent, `(rating / required - 1) * 100`; `None` when infinite
-/// or undefined.
+/// The sentence that says how margins and constraint values relate, on the
+/// motor sheet and in `evaluate`'s summary.
+pub const MARGIN_CONVENTION: &str = "Margin = 1 - required / rating, the share of the rating left unused; it is -g of the constraint g = required / rating - 1 (a torque margin of +40.1 % is g = -0.401), and a negative margin (g > 0) fails.";
+
+/// Margin in percent, `(1 - required / rating) * 100` (`-100 g`); `None`
+/// without a rating or when undefined.
 fn margin_pct(rating: Option<f64>, required: f64) -> Option<f64> {
-    let pct = (rating? / required - 1.0) * 100.0;
+    let pct = (1.0 - required / rating?) * 100.0;
     pct.is_finite().then_some(pct)
 }
 
@@ -253,7 +260,7 @@ fn stages_text(stages: &[f64]) -> String {
 }
 
 fn opt_text(v: Option<f64>) -> String {
-    v.map(|x| x.to_string()).unwrap_or_default()
+    v.map(format::csv_cell).unwrap_or_default()
 }
 
 /// The CSV sheet: a header of [`CSV_COLUMNS`] and one row per motor
@@ -280,21 +287,21 @@ pub fn csv(
         let m = r.m;
         let fields: [String; 23] = [
             r.motor.to_string(),
-            r.load_mass.to_string(),
-            r.weight.to_string(),
-            m.force.to_string(),
-            m.wheel_torque.to_string(),
-            m.acceleration_torque.to_string(),
+            format::csv_cell(r.load_mass),
+            format::csv_cell(r.weight),
+            format::csv_cell(m.force),
+            format::csv_cell(m.wheel_torque),
+            format::csv_cell(m.acceleration_torque),
             stages_text(r.stages),
-            m.gear_ratio.to_string(),
-            m.efficiency.to_string(),
-            m.safety_factor.to_string(),
-            m.motor_torque_before_safety.to_string(),
-            m.motor_torque.to_string(),
-            m.motor_peak_torque.to_string(),
-            m.motor_speed_rpm.to_string(),
-            m.motor_power.to_string(),
-            m.motor_peak_power.to_string(),
+            format::csv_cell(m.gear_ratio),
+            format::csv_cell(m.efficiency),
+            format::csv_cell(m.safety_factor),
+            format::csv_cell(m.motor_torque_before_safety),
+            format::csv_cell(m.motor_torque),
+            format::csv_cell(m.motor_peak_torque),
+            format::csv_cell(m.motor_speed_rpm),
+            format::csv_cell(m.motor_power),
+            format::csv_cell(m.motor_peak_power),
             opt_text(r.rated),
             opt_text(r.peak),
             opt_text(r.max_speed),
@@ -321,6 +328,7 @@ fn csv_field(v: &Value) -> String {
     match v {
         Value::Null => String::new(),
         Value::String(s) => s.clone(),
+        Value::Number(n) => n.as_f64().map_or_else(|| n.to_string(), format::csv_cell),
         other => other.to_string(),
     }
 }
@@ -523,6 +531,7 @@ pub fn markdown(
     );
 
     let _ = writeln!(o, "## Summary\n");
+    let _ = writeln!(o, "{MARGIN_CONVENTION}\n");
     let _ = writeln!(
         o,
         "| motor | load per wheel [kg] | gear ratio | motor torque [N m] | peak torque [N m] | speed [rpm] | power [W] | rated torque [N m] | peak rating [N m] | max speed [rpm] | torque margin | peak margin | speed margin | result |"
@@ -762,6 +771,7 @@ pub fn markdown(
             "No constraint applies (no motor rating, no stability minimum)."
         );
     } else {
+        let _ = writeln!(o, "{MARGIN_CONVENTION}\n");
         let _ = writeln!(o, "| constraint | g (met when <= 0) | satisfied |");
         let _ = writeln!(o, "|---|---:|---|");
         for (k, g) in constraints.iter() {

@@ -45,6 +45,7 @@ use crate::kinematics::actuated_inverse;
 use crate::model::{CasterParams, PARAM_NAMES};
 use crate::objective::{self, ObjectiveConfig, Workspace};
 use crate::report::format;
+use crate::report::format::csv_cell;
 
 /// Most values on one axis.
 pub const MAX_STEPS: usize = 1000;
@@ -148,26 +149,18 @@ pub struct Axis {
     pub unit: &'static str,
 }
 
-/// Unit of a design parameter (SPEC 1): masses in kg, lengths in m.
+/// Unit of a design parameter (SPEC 1), from [`crate::model::PARAMS`]:
+/// masses in kg, lengths in m.
 #[must_use]
 pub fn unit_of(name: &str) -> &'static str {
-    if name.starts_with('m') { "kg" } else { "m" }
+    crate::model::param(name).map_or("m", |p| p.unit)
 }
 
-/// Meaning of a design parameter (SPEC 1), for axis labels.
+/// Meaning of a design parameter (SPEC 1), for axis labels, from
+/// [`crate::model::PARAMS`].
 #[must_use]
 pub fn meaning_of(name: &str) -> &'static str {
-    match name {
-        "b" => "caster offset",
-        "r" => "wheel radius",
-        "h" => "base radius",
-        "t" => "wheel thickness",
-        "w" => "width of link 3",
-        "m1" => "wheel mass",
-        "m2" => "wheel holder mass",
-        "m3" => "base share mass",
-        _ => "",
-    }
+    crate::model::param(name).map_or("", |p| p.meaning)
 }
 
 impl Axis {
@@ -522,9 +515,9 @@ pub fn csv(s: &Sweep) -> anyhow::Result<String> {
     }
     w.write_record(&header)?;
     for p in &s.points {
-        let mut row = vec![format!("{:?}", p.x)];
+        let mut row = vec![csv_cell(p.x)];
         if let Some(y) = p.y {
-            row.push(format!("{y:?}"));
+            row.push(csv_cell(y));
         }
         for v in [
             p.value,
@@ -534,7 +527,7 @@ pub fn csv(s: &Sweep) -> anyhow::Result<String> {
             p.kinematic,
             p.stability_margin,
         ] {
-            row.push(format!("{v:?}"));
+            row.push(csv_cell(v));
         }
         row.push(p.feasible.to_string());
         row.push(p.tightest_constraint.clone().unwrap_or_default());

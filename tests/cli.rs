@@ -145,20 +145,81 @@ fn motors_formats_from_the_binary() {
     let mut r = csv::Reader::from_reader(&csv.stdout[..]);
     assert_eq!(r.records().count(), 2);
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("sheet.json");
+    // --out is a directory: the sheet gets its own name inside it.
+    let out = dir.path().join("sheets");
     let j = run(&[
         "motors",
         "problems/thesis-appendix-a.json",
-        "--format",
-        "json",
-        "--out",
+        "--json",
+        "-o",
         out.to_str().unwrap(),
     ]);
     assert_eq!(j.status.code(), Some(0));
     assert!(j.stdout.is_empty());
+    assert!(stderr(&j).contains("motors.json"), "{}", stderr(&j));
     let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(out.join("motors.json")).unwrap()).unwrap();
     assert_eq!(v["motors"].as_array().unwrap().len(), 2);
+    // --quiet says nothing; --format csv writes motors.csv beside it.
+    let q = run(&[
+        "motors",
+        "problems/thesis-appendix-a.json",
+        "--format",
+        "csv",
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(q.status.code(), Some(0));
+    assert!(q.stderr.is_empty(), "{}", stderr(&q));
+    let mut r = csv::Reader::from_path(out.join("motors.csv")).unwrap();
+    assert_eq!(r.records().count(), 2);
+    // --json and --format json print the same.
+    let a = run(&["motors", "problems/thesis-appendix-a.json", "--json"]);
+    let b = run(&[
+        "motors",
+        "problems/thesis-appendix-a.json",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(a.stdout, b.stdout);
+    assert!(a.stdout.starts_with(b"{"));
+}
+
+#[test]
+fn compare_json_flag_is_format_json() {
+    let files = [
+        "problems/thesis-design.json",
+        "problems/thesis-four-wheel.json",
+    ];
+    let a = run(&[&["compare", "--json"][..], &files[..]].concat());
+    let b = run(&[&["compare", "--format", "json"][..], &files[..]].concat());
+    assert_eq!(a.status.code(), Some(0), "{}", stderr(&a));
+    assert_eq!(a.stdout, b.stdout);
+    let v: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    assert_eq!(v.as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn optimise_is_an_alias_and_threads_are_counted_in_the_singular() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "optimise",
+        "problems/thesis-four-wheel.json",
+        "-o",
+        dir.path().to_str().unwrap(),
+        "--threads",
+        "1",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains(" on 1 thread"), "{e}");
+    assert!(!e.contains("1 threads"), "{e}");
+    assert!(dir.path().join("result.json").exists());
+    let h = run(&["optimize", "--help"]);
+    let h = String::from_utf8_lossy(&h.stdout);
+    assert!(h.contains("RAYON_NUM_THREADS"), "{h}");
+    assert!(h.contains("-o, --out") && h.contains("-q, --quiet"), "{h}");
 }
 
 #[test]
@@ -166,8 +227,36 @@ fn help_explains_every_command() {
     let o = run(&["--help"]);
     assert_eq!(o.status.code(), Some(0));
     let s = String::from_utf8_lossy(&o.stdout);
-    for c in ["evaluate", "motors"] {
+    for c in [
+        "optimize",
+        "evaluate",
+        "compare",
+        "motors",
+        "sweep",
+        "simulate",
+        "reproduce",
+        "init",
+    ] {
         assert!(s.contains(c), "--help lacks {c}");
+    }
+    // Users have docs/FILES.md, not SPEC.md.
+    assert!(s.contains("docs/FILES.md"), "{s}");
+    for c in [
+        "optimize",
+        "evaluate",
+        "compare",
+        "motors",
+        "sweep",
+        "simulate",
+        "reproduce",
+        "init",
+    ] {
+        let o = run(&[c, "--help"]);
+        let h = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            !h.contains("SPEC"),
+            "{c} --help points to SPEC, which users do not have"
+        );
     }
     let o = run(&["evaluate", "--help"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("--json"));
@@ -327,4 +416,234 @@ fn result_reoptimises_to_same_or_better() {
             "{problem}"
         );
     }
+}
+
+#[test]
+fn init_writes_problems_that_evaluate_and_optimise() {
+    let dir = tempfile::tempdir().unwrap();
+    for (model, physical) in [("thesis", false), ("physical", true)] {
+        let file = dir.path().join(format!("base-{model}.json"));
+        let f = file.to_str().unwrap();
+        let o = run(&["init", f, "--model", model]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        assert!(stderr(&o).contains("docs/FILES.md"));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        assert_eq!(v["name"], format!("base-{model}"));
+        assert_eq!(v["model"], model);
+        assert!(v["description"].as_str().unwrap().contains("docs/FILES.md"));
+        assert_eq!(v["physical"].is_object(), physical);
+        assert_eq!(v["design"]["m3"].is_number(), !physical);
+
+        let e = run(&["evaluate", f, "--json"]);
+        assert_eq!(e.status.code(), Some(0), "{}", stderr(&e));
+        let e: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
+        assert_eq!(e["feasible"], true, "{model}: {e}");
+        assert_eq!(e["constraints"].as_array().unwrap().len(), 7);
+
+        let out = dir.path().join(format!("out-{model}"));
+        let o = run(&["optimize", f, "-o", out.to_str().unwrap(), "-q"]);
+        assert_eq!(o.status.code(), Some(0), "{model}: {}", stderr(&o));
+        let r: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap())
+                .unwrap();
+        assert_eq!(r["result"]["feasible"], true);
+        // The optimum is no worse than the template's own design.
+        let best = r["result"]["evaluation"]["metrics"]["objective"]
+            .as_f64()
+            .unwrap();
+        let start = e["metrics"]["objective"].as_f64().unwrap();
+        assert!(best <= start + 1e-12, "{model}: {best} > {start}");
+    }
+}
+
+#[test]
+fn init_refuses_to_overwrite_without_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("mine.json");
+    std::fs::write(&file, "{\"keep\": true}").unwrap();
+    let f = file.to_str().unwrap();
+    let o = run(&["init", f]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--force"), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "{\"keep\": true}");
+    let o = run(&["init", f, "--force", "--model", "physical", "-q"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(o.stderr.is_empty());
+    assert!(
+        std::fs::read_to_string(&file)
+            .unwrap()
+            .contains("\"physical\"")
+    );
+}
+
+/// Significant digits of a CSV number cell (`0.0625` has 3, `1.5e-6` 2).
+fn significant_digits(cell: &str) -> usize {
+    let mantissa = cell.split(['e', 'E']).next().unwrap();
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    digits
+        .trim_start_matches('0')
+        .trim_end_matches('0')
+        .len()
+        .max(1)
+}
+
+#[test]
+fn csv_cells_have_readable_digits_and_json_keeps_full_precision() {
+    assert_eq!(significant_digits("0.0625"), 3);
+    assert_eq!(significant_digits("3.375077995e-12"), 10);
+    assert_eq!(significant_digits("119.99999999999999"), 17);
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let p = "problems/thesis-four-wheel.json";
+    let o = run(&["optimize", p, "-o", d.to_str().unwrap(), "-q"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let sw = d.join("sweep");
+    let o = run(&[
+        "sweep",
+        p,
+        "--x",
+        "b:0.01:0.1:7",
+        "--y",
+        "r:0.02:0.1:3",
+        "-o",
+        sw.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let sim = d.join("sim");
+    let o = run(&[
+        "simulate",
+        p,
+        "--twist",
+        "0.5,0,0.3",
+        "--time",
+        "0.3",
+        "--steps",
+        "30",
+        "-o",
+        sim.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(o.stdout.is_empty(), "--quiet prints nothing");
+    let cmp = run(&[
+        "compare",
+        "--format",
+        "csv",
+        p,
+        "problems/thesis-design.json",
+    ]);
+    let cmp_path = d.join("compare.csv");
+    std::fs::write(&cmp_path, &cmp.stdout).unwrap();
+    let mut cells = 0;
+    for f in [
+        d.join("history.csv"),
+        d.join("motors.csv"),
+        sw.join("sweep.csv"),
+        sim.join("simulation.csv"),
+        cmp_path,
+    ] {
+        let mut r = csv::Reader::from_path(&f).unwrap();
+        for rec in r.records() {
+            for cell in rec.unwrap().iter() {
+                for word in cell.split(' ') {
+                    if word.parse::<f64>().is_ok_and(f64::is_finite) {
+                        cells += 1;
+                        assert!(
+                            significant_digits(word) <= 10 && word.len() <= 16,
+                            "{}: `{word}`",
+                            f.display()
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(cells > 200, "only {cells} numbers checked");
+    // JSON keeps the full double.
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("result.json")).unwrap()).unwrap();
+    let k = r["result"]["evaluation"]["metrics"]["kappa_max"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        format!("{k}").len() > 12,
+        "kappa_max {k} is not a full double"
+    );
+}
+
+#[test]
+fn evaluate_says_which_defaults_it_relies_on() {
+    let o = run(&["evaluate", "problems/thesis-four-wheel.json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let s = String::from_utf8_lossy(&o.stdout);
+    let (_, d) = s
+        .split_once("Defaults this answer relies on")
+        .expect("a defaults section");
+    for want in [
+        "sizing.drive.efficiency 1: lossless gears",
+        "sizing.steer.safety_factor 1: no safety factor",
+        "sizing.drive.motor.peak_torque not given: peak rating = rated torque",
+        "sizing.drive.acceleration 0 m/s^2",
+    ] {
+        assert!(d.contains(want), "lacks {want}: {d}");
+    }
+    // Set in the file: not a default (safety factor 2, swivel distance, stability).
+    assert!(!d.contains("sizing.drive.safety_factor"), "{d}");
+    assert!(!d.contains("swivel_distance"), "{d}");
+    assert!(!d.contains("stability"), "{d}");
+    let o = run(&["evaluate", "problems/thesis-design.json"]);
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        s.contains("no stability constraint") && s.contains("no motor is sized"),
+        "{s}"
+    );
+    // The physical model: rotor inertia 0 when a rating gives none.
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("p.json");
+    let mut v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("problems/thesis-four-wheel-physical.json")).unwrap(),
+    )
+    .unwrap();
+    v["sizing"]["steer"]["motor"]
+        .as_object_mut()
+        .unwrap()
+        .remove("rotor_inertia");
+    std::fs::write(&f, v.to_string()).unwrap();
+    let o = run(&["evaluate", f.to_str().unwrap()]);
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        s.contains("sizing.steer.motor.rotor_inertia not given: rotor inertia 0 kg m^2"),
+        "{s}"
+    );
+    assert!(!s.contains("sizing.drive.motor.rotor_inertia"), "{s}");
+}
+
+#[test]
+fn margin_and_g_are_one_convention() {
+    let o = run(&["motors", "results/thesis-four-wheel/result.json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let md = String::from_utf8_lossy(&o.stdout);
+    let o = run(&[
+        "evaluate",
+        "results/thesis-four-wheel/result.json",
+        "--json",
+    ]);
+    let e: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let g = e["constraints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == "drive_torque")
+        .unwrap()["value"]
+        .as_f64()
+        .unwrap();
+    assert!(g < -0.1, "{g}");
+    let drive = md.lines().find(|l| l.starts_with("| drive | ")).unwrap();
+    assert!(
+        drive.contains(&format!("{:+.1} %", -100.0 * g)),
+        "{drive} vs g = {g}"
+    );
+    assert!(md.contains("Margin = 1 - required / rating"), "{md}");
 }

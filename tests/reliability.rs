@@ -494,15 +494,25 @@ fn a_non_finite_objective_is_never_feasible() {
     }
 }
 
-/// `motors --out` writes through a FIFO and a device, writes the target of
-/// a symbolic link (the link stays), and refuses a directory.
+/// Output never replaces what is not a regular file: `motors --out DIR`
+/// writes `DIR/motors.md` through a FIFO, writes the target of a symbolic
+/// link (the link stays), and refuses a dangling link or a directory in its
+/// place; the atomic writer leaves a device a device.
 #[test]
 fn output_never_replaces_what_is_not_a_regular_file() {
     use std::os::unix::fs::FileTypeExt;
-    let dir = tempfile::tempdir().unwrap();
     let design = "problems/thesis-four-wheel.json";
+    let sheet = stdout(&run(&["motors", design]));
+    let motors = |dir: &Path| {
+        bin()
+            .args(["motors", design, "--quiet", "--out"])
+            .arg(dir)
+            .output()
+            .unwrap()
+    };
     // A FIFO, read by a thread.
-    let fifo = dir.path().join("pipe");
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("motors.md");
     assert!(
         Command::new("mkfifo")
             .arg(&fifo)
@@ -514,26 +524,17 @@ fn output_never_replaces_what_is_not_a_regular_file() {
         let fifo = fifo.clone();
         std::thread::spawn(move || std::fs::read_to_string(fifo).unwrap())
     };
-    let o = bin()
-        .args(["motors", design, "--out"])
-        .arg(&fifo)
-        .output()
-        .unwrap();
+    let o = motors(dir.path());
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let text = reader.join().unwrap();
-    assert!(
-        text.contains("Drive motor") || text.contains("drive"),
-        "{text}"
-    );
+    assert_eq!(reader.join().unwrap(), sheet);
     assert!(
         std::fs::symlink_metadata(&fifo)
             .unwrap()
             .file_type()
             .is_fifo()
     );
-    // /dev/null stays a device.
-    let o = run(&["motors", design, "--out", "/dev/null"]);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // /dev/null stays a device under the atomic writer.
+    isocaster::io::write_atomic(Path::new("/dev/null"), b"sheet").unwrap();
     assert!(
         std::fs::metadata("/dev/null")
             .unwrap()
@@ -541,15 +542,12 @@ fn output_never_replaces_what_is_not_a_regular_file() {
             .is_char_device()
     );
     // A symbolic link: the target gets the sheet, the link stays a link.
+    let dir = tempfile::tempdir().unwrap();
     let target = dir.path().join("target.md");
     std::fs::write(&target, "old").unwrap();
-    let link = dir.path().join("link.md");
+    let link = dir.path().join("motors.md");
     std::os::unix::fs::symlink(&target, &link).unwrap();
-    let o = bin()
-        .args(["motors", design, "--out"])
-        .arg(&link)
-        .output()
-        .unwrap();
+    let o = motors(dir.path());
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(
         std::fs::symlink_metadata(&link)
@@ -557,28 +555,19 @@ fn output_never_replaces_what_is_not_a_regular_file() {
             .file_type()
             .is_symlink()
     );
-    assert_eq!(
-        std::fs::read_to_string(&target).unwrap(),
-        stdout(&run(&["motors", design]))
-    );
-    // A dangling link and a directory are refused.
-    let dangling = dir.path().join("dangling.md");
-    std::os::unix::fs::symlink(dir.path().join("nowhere/x"), &dangling).unwrap();
-    let o = bin()
-        .args(["motors", design, "--out"])
-        .arg(&dangling)
-        .output()
-        .unwrap();
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), sheet);
+    // A dangling link and a directory in the sheet's place are refused.
+    let dir = tempfile::tempdir().unwrap();
+    std::os::unix::fs::symlink(dir.path().join("nowhere/x"), dir.path().join("motors.md")).unwrap();
+    let o = motors(dir.path());
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
-    let o = bin()
-        .args(["motors", design, "--out"])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert_eq!(o.status.code(), Some(1));
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("motors.md")).unwrap();
+    let o = motors(dir.path());
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("is a directory"), "{}", stderr(&o));
-    assert!(dir.path().is_dir());
+    assert!(dir.path().join("motors.md").is_dir());
 }
 
 /// Output directories: a stem such as `..` cannot escape `results/`; a bad
