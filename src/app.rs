@@ -356,13 +356,16 @@ fn cmd_optimize(
 }
 
 /// Every file `optimize` can write into its output directory.
-const OPTIMIZE_OUTPUTS: [&str; 6] = [
+const OPTIMIZE_OUTPUTS: [&str; 9] = [
     "result.json",
     "history.csv",
     "motors.md",
     "motors.csv",
     "cnpp.svg",
     "convergence.svg",
+    "motor-drive.svg",
+    "motor-steer.svg",
+    "report.html",
 ];
 
 /// Writes a job's files into `owned`, each atomically, and removes the
@@ -379,6 +382,8 @@ fn write_result_dir(
     write_atomic(&dir.join("result.json"), to_json(rf)?.as_bytes())?;
     let hist = crate::optimize::result::history_csv(res).context("cannot write history.csv")?;
     write_atomic(&dir.join("history.csv"), hist.as_bytes())?;
+    let mut plots: Vec<(String, String)> = Vec::new();
+    let mut motors_md = None;
     let d = rf
         .validate(&dir.join("result.json"))
         .map_err(|err| anyhow::anyhow!("internal: result does not validate: {err}"))?;
@@ -402,6 +407,27 @@ fn write_result_dir(
             .context("cannot write motors.csv")?;
         write_atomic(&dir.join("motors.csv"), csv.as_bytes())?;
         written.extend(["motors.md", "motors.csv"]);
+        // Catalogue motors (SPEC 10): the torque-speed line with the
+        // operating points.
+        for (which, m, ms) in [
+            ("drive", &sz.drive, spec.drive.motor.as_ref()),
+            ("steer", &sz.steer, spec.steer.motor.as_ref()),
+        ] {
+            if let Some(line) = &m.line {
+                let part = ms.and_then(|x| x.name()).unwrap_or("catalogue motor");
+                let svg =
+                    report::motor_plot::motor_plot(&format!("{which} motor: {part}"), line, m)?;
+                let file = if which == "drive" {
+                    "motor-drive.svg"
+                } else {
+                    "motor-steer.svg"
+                };
+                write_atomic(&dir.join(file), svg.as_bytes())?;
+                written.push(file);
+                plots.push((format!("{file}: {which} motor on its torque-speed line"), svg));
+            }
+        }
+        motors_md = Some(md);
     }
     let pts: Vec<(f64, f64)> = e
         .metrics
@@ -427,17 +453,24 @@ fn write_result_dir(
         },
     )?;
     write_atomic(&dir.join("cnpp.svg"), cnpp.as_bytes())?;
+    plots.insert(
+        0,
+        ("cnpp.svg: condition number polar plot".to_string(), cnpp),
+    );
     let series: Vec<report::plot::Series> = res
         .starts
         .iter()
         .map(|s| {
-            let pts = s
+            let pts: Vec<(f64, f64)> = s
                 .history
                 .iter()
                 .filter(|h| h.violation <= 0.0)
                 .map(|h| (h.evaluations as f64, h.objective))
                 .collect();
-            (format!("start {}", s.start), pts)
+            (
+                format!("start {}", s.start),
+                report::plot::steps(&pts, s.evaluations as f64),
+            )
         })
         .filter(|(_, p): &report::plot::Series| !p.is_empty())
         .collect();
@@ -455,7 +488,17 @@ fn write_result_dir(
         )?;
         write_atomic(&dir.join("convergence.svg"), conv.as_bytes())?;
         written.push("convergence.svg");
+        plots.insert(
+            1,
+            (
+                "convergence.svg: best feasible objective of each start".to_string(),
+                conv,
+            ),
+        );
     }
+    let html = report::html::report_html(rf, e, motors_md.as_deref(), &plots);
+    write_atomic(&dir.join("report.html"), html.as_bytes())?;
+    written.push("report.html");
     owned.remove_stale(&OPTIMIZE_OUTPUTS, &written);
     Ok(())
 }

@@ -389,6 +389,10 @@ pub struct ResultBlock {
     pub notes: Vec<String>,
     #[serde(default)]
     pub starts: Vec<StartSummary>,
+    /// The active constraints and the variables at a bound, with their
+    /// sensitivities (multiplier estimates).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub active: Vec<crate::optimize::active::ActiveEntry>,
     /// The evaluation of the best design, as `evaluate --json` prints it.
     pub evaluation: serde_json::Value,
     /// With motors as variables (SPEC 10): every combination, ranked.

@@ -8,11 +8,13 @@
 //!   each), then polish.
 //! - [`progress`]: the argmin observer that publishes a start's progress.
 //! - [`result`]: the result file and the convergence history.
+//! - [`active`]: the active set of the optimum and its sensitivities.
 //!
 //! A job is reproducible: the same problem and seed give the same result,
 //! bit for bit, whatever the number of threads (every start is sequential
 //! and seeded from the job seed; the best is chosen in start order).
 
+pub mod active;
 pub mod choice;
 pub mod problem;
 pub mod progress;

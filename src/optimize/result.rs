@@ -28,6 +28,12 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
     // `variables` and `solver` stay (SPEC 6), so `optimize` of a result
     // re-optimises it, its design seeding the first start.
     let mut notes = job.notes.clone();
+    let (active, residual) = super::active::active_set(job, &best.x);
+    if residual > 0.1 {
+        notes.push(format!(
+            "sensitivities are rough: the KKT conditions hold only to a relative residual of {residual:.2}"
+        ));
+    }
     if !res.feasible() {
         notes.push("no feasible design found: this is the least infeasible one".to_string());
     }
@@ -64,6 +70,7 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
                 feasible: s.assessment.feasible(),
             })
             .collect(),
+        active,
         evaluation: serde_json::to_value(&e).unwrap_or(serde_json::Value::Null),
         candidates: Vec::new(),
     });

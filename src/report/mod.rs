@@ -2,6 +2,7 @@
 
 pub mod capability_plot;
 pub mod format;
+pub mod html;
 pub mod motor_plot;
 pub mod plot;
 pub mod summary;

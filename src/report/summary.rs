@@ -224,6 +224,27 @@ pub fn optimize_text(
     if let Some(r) = r.filter(|r| !r.candidates.is_empty()) {
         s.push_str(&candidates_text(&r.candidates));
     }
+    if let Some(r) = r.filter(|r| !r.active.is_empty()) {
+        let _ = writeln!(
+            s,
+            "\nWhy the optimum is here (active set; sensitivity = objective decrease per unit of relaxation):"
+        );
+        let mut t = Table::new(["active", "name", "value", "sensitivity", "unit"])
+            .align(4, super::table::Align::Left);
+        for a in &r.active {
+            t.row([
+                match &a.bound {
+                    Some(b) => format!("{} bound", b),
+                    None => a.kind.clone(),
+                },
+                a.name.clone(),
+                num(a.value, 6),
+                num(a.sensitivity, 4),
+                a.unit.clone(),
+            ]);
+        }
+        s.push_str(&t.render_indented(2));
+    }
     if let Some(r) = r {
         for n in &r.notes {
             let _ = writeln!(s, "note: {n}");

@@ -16,6 +16,27 @@ pub struct LineOpts {
     pub hline: Option<(f64, String)>,
 }
 
+/// A staircase through `pts` (a best-so-far history `(x, y)`, x
+/// increasing): each value holds until the next point, and the last until
+/// `x_end` (when beyond the last x). Drawn with [`lines`], this is a
+/// convergence plot as steps.
+#[must_use]
+pub fn steps(pts: &[(f64, f64)], x_end: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::with_capacity(2 * pts.len() + 1);
+    for (i, &(x, y)) in pts.iter().enumerate() {
+        if i > 0 {
+            out.push((x, pts[i - 1].1));
+        }
+        out.push((x, y));
+    }
+    if let Some(&(x, y)) = pts.last() {
+        if x_end > x {
+            out.push((x_end, y));
+        }
+    }
+    out
+}
+
 /// One panel of [`panels`]: a line plot with its own title and axes.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Panel {

@@ -1,0 +1,163 @@
+//! Why the optimum is where it is: the active set of a job's best design
+//! and a Lagrange-multiplier estimate for each active constraint and each
+//! variable at a bound (issue 12 item 3).
+//!
+//! At a local minimum `x*` of `f` subject to `g_j(x) <= 0` and
+//! `lo <= x <= hi`, the KKT conditions read
+//! `grad f + sum_j mu_j grad g_j + sum_i nu_i s_i e_i = 0` over the active
+//! constraints `j` and the variables `i` at a bound (`s_i = +1` at the upper,
+//! `-1` at the lower bound). The gradients are central finite differences
+//! (relative step [`FD_STEP`] of each variable's range) and the multipliers
+//! `(mu, nu)` the least-squares (minimum-norm) solution of that system. A
+//! multiplier is the first-order improvement of the objective per unit of
+//! relaxation: moving an upper bound up by `d` lowers the optimum by about
+//! `nu d`; allowing `g_j <= e` lowers it by about `mu_j e`. For a motor
+//! constraint `g = required / rating - 1`, `g <= e` is the same as a rating
+//! larger by the factor `1 + e`; for the stability margin
+//! `g = (m_min - m) / m_min`, it is `m_min` smaller by the factor `1 - e`.
+
+use serde::{Deserialize, Serialize};
+
+use super::Job;
+use super::problem::assess_design_full;
+use crate::model::CasterParams;
+use crate::objective::Workspace;
+use crate::sizing::ConstraintKind;
+
+/// A constraint counts as active when `g >= -ACTIVE_TOL` (`g` is relative).
+pub const ACTIVE_TOL: f64 = 1e-6;
+/// A variable is at a bound when within `BOUND_TOL` of its range from it.
+pub const BOUND_TOL: f64 = 1e-6;
+/// Finite-difference step, relative to each variable's range.
+pub const FD_STEP: f64 = 1e-6;
+
+/// One entry of `result.active`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ActiveEntry {
+    /// `"constraint"` or `"bound"`.
+    pub kind: String,
+    /// The constraint (`drive_speed`) or the variable (`b`).
+    pub name: String,
+    /// `g` of the constraint, or the variable's value (its unit).
+    pub value: f64,
+    /// Which bound (`"upper"`, `"lower"`); absent for constraints.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bound: Option<String>,
+    /// The multiplier: decrease of the objective per unit of relaxation.
+    pub sensitivity: f64,
+    /// The unit of relaxation, e.g. `"per m"` or `"per unit of g"`.
+    pub unit: String,
+    /// What relaxing means, in words.
+    pub explanation: String,
+}
+
+/// The active set and its multipliers at `x`, plus the KKT residual
+/// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`).
+#[must_use]
+pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
+    let m = &job.model;
+    let space = &m.space;
+    let names = space.names();
+    let (lo, hi) = space.bounds();
+    let np = space.params.len();
+    let mut ws = Workspace::new(m.objective.samples);
+    let mut caster: CasterParams = m.base;
+    let mut betas = m.betas.clone();
+    let mut eval = |x: &[f64]| {
+        space.decode(x, &mut caster, &mut betas);
+        let (a, c) = assess_design_full(m, &caster, &betas, &mut ws);
+        (a.objective, c)
+    };
+    let (_, c0) = eval(x);
+    let cons: Vec<(ConstraintKind, f64)> = c0.iter().filter(|(_, g)| *g >= -ACTIVE_TOL).collect();
+    // (index, +1 upper / -1 lower); angles have no bounds.
+    let bounds: Vec<(usize, f64)> = (0..np)
+        .filter_map(|i| {
+            let w = hi[i] - lo[i];
+            if hi[i] - x[i] <= BOUND_TOL * w {
+                Some((i, 1.0))
+            } else if x[i] - lo[i] <= BOUND_TOL * w {
+                Some((i, -1.0))
+            } else {
+                None
+            }
+        })
+        .collect();
+    if cons.is_empty() && bounds.is_empty() {
+        return (Vec::new(), 0.0);
+    }
+    let n = x.len();
+    let k = cons.len() + bounds.len();
+    let mut gf = nalgebra::DVector::<f64>::zeros(n);
+    let mut a = nalgebra::DMatrix::<f64>::zeros(n, k);
+    let mut xp = x.to_vec();
+    for i in 0..n {
+        let h = FD_STEP * (hi[i] - lo[i]).max(x[i].abs()).max(1e-12);
+        xp[i] = x[i] + h;
+        let (fp, cp) = eval(&xp);
+        xp[i] = x[i] - h;
+        let (fm, cm) = eval(&xp);
+        xp[i] = x[i];
+        gf[i] = (fp - fm) / (2.0 * h);
+        for (j, (kind, _)) in cons.iter().enumerate() {
+            let gp = cp.get(*kind).unwrap_or(f64::NAN);
+            let gm = cm.get(*kind).unwrap_or(f64::NAN);
+            a[(i, j)] = (gp - gm) / (2.0 * h);
+        }
+    }
+    for (j, &(i, s)) in bounds.iter().enumerate() {
+        a[(i, cons.len() + j)] = s;
+    }
+    let rhs = -&gf;
+    let lambda = a
+        .clone()
+        .svd(true, true)
+        .solve(&rhs, 1e-12)
+        .unwrap_or_else(|_| nalgebra::DVector::zeros(k));
+    let resid = (&a * &lambda - &rhs).norm();
+    let scale = gf.norm();
+    let residual = if scale > 0.0 { resid / scale } else { 0.0 };
+    let mut out = Vec::with_capacity(k);
+    for (j, (kind, g)) in cons.iter().enumerate() {
+        let explanation = match kind {
+            ConstraintKind::StabilityMargin => {
+                "g = (margin_min - margin) / margin_min; relaxing by e lowers margin_min by the factor 1 - e"
+            }
+            _ => {
+                "g = required / rating - 1; relaxing by e is a motor rating larger by the factor 1 + e"
+            }
+        };
+        out.push(ActiveEntry {
+            kind: "constraint".into(),
+            name: kind.name().into(),
+            value: *g,
+            bound: None,
+            sensitivity: lambda[j],
+            unit: "per unit of g".into(),
+            explanation: explanation.into(),
+        });
+    }
+    for (j, &(i, s)) in bounds.iter().enumerate() {
+        let name = &names[i];
+        let unit = match name.as_str() {
+            "m1" | "m2" | "m3" => "kg",
+            _ => "m",
+        };
+        let (which, dir) = if s > 0.0 {
+            ("upper", "raising")
+        } else {
+            ("lower", "lowering")
+        };
+        out.push(ActiveEntry {
+            kind: "bound".into(),
+            name: name.clone(),
+            value: x[i],
+            bound: Some(which.into()),
+            sensitivity: lambda[cons.len() + j],
+            unit: format!("per {unit}"),
+            explanation: format!("at its {which} bound; {dir} the bound by d improves the objective by about sensitivity * d"),
+        });
+    }
+    (out, residual)
+}

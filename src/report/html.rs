@@ -1,0 +1,313 @@
+//! `report.html`: one self-contained page per result (issue 12 item 7):
+//! inline CSS and SVG, nothing loaded from the network. Every user string
+//! (names, descriptions, notes) goes through [`escape`].
+
+use std::fmt::Write;
+
+use crate::evaluate::Evaluation;
+use crate::spec::ProblemFile;
+
+use super::table::num;
+
+/// `s` with `& < > " '` replaced by their HTML entities.
+#[must_use]
+pub fn escape(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&#39;"),
+            _ => o.push(c),
+        }
+    }
+    o
+}
+
+const CSS: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:1100px;margin:1.5em auto;padding:0 1em;color:#222;line-height:1.4}
+h1{font-size:1.6em;margin-bottom:.2em}h2{font-size:1.25em;border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1.6em}h3{font-size:1.05em}
+table{border-collapse:collapse;margin:.5em 0 1em;font-size:.92em}th,td{border:1px solid #ccc;padding:.25em .6em}th{background:#f3f3f3;text-align:left}
+td.n{text-align:right;font-variant-numeric:tabular-nums}.ok{color:#1a7f37;font-weight:600}.bad{color:#c62828;font-weight:600}
+.desc{color:#555}.plots{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0;flex:1 1 480px;max-width:100%}figure svg{width:100%;height:auto;border:1px solid #eee}
+figcaption{font-size:.85em;color:#555}.wide{overflow-x:auto}.note{color:#8a5a00}";
+
+fn row(s: &mut String, cells: &[String], numeric: &[bool]) {
+    s.push_str("<tr>");
+    for (i, c) in cells.iter().enumerate() {
+        if numeric.get(i).copied().unwrap_or(false) {
+            let _ = write!(s, "<td class=\"n\">{c}</td>");
+        } else {
+            let _ = write!(s, "<td>{c}</td>");
+        }
+    }
+    s.push_str("</tr>\n");
+}
+
+fn head(s: &mut String, cols: &[&str]) {
+    s.push_str("<table><tr>");
+    for c in cols {
+        let _ = write!(s, "<th>{}</th>", escape(c));
+    }
+    s.push_str("</tr>\n");
+}
+
+/// Markdown (the subset `motors.md` uses: `#` headings, `|` tables, `-`
+/// lists, paragraphs) as HTML, every text escaped.
+#[must_use]
+pub fn markdown_to_html(md: &str) -> String {
+    let mut s = String::new();
+    let mut in_table = false;
+    let mut in_list = false;
+    let mut header = false;
+    for line in md.lines() {
+        let l = line.trim();
+        if !l.starts_with('|') && in_table {
+            s.push_str("</table></div>\n");
+            in_table = false;
+        }
+        if !l.starts_with("- ") && in_list {
+            s.push_str("</ul>\n");
+            in_list = false;
+        }
+        if let Some(t) = l.strip_prefix('|') {
+            let cells: Vec<&str> = t.trim_end_matches('|').split('|').map(str::trim).collect();
+            if cells.iter().all(|c| c.chars().all(|ch| "-: ".contains(ch))) {
+                continue; // the separator row
+            }
+            if !in_table {
+                s.push_str("<div class=\"wide\"><table>");
+                in_table = true;
+                header = true;
+            }
+            s.push_str("<tr>");
+            for c in cells {
+                let tag = if header { "th" } else { "td" };
+                let _ = write!(s, "<{tag}>{}</{tag}>", escape(&c.replace('`', "")));
+            }
+            s.push_str("</tr>\n");
+            header = false;
+        } else if let Some(t) = l.strip_prefix("- ") {
+            if !in_list {
+                s.push_str("<ul>");
+                in_list = true;
+            }
+            let _ = write!(s, "<li>{}</li>", escape(&t.replace('`', "")));
+        } else if let Some(t) = l.strip_prefix("## ") {
+            let _ = writeln!(s, "<h3>{}</h3>", escape(t));
+        } else if l.starts_with("# ") {
+            // The page has its own headings.
+        } else if !l.is_empty() {
+            let _ = writeln!(s, "<p>{}</p>", escape(&l.replace('`', "")));
+        }
+    }
+    if in_table {
+        s.push_str("</table></div>\n");
+    }
+    if in_list {
+        s.push_str("</ul>\n");
+    }
+    s
+}
+
+/// An SVG document as an inline element (drops an XML declaration).
+fn inline_svg(svg: &str) -> &str {
+    match svg.find("<svg") {
+        Some(i) => &svg[i..],
+        None => "",
+    }
+}
+
+/// The page of a result: `rf` the result file, `e` its evaluation,
+/// `motors_md` the motor sheet (Markdown) when the design is sized, `plots`
+/// `(caption, SVG text)` in display order.
+#[must_use]
+pub fn report_html(
+    rf: &ProblemFile,
+    e: &Evaluation,
+    motors_md: Option<&str>,
+    plots: &[(String, String)],
+) -> String {
+    let mut s = String::new();
+    let name = escape(&e.name);
+    let _ = write!(
+        s,
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
+         <title>{name}: isocaster report</title><style>{CSS}</style></head><body>\n\
+         <h1>{name}</h1>\n"
+    );
+    if let Some(d) = &rf.description {
+        let _ = writeln!(s, "<p class=\"desc\">{}</p>", escape(d));
+    }
+    let r = rf.result.as_ref();
+    if let Some(r) = r {
+        let _ = writeln!(
+            s,
+            "<p>Optimised by {} (seed {}), {} evaluations in {:.3} s. Result: <span class=\"{}\">{}</span>.</p>",
+            escape(&r.solver),
+            r.seed,
+            r.evaluations,
+            r.wall_time_s,
+            if e.feasible { "ok" } else { "bad" },
+            if e.feasible { "feasible" } else { "NOT feasible" }
+        );
+    }
+
+    s.push_str("<h2>Objective</h2>\n");
+    head(&mut s, &["quantity", "value"]);
+    let m = &e.metrics;
+    for (k, v) in [
+        ("objective (w_max κ_max + w_mean κ_mean)", m.objective),
+        ("κ max (condition number, worst direction)", m.kappa_max),
+        ("κ mean", m.kappa_mean),
+        ("κ min", m.kappa_min),
+        ("worst angle [°]", m.worst_angle_deg),
+    ] {
+        row(&mut s, &[escape(k), num(v, 10)], &[false, true]);
+    }
+    row(
+        &mut s,
+        &[
+            "metric, steering".into(),
+            format!("{}, {}", m.metric.as_str(), m.steering.as_str()),
+        ],
+        &[false, false],
+    );
+    s.push_str("</table>\n");
+
+    s.push_str("<h2>Design</h2>\n");
+    head(&mut s, &["parameter", "value", "unit"]);
+    let d = &e.design;
+    for (k, v, u) in [
+        ("b", d.b, "m"),
+        ("r", d.r, "m"),
+        ("h", d.h, "m"),
+        ("t", d.t, "m"),
+        ("w", d.w, "m"),
+        ("m1", d.m1, "kg"),
+        ("m2", d.m2, "kg"),
+        ("m3", d.m3, "kg"),
+    ] {
+        if e.physical.is_some() && (k == "m3" || k == "w") {
+            continue;
+        }
+        row(&mut s, &[k.into(), num(v, 8), u.into()], &[false, true, false]);
+    }
+    let angles: Vec<String> = e.wheels.angles_deg.iter().map(|a| num(*a, 6)).collect();
+    row(
+        &mut s,
+        &[
+            format!("wheel angles ({} wheels)", e.wheels.count),
+            angles.join(", "),
+            "°".into(),
+        ],
+        &[false, true, false],
+    );
+    row(
+        &mut s,
+        &["stability margin".into(), num(e.stability_margin, 6), "m".into()],
+        &[false, true, false],
+    );
+    s.push_str("</table>\n");
+
+    s.push_str("<h2>Constraints</h2>\n");
+    if e.constraints.is_empty() {
+        s.push_str("<p>No constraint applies.</p>\n");
+    } else {
+        head(&mut s, &["constraint", "g (met when ≤ 0)", "status"]);
+        for c in &e.constraints {
+            let st = if c.satisfied {
+                "<span class=\"ok\">met</span>"
+            } else {
+                "<span class=\"bad\">violated</span>"
+            };
+            row(
+                &mut s,
+                &[escape(&c.name), num(c.value, 6), st.into()],
+                &[false, true, false],
+            );
+        }
+        s.push_str("</table>\n");
+    }
+
+    if let Some(r) = r {
+        s.push_str("<h2>Why the optimum is here: active set</h2>\n");
+        if r.active.is_empty() {
+            s.push_str("<p>No constraint is active and no variable is at a bound: the optimum is interior.</p>\n");
+        } else {
+            s.push_str("<p>Sensitivity: the decrease of the objective per unit of relaxation (a Lagrange-multiplier estimate from the KKT conditions).</p>\n");
+            head(
+                &mut s,
+                &["kind", "name", "value", "sensitivity", "unit", "meaning"],
+            );
+            for a in &r.active {
+                let kind = match &a.bound {
+                    Some(b) => format!("{} bound", escape(b)),
+                    None => escape(&a.kind),
+                };
+                row(
+                    &mut s,
+                    &[
+                        kind,
+                        escape(&a.name),
+                        num(a.value, 6),
+                        num(a.sensitivity, 4),
+                        escape(&a.unit),
+                        escape(&a.explanation),
+                    ],
+                    &[false, false, true, true, false, false],
+                );
+            }
+            s.push_str("</table>\n");
+        }
+        for n in &r.notes {
+            let _ = writeln!(s, "<p class=\"note\">note: {}</p>", escape(n));
+        }
+    }
+
+    if let Some(md) = motors_md {
+        s.push_str("<h2>Motor sheet</h2>\n");
+        s.push_str(&markdown_to_html(md));
+    }
+
+    if !plots.is_empty() {
+        s.push_str("<h2>Plots</h2>\n<div class=\"plots\">\n");
+        for (cap, svg) in plots {
+            let _ = writeln!(
+                s,
+                "<figure>{}<figcaption>{}</figcaption></figure>",
+                inline_svg(svg),
+                escape(cap)
+            );
+        }
+        s.push_str("</div>\n");
+    }
+    let _ = write!(
+        s,
+        "<p class=\"desc\">Written by isocaster {}.</p>\n</body></html>\n",
+        env!("CARGO_PKG_VERSION")
+    );
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn escapes_markup() {
+        assert_eq!(escape("<a href=\"x\">&'"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;");
+    }
+
+    #[test]
+    fn markdown_tables_become_html_tables() {
+        let h = markdown_to_html("# T\n\n| a | b |\n|---|---:|\n| 1 | <2> |\n\n- x\n");
+        assert_eq!(h.matches("<table>").count(), 1);
+        assert!(h.contains("<th>a</th><th>b</th>"));
+        assert!(h.contains("<td>&lt;2&gt;</td>"));
+        assert!(h.contains("<li>x</li>"));
+        assert!(!h.contains("---"));
+    }
+}
