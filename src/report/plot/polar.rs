@@ -14,6 +14,12 @@ use super::*;
 /// at c)"). The radial range covers 1, the largest κ and the clip ring.
 /// NaN and, without a clip, infinite values break the curve.
 ///
+/// When every κ lies in a narrow band far from 0 (the smallest of κ and 1
+/// above half the largest, no clip), the radial axis is offset: the centre
+/// is `κ = κ0` (a multiple of the ring step at least one step below
+/// `min(1, κ)`), so that κ 1.004 and 1.016 are told apart, and the legend
+/// says where the centre is.
+///
 /// `angle_label` names the polar angle in the legend, e.g. `"steering
 /// angle φ [°]"` or `"joint angle θ2 [°]"`.
 ///
@@ -34,6 +40,7 @@ pub fn cnpp(
     // Polar samples -> Cartesian polylines.
     let mut curves: Vec<Vec<Vec<(f64, f64)>>> = Vec::with_capacity(series.len());
     let mut r_max: f64 = 1.0;
+    let mut r_min: f64 = 1.0;
     for (_, pts) in series {
         let mut segs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
         let mut angles = Vec::new();
@@ -47,6 +54,7 @@ pub fn cnpp(
             match k {
                 Some(k) if a.is_finite() && k >= 0.0 => {
                     r_max = r_max.max(k);
+                    r_min = r_min.min(k);
                     angles.push(a);
                     segs.last_mut()
                         .expect("non-empty")
@@ -70,9 +78,31 @@ pub fn cnpp(
         // Keep the dashed clip ring inside the outer grid ring.
         r_max = r_max.max(c * 1.000_001);
     }
-    let rings = Axis::linear(0.0, r_max, 5);
+    // The radial offset (centre value) r0 and the plotted radius k - r0.
+    let r0 = if clip.is_none() && r_min > 0.5 * r_max && r_max > r_min {
+        let step = Axis::linear(r_min, r_max, 4).step;
+        ((r_min / step + 1e-9).floor() - 1.0).max(0.0) * step
+    } else {
+        0.0
+    };
+    if r0 > 0.0 {
+        for segs in &mut curves {
+            for seg in segs.iter_mut() {
+                for p in seg.iter_mut() {
+                    let k = p.0.hypot(p.1);
+                    let f = (k - r0) / k;
+                    *p = (p.0 * f, p.1 * f);
+                }
+            }
+        }
+    }
+    let rings = if r0 > 0.0 {
+        Axis::linear(r0, r_max, 4)
+    } else {
+        Axis::linear(0.0, r_max, 5)
+    };
     let step = rings.step;
-    let r_outer = (r_max / step - 1e-9).ceil() * step;
+    let r_outer = ((r_max - r0) / step - 1e-9).ceil() * step;
     let lim = r_outer * 1.2;
 
     let (w, h) = (900u32, 660u32);
@@ -127,7 +157,7 @@ pub fn cnpp(
         let mut ring = step;
         while ring <= r_outer * (1.0 + 1e-9) {
             area.draw(&Text::new(
-                rings.fmt(ring),
+                rings.fmt(r0 + ring),
                 (ring * lab_t.cos(), ring * lab_t.sin()),
                 font(12.0)
                     .color(&TEXT_GREY)
@@ -146,7 +176,7 @@ pub fn cnpp(
                 RGBColor(120, 120, 120).stroke_width(2),
             ))?;
         }
-        chart.draw_series(LineSeries::new(circle(1.0), REF_RED.stroke_width(2)))?;
+        chart.draw_series(LineSeries::new(circle(1.0 - r0), REF_RED.stroke_width(2)))?;
         for (i, segs) in curves.iter().enumerate() {
             let style = series_style(i);
             for seg in segs {
@@ -185,6 +215,12 @@ pub fn cnpp(
         }
         entries.push(LegendEntry::note(""));
         entries.push(LegendEntry::note("radius: condition number κ [-]"));
+        if r0 > 0.0 {
+            entries.push(LegendEntry::note(&format!(
+                "centre at κ = {} (offset axis)",
+                rings.fmt(r0)
+            )));
+        }
         entries.push(LegendEntry::note(&format!("angle: {angle_label}")));
         let (ox, oy) = body.get_base_pixel();
         draw_legend(

@@ -561,3 +561,63 @@ fn write_samples() {
         .unwrap(),
     );
 }
+
+/// The contents of every `<text>` element of an SVG.
+fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..];
+            Some(body[..body.find("</text>")?].trim().to_string())
+        })
+        .collect()
+}
+
+/// Issue 12: κ 1.004 and 1.016 must not look the same. The radial axis is
+/// offset around the data, the ring labels cover the data and 1, and the
+/// legend says where the centre is; wide data keep the axis from 0.
+#[test]
+fn cnpp_scales_its_radial_axis_around_narrow_data() {
+    let band = |k0: f64, k1: f64| -> Vec<(f64, f64)> {
+        (0..72)
+            .map(|i| {
+                let a = std::f64::consts::TAU * f64::from(i) / 72.0;
+                (a, k0 + (k1 - k0) * 0.5 * (1.0 + (4.0 * a).cos()))
+            })
+            .collect()
+    };
+    let svg = cnpp(
+        "narrow",
+        &[("d".into(), band(1.004, 1.016))],
+        None,
+        "φ [°]",
+    )
+    .unwrap();
+    let texts = svg_texts(&svg);
+    assert!(texts.iter().any(|t| t == "centre at κ = 0.995 (offset axis)"), "{texts:?}");
+    let rings: Vec<f64> = texts
+        .iter()
+        .filter(|t| !t.ends_with('°'))
+        .filter_map(|t| t.parse::<f64>().ok())
+        .collect();
+    assert!(!rings.is_empty());
+    let lo = rings.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = rings.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    assert!(lo > 0.99 && lo <= 1.0, "{rings:?}");
+    assert!((1.016..1.03).contains(&hi), "{rings:?}");
+    assert!(texts.iter().any(|t| t == "isotropy (κ = 1)"));
+
+    let svg = cnpp("wide", &[("d".into(), sample_kappa(72))], None, "φ [°]").unwrap();
+    let texts = svg_texts(&svg);
+    assert!(!texts.iter().any(|t| t.starts_with("centre at")));
+}
+
+#[test]
+fn steps_hold_each_value_until_the_next() {
+    let s = steps(&[(1.0, 3.0), (4.0, 2.0), (10.0, 1.0)], 20.0);
+    assert_eq!(
+        s,
+        [(1.0, 3.0), (4.0, 3.0), (4.0, 2.0), (10.0, 2.0), (10.0, 1.0), (20.0, 1.0)]
+    );
+    assert!(steps(&[], 5.0).is_empty());
+}

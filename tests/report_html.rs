@@ -1,0 +1,151 @@
+//! `report.html` (issue 12 item 7) rendered in headless Chromium: the DOM
+//! shows the numbers and the names, and the page is not blank.
+
+mod common;
+use common::*;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn chromium() -> Option<PathBuf> {
+    for name in ["chromium", "chromium-browser", "google-chrome"] {
+        if let Ok(o) = Command::new("sh")
+            .args(["-c", &format!("command -v {name}")])
+            .output()
+        {
+            let p = String::from_utf8_lossy(&o.stdout).trim().to_string();
+            if o.status.success() && !p.is_empty() {
+                return Some(PathBuf::from(p));
+            }
+        }
+    }
+    None
+}
+
+/// Runs headless Chromium on `page` with `args` (no network, own profile).
+fn headless(chrome: &Path, page: &Path, args: &[&str]) -> std::process::Output {
+    let profile = tempfile::tempdir().unwrap();
+    Command::new(chrome)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--no-first-run",
+            "--hide-scrollbars",
+        ])
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .args(args)
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .unwrap()
+}
+
+/// Size of the PNG screenshot of `page` at 1366 x 2400 (a laptop's width).
+fn screenshot_bytes(chrome: &Path, page: &Path, dir: &Path, name: &str) -> u64 {
+    let png = dir.join(name);
+    let o = headless(
+        chrome,
+        page,
+        &[
+            &format!("--screenshot={}", png.display()),
+            "--window-size=1366,2400",
+        ],
+    );
+    assert!(png.exists(), "no screenshot: {}", String::from_utf8_lossy(&o.stderr));
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG");
+    bytes.len() as u64
+}
+
+#[test]
+fn report_html_renders_with_the_numbers_in_chromium() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let o = run(&[
+        "optimize",
+        root().join("problems/catalogue-motors.json").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let page = out.join("report.html");
+    let html = std::fs::read_to_string(&page).unwrap();
+    // Self-contained: nothing to fetch.
+    for bad in ["http://", "https://", "<script", "<link", "src="] {
+        let hits: Vec<&str> = html
+            .match_indices(bad)
+            .map(|(i, _)| &html[i.saturating_sub(40)..(i + 60).min(html.len())])
+            .filter(|ctx| !ctx.contains("www.w3.org/2000/svg"))
+            .collect();
+        assert!(hits.is_empty(), "report.html refers outside: {hits:?}");
+    }
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let e = &r["result"]["evaluation"];
+
+    let Some(chrome) = chromium() else {
+        // CI installs chromium (.ci/run); only a machine without it skips.
+        eprintln!(
+            "\n\n!!!!!!!! SKIPPED: chromium not found; install it (apt-get install -y chromium) !!!!!!!!\n\n"
+        );
+        return;
+    };
+    let o = headless(&chrome, &page, &["--dump-dom"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let dom = String::from_utf8_lossy(&o.stdout).to_string();
+    // The rendered DOM shows the objective, kappa max, every constraint and
+    // every active entry, the motor sheet and the plots.
+    for key in ["objective", "kappa_max"] {
+        let v = e["metrics"][key].as_f64().unwrap();
+        let s = isocaster::report::table::num(v, 10);
+        assert!(dom.contains(&s), "{key} {s} not shown");
+    }
+    for c in e["constraints"].as_array().unwrap() {
+        let name = c["name"].as_str().unwrap();
+        assert!(dom.contains(&format!("<td>{name}</td>")), "{name} not shown");
+    }
+    assert!(!r["result"]["active"].as_array().unwrap().is_empty());
+    for a in r["result"]["active"].as_array().unwrap() {
+        assert!(dom.contains(a["name"].as_str().unwrap()));
+    }
+    assert!(dom.contains("Motor sheet") && dom.contains("Why the optimum is here"));
+    assert!(dom.matches("<svg").count() >= 4, "cnpp, convergence, two motor plots");
+    assert!(dom.contains("drive motor") && dom.contains("steer motor"));
+
+    // Not blank: the screenshot of the report is far larger than the one of
+    // an empty page of the same size (a uniform PNG compresses to nothing).
+    let blank = dir.path().join("blank.html");
+    std::fs::write(&blank, "<!DOCTYPE html><html><body></body></html>").unwrap();
+    let empty = screenshot_bytes(&chrome, &blank, dir.path(), "blank.png");
+    let full = screenshot_bytes(&chrome, &page, dir.path(), "report.png");
+    assert!(full > 10 * empty, "report {full} B vs blank {empty} B");
+}
+
+/// User strings are escaped: a name with markup stays text.
+#[test]
+fn report_html_escapes_user_strings() {
+    let dir = tempfile::tempdir().unwrap();
+    let src = std::fs::read_to_string(root().join("problems/thesis-four-wheel.json")).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&src).unwrap();
+    v["name"] = "x<b>bold</b>&y".into();
+    v["description"] = "<script>alert(1)</script>".into();
+    let f = dir.path().join("p.json");
+    std::fs::write(&f, v.to_string()).unwrap();
+    let out = dir.path().join("r");
+    let o = run(&[
+        "optimize",
+        f.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(!html.contains("<script>") && !html.contains("<b>bold"));
+    assert!(html.contains("&lt;script&gt;alert(1)&lt;/script&gt;"));
+    assert!(html.contains("x&lt;b&gt;bold&lt;/b&gt;&amp;y"));
+}
