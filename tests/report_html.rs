@@ -131,7 +131,7 @@ fn report_html_escapes_user_strings() {
     let dir = tempfile::tempdir().unwrap();
     let src = std::fs::read_to_string(root().join("problems/thesis-four-wheel.json")).unwrap();
     let mut v: serde_json::Value = serde_json::from_str(&src).unwrap();
-    v["name"] = "x<b>bold</b>&y".into();
+    v["name"] = "x<b>bold&y".into();
     v["description"] = "<script>alert(1)</script>".into();
     let f = dir.path().join("p.json");
     std::fs::write(&f, v.to_string()).unwrap();
@@ -146,6 +146,8 @@ fn report_html_escapes_user_strings() {
     assert!(o.status.success(), "{}", stderr(&o));
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(!html.contains("<script>") && !html.contains("<b>bold"));
+    // Also inside the inline SVG titles.
+    assert!(!html.contains("x<b"), "unescaped name");
     assert!(html.contains("&lt;script&gt;alert(1)&lt;/script&gt;"));
-    assert!(html.contains("x&lt;b&gt;bold&lt;/b&gt;&amp;y"));
+    assert!(html.contains("x&lt;b&gt;bold&amp;y"));
 }
