@@ -712,6 +712,37 @@ fn simulation_csv(sim: &crate::simulate::Simulation) -> anyhow::Result<String> {
     Ok(crate::io::finish_csv(w)?)
 }
 
+/// The largest steering rate the sizing's steering motor allows [rad/s]:
+/// its maximum speed (a catalogue motor's free speed) over `G_steer`, with
+/// where it comes from; `None` without sizing or steering motor rating.
+fn steering_rate_limit(d: &Design) -> Option<(f64, String)> {
+    let spec = d.sizing.as_ref()?;
+    let (sz, _, _) = evaluate::constraints_of(
+        &d.caster,
+        &d.betas,
+        Some(spec),
+        d.margin_min,
+        d.physical.as_ref().map(|p| &p.data),
+    );
+    let m = sz?.steer;
+    let (rpm, src) = match (&m.line, &m.rating) {
+        (Some(l), _) => (l.free_speed_rpm, "free speed"),
+        (None, Some(r)) => (r.max_speed_rpm, "max_speed_rpm"),
+        _ => return None,
+    };
+    let lim = rpm * std::f64::consts::TAU / 60.0 / m.gear_ratio;
+    (lim.is_finite() && lim > 0.0).then(|| {
+        (
+            lim,
+            format!(
+                "steering motor {src} {} rpm / G_steer {}",
+                crate::report::format::fixed_trimmed(rpm, 1),
+                crate::report::format::fixed_trimmed(m.gear_ratio, 3)
+            ),
+        )
+    })
+}
+
 fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     use crate::simulate::{self, SimulationSpec};
     use report::plot::{self, Panel};
@@ -864,15 +895,40 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
             series: series(&|w, k| w.phi[k].to_degrees()),
         },
     ];
+    // The steering-rate limit of the sizing: motor max speed / G_steer.
+    let steer_limit = steering_rate_limit(&d);
+    if let Some((lim, what)) = &steer_limit {
+        let peak = sim
+            .wheels
+            .iter()
+            .flat_map(|w| w.phi_dot.iter())
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+        if peak > *lim {
+            eprintln!(
+                "warning: the commanded motion needs a steering rate of {} °/s, above the limit of {} °/s ({what})",
+                fmt(peak.to_degrees()),
+                fmt(lim.to_degrees())
+            );
+        }
+    }
+    let limits = [
+        None,
+        None,
+        steer_limit
+            .as_ref()
+            .map(|(l, _)| (l.to_degrees(), format!("± steering-rate limit ({} °/s)", fmt(l.to_degrees())))),
+        None,
+    ];
     let twist_text = format!(
         "twist (ẋ, ẏ, θ̇) = ({} m/s, {} m/s, {} rad/s)",
         fmt(vx),
         fmt(vy),
         fmt(wz)
     );
-    let svg = plot::panels(
+    let svg = plot::panels_with_limits(
         &format!("{}: {twist_text}, T = {} s", d.name, fmt(duration)),
         &panels,
+        &limits,
     )
     .context("cannot draw simulation.svg")?;
     write_atomic(&dir.join("simulation.svg"), svg.as_bytes())?;

@@ -14,6 +14,8 @@ pub struct LineOpts {
     /// Horizontal reference line `(y, label)`, dashed red across the plot,
     /// e.g. `(1.0, "isotropy (κ = 1)")`.
     pub hline: Option<(f64, String)>,
+    /// Draw `hline` at `-y` too (a `±` limit such as a steering-rate limit).
+    pub hline_mirror: bool,
 }
 
 /// A staircase through `pts` (a best-so-far history `(x, y)`, x
@@ -76,6 +78,20 @@ pub fn lines(
 /// # Errors
 /// If `panels` is empty, or drawing fails.
 pub fn panels(title: &str, panels: &[Panel]) -> Result<String> {
+    panels_with_limits(title, panels, &[])
+}
+
+/// [`panels`] with a `±` limit line `(y, label)` per panel (`limits[i]` for
+/// panel `i`, missing entries and `None` without), dashed red at `y` and
+/// `-y`, e.g. the steering-rate limit of the motors.
+///
+/// # Errors
+/// If `panels` is empty, or drawing fails.
+pub fn panels_with_limits(
+    title: &str,
+    panels: &[Panel],
+    limits: &[Option<(f64, String)>],
+) -> Result<String> {
     ensure!(!panels.is_empty(), "panels: nothing to draw");
     let n = panels.len();
     let cols = if n == 1 { 1 } else { 2 };
@@ -85,7 +101,12 @@ pub fn panels(title: &str, panels: &[Panel]) -> Result<String> {
     render((w, h), |root| {
         let body = draw_title(root, title, 20.0)?;
         let cells = body.split_evenly((rows, cols));
-        for (p, cell) in panels.iter().zip(&cells) {
+        for (i, (p, cell)) in panels.iter().zip(&cells).enumerate() {
+            let opts = LineOpts {
+                hline: limits.get(i).cloned().flatten(),
+                hline_mirror: true,
+                ..LineOpts::default()
+            };
             let cell = cell.margin(4, 6, 6, 6);
             let inner = draw_title(&cell, &p.title, 15.0)?;
             draw_line_chart(
@@ -94,7 +115,7 @@ pub fn panels(title: &str, panels: &[Panel]) -> Result<String> {
                 &p.x_label,
                 &p.y_label,
                 &p.series,
-                &LineOpts::default(),
+                &opts,
                 &Fonts::PANEL,
             )?;
         }
@@ -140,6 +161,10 @@ pub(super) fn draw_line_chart(
     if let Some((y, _)) = hline {
         ylo = ylo.min(y);
         yhi = yhi.max(y);
+        if opts.hline_mirror {
+            ylo = ylo.min(-y);
+            yhi = yhi.max(-y);
+        }
     }
     let (ylo, yhi) = sane_range(ylo, yhi);
     let xpad = if opts.markers {
@@ -240,12 +265,15 @@ pub(super) fn draw_line_chart(
     }
     draw_mesh(&mut chart, &xa, &ya, x_label, y_label, fonts, true)?;
     if let Some((y, _)) = hline {
-        chart.draw_series(DashedLineSeries::new(
-            vec![(xa.lo, y), (xa.hi, y)],
-            8,
-            5,
-            REF_RED.stroke_width(2),
-        ))?;
+        let ys: &[f64] = if opts.hline_mirror { &[y, -y] } else { &[y] };
+        for &y in ys {
+            chart.draw_series(DashedLineSeries::new(
+                vec![(xa.lo, y), (xa.hi, y)],
+                8,
+                5,
+                REF_RED.stroke_width(2),
+            ))?;
+        }
     }
     for (i, ss) in segs.iter().enumerate() {
         let style = series_style(i);

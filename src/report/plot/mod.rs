@@ -95,5 +95,5 @@ use style::*;
 
 pub use geometry::{base_picture, ellipses};
 pub use heatmap::{Heatmap, heatmap};
-pub use lines::{LineOpts, Panel, lines, panels, steps};
+pub use lines::{LineOpts, Panel, lines, panels, panels_with_limits, steps};
 pub use polar::cnpp;
