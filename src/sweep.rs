@@ -631,6 +631,19 @@ pub fn svg(s: &Sweep) -> anyhow::Result<String> {
                         .collect()
                 })
                 .collect();
+            let labels: Vec<Vec<String>> = (0..ny)
+                .map(|iy| {
+                    (0..xs.len())
+                        .map(|ix| {
+                            s.points[ix * ny + iy]
+                                .tightest_constraint
+                                .clone()
+                                .unwrap_or_default()
+                        })
+                        .collect()
+                })
+                .collect();
+            let best = s.best.map(|i| (i % ny, i / ny));
             plot::heatmap(&plot::Heatmap {
                 title: &title,
                 x_label: &s.x.label(),
@@ -642,6 +655,8 @@ pub fn svg(s: &Sweep) -> anyhow::Result<String> {
                 mask: s.constrained.then_some(&mask[..]),
                 log_z: log,
                 z_range: None,
+                best,
+                mask_labels: s.constrained.then_some(&labels[..]),
             })
         }
     }

@@ -353,6 +353,8 @@ pub(super) fn kappa_heatmap(
         mask: None,
         log_z: true,
         z_range: Some(range),
+        best: None,
+        mask_labels: None,
     })
 }
 

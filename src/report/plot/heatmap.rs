@@ -46,6 +46,12 @@ pub struct Heatmap<'a> {
     /// Fixed colour range `(min, max)`; values outside are drawn with the
     /// end colours. Default: the range of the finite, feasible cells.
     pub z_range: Option<(f64, f64)>,
+    /// The best cell `(iy, ix)`, outlined in red with a legend entry.
+    pub best: Option<(usize, usize)>,
+    /// Why each masked cell is infeasible (`labels[iy][ix]`, e.g. the
+    /// tightest constraint): one hatch style per distinct label, each with
+    /// its legend entry "infeasible: label".
+    pub mask_labels: Option<&'a [Vec<String>]>,
 }
 
 /// Draws a [`Heatmap`], coloured by the perceptual Viridis colour map with
@@ -68,6 +74,8 @@ pub fn heatmap(spec: &Heatmap<'_>) -> Result<String> {
         mask,
         log_z,
         z_range,
+        best,
+        mask_labels,
     } = *spec;
     ensure!(!xs.is_empty() && !ys.is_empty(), "heatmap: empty grid");
     ensure!(
@@ -89,6 +97,34 @@ pub fn heatmap(spec: &Heatmap<'_>) -> Result<String> {
         );
     }
     let masked = |iy: usize, ix: usize| mask.is_some_and(|m| m[iy][ix]);
+    if let Some(l) = mask_labels {
+        ensure!(
+            l.len() == ys.len() && l.iter().all(|row| row.len() == xs.len()),
+            "heatmap: mask_labels must have {} rows of {} values",
+            ys.len(),
+            xs.len()
+        );
+    }
+    // Distinct failure labels of the masked cells, in first-seen order;
+    // hatch style = position + 1.
+    let mut kinds: Vec<&str> = Vec::new();
+    for iy in 0..ys.len() {
+        for ix in 0..xs.len() {
+            if masked(iy, ix) {
+                if let Some(l) = mask_labels {
+                    let l = l[iy][ix].as_str();
+                    if !kinds.contains(&l) {
+                        kinds.push(l);
+                    }
+                }
+            }
+        }
+    }
+    let hatch_of = |iy: usize, ix: usize| -> u8 {
+        mask_labels
+            .and_then(|l| kinds.iter().position(|k| *k == l[iy][ix]))
+            .map_or(1, |p| (p % 250) as u8 + 1)
+    };
     // Colour values (log10 with log_z).
     let cval = |v: f64| -> Option<f64> {
         if log_z {
@@ -149,7 +185,13 @@ pub fn heatmap(spec: &Heatmap<'_>) -> Result<String> {
     render((860, 620), |root| {
         let body = draw_title(root, title, 20.0)?;
         let (bw, _) = body.dim_in_pixel();
-        let (main, _) = body.split_horizontally(bw.saturating_sub(190));
+        // Room for the longer legend labels of failures and the best cell.
+        let right = if kinds.is_empty() && best.is_none() {
+            190
+        } else {
+            250
+        };
+        let (main, _) = body.split_horizontally(bw.saturating_sub(right));
         let fonts = Fonts::MAIN;
         let mut chart = build_chart(&main, &xa, &ya, &fonts, 0)?;
         let area = chart.plotting_area().clone();
@@ -159,23 +201,45 @@ pub fn heatmap(spec: &Heatmap<'_>) -> Result<String> {
                 let (y0, y1) = (ye[iy], ye[iy + 1]);
                 if masked(iy, ix) {
                     area.draw(&Rectangle::new([(x0, y0), (x1, y1)], MASK_FILL.filled()))?;
-                    area.draw(&PathElement::new(
-                        vec![(x0, y0), (x1, y1)],
-                        MASK_HATCH.stroke_width(1),
-                    ))?;
+                    for seg in hatch_segments(hatch_of(iy, ix), (x0, y0), (x1, y1)) {
+                        area.draw(&PathElement::new(seg.to_vec(), MASK_HATCH.stroke_width(1)))?;
+                    }
                 } else if let Some(c) = cval(v) {
                     let t = ((c - zlo) / (zhi - zlo)).clamp(0.0, 1.0);
                     area.draw(&Rectangle::new([(x0, y0), (x1, y1)], viridis(t).filled()))?;
                 }
             }
         }
+        if let Some((iy, ix)) = best.filter(|&(iy, ix)| iy < ys.len() && ix < xs.len()) {
+            let cell = [(xe[ix], ye[iy]), (xe[ix + 1], ye[iy + 1])];
+            area.draw(&Rectangle::new(cell, WHITE.stroke_width(5)))?;
+            area.draw(&Rectangle::new(cell, REF_RED.stroke_width(3)))?;
+        }
         draw_mesh(&mut chart, &xa, &ya, x_label, y_label, &fonts, false)?;
 
         // Colour bar to the right of the plot, same height.
         let (px, py) = chart.plotting_area().get_pixel_range();
         let mut entries = Vec::new();
-        if any_mask {
+        if any_mask && kinds.is_empty() {
             entries.push(LegendEntry::patch("infeasible", MASK_FILL, true));
+        }
+        for (k, l) in kinds.iter().enumerate() {
+            entries.push(LegendEntry::patch_hatched(
+                &format!("infeasible: {l}"),
+                MASK_FILL,
+                (k % 250) as u8 + 1,
+            ));
+        }
+        if best.is_some() {
+            entries.push(LegendEntry::line(
+                "best",
+                LineStyle {
+                    color: REF_RED,
+                    width: 3,
+                    dashed: false,
+                    marker: None,
+                },
+            ));
         }
         if any_blank {
             entries.push(LegendEntry::patch("no data", WHITE, false));

@@ -5,7 +5,8 @@ use super::*;
 
 pub(super) enum Glyph {
     Line(LineStyle),
-    Patch { fill: RGBColor, hatch: bool },
+    /// `hatch`: 0 none, otherwise a [`hatch_segments`] style.
+    Patch { fill: RGBColor, hatch: u8 },
     Note,
 }
 
@@ -22,6 +23,9 @@ impl LegendEntry {
         }
     }
     pub(super) fn patch(label: &str, fill: RGBColor, hatch: bool) -> Self {
+        Self::patch_hatched(label, fill, u8::from(hatch))
+    }
+    pub(super) fn patch_hatched(label: &str, fill: RGBColor, hatch: u8) -> Self {
         LegendEntry {
             label: clip_label(label),
             glyph: Glyph::Patch { fill, hatch },
@@ -152,11 +156,8 @@ pub(super) fn draw_legend(
             Glyph::Patch { fill, hatch } => {
                 let (a, b) = ((gx + 4, cy - 7), (gx + GLYPH_W - 4, cy + 7));
                 root.draw(&Rectangle::new([a, b], fill.filled()))?;
-                if *hatch {
-                    root.draw(&PathElement::new(
-                        vec![(a.0, b.1), (b.0, a.1)],
-                        MASK_HATCH.stroke_width(1),
-                    ))?;
+                for seg in hatch_segments(*hatch, (a.0, b.1), (b.0, a.1)) {
+                    root.draw(&PathElement::new(seg.to_vec(), MASK_HATCH.stroke_width(1)))?;
                 }
                 root.draw(&Rectangle::new([a, b], AXIS_GREY.stroke_width(1)))?;
                 gx + GLYPH_W + 8
@@ -244,4 +245,26 @@ pub(super) fn place_legend(
         }
     }
     best
+}
+
+/// The hatch lines of style `k` in the box from `lo` (left, bottom) to `hi`
+/// (right, top): 0 none, 1 `/`, 2 `\\`, 3 `-`, 4 `|`, 5 `x`, then again
+/// from 1. One style per failing constraint of a heatmap.
+pub(super) fn hatch_segments<T>(k: u8, lo: (T, T), hi: (T, T)) -> Vec<[(T, T); 2]>
+where
+    T: Copy + std::ops::Add<Output = T> + std::ops::Div<Output = T> + From<u8>,
+{
+    let mid = |a: T, b: T| (a + b) / T::from(2);
+    let (x0, y0) = lo;
+    let (x1, y1) = hi;
+    if k == 0 {
+        return Vec::new();
+    }
+    match (k - 1) % 5 {
+        0 => vec![[(x0, y0), (x1, y1)]],
+        1 => vec![[(x0, y1), (x1, y0)]],
+        2 => vec![[(x0, mid(y0, y1)), (x1, mid(y0, y1))]],
+        3 => vec![[(mid(x0, x1), y0), (mid(x0, x1), y1)]],
+        _ => vec![[(x0, y0), (x1, y1)], [(x0, y1), (x1, y0)]],
+    }
 }

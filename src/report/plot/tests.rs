@@ -622,3 +622,51 @@ fn steps_hold_each_value_until_the_next() {
     );
     assert!(steps(&[], 5.0).is_empty());
 }
+
+/// Issue 12: the best cell is marked and the hatching says which
+/// constraint fails, with one legend entry per failing constraint.
+#[test]
+fn heatmap_marks_the_best_cell_and_names_failing_constraints() {
+    let z = vec![vec![1.0, 2.0, 3.0], vec![4.0, 5.0, 6.0]];
+    let mask = vec![vec![false, true, true], vec![true, false, false]];
+    let labels: Vec<Vec<String>> = [["", "drive_speed", "steer_torque"], ["drive_speed", "", ""]]
+        .iter()
+        .map(|r| r.iter().map(|s| s.to_string()).collect())
+        .collect();
+    let svg = heatmap(&Heatmap {
+        title: "h",
+        x_label: "x",
+        y_label: "y",
+        xs: &[0.0, 1.0, 2.0],
+        ys: &[0.0, 1.0],
+        z: &z,
+        z_label: "z",
+        mask: Some(&mask),
+        best: Some((1, 1)),
+        mask_labels: Some(&labels),
+        ..Heatmap::default()
+    })
+    .unwrap();
+    let texts = svg_texts(&svg);
+    for want in ["infeasible: drive_speed", "infeasible: steer_torque", "best"] {
+        assert!(texts.iter().any(|t| t == want), "{want}: {texts:?}");
+    }
+    assert!(!texts.iter().any(|t| t == "infeasible"));
+    // Three infeasible cells + two legend patches, each with its rectangle
+    // of MASK_FILL; the best cell's red outline.
+    let red = format!("{:02X}{:02X}{:02X}", REF_RED.0, REF_RED.1, REF_RED.2);
+    assert!(svg.contains(&format!("stroke=\"#{red}\" stroke-width=\"3\"")));
+    let grey = format!("#{:02X}{:02X}{:02X}", MASK_FILL.0, MASK_FILL.1, MASK_FILL.2);
+    assert_eq!(svg.matches(&format!("fill=\"{grey}\"")).count(), 3 + 2);
+    // Bad labels shape is an error.
+    let short = vec![vec![String::new()]];
+    assert!(heatmap(&Heatmap {
+        xs: &[0.0, 1.0, 2.0],
+        ys: &[0.0, 1.0],
+        z: &z,
+        mask: Some(&mask),
+        mask_labels: Some(&short),
+        ..Heatmap::default()
+    })
+    .is_err());
+}
