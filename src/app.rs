@@ -914,9 +914,12 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     let limits = [
         None,
         None,
-        steer_limit
-            .as_ref()
-            .map(|(l, _)| (l.to_degrees(), format!("± steering-rate limit ({} °/s)", fmt(l.to_degrees())))),
+        steer_limit.as_ref().map(|(l, _)| {
+            (
+                l.to_degrees(),
+                format!("± steering-rate limit ({} °/s)", fmt(l.to_degrees())),
+            )
+        }),
         None,
     ];
     let twist_text = format!(

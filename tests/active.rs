@@ -153,18 +153,28 @@ fn optimize_writes_the_active_set() {
     let out = dir.path().join("r");
     let o = run(&[
         "optimize",
-        root().join("problems/thesis-four-wheel.json").to_str().unwrap(),
+        root()
+            .join("problems/thesis-four-wheel.json")
+            .to_str()
+            .unwrap(),
         "--out",
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let err = stderr(&o);
     assert!(err.contains("Why the optimum is here"), "{err}");
-    assert!(err.contains("upper bound") && err.contains("drive_speed"), "{err}");
+    assert!(
+        err.contains("upper bound") && err.contains("drive_speed"),
+        "{err}"
+    );
     let r: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
     let active = r["result"]["active"].as_array().unwrap();
-    assert!(active.iter().any(|a| a["name"] == "b" && a["kind"] == "bound"));
+    assert!(
+        active
+            .iter()
+            .any(|a| a["name"] == "b" && a["kind"] == "bound")
+    );
     // The result (with its active set) still reads as a problem file.
     let o = run(&["evaluate", out.join("result.json").to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));

@@ -17,7 +17,10 @@ fn texts(svg: &str) -> Vec<String> {
 fn simulate(twist: &str, out: &std::path::Path) -> (String, String) {
     let o = run(&[
         "simulate",
-        root().join("problems/thesis-four-wheel.json").to_str().unwrap(),
+        root()
+            .join("problems/thesis-four-wheel.json")
+            .to_str()
+            .unwrap(),
         "--twist",
         twist,
         "--time",
@@ -44,10 +47,18 @@ fn simulate_overlays_and_warns_about_the_steering_rate_limit() {
             && err.contains("above the limit of 240 °/s"),
         "{err}"
     );
-    assert!(texts(&svg).iter().any(|t| t == "± steering-rate limit (240 °/s)"));
+    assert!(
+        texts(&svg)
+            .iter()
+            .any(|t| t == "± steering-rate limit (240 °/s)")
+    );
     let (err, svg) = simulate("0.01,0,0", &dir.path().join("slow"));
     assert!(!err.contains("warning"), "{err}");
-    assert!(texts(&svg).iter().any(|t| t == "± steering-rate limit (240 °/s)"));
+    assert!(
+        texts(&svg)
+            .iter()
+            .any(|t| t == "± steering-rate limit (240 °/s)")
+    );
     // The steering-rate panel's y range reaches out to both limits (data: ±29 °/s).
     let ticks: Vec<f64> = texts(&svg).iter().filter_map(|t| t.parse().ok()).collect();
     assert!(ticks.iter().any(|&v| v >= 200.0) && ticks.iter().any(|&v| v <= -200.0));
@@ -61,7 +72,10 @@ fn optimize_writes_motor_plots_offset_cnpp_and_steps() {
     let out = dir.path().join("r");
     let o = run(&[
         "optimize",
-        root().join("problems/catalogue-motors.json").to_str().unwrap(),
+        root()
+            .join("problems/catalogue-motors.json")
+            .to_str()
+            .unwrap(),
         "--out",
         out.to_str().unwrap(),
         "--quiet",
@@ -69,7 +83,11 @@ fn optimize_writes_motor_plots_offset_cnpp_and_steps() {
     assert!(o.status.success(), "{}", stderr(&o));
     let drive = std::fs::read_to_string(out.join("motor-drive.svg")).unwrap();
     let steer = std::fs::read_to_string(out.join("motor-steer.svg")).unwrap();
-    assert!(texts(&drive).iter().any(|t| t.contains("drive motor: Kraken X60")));
+    assert!(
+        texts(&drive)
+            .iter()
+            .any(|t| t.contains("drive motor: Kraken X60"))
+    );
     assert!(texts(&steer).iter().any(|t| t.contains("steer motor: NEO")));
     let cnpp = std::fs::read_to_string(out.join("cnpp.svg")).unwrap();
     assert!(texts(&cnpp).iter().any(|t| t.starts_with("centre at κ = ")));

@@ -54,7 +54,11 @@ fn screenshot_bytes(chrome: &Path, page: &Path, dir: &Path, name: &str) -> u64 {
             "--window-size=1366,2400",
         ],
     );
-    assert!(png.exists(), "no screenshot: {}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        png.exists(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[1..4], b"PNG");
     bytes.len() as u64
@@ -66,7 +70,10 @@ fn report_html_renders_with_the_numbers_in_chromium() {
     let out = dir.path().join("r");
     let o = run(&[
         "optimize",
-        root().join("problems/catalogue-motors.json").to_str().unwrap(),
+        root()
+            .join("problems/catalogue-motors.json")
+            .to_str()
+            .unwrap(),
         "--out",
         out.to_str().unwrap(),
         "--quiet",
@@ -106,14 +113,20 @@ fn report_html_renders_with_the_numbers_in_chromium() {
     }
     for c in e["constraints"].as_array().unwrap() {
         let name = c["name"].as_str().unwrap();
-        assert!(dom.contains(&format!("<td>{name}</td>")), "{name} not shown");
+        assert!(
+            dom.contains(&format!("<td>{name}</td>")),
+            "{name} not shown"
+        );
     }
     assert!(!r["result"]["active"].as_array().unwrap().is_empty());
     for a in r["result"]["active"].as_array().unwrap() {
         assert!(dom.contains(a["name"].as_str().unwrap()));
     }
     assert!(dom.contains("Motor sheet") && dom.contains("Why the optimum is here"));
-    assert!(dom.matches("<svg").count() >= 4, "cnpp, convergence, two motor plots");
+    assert!(
+        dom.matches("<svg").count() >= 4,
+        "cnpp, convergence, two motor plots"
+    );
     assert!(dom.contains("drive motor") && dom.contains("steer motor"));
 
     // Not blank: the screenshot of the report is far larger than the one of

@@ -151,7 +151,11 @@ pub fn report_html(
             r.evaluations,
             r.wall_time_s,
             if e.feasible { "ok" } else { "bad" },
-            if e.feasible { "feasible" } else { "NOT feasible" }
+            if e.feasible {
+                "feasible"
+            } else {
+                "NOT feasible"
+            }
         );
     }
 
@@ -193,7 +197,11 @@ pub fn report_html(
         if e.physical.is_some() && (k == "m3" || k == "w") {
             continue;
         }
-        row(&mut s, &[k.into(), num(v, 8), u.into()], &[false, true, false]);
+        row(
+            &mut s,
+            &[k.into(), num(v, 8), u.into()],
+            &[false, true, false],
+        );
     }
     let angles: Vec<String> = e.wheels.angles_deg.iter().map(|a| num(*a, 6)).collect();
     row(
@@ -207,7 +215,11 @@ pub fn report_html(
     );
     row(
         &mut s,
-        &["stability margin".into(), num(e.stability_margin, 6), "m".into()],
+        &[
+            "stability margin".into(),
+            num(e.stability_margin, 6),
+            "m".into(),
+        ],
         &[false, true, false],
     );
     s.push_str("</table>\n");
@@ -267,6 +279,40 @@ pub fn report_html(
         }
     }
 
+    if let Some(r) = r.filter(|r| !r.candidates.is_empty()) {
+        s.push_str("<h2>Motor choice: every combination</h2>\n");
+        head(
+            &mut s,
+            &[
+                "rank",
+                "drive motor",
+                "steer motor",
+                "objective",
+                "feasible",
+                "tightest constraint",
+            ],
+        );
+        for c in &r.candidates {
+            let tight = match (&c.tightest_constraint, c.tightest_value) {
+                (Some(n), Some(g)) => format!("{} (g = {})", escape(n), num(g, 3)),
+                (Some(n), None) => escape(n),
+                _ => String::new(),
+            };
+            row(
+                &mut s,
+                &[
+                    c.rank.to_string(),
+                    escape(c.motors.drive_motor.as_deref().unwrap_or("-")),
+                    escape(c.motors.steer_motor.as_deref().unwrap_or("-")),
+                    num(c.objective, 10),
+                    if c.feasible { "yes" } else { "no" }.into(),
+                    tight,
+                ],
+                &[true, false, false, true, false, false],
+            );
+        }
+        s.push_str("</table>\n");
+    }
     if let Some(md) = motors_md {
         s.push_str("<h2>Motor sheet</h2>\n");
         s.push_str(&markdown_to_html(md));
@@ -298,7 +344,10 @@ mod tests {
 
     #[test]
     fn escapes_markup() {
-        assert_eq!(escape("<a href=\"x\">&'"), "&lt;a href=&quot;x&quot;&gt;&amp;&#39;");
+        assert_eq!(
+            escape("<a href=\"x\">&'"),
+            "&lt;a href=&quot;x&quot;&gt;&amp;&#39;"
+        );
     }
 
     #[test]

@@ -6,7 +6,10 @@ use super::*;
 pub(super) enum Glyph {
     Line(LineStyle),
     /// `hatch`: 0 none, otherwise a [`hatch_segments`] style.
-    Patch { fill: RGBColor, hatch: u8 },
+    Patch {
+        fill: RGBColor,
+        hatch: u8,
+    },
     Note,
 }
 

@@ -587,15 +587,14 @@ fn cnpp_scales_its_radial_axis_around_narrow_data() {
             })
             .collect()
     };
-    let svg = cnpp(
-        "narrow",
-        &[("d".into(), band(1.004, 1.016))],
-        None,
-        "φ [°]",
-    )
-    .unwrap();
+    let svg = cnpp("narrow", &[("d".into(), band(1.004, 1.016))], None, "φ [°]").unwrap();
     let texts = svg_texts(&svg);
-    assert!(texts.iter().any(|t| t == "centre at κ = 0.995 (offset axis)"), "{texts:?}");
+    assert!(
+        texts
+            .iter()
+            .any(|t| t == "centre at κ = 0.995 (offset axis)"),
+        "{texts:?}"
+    );
     let rings: Vec<f64> = texts
         .iter()
         .filter(|t| !t.ends_with('°'))
@@ -618,7 +617,14 @@ fn steps_hold_each_value_until_the_next() {
     let s = steps(&[(1.0, 3.0), (4.0, 2.0), (10.0, 1.0)], 20.0);
     assert_eq!(
         s,
-        [(1.0, 3.0), (4.0, 3.0), (4.0, 2.0), (10.0, 2.0), (10.0, 1.0), (20.0, 1.0)]
+        [
+            (1.0, 3.0),
+            (4.0, 3.0),
+            (4.0, 2.0),
+            (10.0, 2.0),
+            (10.0, 1.0),
+            (20.0, 1.0)
+        ]
     );
     assert!(steps(&[], 5.0).is_empty());
 }
@@ -648,7 +654,11 @@ fn heatmap_marks_the_best_cell_and_names_failing_constraints() {
     })
     .unwrap();
     let texts = svg_texts(&svg);
-    for want in ["infeasible: drive_speed", "infeasible: steer_torque", "best"] {
+    for want in [
+        "infeasible: drive_speed",
+        "infeasible: steer_torque",
+        "best",
+    ] {
         assert!(texts.iter().any(|t| t == want), "{want}: {texts:?}");
     }
     assert!(!texts.iter().any(|t| t == "infeasible"));
@@ -660,13 +670,15 @@ fn heatmap_marks_the_best_cell_and_names_failing_constraints() {
     assert_eq!(svg.matches(&format!("fill=\"{grey}\"")).count(), 3 + 2);
     // Bad labels shape is an error.
     let short = vec![vec![String::new()]];
-    assert!(heatmap(&Heatmap {
-        xs: &[0.0, 1.0, 2.0],
-        ys: &[0.0, 1.0],
-        z: &z,
-        mask: Some(&mask),
-        mask_labels: Some(&short),
-        ..Heatmap::default()
-    })
-    .is_err());
+    assert!(
+        heatmap(&Heatmap {
+            xs: &[0.0, 1.0, 2.0],
+            ys: &[0.0, 1.0],
+            z: &z,
+            mask: Some(&mask),
+            mask_labels: Some(&short),
+            ..Heatmap::default()
+        })
+        .is_err()
+    );
 }
