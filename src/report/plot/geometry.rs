@@ -91,6 +91,13 @@ pub fn ellipses(
 /// caster link of length `b`. Wheels are numbered 1..N. Equal aspect ratio;
 /// lengths in metres. The drawn wheel length (0.3 h) is schematic.
 ///
+/// Also drawn (SPEC 4): the support polygon (convex hull of the steering
+/// axes, dashed green), the contact points (filled dots), and the
+/// stability margin as the dashed circle of radius `d - b` about the
+/// centre (`d` the distance to the nearest polygon edge; the contact point
+/// swings by `b`), with its value in the legend; and the angle conventions:
+/// `β` from `-x_B` clockwise (a `β = 0` ray), `φ = 0` pointing at the centre.
+///
 /// # Errors
 /// If `h` is not finite and > 0, `b` not finite, a set has a different
 /// number of angles than `betas`, or drawing fails.
@@ -152,12 +159,60 @@ pub fn base_picture(
             },
         ));
     }
+    let axes: Vec<[f64; 2]> = betas
+        .iter()
+        .filter(|b| b.is_finite())
+        .map(|&beta| crate::model::steering_axis_position(h, beta))
+        .collect();
+    let hull = crate::stability::convex_hull(&axes);
+    let d_edge = crate::stability::signed_distance(&hull, [0.0, 0.0]);
+    let r_margin = d_edge - b;
+    const SUPPORT_GREEN: RGBColor = RGBColor(44, 160, 44);
+    if hull.len() >= 3 {
+        entries.push(LegendEntry::line(
+            "support polygon (steering axes)",
+            LineStyle {
+                color: SUPPORT_GREEN,
+                width: 2,
+                dashed: true,
+                marker: None,
+            },
+        ));
+    }
+    if !phi_sets.is_empty() {
+        entries.push(LegendEntry::line(
+            "contact points",
+            LineStyle {
+                color: BLACK,
+                width: 0,
+                dashed: false,
+                marker: Some(Marker::Circle),
+            },
+        ));
+    }
+    if r_margin.is_finite() {
+        entries.push(LegendEntry::line(
+            &format!(
+                "margin d − b = {} m ({} h)",
+                format::short(r_margin),
+                format::short(r_margin / h)
+            ),
+            LineStyle {
+                color: REF_RED,
+                width: 1,
+                dashed: true,
+                marker: None,
+            },
+        ));
+    }
     entries.push(LegendEntry::note(""));
     entries.push(LegendEntry::note(&format!(
         "caster offset b = {} m",
         format::short(b)
     )));
+    entries.push(LegendEntry::note("β_i: from −x_B, clockwise"));
     entries.push(LegendEntry::note("φ = 0: wheel points at centre"));
+    entries.push(LegendEntry::note("φ > 0: link turned clockwise"));
 
     render(DEFAULT_SIZE, |root| {
         let body = draw_title(root, title, 20.0)?;
@@ -171,6 +226,40 @@ pub fn base_picture(
         chart.draw_series(LineSeries::new(
             base,
             RGBColor(100, 100, 100).stroke_width(2),
+        ))?;
+        // Support polygon and the margin circle.
+        if hull.len() >= 3 {
+            let mut poly: Vec<(f64, f64)> = hull.iter().map(|p| (p[0], p[1])).collect();
+            poly.push(poly[0]);
+            chart.draw_series(DashedLineSeries::new(
+                poly,
+                8,
+                5,
+                SUPPORT_GREEN.stroke_width(2),
+            ))?;
+        }
+        if r_margin.is_finite() && r_margin > 0.0 {
+            let ring: Vec<(f64, f64)> = (0..=180)
+                .map(|i| {
+                    let t = f64::from(i * 2).to_radians();
+                    (r_margin * t.cos(), r_margin * t.sin())
+                })
+                .collect();
+            chart.draw_series(DashedLineSeries::new(ring, 4, 4, REF_RED.stroke_width(1)))?;
+        }
+        // The beta = 0 ray (towards -x_B).
+        chart.draw_series(DashedLineSeries::new(
+            vec![(0.0, 0.0), (-h, 0.0)],
+            3,
+            3,
+            AXIS_GREY.stroke_width(1),
+        ))?;
+        chart.plotting_area().draw(&Text::new(
+            "β = 0",
+            (-0.55 * h, 0.02 * h),
+            font(12.0)
+                .color(&AXIS_GREY)
+                .pos(Pos::new(HPos::Center, VPos::Bottom)),
         ))?;
         // Frame {B} at the centre.
         let ax = 0.25 * h;
@@ -215,6 +304,11 @@ pub fn base_picture(
                     vec![(p[0], p[1]), (c[0], c[1])],
                     BLACK.stroke_width(1),
                 ))?;
+                chart.draw_series(std::iter::once(Circle::new(
+                    (c[0], c[1]),
+                    3,
+                    color.filled(),
+                )))?;
             }
         }
         for (i, &beta) in betas.iter().enumerate() {

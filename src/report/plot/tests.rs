@@ -682,3 +682,32 @@ fn heatmap_marks_the_best_cell_and_names_failing_constraints() {
         .is_err()
     );
 }
+
+/// Issue 12: base.svg shows the support polygon, the contact points, the
+/// margin (with its value) and the angle conventions.
+#[test]
+fn base_picture_shows_support_polygon_margin_and_conventions() {
+    let betas: Vec<f64> = (0..4).map(|i| f64::from(i) * PI / 2.0).collect();
+    let (h, b) = (0.3, 0.02);
+    let svg = base_picture("base", h, b, &betas, &[("t = 0".into(), vec![0.0; 4])]).unwrap();
+    let texts = svg_texts(&svg);
+    let margin = h / 2f64.sqrt() - b;
+    let want = format!(
+        "margin d − b = {} m ({} h)",
+        crate::report::format::short(margin),
+        crate::report::format::short(margin / h)
+    );
+    for t in [
+        "support polygon (steering axes)",
+        "contact points",
+        want.as_str(),
+        "β = 0",
+        "β_i: from −x_B, clockwise",
+        "φ = 0: wheel points at centre",
+    ] {
+        assert!(texts.iter().any(|x| x == t), "{t}: {texts:?}");
+    }
+    assert!(want.contains("0.192 m"), "{want}");
+    // One dot per contact point (radius 3, filled) plus the legend's.
+    assert!(svg.matches("r=\"3\"").count() >= 4);
+}
