@@ -424,7 +424,10 @@ fn write_result_dir(
                 };
                 write_atomic(&dir.join(file), svg.as_bytes())?;
                 written.push(file);
-                plots.push((format!("{file}: {which} motor on its torque-speed line"), svg));
+                plots.push((
+                    format!("{file}: {which} motor on its torque-speed line"),
+                    svg,
+                ));
             }
         }
         motors_md = Some(md);
