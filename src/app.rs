@@ -416,13 +416,16 @@ fn cmd_optimize(
 }
 
 /// Every file `optimize` can write into its output directory.
-const OPTIMIZE_OUTPUTS: [&str; 6] = [
+const OPTIMIZE_OUTPUTS: [&str; 9] = [
     "result.json",
     "history.csv",
     "motors.md",
     "motors.csv",
     "cnpp.svg",
     "convergence.svg",
+    "motor-drive.svg",
+    "motor-steer.svg",
+    "report.html",
 ];
 
 /// Writes a job's files into `owned`, each atomically, and removes the
@@ -439,6 +442,8 @@ fn write_result_dir(
     write_atomic(&dir.join("result.json"), to_json(rf)?.as_bytes())?;
     let hist = crate::optimize::result::history_csv(res).context("cannot write history.csv")?;
     write_atomic(&dir.join("history.csv"), hist.as_bytes())?;
+    let mut plots: Vec<(String, String)> = Vec::new();
+    let mut motors_md = None;
     let d = rf
         .validate(&dir.join("result.json"))
         .map_err(|err| anyhow::anyhow!("internal: result does not validate: {err}"))?;
@@ -462,6 +467,30 @@ fn write_result_dir(
             .context("cannot write motors.csv")?;
         write_atomic(&dir.join("motors.csv"), csv.as_bytes())?;
         written.extend(["motors.md", "motors.csv"]);
+        // Catalogue motors (SPEC 10): the torque-speed line with the
+        // operating points.
+        for (which, m, ms) in [
+            ("drive", &sz.drive, spec.drive.motor.as_ref()),
+            ("steer", &sz.steer, spec.steer.motor.as_ref()),
+        ] {
+            if let Some(line) = &m.line {
+                let part = ms.and_then(|x| x.name()).unwrap_or("catalogue motor");
+                let svg =
+                    report::motor_plot::motor_plot(&format!("{which} motor: {part}"), line, m)?;
+                let file = if which == "drive" {
+                    "motor-drive.svg"
+                } else {
+                    "motor-steer.svg"
+                };
+                write_atomic(&dir.join(file), svg.as_bytes())?;
+                written.push(file);
+                plots.push((
+                    format!("{file}: {which} motor on its torque-speed line"),
+                    svg,
+                ));
+            }
+        }
+        motors_md = Some(md);
     }
     let pts: Vec<(f64, f64)> = e
         .metrics
@@ -487,17 +516,24 @@ fn write_result_dir(
         },
     )?;
     write_atomic(&dir.join("cnpp.svg"), cnpp.as_bytes())?;
+    plots.insert(
+        0,
+        ("cnpp.svg: condition number polar plot".to_string(), cnpp),
+    );
     let series: Vec<report::plot::Series> = res
         .starts
         .iter()
         .map(|s| {
-            let pts = s
+            let pts: Vec<(f64, f64)> = s
                 .history
                 .iter()
                 .filter(|h| h.violation <= 0.0)
                 .map(|h| (h.evaluations as f64, h.objective))
                 .collect();
-            (format!("start {}", s.start), pts)
+            (
+                format!("start {}", s.start),
+                report::plot::steps(&pts, s.evaluations as f64),
+            )
         })
         .filter(|(_, p): &report::plot::Series| !p.is_empty())
         .collect();
@@ -515,7 +551,17 @@ fn write_result_dir(
         )?;
         write_atomic(&dir.join("convergence.svg"), conv.as_bytes())?;
         written.push("convergence.svg");
+        plots.insert(
+            1,
+            (
+                "convergence.svg: best feasible objective of each start".to_string(),
+                conv,
+            ),
+        );
     }
+    let html = report::html::report_html(rf, e, motors_md.as_deref(), &plots);
+    write_atomic(&dir.join("report.html"), html.as_bytes())?;
+    written.push("report.html");
     owned.remove_stale(&OPTIMIZE_OUTPUTS, &written);
     Ok(())
 }
@@ -731,6 +777,37 @@ fn simulation_csv(sim: &crate::simulate::Simulation) -> anyhow::Result<String> {
     Ok(crate::io::finish_csv(w)?)
 }
 
+/// The largest steering rate the sizing's steering motor allows [rad/s]:
+/// its maximum speed (a catalogue motor's free speed) over `G_steer`, with
+/// where it comes from; `None` without sizing or steering motor rating.
+fn steering_rate_limit(d: &Design) -> Option<(f64, String)> {
+    let spec = d.sizing.as_ref()?;
+    let (sz, _, _) = evaluate::constraints_of(
+        &d.caster,
+        &d.betas,
+        Some(spec),
+        d.margin_min,
+        d.physical.as_ref().map(|p| &p.data),
+    );
+    let m = sz?.steer;
+    let (rpm, src) = match (&m.line, &m.rating) {
+        (Some(l), _) => (l.free_speed_rpm, "free speed"),
+        (None, Some(r)) => (r.max_speed_rpm, "max_speed_rpm"),
+        _ => return None,
+    };
+    let lim = rpm * std::f64::consts::TAU / 60.0 / m.gear_ratio;
+    (lim.is_finite() && lim > 0.0).then(|| {
+        (
+            lim,
+            format!(
+                "steering motor {src} {} rpm / G_steer {}",
+                crate::report::format::fixed_trimmed(rpm, 1),
+                crate::report::format::fixed_trimmed(m.gear_ratio, 3)
+            ),
+        )
+    })
+}
+
 fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
     use crate::simulate::{self, SimulationSpec};
     use report::plot::{self, Panel};
@@ -883,15 +960,43 @@ fn cmd_simulate(a: &SimulateArgs) -> Result<()> {
             series: series(&|w, k| w.phi[k].to_degrees()),
         },
     ];
+    // The steering-rate limit of the sizing: motor max speed / G_steer.
+    let steer_limit = steering_rate_limit(&d);
+    if let Some((lim, what)) = &steer_limit {
+        let peak = sim
+            .wheels
+            .iter()
+            .flat_map(|w| w.phi_dot.iter())
+            .fold(0.0_f64, |m, v| m.max(v.abs()));
+        if peak > *lim {
+            eprintln!(
+                "warning: the commanded motion needs a steering rate of {} °/s, above the limit of {} °/s ({what})",
+                fmt(peak.to_degrees()),
+                fmt(lim.to_degrees())
+            );
+        }
+    }
+    let limits = [
+        None,
+        None,
+        steer_limit.as_ref().map(|(l, _)| {
+            (
+                l.to_degrees(),
+                format!("± steering-rate limit ({} °/s)", fmt(l.to_degrees())),
+            )
+        }),
+        None,
+    ];
     let twist_text = format!(
         "twist (ẋ, ẏ, θ̇) = ({} m/s, {} m/s, {} rad/s)",
         fmt(vx),
         fmt(vy),
         fmt(wz)
     );
-    let svg = plot::panels(
+    let svg = plot::panels_with_limits(
         &format!("{}: {twist_text}, T = {} s", d.name, fmt(duration)),
         &panels,
+        &limits,
     )
     .context("cannot draw simulation.svg")?;
     write_atomic(&dir.join("simulation.svg"), svg.as_bytes())?;

@@ -164,6 +164,7 @@ fn non_finite_values_are_skipped() {
             log_y: log,
             markers: true,
             hline: Some((f64::NAN, "ref".into())),
+            hline_mirror: false,
         };
         assert!(
             lines("nan lines", "x", "y", &s, &opts)
@@ -560,4 +561,153 @@ fn write_samples() {
         )
         .unwrap(),
     );
+}
+
+/// The contents of every `<text>` element of an SVG.
+fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..];
+            Some(body[..body.find("</text>")?].trim().to_string())
+        })
+        .collect()
+}
+
+/// Issue 12: κ 1.004 and 1.016 must not look the same. The radial axis is
+/// offset around the data, the ring labels cover the data and 1, and the
+/// legend says where the centre is; wide data keep the axis from 0.
+#[test]
+fn cnpp_scales_its_radial_axis_around_narrow_data() {
+    let band = |k0: f64, k1: f64| -> Vec<(f64, f64)> {
+        (0..72)
+            .map(|i| {
+                let a = std::f64::consts::TAU * f64::from(i) / 72.0;
+                (a, k0 + (k1 - k0) * 0.5 * (1.0 + (4.0 * a).cos()))
+            })
+            .collect()
+    };
+    let svg = cnpp("narrow", &[("d".into(), band(1.004, 1.016))], None, "φ [°]").unwrap();
+    let texts = svg_texts(&svg);
+    assert!(
+        texts
+            .iter()
+            .any(|t| t == "centre at κ = 0.995 (offset axis)"),
+        "{texts:?}"
+    );
+    let rings: Vec<f64> = texts
+        .iter()
+        .filter(|t| !t.ends_with('°'))
+        .filter_map(|t| t.parse::<f64>().ok())
+        .collect();
+    assert!(!rings.is_empty());
+    let lo = rings.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = rings.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    assert!(lo > 0.99 && lo <= 1.0, "{rings:?}");
+    assert!((1.016..1.03).contains(&hi), "{rings:?}");
+    assert!(texts.iter().any(|t| t == "isotropy (κ = 1)"));
+
+    let svg = cnpp("wide", &[("d".into(), sample_kappa(72))], None, "φ [°]").unwrap();
+    let texts = svg_texts(&svg);
+    assert!(!texts.iter().any(|t| t.starts_with("centre at")));
+}
+
+#[test]
+fn steps_hold_each_value_until_the_next() {
+    let s = steps(&[(1.0, 3.0), (4.0, 2.0), (10.0, 1.0)], 20.0);
+    assert_eq!(
+        s,
+        [
+            (1.0, 3.0),
+            (4.0, 3.0),
+            (4.0, 2.0),
+            (10.0, 2.0),
+            (10.0, 1.0),
+            (20.0, 1.0)
+        ]
+    );
+    assert!(steps(&[], 5.0).is_empty());
+}
+
+/// Issue 12: the best cell is marked and the hatching says which
+/// constraint fails, with one legend entry per failing constraint.
+#[test]
+fn heatmap_marks_the_best_cell_and_names_failing_constraints() {
+    let z = vec![vec![1.0, 2.0, 3.0], vec![4.0, 5.0, 6.0]];
+    let mask = vec![vec![false, true, true], vec![true, false, false]];
+    let labels: Vec<Vec<String>> = [["", "drive_speed", "steer_torque"], ["drive_speed", "", ""]]
+        .iter()
+        .map(|r| r.iter().map(|s| s.to_string()).collect())
+        .collect();
+    let svg = heatmap(&Heatmap {
+        title: "h",
+        x_label: "x",
+        y_label: "y",
+        xs: &[0.0, 1.0, 2.0],
+        ys: &[0.0, 1.0],
+        z: &z,
+        z_label: "z",
+        mask: Some(&mask),
+        best: Some((1, 1)),
+        mask_labels: Some(&labels),
+        ..Heatmap::default()
+    })
+    .unwrap();
+    let texts = svg_texts(&svg);
+    for want in [
+        "infeasible: drive_speed",
+        "infeasible: steer_torque",
+        "best",
+    ] {
+        assert!(texts.iter().any(|t| t == want), "{want}: {texts:?}");
+    }
+    assert!(!texts.iter().any(|t| t == "infeasible"));
+    // Three infeasible cells + two legend patches, each with its rectangle
+    // of MASK_FILL; the best cell's red outline.
+    let red = format!("{:02X}{:02X}{:02X}", REF_RED.0, REF_RED.1, REF_RED.2);
+    assert!(svg.contains(&format!("stroke=\"#{red}\" stroke-width=\"3\"")));
+    let grey = format!("#{:02X}{:02X}{:02X}", MASK_FILL.0, MASK_FILL.1, MASK_FILL.2);
+    assert_eq!(svg.matches(&format!("fill=\"{grey}\"")).count(), 3 + 2);
+    // Bad labels shape is an error.
+    let short = vec![vec![String::new()]];
+    assert!(
+        heatmap(&Heatmap {
+            xs: &[0.0, 1.0, 2.0],
+            ys: &[0.0, 1.0],
+            z: &z,
+            mask: Some(&mask),
+            mask_labels: Some(&short),
+            ..Heatmap::default()
+        })
+        .is_err()
+    );
+}
+
+/// Issue 12: base.svg shows the support polygon, the contact points, the
+/// margin (with its value) and the angle conventions.
+#[test]
+fn base_picture_shows_support_polygon_margin_and_conventions() {
+    let betas: Vec<f64> = (0..4).map(|i| f64::from(i) * PI / 2.0).collect();
+    let (h, b) = (0.3, 0.02);
+    let svg = base_picture("base", h, b, &betas, &[("t = 0".into(), vec![0.0; 4])]).unwrap();
+    let texts = svg_texts(&svg);
+    let margin = h / 2f64.sqrt() - b;
+    let want = format!(
+        "margin d − b = {} m ({} h)",
+        crate::report::format::short(margin),
+        crate::report::format::short(margin / h)
+    );
+    for t in [
+        "support polygon (steering axes)",
+        "contact points",
+        want.as_str(),
+        "β = 0",
+        "β_i: from −x_B, clockwise",
+        "φ = 0: wheel points at centre",
+    ] {
+        assert!(texts.iter().any(|x| x == t), "{t}: {texts:?}");
+    }
+    assert!(want.contains("0.192 m"), "{want}");
+    // One dot per contact point (radius 3, filled) plus the legend's.
+    assert!(svg.matches("r=\"3\"").count() >= 4);
 }
