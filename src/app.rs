@@ -76,6 +76,23 @@ pub fn run(cli: Cli) -> Result<()> {
             json,
         }),
         Command::Reproduce { out, quiet, json } => cmd_reproduce(&out, quiet, json),
+        Command::Pareto {
+            file,
+            objectives,
+            points,
+            out,
+            threads,
+            quiet,
+            json,
+        } => cmd_pareto(&ParetoArgs {
+            file: &file,
+            objectives: &objectives,
+            points,
+            out: out.as_deref(),
+            threads,
+            quiet,
+            json,
+        }),
     }
 }
 
@@ -325,6 +342,197 @@ fn cmd_optimize(
     Ok(())
 }
 
+struct ParetoArgs<'a> {
+    file: &'a Path,
+    objectives: &'a str,
+    points: usize,
+    out: Option<&'a Path>,
+    threads: Option<usize>,
+    quiet: bool,
+    json: bool,
+}
+
+/// One point of `pareto --json`.
+#[derive(serde::Serialize)]
+struct ParetoPointJson {
+    point: usize,
+    file: Option<String>,
+    a: f64,
+    b: f64,
+    variables: std::collections::BTreeMap<String, f64>,
+    epsilon: Option<f64>,
+    feasible: bool,
+    dominated: bool,
+}
+
+fn cmd_pareto(a: &ParetoArgs) -> Result<()> {
+    use crate::optimize::{self, Job, Overrides, problem::Shared};
+    use crate::pareto;
+    use std::sync::atomic::Ordering;
+
+    let pf = spec::read(a.file)?;
+    let base = Job::prepare(&pf, a.file, &Overrides::default())?;
+    let (ca, cb) = pareto::parse_objectives(a.objectives).map_err(usage)?;
+    for c in [ca, cb] {
+        if !pareto::available(&base, c) {
+            return Err(usage(format!(
+                "--objectives: `{}` needs both motors with a rating in {}",
+                pareto::criterion_name(c),
+                a.file.display()
+            )));
+        }
+    }
+    if a.points < 2 {
+        return Err(usage(format!(
+            "--points must be at least 2 (got {})",
+            a.points
+        )));
+    }
+    if a.threads == Some(0) {
+        return Err(usage("--threads must be at least 1"));
+    }
+    let dir = a
+        .out
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| Path::new("results").join(&base.design.name));
+    let pool = thread_pool(a.threads)?;
+    install_interrupt_handler();
+    INTERRUPTED.store(false, Ordering::SeqCst);
+    let bar = progress_bar(
+        a.quiet,
+        a.points as u64,
+        "{spinner} [{elapsed_precise}] points {pos}/{len} {wide_msg}",
+    );
+    let run_job = |job: &Job| -> Option<optimize::JobResult> {
+        if INTERRUPTED.load(Ordering::SeqCst) {
+            return None;
+        }
+        let shared = Shared::new();
+        let res = std::thread::scope(|s| {
+            let h = s.spawn(|| pool.install(|| optimize::run(job, &shared)));
+            while !h.is_finished() {
+                std::thread::sleep(std::time::Duration::from_millis(40));
+                if INTERRUPTED.load(Ordering::SeqCst) {
+                    shared.interrupt.store(true, Ordering::SeqCst);
+                }
+                bar.set_message(format!(
+                    "{} evaluations",
+                    shared.evaluations.load(Ordering::Relaxed)
+                ));
+            }
+            h.join()
+        });
+        res.ok()
+    };
+    let front = pareto::trace(&base, ca, cb, a.points, run_job, |_| bar.inc(1));
+    bar.finish_and_clear();
+    std::fs::create_dir_all(&dir)
+        .with_context(|| format!("cannot create {}", dir.display()))?;
+    let mut out_points = Vec::new();
+    for (i, p) in front.points.iter().enumerate() {
+        let name = format!("point-{i:02}.json");
+        let file = if p.dominated {
+            None
+        } else {
+            let (mut rf, _) = optimize::result::result_file(&pf, &p.job, &p.result);
+            rf.name = Some(format!("{}-point-{i:02}", base.design.name));
+            write_atomic(&dir.join(&name), to_json(&rf)?.as_bytes())?;
+            Some(name)
+        };
+        out_points.push(ParetoPointJson {
+            point: i,
+            file,
+            a: p.a,
+            b: p.b,
+            variables: p
+                .job
+                .model
+                .space
+                .names()
+                .into_iter()
+                .zip(p.x.iter().copied())
+                .collect(),
+            epsilon: p.epsilon,
+            feasible: p.feasible,
+            dominated: p.dominated,
+        });
+    }
+    write_atomic(&dir.join("pareto.csv"), pareto::csv(&front).as_bytes())?;
+    let title = format!(
+        "{}: {} against {}",
+        base.design.name,
+        pareto::criterion_name(ca),
+        pareto::criterion_name(cb)
+    );
+    write_atomic(&dir.join("pareto.svg"), pareto::svg(&front, &title).as_bytes())?;
+    if a.json {
+        print_stdout(&to_json(&serde_json::json!({
+            "objectives": [pareto::criterion_name(ca), pareto::criterion_name(cb)],
+            "interrupted": front.interrupted,
+            "points": out_points,
+        }))?)?;
+    }
+    for p in out_points.iter().filter(|p| p.dominated) {
+        eprintln!(
+            "note: point {:02} ({} {}, {} {}) is dominated: dropped",
+            p.point,
+            pareto::criterion_name(ca),
+            p.a,
+            pareto::criterion_name(cb),
+            p.b
+        );
+    }
+    if !a.quiet {
+        eprintln!(
+            "{} points ({} kept) in {}",
+            front.points.len(),
+            front.kept().count(),
+            dir.display()
+        );
+    }
+    if front.interrupted {
+        return Err(anyhow::anyhow!(
+            "interrupted: the {} finished points are in {}",
+            front.points.len(),
+            dir.display()
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// `capability.svg` of a design with both motor ratings (SPEC 8): at the
+/// steering sample of the worst `linear_min`, the reachable translational
+/// accelerations with the `linear_min` and tip-over circles; `None` without
+/// ratings.
+fn capability_figure(d: &crate::design::Design) -> Result<Option<String>> {
+    use crate::capability::{self, assess};
+    let Some(s) = &d.sizing else { return Ok(None) };
+    let Some(tr) = capability::Transmission::from_sizing(s) else {
+        return Ok(None);
+    };
+    let mut ws = capability::Workspace::new(d.objective.samples);
+    let Some(cap) = evaluate::capability_of(d, &mut ws) else {
+        return Ok(None);
+    };
+    let k = cap.value.linear_min.sample;
+    let model = d.inertia_model();
+    let polygon = assess::section_of_model(&d.caster, &d.betas, &d.objective, &model, &tr, k);
+    if polygon.len() < 3 {
+        return Ok(None);
+    }
+    let tip = cap.tip_over.map(|_| ws.tip_over()[k]);
+    let svg = report::capability_plot::capability_svg(&report::capability_plot::CapabilityFigure {
+        name: &d.name,
+        sample_angle: d.objective.angle(k),
+        steering: d.objective.steering.as_str(),
+        polygon: &polygon,
+        linear_min: cap.value.linear_min.value,
+        tip_over: tip,
+    })?;
+    Ok(Some(svg))
+}
+
 /// Writes a job's files into `dir`, each atomically.
 fn write_result_dir(
     dir: &Path,
@@ -382,6 +590,9 @@ fn write_result_dir(
         },
     )?;
     write_atomic(&dir.join("cnpp.svg"), cnpp.as_bytes())?;
+    if let Some(svg) = capability_figure(&d)? {
+        write_atomic(&dir.join("capability.svg"), svg.as_bytes())?;
+    }
     let series: Vec<report::plot::Series> = res
         .starts
         .iter()

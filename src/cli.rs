@@ -230,6 +230,38 @@ pub enum Command {
     /// computes, and a verdict (agree / differ, with the reason). Needs no
     /// input file. Prints one line per analysis on stderr and the tally at
     /// the end.
+    /// Trace the trade-off front of two objectives (SPEC 9).
+    ///
+    /// Epsilon-constraint: the two single-objective optima are the ends;
+    /// between them the points minimise A subject to B <= epsilon for
+    /// evenly spaced epsilon, each with the full constrained solver. Writes
+    /// DIR/pareto.csv, DIR/pareto.svg and each point as a result file
+    /// DIR/point-NN.json; dominated points are dropped and reported.
+    /// Ctrl-C keeps the finished points.
+    Pareto {
+        /// Problem file (JSON) with `variables`.
+        file: PathBuf,
+        /// The two objectives A,B: translational, full,
+        /// linear_acceleration, angular_acceleration, motor_torque.
+        #[arg(long)]
+        objectives: String,
+        /// Number of points, the two ends included.
+        #[arg(long, default_value_t = 11)]
+        points: usize,
+        /// Output directory [default: results/<problem name>/].
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Worker threads [default: all cores].
+        #[arg(long)]
+        threads: Option<usize>,
+        /// No progress bar and no summary on stderr.
+        #[arg(long)]
+        quiet: bool,
+        /// Print the front (points with both objectives, variables,
+        /// feasibility, dominated) as JSON on stdout.
+        #[arg(long)]
+        json: bool,
+    },
     Reproduce {
         /// Output directory.
         #[arg(long, default_value = "results/thesis")]

@@ -47,6 +47,8 @@ pub struct Design {
     pub sizing: Option<SizingSpec>,
     /// `constraints.stability_margin_min`.
     pub margin_min: Option<f64>,
+    /// The capability constraints and `constraints.kappa_max` (SPEC 8).
+    pub limits: crate::capability::assess::Limits,
     /// The physical model's data, when `model` is `physical` (SPEC 7).
     pub physical: Option<PhysicalModel>,
 }

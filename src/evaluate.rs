@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+use crate::capability::{self, assess, assess::DesignCapability};
 use crate::design::Design;
 use crate::design::{ModelKind, PhysicalModel};
 use crate::model::CasterParams;
@@ -102,6 +103,54 @@ impl PhysicalReport {
     }
 }
 
+/// The acceleration capability of a design (SPEC 8), each the minimum over
+/// the steering samples.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct AccelerationReport {
+    /// Every planar acceleration of this magnitude is reachable [m/s^2].
+    pub linear_min: f64,
+    /// Every angular acceleration of this magnitude is reachable [rad/s^2].
+    pub angular_min: f64,
+    /// Reachable along the rolling direction (heading pattern; `null` for
+    /// `common`) [m/s^2].
+    pub linear_along: Option<f64>,
+    /// The tip-over limit [m/s^2], when `physical.chassis.com_height` is known.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_over: Option<f64>,
+}
+
+impl AccelerationReport {
+    /// The report of a capability evaluation.
+    #[must_use]
+    pub fn of(c: &DesignCapability) -> Self {
+        AccelerationReport {
+            linear_min: c.value.linear_min.value,
+            angular_min: c.value.angular_min.value,
+            linear_along: c.value.linear_along.map(|e| e.value),
+            tip_over: c.tip_over.map(|e| e.value),
+        }
+    }
+}
+
+/// The capability of design `d` (SPEC 8) when both motors have a rating,
+/// per-sample values in `ws`.
+#[must_use]
+pub fn capability_of(d: &Design, ws: &mut capability::Workspace) -> Option<DesignCapability> {
+    let s = d.sizing.as_ref()?;
+    let tr = capability::Transmission::from_sizing(s)?;
+    let model = d.inertia_model();
+    let tip = assess::tipping_of(&model, s.g);
+    Some(assess::of_model(
+        &d.caster,
+        &d.betas,
+        &d.objective,
+        &model,
+        &tr,
+        tip.as_ref(),
+        ws,
+    ))
+}
+
 /// Everything `evaluate` reports about a design.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
@@ -118,6 +167,9 @@ pub struct Evaluation {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sizing: Option<Sizing>,
     pub stability_margin: f64,
+    /// The acceleration capability (SPEC 8), when both motors have a rating.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub acceleration: Option<AccelerationReport>,
     pub constraints: Vec<ConstraintReport>,
     /// The constraint with the largest `g`, when there is any.
     pub tightest_constraint: Option<String>,
@@ -144,8 +196,20 @@ pub fn constraints_of(
 pub fn evaluate(d: &Design) -> Evaluation {
     let mut ws = Workspace::new(d.objective.samples);
     let model = d.inertia_model();
-    let v: ObjectiveValue =
+    let kv: ObjectiveValue =
         objective::evaluate_model(&d.caster, &d.betas, &d.objective, &model, &mut ws);
+    let mut cws = capability::Workspace::new(d.objective.samples);
+    let cap = capability_of(d, &mut cws);
+    // The acceleration metrics' objective (SPEC 8); kappa stays reported.
+    let v = match cap.as_ref().and_then(|_| assess::objective_of(&d.objective, &cws)) {
+        Some(a) => ObjectiveValue {
+            kappa_max: kv.kappa_max,
+            kappa_mean: kv.kappa_mean,
+            objective: a.objective,
+            worst_sample: a.worst_sample,
+        },
+        None => kv,
+    };
     let samples: Vec<Sample> = ws
         .kappas()
         .iter()
@@ -169,13 +233,14 @@ pub fn evaluate(d: &Design) -> Evaluation {
             objective::lambda_aug_model(&d.caster, &d.betas, &d.objective, &model, worst)[(2, 2)]
         }
     };
-    let (sz, margin, c) = constraints_of(
+    let (sz, margin, mut c) = constraints_of(
         &d.caster,
         &d.betas,
         d.sizing.as_ref(),
         d.margin_min,
         d.physical.as_ref().map(|p| &p.data),
     );
+    assess::constraints_into(&mut c, &d.limits, cap.as_ref(), kv.kappa_max);
     Evaluation {
         name: d.name.clone(),
         model: d.model(),
@@ -198,6 +263,7 @@ pub fn evaluate(d: &Design) -> Evaluation {
         },
         sizing: sz,
         stability_margin: margin,
+        acceleration: cap.as_ref().map(AccelerationReport::of),
         constraints: c.report(FEASIBILITY_TOL),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
         feasible: c.is_feasible(FEASIBILITY_TOL),

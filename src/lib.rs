@@ -48,6 +48,7 @@ pub mod motors;
 pub mod objective;
 pub mod opspace;
 pub mod optimize;
+pub mod pareto;
 pub mod physical;
 pub mod report;
 pub mod reproduce;

@@ -96,15 +96,23 @@ impl Kernel for PhysicalKernel {
     }
 }
 
-/// Which kinetic energy matrix the condition number is taken of (SPEC 2).
+/// Which kinetic energy matrix the condition number is taken of (SPEC 2),
+/// or which acceleration capability is the objective (SPEC 8).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum Metric {
     /// `kappa(Lambda_v,aug)`, the thesis's (4.19).
     #[default]
     Translational,
     /// `kappa(D Lambda_aug D)`, `D = diag(1, 1, 1/L)`.
     Full,
+    /// Per sample `1 / linear_min` [s^2/m] (SPEC 8); needs both motor
+    /// ratings. [`evaluate_model`] leaves the translational `kappa_k` for it;
+    /// the objective comes from [`crate::capability::assess`].
+    LinearAcceleration,
+    /// Per sample `1 / angular_min` [s^2/rad] (SPEC 8), as
+    /// [`Metric::LinearAcceleration`].
+    AngularAcceleration,
 }
 
 impl Metric {
@@ -114,7 +122,15 @@ impl Metric {
         match self {
             Metric::Translational => "translational",
             Metric::Full => "full",
+            Metric::LinearAcceleration => "linear_acceleration",
+            Metric::AngularAcceleration => "angular_acceleration",
         }
+    }
+
+    /// Whether the metric is an acceleration capability (SPEC 8).
+    #[must_use]
+    pub fn is_acceleration(&self) -> bool {
+        matches!(self, Metric::LinearAcceleration | Metric::AngularAcceleration)
     }
 }
 
@@ -359,7 +375,9 @@ pub fn evaluate_model(
 #[inline(always)]
 fn run<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) {
     match metric {
-        Metric::Translational => translational(kernel, ws),
+        Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
+            translational(kernel, ws)
+        }
         Metric::Full => full(kernel, ws, length),
     }
 }
@@ -607,7 +625,7 @@ pub fn kappa_reference_model(
     if let InertiaModel::Physical { .. } = model {
         let l = Sym3::from_matrix(&lambda_aug_model(p, betas, cfg, model, a));
         return match cfg.metric {
-            Metric::Translational => Sym2 {
+            Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => Sym2 {
                 xx: l.xx,
                 xy: l.xy,
                 yy: l.yy,
@@ -618,7 +636,7 @@ pub fn kappa_reference_model(
     }
     let phis: Vec<f64> = betas.iter().map(|&b| cfg.steering_angle(a, b)).collect();
     match cfg.metric {
-        Metric::Translational => {
+        Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
             opspace::Sym2::from_matrix(&opspace::lambda_v_aug(p, betas, &phis)).kappa()
         }
         Metric::Full => Sym3::from_matrix(&opspace::lambda_aug(p, betas, &phis))

@@ -573,11 +573,24 @@ pub enum ConstraintKind {
     SteerPeakTorque,
     SteerSpeed,
     StabilityMargin,
+    /// `g = acceleration_min / linear_min - 1` (SPEC 8).
+    Acceleration,
+    /// `g = acceleration_min / tip_over - 1` (SPEC 8, with `com_height`).
+    TipOver,
+    /// `g = angular_acceleration_min / angular_min - 1` (SPEC 8).
+    AngularAcceleration,
+    /// `g = kappa_max / constraints.kappa_max - 1`.
+    KappaMax,
+    /// The epsilon-constraint of a Pareto front, `g = B / epsilon - 1` (SPEC 9).
+    ParetoEpsilon,
 }
+
+/// Number of constraint kinds (the length of [`ConstraintKind::ALL`]).
+pub const CONSTRAINT_KINDS: usize = 12;
 
 impl ConstraintKind {
     /// Every kind, in report order.
-    pub const ALL: [ConstraintKind; 7] = [
+    pub const ALL: [ConstraintKind; CONSTRAINT_KINDS] = [
         ConstraintKind::DriveTorque,
         ConstraintKind::DrivePeakTorque,
         ConstraintKind::DriveSpeed,
@@ -585,6 +598,11 @@ impl ConstraintKind {
         ConstraintKind::SteerPeakTorque,
         ConstraintKind::SteerSpeed,
         ConstraintKind::StabilityMargin,
+        ConstraintKind::Acceleration,
+        ConstraintKind::TipOver,
+        ConstraintKind::AngularAcceleration,
+        ConstraintKind::KappaMax,
+        ConstraintKind::ParetoEpsilon,
     ];
 
     /// The name used in reports and files (SPEC 3): `drive_torque`, ...
@@ -598,6 +616,11 @@ impl ConstraintKind {
             ConstraintKind::SteerPeakTorque => "steer_peak_torque",
             ConstraintKind::SteerSpeed => "steer_speed",
             ConstraintKind::StabilityMargin => "stability_margin",
+            ConstraintKind::Acceleration => "acceleration",
+            ConstraintKind::TipOver => "tip_over",
+            ConstraintKind::AngularAcceleration => "angular_acceleration",
+            ConstraintKind::KappaMax => "kappa_max",
+            ConstraintKind::ParetoEpsilon => "pareto_epsilon",
         }
     }
 
@@ -620,7 +643,7 @@ impl ConstraintKind {
 /// `Copy` and allocation free. A NaN value counts as infinitely violated.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Constraints {
-    values: [Option<f64>; 7],
+    values: [Option<f64>; CONSTRAINT_KINDS],
 }
 
 /// One line of a constraint report (`evaluate --json`'s `constraints` list).

@@ -207,6 +207,15 @@ pub struct ConstraintsSpec {
     /// Smallest acceptable stability margin (SPEC 4), in `(0, 1)`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stability_margin_min: Option<f64>,
+    /// Smallest acceptable `linear_min` and `tip_over` [m/s^2] (SPEC 8).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub acceleration_min: Option<f64>,
+    /// Smallest acceptable `angular_min` [rad/s^2] (SPEC 8).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angular_acceleration_min: Option<f64>,
+    /// Largest acceptable `kappa_max` of the objective's condition number.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kappa_max: Option<f64>,
 }
 
 /// `variables`: the free design parameters with their bounds `[lo, hi]`,
@@ -239,6 +248,13 @@ pub struct VariablesSpec {
     /// The steering motor chosen from its catalogue (SPEC 10).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub steer_motor: Option<MotorNames>,
+    /// Frees the drive gear ratio in `[lo, hi]`, `lo >= 1` (SPEC 9); written
+    /// back as one stage.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub drive_ratio: Option<[f64; 2]>,
+    /// Frees the steering gear ratio in `[lo, hi]`, `lo >= 1` (SPEC 9).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steer_ratio: Option<[f64; 2]>,
 }
 
 /// Largest number of motor names a `variables.*_motor` list may hold.
@@ -653,6 +669,7 @@ impl ProblemFile {
                 ));
             }
         }
+        let limits = self.capability_limits(file, &o.metric, sizing.as_ref())?;
         Ok(Design {
             name: self.name_or_stem(file),
             caster: self.design,
@@ -667,7 +684,52 @@ impl ProblemFile {
             },
             sizing,
             margin_min,
+            limits,
             physical,
+        })
+    }
+
+    /// The capability constraints (SPEC 8) and `constraints.kappa_max`,
+    /// checked: positive, and the capability ones (and the acceleration
+    /// metrics) need both motors rated.
+    fn capability_limits(
+        &self,
+        file: &Path,
+        metric: &Metric,
+        sizing: Option<&SizingSpec>,
+    ) -> Result<crate::capability::assess::Limits, InputError> {
+        let c = self.constraints.clone().unwrap_or_default();
+        let rated = sizing
+            .and_then(crate::capability::Transmission::from_sizing)
+            .is_some();
+        const NEED: &str = "needs both motors with a rating (sizing.drive.motor and sizing.steer.motor)";
+        if metric.is_acceleration() && !rated {
+            return Err(InputError::new(
+                file,
+                "objective.metric",
+                format!("`{}` {NEED}", metric.as_str()),
+            ));
+        }
+        for (key, v, capability) in [
+            ("constraints.acceleration_min", c.acceleration_min, true),
+            (
+                "constraints.angular_acceleration_min",
+                c.angular_acceleration_min,
+                true,
+            ),
+            ("constraints.kappa_max", c.kappa_max, false),
+        ] {
+            if let Some(v) = v {
+                check_positive(file, key, v)?;
+                if capability && !rated {
+                    return Err(InputError::new(file, key, NEED));
+                }
+            }
+        }
+        Ok(crate::capability::assess::Limits {
+            acceleration_min: c.acceleration_min,
+            angular_acceleration_min: c.angular_acceleration_min,
+            kappa_max: c.kappa_max,
         })
     }
 
@@ -771,6 +833,25 @@ impl ProblemFile {
     fn validate_variables(&self, file: &Path, vars: &VariablesSpec) -> Result<(), InputError> {
         crate::optimize::choice::validate_choices(self, file, vars)?;
         let mut any = vars.placement;
+        for (name, b) in [("drive_ratio", vars.drive_ratio), ("steer_ratio", vars.steer_ratio)] {
+            let Some([lo, hi]) = b else { continue };
+            any = true;
+            let key = format!("variables.{name}");
+            if self.sizing.is_none() {
+                return Err(InputError::new(
+                    file,
+                    key,
+                    "a gear ratio needs a `sizing` block",
+                ));
+            }
+            if !lo.is_finite() || !hi.is_finite() || lo < 1.0 || lo >= hi {
+                return Err(InputError::new(
+                    file,
+                    key,
+                    format!("bounds must be finite with 1 <= lower < upper (got [{lo}, {hi}])"),
+                ));
+            }
+        }
         for (i, name) in PARAM_NAMES.iter().enumerate() {
             if let Some([lo, hi]) = vars.bounds(i) {
                 any = true;

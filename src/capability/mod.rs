@@ -49,6 +49,7 @@
 //! accelerations for `capability.svg`; [`matching`] SPEC 9's one-axis
 //! inertia matching.
 
+pub mod assess;
 pub mod design;
 mod heading;
 pub mod matching;

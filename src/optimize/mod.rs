@@ -102,7 +102,7 @@ impl Job {
                 "placement is free: stability margin of at least {DEFAULT_PLACEMENT_MARGIN} enforced (constraints.stability_margin_min)"
             ));
         }
-        let (x0, clamped) = space.encode(&design.caster, &design.betas);
+        let (x0, clamped) = space.encode(&design.caster, &design.betas, design.sizing.as_ref());
         for (name, was, now) in clamped {
             notes.push(format!(
                 "design.{name} = {was} lies outside its bounds: start clamped to {now}"
@@ -117,6 +117,9 @@ impl Job {
             physical: design.physical.as_ref().map(|p| p.data),
             inertia: design.inertia_model(),
             space,
+            limits: design.limits,
+            epsilon: None,
+            minimise_motor_torque: false,
         };
         Ok(Job {
             design,
@@ -132,6 +135,10 @@ impl Job {
     pub fn design_at(&self, x: &[f64]) -> Design {
         let mut d = self.design.clone();
         self.model.space.decode(x, &mut d.caster, &mut d.betas);
+        if let Some(s) = &mut d.sizing {
+            self.model.space.single_stages(s);
+            self.model.space.decode_ratios(x, s);
+        }
         d
     }
 }

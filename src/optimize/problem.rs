@@ -16,11 +16,14 @@ use rand::Rng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::space::SearchSpace;
+use crate::capability::{self, Transmission, assess, assess::Limits};
+use crate::design::inertia_model;
 use crate::evaluate::constraints_of;
 use crate::model::CasterParams;
-use crate::objective::{self, InertiaModel, ObjectiveConfig, Workspace};
+use crate::objective::{self, InertiaModel, Metric, ObjectiveConfig, Workspace};
 use crate::physical::Physical;
-use crate::sizing::{ConstraintKind, Constraints, SizingSpec};
+use crate::sizing::Sizing;
+use crate::sizing::{CONSTRAINT_KINDS, ConstraintKind, Constraints, SizingSpec};
 
 /// Cost offset of every infeasible design.
 pub const INFEASIBLE: f64 = 1e9;
@@ -39,9 +42,50 @@ pub struct JobModel {
     pub margin_min: Option<f64>,
     /// The physical model's data (SPEC 7), `None` for the thesis model.
     pub physical: Option<Physical>,
-    /// The kinetic energy model of every evaluation.
+    /// The kinetic energy model of every evaluation (rebuilt per candidate
+    /// when a gear ratio is free, since the rotors reflect through it).
     pub inertia: InertiaModel,
     pub space: SearchSpace,
+    /// The capability constraints and `constraints.kappa_max` (SPEC 8).
+    pub limits: Limits,
+    /// The Pareto front's epsilon-constraint on a second objective (SPEC 9).
+    pub epsilon: Option<Epsilon>,
+    /// Minimise `motor_torque` (SPEC 9) instead of the objective metric
+    /// (a Pareto front's end).
+    pub minimise_motor_torque: bool,
+}
+
+/// A second objective bounded by `epsilon` (the Pareto front's
+/// epsilon-constraint, SPEC 9): `g = value / epsilon - 1`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Epsilon {
+    pub objective: SecondObjective,
+    pub epsilon: f64,
+}
+
+/// What a Pareto front's second objective is (SPEC 9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SecondObjective {
+    /// A metric of SPEC 2 or 8, weighted as the file's objective.
+    Metric(Metric),
+    /// The larger of the two motors' peak torque over its peak rating.
+    MotorTorque,
+}
+
+impl JobModel {
+    /// Whether an evaluation needs the capability at every sample.
+    #[must_use]
+    pub fn needs_capability(&self) -> bool {
+        self.objective.metric.is_acceleration()
+            || self.limits.need_capability()
+            || matches!(
+                self.epsilon,
+                Some(Epsilon {
+                    objective: SecondObjective::Metric(m),
+                    ..
+                }) if m.is_acceleration()
+            )
+    }
 }
 
 /// What one evaluation found.
@@ -107,11 +151,43 @@ impl Shared {
     }
 }
 
-struct Scratch {
-    ws: Workspace,
-    caster: CasterParams,
-    betas: Vec<f64>,
+/// The per-start buffers of the evaluations: objective and capability
+/// workspaces, and the candidate's design (its sizing too, whose free gear
+/// ratios are overwritten in place).
+pub struct Scratch {
+    pub ws: Workspace,
+    pub cap: capability::Workspace,
+    pub caster: CasterParams,
+    pub betas: Vec<f64>,
+    pub sizing: Option<SizingSpec>,
     x: Vec<f64>,
+}
+
+impl Scratch {
+    /// Buffers for the evaluations of `model`.
+    #[must_use]
+    pub fn new(model: &JobModel) -> Self {
+        let mut sizing = model.sizing.clone();
+        if let Some(s) = &mut sizing {
+            model.space.single_stages(s);
+        }
+        Scratch {
+            ws: Workspace::new(model.objective.samples),
+            cap: capability::Workspace::new(model.objective.samples),
+            caster: model.base,
+            betas: model.betas.clone(),
+            sizing,
+            x: vec![0.0; model.space.dim()],
+        }
+    }
+
+    /// Writes the design that `x` describes into the buffers.
+    pub fn decode(&mut self, model: &JobModel, x: &[f64]) {
+        model.space.decode(x, &mut self.caster, &mut self.betas);
+        if let Some(s) = &mut self.sizing {
+            model.space.decode_ratios(x, s);
+        }
+    }
 }
 
 /// Best design of a start so far.
@@ -143,12 +219,7 @@ impl<'a> Evaluator<'a> {
         Evaluator {
             model,
             shared,
-            scratch: RefCell::new(Scratch {
-                ws: Workspace::new(model.objective.samples),
-                caster: model.base,
-                betas: model.betas.clone(),
-                x: vec![0.0; model.space.dim()],
-            }),
+            scratch: RefCell::new(Scratch::new(model)),
             tracker: RefCell::new(Tracker {
                 evaluations: 0,
                 best: None,
@@ -168,8 +239,8 @@ impl<'a> Evaluator<'a> {
     pub fn assess_full(&self, x: &[f64]) -> (Assessment, Constraints) {
         let mut guard = self.scratch.borrow_mut();
         let s = &mut *guard;
-        self.model.space.decode(x, &mut s.caster, &mut s.betas);
-        assess_design_full(self.model, &s.caster, &s.betas, &mut s.ws)
+        s.decode(self.model, x);
+        assess_design_full(self.model, s)
     }
 
     /// Powell-Hestenes-Rockafellar augmented Lagrangian of `x` for the
@@ -180,7 +251,7 @@ impl<'a> Evaluator<'a> {
     pub fn augmented_lagrangian(
         &self,
         x: &[f64],
-        lambda: &[f64; 7],
+        lambda: &[f64; CONSTRAINT_KINDS],
         rho: f64,
     ) -> Result<f64, ArgminError> {
         if self.shared.interrupted() {
@@ -247,20 +318,13 @@ impl<'a> Evaluator<'a> {
         }
         let mut guard = self.scratch.borrow_mut();
         let s = &mut *guard;
-        self.model.space.decode(x, &mut s.caster, &mut s.betas);
-        let a = assess_design(self.model, &s.caster, &s.betas, &mut s.ws);
+        s.decode(self.model, x);
+        let (a, c) = assess_design_full(self.model, s);
         let k = s.ws.kappas();
         let kmax = k.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         let lse = kmax + (k.iter().map(|&v| ((v - kmax) * beta).exp()).sum::<f64>()).ln() / beta;
         let mean = k.iter().sum::<f64>() / k.len() as f64;
         let cfg = &self.model.objective;
-        let (_, _, c) = constraints_of(
-            &s.caster,
-            &s.betas,
-            self.model.sizing.as_ref(),
-            self.model.margin_min,
-            self.model.physical.as_ref(),
-        );
         let pen: f64 = c.iter().map(|(_, g)| g.max(0.0).powi(2)).sum();
         drop(guard);
         self.track(x, a);
@@ -306,32 +370,53 @@ impl<'a> Evaluator<'a> {
     }
 }
 
-/// Objective, constraints and feasibility-rules cost of one design.
-pub fn assess_design(
-    m: &JobModel,
-    caster: &CasterParams,
-    betas: &[f64],
-    ws: &mut Workspace,
-) -> Assessment {
-    assess_design_full(m, caster, betas, ws).0
-}
-
-/// [`assess_design`] with the constraint values.
-pub fn assess_design_full(
-    m: &JobModel,
-    caster: &CasterParams,
-    betas: &[f64],
-    ws: &mut Workspace,
-) -> (Assessment, Constraints) {
-    let v = objective::evaluate_model(caster, betas, &m.objective, &m.inertia, ws);
-    let (_, _, c) = constraints_of(
-        caster,
-        betas,
-        m.sizing.as_ref(),
-        m.margin_min,
-        m.physical.as_ref(),
-    );
-    let violation: f64 = c.iter().map(|(_, g)| g.max(0.0)).sum();
+/// Objective, constraints and feasibility-rules cost of the design in the
+/// buffers `s` (its placement, parameters and, with free gear ratios, its
+/// sizing), with the constraint values. The capability (SPEC 8) is computed
+/// only when the objective, a constraint or the epsilon-constraint needs it.
+pub fn assess_design_full(m: &JobModel, s: &mut Scratch) -> (Assessment, Constraints) {
+    let sizing = if m.space.has_ratios() {
+        s.sizing.as_ref()
+    } else {
+        m.sizing.as_ref()
+    };
+    let rebuilt;
+    let inertia = if m.space.has_ratios() {
+        rebuilt = inertia_model(m.physical.as_ref(), sizing);
+        &rebuilt
+    } else {
+        &m.inertia
+    };
+    let kv = objective::evaluate_model(&s.caster, &s.betas, &m.objective, inertia, &mut s.ws);
+    let (sz, _, mut c) = constraints_of(&s.caster, &s.betas, sizing, m.margin_min, m.physical.as_ref());
+    let cap = if m.needs_capability() {
+        sizing.and_then(Transmission::from_sizing).map(|tr| {
+            let tip = assess::tipping_of(inertia, sizing.map_or(9.81, |z| z.g));
+            assess::of_model(&s.caster, &s.betas, &m.objective, inertia, &tr, tip.as_ref(), &mut s.cap)
+        })
+    } else {
+        None
+    };
+    assess::constraints_into(&mut c, &m.limits, cap.as_ref(), kv.kappa_max);
+    let mut v = cap
+        .as_ref()
+        .and_then(|_| assess::objective_of(&m.objective, &s.cap))
+        .unwrap_or(kv);
+    if let Some(e) = &m.epsilon {
+        let b = match e.objective {
+            SecondObjective::MotorTorque => sz.as_ref().map_or(f64::NAN, motor_torque_ratio),
+            SecondObjective::Metric(metric) if metric == m.objective.metric => v.objective,
+            SecondObjective::Metric(metric) => {
+                second_metric(m, metric, s, inertia, kv.objective)
+            }
+        };
+        let g = if b.is_nan() { f64::NAN } else { b / e.epsilon - 1.0 };
+        c.set(ConstraintKind::ParetoEpsilon, Some(g));
+    }
+    if m.minimise_motor_torque {
+        v.objective = sz.as_ref().map_or(f64::NAN, motor_torque_ratio);
+    }
+    let violation: f64 = c.iter().map(|(_, g)| if g.is_nan() { f64::INFINITY } else { g.max(0.0) }).sum();
     let max_g = c.iter().map(|(_, g)| g).fold(f64::NEG_INFINITY, f64::max);
     let objective = if v.objective.is_finite() {
         v.objective.min(OBJECTIVE_CAP)
@@ -352,6 +437,47 @@ pub fn assess_design_full(
         },
         c,
     )
+}
+
+/// `motor_torque` of SPEC 9: the larger of the two motors' required peak
+/// torque over its peak rating (NaN when a motor has no rating).
+#[must_use]
+pub fn motor_torque_ratio(sz: &Sizing) -> f64 {
+    let one = |m: &crate::sizing::MotorSizing| {
+        m.rating
+            .as_ref()
+            .map_or(f64::NAN, |r| m.motor_peak_torque / r.peak())
+    };
+    one(&sz.drive).max(one(&sz.steer))
+}
+
+/// The value of a second metric (the epsilon-constraint's) of the design in
+/// `s`, weighted as the file's objective; `kappa_objective` is the
+/// objective metric's kappa value (reused when the metric is a kappa one of
+/// the same kind).
+fn second_metric(
+    m: &JobModel,
+    metric: Metric,
+    s: &mut Scratch,
+    inertia: &InertiaModel,
+    kappa_objective: f64,
+) -> f64 {
+    let cfg = ObjectiveConfig { metric, ..m.objective };
+    if metric.is_acceleration() {
+        // The capability is in `s.cap` (needs_capability said so).
+        return assess::objective_of(&cfg, &s.cap).map_or(f64::NAN, |v| v.objective);
+    }
+    let same_kappa = matches!(
+        (m.objective.metric, metric),
+        (
+            Metric::LinearAcceleration | Metric::AngularAcceleration,
+            Metric::Translational
+        )
+    );
+    if same_kappa {
+        return kappa_objective;
+    }
+    objective::evaluate_model(&s.caster, &s.betas, &cfg, inertia, &mut s.ws).objective
 }
 
 /// argmin problem in the bounded coordinates `x` (for the swarm).
@@ -402,7 +528,7 @@ impl argmin::solver::simulatedannealing::Anneal for UnboundedProblem<'_, '_> {
 /// The augmented Lagrangian in `z`, for the polish's inner Nelder-Mead solves.
 pub struct LagrangianProblem<'e, 'a> {
     pub eval: &'e Evaluator<'a>,
-    pub lambda: [f64; 7],
+    pub lambda: [f64; CONSTRAINT_KINDS],
     pub rho: f64,
 }
 
@@ -417,7 +543,7 @@ impl CostFunction for LagrangianProblem<'_, '_> {
 }
 
 /// All constraint kinds, for iterating multipliers.
-pub const KINDS: [ConstraintKind; 7] = ConstraintKind::ALL;
+pub const KINDS: [ConstraintKind; CONSTRAINT_KINDS] = ConstraintKind::ALL;
 
 /// Cost of the smooth surrogate for L-BFGS, in `z`.
 pub struct SmoothProblem<'e, 'a>(pub &'e UnboundedProblem<'e, 'a>);

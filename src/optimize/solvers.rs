@@ -17,6 +17,7 @@ use super::problem::{
     BoundedProblem, Evaluator, HistoryPoint, LagrangianProblem, SmoothProblem, UnboundedProblem,
 };
 use crate::spec::SolverName;
+use crate::sizing::CONSTRAINT_KINDS;
 
 /// The outcome of one start.
 #[derive(Clone, Debug)]
@@ -177,7 +178,7 @@ pub fn polish(ev: &Evaluator) {
     let space = &ev.model.space;
     let widths = space.widths();
     let dim = space.dim();
-    let mut lambda = [0.0; 7];
+    let mut lambda = [0.0; CONSTRAINT_KINDS];
     let mut rho = 10.0;
     let mut x = ev.best().expect("evaluated").x;
     let mut size = 0.1;

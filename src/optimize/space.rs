@@ -4,6 +4,7 @@
 use std::f64::consts::TAU;
 
 use crate::model::{CasterParams, PARAM_NAMES};
+use crate::sizing::SizingSpec;
 use crate::spec::VariablesSpec;
 
 /// A free design parameter.
@@ -17,7 +18,8 @@ pub struct FreeParam {
 
 /// Maps a parameter vector `x` to a design and back. `x` holds the free
 /// parameters in the order of [`PARAM_NAMES`], then (with free placement) the
-/// angles `beta_2 .. beta_N` in `[0, 2 pi)` (`beta_1 = 0` held fixed).
+/// angles `beta_2 .. beta_N` in `[0, 2 pi)` (`beta_1 = 0` held fixed), then
+/// the free gear ratios (`drive_ratio`, `steer_ratio`, SPEC 9).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SearchSpace {
     pub params: Vec<FreeParam>,
@@ -25,6 +27,10 @@ pub struct SearchSpace {
     pub wheels: usize,
     /// Whether `beta_2 .. beta_N` are free.
     pub placement: bool,
+    /// Bounds of the drive gear ratio, when it is free (SPEC 9).
+    pub drive_ratio: Option<[f64; 2]>,
+    /// Bounds of the steering gear ratio, when it is free (SPEC 9).
+    pub steer_ratio: Option<[f64; 2]>,
 }
 
 impl SearchSpace {
@@ -41,13 +47,77 @@ impl SearchSpace {
             params,
             wheels,
             placement: vars.placement,
+            drive_ratio: vars.drive_ratio,
+            steer_ratio: vars.steer_ratio,
         }
+    }
+
+    /// Number of free angles.
+    fn angles(&self) -> usize {
+        if self.placement { self.wheels - 1 } else { 0 }
+    }
+
+    /// The free ratios in `x` order, as `(is_drive, [lo, hi])`.
+    fn ratios(&self) -> impl Iterator<Item = (bool, [f64; 2])> + '_ {
+        [(true, self.drive_ratio), (false, self.steer_ratio)]
+            .into_iter()
+            .filter_map(|(d, b)| b.map(|b| (d, b)))
+    }
+
+    /// Whether a gear ratio is free.
+    #[must_use]
+    pub fn has_ratios(&self) -> bool {
+        self.drive_ratio.is_some() || self.steer_ratio.is_some()
     }
 
     /// Dimension of `x`.
     #[must_use]
     pub fn dim(&self) -> usize {
-        self.params.len() + if self.placement { self.wheels - 1 } else { 0 }
+        self.params.len() + self.angles() + self.ratios().count()
+    }
+
+    /// Writes the gear ratios of `x` into `sizing` as single stages (SPEC 9):
+    /// allocation free once each free ratio's `stages` has one entry (as
+    /// [`SearchSpace::single_stages`] leaves it).
+    pub fn decode_ratios(&self, x: &[f64], sizing: &mut SizingSpec) {
+        let start = self.params.len() + self.angles();
+        for ((drive, _), &g) in self.ratios().zip(&x[start..]) {
+            let stages = if drive {
+                &mut sizing.drive.stages
+            } else {
+                &mut sizing.steer.stages
+            };
+            if stages.len() == 1 {
+                stages[0] = g;
+            } else {
+                *stages = vec![g];
+            }
+        }
+    }
+
+    /// Replaces the stages of each free ratio by their product, one stage.
+    pub fn single_stages(&self, sizing: &mut SizingSpec) {
+        if self.drive_ratio.is_some() {
+            sizing.drive.stages = vec![sizing.drive.gear_ratio()];
+        }
+        if self.steer_ratio.is_some() {
+            sizing.steer.stages = vec![sizing.steer.gear_ratio()];
+        }
+    }
+
+    /// The free ratios of `sizing`, in `x` order (unclamped).
+    fn ratio_values(&self, sizing: Option<&SizingSpec>) -> Vec<(String, f64, [f64; 2])> {
+        self.ratios()
+            .map(|(drive, b)| {
+                let (name, v) = match (drive, sizing) {
+                    (true, Some(s)) => ("drive_ratio", s.drive.gear_ratio()),
+                    (false, Some(s)) => ("steer_ratio", s.steer.gear_ratio()),
+                    (true, None) => ("drive_ratio", b[0]),
+                    (false, None) => ("steer_ratio", b[0]),
+                };
+                (name.to_string(), v, b)
+            })
+            .collect()
     }
 
     /// Lower and upper bounds of `x`.
@@ -58,6 +128,10 @@ impl SearchSpace {
         if self.placement {
             lo.extend(std::iter::repeat_n(0.0, self.wheels - 1));
             hi.extend(std::iter::repeat_n(TAU, self.wheels - 1));
+        }
+        for (_, [l, h]) in self.ratios() {
+            lo.push(l);
+            hi.push(h);
         }
         (lo, hi)
     }
@@ -72,6 +146,9 @@ impl SearchSpace {
             .collect();
         if self.placement {
             n.extend((2..=self.wheels).map(|i| format!("beta_{i}")));
+        }
+        for (drive, _) in self.ratios() {
+            n.push(if drive { "drive_ratio" } else { "steer_ratio" }.to_string());
         }
         n
     }
@@ -90,13 +167,15 @@ impl SearchSpace {
         }
     }
 
-    /// `x` of a design, clamped into the bounds; also returns the names of
-    /// the parameters that had to be clamped, with their original values.
+    /// `x` of a design (its gear ratios from `sizing`), clamped into the
+    /// bounds; also returns the names of the parameters that had to be
+    /// clamped, with their original values.
     #[must_use]
     pub fn encode(
         &self,
         caster: &CasterParams,
         betas: &[f64],
+        sizing: Option<&SizingSpec>,
     ) -> (Vec<f64>, Vec<(String, f64, f64)>) {
         let mut clamped = Vec::new();
         let mut x = Vec::with_capacity(self.dim());
@@ -112,6 +191,13 @@ impl SearchSpace {
             let b0 = betas[0];
             x.extend(betas[1..].iter().map(|b| (b - b0).rem_euclid(TAU)));
         }
+        for (name, v, [lo, hi]) in self.ratio_values(sizing) {
+            let c = v.clamp(lo, hi);
+            if c != v {
+                clamped.push((name, v, c));
+            }
+            x.push(c);
+        }
         (x, clamped)
     }
 
@@ -120,10 +206,13 @@ impl SearchSpace {
         for (p, v) in self.params.iter().zip(x.iter_mut()) {
             *v = v.clamp(p.lo, p.hi);
         }
-        if self.placement {
-            for v in &mut x[self.params.len()..] {
-                *v = v.rem_euclid(TAU);
-            }
+        let np = self.params.len();
+        let na = self.angles();
+        for v in &mut x[np..np + na] {
+            *v = v.rem_euclid(TAU);
+        }
+        for ((_, [lo, hi]), v) in self.ratios().zip(&mut x[np + na..]) {
+            *v = v.clamp(lo, hi);
         }
     }
 
@@ -135,8 +224,13 @@ impl SearchSpace {
             x[i] = p.lo + (p.hi - p.lo) * 0.5 * (1.0 + z[i].sin());
         }
         let np = self.params.len();
-        for i in np..z.len() {
+        let na = self.angles();
+        for i in np..np + na {
             x[i] = z[i].rem_euclid(TAU);
+        }
+        for (j, (_, [lo, hi])) in self.ratios().enumerate() {
+            let i = np + na + j;
+            x[i] = lo + (hi - lo) * 0.5 * (1.0 + z[i].sin());
         }
     }
 
@@ -146,6 +240,12 @@ impl SearchSpace {
         let mut z = x.to_vec();
         for (i, p) in self.params.iter().enumerate() {
             let u = (2.0 * (x[i] - p.lo) / (p.hi - p.lo) - 1.0).clamp(-1.0, 1.0);
+            z[i] = u.asin();
+        }
+        let start = self.params.len() + self.angles();
+        for (j, (_, [lo, hi])) in self.ratios().enumerate() {
+            let i = start + j;
+            let u = (2.0 * (x[i] - lo) / (hi - lo) - 1.0).clamp(-1.0, 1.0);
             z[i] = u.asin();
         }
         z

@@ -121,6 +121,17 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         s.push_str(&t.render_indented(2));
     }
     let _ = writeln!(s, "\nStability margin  {}", num(e.stability_margin, 5));
+    if let Some(a) = &e.acceleration {
+        let _ = writeln!(s, "\nAcceleration capability (SPEC 8, minimum over the samples)");
+        let _ = writeln!(s, "  linear_min    {} m/s^2", num(a.linear_min, 5));
+        let _ = writeln!(s, "  angular_min   {} rad/s^2", num(a.angular_min, 5));
+        if let Some(v) = a.linear_along {
+            let _ = writeln!(s, "  linear_along  {} m/s^2", num(v, 5));
+        }
+        if let Some(v) = a.tip_over {
+            let _ = writeln!(s, "  tip_over      {} m/s^2", num(v, 5));
+        }
+    }
     if !e.constraints.is_empty() {
         let _ = writeln!(
             s,

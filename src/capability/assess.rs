@@ -1,0 +1,206 @@
+//! The capability of a design as the tool uses it (SPEC 8): the values for
+//! either model, the capability constraints and the acceleration objectives.
+//!
+//! [`of_model`] picks the model's `Lambda_aug` (the thesis's fast series, or
+//! the physical model's, which claims [`ModelSymmetry::Rotation`] only when
+//! its chassis centre of mass is at the base centre) and adds the tip-over
+//! limit when the centre-of-mass height is known. [`Limits`] holds the
+//! capability constraints of a design; [`constraints_into`] writes their `g`
+//! values, [`objective_of`] the acceleration metrics' objective.
+
+use super::design::{self, CapabilityValue, Extreme, ModelSymmetry, SamplingPlan, Workspace};
+use super::tipping::{self, Tipping};
+use super::Transmission;
+use crate::model::CasterParams;
+use crate::objective::{InertiaModel, Metric, ObjectiveConfig, ObjectiveValue};
+use crate::physical;
+use crate::sizing::{ConstraintKind, Constraints};
+
+/// The capability constraints of a design (`constraints` block, SPEC 8),
+/// and the condition-number limit `constraints.kappa_max`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Limits {
+    /// `constraints.acceleration_min` [m/s^2]: `acceleration` and `tip_over`.
+    pub acceleration_min: Option<f64>,
+    /// `constraints.angular_acceleration_min` [rad/s^2].
+    pub angular_acceleration_min: Option<f64>,
+    /// `constraints.kappa_max`: `g = kappa_max / limit - 1`.
+    pub kappa_max: Option<f64>,
+}
+
+impl Limits {
+    /// Whether a constraint needs the capability at every sample.
+    #[must_use]
+    pub fn need_capability(&self) -> bool {
+        self.acceleration_min.is_some() || self.angular_acceleration_min.is_some()
+    }
+}
+
+/// The capability of one design: the values of [`design::evaluate_with`]
+/// and, with a known centre-of-mass height, `tip_over`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DesignCapability {
+    pub value: CapabilityValue,
+    /// `acceleration.tip_over` [m/s^2] and its sample.
+    pub tip_over: Option<Extreme>,
+}
+
+/// What tipping needs of a model (SPEC 8): the physical model's chassis
+/// centre of mass and `com_height`, with gravity `g`; `None` for the
+/// thesis's model, which has no centre-of-mass height.
+#[must_use]
+pub fn tipping_of(model: &InertiaModel, g: f64) -> Option<Tipping> {
+    match model {
+        InertiaModel::Thesis => None,
+        InertiaModel::Physical { physical, .. } => physical.com_height.map(|z| Tipping {
+            com: physical.com,
+            com_height: z,
+            g,
+        }),
+    }
+}
+
+/// The capability of the base of modules `p` at `betas` in `model` over the
+/// samples of `cfg` (SPEC 8), per-sample values left in `ws`.
+///
+/// # Panics
+/// If `ws` was built for another `K`.
+pub fn of_model(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    model: &InertiaModel,
+    tr: &Transmission,
+    tip: Option<&Tipping>,
+    ws: &mut Workspace,
+) -> DesignCapability {
+    let plan = SamplingPlan::of(cfg);
+    let value = match model {
+        InertiaModel::Thesis => design::evaluate_thesis(p, betas, &plan, tr, ws),
+        InertiaModel::Physical { physical: phys, motors } => {
+            let symmetry = if phys.com == [0.0, 0.0] {
+                ModelSymmetry::Rotation
+            } else {
+                ModelSymmetry::None
+            };
+            design::evaluate_with(p, betas, &plan, tr, symmetry, ws, |phis| {
+                physical::lambda_aug(p, phys, motors, betas, phis)
+            })
+        }
+    };
+    let tip_over = tip.map(|t| tipping::evaluate(p, betas, &plan, t, ws));
+    DesignCapability { value, tip_over }
+}
+
+/// The section of the zonotope at `theta_ddot = 0` at sample `k` in `model`
+/// ([`design::section_at`]) [m/s^2].
+#[must_use]
+pub fn section_of_model(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    model: &InertiaModel,
+    tr: &Transmission,
+    k: usize,
+) -> Vec<[f64; 2]> {
+    let plan = SamplingPlan::of(cfg);
+    match model {
+        InertiaModel::Thesis => design::section_at(p, betas, &plan, tr, k, |phis| {
+            design::thesis_lambda_aug(p, betas, phis)
+        }),
+        InertiaModel::Physical { physical: phys, motors } => {
+            design::section_at(p, betas, &plan, tr, k, |phis| {
+                physical::lambda_aug(p, phys, motors, betas, phis)
+            })
+        }
+    }
+}
+
+/// `a / b - 1`, the form of SPEC 3's constraints for a lower bound `a` on a
+/// value `b` (infinite when `b <= 0`; NaN stays NaN).
+#[inline]
+fn lower_bound_g(min: f64, value: f64) -> f64 {
+    if value.is_nan() {
+        f64::NAN
+    } else if value <= 0.0 {
+        f64::INFINITY
+    } else {
+        min / value - 1.0
+    }
+}
+
+/// Writes the capability constraints of `limits` into `c` (SPEC 8):
+/// `acceleration` (`acceleration_min / linear_min - 1`), `tip_over`
+/// (`acceleration_min / tip_over - 1`, when tipping is known) and
+/// `angular_acceleration`; `cap` is `None` when the design has no
+/// transmission (then they are not set). Also `kappa_max` from the
+/// objective's worst condition number `kappa_max`.
+pub fn constraints_into(
+    c: &mut Constraints,
+    limits: &Limits,
+    cap: Option<&DesignCapability>,
+    kappa_max: f64,
+) {
+    if let Some(cap) = cap {
+        if let Some(amin) = limits.acceleration_min {
+            c.set(
+                ConstraintKind::Acceleration,
+                Some(lower_bound_g(amin, cap.value.linear_min.value)),
+            );
+            if let Some(t) = &cap.tip_over {
+                c.set(ConstraintKind::TipOver, Some(lower_bound_g(amin, t.value)));
+            }
+        }
+        if let Some(wmin) = limits.angular_acceleration_min {
+            c.set(
+                ConstraintKind::AngularAcceleration,
+                Some(lower_bound_g(wmin, cap.value.angular_min.value)),
+            );
+        }
+    }
+    if let Some(kmax) = limits.kappa_max {
+        let g = if kappa_max.is_nan() {
+            f64::NAN
+        } else {
+            kappa_max / kmax - 1.0
+        };
+        c.set(ConstraintKind::KappaMax, Some(g));
+    }
+}
+
+/// The objective of an acceleration metric (SPEC 8): per-sample value
+/// `1 / linear_min` [s^2/m] or `1 / angular_min` [s^2/rad] from the last
+/// capability evaluation in `ws`, weighted as `kappa` is
+/// (`w_max max + w_mean mean`); the maximum's sample is the worst. The
+/// `kappa_max` / `kappa_mean` fields hold the max and mean of `1/a`.
+/// `None` for a condition-number metric. Allocation free.
+#[must_use]
+pub fn objective_of(cfg: &ObjectiveConfig, ws: &Workspace) -> Option<ObjectiveValue> {
+    let values = match cfg.metric {
+        Metric::LinearAcceleration => ws.linear_min(),
+        Metric::AngularAcceleration => ws.angular_min(),
+        Metric::Translational | Metric::Full => return None,
+    };
+    let mut max = f64::NEG_INFINITY;
+    let mut worst = 0;
+    let mut sum = 0.0;
+    for (k, &a) in values.iter().enumerate() {
+        let v = if a.is_nan() || a <= 0.0 {
+            f64::INFINITY
+        } else {
+            1.0 / a
+        };
+        if v > max {
+            max = v;
+            worst = k;
+        }
+        sum += v;
+    }
+    let mean = sum / values.len() as f64;
+    Some(ObjectiveValue {
+        kappa_max: max,
+        kappa_mean: mean,
+        objective: cfg.w_max * max + cfg.w_mean * mean,
+        worst_sample: worst,
+    })
+}
