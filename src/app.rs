@@ -426,8 +426,7 @@ fn cmd_pareto(a: &ParetoArgs) -> Result<()> {
     };
     let front = pareto::trace(&base, ca, cb, a.points, run_job, |_| bar.inc(1));
     bar.finish_and_clear();
-    std::fs::create_dir_all(&dir)
-        .with_context(|| format!("cannot create {}", dir.display()))?;
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let mut out_points = Vec::new();
     for (i, p) in front.points.iter().enumerate() {
         let name = format!("point-{i:02}.json");
@@ -464,7 +463,10 @@ fn cmd_pareto(a: &ParetoArgs) -> Result<()> {
         pareto::criterion_name(ca),
         pareto::criterion_name(cb)
     );
-    write_atomic(&dir.join("pareto.svg"), pareto::svg(&front, &title).as_bytes())?;
+    write_atomic(
+        &dir.join("pareto.svg"),
+        pareto::svg(&front, &title).as_bytes(),
+    )?;
     if a.json {
         print_stdout(&to_json(&serde_json::json!({
             "objectives": [pareto::criterion_name(ca), pareto::criterion_name(cb)],
@@ -522,14 +524,15 @@ fn capability_figure(d: &crate::design::Design) -> Result<Option<String>> {
         return Ok(None);
     }
     let tip = cap.tip_over.map(|_| ws.tip_over()[k]);
-    let svg = report::capability_plot::capability_svg(&report::capability_plot::CapabilityFigure {
-        name: &d.name,
-        sample_angle: d.objective.angle(k),
-        steering: d.objective.steering.as_str(),
-        polygon: &polygon,
-        linear_min: cap.value.linear_min.value,
-        tip_over: tip,
-    })?;
+    let svg =
+        report::capability_plot::capability_svg(&report::capability_plot::CapabilityFigure {
+            name: &d.name,
+            sample_angle: d.objective.angle(k),
+            steering: d.objective.steering.as_str(),
+            polygon: &polygon,
+            linear_min: cap.value.linear_min.value,
+            tip_over: tip,
+        })?;
     Ok(Some(svg))
 }
 

@@ -201,7 +201,10 @@ pub fn evaluate(d: &Design) -> Evaluation {
     let mut cws = capability::Workspace::new(d.objective.samples);
     let cap = capability_of(d, &mut cws);
     // The acceleration metrics' objective (SPEC 8); kappa stays reported.
-    let v = match cap.as_ref().and_then(|_| assess::objective_of(&d.objective, &cws)) {
+    let v = match cap
+        .as_ref()
+        .and_then(|_| assess::objective_of(&d.objective, &cws))
+    {
         Some(a) => ObjectiveValue {
             kappa_max: kv.kappa_max,
             kappa_mean: kv.kappa_mean,

@@ -130,7 +130,10 @@ impl Metric {
     /// Whether the metric is an acceleration capability (SPEC 8).
     #[must_use]
     pub fn is_acceleration(&self) -> bool {
-        matches!(self, Metric::LinearAcceleration | Metric::AngularAcceleration)
+        matches!(
+            self,
+            Metric::LinearAcceleration | Metric::AngularAcceleration
+        )
     }
 }
 
@@ -625,12 +628,14 @@ pub fn kappa_reference_model(
     if let InertiaModel::Physical { .. } = model {
         let l = Sym3::from_matrix(&lambda_aug_model(p, betas, cfg, model, a));
         return match cfg.metric {
-            Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => Sym2 {
-                xx: l.xx,
-                xy: l.xy,
-                yy: l.yy,
+            Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
+                Sym2 {
+                    xx: l.xx,
+                    xy: l.xy,
+                    yy: l.yy,
+                }
+                .kappa()
             }
-            .kappa(),
             Metric::Full => l.scaled(cfg.characteristic_length.unwrap_or(p.h)).kappa(),
         };
     }

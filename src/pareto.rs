@@ -160,7 +160,8 @@ pub fn mark_dominated(points: &mut [Point]) {
     for (i, p) in points.iter_mut().enumerate() {
         p.dominated = vals.iter().enumerate().any(|(j, q)| {
             j != i
-                && ((q.2 && !vals[i].2) || (q.2 == vals[i].2 && dominates((q.0, q.1), (vals[i].0, vals[i].1))))
+                && ((q.2 && !vals[i].2)
+                    || (q.2 == vals[i].2 && dominates((q.0, q.1), (vals[i].0, vals[i].1))))
         });
     }
 }
@@ -260,7 +261,10 @@ pub fn config_of(cfg: &ObjectiveConfig, c: Criterion) -> ObjectiveConfig {
 /// shape: `point, A, B, <variables>, feasible, dominated, epsilon, g_epsilon`.
 #[must_use]
 pub fn csv(front: &Front) -> String {
-    let names = front.points.first().map_or_else(Vec::new, |p| p.job.model.space.names());
+    let names = front
+        .points
+        .first()
+        .map_or_else(Vec::new, |p| p.job.model.space.names());
     let mut s = format!(
         "point,{},{}",
         criterion_name(front.a),
@@ -287,7 +291,9 @@ pub fn csv(front: &Front) -> String {
 }
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
 }
 
 /// `pareto.svg`: the front (kept points joined, dominated ones hollow), its
@@ -382,7 +388,10 @@ pub fn svg(front: &Front, title: &str) -> String {
         }
     }
     // The table of each point's design values.
-    let names = front.points.first().map_or_else(Vec::new, |p| p.job.model.space.names());
+    let names = front
+        .points
+        .first()
+        .map_or_else(Vec::new, |p| p.job.model.space.names());
     let tx = x0 + pw + 30.0;
     let mut ty = y0 + 10.0;
     let mut head = format!("pt  {:>9} {:>9}", "A", "B");
@@ -395,7 +404,13 @@ pub fn svg(front: &Front, title: &str) -> String {
     ));
     for (i, p) in &pts {
         ty += 14.0;
-        let mut row = format!("{:02}{} {:>9} {:>9}", i, if p.dominated { "*" } else { " " }, fmt(p.a), fmt(p.b));
+        let mut row = format!(
+            "{:02}{} {:>9} {:>9}",
+            i,
+            if p.dominated { "*" } else { " " },
+            fmt(p.a),
+            fmt(p.b)
+        );
         for v in &p.x {
             row.push_str(&format!(" {:>9}", fmt(*v)));
         }

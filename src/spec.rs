@@ -702,7 +702,8 @@ impl ProblemFile {
         let rated = sizing
             .and_then(crate::capability::Transmission::from_sizing)
             .is_some();
-        const NEED: &str = "needs both motors with a rating (sizing.drive.motor and sizing.steer.motor)";
+        const NEED: &str =
+            "needs both motors with a rating (sizing.drive.motor and sizing.steer.motor)";
         if metric.is_acceleration() && !rated {
             return Err(InputError::new(
                 file,
@@ -833,7 +834,10 @@ impl ProblemFile {
     fn validate_variables(&self, file: &Path, vars: &VariablesSpec) -> Result<(), InputError> {
         crate::optimize::choice::validate_choices(self, file, vars)?;
         let mut any = vars.placement;
-        for (name, b) in [("drive_ratio", vars.drive_ratio), ("steer_ratio", vars.steer_ratio)] {
+        for (name, b) in [
+            ("drive_ratio", vars.drive_ratio),
+            ("steer_ratio", vars.steer_ratio),
+        ] {
             let Some([lo, hi]) = b else { continue };
             any = true;
             let key = format!("variables.{name}");

@@ -42,7 +42,13 @@ fn constraint_kinds_follow_all() {
         assert_eq!(k.index(), i);
         assert_eq!(ConstraintKind::from_name(k.name()), Some(k));
     }
-    for n in ["acceleration", "tip_over", "angular_acceleration", "kappa_max", "pareto_epsilon"] {
+    for n in [
+        "acceleration",
+        "tip_over",
+        "angular_acceleration",
+        "kappa_max",
+        "pareto_epsilon",
+    ] {
         assert!(ConstraintKind::from_name(n).is_some(), "{n}");
     }
 }
@@ -82,7 +88,11 @@ fn evaluate_reports_capability_and_constraints() {
     let t = tipping::evaluate(&d.caster, &d.betas, &plan, &tip, &mut ws);
     assert!(rel(acc.tip_over.unwrap(), t.value) <= 1e-12);
     // The values are not trivial.
-    assert!(acc.linear_min > 1.0 && acc.linear_min < 10.0, "{}", acc.linear_min);
+    assert!(
+        acc.linear_min > 1.0 && acc.linear_min < 10.0,
+        "{}",
+        acc.linear_min
+    );
     let g = |n: &str| e.constraints.iter().find(|c| c.name == n).unwrap().value;
     assert!(rel(g("acceleration"), 1.0 / acc.linear_min - 1.0) <= 1e-12);
     assert!(rel(g("tip_over"), 1.0 / acc.tip_over.unwrap() - 1.0) <= 1e-12);
@@ -107,7 +117,10 @@ fn acceleration_block_only_with_ratings() {
     let a = v["acceleration"].as_object().unwrap();
     let mut keys: Vec<&str> = a.keys().map(String::as_str).collect();
     keys.sort_unstable();
-    assert_eq!(keys, ["angular_min", "linear_along", "linear_min", "tip_over"]);
+    assert_eq!(
+        keys,
+        ["angular_min", "linear_along", "linear_min", "tip_over"]
+    );
 }
 
 /// The acceleration metrics need both motor ratings: exit 2 naming the key.
@@ -139,7 +152,11 @@ fn linear_min_at(base: &isocaster::design::Design, g: f64) -> f64 {
     let mut d = base.clone();
     d.sizing.as_mut().unwrap().drive.stages = vec![g];
     let mut ws = capability::Workspace::new(d.objective.samples);
-    evaluate::capability_of(&d, &mut ws).unwrap().value.linear_min.value
+    evaluate::capability_of(&d, &mut ws)
+        .unwrap()
+        .value
+        .linear_min
+        .value
 }
 
 /// Inertia matching through the optimiser: with only the drive ratio free,
@@ -189,7 +206,13 @@ fn drive_ratio_optimum_is_inertia_matched() {
         .bodies
         .iter()
         .filter(|b| !b.body.contains("rotor"))
-        .map(|b| if b.per_caster { n * b.mass_along } else { b.mass_along })
+        .map(|b| {
+            if b.per_caster {
+                n * b.mass_along
+            } else {
+                b.mass_along
+            }
+        })
         .sum();
     let m = total / n;
     let j = 1.2e-4;
@@ -197,8 +220,14 @@ fn drive_ratio_optimum_is_inertia_matched() {
     let a_star = capability::matching::matched_acceleration(m, j, 1.0);
     assert!(rel(g_opt, g_star) <= 1e-6, "optimiser {g_opt}, G* {g_star}");
     assert!(rel(linear_min_at(&d, g_opt), a_star) <= 1e-6, "a* {a_star}");
-    assert!(g_ref > 5.0 && g_ref < 300.0, "interior optimum, got {g_ref}");
-    assert!(rel(g_opt, g_ref) <= 1e-6, "optimiser {g_opt}, reference {g_ref}");
+    assert!(
+        g_ref > 5.0 && g_ref < 300.0,
+        "interior optimum, got {g_ref}"
+    );
+    assert!(
+        rel(g_opt, g_ref) <= 1e-6,
+        "optimiser {g_opt}, reference {g_ref}"
+    );
     let a_opt = 1.0 / res.best().assessment.objective;
     assert!(rel(a_opt, linear_min_at(&d, g_ref)) <= 1e-9);
     // The result writes the ratio back as one stage.
@@ -264,7 +293,11 @@ fn pareto_command_writes_point_files() {
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     for f in ["pareto.csv", "pareto.svg", "point-00.json", "point-03.json"] {
         assert!(dir.join(f).exists(), "{f}");
     }
@@ -273,9 +306,18 @@ fn pareto_command_writes_point_files() {
         let mut args = cmd.clone();
         args.push(p.to_str().unwrap());
         let o = run(&args);
-        assert!(o.status.success(), "{cmd:?}: {}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            o.status.success(),
+            "{cmd:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
     }
-    let o = run(&["pareto", "problems/pareto-isotropy-torque.json", "--objectives", "translational,bogus"]);
+    let o = run(&[
+        "pareto",
+        "problems/pareto-isotropy-torque.json",
+        "--objectives",
+        "translational,bogus",
+    ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--objectives"));
     let _ = std::fs::remove_dir_all(&dir);

@@ -238,6 +238,9 @@ fn kappa_literal(p: &CasterParams, betas: &[f64], cfg: &ObjectiveConfig, a: f64)
             let d = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 1.0 / l));
             kappa3(&(d * l3 * d))
         }
+        Metric::LinearAcceleration | Metric::AngularAcceleration => {
+            unreachable!("not a condition-number metric")
+        }
     }
 }
 

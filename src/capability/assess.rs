@@ -8,9 +8,9 @@
 //! capability constraints of a design; [`constraints_into`] writes their `g`
 //! values, [`objective_of`] the acceleration metrics' objective.
 
+use super::Transmission;
 use super::design::{self, CapabilityValue, Extreme, ModelSymmetry, SamplingPlan, Workspace};
 use super::tipping::{self, Tipping};
-use super::Transmission;
 use crate::model::CasterParams;
 use crate::objective::{InertiaModel, Metric, ObjectiveConfig, ObjectiveValue};
 use crate::physical;
@@ -77,7 +77,10 @@ pub fn of_model(
     let plan = SamplingPlan::of(cfg);
     let value = match model {
         InertiaModel::Thesis => design::evaluate_thesis(p, betas, &plan, tr, ws),
-        InertiaModel::Physical { physical: phys, motors } => {
+        InertiaModel::Physical {
+            physical: phys,
+            motors,
+        } => {
             let symmetry = if phys.com == [0.0, 0.0] {
                 ModelSymmetry::Rotation
             } else {
@@ -108,11 +111,12 @@ pub fn section_of_model(
         InertiaModel::Thesis => design::section_at(p, betas, &plan, tr, k, |phis| {
             design::thesis_lambda_aug(p, betas, phis)
         }),
-        InertiaModel::Physical { physical: phys, motors } => {
-            design::section_at(p, betas, &plan, tr, k, |phis| {
-                physical::lambda_aug(p, phys, motors, betas, phis)
-            })
-        }
+        InertiaModel::Physical {
+            physical: phys,
+            motors,
+        } => design::section_at(p, betas, &plan, tr, k, |phis| {
+            physical::lambda_aug(p, phys, motors, betas, phis)
+        }),
     }
 }
 

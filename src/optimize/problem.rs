@@ -370,6 +370,24 @@ impl<'a> Evaluator<'a> {
     }
 }
 
+/// Objective, constraints and feasibility-rules cost of one design (`caster`
+/// at `betas`, the job's own sizing), using `ws` for the objective.
+pub fn assess_design(
+    m: &JobModel,
+    caster: &CasterParams,
+    betas: &[f64],
+    ws: &mut Workspace,
+) -> Assessment {
+    let mut s = Scratch::new(m);
+    s.caster = *caster;
+    s.betas.clear();
+    s.betas.extend_from_slice(betas);
+    std::mem::swap(&mut s.ws, ws);
+    let a = assess_design_full(m, &mut s).0;
+    std::mem::swap(&mut s.ws, ws);
+    a
+}
+
 /// Objective, constraints and feasibility-rules cost of the design in the
 /// buffers `s` (its placement, parameters and, with free gear ratios, its
 /// sizing), with the constraint values. The capability (SPEC 8) is computed
@@ -388,11 +406,25 @@ pub fn assess_design_full(m: &JobModel, s: &mut Scratch) -> (Assessment, Constra
         &m.inertia
     };
     let kv = objective::evaluate_model(&s.caster, &s.betas, &m.objective, inertia, &mut s.ws);
-    let (sz, _, mut c) = constraints_of(&s.caster, &s.betas, sizing, m.margin_min, m.physical.as_ref());
+    let (sz, _, mut c) = constraints_of(
+        &s.caster,
+        &s.betas,
+        sizing,
+        m.margin_min,
+        m.physical.as_ref(),
+    );
     let cap = if m.needs_capability() {
         sizing.and_then(Transmission::from_sizing).map(|tr| {
             let tip = assess::tipping_of(inertia, sizing.map_or(9.81, |z| z.g));
-            assess::of_model(&s.caster, &s.betas, &m.objective, inertia, &tr, tip.as_ref(), &mut s.cap)
+            assess::of_model(
+                &s.caster,
+                &s.betas,
+                &m.objective,
+                inertia,
+                &tr,
+                tip.as_ref(),
+                &mut s.cap,
+            )
         })
     } else {
         None
@@ -406,17 +438,28 @@ pub fn assess_design_full(m: &JobModel, s: &mut Scratch) -> (Assessment, Constra
         let b = match e.objective {
             SecondObjective::MotorTorque => sz.as_ref().map_or(f64::NAN, motor_torque_ratio),
             SecondObjective::Metric(metric) if metric == m.objective.metric => v.objective,
-            SecondObjective::Metric(metric) => {
-                second_metric(m, metric, s, inertia, kv.objective)
-            }
+            SecondObjective::Metric(metric) => second_metric(m, metric, s, inertia, kv.objective),
         };
-        let g = if b.is_nan() { f64::NAN } else { b / e.epsilon - 1.0 };
+        let g = if b.is_nan() {
+            f64::NAN
+        } else {
+            b / e.epsilon - 1.0
+        };
         c.set(ConstraintKind::ParetoEpsilon, Some(g));
     }
     if m.minimise_motor_torque {
         v.objective = sz.as_ref().map_or(f64::NAN, motor_torque_ratio);
     }
-    let violation: f64 = c.iter().map(|(_, g)| if g.is_nan() { f64::INFINITY } else { g.max(0.0) }).sum();
+    let violation: f64 = c
+        .iter()
+        .map(|(_, g)| {
+            if g.is_nan() {
+                f64::INFINITY
+            } else {
+                g.max(0.0)
+            }
+        })
+        .sum();
     let max_g = c.iter().map(|(_, g)| g).fold(f64::NEG_INFINITY, f64::max);
     let objective = if v.objective.is_finite() {
         v.objective.min(OBJECTIVE_CAP)
@@ -462,7 +505,10 @@ fn second_metric(
     inertia: &InertiaModel,
     kappa_objective: f64,
 ) -> f64 {
-    let cfg = ObjectiveConfig { metric, ..m.objective };
+    let cfg = ObjectiveConfig {
+        metric,
+        ..m.objective
+    };
     if metric.is_acceleration() {
         // The capability is in `s.cap` (needs_capability said so).
         return assess::objective_of(&cfg, &s.cap).map_or(f64::NAN, |v| v.objective);

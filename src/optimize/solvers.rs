@@ -16,8 +16,8 @@ use super::Settings;
 use super::problem::{
     BoundedProblem, Evaluator, HistoryPoint, LagrangianProblem, SmoothProblem, UnboundedProblem,
 };
-use crate::spec::SolverName;
 use crate::sizing::CONSTRAINT_KINDS;
+use crate::spec::SolverName;
 
 /// The outcome of one start.
 #[derive(Clone, Debug)]
