@@ -322,3 +322,31 @@ fn pareto_command_writes_point_files() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("--objectives"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A front is deterministic for a seed and independent of the thread count.
+#[test]
+fn pareto_front_is_thread_count_independent() {
+    let path = problem("pareto-isotropy-torque");
+    let base = job_of(&path, |_| {});
+    let (a, b) = pareto::parse_objectives("translational,motor_torque").unwrap();
+    let trace_with = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pareto::trace(
+            &base,
+            a,
+            b,
+            4,
+            |j| Some(pool.install(|| optimize::run(j, &Shared::new()))),
+            |_| {},
+        )
+    };
+    let (f1, f2) = (trace_with(1), trace_with(2));
+    assert_eq!(f1.points.len(), f2.points.len());
+    for (p, q) in f1.points.iter().zip(&f2.points) {
+        assert_eq!(p.x, q.x);
+        assert_eq!((p.a, p.b), (q.a, q.b));
+    }
+}
