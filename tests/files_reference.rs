@@ -166,6 +166,9 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
         }),
         constraints: Some(ConstraintsSpec {
             stability_margin_min: Some(0.25),
+            acceleration_min: Some(1.5),
+            angular_acceleration_min: Some(4.0),
+            kappa_max: Some(1.2),
         }),
         variables: Some(VariablesSpec {
             b: Some([0.01, 0.1]),
@@ -177,6 +180,8 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
             m2: Some([1.0, 5.0]),
             m3: Some([10.0, 50.0]),
             placement: true,
+            drive_ratio: Some([4.0, 20.0]),
+            steer_ratio: Some([10.0, 80.0]),
             drive_motor: Some(MotorNames::All),
             steer_motor: Some(MotorNames::List(vec!["NEO".into()])),
         }),
@@ -208,6 +213,15 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
                 feasible: true,
             }],
             evaluation: serde_json::json!({}),
+            active: vec![isocaster::optimize::active::ActiveEntry {
+                kind: "bound".into(),
+                name: "b".into(),
+                value: 0.1,
+                bound: Some("upper".into()),
+                sensitivity: 0.07,
+                unit: "per m".into(),
+                explanation: "e".into(),
+            }],
             candidates: vec![CandidateSummary {
                 rank: 1,
                 motors: Combination {
@@ -377,7 +391,12 @@ fn the_reference_examples_are_the_init_templates_and_valid_problems() {
             || k.contains("motor.name")
             || k.contains("current")
             || k.starts_with("wheels.placement.angles_deg")
-            || (k.starts_with("variables.") && k != "variables.placement");
+            || (k.starts_with("variables.") && k != "variables.placement")
+            // Limits with no neutral value: writing one changes the problem
+            // (they are in FILES.md, checked above).
+            || k == "constraints.acceleration_min"
+            || k == "constraints.angular_acceleration_min"
+            || k == "constraints.kappa_max";
         if elsewhere {
             continue;
         }

@@ -19,9 +19,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::Job;
-use super::problem::assess_design_full;
-use crate::model::CasterParams;
-use crate::objective::Workspace;
+use super::problem::{Scratch, assess_design_full};
 use crate::sizing::ConstraintKind;
 
 /// A constraint counts as active when `g >= -ACTIVE_TOL` (`g` is relative).
@@ -61,12 +59,10 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
     let names = space.names();
     let (lo, hi) = space.bounds();
     let np = space.params.len();
-    let mut ws = Workspace::new(m.objective.samples);
-    let mut caster: CasterParams = m.base;
-    let mut betas = m.betas.clone();
+    let mut scratch = Scratch::new(m);
     let mut eval = |x: &[f64]| {
-        space.decode(x, &mut caster, &mut betas);
-        let (a, c) = assess_design_full(m, &caster, &betas, &mut ws);
+        scratch.decode(m, x);
+        let (a, c) = assess_design_full(m, &mut scratch);
         (a.objective, c)
     };
     let (_, c0) = eval(x);

@@ -27,7 +27,7 @@ pub fn polish(ev: &Evaluator) -> Result<(), ArgminError> {
     let space = &ev.model.space;
     let widths = space.widths();
     let dim = space.dim();
-    let mut lambda = [0.0; 7];
+    let mut lambda = [0.0; crate::sizing::CONSTRAINT_KINDS];
     let mut rho = 10.0;
     let mut x = ev.best().expect("evaluated").x;
     let mut size = 0.1;
