@@ -16,8 +16,6 @@
 //! larger by the factor `1 + e`; for the stability margin
 //! `g = (m_min - m) / m_min`, it is `m_min` smaller by the factor `1 - e`.
 
-use serde::{Deserialize, Serialize};
-
 use super::Job;
 use super::problem::{Scratch, assess_design_full};
 use crate::sizing::ConstraintKind;
@@ -29,26 +27,7 @@ pub const BOUND_TOL: f64 = 1e-6;
 /// Finite-difference step, relative to each variable's range.
 pub const FD_STEP: f64 = 1e-6;
 
-/// One entry of `result.active`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ActiveEntry {
-    /// `"constraint"` or `"bound"`.
-    pub kind: String,
-    /// The constraint (`drive_speed`) or the variable (`b`).
-    pub name: String,
-    /// `g` of the constraint, or the variable's value (its unit).
-    pub value: f64,
-    /// Which bound (`"upper"`, `"lower"`); absent for constraints.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub bound: Option<String>,
-    /// The multiplier: decrease of the objective per unit of relaxation.
-    pub sensitivity: f64,
-    /// The unit of relaxation, e.g. `"per m"` or `"per unit of g"`.
-    pub unit: String,
-    /// What relaxing means, in words.
-    pub explanation: String,
-}
+pub use crate::spec::ActiveEntry;
 
 /// The active set and its multipliers at `x`, plus the KKT residual
 /// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`).

@@ -12,55 +12,12 @@
 use std::path::Path;
 
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 
 use super::{Job, JobResult, Overrides, problem::Shared};
-use crate::catalogue::{Catalogue, MotorChoice, MotorSpec};
+use crate::catalogue::MotorSpec;
 use crate::error::InputError;
-use crate::spec::{MotorNames, ProblemFile, VariablesSpec};
-
-/// Largest number of motor combinations one problem may ask for.
-pub const MAX_COMBINATIONS: usize = 256;
-
-/// One combination of motors: the part names (`None` where that motor is
-/// not a variable).
-#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Combination {
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub drive_motor: Option<String>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub steer_motor: Option<String>,
-}
-
-impl Combination {
-    /// `drive / steer` for tables.
-    #[must_use]
-    pub fn label(&self) -> String {
-        format!(
-            "{} / {}",
-            self.drive_motor.as_deref().unwrap_or("(fixed)"),
-            self.steer_motor.as_deref().unwrap_or("(fixed)")
-        )
-    }
-}
-
-/// One line of `result.candidates`: a combination, its best objective,
-/// feasibility and tightest constraint; ranked feasible first, then by
-/// objective (ties in combination order).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CandidateSummary {
-    pub rank: usize,
-    #[serde(flatten)]
-    pub motors: Combination,
-    pub objective: f64,
-    pub feasible: bool,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tightest_constraint: Option<String>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tightest_value: Option<f64>,
-}
+pub use crate::spec::{CandidateSummary, Combination, MAX_COMBINATIONS};
+use crate::spec::{MotorNames, ProblemFile, names_of};
 
 /// The jobs of a problem: one per motor combination (a single one when no
 /// motor is a variable).
@@ -69,83 +26,6 @@ pub struct Plan {
     /// `(combination, its problem file, its job)`, in combination order
     /// (drive names outer, steering names inner, each in list order).
     pub entries: Vec<(Combination, ProblemFile, Job)>,
-}
-
-/// The catalogue a motor block picks from, and the names a list means.
-fn names_of(
-    pf: &ProblemFile,
-    file: &Path,
-    which: &str,
-    names: &MotorNames,
-) -> Result<(String, crate::catalogue::CurrentLimits, Vec<String>), InputError> {
-    let key = format!("variables.{which}_motor");
-    let block = pf.sizing.as_ref().and_then(|s| match which {
-        "drive" => s.drive.motor.as_ref(),
-        _ => s.steer.motor.as_ref(),
-    });
-    let Some(MotorChoice::Catalogue {
-        catalogue, limits, ..
-    }) = block.map(MotorSpec::choice)
-    else {
-        return Err(InputError::new(
-            file,
-            key,
-            format!(
-                "needs sizing.{which}.motor to pick from a catalogue ({{\"catalogue\": ..., \"name\": ..., \"current_limit\": ...}}): the names are looked up there"
-            ),
-        ));
-    };
-    let path = file.parent().unwrap_or(Path::new("")).join(catalogue);
-    let cat = Catalogue::load(&path)?;
-    let list: Vec<String> = match names {
-        MotorNames::All => cat.names().map(str::to_string).collect(),
-        MotorNames::List(v) => v.clone(),
-    };
-    if list.is_empty() {
-        return Err(InputError::new(file, key, "lists no motor"));
-    }
-    for (i, n) in list.iter().enumerate() {
-        if list[..i].contains(n) {
-            return Err(InputError::new(
-                file,
-                format!("{key}[{i}]"),
-                format!("`{n}` is listed twice"),
-            ));
-        }
-        // Resolving checks the name and the block's current limits for this motor.
-        if let Err((k, m)) = cat.motor_spec(n, *limits) {
-            let k = if k == "name" {
-                format!("{key}[{i}]")
-            } else {
-                format!("sizing.{which}.motor.{k} (with {key}[{i}] = {n:?})")
-            };
-            return Err(InputError::new(file, k, m));
-        }
-    }
-    Ok((catalogue.clone(), *limits, list))
-}
-
-/// Checks `variables.drive_motor` / `steer_motor` (called by file
-/// validation, so a bad list is refused before any work).
-pub fn validate_choices(
-    pf: &ProblemFile,
-    file: &Path,
-    vars: &VariablesSpec,
-) -> Result<(), InputError> {
-    let mut count = 1usize;
-    for (which, names) in [("drive", &vars.drive_motor), ("steer", &vars.steer_motor)] {
-        if let Some(names) = names {
-            count = count.saturating_mul(names_of(pf, file, which, names)?.2.len());
-        }
-    }
-    if count > MAX_COMBINATIONS {
-        return Err(InputError::new(
-            file,
-            "variables",
-            format!("{count} motor combinations: at most {MAX_COMBINATIONS}"),
-        ));
-    }
-    Ok(())
 }
 
 impl Plan {

@@ -87,8 +87,8 @@ pub fn history_csv(res: &JobResult) -> Result<String, csv::Error> {
             w.write_record([
                 s.start.to_string(),
                 h.evaluations.to_string(),
-                crate::report::format::csv_cell(h.objective),
-                crate::report::format::csv_cell(h.violation),
+                crate::format::csv_cell(h.objective),
+                crate::format::csv_cell(h.violation),
                 (h.violation <= 0.0).to_string(),
             ])?;
         }

@@ -1,7 +1,7 @@
 //! Output for people and machines: tables, summaries, file exports, plots.
 
 pub mod capability_plot;
-pub mod format;
+pub use crate::format;
 pub mod html;
 pub mod motor_plot;
 pub mod plot;
