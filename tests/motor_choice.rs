@@ -240,3 +240,106 @@ fn bad_motor_lists_exit_2_naming_the_key() {
         );
     }
 }
+
+/// With the drive ratio free and the worst-direction acceleration as the
+/// objective, the chosen motor and ratio agree with a brute-force scan over
+/// the listed motors and a fine ratio grid (SPEC 9-10): the optimiser's
+/// acceleration is at least the grid's best, and its ratio lies within a
+/// grid step of the grid's best ratio for the same motor.
+#[test]
+fn motor_and_ratio_agree_with_a_brute_force_scan() {
+    let dir = tempfile::tempdir_in(root().join("problems")).unwrap();
+    let cat = "../catalogues/frc-motors.json";
+    let names = ["NEO", "Falcon 500", "Kraken X60"];
+    let mut v = problem();
+    v["sizing"]["drive"]["motor"]["catalogue"] = json!(cat);
+    v["sizing"]["steer"]["motor"]["catalogue"] = json!(cat);
+    v["sizing"]["steer"]["motor"]["name"] = json!("Kraken X60");
+    v["objective"]["metric"] = json!("linear_acceleration");
+    v["objective"]["weights"] = json!({"max": 1.0, "mean": 0.0});
+    v["objective"]["samples"] = json!(72);
+    v["variables"] = json!({"drive_ratio": [3.0, 30.0], "drive_motor": names});
+    v["solver"] = json!({"name": "particle-swarm", "seed": 9});
+    let path = write(dir.path(), "ratio.json", &v);
+    let out = dir.path().join("out");
+    let o = run(&[
+        "optimize",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let chosen = r["sizing"]["drive"]["motor"]["name"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let g_opt = r["sizing"]["drive"]["stages"][0].as_f64().unwrap();
+    let a_opt = r["result"]["evaluation"]["acceleration"]["linear_min"]
+        .as_f64()
+        .unwrap();
+    // The scan: every motor, 271 ratios from 3 to 30, each evaluated.
+    let steps = 271;
+    let mut best = (String::new(), 0.0, f64::NEG_INFINITY);
+    let mut best_of_chosen = (0.0, f64::NEG_INFINITY);
+    for name in names {
+        for i in 0..steps {
+            let g = 3.0 + 27.0 * i as f64 / (steps - 1) as f64;
+            let mut one = v.clone();
+            one.as_object_mut().unwrap().remove("variables");
+            one.as_object_mut().unwrap().remove("solver");
+            one["sizing"]["drive"]["motor"]["name"] = json!(name);
+            one["sizing"]["drive"]["stages"] = json!([g]);
+            let p = write(dir.path(), "one.json", &one);
+            let (_, d) = spec::load(&p).unwrap();
+            let e = isocaster::evaluate::evaluate(&d);
+            if !e.feasible {
+                continue;
+            }
+            let a = e.acceleration.as_ref().unwrap().linear_min;
+            if a > best.2 {
+                best = (name.to_string(), g, a);
+            }
+            if name == chosen && a > best_of_chosen.1 {
+                best_of_chosen = (g, a);
+            }
+        }
+    }
+    assert_eq!(
+        chosen, best.0,
+        "optimiser chose {chosen}, the scan {}",
+        best.0
+    );
+    assert!(
+        a_opt >= best.2 * (1.0 - 1e-9),
+        "optimiser {a_opt} < scan {}",
+        best.2
+    );
+    assert!(
+        (g_opt - best_of_chosen.0).abs() <= 27.0 / (steps - 1) as f64,
+        "ratio {g_opt} vs scan {}",
+        best_of_chosen.0
+    );
+}
+
+/// L-BFGS's smooth surrogate is built on condition numbers: with an
+/// acceleration metric it is refused (exit 2, `solver.name`), never run on
+/// the wrong objective.
+#[test]
+fn lbfgs_refuses_acceleration_metrics() {
+    let tmp = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "optimize",
+        "problems/gear-ratio.json",
+        "--solver",
+        "lbfgs",
+        "--out",
+        tmp.path().join("o").to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("solver.name"), "{}", stderr(&o));
+    assert!(!tmp.path().join("o").join("result.json").exists());
+}

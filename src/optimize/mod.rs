@@ -100,6 +100,17 @@ impl Job {
             temperature: s.temperature.unwrap_or(0.05),
             polish: s.polish.unwrap_or(true),
         };
+        if solver == SolverName::Lbfgs && design.objective.metric.is_acceleration() {
+            // Its smooth surrogate is built on the condition numbers.
+            return Err(InputError::new(
+                file,
+                "solver.name",
+                format!(
+                    "lbfgs optimises the condition number's smooth surrogate and does not support the `{}` metric: use particle-swarm, nelder-mead or simulated-annealing",
+                    design.objective.metric.as_str()
+                ),
+            ));
+        }
         let mut notes = Vec::new();
         if vars.placement && design.margin_min.is_none() {
             design.margin_min = Some(DEFAULT_PLACEMENT_MARGIN);
