@@ -848,6 +848,17 @@ fn cmd_sweep(a: &SweepArgs) -> Result<()> {
     install_interrupt_handler()?;
     INTERRUPTED.store(false, std::sync::atomic::Ordering::SeqCst);
     let (_, d) = load(a.file)?;
+    if d.objective.metric.is_acceleration() {
+        return Err(InputError::new(
+            a.file,
+            "objective.metric",
+            format!(
+                "sweep maps condition numbers; `{}` is not supported here yet (evaluate or optimize the design instead)",
+                d.objective.metric.as_str()
+            ),
+        )
+        .into());
+    }
     if d.physical.is_some() {
         for (flag, ax) in std::iter::once(("--x", &x)).chain(y.as_ref().map(|y| ("--y", y))) {
             if !crate::spec::PHYSICAL_VARIABLES.contains(&ax.name) {

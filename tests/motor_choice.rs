@@ -343,3 +343,22 @@ fn lbfgs_refuses_acceleration_metrics() {
     assert!(stderr(&o).contains("solver.name"), "{}", stderr(&o));
     assert!(!tmp.path().join("o").join("result.json").exists());
 }
+
+/// `sweep` maps condition numbers: a file whose objective is an
+/// acceleration metric is refused (exit 2, `objective.metric`) rather than
+/// mapped with a column that would not be its objective.
+#[test]
+fn sweep_refuses_acceleration_metrics() {
+    let tmp = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "sweep",
+        "problems/gear-ratio.json",
+        "--x",
+        "b:0.01:0.1:3",
+        "--out",
+        tmp.path().join("s").to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("objective.metric"), "{}", stderr(&o));
+}
