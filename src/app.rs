@@ -859,16 +859,9 @@ fn cmd_sweep(a: &SweepArgs) -> Result<()> {
         )
         .into());
     }
-    if d.physical.is_some() {
-        for (flag, ax) in std::iter::once(("--x", &x)).chain(y.as_ref().map(|y| ("--y", y))) {
-            if !crate::spec::PHYSICAL_VARIABLES.contains(&ax.name) {
-                return Err(usage(format!(
-                    "{flag}: `{}` is not a parameter of the physical model (one of {})",
-                    ax.name,
-                    crate::spec::PHYSICAL_VARIABLES.join(", ")
-                )));
-            }
-        }
+    for (flag, ax) in std::iter::once(("--x", &x)).chain(y.as_ref().map(|y| ("--y", y))) {
+        ax.check_model(&d)
+            .map_err(|m| usage(format!("{flag}: {m}")))?;
     }
     // Every grid point must lie in the model's domain: check the corners.
     for xv in [x.min, x.max] {

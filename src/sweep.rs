@@ -164,6 +164,19 @@ pub fn meaning_of(name: &str) -> &'static str {
 }
 
 impl Axis {
+    /// Checks that the swept parameter exists in the design's model: the
+    /// physical model has no `w` or `m3` (its chassis replaces link 3).
+    pub fn check_model(&self, d: &Design) -> Result<(), String> {
+        if d.physical.is_some() && !crate::spec::PHYSICAL_VARIABLES.contains(&self.name) {
+            return Err(format!(
+                "`{}` is not a parameter of the physical model (one of {})",
+                self.name,
+                crate::spec::PHYSICAL_VARIABLES.join(", ")
+            ));
+        }
+        Ok(())
+    }
+
     /// Parses `NAME:MIN:MAX:STEPS`. The error is one line starting with
     /// `flag` (e.g. `--x: unknown parameter ...`).
     ///

@@ -649,3 +649,35 @@ fn thesis_joint_inertia_unchanged() {
     assert!(rel(a[(1, 1)], want22) < 1e-15);
     assert!(rel(a[(2, 2)], li.i3 + p.m3 * p.h * p.h / 4.0) < 1e-15);
 }
+
+/// `sweep` of a physical design refuses the thesis-only parameters (exit 2,
+/// naming the flag) and sweeps the others.
+#[test]
+fn sweep_axes_follow_the_model() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("s");
+    for (axis, code) in [
+        ("m3:10:50:3", 2),
+        ("w:0.05:0.15:3", 2),
+        ("b:0.03:0.09:3", 0),
+    ] {
+        let o = common::run(&[
+            "sweep",
+            "problems/thesis-four-wheel-physical.json",
+            "--x",
+            axis,
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ]);
+        let e = common::stderr(&o);
+        assert_eq!(o.status.code(), Some(code), "{axis}: {e}");
+        if code == 2 {
+            assert!(
+                e.contains("--x") && e.contains("not a parameter of the physical model"),
+                "{e}"
+            );
+        }
+    }
+    assert!(out.join("sweep.csv").is_file());
+}
