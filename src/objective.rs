@@ -239,6 +239,9 @@ struct WheelSlot {
     sb: f64,
     /// Grid shift `m` with `phi = a_(k - m)`, when the wheel is on the grid.
     shift: Option<usize>,
+    /// `(i, m)` when the wheel is off the grid and mirrors wheel `i < self`
+    /// about the grid angle `a_m`: `beta = a_m - beta_i` (to 1e-13 rad).
+    mirror_of: Option<(usize, usize)>,
 }
 
 /// Scratch space of [`evaluate`] for a fixed number of samples: the sample
@@ -249,10 +252,13 @@ pub struct Workspace {
     samples: usize,
     cos_a: Vec<f64>,
     sin_a: Vec<f64>,
-    harm: Vec<Harmonics>,
+    /// `cos n a_k`, `sin n a_k` of the grid, `n = 1, 2, 3`.
+    grid: HarmonicGrid,
     t_m0: Vec<f64>,
     t_u: Vec<f64>,
     t_v: Vec<f64>,
+    /// `zz` of `Lambda^E` beside the table (or one wheel's samples).
+    t_zz: Vec<f64>,
     t3: Vec<Sym3>,
     acc_m0: Vec<f64>,
     acc_u: Vec<f64>,
@@ -263,7 +269,20 @@ pub struct Workspace {
     lo: Vec<f64>,
     /// Samples the fast path could not vouch for (see [`evaluate_model`]).
     flag: Vec<bool>,
+    /// One off-grid wheel's `(m0, u, v, zz)` at every sample.
+    scratch: Columns,
+    /// Whether the sample loops may use AVX2 (see [`Workspace::set_vector_extensions`]).
+    vector_extensions: bool,
     wheels: Vec<WheelSlot>,
+}
+
+/// Four columns of `K` numbers.
+#[derive(Clone, Debug)]
+struct Columns {
+    m0: Vec<f64>,
+    u: Vec<f64>,
+    v: Vec<f64>,
+    zz: Vec<f64>,
 }
 
 impl Workspace {
@@ -277,26 +296,15 @@ impl Workspace {
         let (sin_a, cos_a): (Vec<f64>, Vec<f64>) = (0..samples)
             .map(|k| (std::f64::consts::TAU * k as f64 / samples as f64).sin_cos())
             .unzip();
-        let harm = (0..samples)
-            .map(|k| {
-                let a = std::f64::consts::TAU * k as f64 / samples as f64;
-                let (s1, c1) = a.sin_cos();
-                let (s2, c2) = (2.0 * a).sin_cos();
-                let (s3, c3) = (3.0 * a).sin_cos();
-                Harmonics {
-                    c: [c1, c2, c3],
-                    s: [s1, s2, s3],
-                }
-            })
-            .collect();
         Workspace {
             samples,
+            grid: HarmonicGrid::of_grid(samples),
             cos_a,
             sin_a,
-            harm,
             t_m0: vec![0.0; samples],
             t_u: vec![0.0; samples],
             t_v: vec![0.0; samples],
+            t_zz: vec![0.0; samples],
             t3: Vec::new(),
             acc_m0: vec![0.0; samples],
             acc_u: vec![0.0; samples],
@@ -305,8 +313,22 @@ impl Workspace {
             kappa: vec![0.0; samples],
             lo: vec![0.0; samples],
             flag: vec![false; samples],
+            scratch: Columns {
+                m0: vec![0.0; samples],
+                u: vec![0.0; samples],
+                v: vec![0.0; samples],
+                zz: vec![0.0; samples],
+            },
+            vector_extensions: true,
             wheels: Vec::with_capacity(16),
         }
+    }
+
+    /// Whether the sample loops may use the CPU's AVX2 when it has it (the
+    /// default) or must keep to baseline x86-64. The results are
+    /// bit-identical either way; this is for tests and benchmarks.
+    pub fn set_vector_extensions(&mut self, allowed: bool) {
+        self.vector_extensions = allowed;
     }
 
     /// The number of samples `K`.
@@ -347,12 +369,32 @@ impl Workspace {
                     }
                 }
             };
+            let mirror_of = match (steering, shift) {
+                (Steering::Heading, None) => {
+                    self.wheels
+                        .iter()
+                        .zip(betas)
+                        .enumerate()
+                        .find_map(|(i, (wi, &bi))| {
+                            if wi.shift.is_some() || wi.mirror_of.is_some() {
+                                return None;
+                            }
+                            let m = (bi + beta) / std::f64::consts::TAU * k;
+                            let mr = m.round();
+                            let err = (m - mr) * std::f64::consts::TAU / k;
+                            (err.abs() < 1e-13)
+                                .then(|| (i, (mr as i64).rem_euclid(self.samples as i64) as usize))
+                        })
+                }
+                _ => None,
+            };
             self.wheels.push(WheelSlot {
                 c2,
                 s2,
                 cb,
                 sb,
                 shift,
+                mirror_of,
             });
         }
     }
@@ -391,7 +433,7 @@ pub fn evaluate_model(
     match model {
         InertiaModel::Thesis => {
             let series = LambdaSeries::new(&WheelKernel::new(p));
-            let zz_min = run(&series, cfg.metric, ws, length);
+            let zz_min = dispatch(&series, cfg.metric, ws, length);
             // Absolute error bound of the fast path's matrices (see
             // `ROUNDING`): a sample whose smallest eigenvalue is below
             // `threshold` may be off by more than `TOLERANCE` relative and
@@ -441,11 +483,33 @@ pub fn evaluate_model(
             // No Schur complement: the translational block is read directly
             // (the double-double path covers the thesis model only).
             let kernel = physical.kernel(p, motors);
-            run(&kernel, cfg.metric, ws, length);
+            dispatch(&kernel, cfg.metric, ws, length);
             ws.flag.fill(false);
         }
     }
     summarize(cfg, &ws.kappa)
+}
+
+/// Runs the fast path ([`run`]) compiled for AVX2 when the CPU has it and
+/// the workspace allows it, for the baseline x86-64 (SSE2) otherwise. The
+/// two give bit-identical results: the loops neither fuse multiply-adds nor
+/// reorder sums, so only the width of the vector registers differs.
+fn dispatch<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if ws.vector_extensions && std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked just above.
+            return unsafe { run_avx2(kernel, metric, ws, length) };
+        }
+    }
+    run(kernel, metric, ws, length)
+}
+
+/// [`run`] compiled with AVX2 (every loop below it is inlined into it).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn run_avx2<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
+    run(kernel, metric, ws, length)
 }
 
 /// Runs the fast path; returns the smallest `zz` of `Lambda^E` met by the
@@ -585,21 +649,109 @@ fn summarize(cfg: &ObjectiveConfig, kappa: &[f64]) -> ObjectiveValue {
     }
 }
 
+/// `cos n x_k`, `sin n x_k` (`n = 1, 2, 3`) of a set of angles, as a
+/// structure of arrays so that the sample loops vectorise.
+#[derive(Clone, Debug)]
+struct HarmonicGrid {
+    c1: Vec<f64>,
+    c2: Vec<f64>,
+    c3: Vec<f64>,
+    s1: Vec<f64>,
+    s2: Vec<f64>,
+    s3: Vec<f64>,
+}
+
+impl HarmonicGrid {
+    fn zeros(k: usize) -> Self {
+        let z = vec![0.0; k];
+        HarmonicGrid {
+            c1: z.clone(),
+            c2: z.clone(),
+            c3: z.clone(),
+            s1: z.clone(),
+            s2: z.clone(),
+            s3: z,
+        }
+    }
+
+    /// The sample grid `a_k = 2 pi k / K`, every harmonic from its own
+    /// `sin_cos` (the most accurate table).
+    fn of_grid(k: usize) -> Self {
+        let mut g = HarmonicGrid::zeros(k);
+        for j in 0..k {
+            let a = std::f64::consts::TAU * j as f64 / k as f64;
+            (g.s1[j], g.c1[j]) = a.sin_cos();
+            (g.s2[j], g.c2[j]) = (2.0 * a).sin_cos();
+            (g.s3[j], g.c3[j]) = (3.0 * a).sin_cos();
+        }
+        g
+    }
+
+    /// The harmonics of sample `j`.
+    #[inline(always)]
+    fn at(&self, j: usize) -> Harmonics {
+        Harmonics {
+            c: [self.c1[j], self.c2[j], self.c3[j]],
+            s: [self.s1[j], self.s2[j], self.s3[j]],
+        }
+    }
+}
+
+/// The translational `Lambda^E` as `(m0, u, v)` and its `zz` entry at the
+/// first `n` angles of `h`, into `m0, u, v, zz`. One straight loop: it
+/// vectorises.
+#[inline(always)]
+fn tabulate_xy<K: Kernel>(series: &K, h: &HarmonicGrid, n: usize, out: [&mut [f64]; 4]) {
+    let [m0, u, v, zz] = out;
+    let (m0, u, v, zz) = (&mut m0[..n], &mut u[..n], &mut v[..n], &mut zz[..n]);
+    let (c1, c2, c3) = (&h.c1[..n], &h.c2[..n], &h.c3[..n]);
+    let (s1, s2, s3) = (&h.s1[..n], &h.s2[..n], &h.s3[..n]);
+    for j in 0..n {
+        let hj = Harmonics {
+            c: [c1[j], c2[j], c3[j]],
+            s: [s1[j], s2[j], s3[j]],
+        };
+        let (l, z) = series.xy_zz(&hj);
+        m0[j] = 0.5 * (l.xx + l.yy);
+        u[j] = 0.5 * (l.xx - l.yy);
+        v[j] = l.xy;
+        zz[j] = z;
+    }
+}
+
+/// The smallest entry of `x` (NaN entries are skipped; infinite for none),
+/// lane by lane so that it vectorises.
+#[inline(always)]
+fn min_of(x: &[f64]) -> f64 {
+    let mut lanes = [f64::INFINITY; 4];
+    let mut chunks = x.chunks_exact(4);
+    for c in &mut chunks {
+        for (l, &v) in lanes.iter_mut().zip(c) {
+            *l = if v < *l { v } else { *l };
+        }
+    }
+    let mut m = lanes[0].min(lanes[1]).min(lanes[2].min(lanes[3]));
+    for &v in chunks.remainder() {
+        m = m.min(v);
+    }
+    m
+}
+
 /// Tabulates the translational `Lambda^E(a_j)` as `(m0, u, v)` on the whole
 /// grid; for a mirror-symmetric kernel it computes `j = 0 ..= K/2` and
 /// mirrors the rest (`v -> -v` under `phi -> -phi`).
+#[inline(always)]
 fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
     let k = ws.samples;
     let half = k / 2;
     let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
-    let mut zz_min = f64::INFINITY;
-    for j in 0..=last {
-        let (l, zz) = series.xy_zz(&ws.harm[j]);
-        zz_min = zz_min.min(zz);
-        ws.t_m0[j] = 0.5 * (l.xx + l.yy);
-        ws.t_u[j] = 0.5 * (l.xx - l.yy);
-        ws.t_v[j] = l.xy;
-    }
+    tabulate_xy(
+        series,
+        &ws.grid,
+        last + 1,
+        [&mut ws.t_m0, &mut ws.t_u, &mut ws.t_v, &mut ws.t_zz],
+    );
+    let zz_min = min_of(&ws.t_zz[..=last]);
     if K::MIRROR {
         for j in half + 1..k {
             ws.t_m0[j] = ws.t_m0[k - j];
@@ -610,6 +762,7 @@ fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
     zz_min
 }
 
+#[inline(always)]
 fn translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
     let k = ws.samples;
     let mut zz_min = f64::INFINITY;
@@ -622,45 +775,60 @@ fn translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
     for w in &ws.wheels {
         // Rotation by -beta turns (u, v) by -2 beta.
         let (c2, s2) = (w.c2, w.s2);
-        match w.shift {
-            Some(m) => {
-                // Sample q reads table entry (q - m) mod K: two contiguous runs.
-                let (lo, hi) = (k - m, m);
-                accumulate(
-                    &mut ws.acc_m0[..hi],
-                    &mut ws.acc_u[..hi],
-                    &mut ws.acc_v[..hi],
-                    &ws.t_m0[lo..],
-                    &ws.t_u[lo..],
-                    &ws.t_v[lo..],
-                    c2,
-                    s2,
-                );
-                accumulate(
-                    &mut ws.acc_m0[hi..],
-                    &mut ws.acc_u[hi..],
-                    &mut ws.acc_v[hi..],
-                    &ws.t_m0[..lo],
-                    &ws.t_u[..lo],
-                    &ws.t_v[..lo],
-                    c2,
-                    s2,
-                );
-            }
-            None => {
-                // Off the grid: phi = a_q - beta by angle addition.
-                for q in 0..k {
-                    let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
-                    let c = ca * w.cb + sa * w.sb;
-                    let s = sa * w.cb - ca * w.sb;
-                    let (l, zz) = series.xy_zz(&Harmonics::from_cs(c, s));
-                    zz_min = zz_min.min(zz);
-                    let m0 = 0.5 * (l.xx + l.yy);
-                    let u = 0.5 * (l.xx - l.yy);
-                    let v = l.xy;
-                    ws.acc_m0[q] += m0;
-                    ws.acc_u[q] += u * c2 + v * s2;
-                    ws.acc_v[q] += v * c2 - u * s2;
+        if let Some(m) = w.shift {
+            // Sample q reads table entry (q - m) mod K: two contiguous runs.
+            let (lo, hi) = (k - m, m);
+            accumulate(
+                &mut ws.acc_m0[..hi],
+                &mut ws.acc_u[..hi],
+                &mut ws.acc_v[..hi],
+                &ws.t_m0[lo..],
+                &ws.t_u[lo..],
+                &ws.t_v[lo..],
+                c2,
+                s2,
+            );
+            accumulate(
+                &mut ws.acc_m0[hi..],
+                &mut ws.acc_u[hi..],
+                &mut ws.acc_v[hi..],
+                &ws.t_m0[..lo],
+                &ws.t_u[..lo],
+                &ws.t_v[..lo],
+                c2,
+                s2,
+            );
+        }
+    }
+    // Off the grid: phi = a_q - beta by angle addition, evaluated sample by
+    // sample. A wheel whose placement mirrors an evaluated one's about a grid
+    // angle reads the evaluated wheel's values backwards instead.
+    for i in 0..ws.wheels.len() {
+        let w = ws.wheels[i];
+        if w.shift.is_some() || w.mirror_of.is_some() {
+            continue;
+        }
+        let s = &mut ws.scratch;
+        let zz = off_grid_wheel(
+            series,
+            (&ws.cos_a, &ws.sin_a),
+            &w,
+            [&mut s.m0, &mut s.u, &mut s.v, &mut s.zz],
+            [&mut ws.acc_m0, &mut ws.acc_u, &mut ws.acc_v],
+        );
+        zz_min = zz_min.min(zz);
+        if K::MIRROR {
+            for j in i + 1..ws.wheels.len() {
+                let wj = ws.wheels[j];
+                if let Some((_, m)) = wj.mirror_of.filter(|&(of, _)| of == i) {
+                    accumulate_mirrored(
+                        &ws.scratch,
+                        m,
+                        &wj,
+                        &mut ws.acc_m0,
+                        &mut ws.acc_u,
+                        &mut ws.acc_v,
+                    );
                 }
             }
         }
@@ -669,14 +837,23 @@ fn translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
         Some(o) => (0.5 * (o.xx + o.yy), 0.5 * (o.xx - o.yy), o.xy),
         None => (0.0, 0.0, 0.0),
     };
+    let (am, au, av) = (&ws.acc_m0[..k], &ws.acc_u[..k], &ws.acc_v[..k]);
+    let (lo_out, kappa) = (&mut ws.lo[..k], &mut ws.kappa[..k]);
     for q in 0..k {
         // sqrt of the sum of squares, not hypot: no overflow is possible here
         // and libm's hypot costs as much as the rest of the loop.
-        let (u, v) = (ws.acc_u[q] + ou, ws.acc_v[q] + ov);
-        let m0 = ws.acc_m0[q] + om;
+        let (u, v) = (au[q] + ou, av[q] + ov);
+        let m0 = am[q] + om;
         let rad = (u * u + v * v).sqrt();
-        ws.lo[q] = m0 - rad;
-        ws.kappa[q] = kappa_from(m0 - rad, m0 + rad);
+        let (lo, hi) = (m0 - rad, m0 + rad);
+        lo_out[q] = lo;
+        // `kappa_from` without a branch, so that the loop vectorises.
+        let ratio = hi / lo;
+        kappa[q] = if lo > 0.0 && lo.is_finite() && hi.is_finite() {
+            ratio
+        } else {
+            f64::INFINITY
+        };
     }
     zz_min
 }
@@ -702,6 +879,80 @@ fn accumulate(
     }
 }
 
+/// One wheel off the grid: `Lambda_v^E(a_q - beta)` as `(m0, u, v)` and
+/// its `zz` at every sample into `cols`, and rotated into {B} onto `acc`.
+/// Returns the smallest `zz`. One straight loop: it vectorises.
+#[inline(always)]
+fn off_grid_wheel<K: Kernel>(
+    series: &K,
+    (ca, sa): (&[f64], &[f64]),
+    w: &WheelSlot,
+    cols: [&mut [f64]; 4],
+    acc: [&mut [f64]; 3],
+) -> f64 {
+    let k = ca.len();
+    let sa = &sa[..k];
+    let [tm, tu, tv, tz] = cols;
+    let (tm, tu, tv, tz) = (&mut tm[..k], &mut tu[..k], &mut tv[..k], &mut tz[..k]);
+    let [am, au, av] = acc;
+    let (am, au, av) = (&mut am[..k], &mut au[..k], &mut av[..k]);
+    let (cb, sb, c2, s2) = (w.cb, w.sb, w.c2, w.s2);
+    for q in 0..k {
+        let c = ca[q] * cb + sa[q] * sb;
+        let s = sa[q] * cb - ca[q] * sb;
+        let (l, zz) = series.xy_zz(&Harmonics::from_cs(c, s));
+        let m0 = 0.5 * (l.xx + l.yy);
+        let u = 0.5 * (l.xx - l.yy);
+        let v = l.xy;
+        tm[q] = m0;
+        tu[q] = u;
+        tv[q] = v;
+        tz[q] = zz;
+        am[q] += m0;
+        au[q] += u * c2 + v * s2;
+        av[q] += v * c2 - u * s2;
+    }
+    min_of(tz)
+}
+
+/// Adds the wheel `w` that mirrors an evaluated off-grid wheel about the
+/// grid angle `a_m` (`beta_w = a_m - beta`): its `phi` at sample `q` is minus
+/// the evaluated wheel's at sample `m - q`, and `Lambda^E(-phi) = D1
+/// Lambda^E(phi) D1` turns `(m0, u, v)` into `(m0, u, -v)`.
+#[inline(always)]
+fn accumulate_mirrored(
+    cols: &Columns,
+    m: usize,
+    w: &WheelSlot,
+    am: &mut [f64],
+    au: &mut [f64],
+    av: &mut [f64],
+) {
+    let k = am.len();
+    let (c2, s2) = (w.c2, w.s2);
+    // q = 0 ..= m reads m ..= 0; q = m + 1 .. K reads K - 1 ..= m + 1.
+    let mut add = |q0: usize, q1: usize, top: usize| {
+        let n = q1 - q0;
+        let (am, au, av) = (&mut am[q0..q1], &mut au[q0..q1], &mut av[q0..q1]);
+        let (tm, tu, tv) = (
+            &cols.m0[top + 1 - n..=top],
+            &cols.u[top + 1 - n..=top],
+            &cols.v[top + 1 - n..=top],
+        );
+        for q in 0..n {
+            let j = n - 1 - q;
+            let (u, v) = (tu[j], -tv[j]);
+            am[q] += tm[j];
+            au[q] += u * c2 + v * s2;
+            av[q] += v * c2 - u * s2;
+        }
+    };
+    add(0, m + 1, m);
+    if m + 1 < k {
+        add(m + 1, k, k - 1);
+    }
+}
+
 /// Rotates a frame-{E} matrix into {B} for the wheel at `beta`:
 /// `T Lambda T^T`, `T = blockdiag(Rot(-beta), 1)`.
 #[inline]
@@ -721,6 +972,7 @@ fn rotate3(l: &Sym3, w: &WheelSlot) -> Sym3 {
     }
 }
 
+#[inline(always)]
 fn full<K: Kernel>(series: &K, ws: &mut Workspace, length: f64) {
     let k = ws.samples;
     ws.t3.resize(k, Sym3::default());
@@ -729,7 +981,7 @@ fn full<K: Kernel>(series: &K, ws: &mut Workspace, length: f64) {
         let half = k / 2;
         let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
         for j in 0..=last {
-            ws.t3[j] = series.at(&ws.harm[j]);
+            ws.t3[j] = series.at(&ws.grid.at(j));
         }
         if K::MIRROR {
             for j in half + 1..k {
