@@ -1,4 +1,4 @@
-"""High-precision reference condition numbers for tests/reliability.rs.
+"""High-precision reference condition numbers for tests/it/reliability.rs.
 
 kappa of Lambda_v,aug = sum_i (J_v,i A_i^-1 J_v,i^T)^-1 (SPEC 2, thesis 4.13,
 4.19) for a base of 4 wheels in polar placement, heading steering, computed

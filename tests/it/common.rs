@@ -1,8 +1,6 @@
 //! What the binary-running test files share: the crate root and the real
 //! `isocaster` executable run from it.
 
-#![allow(dead_code)] // each test binary uses its own subset
-
 use std::path::PathBuf;
 use std::process::{Command, Output};
 

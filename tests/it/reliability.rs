@@ -1,8 +1,7 @@
 //! Issue 8: signals, hostile input, resource limits, numbers at the edge of
 //! the model's domain and output safety. Most tests run the real binary.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use isocaster::model::CasterParams;
 use isocaster::objective::{self, Metric, ObjectiveConfig, Steering, Workspace};

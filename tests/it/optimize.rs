@@ -1,8 +1,7 @@
 //! Optimisation jobs: optimality against a long search, feasibility,
 //! determinism across thread counts, interrupts, bad input.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -4,7 +4,7 @@
 //! fraction of a second in release mode): every file the README links
 //! exists, is non-empty and parses (CSV with the `csv` crate, SVG documents);
 //! the README has an entry for every figure and table of the brief; and the
-//! key numbers are the thesis checks of `tests/math.rs` and SPEC 3 and 5.
+//! key numbers are the thesis checks of `tests/it/math.rs` and SPEC 3 and 5.
 
 use std::collections::BTreeSet;
 use std::f64::consts::FRAC_PI_2;

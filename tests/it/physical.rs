@@ -4,7 +4,7 @@
 //! Holmberg's XR4000 numbers, and the fast objective against the textbook
 //! `Lambda_aug`.
 
-mod common;
+use crate::common;
 
 use isocaster::dynamics::{self, LinkInertias};
 use isocaster::kinematics;

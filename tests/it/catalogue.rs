@@ -3,8 +3,7 @@
 //! file forms of the motor block, the motor sheet and plot, and the CLI's
 //! validation errors.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::Path;
 

@@ -2,8 +2,7 @@
 //! capability constraints, the acceleration metrics, gear ratios as
 //! variables and Pareto fronts.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::{Path, PathBuf};
 

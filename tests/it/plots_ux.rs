@@ -1,8 +1,7 @@
 //! Plots an engineer trusts (issue 12 item 6), through the binary: the
 //! steering-rate limit of `simulate`, the optimize plots.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 fn texts(svg: &str) -> Vec<String> {
     svg.split("<text")

@@ -1,8 +1,7 @@
 //! `report.html` (issue 12 item 7) rendered in headless Chromium: the DOM
 //! shows the numbers and the names, and the page is not blank.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -2,8 +2,7 @@
 //! the best feasible chosen, all ranked; checked against independent jobs
 //! with each motor written into the file by hand.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use isocaster::optimize::choice::{Plan, run_plan};
 use isocaster::optimize::{self, Job, Overrides, problem::Shared};

@@ -13,8 +13,7 @@
 //! missing factor (range, 100 %) or an unscaled gradient would all fail by
 //! far.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use isocaster::optimize::{self, Job, Overrides, active::ActiveEntry, problem::Shared};
 use isocaster::spec;

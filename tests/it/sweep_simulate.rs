@@ -2,8 +2,7 @@
 //! with `evaluate`, thread independence, bad input) and `simulate` (SPEC 5
 //! final angles, files, bad input).
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::{Path, PathBuf};
 use std::process::Output;

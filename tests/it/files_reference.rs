@@ -4,7 +4,7 @@
 //! from the code: a maximal file is built with struct literals (so a new
 //! field does not compile here until it is added) and serialised.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeSet;
 

@@ -1,7 +1,6 @@
 //! `isocaster compare`: ranking, formats, bad input.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 fn objective(file: &str) -> f64 {
     let o = run(&["evaluate", file, "--json"]);

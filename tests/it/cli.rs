@@ -1,7 +1,6 @@
 //! Runs the real `isocaster` binary: exit codes, stderr, JSON output.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 use std::path::Path;
 

@@ -1,0 +1,24 @@
+//! The one integration-test binary (issue 9 item 6): a module per area, so
+//! the tests link once. Shared helpers are in [`common`]; data files stay in
+//! `tests/` (`tests/bad_inputs/`, `tests/fixtures/`, `tests/data/`).
+
+mod common;
+
+mod active;
+mod capability;
+mod catalogue;
+mod cli;
+mod compare;
+mod files_reference;
+mod gear_pareto;
+mod math;
+mod motor_choice;
+mod optimize;
+mod physical;
+mod plots_ux;
+mod reliability;
+mod report_html;
+mod reproduce;
+mod simulate;
+mod sizing;
+mod sweep_simulate;
