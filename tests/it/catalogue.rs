@@ -4,6 +4,7 @@
 //! validation errors.
 
 use crate::common::*;
+use crate::golden::appendix_a as A;
 
 use std::path::Path;
 
@@ -157,7 +158,7 @@ fn speed_line_binds() {
     s.steer.motor = None;
     s.drive.v_max = 2.9;
     let z = size(&p, 4, &s);
-    let t = 4.9 / 12.0 * 2.0;
+    let t = A::DRIVE_MOTOR_TORQUE;
     let n = 60.0 * 2.9 / (std::f64::consts::TAU * 0.0625) * 12.0;
     rel(z.drive.motor_torque, t, 1e-12);
     rel(z.drive.motor_speed_rpm, n, 1e-12);
@@ -190,7 +191,7 @@ fn speed_line_binds() {
     assert!(g.abs() < 1e-12, "g = {g}");
 
     // At or beyond the stall torque the line gives no speed: g infinite.
-    s.drive.safety_factor = 7.09 / (4.9 / 12.0) * 1.01;
+    s.drive.safety_factor = 7.09 / A::DRIVE_MOTOR_TORQUE_BEFORE_SAFETY * 1.01;
     let z = size(&p, 4, &s);
     assert!(z.drive.motor_torque > 7.09);
     let c = sizing::constraints(Some(&z), 0.5, None);
@@ -213,7 +214,7 @@ fn current_limit_binds() {
     let kt = 3.28 / 179.7;
     let t_pk = size(&p, 4, &s).steer.motor_peak_torque;
     let j_steer = size(&p, 4, &s).steer.inertia;
-    rel(t_pk, (14.896 + j_steer * 500.0) / 75.0, 1e-12);
+    rel(t_pk, (A::T_STEER + j_steer * 500.0) / A::STEER_RATIO, 1e-12);
     let i_pk = 1.3 + t_pk / kt;
     assert!(i_pk > 12.0 && i_pk < 30.0, "I(T_pk) = {i_pk}");
 
@@ -245,7 +246,7 @@ fn current_limit_binds() {
     // The line check at the continuous torque: 2250 / (5880 (1 - 0.198613 / 3.28)) - 1.
     rel(
         c.get(K::SteerSpeed).unwrap(),
-        2250.0 / (5880.0 * (1.0 - 14.896 / 75.0 / 3.28)) - 1.0,
+        A::STEER_RPM / (5880.0 * (1.0 - A::STEER_MOTOR_TORQUE / 3.28)) - 1.0,
         1e-12,
     );
 }

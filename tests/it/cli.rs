@@ -1,6 +1,7 @@
 //! Runs the real `isocaster` binary: exit codes, stderr, JSON output.
 
 use crate::common::*;
+use crate::golden::appendix_a;
 
 use std::path::Path;
 
@@ -317,8 +318,8 @@ fn evaluate_json_with_sizing() {
         assert!(d[k].is_number(), "sizing.drive.{k}");
         assert!(s[k].is_number(), "sizing.steer.{k}");
     }
-    assert!((d["motor_torque"].as_f64().unwrap() - 4.9 / 12.0 * 2.0).abs() < 1e-9);
-    assert!((s["motor_speed_rpm"].as_f64().unwrap() - 2250.0).abs() < 1e-9);
+    assert!((d["motor_torque"].as_f64().unwrap() - appendix_a::DRIVE_MOTOR_TORQUE).abs() < 1e-9);
+    assert!((s["motor_speed_rpm"].as_f64().unwrap() - appendix_a::STEER_RPM).abs() < 1e-9);
     let cons = v["constraints"].as_array().unwrap();
     let names: Vec<&str> = cons.iter().map(|c| c["name"].as_str().unwrap()).collect();
     for n in ["drive_torque", "drive_speed", "steer_torque", "steer_speed"] {

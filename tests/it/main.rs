@@ -1,8 +1,10 @@
 //! The one integration-test binary (issue 9 item 6): a module per area, so
-//! the tests link once. Shared helpers are in [`common`]; data files stay in
-//! `tests/` (`tests/bad_inputs/`, `tests/fixtures/`, `tests/data/`).
+//! the tests link once. Shared helpers are in [`common`], the golden numbers
+//! in [`golden`]; data files stay in `tests/` (`tests/bad_inputs/`,
+//! `tests/fixtures/`, `tests/data/`).
 
 mod common;
+mod golden;
 
 mod active;
 mod capability;

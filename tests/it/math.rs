@@ -27,6 +27,8 @@ use nalgebra::{
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 
+use crate::golden::kappa;
+
 // ---------------------------------------------------------------------------
 // Helpers
 // ---------------------------------------------------------------------------
@@ -989,9 +991,21 @@ fn thesis_fig_4_15_number_of_wheels() {
         "N=7 varies less than N=5"
     );
     // Values for the record (thesis design, r = 0.06 m).
-    assert!((kmax(4) - 1.181_710_311).abs() < 1e-8, "{}", kmax(4));
-    assert!((kmax(3) - 1.114_442_295).abs() < 1e-8, "{}", kmax(3));
-    assert!((kmax(5) - 1.107_858_042).abs() < 1e-8, "{}", kmax(5));
+    assert!(
+        (kmax(4) - kappa::FIG_4_15_N4).abs() < kappa::TOL,
+        "{}",
+        kmax(4)
+    );
+    assert!(
+        (kmax(3) - kappa::FIG_4_15_N3).abs() < kappa::TOL,
+        "{}",
+        kmax(3)
+    );
+    assert!(
+        (kmax(5) - kappa::FIG_4_15_N5).abs() < kappa::TOL,
+        "{}",
+        kmax(5)
+    );
 }
 
 /// Fig. 4.17: the thesis says four wheels reach kappa = 1 at +-45 and
@@ -1022,7 +1036,7 @@ fn thesis_fig_4_17_four_wheels() {
             "sample {q} is not the minimum"
         );
         assert!(kap[q] > 1.03, "kappa at {q} deg is {} (thesis: 1)", kap[q]);
-        assert!((kap[q] - 1.038_881_823).abs() < 1e-8);
+        assert!((kap[q] - kappa::FIG_4_17_45).abs() < kappa::TOL);
     }
     for q in [0, 90, 180, 270] {
         assert!(
@@ -1057,5 +1071,6 @@ fn thesis_single_wheel_mirror_about_90_degrees() {
         assert!(rel_scalar(kap[q], single) <= 1e-12);
     }
     // Not constant: smallest at 0 deg, largest at 90 deg.
-    assert!(rel_scalar(kap[0], 1.820_002_800) < 1e-9 && rel_scalar(kap[90], 2.340_328_494) < 1e-9);
+    assert!((kap[0] - kappa::FIG_4_3_PHI0).abs() < kappa::TOL);
+    assert!((kap[90] - kappa::FIG_4_3_PHI90).abs() < kappa::TOL);
 }

@@ -5,6 +5,7 @@
 //! `Lambda_aug`.
 
 use crate::common;
+use crate::golden::kappa;
 
 use isocaster::dynamics::{self, LinkInertias};
 use isocaster::kinematics;
@@ -435,8 +436,14 @@ fn xr4000_numbers() {
     let (with, without) = xr4000();
     let ev = isocaster::evaluate::evaluate(&with);
     let ev0 = isocaster::evaluate::evaluate(&without);
-    assert_eq!(format!("{:.4}", ev.metrics.kappa_max), "1.6553");
-    assert_eq!(format!("{:.4}", ev0.metrics.kappa_max), "1.3990");
+    assert_eq!(
+        format!("{:.4}", ev.metrics.kappa_max),
+        format!("{:.4}", kappa::XR4000)
+    );
+    assert_eq!(
+        format!("{:.4}", ev0.metrics.kappa_max),
+        format!("{:.4}", kappa::XR4000_NO_ROTORS)
+    );
     // Across the wheel, everything but the wheel (whose mass is in the fork).
     let across: f64 = ev
         .physical

@@ -7,11 +7,12 @@
 //! key numbers are the thesis checks of `tests/it/math.rs` and SPEC 3 and 5.
 
 use std::collections::BTreeSet;
-use std::f64::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
 use isocaster::reproduce::{Report, Verdict, reproduce};
+
+use crate::golden::{appendix_a, kappa, spec5};
 
 fn run() -> &'static (PathBuf, Report) {
     static RUN: OnceLock<(PathBuf, Report)> = OnceLock::new();
@@ -163,13 +164,13 @@ fn key_numbers() {
     for n in [3, 5, 6, 7] {
         assert!(kmax(4) > kmax(n), "N=4 {} vs N={n} {}", kmax(4), kmax(n));
     }
-    assert!((kmax(4) - 1.181_710_311).abs() < 1e-8);
+    assert!((kmax(4) - kappa::FIG_4_15_N4).abs() < kappa::TOL);
     assert!(kmax(7) < kmax(5));
     assert!(kmax(2) > kmax(4));
     assert!(number(r, "Fig. 4.15", "six_vs_three") < 1e-12);
     assert_eq!(r.entry("Fig. 4.15").unwrap().verdict, Verdict::Differ);
     // Fig. 4.17: not isotropic at 45 degrees.
-    assert!((number(r, "Fig. 4.17", "kappa_45") - 1.038_881_823).abs() < 1e-8);
+    assert!((number(r, "Fig. 4.17", "kappa_45") - kappa::FIG_4_17_45).abs() < kappa::TOL);
     assert_eq!(r.entry("Fig. 4.17").unwrap().verdict, Verdict::Differ);
     // Fig. 4.14: the Dynamically Isotropic Configuration theorem.
     let k = |c: &str| number(r, "Fig. 4.14", &format!("kappa_{c}"));
@@ -177,8 +178,10 @@ fn key_numbers() {
     assert!((k("c") - 1.0).abs() < 1e-9 && (k("d") - 1.0).abs() < 1e-9);
     // Fig. 4.3: the single wheel is never isotropic; kappa(0) and kappa(90 deg).
     assert!(number(r, "Fig. 4.3", "kappa_min") > 1.0);
-    assert!((number(r, "Fig. 4.3", "kappa_thesis_phi0") - 1.820_002_800).abs() < 1e-8);
-    assert!((number(r, "Fig. 4.3", "kappa_thesis_phi90") - 2.340_328_494).abs() < 1e-8);
+    assert!((number(r, "Fig. 4.3", "kappa_thesis_phi0") - kappa::FIG_4_3_PHI0).abs() < kappa::TOL);
+    assert!(
+        (number(r, "Fig. 4.3", "kappa_thesis_phi90") - kappa::FIG_4_3_PHI90).abs() < kappa::TOL
+    );
     assert!(number(r, "Fig. 4.3", "mirror_deviation") < 1e-9);
     // Fig. 3.6: three, four and five wheels have the same kinematic kappa.
     assert!(number(r, "Fig. 3.6", "spread_across_n") < 1e-9);
@@ -187,34 +190,46 @@ fn key_numbers() {
     assert!(spread("Fig. 4.10") < spread("Fig. 4.6") && spread("Fig. 4.10") < spread("Fig. 4.8"));
     // SPEC 5: the simulations' final angles.
     let phi = |id: &str, w: usize| number(r, id, &format!("final_phi_wheel{w}"));
-    let x = "Figs. 3.11–3.12";
-    assert!(phi(x, 1).abs() < 1e-3 && phi(x, 3).abs() < 1e-3);
-    assert!((phi(x, 2) + FRAC_PI_2).abs() < 1e-3 && (phi(x, 4) - FRAC_PI_2).abs() < 1e-3);
-    let y = "Figs. 3.13–3.14";
-    assert!((phi(y, 1) + FRAC_PI_2).abs() < 1e-3 && (phi(y, 3) - FRAC_PI_2).abs() < 1e-3);
-    assert!(phi(y, 2).abs() < 1e-3 && phi(y, 4).abs() < 1e-3);
     let rot = "Figs. 3.15–3.16";
-    let stop = (-0.02f64 / 0.325).acos();
-    for w in 1..=4 {
-        assert!(
-            (phi(rot, w) - stop).abs() < 1e-3,
-            "wheel {w}: {}",
-            phi(rot, w)
-        );
+    let stop = spec5::thesis_rotation_rest();
+    for (id, want) in [
+        ("Figs. 3.11–3.12", spec5::X_FINAL),
+        ("Figs. 3.13–3.14", spec5::Y_FINAL),
+        (rot, [stop; 4]),
+    ] {
+        for (w, target) in (1..=4).zip(want) {
+            assert!(
+                (phi(id, w) - target).abs() < spec5::TOL,
+                "{id} wheel {w}: {} vs {target}",
+                phi(id, w)
+            );
+        }
     }
     assert_eq!(r.entry(rot).unwrap().verdict, Verdict::Differ);
     // Appendix A (SPEC 3).
     let a = |k: &str| number(r, "Appendix A", k);
     let close = |v: f64, want: f64, tol: f64| (v - want).abs() <= tol;
-    assert!(close(a("F_rolling"), 78.4, 1e-9));
-    assert!(close(a("T_rolling"), 4.9, 1e-9));
-    assert!(close(a("drive_motor_torque_before_safety"), 0.408_33, 1e-5));
-    assert!(close(a("drive_motor_torque"), 0.816_67, 1e-5));
-    assert!(close(a("drive_motor_rpm"), 2200.2, 0.05));
-    assert!(close(a("F_steering"), 784.0, 1e-9));
-    assert!(close(a("T_steering"), 14.896, 1e-9));
-    assert!(close(a("steer_motor_torque"), 0.198_61, 1e-5));
-    assert!(close(a("steer_motor_rpm"), 2250.0, 1e-9));
+    assert!(close(a("F_rolling"), appendix_a::F_ROLL, 1e-9));
+    assert!(close(a("T_rolling"), appendix_a::T_ROLL, 1e-9));
+    assert!(close(
+        a("drive_motor_torque_before_safety"),
+        appendix_a::DRIVE_MOTOR_TORQUE_BEFORE_SAFETY,
+        1e-9
+    ));
+    assert!(close(
+        a("drive_motor_torque"),
+        appendix_a::DRIVE_MOTOR_TORQUE,
+        1e-9
+    ));
+    assert!(close(a("drive_motor_rpm"), appendix_a::DRIVE_RPM, 0.05));
+    assert!(close(a("F_steering"), appendix_a::F_STEER, 1e-9));
+    assert!(close(a("T_steering"), appendix_a::T_STEER, 1e-9));
+    assert!(close(
+        a("steer_motor_torque"),
+        appendix_a::STEER_MOTOR_TORQUE,
+        1e-9
+    ));
+    assert!(close(a("steer_motor_rpm"), appendix_a::STEER_RPM, 1e-9));
     assert_eq!(r.entry("Appendix A").unwrap().verdict, Verdict::Agree);
 }
 

@@ -11,6 +11,8 @@ use isocaster::simulate::{
     SimulateError, Simulation, SimulationSpec, final_angles, settle_time, simulate,
 };
 
+use crate::golden::spec5;
+
 const V: f64 = 0.5; // m/s
 const OMEGA: f64 = 1.0; // rad/s
 
@@ -30,6 +32,15 @@ fn run(twist: [f64; 3], phi0: Vec<f64>, duration: f64, steps: usize) -> Simulati
         steps,
     };
     simulate(&thesis(), &four(), &spec).expect("valid simulation")
+}
+
+/// The final angles `fin` of wheels 1..4 within [`spec5::TOL`] of `want`.
+#[track_caller]
+fn assert_final(fin: &[f64], want: [f64; 4]) {
+    assert_eq!(fin.len(), 4);
+    for (i, (f, w)) in fin.iter().zip(want).enumerate() {
+        assert!((f - w).abs() < spec5::TOL, "wheel {}: {f} vs {w}", i + 1);
+    }
 }
 
 /// Gudermannian `gd(x) = atan(sinh x)`.
@@ -70,14 +81,10 @@ fn pure_x_velocity_matches_spec5() {
     let fin = final_angles(&sim);
     eprintln!("x_dot: final phi at t = 15 b/v = {t_end} s: {fin:?}");
 
-    // Wheels 1 and 3 stay at 0.
-    assert!(fin[0].abs() < 1e-3, "wheel 1: {}", fin[0]);
-    assert!(fin[2].abs() < 1e-3, "wheel 3: {}", fin[2]);
+    // Wheels 1 and 3 stay at 0, wheels 2 and 4 reach -pi/2 and +pi/2.
+    assert_final(&fin, spec5::X_FINAL);
     // Wheel 1 is exactly at rest (stable equilibrium, exact arithmetic).
     assert!(sim.wheels[0].phi.iter().all(|&x| x == 0.0));
-    // Wheels 2 and 4 reach -pi/2 and +pi/2.
-    assert!((fin[1] + FRAC_PI_2).abs() < 1e-3, "wheel 2: {}", fin[1]);
-    assert!((fin[3] - FRAC_PI_2).abs() < 1e-3, "wheel 4: {}", fin[3]);
     eprintln!(
         "x_dot: errors |phi2 + pi/2| = {:.3e}, |phi4 - pi/2| = {:.3e}, |phi3| = {:.3e}",
         (fin[1] + FRAC_PI_2).abs(),
@@ -130,7 +137,7 @@ fn pure_x_velocity_matches_spec5() {
 #[test]
 fn pure_rotation_goes_to_arccos_minus_b_over_h() {
     let p = thesis();
-    let target = (-p.b / p.h).acos();
+    let target = spec5::rotation_rest(p.b, p.h);
     // Linearised about the rest angle, phi_dot = -(omega sqrt(h^2 - b^2) / b) (phi - phi*):
     // time constant b / (omega sqrt(h^2 - b^2)) ~ b / (h omega) = 0.0615 s.
     let tc = p.b / (OMEGA * (p.h * p.h - p.b * p.b).sqrt());
@@ -141,7 +148,7 @@ fn pure_rotation_goes_to_arccos_minus_b_over_h() {
         "theta_dot: target arccos(-b/h) = {target:.6} (pi/2 = {FRAC_PI_2:.6}); time constant {tc:.5} s; final at {t_end:.4} s: {fin:?}"
     );
     for (i, &f) in fin.iter().enumerate() {
-        assert!((f - target).abs() < 1e-3, "wheel {}: {f}", i + 1);
+        assert!((f - target).abs() < spec5::TOL, "wheel {}: {f}", i + 1);
         // All wheels move identically (the rates do not depend on beta).
         assert!((f - fin[0]).abs() < 1e-12);
         // Same driving rate for all, h sin(phi*) omega / r.
@@ -253,10 +260,7 @@ fn pure_y_velocity_matches_thesis_fig_3_13() {
     let sim = run([0.0, V, 0.0], vec![0.0; 4], t_end, 3000);
     let fin = final_angles(&sim);
     eprintln!("y_dot: final phi at 15 b/v: {fin:?}");
-    assert!((fin[0] + FRAC_PI_2).abs() < 1e-3);
-    assert!(fin[1].abs() < 1e-3);
-    assert!((fin[2] - FRAC_PI_2).abs() < 1e-3);
-    assert!(fin[3].abs() < 1e-3);
+    assert_final(&fin, spec5::Y_FINAL);
     let n = sim.time.len();
     for k in 0..n - 1 {
         assert!(sim.wheels[0].phi_dot[k] < 0.0);

@@ -15,6 +15,8 @@ use isocaster::stability::{
 use proptest::prelude::*;
 use serde_json::{Value, json};
 
+use crate::golden::appendix_a as A;
+
 fn problem() -> Value {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -53,19 +55,22 @@ fn thesis_appendix_a_numbers() {
     let (p, s) = thesis();
     let z = size(&p, 4, &s);
     rel(z.load_mass, 100.0, 1e-12);
-    rel(z.weight, 980.0, 1e-12);
+    rel(z.weight, A::WEIGHT, 1e-12);
 
     let d = &z.drive;
-    rel(d.force, 78.4, 1e-6);
-    rel(d.wheel_torque, 4.9, 1e-6);
-    rel(d.gear_ratio, 12.0, 1e-12);
-    rel(d.motor_torque_before_safety, 4.9 / 12.0, 1e-6);
-    rel(d.motor_torque_before_safety, 0.408_333_333, 1e-6);
-    rel(d.motor_torque, 0.816_666_667, 1e-6);
+    rel(d.force, A::F_ROLL, 1e-12);
+    rel(d.wheel_torque, A::T_ROLL, 1e-12);
+    rel(d.gear_ratio, A::DRIVE_RATIO, 1e-12);
+    rel(
+        d.motor_torque_before_safety,
+        A::DRIVE_MOTOR_TORQUE_BEFORE_SAFETY,
+        1e-12,
+    );
+    rel(d.motor_torque, A::DRIVE_MOTOR_TORQUE, 1e-12);
     rel(d.motor_peak_torque, d.motor_torque, 1e-12); // no acceleration
     rel(d.acceleration_torque, 0.0, 0.0);
     rel(d.motor_speed_rpm, 60.0 * 1.2 / (TAU * 0.0625) * 12.0, 1e-12);
-    rel(d.motor_speed_rpm, 2200.2, 1e-4); // thesis rounds to 2200
+    rel(d.motor_speed_rpm, A::DRIVE_RPM, 0.05 / A::DRIVE_RPM);
     rel(
         d.motor_power,
         power(d.motor_torque, d.motor_speed_rpm),
@@ -73,14 +78,13 @@ fn thesis_appendix_a_numbers() {
     );
 
     let st = &z.steer;
-    rel(st.force, 784.0, 1e-6);
-    rel(st.wheel_torque, 14.896, 1e-6);
-    rel(st.gear_ratio, 75.0, 1e-12);
-    rel(st.motor_torque, 14.896 / 75.0, 1e-6);
-    rel(st.motor_torque, 0.198_613_333, 1e-6);
+    rel(st.force, A::F_STEER, 1e-12);
+    rel(st.wheel_torque, A::T_STEER, 1e-12);
+    rel(st.gear_ratio, A::STEER_RATIO, 1e-12);
+    rel(st.motor_torque, A::STEER_MOTOR_TORQUE, 1e-12);
     rel(st.motor_torque_before_safety, st.motor_torque, 1e-12); // SF 1
-    rel(st.motor_speed_rpm, 2250.0, 1e-12);
-    rel(st.motor_power, power(st.motor_torque, 2250.0), 1e-12);
+    rel(st.motor_speed_rpm, A::STEER_RPM, 1e-12);
+    rel(st.motor_power, power(st.motor_torque, A::STEER_RPM), 1e-12);
     rel(st.motor_peak_power, st.motor_power, 1e-12);
 }
 
@@ -200,12 +204,20 @@ fn efficiency_below_one() {
     let z = size(&p, 4, &s);
     rel(
         z.drive.motor_torque_before_safety,
-        4.9 / (12.0 * 0.8),
+        A::T_ROLL / (A::DRIVE_RATIO * 0.8),
         1e-12,
     );
-    rel(z.drive.motor_torque, 4.9 / (12.0 * 0.8) * 2.0, 1e-12);
+    rel(
+        z.drive.motor_torque,
+        A::T_ROLL / (A::DRIVE_RATIO * 0.8) * 2.0,
+        1e-12,
+    );
     rel(z.drive.motor_torque, 1.020_833_333_333, 1e-11);
-    rel(z.steer.motor_torque, 14.896 / (75.0 * 0.5), 1e-12);
+    rel(
+        z.steer.motor_torque,
+        A::T_STEER / (A::STEER_RATIO * 0.5),
+        1e-12,
+    );
     // Speed does not depend on efficiency.
     rel(
         z.drive.motor_speed_rpm,
@@ -231,9 +243,13 @@ fn acceleration_terms() {
     let d = &z.drive;
     rel(d.inertia, 0.001_953_125, 1e-12);
     rel(d.acceleration_torque, 3.140_625, 1e-12);
-    rel(d.motor_peak_torque, (4.9 + 3.140_625) / 12.0 * 2.0, 1e-12);
+    rel(
+        d.motor_peak_torque,
+        (A::T_ROLL + 3.140_625) / A::DRIVE_RATIO * 2.0,
+        1e-12,
+    );
     rel(d.motor_peak_torque, 1.340_104_166_666_7, 1e-12);
-    rel(d.motor_torque, 0.816_666_666_666_7, 1e-12); // continuous unchanged
+    rel(d.motor_torque, A::DRIVE_MOTOR_TORQUE, 1e-12); // continuous unchanged
     rel(
         d.motor_peak_power,
         power(d.motor_peak_torque, d.motor_speed_rpm),
@@ -245,9 +261,13 @@ fn acceleration_terms() {
     let st = &z.steer;
     rel(st.inertia, 0.002_828_125, 1e-12);
     rel(st.acceleration_torque, 0.028_281_25, 1e-12);
-    rel(st.motor_peak_torque, (14.896 + 0.028_281_25) / 75.0, 1e-12);
+    rel(
+        st.motor_peak_torque,
+        (A::T_STEER + 0.028_281_25) / A::STEER_RATIO,
+        1e-12,
+    );
     rel(st.motor_peak_torque, 0.198_990_416_666_7, 1e-12);
-    rel(st.motor_torque, 14.896 / 75.0, 1e-12);
+    rel(st.motor_torque, A::STEER_MOTOR_TORQUE, 1e-12);
 
     // With equal sharing the accelerated mass is the wheel's share.
     s.load_sharing = LoadSharing::Equal;
@@ -282,12 +302,12 @@ fn constraint_values_thesis() {
     let n_drive = 60.0 * 1.2 / (TAU * 0.0625) * 12.0;
     rel(
         c.get(ConstraintKind::DriveTorque).unwrap(),
-        4.9 / 6.0 / 1.27 - 1.0,
+        A::DRIVE_MOTOR_TORQUE / 1.27 - 1.0,
         1e-12,
     );
     rel(
         c.get(ConstraintKind::DrivePeakTorque).unwrap(),
-        4.9 / 6.0 / 3.82 - 1.0,
+        A::DRIVE_MOTOR_TORQUE / 3.82 - 1.0,
         1e-12,
     );
     rel(
@@ -297,17 +317,17 @@ fn constraint_values_thesis() {
     );
     rel(
         c.get(ConstraintKind::SteerTorque).unwrap(),
-        14.896 / 75.0 / 1.27 - 1.0,
+        A::STEER_MOTOR_TORQUE / 1.27 - 1.0,
         1e-12,
     );
     rel(
         c.get(ConstraintKind::SteerPeakTorque).unwrap(),
-        14.896 / 75.0 / 3.82 - 1.0,
+        A::STEER_MOTOR_TORQUE / 3.82 - 1.0,
         1e-12,
     );
     rel(
         c.get(ConstraintKind::SteerSpeed).unwrap(),
-        2250.0 / 3000.0 - 1.0,
+        A::STEER_RPM / 3000.0 - 1.0,
         1e-12,
     );
     let m = 1.0 / 2f64.sqrt() - 0.02 / 0.325;
@@ -682,21 +702,21 @@ fn csv_sheet() {
     assert_eq!(&rows[1][col("motor")], "steer");
     let f = |r: &csv::StringRecord, name: &str| r[col(name)].parse::<f64>().unwrap();
     // CSV cells carry 10 significant digits.
-    rel(f(&rows[0], "motor_torque_nm"), 0.816_666_666_666_7, 1e-9);
+    rel(f(&rows[0], "motor_torque_nm"), A::DRIVE_MOTOR_TORQUE, 1e-9);
     rel(f(&rows[0], "gear_ratio"), 12.0, 1e-9);
     assert_eq!(&rows[0][col("gear_stages")], "4x3");
     assert_eq!(&rows[1][col("gear_stages")], "1.5x50");
-    rel(f(&rows[1], "motor_speed_rpm"), 2250.0, 1e-9);
-    rel(f(&rows[1], "wheel_torque_nm"), 14.896, 1e-9);
+    rel(f(&rows[1], "motor_speed_rpm"), A::STEER_RPM, 1e-9);
+    rel(f(&rows[1], "wheel_torque_nm"), A::T_STEER, 1e-9);
     rel(f(&rows[0], "load_per_wheel_kg"), 100.0, 1e-9);
     rel(
         f(&rows[0], "torque_margin_pct"),
-        (1.0 - (4.9 / 6.0) / 1.27) * 100.0,
+        (1.0 - A::DRIVE_MOTOR_TORQUE / 1.27) * 100.0,
         1e-9,
     );
     rel(
         f(&rows[1], "speed_margin_pct"),
-        (1.0 - 2250.0 / 3000.0) * 100.0,
+        (1.0 - A::STEER_RPM / 3000.0) * 100.0,
         1e-9,
     );
     assert_eq!(&rows[0][col("pass")], "pass");
@@ -746,12 +766,12 @@ fn json_sheet() {
     }
     rel(
         m[0]["motor_torque_nm"].as_f64().unwrap(),
-        0.816_666_666_666_7,
+        A::DRIVE_MOTOR_TORQUE,
         1e-12,
     );
     rel(
         m[1]["motor_torque_nm"].as_f64().unwrap(),
-        14.896 / 75.0,
+        A::STEER_MOTOR_TORQUE,
         1e-12,
     );
     assert_eq!(m[1]["gear_stages"], json!([1.5, 50.0]));

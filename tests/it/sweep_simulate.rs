@@ -3,6 +3,7 @@
 //! final angles, files, bad input).
 
 use crate::common::*;
+use crate::golden::spec5;
 
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -435,7 +436,7 @@ fn simulate_x_twist_ends_at_spec5_angles() {
     // 0, wheels 2, 4 go to -pi/2, +pi/2 within 1e-3 rad by t = 15 b / v.
     let t = tempfile::tempdir().unwrap();
     let out = t.path().join("sim");
-    let (b, v) = (0.02, 0.5);
+    let (b, v) = (spec5::B, 0.5);
     let time = format!("{}", 15.0 * b / v);
     let o = run(&[
         "simulate",
@@ -457,10 +458,9 @@ fn simulate_x_twist_ends_at_spec5_angles() {
         }
     }
     assert_eq!(h, want);
-    let hp = std::f64::consts::FRAC_PI_2;
-    for (i, target) in [0.0, -hp, 0.0, hp].into_iter().enumerate() {
+    for (i, target) in spec5::X_FINAL.into_iter().enumerate() {
         assert!(
-            (phis[i] - target).abs() < 1e-3,
+            (phis[i] - target).abs() < spec5::TOL,
             "wheel {}: phi {} vs {target}",
             i + 1,
             phis[i]
@@ -498,7 +498,7 @@ fn simulate_x_twist_ends_at_spec5_angles() {
         })
         .collect();
     assert_eq!(finals.len(), 4, "{text}");
-    for (got, want) in finals.iter().zip([0.0, -90.0, 0.0, 90.0]) {
+    for (got, want) in finals.iter().zip(spec5::X_FINAL.map(f64::to_degrees)) {
         assert!((got - want).abs() < 0.06, "{text}");
     }
 }
@@ -521,11 +521,15 @@ fn simulate_rotation_takes_every_wheel_to_arccos_minus_b_over_h() {
         "--json",
     ]);
     ok(&o);
-    let want = (-0.02_f64 / 0.325).acos();
+    let want = spec5::thesis_rotation_rest();
     let (phis, rows, _) = final_phis(&out.join("simulation.csv"), 4);
     assert_eq!(rows, 3001);
     for (i, p) in phis.iter().enumerate() {
-        assert!((p - want).abs() < 1e-3, "wheel {}: {p} vs {want}", i + 1);
+        assert!(
+            (p - want).abs() < spec5::TOL,
+            "wheel {}: {p} vs {want}",
+            i + 1
+        );
     }
     let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     let w = j["wheels"].as_array().unwrap();
