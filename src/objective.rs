@@ -20,7 +20,9 @@
 use serde::{Deserialize, Serialize};
 
 use crate::model::CasterParams;
-use crate::opspace::{self, Harmonics, LambdaSeries, Sym2, Sym3, WheelKernel, kappa_from};
+use crate::opspace::{
+    self, Arrowhead, Fourier3, Harmonics, LambdaSeries, Sym2, Sym3, WheelKernel, kappa_from,
+};
 use crate::physical::{self, MotorRotors, Physical, PhysicalKernel};
 
 /// Which kinetic energy a design is evaluated with: the thesis's chain
@@ -49,8 +51,10 @@ trait Kernel {
     /// Whether `Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`,
     /// so that half of the grid is enough.
     const MIRROR: bool;
-    /// `Lambda^E` at the angle with harmonics `h`.
-    fn at(&self, h: &Harmonics) -> Sym3;
+    /// Whether the translational matrix is a Schur complement (the thesis's
+    /// `Lambda_v`, rational in `phi`, sampled wheel by wheel) or a block of
+    /// `Lambda^E` (a trigonometric polynomial, summed before sampling).
+    const SCHUR: bool;
     /// The translational matrix in {E}: `Lambda_v^E` (the Schur complement,
     /// 4.13) for the thesis, the top-left block of `Lambda^E` for the
     /// physical model.
@@ -60,14 +64,13 @@ trait Kernel {
     fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64);
     /// A matrix added to every sample's sum in {B} (the chassis).
     fn offset(&self) -> Option<Sym3>;
+    /// `Lambda^E(phi)` as a trigonometric polynomial.
+    fn fourier(&self) -> Fourier3;
 }
 
 impl Kernel for LambdaSeries {
     const MIRROR: bool = true;
-    #[inline(always)]
-    fn at(&self, h: &Harmonics) -> Sym3 {
-        LambdaSeries::at(self, h)
-    }
+    const SCHUR: bool = true;
     #[inline(always)]
     fn xy(&self, h: &Harmonics) -> Sym2 {
         LambdaSeries::at(self, h).schur_xy()
@@ -81,14 +84,14 @@ impl Kernel for LambdaSeries {
     fn offset(&self) -> Option<Sym3> {
         None
     }
+    fn fourier(&self) -> Fourier3 {
+        LambdaSeries::fourier(self)
+    }
 }
 
 impl Kernel for PhysicalKernel {
     const MIRROR: bool = false;
-    #[inline(always)]
-    fn at(&self, h: &Harmonics) -> Sym3 {
-        self.series.at(h)
-    }
+    const SCHUR: bool = false;
     #[inline(always)]
     fn xy(&self, h: &Harmonics) -> Sym2 {
         let l = self.series.at(h);
@@ -105,6 +108,9 @@ impl Kernel for PhysicalKernel {
     #[inline(always)]
     fn offset(&self) -> Option<Sym3> {
         Some(self.chassis)
+    }
+    fn fourier(&self) -> Fourier3 {
+        self.series.fourier()
     }
 }
 
@@ -259,11 +265,14 @@ pub struct Workspace {
     t_v: Vec<f64>,
     /// `zz` of `Lambda^E` beside the table (or one wheel's samples).
     t_zz: Vec<f64>,
-    t3: Vec<Sym3>,
+
     acc_m0: Vec<f64>,
     acc_u: Vec<f64>,
     acc_v: Vec<f64>,
-    acc3: Vec<Sym3>,
+    /// The `full` metric's per-sample arrowhead and root iterates.
+    arrow: Arrow,
+    /// The steering pattern of the last [`Workspace::setup_wheels`].
+    steering: Steering,
     kappa: Vec<f64>,
     /// Smallest eigenvalue of every sample (fast path).
     lo: Vec<f64>,
@@ -274,6 +283,39 @@ pub struct Workspace {
     /// Whether the sample loops may use AVX2 (see [`Workspace::set_vector_extensions`]).
     vector_extensions: bool,
     wheels: Vec<WheelSlot>,
+}
+
+/// Per sample: the arrowhead `d1, d2, z, p1 = q1^2, p2 = q2^2` of the
+/// `full` metric ([`full`]), the iterates for its smallest and largest
+/// eigenvalue, and whether both have converged.
+#[derive(Clone, Debug)]
+struct Arrow {
+    d1: Vec<f64>,
+    d2: Vec<f64>,
+    z: Vec<f64>,
+    p1: Vec<f64>,
+    p2: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    done: Vec<bool>,
+    finite: Vec<bool>,
+}
+
+impl Arrow {
+    fn new(k: usize) -> Self {
+        let z = vec![0.0; k];
+        Arrow {
+            d1: z.clone(),
+            d2: z.clone(),
+            z: z.clone(),
+            p1: z.clone(),
+            p2: z.clone(),
+            lo: z.clone(),
+            hi: z,
+            done: vec![false; k],
+            finite: vec![false; k],
+        }
+    }
 }
 
 /// Four columns of `K` numbers.
@@ -305,11 +347,12 @@ impl Workspace {
             t_u: vec![0.0; samples],
             t_v: vec![0.0; samples],
             t_zz: vec![0.0; samples],
-            t3: Vec::new(),
+
             acc_m0: vec![0.0; samples],
             acc_u: vec![0.0; samples],
             acc_v: vec![0.0; samples],
-            acc3: Vec::new(),
+            arrow: Arrow::new(samples),
+            steering: Steering::Heading,
             kappa: vec![0.0; samples],
             lo: vec![0.0; samples],
             flag: vec![false; samples],
@@ -353,6 +396,7 @@ impl Workspace {
 
     fn setup_wheels(&mut self, betas: &[f64], steering: Steering) {
         let k = self.samples as f64;
+        self.steering = steering;
         self.wheels.clear();
         for &beta in betas {
             let (s2, c2) = (2.0 * beta).sin_cos();
@@ -762,8 +806,47 @@ fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
     zz_min
 }
 
+/// The translational metric of a model whose translational matrix is a
+/// block of `Lambda_aug`: the block's polynomial in the sample angle
+/// ([`lambda_aug_fourier`]) evaluated at every sample.
+#[inline(always)]
+fn translational_block<K: Kernel>(series: &K, ws: &mut Workspace) {
+    let k = ws.samples;
+    let total = lambda_aug_fourier(series, ws);
+    let g = &ws.grid;
+    let (c1, c2, c3) = (&g.c1[..k], &g.c2[..k], &g.c3[..k]);
+    let (s1, s2, s3) = (&g.s1[..k], &g.s2[..k], &g.s3[..k]);
+    let (lo_out, kappa) = (&mut ws.lo[..k], &mut ws.kappa[..k]);
+    for q in 0..k {
+        let h = Harmonics {
+            c: [c1[q], c2[q], c3[q]],
+            s: [s1[q], s2[q], s3[q]],
+        };
+        let (xx, xy, yy) = (
+            Fourier3::entry(&total.xx, &h),
+            Fourier3::entry(&total.xy, &h),
+            Fourier3::entry(&total.yy, &h),
+        );
+        let m0 = 0.5 * (xx + yy);
+        let u = 0.5 * (xx - yy);
+        let rad = (u * u + xy * xy).sqrt();
+        let (lo, hi) = (m0 - rad, m0 + rad);
+        lo_out[q] = lo;
+        let ratio = hi / lo;
+        kappa[q] = if lo > 0.0 && lo.is_finite() && hi.is_finite() {
+            ratio
+        } else {
+            f64::INFINITY
+        };
+    }
+}
+
 #[inline(always)]
 fn translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
+    if !K::SCHUR {
+        translational_block(series, ws);
+        return f64::INFINITY;
+    }
     let k = ws.samples;
     let mut zz_min = f64::INFINITY;
     if ws.wheels.iter().any(|w| w.shift.is_some()) {
@@ -931,112 +1014,172 @@ fn accumulate_mirrored(
     let k = am.len();
     let (c2, s2) = (w.c2, w.s2);
     // q = 0 ..= m reads m ..= 0; q = m + 1 .. K reads K - 1 ..= m + 1.
-    let mut add = |q0: usize, q1: usize, top: usize| {
-        let n = q1 - q0;
-        let (am, au, av) = (&mut am[q0..q1], &mut au[q0..q1], &mut av[q0..q1]);
-        let (tm, tu, tv) = (
-            &cols.m0[top + 1 - n..=top],
-            &cols.u[top + 1 - n..=top],
-            &cols.v[top + 1 - n..=top],
-        );
-        for q in 0..n {
-            let j = n - 1 - q;
-            let (u, v) = (tu[j], -tv[j]);
-            am[q] += tm[j];
-            au[q] += u * c2 + v * s2;
-            av[q] += v * c2 - u * s2;
-        }
-    };
-    add(0, m + 1, m);
-    if m + 1 < k {
-        add(m + 1, k, k - 1);
+    add_reversed(
+        (&mut am[..=m], &mut au[..=m], &mut av[..=m]),
+        (&cols.m0[..=m], &cols.u[..=m], &cols.v[..=m]),
+        c2,
+        s2,
+    );
+    add_reversed(
+        (&mut am[m + 1..], &mut au[m + 1..], &mut av[m + 1..]),
+        (&cols.m0[m + 1..k], &cols.u[m + 1..k], &cols.v[m + 1..k]),
+        c2,
+        s2,
+    );
+}
+
+/// `acc[q] += Rot(2 beta) (m0, u, -v)[n - 1 - q]`: a table read backwards and
+/// mirrored (see [`accumulate_mirrored`]).
+#[inline(always)]
+fn add_reversed(
+    (am, au, av): (&mut [f64], &mut [f64], &mut [f64]),
+    (tm, tu, tv): (&[f64], &[f64], &[f64]),
+    c2: f64,
+    s2: f64,
+) {
+    let n = am.len();
+    let (au, av, tm, tu, tv) = (&mut au[..n], &mut av[..n], &tm[..n], &tu[..n], &tv[..n]);
+    for q in 0..n {
+        let j = n - 1 - q;
+        let (u, v) = (tu[j], -tv[j]);
+        am[q] += tm[j];
+        au[q] += u * c2 + v * s2;
+        av[q] += v * c2 - u * s2;
     }
 }
 
-/// Rotates a frame-{E} matrix into {B} for the wheel at `beta`:
-/// `T Lambda T^T`, `T = blockdiag(Rot(-beta), 1)`.
-#[inline]
-fn rotate3(l: &Sym3, w: &WheelSlot) -> Sym3 {
-    let m0 = 0.5 * (l.xx + l.yy);
-    let u = 0.5 * (l.xx - l.yy);
-    let v = l.xy;
-    let u2 = u * w.c2 + v * w.s2;
-    let v2 = v * w.c2 - u * w.s2;
-    Sym3 {
-        xx: m0 + u2,
-        yy: m0 - u2,
-        xy: v2,
-        xz: w.cb * l.xz + w.sb * l.yz,
-        yz: -w.sb * l.xz + w.cb * l.yz,
-        zz: l.zz,
+/// `Lambda_aug` (with the model's constant part) as a trigonometric
+/// polynomial in the sample angle `a`: every wheel's frame-{E} series
+/// delayed by its placement (`heading`, `phi = a - beta`) or not (`common`),
+/// rotated into {B} and summed (4.9). Degree three whatever the number and
+/// the placement of the wheels, so a sample costs the same for any design.
+fn lambda_aug_fourier<K: Kernel>(series: &K, ws: &Workspace) -> Fourier3 {
+    let f = series.fourier();
+    let mut total = Fourier3::default();
+    for w in &ws.wheels {
+        let f = match ws.steering {
+            Steering::Heading => f.delayed(&Harmonics::from_cs(w.cb, w.sb)),
+            Steering::Common => f,
+        };
+        total.add(&f.rotated(w.cb, w.sb, w.c2, w.s2));
     }
+    if let Some(o) = series.offset() {
+        total.add_constant(&o);
+    }
+    total
 }
 
+/// The `full` metric, `kappa(D Lambda_aug D)` at every sample.
+///
+/// Per sample the matrix is reduced to an [`Arrowhead`], whose extreme
+/// eigenvalues are found by Newton's method from its bounds; the samples run
+/// through each Newton pass side by side (the loops vectorise). Samples that
+/// have not converged after [`NEWTON_PASSES`] passes, or are not finite, fall
+/// back to Jacobi ([`Sym3::eigenvalues`]).
 #[inline(always)]
 fn full<K: Kernel>(series: &K, ws: &mut Workspace, length: f64) {
     let k = ws.samples;
-    ws.t3.resize(k, Sym3::default());
-    ws.acc3.resize(k, Sym3::default());
-    if ws.wheels.iter().any(|w| w.shift.is_some()) {
-        let half = k / 2;
-        let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
-        for j in 0..=last {
-            ws.t3[j] = series.at(&ws.grid.at(j));
-        }
-        if K::MIRROR {
-            for j in half + 1..k {
-                let m = ws.t3[k - j];
-                ws.t3[j] = Sym3 {
-                    xy: -m.xy,
-                    xz: -m.xz,
-                    ..m
-                };
-            }
-        }
-    }
-    ws.acc3.fill(series.offset().unwrap_or_default());
-    for w in &ws.wheels {
-        // Table index of sample q for a wheel shifted by m: q - m, wrapped
-        // without a division in the loop.
-        let back = w.shift.map(|m| k - m);
-        for q in 0..k {
-            let l = match (w.shift, back) {
-                (Some(m), Some(b)) => ws.t3[if q >= m { q - m } else { q + b }],
-                _ => {
-                    let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
-                    series.at(&Harmonics::from_cs(
-                        ca * w.cb + sa * w.sb,
-                        sa * w.cb - ca * w.sb,
-                    ))
-                }
-            };
-            let r = rotate3(&l, w);
-            let a = &mut ws.acc3[q];
-            a.xx += r.xx;
-            a.xy += r.xy;
-            a.xz += r.xz;
-            a.yy += r.yy;
-            a.yz += r.yz;
-            a.zz += r.zz;
-        }
-    }
+    let total = lambda_aug_fourier(series, ws).scaled(length);
+    let g = &ws.grid;
+    let (c1, c2h, c3) = (&g.c1[..k], &g.c2[..k], &g.c3[..k]);
+    let (s1, s2h, s3) = (&g.s1[..k], &g.s2[..k], &g.s3[..k]);
+    let a = &mut ws.arrow;
+    let (d1o, d2o, zo) = (&mut a.d1[..k], &mut a.d2[..k], &mut a.z[..k]);
+    let (p1o, p2o) = (&mut a.p1[..k], &mut a.p2[..k]);
+    let (xlo, xhi, fo) = (&mut a.lo[..k], &mut a.hi[..k], &mut a.finite[..k]);
     for q in 0..k {
-        let m = ws.acc3[q].scaled(length);
-        let finite = m.xx.is_finite()
+        let h = Harmonics {
+            c: [c1[q], c2h[q], c3[q]],
+            s: [s1[q], s2h[q], s3[q]],
+        };
+        let m = total.at(&h);
+        let w = Arrowhead::of(&m);
+        // A sample with a non-finite entry never counts as settled: the
+        // caps of the Newton step would turn its NaN into a number.
+        fo[q] = m.xx.is_finite()
             && m.xy.is_finite()
             && m.xz.is_finite()
             && m.yy.is_finite()
             && m.yz.is_finite()
             && m.zz.is_finite();
-        let (lo, kappa) = if finite {
-            let ev = m.eigenvalues();
-            (ev[0], kappa_from(ev[0], ev[2]))
-        } else {
-            (f64::NAN, f64::INFINITY)
-        };
-        ws.kappa[q] = kappa;
-        ws.lo[q] = lo;
+        d1o[q] = w.d1;
+        d2o[q] = w.d2;
+        zo[q] = w.z;
+        p1o[q] = w.p1;
+        p2o[q] = w.p2;
+        (xlo[q], xhi[q]) = w.bounds();
     }
+    let mut open = k;
+    for _ in 0..NEWTON_PASSES {
+        if open == 0 {
+            break;
+        }
+        open = newton_pass(&mut ws.arrow, k);
+    }
+    let a = &ws.arrow;
+    for q in 0..k {
+        let (lo, hi) = (a.lo[q], a.hi[q]);
+        ws.lo[q] = lo;
+        let ratio = hi / lo;
+        ws.kappa[q] = if lo > 0.0 && lo.is_finite() && hi.is_finite() {
+            ratio
+        } else {
+            f64::INFINITY
+        };
+    }
+    if open > 0 {
+        for q in 0..k {
+            if a.done[q] {
+                continue;
+            }
+            let m = total.at(&ws.grid.at(q));
+            let finite = [m.xx, m.xy, m.xz, m.yy, m.yz, m.zz]
+                .iter()
+                .all(|x| x.is_finite());
+            let (lo, kappa) = if finite {
+                let ev = m.eigenvalues();
+                (ev[0], kappa_from(ev[0], ev[2]))
+            } else {
+                (f64::NAN, f64::INFINITY)
+            };
+            ws.kappa[q] = kappa;
+            ws.lo[q] = lo;
+        }
+    }
+}
+
+/// Most Newton passes of [`full`] before the samples still moving fall back
+/// to Jacobi. From its bounds a sample typically converges in three to five.
+const NEWTON_PASSES: usize = 12;
+
+/// One Newton step ([`Arrowhead::newton`]) on both extreme eigenvalues of
+/// every sample; returns how many samples are still moving (a step above
+/// [`opspace::NEWTON_TOLERANCE`] relative).
+#[inline(always)]
+fn newton_pass(a: &mut Arrow, k: usize) -> usize {
+    let (d1, d2, z) = (&a.d1[..k], &a.d2[..k], &a.z[..k]);
+    let (p1, p2) = (&a.p1[..k], &a.p2[..k]);
+    let (xlo, xhi, done) = (&mut a.lo[..k], &mut a.hi[..k], &mut a.done[..k]);
+    let finite = &a.finite[..k];
+    let tol = opspace::NEWTON_TOLERANCE;
+    let mut open = 0usize;
+    for q in 0..k {
+        let w = Arrowhead {
+            d1: d1[q],
+            d2: d2[q],
+            z: z[q],
+            p1: p1[q],
+            p2: p2[q],
+        };
+        let (l, h) = (xlo[q], xhi[q]);
+        let (nl, nh) = w.newton(l, h);
+        xlo[q] = nl;
+        xhi[q] = nh;
+        let ok = finite[q] && (nl - l).abs() <= tol * l.abs() && (h - nh).abs() <= tol * h.abs();
+        done[q] = ok;
+        open += usize::from(!ok);
+    }
+    open
 }
 
 /// Reference value of `kappa_k` for the sample angle `a`, from the textbook

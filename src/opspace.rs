@@ -399,6 +399,266 @@ impl Harmonics {
     }
 }
 
+/// Relative step below which [`Arrowhead::newton`] counts an iterate as
+/// converged (`4 eps`).
+pub const NEWTON_TOLERANCE: f64 = 4.0 * f64::EPSILON;
+
+/// A symmetric 3x3 matrix turned into arrowhead form by the rotation about
+/// `z` that diagonalises its top-left block: `[[d1, 0, q1], [0, d2, q2],
+/// [q1, q2, z]]` with `d1,2 = m0 +- |(u, v)|` and `q = Rot(theta) (xz, yz)`,
+/// carried as `p1 = q1^2`, `p2 = q2^2`. Same eigenvalues as the matrix.
+///
+/// Its extreme eigenvalues are the outer roots of the characteristic
+/// function in product form, `g(x) = (d1 - x)(d2 - x)(z - x) - p1 (d2 - x) -
+/// p2 (d1 - x)`: `g` is convex below `tr / 3` and concave above, so Newton's
+/// method from a lower bound rises to `lambda_min` and from an upper bound
+/// falls to `lambda_max` without overshooting ([`Arrowhead::bounds`],
+/// [`Arrowhead::newton`]). Near either root the product form is computed to
+/// `O(eps lambda_max)`, so the roots are as accurate as a backward-stable
+/// solver's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arrowhead {
+    pub d1: f64,
+    pub d2: f64,
+    pub z: f64,
+    pub p1: f64,
+    pub p2: f64,
+}
+
+impl Arrowhead {
+    /// The arrowhead form of `m`.
+    #[must_use]
+    #[inline(always)]
+    pub fn of(m: &Sym3) -> Self {
+        let m0 = 0.5 * (m.xx + m.yy);
+        let u = 0.5 * (m.xx - m.yy);
+        let v = m.xy;
+        let rho = (u * u + v * v).sqrt();
+        // (cos 2 theta, sin 2 theta) of the eigenvector of d1, then the half
+        // angle without cancellation.
+        let (c2, s2) = if rho > 0.0 {
+            (u / rho, v / rho)
+        } else {
+            (1.0, 0.0)
+        };
+        let ct_a = (0.5 * (1.0 + c2)).sqrt();
+        let st_b = (0.5 * (1.0 - c2)).sqrt();
+        let (ct, st) = if c2 >= 0.0 {
+            (ct_a, s2 / (2.0 * ct_a))
+        } else {
+            (s2 / (2.0 * st_b), st_b)
+        };
+        let q1 = ct * m.xz + st * m.yz;
+        let q2 = ct * m.yz - st * m.xz;
+        Arrowhead {
+            d1: m0 + rho,
+            d2: m0 - rho,
+            z: m.zz,
+            p1: q1 * q1,
+            p2: q2 * q2,
+        }
+    }
+
+    /// A lower bound on `lambda_min` and an upper bound on `lambda_max`: the
+    /// eigenvalues of `[[d2, |q|], [|q|, z]]` and `[[d1, |q|], [|q|, z]]`
+    /// (replacing `d1` by `d2`, or `d2` by `d1`, bounds the matrix below or
+    /// above in the Loewner order, and the bounding matrices have those
+    /// eigenvalues and `d2` or `d1`); both exact when `d1 = d2`.
+    #[must_use]
+    #[inline(always)]
+    pub fn bounds(&self) -> (f64, f64) {
+        let qn2 = self.p1 + self.p2;
+        let (hl, hh) = (0.5 * (self.d2 - self.z), 0.5 * (self.d1 - self.z));
+        (
+            0.5 * (self.d2 + self.z) - (hl * hl + qn2).sqrt(),
+            0.5 * (self.d1 + self.z) + (hh * hh + qn2).sqrt(),
+        )
+    }
+
+    /// `g(x)` and `g'(x)` in product form.
+    #[inline(always)]
+    fn g(&self, x: f64) -> (f64, f64) {
+        let (ea, eb, ec) = (self.d1 - x, self.d2 - x, self.z - x);
+        (
+            ea * eb * ec - self.p1 * eb - self.p2 * ea,
+            self.p1 + self.p2 - (eb * ec + ea * ec + ea * eb),
+        )
+    }
+
+    /// One Newton step from `lo <= lambda_min` and `hi >= lambda_max`.
+    /// Interlacing (`lambda_min <= min(d2, z)`, `lambda_max >= max(d1, z)`)
+    /// and the direction of exact steps keep each iterate on its side: a step
+    /// that rounding has spoilt (where `g'` is lost in rounding, two
+    /// eigenvalues agree to about `eps lambda_max`, and the cap or floor is
+    /// that close to the root) is cut there; `min`/`max` also drop a NaN.
+    #[must_use]
+    #[inline(always)]
+    pub fn newton(&self, lo: f64, hi: f64) -> (f64, f64) {
+        let step = |x: f64| {
+            let (g, gp) = self.g(x);
+            if g == 0.0 { 0.0 } else { g / gp }
+        };
+        let nl = (lo - step(lo)).min(self.d2.min(self.z)).max(lo);
+        let nh = (hi - step(hi)).max(self.d1.max(self.z)).min(hi);
+        (nl, nh)
+    }
+
+    /// `(lambda_min, lambda_max)` by [`Arrowhead::newton`] from
+    /// [`Arrowhead::bounds`], or `None` when the iteration has not settled
+    /// (to [`NEWTON_TOLERANCE`]) within `passes` steps or is not finite
+    /// (a NaN entry gives `None`, never a number).
+    #[must_use]
+    pub fn extreme_eigenvalues(&self, passes: usize) -> Option<(f64, f64)> {
+        let entries = [self.d1, self.d2, self.z, self.p1, self.p2];
+        if !entries.iter().all(|x| x.is_finite()) {
+            return None;
+        }
+        let (mut lo, mut hi) = self.bounds();
+        for _ in 0..passes {
+            let (nl, nh) = self.newton(lo, hi);
+            let settled = (nl - lo).abs() <= NEWTON_TOLERANCE * lo.abs()
+                && (hi - nh).abs() <= NEWTON_TOLERANCE * hi.abs();
+            (lo, hi) = (nl, nh);
+            if settled {
+                return (lo.is_finite() && hi.is_finite()).then_some((lo, hi));
+            }
+        }
+        None
+    }
+}
+
+/// A symmetric 3x3 matrix whose entries are trigonometric polynomials of
+/// degree three in an angle `x`: each entry is `[c0, c1, s1, c2, s2, c3, s3]`
+/// of `c0 + sum_(n=1..3) (c_n cos n x + s_n sin n x)`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Fourier3 {
+    pub xx: [f64; 7],
+    pub xy: [f64; 7],
+    pub xz: [f64; 7],
+    pub yy: [f64; 7],
+    pub yz: [f64; 7],
+    pub zz: [f64; 7],
+}
+
+impl Fourier3 {
+    /// The entries in the order `xx, xy, xz, yy, yz, zz`.
+    #[must_use]
+    pub fn entries(&self) -> [&[f64; 7]; 6] {
+        [&self.xx, &self.xy, &self.xz, &self.yy, &self.yz, &self.zz]
+    }
+
+    /// The matrix at the angle with harmonics `h`.
+    #[must_use]
+    #[inline(always)]
+    pub fn at(&self, h: &Harmonics) -> Sym3 {
+        Sym3 {
+            xx: Fourier3::entry(&self.xx, h),
+            xy: Fourier3::entry(&self.xy, h),
+            xz: Fourier3::entry(&self.xz, h),
+            yy: Fourier3::entry(&self.yy, h),
+            yz: Fourier3::entry(&self.yz, h),
+            zz: Fourier3::entry(&self.zz, h),
+        }
+    }
+
+    /// One entry's polynomial `a` at the angle with harmonics `h`.
+    #[must_use]
+    #[inline(always)]
+    pub fn entry(a: &[f64; 7], h: &Harmonics) -> f64 {
+        a[0] + a[1] * h.c[0]
+            + a[2] * h.s[0]
+            + a[3] * h.c[1]
+            + a[4] * h.s[1]
+            + a[5] * h.c[2]
+            + a[6] * h.s[2]
+    }
+
+    /// `M(x - beta)` as a polynomial in `x`, from `cos n beta`, `sin n beta`
+    /// in `hb`: `cos n (x - beta) = cos nx cos n beta + sin nx sin n beta`,
+    /// `sin n (x - beta) = sin nx cos n beta - cos nx sin n beta`.
+    #[must_use]
+    pub fn delayed(&self, hb: &Harmonics) -> Fourier3 {
+        let d = |a: &[f64; 7]| {
+            let mut o = [a[0], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+            for n in 0..3 {
+                let (c, s) = (a[1 + 2 * n], a[2 + 2 * n]);
+                let (cn, sn) = (hb.c[n], hb.s[n]);
+                o[1 + 2 * n] = c * cn - s * sn;
+                o[2 + 2 * n] = c * sn + s * cn;
+            }
+            o
+        };
+        Fourier3 {
+            xx: d(&self.xx),
+            xy: d(&self.xy),
+            xz: d(&self.xz),
+            yy: d(&self.yy),
+            yz: d(&self.yz),
+            zz: d(&self.zz),
+        }
+    }
+
+    /// `T M T^T` with `T = blockdiag(Rot(-beta), 1)`: a frame-{E} matrix of
+    /// the wheel at `beta` in {B}, from `cos beta`, `sin beta`, `cos 2 beta`,
+    /// `sin 2 beta` (`(xx - yy) / 2, xy` turn by `-2 beta`, `(xz, yz)` by `-beta`).
+    #[must_use]
+    pub fn rotated(&self, cb: f64, sb: f64, c2: f64, s2: f64) -> Fourier3 {
+        let mut o = Fourier3::default();
+        for t in 0..7 {
+            let (xx, xy, xz, yy, yz) = (self.xx[t], self.xy[t], self.xz[t], self.yy[t], self.yz[t]);
+            let m0 = 0.5 * (xx + yy);
+            let u = 0.5 * (xx - yy);
+            let u2 = u * c2 + xy * s2;
+            o.xx[t] = m0 + u2;
+            o.yy[t] = m0 - u2;
+            o.xy[t] = xy * c2 - u * s2;
+            o.xz[t] = cb * xz + sb * yz;
+            o.yz[t] = -sb * xz + cb * yz;
+            o.zz[t] = self.zz[t];
+        }
+        o
+    }
+
+    /// Adds `other` term by term.
+    pub fn add(&mut self, other: &Fourier3) {
+        for (a, b) in [
+            (&mut self.xx, &other.xx),
+            (&mut self.xy, &other.xy),
+            (&mut self.xz, &other.xz),
+            (&mut self.yy, &other.yy),
+            (&mut self.yz, &other.yz),
+            (&mut self.zz, &other.zz),
+        ] {
+            for (x, y) in a.iter_mut().zip(b) {
+                *x += y;
+            }
+        }
+    }
+
+    /// Adds a constant matrix.
+    pub fn add_constant(&mut self, m: &Sym3) {
+        self.xx[0] += m.xx;
+        self.xy[0] += m.xy;
+        self.xz[0] += m.xz;
+        self.yy[0] += m.yy;
+        self.yz[0] += m.yz;
+        self.zz[0] += m.zz;
+    }
+
+    /// `D M D` with `D = diag(1, 1, 1/l)` (see [`Sym3::scaled`]).
+    #[must_use]
+    pub fn scaled(&self, l: f64) -> Fourier3 {
+        let il = 1.0 / l;
+        let mut o = *self;
+        for t in 0..7 {
+            o.xz[t] *= il;
+            o.yz[t] *= il;
+            o.zz[t] *= il * il;
+        }
+        o
+    }
+}
+
 impl LambdaSeries {
     /// The series of `Lambda^E` of the module behind `kernel`.
     #[must_use]
@@ -435,6 +695,28 @@ impl LambdaSeries {
         let e = |i: usize| self.even[i].iter().map(|c| c.abs()).sum::<f64>();
         let o = |i: usize| self.odd[i].iter().map(|c| c.abs()).sum::<f64>();
         [e(0), e(1), e(2), o(1), e(3)]
+    }
+
+    /// The coefficients as a [`Fourier3`]: entry by entry, `[c0, c1, s1, c2,
+    /// s2, c3, s3]` of `c0 + sum_n (c_n cos n phi + s_n sin n phi)`.
+    #[must_use]
+    pub fn fourier(&self) -> Fourier3 {
+        let even = |i: usize| {
+            let a = &self.even[i];
+            [a[0], a[1], 0.0, a[2], 0.0, a[3], 0.0]
+        };
+        let odd = |i: usize| {
+            let a = &self.odd[i];
+            [0.0, 0.0, a[0], 0.0, a[1], 0.0, a[2]]
+        };
+        Fourier3 {
+            xx: even(0),
+            xy: odd(0),
+            xz: odd(1),
+            yy: even(1),
+            yz: even(3),
+            zz: even(2),
+        }
     }
 
     /// `Lambda^E(phi)` from the harmonics of `phi`.

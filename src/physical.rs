@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 use crate::dynamics::LinkInertias;
 use crate::kinematics;
 use crate::model::CasterParams;
-use crate::opspace::{Harmonics, Sym3};
+use crate::opspace::{Fourier3, Harmonics, Sym3};
 
 /// Largest number of entries of `physical.rotors` accepted.
 pub const MAX_ROTORS: usize = 16;
@@ -651,6 +651,23 @@ impl PhysicalSeries {
             }
         }
         PhysicalSeries { coef }
+    }
+
+    /// The coefficients as a [`Fourier3`] (no third harmonic).
+    #[must_use]
+    pub fn fourier(&self) -> Fourier3 {
+        let f = |i: usize| {
+            let a = &self.coef[i];
+            [a[0], a[1], a[2], a[3], a[4], 0.0, 0.0]
+        };
+        Fourier3 {
+            xx: f(0),
+            xy: f(1),
+            xz: f(2),
+            yy: f(3),
+            yz: f(4),
+            zz: f(5),
+        }
     }
 
     /// The frame-{E} matrix at the angle whose harmonics are `h`.

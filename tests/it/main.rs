@@ -11,6 +11,7 @@ mod capability;
 mod catalogue;
 mod cli;
 mod compare;
+mod fast_paths;
 mod files_reference;
 mod gear_pareto;
 mod math;

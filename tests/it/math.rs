@@ -34,7 +34,7 @@ use crate::golden::kappa;
 // ---------------------------------------------------------------------------
 
 /// Designs drawn from the ranges of thesis Table 4.1 (w: 0.05–0.2 m).
-fn design() -> impl Strategy<Value = CasterParams> {
+pub(crate) fn design() -> impl Strategy<Value = CasterParams> {
     (
         0.01..0.1f64,
         0.01..0.1f64,
@@ -910,7 +910,7 @@ proptest! {
             let a = cfg.angle(q);
             prop_assert!((a - TAU * q as f64 / k as f64).abs() <= 1e-15);
             let r = objective::kappa_reference(&p, &betas, &cfg, a);
-            prop_assert!(rel_scalar(x, r) <= 1e-10, "{kind:?} betas {betas:?} sample {q}: fast {x} vs reference {r}");
+            prop_assert!(rel_scalar(x, r) <= 1e-12, "{kind:?} betas {betas:?} sample {q}: fast {x} vs reference {r}");
             let lit = kappa_literal(&p, &betas, &cfg, a);
             prop_assert!(rel_scalar(r, lit) <= 1e-10, "sample {q}: reference {r} vs literal {lit}");
             prop_assert!(x >= 1.0 - 1e-12);

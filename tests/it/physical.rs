@@ -22,10 +22,10 @@ use isocaster::sizing;
 use nalgebra::{Matrix3, Vector3};
 
 /// A small deterministic generator (xorshift64*), uniform in `[lo, hi)`.
-struct Rng(u64);
+pub(crate) struct Rng(pub(crate) u64);
 
 impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+    pub(crate) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
         self.0 ^= self.0 << 13;
         self.0 ^= self.0 >> 7;
         self.0 ^= self.0 << 17;
@@ -34,7 +34,7 @@ impl Rng {
     }
 }
 
-fn random_caster(rng: &mut Rng) -> CasterParams {
+pub(crate) fn random_caster(rng: &mut Rng) -> CasterParams {
     CasterParams {
         b: rng.uniform(0.012, 0.09),
         r: rng.uniform(0.02, 0.09),
@@ -49,7 +49,7 @@ fn random_caster(rng: &mut Rng) -> CasterParams {
 
 /// A random physical model: off-centre chassis, fork centre of mass off the
 /// steering axis, explicit inertias, three rotors with mixed coefficients.
-fn random_physical(rng: &mut Rng) -> (PhysicalSpec, Physical) {
+pub(crate) fn random_physical(rng: &mut Rng) -> (PhysicalSpec, Physical) {
     let spec = PhysicalSpec {
         chassis: ChassisSpec {
             mass: rng.uniform(20.0, 90.0),
@@ -79,7 +79,7 @@ fn random_physical(rng: &mut Rng) -> (PhysicalSpec, Physical) {
     (spec, ph)
 }
 
-fn random_motors(rng: &mut Rng) -> MotorRotors {
+pub(crate) fn random_motors(rng: &mut Rng) -> MotorRotors {
     MotorRotors {
         drive_inertia: rng.uniform(1e-5, 9e-5),
         drive_ratio: rng.uniform(3.0, 20.0),

@@ -1,0 +1,241 @@
+//! The objective's fast paths (issue 13) against the straightforward
+//! reference: every `kappa_k` of `objective::evaluate_model` agrees with the
+//! textbook `Lambda_aug` of `kappa_reference_model` to 1e-12 relative, for
+//! random designs of both models, placements on and off the sample grid
+//! (mirror pairs among them), both steering patterns and both metrics; the
+//! AVX2 build and the baseline build give bit-identical results; and the
+//! arrowhead eigenvalue solver of the `full` metric agrees with nalgebra's
+//! on matrices built to be hard for it (clustered and repeated eigenvalues).
+
+use std::f64::consts::TAU;
+
+use isocaster::model::{CasterParams, polar_angles};
+use isocaster::objective::{
+    self, InertiaModel, Metric, ObjectiveConfig, Steering, Workspace, kappa_reference_model,
+};
+use isocaster::opspace::{Arrowhead, Sym3};
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use proptest::prelude::*;
+
+use crate::math::design;
+use crate::physical::{Rng, random_caster, random_motors, random_physical};
+
+/// Where the wheels go.
+#[derive(Clone, Copy, Debug)]
+enum Placement {
+    /// `2 pi i / N`: on the grid when `N` divides `K`, mirror pairs otherwise.
+    Polar,
+    /// Polar, turned by an angle off the grid.
+    Turned,
+    /// Anywhere.
+    Random,
+    /// On grid angles.
+    OnGrid,
+    /// Pairs `beta`, `a_m - beta` (mirror images about a grid angle) off the grid.
+    Mirrored,
+}
+
+fn betas(kind: Placement, n: usize, k: usize, r: &[f64], m: &[usize]) -> Vec<f64> {
+    let grid = |j: usize| TAU * (j % k) as f64 / k as f64;
+    match kind {
+        Placement::Polar => polar_angles(n),
+        Placement::Turned => polar_angles(n).iter().map(|b| b + r[0]).collect(),
+        Placement::Random => r[..n].to_vec(),
+        Placement::OnGrid => m[..n].iter().map(|&j| grid(j)).collect(),
+        Placement::Mirrored => (0..n)
+            .map(|i| {
+                let b = r[i / 2];
+                if i % 2 == 0 { b } else { grid(m[i / 2]) - b }
+            })
+            .collect(),
+    }
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    if a == b { 0.0 } else { (a - b).abs() / b.abs() }
+}
+
+/// Evaluates `model` at `betas`, checks every sample against the reference
+/// to 1e-12 and the baseline (no AVX2) build bit for bit.
+fn check(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    model: &InertiaModel,
+) -> Result<(), TestCaseError> {
+    let mut ws = Workspace::new(cfg.samples);
+    let v = objective::evaluate_model(p, betas, cfg, model, &mut ws);
+    let kap = ws.kappas().to_vec();
+    let mut base = Workspace::new(cfg.samples);
+    base.set_vector_extensions(false);
+    let vb = objective::evaluate_model(p, betas, cfg, model, &mut base);
+    prop_assert_eq!(v, vb);
+    prop_assert_eq!(base.kappas(), &kap[..]);
+    for (q, &x) in kap.iter().enumerate() {
+        let r = kappa_reference_model(p, betas, cfg, model, cfg.angle(q));
+        prop_assert!(
+            rel(x, r) <= 1e-12,
+            "betas {betas:?} sample {q}: fast {x} vs reference {r} ({:e})",
+            rel(x, r)
+        );
+    }
+    Ok(())
+}
+
+fn config(metric: Metric, steering: Steering, k: usize, length: Option<f64>) -> ObjectiveConfig {
+    ObjectiveConfig {
+        metric,
+        steering,
+        samples: k,
+        w_max: 0.3,
+        w_mean: 0.7,
+        characteristic_length: length,
+    }
+}
+
+const PLACEMENTS: [Placement; 5] = [
+    Placement::Polar,
+    Placement::Turned,
+    Placement::Random,
+    Placement::OnGrid,
+    Placement::Mirrored,
+];
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// The thesis model over the ranges of Table 4.1.
+    #[test]
+    fn thesis_fast_paths_match_reference(
+        p in design(),
+        n in 2usize..=8,
+        kind in prop::sample::select(PLACEMENTS.to_vec()),
+        r in prop::collection::vec(0.0..TAU, 8),
+        m in prop::collection::vec(0usize..360, 8),
+        k in prop::sample::select(vec![1usize, 7, 36, 360]),
+        steering in prop::sample::select(vec![Steering::Heading, Steering::Common]),
+        metric in prop::sample::select(vec![Metric::Translational, Metric::Full]),
+        length in prop::option::of(0.05..1.0f64),
+    ) {
+        let b = betas(kind, n, k, &r, &m);
+        check(&p, &b, &config(metric, steering, k, length), &InertiaModel::Thesis)?;
+    }
+
+    /// The physical model with random chassis, fork, wheel and rotors.
+    #[test]
+    fn physical_fast_paths_match_reference(
+        seed in 1u64..u64::MAX,
+        n in 2usize..=8,
+        kind in prop::sample::select(PLACEMENTS.to_vec()),
+        r in prop::collection::vec(0.0..TAU, 8),
+        m in prop::collection::vec(0usize..360, 8),
+        k in prop::sample::select(vec![1usize, 7, 36, 360]),
+        steering in prop::sample::select(vec![Steering::Heading, Steering::Common]),
+        metric in prop::sample::select(vec![Metric::Translational, Metric::Full]),
+        length in prop::option::of(0.05..1.0f64),
+    ) {
+        let mut rng = Rng(seed);
+        let p = random_caster(&mut rng);
+        let (_, physical) = random_physical(&mut rng);
+        let motors = random_motors(&mut rng);
+        let model = InertiaModel::Physical { physical, motors };
+        let b = betas(kind, n, k, &r, &m);
+        check(&p, &b, &config(metric, steering, k, length), &model)?;
+    }
+
+    /// The arrowhead solver against nalgebra on `Q diag(l) Q^T` with the
+    /// eigenvalues clustered, repeated or spread over nine decades, and the
+    /// eigenvectors anywhere (or on the axes).
+    #[test]
+    fn arrowhead_extremes_match_nalgebra(
+        l0 in 1e-3..1e3f64,
+        shape in 0usize..6,
+        spread in prop::collection::vec(0.0..1.0f64, 3),
+        axis in prop::collection::vec(-1.0..1.0f64, 3),
+        angle in 0.0..TAU,
+    ) {
+        let l = match shape {
+            0 => [l0, l0, l0],
+            1 => [l0, l0, l0 * (1.0 + 10.0 * spread[0])],
+            2 => [l0, l0 * (1.0 + 10.0 * spread[0]), l0 * (1.0 + 10.0 * spread[0])],
+            3 => [l0, l0 * (1.0 + 1e-9 * spread[0]), l0 * (1.0 + 2e-9 * spread[1])],
+            4 => [l0, l0 * 10f64.powf(9.0 * spread[0]), l0 * 10f64.powf(9.0 * spread[1])],
+            _ => [l0 * (1.0 + spread[0]), l0 * (1.0 + spread[1]), l0 * (1.0 + spread[2])],
+        };
+        let dir = Vector3::new(axis[0], axis[1], axis[2]);
+        let q = if dir.norm() > 1e-3 && shape != 5 {
+            Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(dir), angle).into_inner()
+        } else {
+            Matrix3::identity()
+        };
+        let a = q * Matrix3::from_diagonal(&Vector3::from(l)) * q.transpose();
+        let a = (a + a.transpose()) * 0.5;
+        let want = a.symmetric_eigenvalues();
+        let (wmin, wmax) = (want.min(), want.max());
+        let (lo, hi) = Arrowhead::of(&Sym3::from_matrix(&a))
+            .extreme_eigenvalues(200)
+            .expect("settles");
+        let scale = wmax.abs();
+        prop_assert!((lo - wmin).abs() <= 1e-14 * scale, "min {lo} vs {wmin} of {l:?}");
+        prop_assert!((hi - wmax).abs() <= 1e-14 * scale, "max {hi} vs {wmax} of {l:?}");
+    }
+}
+
+/// Exact cases: a diagonal matrix, a translational block `m0 I` (the
+/// `common` pattern's isotropy), and a hand-solved arrowhead.
+#[test]
+fn arrowhead_exact_cases() {
+    let d = Sym3 {
+        xx: 3.5,
+        yy: 1.25,
+        zz: 7.0,
+        ..Sym3::default()
+    };
+    assert_eq!(Arrowhead::of(&d).extreme_eigenvalues(8), Some((1.25, 7.0)));
+    // [[m0, 0, a], [0, m0, b], [a, b, z]]: m0 and the eigenvalues of
+    // [[m0, |q|], [|q|, z]]; the bounds are exact, Newton does not move.
+    let (m0, a, b, z) = (2.5, 0.3, 0.4, 1.75);
+    let iso = Sym3 {
+        xx: m0,
+        yy: m0,
+        xz: a,
+        yz: b,
+        zz: z,
+        xy: 0.0,
+    };
+    let qn: f64 = (a * a + b * b).sqrt();
+    let mid = 0.5 * (m0 + z);
+    let half = ((0.5 * (m0 - z)).powi(2) + qn * qn).sqrt();
+    let (lo, hi) = Arrowhead::of(&iso).extreme_eigenvalues(8).unwrap();
+    assert!((lo - (mid - half)).abs() <= 4.0 * f64::EPSILON * hi);
+    assert!((hi - (mid + half)).abs() <= 4.0 * f64::EPSILON * hi);
+    let w = Arrowhead::of(&iso);
+    assert_eq!((w.d1, w.d2), (m0, m0));
+    assert_eq!(w.bounds(), (lo, hi));
+    // Not finite: no answer (the objective then falls back to Jacobi).
+    let nan = Sym3 { xx: f64::NAN, ..d };
+    assert_eq!(Arrowhead::of(&nan).extreme_eigenvalues(8), None);
+}
+
+/// Mirror pairs are found only where they are exact: a pair mirrored about
+/// a grid angle and the same pair moved off it by 1e-9 rad both agree with
+/// the reference (the second is evaluated wheel by wheel).
+#[test]
+fn mirror_pairs_on_and_off() {
+    let p = CasterParams::thesis();
+    let k = 360;
+    for shift in [0.0, 1e-9, 3e-7] {
+        let b0 = 0.4321;
+        let m = 97;
+        let betas = [b0, TAU * m as f64 / k as f64 - b0 + shift, 2.0, 4.4];
+        for metric in [Metric::Translational, Metric::Full] {
+            check(
+                &p,
+                &betas,
+                &config(metric, Steering::Heading, k, None),
+                &InertiaModel::Thesis,
+            )
+            .unwrap();
+        }
+    }
+}
