@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 
-use isocaster::optimize::{self, Job, Overrides, problem::Shared};
+use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
 
 fn bench_job(c: &mut Criterion) {
     let path =
@@ -19,7 +19,7 @@ fn bench_job(c: &mut Criterion) {
             .build()
             .unwrap();
         g.bench_function(format!("threads_{threads}"), |b| {
-            b.iter(|| pool.install(|| optimize::run(&job, &Shared::new())))
+            b.iter(|| pool.install(|| optimize::run(&job, &JobMonitor::new())))
         });
     }
     g.finish();

@@ -83,7 +83,7 @@ fn bench_constraints(c: &mut Criterion) {
     let spec = d.sizing.clone();
     c.bench_function("sizing_and_constraints", |bch| {
         bch.iter(|| {
-            isocaster::evaluate::constraints_of(
+            isocaster::evaluate::sizing_and_constraints(
                 black_box(&d.caster),
                 black_box(&d.betas),
                 spec.as_ref(),

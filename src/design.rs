@@ -22,6 +22,15 @@ pub enum ModelKind {
 }
 
 impl ModelKind {
+    /// Every model.
+    pub const ALL: [ModelKind; 2] = [ModelKind::Thesis, ModelKind::Physical];
+
+    /// Parses a model name as written in files.
+    #[must_use]
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.as_str() == s)
+    }
+
     /// The name as written in files.
     #[must_use]
     pub fn as_str(self) -> &'static str {

@@ -15,6 +15,12 @@ pub enum ExitCode {
     BadInput = 2,
 }
 
+impl From<ExitCode> for std::process::ExitCode {
+    fn from(c: ExitCode) -> Self {
+        std::process::ExitCode::from(c as u8)
+    }
+}
+
 /// A problem with an input: the file, the offending key (a dotted path such
 /// as `design.b` or `wheels.placement.angles_deg[2]`, empty when the whole
 /// file is at fault) and what is wrong with it.

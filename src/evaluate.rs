@@ -176,24 +176,54 @@ pub struct Evaluation {
     pub feasible: bool,
 }
 
-/// The sizing and constraints of a design: cheap, allocation free.
+/// The motor sizing, stability margin and the constraints they give of one
+/// design: what the optimiser adds to every objective evaluation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SizingAndConstraints {
+    /// The motor sizing (SPEC 3), when there is a sizing block.
+    pub sizing: Option<Sizing>,
+    /// The support-polygon stability margin (SPEC 4) [m].
+    pub stability_margin: f64,
+    /// The sizing and stability constraints `g` (no capability ones).
+    pub constraints: Constraints,
+}
+
+/// The sizing, stability margin and constraints of the design with
+/// `caster` and `betas`: cheap, allocation free.
 #[must_use]
-pub fn constraints_of(
+pub fn sizing_and_constraints(
     caster: &CasterParams,
     betas: &[f64],
     sizing_spec: Option<&sizing::SizingSpec>,
     margin_min: Option<f64>,
     physical: Option<&Physical>,
-) -> (Option<Sizing>, f64, Constraints) {
+) -> SizingAndConstraints {
     let sz = sizing_spec.map(|s| sizing::size_model(caster, betas.len(), s, physical));
     let margin = stability::stability_margin(caster, betas);
     let c = sizing::constraints(sz.as_ref(), margin, margin_min);
-    (sz, margin, c)
+    SizingAndConstraints {
+        sizing: sz,
+        stability_margin: margin,
+        constraints: c,
+    }
 }
 
-/// Evaluates a design completely.
+/// [`sizing_and_constraints`] of design `d` as it is.
 #[must_use]
-pub fn evaluate(d: &Design) -> Evaluation {
+pub fn design_constraints(d: &Design) -> SizingAndConstraints {
+    sizing_and_constraints(
+        &d.caster,
+        &d.betas,
+        d.sizing.as_ref(),
+        d.margin_min,
+        d.physical.as_ref().map(|p| &p.data),
+    )
+}
+
+/// Evaluates a design completely: everything `isocaster evaluate` reports
+/// (the hot-path objective alone is [`objective::evaluate`]).
+#[must_use]
+pub fn evaluate_design(d: &Design) -> Evaluation {
     let mut ws = Workspace::new(d.objective.samples);
     let model = d.inertia_model();
     let kv: ObjectiveValue =
@@ -236,13 +266,11 @@ pub fn evaluate(d: &Design) -> Evaluation {
             objective::lambda_aug_model(&d.caster, &d.betas, &d.objective, &model, worst)[(2, 2)]
         }
     };
-    let (sz, margin, mut c) = constraints_of(
-        &d.caster,
-        &d.betas,
-        d.sizing.as_ref(),
-        d.margin_min,
-        d.physical.as_ref().map(|p| &p.data),
-    );
+    let SizingAndConstraints {
+        sizing: sz,
+        stability_margin: margin,
+        constraints: mut c,
+    } = design_constraints(d);
     assess::constraints_into(&mut c, &d.limits, cap.as_ref(), kv.kappa_max);
     Evaluation {
         name: d.name.clone(),

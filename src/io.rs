@@ -240,17 +240,6 @@ fn pid_alive(pid: u32) -> bool {
     }
 }
 
-/// Prints to stdout, treating a closed pipe (`isocaster ... | head`) as the
-/// end of output rather than an error.
-pub fn print_stdout(s: &str) -> Result<()> {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(s.as_bytes()).and_then(|()| out.flush()) {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(e).context("cannot write to stdout"),
-    }
-}
-
 /// The text of a CSV writer that wrote into memory.
 pub fn finish_csv(w: csv::Writer<Vec<u8>>) -> Result<String, csv::Error> {
     let bytes = w

@@ -27,16 +27,16 @@
 //! - [`reproduce`]: the thesis's figures and tables recomputed, with verdicts (`isocaster reproduce`).
 //! - [`template`]: the problem files `isocaster init` writes.
 //! - [`error`], [`io`]: errors with exit codes; atomic file output.
-//! - [`cli`], [`app`]: the command line and one function per command.
+//!
+//! The command line (clap, printing, exit codes) is the binary's (`src/main.rs`,
+//! `src/cli/`); this library parses no arguments and prints nothing.
 
 // Units are written in brackets (`[m]`, `[N m]`, `[rad/s]`) throughout the
 // docs, as engineers write them; they are not intra-doc links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
-pub mod app;
 pub mod capability;
 pub mod catalogue;
-pub mod cli;
 pub mod compare;
 pub mod design;
 pub mod dynamics;

@@ -1,41 +1,60 @@
 //! The `isocaster` binary: parse the command line, run, report one line on
-//! error, exit 0 / 1 / 2 (SPEC 6).
+//! error, exit 0 / 1 / 2 (SPEC 6, [`isocaster::error::ExitCode`]).
+
+mod cli;
 
 use std::process::ExitCode;
 
 use clap::Parser;
 use clap::error::ErrorKind;
+use isocaster::error::ExitCode as Exit;
 
 /// What `isocaster` without arguments prints (on stderr, exit 2).
 const USAGE: &str = "usage: isocaster <optimize|evaluate|compare|motors|sweep|simulate|reproduce> [ARGS] (see `isocaster --help`)";
 
 fn main() -> ExitCode {
-    isocaster::app::install_panic_hook();
+    install_panic_hook();
     if std::env::args_os().len() <= 1 {
         eprintln!("{USAGE}");
-        return ExitCode::from(2);
+        return Exit::BadInput.into();
     }
-    let cli = match isocaster::cli::Cli::try_parse() {
-        Ok(cli) => cli,
-        Err(e) => return usage_error(&e),
+    let args = match cli::args::Cli::try_parse() {
+        Ok(args) => args,
+        Err(e) => return usage_error(&e).into(),
     };
     // A panic anywhere (a worker thread's is carried here by rayon or by the
     // job thread's join) unwinds, running every cleanup on the way (temporary
     // files, the output directory's lock), and is reported here, once.
-    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| isocaster::app::run(cli))) {
-        Ok(Ok(())) => ExitCode::SUCCESS,
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| cli::run(args))) {
+        Ok(Ok(())) => Exit::Success.into(),
         Ok(Err(e)) => {
             eprintln!("error: {}", one_line(&e.to_string()));
-            ExitCode::from(e.exit_code() as u8)
+            e.exit_code().into()
         }
         Err(payload) => {
             eprintln!(
                 "error: internal error: {} (please report this)",
-                one_line(&isocaster::app::panic_message(payload.as_ref()))
+                one_line(&panic_message(payload.as_ref()))
             );
-            ExitCode::from(1)
+            Exit::Failure.into()
         }
     }
+}
+
+/// Silences the default panic report (message and backtrace): the binary
+/// reports a panic once, from the main thread, after the unwinding has
+/// cleaned up (see [`panic_message`]).
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|_| {}));
+}
+
+/// The message of a panic payload.
+fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown".to_string())
 }
 
 /// Escapes line breaks, so that an error is always one line.
@@ -45,15 +64,15 @@ fn one_line(s: &str) -> String {
 
 /// Help and version go out as clap writes them; a usage error becomes one
 /// line (clap's first line, which names the offending argument) and exit 2.
-fn usage_error(e: &clap::Error) -> ExitCode {
+fn usage_error(e: &clap::Error) -> Exit {
     match e.kind() {
         ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
             let _ = e.print();
-            ExitCode::SUCCESS
+            Exit::Success
         }
         ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
             let _ = e.print();
-            ExitCode::from(2)
+            Exit::BadInput
         }
         _ => {
             // clap's first paragraph, folded into one line.
@@ -67,7 +86,7 @@ fn usage_error(e: &clap::Error) -> ExitCode {
             let msg = para.join(" ");
             let msg = msg.strip_prefix("error: ").unwrap_or(&msg);
             eprintln!("error: {} (see `isocaster --help`)", one_line(msg));
-            ExitCode::from(2)
+            Exit::BadInput
         }
     }
 }

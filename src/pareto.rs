@@ -11,7 +11,7 @@
 //! seed and independent of the thread count.
 
 use crate::objective::{Metric, ObjectiveConfig};
-use crate::optimize::problem::{Epsilon, Evaluator, SecondObjective, Shared};
+use crate::optimize::problem::{Epsilon, Evaluator, JobMonitor, SecondObjective};
 use crate::optimize::{Job, JobResult};
 
 /// One objective of a front (SPEC 9): a metric, or `motor_torque`.
@@ -84,7 +84,7 @@ pub fn job_for(base: &Job, a: Criterion, epsilon: Option<Epsilon>) -> Job {
 #[must_use]
 pub fn value_at(base: &Job, c: Criterion, x: &[f64]) -> f64 {
     let job = job_for(base, c, None);
-    let shared = Shared::new();
+    let shared = JobMonitor::new();
     let ev = Evaluator::new(&job.model, &shared);
     ev.assess(x).objective
 }

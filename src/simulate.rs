@@ -282,3 +282,34 @@ pub fn settle_time(sim: &Simulation, wheel: usize, target: f64, tol: f64) -> Opt
         Some(_) => None,
     }
 }
+
+/// The simulation as CSV: `time [s]`, then per wheel `i` (1-based)
+/// `rho_dot_i [rad/s]`, `rho_i [rad]`, `phi_dot_i [rad/s]`, `phi_i [rad]`;
+/// one row per sample. Numbers to 10 significant digits
+/// ([`crate::format::csv_cell`], scientific for tiny magnitudes
+/// such as `6.1e-17`).
+///
+/// # Errors
+/// When the CSV writer fails (it writes into memory).
+pub fn csv(sim: &Simulation) -> anyhow::Result<String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header = vec!["time".to_string()];
+    for i in 1..=sim.wheels.len() {
+        for c in ["rho_dot", "rho", "phi_dot", "phi"] {
+            header.push(format!("{c}_{i}"));
+        }
+    }
+    w.write_record(&header)?;
+    let mut row = Vec::with_capacity(header.len());
+    for (k, t) in sim.time.iter().enumerate() {
+        row.clear();
+        row.push(crate::format::csv_cell(*t));
+        for s in &sim.wheels {
+            for v in [s.rho_dot[k], s.rho[k], s.phi_dot[k], s.phi[k]] {
+                row.push(crate::format::csv_cell(v));
+            }
+        }
+        w.write_record(&row)?;
+    }
+    Ok(crate::io::finish_csv(w)?)
+}

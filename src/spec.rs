@@ -336,6 +336,14 @@ pub enum SolverName {
 }
 
 impl SolverName {
+    /// Every solver, in the order of the file reference.
+    pub const ALL: [SolverName; 4] = [
+        SolverName::ParticleSwarm,
+        SolverName::NelderMead,
+        SolverName::SimulatedAnnealing,
+        SolverName::Lbfgs,
+    ];
+
     /// The name as written in files and on the command line.
     #[must_use]
     pub fn as_str(&self) -> &'static str {
@@ -349,14 +357,7 @@ impl SolverName {
 
     /// Parses a solver name.
     pub fn parse(s: &str) -> Option<Self> {
-        [
-            SolverName::ParticleSwarm,
-            SolverName::NelderMead,
-            SolverName::SimulatedAnnealing,
-            SolverName::Lbfgs,
-        ]
-        .into_iter()
-        .find(|n| n.as_str() == s)
+        Self::ALL.into_iter().find(|n| n.as_str() == s)
     }
 }
 
@@ -1078,7 +1079,7 @@ fn check_evaluation(
     got: &serde_json::Value,
     design: &Design,
 ) -> Result<(), InputError> {
-    let want = serde_json::to_value(crate::evaluate::evaluate(design)).unwrap_or_default();
+    let want = serde_json::to_value(crate::evaluate::evaluate_design(design)).unwrap_or_default();
     shape_matches(got, &want, "result.evaluation")
         .map_err(|(key, msg)| InputError::new(file, key, msg))
 }

@@ -40,7 +40,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::design::Design;
-use crate::evaluate::{FEASIBILITY_TOL, constraints_of};
+use crate::evaluate::{FEASIBILITY_TOL, design_constraints, sizing_and_constraints};
 use crate::kinematics::actuated_inverse;
 use crate::model::{CasterParams, PARAM_NAMES};
 use crate::objective::{self, ObjectiveConfig, Workspace};
@@ -366,13 +366,14 @@ fn point(
 ) -> Point {
     let v = objective::evaluate_model(caster, &d.betas, &d.objective, &d.inertia_model(), ws);
     let kinematic = kinematic_condition(caster, &d.betas, &d.objective);
-    let (_, margin, c) = constraints_of(
+    let sc = sizing_and_constraints(
         caster,
         &d.betas,
         d.sizing.as_ref(),
         d.margin_min,
         d.physical.as_ref().map(|p| &p.data),
     );
+    let (margin, c) = (sc.stability_margin, sc.constraints);
     let mut p = Point {
         x,
         y,
@@ -455,15 +456,7 @@ pub fn run_until(
     if stop.load(std::sync::atomic::Ordering::Relaxed) {
         return None;
     }
-    let constrained = !constraints_of(
-        &d.caster,
-        &d.betas,
-        d.sizing.as_ref(),
-        d.margin_min,
-        d.physical.as_ref().map(|p| &p.data),
-    )
-    .2
-    .is_empty();
+    let constrained = !design_constraints(d).constraints.is_empty();
     let best = best_index(&points);
     Some(Sweep {
         name: d.name.clone(),

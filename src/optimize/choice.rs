@@ -13,7 +13,7 @@ use std::path::Path;
 
 use rayon::prelude::*;
 
-use super::{Job, JobResult, Overrides, problem::Shared};
+use super::{Job, JobResult, Overrides, problem::JobMonitor};
 use crate::catalogue::MotorSpec;
 use crate::error::InputError;
 pub use crate::spec::{CandidateSummary, Combination, MAX_COMBINATIONS};
@@ -108,7 +108,7 @@ pub struct PlanResult {
 /// too) and chooses the best: feasible first, then the lower objective,
 /// ties in combination order. Deterministic: each job is, and the choice
 /// depends only on their results.
-pub fn run_plan(plan: &Plan, shared: &Shared) -> PlanResult {
+pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
     let results: Vec<JobResult> = plan
         .entries
         .par_iter()
@@ -129,13 +129,7 @@ pub fn run_plan(plan: &Plan, shared: &Shared) -> PlanResult {
             let (combo, _, job) = &plan.entries[i];
             let best = results[i].best();
             let d = job.design_at(&best.x);
-            let (_, _, c) = crate::evaluate::constraints_of(
-                &d.caster,
-                &d.betas,
-                d.sizing.as_ref(),
-                d.margin_min,
-                d.physical.as_ref().map(|p| &p.data),
-            );
+            let c = crate::evaluate::design_constraints(&d).constraints;
             let worst = c.worst();
             CandidateSummary {
                 rank: rank + 1,

@@ -31,7 +31,7 @@ use rayon::prelude::*;
 use crate::design::Design;
 use crate::error::InputError;
 use crate::spec::{ProblemFile, SolverName};
-use problem::{Evaluator, JobModel, Shared};
+use problem::{Evaluator, JobModel, JobMonitor};
 use solvers::StartResult;
 use space::SearchSpace;
 
@@ -127,7 +127,7 @@ impl Job {
             ));
         }
         let model = JobModel {
-            base: design.caster,
+            caster: design.caster,
             betas: design.betas.clone(),
             objective: design.objective,
             sizing: design.sizing.clone(),
@@ -192,7 +192,7 @@ impl JobResult {
 
 /// Runs every start of `job` in parallel on the current rayon pool.
 /// `shared` carries progress counters out and the interrupt flag in.
-pub fn run(job: &Job, shared: &Shared) -> JobResult {
+pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
     let t0 = Instant::now();
     let ran: Vec<Option<StartResult>> = (0..job.settings.restarts)
         .into_par_iter()

@@ -19,7 +19,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use super::space::SearchSpace;
 use crate::capability::{self, Transmission, assess, assess::Limits};
 use crate::design::inertia_model;
-use crate::evaluate::constraints_of;
+use crate::evaluate::sizing_and_constraints;
 use crate::model::CasterParams;
 use crate::objective::{self, InertiaModel, Metric, ObjectiveConfig, Workspace};
 use crate::physical::Physical;
@@ -34,8 +34,8 @@ pub const OBJECTIVE_CAP: f64 = 1e8;
 /// The constant data of a job's evaluations.
 #[derive(Clone, Debug)]
 pub struct JobModel {
-    /// The design that the free parameters are written into.
-    pub base: CasterParams,
+    /// The caster parameters that the free parameters are written into.
+    pub caster: CasterParams,
     /// Placement of the wheels (overwritten when it is free).
     pub betas: Vec<f64>,
     pub objective: ObjectiveConfig,
@@ -109,7 +109,8 @@ impl Assessment {
     }
 }
 
-/// One improvement of a start's best: `(evaluations so far, assessment)`.
+/// One improvement of a start's best: the evaluations of the start so far
+/// and the new best's objective and constraint violation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HistoryPoint {
     pub evaluations: u64,
@@ -117,13 +118,14 @@ pub struct HistoryPoint {
     pub violation: f64,
 }
 
-/// What all starts share: counters for the progress display (published by
-/// the [`super::progress::Progress`] observers) and the interrupt flag.
+/// The monitor of a running job, shared by all its starts: counters for
+/// the progress display (published by the [`super::progress::Progress`]
+/// observers) and the interrupt flag that stops it.
 /// Cheap to clone (one `Arc`); dereferences to its [`Counters`].
 #[derive(Clone, Debug)]
-pub struct Shared(Arc<Counters>);
+pub struct JobMonitor(Arc<Counters>);
 
-/// The counters of [`Shared`].
+/// The counters of [`JobMonitor`].
 #[derive(Debug, Default)]
 pub struct Counters {
     pub evaluations: AtomicU64,
@@ -134,24 +136,24 @@ pub struct Counters {
     pub interrupt: AtomicBool,
 }
 
-impl Default for Shared {
+impl Default for JobMonitor {
     fn default() -> Self {
-        Shared::new()
+        JobMonitor::new()
     }
 }
 
-impl std::ops::Deref for Shared {
+impl std::ops::Deref for JobMonitor {
     type Target = Counters;
     fn deref(&self) -> &Counters {
         &self.0
     }
 }
 
-impl Shared {
+impl JobMonitor {
     /// Fresh counters.
     #[must_use]
     pub fn new() -> Self {
-        Shared(Arc::new(Counters {
+        JobMonitor(Arc::new(Counters {
             best_bits: AtomicU64::new(f64::INFINITY.to_bits()),
             ..Default::default()
         }))
@@ -201,7 +203,7 @@ impl Scratch {
         Scratch {
             ws: Workspace::new(model.objective.samples),
             cap: capability::Workspace::new(model.objective.samples),
-            caster: model.base,
+            caster: model.caster,
             betas: model.betas.clone(),
             sizing,
             x: vec![0.0; model.space.dim()],
@@ -234,7 +236,7 @@ struct Tracker {
 /// (so the best survives an interrupted solver). Not shared between threads.
 pub struct Evaluator<'a> {
     pub model: &'a JobModel,
-    shared: &'a Shared,
+    shared: &'a JobMonitor,
     scratch: RefCell<Scratch>,
     tracker: RefCell<Tracker>,
     /// Evaluations of this start that observers have published.
@@ -244,7 +246,7 @@ pub struct Evaluator<'a> {
 impl<'a> Evaluator<'a> {
     /// An evaluator for one start.
     #[must_use]
-    pub fn new(model: &'a JobModel, shared: &'a Shared) -> Self {
+    pub fn new(model: &'a JobModel, shared: &'a JobMonitor) -> Self {
         Evaluator {
             model,
             shared,
@@ -456,13 +458,14 @@ pub fn assess_design_full(m: &JobModel, s: &mut Scratch) -> (Assessment, Constra
         &m.inertia
     };
     let kv = objective::evaluate_model(&s.caster, &s.betas, &m.objective, inertia, &mut s.ws);
-    let (sz, _, mut c) = constraints_of(
+    let sc = sizing_and_constraints(
         &s.caster,
         &s.betas,
         sizing,
         m.margin_min,
         m.physical.as_ref(),
     );
+    let (sz, mut c) = (sc.sizing, sc.constraints);
     let cap = if m.needs_capability() {
         sizing.and_then(Transmission::from_sizing).map(|tr| {
             let tip = assess::tipping_of(inertia, sizing.map_or(9.81, |z| z.g));

@@ -1,7 +1,7 @@
 //! Progress of a job as argmin observers see it: every iteration of every
 //! executor publishes its function evaluations and, where its cost is the
 //! feasibility-rules cost, its best feasible objective to the job's
-//! [`Shared`] counters (read by the progress bar). The counters are for
+//! [`JobMonitor`] counters (read by the progress bar). The counters are for
 //! display only: nothing in the search reads them, so a job's result does
 //! not depend on them (nor on the number of threads).
 

@@ -12,7 +12,7 @@ use super::{Job, JobResult};
 pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile, Evaluation) {
     let best = res.best();
     let d = job.design_at(&best.x);
-    let e = evaluate::evaluate(&d);
+    let e = evaluate::evaluate_design(&d);
     let mut out = pf.clone();
     out.name = Some(job.design.name.clone());
     out.design = d.caster;

@@ -15,7 +15,7 @@
 
 use crate::common::*;
 
-use isocaster::optimize::{self, Job, Overrides, active::ActiveEntry, problem::Shared};
+use isocaster::optimize::{self, Job, Overrides, active::ActiveEntry, problem::JobMonitor};
 use isocaster::spec;
 use serde_json::Value;
 
@@ -29,7 +29,7 @@ fn solve(v: &Value) -> (f64, Vec<ActiveEntry>) {
     let path = root().join("problems/relaxed.json");
     let pf = spec::parse(&serde_json::to_string(v).unwrap(), &path).unwrap();
     let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
-    let shared = Shared::new();
+    let shared = JobMonitor::new();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(2)
         .build()

@@ -363,8 +363,8 @@ fn resolved_designs_are_self_contained() {
     std::fs::write(&moved, &text).unwrap();
     let (_, d2) = spec::load(&moved).unwrap();
     assert_eq!(d2.sizing, d.sizing);
-    let a = isocaster::evaluate::evaluate(&d);
-    let b = isocaster::evaluate::evaluate(&d2);
+    let a = isocaster::evaluate::evaluate_design(&d);
+    let b = isocaster::evaluate::evaluate_design(&d2);
     assert_eq!(a.constraints, b.constraints);
 
     // The catalogue pick itself does not resolve from elsewhere.
@@ -583,7 +583,7 @@ fn catalogue_inertia_feeds_the_physical_model() {
         let f = dir.path().join(name);
         std::fs::write(&f, v.to_string()).unwrap();
         let (_, d) = spec::load(&f).unwrap();
-        isocaster::evaluate::evaluate(&d)
+        isocaster::evaluate::evaluate_design(&d)
     };
     let with_ratings = eval(&v, "ratings.json");
     for (m, lim, cont) in [("drive", 60.0, 10.0), ("steer", 40.0, 40.0)] {

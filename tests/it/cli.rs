@@ -105,13 +105,133 @@ fn usage_errors_exit_2_with_one_line() {
             "-1",
         ),
     ] {
-        let o = run(args);
-        let e = stderr(&o);
-        assert_eq!(o.status.code(), Some(2), "{args:?}: {e}");
-        assert_eq!(e.lines().count(), 1, "{args:?}: {e:?}");
+        expect_usage_error(args, &[needle]);
+    }
+}
+
+/// `args` exit 2 with one line `error: ...` on stderr holding each of
+/// `needles`, and nothing on stdout.
+fn expect_usage_error(args: &[&str], needles: &[&str]) {
+    let o = run(args);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {e}");
+    assert_eq!(e.lines().count(), 1, "{args:?}: {e:?}");
+    assert!(e.starts_with("error: "), "{args:?}: {e}");
+    for n in needles {
+        assert!(e.contains(n), "{args:?}: {n:?} missing: {e}");
+    }
+    assert!(o.stdout.is_empty(), "{args:?}");
+}
+
+/// Every flag value is parsed by clap before any file is read: a bad value
+/// is one line naming the flag (even with a file that does not exist).
+#[test]
+fn bad_flag_values_are_usage_errors_naming_the_flag() {
+    let f = "no/such/file.json";
+    for (args, flag, words) in [
+        (
+            &["simulate", f, "--twist", "0.5,x,0", "--time", "1"][..],
+            "--twist <VX,VY,WZ>",
+            "`x` in `0.5,x,0` is not a number",
+        ),
+        (
+            &["simulate", f, "--twist", "0.5,0", "--time", "1"][..],
+            "--twist <VX,VY,WZ>",
+            "expected three numbers",
+        ),
+        (
+            &["simulate", f, "--twist", "0.5,0,inf", "--time", "1"][..],
+            "--twist <VX,VY,WZ>",
+            "must be finite",
+        ),
+        (
+            &["simulate", f, "--twist", "0.5,0,0", "--time", "-1"][..],
+            "--time <T>",
+            "seconds > 0",
+        ),
+        (
+            &[
+                "simulate", f, "--twist", "0,0,1", "--time", "1", "--steps", "0",
+            ][..],
+            "--steps <N>",
+            "0 is not in 1..=1000000",
+        ),
+        (
+            &[
+                "simulate", f, "--twist", "0,0,1", "--time", "1", "--steps", "2.5",
+            ][..],
+            "--steps <N>",
+            "2.5",
+        ),
+        (
+            &[
+                "simulate",
+                f,
+                "--twist",
+                "0,0,1",
+                "--time",
+                "1",
+                "--initial-deg",
+                "0,a",
+            ][..],
+            "--initial-deg <D1,D2,...>",
+            "`a` in `0,a` is not a number",
+        ),
+        (&["simulate", f, "--time", "1"][..], "--twist", "required"),
+        (
+            &["simulate", f, "--twist", "0,0,1"][..],
+            "--time",
+            "required",
+        ),
+        (
+            &["sweep", f, "--x", "b:0.01:0.1:3", "--threads", "0"][..],
+            "--threads <N>",
+            "0 is not in 1..=1024",
+        ),
+        (
+            &["sweep", f, "--x", "b:0.01:0.1:3", "--threads", "two"][..],
+            "--threads <N>",
+            "two",
+        ),
+        (
+            &["optimize", f, "--threads", "0"][..],
+            "--threads <N>",
+            "0 is not in 1..=1024",
+        ),
+        (
+            &[
+                "pareto",
+                f,
+                "--objectives",
+                "translational,motor_torque",
+                "--threads",
+                "0",
+            ][..],
+            "--threads <N>",
+            "0 is not in 1..=1024",
+        ),
+        (
+            &[
+                "pareto",
+                f,
+                "--objectives",
+                "translational,motor_torque",
+                "--points",
+                "1",
+            ][..],
+            "--points <POINTS>",
+            "1 is not in 2..",
+        ),
+        (
+            &["init", "x.json", "--model", "thesys"][..],
+            "--model <MODEL>",
+            "'thesys'",
+        ),
+    ] {
+        expect_usage_error(args, &[flag, words]);
         assert!(
-            e.starts_with("error: ") && e.contains(needle),
-            "{args:?}: {e}"
+            !stderr(&run(args)).contains(f),
+            "{args:?}: the file was read"
         );
     }
 }
@@ -260,12 +380,6 @@ fn help_explains_every_command() {
     }
     let o = run(&["evaluate", "--help"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("--json"));
-}
-
-#[test]
-fn clap_definition_is_consistent() {
-    use clap::CommandFactory;
-    isocaster::cli::Cli::command().debug_assert();
 }
 
 #[derive(serde::Deserialize)]

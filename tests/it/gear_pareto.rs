@@ -7,7 +7,7 @@ use crate::common::*;
 use std::path::{Path, PathBuf};
 
 use isocaster::capability::{self, ModelSymmetry, SamplingPlan, tipping};
-use isocaster::optimize::{self, Job, Overrides, problem::Shared};
+use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
 use isocaster::sizing::{CONSTRAINT_KINDS, ConstraintKind};
 use isocaster::{evaluate, pareto, physical, spec};
 
@@ -20,7 +20,7 @@ fn problem(name: &str) -> PathBuf {
 }
 
 fn run_job(job: &Job) -> optimize::JobResult {
-    let shared = Shared::new();
+    let shared = JobMonitor::new();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(2)
         .build()
@@ -59,7 +59,7 @@ fn constraint_kinds_follow_all() {
 fn evaluate_reports_capability_and_constraints() {
     let path = problem("gear-ratio");
     let d = spec::read(&path).unwrap().validate(&path).unwrap();
-    let e = evaluate::evaluate(&d);
+    let e = evaluate::evaluate_design(&d);
     let acc = e.acceleration.expect("both motors rated");
     let s = d.sizing.as_ref().unwrap();
     let tr = capability::Transmission::from_sizing(s).unwrap();
@@ -196,7 +196,7 @@ fn drive_ratio_optimum_is_inertia_matched() {
     let g_ref = 0.5 * (lo + hi);
     // SPEC 9's closed form with the base's mass per wheel along the rolling
     // direction (chassis, forks and wheels, the drive rotor excluded).
-    let e = evaluate::evaluate(&d);
+    let e = evaluate::evaluate_design(&d);
     let n = d.wheel_count() as f64;
     let total: f64 = e
         .physical
@@ -262,7 +262,7 @@ fn pareto_front_ends_and_points() {
             }
         }
         let d = p.job.design_at(&p.x);
-        let e = evaluate::evaluate(&d);
+        let e = evaluate::evaluate_design(&d);
         assert!(e.feasible, "point {i}: {:?}", e.tightest_constraint);
         if let Some(eps) = p.epsilon {
             assert!(p.b <= eps * (1.0 + 1e-7), "B {} above epsilon {eps}", p.b);
@@ -338,7 +338,7 @@ fn pareto_front_is_thread_count_independent() {
             a,
             b,
             4,
-            |j| Some(pool.install(|| optimize::run(j, &Shared::new()))),
+            |j| Some(pool.install(|| optimize::run(j, &JobMonitor::new()))),
             |_| {},
         )
     };

@@ -5,7 +5,7 @@
 use crate::common::*;
 
 use isocaster::optimize::choice::{Plan, run_plan};
-use isocaster::optimize::{self, Job, Overrides, problem::Shared};
+use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
 use isocaster::spec;
 use serde_json::{Value, json};
 
@@ -43,7 +43,7 @@ fn choice_matches_brute_force_over_combinations() {
     let pf = spec::read(&path).unwrap();
     let plan = Plan::prepare(&pf, &path, &Overrides::default()).unwrap();
     assert_eq!(plan.entries.len(), 4);
-    let pr = run_plan(&plan, &Shared::new());
+    let pr = run_plan(&plan, &JobMonitor::new());
     let mut brute = Vec::new();
     for d in ["NEO", "Kraken X60"] {
         for s in ["Falcon 500", "NEO Vortex"] {
@@ -61,7 +61,7 @@ fn choice_matches_brute_force_over_combinations() {
             let p = write(dir.path(), &format!("{d}-{s}.json"), &one);
             let pf1 = spec::read(&p).unwrap();
             let job = Job::prepare(&pf1, &p, &Overrides::default()).unwrap();
-            let r = optimize::run(&job, &Shared::new());
+            let r = optimize::run(&job, &JobMonitor::new());
             brute.push((d, s, r.best().assessment.objective, r.feasible()));
         }
     }
@@ -110,7 +110,7 @@ fn choice_is_deterministic_and_thread_independent() {
             .num_threads(threads)
             .build()
             .unwrap();
-        pool.install(|| run_plan(&plan, &Shared::new()))
+        pool.install(|| run_plan(&plan, &JobMonitor::new()))
     };
     let (a, b) = (run_with(1), run_with(2));
     assert_eq!(a.candidates, b.candidates);
@@ -293,7 +293,7 @@ fn motor_and_ratio_agree_with_a_brute_force_scan() {
             one["sizing"]["drive"]["stages"] = json!([g]);
             let p = write(dir.path(), "one.json", &one);
             let (_, d) = spec::load(&p).unwrap();
-            let e = isocaster::evaluate::evaluate(&d);
+            let e = isocaster::evaluate::evaluate_design(&d);
             if !e.feasible {
                 continue;
             }

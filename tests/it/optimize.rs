@@ -6,7 +6,7 @@ use crate::common::*;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use isocaster::optimize::{self, Job, Overrides, problem::Shared};
+use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
 use isocaster::spec;
 
 /// The shipped optimisation problems (files with `variables`).
@@ -43,7 +43,7 @@ fn run_job(
         }
     }
     let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
-    let shared = Shared::new();
+    let shared = JobMonitor::new();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -56,7 +56,7 @@ fn run_job(
 /// a fresh evaluation of the design (not the optimiser's own bookkeeping).
 fn assert_feasible(job: &Job, res: &optimize::JobResult) {
     let d = job.design_at(&res.best().x);
-    let e = isocaster::evaluate::evaluate(&d);
+    let e = isocaster::evaluate::evaluate_design(&d);
     for c in &e.constraints {
         assert!(c.value <= 1e-9, "{}: {} = {}", d.name, c.name, c.value);
     }

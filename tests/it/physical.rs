@@ -434,8 +434,8 @@ fn xr4000() -> (isocaster::Design, isocaster::Design) {
 #[test]
 fn xr4000_numbers() {
     let (with, without) = xr4000();
-    let ev = isocaster::evaluate::evaluate(&with);
-    let ev0 = isocaster::evaluate::evaluate(&without);
+    let ev = isocaster::evaluate::evaluate_design(&with);
+    let ev0 = isocaster::evaluate::evaluate_design(&without);
     assert_eq!(
         format!("{:.4}", ev.metrics.kappa_max),
         format!("{:.4}", kappa::XR4000)

@@ -406,7 +406,7 @@ fn every_user_controlled_size_is_bounded() {
         "--threads",
         "100000",
     ]);
-    expect_bad(&o, "--threads", &["at most 1024"]);
+    expect_bad(&o, "--threads", &["100000 is not in 1..=1024"]);
     let o = run(&[
         "sweep",
         "problems/thesis-design.json",
@@ -415,7 +415,7 @@ fn every_user_controlled_size_is_bounded() {
         "--threads",
         "100000",
     ]);
-    expect_bad(&o, "--threads", &["1 to 1024"]);
+    expect_bad(&o, "--threads", &["100000 is not in 1..=1024"]);
     // An input file over 16 MiB is refused before it is parsed.
     let big = dir.path().join("big.json");
     let mut text = String::from("{\"name\": \"big\", \"x\": \"");
@@ -489,7 +489,10 @@ fn a_non_finite_objective_is_never_feasible() {
         }
         let mut d = job.design.clone();
         d.caster = caster;
-        assert!(!isocaster::evaluate::evaluate(&d).feasible, "b = {b}");
+        assert!(
+            !isocaster::evaluate::evaluate_design(&d).feasible,
+            "b = {b}"
+        );
     }
 }
 

@@ -584,19 +584,37 @@ fn simulate_bad_input_exits_2_with_one_line() {
         (vec!["--time", "1"], "--twist"),
         (
             vec!["--twist", "1,0", "--time", "1"],
-            "--twist: expected three numbers",
+            "'--twist <VX,VY,WZ>': expected three numbers",
         ),
         (
             vec!["--twist", "1,0,0,0", "--time", "1"],
-            "--twist: expected three numbers",
+            "'--twist <VX,VY,WZ>': expected three numbers",
         ),
-        (vec!["--twist", "1,x,0", "--time", "1"], "--twist: `x`"),
-        (vec!["--twist", "1,NaN,0", "--time", "1"], "--twist: `NaN`"),
+        (
+            vec!["--twist", "1,x,0", "--time", "1"],
+            "'--twist <VX,VY,WZ>': `x`",
+        ),
+        (
+            vec!["--twist", "1,NaN,0", "--time", "1"],
+            "'--twist <VX,VY,WZ>': `NaN`",
+        ),
         (vec!["--twist", "1,0,0"], "--time"),
-        (vec!["--twist", "1,0,0", "--time", "0"], "--time: must be"),
-        (vec!["--twist", "1,0,0", "--time", "-2"], "--time: must be"),
-        (vec!["--twist", "1,0,0", "--time", "inf"], "--time: must be"),
-        (vec!["--twist", "1,0,0", "--time", "abc"], "--time: must be"),
+        (
+            vec!["--twist", "1,0,0", "--time", "0"],
+            "'--time <T>': must be",
+        ),
+        (
+            vec!["--twist", "1,0,0", "--time", "-2"],
+            "'--time <T>': must be",
+        ),
+        (
+            vec!["--twist", "1,0,0", "--time", "inf"],
+            "'--time <T>': must be",
+        ),
+        (
+            vec!["--twist", "1,0,0", "--time", "abc"],
+            "'--time <T>': must be",
+        ),
         (
             vec!["--twist", "1,0,0", "--time", "1", "--steps", "0"],
             "--steps",
@@ -622,7 +640,7 @@ fn simulate_bad_input_exits_2_with_one_line() {
                 "--initial-deg",
                 "0,0,zz,0",
             ],
-            "--initial-deg: `zz`",
+            "'--initial-deg <D1,D2,...>': `zz`",
         ),
     ] {
         let mut a = vec!["simulate", f, "--out", o];

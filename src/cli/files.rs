@@ -1,0 +1,146 @@
+//! The commands that read files and print: `evaluate`, `compare`, `motors`,
+//! and the two that need no input, `init` and `reproduce`.
+
+use anyhow::Context;
+use isocaster::error::{InputError, Result};
+use isocaster::evaluate;
+use isocaster::io::write_atomic;
+use isocaster::report::summary;
+
+use super::args::{
+    CompareArgs, EvaluateArgs, InitArgs, MotorsArgs, ReproduceArgs, SheetFormat, TableFormat,
+};
+use super::{load, print_stdout, to_json, usage};
+
+/// `isocaster init`: a complete problem file of the chosen model.
+pub(crate) fn init(a: &InitArgs) -> Result<()> {
+    let file = &a.file;
+    if !a.force && file.exists() {
+        return Err(usage(format!(
+            "init: {} exists (use --force to overwrite it)",
+            file.display()
+        )));
+    }
+    // The name must be a plain name (it becomes a directory under results/).
+    let name = file
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| isocaster::spec::is_plain_name(s))
+        .unwrap_or("my-base");
+    let text = isocaster::template::problem_text(a.model, name);
+    // The template must read back: a broken template is a bug, not bad input.
+    isocaster::spec::parse(&text, file)
+        .and_then(|pf| pf.validate_problem(file))
+        .map_err(|e| anyhow::anyhow!("internal: the init template does not validate: {e}"))?;
+    write_atomic(file, text.as_bytes())?;
+    if !a.quiet {
+        eprintln!(
+            "wrote {} ({} model; every key is described in docs/FILES.md)",
+            file.display(),
+            a.model.as_str()
+        );
+    }
+    Ok(())
+}
+
+/// `isocaster reproduce`: the thesis's figures and tables with verdicts.
+pub(crate) fn reproduce(a: &ReproduceArgs) -> Result<()> {
+    let start = std::time::Instant::now();
+    let progress = |line: &str| {
+        if !a.quiet {
+            eprintln!("{line}");
+        }
+    };
+    let r = isocaster::reproduce::reproduce(&a.out, &progress)?;
+    if !a.quiet {
+        let (agree, differ) = r.tally();
+        eprintln!(
+            "{} entries ({agree} agree, {differ} differ), {} files in {} ({:.2} s); see {}",
+            r.entries.len(),
+            r.files().len(),
+            a.out.display(),
+            start.elapsed().as_secs_f64(),
+            r.readme.display()
+        );
+    }
+    if a.json {
+        print_stdout(&to_json(&r.entries)?)?;
+    }
+    Ok(())
+}
+
+/// `isocaster evaluate`: the evaluation as text (with the defaults it
+/// relies on, unless `--quiet`) or JSON.
+pub(crate) fn evaluate(a: &EvaluateArgs) -> Result<()> {
+    let (_, d) = load(&a.file)?;
+    let e = evaluate::evaluate_design(&d);
+    if a.json {
+        print_stdout(&to_json(&e)?)?;
+    } else {
+        let mut text = summary::evaluation_text(&e);
+        if !a.quiet {
+            text.push_str(&summary::assumptions_text(&d));
+        }
+        print_stdout(&text)?;
+    }
+    Ok(())
+}
+
+/// `isocaster compare`: the candidates ranked, in the chosen format.
+pub(crate) fn compare(a: &CompareArgs) -> Result<()> {
+    let format = if a.json { TableFormat::Json } else { a.format };
+    let mut items = Vec::with_capacity(a.files.len());
+    for f in &a.files {
+        let (_, d) = load(f)?;
+        items.push((f.display().to_string(), evaluate::evaluate_design(&d)));
+    }
+    let ranked = isocaster::compare::rank(items);
+    let text = match format {
+        TableFormat::Text => isocaster::compare::text(&ranked),
+        TableFormat::Md => isocaster::compare::markdown(&ranked),
+        TableFormat::Csv => isocaster::compare::csv(&ranked).context("cannot write CSV")?,
+        TableFormat::Json => to_json(&ranked)?,
+    };
+    print_stdout(&text)
+}
+
+/// `isocaster motors`: the motor sheet, printed or written to `--out`.
+pub(crate) fn motors(a: &MotorsArgs) -> Result<()> {
+    let format = if a.json { SheetFormat::Json } else { a.format };
+    let (_, d) = load(&a.file)?;
+    let Some(spec) = &d.sizing else {
+        return Err(InputError::new(
+            &a.file,
+            "sizing",
+            "missing: the motor sheet needs a `sizing` block",
+        )
+        .into());
+    };
+    let sc = evaluate::design_constraints(&d);
+    let sz = sc.sizing.expect("sizing present");
+    let c = &sc.constraints;
+    let n = d.wheel_count();
+    let text = match format {
+        SheetFormat::Md => isocaster::motors::markdown(&d.name, &d.caster, n, spec, &sz, c),
+        SheetFormat::Csv => isocaster::motors::csv(&d.name, &d.caster, n, spec, &sz, c)
+            .context("cannot write CSV")?,
+        SheetFormat::Json => to_json(&isocaster::motors::json(
+            &d.name, &d.caster, n, spec, &sz, c,
+        ))?,
+    };
+    match &a.out {
+        Some(dir) => {
+            let path = dir.join(match format {
+                SheetFormat::Md => "motors.md",
+                SheetFormat::Csv => "motors.csv",
+                SheetFormat::Json => "motors.json",
+            });
+            write_atomic(&path, text.as_bytes())?;
+            if !a.quiet {
+                eprintln!("wrote {}", path.display());
+            }
+        }
+        None => print_stdout(&text)?,
+    }
+    Ok(())
+}

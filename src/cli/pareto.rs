@@ -1,0 +1,155 @@
+//! `isocaster pareto`: the trade-off front of two objectives (SPEC 9).
+
+use std::path::Path;
+use std::sync::atomic::Ordering;
+
+use anyhow::Context;
+use isocaster::error::Result;
+use isocaster::io::write_atomic;
+use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
+use isocaster::{pareto, spec};
+
+use super::args::ParetoArgs;
+use super::{
+    INTERRUPTED, install_interrupt_handler, print_stdout, progress_bar, thread_pool, to_json, usage,
+};
+
+/// One point of `pareto --json`.
+#[derive(serde::Serialize)]
+struct ParetoPointJson {
+    point: usize,
+    file: Option<String>,
+    a: f64,
+    b: f64,
+    variables: std::collections::BTreeMap<String, f64>,
+    epsilon: Option<f64>,
+    feasible: bool,
+    dominated: bool,
+}
+
+/// `isocaster pareto`: the front, its files and the point files.
+pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
+    let file = a.file.as_path();
+    let pf = spec::read(file)?;
+    let base = Job::prepare(&pf, file, &Overrides::default())?;
+    let (ca, cb) = pareto::parse_objectives(&a.objectives).map_err(usage)?;
+    for c in [ca, cb] {
+        if !pareto::available(&base, c) {
+            return Err(usage(format!(
+                "--objectives: `{}` needs both motors with a rating in {}",
+                pareto::criterion_name(c),
+                file.display()
+            )));
+        }
+    }
+    let dir = a
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("results").join(&base.design.name));
+    let pool = thread_pool(a.threads)?;
+    install_interrupt_handler()?;
+    INTERRUPTED.store(false, Ordering::SeqCst);
+    let bar = progress_bar(
+        a.quiet,
+        a.points as u64,
+        "{spinner} [{elapsed_precise}] points {pos}/{len} {wide_msg}",
+    );
+    let run_job = |job: &Job| -> Option<optimize::JobResult> {
+        if INTERRUPTED.load(Ordering::SeqCst) {
+            return None;
+        }
+        let monitor = JobMonitor::new();
+        let res = std::thread::scope(|s| {
+            let h = s.spawn(|| pool.install(|| optimize::run(job, &monitor)));
+            while !h.is_finished() {
+                std::thread::sleep(std::time::Duration::from_millis(40));
+                if INTERRUPTED.load(Ordering::SeqCst) {
+                    monitor.interrupt.store(true, Ordering::SeqCst);
+                }
+                bar.set_message(format!(
+                    "{} evaluations",
+                    monitor.evaluations.load(Ordering::Relaxed)
+                ));
+            }
+            h.join()
+        });
+        res.ok()
+    };
+    let front = pareto::trace(&base, ca, cb, a.points, run_job, |_| bar.inc(1));
+    bar.finish_and_clear();
+    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let mut out_points = Vec::new();
+    for (i, p) in front.points.iter().enumerate() {
+        let name = format!("point-{i:02}.json");
+        let file = if p.dominated {
+            None
+        } else {
+            let (mut rf, _) = optimize::result::result_file(&pf, &p.job, &p.result);
+            rf.name = Some(format!("{}-point-{i:02}", base.design.name));
+            write_atomic(&dir.join(&name), to_json(&rf)?.as_bytes())?;
+            Some(name)
+        };
+        out_points.push(ParetoPointJson {
+            point: i,
+            file,
+            a: p.a,
+            b: p.b,
+            variables: p
+                .job
+                .model
+                .space
+                .names()
+                .into_iter()
+                .zip(p.x.iter().copied())
+                .collect(),
+            epsilon: p.epsilon,
+            feasible: p.feasible,
+            dominated: p.dominated,
+        });
+    }
+    write_atomic(&dir.join("pareto.csv"), pareto::csv(&front).as_bytes())?;
+    let title = format!(
+        "{}: {} against {}",
+        base.design.name,
+        pareto::criterion_name(ca),
+        pareto::criterion_name(cb)
+    );
+    write_atomic(
+        &dir.join("pareto.svg"),
+        pareto::svg(&front, &title).as_bytes(),
+    )?;
+    if a.json {
+        print_stdout(&to_json(&serde_json::json!({
+            "objectives": [pareto::criterion_name(ca), pareto::criterion_name(cb)],
+            "interrupted": front.interrupted,
+            "points": out_points,
+        }))?)?;
+    }
+    for p in out_points.iter().filter(|p| p.dominated) {
+        eprintln!(
+            "note: point {:02} ({} {}, {} {}) is dominated: dropped",
+            p.point,
+            pareto::criterion_name(ca),
+            p.a,
+            pareto::criterion_name(cb),
+            p.b
+        );
+    }
+    if !a.quiet {
+        eprintln!(
+            "{} points ({} kept) in {}",
+            front.points.len(),
+            front.kept().count(),
+            dir.display()
+        );
+    }
+    if front.interrupted {
+        return Err(anyhow::anyhow!(
+            "interrupted: the {} finished points are in {}",
+            front.points.len(),
+            dir.display()
+        )
+        .into());
+    }
+    Ok(())
+}
