@@ -205,7 +205,7 @@ fn rows(c: &[Candidate]) -> Vec<(String, Vec<String>)> {
         col(&|x| opt(x.steer_motor_power, 4)),
     ));
     r.push((
-        "stability margin".into(),
+        format!("stability margin ({})", crate::stability::MARGIN_UNIT),
         col(&|x| num(x.stability_margin, 5)),
     ));
     r.push((

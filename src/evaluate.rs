@@ -46,6 +46,18 @@ pub struct Metrics {
     pub samples: Vec<Sample>,
 }
 
+/// The unit of the objective of `metric` as summaries show it: empty for
+/// the condition numbers (dimensionless), `s^2/m` and `s^2/rad` for the
+/// acceleration metrics (`1 / linear_min`, `1 / angular_min`, SPEC 8).
+#[must_use]
+pub fn objective_unit(metric: Metric) -> &'static str {
+    match metric {
+        Metric::Translational | Metric::Full => "",
+        Metric::LinearAcceleration => "s^2/m",
+        Metric::AngularAcceleration => "s^2/rad",
+    }
+}
+
 /// Wheel count and placement.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct WheelsReport {

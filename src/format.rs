@@ -172,6 +172,17 @@ pub fn trim_exponent(s: &str) -> String {
     }
 }
 
+/// A formatted value with its unit (`"0.4 m"`), or alone when the unit is
+/// empty (a dimensionless value).
+#[must_use]
+pub fn with_unit(value: String, unit: &str) -> String {
+    if unit.is_empty() {
+        value
+    } else {
+        format!("{value} {unit}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -43,6 +43,17 @@ pub fn criterion_name(c: Criterion) -> &'static str {
     }
 }
 
+/// The unit of criterion `c`'s values as summaries show them: that of the
+/// metric's objective ([`crate::evaluate::objective_unit`]); `motor_torque`
+/// is a ratio of torques (dimensionless).
+#[must_use]
+pub fn criterion_unit(c: Criterion) -> &'static str {
+    match c {
+        SecondObjective::Metric(m) => crate::evaluate::objective_unit(m),
+        SecondObjective::MotorTorque => "",
+    }
+}
+
 /// `--objectives A,B` parsed; `Err` names what is wrong.
 pub fn parse_objectives(s: &str) -> Result<(Criterion, Criterion), String> {
     const KNOWN: &str =

@@ -148,9 +148,9 @@ impl<'de> Deserialize<'de> for Placement {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectiveSpec {
-    #[serde(default)]
+    #[serde(default = "default_metric")]
     pub metric: Metric,
-    #[serde(default)]
+    #[serde(default = "default_steering")]
     pub steering: Steering,
     #[serde(default = "default_samples")]
     pub samples: usize,
@@ -161,18 +161,36 @@ pub struct ObjectiveSpec {
     pub characteristic_length: Option<f64>,
 }
 
+// The objective's defaults have one source: `ObjectiveConfig::default`.
+fn default_metric() -> Metric {
+    ObjectiveConfig::default().metric
+}
+
+fn default_steering() -> Steering {
+    ObjectiveConfig::default().steering
+}
+
 fn default_samples() -> usize {
-    360
+    ObjectiveConfig::default().samples
+}
+
+fn default_w_max() -> f64 {
+    ObjectiveConfig::default().w_max
+}
+
+fn default_w_mean() -> f64 {
+    ObjectiveConfig::default().w_mean
 }
 
 impl Default for ObjectiveSpec {
     fn default() -> Self {
+        let o = ObjectiveConfig::default();
         ObjectiveSpec {
-            metric: Metric::default(),
-            steering: Steering::default(),
-            samples: default_samples(),
+            metric: o.metric,
+            steering: o.steering,
+            samples: o.samples,
             weights: Weights::default(),
-            characteristic_length: None,
+            characteristic_length: o.characteristic_length,
         }
     }
 }
@@ -181,21 +199,17 @@ impl Default for ObjectiveSpec {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Weights {
-    #[serde(default = "half")]
+    #[serde(default = "default_w_max")]
     pub max: f64,
-    #[serde(default = "half")]
+    #[serde(default = "default_w_mean")]
     pub mean: f64,
-}
-
-fn half() -> f64 {
-    0.5
 }
 
 impl Default for Weights {
     fn default() -> Self {
         Weights {
-            max: 0.5,
-            mean: 0.5,
+            max: default_w_max(),
+            mean: default_w_mean(),
         }
     }
 }

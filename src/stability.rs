@@ -35,6 +35,10 @@ use std::f64::consts::TAU;
 
 use crate::model::{CasterParams, steering_axis_position};
 
+/// The margin's unit as summaries show it: a length in units of `h`
+/// (dimensionless; `0.4 of h` is `0.4 h` metres from the edge).
+pub const MARGIN_UNIT: &str = "of h";
+
 /// Largest angular gap between consecutive placement angles, in `(0, 2 pi]`
 /// (`2 pi` for a single distinct angle; 0 for no angle). Angles are taken
 /// modulo `2 pi`; exact duplicates count once. `O(N^2)`, allocation free.

@@ -707,13 +707,14 @@ pub fn summary(s: &Sweep) -> String {
         };
         let _ = writeln!(
             out,
-            "{which} ({}): {at}: kappa_max {}, kappa_mean {}, objective {}, kinematic {}, stability margin {}{}",
+            "{which} ({}): {at}: kappa_max {}, kappa_mean {}, objective {}, kinematic {}, stability margin {} {}{}",
             s.metric.as_str(),
             format::fixed_trimmed(p.kappa_max, 6),
             format::fixed_trimmed(p.kappa_mean, 6),
             format::fixed_trimmed(p.objective, 6),
             format::fixed_trimmed(p.kinematic, 6),
             format::fixed_trimmed(p.stability_margin, 6),
+            crate::stability::MARGIN_UNIT,
             p.tightest_constraint
                 .as_deref()
                 .map(|t| format!(", tightest {t}"))

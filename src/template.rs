@@ -7,6 +7,7 @@
 //! `docs/FILES.md`; both templates evaluate and optimise as they are.
 
 use crate::design::ModelKind;
+use crate::objective::ObjectiveConfig;
 
 /// The name the templates carry; [`problem_text`] replaces it.
 const NAME: &str = "my-base";
@@ -32,12 +33,12 @@ const THESIS: &str = r#"{
     "m3": 50.0
   },
   "objective": {
-    "metric": "translational",
-    "steering": "heading",
-    "samples": 360,
+    "metric": "@METRIC@",
+    "steering": "@STEERING@",
+    "samples": @SAMPLES@,
     "weights": {
-      "max": 0.5,
-      "mean": 0.5
+      "max": @W_MAX@,
+      "mean": @W_MEAN@
     },
     "characteristic_length": 0.325
   },
@@ -141,12 +142,12 @@ const PHYSICAL: &str = r#"{
     ]
   },
   "objective": {
-    "metric": "translational",
-    "steering": "heading",
-    "samples": 360,
+    "metric": "@METRIC@",
+    "steering": "@STEERING@",
+    "samples": @SAMPLES@,
     "weights": {
-      "max": 0.5,
-      "mean": 0.5
+      "max": @W_MAX@,
+      "mean": @W_MEAN@
     },
     "characteristic_length": 0.325
   },
@@ -216,6 +217,15 @@ pub fn problem_text(model: ModelKind, name: &str) -> String {
         ModelKind::Physical => PHYSICAL,
     };
     let quoted = serde_json::to_string(name).unwrap_or_else(|_| format!("\"{NAME}\""));
+    // The objective's defaults have one source, `ObjectiveConfig::default`.
+    let o = ObjectiveConfig::default();
+    let number = |v: f64| serde_json::to_string(&v).unwrap_or_else(|_| v.to_string());
+    let text = text
+        .replace("@METRIC@", o.metric.as_str())
+        .replace("@STEERING@", o.steering.as_str())
+        .replace("@SAMPLES@", &o.samples.to_string())
+        .replace("@W_MAX@", &number(o.w_max))
+        .replace("@W_MEAN@", &number(o.w_mean));
     text.replacen(
         &format!("\"name\": \"{NAME}\""),
         &format!("\"name\": {quoted}"),

@@ -5,6 +5,7 @@ use std::sync::atomic::Ordering;
 
 use anyhow::Context;
 use isocaster::error::Result;
+use isocaster::format::with_unit;
 use isocaster::io::write_atomic;
 use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
 use isocaster::{pareto, spec};
@@ -125,14 +126,14 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             "points": out_points,
         }))?)?;
     }
-    for p in out_points.iter().filter(|p| p.dominated) {
+    for p in out_points.iter().filter(|p| p.dominated && !a.quiet) {
         eprintln!(
             "note: point {:02} ({} {}, {} {}) is dominated: dropped",
             p.point,
             pareto::criterion_name(ca),
-            p.a,
+            with_unit(p.a.to_string(), pareto::criterion_unit(ca)),
             pareto::criterion_name(cb),
-            p.b
+            with_unit(p.b.to_string(), pareto::criterion_unit(cb)),
         );
     }
     if !a.quiet {

@@ -162,8 +162,12 @@ pub fn report_html(
     s.push_str("<h2>Objective</h2>\n");
     head(&mut s, &["quantity", "value"]);
     let m = &e.metrics;
+    let objective = match crate::evaluate::objective_unit(m.metric) {
+        "" => "objective (w_max κ_max + w_mean κ_mean)".to_string(),
+        unit => format!("objective (w_max max + w_mean mean of 1 / capability) [{unit}]"),
+    };
     for (k, v) in [
-        ("objective (w_max κ_max + w_mean κ_mean)", m.objective),
+        (objective.as_str(), m.objective),
         ("κ max (condition number, worst direction)", m.kappa_max),
         ("κ mean", m.kappa_mean),
         ("κ min", m.kappa_min),
@@ -218,7 +222,7 @@ pub fn report_html(
         &[
             "stability margin".into(),
             num(e.stability_margin, 6),
-            "m".into(),
+            crate::stability::MARGIN_UNIT.into(),
         ],
         &[false, true, false],
     );

@@ -3,7 +3,9 @@
 use std::fmt::Write;
 
 use super::table::{Table, num};
-use crate::evaluate::Evaluation;
+use crate::evaluate::{Evaluation, objective_unit};
+use crate::format::with_unit;
+use crate::stability::MARGIN_UNIT;
 
 /// Multi-line human summary of an evaluation.
 #[must_use]
@@ -88,7 +90,8 @@ pub fn evaluation_text(e: &Evaluation) -> String {
     );
     let _ = writeln!(s, "  kappa mean  {}", num(m.kappa_mean, 6));
     let _ = writeln!(s, "  kappa min   {}", num(m.kappa_min, 6));
-    let _ = writeln!(s, "  objective   {}", num(m.objective, 6));
+    let unit = objective_unit(m.metric);
+    let _ = writeln!(s, "  objective   {}", with_unit(num(m.objective, 6), unit));
     if let Some(sz) = &e.sizing {
         let _ = writeln!(
             s,
@@ -120,7 +123,11 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         }
         s.push_str(&t.render_indented(2));
     }
-    let _ = writeln!(s, "\nStability margin  {}", num(e.stability_margin, 5));
+    let _ = writeln!(
+        s,
+        "\nStability margin  {} {MARGIN_UNIT} (the centre's distance to the support polygon's edge, minus b, over h)",
+        num(e.stability_margin, 5)
+    );
     if let Some(a) = &e.acceleration {
         let _ = writeln!(
             s,
@@ -184,7 +191,10 @@ pub fn optimize_text(
         t.row([
             st.start.to_string(),
             st.evaluations.to_string(),
-            num(st.assessment.objective, 10),
+            with_unit(
+                num(st.assessment.objective, 10),
+                objective_unit(e.metrics.metric),
+            ),
             if st.assessment.feasible() {
                 "yes"
             } else {
@@ -211,8 +221,17 @@ pub fn optimize_text(
     t.row(["angles".to_string(), format!("{} deg", angles.join(", "))]);
     t.row(["kappa max".to_string(), num(e.metrics.kappa_max, 10)]);
     t.row(["kappa mean".to_string(), num(e.metrics.kappa_mean, 10)]);
-    t.row(["objective".to_string(), num(e.metrics.objective, 10)]);
-    t.row(["stability margin".to_string(), num(e.stability_margin, 6)]);
+    t.row([
+        "objective".to_string(),
+        with_unit(
+            num(e.metrics.objective, 10),
+            objective_unit(e.metrics.metric),
+        ),
+    ]);
+    t.row([
+        "stability margin".to_string(),
+        format!("{} {MARGIN_UNIT}", num(e.stability_margin, 6)),
+    ]);
     if let Some(c) = &e.tightest_constraint {
         let g = e
             .constraints
@@ -231,7 +250,10 @@ pub fn optimize_text(
     ]);
     s.push_str(&t.render_indented(2));
     if let Some(r) = r.filter(|r| !r.candidates.is_empty()) {
-        s.push_str(&candidates_text(&r.candidates));
+        s.push_str(&candidates_text(
+            &r.candidates,
+            objective_unit(e.metrics.metric),
+        ));
     }
     if let Some(r) = r.filter(|r| !r.active.is_empty()) {
         let _ = writeln!(
@@ -263,9 +285,10 @@ pub fn optimize_text(
     s
 }
 
-/// The ranking of motor combinations (SPEC 10), as a table.
+/// The ranking of motor combinations (SPEC 10), as a table; `unit` is the
+/// objective's ([`objective_unit`]).
 #[must_use]
-pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary]) -> String {
+pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -292,7 +315,7 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary]) -> Strin
                 .steer_motor
                 .clone()
                 .unwrap_or_else(|| "(fixed)".into()),
-            num(x.objective, 8),
+            with_unit(num(x.objective, 8), unit),
             if x.feasible { "yes" } else { "NO" }.to_string(),
             match (&x.tightest_constraint, x.tightest_value) {
                 (Some(n), Some(g)) => format!("{n} (g = {})", num(g, 3)),

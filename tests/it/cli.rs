@@ -761,3 +761,220 @@ fn margin_and_g_are_one_convention() {
     );
     assert!(md.contains("Margin = 1 - required / rating"), "{md}");
 }
+
+/// `evaluate --quiet` prints the results only: the summary without the
+/// notes on the defaults the answer relies on; `--json` is unchanged.
+#[test]
+fn evaluate_quiet_prints_only_the_results() {
+    let f = "problems/motor-limits.json";
+    let full = run(&["evaluate", f]);
+    let quiet = run(&["evaluate", f, "-q"]);
+    assert_eq!(full.status.code(), Some(0), "{}", stderr(&full));
+    assert_eq!(quiet.status.code(), Some(0), "{}", stderr(&quiet));
+    let (full, quiet_text) = (stdout(&full), stdout(&quiet));
+    assert!(full.contains("\nDefaults this answer relies on"), "{full}");
+    assert!(!quiet_text.contains("Defaults"), "{quiet_text}");
+    assert!(!quiet_text.contains("  - "), "a note line: {quiet_text}");
+    // The results themselves are all there, as without --quiet.
+    assert!(full.starts_with(&quiet_text), "{quiet_text}");
+    assert!(
+        quiet_text.trim_end().ends_with("Feasible: NO"),
+        "{quiet_text}"
+    );
+    assert!(quiet.stderr.is_empty());
+    let json = run(&["evaluate", f, "--json", "--quiet"]);
+    assert_eq!(json.stdout, run(&["evaluate", f, "--json"]).stdout);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+    assert!(v["metrics"]["objective"].as_f64().unwrap() > 1.0);
+}
+
+/// `compare --quiet` prints the ranking (table or JSON) and nothing else.
+#[test]
+fn compare_quiet_prints_only_the_results() {
+    let files = ["problems/thesis-design.json", "problems/motor-limits.json"];
+    for extra in [&[][..], &["--json"][..], &["--format", "csv"][..]] {
+        let mut args = vec!["compare"];
+        args.extend(files);
+        args.extend(extra);
+        let loud = run(&args);
+        args.push("--quiet");
+        let quiet = run(&args);
+        assert_eq!(quiet.status.code(), Some(0), "{}", stderr(&quiet));
+        assert!(quiet.stderr.is_empty(), "{args:?}: {}", stderr(&quiet));
+        assert_eq!(quiet.stdout, loud.stdout, "{args:?}");
+        assert!(!stdout(&quiet).contains("note"), "{args:?}");
+    }
+    let table = stdout(&run(&["compare", files[0], files[1], "-q"]));
+    let rank = table.lines().find(|l| l.starts_with("rank ")).unwrap();
+    assert_eq!(
+        rank.split_whitespace().collect::<Vec<_>>(),
+        ["rank", "1", "2"]
+    );
+}
+
+/// The value and unit after `label` on a line of `text` that starts
+/// (after indentation) with `label`: `("0.64557", "of h")`.
+fn value_and_unit<'a>(text: &'a str, label: &str) -> (f64, &'a str) {
+    let line = text
+        .lines()
+        .map(str::trim_start)
+        .find(|l| l.starts_with(label))
+        .unwrap_or_else(|| panic!("no line `{label}` in {text}"));
+    let rest = line[label.len()..].trim();
+    let (value, unit) = rest.split_once(' ').unwrap_or((rest, ""));
+    let value: f64 = value
+        .parse()
+        .unwrap_or_else(|_| panic!("`{label}`: `{value}` is not a number: {line}"));
+    (value, unit.trim())
+}
+
+/// Every dimensional value of the human-readable outputs shows its unit:
+/// parsed back from evaluate, optimize, sweep, compare and motors.
+#[test]
+fn summaries_show_the_unit_of_every_dimensional_value() {
+    let f = "problems/motor-limits.json";
+    let e = stdout(&run(&["evaluate", f, "-q"]));
+    let (margin, unit) = value_and_unit(&e, "Stability margin");
+    assert!(margin > 0.0 && margin < 1.0);
+    assert!(unit.starts_with("of h "), "{unit}");
+    let (a, unit) = value_and_unit(&e, "linear_min");
+    assert!(a > 0.0);
+    assert_eq!(unit, "m/s^2");
+    assert_eq!(value_and_unit(&e, "angular_min").1, "rad/s^2");
+    assert_eq!(value_and_unit(&e, "linear_along").1, "m/s^2");
+    assert_eq!(
+        value_and_unit(&e, "objective").1,
+        "",
+        "kappa is dimensionless"
+    );
+    // The design line: every length in m, every mass in kg.
+    let design = e.lines().nth(1).unwrap();
+    let parts: Vec<&str> = design.split(", ").collect();
+    assert_eq!(parts.len(), 8, "{design}");
+    for p in parts {
+        let w: Vec<&str> = p.split_whitespace().collect();
+        let unit = if w[0].starts_with('m') { "kg" } else { "m" };
+        assert_eq!(w.len(), 3, "{p}");
+        assert!(w[1].parse::<f64>().is_ok() && w[2] == unit, "{p}");
+    }
+    let header = e
+        .lines()
+        .find(|l| l.trim_start().starts_with("motor "))
+        .unwrap();
+    for col in [
+        "force N",
+        "wheel torque N m",
+        "motor torque N m",
+        "peak N m",
+        "speed rpm",
+        "power W",
+    ] {
+        assert!(header.contains(col), "{col}: {header}");
+    }
+    // An acceleration metric's objective is 1 / linear_min [s^2/m].
+    let g = stdout(&run(&["evaluate", "problems/gear-ratio.json", "-q"]));
+    let (obj, unit) = value_and_unit(&g, "objective");
+    assert_eq!(unit, "s^2/m");
+    let (lin, _) = value_and_unit(&g, "linear_min");
+    assert!(obj >= 1.0 / lin - 1e-9, "objective {obj}, linear_min {lin}");
+
+    // optimize's summary: every design parameter with its unit, the margin.
+    let dir = tempfile::tempdir().unwrap();
+    let o = bin()
+        .args(["optimize", f, "--out"])
+        .arg(dir.path().join("o"))
+        .output()
+        .unwrap();
+    let s = stderr(&o);
+    let best = &s[s.find("Best design").expect("summary")..];
+    for (p, u) in [
+        ("b ", "m"),
+        ("r ", "m"),
+        ("h ", "m"),
+        ("t ", "m"),
+        ("w ", "m"),
+    ]
+    .into_iter()
+    .chain([("m1 ", "kg"), ("m2 ", "kg"), ("m3 ", "kg")])
+    {
+        let (v, unit) = value_and_unit(best, p);
+        assert!(v > 0.0 && unit == u, "{p}: {v} {unit}");
+    }
+    let (m, unit) = value_and_unit(best, "stability margin");
+    assert!(m > 0.0 && unit == "of h", "{m} {unit}");
+    let angles = best
+        .lines()
+        .find(|l| l.trim_start().starts_with("angles"))
+        .unwrap();
+    assert!(angles.ends_with("0, 90, 180, 270 deg"), "{angles}");
+
+    // sweep's summary of the best point.
+    let o = bin()
+        .args(["sweep", f, "--x", "b:0.01:0.03:3", "--out"])
+        .arg(dir.path().join("s"))
+        .output()
+        .unwrap();
+    let s = stderr(&o);
+    let best = s
+        .lines()
+        .find(|l| l.starts_with("best"))
+        .expect("best point");
+    let after = &best[best.find("stability margin ").unwrap() + 17..];
+    let (v, unit) = after.split_once(' ').unwrap();
+    assert!(v.parse::<f64>().unwrap() > 0.0, "{best}");
+    assert!(unit.starts_with("of h"), "{best}");
+    assert!(best.contains(": b = 0.0"), "{best}");
+    let at = best
+        .split(": b = ")
+        .nth(1)
+        .unwrap()
+        .split(':')
+        .next()
+        .unwrap();
+    assert!(
+        at.ends_with(" m") && at[..at.len() - 2].parse::<f64>().is_ok(),
+        "{best}"
+    );
+
+    // compare: every row label of a dimensional quantity names its unit.
+    let c = stdout(&run(&["compare", "problems/thesis-design.json", f]));
+    let labels: Vec<String> = c
+        .lines()
+        .filter(|l| !l.starts_with('-'))
+        .map(|l| l.split("  ").next().unwrap().trim().to_string())
+        .collect();
+    for want in [
+        "b m",
+        "r m",
+        "h m",
+        "t m",
+        "w m",
+        "m1 kg",
+        "m2 kg",
+        "m3 kg",
+        "angles deg",
+        "drive torque N m",
+        "drive peak N m",
+        "drive speed rpm",
+        "drive power W",
+        "steer torque N m",
+        "steer peak N m",
+        "steer speed rpm",
+        "steer power W",
+        "stability margin (of h)",
+    ] {
+        assert!(labels.iter().any(|l| l == want), "{want} not in {labels:?}");
+    }
+
+    // motors: the sizing inputs with units (turn rate in rev/s).
+    let m = stdout(&run(&["motors", "problems/thesis-appendix-a.json"]));
+    let steer = m.lines().find(|l| l.starts_with("- steer:")).unwrap();
+    assert!(steer.contains("turn rate 0.5 rev/s"), "{steer}");
+    assert!(steer.contains("swivel distance 0.019 m"), "{steer}");
+    assert!(steer.contains("angular acceleration 0 rad/s^2"), "{steer}");
+    let drive = m.lines().find(|l| l.starts_with("- drive:")).unwrap();
+    assert!(
+        drive.contains("v_max = 1.2 m/s") && drive.contains("acceleration 0 m/s^2"),
+        "{drive}"
+    );
+}
