@@ -54,22 +54,23 @@ pub fn criterion_unit(c: Criterion) -> &'static str {
     }
 }
 
-/// `--objectives A,B` parsed; `Err` names what is wrong.
+/// `A,B`, two objective names, parsed; `Err` says what is wrong.
 pub fn parse_objectives(s: &str) -> Result<(Criterion, Criterion), String> {
     const KNOWN: &str =
         "translational, full, linear_acceleration, angular_acceleration, motor_torque";
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     if parts.len() != 2 {
-        return Err(format!("--objectives takes two names A,B (got `{s}`)"));
+        return Err(format!("expected two names A,B (got `{s}`)"));
     }
     let mut out = Vec::new();
     for p in &parts {
-        out.push(criterion(p).ok_or_else(|| {
-            format!("--objectives: unknown objective `{p}` (expected one of {KNOWN})")
-        })?);
+        out.push(
+            criterion(p)
+                .ok_or_else(|| format!("unknown objective `{p}` (expected one of {KNOWN})"))?,
+        );
     }
     if out[0] == out[1] {
-        return Err(format!("--objectives: A and B must differ (got `{s}`)"));
+        return Err(format!("A and B must differ (got `{s}`)"));
     }
     Ok((out[0], out[1]))
 }

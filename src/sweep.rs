@@ -177,34 +177,35 @@ impl Axis {
         Ok(())
     }
 
-    /// Parses `NAME:MIN:MAX:STEPS`. The error is one line starting with
-    /// `flag` (e.g. `--x: unknown parameter ...`).
+    /// Parses `NAME:MIN:MAX:STEPS`. The error is one line (e.g. `unknown
+    /// parameter ...`) for the command line to put after the flag's name.
     ///
     /// # Errors
     /// On a malformed spec, an unknown parameter, a bound that is not a
     /// finite number > 0, `MIN >= MAX`, or `STEPS` not an integer in
     /// `2 ..= MAX_STEPS`.
-    pub fn parse(flag: &str, spec: &str) -> Result<Axis, String> {
+    pub fn parse(spec: &str) -> Result<Axis, String> {
         let parts: Vec<&str> = spec.split(':').collect();
         let [name, min, max, steps] = parts[..] else {
             return Err(format!(
-                "{flag}: malformed axis `{spec}` (expected NAME:MIN:MAX:STEPS, e.g. b:0.01:0.1:20)"
+                "malformed axis `{spec}` (expected NAME:MIN:MAX:STEPS, e.g. b:0.01:0.1:20)"
             ));
         };
         let name = name.trim();
         let Some(index) = CasterParams::index_of(name) else {
             return Err(format!(
-                "{flag}: unknown parameter `{name}` (expected one of {})",
+                "unknown parameter `{name}` (expected one of {})",
                 PARAM_NAMES.join(", ")
             ));
         };
         let bound = |what: &str, s: &str| -> Result<f64, String> {
-            let v: f64 = s.trim().parse().map_err(|_| {
-                format!("{flag}: {what} `{}` of `{spec}` is not a number", s.trim())
-            })?;
+            let v: f64 = s
+                .trim()
+                .parse()
+                .map_err(|_| format!("{what} `{}` of `{spec}` is not a number", s.trim()))?;
             if !v.is_finite() || v <= 0.0 {
                 return Err(format!(
-                    "{flag}: {what} of `{spec}` must be a finite number > 0 (got {}): `{name}` is a {}",
+                    "{what} of `{spec}` must be a finite number > 0 (got {}): `{name}` is a {}",
                     crate::error::compact(v),
                     if unit_of(name) == "kg" {
                         "mass"
@@ -219,20 +220,20 @@ impl Axis {
         let hi = bound("MAX", max)?;
         if lo >= hi {
             return Err(format!(
-                "{flag}: MIN must be less than MAX in `{spec}` (got {} >= {})",
+                "MIN must be less than MAX in `{spec}` (got {} >= {})",
                 crate::error::compact(lo),
                 crate::error::compact(hi)
             ));
         }
         let n: usize = steps.trim().parse().map_err(|_| {
             format!(
-                "{flag}: STEPS `{}` of `{spec}` must be an integer >= 2",
+                "STEPS `{}` of `{spec}` must be an integer >= 2",
                 steps.trim()
             )
         })?;
         if !(2..=MAX_STEPS).contains(&n) {
             return Err(format!(
-                "{flag}: STEPS of `{spec}` must be between 2 and {MAX_STEPS} (got {n})"
+                "STEPS of `{spec}` must be between 2 and {MAX_STEPS} (got {n})"
             ));
         }
         Ok(Axis {
@@ -730,14 +731,14 @@ mod tests {
 
     #[test]
     fn parse_and_values() {
-        let a = Axis::parse("--x", "b:0.01:0.1:10").unwrap();
+        let a = Axis::parse("b:0.01:0.1:10").unwrap();
         assert_eq!((a.name, a.index, a.steps, a.unit), ("b", 0, 10, "m"));
         let v = a.values();
         assert_eq!(v.len(), 10);
         assert_eq!(v[0], 0.01);
         assert_eq!(v[9], 0.1);
         assert!((v[1] - 0.02).abs() < 1e-15);
-        assert_eq!(Axis::parse("--y", "m3:10:50:2").unwrap().unit, "kg");
+        assert_eq!(Axis::parse("m3:10:50:2").unwrap().unit, "kg");
     }
 
     #[test]
@@ -754,8 +755,7 @@ mod tests {
             ("b:0.01:inf:3", "finite number > 0"),
             ("b:0.01:NaN:3", "finite number > 0"),
         ] {
-            let e = Axis::parse("--x", s).unwrap_err();
-            assert!(e.starts_with("--x: "), "{s}: {e}");
+            let e = Axis::parse(s).unwrap_err();
             assert!(e.contains(want), "{s}: {e}");
             assert!(!e.contains('\n'), "{s}: {e}");
         }

@@ -10,8 +10,9 @@ use std::path::PathBuf;
 use clap::builder::{PossibleValue, PossibleValuesParser, RangedU64ValueParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use isocaster::design::ModelKind;
+use isocaster::pareto::{self, Criterion};
 use isocaster::spec::SolverName;
-use isocaster::sweep::SweepMetric;
+use isocaster::sweep::{Axis, SweepMetric};
 
 /// Design omnidirectional mobile bases driven by powered caster wheels.
 ///
@@ -260,11 +261,11 @@ pub struct SweepArgs {
     /// parameter (b, r, h, t, w [m]; m1, m2, m3 [kg]; see docs/FILES.md),
     /// 0 < MIN < MAX, STEPS >= 2 values spaced linearly, both ends
     /// included.
-    #[arg(long, value_name = "NAME:MIN:MAX:STEPS")]
-    pub x: String,
+    #[arg(long, value_name = "NAME:MIN:MAX:STEPS", value_parser = Axis::parse)]
+    pub x: Axis,
     /// Second axis, as --x (another parameter): a two-dimensional grid.
-    #[arg(long, value_name = "NAME:MIN:MAX:STEPS")]
-    pub y: Option<String>,
+    #[arg(long, value_name = "NAME:MIN:MAX:STEPS", value_parser = Axis::parse)]
+    pub y: Option<Axis>,
     /// Value plotted and ranked by (the best point is its minimum).
     #[arg(long, value_parser = sweep_metric_parser(), default_value = "objective")]
     pub metric: SweepMetric,
@@ -343,8 +344,8 @@ pub struct ParetoArgs {
     pub file: PathBuf,
     /// The two objectives A,B: translational, full,
     /// linear_acceleration, angular_acceleration, motor_torque.
-    #[arg(long)]
-    pub objectives: String,
+    #[arg(long, value_name = "A,B", value_parser = pareto::parse_objectives)]
+    pub objectives: (Criterion, Criterion),
     /// Number of points, the two ends included.
     #[arg(long, default_value_t = 11, value_parser = RangedU64ValueParser::<usize>::new().range(2..))]
     pub points: usize,

@@ -33,7 +33,7 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     let file = a.file.as_path();
     let pf = spec::read(file)?;
     let base = Job::prepare(&pf, file, &Overrides::default())?;
-    let (ca, cb) = pareto::parse_objectives(&a.objectives).map_err(usage)?;
+    let (ca, cb) = a.objectives;
     for c in [ca, cb] {
         if !pareto::available(&base, c) {
             return Err(usage(format!(

@@ -5,7 +5,7 @@ use std::path::Path;
 use anyhow::Context;
 use isocaster::error::{InputError, Result};
 use isocaster::io::write_atomic;
-use isocaster::sweep::{self, Axis};
+use isocaster::sweep;
 
 use super::args::SweepArgs;
 use super::{
@@ -16,12 +16,7 @@ use super::{
 /// `isocaster sweep`: the grid, sweep.csv and sweep.svg, the best point.
 pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     let file = a.file.as_path();
-    let x = Axis::parse("--x", &a.x).map_err(usage)?;
-    let y =
-        a.y.as_deref()
-            .map(|s| Axis::parse("--y", s))
-            .transpose()
-            .map_err(usage)?;
+    let (x, y) = (a.x.clone(), a.y.clone());
     if let Some(y) = &y {
         if y.index == x.index {
             return Err(usage(format!(

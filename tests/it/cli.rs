@@ -223,6 +223,21 @@ fn bad_flag_values_are_usage_errors_naming_the_flag() {
             "1 is not in 2..",
         ),
         (
+            &["sweep", f, "--x", "q:0.01:0.1:3"][..],
+            "--x <NAME:MIN:MAX:STEPS>",
+            "unknown parameter `q`",
+        ),
+        (
+            &["sweep", f, "--x", "b:0.01:0.1:3", "--y", "r:0.1:0.01:3"][..],
+            "--y <NAME:MIN:MAX:STEPS>",
+            "MIN must be less than MAX",
+        ),
+        (
+            &["pareto", f, "--objectives", "translational,speed"][..],
+            "--objectives <A,B>",
+            "unknown objective `speed`",
+        ),
+        (
             &["init", "x.json", "--model", "thesys"][..],
             "--model <MODEL>",
             "'thesys'",

@@ -346,19 +346,28 @@ fn sweep_bad_input_exits_2_with_one_line() {
     for (axis, want) in [
         (
             "q:0.01:0.1:5",
-            "--x: unknown parameter `q` (expected one of b, r, h",
+            "'--x <NAME:MIN:MAX:STEPS>': unknown parameter `q` (expected one of b, r, h",
         ),
-        ("b:0.01:0.1:1", "--x: STEPS"),
-        ("b:0.01:0.1:0", "--x: STEPS"),
-        ("b:0.01:0.1:2.5", "--x: STEPS"),
-        ("b:0.1:0.1:5", "--x: MIN must be less than MAX"),
-        ("b:0.1:0.01:5", "--x: MIN must be less than MAX"),
-        ("b:0.01:0.1", "--x: malformed axis"),
-        ("b", "--x: malformed axis"),
-        ("b:0.01:0.1:5:7", "--x: malformed axis"),
-        ("b:zero:0.1:5", "--x: MIN"),
-        ("b:0:0.1:5", "--x: MIN"),
-        ("m3:10:inf:5", "--x: MAX"),
+        ("b:0.01:0.1:1", "'--x <NAME:MIN:MAX:STEPS>': STEPS"),
+        ("b:0.01:0.1:0", "'--x <NAME:MIN:MAX:STEPS>': STEPS"),
+        ("b:0.01:0.1:2.5", "'--x <NAME:MIN:MAX:STEPS>': STEPS"),
+        (
+            "b:0.1:0.1:5",
+            "'--x <NAME:MIN:MAX:STEPS>': MIN must be less than MAX",
+        ),
+        (
+            "b:0.1:0.01:5",
+            "'--x <NAME:MIN:MAX:STEPS>': MIN must be less than MAX",
+        ),
+        ("b:0.01:0.1", "'--x <NAME:MIN:MAX:STEPS>': malformed axis"),
+        ("b", "'--x <NAME:MIN:MAX:STEPS>': malformed axis"),
+        (
+            "b:0.01:0.1:5:7",
+            "'--x <NAME:MIN:MAX:STEPS>': malformed axis",
+        ),
+        ("b:zero:0.1:5", "'--x <NAME:MIN:MAX:STEPS>': MIN"),
+        ("b:0:0.1:5", "'--x <NAME:MIN:MAX:STEPS>': MIN"),
+        ("m3:10:inf:5", "'--x <NAME:MIN:MAX:STEPS>': MAX"),
     ] {
         bad(&["sweep", f, "--x", axis, "--out", o], want);
     }
@@ -374,7 +383,7 @@ fn sweep_bad_input_exits_2_with_one_line() {
             "--out",
             o,
         ],
-        "--y: unknown parameter `q`",
+        "'--y <NAME:MIN:MAX:STEPS>': unknown parameter `q`",
     );
     bad(
         &[
