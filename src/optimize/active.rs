@@ -115,9 +115,9 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
     }
     for (j, &(i, s)) in bounds.iter().enumerate() {
         let name = &names[i];
-        let unit = match name.as_str() {
-            "m1" | "m2" | "m3" => "kg",
-            _ => "m",
+        let unit = match variable_unit(name) {
+            "" => "unit of ratio",
+            u => u,
         };
         let (which, dir) = if s > 0.0 {
             ("upper", "raising")
@@ -135,4 +135,17 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
         });
     }
     (out, residual)
+}
+
+/// The unit of the search variable `name` ([`super::space::SearchSpace::names`]):
+/// `kg` for the masses, `m` for the lengths, `rad` for a placement angle
+/// `beta_i`, empty for a gear ratio (dimensionless).
+#[must_use]
+pub fn variable_unit(name: &str) -> &'static str {
+    match name {
+        "m1" | "m2" | "m3" => "kg",
+        n if n.starts_with("beta_") => "rad",
+        n if n.ends_with("_ratio") => "",
+        _ => "m",
+    }
 }

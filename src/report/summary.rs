@@ -269,7 +269,13 @@ pub fn optimize_text(
                     None => a.kind.clone(),
                 },
                 a.name.clone(),
-                num(a.value, 6),
+                match a.bound {
+                    Some(_) => with_unit(
+                        num(a.value, 6),
+                        crate::optimize::active::variable_unit(&a.name),
+                    ),
+                    None => num(a.value, 6),
+                },
                 num(a.sensitivity, 4),
                 a.unit.clone(),
             ]);

@@ -922,6 +922,25 @@ fn summaries_show_the_unit_of_every_dimensional_value() {
         .find(|l| l.trim_start().starts_with("angles"))
         .unwrap();
     assert!(angles.ends_with("0, 90, 180, 270 deg"), "{angles}");
+    // The active set: a variable at a bound with its unit.
+    let t = dir.path().join("t");
+    let o = bin()
+        .args(["optimize", "problems/thesis-four-wheel.json", "--out"])
+        .arg(&t)
+        .output()
+        .unwrap();
+    let s = stderr(&o);
+    let b_row = s
+        .lines()
+        .map(str::trim_start)
+        .find(|l| l.starts_with("upper bound ") && l.split_whitespace().nth(2) == Some("b"))
+        .unwrap_or_else(|| panic!("b is not at its upper bound: {s}"));
+    let w: Vec<&str> = b_row.split_whitespace().collect();
+    assert_eq!(
+        (w[3], w[4], &w[6..]),
+        ("0.1", "m", &["per", "m"][..]),
+        "{b_row}"
+    );
 
     // sweep's summary of the best point.
     let o = bin()
