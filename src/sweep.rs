@@ -742,7 +742,7 @@ mod tests {
     }
 
     #[test]
-    fn parse_errors_name_the_flag() {
+    fn parse_errors_are_one_line_saying_what_is_wrong() {
         for (s, want) in [
             ("q:1:2:3", "unknown parameter `q`"),
             ("b:0.1:0.1:3", "MIN must be less than MAX"),
