@@ -205,19 +205,48 @@ pub(super) fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
         .iter()
         .map(|&n| heading_cnpp(&p, &model::polar_angles(n)))
         .collect();
+    // Six wheels coincide with three (exactly) and seven with five (to
+    // 6e-5, far below a pixel): the lower curve wide, the upper dashed (six)
+    // or dotted (seven) with markers, and the legend says so.
+    let label = |n: usize| match n {
+        6 => "6 wheels (coincides with 3)".to_string(),
+        7 => "7 wheels (coincides with 5)".to_string(),
+        _ => format!("{n} wheels"),
+    };
+    let looks: Vec<Look> = (2..=7)
+        .map(|n| match n {
+            3 | 5 => Look {
+                width: 6,
+                ..Look::default()
+            },
+            6 => Look {
+                dash: Some((10, 6)),
+                marker_every: 20,
+                ..Look::default()
+            },
+            7 => Look {
+                dash: Some((3, 4)),
+                marker_every: 20,
+                ..Look::default()
+            },
+            _ => Look::default(),
+        })
+        .collect();
     let series: Vec<Series> = ns
         .iter()
         .zip(&all)
         .filter(|(n, _)| **n <= 7)
-        .map(|(n, s)| (format!("{n} wheels"), s.clone()))
+        .map(|(&n, s)| (label(n), s.clone()))
         .collect();
-    cnpp_figure(
-        &mut files,
+    files.svg(
         "fig4_15.svg",
-        "Fig. 4.15: CNPP of κ(Λ_v,aug), 2–7 polar wheels (angle: heading)",
-        &series,
-        None,
-        "heading a = β_i + φ_i [°]",
+        &plot::cnpp_with_looks(
+            "Fig. 4.15: CNPP of κ(Λ_v,aug), 2–7 polar wheels (angle: heading)",
+            &series,
+            None,
+            "heading a = β_i + φ_i [°]",
+            &looks,
+        )?,
     )?;
     // The polar plot starts at kappa = 0, which hides differences of a few
     // per cent: the same curves against the heading, from three wheels up.
@@ -236,7 +265,10 @@ pub(super) fn fig4_15(out: &Path) -> Result<Vec<Entry>> {
         "heading a [°]",
         "κ(Λ_v,aug) [-]",
         &three_to_seven,
-        &LineOpts::default(),
+        &LineOpts {
+            looks: looks[1..].to_vec(),
+            ..LineOpts::default()
+        },
     )?;
     files.svg("fig4_15_lines.svg", &svg)?;
     let names: Vec<String> = ns.iter().map(|n| format!("{n} wheels")).collect();

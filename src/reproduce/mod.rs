@@ -49,7 +49,7 @@ use crate::model::{self, CasterParams};
 use crate::objective::{self, ObjectiveConfig, Workspace};
 use crate::opspace::{self, Sym2};
 use crate::report::format::{degrees, deviation, significant, ten_digits};
-use crate::report::plot::{self, Heatmap, LineOpts, Panel, Series};
+use crate::report::plot::{self, Heatmap, LineOpts, Look, Panel, Series};
 use crate::simulate::{self, Simulation, SimulationSpec};
 use crate::sizing;
 use crate::spec;

@@ -40,3 +40,59 @@ pub fn stderr(o: &Output) -> String {
 pub fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
+
+/// The contents of every `<text>` element of an SVG, trimmed, in order.
+pub fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..];
+            Some(body[..body.find("</text>")?].trim().to_string())
+        })
+        .collect()
+}
+
+/// One element of an SVG as plotters writes it: its attributes, and its
+/// position among the SVG's elements (document order, so drawing order).
+#[derive(Debug)]
+pub struct SvgElement {
+    pub order: usize,
+    pub attrs: std::collections::BTreeMap<String, String>,
+}
+
+impl SvgElement {
+    /// Attribute `name` ("" when absent).
+    pub fn attr(&self, name: &str) -> &str {
+        self.attrs.get(name).map_or("", String::as_str)
+    }
+
+    /// The `points` of a polyline or polygon, in pixels.
+    pub fn points(&self) -> Vec<(f64, f64)> {
+        self.attr("points")
+            .split_whitespace()
+            .filter_map(|p| {
+                let (x, y) = p.split_once(',')?;
+                Some((x.parse().ok()?, y.parse().ok()?))
+            })
+            .collect()
+    }
+}
+
+/// Every `<tag ...>` element of `svg` with its attributes (`name="value"`).
+pub fn svg_elements(svg: &str, tag: &str) -> Vec<SvgElement> {
+    svg.split('<')
+        .enumerate()
+        .filter_map(|(order, e)| {
+            let rest = e.strip_prefix(tag)?.strip_prefix(' ')?;
+            let rest = &rest[..rest.find('>').unwrap_or(rest.len())];
+            let mut attrs = std::collections::BTreeMap::new();
+            for part in rest.split('"').collect::<Vec<_>>().chunks(2) {
+                if let [k, v] = part {
+                    let k = k.trim().trim_end_matches('=');
+                    attrs.insert(k.to_string(), v.to_string());
+                }
+            }
+            Some(SvgElement { order, attrs })
+        })
+        .collect()
+}

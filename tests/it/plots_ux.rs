@@ -3,16 +3,6 @@
 
 use crate::common::*;
 
-fn texts(svg: &str) -> Vec<String> {
-    svg.split("<text")
-        .skip(1)
-        .filter_map(|t| {
-            let body = &t[t.find('>')? + 1..];
-            Some(body[..body.find("</text>")?].trim().to_string())
-        })
-        .collect()
-}
-
 fn simulate(twist: &str, out: &std::path::Path) -> (String, String) {
     let o = run(&[
         "simulate",
@@ -47,19 +37,22 @@ fn simulate_overlays_and_warns_about_the_steering_rate_limit() {
         "{err}"
     );
     assert!(
-        texts(&svg)
+        svg_texts(&svg)
             .iter()
             .any(|t| t == "± steering-rate limit (240 °/s)")
     );
     let (err, svg) = simulate("0.01,0,0", &dir.path().join("slow"));
     assert!(!err.contains("warning"), "{err}");
     assert!(
-        texts(&svg)
+        svg_texts(&svg)
             .iter()
             .any(|t| t == "± steering-rate limit (240 °/s)")
     );
     // The steering-rate panel's y range reaches out to both limits (data: ±29 °/s).
-    let ticks: Vec<f64> = texts(&svg).iter().filter_map(|t| t.parse().ok()).collect();
+    let ticks: Vec<f64> = svg_texts(&svg)
+        .iter()
+        .filter_map(|t| t.parse().ok())
+        .collect();
     assert!(ticks.iter().any(|&v| v >= 200.0) && ticks.iter().any(|&v| v <= -200.0));
 }
 
@@ -83,13 +76,21 @@ fn optimize_writes_motor_plots_offset_cnpp_and_steps() {
     let drive = std::fs::read_to_string(out.join("motor-drive.svg")).unwrap();
     let steer = std::fs::read_to_string(out.join("motor-steer.svg")).unwrap();
     assert!(
-        texts(&drive)
+        svg_texts(&drive)
             .iter()
             .any(|t| t.contains("drive motor: Kraken X60"))
     );
-    assert!(texts(&steer).iter().any(|t| t.contains("steer motor: NEO")));
+    assert!(
+        svg_texts(&steer)
+            .iter()
+            .any(|t| t.contains("steer motor: NEO"))
+    );
     let cnpp = std::fs::read_to_string(out.join("cnpp.svg")).unwrap();
-    assert!(texts(&cnpp).iter().any(|t| t.starts_with("centre at κ = ")));
+    assert!(
+        svg_texts(&cnpp)
+            .iter()
+            .any(|t| t.starts_with("centre at κ = "))
+    );
     // Steps: every polyline of a start alternates horizontal and vertical
     // moves, so consecutive points share an x or a y pixel.
     let conv = std::fs::read_to_string(out.join("convergence.svg")).unwrap();

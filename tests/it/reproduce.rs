@@ -12,6 +12,7 @@ use std::sync::OnceLock;
 
 use isocaster::reproduce::{Report, Verdict, reproduce};
 
+use crate::common::{SvgElement, svg_elements, svg_texts};
 use crate::golden::{appendix_a, kappa, spec5};
 
 fn run() -> &'static (PathBuf, Report) {
@@ -152,6 +153,92 @@ fn readme_has_an_entry_per_figure_and_table() {
         if e.verdict == Verdict::Differ {
             assert!(!e.why.is_empty(), "{}: differs without a reason", e.id);
         }
+    }
+}
+
+/// Fig. 4.15: six wheels coincide with three (exactly) and seven with five
+/// (to 6e-5). In both figures the lower of each pair is drawn wide and
+/// first, the upper on top of it dashed or dotted (two different dash
+/// lengths) with markers, and the legend says which coincide.
+#[test]
+fn fig4_15_coinciding_curves_are_distinguishable() {
+    let (dir, _) = run();
+    for f in ["fig4_15.svg", "fig4_15_lines.svg"] {
+        let svg = std::fs::read_to_string(dir.join(f)).unwrap();
+        let texts = svg_texts(&svg);
+        for t in [
+            "3 wheels",
+            "5 wheels",
+            "6 wheels (coincides with 3)",
+            "7 wheels (coincides with 5)",
+        ] {
+            assert!(texts.iter().any(|x| x == t), "{f}: legend lacks {t:?}");
+        }
+        let lines = svg_elements(&svg, "polyline");
+        let colours = |pick: &dyn Fn(&SvgElement) -> bool| -> BTreeSet<String> {
+            lines
+                .iter()
+                .filter(|e| pick(e))
+                .map(|e| e.attr("stroke").to_string())
+                .collect()
+        };
+        // The lower curves: one long wide polyline each (3 and 5 wheels).
+        let wide = colours(&|e| e.attr("stroke-width") == "6" && e.points().len() >= 300);
+        assert_eq!(wide.len(), 2, "{f}: wide curves {wide:?}");
+        // The upper curves: dashes (short polylines), 40 or more each.
+        let dashes = |c: &str| -> Vec<&SvgElement> {
+            lines
+                .iter()
+                .filter(|e| e.attr("stroke") == c && (2..100).contains(&e.points().len()))
+                .collect()
+        };
+        let dashed: Vec<String> = colours(&|e| e.attr("stroke-width") == "2")
+            .into_iter()
+            .filter(|c| dashes(c).len() >= 40)
+            .collect();
+        assert_eq!(dashed.len(), 2, "{f}: dashed curves {dashed:?}");
+        assert!(dashed.iter().all(|c| !wide.contains(c)), "{f}");
+        // Different dash lengths: the median dash of one is at least twice the other's.
+        let median_dash = |c: &str| {
+            let mut l: Vec<f64> = dashes(c)
+                .iter()
+                .map(|e| {
+                    let p = e.points();
+                    p.windows(2)
+                        .map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1))
+                        .sum::<f64>()
+                })
+                .collect();
+            l.sort_by(f64::total_cmp);
+            l[l.len() / 2]
+        };
+        let (a, b) = (median_dash(&dashed[0]), median_dash(&dashed[1]));
+        assert!(a.max(b) >= 2.0 * a.min(b), "{f}: dashes {a} and {b} px");
+        // Markers on the upper curves (every 20th of 360 samples).
+        let polygons = svg_elements(&svg, "polygon");
+        for c in &dashed {
+            let n = polygons.iter().filter(|p| p.attr("fill") == c).count();
+            assert!(n >= 18, "{f}: {n} markers of {c}");
+        }
+        // Drawn after (on top of) the wide curves.
+        let first = |cs: &dyn Fn(&str) -> bool| {
+            lines
+                .iter()
+                .filter(|e| cs(e.attr("stroke")) && e.points().len() >= 2)
+                .map(|e| e.order)
+                .min()
+                .unwrap()
+        };
+        let last_wide = lines
+            .iter()
+            .filter(|e| e.attr("stroke-width") == "6" && e.points().len() >= 300)
+            .map(|e| e.order)
+            .max()
+            .unwrap();
+        assert!(
+            first(&|c| dashed.iter().any(|d| d == c)) > last_wide,
+            "{f}: a dashed curve is drawn under a wide one"
+        );
     }
 }
 

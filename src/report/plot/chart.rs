@@ -149,3 +149,31 @@ pub(super) fn draw_polyline(
     }
     Ok(())
 }
+
+/// Draws one segment of a series with its [`Look`] (`st` already carries
+/// the look's width, from [`Look::style`]): the look's dash pattern, or
+/// [`draw_polyline`]'s stroke, and a marker on every `look.marker_every`-th
+/// point.
+pub(super) fn draw_with_look(
+    chart: &mut Chart<'_, '_>,
+    pts: &[(f64, f64)],
+    st: &LineStyle,
+    look: &Look,
+) -> Result<()> {
+    match look.dash {
+        Some((dash, gap)) if pts.len() > 1 => {
+            let style = st.color.stroke_width(st.width);
+            chart.draw_series(DashedLineSeries::new(pts.iter().copied(), dash, gap, style))?;
+        }
+        _ => draw_polyline(chart, pts, st)?,
+    }
+    if let (Some(m), n @ 1..) = (st.marker, look.marker_every) {
+        let verts = m.vertices(4);
+        chart.draw_series(
+            pts.iter()
+                .step_by(n)
+                .map(|&p| EmptyElement::at(p) + Polygon::new(verts.clone(), st.color.filled())),
+        )?;
+    }
+    Ok(())
+}

@@ -16,6 +16,9 @@ pub struct LineOpts {
     pub hline: Option<(f64, String)>,
     /// Draw `hline` at `-y` too (a `±` limit such as a steering-rate limit).
     pub hline_mirror: bool,
+    /// A [`Look`] per series (by index; missing ones drawn as usual), for
+    /// curves that coincide.
+    pub looks: Vec<Look>,
 }
 
 /// A staircase through `pts` (a best-so-far history `(x, y)`, x
@@ -195,7 +198,7 @@ pub(super) fn draw_line_chart(
         .iter()
         .enumerate()
         .map(|(i, (l, _))| {
-            let mut st = series_style(i);
+            let mut st = look_of(&opts.looks, i).style(series_style(i), i);
             if opts.markers {
                 st.marker = Some(MARKERS[i % MARKERS.len()]);
             }
@@ -276,9 +279,10 @@ pub(super) fn draw_line_chart(
         }
     }
     for (i, ss) in segs.iter().enumerate() {
-        let style = series_style(i);
+        let look = look_of(&opts.looks, i);
+        let style = look.style(series_style(i), i);
         for seg in ss {
-            draw_polyline(&mut chart, seg, &style)?;
+            draw_with_look(&mut chart, seg, &style, &look)?;
             if opts.markers {
                 let m = MARKERS[i % MARKERS.len()];
                 let verts = m.vertices(4);

@@ -23,7 +23,7 @@
 //! [`panels`]), `heatmap` ([`heatmap()`]), `geometry` ([`ellipses`],
 //! [`base_picture`]); below them the primitives they share: `chart`
 //! (canvas, fonts, frames), `axis` (ticks and their labels), `legend`,
-//! `style` (palette, markers). Numbers in labels come from
+//! `style` (palette, markers, the [`Look`] of curves that coincide). Numbers in labels come from
 //! [`crate::report::format`].
 
 use std::ops::Range;
@@ -96,4 +96,5 @@ use style::*;
 pub use geometry::{base_picture, ellipses};
 pub use heatmap::{Heatmap, heatmap};
 pub use lines::{LineOpts, Panel, lines, panels, panels_with_limits, steps};
-pub use polar::cnpp;
+pub use polar::{cnpp, cnpp_with_looks};
+pub use style::Look;

@@ -31,6 +31,22 @@ pub fn cnpp(
     clip: Option<f64>,
     angle_label: &str,
 ) -> Result<String> {
+    cnpp_with_looks(title, series, clip, angle_label, &[])
+}
+
+/// [`cnpp`] with a [`Look`] per series (by index; missing ones drawn as
+/// usual), for curves that coincide (thesis Fig. 4.15: six wheels and
+/// three).
+///
+/// # Errors
+/// As [`cnpp`].
+pub fn cnpp_with_looks(
+    title: &str,
+    series: &[Series],
+    clip: Option<f64>,
+    angle_label: &str,
+    looks: &[Look],
+) -> Result<String> {
     if let Some(c) = clip {
         ensure!(
             c.is_finite() && c > 0.0,
@@ -178,9 +194,10 @@ pub fn cnpp(
         }
         chart.draw_series(LineSeries::new(circle(1.0 - r0), REF_RED.stroke_width(2)))?;
         for (i, segs) in curves.iter().enumerate() {
-            let style = series_style(i);
+            let look = look_of(looks, i);
+            let style = look.style(series_style(i), i);
             for seg in segs {
-                draw_polyline(&mut chart, seg, &style)?;
+                draw_with_look(&mut chart, seg, &style, &look)?;
             }
             entries.push(LegendEntry::line(&series[i].0, style));
         }

@@ -52,6 +52,43 @@ pub(super) struct LineStyle {
     pub(super) marker: Option<Marker>,
 }
 
+/// How one series is drawn where the default (its palette colour, solid,
+/// 2 px, no markers) would let it hide another: curves that coincide get
+/// different dash patterns, widths and markers, the one drawn first (the
+/// lower) wider, so that it shows round the one on top.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Look {
+    /// Dash and gap lengths [px]; `None`: solid.
+    pub dash: Option<(u32, u32)>,
+    /// Stroke width [px]; 0 keeps the default (2).
+    pub width: u32,
+    /// A marker (the series' shape) on every `n`-th point; 0: none.
+    pub marker_every: usize,
+}
+
+impl Look {
+    /// `st` (series `i`'s default) with this look: its width, dashed when
+    /// it has a dash pattern, and the series' marker shape when it has
+    /// markers (so its legend entry shows the same).
+    pub(super) fn style(self, st: LineStyle, i: usize) -> LineStyle {
+        LineStyle {
+            width: if self.width > 0 { self.width } else { st.width },
+            dashed: st.dashed || self.dash.is_some(),
+            marker: if self.marker_every > 0 {
+                Some(MARKERS[i % MARKERS.len()])
+            } else {
+                st.marker
+            },
+            ..st
+        }
+    }
+}
+
+/// Look `i` of `looks` (the default when there are fewer).
+pub(super) fn look_of(looks: &[Look], i: usize) -> Look {
+    looks.get(i).copied().unwrap_or_default()
+}
+
 /// Style of series `i`: palette colour; dashed on the second pass through
 /// the palette.
 pub(super) fn series_style(i: usize) -> LineStyle {

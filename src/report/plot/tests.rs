@@ -164,7 +164,7 @@ fn non_finite_values_are_skipped() {
             log_y: log,
             markers: true,
             hline: Some((f64::NAN, "ref".into())),
-            hline_mirror: false,
+            ..LineOpts::default()
         };
         assert!(
             lines("nan lines", "x", "y", &s, &opts)
