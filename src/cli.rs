@@ -114,7 +114,7 @@ pub enum Command {
     /// feasibility; feasible designs rank first, then by objective, with the
     /// difference from the best.
     Compare {
-        /// Two or more files (one is allowed).
+        /// Design, problem or result files (JSON), one or more.
         #[arg(required = true, num_args = 1..)]
         files: Vec<PathBuf>,
         /// Print JSON (a list in rank order) instead of a table: the same
@@ -255,16 +255,7 @@ pub enum Command {
         #[arg(short, long)]
         quiet: bool,
     },
-    /// Recompute the thesis's figures and tables and compare them with its
-    /// claims.
-    ///
-    /// Writes, for every analysis of thesis chapters 3-4 and Appendix A, an
-    /// SVG plot and the CSV data behind it into DIR, and DIR/README.md with
-    /// one entry per figure or table: the thesis's claim, what isocaster
-    /// computes, and a verdict (agree / differ, with the reason). Needs no
-    /// input file. Prints one line per analysis on stderr and the tally at
-    /// the end.
-    /// Trace the trade-off front of two objectives (SPEC 9).
+    /// Trace the trade-off front of two objectives (epsilon-constraint).
     ///
     /// Epsilon-constraint: the two single-objective optima are the ends;
     /// between them the points minimise A subject to B <= epsilon for
@@ -280,22 +271,31 @@ pub enum Command {
         #[arg(long)]
         objectives: String,
         /// Number of points, the two ends included.
-        #[arg(long, default_value_t = 11)]
+        #[arg(long, value_name = "N", default_value_t = 11)]
         points: usize,
         /// Output directory [default: results/<problem name>/].
-        #[arg(long)]
+        #[arg(short, long, value_name = "DIR")]
         out: Option<PathBuf>,
-        /// Worker threads [default: all cores].
-        #[arg(long)]
+        /// Worker threads [default: all cores, or RAYON_NUM_THREADS].
+        #[arg(long, value_name = "N")]
         threads: Option<usize>,
         /// No progress bar and no summary on stderr.
-        #[arg(long)]
+        #[arg(short, long)]
         quiet: bool,
         /// Print the front (points with both objectives, variables,
         /// feasibility, dominated) as JSON on stdout.
         #[arg(long)]
         json: bool,
     },
+    /// Recompute the thesis's figures and tables and compare them with its
+    /// claims.
+    ///
+    /// Writes, for every analysis of thesis chapters 3-4 and Appendix A, an
+    /// SVG plot and the CSV data behind it into DIR, and DIR/README.md with
+    /// one entry per figure or table: the thesis's claim, what isocaster
+    /// computes, and a verdict (agree / differ, with the reason). Needs no
+    /// input file. Prints one line per analysis on stderr and the tally at
+    /// the end.
     Reproduce {
         /// Output directory.
         #[arg(short, long, value_name = "DIR", default_value = "results/thesis")]

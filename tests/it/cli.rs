@@ -222,44 +222,166 @@ fn optimise_is_an_alias_and_threads_are_counted_in_the_singular() {
     assert!(h.contains("-o, --out") && h.contains("-q, --quiet"), "{h}");
 }
 
+/// The subcommands, in the order `--help` lists them.
+const COMMANDS: [&str; 9] = [
+    "optimize",
+    "evaluate",
+    "compare",
+    "motors",
+    "sweep",
+    "simulate",
+    "pareto",
+    "reproduce",
+    "init",
+];
+
+/// What the help of every option that takes a value must mention: its unit,
+/// or what the value is when it has none (a directory, a count, a choice).
+/// An option missing here fails `help_explains_every_command`, so a new
+/// option gets its help checked too.
+const VALUE_HELP: &[(&str, &[&str])] = &[
+    ("--out", &["directory"]),
+    ("--seed", &["seed"]),
+    ("--solver", &["possible values"]),
+    ("--threads", &["worker threads", "RAYON_NUM_THREADS"]),
+    ("--format", &["possible values"]),
+    ("--metric", &["possible values"]),
+    ("--x", &["[m]", "[kg]", "MIN", "MAX", "STEPS"]),
+    ("--y", &["as --x"]),
+    ("--twist", &["[m/s]", "[rad/s]"]),
+    ("--time", &["[s]"]),
+    ("--steps", &["number of"]),
+    ("--initial-deg", &["[deg]"]),
+    ("--objectives", &["translational", "motor_torque"]),
+    ("--points", &["number of"]),
+    ("--model", &["possible values"]),
+];
+
+/// One option of a `--help` page: `(long name, value name or "", help)`.
+fn options(help: &str) -> Vec<(String, String, String)> {
+    let mut out: Vec<(String, String, String)> = Vec::new();
+    let mut in_options = false;
+    for line in help.lines() {
+        if line.starts_with("Options:") {
+            in_options = true;
+            continue;
+        }
+        if !in_options {
+            continue;
+        }
+        let t = line.trim_start();
+        // Option lines are indented 2 ("-o, --out <DIR>") or 6 ("--json");
+        // their help follows on the line or on deeper-indented lines.
+        let indent = line.len() - t.len();
+        let flag = (t.starts_with('-') && (2..=6).contains(&indent)).then_some(t);
+        if let Some(rest) = flag {
+            let long = rest.split_once("--").map_or("", |(_, l)| l);
+            let (name, after) = long.split_once(' ').unwrap_or((long, ""));
+            let after = after.trim_start();
+            let (value, text) = match after.strip_prefix('<') {
+                Some(v) => {
+                    let (v, t) = v.split_once('>').unwrap();
+                    (v.to_string(), t.trim().to_string())
+                }
+                None => (String::new(), after.trim().to_string()),
+            };
+            out.push((format!("--{name}"), value, text));
+        } else if let Some(last) = out.last_mut() {
+            last.2.push(' ');
+            last.2.push_str(t);
+        }
+    }
+    out
+}
+
+/// Every subcommand is listed in `--help` with its own one-line summary, and
+/// its own help page: a description of its own, every option described,
+/// every value's unit (or meaning) named, its input file's format, the
+/// house flags (`-o, --out`, `-q, --quiet`, `--json` where it prints
+/// results) and no pointer to SPEC.md, which users do not have.
 #[test]
 fn help_explains_every_command() {
     let o = run(&["--help"]);
     assert_eq!(o.status.code(), Some(0));
-    let s = String::from_utf8_lossy(&o.stdout);
-    for c in [
-        "optimize",
-        "evaluate",
-        "compare",
-        "motors",
-        "sweep",
-        "simulate",
-        "reproduce",
-        "init",
-    ] {
-        assert!(s.contains(c), "--help lacks {c}");
-    }
+    let top = stdout(&o);
     // Users have docs/FILES.md, not SPEC.md.
-    assert!(s.contains("docs/FILES.md"), "{s}");
-    for c in [
-        "optimize",
-        "evaluate",
-        "compare",
-        "motors",
-        "sweep",
-        "simulate",
-        "reproduce",
-        "init",
-    ] {
+    assert!(top.contains("docs/FILES.md"), "{top}");
+    let listed: Vec<(String, String)> = top
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| {
+            let (c, about) = l.trim().split_once(' ')?;
+            Some((c.to_string(), about.trim().to_string()))
+        })
+        .filter(|(c, _)| c != "help")
+        .collect();
+    let names: Vec<&str> = listed.iter().map(|(c, _)| c.as_str()).collect();
+    assert_eq!(names, COMMANDS, "--help lists {names:?}");
+    let mut abouts = std::collections::BTreeSet::new();
+    for (c, about) in &listed {
+        assert!(about.len() > 10, "{c}: no summary in --help");
+        assert!(abouts.insert(about.clone()), "{c}: summary shared: {about}");
+    }
+    for (c, about) in &listed {
         let o = run(&[c, "--help"]);
-        let h = String::from_utf8_lossy(&o.stdout);
+        assert_eq!(o.status.code(), Some(0), "{c} --help");
+        let h = stdout(&o);
         assert!(
             !h.contains("SPEC"),
             "{c} --help points to SPEC, which users do not have"
         );
+        // Its own description: the page starts with its summary, and no
+        // other command's summary is on it.
+        let first = h.lines().next().unwrap_or("").trim_end_matches('.');
+        assert_eq!(
+            first,
+            about.trim_end_matches('.'),
+            "{c}: page starts {first:?}"
+        );
+        for (other, a) in &listed {
+            assert!(
+                other == c || !h.contains(a.as_str()),
+                "{c} --help has {other}'s summary"
+            );
+        }
+        if let Some(args) = h.split("Arguments:").nth(1) {
+            let args = args.split("Options:").next().unwrap();
+            assert!(
+                args.contains("JSON"),
+                "{c}: file arguments name their format:\n{args}"
+            );
+        }
+        let opts = options(&h);
+        let has = |n: &str| opts.iter().any(|(o, _, _)| o == n);
+        assert!(has("--help") && has("--version"), "{c}: {opts:?}");
+        for (name, value, text) in &opts {
+            assert!(text.len() > 5, "{c} {name}: no help text");
+            if value.is_empty() {
+                continue;
+            }
+            let (_, needles) = VALUE_HELP
+                .iter()
+                .find(|(n, _)| n == name)
+                .unwrap_or_else(|| panic!("{c} {name} <{value}>: not in VALUE_HELP"));
+            for n in *needles {
+                assert!(
+                    text.to_lowercase().contains(&n.to_lowercase()),
+                    "{c} {name}: help does not mention {n:?}: {text}"
+                );
+            }
+        }
+        if has("--out") {
+            assert!(h.contains("-o, --out"), "{c}: --out without -o");
+        }
+        if has("--quiet") {
+            assert!(h.contains("-q, --quiet"), "{c}: --quiet without -q");
+        }
+        if *c != "init" {
+            assert!(has("--json"), "{c} prints results but has no --json");
+        }
     }
-    let o = run(&["evaluate", "--help"]);
-    assert!(String::from_utf8_lossy(&o.stdout).contains("--json"));
 }
 
 #[test]
@@ -294,8 +416,12 @@ fn evaluate_json_has_the_spec_keys() {
     assert!((samples[90].angle_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     let max = samples.iter().map(|s| s.kappa).fold(0.0, f64::max);
     assert_eq!(max, kmax);
-    // Four polar wheels, thesis design: worst at 0 deg, isotropic at 45 deg.
-    assert!(kmax > 1.1 && kmax < 1.3, "{kmax}");
+    // Four polar wheels, thesis design: worst at 0 deg (Fig. 4.15), least at 45.
+    assert!((kmax - crate::golden::kappa::FIG_4_15_N4).abs() < crate::golden::kappa::TOL);
+    assert!((samples[0].kappa - kmax).abs() < 1e-15);
+    assert!(
+        (samples[45].kappa - crate::golden::kappa::FIG_4_17_45).abs() < crate::golden::kappa::TOL
+    );
     let margin = v["stability_margin"].as_f64().unwrap();
     assert!((margin - (0.325 / 2f64.sqrt() - 0.02) / 0.325).abs() < 1e-12);
     assert!(v["feasible"].as_bool().unwrap());
@@ -353,15 +479,55 @@ fn evaluate_summary_is_readable() {
     }
 }
 
+/// Every shipped problem evaluates to its reference kappa_max: the golden
+/// value of its design (`golden::kappa`), to the digits the reference has.
+/// A problem added without an entry here fails.
 #[test]
 fn every_shipped_problem_evaluates() {
+    use crate::golden::kappa as k;
+    // (problem, kappa_max, absolute tolerance)
+    let four = (k::THESIS_FOUR_WHEEL, 1e-12);
+    let table: &[(&str, (f64, f64))] = &[
+        ("catalogue-motors", four),
+        ("five-wheel", (k::FIVE_WHEEL, 1e-12)),
+        ("free-placement", four),
+        ("gear-ratio", (k::THESIS_FOUR_WHEEL_PHYSICAL, 1e-8)),
+        ("motor-limits", four),
+        ("pareto-isotropy-torque", four),
+        ("table-4-1", four),
+        ("thesis-appendix-a", four),
+        ("thesis-design", (k::FIG_4_15_N4, k::TOL)),
+        ("thesis-five-wheel", (k::FIG_4_15_N5, k::TOL)),
+        (
+            "thesis-four-wheel-physical",
+            (k::THESIS_FOUR_WHEEL_PHYSICAL, 1e-8),
+        ),
+        ("thesis-four-wheel", four),
+        ("thesis-three-wheel", (k::FIG_4_15_N3, k::TOL)),
+        ("three-wheel", (k::THREE_WHEEL, 1e-12)),
+        ("tidybot-class", (k::TIDYBOT, 5e-4)),
+        ("tidybot-motor-choice", (k::TIDYBOT, 5e-4)),
+        ("xr4000-no-rotors", (k::XR4000_NO_ROTORS, 5e-5)),
+        ("xr4000", (k::XR4000, 5e-5)),
+    ];
+    let mut shipped = Vec::new();
     for entry in std::fs::read_dir(root().join("problems")).unwrap() {
         let p = entry.unwrap().path();
         if p.extension().is_some_and(|e| e == "json") {
-            let rel = format!("problems/{}", p.file_name().unwrap().to_string_lossy());
-            let v = evaluate_json(&rel);
-            assert!(v["metrics"]["kappa_max"].as_f64().unwrap() >= 1.0, "{rel}");
+            shipped.push(p.file_stem().unwrap().to_string_lossy().into_owned());
         }
+    }
+    shipped.sort();
+    let mut listed: Vec<String> = table.iter().map(|(n, _)| n.to_string()).collect();
+    listed.sort();
+    assert_eq!(shipped, listed, "every shipped problem has a reference");
+    for (name, (want, tol)) in table {
+        let v = evaluate_json(&format!("problems/{name}.json"));
+        let got = v["metrics"]["kappa_max"].as_f64().unwrap();
+        assert!(
+            (got - want).abs() <= *tol,
+            "{name}: kappa_max {got}, reference {want}"
+        );
     }
 }
 

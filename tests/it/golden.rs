@@ -40,10 +40,14 @@ pub mod appendix_a {
 }
 
 /// Condition numbers of the thesis's design (`CasterParams::thesis()`,
-/// heading pattern, translational metric, K = 360) behind its figures
-/// (thesis 4.3–4.5). Recorded from isocaster to 10 digits; `math.rs` checks
-/// the figures' structure by independent routes (closed forms, symmetries),
-/// `reproduce.rs` that `isocaster reproduce` reports the same numbers.
+/// r = 0.06 m, heading pattern, translational metric, K = 360) behind its
+/// figures (thesis 4.3–4.5), to 10 digits. The Fig. 4.15 and 4.17 values
+/// and those of the shipped thesis-model problems agree with
+/// `tests/data/kappa_reference.py` (mpmath, 60 digits, straight from SPEC
+/// 2's definitions; the maximum over integer-degree headings); the single
+/// wheel's of Fig. 4.3 are recorded from isocaster. `math.rs` checks the figures' structure by
+/// independent routes (closed forms, symmetries), `reproduce.rs` that
+/// `isocaster reproduce` reports the same numbers.
 pub mod kappa {
     /// Fig. 4.3: one wheel, kappa(Lambda_v) at phi = 0 (its minimum).
     pub const FIG_4_3_PHI0: f64 = 1.820_002_800;
@@ -61,11 +65,29 @@ pub mod kappa {
     /// Absolute tolerance for the 10-digit values above.
     pub const TOL: f64 = 1e-8;
 
+    /// kappa_max of the design of `problems/thesis-four-wheel.json` (the
+    /// thesis's with r = 0.0625 m; four polar wheels, heading 0), from
+    /// `tests/data/kappa_reference.py`: 1.1958564829686672612.
+    pub const THESIS_FOUR_WHEEL: f64 = 1.195_856_482_968_667;
+    /// kappa_max of `problems/three-wheel.json` (that design, three polar
+    /// wheels), from `tests/data/kappa_reference.py`: 1.123265865391894636.
+    pub const THREE_WHEEL: f64 = 1.123_265_865_391_895;
+    /// kappa_max of `problems/five-wheel.json`, from
+    /// `tests/data/kappa_reference.py`: 1.1156856213806417723.
+    pub const FIVE_WHEEL: f64 = 1.115_685_621_380_642;
+    /// kappa_max of the same design in the physical model with realistic
+    /// rotors (`problems/thesis-four-wheel-physical.json`), recorded from
+    /// isocaster; `physical.rs` checks the model body by body.
+    pub const THESIS_FOUR_WHEEL_PHYSICAL: f64 = 5.298_299_639;
+
     /// Holmberg's Nomad XR4000 (SPEC 7, README), translational kappa_max
     /// with its rotors (`problems/xr4000.json`), to the 4 decimals quoted.
     pub const XR4000: f64 = 1.6553;
     /// The same without rotors and gears (`problems/xr4000-no-rotors.json`).
     pub const XR4000_NO_ROTORS: f64 = 1.3990;
+    /// A TidyBot++-class base (`problems/tidybot-class.json`, README), to
+    /// the 4 significant digits quoted.
+    pub const TIDYBOT: f64 = 5.741;
 }
 
 /// The kinematic simulation of SPEC 5 (thesis 3.4, Figs. 3.11–3.16): four
