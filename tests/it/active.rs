@@ -166,8 +166,7 @@ fn optimize_writes_the_active_set() {
         err.contains("upper bound") && err.contains("drive_speed"),
         "{err}"
     );
-    let r: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let r: Value = crate::schema::read_result(&out.join("result.json"));
     let active = r["result"]["active"].as_array().unwrap();
     assert!(
         active

@@ -2,6 +2,7 @@
 
 use crate::common::*;
 use crate::golden::appendix_a;
+use crate::schema;
 
 use std::path::Path;
 
@@ -390,16 +391,12 @@ fn clap_definition_is_consistent() {
     isocaster::cli::Cli::command().debug_assert();
 }
 
-#[derive(serde::Deserialize)]
-#[allow(dead_code)]
-struct Sample {
-    angle_rad: f64,
-    kappa: f64,
-}
-
+/// `evaluate FILE --json`, checked against the typed schema
+/// ([`schema::Evaluation`], unknown keys denied), as a value.
 fn evaluate_json(file: &str) -> serde_json::Value {
     let o = run(&["evaluate", file, "--json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let _: schema::Evaluation = schema::parse(file, &stdout(&o));
     serde_json::from_slice(&o.stdout).expect("stdout is one JSON object")
 }
 
@@ -411,7 +408,7 @@ fn evaluate_json_has_the_spec_keys() {
     let kmean = m["kappa_mean"].as_f64().unwrap();
     let obj = m["objective"].as_f64().unwrap();
     assert!((obj - 0.5 * kmax - 0.5 * kmean).abs() < 1e-12);
-    let samples: Vec<Sample> = serde_json::from_value(m["samples"].clone()).unwrap();
+    let samples: Vec<schema::Sample> = schema::parse_value("samples", &m["samples"]);
     assert_eq!(samples.len(), 360);
     assert!((samples[90].angle_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     let max = samples.iter().map(|s| s.kappa).fold(0.0, f64::max);
@@ -563,9 +560,7 @@ fn result_reoptimises_to_same_or_better() {
         ]);
         assert_eq!(o.status.code(), Some(0), "{problem}: {}", stderr(&o));
         let obj = |p: &Path| -> f64 {
-            let v: serde_json::Value =
-                serde_json::from_str(&std::fs::read_to_string(p.join("result.json")).unwrap())
-                    .unwrap();
+            let v: serde_json::Value = crate::schema::read_result(&p.join("result.json"));
             v["result"]["evaluation"]["metrics"]["objective"]
                 .as_f64()
                 .unwrap()
@@ -610,9 +605,7 @@ fn init_writes_problems_that_evaluate_and_optimise() {
         let out = dir.path().join(format!("out-{model}"));
         let o = run(&["optimize", f, "-o", out.to_str().unwrap(), "-q"]);
         assert_eq!(o.status.code(), Some(0), "{model}: {}", stderr(&o));
-        let r: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap())
-                .unwrap();
+        let r: serde_json::Value = crate::schema::read_result(&out.join("result.json"));
         assert_eq!(r["result"]["feasible"], true);
         // The optimum is no worse than the template's own design.
         let best = r["result"]["evaluation"]["metrics"]["objective"]
@@ -728,8 +721,7 @@ fn csv_cells_have_readable_digits_and_json_keeps_full_precision() {
     }
     assert!(cells > 200, "only {cells} numbers checked");
     // JSON keeps the full double.
-    let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(d.join("result.json")).unwrap()).unwrap();
+    let r: serde_json::Value = crate::schema::read_result(&d.join("result.json"));
     let k = r["result"]["evaluation"]["metrics"]["kappa_max"]
         .as_f64()
         .unwrap();

@@ -23,6 +23,7 @@ fn ranks_as_the_objectives_say() {
         String::from_utf8_lossy(&o.stderr)
     );
     let v: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).unwrap();
+    let _: Vec<crate::schema::CompareRow> = crate::schema::parse("compare --json", &stdout(&o));
     assert_eq!(v.len(), 3);
     let mut want: Vec<(f64, &str)> = files.iter().map(|f| (objective(f), *f)).collect();
     want.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -60,6 +61,7 @@ fn an_infeasible_design_ranks_after_every_feasible_one() {
     ]);
     assert_eq!(o.status.code(), Some(0));
     let v: Vec<serde_json::Value> = serde_json::from_slice(&o.stdout).unwrap();
+    let _: Vec<crate::schema::CompareRow> = crate::schema::parse("compare --json", &stdout(&o));
     assert_eq!(v[2]["name"], "too-weak");
     assert_eq!(v[2]["feasible"], false);
     // Better objective than the feasible design ranked above it.

@@ -5,6 +5,7 @@
 
 mod common;
 mod golden;
+mod schema;
 
 mod active;
 mod capability;

@@ -139,8 +139,7 @@ fn optimize_writes_candidates_and_a_self_contained_result() {
         "--quiet",
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let r: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let r: Value = crate::schema::read_result(&out.join("result.json"));
     let c = r["result"]["candidates"].as_array().unwrap();
     assert_eq!(c.len(), 4);
     assert_eq!(c[0]["rank"], 1);
@@ -269,8 +268,7 @@ fn motor_and_ratio_agree_with_a_brute_force_scan() {
         "--quiet",
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let r: Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let r: Value = crate::schema::read_result(&out.join("result.json"));
     let chosen = r["sizing"]["drive"]["motor"]["name"]
         .as_str()
         .unwrap()

@@ -198,7 +198,7 @@ fn binary_runs_are_identical_with_one_and_two_threads() {
             .output()
             .unwrap();
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        let v = read_json(&out.join("result.json"));
+        let v = crate::schema::read_result(&out.join("result.json"));
         designs.push((
             v["design"].clone(),
             v["wheels"].clone(),
@@ -242,7 +242,8 @@ fn optimize_writes_a_complete_result_directory() {
     assert!(stray.is_empty(), "{stray:?}");
     // --json prints the result file itself.
     let printed: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let v = read_json(&out.join("result.json"));
+    crate::schema::result_file("optimize --json", &stdout(&o));
+    let v = crate::schema::read_result(&out.join("result.json"));
     assert_eq!(printed, v);
     let r = &v["result"];
     assert_eq!(r["solver"], "particle-swarm");
@@ -312,7 +313,7 @@ fn every_solver_finds_a_feasible_design() {
             .output()
             .unwrap();
         assert_eq!(o.status.code(), Some(0), "{s}: {}", stderr(&o));
-        let v = read_json(&out.join("result.json"));
+        let v = crate::schema::read_result(&out.join("result.json"));
         assert_eq!(v["result"]["solver"], s);
         let obj = v["result"]["evaluation"]["metrics"]["objective"]
             .as_f64()
@@ -435,7 +436,7 @@ fn start_outside_bounds_is_clamped_and_said() {
         "{}",
         stderr(&o)
     );
-    let v = read_json(&out.join("result.json"));
+    let v = crate::schema::read_result(&out.join("result.json"));
     let notes = v["result"]["notes"].as_array().unwrap();
     assert!(
         notes
@@ -462,7 +463,7 @@ fn impossible_constraints_exit_1_with_the_least_infeasible_design() {
         .unwrap();
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("no feasible design"));
-    let v = read_json(&out.join("result.json"));
+    let v = crate::schema::read_result(&out.join("result.json"));
     assert_eq!(v["result"]["feasible"], false);
     assert_eq!(v["result"]["evaluation"]["feasible"], false);
     // Least infeasible: the drive torque g is as small as the bounds allow
@@ -516,7 +517,7 @@ fn sigint_writes_the_best_design_so_far() {
         std::thread::sleep(std::time::Duration::from_millis(50));
     };
     assert_eq!(status.code(), Some(1));
-    let v = read_json(&out.join("result.json"));
+    let v = crate::schema::read_result(&out.join("result.json"));
     assert_eq!(v["result"]["interrupted"], true);
     assert!(v["result"]["evaluations"].as_u64().unwrap() > 1000);
     assert_eq!(v["result"]["feasible"], true);

@@ -230,7 +230,7 @@ fn signals_stop_optimize_with_the_best_so_far() {
         assert!(err.contains("interrupted"), "SIG{sig}: {err}");
         assert!(!err.contains("internal error"), "SIG{sig}: {err}");
         assert_eq!(err.lines().count(), 1, "SIG{sig}: {err}");
-        let v = read_json(&out.join("result.json"));
+        let v = crate::schema::read_result(&out.join("result.json"));
         assert_eq!(v["result"]["interrupted"], true, "SIG{sig}");
         let starts = v["result"]["starts"].as_array().unwrap();
         assert!(

@@ -89,8 +89,7 @@ fn report_html_renders_with_the_numbers_in_chromium() {
             .collect();
         assert!(hits.is_empty(), "report.html refers outside: {hits:?}");
     }
-    let r: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let r: serde_json::Value = crate::schema::read_result(&out.join("result.json"));
     let e = &r["result"]["evaluation"];
 
     let Some(chrome) = chromium() else {

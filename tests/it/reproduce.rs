@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 
 use isocaster::reproduce::{Report, Verdict, reproduce};
 
-use crate::common::{SvgElement, svg_elements, svg_texts};
+use crate::common::{SvgElement, stdout, svg_elements, svg_texts};
 use crate::golden::{appendix_a, kappa, spec5};
 
 fn run() -> &'static (PathBuf, Report) {
@@ -368,6 +368,8 @@ fn cli_command_writes_the_same_entries() {
         String::from_utf8_lossy(&o.stderr)
     );
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON on stdout");
+    let _: Vec<crate::schema::ReproduceEntry> =
+        crate::schema::parse("reproduce --json", &stdout(&o));
     let ids: Vec<&str> = v
         .as_array()
         .expect("a list of entries")

@@ -287,6 +287,7 @@ fn sweep_json_prints_the_grid() {
     ]);
     ok(&o);
     let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let _: crate::schema::Sweep = crate::schema::parse("sweep --json", &stdout(&o));
     assert_eq!(j["metric"], "kappa_mean");
     assert_eq!(j["x"]["name"], "h");
     assert_eq!(j["x"]["unit"], "m");
@@ -532,6 +533,7 @@ fn simulate_rotation_takes_every_wheel_to_arccos_minus_b_over_h() {
         );
     }
     let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let _: crate::schema::Simulation = crate::schema::parse("simulate --json", &stdout(&o));
     let w = j["wheels"].as_array().unwrap();
     assert_eq!(w.len(), 4);
     for (k, x) in w.iter().enumerate() {

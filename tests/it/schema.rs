@@ -1,0 +1,604 @@
+//! The JSON that the commands print or write, as test-side types with
+//! unknown keys denied, so that a key added, renamed or dropped without the
+//! tests (and docs/FILES.md) noticing fails here. `parse` reads through
+//! `serde_path_to_error`, so a failure names the key.
+//!
+//! Covered: `evaluate --json` (and a result's `result.evaluation`),
+//! `compare --json`, `motors --json`, `sweep --json`, `simulate --json`,
+//! `reproduce --json`, `pareto --json` and `result.json` (its problem part
+//! and `result` block through the library's strict `ProblemFile`, its
+//! evaluation through [`Evaluation`]).
+
+#![allow(dead_code)] // fields are read by some tests only; all are checked by serde
+
+use serde::Deserialize;
+use serde::de::DeserializeOwned;
+
+/// `text` as a `T`, naming the offending key on failure.
+#[track_caller]
+pub fn parse<T: DeserializeOwned>(what: &str, text: &str) -> T {
+    let de = &mut serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize(de).unwrap_or_else(|e| panic!("{what}: {e}"))
+}
+
+/// [`parse`] of a value already read.
+#[track_caller]
+pub fn parse_value<T: DeserializeOwned>(what: &str, v: &serde_json::Value) -> T {
+    parse(what, &v.to_string())
+}
+
+// ------------------------------------------------------------- evaluate --
+
+/// `isocaster evaluate --json`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Evaluation {
+    pub name: String,
+    /// `"physical"`; absent for the thesis's model.
+    pub model: Option<String>,
+    pub physical: Option<PhysicalBodies>,
+    pub wheels: Wheels,
+    pub design: Design,
+    pub metrics: Metrics,
+    pub sizing: Option<Sizing>,
+    pub stability_margin: f64,
+    pub acceleration: Option<Acceleration>,
+    pub constraints: Vec<Constraint>,
+    pub tightest_constraint: Option<String>,
+    pub feasible: bool,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PhysicalBodies {
+    pub bodies: Vec<Body>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Body {
+    pub body: String,
+    pub per_caster: bool,
+    pub mass_along: f64,
+    pub mass_across: f64,
+    pub yaw_inertia: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wheels {
+    pub count: usize,
+    pub angles_deg: Vec<f64>,
+}
+
+/// The design parameters [m, kg]; `m3` only in the thesis's model.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Design {
+    pub b: f64,
+    pub r: f64,
+    pub h: f64,
+    pub t: f64,
+    pub w: f64,
+    pub m1: f64,
+    pub m2: f64,
+    pub m3: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Metrics {
+    pub metric: String,
+    pub steering: String,
+    pub kappa_max: f64,
+    pub kappa_mean: f64,
+    pub kappa_min: f64,
+    pub objective: f64,
+    pub worst_angle_deg: f64,
+    pub lambda_w_aug: f64,
+    pub samples: Vec<Sample>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sample {
+    pub angle_rad: f64,
+    pub kappa: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sizing {
+    pub total_mass: f64,
+    pub load_mass: f64,
+    pub weight: f64,
+    pub drive: MotorSizing,
+    pub steer: MotorSizing,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorSizing {
+    pub force: f64,
+    pub wheel_torque: f64,
+    pub acceleration_torque: f64,
+    pub inertia: f64,
+    pub gear_ratio: f64,
+    pub efficiency: f64,
+    pub safety_factor: f64,
+    pub motor_torque_before_safety: f64,
+    pub motor_torque: f64,
+    pub motor_peak_torque: f64,
+    pub wheel_speed_rpm: f64,
+    pub motor_speed_rpm: f64,
+    pub motor_power: f64,
+    pub motor_peak_power: f64,
+    pub rating: Option<Rating>,
+    /// Physical model: the rotor's inertia reflected to the wheel.
+    pub reflected_inertia: Option<f64>,
+    /// Physical model: the torque that accelerates the rotor.
+    pub rotor_torque: Option<f64>,
+    /// Catalogue motor: its torque-speed line.
+    pub line: Option<SpeedLine>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rating {
+    pub rated_torque: f64,
+    pub peak_torque: Option<f64>,
+    pub max_speed_rpm: f64,
+    pub rotor_inertia: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedLine {
+    pub free_speed_rpm: f64,
+    pub stall_torque: f64,
+    pub stall_current: f64,
+    pub free_current: f64,
+    pub voltage: f64,
+    pub torque_constant: f64,
+    pub current_limit: Option<f64>,
+    pub continuous_current: Option<f64>,
+    pub rotor_inertia_given: bool,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Acceleration {
+    pub linear_min: f64,
+    pub angular_min: f64,
+    pub linear_along: f64,
+    pub tip_over: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Constraint {
+    pub name: String,
+    pub value: f64,
+    pub satisfied: bool,
+}
+
+// -------------------------------------------------------------- compare --
+
+/// One row of `isocaster compare --json` (a list in rank order).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompareRow {
+    pub rank: usize,
+    pub file: String,
+    pub name: String,
+    pub model: String,
+    pub wheels: usize,
+    pub angles_deg: Vec<f64>,
+    pub b: f64,
+    pub r: f64,
+    pub h: f64,
+    pub t: f64,
+    pub w: f64,
+    pub m1: f64,
+    pub m2: f64,
+    pub m3: Option<f64>,
+    pub kappa_max: f64,
+    pub kappa_mean: f64,
+    pub objective: f64,
+    pub objective_delta: f64,
+    pub objective_delta_pct: f64,
+    pub drive_motor_torque: Option<f64>,
+    pub drive_motor_peak_torque: Option<f64>,
+    pub drive_motor_speed_rpm: Option<f64>,
+    pub drive_motor_power: Option<f64>,
+    pub steer_motor_torque: Option<f64>,
+    pub steer_motor_peak_torque: Option<f64>,
+    pub steer_motor_speed_rpm: Option<f64>,
+    pub steer_motor_power: Option<f64>,
+    pub stability_margin: f64,
+    pub tightest_constraint: Option<String>,
+    pub tightest_value: Option<f64>,
+    pub feasible: bool,
+}
+
+// --------------------------------------------------------------- motors --
+
+/// `isocaster motors --json`: the motor sheet.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorSheet {
+    pub name: String,
+    pub wheels: usize,
+    pub design: Design,
+    /// The file's sizing block, as the library reads it (strict).
+    pub sizing: isocaster::sizing::SizingSpec,
+    pub load: Load,
+    pub motors: Vec<MotorRow>,
+    pub constraints: Vec<Constraint>,
+    pub feasible: bool,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Load {
+    pub load_sharing: String,
+    pub total_mass_kg: f64,
+    pub load_per_wheel_kg: f64,
+    pub weight_n: f64,
+}
+
+/// One motor of the sheet; the same columns as `motors.csv`
+/// (`motors::CSV_COLUMNS`, catalogue columns when a catalogue motor).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorRow {
+    pub motor: String,
+    pub load_per_wheel_kg: f64,
+    pub weight_n: f64,
+    pub force_n: f64,
+    pub wheel_torque_nm: f64,
+    pub gear_stages: Vec<f64>,
+    pub gear_ratio: f64,
+    pub efficiency: f64,
+    pub safety_factor: f64,
+    pub motor_torque_before_safety_nm: f64,
+    pub motor_torque_nm: f64,
+    pub acceleration_torque_nm: f64,
+    pub rotor_torque_nm: Option<f64>,
+    pub reflected_inertia_kgm2: Option<f64>,
+    pub motor_peak_torque_nm: f64,
+    pub motor_speed_rpm: f64,
+    pub motor_power_w: f64,
+    pub motor_peak_power_w: f64,
+    pub rated_torque_nm: Option<f64>,
+    pub peak_torque_nm: Option<f64>,
+    pub max_speed_rpm: Option<f64>,
+    pub torque_margin_pct: Option<f64>,
+    pub peak_torque_margin_pct: Option<f64>,
+    pub speed_margin_pct: Option<f64>,
+    pub pass: String,
+    /// A catalogue motor: its columns (`motors::CATALOGUE_COLUMNS`).
+    pub catalogue: Option<CatalogueColumns>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CatalogueColumns {
+    pub part: String,
+    pub source: String,
+    pub voltage_v: f64,
+    pub free_speed_rpm: f64,
+    pub stall_torque_nm: f64,
+    pub torque_constant_nm_per_a: f64,
+    pub current_limit_a: Option<f64>,
+    pub continuous_current_a: Option<f64>,
+    pub current_limit_torque_nm: Option<f64>,
+    pub current_limit_margin_pct: Option<f64>,
+    pub continuous_point_current_a: f64,
+    pub peak_point_current_a: f64,
+    pub line_speed_rpm: f64,
+    pub line_speed_margin_pct: f64,
+    pub rotor_inertia_kgm2: Option<f64>,
+    pub rotor_inertia_given: bool,
+    pub reflected_inertia_kgm2: Option<f64>,
+}
+
+// ---------------------------------------------------------------- sweep --
+
+/// `isocaster sweep --json`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sweep {
+    pub name: String,
+    pub metric: String,
+    pub x: SweepAxis,
+    pub y: Option<SweepAxis>,
+    pub constrained: bool,
+    pub points: Vec<SweepPoint>,
+    /// Index of the best point.
+    pub best: Option<usize>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepAxis {
+    pub name: String,
+    pub min: f64,
+    pub max: f64,
+    pub steps: usize,
+    pub unit: String,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepPoint {
+    pub x: f64,
+    pub y: Option<f64>,
+    pub value: f64,
+    pub kappa_max: f64,
+    pub kappa_mean: f64,
+    pub objective: f64,
+    pub kinematic: f64,
+    pub stability_margin: f64,
+    pub feasible: bool,
+    pub tightest_constraint: Option<String>,
+}
+
+// ------------------------------------------------------------- simulate --
+
+/// `isocaster simulate --json`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    pub name: String,
+    pub twist: [f64; 3],
+    pub duration: f64,
+    pub steps: usize,
+    pub wheels: Vec<SimWheel>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimWheel {
+    pub wheel: usize,
+    pub beta_deg: f64,
+    pub initial_deg: f64,
+    pub final_deg: f64,
+    pub final_rad: f64,
+    pub final_rho_rad: f64,
+}
+
+// ------------------------------------------------------------ reproduce --
+
+/// One entry of `isocaster reproduce --json`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReproduceEntry {
+    pub id: String,
+    pub title: String,
+    pub files: Vec<String>,
+    pub claim: String,
+    pub computed: String,
+    pub verdict: String,
+    pub why: String,
+    pub numbers: Vec<(String, f64)>,
+    pub extra: String,
+}
+
+// ---------------------------------------------------------- result.json --
+
+/// `result.json` of `optimize` (and the point files of `pareto`): the
+/// problem part and the `result` block read by the library's strict
+/// `ProblemFile`, the evaluation inside as an [`Evaluation`].
+#[track_caller]
+pub fn result_file(what: &str, text: &str) -> (isocaster::spec::ProblemFile, Evaluation) {
+    let file: isocaster::spec::ProblemFile = parse(what, text);
+    let result = file
+        .result
+        .as_ref()
+        .unwrap_or_else(|| panic!("{what}: no result block"));
+    let ev = parse_value(&format!("{what}: result.evaluation"), &result.evaluation);
+    (file, ev)
+}
+
+// --------------------------------------------------------------- pareto --
+
+/// `isocaster pareto --json`: the front.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Front {
+    pub objectives: [String; 2],
+    pub interrupted: bool,
+    pub points: Vec<FrontPoint>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrontPoint {
+    pub point: usize,
+    /// Objective A and B.
+    pub a: f64,
+    pub b: f64,
+    /// The bound on B of this point; `None` at the two ends.
+    pub epsilon: Option<f64>,
+    pub feasible: bool,
+    pub dominated: bool,
+    pub file: String,
+    pub variables: std::collections::BTreeMap<String, f64>,
+}
+
+// ---------------------------------------------------------------- tests --
+
+use crate::common::*;
+
+fn json_of(args: &[&str]) -> String {
+    let o = run(args);
+    assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
+    stdout(&o)
+}
+
+fn shipped(dir: &str) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(root().join(dir))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "json"))
+        .map(|p| {
+            p.strip_prefix(root())
+                .unwrap()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+/// `evaluate --json` of every shipped problem, and `motors --json` of every
+/// one with a sizing block, read strictly.
+#[test]
+fn evaluate_and_motors_json_of_every_shipped_problem() {
+    for p in shipped("problems") {
+        let ev: Evaluation = parse(&p, &json_of(&["evaluate", &p, "--json"]));
+        assert!(!ev.metrics.samples.is_empty(), "{p}");
+        assert_eq!(ev.wheels.angles_deg.len(), ev.wheels.count, "{p}");
+        assert_eq!(ev.model.is_some(), ev.physical.is_some(), "{p}");
+        if ev.sizing.is_some() {
+            let m: MotorSheet = parse(&p, &json_of(&["motors", &p, "--json"]));
+            assert_eq!(m.motors.len(), 2, "{p}");
+            assert_eq!(m.wheels, ev.wheels.count, "{p}");
+        }
+    }
+}
+
+/// Every committed `result.json` and Pareto point file, read strictly.
+#[test]
+fn committed_result_files_parse_strictly() {
+    let mut n = 0;
+    for dir in std::fs::read_dir(root().join("results")).unwrap() {
+        let dir = dir.unwrap().path();
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let f = e.unwrap().path();
+            let name = f.file_name().unwrap().to_string_lossy().into_owned();
+            if name == "result.json" || (name.starts_with("point-") && name.ends_with(".json")) {
+                let text = std::fs::read_to_string(&f).unwrap();
+                let (file, ev) = result_file(&f.display().to_string(), &text);
+                assert_eq!(file.design.b, ev.design.b, "{}", f.display());
+                n += 1;
+            }
+        }
+    }
+    assert!(n >= 10, "{n} result files");
+}
+
+/// `compare`, `sweep` (one and two axes), `simulate`, `pareto`,
+/// `reproduce` and `optimize --json`, read strictly.
+#[test]
+fn every_other_json_output_parses_strictly() {
+    let t = tempfile::tempdir().unwrap();
+    let out = |s: &str| t.path().join(s).to_string_lossy().into_owned();
+    let rows: Vec<CompareRow> = parse(
+        "compare",
+        &json_of(&[
+            "compare",
+            "problems/thesis-design.json",
+            "problems/thesis-appendix-a.json",
+            "problems/xr4000.json",
+            "problems/catalogue-motors.json",
+            "--json",
+        ]),
+    );
+    assert_eq!(
+        rows.iter().map(|r| r.rank).collect::<Vec<_>>(),
+        [1, 2, 3, 4]
+    );
+    let sw: Sweep = parse(
+        "sweep",
+        &json_of(&[
+            "sweep",
+            "problems/thesis-four-wheel.json",
+            "--x",
+            "b:0.01:0.1:3",
+            "-q",
+            "-o",
+            &out("s1"),
+            "--json",
+        ]),
+    );
+    assert_eq!((sw.points.len(), sw.x.unit.as_str()), (3, "m"));
+    let sw: Sweep = parse(
+        "sweep 2d",
+        &json_of(&[
+            "sweep",
+            "problems/thesis-four-wheel.json",
+            "--x",
+            "b:0.01:0.1:3",
+            "--y",
+            "m3:10:50:2",
+            "-q",
+            "-o",
+            &out("s2"),
+            "--json",
+        ]),
+    );
+    assert_eq!(sw.points.len(), 6);
+    assert!(sw.y.is_some() && sw.points.iter().all(|p| p.y.is_some()));
+    let sim: Simulation = parse(
+        "simulate",
+        &json_of(&[
+            "simulate",
+            "problems/thesis-design.json",
+            "--twist",
+            "0.5,0,0",
+            "--time",
+            "0.1",
+            "-o",
+            &out("sim"),
+            "--json",
+        ]),
+    );
+    assert_eq!(sim.wheels.len(), 4);
+    let front: Front = parse(
+        "pareto",
+        &json_of(&[
+            "pareto",
+            "problems/pareto-isotropy-torque.json",
+            "--objectives",
+            "translational,motor_torque",
+            "--points",
+            "3",
+            "-q",
+            "-o",
+            &out("par"),
+            "--json",
+        ]),
+    );
+    assert_eq!(front.points.len(), 3);
+    let entries: Vec<ReproduceEntry> = parse(
+        "reproduce",
+        &json_of(&["reproduce", "-q", "-o", &out("rep"), "--json"]),
+    );
+    assert!(entries.len() > 20);
+    let text = json_of(&[
+        "optimize",
+        "problems/thesis-four-wheel.json",
+        "-q",
+        "--threads",
+        "1",
+        "-o",
+        &out("opt"),
+        "--json",
+    ]);
+    let (_, ev) = result_file("optimize --json", &text);
+    assert!(ev.feasible);
+    let written = std::fs::read_to_string(t.path().join("opt/result.json")).unwrap();
+    result_file("result.json", &written);
+}
+
+/// A `result.json` (or Pareto point file) checked by [`result_file`], as a
+/// value for the tests that look at single keys.
+#[track_caller]
+pub fn read_result(p: &std::path::Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    result_file(&p.display().to_string(), &text);
+    serde_json::from_str(&text).unwrap()
+}
