@@ -22,6 +22,24 @@ fn small_heatmap(title: &str, z: &[Vec<f64>], log_z: bool) -> String {
     .unwrap()
 }
 
+/// `svg` is a closed SVG document with no non-finite number written into
+/// it (a NaN or inf that reached a coordinate).
+fn assert_finite_svg(svg: &str) {
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    for bad in ["NaN", "inf"] {
+        assert!(!svg.contains(bad), "{bad} in the SVG");
+    }
+}
+
+/// `svg` is an empty plot: a closed SVG saying "no data".
+fn assert_no_data(svg: &str) {
+    assert_finite_svg(svg);
+    assert!(
+        svg_texts(svg).iter().any(|t| t == "no data"),
+        "no 'no data'"
+    );
+}
+
 fn sample_kappa(n: usize) -> Vec<(f64, f64)> {
     (0..n)
         .map(|i| {
@@ -156,7 +174,10 @@ fn non_finite_values_are_skipped() {
         ),
     ];
     for clip in [None, Some(10.0)] {
-        assert!(cnpp("nan cnpp", &s, clip, "φ").unwrap().starts_with("<svg"));
+        let svg = cnpp("nan cnpp", &s, clip, "φ").unwrap();
+        assert_finite_svg(&svg);
+        let t = svg_texts(&svg);
+        assert!(t.iter().any(|x| x == "bad") && t.iter().any(|x| x == "also"));
     }
     for log in [false, true] {
         let opts = LineOpts {
@@ -166,11 +187,10 @@ fn non_finite_values_are_skipped() {
             hline: Some((f64::NAN, "ref".into())),
             ..LineOpts::default()
         };
-        assert!(
-            lines("nan lines", "x", "y", &s, &opts)
-                .unwrap()
-                .starts_with("<svg")
-        );
+        let svg = lines("nan lines", "x", "y", &s, &opts).unwrap();
+        assert_finite_svg(&svg);
+        let t = svg_texts(&svg);
+        assert!(t.iter().any(|x| x == "bad") && t.iter().any(|x| x == "also"));
     }
     let p = Panel {
         title: "p".into(),
@@ -178,7 +198,7 @@ fn non_finite_values_are_skipped() {
         y_label: "y".into(),
         series: s.to_vec(),
     };
-    assert!(panels("nan panels", &[p]).unwrap().starts_with("<svg"));
+    assert_finite_svg(&panels("nan panels", &[p]).unwrap());
     let z = vec![vec![f64::NAN, 1.0], vec![f64::INFINITY, 2.0]];
     assert!(is_svg_with(
         &small_heatmap("nan heat", &z, false),
@@ -196,32 +216,28 @@ fn non_finite_values_are_skipped() {
         axes: [[f64::NAN, 0.0], [0.0, 1.0]],
         lengths: [1.0, f64::INFINITY],
     };
-    assert!(
-        ellipses("nan ellipse", &[("e".into(), [0.0, 0.0], e)], "x", "y")
-            .unwrap()
-            .starts_with("<svg")
-    );
-    assert!(
-        base_picture(
+    assert_finite_svg(&ellipses("nan ellipse", &[("e".into(), [0.0, 0.0], e)], "x", "y").unwrap());
+    assert_finite_svg(
+        &base_picture(
             "nan base",
             0.3,
             0.02,
             &[0.0, f64::NAN],
-            &[("s".into(), vec![f64::NAN, 1.0])]
+            &[("s".into(), vec![f64::NAN, 1.0])],
         )
-        .is_ok()
+        .unwrap(),
     );
 }
 
 #[test]
 fn empty_inputs_do_not_panic() {
     let empty: [Series; 0] = [];
-    assert!(cnpp("e", &empty, None, "φ").is_ok());
-    assert!(cnpp("e", &[("x".into(), vec![])], Some(10.0), "φ").is_ok());
+    assert_no_data(&cnpp("e", &empty, None, "φ").unwrap());
+    assert_no_data(&cnpp("e", &[("x".into(), vec![])], Some(10.0), "φ").unwrap());
     assert!(cnpp("e", &empty, Some(f64::NAN), "φ").is_err());
-    assert!(lines("e", "x", "y", &empty, &LineOpts::default()).is_ok());
-    assert!(
-        lines(
+    assert_no_data(&lines("e", "x", "y", &empty, &LineOpts::default()).unwrap());
+    assert_no_data(
+        &lines(
             "e",
             "x",
             "y",
@@ -229,12 +245,12 @@ fn empty_inputs_do_not_panic() {
             &LineOpts {
                 log_x: true,
                 ..LineOpts::default()
-            }
+            },
         )
-        .is_ok()
+        .unwrap(),
     );
     assert!(panels("e", &[]).is_err());
-    assert!(panels("e", &[Panel::default()]).is_ok());
+    assert_no_data(&panels("e", &[Panel::default()]).unwrap());
     assert!(
         heatmap(&Heatmap {
             title: "e",
@@ -261,8 +277,8 @@ fn empty_inputs_do_not_panic() {
         })
         .is_err()
     );
-    assert!(ellipses("e", &[], "x", "y").is_ok());
-    assert!(base_picture("e", 0.3, 0.02, &[], &[]).is_ok());
+    assert_finite_svg(&ellipses("e", &[], "x", "y").unwrap());
+    assert_finite_svg(&base_picture("e", 0.3, 0.02, &[], &[]).unwrap());
     assert!(base_picture("e", 0.3, 0.02, &[0.0], &[("s".into(), vec![])]).is_err());
     assert!(base_picture("e", 0.0, 0.02, &[0.0], &[]).is_err());
 }
