@@ -147,7 +147,7 @@ pub enum Command {
     /// Example: isocaster simulate problems/thesis-design.json --twist
     /// 0.5,0,0 --time 0.6
     Simulate(SimulateArgs),
-    /// Trace the trade-off front of two objectives (SPEC 9).
+    /// Trace the trade-off front of two objectives (epsilon-constraint).
     ///
     /// Epsilon-constraint: the two single-objective optima are the ends;
     /// between them the points minimise A subject to B <= epsilon for
@@ -216,7 +216,7 @@ pub struct EvaluateArgs {
 /// The arguments of `isocaster compare`.
 #[derive(Debug, Args)]
 pub struct CompareArgs {
-    /// One or more files (two or more to compare).
+    /// Design, problem or result files (JSON), one or more (two or more to compare).
     #[arg(required = true, num_args = 1..)]
     pub files: Vec<PathBuf>,
     /// Print JSON (a list in rank order) instead of a table: the same
