@@ -1,16 +1,88 @@
 //! argmin's particle swarm over the box of the free parameters (the default
-//! global search).
+//! global search), stopped once it has settled.
 
 use argmin::core::observers::ObserverMode;
-use argmin::core::{Error as ArgminError, Executor};
-use argmin::solver::particleswarm::ParticleSwarm;
+use argmin::core::{
+    Error as ArgminError, Executor, KV, PopulationState, Problem, Solver, TerminationReason,
+    TerminationStatus,
+};
+use argmin::solver::particleswarm::{Particle, ParticleSwarm};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::optimize::Settings;
 use crate::optimize::problem::{BoundedProblem, Evaluator};
 
-/// Runs the swarm of `settings.population` particles in `[lo, hi]` for
-/// `settings.iterations` iterations, its moves drawn from `rng`.
+/// Iterations without a relative improvement above [`SETTLED`] after which a
+/// swarm stops on its own.
+pub const PATIENCE: u64 = 30;
+/// The same when the swarm's best agrees (to [`AGREES`]) with the best that
+/// any start of the job has found: the starts agree, the polish finishes.
+pub const PATIENCE_AGREED: u64 = 10;
+/// Relative improvement of the best cost that counts as progress.
+pub const SETTLED: f64 = 1e-12;
+/// Relative difference of two starts' best objectives that counts as agreement.
+pub const AGREES: f64 = 1e-9;
+
+/// [`ParticleSwarm`] with a termination rule (argmin's `Solver::terminate`):
+/// the swarm stops when its best cost has not improved by more than
+/// [`SETTLED`] relative in [`PATIENCE`] iterations, or in
+/// [`PATIENCE_AGREED`] iterations when that best agrees with the job's best
+/// (another start has reached the same optimum). The polish then takes the
+/// best to its active constraints, so a settled swarm only spends
+/// evaluations; every start still runs.
+struct Settling<'e, 'a> {
+    swarm: ParticleSwarm<Vec<f64>, f64, Xoshiro256PlusPlus>,
+    ev: &'e Evaluator<'a>,
+    best: f64,
+    since: u64,
+}
+
+type Swarm = PopulationState<Particle<Vec<f64>, f64>, f64>;
+
+impl<'p> Solver<BoundedProblem<'p, '_>, Swarm> for Settling<'_, '_> {
+    fn name(&self) -> &str {
+        "Particle Swarm Optimization (stops when settled)"
+    }
+
+    fn init(
+        &mut self,
+        problem: &mut Problem<BoundedProblem<'p, '_>>,
+        state: Swarm,
+    ) -> Result<(Swarm, Option<KV>), ArgminError> {
+        self.swarm.init(problem, state)
+    }
+
+    fn next_iter(
+        &mut self,
+        problem: &mut Problem<BoundedProblem<'p, '_>>,
+        state: Swarm,
+    ) -> Result<(Swarm, Option<KV>), ArgminError> {
+        let (state, kv) = self.swarm.next_iter(problem, state)?;
+        let c = state.get_best_cost();
+        if c < self.best - SETTLED * self.best.abs() {
+            self.best = c;
+            self.since = 0;
+        } else {
+            self.since += 1;
+        }
+        Ok((state, kv))
+    }
+
+    fn terminate(&mut self, _state: &Swarm) -> TerminationStatus {
+        let job = self.ev.job_best();
+        let agreed = (self.best - job).abs() <= AGREES * job.abs();
+        let patience = if agreed { PATIENCE_AGREED } else { PATIENCE };
+        if self.since >= patience {
+            TerminationStatus::Terminated(TerminationReason::SolverConverged)
+        } else {
+            TerminationStatus::NotTerminated
+        }
+    }
+}
+
+/// Runs the swarm of `settings.population` particles in `[lo, hi]` for at
+/// most `settings.iterations` iterations (fewer once it has settled, see
+/// [`Settling`]), its moves drawn from `rng`.
 ///
 /// # Errors
 /// argmin's, e.g. when the job is interrupted.
@@ -21,7 +93,12 @@ pub fn run(
     hi: Vec<f64>,
     rng: Xoshiro256PlusPlus,
 ) -> Result<(), ArgminError> {
-    let pso = ParticleSwarm::new((lo, hi), settings.population).with_rng_generator(rng);
+    let pso = Settling {
+        swarm: ParticleSwarm::new((lo, hi), settings.population).with_rng_generator(rng),
+        ev,
+        best: f64::INFINITY,
+        since: 0,
+    };
     Executor::new(BoundedProblem(ev), pso)
         .configure(|s| s.max_iters(settings.iterations).counting(true))
         .add_observer(ev.observer(true), ObserverMode::Always)
