@@ -393,6 +393,10 @@ pub struct SolverSpec {
     /// Particles of the swarm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub population: Option<usize>,
+    /// Swarm iterations without improvement before the swarm stops (0: run
+    /// every iteration).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub patience: Option<u64>,
     /// Convergence tolerance (simplex standard deviation, gradient norm).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
@@ -1030,6 +1034,7 @@ impl ProblemFile {
                     MAX_RESTARTS as u64,
                 ),
                 ("solver.iterations", s.iterations, 1, MAX_ITERATIONS),
+                ("solver.patience", s.patience, 0, MAX_ITERATIONS),
                 (
                     "solver.population",
                     s.population.map(|v| v as u64),

@@ -90,6 +90,7 @@ const THESIS: &str = r#"{
     "restarts": 4,
     "iterations": 150,
     "population": 30,
+    "patience": 30,
     "tolerance": 1e-12,
     "temperature": 0.05,
     "polish": true
@@ -201,6 +202,7 @@ const PHYSICAL: &str = r#"{
     "restarts": 4,
     "iterations": 150,
     "population": 30,
+    "patience": 30,
     "tolerance": 1e-12,
     "temperature": 0.05,
     "polish": true

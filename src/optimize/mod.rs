@@ -37,6 +37,8 @@ use space::SearchSpace;
 
 /// Default number of independent starts.
 pub const DEFAULT_RESTARTS: usize = 4;
+/// Swarm iterations without improvement before a start's swarm stops (`solver.patience`).
+pub const DEFAULT_PATIENCE: u64 = 30;
 /// Stability margin enforced when the placement is free and the problem
 /// gives no `constraints.stability_margin_min`.
 pub const DEFAULT_PLACEMENT_MARGIN: f64 = 0.1;
@@ -49,6 +51,8 @@ pub struct Settings {
     pub restarts: usize,
     pub iterations: u64,
     pub population: usize,
+    /// Swarm iterations without improvement before it stops (0: never).
+    pub patience: u64,
     pub tolerance: f64,
     pub temperature: f64,
     pub polish: bool,
@@ -93,6 +97,7 @@ impl Job {
                 SolverName::Lbfgs => 100,
             }),
             population: s.population.unwrap_or((10 * dim).clamp(20, 60)),
+            patience: s.patience.unwrap_or(DEFAULT_PATIENCE),
             tolerance: s.tolerance.unwrap_or(match solver {
                 SolverName::Lbfgs => 1e-10,
                 _ => 1e-12,

@@ -326,13 +326,6 @@ impl<'a> Evaluator<'a> {
         Ok(if v.is_finite() { v } else { INFEASIBLE })
     }
 
-    /// Best feasible objective of any start of the job so far (infinite
-    /// before the first feasible design).
-    #[must_use]
-    pub fn job_best(&self) -> f64 {
-        self.shared.best()
-    }
-
     /// The cost of `x` ([`Assessment::cost`]); counts the evaluation and
     /// tracks the best. Errors once the job is interrupted, which stops the
     /// argmin executor running this start.

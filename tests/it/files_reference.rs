@@ -191,6 +191,7 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
             restarts: Some(2),
             iterations: Some(10),
             population: Some(20),
+            patience: Some(25),
             tolerance: Some(1e-9),
             temperature: Some(0.1),
             polish: Some(true),

@@ -487,6 +487,7 @@ fn sigint_writes_the_best_design_so_far() {
     let dir = tempfile::tempdir().unwrap();
     let p = write_problem(dir.path(), "long", |v| {
         v["solver"]["iterations"] = serde_json::json!(100_000_000u64);
+        v["solver"]["patience"] = serde_json::json!(0);
         v["solver"]["restarts"] = serde_json::json!(2);
     });
     let out = dir.path().join("out");
@@ -538,4 +539,41 @@ fn sigint_writes_the_best_design_so_far() {
         .output()
         .unwrap();
     assert_eq!(e.status.code(), Some(0));
+}
+
+/// The swarm stops once settled (`solver.patience`, default 30): on shipped
+/// problems whose starts all reach the same optimum it spends far fewer
+/// evaluations than the full 150 iterations and lands on the same objective
+/// (to 1e-10 relative) as with `patience: 0`, every start included.
+#[test]
+fn settled_swarms_stop_early_with_the_same_optimum() {
+    for name in ["thesis-four-wheel", "table-4-1", "free-placement"] {
+        let path = root().join(format!("problems/{name}.json"));
+        let run = |patience: u64| {
+            let mut pf = spec::read(&path).unwrap();
+            pf.solver.as_mut().unwrap().patience = Some(patience);
+            let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
+            optimize::run(&job, &JobMonitor::new())
+        };
+        let (full, settled) = (run(0), run(30));
+        assert_eq!(
+            full.starts.len(),
+            settled.starts.len(),
+            "{name}: every start runs"
+        );
+        assert!(
+            (settled.evaluations as f64) < 0.8 * full.evaluations as f64,
+            "{name}: {} evaluations settled vs {} in full",
+            settled.evaluations,
+            full.evaluations
+        );
+        let (a, b) = (
+            full.best().assessment.objective,
+            settled.best().assessment.objective,
+        );
+        assert!(
+            (a - b).abs() <= 1e-10 * a,
+            "{name}: objective {b} settled vs {a} in full"
+        );
+    }
 }

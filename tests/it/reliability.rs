@@ -203,6 +203,7 @@ fn signals_stop_optimize_with_the_best_so_far() {
     let dir = tempfile::tempdir().unwrap();
     let p = problem(dir.path(), "long", |v| {
         v["solver"]["iterations"] = serde_json::json!(100_000_000u64);
+        v["solver"]["patience"] = serde_json::json!(0);
         v["solver"]["restarts"] = serde_json::json!(3);
     });
     for (i, sig) in ["INT", "TERM", "HUP", "INT", "TERM", "HUP"]

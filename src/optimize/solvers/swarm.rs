@@ -12,34 +12,26 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use crate::optimize::Settings;
 use crate::optimize::problem::{BoundedProblem, Evaluator};
 
-/// Iterations without a relative improvement above [`SETTLED`] after which a
-/// swarm stops on its own.
-pub const PATIENCE: u64 = 30;
-/// The same when the swarm's best agrees (to [`AGREES`]) with the best that
-/// any start of the job has found: the starts agree, the polish finishes.
-pub const PATIENCE_AGREED: u64 = 10;
 /// Relative improvement of the best cost that counts as progress.
 pub const SETTLED: f64 = 1e-12;
-/// Relative difference of two starts' best objectives that counts as agreement.
-pub const AGREES: f64 = 1e-9;
 
 /// [`ParticleSwarm`] with a termination rule (argmin's `Solver::terminate`):
 /// the swarm stops when its best cost has not improved by more than
-/// [`SETTLED`] relative in [`PATIENCE`] iterations, or in
-/// [`PATIENCE_AGREED`] iterations when that best agrees with the job's best
-/// (another start has reached the same optimum). The polish then takes the
-/// best to its active constraints, so a settled swarm only spends
-/// evaluations; every start still runs.
-struct Settling<'e, 'a> {
+/// [`SETTLED`] relative in `patience` iterations (`solver.patience`; 0 runs
+/// every iteration). The polish then takes the best to its active
+/// constraints, so a settled swarm would only spend evaluations; every start
+/// still runs. The rule looks at the start's own swarm only, so a job's
+/// result does not depend on the number of threads.
+struct Settling {
     swarm: ParticleSwarm<Vec<f64>, f64, Xoshiro256PlusPlus>,
-    ev: &'e Evaluator<'a>,
+    patience: u64,
     best: f64,
     since: u64,
 }
 
 type Swarm = PopulationState<Particle<Vec<f64>, f64>, f64>;
 
-impl<'p> Solver<BoundedProblem<'p, '_>, Swarm> for Settling<'_, '_> {
+impl<'p> Solver<BoundedProblem<'p, '_>, Swarm> for Settling {
     fn name(&self) -> &str {
         "Particle Swarm Optimization (stops when settled)"
     }
@@ -69,10 +61,7 @@ impl<'p> Solver<BoundedProblem<'p, '_>, Swarm> for Settling<'_, '_> {
     }
 
     fn terminate(&mut self, _state: &Swarm) -> TerminationStatus {
-        let job = self.ev.job_best();
-        let agreed = (self.best - job).abs() <= AGREES * job.abs();
-        let patience = if agreed { PATIENCE_AGREED } else { PATIENCE };
-        if self.since >= patience {
+        if self.patience > 0 && self.since >= self.patience {
             TerminationStatus::Terminated(TerminationReason::SolverConverged)
         } else {
             TerminationStatus::NotTerminated
@@ -95,7 +84,7 @@ pub fn run(
 ) -> Result<(), ArgminError> {
     let pso = Settling {
         swarm: ParticleSwarm::new((lo, hi), settings.population).with_rng_generator(rng),
-        ev,
+        patience: settings.patience,
         best: f64::INFINITY,
         since: 0,
     };
