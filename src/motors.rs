@@ -251,12 +251,10 @@ fn rows<'a>(spec: &'a SizingSpec, sizing: &'a Sizing, c: &Constraints) -> [Row<'
     ]
 }
 
-fn stages_text(stages: &[f64]) -> String {
-    stages
-        .iter()
-        .map(|s| s.to_string())
-        .collect::<Vec<_>>()
-        .join("x")
+/// The stages as `4x3`, each with `fmt` (readable digits: a free ratio is
+/// a single fractional stage).
+fn stages_text(stages: &[f64], fmt: fn(f64) -> String) -> String {
+    stages.iter().map(|&s| fmt(s)).collect::<Vec<_>>().join("x")
 }
 
 fn opt_text(v: Option<f64>) -> String {
@@ -292,7 +290,7 @@ pub fn csv(
             format::csv_cell(m.force),
             format::csv_cell(m.wheel_torque),
             format::csv_cell(m.acceleration_torque),
-            stages_text(r.stages),
+            stages_text(r.stages, format::csv_cell),
             format::csv_cell(m.gear_ratio),
             format::csv_cell(m.efficiency),
             format::csv_cell(m.safety_factor),
@@ -604,8 +602,8 @@ pub fn markdown(
     line(
         &mut o,
         "gear stages",
-        stages_text(d.stages),
-        stages_text(s.stages),
+        stages_text(d.stages, format::sheet),
+        stages_text(s.stages, format::sheet),
     );
     line(
         &mut o,

@@ -1170,3 +1170,42 @@ fn summaries_show_the_unit_of_every_dimensional_value() {
         "{drive}"
     );
 }
+
+/// A free gear ratio is one fractional stage: the motor sheet shows it with
+/// readable digits (Markdown: the sheet's 5, CSV: at most 10), as every
+/// other number.
+#[test]
+fn fractional_gear_stages_have_readable_digits() {
+    let r = "results/gear-ratio/result.json";
+    let md = run(&["motors", r, "--format", "md"]);
+    assert_eq!(md.status.code(), Some(0), "{}", stderr(&md));
+    let md = stdout(&md);
+    let row = md
+        .lines()
+        .find(|l| l.starts_with("| gear stages |"))
+        .expect("a gear stages row");
+    let cells: Vec<&str> = row
+        .split('|')
+        .map(str::trim)
+        .filter(|c| !c.is_empty())
+        .collect();
+    assert_eq!(cells.len(), 3, "{row}");
+    for c in &cells[1..] {
+        let x: f64 = c.parse().unwrap_or_else(|_| panic!("`{c}` in {row}"));
+        assert!(x.fract() != 0.0, "the optimised ratio is fractional: {row}");
+        assert!(significant_digits(c) <= 5, "{row}");
+    }
+    let csv = run(&["motors", r, "--format", "csv"]);
+    let text = stdout(&csv);
+    let mut rd = csv::Reader::from_reader(text.as_bytes());
+    let col = rd
+        .headers()
+        .unwrap()
+        .iter()
+        .position(|h| h == "gear_stages")
+        .unwrap();
+    for rec in rd.records() {
+        let cell = rec.unwrap()[col].to_string();
+        assert!(significant_digits(&cell) <= 10, "`{cell}`");
+    }
+}
