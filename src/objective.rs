@@ -8,14 +8,25 @@
 //! (`translational`) or `kappa(D Lambda_aug D)` (`full`), and the objective is
 //! `f = w_max max_k kappa_k + w_mean mean_k kappa_k`.
 //!
-//! [`evaluate`] is allocation free and calls no trigonometric function
-//! beyond two per wheel: the frame-{E} matrix `Lambda^E(phi)` is tabulated once
-//! per evaluation on the sample grid (half of it, by the symmetry
-//! `Lambda^E(-phi) = D1 Lambda^E(phi) D1`), and every wheel whose placement
-//! falls on the grid reads it with an index shift. A 2x2 symmetric matrix
-//! is carried as `m0 I + [[u, v], [v, -u]]`, so rotating it by `theta`
-//! rotates `(u, v)` by `2 theta` and its condition number is
-//! `(m0 + |(u, v)|) / (m0 - |(u, v)|)`.
+//! [`evaluate`] allocates nothing once its [`Workspace`] exists (the
+//! workspace holds every column for its `K`; only a design with more than
+//! 16 wheels grows the wheel list, once) and calls no trigonometric
+//! function beyond two per wheel. The translational metric of the thesis
+//! model (a Schur complement per wheel, rational in `phi`) tabulates the
+//! frame-{E} matrix `Lambda^E(phi)` once per evaluation on the sample grid
+//! (half of it, by the symmetry `Lambda^E(-phi) = D1 Lambda^E(phi) D1`);
+//! every wheel on the grid reads it with an index shift, a wheel off the
+//! grid is evaluated sample by sample, and one that mirrors another about a
+//! grid angle reads that wheel's values backwards. The `full` metric and the
+//! physical model's translational block are sums of `Lambda^E`, whose entries
+//! are trigonometric polynomials of degree three: `lambda_aug_fourier`
+//! sums them once per design, for any number and placement of wheels. A 2x2
+//! symmetric matrix is carried as `m0 I + [[u, v], [v, -u]]`, so rotating it
+//! by `theta` rotates `(u, v)` by `2 theta` and its condition number is
+//! `(m0 + |(u, v)|) / (m0 - |(u, v)|)`; a 3x3 one's extreme eigenvalues come
+//! from its [`Arrowhead`] form. The sample loops vectorise (structure of
+//! arrays) and are also compiled for AVX2, chosen at run time with
+//! bit-identical results.
 
 use serde::{Deserialize, Serialize};
 
