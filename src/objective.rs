@@ -207,8 +207,8 @@ pub struct ObjectiveConfig {
 impl Default for ObjectiveConfig {
     fn default() -> Self {
         ObjectiveConfig {
-            metric: Metric::Translational,
-            steering: Steering::Heading,
+            metric: Metric::default(),
+            steering: Steering::default(),
             samples: 360,
             w_max: 0.5,
             w_mean: 0.5,
