@@ -268,7 +268,13 @@ pub fn report_html(
                     &[
                         kind,
                         escape(&a.name),
-                        num(a.value, 6),
+                        match a.bound {
+                            Some(_) => escape(&crate::format::with_unit(
+                                num(a.value, 6),
+                                crate::optimize::active::variable_unit(&a.name),
+                            )),
+                            None => num(a.value, 6),
+                        },
                         num(a.sensitivity, 4),
                         escape(&a.unit),
                         escape(&a.explanation),

@@ -118,7 +118,17 @@ fn report_html_renders_with_the_numbers_in_chromium() {
     }
     assert!(!r["result"]["active"].as_array().unwrap().is_empty());
     for a in r["result"]["active"].as_array().unwrap() {
-        assert!(dom.contains(a["name"].as_str().unwrap()));
+        let name = a["name"].as_str().unwrap();
+        assert!(dom.contains(name));
+        // A variable at a bound shows its value with its unit.
+        if a["kind"] == "bound" {
+            let unit = isocaster::optimize::active::variable_unit(name);
+            let v = isocaster::report::table::num(a["value"].as_f64().unwrap(), 6);
+            assert!(
+                dom.contains(&format!("{v} {unit}")),
+                "{name}: {v} {unit} not shown"
+            );
+        }
     }
     assert!(dom.contains("Motor sheet") && dom.contains("Why the optimum is here"));
     assert!(
