@@ -4,7 +4,9 @@
 use crate::report::format::csv_cell;
 use serde::Serialize;
 
-use crate::evaluate::Evaluation;
+use crate::evaluate::{Evaluation, objective_unit};
+use crate::format::with_unit;
+use crate::objective::Metric;
 use crate::report::table::{Table, num};
 
 /// One candidate in a comparison.
@@ -16,6 +18,10 @@ pub struct Candidate {
     pub name: String,
     /// `thesis` or `physical` (SPEC 7).
     pub model: String,
+    /// The objective's metric (`translational`, `full`, `linear_acceleration`,
+    /// `angular_acceleration`): objectives of different metrics are not
+    /// comparable.
+    pub metric: Metric,
     pub wheels: usize,
     pub angles_deg: Vec<f64>,
     pub b: f64,
@@ -29,10 +35,10 @@ pub struct Candidate {
     pub kappa_max: f64,
     pub kappa_mean: f64,
     pub objective: f64,
-    /// `objective - best objective`.
-    pub objective_delta: f64,
-    /// `100 (objective / best - 1)`.
-    pub objective_delta_pct: f64,
+    /// `objective - best objective`; `None` when the best has another metric.
+    pub objective_delta: Option<f64>,
+    /// `100 (objective / best - 1)`; `None` when the best has another metric.
+    pub objective_delta_pct: Option<f64>,
     pub drive_motor_torque: Option<f64>,
     pub drive_motor_peak_torque: Option<f64>,
     pub drive_motor_speed_rpm: Option<f64>,
@@ -61,8 +67,15 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
     });
     let best = order
         .first()
-        .map(|&i| items[i].1.metrics.objective)
-        .unwrap_or(f64::NAN);
+        .map(|&i| (items[i].1.metrics.objective, items[i].1.metrics.metric));
+    let delta = |e: &Evaluation| {
+        best.filter(|&(_, m)| m == e.metrics.metric).map(|(b, _)| {
+            (
+                e.metrics.objective - b,
+                100.0 * (e.metrics.objective / b - 1.0),
+            )
+        })
+    };
     order
         .iter()
         .enumerate()
@@ -80,6 +93,7 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
                 file: file.clone(),
                 name: e.name.clone(),
                 model: e.model.as_str().to_string(),
+                metric: e.metrics.metric,
                 wheels: e.wheels.count,
                 angles_deg: e.wheels.angles_deg.clone(),
                 b: d.b,
@@ -93,8 +107,8 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
                 kappa_max: e.metrics.kappa_max,
                 kappa_mean: e.metrics.kappa_mean,
                 objective: e.metrics.objective,
-                objective_delta: e.metrics.objective - best,
-                objective_delta_pct: 100.0 * (e.metrics.objective / best - 1.0),
+                objective_delta: delta(e).map(|d| d.0),
+                objective_delta_pct: delta(e).map(|d| d.1),
                 drive_motor_torque: sz.map(|s| s.drive.motor_torque),
                 drive_motor_peak_torque: sz.map(|s| s.drive.motor_peak_torque),
                 drive_motor_speed_rpm: sz.map(|s| s.drive.motor_speed_rpm),
@@ -161,15 +175,17 @@ fn rows(c: &[Candidate]) -> Vec<(String, Vec<String>)> {
     }
     r.push(("kappa max".into(), col(&|x| num(x.kappa_max, 7))));
     r.push(("kappa mean".into(), col(&|x| num(x.kappa_mean, 7))));
-    r.push(("objective".into(), col(&|x| num(x.objective, 9))));
+    r.push(("metric".into(), col(&|x| x.metric.as_str().to_string())));
+    r.push((
+        "objective".into(),
+        col(&|x| with_unit(num(x.objective, 9), objective_unit(x.metric))),
+    ));
     r.push((
         "vs best".into(),
-        col(&|x| {
-            if x.rank == 1 {
-                "best".to_string()
-            } else {
-                format!("{:+.4}%", x.objective_delta_pct)
-            }
+        col(&|x| match (x.rank, x.objective_delta_pct) {
+            (1, _) => "best".to_string(),
+            (_, Some(p)) => format!("{p:+.4}%"),
+            (_, None) => "other metric".to_string(),
         }),
     ));
     r.push((
@@ -272,6 +288,7 @@ pub fn csv(c: &[Candidate]) -> Result<String, csv::Error> {
         "rank",
         "file",
         "name",
+        "metric",
         "wheels",
         "angles_deg",
         "b_m",
@@ -306,6 +323,7 @@ pub fn csv(c: &[Candidate]) -> Result<String, csv::Error> {
             x.rank.to_string(),
             x.file.clone(),
             x.name.clone(),
+            x.metric.as_str().to_string(),
             x.wheels.to_string(),
             x.angles_deg
                 .iter()
@@ -323,8 +341,8 @@ pub fn csv(c: &[Candidate]) -> Result<String, csv::Error> {
             csv_cell(x.kappa_max),
             csv_cell(x.kappa_mean),
             csv_cell(x.objective),
-            csv_cell(x.objective_delta),
-            csv_cell(x.objective_delta_pct),
+            o(x.objective_delta),
+            o(x.objective_delta_pct),
             o(x.drive_motor_torque),
             o(x.drive_motor_peak_torque),
             o(x.drive_motor_speed_rpm),

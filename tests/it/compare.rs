@@ -119,3 +119,55 @@ fn bad_input() {
     assert_eq!(e.lines().count(), 1);
     assert!(e.contains("tests/bad_inputs/b_zero.json: design.b"), "{e}");
 }
+
+/// Objectives of different metrics are not compared: the table says so and
+/// shows each objective with its unit, and `--json` has no delta for them.
+#[test]
+fn candidates_of_another_metric_are_not_compared() {
+    let files = [
+        "problems/thesis-four-wheel.json",
+        "problems/gear-ratio.json",
+    ];
+    let o = bin().arg("compare").args(files).output().unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let t = stdout(&o);
+    let line = |k: &str| {
+        t.lines()
+            .find(|l| l.starts_with(k))
+            .unwrap_or_else(|| panic!("no {k} row: {t}"))
+            .to_string()
+    };
+    assert!(
+        line("metric").contains("translational") && line("metric").contains("linear_acceleration")
+    );
+    assert!(line("objective").contains("s^2/m"), "{}", line("objective"));
+    assert!(
+        line("vs best").contains("other metric"),
+        "{}",
+        line("vs best")
+    );
+    let o = bin()
+        .arg("compare")
+        .args(files)
+        .arg("--json")
+        .output()
+        .unwrap();
+    let rows: Vec<crate::schema::CompareRow> = crate::schema::parse("compare --json", &stdout(&o));
+    let other = rows
+        .iter()
+        .find(|r| r.metric == "linear_acceleration")
+        .unwrap();
+    let same = rows.iter().find(|r| r.metric == "translational").unwrap();
+    // gear-ratio is infeasible as shipped (kappa_max), so it ranks second.
+    assert_eq!(same.rank, 1);
+    assert_eq!(same.objective_delta, Some(0.0));
+    assert_eq!(
+        (other.objective_delta, other.objective_delta_pct),
+        (None, None)
+    );
+}
