@@ -88,6 +88,7 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
                 .as_ref()
                 .and_then(|n| e.constraints.iter().find(|c| &c.name == n))
                 .map(|c| c.value);
+            let d_best = delta(e);
             Candidate {
                 rank: k + 1,
                 file: file.clone(),
@@ -107,8 +108,8 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
                 kappa_max: e.metrics.kappa_max,
                 kappa_mean: e.metrics.kappa_mean,
                 objective: e.metrics.objective,
-                objective_delta: delta(e).map(|d| d.0),
-                objective_delta_pct: delta(e).map(|d| d.1),
+                objective_delta: d_best.map(|d| d.0),
+                objective_delta_pct: d_best.map(|d| d.1),
                 drive_motor_torque: sz.map(|s| s.drive.motor_torque),
                 drive_motor_peak_torque: sz.map(|s| s.drive.motor_peak_torque),
                 drive_motor_speed_rpm: sz.map(|s| s.drive.motor_speed_rpm),

@@ -766,12 +766,16 @@ fn tabulate_xy<K: Kernel>(series: &K, h: &HarmonicGrid, n: usize, out: [&mut [f6
             c: [c1[j], c2[j], c3[j]],
             s: [s1[j], s2[j], s3[j]],
         };
-        let (l, z) = series.xy_zz(&hj);
-        m0[j] = 0.5 * (l.xx + l.yy);
-        u[j] = 0.5 * (l.xx - l.yy);
-        v[j] = l.xy;
-        zz[j] = z;
+        [m0[j], u[j], v[j], zz[j]] = muv_zz(series, &hj);
     }
+}
+
+/// The translational `Lambda^E` at the angle with harmonics `h` as
+/// `[m0, u, v]` (`m0 I + [[u, v], [v, -u]]`), and its `zz` entry.
+#[inline(always)]
+fn muv_zz<K: Kernel>(series: &K, h: &Harmonics) -> [f64; 4] {
+    let (l, zz) = series.xy_zz(h);
+    [0.5 * (l.xx + l.yy), 0.5 * (l.xx - l.yy), l.xy, zz]
 }
 
 /// The smallest entry of `x` (NaN entries are skipped; infinite for none),
@@ -843,12 +847,7 @@ fn translational_block<K: Kernel>(series: &K, ws: &mut Workspace) {
         let rad = (u * u + xy * xy).sqrt();
         let (lo, hi) = (m0 - rad, m0 + rad);
         lo_out[q] = lo;
-        let ratio = hi / lo;
-        kappa[q] = if lo > 0.0 && lo.is_finite() && hi.is_finite() {
-            ratio
-        } else {
-            f64::INFINITY
-        };
+        kappa[q] = kappa_from(lo, hi);
     }
 }
 
@@ -941,13 +940,7 @@ fn translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
         let rad = (u * u + v * v).sqrt();
         let (lo, hi) = (m0 - rad, m0 + rad);
         lo_out[q] = lo;
-        // `kappa_from` without a branch, so that the loop vectorises.
-        let ratio = hi / lo;
-        kappa[q] = if lo > 0.0 && lo.is_finite() && hi.is_finite() {
-            ratio
-        } else {
-            f64::INFINITY
-        };
+        kappa[q] = kappa_from(lo, hi);
     }
     zz_min
 }
@@ -994,10 +987,7 @@ fn off_grid_wheel<K: Kernel>(
     for q in 0..k {
         let c = ca[q] * cb + sa[q] * sb;
         let s = sa[q] * cb - ca[q] * sb;
-        let (l, zz) = series.xy_zz(&Harmonics::from_cs(c, s));
-        let m0 = 0.5 * (l.xx + l.yy);
-        let u = 0.5 * (l.xx - l.yy);
-        let v = l.xy;
+        let [m0, u, v, zz] = muv_zz(series, &Harmonics::from_cs(c, s));
         tm[q] = m0;
         tu[q] = u;
         tv[q] = v;
@@ -1131,12 +1121,7 @@ fn full<K: Kernel>(series: &K, ws: &mut Workspace, length: f64) {
     for q in 0..k {
         let (lo, hi) = (a.lo[q], a.hi[q]);
         ws.lo[q] = lo;
-        let ratio = hi / lo;
-        ws.kappa[q] = if lo > 0.0 && lo.is_finite() && hi.is_finite() {
-            ratio
-        } else {
-            f64::INFINITY
-        };
+        ws.kappa[q] = kappa_from(lo, hi);
     }
     if open > 0 {
         for q in 0..k {

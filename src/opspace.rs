@@ -88,11 +88,14 @@ impl Sym2 {
 }
 
 /// `hi / lo` for eigenvalues of a positive definite matrix, infinite otherwise.
-#[inline]
+/// Without a branch (the quotient is computed either way and selected), so
+/// that the objective's sample loops that call it vectorise.
+#[inline(always)]
 #[must_use]
 pub fn kappa_from(lo: f64, hi: f64) -> f64 {
+    let ratio = hi / lo;
     if lo > 0.0 && lo.is_finite() && hi.is_finite() {
-        hi / lo
+        ratio
     } else {
         f64::INFINITY
     }
