@@ -16,7 +16,7 @@ const NAME: &str = "my-base";
 /// Appendix A) with b, r and m3 free.
 const THESIS: &str = r#"{
   "name": "my-base",
-  "description": "Written by `isocaster init` (thesis model): the thesis's four-wheel base with its Appendix A motors; every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2, m3 in kg; m3 is the share of the base carried by EACH module, so 4 wheels x 50 kg = a 200 kg platform), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. Keys at their default may be deleted.",
+  "description": "Written by `isocaster init` (thesis model): the thesis's four-wheel base with its Appendix A motors; every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2, m3 in kg; m3 is the share of the base carried by EACH module, so 4 wheels x 50 kg = a 200 kg platform), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. Keys that are left out follow the design, also while b or h are optimised: sizing.steer.swivel_distance = b and objective.characteristic_length = h. Keys at their default may be deleted.",
   "model": "thesis",
   "wheels": {
     "count": 4,
@@ -39,8 +39,7 @@ const THESIS: &str = r#"{
     "weights": {
       "max": @W_MAX@,
       "mean": @W_MEAN@
-    },
-    "characteristic_length": 0.325
+    }
   },
   "sizing": {
     "g": 9.81,
@@ -62,7 +61,6 @@ const THESIS: &str = r#"{
     },
     "steer": {
       "friction_coefficient": 0.8,
-      "swivel_distance": 0.019,
       "turn_rate": 0.5,
       "stages": [1.5, 50],
       "efficiency": 1.0,
@@ -102,7 +100,7 @@ const THESIS: &str = r#"{
 /// rotor inertias and one extra rotating element.
 const PHYSICAL: &str = r#"{
   "name": "my-base",
-  "description": "Written by `isocaster init` (physical model): a four-wheel base whose chassis (physical.chassis: frame, payload, housings) is one 200 kg body, with realistic motor rotor inertias; every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2 in kg per module), physical (masses in kg, inertias in kg m^2, lengths in m), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. physical.fork and physical.wheel hold the defaults computed for b 0.02, r 0.0625, t 0.03, m1 1, m2 3: delete them to have them recomputed when you change those. Keys at their default may be deleted.",
+  "description": "Written by `isocaster init` (physical model): a four-wheel base whose chassis (physical.chassis: frame, payload, housings) is one 200 kg body, with realistic motor rotor inertias; every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2 in kg per module), physical (masses in kg, inertias in kg m^2, lengths in m), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. Keys that are left out follow the design, also while b, r or h are optimised: physical.fork.com_offset = b (the fork's centre of mass on the steering axis), physical.fork.yaw_inertia = m2 (4 b^2 + r^2) / 12, physical.wheel.spin_inertia = m1 r^2 / 2, physical.wheel.yaw_inertia = m1 (3 r^2 + t^2) / 12, sizing.steer.swivel_distance = b and objective.characteristic_length = h. Write a value only where your hardware fixes it. Keys at their default may be deleted.",
   "model": "physical",
   "wheels": {
     "count": 4,
@@ -124,14 +122,6 @@ const PHYSICAL: &str = r#"{
       "com": [0.0, 0.0],
       "com_height": 0.3
     },
-    "fork": {
-      "com_offset": 0.02,
-      "yaw_inertia": 0.0013765625
-    },
-    "wheel": {
-      "spin_inertia": 0.001953125,
-      "yaw_inertia": 0.0010515625
-    },
     "rotors": [
       {
         "name": "drive idler",
@@ -149,8 +139,7 @@ const PHYSICAL: &str = r#"{
     "weights": {
       "max": @W_MAX@,
       "mean": @W_MEAN@
-    },
-    "characteristic_length": 0.325
+    }
   },
   "sizing": {
     "g": 9.81,
@@ -174,7 +163,6 @@ const PHYSICAL: &str = r#"{
     },
     "steer": {
       "friction_coefficient": 0.8,
-      "swivel_distance": 0.019,
       "turn_rate": 0.5,
       "stages": [1.5, 50],
       "efficiency": 1.0,

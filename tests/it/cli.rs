@@ -1209,3 +1209,58 @@ fn fractional_gear_stages_have_readable_digits() {
         assert!(significant_digits(&cell) <= 10, "`{cell}`");
     }
 }
+
+/// `init` leaves out the keys whose defaults follow the design (issue 21):
+/// with `b` changed, the physical template's fork and wheel follow it, as
+/// the same file with those values written out for the new `b` does, and
+/// unlike the values the template used to freeze for b = 0.02.
+#[test]
+fn init_templates_let_the_fork_and_wheel_follow_the_design() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("follow.json");
+    let o = run(&["init", file.to_str().unwrap(), "--model", "physical", "-q"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    let (b, r, t, m1, m2) = (0.047, 0.0625, 0.03, 1.0, 3.0);
+    v["design"]["b"] = b.into();
+    v["objective"]["metric"] = "full".into();
+    let kappa = |v: &serde_json::Value, tag: &str| {
+        let f = dir.path().join(format!("{tag}.json"));
+        std::fs::write(&f, v.to_string()).unwrap();
+        let o = run(&["evaluate", f.to_str().unwrap(), "--json"]);
+        assert_eq!(o.status.code(), Some(0), "{tag}: {}", stderr(&o));
+        let e: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        (
+            e["metrics"]["kappa_max"].as_f64().unwrap(),
+            e["sizing"]["steer"]["motor_torque"]
+                .as_f64()
+                .unwrap_or(f64::NAN),
+        )
+    };
+    let follows = kappa(&v, "follows");
+    let written = |e: f64, i_f: f64, i_s: f64, i_w: f64, swivel: f64| {
+        let mut w = v.clone();
+        w["physical"]["fork"] = serde_json::json!({ "com_offset": e, "yaw_inertia": i_f });
+        w["physical"]["wheel"] = serde_json::json!({ "spin_inertia": i_s, "yaw_inertia": i_w });
+        w["sizing"]["steer"]["swivel_distance"] = swivel.into();
+        w
+    };
+    let i2 = |b: f64| m2 * (4.0 * b * b + r * r) / 12.0;
+    let (i_s, i_w) = (m1 * r * r / 2.0, m1 * (3.0 * r * r + t * t) / 12.0);
+    let explicit = kappa(&written(b, i2(b), i_s, i_w, b), "explicit");
+    assert!(
+        (follows.0 - explicit.0).abs() <= 1e-12 * explicit.0,
+        "{follows:?} vs {explicit:?}"
+    );
+    assert!(
+        (follows.1 - explicit.1).abs() <= 1e-12 * explicit.1.abs(),
+        "{follows:?} vs {explicit:?}"
+    );
+    // The values the template used to write (frozen at b = 0.02, swivel 0.019).
+    let frozen = kappa(&written(0.02, i2(0.02), i_s, i_w, 0.019), "frozen");
+    assert!(
+        (follows.0 - frozen.0).abs() > 1e-6 * frozen.0,
+        "{follows:?} vs {frozen:?}"
+    );
+}

@@ -352,6 +352,18 @@ fn the_parameter_table_is_the_library_s() {
     }
 }
 
+/// Keys whose defaults follow the design variables; `init` leaves them out.
+const FOLLOW_THE_DESIGN: [&str; 8] = [
+    "sizing.steer.swivel_distance",
+    "objective.characteristic_length",
+    "physical.fork.com_offset",
+    "physical.fork.yaw_inertia",
+    "physical.wheel.spin_inertia",
+    "physical.wheel.yaw_inertia",
+    "physical.fork",
+    "physical.wheel",
+];
+
 #[test]
 fn the_reference_examples_are_the_init_templates_and_valid_problems() {
     let doc = reference();
@@ -379,6 +391,22 @@ fn the_reference_examples_are_the_init_templates_and_valid_problems() {
             "",
             &mut have,
         );
+        let description = serde_json::from_str::<Value>(&text).unwrap()["description"]
+            .as_str()
+            .unwrap()
+            .to_string();
+        for k in FOLLOW_THE_DESIGN {
+            assert!(!have.contains(k), "init ({}) freezes {k}", kind.as_str());
+            // Each left-out leaf key is named in the description with what it follows.
+            let applies = kind == ModelKind::Physical || !k.starts_with("physical");
+            if applies && k.matches('.').count() == 2 {
+                assert!(
+                    description.contains(&format!("{k} = ")),
+                    "init ({}) does not say what {k} follows",
+                    kind.as_str()
+                );
+            }
+        }
         models.push((kind, have));
     }
     let all = schema_keys();
@@ -397,7 +425,10 @@ fn the_reference_examples_are_the_init_templates_and_valid_problems() {
             // (they are in FILES.md, checked above).
             || k == "constraints.acceleration_min"
             || k == "constraints.angular_acceleration_min"
-            || k == "constraints.kappa_max";
+            || k == "constraints.kappa_max"
+            // Defaults that follow the design (b, r, h, m1, m2, t): writing a
+            // number freezes them while b, r or h are optimised (issue 21).
+            || FOLLOW_THE_DESIGN.contains(&k.as_str());
         if elsewhere {
             continue;
         }
