@@ -117,7 +117,7 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     );
     write_atomic(
         &dir.join("pareto.svg"),
-        pareto::svg(&front, &title).as_bytes(),
+        isocaster::report::pareto_plot::pareto_svg(&front, &title)?.as_bytes(),
     )?;
     if a.json {
         print_stdout(&to_json(&serde_json::json!({

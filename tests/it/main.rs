@@ -19,6 +19,7 @@ mod math;
 mod motor_choice;
 mod optimize;
 mod physical;
+mod plots_front;
 mod plots_ux;
 mod reliability;
 mod report_html;

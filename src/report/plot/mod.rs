@@ -79,6 +79,7 @@ pub type Series = (String, Vec<(f64, f64)>);
 
 mod axis;
 mod chart;
+pub mod front;
 pub mod geometry;
 pub mod heatmap;
 mod legend;
@@ -93,6 +94,7 @@ use chart::*;
 use legend::*;
 use style::*;
 
+pub use front::{Front, FrontPoint, front};
 pub use geometry::{base_picture, ellipses};
 pub use heatmap::{Heatmap, heatmap};
 pub use lines::{LineOpts, Panel, lines, panels, panels_with_limits, steps};
