@@ -221,6 +221,27 @@ impl OutputDir {
     }
 }
 
+impl OutputDir {
+    /// Removes the outputs of an earlier run named by a pattern (e.g.
+    /// `pareto`'s `point-NNN.json`): every regular file of the directory
+    /// whose name satisfies `is_output` and is not in `written`.
+    pub fn remove_stale_matching(&self, is_output: impl Fn(&str) -> bool, written: &[String]) {
+        let Ok(entries) = std::fs::read_dir(&self.dir) else {
+            return;
+        };
+        for e in entries.flatten() {
+            let name = e.file_name();
+            let Some(name) = name.to_str() else { continue };
+            if is_output(name)
+                && !written.iter().any(|w| w == name)
+                && e.file_type().is_ok_and(|t| t.is_file())
+            {
+                let _ = std::fs::remove_file(e.path());
+            }
+        }
+    }
+}
+
 impl Drop for OutputDir {
     fn drop(&mut self) {
         let _ = std::fs::remove_file(&self.lock);

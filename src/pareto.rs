@@ -137,6 +137,32 @@ pub struct Point {
     pub dominated: bool,
 }
 
+/// Largest number of points of a front (`pareto --points`).
+pub const MAX_POINTS: usize = 1000;
+
+/// The file of point `i` (0-based): `point-NNN.json`, with as many digits
+/// as the largest index [`MAX_POINTS`] allows, so the names sort.
+#[must_use]
+pub fn point_file(i: usize) -> String {
+    format!("{}.json", point_name(i))
+}
+
+/// `point-NNN` (see [`point_file`]).
+#[must_use]
+pub fn point_name(i: usize) -> String {
+    let width = (MAX_POINTS - 1).to_string().len();
+    format!("point-{i:0width$}")
+}
+
+/// Whether `name` is a point file of some run (`point-<digits>.json`, of
+/// any width: earlier versions wrote two digits).
+#[must_use]
+pub fn is_point_file(name: &str) -> bool {
+    name.strip_prefix("point-")
+        .and_then(|r| r.strip_suffix(".json"))
+        .is_some_and(|d| !d.is_empty() && d.bytes().all(|b| b.is_ascii_digit()))
+}
+
 /// A traced front, in the order of increasing `epsilon` index (the `A`
 /// optimum first, the `B` optimum last).
 #[derive(Clone, Debug)]
@@ -433,7 +459,7 @@ pub fn svg(front: &Front, title: &str) -> String {
     }
     ty += 18.0;
     s.push_str(&format!(
-        "<text x=\"{tx}\" y=\"{ty}\" font-size=\"10\">* dominated (dropped); point-NN.json holds each design</text>\n"
+        "<text x=\"{tx}\" y=\"{ty}\" font-size=\"10\">* dominated (dropped); point-NNN.json holds each design</text>\n"
     ));
     s.push_str("</svg>\n");
     s

@@ -153,8 +153,9 @@ pub enum Command {
     /// between them the points minimise A subject to B <= epsilon for
     /// evenly spaced epsilon, each with the full constrained solver. Writes
     /// DIR/pareto.csv, DIR/pareto.svg and each point as a result file
-    /// DIR/point-NN.json; dominated points are dropped and reported.
-    /// Ctrl-C keeps the finished points.
+    /// DIR/point-NNN.json; dominated points are dropped and reported, and
+    /// the point files of an earlier run removed. Ctrl-C keeps the finished
+    /// points.
     Pareto(ParetoArgs),
     /// Recompute the thesis's figures and tables and compare them with its
     /// claims.
@@ -346,8 +347,8 @@ pub struct ParetoArgs {
     /// linear_acceleration, angular_acceleration, motor_torque.
     #[arg(long, value_name = "A,B", value_parser = pareto::parse_objectives)]
     pub objectives: (Criterion, Criterion),
-    /// Number of points, the two ends included.
-    #[arg(long, default_value_t = 11, value_parser = RangedU64ValueParser::<usize>::new().range(2..))]
+    /// Number of points, the two ends included (2 to 1000).
+    #[arg(long, default_value_t = 11, value_parser = RangedU64ValueParser::<usize>::new().range(2..=pareto::MAX_POINTS as u64))]
     pub points: usize,
     /// Output directory [default: results/<problem name>/].
     #[arg(short, long, value_name = "DIR")]

@@ -22,8 +22,8 @@ use super::{
 /// summary on stderr.
 pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
     let (file, out, quiet) = (a.file.as_path(), a.out.as_deref(), a.quiet);
-    install_interrupt_handler()?;
     INTERRUPTED.store(false, Ordering::SeqCst);
+    install_interrupt_handler()?;
     let pf = spec::read(file)?;
     let ov = Overrides {
         seed: a.seed,
@@ -76,9 +76,17 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
     if !quiet {
         eprint!("{}", report::summary::optimize_text(&rf, &e, res, &dir));
     }
-    if res.interrupted {
+    if plan_res.interrupted {
+        let (n, done) = (plan.entries.len(), plan_res.finished());
+        let what = if plan.is_choice() && done > 0 {
+            format!("{done} of {n} motor combinations finished; the best of them")
+        } else if plan.is_choice() {
+            format!("none of the {n} motor combinations finished; the best design so far")
+        } else {
+            "the best design so far".to_string()
+        };
         return Err(anyhow::anyhow!(
-            "interrupted: the best design so far is in {}",
+            "interrupted: {what} is in {}",
             dir.join("result.json").display()
         )
         .into());

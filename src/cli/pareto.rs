@@ -3,7 +3,6 @@
 use std::path::Path;
 use std::sync::atomic::Ordering;
 
-use anyhow::Context;
 use isocaster::error::Result;
 use isocaster::format::with_unit;
 use isocaster::io::write_atomic;
@@ -12,7 +11,8 @@ use isocaster::{pareto, spec};
 
 use super::args::ParetoArgs;
 use super::{
-    INTERRUPTED, install_interrupt_handler, print_stdout, progress_bar, thread_pool, to_json, usage,
+    INTERRUPTED, claim_out, install_interrupt_handler, print_stdout, progress_bar, thread_pool,
+    to_json, usage,
 };
 
 /// One point of `pareto --json`.
@@ -43,13 +43,13 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             )));
         }
     }
-    let dir = a
-        .out
-        .clone()
-        .unwrap_or_else(|| Path::new("results").join(&base.design.name));
+    let (dir, owned) = claim_out(
+        a.out.as_deref(),
+        Path::new("results").join(&base.design.name),
+    )?;
     let pool = thread_pool(a.threads)?;
-    install_interrupt_handler()?;
     INTERRUPTED.store(false, Ordering::SeqCst);
+    install_interrupt_handler()?;
     let bar = progress_bar(
         a.quiet,
         a.points as u64,
@@ -78,16 +78,17 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     };
     let front = pareto::trace(&base, ca, cb, a.points, run_job, |_| bar.inc(1));
     bar.finish_and_clear();
-    std::fs::create_dir_all(&dir).with_context(|| format!("cannot create {}", dir.display()))?;
     let mut out_points = Vec::new();
+    let mut written = Vec::new();
     for (i, p) in front.points.iter().enumerate() {
-        let name = format!("point-{i:02}.json");
+        let name = pareto::point_file(i);
         let file = if p.dominated {
             None
         } else {
             let (mut rf, _) = optimize::result::result_file(&pf, &p.job, &p.result);
-            rf.name = Some(format!("{}-point-{i:02}", base.design.name));
+            rf.name = Some(format!("{}-{}", base.design.name, pareto::point_name(i)));
             write_atomic(&dir.join(&name), to_json(&rf)?.as_bytes())?;
+            written.push(name.clone());
             Some(name)
         };
         out_points.push(ParetoPointJson {
@@ -108,6 +109,9 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             dominated: p.dominated,
         });
     }
+    // The point files of an earlier run (more points, other dominated
+    // ones, two-digit names) go: the directory holds this front only.
+    owned.remove_stale_matching(pareto::is_point_file, &written);
     write_atomic(&dir.join("pareto.csv"), pareto::csv(&front).as_bytes())?;
     let title = format!(
         "{}: {} against {}",
@@ -128,8 +132,8 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     }
     for p in out_points.iter().filter(|p| p.dominated && !a.quiet) {
         eprintln!(
-            "note: point {:02} ({} {}, {} {}) is dominated: dropped",
-            p.point,
+            "note: {} ({} {}, {} {}) is dominated: dropped",
+            pareto::point_name(p.point),
             pareto::criterion_name(ca),
             with_unit(p.a.to_string(), pareto::criterion_unit(ca)),
             pareto::criterion_name(cb),

@@ -10,6 +10,7 @@
 //! motor a user would get by writing its name into the file.
 
 use std::path::Path;
+use std::time::Instant;
 
 use rayon::prelude::*;
 
@@ -17,7 +18,7 @@ use super::{Job, JobResult, Overrides, problem::JobMonitor};
 use crate::catalogue::MotorSpec;
 use crate::error::InputError;
 pub use crate::spec::{CandidateSummary, Combination, MAX_COMBINATIONS};
-use crate::spec::{MotorNames, ProblemFile, names_of};
+use crate::spec::{MotorNames, ProblemFile, RunStatus, names_of};
 
 /// The jobs of a problem: one per motor combination (a single one when no
 /// motor is a variable).
@@ -101,28 +102,68 @@ pub struct PlanResult {
     /// Index of the chosen entry.
     pub best: usize,
     pub results: Vec<JobResult>,
+    /// Every combination: the finished ones ranked, best first, then the
+    /// others (interrupted, not run) in combination order.
     pub candidates: Vec<CandidateSummary>,
+    /// Whether the job was interrupted (some combination may not have
+    /// finished; only finished ones are ranked).
+    pub interrupted: bool,
+    /// Evaluations of every combination's job.
+    pub evaluations: u64,
+    /// Wall time of the whole plan.
+    pub wall_time_s: f64,
+}
+
+impl PlanResult {
+    /// How many combinations finished.
+    #[must_use]
+    pub fn finished(&self) -> usize {
+        self.candidates
+            .iter()
+            .filter(|c| c.status == RunStatus::Finished)
+            .count()
+    }
 }
 
 /// Runs every job of `plan` in parallel (each job's starts in parallel
-/// too) and chooses the best: feasible first, then the lower objective,
-/// ties in combination order. Deterministic: each job is, and the choice
-/// depends only on their results.
+/// too) and chooses the best of the finished ones: feasible first, then the
+/// lower objective, ties in combination order. Deterministic: each job is,
+/// and the choice depends only on their results. Interrupted, it ranks only
+/// the combinations whose every start ran to its end; the chosen one is the
+/// best of them, or (none finished) the best so far of the interrupted ones,
+/// or the first combination's own design.
 pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
+    let t0 = Instant::now();
     let results: Vec<JobResult> = plan
         .entries
         .par_iter()
         .map(|(_, _, job)| super::run(job, shared))
         .collect();
-    let mut order: Vec<usize> = (0..results.len()).collect();
-    order.sort_by(|&i, &j| {
-        let (a, b) = (&results[i].best().assessment, &results[j].best().assessment);
+    let wall_time_s = t0.elapsed().as_secs_f64();
+    let better = |i: &usize, j: &usize| {
+        let (a, b) = (
+            &results[*i].best().assessment,
+            &results[*j].best().assessment,
+        );
         (!a.feasible())
             .cmp(&!b.feasible())
             .then(a.objective.total_cmp(&b.objective))
-            .then(i.cmp(&j))
-    });
-    let candidates = order
+            .then(i.cmp(j))
+    };
+    let of = |st: RunStatus| -> Vec<usize> {
+        let mut v: Vec<usize> = (0..results.len())
+            .filter(|&i| results[i].status == st)
+            .collect();
+        v.sort_by(better);
+        v
+    };
+    let finished = of(RunStatus::Finished);
+    let best = finished
+        .first()
+        .or(of(RunStatus::Interrupted).first())
+        .copied()
+        .unwrap_or(0);
+    let mut candidates: Vec<CandidateSummary> = finished
         .iter()
         .enumerate()
         .map(|(rank, &i)| {
@@ -132,27 +173,47 @@ pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
             let c = crate::evaluate::design_constraints(&d).constraints;
             let worst = c.worst();
             CandidateSummary {
-                rank: rank + 1,
+                rank: Some(rank + 1),
                 motors: combo.clone(),
-                objective: best.assessment.objective,
-                feasible: best.assessment.feasible(),
+                status: RunStatus::Finished,
+                objective: Some(best.assessment.objective),
+                feasible: Some(best.assessment.feasible()),
                 tightest_constraint: worst.map(|(k, _)| k.name().to_string()),
                 tightest_value: worst.map(|(_, g)| g),
             }
         })
         .collect();
+    candidates.extend(
+        (0..results.len())
+            .filter(|&i| results[i].status != RunStatus::Finished)
+            .map(|i| CandidateSummary {
+                rank: None,
+                motors: plan.entries[i].0.clone(),
+                status: results[i].status,
+                objective: None,
+                feasible: None,
+                tightest_constraint: None,
+                tightest_value: None,
+            }),
+    );
     PlanResult {
-        best: order[0],
+        best,
+        interrupted: shared.interrupted() || results.iter().any(|r| r.interrupted),
+        evaluations: results.iter().map(|r| r.evaluations).sum(),
+        wall_time_s,
         results,
         candidates,
     }
 }
 
 /// The result file of a plan: the chosen job's (see
-/// [`super::result::result_file`]), with `result.candidates` ranking every
-/// combination. The motor variables are dropped from its `variables` (its
-/// motors are written inline, with their datasheets, so it evaluates without
-/// the catalogue); re-optimising it keeps the chosen motors.
+/// [`super::result::result_file`]), with `result.candidates` listing every
+/// combination (the finished ones ranked) and the whole plan's evaluations
+/// and wall time (the chosen job's as `winner_evaluations` and
+/// `winner_wall_time_s`). The motor variables are dropped from its
+/// `variables` (its motors are written inline, with their datasheets, so it
+/// evaluates without the catalogue); re-optimising it keeps the chosen
+/// motors.
 pub fn result_file<'a>(
     plan: &Plan,
     pr: &'a PlanResult,
@@ -167,11 +228,34 @@ pub fn result_file<'a>(
         }
         if let Some(r) = rf.result.as_mut() {
             r.candidates = pr.candidates.clone();
-            r.notes.push(format!(
-                "motors chosen from {} combinations: {} (result.candidates ranks them all); re-optimising this result keeps these motors",
-                plan.entries.len(),
-                combo.label()
-            ));
+            r.evaluations = pr.evaluations;
+            r.wall_time_s = pr.wall_time_s;
+            r.winner_evaluations = Some(res.evaluations);
+            r.winner_wall_time_s = Some(res.wall_time_s);
+            r.interrupted = pr.interrupted;
+            let n = plan.entries.len();
+            let finished = pr.finished();
+            r.notes.push(if finished == n {
+                format!(
+                    "motors chosen from {n} combinations: {} (result.candidates ranks them all); re-optimising this result keeps these motors",
+                    combo.label()
+                )
+            } else if finished > 0 {
+                format!(
+                    "interrupted: {finished} of {n} motor combinations finished; the best of them is {} (result.candidates ranks only the finished ones and lists the others as interrupted or not run)",
+                    combo.label()
+                )
+            } else if res.status == RunStatus::Interrupted {
+                format!(
+                    "interrupted: none of the {n} motor combinations finished, so none is ranked; this is the best design so far, with {}",
+                    combo.label()
+                )
+            } else {
+                format!(
+                    "interrupted: no motor combination began, so none is ranked; this is the problem's own design, with {}",
+                    combo.label()
+                )
+            });
         }
     }
     (rf, e, res)

@@ -30,6 +30,7 @@ use rayon::prelude::*;
 
 use crate::design::Design;
 use crate::error::InputError;
+pub use crate::spec::RunStatus;
 use crate::spec::{ProblemFile, SolverName};
 use problem::{Evaluator, JobModel, JobMonitor};
 use solvers::StartResult;
@@ -178,6 +179,8 @@ pub struct JobResult {
     pub evaluations: u64,
     pub wall_time_s: f64,
     pub interrupted: bool,
+    /// How far the job got: every start to its end, or not.
+    pub status: RunStatus,
     pub threads: usize,
 }
 
@@ -211,8 +214,16 @@ pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
     // Only the starts that ran count; interrupted before any did, the job's
     // answer is the problem's own design, evaluated (past the interrupt).
     let mut starts: Vec<StartResult> = ran.into_iter().flatten().collect();
+    let status = if starts.is_empty() {
+        RunStatus::NotRun
+    } else if starts.len() < job.settings.restarts || starts.iter().any(|s| s.cut_short) {
+        RunStatus::Interrupted
+    } else {
+        RunStatus::Finished
+    };
     if starts.is_empty() {
         let ev = Evaluator::new(&job.model, shared);
+        ev.mark_cut_short();
         ev.cost_unchecked(&job.x0);
         starts.push(solvers::finish_start(
             &ev,
@@ -227,7 +238,8 @@ pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
         evaluations: starts.iter().map(|s| s.evaluations).sum(),
         starts,
         wall_time_s: t0.elapsed().as_secs_f64(),
-        interrupted: shared.interrupted(),
+        interrupted: shared.interrupted() || status != RunStatus::Finished,
+        status,
         threads: rayon::current_num_threads(),
     }
 }

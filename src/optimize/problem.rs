@@ -8,7 +8,7 @@
 //! only compares costs (swarm, simplex, annealing) is driven into the
 //! feasible set and then along its boundary.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
@@ -241,6 +241,9 @@ pub struct Evaluator<'a> {
     tracker: RefCell<Tracker>,
     /// Evaluations of this start that observers have published.
     published: Arc<AtomicU64>,
+    /// Whether the interrupt refused this start some work (an evaluation,
+    /// an iteration): the start was cut short, its best is only a best so far.
+    cut_short: Cell<bool>,
 }
 
 impl<'a> Evaluator<'a> {
@@ -257,6 +260,7 @@ impl<'a> Evaluator<'a> {
                 history: Vec::new(),
             }),
             published: Arc::new(AtomicU64::new(0)),
+            cut_short: Cell::new(false),
         }
     }
 
@@ -312,7 +316,7 @@ impl<'a> Evaluator<'a> {
         lambda: &[f64; CONSTRAINT_KINDS],
         rho: f64,
     ) -> Result<f64, ArgminError> {
-        if self.shared.interrupted() {
+        if self.interrupted() {
             return Err(ArgminError::msg("interrupted"));
         }
         let (a, c) = self.assess_full(x);
@@ -330,7 +334,7 @@ impl<'a> Evaluator<'a> {
     /// tracks the best. Errors once the job is interrupted, which stops the
     /// argmin executor running this start.
     pub fn cost(&self, x: &[f64]) -> Result<f64, ArgminError> {
-        if self.shared.interrupted() {
+        if self.interrupted() {
             return Err(ArgminError::msg("interrupted"));
         }
         Ok(self.cost_unchecked(x))
@@ -365,7 +369,7 @@ impl<'a> Evaluator<'a> {
     /// case replaced by a log-sum-exp (temperature `1/beta`), constraints by
     /// a quadratic penalty. Tracks the true cost of `x` as a side effect.
     pub fn smooth_cost(&self, x: &[f64], beta: f64, penalty: f64) -> Result<f64, ArgminError> {
-        if self.shared.interrupted() {
+        if self.interrupted() {
             return Err(ArgminError::msg("interrupted"));
         }
         let mut guard = self.scratch.borrow_mut();
@@ -406,10 +410,26 @@ impl<'a> Evaluator<'a> {
         self.tracker.borrow().history.clone()
     }
 
-    /// Whether the job was interrupted.
+    /// Whether the job was interrupted; asked by a solver deciding whether
+    /// to go on, so a `true` marks the start as cut short.
     #[must_use]
     pub fn interrupted(&self) -> bool {
-        self.shared.interrupted()
+        let stop = self.shared.interrupted();
+        if stop {
+            self.cut_short.set(true);
+        }
+        stop
+    }
+
+    /// Whether the interrupt stopped this start before it ended on its own.
+    #[must_use]
+    pub fn cut_short(&self) -> bool {
+        self.cut_short.get()
+    }
+
+    /// Marks the start as cut short (its result is not a finished start's).
+    pub fn mark_cut_short(&self) {
+        self.cut_short.set(true);
     }
 
     /// `x` from the unbounded coordinates `z` (scratch-buffered).

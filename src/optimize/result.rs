@@ -54,6 +54,8 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
         seed: job.settings.seed,
         evaluations: res.evaluations,
         wall_time_s: res.wall_time_s,
+        winner_evaluations: None,
+        winner_wall_time_s: None,
         interrupted: res.interrupted,
         feasible: e.feasible,
         threads: res.threads,

@@ -311,11 +311,12 @@ pub fn report_html(
             row(
                 &mut s,
                 &[
-                    c.rank.to_string(),
+                    super::summary::rank_cell(c),
                     escape(c.motors.drive_motor.as_deref().unwrap_or("-")),
                     escape(c.motors.steer_motor.as_deref().unwrap_or("-")),
-                    num(c.objective, 10),
-                    if c.feasible { "yes" } else { "no" }.into(),
+                    c.objective
+                        .map_or_else(|| super::summary::status_cell(c), |o| num(o, 10)),
+                    super::summary::feasible_cell(c, "no"),
                     tight,
                 ],
                 &[true, false, false, true, false, false],

@@ -171,21 +171,47 @@ pub fn optimize_text(
 ) -> String {
     let mut s = String::new();
     let r = rf.result.as_ref();
-    let _ = writeln!(
-        s,
-        "{}: {} starts, {} evaluations in {:.3} s on {} thread{}{}",
-        e.name,
-        res.starts.len(),
-        res.evaluations,
-        res.wall_time_s,
+    // The whole job's figures (every motor combination) are the result's.
+    let (evaluations, wall, interrupted) = r
+        .map_or((res.evaluations, res.wall_time_s, res.interrupted), |r| {
+            (r.evaluations, r.wall_time_s, r.interrupted)
+        });
+    let threads = format!(
+        "{} thread{}{}",
         res.threads,
         if res.threads == 1 { "" } else { "s" },
-        if res.interrupted {
-            " (interrupted)"
-        } else {
-            ""
-        }
+        if interrupted { " (interrupted)" } else { "" }
     );
+    match r.filter(|r| !r.candidates.is_empty()) {
+        Some(r) => {
+            let finished = r
+                .candidates
+                .iter()
+                .filter(|c| c.status == crate::spec::RunStatus::Finished)
+                .count();
+            let _ = writeln!(
+                s,
+                "{}: {} motor combinations ({finished} finished), {evaluations} evaluations in {wall:.3} s on {threads}",
+                e.name,
+                r.candidates.len(),
+            );
+            let _ = writeln!(
+                s,
+                "chosen combination: {} starts, {} evaluations in {:.3} s",
+                res.starts.len(),
+                r.winner_evaluations.unwrap_or(res.evaluations),
+                r.winner_wall_time_s.unwrap_or(res.wall_time_s),
+            );
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "{}: {} starts, {evaluations} evaluations in {wall:.3} s on {threads}",
+                e.name,
+                res.starts.len(),
+            );
+        }
+    }
     let mut t = Table::new(["start", "evaluations", "objective", "feasible"]);
     for st in &res.starts {
         t.row([
@@ -312,7 +338,7 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     .align(2, super::table::Align::Left);
     for x in c {
         t.row([
-            x.rank.to_string(),
+            rank_cell(x),
             x.motors
                 .drive_motor
                 .clone()
@@ -321,8 +347,9 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
                 .steer_motor
                 .clone()
                 .unwrap_or_else(|| "(fixed)".into()),
-            with_unit(num(x.objective, 8), unit),
-            if x.feasible { "yes" } else { "NO" }.to_string(),
+            x.objective
+                .map_or_else(|| status_cell(x), |o| with_unit(num(o, 8), unit)),
+            feasible_cell(x, "NO"),
             match (&x.tightest_constraint, x.tightest_value) {
                 (Some(n), Some(g)) => format!("{n} (g = {})", num(g, 3)),
                 _ => "-".to_string(),
@@ -333,6 +360,33 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     s
 }
 
+/// The rank of a candidate ("-" for one that did not finish).
+#[must_use]
+pub fn rank_cell(x: &crate::optimize::choice::CandidateSummary) -> String {
+    x.rank.map_or_else(|| "-".to_string(), |r| r.to_string())
+}
+
+/// What stands for the objective of a combination that did not finish.
+#[must_use]
+pub fn status_cell(x: &crate::optimize::choice::CandidateSummary) -> String {
+    match x.status {
+        crate::spec::RunStatus::Finished => "-",
+        crate::spec::RunStatus::Interrupted => "interrupted",
+        crate::spec::RunStatus::NotRun => "not run",
+    }
+    .to_string()
+}
+
+/// Feasibility of a candidate: "yes", `no` or "-" (did not finish).
+#[must_use]
+pub fn feasible_cell(x: &crate::optimize::choice::CandidateSummary, no: &str) -> String {
+    match x.feasible {
+        Some(true) => "yes".to_string(),
+        Some(false) => no.to_string(),
+        None => "-".to_string(),
+    }
+}
+
 /// The ranking of motor combinations as a Markdown section.
 #[must_use]
 pub fn candidates_markdown(c: &[crate::optimize::choice::CandidateSummary]) -> String {
@@ -340,7 +394,7 @@ pub fn candidates_markdown(c: &[crate::optimize::choice::CandidateSummary]) -> S
     let _ = writeln!(s, "\n## Motor combinations\n");
     let _ = writeln!(
         s,
-        "Every combination of the listed motors, each optimised over the continuous variables; best first (feasible before infeasible, then by objective).\n"
+        "Every combination of the listed motors, each optimised over the continuous variables; best first (feasible before infeasible, then by objective). An interrupted choice ranks only the combinations that finished.\n"
     );
     let _ = writeln!(
         s,
@@ -351,11 +405,11 @@ pub fn candidates_markdown(c: &[crate::optimize::choice::CandidateSummary]) -> S
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | {} | {} |",
-            x.rank,
+            rank_cell(x),
             x.motors.drive_motor.as_deref().unwrap_or("(fixed)"),
             x.motors.steer_motor.as_deref().unwrap_or("(fixed)"),
-            num(x.objective, 8),
-            if x.feasible { "yes" } else { "no" },
+            x.objective.map_or_else(|| status_cell(x), |o| num(o, 8)),
+            feasible_cell(x, "no"),
             match (&x.tightest_constraint, x.tightest_value) {
                 (Some(n), Some(g)) => format!("{n} ({})", num(g, 3)),
                 _ => "-".to_string(),

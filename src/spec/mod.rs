@@ -416,8 +416,18 @@ pub struct SolverSpec {
 pub struct ResultBlock {
     pub solver: String,
     pub seed: u64,
+    /// Objective evaluations of the whole job (every motor combination).
     pub evaluations: u64,
+    /// Wall time of the whole job (every motor combination).
     pub wall_time_s: f64,
+    /// With motors as variables: the evaluations of the chosen
+    /// combination's job alone.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub winner_evaluations: Option<u64>,
+    /// With motors as variables: the wall time of the chosen combination's
+    /// job alone.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub winner_wall_time_s: Option<f64>,
     pub interrupted: bool,
     pub feasible: bool,
     #[serde(default)]
@@ -616,6 +626,19 @@ pub struct Combination {
     pub steer_motor: Option<String>,
 }
 
+/// How far a job (or a motor combination's job) got before it ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RunStatus {
+    /// Every planned start ran to its end: the job's answer.
+    Finished,
+    /// Interrupted after some starts began: its best is a best so far.
+    Interrupted,
+    /// Interrupted before any start began: only the problem's own design
+    /// was evaluated.
+    NotRun,
+}
+
 /// Largest number of motor combinations one problem may ask for.
 pub const MAX_COMBINATIONS: usize = 256;
 
@@ -631,21 +654,33 @@ impl Combination {
     }
 }
 
-/// One line of `result.candidates`: a combination, its best objective,
-/// feasibility and tightest constraint; ranked feasible first, then by
-/// objective (ties in combination order).
+/// One line of `result.candidates`: a combination, how far its job got,
+/// and for a finished one its rank, best objective, feasibility and
+/// tightest constraint. Only finished combinations are ranked (feasible
+/// first, then by objective, ties in combination order); an interrupted
+/// choice lists the others after them, unranked and without figures.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CandidateSummary {
-    pub rank: usize,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rank: Option<usize>,
     #[serde(flatten)]
     pub motors: Combination,
-    pub objective: f64,
-    pub feasible: bool,
+    #[serde(default = "finished")]
+    pub status: RunStatus,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub objective: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub feasible: Option<bool>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tightest_constraint: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tightest_value: Option<f64>,
+}
+
+/// The status of a candidate written before statuses existed.
+fn finished() -> RunStatus {
+    RunStatus::Finished
 }
 
 mod validate;

@@ -297,10 +297,15 @@ fn pareto_command_writes_point_files() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    for f in ["pareto.csv", "pareto.svg", "point-00.json", "point-03.json"] {
+    for f in [
+        "pareto.csv",
+        "pareto.svg",
+        "point-000.json",
+        "point-003.json",
+    ] {
         assert!(dir.join(f).exists(), "{f}");
     }
-    let p = dir.join("point-01.json");
+    let p = dir.join("point-001.json");
     for cmd in [vec!["evaluate"], vec!["motors"], vec!["compare"]] {
         let mut args = cmd.clone();
         args.push(p.to_str().unwrap());
@@ -320,6 +325,106 @@ fn pareto_command_writes_point_files() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--objectives"));
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The point files in `dir`, sorted.
+fn point_files(dir: &std::path::Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with("point-"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// Issue 18 item 6: a second `pareto` into the same directory (8 points,
+/// then 3) leaves no point file of the first: the directory holds the
+/// files its `--json` lists, named with three digits (the names sort up to
+/// the 1000-point limit). Point files of an older version (two digits) go
+/// too; other files stay.
+#[test]
+fn pareto_removes_the_point_files_of_an_earlier_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("front");
+    let front = |n: &str| {
+        let o = run(&[
+            "pareto",
+            "problems/pareto-isotropy-torque.json",
+            "--objectives",
+            "translational,motor_torque",
+            "--points",
+            n,
+            "--quiet",
+            "--json",
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let mut listed: Vec<String> = v["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|p| p["file"].as_str().map(str::to_string))
+            .collect();
+        listed.sort();
+        listed
+    };
+    let first = front("8");
+    assert!(first.len() >= 6, "{first:?}");
+    assert_eq!(point_files(&dir), first);
+    assert!(first.contains(&"point-007.json".to_string()) || first.len() < 8);
+    std::fs::write(dir.join("point-05.json"), "{}").unwrap();
+    std::fs::write(dir.join("point-notes.json"), "{}").unwrap();
+    std::fs::write(dir.join("mine.txt"), "keep").unwrap();
+    let second = front("3");
+    assert!(!second.is_empty() && second.len() <= 3, "{second:?}");
+    let mut expect = second.clone();
+    expect.push("point-notes.json".to_string());
+    expect.sort();
+    assert_eq!(point_files(&dir), expect);
+    assert!(dir.join("mine.txt").exists());
+    let csv = std::fs::read_to_string(dir.join("pareto.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 4, "{csv}");
+    for f in &second {
+        let v = crate::schema::read_result(&dir.join(f));
+        let stem = f.trim_end_matches(".json");
+        assert_eq!(v["name"], format!("pareto-isotropy-torque-{stem}"));
+    }
+}
+
+/// `--points` is at most 1000: more is a usage error (exit 2) that names
+/// the flag and the limit, before any work; `--help` says the limit.
+#[test]
+fn pareto_points_are_limited() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("front");
+    for n in ["1001", "1000000000", "1"] {
+        let o = run(&[
+            "pareto",
+            "problems/pareto-isotropy-torque.json",
+            "--objectives",
+            "translational,motor_torque",
+            "--points",
+            n,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{n}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.contains("--points") && err.contains("2..=1000"),
+            "{err}"
+        );
+        assert!(!out.exists(), "{n}: nothing written");
+    }
+    let help = stdout(&run(&["pareto", "--help"]));
+    assert!(
+        help.contains("Number of points, the two ends included (2 to 1000)"),
+        "{help}"
+    );
 }
 
 /// A front is deterministic for a seed and independent of the thread count.

@@ -15,6 +15,7 @@ mod compare;
 mod fast_paths;
 mod files_reference;
 mod gear_pareto;
+mod interrupts;
 mod math;
 mod motor_choice;
 mod optimize;

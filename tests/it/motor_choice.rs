@@ -73,8 +73,8 @@ fn choice_matches_brute_force_over_combinations() {
                     && c.motors.steer_motor.as_deref() == Some(*s)
             })
             .expect("every combination ranked");
-        assert_eq!(c.objective, *obj, "{:?}", c.motors);
-        assert_eq!(c.feasible, *feas);
+        assert_eq!(c.objective, Some(*obj), "{:?}", c.motors);
+        assert_eq!(c.feasible, Some(*feas));
     }
     let best = brute
         .iter()
@@ -84,11 +84,11 @@ fn choice_matches_brute_force_over_combinations() {
     let chosen = &plan.entries[pr.best].0;
     assert_eq!(chosen.drive_motor.as_deref(), Some(best.0));
     assert_eq!(chosen.steer_motor.as_deref(), Some(best.1));
-    assert_eq!(pr.candidates[0].rank, 1);
+    assert_eq!(pr.candidates[0].rank, Some(1));
     assert!(
         pr.candidates
             .windows(2)
-            .all(|w| !w[0].feasible <= !w[1].feasible)
+            .all(|w| !w[0].feasible.unwrap() <= !w[1].feasible.unwrap())
     );
     // The objectives differ between combinations (the motors' rotor
     // inertias and torques matter), so the test can tell them apart.

@@ -27,6 +27,9 @@ pub struct StartResult {
     /// The error that stopped the start's solver or polish early, other
     /// than an interrupt (e.g. a failed line search); the best so far stands.
     pub solver_error: Option<String>,
+    /// Whether the interrupt stopped the start before it ended on its own
+    /// (its best is a best so far, not the start's answer).
+    pub cut_short: bool,
 }
 
 /// The seed of start `i` of a job seeded with `seed` (SplitMix64 of both).
@@ -91,7 +94,7 @@ pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> O
     let solver_error = [outcome, polished]
         .into_iter()
         .find_map(Result::err)
-        .filter(|_| !ev.interrupted())
+        .filter(|_| !ev.cut_short())
         .map(|e| e.to_string());
     let mut r = finish_start(ev, i, seed);
     r.solver_error = solver_error;
@@ -114,5 +117,6 @@ pub fn finish_start(ev: &Evaluator, i: usize, seed: u64) -> StartResult {
         assessment: best.assessment,
         history: ev.history(),
         solver_error: None,
+        cut_short: ev.cut_short(),
     }
 }
