@@ -205,7 +205,7 @@ fn table_cells(f: &Front) -> (Vec<Vec<String>>, Vec<String>) {
     let notes = vec![
         f.a_label.clone(),
         f.b_label.clone(),
-        "* dominated (dropped); point-NN.json holds each design".to_string(),
+        "* dominated (dropped); point-NNN.json holds each design".to_string(),
     ];
     (rows, notes)
 }
