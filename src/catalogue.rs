@@ -766,11 +766,44 @@ pub enum MotorChoice {
 /// catalogue (until then [`MotorSpec::resolved`] is `None` and sizing sees
 /// no motor).
 ///
-/// Ratings serialise exactly as [`MotorRating`] does.
+/// Ratings serialise exactly as [`MotorRating`] does, with `mount` when given.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MotorSpec {
     choice: MotorChoice,
     resolved: Option<ResolvedMotor>,
+    mount: Option<Mount>,
+}
+
+/// Where a motor sits (`drive.motor.mount`, `steer.motor.mount`, SPEC 11.6):
+/// its rotor turns at its rate relative to the mount plus the mount's own
+/// rotation about the rotor's axis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mount {
+    /// On the chassis, axis vertical: the rotor also turns with the chassis's yaw (`c_theta = 1`).
+    Chassis,
+    /// On the fork, axis horizontal: no yaw term (`c_theta = 0`).
+    Fork,
+}
+
+impl Mount {
+    /// The rotor's rate coefficient `c_theta` on the chassis yaw rate (SPEC 11.6).
+    #[must_use]
+    pub fn c_theta(self) -> f64 {
+        match self {
+            Mount::Chassis => 1.0,
+            Mount::Fork => 0.0,
+        }
+    }
+
+    /// The key as written in files.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mount::Chassis => "chassis",
+            Mount::Fork => "fork",
+        }
+    }
 }
 
 impl From<MotorRating> for MotorSpec {
@@ -778,6 +811,7 @@ impl From<MotorRating> for MotorSpec {
         MotorSpec {
             choice: MotorChoice::Rating(r),
             resolved: Some(r.into()),
+            mount: None,
         }
     }
 }
@@ -794,6 +828,7 @@ impl MotorSpec {
                 limits,
             },
             resolved,
+            mount: None,
         }
     }
 
@@ -807,7 +842,21 @@ impl MotorSpec {
                 limits,
             },
             resolved: None,
+            mount: None,
         }
+    }
+
+    /// `mount` as written (`None`: the default of SPEC 11.6 applies).
+    #[must_use]
+    pub fn mount(&self) -> Option<Mount> {
+        self.mount
+    }
+
+    /// This block with `mount` set.
+    #[must_use]
+    pub fn with_mount(mut self, mount: Option<Mount>) -> Self {
+        self.mount = mount;
+        self
     }
 
     /// What the block says.
@@ -926,6 +975,7 @@ impl MotorSpec {
             }
         };
         cat.motor_spec(name, *limits)
+            .map(|m| m.with_mount(self.mount))
             .map_err(|(k, m)| InputError::new(file, format!("{key}.{k}"), m))
     }
 }
@@ -944,11 +994,19 @@ struct MotorBlock {
     datasheet: Option<Datasheet>,
     current_limit: Option<f64>,
     continuous_current: Option<f64>,
+    mount: Option<Mount>,
 }
 
 impl<'de> Deserialize<'de> for MotorSpec {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let b = MotorBlock::deserialize(d)?;
+        let mount = b.mount;
+        Self::from_block(b).map(|m| m.with_mount(mount))
+    }
+}
+
+impl MotorSpec {
+    fn from_block<E: de::Error>(b: MotorBlock) -> Result<Self, E> {
         let catalogue_form = b.catalogue.is_some()
             || b.datasheet.is_some()
             || b.name.is_some()
@@ -958,11 +1016,11 @@ impl<'de> Deserialize<'de> for MotorSpec {
             let rating = MotorRating {
                 rated_torque: b
                     .rated_torque
-                    .ok_or_else(|| de::Error::missing_field("rated_torque"))?,
+                    .ok_or_else(|| E::missing_field("rated_torque"))?,
                 peak_torque: b.peak_torque,
                 max_speed_rpm: b
                     .max_speed_rpm
-                    .ok_or_else(|| de::Error::missing_field("max_speed_rpm"))?,
+                    .ok_or_else(|| E::missing_field("max_speed_rpm"))?,
                 rotor_inertia: b.rotor_inertia,
             };
             return Ok(rating.into());
@@ -974,21 +1032,21 @@ impl<'de> Deserialize<'de> for MotorSpec {
             ("rotor_inertia", b.rotor_inertia.is_some()),
         ] {
             if given {
-                return Err(de::Error::custom(format!(
+                return Err(E::custom(format!(
                     "`{k}` is a rating key: a catalogue or datasheet motor takes its ratings \
                      from the datasheet (give either ratings, or `name` with `catalogue` or `datasheet`)"
                 )));
             }
         }
-        let name = b.name.ok_or_else(|| de::Error::missing_field("name"))?;
+        let name = b.name.ok_or_else(|| E::missing_field("name"))?;
         let limits = CurrentLimits::new(b.current_limit, b.continuous_current);
         match (b.catalogue, b.datasheet) {
             (Some(c), None) => Ok(MotorSpec::catalogue(c, name, limits)),
             (None, Some(ds)) => Ok(MotorSpec::inline(name, ds, limits)),
-            (Some(_), Some(_)) => Err(de::Error::custom(
+            (Some(_), Some(_)) => Err(E::custom(
                 "give either `catalogue` (a catalogue file) or `datasheet` (inline), not both",
             )),
-            (None, None) => Err(de::Error::custom(
+            (None, None) => Err(E::custom(
                 "a named motor needs `catalogue` (a catalogue file) or `datasheet` (inline figures)",
             )),
         }
@@ -998,8 +1056,21 @@ impl<'de> Deserialize<'de> for MotorSpec {
 impl Serialize for MotorSpec {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde::ser::SerializeMap;
+        #[derive(Serialize)]
+        struct RatingOut<'a> {
+            #[serde(flatten)]
+            rating: &'a MotorRating,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            mount: Option<Mount>,
+        }
         let (head, name, limits) = match &self.choice {
-            MotorChoice::Rating(r) => return r.serialize(s),
+            MotorChoice::Rating(r) => {
+                return RatingOut {
+                    rating: r,
+                    mount: self.mount,
+                }
+                .serialize(s);
+            }
             MotorChoice::Catalogue {
                 catalogue,
                 name,
@@ -1020,6 +1091,9 @@ impl Serialize for MotorSpec {
         }
         if let Some(i) = limits.continuous_current {
             m.serialize_entry("continuous_current", &i)?;
+        }
+        if let Some(mount) = self.mount {
+            m.serialize_entry("mount", &mount)?;
         }
         m.end()
     }

@@ -324,10 +324,11 @@ impl Rotor {
     }
 }
 
-/// The motors of the sizing block as rotating elements (SPEC 7): the drive
-/// rotor turns at `G_drive rho_dot + C phi_dot`, the steering rotor at
-/// `G_steer phi_dot`. All zero when the file has no sizing or no rotor
-/// inertias.
+/// The motors of the sizing block as rotating elements (SPEC 7, 11.6): the
+/// drive rotor turns at `G_drive rho_dot + C phi_dot + c_theta,d theta_dot`,
+/// the steering rotor at `G_steer phi_dot + c_theta,s theta_dot`, with
+/// `c_theta` 1 for a motor on the chassis (vertical axis) and 0 for one on
+/// the fork. All zero when the file has no sizing or no rotor inertias.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorRotors {
     /// `drive.motor.rotor_inertia` [kg m^2].
@@ -340,6 +341,10 @@ pub struct MotorRotors {
     pub steer_inertia: f64,
     /// `G_steer`.
     pub steer_ratio: f64,
+    /// `c_theta` of the drive rotor: 1 on the chassis, 0 on the fork (SPEC 11.6).
+    pub drive_chassis: f64,
+    /// `c_theta` of the steering rotor: 1 on the chassis, 0 on the fork (SPEC 11.6).
+    pub steer_chassis: f64,
 }
 
 impl MotorRotors {
@@ -350,7 +355,7 @@ impl MotorRotors {
             inertia: self.drive_inertia,
             steer: self.coupling,
             wheel: self.drive_ratio,
-            chassis: 0.0,
+            chassis: self.drive_chassis,
         }
     }
 
@@ -361,7 +366,7 @@ impl MotorRotors {
             inertia: self.steer_inertia,
             steer: self.steer_ratio,
             wheel: 0.0,
-            chassis: 0.0,
+            chassis: self.steer_chassis,
         }
     }
 }

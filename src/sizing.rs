@@ -16,7 +16,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::catalogue::{MotorChoice, MotorLine, MotorSpec, ResolvedMotor};
+use crate::catalogue::{MotorChoice, MotorLine, MotorSpec, Mount, ResolvedMotor};
 use crate::dynamics::LinkInertias;
 use crate::model::CasterParams;
 use crate::physical::{MotorRotors, Physical};
@@ -178,11 +178,34 @@ impl SteerSpec {
 }
 
 impl SizingSpec {
-    /// The two motors as rotating elements of the physical model (SPEC 7):
-    /// rotor inertias, gear ratios and the drive's coupling to the steering.
+    /// Where the drive motor sits (SPEC 11.6): `drive.motor.mount`, default
+    /// the chassis when `drive.coupling` is non-zero (the drive passes
+    /// through the steering axis) and the fork otherwise.
+    #[must_use]
+    pub fn drive_mount(&self) -> Mount {
+        let given = self.drive.motor.as_ref().and_then(MotorSpec::mount);
+        given.unwrap_or(if self.drive.coupling != 0.0 {
+            Mount::Chassis
+        } else {
+            Mount::Fork
+        })
+    }
+
+    /// Where the steering motor sits (SPEC 11.6): `steer.motor.mount`, default the chassis.
+    #[must_use]
+    pub fn steer_mount(&self) -> Mount {
+        let given = self.steer.motor.as_ref().and_then(MotorSpec::mount);
+        given.unwrap_or(Mount::Chassis)
+    }
+
+    /// The two motors as rotating elements of the physical model (SPEC 7,
+    /// 11.6): rotor inertias, gear ratios, the drive's coupling to the
+    /// steering and the mounts' yaw terms.
     #[must_use]
     pub fn motor_rotors(&self) -> MotorRotors {
         MotorRotors {
+            drive_chassis: self.drive_mount().c_theta(),
+            steer_chassis: self.steer_mount().c_theta(),
             drive_inertia: self
                 .drive
                 .resolved_motor()

@@ -65,11 +65,14 @@ impl Plan {
                     .sizing
                     .as_mut()
                     .expect("checked: the motors come from the sizing block");
+                // A candidate motor keeps the block's mount (SPEC 11.6).
                 if let Some(d) = d {
-                    sizing.drive.motor = Some(d.clone());
+                    let mount = sizing.drive.motor.as_ref().and_then(MotorSpec::mount);
+                    sizing.drive.motor = Some(d.clone().with_mount(mount));
                 }
                 if let Some(s) = s {
-                    sizing.steer.motor = Some(s.clone());
+                    let mount = sizing.steer.motor.as_ref().and_then(MotorSpec::mount);
+                    sizing.steer.motor = Some(s.clone().with_mount(mount));
                 }
                 let combo = Combination {
                     drive_motor: d.as_ref().and_then(|m| m.name().map(str::to_string)),

@@ -1161,6 +1161,7 @@ fn physical_model_through_the_closure() {
         coupling: tr.coupling,
         steer_inertia: 7.11e-5,
         steer_ratio: tr.steer_ratio,
+        ..Default::default()
     };
     let betas = model::polar_angles(4);
     let plan = SamplingPlan {

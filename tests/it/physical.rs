@@ -86,6 +86,8 @@ pub(crate) fn random_motors(rng: &mut Rng) -> MotorRotors {
         coupling: rng.uniform(-4.0, 4.0),
         steer_inertia: rng.uniform(1e-5, 9e-5),
         steer_ratio: rng.uniform(5.0, 60.0),
+        drive_chassis: f64::from(rng.uniform(0.0, 1.0) < 0.5),
+        steer_chassis: f64::from(rng.uniform(0.0, 1.0) < 0.5),
     }
 }
 
@@ -253,7 +255,7 @@ fn energy_by_bodies(
         );
         let speed = (ax[0] * ax[0] + ax[1] * ax[1]).sqrt();
         assert!(
-            rel(speed, (p.r * rhod[i]).abs()) < 1e-7,
+            (speed - (p.r * rhod[i]).abs()).abs() < 1e-7 * (1e-3 + (p.r * rhod[i]).abs()),
             "axle speed {speed} vs r rho_dot {}",
             p.r * rhod[i]
         );
@@ -357,17 +359,20 @@ fn one_rotor_adds_j_g_gt() {
         }
     }
     // The sizing block's motors are rotors too: G_drive rho_dot + C phi_dot
-    // and G_steer phi_dot.
+    // (on the fork) and G_steer phi_dot + theta_dot (on the chassis, SPEC
+    // 11.6), theta_dot = sigma_dot + phi_dot.
     let motors = MotorRotors {
         drive_inertia: 5.8e-5,
         drive_ratio: 8.14,
         coupling: -3.571,
         steer_inertia: 4.1e-5,
         steer_ratio: 12.8,
+        drive_chassis: 0.0,
+        steer_chassis: 1.0,
     };
     let a2 = without.validate().unwrap().joint_inertia(&p, &motors);
     let gd = [0.0, 8.14, -3.571];
-    let gs = [0.0, 0.0, 12.8];
+    let gs = [1.0, 0.0, 13.8];
     for i in 0..3 {
         for k in 0..3 {
             let want = 5.8e-5 * gd[i] * gd[k] + 4.1e-5 * gs[i] * gs[k];
@@ -687,4 +692,111 @@ fn sweep_axes_follow_the_model() {
         }
     }
     assert!(out.join("sweep.csv").is_file());
+}
+
+/// SPEC 11.6: where the motors sit. A rotor on the chassis (vertical axis)
+/// turns at its rate relative to the chassis plus the chassis's yaw rate; on
+/// the fork it does not. Defaults: steering on the chassis; drive on the
+/// chassis when `drive.coupling != 0`, on the fork otherwise. The reference
+/// is the kinetic energy body by body with the motors' rotor angles written
+/// out here (`G_s phi + theta`, `G_d rho + C phi (+ theta)`), not through
+/// `MotorRotors`; the translational block does not change with the mounts.
+#[test]
+fn motor_mounts_add_the_chassis_yaw_rate() {
+    let path = common::root().join("problems/tidybot-class.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut rng = Rng(0x51a7_e11e_0c0f_fee5);
+    let mut translational = vec![];
+    for (drive_mount, steer_mount, coupling, want_cd, want_cs) in [
+        (None, None, -3.571, 1.0, 1.0),
+        (None, None, 0.0, 0.0, 1.0),
+        (Some("fork"), Some("fork"), -3.571, 0.0, 0.0),
+        (Some("chassis"), Some("fork"), 0.0, 1.0, 0.0),
+        (Some("chassis"), Some("chassis"), 2.2, 1.0, 1.0),
+    ] {
+        let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let s = &mut v["sizing"];
+        s["drive"]["coupling"] = coupling.into();
+        if let Some(m) = drive_mount {
+            s["drive"]["motor"]["mount"] = m.into();
+        }
+        if let Some(m) = steer_mount {
+            s["steer"]["motor"]["mount"] = m.into();
+        }
+        let pf = isocaster::spec::parse(&v.to_string(), &path).unwrap();
+        let d = pf.validate(&path).unwrap();
+        let sz = d.sizing.as_ref().unwrap();
+        let (gd, gs) = (sz.drive.gear_ratio(), sz.steer.gear_ratio());
+        let jd = sz.drive.resolved_motor().unwrap().rating.rotor();
+        let js = sz.steer.resolved_motor().unwrap().rating.rotor();
+        let motors = d.motor_rotors();
+        assert_eq!(
+            (motors.drive_chassis, motors.steer_chassis),
+            (want_cd, want_cs)
+        );
+        let pm = &d.physical.as_ref().unwrap().data;
+        // The same machine with the motors as hand-written rotors.
+        let hand = [
+            Rotor {
+                inertia: jd,
+                steer: coupling,
+                wheel: gd,
+                chassis: want_cd,
+            },
+            Rotor {
+                inertia: js,
+                steer: gs,
+                wheel: 0.0,
+                chassis: want_cs,
+            },
+        ];
+        let ph = Physical::new(
+            &ChassisSpec {
+                mass: pm.mass,
+                yaw_inertia: pm.yaw_inertia,
+                com: pm.com,
+                com_height: pm.com_height,
+            },
+            &ForkSpec::default(),
+            &WheelSpec::default(),
+            &hand,
+        )
+        .unwrap();
+        for _ in 0..4 {
+            let phis: Vec<f64> = (0..4).map(|_| rng.uniform(-3.1, 3.1)).collect();
+            let l = physical::lambda_aug(&d.caster, pm, &motors, &d.betas, &phis);
+            let xd = [
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-2.5, 2.5),
+            ];
+            let x = Vector3::new(xd[0], xd[1], xd[2]);
+            let closed = 0.5 * (x.transpose() * l * x)[0];
+            let bodies = energy_by_bodies(
+                &d.caster,
+                &d.betas,
+                &phis,
+                &ph,
+                &MotorRotors::default(),
+                xd,
+                rng.uniform(-3.0, 3.0),
+            );
+            assert!(
+                rel(closed, bodies) < 1e-8,
+                "mounts {drive_mount:?}/{steer_mount:?}: {closed} vs {bodies}"
+            );
+        }
+        if coupling == -3.571 {
+            let phis = [0.31, -1.7, 2.4, 0.9];
+            let l = physical::lambda_aug(&d.caster, pm, &motors, &d.betas, &phis);
+            translational.push(l);
+        }
+    }
+    // The translational block is the same whatever the mounts (theta_dot = 0);
+    // the yaw row is not.
+    let (chassis, fork) = (&translational[0], &translational[1]);
+    let block = |m: &Matrix3<f64>| m.fixed_view::<2, 2>(0, 0).into_owned();
+    let d = (block(chassis) - block(fork)).abs().max() / block(fork).abs().max();
+    assert!(d < 1e-13, "translational block moved by {d}");
+    assert!(rel(chassis[(2, 2)], fork[(2, 2)]) > 1e-4);
 }
