@@ -43,13 +43,15 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             )));
         }
     }
+    // The handler first: a signal once the output directory is claimed
+    // must stop the job cleanly, not kill it with its lock in place.
+    INTERRUPTED.store(false, Ordering::SeqCst);
+    install_interrupt_handler()?;
     let (dir, owned) = claim_out(
         a.out.as_deref(),
         Path::new("results").join(&base.design.name),
     )?;
     let pool = thread_pool(a.threads)?;
-    INTERRUPTED.store(false, Ordering::SeqCst);
-    install_interrupt_handler()?;
     let bar = progress_bar(
         a.quiet,
         a.points as u64,

@@ -15,6 +15,25 @@ use super::problem::{Evaluator, HistoryPoint};
 use crate::spec::SolverName;
 pub use polish::polish;
 
+/// A cost that never errors: argmin's Nelder-Mead unwraps the costs of its
+/// initial simplex (`NelderMead::init`), so the evaluator's "interrupted"
+/// error there would panic. Once the job is interrupted every cost is
+/// infinite instead, which ends nothing early but costs nothing either (the
+/// evaluator returns before any work); the start is marked cut short and
+/// its best so far stands.
+pub(crate) struct Unfailing<P>(pub P);
+
+impl<P> argmin::core::CostFunction for Unfailing<P>
+where
+    P: argmin::core::CostFunction<Param = Vec<f64>, Output = f64>,
+{
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, z: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        Ok(self.0.cost(z).unwrap_or(f64::INFINITY))
+    }
+}
+
 /// The outcome of one start.
 #[derive(Clone, Debug)]
 pub struct StartResult {

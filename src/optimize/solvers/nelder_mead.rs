@@ -37,7 +37,7 @@ pub fn run(ev: &Evaluator, z0: &[f64], size: f64, tol: f64, iters: u64) -> Resul
         smooth: (0.0, 0.0),
     };
     let nm = NelderMead::new(simplex(z0, size)).with_sd_tolerance(tol)?;
-    Executor::new(up, nm)
+    Executor::new(super::Unfailing(up), nm)
         .configure(|s| s.max_iters(iters).counting(true))
         .add_observer(ev.observer(true), ObserverMode::Always)
         .run()

@@ -44,7 +44,7 @@ pub fn polish(ev: &Evaluator) -> Result<(), ArgminError> {
         };
         let nm =
             NelderMead::new(super::nelder_mead::simplex(&z0, size)).with_sd_tolerance(1e-15)?;
-        let res = Executor::new(lp, nm)
+        let res = Executor::new(super::Unfailing(lp), nm)
             .configure(|s| s.max_iters(200 * dim as u64 + 200).counting(true))
             .add_observer(ev.observer(false), ObserverMode::Always)
             .run()?;
