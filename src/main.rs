@@ -9,13 +9,26 @@ use clap::Parser;
 use clap::error::ErrorKind;
 use isocaster::error::ExitCode as Exit;
 
-/// What `isocaster` without arguments prints (on stderr, exit 2).
-const USAGE: &str = "usage: isocaster <optimize|evaluate|compare|motors|sweep|simulate|reproduce> [ARGS] (see `isocaster --help`)";
+/// What `isocaster` without arguments prints (on stderr, exit 2): one
+/// line naming every command of the command line (from clap's list, so a
+/// new command appears in it).
+fn usage_line() -> String {
+    use clap::CommandFactory;
+    let names: Vec<String> = cli::args::Cli::command()
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .filter(|n| n != "help")
+        .collect();
+    format!(
+        "usage: isocaster <{}> [ARGS] (see `isocaster --help`)",
+        names.join("|")
+    )
+}
 
 fn main() -> ExitCode {
     install_panic_hook();
     if std::env::args_os().len() <= 1 {
-        eprintln!("{USAGE}");
+        eprintln!("{}", usage_line());
         return Exit::BadInput.into();
     }
     let args = match cli::args::Cli::try_parse() {

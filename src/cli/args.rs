@@ -26,8 +26,10 @@ use isocaster::sweep::{Axis, SweepMetric};
 /// Limits: files up to 16 MiB, 2-64 wheels, up to 100000 samples, 1000
 /// restarts, 1e9 iterations, 10000 particles; lengths in [1e-6, 100] m,
 /// masses in [1e-6, 1e6] kg, ratios of lengths up to 1e6, of masses 1e9.
-/// SIGINT, SIGTERM and SIGHUP stop `optimize` (best design so far written,
-/// exit 1), `sweep` and `simulate` (partial output discarded, exit 1).
+/// SIGINT, SIGTERM and SIGHUP stop `optimize` (best design so far written;
+/// a motor choice ranks only the combinations that finished), `pareto`
+/// (finished points written), `sweep` and `simulate` (partial output
+/// discarded); each exits 1.
 #[derive(Debug, Parser)]
 #[command(name = "isocaster", version, propagate_version = true)]
 pub struct Cli {

@@ -273,8 +273,10 @@ pub struct VariablesSpec {
     pub steer_ratio: Option<[f64; 2]>,
 }
 
-/// Largest number of motor names a `variables.*_motor` list may hold.
-pub const MAX_MOTOR_CHOICES: usize = 64;
+/// Largest number of motor names a `variables.*_motor` list may hold (as
+/// many as the combinations may number, the other motor fixed), checked
+/// while the list is read.
+pub const MAX_MOTOR_CHOICES: usize = MAX_COMBINATIONS;
 
 /// `variables.drive_motor` / `steer_motor`: a list of catalogue names or
 /// `"all"` (every motor of the catalogue).
@@ -314,7 +316,7 @@ impl<'de> Deserialize<'de> for MotorNames {
                 while let Some(name) = seq.next_element::<String>()? {
                     if v.len() >= MAX_MOTOR_CHOICES {
                         return Err(de::Error::custom(format!(
-                            "at most {MAX_MOTOR_CHOICES} motor names"
+                            "at most {MAX_MOTOR_CHOICES} motor names (at most {MAX_COMBINATIONS} motor combinations in all)"
                         )));
                     }
                     v.push(name);

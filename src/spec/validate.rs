@@ -613,6 +613,17 @@ pub(crate) fn names_of(
     if list.is_empty() {
         return Err(InputError::new(file, key, "lists no motor"));
     }
+    if list.len() > MAX_COMBINATIONS {
+        // Refused before the names are checked (each against the others).
+        return Err(InputError::new(
+            file,
+            key,
+            format!(
+                "{} motors: at most {MAX_COMBINATIONS} motor combinations in all (drive motors x steering motors)",
+                list.len()
+            ),
+        ));
+    }
     for (i, n) in list.iter().enumerate() {
         if list[..i].contains(n) {
             return Err(InputError::new(
@@ -641,17 +652,27 @@ pub fn validate_choices(
     file: &Path,
     vars: &VariablesSpec,
 ) -> Result<(), InputError> {
-    let mut count = 1usize;
-    for (which, names) in [("drive", &vars.drive_motor), ("steer", &vars.steer_motor)] {
+    // The limit is on the combinations (SPEC 10): the product of the two
+    // lists' lengths ("all": every motor of the catalogue), a fixed motor
+    // counting 1.
+    let mut counts = [1usize; 2];
+    for (i, (which, names)) in [("drive", &vars.drive_motor), ("steer", &vars.steer_motor)]
+        .into_iter()
+        .enumerate()
+    {
         if let Some(names) = names {
-            count = count.saturating_mul(names_of(pf, file, which, names)?.2.len());
+            counts[i] = names_of(pf, file, which, names)?.2.len();
         }
     }
+    let count = counts[0].saturating_mul(counts[1]);
     if count > MAX_COMBINATIONS {
         return Err(InputError::new(
             file,
-            "variables",
-            format!("{count} motor combinations: at most {MAX_COMBINATIONS}"),
+            "variables.steer_motor",
+            format!(
+                "{} steering motors with {} drive motors (variables.drive_motor) make {count} motor combinations: at most {MAX_COMBINATIONS}",
+                counts[1], counts[0]
+            ),
         ));
     }
     Ok(())

@@ -13,7 +13,7 @@ use serde_json::{Value, json};
 
 /// A catalogue of `n` variants of the Kraken X60 (torque, rotor inertia
 /// and free speed scaled), so that every combination has its own optimum.
-fn catalogue(dir: &Path, n: usize) {
+pub(crate) fn catalogue(dir: &Path, n: usize) {
     let c: Value = serde_json::from_str(
         &std::fs::read_to_string(root().join("problems/catalogues/frc-motors.json")).unwrap(),
     )
@@ -29,7 +29,7 @@ fn catalogue(dir: &Path, n: usize) {
         .map(|i| {
             let f = 1.0 + 0.15 * i as f64;
             let mut m = base.clone();
-            m["name"] = json!(format!("V{i:02}"));
+            m["name"] = json!(format!("V{i:03}"));
             m["stall_torque"] = json!(base["stall_torque"].as_f64().unwrap() * f);
             m["rotor_inertia"] = json!(base["rotor_inertia"].as_f64().unwrap() * f);
             m["free_speed_rpm"] =
@@ -47,7 +47,7 @@ fn catalogue(dir: &Path, n: usize) {
 /// `problems/tidybot-motor-choice.json` choosing both motors among `n`
 /// catalogue variants ("all"), `restarts` starts of `iterations` swarm
 /// iterations each; `edit` changes it further.
-fn choice_problem(
+pub(crate) fn choice_problem(
     dir: &Path,
     name: &str,
     n: usize,
@@ -61,7 +61,7 @@ fn choice_problem(
     .unwrap();
     for w in ["drive", "steer"] {
         v["sizing"][w]["motor"]["catalogue"] = json!("cat.json");
-        v["sizing"][w]["motor"]["name"] = json!("V00");
+        v["sizing"][w]["motor"]["name"] = json!("V000");
     }
     v["variables"]["drive_motor"] = json!("all");
     v["variables"]["steer_motor"] = json!("all");

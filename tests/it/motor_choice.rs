@@ -359,3 +359,70 @@ fn sweep_refuses_acceleration_metrics() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("objective.metric"), "{}", stderr(&o));
 }
+
+/// Issue 18 item 11: the limit is on motor combinations, 256 (drive
+/// motors x steering motors, a fixed motor counting 1), as docs/FILES.md
+/// says: 16 x 16 and one list of 256 (the other motor fixed) are accepted,
+/// 65 names too (the docs once said 64); 17 x 16 and 257 names (a list or
+/// "all" of a catalogue of 257) are refused
+/// with exit 2 naming the key and the limit.
+#[test]
+fn motor_combinations_are_limited_to_256() {
+    let dir = tempfile::tempdir().unwrap();
+    let names = |n: usize| -> Vec<String> { (0..n).map(|i| format!("V{i:03}")).collect() };
+    let solver = json!({"name": "particle-swarm", "seed": 1, "restarts": 1, "iterations": 5});
+    let cases: [(&str, Value, Option<Value>, Option<&str>); 7] = [
+        ("sq16", json!(names(16)), Some(json!(names(16))), None),
+        ("all256", json!("all"), None, None),
+        ("list65", json!(names(65)), None, None),
+        ("list256", json!(names(256)), None, None),
+        (
+            "r17x16",
+            json!(names(17)),
+            Some(json!(names(16))),
+            Some("variables.steer_motor"),
+        ),
+        ("all257", json!("all"), None, Some("variables.drive_motor")),
+        (
+            "list257",
+            json!(names(257)),
+            None,
+            Some("variables.drive_motor"),
+        ),
+    ];
+    for (name, drive, steer, refused) in cases {
+        let n = if name.ends_with("257") { 257 } else { 256 };
+        let p = crate::interrupts::choice_problem(dir.path(), name, n, solver.clone(), |v| {
+            v["variables"]["drive_motor"] = drive.clone();
+            match &steer {
+                Some(s) => v["variables"]["steer_motor"] = s.clone(),
+                None => {
+                    v["variables"]
+                        .as_object_mut()
+                        .unwrap()
+                        .remove("steer_motor");
+                }
+            }
+        });
+        let o = bin().arg("evaluate").arg(&p).output().unwrap();
+        let err = stderr(&o);
+        match refused {
+            None => assert_eq!(o.status.code(), Some(0), "{name}: {err}"),
+            Some(key) => {
+                assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+                assert_eq!(err.lines().count(), 1, "{err}");
+                assert!(err.contains(&format!(": {key}: ")), "{name}: {err}");
+                assert!(err.contains("at most 256"), "{name}: {err}");
+                let count = match name {
+                    "all257" => "257 motors",
+                    "r17x16" => "272 motor combinations",
+                    _ => "256 motor names",
+                };
+                assert!(err.contains(count), "{name}: {err}");
+            }
+        }
+    }
+    let docs = std::fs::read_to_string(root().join("docs/FILES.md")).unwrap();
+    assert!(!docs.contains("at most 64 distinct names"));
+    assert!(docs.contains("number at most 256"));
+}

@@ -718,7 +718,27 @@ fn messages_stay_one_short_line() {
     let o = bin().output().unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
-    assert!(stderr(&o).starts_with("usage: isocaster"), "{}", stderr(&o));
+    // The usage line names every command that `--help` lists, in its order.
+    let help = stdout(&run(&["--help"]));
+    let commands: Vec<&str> = help
+        .lines()
+        .skip_while(|l| l.trim() != "Commands:")
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|n| *n != "help")
+        .collect();
+    assert!(commands.len() >= 9, "{help}");
+    for c in ["optimize", "evaluate", "pareto", "init", "reproduce"] {
+        assert!(commands.contains(&c), "{c}: {help}");
+    }
+    assert_eq!(
+        stderr(&o).trim_end(),
+        format!(
+            "usage: isocaster <{}> [ARGS] (see `isocaster --help`)",
+            commands.join("|")
+        )
+    );
     let o = run(&["evaluate", "tests/bad_inputs/b_tiny.json"]);
     let err = stderr(&o);
     assert!(err.contains("1e-300") && err.len() < 200, "{err}");
