@@ -75,13 +75,52 @@ fn an_infeasible_design_ranks_after_every_feasible_one() {
     assert!(feas.trim_end().ends_with("NO"), "{feas}");
 }
 
+/// The expected rank of each file (1-based, in the order given), computed
+/// from `evaluate --json` of each file alone: feasible before infeasible,
+/// then the lower objective.
+fn expected_ranks(files: &[&str]) -> Vec<usize> {
+    let key: Vec<(bool, f64)> = files
+        .iter()
+        .map(|f| {
+            let o = run(&["evaluate", f, "--json"]);
+            let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+            (
+                !v["feasible"].as_bool().unwrap(),
+                v["metrics"]["objective"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    key.iter()
+        .map(|k| 1 + key.iter().filter(|o| (o.0, o.1) < (k.0, k.1)).count())
+        .collect()
+}
+
+/// CSV and Markdown rank the candidates by their objectives, given out of
+/// order (the best last; first an infeasible copy of the best, whose
+/// objective ties it): each file's rank is the one its own evaluation gives.
 #[test]
 fn csv_and_markdown_formats() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut d: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("results/motor-limits/result.json")).unwrap(),
+    )
+    .unwrap();
+    d["name"] = "too-weak".into();
+    d["sizing"]["steer"]["motor"]["rated_torque"] = 0.01.into();
+    let bad = dir.path().join("too-weak.json");
+    std::fs::write(&bad, serde_json::to_string(&d).unwrap()).unwrap();
     let files = [
-        "problems/thesis-design.json",
+        bad.to_str().unwrap(),
         "problems/thesis-appendix-a.json",
+        "problems/thesis-design.json",
         "results/motor-limits/result.json",
     ];
+    let want = expected_ranks(&files);
+    assert_eq!(
+        want,
+        [4, 3, 2, 1],
+        "the order given is the reverse of the ranking"
+    );
     let o = run(&[&["compare", "--format", "csv"][..], &files[..]].concat());
     assert_eq!(o.status.code(), Some(0));
     let mut r = csv::Reader::from_reader(&o.stdout[..]);
@@ -96,14 +135,36 @@ fn csv_and_markdown_formats() {
     ] {
         assert!(h.iter().any(|c| c == col), "{col}");
     }
+    let at = |name: &str| h.iter().position(|c| c == name).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
-    assert_eq!(rows.len(), 3);
-    let ranks: Vec<&str> = rows.iter().map(|x| x.get(0).unwrap()).collect();
-    assert_eq!(ranks, ["1", "2", "3"]);
+    assert_eq!(rows.len(), 4);
+    for row in &rows {
+        let file = &row[at("file")];
+        let i = files.iter().position(|f| *f == file).unwrap();
+        assert_eq!(row[at("rank")], want[i].to_string(), "{file}");
+    }
+    // The Markdown table: one column per candidate, the rank row under each
+    // name as its evaluation says.
     let m = run(&[&["compare", "--format", "md"][..], &files[..]].concat());
     let s = String::from_utf8_lossy(&m.stdout);
     assert!(s.lines().next().unwrap().starts_with("| |"));
     assert!(s.lines().any(|l| l.starts_with("| objective |")));
+    let cells = |prefix: &str| -> Vec<String> {
+        s.lines()
+            .find(|l| l.starts_with(prefix))
+            .unwrap()
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .filter(|c| !c.is_empty())
+            .skip(1)
+            .collect()
+    };
+    let (ranks, shown) = (cells("| rank |"), cells("| file |"));
+    assert_eq!(shown.len(), 4);
+    for (rank, file) in ranks.iter().zip(&shown) {
+        let i = files.iter().position(|f| f == file).unwrap();
+        assert_eq!(*rank, want[i].to_string(), "{file}");
+    }
 }
 
 #[test]

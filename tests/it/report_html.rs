@@ -63,6 +63,70 @@ fn screenshot_bytes(chrome: &Path, page: &Path, dir: &Path, name: &str) -> u64 {
     bytes.len() as u64
 }
 
+/// The text of every element `sel` matches in `doc`, whitespace folded.
+fn texts(doc: &scraper::Html, sel: &str) -> Vec<String> {
+    let sel = scraper::Selector::parse(sel).unwrap();
+    doc.select(&sel)
+        .map(|e| {
+            e.text()
+                .collect::<String>()
+                .split_whitespace()
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect()
+}
+
+/// The DOM of a report (of result `r`) shows the objective and kappa max,
+/// every constraint in a table cell, every active entry (a variable at a
+/// bound with its value and unit in a cell), the motor sheet and the "why"
+/// sections as headings, the motor names' column headers and the four
+/// plots as inline SVG.
+fn dom_checks(html: &str, r: &serde_json::Value) {
+    let doc = scraper::Html::parse_document(html);
+    let e = &r["result"]["evaluation"];
+    let cells = texts(&doc, "td");
+    let body = texts(&doc, "body").join(" ");
+    for key in ["objective", "kappa_max"] {
+        let v = e["metrics"][key].as_f64().unwrap();
+        let s = isocaster::report::table::num(v, 10);
+        assert!(cells.iter().any(|c| c.contains(&s)), "{key} {s} not shown");
+    }
+    let constraints = e["constraints"].as_array().unwrap();
+    assert!(constraints.len() >= 4);
+    for c in constraints {
+        let name = c["name"].as_str().unwrap();
+        assert!(cells.iter().any(|c| c == name), "{name} not shown");
+    }
+    let active = r["result"]["active"].as_array().unwrap();
+    assert!(!active.is_empty());
+    for a in active {
+        let name = a["name"].as_str().unwrap();
+        assert!(
+            cells.iter().any(|c| c == name),
+            "{name} not in the active table"
+        );
+        // A variable at a bound shows its value with its unit.
+        if a["kind"] == "bound" {
+            let unit = isocaster::optimize::active::variable_unit(name);
+            let v = isocaster::report::table::num(a["value"].as_f64().unwrap(), 6);
+            let shown = format!("{v} {unit}");
+            assert!(cells.contains(&shown), "{name}: {shown} not shown");
+        }
+    }
+    let headings = texts(&doc, "h2").join(" | ");
+    assert!(
+        headings.contains("Motor sheet") && headings.contains("Why the optimum is here"),
+        "{headings}"
+    );
+    let svg = scraper::Selector::parse("svg").unwrap();
+    assert!(
+        doc.select(&svg).count() >= 4,
+        "cnpp, convergence, two motor plots"
+    );
+    assert!(body.contains("drive motor") && body.contains("steer motor"));
+}
+
 #[test]
 fn report_html_renders_with_the_numbers_in_chromium() {
     let dir = tempfile::tempdir().unwrap();
@@ -90,52 +154,35 @@ fn report_html_renders_with_the_numbers_in_chromium() {
         assert!(hits.is_empty(), "report.html refers outside: {hits:?}");
     }
     let r: serde_json::Value = crate::schema::read_result(&out.join("result.json"));
-    let e = &r["result"]["evaluation"];
 
-    let Some(chrome) = chromium() else {
-        // CI installs chromium (.ci/run); only a machine without it skips.
-        eprintln!(
-            "\n\n!!!!!!!! SKIPPED: chromium not found; install it (apt-get install -y chromium) !!!!!!!!\n\n"
-        );
-        return;
-    };
-    let o = headless(&chrome, &page, &["--dump-dom"]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let dom = String::from_utf8_lossy(&o.stdout).to_string();
-    // The rendered DOM shows the objective, kappa max, every constraint and
-    // every active entry, the motor sheet and the plots.
-    for key in ["objective", "kappa_max"] {
-        let v = e["metrics"][key].as_f64().unwrap();
-        let s = isocaster::report::table::num(v, 10);
-        assert!(dom.contains(&s), "{key} {s} not shown");
-    }
-    for c in e["constraints"].as_array().unwrap() {
-        let name = c["name"].as_str().unwrap();
-        assert!(
-            dom.contains(&format!("<td>{name}</td>")),
-            "{name} not shown"
-        );
-    }
-    assert!(!r["result"]["active"].as_array().unwrap().is_empty());
-    for a in r["result"]["active"].as_array().unwrap() {
-        let name = a["name"].as_str().unwrap();
-        assert!(dom.contains(name));
-        // A variable at a bound shows its value with its unit.
-        if a["kind"] == "bound" {
-            let unit = isocaster::optimize::active::variable_unit(name);
-            let v = isocaster::report::table::num(a["value"].as_f64().unwrap(), 6);
-            assert!(
-                dom.contains(&format!("{v} {unit}")),
-                "{name}: {v} {unit} not shown"
-            );
+    // The DOM checks run on the DOM Chromium rendered; without Chromium on
+    // the raw page as an HTML5 parser builds its DOM (the page has no
+    // script, so the two agree), and CI, which installs Chromium
+    // (.ci/run), fails without it.
+    let chrome = chromium();
+    let dom = match &chrome {
+        Some(chrome) => {
+            let o = headless(chrome, &page, &["--dump-dom"]);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            String::from_utf8_lossy(&o.stdout).to_string()
         }
-    }
-    assert!(dom.contains("Motor sheet") && dom.contains("Why the optimum is here"));
+        None => {
+            assert!(
+                std::env::var_os("CI").is_none(),
+                "CI is set but chromium is not installed: the report must be rendered there"
+            );
+            eprintln!("note: chromium not found: DOM checks on the raw report.html, no screenshot");
+            html.clone()
+        }
+    };
+    dom_checks(&dom, &r);
+    // The checks can fail: a page without the constraints table fails them.
+    let cut = html.replace("<td>drive_peak_torque</td>", "<td>?</td>");
     assert!(
-        dom.matches("<svg").count() >= 4,
-        "cnpp, convergence, two motor plots"
+        std::panic::catch_unwind(|| dom_checks(&cut, &r)).is_err(),
+        "the DOM checks missed a constraint"
     );
-    assert!(dom.contains("drive motor") && dom.contains("steer motor"));
+    let Some(chrome) = chrome else { return };
 
     // Not blank: the screenshot of the report is far larger than the one of
     // an empty page of the same size (a uniform PNG compresses to nothing).

@@ -86,6 +86,37 @@ fn sweep_one_axis_writes_steps_rows_and_a_line_plot() {
     let svg = std::fs::read_to_string(out.join("sweep.svg")).unwrap();
     assert!(svg.starts_with("<svg") || svg.contains("<svg"));
     assert!(svg.contains("caster offset [m]"), "axis label with unit");
+    // The curve is the data: read against the plot's own tick labels, each
+    // vertex is (b, objective) of its row; the highest vertex is the row of
+    // the largest objective, the lowest the smallest, and as the objective
+    // falls with b the curve descends (pixel y grows) left to right.
+    let title = svg_texts(&svg)[0].clone();
+    let plot = svg_plots(&svg, &[&title]).remove(0);
+    assert_eq!(plot.series.len(), 1, "one curve: {:?}", plot.series);
+    let curve = &plot.series[0];
+    assert_eq!(curve.len(), 7);
+    let data: Vec<(f64, f64)> = rows.iter().map(|r| (num(r, 0), num(r, 1))).collect();
+    assert_draws(&plot, curve, &data, "sweep.svg");
+    let arg = |v: &[f64], max: bool| {
+        (0..v.len())
+            .reduce(|a, b| if (v[b] > v[a]) == max { b } else { a })
+            .unwrap()
+    };
+    let objs: Vec<f64> = data.iter().map(|d| d.1).collect();
+    let ys: Vec<f64> = curve.iter().map(|p| p.1).collect();
+    assert_eq!(
+        arg(&ys, false),
+        arg(&objs, true),
+        "top of the curve = largest objective"
+    );
+    assert_eq!(
+        arg(&ys, true),
+        arg(&objs, false),
+        "bottom = smallest objective"
+    );
+    assert!(objs.windows(2).all(|w| w[1] < w[0]));
+    assert!(ys.windows(2).all(|w| w[1] >= w[0]), "{ys:?}");
+    assert!(curve.windows(2).all(|w| w[1].0 > w[0].0));
     let err = stderr(&o);
     assert!(err.contains("best"), "summary on stderr: {err}");
 }
@@ -132,6 +163,78 @@ fn sweep_two_axes_writes_steps_squared_rows_and_a_heatmap() {
     assert!(
         svg.matches("<rect").count() >= 20,
         "one cell per grid point"
+    );
+    // One cell per grid point, where the axes' tick labels put (b, r); the
+    // infeasible points share the mask's colour, which no feasible point has,
+    // and the best feasible point is outlined.
+    let title = svg_texts(&svg)[0].clone();
+    let plot = svg_plots(&svg, &[&title]).remove(0);
+    let rects = svg_elements(&svg, "rect");
+    let frame = rects
+        .iter()
+        .find(|r| r.attr("fill") == "none" && r.attr("stroke") == "#3C3C3C")
+        .expect("the plot's frame");
+    let f = |e: &SvgElement, k: &str| e.attr(k).parse::<f64>().unwrap();
+    let inside = |e: &SvgElement| {
+        f(e, "x") >= f(frame, "x")
+            && f(e, "y") >= f(frame, "y")
+            && f(e, "x") + f(e, "width") <= f(frame, "x") + f(frame, "width") + 1.0
+            && f(e, "y") + f(e, "height") <= f(frame, "y") + f(frame, "height") + 1.0
+    };
+    let cells: Vec<&SvgElement> = rects
+        .iter()
+        .filter(|r| r.attr("fill") != "none" && inside(r))
+        .collect();
+    assert_eq!(cells.len(), 20, "{cells:?}");
+    let centre = |e: &SvgElement| {
+        (
+            axis_value(&plot.x_ticks, f(e, "x") + f(e, "width") / 2.0),
+            axis_value(&plot.y_ticks, f(e, "y") + f(e, "height") / 2.0),
+        )
+    };
+    let (db, dr) = (
+        axis_per_pixel(&plot.x_ticks) * 2.0,
+        axis_per_pixel(&plot.y_ticks) * 2.0,
+    );
+    let cell_of = |b: f64, r: f64| -> &SvgElement {
+        let found: Vec<&SvgElement> = cells
+            .iter()
+            .copied()
+            .filter(|c| {
+                let (cb, cr) = centre(c);
+                (cb - b).abs() <= db && (cr - r).abs() <= dr
+            })
+            .collect();
+        assert_eq!(found.len(), 1, "cell of ({b}, {r})");
+        found[0]
+    };
+    let mut mask = std::collections::BTreeSet::new();
+    let mut shown = std::collections::BTreeSet::new();
+    let mut best: Option<(f64, f64, f64)> = None;
+    for row in &rows {
+        let (b, r, k) = (num(row, 0), num(row, 1), num(row, 2));
+        let fill = cell_of(b, r).attr("fill").to_string();
+        if &row[col(&h, "feasible")] == "true" {
+            shown.insert(fill);
+            if best.is_none_or(|x| k < x.2) {
+                best = Some((b, r, k));
+            }
+        } else {
+            mask.insert(fill);
+        }
+    }
+    assert_eq!(mask.len(), 1, "one mask colour: {mask:?}");
+    assert!(mask.is_disjoint(&shown), "{mask:?} {shown:?}");
+    let (bb, br, _) = best.unwrap();
+    let c = cell_of(bb, br);
+    assert!(
+        svg_elements(&svg, "rect")
+            .iter()
+            .any(|o| o.attr("fill") == "none"
+                && o.attr("x") == c.attr("x")
+                && o.attr("y") == c.attr("y")
+                && o.attr("width") == c.attr("width")),
+        "the best point ({bb}, {br}) is outlined"
     );
 }
 
@@ -496,6 +599,36 @@ fn simulate_x_twist_ends_at_spec5_angles() {
     ] {
         assert!(sim.contains(p), "panel {p}");
     }
+    // Each panel draws its four wheels' columns of simulation.csv, in the
+    // panel's units (steering in degrees), read against its tick labels;
+    // wheel 2's steering angle ends at -90 degrees on the plot.
+    let titles = [
+        "Drive rates",
+        "Drive angles",
+        "Steering rates",
+        "Steering angles",
+    ];
+    let plots = svg_plots(&sim, &titles);
+    for (plot, (column, scale)) in plots.iter().zip([
+        ("rho_dot", 1.0),
+        ("rho", 1.0),
+        ("phi_dot", 180.0 / std::f64::consts::PI),
+        ("phi", 180.0 / std::f64::consts::PI),
+    ]) {
+        assert_eq!(plot.series.len(), 4, "{column}");
+        for (i, curve) in plot.series.iter().enumerate() {
+            let c = col(&hh, &format!("{column}_{}", i + 1));
+            let data: Vec<(f64, f64)> =
+                all.iter().map(|r| (num(r, 0), num(r, c) * scale)).collect();
+            assert_draws(plot, curve, &data, &format!("{column}_{}", i + 1));
+        }
+    }
+    let end = *plots[3].series[1].last().unwrap();
+    let phi2 = axis_value(&plots[3].y_ticks, end.1);
+    assert!(
+        (phi2 + 90.0).abs() <= 1.5 * axis_per_pixel(&plots[3].y_ticks) + 0.1,
+        "{phi2}"
+    );
     let base = std::fs::read_to_string(out.join("base.svg")).unwrap();
     assert!(base.contains("initial") && base.contains("final"));
     // The table on stdout: one row per wheel with its final angle [deg].
