@@ -71,13 +71,14 @@
 //! is self-contained. To try another motor (one candidate of a motor choice),
 //! swap the block: [`Catalogue::motor_spec`] gives the resolved inline block.
 
+use std::collections::HashMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
 use serde::de::{self, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::error::InputError;
+use crate::error::{InputError, quote_path};
 
 /// A motor's rating (SPEC 3): the ratings form of the `motor` block of
 /// `sizing.drive` or `sizing.steer` ([`MotorSpec`]), and the ratings a
@@ -519,6 +520,11 @@ impl From<MotorRating> for ResolvedMotor {
 
 // ------------------------------------------------------------- catalogues --
 
+/// Most motors one catalogue file may list: far more than any vendor's
+/// range, and it bounds what loading a catalogue costs (a catalogue is
+/// read a few times per job, each read linear in its size).
+pub const MAX_MOTORS: usize = 10_000;
+
 /// A catalogue file (SPEC 10): the motors and where they were read from.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Catalogue {
@@ -527,6 +533,8 @@ pub struct Catalogue {
     /// Free text: what the catalogue holds and where it comes from.
     pub description: Option<String>,
     pub motors: Vec<CatalogueMotor>,
+    /// Index of each name in `motors`.
+    index: HashMap<String, usize>,
 }
 
 /// The file's object form.
@@ -535,7 +543,38 @@ pub struct Catalogue {
 struct CatalogueObject {
     #[serde(default)]
     description: Option<String>,
+    #[serde(deserialize_with = "bounded_motors")]
     motors: Vec<CatalogueMotor>,
+}
+
+/// The motors of a list, refused past [`MAX_MOTORS`] (before reading
+/// further).
+fn collect_motors<'de, A: SeqAccess<'de>>(mut seq: A) -> Result<Vec<CatalogueMotor>, A::Error> {
+    let mut motors = Vec::new();
+    while let Some(m) = seq.next_element()? {
+        if motors.len() == MAX_MOTORS {
+            return Err(de::Error::custom(format!(
+                "lists more than {MAX_MOTORS} motors (at most {MAX_MOTORS})"
+            )));
+        }
+        motors.push(m);
+    }
+    Ok(motors)
+}
+
+/// `motors` of the object form: a list of at most [`MAX_MOTORS`].
+fn bounded_motors<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<CatalogueMotor>, D::Error> {
+    struct V;
+    impl<'de> Visitor<'de> for V {
+        type Value = Vec<CatalogueMotor>;
+        fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+            f.write_str("a list of motors")
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Self::Value, A::Error> {
+            collect_motors(seq)
+        }
+    }
+    d.deserialize_seq(V)
 }
 
 /// Either form of the file: an object or a bare list of motors.
@@ -556,14 +595,10 @@ impl<'de> Deserialize<'de> for CatalogueFile {
                     "an object {\"description\": ..., \"motors\": [...]} or a list of motors",
                 )
             }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<CatalogueFile, A::Error> {
-                let mut motors = Vec::new();
-                while let Some(m) = seq.next_element()? {
-                    motors.push(m);
-                }
+            fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<CatalogueFile, A::Error> {
                 Ok(CatalogueFile {
                     description: None,
-                    motors,
+                    motors: collect_motors(seq)?,
                     list_key: "",
                 })
             }
@@ -580,61 +615,16 @@ impl<'de> Deserialize<'de> for CatalogueFile {
     }
 }
 
-/// An error of file `file` from serde (through `serde_path_to_error`), with
-/// the key path and without serde_json's position suffix for data errors.
-fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
-    use serde_json::error::Category;
-    let key = if path == "." { "" } else { path };
-    let msg = e.to_string();
-    let bare = msg.rfind(" at line ").map_or(msg.as_str(), |i| &msg[..i]);
-    match e.classify() {
-        // Line and column say where; the key path of a syntax error is partial.
-        Category::Syntax | Category::Eof | Category::Io => InputError::new(
-            file,
-            "",
-            format!(
-                "malformed JSON at line {}, column {}: {bare}",
-                e.line(),
-                e.column()
-            ),
-        ),
-        Category::Data => {
-            if let Some(name) = bare
-                .strip_prefix("missing field `")
-                .and_then(|r| r.strip_suffix('`'))
-            {
-                let key = if key.is_empty() {
-                    name.to_string()
-                } else {
-                    format!("{key}.{name}")
-                };
-                return InputError::new(file, key, "missing (required)");
-            }
-            if bare.starts_with("unknown field `") {
-                return InputError::new(file, key, format!("unknown key ({bare})"));
-            }
-            InputError::new(file, key, bare)
-        }
-    }
-}
-
 impl Catalogue {
-    /// Parses and validates the text of a catalogue file. Errors name
-    /// `file` and the key (`motors[2].stall_current`).
+    /// Parses and validates the text of a catalogue file as problem files
+    /// are parsed ([`crate::input::parse_json`]: byte order mark dropped,
+    /// every motor an object, one-line errors naming `file` and the key,
+    /// `motors[2].stall_current`). Linear in the number of motors.
     ///
     /// Beyond [`Datasheet::validate`] for every motor: names non-empty and
-    /// unique (exact match), at least one motor.
+    /// unique (exact match), at least one and at most [`MAX_MOTORS`] motors.
     pub fn parse(text: &str, file: &Path) -> Result<Catalogue, InputError> {
-        let mut de = serde_json::Deserializer::from_str(text);
-        let parsed: Result<CatalogueFile, _> = serde_path_to_error::deserialize(&mut de);
-        let cf = match parsed {
-            Ok(cf) => cf,
-            Err(e) => {
-                let path = e.path().to_string();
-                return Err(json_error(file, &path, e.inner()));
-            }
-        };
-        de.end().map_err(|e| json_error(file, "", &e))?;
+        let cf: CatalogueFile = crate::input::parse_json(text, file)?;
         if cf.motors.is_empty() {
             return Err(InputError::new(
                 file,
@@ -642,6 +632,7 @@ impl Catalogue {
                 "lists no motor (need at least one)",
             ));
         }
+        let mut index = HashMap::with_capacity(cf.motors.len());
         for (i, m) in cf.motors.iter().enumerate() {
             let at = format!("{}[{i}]", cf.list_key);
             if m.name.trim().is_empty() {
@@ -651,7 +642,7 @@ impl Catalogue {
                     "must not be empty",
                 ));
             }
-            if let Some(j) = cf.motors[..i].iter().position(|o| o.name == m.name) {
+            if let Some(j) = index.insert(m.name.clone(), i) {
                 return Err(InputError::new(
                     file,
                     format!("{at}.name"),
@@ -669,20 +660,22 @@ impl Catalogue {
             file: file.to_path_buf(),
             description: cf.description,
             motors: cf.motors,
+            index,
         })
     }
 
-    /// Reads, parses and validates a catalogue file ([`Catalogue::parse`]).
+    /// Reads, parses and validates a catalogue file: a regular file of at
+    /// most [`crate::input::MAX_FILE_BYTES`] ([`crate::input::read_text`]),
+    /// then [`Catalogue::parse`].
     pub fn load(file: &Path) -> Result<Catalogue, InputError> {
-        let text = std::fs::read_to_string(file)
-            .map_err(|e| InputError::new(file, "", format!("cannot read catalogue: {e}")))?;
+        let text = crate::input::read_text(file, "catalogue")?;
         Catalogue::parse(&text, file)
     }
 
     /// The motor called `name` (exact match).
     #[must_use]
     pub fn get(&self, name: &str) -> Option<&CatalogueMotor> {
-        self.motors.iter().find(|m| m.name == name)
+        self.index.get(name).map(|&i| &self.motors[i])
     }
 
     /// The names of the motors, in file order.
@@ -908,23 +901,21 @@ impl MotorSpec {
         };
         let dir = file.parent().unwrap_or(Path::new(""));
         let path = dir.join(catalogue);
-        let cat = match std::fs::read_to_string(&path) {
-            Ok(text) => Catalogue::parse(&text, &path).map_err(|e| InputError {
-                message: format!(
-                    "{} (the catalogue of {}, {key}.catalogue)",
-                    e.message,
-                    file.display()
-                ),
-                ..e
-            })?,
-            Err(e) => {
-                return Err(InputError::new(
-                    file,
-                    format!("{key}.catalogue"),
-                    format!("cannot read catalogue {}: {e}", path.display()),
-                ));
-            }
-        };
+        if let Err(e) = std::fs::metadata(&path) {
+            return Err(InputError::new(
+                file,
+                format!("{key}.catalogue"),
+                format!("cannot read catalogue {}: {e}", quote_path(&path)),
+            ));
+        }
+        let cat = Catalogue::load(&path).map_err(|e| InputError {
+            message: format!(
+                "{} (the catalogue of {}, {key}.catalogue)",
+                e.message,
+                quote_path(file)
+            ),
+            ..e
+        })?;
         cat.motor_spec(name, *limits)
             .map_err(|(k, m)| InputError::new(file, format!("{key}.{k}"), m))
     }

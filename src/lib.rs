@@ -26,7 +26,7 @@
 //! - [`report`]: tables, summaries, exports and plots.
 //! - [`reproduce`]: the thesis's figures and tables recomputed, with verdicts (`isocaster reproduce`).
 //! - [`template`]: the problem files `isocaster init` writes.
-//! - [`error`], [`io`]: errors with exit codes; atomic file output.
+//! - [`error`], [`input`], [`io`]: errors with exit codes; reading input files; atomic file output.
 //!
 //! The command line (clap, printing, exit codes) is the binary's (`src/main.rs`,
 //! `src/cli/`); this library parses no arguments and prints nothing.
@@ -44,6 +44,7 @@ pub mod error;
 pub mod evaluate;
 pub mod exact;
 pub mod format;
+pub mod input;
 pub mod io;
 pub mod kinematics;
 pub mod model;

@@ -48,10 +48,15 @@ impl Plan {
                 None => Ok(vec![None]),
                 Some(n) => {
                     let (cat, lim, list) = names_of(pf, file, which, n)?;
-                    Ok(list
-                        .into_iter()
-                        .map(|name| Some(MotorSpec::catalogue(cat.clone(), name, lim)))
-                        .collect())
+                    // Inline blocks from the catalogue read once here: the
+                    // combinations' jobs read no file.
+                    list.iter()
+                        .map(|name| {
+                            cat.motor_spec(name, lim).map(Some).map_err(|(k, m)| {
+                                InputError::new(file, format!("sizing.{which}.motor.{k}"), m)
+                            })
+                        })
+                        .collect()
                 }
             }
         };
@@ -61,6 +66,11 @@ impl Plan {
         for d in &drives {
             for s in &steers {
                 let mut p = pf.clone();
+                if let Some(v) = p.variables.as_mut() {
+                    // This combination's motors are fixed (inline below).
+                    v.drive_motor = None;
+                    v.steer_motor = None;
+                }
                 let sizing = p
                     .sizing
                     .as_mut()

@@ -449,107 +449,19 @@ pub struct StartSummary {
     pub feasible: bool,
 }
 
-/// Parses the text of a problem, design or result file. Errors name the
-/// key path (`design.b`, `wheels.placement.angles_deg[2]`, ...).
+/// Parses the text of a problem, design or result file
+/// ([`crate::input::parse_json`]). Errors name the key path (`design.b`,
+/// `wheels.placement.angles_deg[2]`, ...).
 pub fn parse(text: &str, file: &Path) -> Result<ProblemFile, InputError> {
-    // A UTF-8 byte order mark (some Windows editors write one) is not JSON.
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut de = serde_json::Deserializer::from_str(text);
-    // Structs only from objects, at every level (see `strict`).
-    let parsed: Result<ProblemFile, _> =
-        serde_path_to_error::deserialize(crate::strict::Strict(&mut de));
-    let pf = match parsed {
-        Ok(pf) => pf,
-        Err(e) => {
-            let path = e.path().to_string();
-            let inner = e.into_inner();
-            return Err(json_error(file, &path, &inner));
-        }
-    };
-    // Trailing characters are caught by `end`.
-    de.end().map_err(|e| json_error(file, "", &e))?;
-    Ok(pf)
+    crate::input::parse_json(text, file)
 }
 
-fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
-    use serde_json::error::Category;
-    let mut key = if path == "." {
-        String::new()
-    } else {
-        path.to_string()
-    };
-    let msg = crate::strict::humanize(&e.to_string());
-    // Drop serde_json's " at line L column C" suffix for data errors: the key says where.
-    let bare = match msg.rfind(" at line ") {
-        Some(i) => msg[..i].to_string(),
-        None => msg.clone(),
-    };
-    match e.classify() {
-        Category::Syntax | Category::Eof | Category::Io => InputError::new(
-            file,
-            key,
-            format!(
-                "malformed JSON at line {}, column {}: {}",
-                e.line(),
-                e.column(),
-                bare
-            ),
-        ),
-        Category::Data => {
-            // "missing field `b`" names the key one level down.
-            if let Some(rest) = bare.strip_prefix("missing field `") {
-                if let Some(name) = rest.strip_suffix('`') {
-                    key = if key.is_empty() {
-                        name.to_string()
-                    } else {
-                        format!("{key}.{name}")
-                    };
-                    return InputError::new(file, key, "missing (required)");
-                }
-            }
-            if bare.starts_with("unknown field `") {
-                // The path already ends in the unknown key.
-                return InputError::new(file, key, format!("unknown key ({bare})"));
-            }
-            InputError::new(file, key, bare)
-        }
-    }
-}
+pub use crate::input::MAX_FILE_BYTES;
 
-/// Largest input file accepted [bytes]: no design, problem or result file
-/// comes near it, and it bounds what reading a file can allocate.
-pub const MAX_FILE_BYTES: u64 = 16 << 20;
-
-/// Reads and parses a file (at most [`MAX_FILE_BYTES`]).
+/// Reads and parses a file ([`crate::input::read_text`]: a regular file
+/// of at most [`MAX_FILE_BYTES`]).
 pub fn read(path: &Path) -> Result<ProblemFile, InputError> {
-    use std::io::Read;
-    let cannot = |e: std::io::Error| InputError::new(path, "", format!("cannot read: {e}"));
-    let f = std::fs::File::open(path).map_err(cannot)?;
-    if f.metadata().is_ok_and(|m| m.is_dir()) {
-        return Err(InputError::new(path, "", "cannot read: it is a directory"));
-    }
-    let mut bytes = Vec::new();
-    f.take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(cannot)?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(InputError::new(
-            path,
-            "",
-            format!("too large (at most {} MiB)", MAX_FILE_BYTES >> 20),
-        ));
-    }
-    let text = String::from_utf8(bytes).map_err(|e| {
-        InputError::new(
-            path,
-            "",
-            format!(
-                "not UTF-8 text (invalid byte at offset {})",
-                e.utf8_error().valid_up_to()
-            ),
-        )
-    })?;
-    parse(&text, path)
+    parse(&crate::input::read_text(path, "")?, path)
 }
 
 /// Reads, parses and validates a file.

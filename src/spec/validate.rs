@@ -586,7 +586,14 @@ pub(crate) fn names_of(
     file: &Path,
     which: &str,
     names: &MotorNames,
-) -> Result<(String, crate::catalogue::CurrentLimits, Vec<String>), InputError> {
+) -> Result<
+    (
+        crate::catalogue::Catalogue,
+        crate::catalogue::CurrentLimits,
+        Vec<String>,
+    ),
+    InputError,
+> {
     let key = format!("variables.{which}_motor");
     let block = pf.sizing.as_ref().and_then(|s| match which {
         "drive" => s.drive.motor.as_ref(),
@@ -613,8 +620,9 @@ pub(crate) fn names_of(
     if list.is_empty() {
         return Err(InputError::new(file, key, "lists no motor"));
     }
+    let mut seen = std::collections::HashSet::with_capacity(list.len());
     for (i, n) in list.iter().enumerate() {
-        if list[..i].contains(n) {
+        if !seen.insert(n.as_str()) {
             return Err(InputError::new(
                 file,
                 format!("{key}[{i}]"),
@@ -631,7 +639,7 @@ pub(crate) fn names_of(
             return Err(InputError::new(file, k, m));
         }
     }
-    Ok((catalogue.clone(), *limits, list))
+    Ok((cat, *limits, list))
 }
 
 /// Checks `variables.drive_motor` / `steer_motor` (called by file

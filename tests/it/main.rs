@@ -10,6 +10,7 @@ mod schema;
 mod active;
 mod capability;
 mod catalogue;
+mod catalogue_files;
 mod cli;
 mod compare;
 mod fast_paths;
