@@ -209,7 +209,16 @@ pub fn right_pseudo_inverse(p: &CasterParams, beta: f64, phi: f64) -> Matrix3x2<
 /// infinite for a rank-deficient matrix.
 #[must_use]
 pub fn condition_number(m: &DMatrix<f64>) -> f64 {
-    let sv = m.clone().svd(false, false).singular_values;
+    // NaN for a matrix that is not finite (nalgebra's SVD would not converge).
+    let Some(svd) = m
+        .iter()
+        .all(|v| v.is_finite())
+        .then(|| nalgebra::linalg::SVD::try_new(m.clone(), false, false, f64::EPSILON, 10_000))
+        .flatten()
+    else {
+        return f64::NAN;
+    };
+    let sv = svd.singular_values;
     let max = sv.iter().cloned().fold(0.0_f64, f64::max);
     let min = sv.iter().cloned().fold(f64::INFINITY, f64::min);
     if min <= 0.0 { f64::INFINITY } else { max / min }
@@ -230,7 +239,19 @@ impl Ellipse {
     /// positive semi-definite 2x2 matrix `m`, of length `f(lambda_i)`.
     #[must_use]
     pub fn from_symmetric(m: &Matrix2<f64>, f: impl Fn(f64) -> f64) -> Ellipse {
-        let eig = SymmetricEigen::new(*m);
+        // A matrix that is not finite has no axes (nalgebra's eigen solver
+        // would iterate forever): NaN lengths.
+        let eig = m
+            .iter()
+            .all(|v| v.is_finite())
+            .then(|| SymmetricEigen::try_new(*m, f64::EPSILON, 10_000))
+            .flatten();
+        let Some(eig) = eig else {
+            return Ellipse {
+                axes: [[1.0, 0.0], [0.0, 1.0]],
+                lengths: [f64::NAN; 2],
+            };
+        };
         let l0 = f(eig.eigenvalues[0]);
         let l1 = f(eig.eigenvalues[1]);
         let v0: Vector2<f64> = eig.eigenvectors.column(0).into();

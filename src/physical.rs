@@ -366,6 +366,35 @@ impl MotorRotors {
     }
 }
 
+/// Checks the motors of the sizing block as rotating elements of the
+/// physical model (SPEC 7), with the limits of `physical.rotors`: each rotor
+/// inertia at most [`MAX_INERTIA`], each gear ratio and the coupling at most
+/// [`MAX_COEFFICIENT`] in magnitude. Keys from the file root
+/// (`sizing.drive.stages`, `sizing.drive.coupling`,
+/// `sizing.drive.motor.rotor_inertia`).
+pub fn check_motor_rotors(m: &MotorRotors) -> Result<(), KeyError> {
+    let c = crate::error::compact;
+    for (key, v, max, what) in [
+        ("sizing.drive.motor.rotor_inertia", m.drive_inertia, MAX_INERTIA, "kg m^2"),
+        ("sizing.steer.motor.rotor_inertia", m.steer_inertia, MAX_INERTIA, "kg m^2"),
+        ("sizing.drive.stages", m.drive_ratio, MAX_COEFFICIENT, "(the total drive ratio)"),
+        ("sizing.steer.stages", m.steer_ratio, MAX_COEFFICIENT, "(the total steering ratio)"),
+        ("sizing.drive.coupling", m.coupling, MAX_COEFFICIENT, "(a rate coefficient)"),
+    ] {
+        if !(v.abs() <= max) {
+            return Err((
+                key.to_string(),
+                format!(
+                    "{} is beyond what the physical model evaluates: at most {} {what} in magnitude",
+                    c(v),
+                    c(max)
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The validated `physical` block, `Copy` and allocation free so that the
 /// optimiser can evaluate it millions of times. Defaults that depend on the
 /// design parameters (`e = b`, `I_f = I2`, ...) are resolved per design.

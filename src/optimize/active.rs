@@ -85,11 +85,15 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
         a[(i, cons.len() + j)] = s;
     }
     let rhs = -&gf;
-    let lambda = a
-        .clone()
-        .svd(true, true)
-        .solve(&rhs, 1e-12)
-        .unwrap_or_else(|_| nalgebra::DVector::zeros(k));
+    // A gradient the model could not evaluate (a neighbour outside what it
+    // can compute) has no multipliers: NaN, never a panic or an endless SVD
+    // (nalgebra's SVD neither converges nor sorts on non-finite entries).
+    let finite = a.iter().chain(rhs.iter()).all(|v| v.is_finite());
+    let lambda = finite
+        .then(|| nalgebra::linalg::SVD::try_new(a.clone(), true, true, f64::EPSILON, 10_000))
+        .flatten()
+        .and_then(|svd| svd.solve(&rhs, 1e-12).ok())
+        .unwrap_or_else(|| nalgebra::DVector::from_element(k, f64::NAN));
     let resid = (&a * &lambda - &rhs).norm();
     let scale = gf.norm();
     let residual = if scale > 0.0 { resid / scale } else { 0.0 };

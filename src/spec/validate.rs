@@ -165,6 +165,10 @@ impl ProblemFile {
             }
             None => None,
         };
+        if let (Some(_), Some(sz)) = (&physical, &sizing) {
+            crate::physical::check_motor_rotors(&sz.motor_rotors())
+                .map_err(|(k, m)| InputError::new(file, k, m))?;
+        }
         let margin_min = self
             .constraints
             .as_ref()
@@ -365,7 +369,24 @@ impl ProblemFile {
                 return Err(InputError::new(
                     file,
                     key,
-                    format!("bounds must be finite with 1 <= lower < upper (got [{lo}, {hi}])"),
+                    format!(
+                        "bounds must be finite with 1 <= lower < upper (got [{}, {}])",
+                        compact(lo),
+                        compact(hi)
+                    ),
+                ));
+            }
+            if self.model == ModelKind::Physical && hi > crate::physical::MAX_COEFFICIENT {
+                // The rotor behind it is a rotating element of the model
+                // (SPEC 7): its rate coefficient has the model's limit.
+                return Err(InputError::new(
+                    file,
+                    key,
+                    format!(
+                        "upper bound {} is beyond what the physical model evaluates: a gear ratio is a rotor's rate coefficient, at most {} (the whole search box must lie inside)",
+                        compact(hi),
+                        compact(crate::physical::MAX_COEFFICIENT)
+                    ),
                 ));
             }
         }

@@ -17,6 +17,7 @@ mod fast_paths;
 mod files_reference;
 mod gear_pareto;
 mod math;
+mod model_domain;
 mod motor_choice;
 mod optimize;
 mod physical;

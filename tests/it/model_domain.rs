@@ -1,0 +1,133 @@
+//! What the physical model can evaluate (issue 18 items 4 and 7): a design
+//! it cannot evaluate is infeasible, never an internal error or a hang, and
+//! inputs beyond its domain are refused naming the key.
+
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+use serde_json::{Value, json};
+
+use crate::common::{bin, stderr};
+
+/// `problems/gear-ratio.json` (physical model, gear ratios free) edited by
+/// `edit`, with a short solver run, written to `dir`.
+fn gear_ratio(dir: &Path, edit: impl FnOnce(&mut Value)) -> PathBuf {
+    let text =
+        std::fs::read_to_string(crate::common::root().join("problems/gear-ratio.json")).unwrap();
+    let mut pf: Value = serde_json::from_str(&text).unwrap();
+    pf["solver"] = json!({"restarts": 1, "iterations": 5, "population": 8});
+    edit(&mut pf);
+    let path = dir.join("problem.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&pf).unwrap()).unwrap();
+    path
+}
+
+fn run(args: &[&str]) -> (Option<i32>, String) {
+    let o = bin().args(args).output().unwrap();
+    (o.status.code(), stderr(&o))
+}
+
+fn refused(code: Option<i32>, err: &str, needles: &[&str]) {
+    assert_eq!(code, Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    for n in needles {
+        assert!(err.contains(n), "no {n:?} in {err}");
+    }
+}
+
+/// A centre of mass 30 m off the centre (inside the documented 100 m) with
+/// `acceleration_min`: the constraints come out NaN around the optimum.
+/// Before, the active-set SVD ran forever on them (or panicked "Singular
+/// value was NaN"); now the job ends, infeasible, with no internal error.
+#[test]
+fn a_far_centre_of_mass_is_infeasible_not_an_internal_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = gear_ratio(dir.path(), |pf| {
+        pf["physical"]["chassis"]["com"] = json!([30, 0]);
+    });
+    let out = dir.path().join("out");
+    let t0 = Instant::now();
+    let (code, err) = run(&["optimize", p.to_str().unwrap(), "-q", "-o", out.to_str().unwrap()]);
+    assert!(t0.elapsed() < Duration::from_secs(60));
+    assert!(!err.contains("internal error"), "{err}");
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("no feasible design found"), "{err}");
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    assert_eq!(r["result"]["feasible"], json!(false));
+}
+
+/// Gear ratios whose every design reflects far more rotor inertia than the
+/// model evaluates: refused before any work, naming the key and the limit.
+/// Before: "internal error: Singular value was NaN".
+#[test]
+fn ratio_bounds_beyond_the_model_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = gear_ratio(dir.path(), |pf| {
+        pf["variables"]["drive_ratio"] = json!([1e10, 2e10]);
+    });
+    let (code, err) = run(&["optimize", p.to_str().unwrap(), "-q", "-o", "/nonexistent"]);
+    refused(
+        code,
+        &err,
+        &[
+            "problem.json: variables.drive_ratio: upper bound 2e10 is beyond what the physical model evaluates",
+            "at most 100000 (the whole search box",
+        ],
+    );
+    // At the limit it runs.
+    let p = gear_ratio(dir.path(), |pf| {
+        pf["variables"]["drive_ratio"] = json!([1e4, 1e5]);
+    });
+    let out = dir.path().join("out");
+    let (code, err) = run(&["optimize", p.to_str().unwrap(), "-q", "-o", out.to_str().unwrap()]);
+    assert!(code == Some(0) || code == Some(1), "{err}");
+    assert!(!err.contains("internal error"), "{err}");
+}
+
+/// The motors' rotors have the limits of `physical.rotors`: rotor inertia
+/// at most 1e6 kg m^2, gear ratio and coupling at most 1e5 in magnitude;
+/// both sides of each limit.
+#[test]
+fn motor_rotors_beyond_the_model_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&str, Value, Value, &str); 3] = [
+        (
+            "/sizing/drive/motor/rotor_inertia",
+            json!(1e6),
+            json!(1e300),
+            "sizing.drive.motor.rotor_inertia: 1e300 is beyond what the physical model evaluates: at most 1000000 kg m^2",
+        ),
+        (
+            "/sizing/drive/coupling",
+            json!(-1e5),
+            json!(1e308),
+            "sizing.drive.coupling: 1e308 is beyond what the physical model evaluates: at most 100000",
+        ),
+        (
+            "/sizing/steer/stages",
+            json!([1e5]),
+            json!([1e3, 101]),
+            "sizing.steer.stages: 101000 is beyond what the physical model evaluates: at most 100000",
+        ),
+    ];
+    for (ptr, ok, bad, msg) in cases {
+        for (v, accepted) in [(ok, true), (bad, false)] {
+            let p = gear_ratio(dir.path(), |pf| {
+                let mut at = &mut *pf;
+                for k in ptr.split('/').skip(1) {
+                    at = &mut at[k];
+                }
+                *at = v.clone();
+                pf.as_object_mut().unwrap().remove("variables");
+                pf.as_object_mut().unwrap().remove("solver");
+            });
+            let (code, err) = run(&["evaluate", p.to_str().unwrap()]);
+            if accepted {
+                assert_eq!(code, Some(0), "{ptr} = {v}: {err}");
+            } else {
+                refused(code, &err, &[msg]);
+            }
+        }
+    }
+}
