@@ -75,23 +75,27 @@ fn bench_physical(c: &mut Criterion) {
     });
 }
 
-/// Sizing and constraints of one candidate: what the optimiser adds to
-/// every objective evaluation.
-fn bench_constraints(c: &mut Criterion) {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/motor-limits.json");
-    let (_, d) = isocaster::spec::load(&path).expect("shipped problem");
-    let spec = d.sizing.clone();
-    c.bench_function("sizing_and_constraints", |bch| {
-        bch.iter(|| {
-            isocaster::evaluate::sizing_and_constraints(
-                black_box(&d.caster),
-                black_box(&d.betas),
-                spec.as_ref(),
-                d.margin_min,
-                None,
-            )
-        })
-    });
+/// One candidate of an optimisation job as its solvers see it
+/// (`Evaluator::assess`: decode, objective, sizing, stability, capability
+/// when needed, every constraint, the feasibility-rules cost), at the
+/// problem's own design: the thesis's four-wheel problem (no capability)
+/// and the gear-ratio problem (capability constraints and `kappa_max`).
+fn bench_candidate(c: &mut Criterion) {
+    use isocaster::optimize::{Job, Overrides, problem::Evaluator, problem::JobMonitor};
+    for (name, file) in [
+        (
+            "candidate_thesis_four_wheel",
+            "problems/thesis-four-wheel.json",
+        ),
+        ("candidate_gear_ratio", "problems/gear-ratio.json"),
+    ] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+        let pf = isocaster::spec::read(&path).expect("shipped problem");
+        let job = Job::prepare(&pf, &path, &Overrides::default()).expect("valid problem");
+        let shared = JobMonitor::new();
+        let ev = Evaluator::new(&job, &shared);
+        c.bench_function(name, |bch| bch.iter(|| ev.assess(black_box(&job.x0))));
+    }
 }
 
 /// SPEC 8 capability over K = 360 heading samples, four polar wheels, the
@@ -137,7 +141,7 @@ criterion_group!(
     benches,
     bench_objective,
     bench_physical,
-    bench_constraints,
+    bench_candidate,
     bench_capability
 );
 criterion_main!(benches);

@@ -1,5 +1,12 @@
-//! The full evaluation of one design: metrics (SPEC 2), sizing (SPEC 3),
-//! stability (SPEC 4) and constraints, as `isocaster evaluate` shows it.
+//! The one evaluation of a design: metrics (SPEC 2), sizing (SPEC 3),
+//! stability (SPEC 4), capability (SPEC 8) and every constraint.
+//!
+//! [`assess`] evaluates a validated [`Design`] (the model, in Pinocchio's
+//! Model/Data split) into a [`Scratch`] (the data it writes); the optimiser
+//! (per candidate, with the job's [`Goal`]), sweep, pareto, compare and
+//! evaluate all call it, so every constraint is computed in this one place
+//! and every command agrees on feasibility ([`Assessed::feasible`]).
+//! [`evaluate_design`] adds what `isocaster evaluate` reports besides.
 
 use serde::Serialize;
 
@@ -9,16 +16,15 @@ use crate::design::{ModelKind, PhysicalModel};
 use crate::model::CasterParams;
 use crate::objective::{self, InertiaModel, Metric, ObjectiveValue, Steering, Workspace};
 use crate::opspace;
-use crate::physical::{Equivalent, Physical};
+use crate::physical::Equivalent;
 
 fn is_thesis(m: &ModelKind) -> bool {
     *m == ModelKind::Thesis
 }
-use crate::sizing::{self, ConstraintReport, Constraints, Sizing};
+use crate::sizing::{self, ConstraintKind, ConstraintReport, Constraints, Sizing};
 use crate::stability;
 
-/// A constraint counts as satisfied when `g <= FEASIBILITY_TOL`.
-pub const FEASIBILITY_TOL: f64 = 1e-9;
+pub use crate::sizing::FEASIBILITY_TOL;
 
 /// One sample of the objective: steering sample angle and condition number.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -145,22 +151,10 @@ impl AccelerationReport {
 }
 
 /// The capability of design `d` (SPEC 8) when both motors have a rating,
-/// per-sample values in `ws`.
+/// per-sample values in `s.capability`.
 #[must_use]
-pub fn capability_of(d: &Design, ws: &mut capability::Workspace) -> Option<DesignCapability> {
-    let s = d.sizing.as_ref()?;
-    let tr = capability::Transmission::from_sizing(s)?;
-    let model = d.inertia_model();
-    let tip = assess::tipping_of(&model, s.g);
-    Some(assess::of_model(
-        &d.caster,
-        &d.betas,
-        &d.objective,
-        &model,
-        &tr,
-        tip.as_ref(),
-        ws,
-    ))
+pub fn capability_of(d: &Design, s: &mut Scratch) -> Option<DesignCapability> {
+    assess(d, &Goal::default(), true, s).capability
 }
 
 /// Everything `evaluate` reports about a design.
@@ -188,73 +182,241 @@ pub struct Evaluation {
     pub feasible: bool,
 }
 
-/// The motor sizing, stability margin and the constraints they give of one
-/// design: what the optimiser adds to every objective evaluation.
+/// The scratch space an evaluation writes into (Pinocchio's `Data` beside
+/// its `Model`, the validated [`Design`]): the per-sample condition numbers
+/// and the per-sample capability. Built once per thread (an optimiser
+/// start, a sweep worker); [`assess`] allocates nothing else.
+pub struct Scratch {
+    /// The condition numbers `kappa_k` of the last evaluation (SPEC 2).
+    pub kappa: Workspace,
+    /// The capability per sample of the last evaluation that computed it
+    /// (SPEC 8).
+    pub capability: capability::Workspace,
+}
+
+impl Scratch {
+    /// A scratch space for designs sampled `samples` times.
+    #[must_use]
+    pub fn new(samples: usize) -> Self {
+        Scratch {
+            kappa: Workspace::new(samples),
+            capability: capability::Workspace::new(samples),
+        }
+    }
+}
+
+/// What an optimisation asks of a design beyond the design itself: a
+/// Pareto front's epsilon-constraint on a second objective and, at one end
+/// of the front, `motor_torque` as the objective (SPEC 9). The default asks
+/// nothing more.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Goal {
+    /// The epsilon-constraint `pareto_epsilon`.
+    pub epsilon: Option<Epsilon>,
+    /// Minimise `motor_torque` (SPEC 9) instead of the objective metric.
+    pub minimise_motor_torque: bool,
+}
+
+/// A second objective bounded by `epsilon` (the Pareto front's
+/// epsilon-constraint, SPEC 9): `g = value / epsilon - 1`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SizingAndConstraints {
+pub struct Epsilon {
+    pub objective: SecondObjective,
+    pub epsilon: f64,
+}
+
+/// What a Pareto front's second objective is (SPEC 9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SecondObjective {
+    /// A metric of SPEC 2 or 8, weighted as the file's objective.
+    Metric(Metric),
+    /// The larger of the two motors' peak torque over its peak rating.
+    MotorTorque,
+}
+
+impl Goal {
+    /// Whether evaluating `d` for this goal needs the capability at every
+    /// sample: an acceleration metric, a capability constraint, or an
+    /// acceleration metric as the epsilon-constraint's objective.
+    #[must_use]
+    pub fn needs_capability(&self, d: &Design) -> bool {
+        d.objective.metric.is_acceleration()
+            || d.limits.need_capability()
+            || matches!(
+                self.epsilon,
+                Some(Epsilon {
+                    objective: SecondObjective::Metric(m),
+                    ..
+                }) if m.is_acceleration()
+            )
+    }
+}
+
+/// What one evaluation of a design found: every value the commands report
+/// or rank by, and every constraint's `g`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Assessed {
+    /// The condition-number objective of the design's model (SPEC 2), for
+    /// every metric; its `kappa_k` are in [`Scratch::kappa`].
+    pub kappa: ObjectiveValue,
+    /// The objective minimised: the metric's (SPEC 2, or SPEC 8's for an
+    /// acceleration metric with a capability), or `motor_torque` when the
+    /// goal says so (its `objective` field; the rest as the metric's).
+    pub objective: ObjectiveValue,
     /// The motor sizing (SPEC 3), when there is a sizing block.
     pub sizing: Option<Sizing>,
     /// The support-polygon stability margin (SPEC 4) [m].
     pub stability_margin: f64,
-    /// The sizing and stability constraints `g` (no capability ones).
+    /// The capability (SPEC 8), when it was computed and both motors have a
+    /// rating.
+    pub capability: Option<DesignCapability>,
+    /// Every constraint's `g` (SPEC 3, 4, 8, 9).
     pub constraints: Constraints,
 }
 
-/// The sizing, stability margin and constraints of the design with
-/// `caster` and `betas`: cheap, allocation free.
-#[must_use]
-pub fn sizing_and_constraints(
-    caster: &CasterParams,
-    betas: &[f64],
-    sizing_spec: Option<&sizing::SizingSpec>,
-    margin_min: Option<f64>,
-    physical: Option<&Physical>,
-) -> SizingAndConstraints {
-    let sz = sizing_spec.map(|s| sizing::size_model(caster, betas.len(), s, physical));
-    let margin = stability::stability_margin(caster, betas);
-    let c = sizing::constraints(sz.as_ref(), margin, margin_min);
-    SizingAndConstraints {
+impl Assessed {
+    /// Feasible: every constraint [`sizing::satisfied`] and the objective a
+    /// finite number (a design whose objective is not is never feasible).
+    #[must_use]
+    pub fn feasible(&self) -> bool {
+        self.constraints.is_feasible() && self.objective.objective.is_finite()
+    }
+}
+
+/// Evaluates design `d` for `goal` into `s`: the one evaluation every
+/// command uses (evaluate, optimize, sweep, compare, pareto). The capability
+/// is computed when the goal needs it or `with_capability` asks for it (and
+/// both motors have a rating). Allocation free.
+pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -> Assessed {
+    let inertia = d.inertia_model();
+    let kv = objective::evaluate_model(&d.caster, &d.betas, &d.objective, &inertia, &mut s.kappa);
+    let sz = d.sizing.as_ref().map(|spec| {
+        sizing::size_model(
+            &d.caster,
+            d.betas.len(),
+            spec,
+            d.physical.as_ref().map(|p| &p.data),
+        )
+    });
+    let margin = stability::stability_margin(&d.caster, &d.betas);
+    let mut c = sizing::constraints(sz.as_ref(), margin, d.margin_min);
+    let cap = if with_capability || goal.needs_capability(d) {
+        d.sizing.as_ref().and_then(|spec| {
+            let tr = capability::Transmission::from_sizing(spec)?;
+            let tip = assess::tipping_of(&inertia, spec.g);
+            Some(assess::of_model(
+                &d.caster,
+                &d.betas,
+                &d.objective,
+                &inertia,
+                &tr,
+                tip.as_ref(),
+                &mut s.capability,
+            ))
+        })
+    } else {
+        None
+    };
+    assess::constraints_into(&mut c, &d.limits, cap.as_ref(), kv.kappa_max);
+    let mut v = cap
+        .as_ref()
+        .and_then(|_| assess::objective_of(&d.objective, &s.capability))
+        .unwrap_or(kv);
+    if let Some(e) = &goal.epsilon {
+        let b = match e.objective {
+            SecondObjective::MotorTorque => sz.as_ref().map_or(f64::NAN, motor_torque_ratio),
+            SecondObjective::Metric(metric) if metric == d.objective.metric => v.objective,
+            SecondObjective::Metric(metric) => second_metric(d, metric, s, &inertia, kv.objective),
+        };
+        let g = if b.is_nan() {
+            f64::NAN
+        } else {
+            b / e.epsilon - 1.0
+        };
+        c.set(ConstraintKind::ParetoEpsilon, Some(g));
+    }
+    if goal.minimise_motor_torque {
+        v.objective = sz.as_ref().map_or(f64::NAN, motor_torque_ratio);
+    }
+    Assessed {
+        kappa: kv,
+        objective: v,
         sizing: sz,
         stability_margin: margin,
+        capability: cap,
         constraints: c,
     }
 }
 
-/// [`sizing_and_constraints`] of design `d` as it is.
+/// [`assess`] of `d` as it is, capability included, in a scratch space of
+/// its own (allocated): for a single design.
 #[must_use]
-pub fn design_constraints(d: &Design) -> SizingAndConstraints {
-    sizing_and_constraints(
-        &d.caster,
-        &d.betas,
-        d.sizing.as_ref(),
-        d.margin_min,
-        d.physical.as_ref().map(|p| &p.data),
+pub fn assess_once(d: &Design) -> Assessed {
+    assess(
+        d,
+        &Goal::default(),
+        true,
+        &mut Scratch::new(d.objective.samples),
     )
+}
+
+/// `motor_torque` of SPEC 9: the larger of the two motors' required peak
+/// torque over its peak rating (NaN when a motor has no rating).
+#[must_use]
+pub fn motor_torque_ratio(sz: &Sizing) -> f64 {
+    let one = |m: &sizing::MotorSizing| {
+        m.rating
+            .as_ref()
+            .map_or(f64::NAN, |r| m.motor_peak_torque / r.peak())
+    };
+    one(&sz.drive).max(one(&sz.steer))
+}
+
+/// The value of a second metric (the epsilon-constraint's) of `d`,
+/// weighted as the file's objective; `kappa_objective` is the objective
+/// metric's kappa value (reused when the metric is a kappa one of the same
+/// kind). Overwrites the `kappa_k` in `s` for another condition number.
+fn second_metric(
+    d: &Design,
+    metric: Metric,
+    s: &mut Scratch,
+    inertia: &InertiaModel,
+    kappa_objective: f64,
+) -> f64 {
+    let cfg = objective::ObjectiveConfig {
+        metric,
+        ..d.objective
+    };
+    if metric.is_acceleration() {
+        // The capability is in `s.capability` (needs_capability said so).
+        return assess::objective_of(&cfg, &s.capability).map_or(f64::NAN, |v| v.objective);
+    }
+    let same_kappa = matches!(
+        (d.objective.metric, metric),
+        (
+            Metric::LinearAcceleration | Metric::AngularAcceleration,
+            Metric::Translational
+        )
+    );
+    if same_kappa {
+        return kappa_objective;
+    }
+    objective::evaluate_model(&d.caster, &d.betas, &cfg, inertia, &mut s.kappa).objective
 }
 
 /// Evaluates a design completely: everything `isocaster evaluate` reports
 /// (the hot-path objective alone is [`objective::evaluate`]).
 #[must_use]
 pub fn evaluate_design(d: &Design) -> Evaluation {
-    let mut ws = Workspace::new(d.objective.samples);
-    let model = d.inertia_model();
-    let kv: ObjectiveValue =
-        objective::evaluate_model(&d.caster, &d.betas, &d.objective, &model, &mut ws);
-    let mut cws = capability::Workspace::new(d.objective.samples);
-    let cap = capability_of(d, &mut cws);
-    // The acceleration metrics' objective (SPEC 8); kappa stays reported.
-    let v = match cap
-        .as_ref()
-        .and_then(|_| assess::objective_of(&d.objective, &cws))
-    {
-        Some(a) => ObjectiveValue {
-            kappa_max: kv.kappa_max,
-            kappa_mean: kv.kappa_mean,
-            objective: a.objective,
-            worst_sample: a.worst_sample,
-        },
-        None => kv,
+    let mut s = Scratch::new(d.objective.samples);
+    let a = assess(d, &Goal::default(), true, &mut s);
+    // The kappa fields stay the condition number's whatever the metric.
+    let v = ObjectiveValue {
+        kappa_max: a.kappa.kappa_max,
+        kappa_mean: a.kappa.kappa_mean,
+        ..a.objective
     };
+    let ws = &s.kappa;
     let samples: Vec<Sample> = ws
         .kappas()
         .iter()
@@ -271,6 +433,7 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
         .iter()
         .map(|&b| d.objective.steering_angle(worst, b))
         .collect();
+    let model = d.inertia_model();
     let lambda_w_aug = match &model {
         InertiaModel::Thesis => opspace::lambda_w_aug(&d.caster, &phis),
         // The physical model: the yaw entry of Lambda_aug at the worst sample.
@@ -278,12 +441,7 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
             objective::lambda_aug_model(&d.caster, &d.betas, &d.objective, &model, worst)[(2, 2)]
         }
     };
-    let SizingAndConstraints {
-        sizing: sz,
-        stability_margin: margin,
-        constraints: mut c,
-    } = design_constraints(d);
-    assess::constraints_into(&mut c, &d.limits, cap.as_ref(), kv.kappa_max);
+    let c = &a.constraints;
     Evaluation {
         name: d.name.clone(),
         model: d.model(),
@@ -304,12 +462,11 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
             lambda_w_aug,
             samples,
         },
-        sizing: sz,
-        stability_margin: margin,
-        acceleration: cap.as_ref().map(AccelerationReport::of),
-        constraints: c.report(FEASIBILITY_TOL),
+        sizing: a.sizing,
+        stability_margin: a.stability_margin,
+        acceleration: a.capability.as_ref().map(AccelerationReport::of),
+        constraints: c.report(),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
-        // A design whose objective is not a finite number is never feasible.
-        feasible: c.is_feasible(FEASIBILITY_TOL) && v.objective.is_finite(),
+        feasible: a.feasible(),
     }
 }

@@ -411,8 +411,8 @@ pub fn json(
             "load_sharing": spec.load_sharing.as_str(),
         },
         "motors": motors,
-        "constraints": constraints.report(0.0),
-        "feasible": constraints.is_feasible(0.0),
+        "constraints": constraints.report(),
+        "feasible": constraints.is_feasible(),
     })
 }
 
@@ -784,7 +784,7 @@ pub fn markdown(
         let _ = writeln!(
             o,
             "\nFeasible: {}.",
-            if constraints.is_feasible(0.0) {
+            if constraints.is_feasible() {
                 "yes"
             } else {
                 "no"

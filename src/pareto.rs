@@ -81,13 +81,12 @@ pub fn job_for(base: &Job, a: Criterion, epsilon: Option<Epsilon>) -> Job {
     let mut job = base.clone();
     match a {
         SecondObjective::Metric(m) => {
-            job.model.objective.metric = m;
             job.design.objective.metric = m;
-            job.model.minimise_motor_torque = false;
+            job.goal.minimise_motor_torque = false;
         }
-        SecondObjective::MotorTorque => job.model.minimise_motor_torque = true,
+        SecondObjective::MotorTorque => job.goal.minimise_motor_torque = true,
     }
-    job.model.epsilon = epsilon;
+    job.goal.epsilon = epsilon;
     job
 }
 
@@ -97,7 +96,7 @@ pub fn job_for(base: &Job, a: Criterion, epsilon: Option<Epsilon>) -> Job {
 pub fn value_at(base: &Job, c: Criterion, x: &[f64]) -> f64 {
     let job = job_for(base, c, None);
     let shared = JobMonitor::new();
-    let ev = Evaluator::new(&job.model, &shared);
+    let ev = Evaluator::new(&job, &shared);
     ev.assess(x).objective
 }
 
@@ -276,7 +275,7 @@ pub fn csv(front: &Front) -> String {
     let names = front
         .points
         .first()
-        .map_or_else(Vec::new, |p| p.job.model.space.names());
+        .map_or_else(Vec::new, |p| p.job.space.names());
     let mut s = format!(
         "point,{},{}",
         criterion_name(front.a),
@@ -403,7 +402,7 @@ pub fn svg(front: &Front, title: &str) -> String {
     let names = front
         .points
         .first()
-        .map_or_else(Vec::new, |p| p.job.model.space.names());
+        .map_or_else(Vec::new, |p| p.job.space.names());
     let tx = x0 + pw + 30.0;
     let mut ty = y0 + 10.0;
     let mut head = format!("pt  {:>9} {:>9}", "A", "B");

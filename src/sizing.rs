@@ -643,6 +643,13 @@ impl ConstraintKind {
         self as usize
     }
 
+    /// A constraint of the motors or the stability margin (SPEC 3, 4): what
+    /// a motor sheet lists.
+    #[must_use]
+    pub fn is_motor_or_stability(self) -> bool {
+        self.index() <= ConstraintKind::StabilityMargin.index()
+    }
+
     /// The kind of a name from [`ConstraintKind::name`].
     #[must_use]
     pub fn from_name(name: &str) -> Option<Self> {
@@ -677,9 +684,18 @@ fn violation(g: f64) -> f64 {
     }
 }
 
+/// A constraint is satisfied when `g <= FEASIBILITY_TOL` (and not NaN): the
+/// one feasibility rule of every command. It is zero, the optimiser's rule
+/// (whose polish lands on `g <= 0` exactly), so that no command reports a
+/// design feasible that another rejects, and no reported design exceeds a
+/// rating by a rounding slack.
+pub const FEASIBILITY_TOL: f64 = 0.0;
+
+/// `g` satisfies its constraint (false for NaN).
+#[must_use]
 #[inline]
-fn satisfied(g: f64, tol: f64) -> bool {
-    g <= tol // false for NaN
+pub fn satisfied(g: f64) -> bool {
+    g <= FEASIBILITY_TOL // false for NaN
 }
 
 impl Constraints {
@@ -707,6 +723,19 @@ impl Constraints {
         ConstraintKind::ALL
             .into_iter()
             .filter_map(|k| self.get(k).map(|g| (k, g)))
+    }
+
+    /// The motor and stability constraints alone
+    /// ([`ConstraintKind::is_motor_or_stability`]), as a motor sheet shows them.
+    #[must_use]
+    pub fn motor_and_stability(&self) -> Constraints {
+        let mut c = *self;
+        for k in ConstraintKind::ALL {
+            if !k.is_motor_or_stability() {
+                c.set(k, None);
+            }
+        }
+        c
     }
 
     /// Number of constraints that apply.
@@ -738,20 +767,20 @@ impl Constraints {
         })
     }
 
-    /// True when every applicable `g <= tol` (and none is NaN).
+    /// True when every applicable constraint is [`satisfied`].
     #[must_use]
-    pub fn is_feasible(&self, tol: f64) -> bool {
-        self.iter().all(|(_, g)| satisfied(g, tol))
+    pub fn is_feasible(&self) -> bool {
+        self.iter().all(|(_, g)| satisfied(g))
     }
 
-    /// The applicable constraints as report lines, `satisfied` when `g <= tol`.
+    /// The applicable constraints as report lines ([`satisfied`]).
     #[must_use]
-    pub fn report(&self, tol: f64) -> Vec<ConstraintReport> {
+    pub fn report(&self) -> Vec<ConstraintReport> {
         self.iter()
             .map(|(k, g)| ConstraintReport {
                 name: k.name().to_string(),
                 value: g,
-                satisfied: satisfied(g, tol),
+                satisfied: satisfied(g),
             })
             .collect()
     }

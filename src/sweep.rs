@@ -24,12 +24,14 @@
 //!   relative). Mixed units (rows `rho` scale with `1/r`, rows `phi` with
 //!   `1/b`), as in the thesis;
 //! - the stability margin (SPEC 4), feasibility and the tightest constraint
-//!   (SPEC 3, 4; a design without any applicable constraint is feasible,
-//!   as `evaluate` reports it);
+//!   over every constraint (SPEC 3, 4, 8: the motors, the stability margin,
+//!   the capability and `kappa_max`; a design without any applicable
+//!   constraint is feasible), all from [`crate::evaluate::assess`], the
+//!   evaluation `evaluate` reports;
 //! - `value`: the chosen [`SweepMetric`].
 //!
 //! The grid is evaluated in parallel with rayon, one
-//! [`crate::objective::Workspace`] per worker; every point is computed on
+//! [`crate::evaluate::Scratch`] (and a copy of the design) per worker; every point is computed on
 //! its own and the results are collected in grid order, so the output does
 //! not depend on the number of threads. Grid order: for two axes, `x` is
 //! the outer index and `y` the inner one (point `ix * ny + iy`).
@@ -40,10 +42,10 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::design::Design;
-use crate::evaluate::{FEASIBILITY_TOL, design_constraints, sizing_and_constraints};
+use crate::evaluate::{self, Goal, Scratch};
 use crate::kinematics::actuated_inverse;
 use crate::model::{CasterParams, PARAM_NAMES};
-use crate::objective::{self, ObjectiveConfig, Workspace};
+use crate::objective::ObjectiveConfig;
 use crate::report::format;
 use crate::report::format::csv_cell;
 
@@ -356,35 +358,22 @@ pub fn kinematic_condition(p: &CasterParams, betas: &[f64], cfg: &ObjectiveConfi
     worst
 }
 
-/// Evaluates one design: the record of a grid point at `(x, y)`.
-fn point(
-    d: &Design,
-    caster: &CasterParams,
-    metric: SweepMetric,
-    x: f64,
-    y: Option<f64>,
-    ws: &mut Workspace,
-) -> Point {
-    let v = objective::evaluate_model(caster, &d.betas, &d.objective, &d.inertia_model(), ws);
-    let kinematic = kinematic_condition(caster, &d.betas, &d.objective);
-    let sc = sizing_and_constraints(
-        caster,
-        &d.betas,
-        d.sizing.as_ref(),
-        d.margin_min,
-        d.physical.as_ref().map(|p| &p.data),
-    );
-    let (margin, c) = (sc.stability_margin, sc.constraints);
+/// Evaluates one design ([`evaluate::assess`], as `evaluate` does): the
+/// record of a grid point at `(x, y)`.
+fn point(d: &Design, metric: SweepMetric, x: f64, y: Option<f64>, s: &mut Scratch) -> Point {
+    let a = evaluate::assess(d, &Goal::default(), false, s);
+    let kinematic = kinematic_condition(&d.caster, &d.betas, &d.objective);
+    let c = &a.constraints;
     let mut p = Point {
         x,
         y,
         value: f64::NAN,
-        kappa_max: v.kappa_max,
-        kappa_mean: v.kappa_mean,
-        objective: v.objective,
+        kappa_max: a.kappa.kappa_max,
+        kappa_mean: a.kappa.kappa_mean,
+        objective: a.objective.objective,
         kinematic,
-        stability_margin: margin,
-        feasible: c.is_feasible(FEASIBILITY_TOL),
+        stability_margin: a.stability_margin,
+        feasible: a.feasible(),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
     };
     p.value = metric.of(&p);
@@ -433,22 +422,22 @@ pub fn run_until(
     let points: Vec<Point> = (0..total)
         .into_par_iter()
         .map_init(
-            || Workspace::new(samples),
-            |ws, i| {
+            || (d.clone(), Scratch::new(samples)),
+            |(di, s), i| {
                 if stop.load(std::sync::atomic::Ordering::Relaxed) {
                     return None;
                 }
                 let (ix, iy) = (i / ny, i % ny);
-                let mut caster = d.caster;
-                *caster.get_mut(x.index) = xs[ix];
+                di.caster = d.caster;
+                *di.caster.get_mut(x.index) = xs[ix];
                 let yv = match (y, &ys) {
                     (Some(ya), Some(ys)) => {
-                        *caster.get_mut(ya.index) = ys[iy];
+                        *di.caster.get_mut(ya.index) = ys[iy];
                         Some(ys[iy])
                     }
                     _ => None,
                 };
-                let p = point(d, &caster, metric, xs[ix], yv, ws);
+                let p = point(di, metric, xs[ix], yv, s);
                 on_point();
                 Some(p)
             },
@@ -457,7 +446,7 @@ pub fn run_until(
     if stop.load(std::sync::atomic::Ordering::Relaxed) {
         return None;
     }
-    let constrained = !design_constraints(d).constraints.is_empty();
+    let constrained = !evaluate::assess_once(d).constraints.is_empty();
     let best = best_index(&points);
     Some(Sweep {
         name: d.name.clone(),
@@ -765,7 +754,10 @@ mod tests {
     fn kinematic_matches_svd_of_augmented_inverse() {
         let p = CasterParams::thesis();
         let betas = crate::model::polar_angles(4);
-        for steering in [objective::Steering::Heading, objective::Steering::Common] {
+        for steering in [
+            crate::objective::Steering::Heading,
+            crate::objective::Steering::Common,
+        ] {
             let cfg = ObjectiveConfig {
                 samples: 36,
                 steering,

@@ -116,9 +116,9 @@ pub(crate) fn motors(a: &MotorsArgs) -> Result<()> {
         )
         .into());
     };
-    let sc = evaluate::design_constraints(&d);
+    let sc = evaluate::assess_once(&d);
     let sz = sc.sizing.expect("sizing present");
-    let c = &sc.constraints;
+    let c = &sc.constraints.motor_and_stability();
     let n = d.wheel_count();
     let text = match format {
         SheetFormat::Md => isocaster::motors::markdown(&d.name, &d.caster, n, spec, &sz, c),

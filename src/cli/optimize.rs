@@ -104,7 +104,7 @@ fn capability_figure(d: &isocaster::design::Design) -> Result<Option<String>> {
     let Some(tr) = capability::Transmission::from_sizing(s) else {
         return Ok(None);
     };
-    let mut ws = capability::Workspace::new(d.objective.samples);
+    let mut ws = evaluate::Scratch::new(d.objective.samples);
     let Some(cap) = evaluate::capability_of(d, &mut ws) else {
         return Ok(None);
     };
@@ -114,7 +114,7 @@ fn capability_figure(d: &isocaster::design::Design) -> Result<Option<String>> {
     if polygon.len() < 3 {
         return Ok(None);
     }
-    let tip = cap.tip_over.map(|_| ws.tip_over()[k]);
+    let tip = cap.tip_over.map(|_| ws.capability.tip_over()[k]);
     let svg =
         report::capability_plot::capability_svg(&report::capability_plot::CapabilityFigure {
             name: &d.name,
@@ -161,8 +161,9 @@ fn write_result_dir(
         .validate(&dir.join("result.json"))
         .map_err(|err| anyhow::anyhow!("internal: result does not validate: {err}"))?;
     if let Some(spec) = &d.sizing {
-        let sc = evaluate::design_constraints(&d);
-        let (sz, c) = (sc.sizing.expect("sizing present"), sc.constraints);
+        let sc = evaluate::assess_once(&d);
+        let sz = sc.sizing.expect("sizing present");
+        let c = sc.constraints.motor_and_stability();
         let n = d.wheel_count();
         let md = isocaster::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c);
         let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {

@@ -97,7 +97,6 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             b: p.b,
             variables: p
                 .job
-                .model
                 .space
                 .names()
                 .into_iter()

@@ -25,7 +25,7 @@ pub const MAX_SIM_VALUES: usize = 1_000_000;
 /// its maximum speed (a catalogue motor's free speed) over `G_steer`, with
 /// where it comes from; `None` without sizing or steering motor rating.
 fn steering_rate_limit(d: &Design) -> Option<(f64, String)> {
-    let m = evaluate::design_constraints(d).sizing?.steer;
+    let m = evaluate::assess_once(d).sizing?.steer;
     let (rpm, src) = match (&m.line, &m.rating) {
         (Some(l), _) => (l.free_speed_rpm, "free speed"),
         (None, Some(r)) => (r.max_speed_rpm, "max_speed_rpm"),

@@ -17,7 +17,7 @@
 //! `g = (m_min - m) / m_min`, it is `m_min` smaller by the factor `1 - e`.
 
 use super::Job;
-use super::problem::{Scratch, assess_design_full};
+use super::problem::Scratch;
 use crate::sizing::ConstraintKind;
 
 /// A constraint counts as active when `g >= -ACTIVE_TOL` (`g` is relative).
@@ -33,15 +33,14 @@ pub use crate::spec::ActiveEntry;
 /// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`).
 #[must_use]
 pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
-    let m = &job.model;
-    let space = &m.space;
+    let space = &job.space;
     let names = space.names();
     let (lo, hi) = space.bounds();
     let np = space.params.len();
-    let mut scratch = Scratch::new(m);
+    let mut scratch = Scratch::new(job);
     let mut eval = |x: &[f64]| {
-        scratch.decode(m, x);
-        let (a, c) = assess_design_full(m, &mut scratch);
+        scratch.decode(job, x);
+        let (a, c) = scratch.assess(job);
         (a.objective, c)
     };
     let (_, c0) = eval(x);

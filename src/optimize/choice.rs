@@ -129,7 +129,8 @@ pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
             let (combo, _, job) = &plan.entries[i];
             let best = results[i].best();
             let d = job.design_at(&best.x);
-            let c = crate::evaluate::design_constraints(&d).constraints;
+            let mut s = crate::evaluate::Scratch::new(d.objective.samples);
+            let c = crate::evaluate::assess(&d, &job.goal, false, &mut s).constraints;
             let worst = c.worst();
             CandidateSummary {
                 rank: rank + 1,

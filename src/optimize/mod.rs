@@ -30,8 +30,9 @@ use rayon::prelude::*;
 
 use crate::design::Design;
 use crate::error::InputError;
+use crate::evaluate::Goal;
 use crate::spec::{ProblemFile, SolverName};
-use problem::{Evaluator, JobModel, JobMonitor};
+use problem::{Evaluator, JobMonitor};
 use solvers::StartResult;
 use space::SearchSpace;
 
@@ -65,11 +66,16 @@ pub struct Overrides {
     pub solver: Option<SolverName>,
 }
 
-/// A validated job: the model of its evaluations and the solver settings.
+/// A validated job: the design whose free parameters it searches, the
+/// search space, what it asks of a design beyond the design (a Pareto
+/// front's), and the solver settings.
 #[derive(Clone, Debug)]
 pub struct Job {
+    /// The problem's design; every candidate is it with the free parameters
+    /// written in.
     pub design: Design,
-    pub model: JobModel,
+    pub space: SearchSpace,
+    pub goal: Goal,
     pub settings: Settings,
     /// `x` of the problem's own design (clamped into the bounds).
     pub x0: Vec<f64>,
@@ -131,22 +137,10 @@ impl Job {
                 crate::error::compact(now)
             ));
         }
-        let model = JobModel {
-            caster: design.caster,
-            betas: design.betas.clone(),
-            objective: design.objective,
-            sizing: design.sizing.clone(),
-            margin_min: design.margin_min,
-            physical: design.physical.as_ref().map(|p| p.data),
-            inertia: design.inertia_model(),
-            space,
-            limits: design.limits,
-            epsilon: None,
-            minimise_motor_torque: false,
-        };
         Ok(Job {
             design,
-            model,
+            space,
+            goal: Goal::default(),
             settings,
             x0,
             notes,
@@ -157,10 +151,10 @@ impl Job {
     #[must_use]
     pub fn design_at(&self, x: &[f64]) -> Design {
         let mut d = self.design.clone();
-        self.model.space.decode(x, &mut d.caster, &mut d.betas);
+        self.space.decode(x, &mut d.caster, &mut d.betas);
         if let Some(s) = &mut d.sizing {
-            self.model.space.single_stages(s);
-            self.model.space.decode_ratios(x, s);
+            self.space.single_stages(s);
+            self.space.decode_ratios(x, s);
         }
         d
     }
@@ -202,7 +196,7 @@ pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
     let ran: Vec<Option<StartResult>> = (0..job.settings.restarts)
         .into_par_iter()
         .map(|i| {
-            let ev = Evaluator::new(&job.model, shared);
+            let ev = Evaluator::new(job, shared);
             let r = solvers::run_start(&ev, &job.settings, i, &job.x0);
             shared.starts_done.fetch_add(1, Ordering::Relaxed);
             r
@@ -212,7 +206,7 @@ pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
     // answer is the problem's own design, evaluated (past the interrupt).
     let mut starts: Vec<StartResult> = ran.into_iter().flatten().collect();
     if starts.is_empty() {
-        let ev = Evaluator::new(&job.model, shared);
+        let ev = Evaluator::new(job, shared);
         ev.cost_unchecked(&job.x0);
         starts.push(solvers::finish_start(
             &ev,

@@ -1,7 +1,9 @@
 //! The optimisation problem as argmin sees it: a cost of the parameter
 //! vector, with the constraints folded in by feasibility rules.
 //!
-//! Deb's feasibility rules as one scalar: a feasible design costs its
+//! Each candidate is evaluated by [`crate::evaluate::assess`], the one
+//! evaluation of every command. Deb's feasibility rules as one scalar: a
+//! feasible design ([`crate::evaluate::Assessed::feasible`]) costs its
 //! objective; an infeasible one costs [`INFEASIBLE`] plus its total
 //! violation `sum max(0, g)`. Any feasible design beats any infeasible one,
 //! and among infeasible designs the less violating wins, so a solver that
@@ -16,83 +18,26 @@ use argmin::core::{CostFunction, Error as ArgminError, Gradient};
 use rand::Rng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use super::space::SearchSpace;
-use crate::capability::{self, Transmission, assess, assess::Limits};
-use crate::design::inertia_model;
-use crate::evaluate::sizing_and_constraints;
+use super::Job;
+use crate::design::Design;
+use crate::evaluate;
 use crate::model::CasterParams;
-use crate::objective::{self, InertiaModel, Metric, ObjectiveConfig, Workspace};
-use crate::physical::Physical;
-use crate::sizing::Sizing;
-use crate::sizing::{CONSTRAINT_KINDS, ConstraintKind, Constraints, SizingSpec};
+use crate::sizing::{CONSTRAINT_KINDS, Constraints, FEASIBILITY_TOL};
 
 /// Cost offset of every infeasible design.
 pub const INFEASIBLE: f64 = 1e9;
 /// Objective values are capped here so that costs stay finite.
 pub const OBJECTIVE_CAP: f64 = 1e8;
 
-/// The constant data of a job's evaluations.
-#[derive(Clone, Debug)]
-pub struct JobModel {
-    /// The caster parameters that the free parameters are written into.
-    pub caster: CasterParams,
-    /// Placement of the wheels (overwritten when it is free).
-    pub betas: Vec<f64>,
-    pub objective: ObjectiveConfig,
-    pub sizing: Option<SizingSpec>,
-    pub margin_min: Option<f64>,
-    /// The physical model's data (SPEC 7), `None` for the thesis model.
-    pub physical: Option<Physical>,
-    /// The kinetic energy model of every evaluation (rebuilt per candidate
-    /// when a gear ratio is free, since the rotors reflect through it).
-    pub inertia: InertiaModel,
-    pub space: SearchSpace,
-    /// The capability constraints and `constraints.kappa_max` (SPEC 8).
-    pub limits: Limits,
-    /// The Pareto front's epsilon-constraint on a second objective (SPEC 9).
-    pub epsilon: Option<Epsilon>,
-    /// Minimise `motor_torque` (SPEC 9) instead of the objective metric
-    /// (a Pareto front's end).
-    pub minimise_motor_torque: bool,
-}
+pub use crate::evaluate::{Epsilon, Goal, SecondObjective, motor_torque_ratio};
 
-/// A second objective bounded by `epsilon` (the Pareto front's
-/// epsilon-constraint, SPEC 9): `g = value / epsilon - 1`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Epsilon {
-    pub objective: SecondObjective,
-    pub epsilon: f64,
-}
-
-/// What a Pareto front's second objective is (SPEC 9).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SecondObjective {
-    /// A metric of SPEC 2 or 8, weighted as the file's objective.
-    Metric(Metric),
-    /// The larger of the two motors' peak torque over its peak rating.
-    MotorTorque,
-}
-
-impl JobModel {
-    /// Whether an evaluation needs the capability at every sample.
-    #[must_use]
-    pub fn needs_capability(&self) -> bool {
-        self.objective.metric.is_acceleration()
-            || self.limits.need_capability()
-            || matches!(
-                self.epsilon,
-                Some(Epsilon {
-                    objective: SecondObjective::Metric(m),
-                    ..
-                }) if m.is_acceleration()
-            )
-    }
-}
-
-/// What one evaluation found.
+/// What one evaluation found, as the solvers see it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Assessment {
+    /// The objective, capped at [`OBJECTIVE_CAP`].
     pub objective: f64,
+    /// [`evaluate::Assessed::feasible`]: the one feasibility rule.
+    pub feasible: bool,
     /// `sum max(0, g)` over the constraints.
     pub violation: f64,
     /// Largest `g` (may be negative).
@@ -102,10 +47,51 @@ pub struct Assessment {
 }
 
 impl Assessment {
-    /// Feasible: every `g <= 0`.
+    /// Feasible ([`evaluate::Assessed::feasible`]).
     #[must_use]
     pub fn feasible(&self) -> bool {
-        self.violation <= 0.0
+        self.feasible
+    }
+
+    /// The feasibility-rules view of an evaluation: `violation` is
+    /// `sum max(0, g - FEASIBILITY_TOL)`, a NaN `g` or a non-finite objective
+    /// counting [`INFEASIBLE`]; the cost is the objective of a feasible
+    /// design, `INFEASIBLE + violation` of any other.
+    #[must_use]
+    pub fn of(a: &evaluate::Assessed) -> Self {
+        let c = &a.constraints;
+        let clean = |g: f64| {
+            if g.is_nan() {
+                INFEASIBLE
+            } else {
+                g - FEASIBILITY_TOL
+            }
+        };
+        let mut violation: f64 = c.iter().map(|(_, g)| clean(g).max(0.0)).sum();
+        let max_g = c
+            .iter()
+            .map(|(_, g)| if g.is_nan() { INFEASIBLE } else { g })
+            .fold(f64::NEG_INFINITY, f64::max);
+        let v = a.objective.objective;
+        let objective = if v.is_finite() {
+            v.min(OBJECTIVE_CAP)
+        } else {
+            violation += INFEASIBLE;
+            OBJECTIVE_CAP
+        };
+        let feasible = a.feasible();
+        let cost = if feasible {
+            objective
+        } else {
+            INFEASIBLE + violation.min(INFEASIBLE)
+        };
+        Assessment {
+            objective,
+            feasible,
+            violation,
+            max_g,
+            cost,
+        }
     }
 }
 
@@ -180,42 +166,43 @@ impl Counters {
     }
 }
 
-/// The per-start buffers of the evaluations: objective and capability
-/// workspaces, and the candidate's design (its sizing too, whose free gear
-/// ratios are overwritten in place).
+/// The per-start buffers of the evaluations: the candidate design (the
+/// job's, with the free parameters and gear ratios written into it in
+/// place) and the scratch space its evaluations write into.
 pub struct Scratch {
-    pub ws: Workspace,
-    pub cap: capability::Workspace,
-    pub caster: CasterParams,
-    pub betas: Vec<f64>,
-    pub sizing: Option<SizingSpec>,
+    pub design: Design,
+    pub eval: evaluate::Scratch,
     x: Vec<f64>,
 }
 
 impl Scratch {
-    /// Buffers for the evaluations of `model`.
+    /// Buffers for the evaluations of `job`.
     #[must_use]
-    pub fn new(model: &JobModel) -> Self {
-        let mut sizing = model.sizing.clone();
-        if let Some(s) = &mut sizing {
-            model.space.single_stages(s);
+    pub fn new(job: &Job) -> Self {
+        let mut design = job.design.clone();
+        if let Some(s) = &mut design.sizing {
+            job.space.single_stages(s);
         }
         Scratch {
-            ws: Workspace::new(model.objective.samples),
-            cap: capability::Workspace::new(model.objective.samples),
-            caster: model.caster,
-            betas: model.betas.clone(),
-            sizing,
-            x: vec![0.0; model.space.dim()],
+            eval: evaluate::Scratch::new(design.objective.samples),
+            design,
+            x: vec![0.0; job.space.dim()],
         }
     }
 
     /// Writes the design that `x` describes into the buffers.
-    pub fn decode(&mut self, model: &JobModel, x: &[f64]) {
-        model.space.decode(x, &mut self.caster, &mut self.betas);
-        if let Some(s) = &mut self.sizing {
-            model.space.decode_ratios(x, s);
+    pub fn decode(&mut self, job: &Job, x: &[f64]) {
+        let d = &mut self.design;
+        job.space.decode(x, &mut d.caster, &mut d.betas);
+        if let Some(s) = &mut d.sizing {
+            job.space.decode_ratios(x, s);
         }
+    }
+
+    /// Evaluates the candidate for `job` ([`evaluate::assess`]).
+    pub fn assess(&mut self, job: &Job) -> (Assessment, Constraints) {
+        let a = evaluate::assess(&self.design, &job.goal, false, &mut self.eval);
+        (Assessment::of(&a), a.constraints)
     }
 }
 
@@ -235,7 +222,7 @@ struct Tracker {
 /// Evaluates candidate parameter vectors of one start and remembers the best
 /// (so the best survives an interrupted solver). Not shared between threads.
 pub struct Evaluator<'a> {
-    pub model: &'a JobModel,
+    pub job: &'a Job,
     shared: &'a JobMonitor,
     scratch: RefCell<Scratch>,
     tracker: RefCell<Tracker>,
@@ -246,11 +233,11 @@ pub struct Evaluator<'a> {
 impl<'a> Evaluator<'a> {
     /// An evaluator for one start.
     #[must_use]
-    pub fn new(model: &'a JobModel, shared: &'a JobMonitor) -> Self {
+    pub fn new(job: &'a Job, shared: &'a JobMonitor) -> Self {
         Evaluator {
-            model,
+            job,
             shared,
-            scratch: RefCell::new(Scratch::new(model)),
+            scratch: RefCell::new(Scratch::new(job)),
             tracker: RefCell::new(Tracker {
                 evaluations: 0,
                 best: None,
@@ -297,8 +284,8 @@ impl<'a> Evaluator<'a> {
     pub fn assess_full(&self, x: &[f64]) -> (Assessment, Constraints) {
         let mut guard = self.scratch.borrow_mut();
         let s = &mut *guard;
-        s.decode(self.model, x);
-        assess_design_full(self.model, s)
+        s.decode(self.job, x);
+        s.assess(self.job)
     }
 
     /// Powell-Hestenes-Rockafellar augmented Lagrangian of `x` for the
@@ -370,13 +357,13 @@ impl<'a> Evaluator<'a> {
         }
         let mut guard = self.scratch.borrow_mut();
         let s = &mut *guard;
-        s.decode(self.model, x);
-        let (a, c) = assess_design_full(self.model, s);
-        let k = s.ws.kappas();
+        s.decode(self.job, x);
+        let (a, c) = s.assess(self.job);
+        let k = s.eval.kappa.kappas();
         let kmax = k.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         let lse = kmax + (k.iter().map(|&v| ((v - kmax) * beta).exp()).sum::<f64>()).ln() / beta;
         let mean = k.iter().sum::<f64>() / k.len() as f64;
-        let cfg = &self.model.objective;
+        let cfg = &self.job.design.objective;
         let pen: f64 = c.iter().map(|(_, g)| g.max(0.0).powi(2)).sum();
         drop(guard);
         self.track(x, a);
@@ -415,167 +402,27 @@ impl<'a> Evaluator<'a> {
     /// `x` from the unbounded coordinates `z` (scratch-buffered).
     fn with_z<T>(&self, z: &[f64], f: impl FnOnce(&[f64]) -> T) -> T {
         let mut x = std::mem::take(&mut self.scratch.borrow_mut().x);
-        self.model.space.from_unbounded(z, &mut x);
+        self.job.space.from_unbounded(z, &mut x);
         let out = f(&x);
         self.scratch.borrow_mut().x = x;
         out
     }
 }
 
-/// Objective, constraints and feasibility-rules cost of one design (`caster`
-/// at `betas`, the job's own sizing), using `ws` for the objective.
+/// Objective, constraints and feasibility-rules cost of one design of
+/// `job` (`caster` at `betas`, the job's own sizing), using `s` for the
+/// evaluation.
 pub fn assess_design(
-    m: &JobModel,
+    job: &Job,
     caster: &CasterParams,
     betas: &[f64],
-    ws: &mut Workspace,
+    s: &mut evaluate::Scratch,
 ) -> Assessment {
-    let mut s = Scratch::new(m);
-    s.caster = *caster;
-    s.betas.clear();
-    s.betas.extend_from_slice(betas);
-    std::mem::swap(&mut s.ws, ws);
-    let a = assess_design_full(m, &mut s).0;
-    std::mem::swap(&mut s.ws, ws);
-    a
-}
-
-/// Objective, constraints and feasibility-rules cost of the design in the
-/// buffers `s` (its placement, parameters and, with free gear ratios, its
-/// sizing), with the constraint values. The capability (SPEC 8) is computed
-/// only when the objective, a constraint or the epsilon-constraint needs it.
-pub fn assess_design_full(m: &JobModel, s: &mut Scratch) -> (Assessment, Constraints) {
-    let sizing = if m.space.has_ratios() {
-        s.sizing.as_ref()
-    } else {
-        m.sizing.as_ref()
-    };
-    let rebuilt;
-    let inertia = if m.space.has_ratios() {
-        rebuilt = inertia_model(m.physical.as_ref(), sizing);
-        &rebuilt
-    } else {
-        &m.inertia
-    };
-    let kv = objective::evaluate_model(&s.caster, &s.betas, &m.objective, inertia, &mut s.ws);
-    let sc = sizing_and_constraints(
-        &s.caster,
-        &s.betas,
-        sizing,
-        m.margin_min,
-        m.physical.as_ref(),
-    );
-    let (sz, mut c) = (sc.sizing, sc.constraints);
-    let cap = if m.needs_capability() {
-        sizing.and_then(Transmission::from_sizing).map(|tr| {
-            let tip = assess::tipping_of(inertia, sizing.map_or(9.81, |z| z.g));
-            assess::of_model(
-                &s.caster,
-                &s.betas,
-                &m.objective,
-                inertia,
-                &tr,
-                tip.as_ref(),
-                &mut s.cap,
-            )
-        })
-    } else {
-        None
-    };
-    assess::constraints_into(&mut c, &m.limits, cap.as_ref(), kv.kappa_max);
-    let mut v = cap
-        .as_ref()
-        .and_then(|_| assess::objective_of(&m.objective, &s.cap))
-        .unwrap_or(kv);
-    if let Some(e) = &m.epsilon {
-        let b = match e.objective {
-            SecondObjective::MotorTorque => sz.as_ref().map_or(f64::NAN, motor_torque_ratio),
-            SecondObjective::Metric(metric) if metric == m.objective.metric => v.objective,
-            SecondObjective::Metric(metric) => second_metric(m, metric, s, inertia, kv.objective),
-        };
-        let g = if b.is_nan() {
-            f64::NAN
-        } else {
-            b / e.epsilon - 1.0
-        };
-        c.set(ConstraintKind::ParetoEpsilon, Some(g));
-    }
-    if m.minimise_motor_torque {
-        v.objective = sz.as_ref().map_or(f64::NAN, motor_torque_ratio);
-    }
-    // A NaN constraint counts as violated by INFEASIBLE (`f64::max` would
-    // drop it), and so does an objective that is not a finite number: such
-    // a design is never feasible, however its constraints come out.
-    let clean = |g: f64| if g.is_nan() { INFEASIBLE } else { g };
-    let mut violation: f64 = c.iter().map(|(_, g)| clean(g).max(0.0)).sum();
-    let max_g = c
-        .iter()
-        .map(|(_, g)| clean(g))
-        .fold(f64::NEG_INFINITY, f64::max);
-    let objective = if v.objective.is_finite() {
-        v.objective.min(OBJECTIVE_CAP)
-    } else {
-        violation += INFEASIBLE;
-        OBJECTIVE_CAP
-    };
-    let cost = if violation > 0.0 {
-        INFEASIBLE + violation.min(INFEASIBLE)
-    } else {
-        objective
-    };
-    (
-        Assessment {
-            objective,
-            violation,
-            max_g,
-            cost,
-        },
-        c,
-    )
-}
-
-/// `motor_torque` of SPEC 9: the larger of the two motors' required peak
-/// torque over its peak rating (NaN when a motor has no rating).
-#[must_use]
-pub fn motor_torque_ratio(sz: &Sizing) -> f64 {
-    let one = |m: &crate::sizing::MotorSizing| {
-        m.rating
-            .as_ref()
-            .map_or(f64::NAN, |r| m.motor_peak_torque / r.peak())
-    };
-    one(&sz.drive).max(one(&sz.steer))
-}
-
-/// The value of a second metric (the epsilon-constraint's) of the design in
-/// `s`, weighted as the file's objective; `kappa_objective` is the
-/// objective metric's kappa value (reused when the metric is a kappa one of
-/// the same kind).
-fn second_metric(
-    m: &JobModel,
-    metric: Metric,
-    s: &mut Scratch,
-    inertia: &InertiaModel,
-    kappa_objective: f64,
-) -> f64 {
-    let cfg = ObjectiveConfig {
-        metric,
-        ..m.objective
-    };
-    if metric.is_acceleration() {
-        // The capability is in `s.cap` (needs_capability said so).
-        return assess::objective_of(&cfg, &s.cap).map_or(f64::NAN, |v| v.objective);
-    }
-    let same_kappa = matches!(
-        (m.objective.metric, metric),
-        (
-            Metric::LinearAcceleration | Metric::AngularAcceleration,
-            Metric::Translational
-        )
-    );
-    if same_kappa {
-        return kappa_objective;
-    }
-    objective::evaluate_model(&s.caster, &s.betas, &cfg, inertia, &mut s.ws).objective
+    let mut d = job.design.clone();
+    d.caster = *caster;
+    d.betas.clear();
+    d.betas.extend_from_slice(betas);
+    Assessment::of(&evaluate::assess(&d, &job.goal, false, s))
 }
 
 /// argmin problem in the bounded coordinates `x` (for the swarm).
@@ -639,9 +486,6 @@ impl CostFunction for LagrangianProblem<'_, '_> {
         })
     }
 }
-
-/// All constraint kinds, for iterating multipliers.
-pub const KINDS: [ConstraintKind; CONSTRAINT_KINDS] = ConstraintKind::ALL;
 
 /// Cost of the smooth surrogate for L-BFGS, in `z`.
 pub struct SmoothProblem<'e, 'a>(pub &'e UnboundedProblem<'e, 'a>);

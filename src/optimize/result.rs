@@ -19,7 +19,7 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
     // The design's sizing: catalogue motors inline (SPEC 10), so that the
     // result evaluates without the catalogue file.
     out.sizing = d.sizing.clone();
-    if job.model.space.placement {
+    if job.space.placement {
         out.wheels.placement = Placement::AnglesDeg(d.angles_deg());
         let mut c = out.constraints.clone().unwrap_or_default();
         c.stability_margin_min = d.margin_min;

@@ -179,7 +179,7 @@ fn speed_line_binds() {
     );
     assert!(c.get(K::DriveTorque).unwrap() < -0.2);
     assert_eq!(c.worst().unwrap().0, K::DriveSpeed);
-    assert!(!c.is_feasible(0.0));
+    assert!(!c.is_feasible());
 
     // On the line: g = 0 to rounding.
     s.drive.v_max = line_speed * std::f64::consts::TAU * 0.0625 / (60.0 * 12.0);
@@ -196,7 +196,7 @@ fn speed_line_binds() {
     assert!(z.drive.motor_torque > 7.09);
     let c = sizing::constraints(Some(&z), 0.5, None);
     assert_eq!(c.get(K::DriveSpeed), Some(f64::INFINITY));
-    assert!(!c.is_feasible(0.0));
+    assert!(!c.is_feasible());
 }
 
 /// The thesis's steering (T = 14.896 / 75 = 0.198613 N m, 2250 rpm) with an

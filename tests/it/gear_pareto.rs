@@ -150,7 +150,7 @@ fn acceleration_metric_needs_ratings() {
 fn linear_min_at(base: &isocaster::design::Design, g: f64) -> f64 {
     let mut d = base.clone();
     d.sizing.as_mut().unwrap().drive.stages = vec![g];
-    let mut ws = capability::Workspace::new(d.objective.samples);
+    let mut ws = evaluate::Scratch::new(d.objective.samples);
     evaluate::capability_of(&d, &mut ws)
         .unwrap()
         .value

@@ -8,6 +8,7 @@ mod golden;
 mod schema;
 
 mod active;
+mod agreement;
 mod capability;
 mod catalogue;
 mod cli;

@@ -115,7 +115,7 @@ fn long_search_matches_reference() {
         println!("  {name}: worst start is {spread:e} above the best");
         // Independent of the optimiser: no point of a grid over the free
         // parameters (three at most) is feasible and better.
-        if job.model.space.dim() <= 3 {
+        if job.space.dim() <= 3 {
             let scan = grid_scan(&job, 41);
             println!("  {name}: grid scan best {scan}");
             if scan < best - 1e-9 {
@@ -129,9 +129,9 @@ fn long_search_matches_reference() {
 /// Best feasible objective on an `n`-point-per-axis grid of the box.
 fn grid_scan(job: &Job, n: usize) -> f64 {
     use isocaster::optimize::problem::assess_design;
-    let (lo, hi) = job.model.space.bounds();
+    let (lo, hi) = job.space.bounds();
     let dim = lo.len();
-    let mut ws = isocaster::Workspace::new(job.model.objective.samples);
+    let mut ws = isocaster::evaluate::Scratch::new(job.design.objective.samples);
     let mut best = f64::INFINITY;
     let mut idx = vec![0usize; dim];
     loop {
@@ -139,7 +139,7 @@ fn grid_scan(job: &Job, n: usize) -> f64 {
             .map(|i| lo[i] + (hi[i] - lo[i]) * idx[i] as f64 / (n - 1) as f64)
             .collect();
         let d = job.design_at(&x);
-        let a = assess_design(&job.model, &d.caster, &d.betas, &mut ws);
+        let a = assess_design(job, &d.caster, &d.betas, &mut ws);
         if a.feasible() {
             best = best.min(a.objective);
         }

@@ -468,8 +468,8 @@ fn a_non_finite_objective_is_never_feasible() {
     use isocaster::optimize::{Job, Overrides, problem::assess_design};
     let pf = isocaster::spec::read(&root().join("problems/motor-limits.json")).unwrap();
     let job = Job::prepare(&pf, Path::new("motor-limits.json"), &Overrides::default()).unwrap();
-    let mut ws = Workspace::new(job.model.objective.samples);
-    let good = assess_design(&job.model, &job.design.caster, &job.design.betas, &mut ws);
+    let mut ws = isocaster::evaluate::Scratch::new(job.design.objective.samples);
+    let good = assess_design(&job, &job.design.caster, &job.design.betas, &mut ws);
     assert!(
         good.objective.is_finite() && good.violation < 1.0,
         "{good:?}"
@@ -479,7 +479,7 @@ fn a_non_finite_objective_is_never_feasible() {
             b,
             ..job.design.caster
         };
-        let a = assess_design(&job.model, &caster, &job.design.betas, &mut ws);
+        let a = assess_design(&job, &caster, &job.design.betas, &mut ws);
         assert!(!a.feasible(), "b = {b}: {a:?}");
         if b == 0.0 || b.is_nan() {
             // No finite objective: violated by INFEASIBLE at least.

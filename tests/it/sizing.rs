@@ -142,7 +142,7 @@ fn defaults_of_the_sizing_block() {
     rel(z.steer.wheel_torque, z.steer.force * p.b, 1e-12);
     let c = sizing::constraints(Some(&z), 0.5, None);
     assert!(c.is_empty());
-    assert!(c.is_feasible(0.0));
+    assert!(c.is_feasible());
     assert_eq!(c.max_violation(), 0.0);
     assert!(c.worst().is_none());
 }
@@ -337,7 +337,7 @@ fn constraint_values_thesis() {
         (0.25 - m) / 0.25,
         1e-12,
     );
-    assert!(c.is_feasible(0.0));
+    assert!(c.is_feasible());
     assert_eq!(c.max_violation(), 0.0);
     // The tightest: steer speed -0.25 vs drive speed -0.2666 vs drive torque -0.357.
     let (k, g) = c.worst().unwrap();
@@ -360,7 +360,7 @@ fn constraint_values_thesis() {
     for k in ConstraintKind::ALL {
         assert_eq!(ConstraintKind::from_name(k.name()), Some(k));
     }
-    let report = c.report(0.0);
+    let report = c.report();
     assert_eq!(report.len(), 7);
     assert!(report.iter().all(|r| r.satisfied));
     let v = serde_json::to_value(&report).unwrap();
@@ -391,12 +391,12 @@ fn constraint_violations() {
     // Peak rating defaults to the rated torque.
     rel(c.get(ConstraintKind::DrivePeakTorque).unwrap(), g_t, 1e-12);
     rel(c.get(ConstraintKind::StabilityMargin).unwrap(), 0.5, 1e-12);
-    assert!(!c.is_feasible(0.0));
+    assert!(!c.is_feasible());
     rel(c.max_violation(), g_t, 1e-12);
     let (k, g) = c.worst().unwrap();
     assert_eq!(k, ConstraintKind::DriveTorque); // first of two equal
     rel(g, g_t, 1e-12);
-    let report = c.report(0.0);
+    let report = c.report();
     let speed = report.iter().find(|r| r.name == "drive_speed").unwrap();
     assert!(!speed.satisfied);
     rel(
@@ -405,18 +405,19 @@ fn constraint_violations() {
         1e-12,
     );
 
-    // Tolerance.
+    // The one tolerance (FEASIBILITY_TOL = 0): just above violates.
     let mut c = Constraints::new();
     c.set(ConstraintKind::SteerSpeed, Some(1e-10));
-    assert!(!c.is_feasible(0.0));
-    assert!(c.is_feasible(1e-9));
+    assert!(!c.is_feasible());
+    c.set(ConstraintKind::SteerSpeed, Some(-1e-10));
+    assert!(c.is_feasible());
     // NaN counts as violated.
     c.set(ConstraintKind::DriveSpeed, Some(f64::NAN));
-    assert!(!c.is_feasible(1.0));
+    assert!(!c.is_feasible());
     assert_eq!(c.max_violation(), f64::INFINITY);
     assert_eq!(c.worst().unwrap().0, ConstraintKind::DriveSpeed);
     c.set(ConstraintKind::DriveSpeed, None);
-    assert!(c.is_feasible(1e-9));
+    assert!(c.is_feasible());
 }
 
 #[test]

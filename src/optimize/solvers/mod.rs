@@ -45,7 +45,7 @@ pub fn start_seed(seed: u64, i: usize) -> u64 {
 pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> Option<StartResult> {
     let seed = start_seed(settings.seed, i);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-    let space = &ev.model.space;
+    let space = &ev.job.space;
     let (lo, hi) = space.bounds();
     // Every start knows the problem's own design.
     if ev.cost(x0).is_err() {

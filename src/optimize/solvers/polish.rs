@@ -24,7 +24,7 @@ use crate::optimize::problem::{Evaluator, LagrangianProblem};
 /// argmin's (an interrupt, a failed simplex); the polish stops there and
 /// the best so far stands.
 pub fn polish(ev: &Evaluator) -> Result<(), ArgminError> {
-    let space = &ev.model.space;
+    let space = &ev.job.space;
     let widths = space.widths();
     let dim = space.dim();
     let mut lambda = [0.0; crate::sizing::CONSTRAINT_KINDS];
@@ -99,7 +99,7 @@ fn restore(ev: &Evaluator, x: &[f64]) {
 /// `step * width` along every coordinate, doubling on success and halving on
 /// failure down to `1e-13 * width`.
 fn compass(ev: &Evaluator, widths: &[f64], step: f64) {
-    let space = &ev.model.space;
+    let space = &ev.job.space;
     let best = ev.best().expect("evaluated");
     let mut x = best.x.clone();
     let mut fx = best.assessment.cost;
