@@ -100,7 +100,6 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             b: p.b,
             variables: p
                 .job
-                .model
                 .space
                 .names()
                 .into_iter()

@@ -40,7 +40,6 @@ fn floor(c: Criterion) -> Option<f64> {
 pub fn pareto_svg(front: &Front, title: &str) -> Result<String> {
     let columns = front.points.first().map_or_else(Vec::new, |p| {
         p.job
-            .model
             .space
             .names()
             .into_iter()
