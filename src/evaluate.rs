@@ -26,6 +26,11 @@ use crate::stability;
 
 pub use crate::sizing::FEASIBILITY_TOL;
 
+/// Relative spread of the condition number over the samples below which a
+/// curve counts as constant ([`Metrics::constant`]): far above round-off
+/// (about 1e-15), far below any difference a design change makes.
+pub const CONSTANT_SPREAD: f64 = 1e-9;
+
 /// One sample of the objective: steering sample angle and condition number.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Sample {
@@ -42,8 +47,17 @@ pub struct Metrics {
     pub kappa_mean: f64,
     pub kappa_min: f64,
     pub objective: f64,
-    /// Sample angle of the worst condition number [deg].
+    /// Sample angle of the worst condition number [deg]; noise when
+    /// `constant` (then every sample is the worst).
     pub worst_angle_deg: f64,
+    /// The condition number is the same at every sample (its spread
+    /// `kappa_max - kappa_min` is at most [`CONSTANT_SPREAD`] of
+    /// `kappa_max`): "constant over heading", no worst angle. In the
+    /// physical model every translational curve under the heading pattern
+    /// is constant: `A_phys` does not depend on the steering angle, so the
+    /// translational block of `Lambda_aug` at heading `a` is `R(-a) T R(-a)^T`
+    /// with one `T` (tested in `tests/it/constant.rs`).
+    pub constant: bool,
     /// Rotational kinetic energy of the base at the worst sample,
     /// `Lambda_w,aug` (thesis 4.20) [kg m^2]; in the physical model the yaw
     /// entry of `Lambda_aug` (the inertia a pure rotation about the base
@@ -459,6 +473,7 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
             kappa_min,
             objective: v.objective,
             worst_angle_deg: worst.to_degrees(),
+            constant: v.kappa_max - kappa_min <= CONSTANT_SPREAD * v.kappa_max.abs(),
             lambda_w_aug,
             samples,
         },

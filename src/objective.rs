@@ -175,6 +175,16 @@ impl Steering {
             Steering::Common => "common",
         }
     }
+
+    /// What the sample angle is, in prose: "heading" (where the base
+    /// drives) or "steering angle" (the common angle of every wheel).
+    #[must_use]
+    pub fn noun(&self) -> &'static str {
+        match self {
+            Steering::Heading => "heading",
+            Steering::Common => "steering angle",
+        }
+    }
 }
 
 /// How the steering angles follow the sample angle `a_k` (SPEC 2).

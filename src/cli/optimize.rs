@@ -216,10 +216,19 @@ fn write_result_dir(
         .collect();
     let cnpp = report::plot::cnpp(
         &format!(
-            "{}: condition number of Λ ({}, {} steering)",
+            "{}: condition number of Λ ({}, {} steering){}",
             e.name,
             e.metrics.metric.as_str(),
-            e.metrics.steering.as_str()
+            e.metrics.steering.as_str(),
+            if e.metrics.constant {
+                format!(
+                    ": constant {:.6} over {}",
+                    e.metrics.kappa_max,
+                    e.metrics.steering.noun()
+                )
+            } else {
+                String::new()
+            }
         ),
         &[(
             format!("best design, κ max {:.6}", e.metrics.kappa_max),

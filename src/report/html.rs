@@ -171,9 +171,24 @@ pub fn report_html(
         ("κ max (condition number, worst direction)", m.kappa_max),
         ("κ mean", m.kappa_mean),
         ("κ min", m.kappa_min),
-        ("worst angle [°]", m.worst_angle_deg),
     ] {
         row(&mut s, &[escape(k), num(v, 10)], &[false, true]);
+    }
+    if m.constant {
+        row(
+            &mut s,
+            &[
+                "worst angle".into(),
+                format!("none: κ is constant over {}", m.steering.noun()),
+            ],
+            &[false, false],
+        );
+    } else {
+        row(
+            &mut s,
+            &["worst angle [°]".into(), num(m.worst_angle_deg, 10)],
+            &[false, true],
+        );
     }
     row(
         &mut s,

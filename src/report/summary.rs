@@ -82,12 +82,12 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         m.steering.as_str(),
         m.samples.len()
     );
-    let _ = writeln!(
-        s,
-        "  kappa max   {}  (at {} deg)",
-        num(m.kappa_max, 6),
-        num(m.worst_angle_deg, 4)
-    );
+    let at = if m.constant {
+        format!("constant over {}", m.steering.noun())
+    } else {
+        format!("at {} deg", num(m.worst_angle_deg, 4))
+    };
+    let _ = writeln!(s, "  kappa max   {}  ({at})", num(m.kappa_max, 6));
     let _ = writeln!(s, "  kappa mean  {}", num(m.kappa_mean, 6));
     let _ = writeln!(s, "  kappa min   {}", num(m.kappa_min, 6));
     let unit = objective_unit(m.metric);

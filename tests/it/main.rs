@@ -14,6 +14,7 @@ mod catalogue;
 mod catalogue_files;
 mod cli;
 mod compare;
+mod constant;
 mod fast_paths;
 mod files_reference;
 mod gear_pareto;

@@ -95,6 +95,7 @@ pub struct Metrics {
     pub kappa_min: f64,
     pub objective: f64,
     pub worst_angle_deg: f64,
+    pub constant: bool,
     pub lambda_w_aug: f64,
     pub samples: Vec<Sample>,
 }
