@@ -163,6 +163,55 @@ pub fn capability_of(d: &Design, ws: &mut capability::Workspace) -> Option<Desig
     ))
 }
 
+/// `Lambda_aug` [kg, kg m, kg m^2] in {B} at one steering configuration.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LambdaAt {
+    /// Steering angles `phi_i` [rad], one per wheel.
+    pub phi_rad: Vec<f64>,
+    /// The 3x3 matrix, rows `(x, y, theta)`.
+    pub matrix: [[f64; 3]; 3],
+}
+
+impl LambdaAt {
+    /// `Lambda_aug` of design `d` at steering angles `phis` (one per wheel).
+    #[must_use]
+    pub fn of(d: &Design, phis: &[f64]) -> LambdaAt {
+        let m = objective::lambda_aug_at(&d.caster, &d.betas, &d.inertia_model(), phis);
+        LambdaAt {
+            phi_rad: phis.to_vec(),
+            matrix: std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)])),
+        }
+    }
+}
+
+/// `Lambda_aug` at the worst sample and at configurations asked for
+/// (`evaluate --steering-deg`), for checks against simulators (SPEC 12).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LambdaReport {
+    /// At the objective's worst sample.
+    pub worst: LambdaAt,
+    /// At each configuration asked for, in order (empty unless asked).
+    pub at: Vec<LambdaAt>,
+}
+
+impl LambdaReport {
+    /// `Lambda_aug` of design `d` at its worst sample (of evaluation `e`)
+    /// and at each configuration of `at` (steering angles [rad], one per wheel).
+    #[must_use]
+    pub fn of(d: &Design, e: &Evaluation, at: &[Vec<f64>]) -> LambdaReport {
+        let worst = e.metrics.worst_angle_deg.to_radians();
+        let phis: Vec<f64> = d
+            .betas
+            .iter()
+            .map(|&b| d.objective.steering_angle(worst, b))
+            .collect();
+        LambdaReport {
+            worst: LambdaAt::of(d, &phis),
+            at: at.iter().map(|phis| LambdaAt::of(d, phis)).collect(),
+        }
+    }
+}
+
 /// Everything `evaluate` reports about a design.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
@@ -186,6 +235,10 @@ pub struct Evaluation {
     /// The constraint with the largest `g`, when there is any.
     pub tightest_constraint: Option<String>,
     pub feasible: bool,
+    /// `Lambda_aug` at the worst sample and at asked configurations:
+    /// `evaluate --json` only (see [`LambdaReport::of`]), not in results.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lambda_aug: Option<LambdaReport>,
 }
 
 /// The motor sizing, stability margin and the constraints they give of one
@@ -311,5 +364,6 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
         // A design whose objective is not a finite number is never feasible.
         feasible: c.is_feasible(FEASIBILITY_TOL) && v.objective.is_finite(),
+        lambda_aug: None,
     }
 }

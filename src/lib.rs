@@ -43,6 +43,7 @@ pub mod dynamics;
 pub mod error;
 pub mod evaluate;
 pub mod exact;
+pub mod export;
 pub mod format;
 pub mod io;
 pub mod kinematics;

@@ -1198,10 +1198,22 @@ pub fn lambda_aug_model(
     a: f64,
 ) -> nalgebra::Matrix3<f64> {
     let phis: Vec<f64> = betas.iter().map(|&b| cfg.steering_angle(a, b)).collect();
+    lambda_aug_at(p, betas, model, &phis)
+}
+
+/// `Lambda_aug` in {B} at steering angles `phis` (one per wheel) in either
+/// model, from the textbook formulas.
+#[must_use]
+pub fn lambda_aug_at(
+    p: &CasterParams,
+    betas: &[f64],
+    model: &InertiaModel,
+    phis: &[f64],
+) -> nalgebra::Matrix3<f64> {
     match model {
-        InertiaModel::Thesis => opspace::lambda_aug(p, betas, &phis),
+        InertiaModel::Thesis => opspace::lambda_aug(p, betas, phis),
         InertiaModel::Physical { physical, motors } => {
-            physical::lambda_aug(p, physical, motors, betas, &phis)
+            physical::lambda_aug(p, physical, motors, betas, phis)
         }
     }
 }

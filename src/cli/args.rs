@@ -173,6 +173,20 @@ pub enum Command {
     /// optimises as it is. Every key is described in docs/FILES.md. Refuses
     /// to overwrite an existing file (exit 2) unless --force.
     Init(InitArgs),
+    /// Export the designed base to a simulator: MJCF (MuJoCo) or URDF (ROS).
+    ///
+    /// Writes the physical model's bodies (chassis on a free joint; per
+    /// caster a fork on its steering hinge, a wheel on its axle hinge with a
+    /// contact site, and a body per rotor tied to the joints by a fixed
+    /// tendon and a tendon equality), actuators with the motors' peak
+    /// torques [N m] as control ranges and the gear transmission.
+    /// MJCF: DIR/<name>.xml and DIR/scene.xml (a floor with the tyre-floor
+    /// friction, the base resting on its wheels); open it with
+    /// `python -m mujoco.viewer --mjcf=DIR/scene.xml`. URDF: DIR/<name>.urdf,
+    /// without rotor inertia and the drive's coupling (URDF has neither).
+    /// SI units, z up. A thesis-model file, or a rotor that turns at neither
+    /// 0 nor 1 times the chassis's yaw rate, exits 2.
+    Export(ExportArgs),
 }
 
 /// The arguments of `isocaster optimize`.
@@ -211,6 +225,10 @@ pub struct EvaluateArgs {
     /// Print only the results: no notes on the defaults the answer relies on.
     #[arg(short, long)]
     pub quiet: bool,
+    /// Steering angles [deg], one per wheel, comma-separated, at which
+    /// --json also gives Lambda_aug (`lambda_aug.at`); repeatable.
+    #[arg(long = "steering-deg", value_name = "DEG,DEG,...", action = clap::ArgAction::Append, allow_hyphen_values = true)]
+    pub steering_deg: Vec<String>,
 }
 
 /// The arguments of `isocaster compare`.
@@ -377,6 +395,38 @@ pub struct ReproduceArgs {
     /// why, numbers) as JSON on stdout.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The simulator format of `isocaster export`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ExportFormat {
+    /// MuJoCo's MJCF: <name>.xml and scene.xml.
+    Mjcf,
+    /// URDF: <name>.urdf (no rotors, no coupled joints).
+    Urdf,
+}
+
+/// The arguments of `isocaster export`.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// Design, problem or result file (JSON) in the physical model.
+    pub file: PathBuf,
+    /// Simulator format.
+    #[arg(long, value_enum, default_value_t = ExportFormat::Mjcf)]
+    pub format: ExportFormat,
+    /// Output directory (default results/<name>/).
+    #[arg(short = 'o', long = "out", value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// The load case to export (`load_cases[].name`; default the first).
+    #[arg(long, value_name = "NAME")]
+    pub case: Option<String>,
+    /// Print one JSON object (the files written, counts, the format's
+    /// limits) instead of the summary.
+    #[arg(long)]
+    pub json: bool,
+    /// Print nothing but errors.
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 /// The arguments of `isocaster init`.

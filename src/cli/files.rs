@@ -73,8 +73,14 @@ pub(crate) fn reproduce(a: &ReproduceArgs) -> Result<()> {
 /// relies on, unless `--quiet`) or JSON.
 pub(crate) fn evaluate(a: &EvaluateArgs) -> Result<()> {
     let (_, d) = load(&a.file)?;
-    let e = evaluate::evaluate_design(&d);
+    let configs = a
+        .steering_deg
+        .iter()
+        .map(|s| steering_config(s, d.wheel_count()))
+        .collect::<Result<Vec<_>>>()?;
+    let mut e = evaluate::evaluate_design(&d);
     if a.json {
+        e.lambda_aug = Some(evaluate::LambdaReport::of(&d, &e, &configs));
         print_stdout(&to_json(&e)?)?;
     } else {
         let mut text = summary::evaluation_text(&e);
@@ -84,6 +90,31 @@ pub(crate) fn evaluate(a: &EvaluateArgs) -> Result<()> {
         print_stdout(&text)?;
     }
     Ok(())
+}
+
+/// One `--steering-deg` value: `n` comma-separated finite angles [deg], in radians.
+fn steering_config(s: &str, n: usize) -> Result<Vec<f64>> {
+    let phis: Vec<f64> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && v.abs() <= 1e6)
+        })
+        .collect::<Option<Vec<f64>>>()
+        .ok_or_else(|| {
+            usage(format!(
+                "--steering-deg {s:?}: give {n} finite angles in degrees, comma-separated"
+            ))
+        })?;
+    if phis.len() != n {
+        return Err(usage(format!(
+            "--steering-deg {s:?}: {} angles for {n} wheels (one per wheel)",
+            phis.len()
+        )));
+    }
+    Ok(phis.into_iter().map(f64::to_radians).collect())
 }
 
 /// `isocaster compare`: the candidates ranked, in the chosen format.

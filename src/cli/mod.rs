@@ -3,6 +3,7 @@
 //! results into printed output and files.
 
 pub mod args;
+mod export;
 mod files;
 mod optimize;
 mod pareto;
@@ -32,6 +33,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Pareto(a) => pareto::run(&a),
         Command::Reproduce(a) => files::reproduce(&a),
         Command::Init(a) => files::init(&a),
+        Command::Export(a) => export::run(&a),
     }
 }
 

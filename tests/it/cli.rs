@@ -359,7 +359,7 @@ fn optimise_is_an_alias_and_threads_are_counted_in_the_singular() {
 }
 
 /// The subcommands, in the order `--help` lists them.
-const COMMANDS: [&str; 9] = [
+const COMMANDS: [&str; 10] = [
     "optimize",
     "evaluate",
     "compare",
@@ -369,6 +369,7 @@ const COMMANDS: [&str; 9] = [
     "pareto",
     "reproduce",
     "init",
+    "export",
 ];
 
 /// What the help of every option that takes a value must mention: its unit,
@@ -391,6 +392,8 @@ const VALUE_HELP: &[(&str, &[&str])] = &[
     ("--objectives", &["translational", "motor_torque"]),
     ("--points", &["number of"]),
     ("--model", &["possible values"]),
+    ("--case", &["load case"]),
+    ("--steering-deg", &["[deg]", "one per wheel"]),
 ];
 
 /// One option of a `--help` page: `(long name, value name or "", help)`.

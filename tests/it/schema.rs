@@ -46,6 +46,23 @@ pub struct Evaluation {
     pub constraints: Vec<Constraint>,
     pub tightest_constraint: Option<String>,
     pub feasible: bool,
+    /// `evaluate --json` only (not in results): `Lambda_aug` at the worst
+    /// sample and at `--steering-deg` configurations.
+    pub lambda_aug: Option<LambdaReport>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LambdaReport {
+    pub worst: LambdaAt,
+    pub at: Vec<LambdaAt>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LambdaAt {
+    pub phi_rad: Vec<f64>,
+    pub matrix: [[f64; 3]; 3],
 }
 
 #[derive(Debug, Deserialize)]

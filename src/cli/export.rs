@@ -1,0 +1,50 @@
+//! `isocaster export`: the designed base as MJCF or URDF (SPEC 12).
+
+use std::path::Path;
+
+use isocaster::error::{InputError, Result};
+use isocaster::export::{self, Base, Format};
+use isocaster::io::write_atomic;
+
+use super::args::{ExportArgs, ExportFormat};
+use super::{claim_out, load, print_stdout, to_json};
+
+/// Writes the export files of `base` in `format` into `dir` (atomically).
+pub(crate) fn write_files(base: &Base, format: Format, dir: &Path) -> Result<()> {
+    let texts = match format {
+        Format::Mjcf => vec![export::mjcf(base), export::scene(base)],
+        Format::Urdf => vec![export::urdf(base)],
+    };
+    for (name, text) in base.file_names(format).iter().zip(texts) {
+        write_atomic(&dir.join(name), text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// `isocaster export FILE [--format mjcf|urdf] [-o DIR] [--case NAME]`.
+pub(crate) fn run(a: &ExportArgs) -> Result<()> {
+    let (_, d) = load(&a.file)?;
+    if let Some(case) = &a.case {
+        // This version has no load cases (SPEC 11.4): --case names none.
+        return Err(InputError::new(
+            &a.file,
+            "load_cases",
+            format!("--case {case:?}: the file has no load cases"),
+        )
+        .into());
+    }
+    let base = Base::of(&d, &a.file)?;
+    let format = match a.format {
+        ExportFormat::Mjcf => Format::Mjcf,
+        ExportFormat::Urdf => Format::Urdf,
+    };
+    let (dir, _owned) = claim_out(a.out.as_deref(), Path::new("results").join(&d.name))?;
+    write_files(&base, format, &dir)?;
+    let summary = export::Summary::of(&base, format, &dir);
+    if a.json {
+        print_stdout(&to_json(&summary)?)?;
+    } else if !a.quiet {
+        print_stdout(&summary.text())?;
+    }
+    Ok(())
+}
