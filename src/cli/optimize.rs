@@ -7,9 +7,11 @@ use std::sync::atomic::Ordering;
 use anyhow::Context;
 use isocaster::error::Result;
 use isocaster::evaluate;
+use isocaster::export::{Base, Format};
 use isocaster::io::{OutputDir, write_atomic};
 use isocaster::optimize::{self, Overrides, problem::JobMonitor};
 use isocaster::report;
+use isocaster::report::html::Simulation;
 use isocaster::spec::{self, ProblemFile};
 
 use super::args::OptimizeArgs;
@@ -274,9 +276,31 @@ fn write_result_dir(
             ),
         );
     }
-    let html = report::html::report_html(rf, e, motors_md.as_deref(), &plots);
+    // The MuJoCo export beside every physical-model result (SPEC 12).
+    let mut known: Vec<String> = OPTIMIZE_OUTPUTS.iter().map(|s| s.to_string()).collect();
+    let mut exported: Vec<String> = vec![];
+    let sim = if d.physical.is_some() {
+        Some(match Base::of(&d, &dir.join("result.json")) {
+            Ok(base) => {
+                super::export::write_files(&base, Format::Mjcf, dir)?;
+                exported = base.file_names(Format::Mjcf);
+                known.extend(exported.iter().cloned());
+                Simulation::Exported {
+                    model: exported[0].clone(),
+                    scene: dir.join("scene.xml").display().to_string(),
+                }
+            }
+            Err(err) => Simulation::NotExported(format!("{}: {}", err.key, err.message)),
+        })
+    } else {
+        known.push("scene.xml".into());
+        None
+    };
+    let html = report::html::report_html(rf, e, motors_md.as_deref(), &plots, sim.as_ref());
     write_atomic(&dir.join("report.html"), html.as_bytes())?;
     written.push("report.html");
-    owned.remove_stale(&OPTIMIZE_OUTPUTS, &written);
+    written.extend(exported.iter().map(String::as_str));
+    let known: Vec<&str> = known.iter().map(String::as_str).collect();
+    owned.remove_stale(&known, &written);
     Ok(())
 }

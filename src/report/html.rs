@@ -119,15 +119,26 @@ fn inline_svg(svg: &str) -> &str {
     }
 }
 
+/// The simulator export beside a physical-model result (SPEC 12).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Simulation {
+    /// Written: the base's MJCF file and the scene's path (as given to `optimize`).
+    Exported { model: String, scene: String },
+    /// Not written, and why.
+    NotExported(String),
+}
+
 /// The page of a result: `rf` the result file, `e` its evaluation,
 /// `motors_md` the motor sheet (Markdown) when the design is sized, `plots`
-/// `(caption, SVG text)` in display order.
+/// `(caption, SVG text)` in display order, `sim` the MuJoCo export beside a
+/// physical-model result.
 #[must_use]
 pub fn report_html(
     rf: &ProblemFile,
     e: &Evaluation,
     motors_md: Option<&str>,
     plots: &[(String, String)],
+    sim: Option<&Simulation>,
 ) -> String {
     let mut s = String::new();
     let name = escape(&e.name);
@@ -322,6 +333,28 @@ pub fn report_html(
             );
         }
         s.push_str("</table>\n");
+    }
+    match sim {
+        Some(Simulation::Exported { model, scene }) => {
+            let _ = writeln!(
+                s,
+                "<h2>Simulate it in MuJoCo</h2>\n<p>This directory holds the base as MJCF, \
+                 <code>{}</code>, and <code>scene.xml</code>, the base resting on a floor \
+                 with the tyre-floor friction; its mass matrix is the physical model's. \
+                 Open it (after <code>pip install mujoco</code>):</p>\n\
+                 <pre>python -m mujoco.viewer --mjcf={}</pre>",
+                escape(model),
+                escape(scene)
+            );
+        }
+        Some(Simulation::NotExported(why)) => {
+            let _ = writeln!(
+                s,
+                "<h2>Simulate it in MuJoCo</h2>\n<p>Not exported: {}</p>",
+                escape(why)
+            );
+        }
+        None => {}
     }
     if let Some(md) = motors_md {
         s.push_str("<h2>Motor sheet</h2>\n");

@@ -12,6 +12,7 @@ mod capability;
 mod catalogue;
 mod cli;
 mod compare;
+mod export;
 mod fast_paths;
 mod files_reference;
 mod gear_pareto;

@@ -1,0 +1,143 @@
+<?xml version="1.0" encoding="utf-8"?>
+<mujoco model="gear-ratio">
+  <!-- Written by isocaster export (SPEC 12): the physical model's bodies, hinges, rotor ties and actuators. Open scene.xml, which adds the floor. -->
+  <compiler angle="radian" inertiafromgeom="false"/>
+  <option gravity="0 0 -9.8"/>
+  <worldbody>
+    <body name="chassis" pos="0 0 0">
+      <freejoint name="chassis"/>
+      <inertial pos="0 0 0.3" mass="200" diaginertia="6.2447915 6.2447915 12.489583"/>
+      <geom name="chassis_com" type="sphere" size="0.03125" pos="0 0 0.3" contype="0" conaffinity="0" rgba="0.3 0.4 0.8 0.6"/>
+      <body name="caster1_steer_rotor" pos="-0.325 0 0.125">
+        <joint name="caster1_steer_rotor" type="hinge" axis="0 0 1"/>
+        <inertial pos="0 0 0" mass="1e-14" diaginertia="1.8e-5 1e-14 1.8e-5"/>
+      </body>
+      <body name="caster1_fork" pos="-0.325 0 0.0625" quat="1 0 0 -0">
+        <joint name="caster1_steer" type="hinge" axis="0 0 -1" damping="0.01"/>
+        <inertial pos="0 0 0" mass="3" diaginertia="0.00703318017982166 0.00703318017982166 0.00703318017982166"/>
+        <geom name="caster1_fork" type="capsule" fromto="0 0 0.0625 -0.07782427436103506 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+        <body name="caster1_drive_rotor" pos="0 0 0.03125">
+          <joint name="caster1_drive_rotor" type="hinge" axis="0 1 0"/>
+          <inertial pos="0 0 0" mass="1e-14" diaginertia="0.00012 0.00012 1e-14"/>
+        </body>
+        <body name="caster1_wheel" pos="-0.07782427436103506 0 0">
+          <joint name="caster1_wheel" type="hinge" axis="0 1 0" damping="0.01"/>
+          <inertial pos="0 0 0" mass="1" diaginertia="0.0010515625 0.001953125 0.0010515625"/>
+          <geom name="caster1_wheel" type="cylinder" size="0.0625 0.015" zaxis="0 1 0" friction="0.8 0.005 0.0001" rgba="0.15 0.15 0.15 1"/>
+          <site name="caster1_contact" pos="0 0 -0.0625" size="0.00625"/>
+        </body>
+      </body>
+      <body name="caster2_steer_rotor" pos="-1.9900510486144492e-17 0.325 0.125">
+        <joint name="caster2_steer_rotor" type="hinge" axis="0 0 1"/>
+        <inertial pos="0 0 0" mass="1e-14" diaginertia="1.8e-5 1e-14 1.8e-5"/>
+      </body>
+      <body name="caster2_fork" pos="-1.9900510486144492e-17 0.325 0.0625" quat="0.7071067811865476 0 0 -0.7071067811865475">
+        <joint name="caster2_steer" type="hinge" axis="0 0 -1" damping="0.01"/>
+        <inertial pos="0 0 0" mass="3" diaginertia="0.00703318017982166 0.00703318017982166 0.00703318017982166"/>
+        <geom name="caster2_fork" type="capsule" fromto="0 0 0.0625 -0.07782427436103506 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+        <body name="caster2_drive_rotor" pos="0 0 0.03125">
+          <joint name="caster2_drive_rotor" type="hinge" axis="0 1 0"/>
+          <inertial pos="0 0 0" mass="1e-14" diaginertia="0.00012 0.00012 1e-14"/>
+        </body>
+        <body name="caster2_wheel" pos="-0.07782427436103506 0 0">
+          <joint name="caster2_wheel" type="hinge" axis="0 1 0" damping="0.01"/>
+          <inertial pos="0 0 0" mass="1" diaginertia="0.0010515625 0.001953125 0.0010515625"/>
+          <geom name="caster2_wheel" type="cylinder" size="0.0625 0.015" zaxis="0 1 0" friction="0.8 0.005 0.0001" rgba="0.15 0.15 0.15 1"/>
+          <site name="caster2_contact" pos="0 0 -0.0625" size="0.00625"/>
+        </body>
+      </body>
+      <body name="caster3_steer_rotor" pos="0.325 3.9801020972288984e-17 0.125">
+        <joint name="caster3_steer_rotor" type="hinge" axis="0 0 1"/>
+        <inertial pos="0 0 0" mass="1e-14" diaginertia="1.8e-5 1e-14 1.8e-5"/>
+      </body>
+      <body name="caster3_fork" pos="0.325 3.9801020972288984e-17 0.0625" quat="6.123233995736766e-17 0 0 -1">
+        <joint name="caster3_steer" type="hinge" axis="0 0 -1" damping="0.01"/>
+        <inertial pos="0 0 0" mass="3" diaginertia="0.00703318017982166 0.00703318017982166 0.00703318017982166"/>
+        <geom name="caster3_fork" type="capsule" fromto="0 0 0.0625 -0.07782427436103506 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+        <body name="caster3_drive_rotor" pos="0 0 0.03125">
+          <joint name="caster3_drive_rotor" type="hinge" axis="0 1 0"/>
+          <inertial pos="0 0 0" mass="1e-14" diaginertia="0.00012 0.00012 1e-14"/>
+        </body>
+        <body name="caster3_wheel" pos="-0.07782427436103506 0 0">
+          <joint name="caster3_wheel" type="hinge" axis="0 1 0" damping="0.01"/>
+          <inertial pos="0 0 0" mass="1" diaginertia="0.0010515625 0.001953125 0.0010515625"/>
+          <geom name="caster3_wheel" type="cylinder" size="0.0625 0.015" zaxis="0 1 0" friction="0.8 0.005 0.0001" rgba="0.15 0.15 0.15 1"/>
+          <site name="caster3_contact" pos="0 0 -0.0625" size="0.00625"/>
+        </body>
+      </body>
+      <body name="caster4_steer_rotor" pos="5.970153145843347e-17 -0.325 0.125">
+        <joint name="caster4_steer_rotor" type="hinge" axis="0 0 1"/>
+        <inertial pos="0 0 0" mass="1e-14" diaginertia="1.8e-5 1e-14 1.8e-5"/>
+      </body>
+      <body name="caster4_fork" pos="5.970153145843347e-17 -0.325 0.0625" quat="-0.7071067811865475 0 0 -0.7071067811865476">
+        <joint name="caster4_steer" type="hinge" axis="0 0 -1" damping="0.01"/>
+        <inertial pos="0 0 0" mass="3" diaginertia="0.00703318017982166 0.00703318017982166 0.00703318017982166"/>
+        <geom name="caster4_fork" type="capsule" fromto="0 0 0.0625 -0.07782427436103506 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+        <body name="caster4_drive_rotor" pos="0 0 0.03125">
+          <joint name="caster4_drive_rotor" type="hinge" axis="0 1 0"/>
+          <inertial pos="0 0 0" mass="1e-14" diaginertia="0.00012 0.00012 1e-14"/>
+        </body>
+        <body name="caster4_wheel" pos="-0.07782427436103506 0 0">
+          <joint name="caster4_wheel" type="hinge" axis="0 1 0" damping="0.01"/>
+          <inertial pos="0 0 0" mass="1" diaginertia="0.0010515625 0.001953125 0.0010515625"/>
+          <geom name="caster4_wheel" type="cylinder" size="0.0625 0.015" zaxis="0 1 0" friction="0.8 0.005 0.0001" rgba="0.15 0.15 0.15 1"/>
+          <site name="caster4_contact" pos="0 0 -0.0625" size="0.00625"/>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <tendon>
+    <fixed name="caster1_drive_rotor">
+      <joint joint="caster1_drive_rotor" coef="1"/>
+      <joint joint="caster1_wheel" coef="-16.362461737444434"/>
+    </fixed>
+    <fixed name="caster1_steer_rotor">
+      <joint joint="caster1_steer_rotor" coef="1"/>
+      <joint joint="caster1_steer" coef="-69.3353432341243"/>
+    </fixed>
+    <fixed name="caster2_drive_rotor">
+      <joint joint="caster2_drive_rotor" coef="1"/>
+      <joint joint="caster2_wheel" coef="-16.362461737444434"/>
+    </fixed>
+    <fixed name="caster2_steer_rotor">
+      <joint joint="caster2_steer_rotor" coef="1"/>
+      <joint joint="caster2_steer" coef="-69.3353432341243"/>
+    </fixed>
+    <fixed name="caster3_drive_rotor">
+      <joint joint="caster3_drive_rotor" coef="1"/>
+      <joint joint="caster3_wheel" coef="-16.362461737444434"/>
+    </fixed>
+    <fixed name="caster3_steer_rotor">
+      <joint joint="caster3_steer_rotor" coef="1"/>
+      <joint joint="caster3_steer" coef="-69.3353432341243"/>
+    </fixed>
+    <fixed name="caster4_drive_rotor">
+      <joint joint="caster4_drive_rotor" coef="1"/>
+      <joint joint="caster4_wheel" coef="-16.362461737444434"/>
+    </fixed>
+    <fixed name="caster4_steer_rotor">
+      <joint joint="caster4_steer_rotor" coef="1"/>
+      <joint joint="caster4_steer" coef="-69.3353432341243"/>
+    </fixed>
+  </tendon>
+  <equality>
+    <tendon name="caster1_drive_rotor" tendon1="caster1_drive_rotor" polycoef="0 0 0 0 0"/>
+    <tendon name="caster1_steer_rotor" tendon1="caster1_steer_rotor" polycoef="0 0 0 0 0"/>
+    <tendon name="caster2_drive_rotor" tendon1="caster2_drive_rotor" polycoef="0 0 0 0 0"/>
+    <tendon name="caster2_steer_rotor" tendon1="caster2_steer_rotor" polycoef="0 0 0 0 0"/>
+    <tendon name="caster3_drive_rotor" tendon1="caster3_drive_rotor" polycoef="0 0 0 0 0"/>
+    <tendon name="caster3_steer_rotor" tendon1="caster3_steer_rotor" polycoef="0 0 0 0 0"/>
+    <tendon name="caster4_drive_rotor" tendon1="caster4_drive_rotor" polycoef="0 0 0 0 0"/>
+    <tendon name="caster4_steer_rotor" tendon1="caster4_steer_rotor" polycoef="0 0 0 0 0"/>
+  </equality>
+  <actuator>
+    <motor name="caster1_drive" joint="caster1_wheel" gear="16.362461737444434" ctrllimited="true" ctrlrange="-1 1"/>
+    <motor name="caster1_steer" joint="caster1_steer" gear="69.3353432341243" ctrllimited="true" ctrlrange="-1 1"/>
+    <motor name="caster2_drive" joint="caster2_wheel" gear="16.362461737444434" ctrllimited="true" ctrlrange="-1 1"/>
+    <motor name="caster2_steer" joint="caster2_steer" gear="69.3353432341243" ctrllimited="true" ctrlrange="-1 1"/>
+    <motor name="caster3_drive" joint="caster3_wheel" gear="16.362461737444434" ctrllimited="true" ctrlrange="-1 1"/>
+    <motor name="caster3_steer" joint="caster3_steer" gear="69.3353432341243" ctrllimited="true" ctrlrange="-1 1"/>
+    <motor name="caster4_drive" joint="caster4_wheel" gear="16.362461737444434" ctrllimited="true" ctrlrange="-1 1"/>
+    <motor name="caster4_steer" joint="caster4_steer" gear="69.3353432341243" ctrllimited="true" ctrlrange="-1 1"/>
+  </actuator>
+</mujoco>
