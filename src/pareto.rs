@@ -81,13 +81,12 @@ pub fn job_for(base: &Job, a: Criterion, epsilon: Option<Epsilon>) -> Job {
     let mut job = base.clone();
     match a {
         SecondObjective::Metric(m) => {
-            job.model.objective.metric = m;
             job.design.objective.metric = m;
-            job.model.minimise_motor_torque = false;
+            job.goal.minimise_motor_torque = false;
         }
-        SecondObjective::MotorTorque => job.model.minimise_motor_torque = true,
+        SecondObjective::MotorTorque => job.goal.minimise_motor_torque = true,
     }
-    job.model.epsilon = epsilon;
+    job.goal.epsilon = epsilon;
     job
 }
 
@@ -97,7 +96,7 @@ pub fn job_for(base: &Job, a: Criterion, epsilon: Option<Epsilon>) -> Job {
 pub fn value_at(base: &Job, c: Criterion, x: &[f64]) -> f64 {
     let job = job_for(base, c, None);
     let shared = JobMonitor::new();
-    let ev = Evaluator::new(&job.model, &shared);
+    let ev = Evaluator::new(&job, &shared);
     ev.assess(x).objective
 }
 
@@ -135,6 +134,32 @@ pub struct Point {
     pub feasible: bool,
     /// Dominated by another point of the front (then dropped).
     pub dominated: bool,
+}
+
+/// Largest number of points of a front (`pareto --points`).
+pub const MAX_POINTS: usize = 1000;
+
+/// The file of point `i` (0-based): `point-NNN.json`, with as many digits
+/// as the largest index [`MAX_POINTS`] allows, so the names sort.
+#[must_use]
+pub fn point_file(i: usize) -> String {
+    format!("{}.json", point_name(i))
+}
+
+/// `point-NNN` (see [`point_file`]).
+#[must_use]
+pub fn point_name(i: usize) -> String {
+    let width = (MAX_POINTS - 1).to_string().len();
+    format!("point-{i:0width$}")
+}
+
+/// Whether `name` is a point file of some run (`point-<digits>.json`, of
+/// any width: earlier versions wrote two digits).
+#[must_use]
+pub fn is_point_file(name: &str) -> bool {
+    name.strip_prefix("point-")
+        .and_then(|r| r.strip_suffix(".json"))
+        .is_some_and(|d| !d.is_empty() && d.bytes().all(|b| b.is_ascii_digit()))
 }
 
 /// A traced front, in the order of increasing `epsilon` index (the `A`
@@ -276,7 +301,7 @@ pub fn csv(front: &Front) -> String {
     let names = front
         .points
         .first()
-        .map_or_else(Vec::new, |p| p.job.model.space.names());
+        .map_or_else(Vec::new, |p| p.job.space.names());
     let mut s = format!(
         "point,{},{}",
         criterion_name(front.a),
@@ -300,154 +325,4 @@ pub fn csv(front: &Front) -> String {
         ));
     }
     s
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
-
-/// `pareto.svg`: the front (kept points joined, dominated ones hollow), its
-/// two ends labelled, and a table of each kept point's variables.
-#[must_use]
-pub fn svg(front: &Front, title: &str) -> String {
-    let (w, h) = (900.0, 560.0);
-    let (x0, y0, pw, ph) = (80.0, 50.0, 460.0, 440.0);
-    let pts: Vec<(usize, &Point)> = front.points.iter().enumerate().collect();
-    let fin = |v: f64| v.is_finite();
-    let xs: Vec<f64> = pts.iter().map(|(_, p)| p.a).filter(|v| fin(*v)).collect();
-    let ys: Vec<f64> = pts.iter().map(|(_, p)| p.b).filter(|v| fin(*v)).collect();
-    let range = |v: &[f64]| {
-        let lo = v.iter().cloned().fold(f64::INFINITY, f64::min);
-        let hi = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-        if !lo.is_finite() {
-            (0.0, 1.0)
-        } else if hi - lo <= 1e-12 * hi.abs().max(1.0) {
-            (lo - 0.5 * lo.abs().max(1e-9), hi + 0.5 * hi.abs().max(1e-9))
-        } else {
-            let m = 0.06 * (hi - lo);
-            (lo - m, hi + m)
-        }
-    };
-    let (xl, xh) = range(&xs);
-    let (yl, yh) = range(&ys);
-    let px = |v: f64| x0 + (v - xl) / (xh - xl) * pw;
-    let py = |v: f64| y0 + ph - (v - yl) / (yh - yl) * ph;
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{}\" y=\"24\" font-size=\"15\">{}</text>\n",
-        x0,
-        esc(title)
-    );
-    s.push_str(&format!(
-        "<rect x=\"{x0}\" y=\"{y0}\" width=\"{pw}\" height=\"{ph}\" fill=\"none\" stroke=\"#444\"/>\n"
-    ));
-    for t in 0..=4 {
-        let f = t as f64 / 4.0;
-        let (vx, vy) = (xl + f * (xh - xl), yl + f * (yh - yl));
-        s.push_str(&format!(
-            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>\n<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>\n",
-            px(vx), y0 + ph + 16.0, fmt(vx), x0 - 6.0, py(vy) + 4.0, fmt(vy)
-        ));
-    }
-    s.push_str(&format!(
-        "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{} (A, lower is better)</text>\n",
-        x0 + pw / 2.0,
-        y0 + ph + 36.0,
-        criterion_name(front.a)
-    ));
-    s.push_str(&format!(
-        "<text transform=\"translate({:.1},{:.1}) rotate(-90)\" text-anchor=\"middle\">{} (B, lower is better)</text>\n",
-        18.0,
-        y0 + ph / 2.0,
-        criterion_name(front.b)
-    ));
-    let kept: Vec<String> = front
-        .kept()
-        .filter(|(_, p)| fin(p.a) && fin(p.b))
-        .map(|(_, p)| format!("{:.2},{:.2}", px(p.a), py(p.b)))
-        .collect();
-    if kept.len() > 1 {
-        s.push_str(&format!(
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"#1f77b4\" stroke-width=\"1.5\"/>\n",
-            kept.join(" ")
-        ));
-    }
-    let last = front.points.len().saturating_sub(1);
-    for (i, p) in &pts {
-        if !(fin(p.a) && fin(p.b)) {
-            continue;
-        }
-        let fill = if p.dominated { "white" } else { "#1f77b4" };
-        s.push_str(&format!(
-            "<circle cx=\"{:.2}\" cy=\"{:.2}\" r=\"4\" fill=\"{fill}\" stroke=\"#1f77b4\"/>\n<text x=\"{:.2}\" y=\"{:.2}\">{:02}</text>\n",
-            px(p.a), py(p.b), px(p.a) + 6.0, py(p.b) - 6.0, i
-        ));
-        let end = if *i == 0 {
-            Some(format!("{} optimum", criterion_name(front.a)))
-        } else if *i == last {
-            Some(format!("{} optimum", criterion_name(front.b)))
-        } else {
-            None
-        };
-        if let Some(label) = end {
-            s.push_str(&format!(
-                "<text x=\"{:.2}\" y=\"{:.2}\" font-weight=\"bold\">{}</text>\n",
-                px(p.a) + 6.0,
-                py(p.b) + 16.0,
-                esc(&label)
-            ));
-        }
-    }
-    // The table of each point's design values.
-    let names = front
-        .points
-        .first()
-        .map_or_else(Vec::new, |p| p.job.model.space.names());
-    let tx = x0 + pw + 30.0;
-    let mut ty = y0 + 10.0;
-    let mut head = format!("pt  {:>9} {:>9}", "A", "B");
-    for n in &names {
-        head.push_str(&format!(" {n:>9}"));
-    }
-    s.push_str(&format!(
-        "<text x=\"{tx}\" y=\"{ty}\" font-family=\"monospace\" font-size=\"10\" xml:space=\"preserve\">{}</text>\n",
-        esc(&head)
-    ));
-    for (i, p) in &pts {
-        ty += 14.0;
-        let mut row = format!(
-            "{:02}{} {:>9} {:>9}",
-            i,
-            if p.dominated { "*" } else { " " },
-            fmt(p.a),
-            fmt(p.b)
-        );
-        for v in &p.x {
-            row.push_str(&format!(" {:>9}", fmt(*v)));
-        }
-        s.push_str(&format!(
-            "<text x=\"{tx}\" y=\"{ty}\" font-family=\"monospace\" font-size=\"10\" xml:space=\"preserve\">{}</text>\n",
-            esc(&row)
-        ));
-    }
-    ty += 18.0;
-    s.push_str(&format!(
-        "<text x=\"{tx}\" y=\"{ty}\" font-size=\"10\">* dominated (dropped); point-NN.json holds each design</text>\n"
-    ));
-    s.push_str("</svg>\n");
-    s
-}
-
-/// Five significant digits.
-fn fmt(v: f64) -> String {
-    if !v.is_finite() {
-        return v.to_string();
-    }
-    let s = format!("{v:.5}");
-    if v.abs() >= 1e4 || (v != 0.0 && v.abs() < 1e-3) {
-        format!("{v:.3e}")
-    } else {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    }
 }

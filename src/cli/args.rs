@@ -26,8 +26,10 @@ use isocaster::sweep::{Axis, SweepMetric};
 /// Limits: files up to 16 MiB, 2-64 wheels, up to 100000 samples, 1000
 /// restarts, 1e9 iterations, 10000 particles; lengths in [1e-6, 100] m,
 /// masses in [1e-6, 1e6] kg, ratios of lengths up to 1e6, of masses 1e9.
-/// SIGINT, SIGTERM and SIGHUP stop `optimize` (best design so far written,
-/// exit 1), `sweep` and `simulate` (partial output discarded, exit 1).
+/// SIGINT, SIGTERM and SIGHUP stop `optimize` (best design so far written;
+/// a motor choice ranks only the combinations that finished), `pareto`
+/// (finished points written), `sweep` and `simulate` (partial output
+/// discarded); each exits 1.
 #[derive(Debug, Parser)]
 #[command(name = "isocaster", version, propagate_version = true)]
 pub struct Cli {
@@ -153,8 +155,9 @@ pub enum Command {
     /// between them the points minimise A subject to B <= epsilon for
     /// evenly spaced epsilon, each with the full constrained solver. Writes
     /// DIR/pareto.csv, DIR/pareto.svg and each point as a result file
-    /// DIR/point-NN.json; dominated points are dropped and reported.
-    /// Ctrl-C keeps the finished points.
+    /// DIR/point-NNN.json; dominated points are dropped and reported, and
+    /// the point files of an earlier run removed. Ctrl-C keeps the finished
+    /// points.
     Pareto(ParetoArgs),
     /// Recompute the thesis's figures and tables and compare them with its
     /// claims.
@@ -364,8 +367,8 @@ pub struct ParetoArgs {
     /// linear_acceleration, angular_acceleration, motor_torque.
     #[arg(long, value_name = "A,B", value_parser = pareto::parse_objectives)]
     pub objectives: (Criterion, Criterion),
-    /// Number of points, the two ends included.
-    #[arg(long, default_value_t = 11, value_parser = RangedU64ValueParser::<usize>::new().range(2..))]
+    /// Number of points, the two ends included (2 to 1000).
+    #[arg(long, default_value_t = 11, value_parser = RangedU64ValueParser::<usize>::new().range(2..=pareto::MAX_POINTS as u64))]
     pub points: usize,
     /// Output directory [default: results/<problem name>/].
     #[arg(short, long, value_name = "DIR")]

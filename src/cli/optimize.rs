@@ -24,8 +24,8 @@ use super::{
 /// summary on stderr.
 pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
     let (file, out, quiet) = (a.file.as_path(), a.out.as_deref(), a.quiet);
-    install_interrupt_handler()?;
     INTERRUPTED.store(false, Ordering::SeqCst);
+    install_interrupt_handler()?;
     let pf = spec::read(file)?;
     let ov = Overrides {
         seed: a.seed,
@@ -78,9 +78,17 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
     if !quiet {
         eprint!("{}", report::summary::optimize_text(&rf, &e, res, &dir));
     }
-    if res.interrupted {
+    if plan_res.interrupted {
+        let (n, done) = (plan.entries.len(), plan_res.finished());
+        let what = if plan.is_choice() && done > 0 {
+            format!("{done} of {n} motor combinations finished; the best of them")
+        } else if plan.is_choice() {
+            format!("none of the {n} motor combinations finished; the best design so far")
+        } else {
+            "the best design so far".to_string()
+        };
         return Err(anyhow::anyhow!(
-            "interrupted: the best design so far is in {}",
+            "interrupted: {what} is in {}",
             dir.join("result.json").display()
         )
         .into());
@@ -106,7 +114,7 @@ fn capability_figure(d: &isocaster::design::Design) -> Result<Option<String>> {
     let Some(tr) = capability::Transmission::from_sizing(s) else {
         return Ok(None);
     };
-    let mut ws = capability::Workspace::new(d.objective.samples);
+    let mut ws = evaluate::Scratch::new(d.objective.samples);
     let Some(cap) = evaluate::capability_of(d, &mut ws) else {
         return Ok(None);
     };
@@ -116,7 +124,7 @@ fn capability_figure(d: &isocaster::design::Design) -> Result<Option<String>> {
     if polygon.len() < 3 {
         return Ok(None);
     }
-    let tip = cap.tip_over.map(|_| ws.tip_over()[k]);
+    let tip = cap.tip_over.map(|_| ws.capability.tip_over()[k]);
     let svg =
         report::capability_plot::capability_svg(&report::capability_plot::CapabilityFigure {
             name: &d.name,
@@ -163,8 +171,9 @@ fn write_result_dir(
         .validate(&dir.join("result.json"))
         .map_err(|err| anyhow::anyhow!("internal: result does not validate: {err}"))?;
     if let Some(spec) = &d.sizing {
-        let sc = evaluate::design_constraints(&d);
-        let (sz, c) = (sc.sizing.expect("sizing present"), sc.constraints);
+        let sc = evaluate::assess_once(&d);
+        let sz = sc.sizing.expect("sizing present");
+        let c = sc.constraints.motor_and_stability();
         let n = d.wheel_count();
         let md = isocaster::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c);
         let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {

@@ -468,8 +468,8 @@ fn a_non_finite_objective_is_never_feasible() {
     use isocaster::optimize::{Job, Overrides, problem::assess_design};
     let pf = isocaster::spec::read(&root().join("problems/motor-limits.json")).unwrap();
     let job = Job::prepare(&pf, Path::new("motor-limits.json"), &Overrides::default()).unwrap();
-    let mut ws = Workspace::new(job.model.objective.samples);
-    let good = assess_design(&job.model, &job.design.caster, &job.design.betas, &mut ws);
+    let mut ws = isocaster::evaluate::Scratch::new(job.design.objective.samples);
+    let good = assess_design(&job, &job.design.caster, &job.design.betas, &mut ws);
     assert!(
         good.objective.is_finite() && good.violation < 1.0,
         "{good:?}"
@@ -479,7 +479,7 @@ fn a_non_finite_objective_is_never_feasible() {
             b,
             ..job.design.caster
         };
-        let a = assess_design(&job.model, &caster, &job.design.betas, &mut ws);
+        let a = assess_design(&job, &caster, &job.design.betas, &mut ws);
         assert!(!a.feasible(), "b = {b}: {a:?}");
         if b == 0.0 || b.is_nan() {
             // No finite objective: violated by INFEASIBLE at least.
@@ -718,7 +718,27 @@ fn messages_stay_one_short_line() {
     let o = bin().output().unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
-    assert!(stderr(&o).starts_with("usage: isocaster"), "{}", stderr(&o));
+    // The usage line names every command that `--help` lists, in its order.
+    let help = stdout(&run(&["--help"]));
+    let commands: Vec<&str> = help
+        .lines()
+        .skip_while(|l| l.trim() != "Commands:")
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|n| *n != "help")
+        .collect();
+    assert!(commands.len() >= 9, "{help}");
+    for c in ["optimize", "evaluate", "pareto", "init", "reproduce"] {
+        assert!(commands.contains(&c), "{c}: {help}");
+    }
+    assert_eq!(
+        stderr(&o).trim_end(),
+        format!(
+            "usage: isocaster <{}> [ARGS] (see `isocaster --help`)",
+            commands.join("|")
+        )
+    );
     let o = run(&["evaluate", "tests/bad_inputs/b_tiny.json"]);
     let err = stderr(&o);
     assert!(err.contains("1e-300") && err.len() < 200, "{err}");

@@ -15,6 +15,25 @@ use super::problem::{Evaluator, HistoryPoint};
 use crate::spec::SolverName;
 pub use polish::polish;
 
+/// A cost that never errors: argmin's Nelder-Mead unwraps the costs of its
+/// initial simplex (`NelderMead::init`), so the evaluator's "interrupted"
+/// error there would panic. Once the job is interrupted every cost is
+/// infinite instead, which ends nothing early but costs nothing either (the
+/// evaluator returns before any work); the start is marked cut short and
+/// its best so far stands.
+pub(crate) struct Unfailing<P>(pub P);
+
+impl<P> argmin::core::CostFunction for Unfailing<P>
+where
+    P: argmin::core::CostFunction<Param = Vec<f64>, Output = f64>,
+{
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, z: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        Ok(self.0.cost(z).unwrap_or(f64::INFINITY))
+    }
+}
+
 /// The outcome of one start.
 #[derive(Clone, Debug)]
 pub struct StartResult {
@@ -27,6 +46,9 @@ pub struct StartResult {
     /// The error that stopped the start's solver or polish early, other
     /// than an interrupt (e.g. a failed line search); the best so far stands.
     pub solver_error: Option<String>,
+    /// Whether the interrupt stopped the start before it ended on its own
+    /// (its best is a best so far, not the start's answer).
+    pub cut_short: bool,
 }
 
 /// The seed of start `i` of a job seeded with `seed` (SplitMix64 of both).
@@ -45,7 +67,7 @@ pub fn start_seed(seed: u64, i: usize) -> u64 {
 pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> Option<StartResult> {
     let seed = start_seed(settings.seed, i);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-    let space = &ev.model.space;
+    let space = &ev.job.space;
     let (lo, hi) = space.bounds();
     // Every start knows the problem's own design.
     if ev.cost(x0).is_err() {
@@ -91,7 +113,7 @@ pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> O
     let solver_error = [outcome, polished]
         .into_iter()
         .find_map(Result::err)
-        .filter(|_| !ev.interrupted())
+        .filter(|_| !ev.cut_short())
         .map(|e| e.to_string());
     let mut r = finish_start(ev, i, seed);
     r.solver_error = solver_error;
@@ -114,5 +136,6 @@ pub fn finish_start(ev: &Evaluator, i: usize, seed: u64) -> StartResult {
         assessment: best.assessment,
         history: ev.history(),
         solver_error: None,
+        cut_short: ev.cut_short(),
     }
 }
