@@ -15,6 +15,7 @@ mod catalogue_files;
 mod cli;
 mod compare;
 mod constant;
+mod export;
 mod fast_paths;
 mod files_reference;
 mod gear_pareto;
