@@ -39,18 +39,24 @@ fn ranks_as_the_objectives_say() {
     assert_eq!(v[2]["wheels"], 4);
 }
 
-#[test]
-fn an_infeasible_design_ranks_after_every_feasible_one() {
-    let dir = tempfile::tempdir().unwrap();
+/// `results/motor-limits/result.json` (the best objective of all) with a
+/// steering motor that cannot turn it, written into `dir`: infeasible.
+fn too_weak(dir: &std::path::Path) -> std::path::PathBuf {
     let mut d: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(root().join("results/motor-limits/result.json")).unwrap(),
     )
     .unwrap();
-    // Best objective of all, but a steering motor that cannot turn it.
     d["name"] = "too-weak".into();
     d["sizing"]["steer"]["motor"]["rated_torque"] = 0.01.into();
-    let bad = dir.path().join("too-weak.json");
+    let bad = dir.join("too-weak.json");
     std::fs::write(&bad, serde_json::to_string(&d).unwrap()).unwrap();
+    bad
+}
+
+#[test]
+fn an_infeasible_design_ranks_after_every_feasible_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = too_weak(dir.path());
     let bad = bad.to_str().unwrap();
     let o = run(&[
         "compare",
@@ -101,14 +107,7 @@ fn expected_ranks(files: &[&str]) -> Vec<usize> {
 #[test]
 fn csv_and_markdown_formats() {
     let dir = tempfile::tempdir().unwrap();
-    let mut d: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(root().join("results/motor-limits/result.json")).unwrap(),
-    )
-    .unwrap();
-    d["name"] = "too-weak".into();
-    d["sizing"]["steer"]["motor"]["rated_torque"] = 0.01.into();
-    let bad = dir.path().join("too-weak.json");
-    std::fs::write(&bad, serde_json::to_string(&d).unwrap()).unwrap();
+    let bad = too_weak(dir.path());
     let files = [
         bad.to_str().unwrap(),
         "problems/thesis-appendix-a.json",

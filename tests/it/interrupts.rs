@@ -190,7 +190,7 @@ fn check_interrupted_choice(
         )
     };
     assert!(
-        finished.windows(2).all(|w| key(&w[0]) <= key(&w[1])),
+        finished.windows(2).all(|w| key(w[0]) <= key(w[1])),
         "SIG{sig}: ranked by objective: {finished:?}"
     );
     // A ranked combination is a finished one: its objective is that of the
@@ -270,6 +270,21 @@ fn signals_during_a_motor_choice_rank_only_finished_combinations() {
         assert!(running, "SIG{sig}: the job ended before the signal");
         let done = check_interrupted_choice(dir.path(), &p, &o, &out, 64, sig);
         mixed |= done > 0;
+    }
+    // On a loaded machine the later moments may still precede the first
+    // finished combination: later ones then, while the job still runs.
+    for delay_ms in [1500, 3000, 6000] {
+        if mixed {
+            break;
+        }
+        i += 1;
+        let out = dir.path().join(format!("out{i}"));
+        let args = ["optimize", "--json", "--quiet", "--threads", "1", ps];
+        let (o, running) = interrupt(&args, &out, "INT", Duration::from_millis(delay_ms));
+        if !running {
+            break;
+        }
+        mixed |= check_interrupted_choice(dir.path(), &p, &o, &out, 64, "INT") > 0;
     }
     assert!(mixed, "no signal came after a combination finished");
 }
