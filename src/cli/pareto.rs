@@ -31,6 +31,9 @@ struct ParetoPointJson {
 /// `isocaster pareto`: the front, its files and the point files.
 pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     let file = a.file.as_path();
+    // A signal from here on stops the front (not the process).
+    INTERRUPTED.store(false, Ordering::SeqCst);
+    install_interrupt_handler()?;
     let pf = spec::read(file)?;
     let base = Job::prepare(&pf, file, &Overrides::default())?;
     let (ca, cb) = a.objectives;
@@ -48,8 +51,6 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
         Path::new("results").join(&base.design.name),
     )?;
     let pool = thread_pool(a.threads)?;
-    INTERRUPTED.store(false, Ordering::SeqCst);
-    install_interrupt_handler()?;
     let bar = progress_bar(
         a.quiet,
         a.points as u64,

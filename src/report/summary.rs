@@ -324,7 +324,7 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "\nMotor combinations, best first (each optimised over the continuous variables):"
+        "\nMotor combinations, best first (each optimised over the continuous variables; only finished ones are ranked):"
     );
     let mut t = Table::new([
         "rank",
