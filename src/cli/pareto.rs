@@ -46,6 +46,10 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             )));
         }
     }
+    // The handler first: a signal once the output directory is claimed
+    // must stop the job cleanly, not kill it with its lock in place.
+    INTERRUPTED.store(false, Ordering::SeqCst);
+    install_interrupt_handler()?;
     let (dir, owned) = claim_out(
         a.out.as_deref(),
         Path::new("results").join(&base.design.name),
