@@ -128,7 +128,11 @@ fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
         // text (`motors[0].?`) says nothing more.
         Category::Syntax | Category::Eof | Category::Io => InputError::new(
             file,
-            if key.contains('?') { String::new() } else { key },
+            if key.contains('?') {
+                String::new()
+            } else {
+                key
+            },
             format!(
                 "malformed JSON at line {}, column {}: {}",
                 e.line(),

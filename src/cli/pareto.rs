@@ -31,7 +31,9 @@ struct ParetoPointJson {
 /// `isocaster pareto`: the front, its files and the point files.
 pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     let file = a.file.as_path();
-    // A signal from here on stops the front (not the process).
+    // The handler first: a signal from here on (before the output directory
+    // is claimed, or after) stops the job cleanly, never kills it with its
+    // lock in place; a signal while the problem is read is not forgotten.
     INTERRUPTED.store(false, Ordering::SeqCst);
     install_interrupt_handler()?;
     let pf = spec::read(file)?;
@@ -46,10 +48,6 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             )));
         }
     }
-    // The handler first: a signal once the output directory is claimed
-    // must stop the job cleanly, not kill it with its lock in place.
-    INTERRUPTED.store(false, Ordering::SeqCst);
-    install_interrupt_handler()?;
     let (dir, owned) = claim_out(
         a.out.as_deref(),
         Path::new("results").join(&base.design.name),

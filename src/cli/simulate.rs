@@ -50,8 +50,8 @@ pub(crate) fn run(a: &SimulateArgs) -> Result<()> {
     let file = a.file.as_path();
     let [vx, vy, wz] = a.twist;
     let (duration, steps) = (a.time, a.steps);
-    install_interrupt_handler()?;
     INTERRUPTED.store(false, std::sync::atomic::Ordering::SeqCst);
+    install_interrupt_handler()?;
     let (_, d) = load(file)?;
     let n = d.wheel_count();
     if steps.saturating_mul(n) > MAX_SIM_VALUES {

@@ -34,8 +34,8 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             sweep::MAX_POINTS
         )));
     }
-    install_interrupt_handler()?;
     INTERRUPTED.store(false, std::sync::atomic::Ordering::SeqCst);
+    install_interrupt_handler()?;
     let (_, d) = load(file)?;
     if d.objective.metric.is_acceleration() {
         return Err(InputError::new(

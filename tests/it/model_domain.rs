@@ -47,7 +47,13 @@ fn a_far_centre_of_mass_is_infeasible_not_an_internal_error() {
     });
     let out = dir.path().join("out");
     let t0 = Instant::now();
-    let (code, err) = run(&["optimize", p.to_str().unwrap(), "-q", "-o", out.to_str().unwrap()]);
+    let (code, err) = run(&[
+        "optimize",
+        p.to_str().unwrap(),
+        "-q",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert!(t0.elapsed() < Duration::from_secs(60));
     assert!(!err.contains("internal error"), "{err}");
     assert_eq!(code, Some(1), "{err}");
@@ -80,7 +86,13 @@ fn ratio_bounds_beyond_the_model_are_refused() {
         pf["variables"]["drive_ratio"] = json!([1e4, 1e5]);
     });
     let out = dir.path().join("out");
-    let (code, err) = run(&["optimize", p.to_str().unwrap(), "-q", "-o", out.to_str().unwrap()]);
+    let (code, err) = run(&[
+        "optimize",
+        p.to_str().unwrap(),
+        "-q",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert!(code == Some(0) || code == Some(1), "{err}");
     assert!(!err.contains("internal error"), "{err}");
 }
