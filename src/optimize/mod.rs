@@ -30,8 +30,8 @@ use rayon::prelude::*;
 
 use crate::design::Design;
 use crate::error::InputError;
-pub use crate::spec::RunStatus;
 use crate::evaluate::Goal;
+pub use crate::spec::RunStatus;
 use crate::spec::{ProblemFile, SolverName};
 use problem::{Evaluator, JobMonitor};
 use solvers::StartResult;
