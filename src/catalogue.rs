@@ -78,7 +78,7 @@ use std::path::{Path, PathBuf};
 use serde::de::{self, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::error::{InputError, quote_path};
+use crate::error::{InputError, compact, quote_path};
 
 /// A motor's rating (SPEC 3): the ratings form of the `motor` block of
 /// `sizing.drive` or `sizing.steer` ([`MotorSpec`]), and the ratings a
@@ -221,7 +221,7 @@ fn check_finite(key: &str, v: f64) -> Result<(), KeyError> {
     } else {
         Err((
             key.to_string(),
-            format!("must be a finite number (got {v})"),
+            format!("must be a finite number (got {})", compact(v)),
         ))
     }
 }
@@ -231,7 +231,7 @@ fn check_positive(key: &str, v: f64) -> Result<(), KeyError> {
     if v > 0.0 {
         Ok(())
     } else {
-        Err((key.to_string(), format!("must be > 0 (got {v})")))
+        Err((key.to_string(), format!("must be > 0 (got {})", compact(v))))
     }
 }
 
@@ -240,7 +240,10 @@ fn check_non_negative(key: &str, v: f64) -> Result<(), KeyError> {
     if v >= 0.0 {
         Ok(())
     } else {
-        Err((key.to_string(), format!("must be >= 0 (got {v})")))
+        Err((
+            key.to_string(),
+            format!("must be >= 0 (got {})", compact(v)),
+        ))
     }
 }
 
@@ -268,7 +271,8 @@ impl Datasheet {
                 k("free_current"),
                 format!(
                     "must be below stall_current (got {} A >= {} A)",
-                    self.free_current, self.stall_current
+                    compact(self.free_current),
+                    compact(self.stall_current)
                 ),
             ));
         }
@@ -282,8 +286,9 @@ impl Datasheet {
                 return Err((
                     k("continuous_torque"),
                     format!(
-                        "must be below stall_torque (got {t} N m >= {} N m)",
-                        self.stall_torque
+                        "must be below stall_torque (got {} N m >= {} N m)",
+                        compact(t),
+                        compact(self.stall_torque)
                     ),
                 ));
             }
@@ -345,8 +350,10 @@ impl CurrentLimits {
                     key,
                     format!(
                         "must lie above the free current and at most the stall current of {name}, \
-                         ({} A, {} A] (got {i} A)",
-                        ds.free_current, ds.stall_current
+                         ({} A, {} A] (got {} A)",
+                        compact(ds.free_current),
+                        compact(ds.stall_current),
+                        compact(i)
                     ),
                 ));
             }
@@ -360,8 +367,10 @@ impl CurrentLimits {
                         key,
                         format!(
                             "must lie above the free current of {name} and at most the current \
-                             limit, ({} A, {limit} A] (got {i} A)",
-                            ds.free_current
+                             limit, ({} A, {} A] (got {} A)",
+                            compact(ds.free_current),
+                            compact(limit),
+                            compact(i)
                         ),
                     ));
                 }
@@ -520,6 +529,15 @@ impl From<MotorRating> for ResolvedMotor {
 
 // ------------------------------------------------------------- catalogues --
 
+/// Most names an unknown motor name's message lists (the nearest ones).
+pub const NEAR_MATCHES: usize = 5;
+
+/// A motor name in a message: quoted, control characters escaped
+/// ([`crate::format::printable`]).
+fn quote_name(name: &str) -> String {
+    format!("\"{}\"", crate::format::printable(name))
+}
+
 /// Most motors one catalogue file may list: far more than any vendor's
 /// range, and it bounds what loading a catalogue costs (a catalogue is
 /// read a few times per job, each read linear in its size).
@@ -647,8 +665,9 @@ impl Catalogue {
                     file,
                     format!("{at}.name"),
                     format!(
-                        "duplicate motor name {:?} (also {}[{j}]); names must be unique",
-                        m.name, cf.list_key
+                        "duplicate motor name {} (also {}[{j}]); names must be unique",
+                        quote_name(&m.name),
+                        cf.list_key
                     ),
                 ));
             }
@@ -678,6 +697,34 @@ impl Catalogue {
         self.index.get(name).map(|&i| &self.motors[i])
     }
 
+    /// What an unknown `name` may have meant: the catalogue's names when it
+    /// has at most [`NEAR_MATCHES`], else the [`NEAR_MATCHES`] nearest by
+    /// edit distance (case-insensitive Levenshtein), in that order.
+    fn near_matches(&self, name: &str) -> String {
+        let list = |v: Vec<&str>| {
+            v.iter()
+                .map(|n| quote_name(n))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        if self.motors.len() <= NEAR_MATCHES {
+            return format!("it lists {}", list(self.names().collect()));
+        }
+        let want = name.to_lowercase();
+        let mut scored: Vec<(usize, usize, &str)> = self
+            .names()
+            .enumerate()
+            .map(|(i, n)| (strsim::levenshtein(&want, &n.to_lowercase()), i, n))
+            .collect();
+        scored.sort_unstable();
+        let near: Vec<&str> = scored.iter().take(NEAR_MATCHES).map(|s| s.2).collect();
+        format!(
+            "the nearest of its {} names: {}",
+            self.motors.len(),
+            list(near)
+        )
+    }
+
     /// The names of the motors, in file order.
     pub fn names(&self) -> impl Iterator<Item = &str> {
         self.motors.iter().map(|m| m.name.as_str())
@@ -689,13 +736,13 @@ impl Catalogue {
     /// lists the catalogue's names.
     fn pick(&self, name: &str, lim: CurrentLimits) -> Result<&CatalogueMotor, KeyError> {
         let m = self.get(name).ok_or_else(|| {
-            let names: Vec<String> = self.names().map(|n| format!("{n:?}")).collect();
             (
                 "name".to_string(),
                 format!(
-                    "no motor {name:?} in catalogue {}; it lists {}",
-                    self.file.display(),
-                    names.join(", ")
+                    "no motor {} in catalogue {}; {}",
+                    quote_name(name),
+                    quote_path(&self.file),
+                    self.near_matches(name)
                 ),
             )
         })?;

@@ -66,11 +66,7 @@ pub fn quote_path(p: &Path) -> String {
 /// [`quote_path`] for any text taken from the user (a name, a flag's value).
 #[must_use]
 pub fn quote(s: &str) -> String {
-    if s.chars().any(|c| c.is_control() || c == '\u{fffd}') {
-        s.escape_debug().to_string()
-    } else {
-        s.to_string()
-    }
+    crate::format::printable(s).into_owned()
 }
 
 /// A number as messages and notes show it: the shortest form that reads

@@ -6,6 +6,45 @@
 //! bytes. Non-finite values print as Rust prints them (`NaN`, `inf`,
 //! `-inf`) unless a function says otherwise.
 
+/// Text from a file or the command line as the terminal and messages show
+/// it: unchanged unless it holds a control character (newline, tab, escape,
+/// DEL, C1 controls) or a replacement character (bytes that were not
+/// UTF-8); then escaped like a Rust string (`a\nb`, `\u{1b}[31m`), so
+/// that it cannot break a table or a one-line error, nor drive the
+/// terminal. Every place where text from a file reaches the terminal uses
+/// it (through [`crate::error::quote`] and [`crate::error::quote_path`] for
+/// messages).
+#[must_use]
+pub fn printable(s: &str) -> std::borrow::Cow<'_, str> {
+    if s.chars().any(|c| c.is_control() || c == '\u{fffd}') {
+        std::borrow::Cow::Owned(s.escape_debug().to_string())
+    } else {
+        std::borrow::Cow::Borrowed(s)
+    }
+}
+
+/// Text from a file in Markdown (motors.md): [`printable`], then the
+/// characters that Markdown or HTML would read as markup (`<`, `>`, `&`,
+/// `|` of a table, `*`, `_`, `` ` ``, `[`, `]`, `\`, `#`) escaped, so a
+/// motor name reads as the text it is.
+#[must_use]
+pub fn markdown_text(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in printable(s).chars() {
+        match c {
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '&' => out.push_str("&amp;"),
+            '|' | '*' | '_' | '`' | '[' | ']' | '\\' | '#' => {
+                out.push('\\');
+                out.push(c);
+            }
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
 /// A data value (the CSV files of `isocaster reproduce`, numbers inside its
 /// prose that stand for exact inputs such as `b 0.02`): rounded to 10
 /// significant digits, then printed in Rust's shortest round-trip form, so

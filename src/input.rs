@@ -100,17 +100,17 @@ pub fn parse_json<T: DeserializeOwned>(text: &str, file: &Path) -> Result<T, Inp
         Err(e) => {
             let path = e.path().to_string();
             let inner = e.into_inner();
-            return Err(json_error(file, &path, &inner));
+            return Err(json_error(file, &path, &inner, text));
         }
     };
     // Trailing characters are caught by `end`.
-    de.end().map_err(|e| json_error(file, "", &e))?;
+    de.end().map_err(|e| json_error(file, "", &e, text))?;
     Ok(v)
 }
 
-/// An error of file `file` at key path `path` from serde_json, in the
-/// file's words ([`crate::strict::humanize`]).
-fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
+/// An error of file `file` (its `text`) at key path `path` from
+/// serde_json, in the file's words ([`crate::strict::humanize`]).
+fn json_error(file: &Path, path: &str, e: &serde_json::Error, text: &str) -> InputError {
     use serde_json::error::Category;
     let mut key = if path == "." {
         String::new()
@@ -123,12 +123,53 @@ fn json_error(file: &Path, path: &str, e: &serde_json::Error) -> InputError {
         Some(i) => msg[..i].to_string(),
         None => msg.clone(),
     };
+    if e.classify() == Category::Syntax && !key.is_empty() && !key.contains('?') {
+        // serde_json reports a type mismatch it meets before any visitor as
+        // syntax: an array longer than its fixed length ("trailing
+        // characters" inside `[lo, hi]`), or a value that is not a string
+        // where a name is expected ("expected value" at `null`).
+        if bare.starts_with("trailing characters") {
+            return InputError::new(
+                file,
+                key,
+                "expected an array of 2 numbers (got more elements)",
+            );
+        }
+        if bare.starts_with("expected value") {
+            let got = text
+                .lines()
+                .nth(e.line().saturating_sub(1))
+                .and_then(|l| l.get(e.column().saturating_sub(1)..))
+                .map(str::trim_start)
+                .and_then(|t| {
+                    ["null", "true", "false"]
+                        .into_iter()
+                        .find(|w| t.starts_with(w))
+                        .or_else(|| {
+                            t.starts_with(|c: char| c == '-' || c.is_ascii_digit())
+                                .then_some("a number")
+                        })
+                        .or_else(|| t.starts_with('[').then_some("an array"))
+                });
+            if let Some(got) = got {
+                return InputError::new(
+                    file,
+                    key,
+                    format!("invalid type: {got}, expected a string"),
+                );
+            }
+        }
+    }
     match e.classify() {
         // Line and column say where; a key path that ends inside the broken
         // text (`motors[0].?`) says nothing more.
         Category::Syntax | Category::Eof | Category::Io => InputError::new(
             file,
-            if key.contains('?') { String::new() } else { key },
+            if key.contains('?') {
+                String::new()
+            } else {
+                key
+            },
             format!(
                 "malformed JSON at line {}, column {}: {}",
                 e.line(),

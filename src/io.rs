@@ -47,19 +47,14 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     std::fs::create_dir_all(dir)
         .with_context(|| format!("cannot create directory {}", quote_path(dir)))?;
     let tmp = TempFile(temp_path(path));
+    // Messages name the file asked for; the temporary file is ours.
     let mut f = std::fs::File::create(&tmp.0)
-        .with_context(|| format!("cannot create {}", quote_path(&tmp.0)))?;
+        .with_context(|| format!("cannot write {}", quote_path(path)))?;
     f.write_all(bytes)
-        .with_context(|| format!("cannot write {}", quote_path(&tmp.0)))?;
+        .with_context(|| format!("cannot write {}", quote_path(path)))?;
     f.sync_all().ok();
     drop(f);
-    std::fs::rename(&tmp.0, path).with_context(|| {
-        format!(
-            "cannot rename {} to {}",
-            quote_path(&tmp.0),
-            quote_path(path)
-        )
-    })?;
+    std::fs::rename(&tmp.0, path).with_context(|| format!("cannot write {}", quote_path(path)))?;
     std::mem::forget(tmp);
     Ok(())
 }

@@ -444,7 +444,7 @@ fn catalogue_markdown(o: &mut String, cat: &[Option<CatalogueRow<'_>>; 2]) {
             o,
             "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             c.motor,
-            c.part,
+            format::markdown_text(c.part),
             format::sheet(l.voltage),
             format::sheet(l.torque_constant),
             format::sheet(l.stall_torque),
@@ -494,13 +494,20 @@ fn catalogue_markdown(o: &mut String, cat: &[Option<CatalogueRow<'_>>; 2]) {
     let _ = writeln!(o);
     for c in &rows {
         if let Some(src) = c.source {
-            let _ = writeln!(o, "- {} ({}): {src}", c.part, c.motor);
+            let _ = writeln!(
+                o,
+                "- {} ({}): {}",
+                format::markdown_text(c.part),
+                c.motor,
+                format::markdown_text(src)
+            );
         }
         if !c.line.rotor_inertia_given {
             let _ = writeln!(
                 o,
                 "- {} ({}): the datasheet gives no rotor inertia; taken as 0 (add `rotor_inertia` to the catalogue for the physical model and the acceleration torque)",
-                c.part, c.motor
+                format::markdown_text(c.part),
+                c.motor
             );
         }
     }

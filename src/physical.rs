@@ -150,7 +150,12 @@ fn bounded(
         let rel = if lo_strict { ">" } else { ">=" };
         Err((
             format!("physical.{key}"),
-            format!("must be a finite {what} {rel} {lo} and <= {hi} (got {v})"),
+            format!(
+                "must be a finite {what} {rel} {} and <= {} (got {})",
+                crate::error::compact(lo),
+                crate::error::compact(hi),
+                crate::error::compact(v)
+            ),
         ))
     }
 }
@@ -380,11 +385,36 @@ impl MotorRotors {
 pub fn check_motor_rotors(m: &MotorRotors) -> Result<(), KeyError> {
     let c = crate::error::compact;
     for (key, v, max, what) in [
-        ("sizing.drive.motor.rotor_inertia", m.drive_inertia, MAX_INERTIA, "kg m^2"),
-        ("sizing.steer.motor.rotor_inertia", m.steer_inertia, MAX_INERTIA, "kg m^2"),
-        ("sizing.drive.stages", m.drive_ratio, MAX_COEFFICIENT, "(the total drive ratio)"),
-        ("sizing.steer.stages", m.steer_ratio, MAX_COEFFICIENT, "(the total steering ratio)"),
-        ("sizing.drive.coupling", m.coupling, MAX_COEFFICIENT, "(a rate coefficient)"),
+        (
+            "sizing.drive.motor.rotor_inertia",
+            m.drive_inertia,
+            MAX_INERTIA,
+            "kg m^2",
+        ),
+        (
+            "sizing.steer.motor.rotor_inertia",
+            m.steer_inertia,
+            MAX_INERTIA,
+            "kg m^2",
+        ),
+        (
+            "sizing.drive.stages",
+            m.drive_ratio,
+            MAX_COEFFICIENT,
+            "(the total drive ratio)",
+        ),
+        (
+            "sizing.steer.stages",
+            m.steer_ratio,
+            MAX_COEFFICIENT,
+            "(the total steering ratio)",
+        ),
+        (
+            "sizing.drive.coupling",
+            m.coupling,
+            MAX_COEFFICIENT,
+            "(a rate coefficient)",
+        ),
     ] {
         if !(v.abs() <= max) {
             return Err((

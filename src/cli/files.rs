@@ -2,7 +2,7 @@
 //! and the two that need no input, `init` and `reproduce`.
 
 use anyhow::Context;
-use isocaster::error::{InputError, Result};
+use isocaster::error::{InputError, Result, quote_path};
 use isocaster::evaluate;
 use isocaster::io::write_atomic;
 use isocaster::report::summary;
@@ -18,15 +18,34 @@ pub(crate) fn init(a: &InitArgs) -> Result<()> {
     if !a.force && file.exists() {
         return Err(usage(format!(
             "init: {} exists (use --force to overwrite it)",
-            file.display()
+            quote_path(file)
         )));
     }
-    // The name must be a plain name (it becomes a directory under results/).
-    let name = file
-        .file_stem()
+    // The design is named after the file (docs/FILES.md, `name`): NAME.json
+    // with NAME a plain name without dots (it becomes results/NAME/).
+    let stem = file
+        .file_name()
         .and_then(|s| s.to_str())
-        .filter(|s| isocaster::spec::is_plain_name(s))
-        .unwrap_or("my-base");
+        .and_then(|s| s.strip_suffix(".json"));
+    let Some(name) = stem.filter(|s| !s.contains('.') && isocaster::spec::is_plain_name(s)) else {
+        return Err(usage(format!(
+            "init: {}: the file must be named NAME.json, NAME a plain name without dots \
+             (not empty, no '.', '/', '\\' or control character; it names the design and \
+             its results/NAME/ directory)",
+            quote_path(file)
+        )));
+    };
+    // The directory must exist: init writes one file, it creates no directory.
+    let dir = file
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        return Err(usage(format!(
+            "init: directory {} does not exist (create it first)",
+            quote_path(dir)
+        )));
+    }
     let text = isocaster::template::problem_text(a.model, name);
     // The template must read back: a broken template is a bug, not bad input.
     isocaster::spec::parse(&text, file)
@@ -36,7 +55,7 @@ pub(crate) fn init(a: &InitArgs) -> Result<()> {
     if !a.quiet {
         eprintln!(
             "wrote {} ({} model; every key is described in docs/FILES.md)",
-            file.display(),
+            quote_path(file),
             a.model.as_str()
         );
     }

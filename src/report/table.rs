@@ -40,9 +40,22 @@ impl Table {
         self
     }
 
-    /// Appends a row.
+    /// Appends a row. Control characters in a cell (text from a file such as
+    /// a rotor's or a motor's name) are escaped ([`crate::format::printable`]):
+    /// they can neither break the table nor reach the terminal.
     pub fn row<S: Into<String>>(&mut self, cells: impl IntoIterator<Item = S>) {
-        self.rows.push(cells.into_iter().map(Into::into).collect());
+        self.rows.push(
+            cells
+                .into_iter()
+                .map(|c| {
+                    let c: String = c.into();
+                    match crate::format::printable(&c) {
+                        std::borrow::Cow::Borrowed(_) => c,
+                        std::borrow::Cow::Owned(e) => e,
+                    }
+                })
+                .collect(),
+        );
     }
 
     /// Renders the table; the header is underlined.

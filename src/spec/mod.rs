@@ -497,6 +497,10 @@ pub fn is_plain_name(name: &str) -> bool {
             .any(|c| c == '/' || c == '\\' || c.is_control())
 }
 
+/// Widest range of a free gear ratio (`variables.drive_ratio`,
+/// `variables.steer_ratio`): upper at most this times lower.
+pub const MAX_RATIO_SPAN: f64 = 1e6;
+
 /// Most independent starts of a job (`solver.restarts`).
 pub const MAX_RESTARTS: usize = 1000;
 /// Most iterations of a start's global phase (`solver.iterations`).
@@ -560,8 +564,8 @@ impl Combination {
     pub fn label(&self) -> String {
         format!(
             "{} / {}",
-            self.drive_motor.as_deref().unwrap_or("(fixed)"),
-            self.steer_motor.as_deref().unwrap_or("(fixed)")
+            crate::format::printable(self.drive_motor.as_deref().unwrap_or("(fixed)")),
+            crate::format::printable(self.steer_motor.as_deref().unwrap_or("(fixed)"))
         )
     }
 }

@@ -376,6 +376,21 @@ impl ProblemFile {
                     ),
                 ));
             }
+            if hi > MAX_RATIO_SPAN * lo {
+                // The solver searches a ratio's range evenly: a range wider
+                // than this leaves its low end (where the optimum usually
+                // is) to a sliver of the search box.
+                return Err(InputError::new(
+                    file,
+                    key,
+                    format!(
+                        "bounds [{}, {}] are wider than the solver can search: upper at most {} x lower",
+                        compact(lo),
+                        compact(hi),
+                        compact(MAX_RATIO_SPAN)
+                    ),
+                ));
+            }
             if self.model == ModelKind::Physical && hi > crate::physical::MAX_COEFFICIENT {
                 // The rotor behind it is a rotating element of the model
                 // (SPEC 7): its rate coefficient has the model's limit.
@@ -647,7 +662,7 @@ pub(crate) fn names_of(
             return Err(InputError::new(
                 file,
                 format!("{key}[{i}]"),
-                format!("`{n}` is listed twice"),
+                format!("`{}` is listed twice", crate::format::printable(n)),
             ));
         }
         // Resolving checks the name and the block's current limits for this motor.

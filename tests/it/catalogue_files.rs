@@ -14,8 +14,9 @@ use crate::common::{bin, stderr};
 /// `problems/catalogue-motors.json` with both motors picked from
 /// `catalogue` (an absolute path) by `drive` and `steer`, written to `dir`.
 fn problem(dir: &Path, catalogue: &Path, drive: &str, steer: &str) -> std::path::PathBuf {
-    let text = std::fs::read_to_string(crate::common::root().join("problems/catalogue-motors.json"))
-        .unwrap();
+    let text =
+        std::fs::read_to_string(crate::common::root().join("problems/catalogue-motors.json"))
+            .unwrap();
     let mut pf: Value = serde_json::from_str(&text).unwrap();
     for (which, name) in [("drive", drive), ("steer", steer)] {
         let m = &mut pf["sizing"][which]["motor"];
@@ -154,18 +155,17 @@ fn a_byte_order_mark_is_dropped_and_entries_must_be_objects() {
     let cat = dir.path().join("bom.json");
     std::fs::write(
         &cat,
-        format!("\u{feff}{}", json!({"motors": [motor("NEO"), motor("Kraken")]})),
+        format!(
+            "\u{feff}{}",
+            json!({"motors": [motor("NEO"), motor("Kraken")]})
+        ),
     )
     .unwrap();
     let p = problem(dir.path(), &cat, "Kraken", "NEO");
     let (code, err) = evaluate_within(&p, Duration::from_secs(10));
     assert_eq!(code, Some(0), "{err}");
     // A motor written as an array (read by position before) is refused.
-    std::fs::write(
-        &cat,
-        r#"{"motors": [["NEO", 5880, 3.28, 181, 1.3, 12]]}"#,
-    )
-    .unwrap();
+    std::fs::write(&cat, r#"{"motors": [["NEO", 5880, 3.28, 181, 1.3, 12]]}"#).unwrap();
     let p = problem(dir.path(), &cat, "NEO", "NEO");
     let (code, err) = evaluate_within(&p, Duration::from_secs(10));
     refused(
@@ -195,13 +195,26 @@ fn a_catalogue_at_the_limit_loads_once_per_job_in_linear_time() {
     let out = dir.path().join("out");
     let t0 = Instant::now();
     let o = bin()
-        .args(["optimize", p.to_str().unwrap(), "-q", "-o", out.to_str().unwrap()])
+        .args([
+            "optimize",
+            p.to_str().unwrap(),
+            "-q",
+            "-o",
+            out.to_str().unwrap(),
+        ])
         .output()
         .unwrap();
     let took = t0.elapsed();
-    assert!(o.status.success() || o.status.code() == Some(1), "{}", stderr(&o));
+    assert!(
+        o.status.success() || o.status.code() == Some(1),
+        "{}",
+        stderr(&o)
+    );
     let result: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
-    assert_eq!(result["result"]["candidates"].as_array().unwrap().len(), 256);
+    assert_eq!(
+        result["result"]["candidates"].as_array().unwrap().len(),
+        256
+    );
     assert!(took < Duration::from_secs(20), "took {took:?}");
 }

@@ -18,6 +18,7 @@ mod files_reference;
 mod gear_pareto;
 mod interrupts;
 mod math;
+mod messages;
 mod model_domain;
 mod motor_choice;
 mod optimize;

@@ -47,7 +47,13 @@ fn a_far_centre_of_mass_is_infeasible_not_an_internal_error() {
     });
     let out = dir.path().join("out");
     let t0 = Instant::now();
-    let (code, err) = run(&["optimize", p.to_str().unwrap(), "-q", "-o", out.to_str().unwrap()]);
+    let (code, err) = run(&[
+        "optimize",
+        p.to_str().unwrap(),
+        "-q",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert!(t0.elapsed() < Duration::from_secs(60));
     assert!(!err.contains("internal error"), "{err}");
     assert_eq!(code, Some(1), "{err}");
@@ -80,7 +86,13 @@ fn ratio_bounds_beyond_the_model_are_refused() {
         pf["variables"]["drive_ratio"] = json!([1e4, 1e5]);
     });
     let out = dir.path().join("out");
-    let (code, err) = run(&["optimize", p.to_str().unwrap(), "-q", "-o", out.to_str().unwrap()]);
+    let (code, err) = run(&[
+        "optimize",
+        p.to_str().unwrap(),
+        "-q",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert!(code == Some(0) || code == Some(1), "{err}");
     assert!(!err.contains("internal error"), "{err}");
 }
@@ -130,4 +142,61 @@ fn motor_rotors_beyond_the_model_are_refused() {
             }
         }
     }
+}
+
+/// A gear ratio's range wider than the solver searches is refused with the
+/// limit (before: [1, 1e300] returned the seed ratio 12 and objective
+/// 0.3069 as the optimum); the widest range allowed in the physical model,
+/// [1, 1e5], finds a better ratio inside (about 16.4), as [1, 60] does.
+#[test]
+fn wide_ratio_bounds_are_refused_and_wide_allowed_ones_are_searched() {
+    let dir = tempfile::tempdir().unwrap();
+    for base in ["gear-ratio", "motor-limits"] {
+        let text =
+            std::fs::read_to_string(crate::common::root().join(format!("problems/{base}.json")))
+                .unwrap();
+        let mut pf: Value = serde_json::from_str(&text).unwrap();
+        pf["variables"]["drive_ratio"] = json!([1, 1e300]);
+        let p = dir.path().join(format!("{base}.json"));
+        std::fs::write(&p, pf.to_string()).unwrap();
+        let (code, err) = run(&["optimize", p.to_str().unwrap(), "-q", "-o", "/nonexistent"]);
+        refused(
+            code,
+            &err,
+            &[
+                "variables.drive_ratio: bounds [1, 1e300] are wider than the solver can search: upper at most 1000000 x lower",
+            ],
+        );
+    }
+    let p = gear_ratio(dir.path(), |pf| {
+        pf["variables"] = json!({"b": [0.01, 0.1], "drive_ratio": [1, 1e5]});
+        pf["solver"] = json!({"restarts": 2, "seed": 1});
+    });
+    // The seed design's own objective, from `evaluate`.
+    let o = bin()
+        .args(["evaluate", p.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    let seed: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let seed_objective = seed["metrics"]["objective"].as_f64().unwrap();
+    let out = dir.path().join("out");
+    let (code, err) = run(&[
+        "optimize",
+        p.to_str().unwrap(),
+        "-q",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{err}");
+    let r: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap();
+    let g = r["sizing"]["drive"]["stages"][0].as_f64().unwrap();
+    let best = r["result"]["evaluation"]["metrics"]["objective"]
+        .as_f64()
+        .unwrap();
+    assert!(g > 12.5 && g < 1e5 * (1.0 - 1e-6), "ratio {g}");
+    assert!(
+        best < seed_objective * 0.9,
+        "{best} vs the seed's {seed_objective}"
+    );
 }
