@@ -150,7 +150,12 @@ fn bounded(
         let rel = if lo_strict { ">" } else { ">=" };
         Err((
             format!("physical.{key}"),
-            format!("must be a finite {what} {rel} {lo} and <= {hi} (got {v})"),
+            format!(
+                "must be a finite {what} {rel} {} and <= {} (got {})",
+                crate::error::compact(lo),
+                crate::error::compact(hi),
+                crate::error::compact(v)
+            ),
         ))
     }
 }
