@@ -19,6 +19,7 @@
 //! - [`sizing`]: motor sizing (SPEC 3, thesis Appendix A) and the constraints.
 //! - [`catalogue`]: catalogue motors on the DC-motor line and their ratings (SPEC 10).
 //! - [`stability`]: the support-polygon stability margin (SPEC 4).
+//! - [`footprint`]: the chassis outline and the casters' swept circles (SPEC 11.1).
 //! - [`motors`]: the motor specification sheet (Markdown, CSV, JSON).
 //! - [`spec`]: the JSON file schema and its validation (SPEC 6).
 //! - [`evaluate`]: the full evaluation of a design (`isocaster evaluate`).
@@ -43,6 +44,7 @@ pub mod dynamics;
 pub mod error;
 pub mod evaluate;
 pub mod exact;
+pub mod footprint;
 pub mod format;
 pub mod io;
 pub mod kinematics;

@@ -47,7 +47,9 @@ use serde_json::{Value, json};
 use crate::catalogue::{LinePoints, MotorLine, MotorSpec};
 use crate::model::CasterParams;
 use crate::report::format;
-use crate::sizing::{ConstraintKind, Constraints, MotorSizing, Sizing, SizingSpec};
+use crate::sizing::{
+    ConstraintKind, Constraints, MotorSizing, Sizing, SizingSpec, TurnRate, kinematic_steering_rate,
+};
 
 /// Column names of the CSV sheet, in order; also the keys of each motor in
 /// the JSON sheet.
@@ -506,6 +508,40 @@ fn catalogue_markdown(o: &mut String, cat: &[Option<CatalogueRow<'_>>; 2]) {
     }
 }
 
+/// Which steering rate the sheet sized the steering motor for, and why
+/// (SPEC 11.2): the kinematic rate `phi_dot_max = (v_max + yaw_rate_max h)
+/// / b + yaw_rate_max` with its numbers, or the given constant beside the
+/// rate a holonomic base would need at `v_max`.
+fn steering_rate_note(p: &CasterParams, spec: &SizingSpec, sizing: &Sizing) -> String {
+    let tau = std::f64::consts::TAU;
+    let v = spec.drive.v_max;
+    let w = spec.yaw_rate_max;
+    let g_steer = sizing.steer.gear_ratio;
+    let need = kinematic_steering_rate(p, v, w);
+    match spec.steer.turn_rate {
+        TurnRate::Kinematic => format!(
+            "Steering rate: sized for {} rev/s (`\"turn_rate\": \"kinematic\"`, SPEC 11.2), the fastest steering relative to the chassis that a holonomic base needs to take any twist at once whatever way its casters point: phi_dot_max = (v_max + yaw_rate_max h) / b + yaw_rate_max = ({} m/s + {} rad/s x {} m) / {} m + {} rad/s = {} rad/s. Through G_steer = {} the steering motor turns at {} rpm.",
+            format::sheet(sizing.turn_rate),
+            format::sheet(v),
+            format::sheet(w),
+            format::sheet(p.h),
+            format::sheet(p.b),
+            format::sheet(w),
+            format::sheet(need),
+            format::sheet(g_steer),
+            format::sheet(sizing.steer.motor_speed_rpm),
+        ),
+        TurnRate::Given(n) => format!(
+            "Steering rate: sized for the given {} rev/s (`sizing.steer.turn_rate`, the thesis's constant). A holonomic base taking any twist at once at v_max = {} m/s needs up to phi_dot_max / (2 pi) = v_max / (2 pi b) = {} rev/s ({} times as fast), at which the steering motor would turn at {} rpm; `\"turn_rate\": \"kinematic\"` sizes for that rate.",
+            format::sheet(n),
+            format::sheet(v),
+            format::sheet(need / tau),
+            format::sheet(need / tau / n),
+            format::sheet(60.0 * need / tau * g_steer),
+        ),
+    }
+}
+
 /// The Markdown sheet: design parameters, sizing inputs, a summary table
 /// with one row per motor (`| drive | ...` and `| steer | ...`), the
 /// derivation of each requirement, and the constraints.
@@ -704,6 +740,8 @@ pub fn markdown(
         );
     }
 
+    let _ = writeln!(o, "\n{}", steering_rate_note(p, spec, sizing));
+
     let _ = writeln!(o, "\n## Design parameters\n");
     let _ = writeln!(
         o,
@@ -756,9 +794,13 @@ pub fn markdown(
     };
     let _ = writeln!(
         o,
-        "- steer: mu = {}, swivel distance {swivel}, turn rate {} rev/s, angular acceleration {} rad/s^2",
+        "- steer: mu = {}, swivel distance {swivel}, turn rate {} rev/s{}, angular acceleration {} rad/s^2",
         format::sheet(spec.steer.friction_coefficient),
-        format::sheet(spec.steer.turn_rate),
+        format::sheet(sizing.turn_rate),
+        match spec.steer.turn_rate {
+            TurnRate::Kinematic => " (\"kinematic\")",
+            TurnRate::Given(_) => "",
+        },
         format::sheet(spec.steer.angular_acceleration)
     );
 

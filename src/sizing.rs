@@ -101,8 +101,9 @@ pub struct SteerSpec {
     /// (the thesis uses 0.019 m with b = 0.02 m).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub swivel_distance: Option<f64>,
-    /// Steering rate `n_turn` [rev/s] (thesis 0.5).
-    pub turn_rate: f64,
+    /// Steering rate `n_turn`: a number [rev/s] (thesis 0.5) or
+    /// `"kinematic"`, the rate a holonomic base needs (SPEC 11.2).
+    pub turn_rate: TurnRate,
     /// Gear stage ratios, motor to steering axis (thesis `[1.5, 50]`, total 75).
     pub stages: Vec<f64>,
     /// Gear train efficiency `eta` in (0, 1] (default 1, the thesis's).
@@ -120,6 +121,72 @@ pub struct SteerSpec {
     pub motor: Option<MotorSpec>,
 }
 
+/// `sizing.steer.turn_rate` (SPEC 3, 11.2): the steering rate the motor is
+/// sized for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TurnRate {
+    /// A constant `n_turn` [rev/s] (the thesis's 0.5).
+    Given(f64),
+    /// `"kinematic"`: `n_turn = phi_dot_max / (2 pi)` with
+    /// [`kinematic_steering_rate`] (SPEC 11.2).
+    Kinematic,
+}
+
+const TURN_RATE_EXPECTED: &str = "a number [rev/s] > 0 or \"kinematic\"";
+
+impl Serialize for TurnRate {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            TurnRate::Given(x) => s.serialize_f64(*x),
+            TurnRate::Kinematic => s.serialize_str("kinematic"),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for TurnRate {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl serde::de::Visitor<'_> for V {
+            type Value = TurnRate;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(TURN_RATE_EXPECTED)
+            }
+            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<TurnRate, E> {
+                Ok(TurnRate::Given(v))
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<TurnRate, E> {
+                Ok(TurnRate::Given(v as f64))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<TurnRate, E> {
+                Ok(TurnRate::Given(v as f64))
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<TurnRate, E> {
+                if v == "kinematic" {
+                    Ok(TurnRate::Kinematic)
+                } else {
+                    Err(E::custom(format!(
+                        "expected {TURN_RATE_EXPECTED} (got \"{}\")",
+                        crate::error::quote(v)
+                    )))
+                }
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// The largest steering rate relative to the chassis that a holonomic base
+/// needs (SPEC 11.2): a caster whose steering axis moves at `u` steers at
+/// `sigma_dot = (u . n) / b` ((3.10)), so over every orientation and every
+/// twist with speed `<= v_max` and yaw rate `<= yaw_rate_max`
+/// `phi_dot_max = (v_max + yaw_rate_max h) / b + yaw_rate_max` [rad/s],
+/// `h` the largest `|p_i|` (every module's `h`).
+#[must_use]
+#[inline]
+pub fn kinematic_steering_rate(p: &CasterParams, v_max: f64, yaw_rate_max: f64) -> f64 {
+    (v_max + yaw_rate_max * p.h) / p.b + yaw_rate_max
+}
+
 /// The `sizing` block (SPEC 3, SPEC 6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -135,6 +202,10 @@ pub struct SizingSpec {
     /// Add the link masses `N (m1 + m2 + m3)` to the payload (default true).
     #[serde(default = "default_true")]
     pub include_link_masses: bool,
+    /// The largest yaw rate of the base [rad/s] that `"turn_rate":
+    /// "kinematic"` sizes the steering for (SPEC 11.2; default 0).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub yaw_rate_max: f64,
     pub drive: DriveSpec,
     pub steer: SteerSpec,
 }
@@ -178,6 +249,22 @@ impl SteerSpec {
 }
 
 impl SizingSpec {
+    /// The steering rate `n_turn` [rev/s] that modules `p` are sized for
+    /// (SPEC 3, A.8; 11.2): the given constant, or with `"kinematic"`
+    /// [`kinematic_steering_rate`] `/ (2 pi)` at `drive.v_max` and
+    /// `yaw_rate_max`.
+    #[must_use]
+    #[inline]
+    pub fn turn_rate(&self, p: &CasterParams) -> f64 {
+        match self.steer.turn_rate {
+            TurnRate::Given(n) => n,
+            TurnRate::Kinematic => {
+                kinematic_steering_rate(p, self.drive.v_max, self.yaw_rate_max)
+                    / std::f64::consts::TAU
+            }
+        }
+    }
+
     /// The two motors as rotating elements of the physical model (SPEC 7):
     /// rotor inertias, gear ratios and the drive's coupling to the steering.
     #[must_use]
@@ -323,7 +410,17 @@ impl SizingSpec {
         if let Some(ds) = s.swivel_distance {
             positive("steer.swivel_distance", ds)?;
         }
-        positive("steer.turn_rate", s.turn_rate)?;
+        if let TurnRate::Given(n) = s.turn_rate {
+            positive("steer.turn_rate", n)?;
+        }
+        non_negative("yaw_rate_max", self.yaw_rate_max)?;
+        if self.yaw_rate_max > 0.0 && s.turn_rate != TurnRate::Kinematic {
+            return err(
+                "yaw_rate_max",
+                "is used only with \"turn_rate\": \"kinematic\" (sizing.steer.turn_rate is a number)"
+                    .into(),
+            );
+        }
         stages("steer.stages", &s.stages)?;
         efficiency("steer.efficiency", s.efficiency)?;
         positive("steer.safety_factor", s.safety_factor)?;
@@ -392,6 +489,11 @@ pub struct MotorSizing {
     /// constraint is then the line check.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub line: Option<MotorLine>,
+    /// Whether the sizing asks for an acceleration (`drive.acceleration` or
+    /// `steer.angular_acceleration` > 0), so that the peak torque must be
+    /// available at speed (SPEC 11.5).
+    #[serde(skip)]
+    pub accelerating: bool,
 }
 
 /// Motor sizing of one wheel of a base (SPEC 3).
@@ -406,6 +508,8 @@ pub struct Sizing {
     pub load_mass: f64,
     /// Load on the wheel `W = g m_load` [N].
     pub weight: f64,
+    /// The steering rate `n_turn` sized for [rev/s] (SPEC 3 A.8, 11.2).
+    pub turn_rate: f64,
     pub drive: MotorSizing,
     pub steer: MotorSizing,
 }
@@ -448,6 +552,7 @@ pub fn size_model(
     let weight = s.g * load_mass;
     let caster = physical.map(|ph| ph.caster(p));
     let rotors = s.motor_rotors();
+    let n_turn = s.turn_rate(p);
 
     // Drive (rolling) motor: A.1, A.2, A.5, A.6.
     let d = &s.drive;
@@ -492,9 +597,12 @@ pub fn size_model(
         g_steer,
         st.efficiency,
         st.safety_factor,
-        60.0 * st.turn_rate,
+        60.0 * n_turn,
         st.resolved_motor(),
     );
+
+    drive.accelerating = d.acceleration > 0.0;
+    steer.accelerating = st.angular_acceleration > 0.0;
 
     if physical.is_some() {
         // Rotor inertias (SPEC 7): motor-side torques, before the safety factor.
@@ -518,7 +626,7 @@ pub fn size_model(
             // Driving at full speed while steering at the full turn rate.
             drive.motor_speed_rpm = 60.0 / std::f64::consts::TAU
                 * (g_drive * d.v_max / p.r
-                    + d.coupling.abs() * std::f64::consts::TAU * st.turn_rate);
+                    + d.coupling.abs() * std::f64::consts::TAU * n_turn);
             let omega = drive.motor_speed_rpm * RPM_TO_RAD_S;
             drive.motor_power = drive.motor_torque * omega;
             drive.motor_peak_power = drive.motor_peak_torque * omega;
@@ -529,6 +637,7 @@ pub fn size_model(
         total_mass,
         load_mass,
         weight,
+        turn_rate: n_turn,
         drive,
         steer,
     }
@@ -572,6 +681,7 @@ fn motor(
         line: motor.and_then(|m| m.line),
         rotor_torque: 0.0,
         reflected_inertia: 0.0,
+        accelerating: false,
     }
 }
 
@@ -581,10 +691,18 @@ pub enum ConstraintKind {
     DriveTorque,
     DrivePeakTorque,
     DriveSpeed,
+    /// The drive's peak torque still available at its speed (SPEC 11.5).
+    DrivePeakSpeed,
     SteerTorque,
     SteerPeakTorque,
     SteerSpeed,
+    /// The steering's peak torque still available at its speed (SPEC 11.5).
+    SteerPeakSpeed,
     StabilityMargin,
+    /// Every swept circle, and the clearance, inside the outline (SPEC 11.1).
+    CasterInside,
+    /// The swept circles clear of each other (SPEC 11.1).
+    CasterClearance,
     /// `g = acceleration_min / linear_min - 1` (SPEC 8).
     Acceleration,
     /// `g = acceleration_min / tip_over - 1` (SPEC 8, with `com_height`).
@@ -598,7 +716,7 @@ pub enum ConstraintKind {
 }
 
 /// Number of constraint kinds (the length of [`ConstraintKind::ALL`]).
-pub const CONSTRAINT_KINDS: usize = 12;
+pub const CONSTRAINT_KINDS: usize = 16;
 
 impl ConstraintKind {
     /// Every kind, in report order.
@@ -606,10 +724,14 @@ impl ConstraintKind {
         ConstraintKind::DriveTorque,
         ConstraintKind::DrivePeakTorque,
         ConstraintKind::DriveSpeed,
+        ConstraintKind::DrivePeakSpeed,
         ConstraintKind::SteerTorque,
         ConstraintKind::SteerPeakTorque,
         ConstraintKind::SteerSpeed,
+        ConstraintKind::SteerPeakSpeed,
         ConstraintKind::StabilityMargin,
+        ConstraintKind::CasterInside,
+        ConstraintKind::CasterClearance,
         ConstraintKind::Acceleration,
         ConstraintKind::TipOver,
         ConstraintKind::AngularAcceleration,
@@ -626,8 +748,12 @@ impl ConstraintKind {
             ConstraintKind::DriveSpeed => "drive_speed",
             ConstraintKind::SteerTorque => "steer_torque",
             ConstraintKind::SteerPeakTorque => "steer_peak_torque",
+            ConstraintKind::DrivePeakSpeed => "drive_peak_speed",
             ConstraintKind::SteerSpeed => "steer_speed",
+            ConstraintKind::SteerPeakSpeed => "steer_peak_speed",
             ConstraintKind::StabilityMargin => "stability_margin",
+            ConstraintKind::CasterInside => "caster_inside",
+            ConstraintKind::CasterClearance => "caster_clearance",
             ConstraintKind::Acceleration => "acceleration",
             ConstraintKind::TipOver => "tip_over",
             ConstraintKind::AngularAcceleration => "angular_acceleration",
@@ -761,7 +887,11 @@ impl Constraints {
 /// `g = required / rating - 1` for the continuous torque (vs `rated_torque`),
 /// the peak torque (vs `peak_torque`, default `rated_torque`) and the speed
 /// (vs `max_speed_rpm`, or for a catalogue motor the line check of SPEC 10,
-/// [`MotorLine::speed_constraint`] at the continuous torque); and, when
+/// [`MotorLine::speed_constraint`] at the continuous torque); for a
+/// catalogue motor sized for an acceleration, the peak torque at speed
+/// (SPEC 11.5: `drive_peak_speed`, `steer_peak_speed`,
+/// `g = n / (free_speed_rpm (1 - T_pk / stall_torque)) - 1`, infinite when
+/// `T_pk >= stall_torque`); and, when
 /// `margin_min` is given, the stability
 /// constraint `g = (margin_min - margin) / margin_min` (SPEC 4).
 ///
@@ -773,7 +903,7 @@ pub fn constraints(sizing: Option<&Sizing>, margin: f64, margin_min: Option<f64>
     use ConstraintKind as K;
     let mut c = Constraints::default();
     if let Some(s) = sizing {
-        let mut motor = |m: &MotorSizing, torque: K, peak: K, speed: K| {
+        let mut motor = |m: &MotorSizing, [torque, peak, speed, peak_speed]: [K; 4]| {
             if let Some(r) = &m.rating {
                 c.set(torque, Some(m.motor_torque / r.rated_torque - 1.0));
                 c.set(peak, Some(m.motor_peak_torque / r.peak() - 1.0));
@@ -783,9 +913,31 @@ pub fn constraints(sizing: Option<&Sizing>, margin: f64, margin_min: Option<f64>
                 };
                 c.set(speed, Some(g_speed));
             }
+            if let (Some(l), true) = (&m.line, m.accelerating) {
+                c.set(
+                    peak_speed,
+                    Some(l.speed_constraint(m.motor_speed_rpm, m.motor_peak_torque)),
+                );
+            }
         };
-        motor(&s.drive, K::DriveTorque, K::DrivePeakTorque, K::DriveSpeed);
-        motor(&s.steer, K::SteerTorque, K::SteerPeakTorque, K::SteerSpeed);
+        motor(
+            &s.drive,
+            [
+                K::DriveTorque,
+                K::DrivePeakTorque,
+                K::DriveSpeed,
+                K::DrivePeakSpeed,
+            ],
+        );
+        motor(
+            &s.steer,
+            [
+                K::SteerTorque,
+                K::SteerPeakTorque,
+                K::SteerSpeed,
+                K::SteerPeakSpeed,
+            ],
+        );
     }
     if let Some(mmin) = margin_min {
         let scale = if mmin == 0.0 { 1.0 } else { mmin.abs() };

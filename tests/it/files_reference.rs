@@ -143,6 +143,7 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
             payload: 100.0,
             load_sharing: LoadSharing::Equal,
             include_link_masses: true,
+            yaw_rate_max: 0.0,
             drive: DriveSpec {
                 rolling_coefficient: 0.08,
                 v_max: 1.2,
@@ -156,7 +157,7 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
             steer: SteerSpec {
                 friction_coefficient: 0.8,
                 swivel_distance: Some(0.019),
-                turn_rate: 0.5,
+                turn_rate: isocaster::sizing::TurnRate::Given(0.5),
                 stages: vec![75.0],
                 efficiency: 0.9,
                 safety_factor: 1.0,

@@ -625,8 +625,11 @@ fn physical_sizing() {
     assert!(rel(z.drive.motor_peak_torque, want_peak) < 1e-13);
     assert!(rel(z.drive.reflected_inertia, jd * gd * gd) < 1e-15);
     let c = s.drive.coupling;
+    let sizing::TurnRate::Given(n_turn) = s.steer.turn_rate else {
+        panic!("tidybot-class.json gives its turn rate as a number")
+    };
     let want_rpm = 60.0 / std::f64::consts::TAU
-        * (gd * s.drive.v_max / p.r + c.abs() * std::f64::consts::TAU * s.steer.turn_rate);
+        * (gd * s.drive.v_max / p.r + c.abs() * std::f64::consts::TAU * n_turn);
     assert!(rel(z.drive.motor_speed_rpm, want_rpm) < 1e-13);
     // Steering: J_steer = I_w + m1 b^2 + I_f + m2 (b - e)^2, plus J_s G alpha.
     let gs = s.steer.gear_ratio();
