@@ -228,6 +228,30 @@ impl Polygon {
                 ));
             }
         }
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in &vertices {
+            for k in 0..2 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let diag2 = (hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2);
+        let no_area = || (None, "has no area (its vertices are collinear)".to_string());
+        // All on one line: say so before the edges' overlaps would.
+        let far = (1..n)
+            .max_by(|&i, &j| {
+                let d = |k: usize| {
+                    (vertices[k][0] - vertices[0][0]).hypot(vertices[k][1] - vertices[0][1])
+                };
+                d(i).total_cmp(&d(j))
+            })
+            .unwrap_or(1);
+        if vertices
+            .iter()
+            .all(|&q| cross3(vertices[0], vertices[far], q).abs() <= 1e-12 * diag2)
+        {
+            return Err(no_area());
+        }
         for i in 0..n {
             let (a, b) = (vertices[i], vertices[(i + 1) % n]);
             for j in i + 1..n {
@@ -255,16 +279,11 @@ impl Polygon {
             }
         }
         let area2 = twice_area(&vertices);
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for p in &vertices {
-            for k in 0..2 {
-                lo[k] = lo[k].min(p[k]);
-                hi[k] = hi[k].max(p[k]);
-            }
-        }
-        let diag2 = (hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2);
         if area2.abs() <= 1e-9 * diag2 {
-            return Err((None, "has no area (its vertices are collinear)".into()));
+            return Err((
+                None,
+                "has next to no area (a sliver): give the outline's real shape".to_string(),
+            ));
         }
         if area2 < 0.0 {
             vertices.reverse();

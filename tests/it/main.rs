@@ -25,4 +25,5 @@ mod report_html;
 mod reproduce;
 mod simulate;
 mod sizing;
+mod spec11;
 mod sweep_simulate;
