@@ -5,6 +5,7 @@
 //! It sits above the model data ([`crate::model`], [`crate::physical`]), the
 //! objective and the sizing, and combines them; nothing below imports it.
 
+use crate::footprint::Geometry;
 use crate::model::CasterParams;
 use crate::objective::{InertiaModel, ObjectiveConfig};
 use crate::physical::{MotorRotors, Physical, PhysicalSpec};
@@ -60,6 +61,8 @@ pub struct Design {
     pub limits: crate::capability::assess::Limits,
     /// The physical model's data, when `model` is `physical` (SPEC 7).
     pub physical: Option<PhysicalModel>,
+    /// The footprint: outline, clearance, housing radius (SPEC 11.1).
+    pub geometry: Option<Geometry>,
 }
 
 /// The `physical` block as written (for names in reports) and validated.

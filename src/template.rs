@@ -16,7 +16,7 @@ const NAME: &str = "my-base";
 /// Appendix A) with b, r and m3 free.
 const THESIS: &str = r#"{
   "name": "my-base",
-  "description": "Written by `isocaster init` (thesis model): the thesis's four-wheel base with its Appendix A motors; every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2, m3 in kg; m3 is the share of the base carried by EACH module, so 4 wheels x 50 kg = a 200 kg platform), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. Keys that are left out follow the design, also while b or h are optimised: sizing.steer.swivel_distance = b and objective.characteristic_length = h. Keys at their default may be deleted.",
+  "description": "Written by `isocaster init` (thesis model): the thesis's four-wheel base with its Appendix A drive in a 1.0 x 1.0 m outline (geometry); every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2, m3 in kg; m3 is the share of the base carried by EACH module, so 4 wheels x 50 kg = a 200 kg platform), geometry (your chassis outline), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. The steering is sized for the rate a holonomic base needs (turn_rate \"kinematic\": (v_max + yaw_rate_max h) / b + yaw_rate_max, 9.5 rev/s at b = 0.02 m and 1.2 m/s, where the thesis assumed 0.5 rev/s), hence a 10:1 steering gear and a faster steering motor than the thesis's. Keys that are left out follow the design, also while b or h are optimised: sizing.steer.swivel_distance = b and objective.characteristic_length = h. Keys at their default may be deleted.",
   "model": "thesis",
   "wheels": {
     "count": 4,
@@ -32,6 +32,13 @@ const THESIS: &str = r#"{
     "m2": 3.0,
     "m3": 50.0
   },
+  "geometry": {
+    "outline": {
+      "rectangle": [1.0, 1.0]
+    },
+    "clearance": 0.005,
+    "housing_radius": 0.0
+  },
   "objective": {
     "metric": "@METRIC@",
     "steering": "@STEERING@",
@@ -46,6 +53,7 @@ const THESIS: &str = r#"{
     "payload": 100.0,
     "load_sharing": "equal",
     "include_link_masses": true,
+    "yaw_rate_max": 0.0,
     "drive": {
       "rolling_coefficient": 0.08,
       "v_max": 1.2,
@@ -61,15 +69,15 @@ const THESIS: &str = r#"{
     },
     "steer": {
       "friction_coefficient": 0.8,
-      "turn_rate": 0.5,
-      "stages": [1.5, 50],
+      "turn_rate": "kinematic",
+      "stages": [10],
       "efficiency": 1.0,
       "safety_factor": 1.0,
       "angular_acceleration": 0.0,
       "motor": {
-        "rated_torque": 1.0,
-        "peak_torque": 1.0,
-        "max_speed_rpm": 3000
+        "rated_torque": 2.0,
+        "peak_torque": 2.0,
+        "max_speed_rpm": 8000
       }
     }
   },
@@ -100,7 +108,7 @@ const THESIS: &str = r#"{
 /// rotor inertias and one extra rotating element.
 const PHYSICAL: &str = r#"{
   "name": "my-base",
-  "description": "Written by `isocaster init` (physical model): a four-wheel base whose chassis (physical.chassis: frame, payload, housings) is one 200 kg body, with realistic motor rotor inertias; every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2 in kg per module), physical (masses in kg, inertias in kg m^2, lengths in m), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. Keys that are left out follow the design, also while b, r or h are optimised: physical.fork.com_offset = b (the fork's centre of mass on the steering axis), physical.fork.yaw_inertia = m2 (4 b^2 + r^2) / 12, physical.wheel.spin_inertia = m1 r^2 / 2, physical.wheel.yaw_inertia = m1 (3 r^2 + t^2) / 12, sizing.steer.swivel_distance = b and objective.characteristic_length = h. Write a value only where your hardware fixes it. Keys at their default may be deleted.",
+  "description": "Written by `isocaster init` (physical model): a four-wheel base whose chassis (physical.chassis: frame, payload, housings) is one 200 kg body, with realistic motor rotor inertias, in a 1.0 x 1.0 m outline (geometry); the steering is sized for the rate a holonomic base needs (turn_rate \"kinematic\": (v_max + yaw_rate_max h) / b + yaw_rate_max, 9.5 rev/s at b = 0.02 m and 1.2 m/s); every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2 in kg per module), physical (masses in kg, inertias in kg m^2, lengths in m), geometry (your chassis outline), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. Keys that are left out follow the design, also while b, r or h are optimised: physical.fork.com_offset = b (the fork's centre of mass on the steering axis), physical.fork.yaw_inertia = m2 (4 b^2 + r^2) / 12, physical.wheel.spin_inertia = m1 r^2 / 2, physical.wheel.yaw_inertia = m1 (3 r^2 + t^2) / 12, sizing.steer.swivel_distance = b and objective.characteristic_length = h. Write a value only where your hardware fixes it. Keys at their default may be deleted.",
   "model": "physical",
   "wheels": {
     "count": 4,
@@ -132,6 +140,13 @@ const PHYSICAL: &str = r#"{
       }
     ]
   },
+  "geometry": {
+    "outline": {
+      "rectangle": [1.0, 1.0]
+    },
+    "clearance": 0.005,
+    "housing_radius": 0.0
+  },
   "objective": {
     "metric": "@METRIC@",
     "steering": "@STEERING@",
@@ -146,6 +161,7 @@ const PHYSICAL: &str = r#"{
     "payload": 100.0,
     "load_sharing": "equal",
     "include_link_masses": true,
+    "yaw_rate_max": 0.0,
     "drive": {
       "rolling_coefficient": 0.08,
       "v_max": 1.2,
@@ -163,15 +179,15 @@ const PHYSICAL: &str = r#"{
     },
     "steer": {
       "friction_coefficient": 0.8,
-      "turn_rate": 0.5,
-      "stages": [1.5, 50],
+      "turn_rate": "kinematic",
+      "stages": [10],
       "efficiency": 1.0,
       "safety_factor": 1.0,
       "angular_acceleration": 0.0,
       "motor": {
-        "rated_torque": 1.0,
-        "peak_torque": 1.0,
-        "max_speed_rpm": 3000,
+        "rated_torque": 2.0,
+        "peak_torque": 2.0,
+        "max_speed_rpm": 8000,
         "rotor_inertia": 1.8e-5
       }
     }

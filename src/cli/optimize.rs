@@ -127,9 +127,40 @@ fn capability_figure(d: &isocaster::design::Design) -> Result<Option<String>> {
     Ok(Some(svg))
 }
 
+/// `base.svg` (SPEC 11.1): the base as built, at the objective's worst
+/// steering sample `worst_deg`.
+pub(crate) fn base_figure(d: &isocaster::design::Design, worst_deg: f64) -> Result<String> {
+    let worst = worst_deg.to_radians();
+    let phis: Vec<f64> = d
+        .betas
+        .iter()
+        .map(|&b| d.objective.steering_angle(worst, b))
+        .collect();
+    let geo = d.geometry.as_ref();
+    let housing = geo.map_or(0.0, |g| g.housing_radius);
+    let sample = format!(
+        "worst sample ({} a = {:.1}°)",
+        d.objective.steering.as_str(),
+        worst_deg
+    );
+    let title = format!("{}: footprint", d.name);
+    Ok(report::plot::footprint_picture(&report::plot::FootprintFigure {
+        title: &title,
+        caster: &d.caster,
+        betas: &d.betas,
+        phis: &phis,
+        sample: &sample,
+        swept_radius: isocaster::footprint::swept_radius(&d.caster, housing),
+        clearance: geo.map_or(0.0, |g| g.clearance),
+        outline: geo.and_then(|g| g.outline.as_ref()).map(|o| o.vertices()),
+        com: d.physical.as_ref().map_or([0.0, 0.0], |p| p.data.com),
+    })?)
+}
+
 /// Every file `optimize` can write into its output directory.
-const OPTIMIZE_OUTPUTS: [&str; 10] = [
+const OPTIMIZE_OUTPUTS: [&str; 11] = [
     "result.json",
+    "base.svg",
     "capability.svg",
     "history.csv",
     "motors.md",
@@ -227,6 +258,13 @@ fn write_result_dir(
         0,
         ("cnpp.svg: condition number polar plot".to_string(), cnpp),
     );
+    let base = base_figure(&d, e.metrics.worst_angle_deg)?;
+    write_atomic(&dir.join("base.svg"), base.as_bytes())?;
+    written.push("base.svg");
+    plots.push((
+        "base.svg: the footprint: outline, swept circles, wheels and support polygon at the worst sample, centre of mass".to_string(),
+        base,
+    ));
     if let Some(svg) = capability_figure(&d)? {
         write_atomic(&dir.join("capability.svg"), svg.as_bytes())?;
         written.push("capability.svg");

@@ -16,6 +16,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use crate::catalogue::MotorChoice;
 use crate::design::{Design, ModelKind, PhysicalModel};
 use crate::error::{InputError, compact};
+use crate::footprint::GeometrySpec;
 use crate::model::{CasterParams, PARAM_NAMES, polar_angles};
 use crate::objective::{Metric, ObjectiveConfig, Steering};
 use crate::physical::PhysicalSpec;
@@ -46,6 +47,9 @@ pub struct ProblemFile {
     /// The physical model's bodies (SPEC 7); only with `"model": "physical"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub physical: Option<PhysicalSpec>,
+    /// The chassis outline and the casters' housings (SPEC 11.1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub geometry: Option<GeometrySpec>,
     #[serde(default)]
     pub objective: ObjectiveSpec,
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -179,6 +179,10 @@ impl ProblemFile {
             }
         }
         let limits = self.capability_limits(file, &o.metric, sizing.as_ref())?;
+        let geometry = match &self.geometry {
+            Some(g) => Some(g.validate().map_err(|(k, m)| InputError::new(file, k, m))?),
+            None => None,
+        };
         let design = Design {
             name,
             caster: self.design,
@@ -195,6 +199,7 @@ impl ProblemFile {
             margin_min,
             limits,
             physical,
+            geometry,
         };
         if let Some(r) = &self.result {
             check_evaluation(file, &r.evaluation, &design)?;

@@ -729,7 +729,7 @@ fn init_writes_problems_that_evaluate_and_optimise() {
         assert_eq!(e.status.code(), Some(0), "{}", stderr(&e));
         let e: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
         assert_eq!(e["feasible"], true, "{model}: {e}");
-        assert_eq!(e["constraints"].as_array().unwrap().len(), 7);
+        assert_eq!(e["constraints"].as_array().unwrap().len(), 9);
 
         let out = dir.path().join(format!("out-{model}"));
         let o = run(&["optimize", f, "-o", out.to_str().unwrap(), "-q"]);

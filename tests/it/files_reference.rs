@@ -128,6 +128,11 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
                 chassis: 1.0,
             }],
         }),
+        geometry: Some(isocaster::footprint::GeometrySpec {
+            outline: Some(isocaster::footprint::Outline::Rectangle([0.8, 0.7])),
+            clearance: 0.005,
+            housing_radius: 0.1,
+        }),
         objective: ObjectiveSpec {
             metric: Default::default(),
             steering: Default::default(),
@@ -143,7 +148,7 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
             payload: 100.0,
             load_sharing: LoadSharing::Equal,
             include_link_masses: true,
-            yaw_rate_max: 0.0,
+            yaw_rate_max: 0.5,
             drive: DriveSpec {
                 rolling_coefficient: 0.08,
                 v_max: 1.2,
@@ -157,7 +162,7 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
             steer: SteerSpec {
                 friction_coefficient: 0.8,
                 swivel_distance: Some(0.019),
-                turn_rate: isocaster::sizing::TurnRate::Given(0.5),
+                turn_rate: isocaster::sizing::TurnRate::Kinematic,
                 stages: vec![75.0],
                 efficiency: 0.9,
                 safety_factor: 1.0,
@@ -283,6 +288,15 @@ fn schema_keys() -> BTreeSet<String> {
         .into(),
     );
     polar.wheels.placement = Placement::Polar;
+    // The outline's other form.
+    polar.geometry = Some(isocaster::footprint::GeometrySpec {
+        outline: Some(isocaster::footprint::Outline::Polygon(vec![
+            [-0.4, -0.3],
+            [0.4, -0.3],
+            [0.0, 0.4],
+        ])),
+        ..Default::default()
+    });
     keys(&serde_json::to_value(polar).unwrap(), "", &mut out);
     out
 }
@@ -301,6 +315,9 @@ fn every_schema_key_is_in_the_reference() {
         "variables.drive_motor",
         "variables.placement",
         "wheels.placement.angles_deg",
+        "geometry.outline.polygon",
+        "geometry.housing_radius",
+        "sizing.yaw_rate_max",
     ] {
         assert!(all.contains(k), "schema walk lacks {k}: {all:?}");
     }
@@ -421,6 +438,7 @@ fn the_reference_examples_are_the_init_templates_and_valid_problems() {
             || k.contains("motor.name")
             || k.contains("current")
             || k.starts_with("wheels.placement.angles_deg")
+            || k.starts_with("geometry.outline.polygon")
             || (k.starts_with("variables.") && k != "variables.placement")
             // Limits with no neutral value: writing one changes the problem
             // (they are in FILES.md, checked above).

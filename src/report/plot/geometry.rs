@@ -407,3 +407,262 @@ pub(super) fn draw_arrow(
     }
     Ok(())
 }
+
+/// What [`footprint_picture`] draws (`base.svg`, SPEC 11.1).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FootprintFigure<'a> {
+    pub title: &'a str,
+    /// The modules' parameters (`b`, `r`, `t` and `h` are drawn true to scale).
+    pub caster: &'a crate::model::CasterParams,
+    /// Placement angles `beta_i` [rad].
+    pub betas: &'a [f64],
+    /// Steering angles `phi_i` at the drawn sample [rad] (the worst one).
+    pub phis: &'a [f64],
+    /// What the sample is, for the legend (`"worst sample a = 12.0°"`).
+    pub sample: &'a str,
+    /// The swept radius `s` [m] ([`crate::footprint::swept_radius`]).
+    pub swept_radius: f64,
+    /// `geometry.clearance` [m].
+    pub clearance: f64,
+    /// The outline's vertices in {B}, when there is one.
+    pub outline: Option<&'a [[f64; 2]]>,
+    /// The centre of mass in {B} [m] (the base centre in the thesis model).
+    pub com: [f64; 2],
+}
+
+/// `base.svg` (SPEC 11.1): the top view of the base as built, true to
+/// scale: the outline (filled grey), each steering axis (numbered ring)
+/// with its swept circle of radius `s` (solid; red when it, with the
+/// clearance, does not fit the outline or meets another), the clearance
+/// ring `s + c` (dotted, when `c > 0`), the wheels at the drawn sample as
+/// their `2 r` by `t` plan rectangles about their contact points, the
+/// support polygon of the contact points at that sample (dashed green) and
+/// the centre of mass (cross).
+///
+/// # Errors
+/// If a length is not finite or `h`, `s` not > 0, `phis` and `betas`
+/// differ in length, or drawing fails.
+pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
+    let p = fig.caster;
+    let s = fig.swept_radius;
+    ensure!(
+        p.h.is_finite() && p.h > 0.0 && s.is_finite() && s > 0.0,
+        "base.svg: h and the swept radius must be finite and > 0 (got {}, {s})",
+        p.h
+    );
+    ensure!(
+        fig.clearance.is_finite() && fig.com.iter().all(|v| v.is_finite()),
+        "base.svg: clearance and centre of mass must be finite"
+    );
+    ensure!(
+        fig.phis.len() == fig.betas.len(),
+        "base.svg: {} steering angles for {} wheels",
+        fig.phis.len(),
+        fig.betas.len()
+    );
+    let outline = fig.outline.filter(|v| v.len() >= 3);
+    let axes: Vec<[f64; 2]> = fig
+        .betas
+        .iter()
+        .map(|&beta| crate::model::steering_axis_position(p.h, beta))
+        .collect();
+    let contacts: Vec<[f64; 2]> = fig
+        .betas
+        .iter()
+        .zip(fig.phis)
+        .map(|(&beta, &phi)| crate::model::contact_point(p.h, p.b, beta, phi))
+        .collect();
+    let support = crate::stability::convex_hull(&contacts);
+    // Which circles do not fit: outside the outline or meeting another.
+    let poly = outline.and_then(|v| crate::footprint::Polygon::new(v.to_vec()).ok());
+    let sc = s + fig.clearance.max(0.0);
+    let bad: Vec<bool> = axes
+        .iter()
+        .enumerate()
+        .map(|(i, a)| {
+            let outside = poly.as_ref().is_some_and(|pl| pl.signed_distance(*a) < sc);
+            let meets = poly.is_some()
+                && axes.iter().enumerate().any(|(j, q)| {
+                    j != i && (a[0] - q[0]).hypot(a[1] - q[1]) < 2.0 * s + fig.clearance
+                });
+            outside || meets
+        })
+        .collect();
+
+    let mut bbox = BBox::new();
+    for a in &axes {
+        bbox.add((a[0] - sc, a[1] - sc));
+        bbox.add((a[0] + sc, a[1] + sc));
+    }
+    for v in outline.into_iter().flatten() {
+        bbox.add((v[0], v[1]));
+    }
+    bbox.add((fig.com[0], fig.com[1]));
+    bbox.add((0.0, 0.0));
+
+    const OUTLINE_FILL: RGBColor = RGBColor(236, 236, 236);
+    const OUTLINE_EDGE: RGBColor = RGBColor(70, 70, 70);
+    const SWEPT_BLUE: RGBColor = RGBColor(31, 119, 180);
+    const SUPPORT_GREEN: RGBColor = RGBColor(44, 160, 44);
+    const WHEEL_BROWN: RGBColor = RGBColor(140, 86, 75);
+    let plain = |color: RGBColor, width: u32, dashed: bool| LineStyle {
+        color,
+        width,
+        dashed,
+        marker: None,
+    };
+    let mut entries = Vec::new();
+    if outline.is_some() {
+        entries.push(LegendEntry::patch("outline (geometry.outline)", OUTLINE_FILL, false));
+    }
+    entries.push(LegendEntry::line(
+        &format!("swept circle, s = {} m", format::short(s)),
+        plain(SWEPT_BLUE, 2, false),
+    ));
+    if bad.iter().any(|&b| b) {
+        entries.push(LegendEntry::line(
+            "swept circle that does not fit",
+            plain(REF_RED, 2, false),
+        ));
+    }
+    if fig.clearance > 0.0 {
+        entries.push(LegendEntry::line(
+            &format!("clearance c = {} m", format::short(fig.clearance)),
+            plain(SWEPT_BLUE, 1, true),
+        ));
+    }
+    entries.push(LegendEntry::line(
+        "steering axis",
+        LineStyle {
+            color: BLACK,
+            width: 0,
+            dashed: false,
+            marker: Some(Marker::Ring),
+        },
+    ));
+    entries.push(LegendEntry::line(
+        &format!("wheels at the {}", fig.sample),
+        plain(WHEEL_BROWN, 2, false),
+    ));
+    if support.len() >= 3 {
+        entries.push(LegendEntry::line(
+            "support polygon (contact points)",
+            plain(SUPPORT_GREEN, 2, true),
+        ));
+    }
+    entries.push(LegendEntry::line(
+        "centre of mass",
+        LineStyle {
+            color: REF_RED,
+            width: 0,
+            dashed: false,
+            marker: Some(Marker::Diamond),
+        },
+    ));
+    entries.push(LegendEntry::note(""));
+    entries.push(LegendEntry::note(&format!(
+        "b = {} m, r = {} m, t = {} m, h = {} m",
+        format::short(p.b),
+        format::short(p.r),
+        format::short(p.t),
+        format::short(p.h)
+    )));
+
+    let ring = |c: [f64; 2], r: f64| -> Vec<(f64, f64)> {
+        (0..=180)
+            .map(|i| {
+                let t = f64::from(i * 2).to_radians();
+                (c[0] + r * t.cos(), c[1] + r * t.sin())
+            })
+            .collect()
+    };
+    render((900, 640), |root| {
+        let body = draw_title(root, fig.title, 20.0)?;
+        let mut chart = equal_aspect_chart(root, &body, bbox, "x_B [m]", "y_B [m]", &entries)?;
+        if let Some(v) = outline {
+            let pts: Vec<(f64, f64)> = v.iter().map(|q| (q[0], q[1])).collect();
+            chart.draw_series(std::iter::once(Polygon::new(pts.clone(), OUTLINE_FILL.filled())))?;
+            let mut closed = pts;
+            closed.push(closed[0]);
+            chart.draw_series(LineSeries::new(closed, OUTLINE_EDGE.stroke_width(2)))?;
+        }
+        if support.len() >= 3 {
+            let mut pts: Vec<(f64, f64)> = support.iter().map(|q| (q[0], q[1])).collect();
+            pts.push(pts[0]);
+            chart.draw_series(DashedLineSeries::new(
+                pts,
+                8,
+                5,
+                SUPPORT_GREEN.stroke_width(2),
+            ))?;
+        }
+        for (i, (&beta, &phi)) in fig.betas.iter().zip(fig.phis).enumerate() {
+            let a = axes[i];
+            let colour = if bad[i] { REF_RED } else { SWEPT_BLUE };
+            chart.draw_series(LineSeries::new(ring(a, s), colour.stroke_width(2)))?;
+            if fig.clearance > 0.0 {
+                chart.draw_series(DashedLineSeries::new(
+                    ring(a, sc),
+                    3,
+                    3,
+                    colour.stroke_width(1),
+                ))?;
+            }
+            // The wheel's plan rectangle about its contact point, and the link.
+            let c = contacts[i];
+            let (sn, cs) = (beta + phi).sin_cos();
+            let u = (cs, -sn);
+            let n = (-u.1, u.0);
+            let corner = |al: f64, ac: f64| {
+                (
+                    c[0] + al * p.r * u.0 + ac * 0.5 * p.t * n.0,
+                    c[1] + al * p.r * u.1 + ac * 0.5 * p.t * n.1,
+                )
+            };
+            let rect = vec![
+                corner(-1.0, -1.0),
+                corner(1.0, -1.0),
+                corner(1.0, 1.0),
+                corner(-1.0, 1.0),
+                corner(-1.0, -1.0),
+            ];
+            chart.draw_series(std::iter::once(Polygon::new(
+                rect.clone(),
+                WHEEL_BROWN.mix(0.35).filled(),
+            )))?;
+            chart.draw_series(LineSeries::new(rect, WHEEL_BROWN.stroke_width(2)))?;
+            chart.draw_series(LineSeries::new(
+                vec![(a[0], a[1]), (c[0], c[1])],
+                BLACK.stroke_width(1),
+            ))?;
+            chart.draw_series(std::iter::once(Circle::new(
+                (a[0], a[1]),
+                4,
+                BLACK.stroke_width(2),
+            )))?;
+            let r_lab = (a[0].hypot(a[1]) - 0.5 * s).max(0.0);
+            let dir = if a[0].hypot(a[1]) > 0.0 {
+                (a[0] / a[0].hypot(a[1]), a[1] / a[0].hypot(a[1]))
+            } else {
+                (0.0, 0.0)
+            };
+            chart.plotting_area().draw(&Text::new(
+                format!("{}", i + 1),
+                (r_lab * dir.0, r_lab * dir.1),
+                font(14.0).pos(Pos::new(HPos::Center, VPos::Center)),
+            ))?;
+        }
+        // The centre of mass.
+        let m = (fig.com[0], fig.com[1]);
+        chart.plotting_area().draw(
+            &(EmptyElement::at(m)
+                + Polygon::new(Marker::Diamond.vertices(5), REF_RED.filled())),
+        )?;
+        chart.draw_series(std::iter::once(Circle::new(
+            (0.0, 0.0),
+            2,
+            AXIS_GREY.filled(),
+        )))?;
+        Ok(())
+    })
+}

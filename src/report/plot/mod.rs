@@ -93,7 +93,7 @@ use chart::*;
 use legend::*;
 use style::*;
 
-pub use geometry::{base_picture, ellipses};
+pub use geometry::{FootprintFigure, base_picture, ellipses, footprint_picture};
 pub use heatmap::{Heatmap, heatmap};
 pub use lines::{LineOpts, Panel, lines, panels, panels_with_limits, steps};
 pub use polar::{cnpp, cnpp_with_looks};
