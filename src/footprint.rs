@@ -59,6 +59,38 @@ impl Serialize for Outline {
     }
 }
 
+/// One vertex `[x, y]`, with a message that says so when it is not.
+struct Vertex([f64; 2]);
+
+impl<'de> Deserialize<'de> for Vertex {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Vertex;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a vertex [x, y] of two numbers")
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vertex, A::Error> {
+                let mut xy = [0.0; 2];
+                for (i, v) in xy.iter_mut().enumerate() {
+                    *v = seq.next_element()?.ok_or_else(|| {
+                        de::Error::custom(format!(
+                            "a vertex is [x, y], two numbers (got {i})"
+                        ))
+                    })?;
+                }
+                if seq.next_element::<de::IgnoredAny>()?.is_some() {
+                    return Err(de::Error::custom(
+                        "a vertex is [x, y], two numbers (got more)",
+                    ));
+                }
+                Ok(Vertex(xy))
+            }
+        }
+        d.deserialize_seq(V)
+    }
+}
+
 /// A list of vertices read with a bound on its length, so that a hostile
 /// file cannot make the reader allocate what it asks for.
 struct Vertices(Vec<[f64; 2]>);
@@ -73,7 +105,7 @@ impl<'de> Deserialize<'de> for Vertices {
             }
             fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Vertices, A::Error> {
                 let mut v = Vec::new();
-                while let Some(p) = seq.next_element::<[f64; 2]>()? {
+                while let Some(Vertex(p)) = seq.next_element::<Vertex>()? {
                     if v.len() >= MAX_OUTLINE_VERTICES {
                         return Err(de::Error::custom(format!(
                             "at most {MAX_OUTLINE_VERTICES} vertices"

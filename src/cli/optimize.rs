@@ -138,11 +138,7 @@ pub(crate) fn base_figure(d: &isocaster::design::Design, worst_deg: f64) -> Resu
         .collect();
     let geo = d.geometry.as_ref();
     let housing = geo.map_or(0.0, |g| g.housing_radius);
-    let sample = format!(
-        "worst sample ({} a = {:.1}°)",
-        d.objective.steering.as_str(),
-        worst_deg
-    );
+    let sample = format!("worst sample a = {worst_deg:.1}°");
     let title = format!("{}: footprint", d.name);
     Ok(report::plot::footprint_picture(&report::plot::FootprintFigure {
         title: &title,

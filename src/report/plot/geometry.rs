@@ -491,6 +491,10 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
 
     let mut bbox = BBox::new();
     for a in &axes {
+        // Room for the circle and its number outside it.
+        let out = a[0].hypot(a[1]) + 1.3 * sc;
+        let dir = a[1].atan2(a[0]);
+        bbox.add((out * dir.cos(), out * dir.sin()));
         bbox.add((a[0] - sc, a[1] - sc));
         bbox.add((a[0] + sc, a[1] + sc));
     }
@@ -541,7 +545,7 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
         },
     ));
     entries.push(LegendEntry::line(
-        &format!("wheels at the {}", fig.sample),
+        &format!("wheels, {}", fig.sample),
         plain(WHEEL_BROWN, 2, false),
     ));
     if support.len() >= 3 {
@@ -640,7 +644,7 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
                 4,
                 BLACK.stroke_width(2),
             )))?;
-            let r_lab = (a[0].hypot(a[1]) - 0.5 * s).max(0.0);
+            let r_lab = a[0].hypot(a[1]) + 1.3 * sc;
             let dir = if a[0].hypot(a[1]) > 0.0 {
                 (a[0] / a[0].hypot(a[1]), a[1] / a[0].hypot(a[1]))
             } else {
