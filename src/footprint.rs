@@ -458,48 +458,65 @@ impl Geometry {
         swept_radius(p, self.housing_radius)
     }
 
+    /// The smallest signed distance `min_i d_i` from a steering axis to the
+    /// outline [m] (positive inside); `None` without an outline.
+    #[must_use]
+    pub fn edge_distance_min(&self, p: &CasterParams, betas: &[f64]) -> Option<f64> {
+        let outline = self.outline.as_ref()?;
+        Some(
+            betas
+                .iter()
+                .map(|&b| outline.signed_distance(steering_axis_position(p.h, b)))
+                .fold(f64::INFINITY, nan_min),
+        )
+    }
+
     /// `caster_inside` (SPEC 11.1): `g = max_i (s + c - d_i) / (s + c)`
     /// with `d_i` the signed distance from steering axis `p_i` to the
-    /// outline; `None` without an outline. Allocation free.
+    /// outline, that is `(s + c - min_i d_i) / (s + c)`; `None` without an
+    /// outline. Allocation free.
     #[must_use]
     pub fn caster_inside(&self, p: &CasterParams, betas: &[f64]) -> Option<f64> {
-        let outline = self.outline.as_ref()?;
         let sc = self.swept_radius(p) + self.clearance;
-        let g = betas
-            .iter()
-            .map(|&b| (sc - outline.signed_distance(steering_axis_position(p.h, b))) / sc)
-            .fold(f64::NEG_INFINITY, nan_max);
-        Some(g)
+        self.edge_distance_min(p, betas).map(|d| (sc - d) / sc)
     }
 
     /// `caster_clearance` (SPEC 11.1, `N >= 2`):
-    /// `g = max_{i<j} (2 s + c - |p_i - p_j|) / (2 s + c)`; `None` without
-    /// an outline or with fewer than 2 casters. Allocation free.
+    /// `g = max_{i<j} (2 s + c - |p_i - p_j|) / (2 s + c)`, that is with the
+    /// smallest spacing [`axis_spacing_min`]; `None` without an outline or
+    /// with fewer than 2 casters. Allocation free.
     #[must_use]
     pub fn caster_clearance(&self, p: &CasterParams, betas: &[f64]) -> Option<f64> {
         self.outline.as_ref()?;
-        if betas.len() < 2 {
-            return None;
-        }
         let gap = 2.0 * self.swept_radius(p) + self.clearance;
-        let mut g = f64::NEG_INFINITY;
-        for (i, &bi) in betas.iter().enumerate() {
-            let pi = steering_axis_position(p.h, bi);
-            for &bj in &betas[..i] {
-                let pj = steering_axis_position(p.h, bj);
-                g = nan_max(g, (gap - (pi[0] - pj[0]).hypot(pi[1] - pj[1])) / gap);
-            }
-        }
-        Some(g)
+        axis_spacing_min(p.h, betas).map(|d| (gap - d) / gap)
     }
 }
 
-/// `max` that keeps a NaN (a NaN constraint must not vanish in a maximum).
+/// The smallest distance between two steering axes `|p_i - p_j|` [m];
+/// `None` for fewer than 2. Allocation free.
+#[must_use]
+pub fn axis_spacing_min(h: f64, betas: &[f64]) -> Option<f64> {
+    if betas.len() < 2 {
+        return None;
+    }
+    let mut d = f64::INFINITY;
+    for (i, &bi) in betas.iter().enumerate() {
+        let pi = steering_axis_position(h, bi);
+        for &bj in &betas[..i] {
+            let pj = steering_axis_position(h, bj);
+            d = nan_min(d, (pi[0] - pj[0]).hypot(pi[1] - pj[1]));
+        }
+    }
+    Some(d)
+}
+
+/// `min` that keeps a NaN (a NaN constraint must not vanish in a minimum).
 #[inline]
-fn nan_max(a: f64, b: f64) -> f64 {
+fn nan_min(a: f64, b: f64) -> f64 {
     if a.is_nan() || b.is_nan() {
         f64::NAN
     } else {
-        a.max(b)
+        a.min(b)
     }
 }

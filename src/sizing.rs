@@ -508,7 +508,9 @@ pub struct Sizing {
     pub load_mass: f64,
     /// Load on the wheel `W = g m_load` [N].
     pub weight: f64,
-    /// The steering rate `n_turn` sized for [rev/s] (SPEC 3 A.8, 11.2).
+    /// The steering rate `n_turn` sized for [rev/s] (SPEC 3 A.8, 11.2);
+    /// files show it as `steer.wheel_speed_rpm` (`60 n_turn`).
+    #[serde(skip)]
     pub turn_rate: f64,
     pub drive: MotorSizing,
     pub steer: MotorSizing,

@@ -619,8 +619,11 @@ fn catalogue_inertia_feeds_the_physical_model() {
 }
 
 /// The optimiser lands on the binding constraints (g within 1e-9 of 0): the
-/// drive's speed line (below the free speed: the line, not the free speed,
-/// binds; the wheel radius is pushed down until it does) and the steering
+/// drive's speed line at its peak torque (SPEC 11.5, `drive_peak_speed`:
+/// with an acceleration the peak torque must still be there at top speed,
+/// which is stricter than the line at the continuous torque; below the free
+/// speed: the line, not the free speed, binds; the wheel radius is pushed
+/// down until it does) and the steering
 /// motor's current limit (30 A continuous and limit: the peak torque
 /// `k_t (30 - 1.3) = 3.28 / 179.7 * 28.7 = 0.523850862548692 N m` binds,
 /// far below the 3.28 N m stall). The result carries both motors inline
@@ -672,10 +675,11 @@ fn optimiser_lands_on_the_line_and_the_current_limit() {
             .unwrap()
     };
     assert!(
-        g("drive_speed").abs() < 1e-9,
-        "drive_speed {}",
-        g("drive_speed")
+        g("drive_peak_speed").abs() < 1e-9,
+        "drive_peak_speed {}",
+        g("drive_peak_speed")
     );
+    assert!(g("drive_speed") < -0.01, "drive_speed {}", g("drive_speed"));
     assert!(
         g("steer_peak_torque").abs() < 1e-9,
         "steer_peak_torque {}",
@@ -683,7 +687,7 @@ fn optimiser_lands_on_the_line_and_the_current_limit() {
     );
     let d = &e["sizing"]["drive"];
     let n = d["motor_speed_rpm"].as_f64().unwrap();
-    let t = d["motor_torque"].as_f64().unwrap();
+    let t = d["motor_peak_torque"].as_f64().unwrap();
     // The free-speed check alone would leave 4 % and more.
     assert!(n / 6000.0 - 1.0 < -0.04, "n = {n}");
     rel(n, 6000.0 * (1.0 - t / 7.09), 1e-9);

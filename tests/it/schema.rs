@@ -112,7 +112,6 @@ pub struct Sizing {
     pub total_mass: f64,
     pub load_mass: f64,
     pub weight: f64,
-    pub turn_rate: f64,
     pub drive: MotorSizing,
     pub steer: MotorSizing,
 }
