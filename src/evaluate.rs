@@ -14,7 +14,8 @@ use crate::physical::{Equivalent, Physical};
 fn is_thesis(m: &ModelKind) -> bool {
     *m == ModelKind::Thesis
 }
-use crate::sizing::{self, ConstraintReport, Constraints, Sizing};
+use crate::footprint::Geometry;
+use crate::sizing::{self, ConstraintKind, ConstraintReport, Constraints, Sizing};
 use crate::stability;
 
 /// A constraint counts as satisfied when `g <= FEASIBILITY_TOL`.
@@ -163,6 +164,37 @@ pub fn capability_of(d: &Design, ws: &mut capability::Workspace) -> Option<Desig
     ))
 }
 
+/// The footprint of a design (SPEC 11.1), when it has a `geometry` block.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FootprintReport {
+    /// The radius `s` each caster sweeps about its steering axis [m].
+    pub swept_radius: f64,
+    /// `geometry.clearance` [m].
+    pub clearance: f64,
+    /// The smallest signed distance from a steering axis to the outline [m]
+    /// (positive inside; the swept circle and the clearance fit when it is
+    /// at least `swept_radius + clearance`); without an outline, absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub edge_distance_min: Option<f64>,
+    /// The smallest distance between two steering axes [m] (the circles are
+    /// clear when it is at least `2 swept_radius + clearance`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub axis_spacing_min: Option<f64>,
+}
+
+impl FootprintReport {
+    /// The footprint of modules `p` at `betas` in `geo`.
+    #[must_use]
+    pub fn of(geo: &Geometry, p: &CasterParams, betas: &[f64]) -> Self {
+        FootprintReport {
+            swept_radius: geo.swept_radius(p),
+            clearance: geo.clearance,
+            edge_distance_min: geo.edge_distance_min(p, betas),
+            axis_spacing_min: crate::footprint::axis_spacing_min(p.h, betas),
+        }
+    }
+}
+
 /// Everything `evaluate` reports about a design.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
@@ -179,6 +211,9 @@ pub struct Evaluation {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sizing: Option<Sizing>,
     pub stability_margin: f64,
+    /// The footprint (SPEC 11.1), when the design has a `geometry` block.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub footprint: Option<FootprintReport>,
     /// The acceleration capability (SPEC 8), when both motors have a rating.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub acceleration: Option<AccelerationReport>,
@@ -201,7 +236,9 @@ pub struct SizingAndConstraints {
 }
 
 /// The sizing, stability margin and constraints of the design with
-/// `caster` and `betas`: cheap, allocation free.
+/// `caster` and `betas`: the motors' (SPEC 3, 10, 11.5), the stability
+/// margin's (SPEC 4) and, with an outline in `geometry`, the footprint's
+/// `caster_inside` and `caster_clearance` (SPEC 11.1). Cheap, allocation free.
 #[must_use]
 pub fn sizing_and_constraints(
     caster: &CasterParams,
@@ -209,10 +246,18 @@ pub fn sizing_and_constraints(
     sizing_spec: Option<&sizing::SizingSpec>,
     margin_min: Option<f64>,
     physical: Option<&Physical>,
+    geometry: Option<&Geometry>,
 ) -> SizingAndConstraints {
     let sz = sizing_spec.map(|s| sizing::size_model(caster, betas.len(), s, physical));
     let margin = stability::stability_margin(caster, betas);
-    let c = sizing::constraints(sz.as_ref(), margin, margin_min);
+    let mut c = sizing::constraints(sz.as_ref(), margin, margin_min);
+    if let Some(geo) = geometry {
+        c.set(ConstraintKind::CasterInside, geo.caster_inside(caster, betas));
+        c.set(
+            ConstraintKind::CasterClearance,
+            geo.caster_clearance(caster, betas),
+        );
+    }
     SizingAndConstraints {
         sizing: sz,
         stability_margin: margin,
@@ -229,6 +274,7 @@ pub fn design_constraints(d: &Design) -> SizingAndConstraints {
         d.sizing.as_ref(),
         d.margin_min,
         d.physical.as_ref().map(|p| &p.data),
+        d.geometry.as_ref(),
     )
 }
 
@@ -306,6 +352,10 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
         },
         sizing: sz,
         stability_margin: margin,
+        footprint: d
+            .geometry
+            .as_ref()
+            .map(|g| FootprintReport::of(g, &d.caster, &d.betas)),
         acceleration: cap.as_ref().map(AccelerationReport::of),
         constraints: c.report(FEASIBILITY_TOL),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),

@@ -373,6 +373,7 @@ fn point(
         d.sizing.as_ref(),
         d.margin_min,
         d.physical.as_ref().map(|p| &p.data),
+        d.geometry.as_ref(),
     );
     let (margin, c) = (sc.stability_margin, sc.constraints);
     let mut p = Point {

@@ -99,6 +99,15 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
             ConstraintKind::StabilityMargin => {
                 "g = (margin_min - margin) / margin_min; relaxing by e lowers margin_min by the factor 1 - e"
             }
+            ConstraintKind::CasterInside => {
+                "g = max_i (s + c - d_i) / (s + c); relaxing by e lets each swept circle (with its clearance) reach e (s + c) beyond the outline"
+            }
+            ConstraintKind::CasterClearance => {
+                "g = max_{i<j} (2 s + c - |p_i - p_j|) / (2 s + c); relaxing by e lets neighbouring swept circles overlap by e (2 s + c)"
+            }
+            ConstraintKind::DrivePeakSpeed | ConstraintKind::SteerPeakSpeed => {
+                "g = n / n_line(T_pk) - 1; relaxing by e is a torque-speed line whose speed at the peak torque is larger by the factor 1 + e"
+            }
             _ => {
                 "g = required / rating - 1; relaxing by e is a motor rating larger by the factor 1 + e"
             }

@@ -139,6 +139,7 @@ impl Job {
             sizing: design.sizing.clone(),
             margin_min: design.margin_min,
             physical: design.physical.as_ref().map(|p| p.data),
+            geometry: design.geometry.clone(),
             inertia: design.inertia_model(),
             space,
             limits: design.limits,

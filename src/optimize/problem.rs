@@ -43,6 +43,8 @@ pub struct JobModel {
     pub margin_min: Option<f64>,
     /// The physical model's data (SPEC 7), `None` for the thesis model.
     pub physical: Option<Physical>,
+    /// The footprint (SPEC 11.1), when the file has a `geometry` block.
+    pub geometry: Option<crate::footprint::Geometry>,
     /// The kinetic energy model of every evaluation (rebuilt per candidate
     /// when a gear ratio is free, since the rotors reflect through it).
     pub inertia: InertiaModel,
@@ -484,6 +486,7 @@ pub fn assess_design_full(m: &JobModel, s: &mut Scratch) -> (Assessment, Constra
         sizing,
         m.margin_min,
         m.physical.as_ref(),
+        m.geometry.as_ref(),
     );
     let (sz, mut c) = (sc.sizing, sc.constraints);
     let cap = if m.needs_capability() {

@@ -128,6 +128,30 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         "\nStability margin  {} {MARGIN_UNIT} (the centre's distance to the support polygon's edge, minus b, over h)",
         num(e.stability_margin, 5)
     );
+    if let Some(f) = &e.footprint {
+        let _ = writeln!(
+            s,
+            "\nFootprint (SPEC 11.1)\n  swept radius s  {} m (each caster about its steering axis), clearance c {} m",
+            num(f.swept_radius, 5),
+            num(f.clearance, 5)
+        );
+        if let Some(d) = f.edge_distance_min {
+            let _ = writeln!(
+                s,
+                "  nearest axis to the outline  {} m (fits when >= s + c = {} m)",
+                num(d, 5),
+                num(f.swept_radius + f.clearance, 5)
+            );
+        }
+        if let Some(d) = f.axis_spacing_min {
+            let _ = writeln!(
+                s,
+                "  closest two axes  {} m (clear when >= 2 s + c = {} m)",
+                num(d, 5),
+                num(2.0 * f.swept_radius + f.clearance, 5)
+            );
+        }
+    }
     if let Some(a) = &e.acceleration {
         let _ = writeln!(
             s,

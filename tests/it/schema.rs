@@ -42,10 +42,21 @@ pub struct Evaluation {
     pub metrics: Metrics,
     pub sizing: Option<Sizing>,
     pub stability_margin: f64,
+    pub footprint: Option<Footprint>,
     pub acceleration: Option<Acceleration>,
     pub constraints: Vec<Constraint>,
     pub tightest_constraint: Option<String>,
     pub feasible: bool,
+}
+
+/// `footprint` (SPEC 11.1), with a `geometry` block.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Footprint {
+    pub swept_radius: f64,
+    pub clearance: f64,
+    pub edge_distance_min: Option<f64>,
+    pub axis_spacing_min: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
