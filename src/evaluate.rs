@@ -252,7 +252,10 @@ pub fn sizing_and_constraints(
     let margin = stability::stability_margin(caster, betas);
     let mut c = sizing::constraints(sz.as_ref(), margin, margin_min);
     if let Some(geo) = geometry {
-        c.set(ConstraintKind::CasterInside, geo.caster_inside(caster, betas));
+        c.set(
+            ConstraintKind::CasterInside,
+            geo.caster_inside(caster, betas),
+        );
         c.set(
             ConstraintKind::CasterClearance,
             geo.caster_clearance(caster, betas),

@@ -74,9 +74,7 @@ impl<'de> Deserialize<'de> for Vertex {
                 let mut xy = [0.0; 2];
                 for (i, v) in xy.iter_mut().enumerate() {
                     *v = seq.next_element()?.ok_or_else(|| {
-                        de::Error::custom(format!(
-                            "a vertex is [x, y], two numbers (got {i})"
-                        ))
+                        de::Error::custom(format!("a vertex is [x, y], two numbers (got {i})"))
                     })?;
                 }
                 if seq.next_element::<de::IgnoredAny>()?.is_some() {
@@ -432,15 +430,13 @@ impl GeometrySpec {
                 Polygon::rectangle(*l, *w)
                     .map_err(|m| ("geometry.outline.rectangle".to_string(), m))?,
             ),
-            Some(Outline::Polygon(v)) => {
-                Some(Polygon::new(v.clone()).map_err(|(i, m)| {
-                    let key = match i {
-                        Some(i) => format!("geometry.outline.polygon[{i}]"),
-                        None => "geometry.outline.polygon".to_string(),
-                    };
-                    (key, m)
-                })?)
-            }
+            Some(Outline::Polygon(v)) => Some(Polygon::new(v.clone()).map_err(|(i, m)| {
+                let key = match i {
+                    Some(i) => format!("geometry.outline.polygon[{i}]"),
+                    None => "geometry.outline.polygon".to_string(),
+                };
+                (key, m)
+            })?),
         };
         Ok(Geometry {
             outline,

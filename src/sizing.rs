@@ -650,8 +650,7 @@ pub fn size_model(
         if d.coupling != 0.0 {
             // Driving at full speed while steering at the full turn rate.
             drive.motor_speed_rpm = 60.0 / std::f64::consts::TAU
-                * (g_drive * d.v_max / p.r
-                    + d.coupling.abs() * std::f64::consts::TAU * n_turn);
+                * (g_drive * d.v_max / p.r + d.coupling.abs() * std::f64::consts::TAU * n_turn);
             let omega = drive.motor_speed_rpm * RPM_TO_RAD_S;
             drive.motor_power = drive.motor_torque * omega;
             drive.motor_peak_power = drive.motor_peak_torque * omega;

@@ -148,17 +148,19 @@ pub(crate) fn base_figure(d: &isocaster::design::Design, worst_deg: f64) -> Resu
     let housing = geo.map_or(0.0, |g| g.housing_radius);
     let sample = format!("worst sample a = {worst_deg:.1}°");
     let title = format!("{}: footprint", d.name);
-    Ok(report::plot::footprint_picture(&report::plot::FootprintFigure {
-        title: &title,
-        caster: &d.caster,
-        betas: &d.betas,
-        phis: &phis,
-        sample: &sample,
-        swept_radius: isocaster::footprint::swept_radius(&d.caster, housing),
-        clearance: geo.map_or(0.0, |g| g.clearance),
-        outline: geo.and_then(|g| g.outline.as_ref()).map(|o| o.vertices()),
-        com: d.physical.as_ref().map_or([0.0, 0.0], |p| p.data.com),
-    })?)
+    Ok(report::plot::footprint_picture(
+        &report::plot::FootprintFigure {
+            title: &title,
+            caster: &d.caster,
+            betas: &d.betas,
+            phis: &phis,
+            sample: &sample,
+            swept_radius: isocaster::footprint::swept_radius(&d.caster, housing),
+            clearance: geo.map_or(0.0, |g| g.clearance),
+            outline: geo.and_then(|g| g.outline.as_ref()).map(|o| o.vertices()),
+            com: d.physical.as_ref().map_or([0.0, 0.0], |p| p.data.com),
+        },
+    )?)
 }
 
 /// Every file `optimize` can write into its output directory.

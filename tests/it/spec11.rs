@@ -314,7 +314,9 @@ fn footprint_constraints_against_the_oracle() {
             rng.random_range(0.05..0.3),
             rng.random_range(0.02..0.04),
         );
-        let s = ((p.b + p.r).powi(2) + (p.t / 2.0).powi(2)).sqrt().max(housing);
+        let s = ((p.b + p.r).powi(2) + (p.t / 2.0).powi(2))
+            .sqrt()
+            .max(housing);
         let pts: Vec<[f64; 2]> = betas.iter().map(|&b| axis(p.h, b)).collect();
         let want_in = pts
             .iter()
@@ -376,7 +378,14 @@ fn polygon_validation() {
     assert_eq!(e.0, Some(1));
     assert!(e.1.contains("finite"));
     // A collinear vertex on a straight edge is fine; so is either orientation.
-    let ok = Polygon::new(vec![[0.0, 0.0], [0.2, 0.0], [0.4, 0.0], [0.4, 0.3], [0.0, 0.3]]).unwrap();
+    let ok = Polygon::new(vec![
+        [0.0, 0.0],
+        [0.2, 0.0],
+        [0.4, 0.0],
+        [0.4, 0.3],
+        [0.0, 0.3],
+    ])
+    .unwrap();
     rel(ok.area(), 0.12, 1e-12);
     let cw = Polygon::new(vec![[0.0, 0.3], [0.4, 0.3], [0.4, 0.0], [0.0, 0.0]]).unwrap();
     rel(cw.area(), 0.12, 1e-12);
@@ -485,7 +494,11 @@ fn spec_facts_kinematic_turn_rate() {
     printed(z.turn_rate, 9.549_30, 5);
     rel(z.turn_rate, 1.2 / 0.02 / TAU, 1e-15);
     printed(z.steer.motor_speed_rpm, 42_972.0, 0);
-    rel(z.steer.motor_speed_rpm, 60.0 * 1.2 / 0.02 / TAU * 75.0, 1e-12);
+    rel(
+        z.steer.motor_speed_rpm,
+        60.0 * 1.2 / 0.02 / TAU * 75.0,
+        1e-12,
+    );
     rel(z.steer.wheel_speed_rpm, 60.0 * 1.2 / 0.02 / TAU, 1e-12);
 
     let path = root().join("problems/tidybot-class.json");
@@ -494,7 +507,10 @@ fn spec_facts_kinematic_turn_rate() {
     s.steer.turn_rate = TurnRate::Kinematic;
     let pm = d.physical.as_ref().unwrap();
     let z = sizing::size_model(&d.caster, 4, &s, Some(&pm.data));
-    assert_eq!((d.caster.b, s.drive.v_max, s.steer.gear_ratio()), (0.014, 0.5, 12.8));
+    assert_eq!(
+        (d.caster.b, s.drive.v_max, s.steer.gear_ratio()),
+        (0.014, 0.5, 12.8)
+    );
     printed(z.turn_rate, 5.684_11, 5);
     printed(z.steer.motor_speed_rpm, 4_365.0, 0);
     // The coupled drive speed (SPEC 7) uses the same rate: driving at full
@@ -569,7 +585,10 @@ fn peak_at_speed_against_the_torque_speed_line() {
                     if line(mid) > t { lo = mid } else { hi = mid }
                 }
                 let want = m.motor_speed_rpm / (0.5 * (lo + hi)) - 1.0;
-                assert!((got - want).abs() <= 1e-9 * (1.0 + want.abs()), "{got} vs {want}");
+                assert!(
+                    (got - want).abs() <= 1e-9 * (1.0 + want.abs()),
+                    "{got} vs {want}"
+                );
                 assert_eq!(got <= 0.0, line(m.motor_speed_rpm) >= t, "g = {got}");
                 signs[usize::from(got <= 0.0)] += 1;
             }
@@ -589,4 +608,261 @@ fn peak_at_speed_against_the_torque_speed_line() {
     let z = size(&p, 4, &s);
     let c = sizing::constraints(Some(&z), 0.3, None);
     assert!(c.get(K::DriveTorque).is_some() && c.get(K::DrivePeakSpeed).is_none());
+}
+
+// ------------------------------------------------- through the binary --
+
+fn evaluate_json(dir: &std::path::Path, name: &str, v: &Value) -> Value {
+    let f = dir.join(format!("{name}.json"));
+    std::fs::write(&f, v.to_string()).unwrap();
+    let o = run(&["evaluate", f.to_str().unwrap(), "--json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+fn constraint(e: &Value, name: &str) -> Option<f64> {
+    e["constraints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"] == name)
+        .map(|c| c["value"].as_f64().unwrap())
+}
+
+/// `evaluate --json` of random designs in both models (off-centre,
+/// non-polar placements, random non-convex outlines, clearances and
+/// housings): `caster_inside`, `caster_clearance` and `footprint` against
+/// the oracle to 1e-9.
+#[test]
+fn evaluate_reports_the_footprint_in_both_models() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut rng = StdRng::seed_from_u64(11_0001);
+    for base in ["thesis-appendix-a", "tidybot-class"] {
+        let text = std::fs::read_to_string(root().join(format!("problems/{base}.json"))).unwrap();
+        for k in 0..8 {
+            let mut v: Value = serde_json::from_str(&text).unwrap();
+            let n = rng.random_range(3..6);
+            let mut angles: Vec<f64> = (0..n)
+                .map(|i| 360.0 * i as f64 / n as f64 + rng.random_range(-20.0..20.0))
+                .collect();
+            angles[0] = 0.0;
+            let p = caster(
+                rng.random_range(0.012..0.04),
+                rng.random_range(0.03..0.07),
+                rng.random_range(0.18..0.3),
+                rng.random_range(0.02..0.04),
+            );
+            for key in ["b", "r", "h", "t"] {
+                v["design"][key] = json!(p.by_name(key).unwrap());
+            }
+            v["wheels"] = json!({"count": n, "placement": {"angles_deg": angles}});
+            let poly = star(&mut rng, 7 + k);
+            let clearance = rng.random_range(0.0..0.01);
+            let housing = if k % 2 == 0 { 0.09 } else { 0.0 };
+            v["geometry"] = json!({"outline": {"polygon": poly}, "clearance": clearance,
+                                   "housing_radius": housing});
+            let e = evaluate_json(dir.path(), &format!("{base}-{k}"), &v);
+            let s = ((p.b + p.r).powi(2) + (p.t / 2.0).powi(2))
+                .sqrt()
+                .max(housing);
+            let pts: Vec<[f64; 2]> = angles.iter().map(|a| axis(p.h, a.to_radians())).collect();
+            let dmin = pts
+                .iter()
+                .map(|&q| oracle_signed(&poly, q))
+                .fold(f64::INFINITY, f64::min);
+            let mut spacing = f64::INFINITY;
+            for i in 0..n {
+                for j in 0..i {
+                    spacing = spacing.min((pts[i][0] - pts[j][0]).hypot(pts[i][1] - pts[j][1]));
+                }
+            }
+            let close = |a: f64, b: f64| assert!((a - b).abs() <= 1e-9, "{base} {k}: {a} vs {b}");
+            close(
+                constraint(&e, "caster_inside").unwrap(),
+                (s + clearance - dmin) / (s + clearance),
+            );
+            close(
+                constraint(&e, "caster_clearance").unwrap(),
+                (2.0 * s + clearance - spacing) / (2.0 * s + clearance),
+            );
+            let f = &e["footprint"];
+            close(f["swept_radius"].as_f64().unwrap(), s);
+            close(f["edge_distance_min"].as_f64().unwrap(), dmin);
+            close(f["axis_spacing_min"].as_f64().unwrap(), spacing);
+            let feasible_fp = dmin >= s + clearance && spacing >= 2.0 * s + clearance;
+            if !feasible_fp {
+                assert_eq!(e["feasible"], false, "{base} {k}");
+            }
+        }
+    }
+}
+
+/// The footprint in a job: with a 0.8 x 0.8 m outline the init template's
+/// optimum has `caster_inside` active (g = 0), in `result.active` with a
+/// sensitivity that a re-solve with the outline 1 mm larger confirms (the
+/// nearest edge moves out by 1 mm, so g falls by 1 mm / (s + c)); base.svg
+/// is written and shown in report.html; compare, sweep and pareto see it.
+#[test]
+fn caster_inside_binds_and_is_reported_everywhere() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("fit.json");
+    let o = run(&["init", p.to_str().unwrap(), "-q"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let mut v: Value = serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
+    assert_eq!(v["sizing"]["steer"]["turn_rate"], "kinematic");
+    let solve = |v: &Value, tag: &str| -> Value {
+        let f = dir.path().join(format!("{tag}.json"));
+        std::fs::write(&f, v.to_string()).unwrap();
+        let out = dir.path().join(tag);
+        let o = run(&[
+            "optimize",
+            f.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "-q",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        serde_json::from_str(&std::fs::read_to_string(out.join("result.json")).unwrap()).unwrap()
+    };
+    v["geometry"]["outline"] = json!({"rectangle": [0.8, 0.8]});
+    let r = solve(&v, "tight");
+    let e = &r["result"]["evaluation"];
+    let g = constraint(e, "caster_inside").unwrap();
+    assert!(g.abs() < 1e-9, "caster_inside g = {g}");
+    let active = r["result"]["active"].as_array().unwrap();
+    let entry = active
+        .iter()
+        .find(|a| a["name"] == "caster_inside")
+        .expect("caster_inside is active");
+    let mu = entry["sensitivity"].as_f64().unwrap();
+    assert!(mu > 0.0, "{entry}");
+    let s = e["footprint"]["swept_radius"].as_f64().unwrap();
+    let c = e["footprint"]["clearance"].as_f64().unwrap();
+    let f0 = e["metrics"]["objective"].as_f64().unwrap();
+    let delta = 1e-3;
+    v["geometry"]["outline"] = json!({"rectangle": [0.8 + 2.0 * delta, 0.8 + 2.0 * delta]});
+    let f1 = solve(&v, "relaxed")["result"]["evaluation"]["metrics"]["objective"]
+        .as_f64()
+        .unwrap();
+    let predicted = mu * delta / (s + c);
+    let measured = f0 - f1;
+    assert!(
+        (measured - predicted).abs() <= 0.1 * predicted,
+        "re-solve: {measured}, predicted {predicted}"
+    );
+
+    let out = dir.path().join("tight");
+    let svg = std::fs::read_to_string(out.join("base.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("swept circle"));
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(html.contains("base.svg") && html.contains("caster_inside"));
+    assert!(html.contains("swept circle, s = "));
+
+    // compare: the template (outline too small for its r) is infeasible
+    // with caster_inside its tightest constraint.
+    let tight = dir.path().join("tight.json");
+    let o = run(&[
+        "compare",
+        "--json",
+        tight.to_str().unwrap(),
+        out.join("result.json").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let cmp: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let start = cmp
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["file"].as_str().unwrap().ends_with("tight.json"))
+        .unwrap();
+    assert_eq!(start["tightest_constraint"], "caster_inside");
+    assert_eq!(start["feasible"], false);
+
+    // sweep: large wheels do not fit.
+    let o = run(&[
+        "sweep",
+        tight.to_str().unwrap(),
+        "--x",
+        "r:0.03:0.1:8",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let sw: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let last = sw["points"].as_array().unwrap().last().unwrap().clone();
+    assert_eq!(last["tightest_constraint"], "caster_inside", "{last}");
+    assert_eq!(last["feasible"], false);
+
+    // pareto: every point respects the outline.
+    let par = dir.path().join("par");
+    let o = run(&[
+        "pareto",
+        tight.to_str().unwrap(),
+        "--objectives",
+        "translational,motor_torque",
+        "--points",
+        "3",
+        "--out",
+        par.to_str().unwrap(),
+        "-q",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let mut points = 0;
+    for entry in std::fs::read_dir(&par).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|x| x == "json") {
+            let r: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+            let g = constraint(&r["result"]["evaluation"], "caster_inside").unwrap();
+            assert!(g <= 1e-9, "{}: caster_inside {g}", path.display());
+            points += 1;
+        }
+    }
+    assert!(points >= 2);
+}
+
+/// The motor sheet says which steering rate it sized for and why: the
+/// kinematic rate with its formula and numbers, or the given constant with
+/// what a holonomic base would need.
+#[test]
+fn the_motor_sheet_says_which_steering_rate() {
+    let o = run(&["motors", "problems/thesis-appendix-a.json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let md = stdout(&o);
+    assert!(md.contains("sized for the given 0.5 rev/s"), "{md}");
+    assert!(md.contains("9.5493 rev/s"), "{md}");
+    assert!(md.contains("42972 rpm"), "{md}");
+    let dir = tempfile::tempdir().unwrap();
+    let mut v: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("problems/thesis-appendix-a.json")).unwrap(),
+    )
+    .unwrap();
+    v["sizing"]["steer"]["turn_rate"] = json!("kinematic");
+    v["sizing"]["yaw_rate_max"] = json!(0.8);
+    let f = dir.path().join("k.json");
+    std::fs::write(&f, v.to_string()).unwrap();
+    let o = run(&["motors", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let md = stdout(&o);
+    // (1.2 + 0.8 x 0.325) / 0.02 + 0.8 = 73.8 rad/s = 11.7456 rev/s.
+    let rate = (1.2 + 0.8 * 0.325) / 0.02 + 0.8;
+    assert!(md.contains("\"kinematic\""), "{md}");
+    assert!(
+        md.contains(&format!(
+            "= {} rad/s",
+            isocaster::report::format::sheet(rate)
+        )),
+        "{md}"
+    );
+    assert!(
+        md.contains(&format!(
+            "sized for {} rev/s",
+            isocaster::report::format::sheet(rate / TAU)
+        )),
+        "{md}"
+    );
+    let e = evaluate_json(dir.path(), "k2", &v);
+    rel(
+        e["sizing"]["steer"]["motor_speed_rpm"].as_f64().unwrap(),
+        60.0 * rate / TAU * 75.0,
+        1e-12,
+    );
 }

@@ -517,7 +517,11 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
     };
     let mut entries = Vec::new();
     if outline.is_some() {
-        entries.push(LegendEntry::patch("outline (geometry.outline)", OUTLINE_FILL, false));
+        entries.push(LegendEntry::patch(
+            "outline (geometry.outline)",
+            OUTLINE_FILL,
+            false,
+        ));
     }
     entries.push(LegendEntry::line(
         &format!("swept circle, s = {} m", format::short(s)),
@@ -585,7 +589,10 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
         let mut chart = equal_aspect_chart(root, &body, bbox, "x_B [m]", "y_B [m]", &entries)?;
         if let Some(v) = outline {
             let pts: Vec<(f64, f64)> = v.iter().map(|q| (q[0], q[1])).collect();
-            chart.draw_series(std::iter::once(Polygon::new(pts.clone(), OUTLINE_FILL.filled())))?;
+            chart.draw_series(std::iter::once(Polygon::new(
+                pts.clone(),
+                OUTLINE_FILL.filled(),
+            )))?;
             let mut closed = pts;
             closed.push(closed[0]);
             chart.draw_series(LineSeries::new(closed, OUTLINE_EDGE.stroke_width(2)))?;
@@ -659,8 +666,7 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
         // The centre of mass.
         let m = (fig.com[0], fig.com[1]);
         chart.plotting_area().draw(
-            &(EmptyElement::at(m)
-                + Polygon::new(Marker::Diamond.vertices(5), REF_RED.filled())),
+            &(EmptyElement::at(m) + Polygon::new(Marker::Diamond.vertices(5), REF_RED.filled())),
         )?;
         chart.draw_series(std::iter::once(Circle::new(
             (0.0, 0.0),
