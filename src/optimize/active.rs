@@ -17,7 +17,7 @@
 //! `g = (m_min - m) / m_min`, it is `m_min` smaller by the factor `1 - e`.
 
 use super::Job;
-use super::problem::{Scratch, assess_design_full};
+use super::problem::Scratch;
 use crate::sizing::ConstraintKind;
 
 /// A constraint counts as active when `g >= -ACTIVE_TOL` (`g` is relative).
@@ -33,15 +33,14 @@ pub use crate::spec::ActiveEntry;
 /// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`).
 #[must_use]
 pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
-    let m = &job.model;
-    let space = &m.space;
+    let space = &job.space;
     let names = space.names();
     let (lo, hi) = space.bounds();
     let np = space.params.len();
-    let mut scratch = Scratch::new(m);
+    let mut scratch = Scratch::new(job);
     let mut eval = |x: &[f64]| {
-        scratch.decode(m, x);
-        let (a, c) = assess_design_full(m, &mut scratch);
+        scratch.decode(job, x);
+        let (a, c) = scratch.assess(job);
         (a.objective, c)
     };
     let (_, c0) = eval(x);
@@ -85,11 +84,15 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
         a[(i, cons.len() + j)] = s;
     }
     let rhs = -&gf;
-    let lambda = a
-        .clone()
-        .svd(true, true)
-        .solve(&rhs, 1e-12)
-        .unwrap_or_else(|_| nalgebra::DVector::zeros(k));
+    // A gradient the model could not evaluate (a neighbour outside what it
+    // can compute) has no multipliers: NaN, never a panic or an endless SVD
+    // (nalgebra's SVD neither converges nor sorts on non-finite entries).
+    let finite = a.iter().chain(rhs.iter()).all(|v| v.is_finite());
+    let lambda = finite
+        .then(|| nalgebra::linalg::SVD::try_new(a.clone(), true, true, f64::EPSILON, 10_000))
+        .flatten()
+        .and_then(|svd| svd.solve(&rhs, 1e-12).ok())
+        .unwrap_or_else(|| nalgebra::DVector::from_element(k, f64::NAN));
     let resid = (&a * &lambda - &rhs).norm();
     let scale = gf.norm();
     let residual = if scale > 0.0 { resid / scale } else { 0.0 };

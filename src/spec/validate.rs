@@ -165,6 +165,10 @@ impl ProblemFile {
             }
             None => None,
         };
+        if let (Some(_), Some(sz)) = (&physical, &sizing) {
+            crate::physical::check_motor_rotors(&sz.motor_rotors())
+                .map_err(|(k, m)| InputError::new(file, k, m))?;
+        }
         let margin_min = self
             .constraints
             .as_ref()
@@ -370,7 +374,24 @@ impl ProblemFile {
                 return Err(InputError::new(
                     file,
                     key,
-                    format!("bounds must be finite with 1 <= lower < upper (got [{lo}, {hi}])"),
+                    format!(
+                        "bounds must be finite with 1 <= lower < upper (got [{}, {}])",
+                        compact(lo),
+                        compact(hi)
+                    ),
+                ));
+            }
+            if self.model == ModelKind::Physical && hi > crate::physical::MAX_COEFFICIENT {
+                // The rotor behind it is a rotating element of the model
+                // (SPEC 7): its rate coefficient has the model's limit.
+                return Err(InputError::new(
+                    file,
+                    key,
+                    format!(
+                        "upper bound {} is beyond what the physical model evaluates: a gear ratio is a rotor's rate coefficient, at most {} (the whole search box must lie inside)",
+                        compact(hi),
+                        compact(crate::physical::MAX_COEFFICIENT)
+                    ),
                 ));
             }
         }
@@ -591,7 +612,14 @@ pub(crate) fn names_of(
     file: &Path,
     which: &str,
     names: &MotorNames,
-) -> Result<(String, crate::catalogue::CurrentLimits, Vec<String>), InputError> {
+) -> Result<
+    (
+        crate::catalogue::Catalogue,
+        crate::catalogue::CurrentLimits,
+        Vec<String>,
+    ),
+    InputError,
+> {
     let key = format!("variables.{which}_motor");
     let block = pf.sizing.as_ref().and_then(|s| match which {
         "drive" => s.drive.motor.as_ref(),
@@ -618,8 +646,20 @@ pub(crate) fn names_of(
     if list.is_empty() {
         return Err(InputError::new(file, key, "lists no motor"));
     }
+    if list.len() > MAX_COMBINATIONS {
+        // Refused before the names are checked (each against the others).
+        return Err(InputError::new(
+            file,
+            key,
+            format!(
+                "{} motors: at most {MAX_COMBINATIONS} motor combinations in all (drive motors x steering motors)",
+                list.len()
+            ),
+        ));
+    }
+    let mut seen = std::collections::HashSet::with_capacity(list.len());
     for (i, n) in list.iter().enumerate() {
-        if list[..i].contains(n) {
+        if !seen.insert(n.as_str()) {
             return Err(InputError::new(
                 file,
                 format!("{key}[{i}]"),
@@ -636,7 +676,7 @@ pub(crate) fn names_of(
             return Err(InputError::new(file, k, m));
         }
     }
-    Ok((catalogue.clone(), *limits, list))
+    Ok((cat, *limits, list))
 }
 
 /// Checks `variables.drive_motor` / `steer_motor` (called by file
@@ -646,17 +686,27 @@ pub fn validate_choices(
     file: &Path,
     vars: &VariablesSpec,
 ) -> Result<(), InputError> {
-    let mut count = 1usize;
-    for (which, names) in [("drive", &vars.drive_motor), ("steer", &vars.steer_motor)] {
+    // The limit is on the combinations (SPEC 10): the product of the two
+    // lists' lengths ("all": every motor of the catalogue), a fixed motor
+    // counting 1.
+    let mut counts = [1usize; 2];
+    for (i, (which, names)) in [("drive", &vars.drive_motor), ("steer", &vars.steer_motor)]
+        .into_iter()
+        .enumerate()
+    {
         if let Some(names) = names {
-            count = count.saturating_mul(names_of(pf, file, which, names)?.2.len());
+            counts[i] = names_of(pf, file, which, names)?.2.len();
         }
     }
+    let count = counts[0].saturating_mul(counts[1]);
     if count > MAX_COMBINATIONS {
         return Err(InputError::new(
             file,
-            "variables",
-            format!("{count} motor combinations: at most {MAX_COMBINATIONS}"),
+            "variables.steer_motor",
+            format!(
+                "{} steering motors with {} drive motors (variables.drive_motor) make {count} motor combinations: at most {MAX_COMBINATIONS}",
+                counts[1], counts[0]
+            ),
         ));
     }
     Ok(())

@@ -8,8 +8,10 @@ mod golden;
 mod schema;
 
 mod active;
+mod agreement;
 mod capability;
 mod catalogue;
+mod catalogue_files;
 mod cli;
 mod compare;
 mod fast_paths;
@@ -17,6 +19,7 @@ mod files_reference;
 mod gear_pareto;
 mod interrupts;
 mod math;
+mod model_domain;
 mod motor_choice;
 mod optimize;
 mod physical;

@@ -15,6 +15,25 @@ use super::problem::{Evaluator, HistoryPoint};
 use crate::spec::SolverName;
 pub use polish::polish;
 
+/// A cost that never errors: argmin's Nelder-Mead unwraps the costs of its
+/// initial simplex (`NelderMead::init`), so the evaluator's "interrupted"
+/// error there would panic. Once the job is interrupted every cost is
+/// infinite instead, which ends nothing early but costs nothing either (the
+/// evaluator returns before any work); the start is marked cut short and
+/// its best so far stands.
+pub(crate) struct Unfailing<P>(pub P);
+
+impl<P> argmin::core::CostFunction for Unfailing<P>
+where
+    P: argmin::core::CostFunction<Param = Vec<f64>, Output = f64>,
+{
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, z: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        Ok(self.0.cost(z).unwrap_or(f64::INFINITY))
+    }
+}
+
 /// The outcome of one start.
 #[derive(Clone, Debug)]
 pub struct StartResult {
@@ -48,7 +67,7 @@ pub fn start_seed(seed: u64, i: usize) -> u64 {
 pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> Option<StartResult> {
     let seed = start_seed(settings.seed, i);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
-    let space = &ev.model.space;
+    let space = &ev.job.space;
     let (lo, hi) = space.bounds();
     // Every start knows the problem's own design.
     if ev.cost(x0).is_err() {
