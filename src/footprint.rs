@@ -414,7 +414,7 @@ impl GeometrySpec {
             ("clearance", self.clearance),
             ("housing_radius", self.housing_radius),
         ] {
-            if !v.is_finite() || v < 0.0 || v > MAX_COORDINATE {
+            if !v.is_finite() || !(0.0..=MAX_COORDINATE).contains(&v) {
                 return Err((
                     format!("geometry.{key}"),
                     format!(

@@ -411,7 +411,7 @@ pub fn check_motor_rotors(m: &MotorRotors) -> Result<(), KeyError> {
             "(a rate coefficient)",
         ),
     ] {
-        if !(v.abs() <= max) {
+        if v.is_nan() || v.abs() > max {
             return Err((
                 key.to_string(),
                 format!(

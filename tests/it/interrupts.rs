@@ -190,7 +190,7 @@ fn check_interrupted_choice(
         )
     };
     assert!(
-        finished.windows(2).all(|w| key(&w[0]) <= key(&w[1])),
+        finished.windows(2).all(|w| key(w[0]) <= key(w[1])),
         "SIG{sig}: ranked by objective: {finished:?}"
     );
     // A ranked combination is a finished one: its objective is that of the

@@ -167,7 +167,6 @@ pub fn base_picture(
     let hull = crate::stability::convex_hull(&axes);
     let d_edge = crate::stability::signed_distance(&hull, [0.0, 0.0]);
     let r_margin = d_edge - b;
-    const SUPPORT_GREEN: RGBColor = RGBColor(44, 160, 44);
     if hull.len() >= 3 {
         entries.push(LegendEntry::line(
             "support polygon (steering axes)",
@@ -228,16 +227,7 @@ pub fn base_picture(
             RGBColor(100, 100, 100).stroke_width(2),
         ))?;
         // Support polygon and the margin circle.
-        if hull.len() >= 3 {
-            let mut poly: Vec<(f64, f64)> = hull.iter().map(|p| (p[0], p[1])).collect();
-            poly.push(poly[0]);
-            chart.draw_series(DashedLineSeries::new(
-                poly,
-                8,
-                5,
-                SUPPORT_GREEN.stroke_width(2),
-            ))?;
-        }
+        draw_support(&mut chart, &hull)?;
         if r_margin.is_finite() && r_margin > 0.0 {
             let ring: Vec<(f64, f64)> = (0..=180)
                 .map(|i| {
@@ -507,7 +497,6 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
     const OUTLINE_FILL: RGBColor = RGBColor(236, 236, 236);
     const OUTLINE_EDGE: RGBColor = RGBColor(70, 70, 70);
     const SWEPT_BLUE: RGBColor = RGBColor(31, 119, 180);
-    const SUPPORT_GREEN: RGBColor = RGBColor(44, 160, 44);
     const WHEEL_BROWN: RGBColor = RGBColor(140, 86, 75);
     let plain = |color: RGBColor, width: u32, dashed: bool| LineStyle {
         color,
@@ -597,16 +586,7 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
             closed.push(closed[0]);
             chart.draw_series(LineSeries::new(closed, OUTLINE_EDGE.stroke_width(2)))?;
         }
-        if support.len() >= 3 {
-            let mut pts: Vec<(f64, f64)> = support.iter().map(|q| (q[0], q[1])).collect();
-            pts.push(pts[0]);
-            chart.draw_series(DashedLineSeries::new(
-                pts,
-                8,
-                5,
-                SUPPORT_GREEN.stroke_width(2),
-            ))?;
-        }
+        draw_support(&mut chart, &support)?;
         for (i, (&beta, &phi)) in fig.betas.iter().zip(fig.phis).enumerate() {
             let a = axes[i];
             let colour = if bad[i] { REF_RED } else { SWEPT_BLUE };
@@ -675,4 +655,22 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
         )))?;
         Ok(())
     })
+}
+
+/// The support polygon's colour (green, dashed).
+const SUPPORT_GREEN: RGBColor = RGBColor(44, 160, 44);
+
+/// A support polygon `hull` (3 or more vertices) as a closed dashed green line.
+fn draw_support(chart: &mut Chart<'_, '_>, hull: &[[f64; 2]]) -> Result<()> {
+    if hull.len() >= 3 {
+        let mut poly: Vec<(f64, f64)> = hull.iter().map(|p| (p[0], p[1])).collect();
+        poly.push(poly[0]);
+        chart.draw_series(DashedLineSeries::new(
+            poly,
+            8,
+            5,
+            SUPPORT_GREEN.stroke_width(2),
+        ))?;
+    }
+    Ok(())
 }
