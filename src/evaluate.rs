@@ -21,6 +21,7 @@ use crate::physical::Equivalent;
 fn is_thesis(m: &ModelKind) -> bool {
     *m == ModelKind::Thesis
 }
+use crate::footprint::Geometry;
 use crate::sizing::{self, ConstraintKind, ConstraintReport, Constraints, Sizing};
 use crate::stability;
 
@@ -220,6 +221,37 @@ impl LambdaReport {
     }
 }
 
+/// The footprint of a design (SPEC 11.1), when it has a `geometry` block.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FootprintReport {
+    /// The radius `s` each caster sweeps about its steering axis [m].
+    pub swept_radius: f64,
+    /// `geometry.clearance` [m].
+    pub clearance: f64,
+    /// The smallest signed distance from a steering axis to the outline [m]
+    /// (positive inside; the swept circle and the clearance fit when it is
+    /// at least `swept_radius + clearance`); without an outline, absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub edge_distance_min: Option<f64>,
+    /// The smallest distance between two steering axes [m] (the circles are
+    /// clear when it is at least `2 swept_radius + clearance`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub axis_spacing_min: Option<f64>,
+}
+
+impl FootprintReport {
+    /// The footprint of modules `p` at `betas` in `geo`.
+    #[must_use]
+    pub fn of(geo: &Geometry, p: &CasterParams, betas: &[f64]) -> Self {
+        FootprintReport {
+            swept_radius: geo.swept_radius(p),
+            clearance: geo.clearance,
+            edge_distance_min: geo.edge_distance_min(p, betas),
+            axis_spacing_min: crate::footprint::axis_spacing_min(p.h, betas),
+        }
+    }
+}
+
 /// Everything `evaluate` reports about a design.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
@@ -236,6 +268,9 @@ pub struct Evaluation {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sizing: Option<Sizing>,
     pub stability_margin: f64,
+    /// The footprint (SPEC 11.1), when the design has a `geometry` block.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub footprint: Option<FootprintReport>,
     /// The acceleration capability (SPEC 8), when both motors have a rating.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub acceleration: Option<AccelerationReport>,
@@ -367,6 +402,17 @@ pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -
     });
     let margin = stability::stability_margin(&d.caster, &d.betas);
     let mut c = sizing::constraints(sz.as_ref(), margin, d.margin_min);
+    // The footprint (SPEC 11.1), with an outline.
+    if let Some(geo) = &d.geometry {
+        c.set(
+            ConstraintKind::CasterInside,
+            geo.caster_inside(&d.caster, &d.betas),
+        );
+        c.set(
+            ConstraintKind::CasterClearance,
+            geo.caster_clearance(&d.caster, &d.betas),
+        );
+    }
     let cap = if with_capability || goal.needs_capability(d) {
         d.sizing.as_ref().and_then(|spec| {
             let tr = capability::Transmission::from_sizing(spec)?;
@@ -532,6 +578,10 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
         },
         sizing: a.sizing,
         stability_margin: a.stability_margin,
+        footprint: d
+            .geometry
+            .as_ref()
+            .map(|g| FootprintReport::of(g, &d.caster, &d.betas)),
         acceleration: a.capability.as_ref().map(AccelerationReport::of),
         constraints: c.report(),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),

@@ -33,4 +33,5 @@ mod report_html;
 mod reproduce;
 mod simulate;
 mod sizing;
+mod spec11;
 mod sweep_simulate;
