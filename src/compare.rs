@@ -53,17 +53,15 @@ pub struct Candidate {
     pub feasible: bool,
 }
 
-/// Ranks evaluated candidates: feasible before infeasible, then by
-/// objective; ties keep the order given.
+/// Ranks evaluated candidates ([`crate::sizing::feasible_first`]: feasible
+/// ones by objective, infeasible ones by total violation); ties keep the
+/// order given.
 #[must_use]
 pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
     let mut order: Vec<usize> = (0..items.len()).collect();
     order.sort_by(|&i, &j| {
         let (a, b) = (&items[i].1, &items[j].1);
-        (!a.feasible)
-            .cmp(&!b.feasible)
-            .then(a.metrics.objective.total_cmp(&b.metrics.objective))
-            .then(i.cmp(&j))
+        crate::sizing::feasible_first(rank_key(a), rank_key(b)).then(i.cmp(&j))
     });
     let best = order
         .first()
@@ -125,6 +123,17 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
             }
         })
         .collect()
+}
+
+/// `(feasible, objective, violation)` of an evaluation, the key of
+/// [`crate::sizing::feasible_first`].
+fn rank_key(e: &Evaluation) -> (bool, f64, f64) {
+    let violation = e
+        .constraints
+        .iter()
+        .map(|c| crate::sizing::violation(c.value))
+        .sum();
+    (e.feasible, e.metrics.objective, violation)
 }
 
 fn opt(v: Option<f64>, sig: usize) -> String {

@@ -698,8 +698,10 @@ pub struct ConstraintReport {
     pub satisfied: bool,
 }
 
+/// How far `g` violates its constraint: `max(0, g)`, infinite for NaN.
+#[must_use]
 #[inline]
-fn violation(g: f64) -> f64 {
+pub fn violation(g: f64) -> f64 {
     if g.is_nan() {
         f64::INFINITY
     } else {
@@ -807,6 +809,23 @@ impl Constraints {
             })
             .collect()
     }
+}
+
+/// The one "feasible first" ranking of every command (optimize's starts,
+/// a motor choice's combinations, compare's candidates): feasible designs
+/// before infeasible ones; feasible ones by objective, infeasible ones by
+/// total violation (`sum max(0, g)`), lower first (`f64::total_cmp`, so a
+/// NaN positive value last). Each argument is `(feasible, objective,
+/// violation)`; equal keys compare equal (the caller keeps its order).
+#[must_use]
+pub fn feasible_first(a: (bool, f64, f64), b: (bool, f64, f64)) -> std::cmp::Ordering {
+    (!a.0).cmp(&!b.0).then_with(|| {
+        if a.0 {
+            a.1.total_cmp(&b.1)
+        } else {
+            a.2.total_cmp(&b.2)
+        }
+    })
 }
 
 /// The constraint values of a design (SPEC 3): for each motor with a rating,

@@ -139,8 +139,8 @@ impl PlanResult {
 }
 
 /// Runs every job of `plan` in parallel (each job's starts in parallel
-/// too) and chooses the best of the finished ones: feasible first, then the
-/// lower objective, ties in combination order. Deterministic: each job is,
+/// too) and chooses the best of the finished ones
+/// ([`crate::sizing::feasible_first`]), ties in combination order. Deterministic: each job is,
 /// and the choice depends only on their results. Interrupted, it ranks only
 /// the combinations whose every start ran to its end; the chosen one is the
 /// best of them, or (none finished) the best so far of the interrupted ones,
@@ -158,10 +158,7 @@ pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
             &results[*i].best().assessment,
             &results[*j].best().assessment,
         );
-        (!a.feasible())
-            .cmp(&!b.feasible())
-            .then(a.objective.total_cmp(&b.objective))
-            .then(i.cmp(j))
+        crate::sizing::feasible_first(a.rank_key(), b.rank_key()).then(i.cmp(j))
     };
     let of = |st: RunStatus| -> Vec<usize> {
         let mut v: Vec<usize> = (0..results.len())

@@ -30,8 +30,8 @@ use rayon::prelude::*;
 
 use crate::design::Design;
 use crate::error::InputError;
-pub use crate::spec::RunStatus;
 use crate::evaluate::Goal;
+pub use crate::spec::RunStatus;
 use crate::spec::{ProblemFile, SolverName};
 use problem::{Evaluator, JobMonitor};
 use solvers::StartResult;
@@ -238,22 +238,16 @@ pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
     }
 }
 
-/// Feasible before infeasible, then the lower objective (or violation);
-/// ties go to the earlier start.
+/// The best start by [`crate::sizing::feasible_first`]; ties go to the
+/// earlier start.
 fn choose_best(starts: &[StartResult]) -> usize {
-    let key = |s: &StartResult| {
-        let a = &s.assessment;
-        if a.feasible() {
-            (0, a.objective)
-        } else {
-            (1, a.violation)
-        }
-    };
     let mut best = 0;
     for (i, s) in starts.iter().enumerate() {
-        let (c, v) = key(s);
-        let (cb, vb) = key(&starts[best]);
-        if c < cb || (c == cb && v < vb) {
+        let worse = crate::sizing::feasible_first(
+            s.assessment.rank_key(),
+            starts[best].assessment.rank_key(),
+        );
+        if worse == std::cmp::Ordering::Less {
             best = i;
         }
     }

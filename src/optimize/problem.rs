@@ -47,6 +47,13 @@ pub struct Assessment {
 }
 
 impl Assessment {
+    /// `(feasible, objective, violation)`, the key of
+    /// [`crate::sizing::feasible_first`].
+    #[must_use]
+    pub fn rank_key(&self) -> (bool, f64, f64) {
+        (self.feasible, self.objective, self.violation)
+    }
+
     /// Feasible ([`evaluate::Assessed::feasible`]).
     #[must_use]
     pub fn feasible(&self) -> bool {

@@ -384,3 +384,43 @@ fn the_feasibility_tolerance_is_one_rule_at_its_boundary() {
         assert_eq!(a.violation > 0.0, !want, "{name}: {a:?}");
     }
 }
+
+/// The one "feasible first" rule: infeasible designs rank by total
+/// violation (here two copies of a design with the same objective, the
+/// one with the tighter `kappa_max` limit violating more), whatever order
+/// `compare` is given them in; and the rule itself on plain keys.
+#[test]
+fn infeasible_designs_rank_by_violation() {
+    use isocaster::sizing::feasible_first;
+    use std::cmp::Ordering::{Equal, Greater, Less};
+    assert_eq!(feasible_first((true, 5.0, 0.0), (false, 1.0, 0.1)), Less);
+    assert_eq!(feasible_first((true, 1.0, 0.0), (true, 2.0, 0.0)), Less);
+    assert_eq!(
+        feasible_first((false, 1.0, 0.3), (false, 2.0, 0.2)),
+        Greater
+    );
+    assert_eq!(feasible_first((false, 1.0, 0.2), (false, 2.0, 0.2)), Equal);
+    let t = tempfile::tempdir().unwrap();
+    let dir = t.path();
+    let src = root().join("problems/thesis-four-wheel.json");
+    let limited = |name: &str, k: f64| {
+        design_file(dir, name, &src, |v| {
+            v["constraints"]["kappa_max"] = Value::from(k);
+        })
+    };
+    let (more, less) = (limited("more", 0.5), limited("less", 1.0));
+    let c: Value = serde_json::from_str(&ok(&[
+        "compare",
+        more.to_str().unwrap(),
+        less.to_str().unwrap(),
+        "--json",
+    ]))
+    .unwrap();
+    let names: Vec<&str> = c
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["less", "more"], "{c}");
+}
