@@ -328,15 +328,18 @@ fn catalogue_file_forms() {
     )
     .unwrap_err();
     assert_eq!(e.key, "[0].stall_torque");
-    // An unknown name lists the catalogue's names.
+    // An unknown name lists the nearest names of the catalogue, nearest
+    // first (5 of its 6: the farthest, "CIM", is left out).
     let (key, msg) = cat
         .motor_spec("Kraken X44", CurrentLimits::new(Some(40.0), Some(20.0)))
         .unwrap_err();
     assert_eq!(key, "name");
+    let nearest = msg.find("\"Kraken X60\"").expect(&msg);
     assert!(
-        msg.contains("\"Falcon 500\"") && msg.contains("\"CIM\""),
+        msg.find("\"Falcon 500\"").is_some_and(|i| i > nearest),
         "{msg}"
     );
+    assert!(!msg.contains("\"CIM\""), "{msg}");
 }
 
 /// A catalogue pick is read at validation and becomes the inline form; a

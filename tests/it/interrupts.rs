@@ -249,7 +249,9 @@ fn check_interrupted_choice(
 #[test]
 fn signals_during_a_motor_choice_rank_only_finished_combinations() {
     let dir = tempfile::tempdir().unwrap();
-    let solver = json!({"name": "particle-swarm", "seed": 2, "restarts": 2, "iterations": 60});
+    // Long enough (several seconds on an idle machine) that the last moment
+    // below is well inside the job, not at its end.
+    let solver = json!({"name": "particle-swarm", "seed": 2, "restarts": 2, "iterations": 240, "patience": 0});
     let p = choice_problem(dir.path(), "sigchoice", 8, solver, |_| {});
     let ps = p.to_str().unwrap();
     let mut mixed = false;

@@ -785,6 +785,8 @@ fn caster_inside_binds_and_is_reported_everywhere() {
         "--x",
         "r:0.03:0.1:8",
         "--json",
+        "-o",
+        dir.path().join("sweep").to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let sw: Value = serde_json::from_slice(&o.stdout).unwrap();
