@@ -391,7 +391,7 @@ fn signals_stop_pareto_keeping_only_finished_points() {
             "--objectives",
             "translational,motor_torque",
             "--points",
-            "40",
+            "400",
             "--threads",
             "1",
             "--json",
@@ -406,7 +406,7 @@ fn signals_stop_pareto_keeping_only_finished_points() {
         let v: Value = serde_json::from_slice(&o.stdout).unwrap();
         assert_eq!(v["interrupted"], true, "SIG{sig}");
         let points = v["points"].as_array().unwrap();
-        assert!(points.len() < 40, "SIG{sig}");
+        assert!(points.len() < 400, "SIG{sig}");
         seen_points |= points.len() >= 2;
         let mut files: Vec<String> = std::fs::read_dir(&out)
             .unwrap()
