@@ -504,6 +504,12 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
         dashed,
         marker: None,
     };
+    let point = |color: RGBColor, marker: Marker| LineStyle {
+        color,
+        width: 0,
+        dashed: false,
+        marker: Some(marker),
+    };
     let mut entries = Vec::new();
     if outline.is_some() {
         entries.push(LegendEntry::patch(
@@ -530,12 +536,7 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
     }
     entries.push(LegendEntry::line(
         "steering axis",
-        LineStyle {
-            color: BLACK,
-            width: 0,
-            dashed: false,
-            marker: Some(Marker::Ring),
-        },
+        point(BLACK, Marker::Ring),
     ));
     entries.push(LegendEntry::line(
         &format!("wheels, {}", fig.sample),
@@ -549,12 +550,7 @@ pub fn footprint_picture(fig: &FootprintFigure<'_>) -> Result<String> {
     }
     entries.push(LegendEntry::line(
         "centre of mass",
-        LineStyle {
-            color: REF_RED,
-            width: 0,
-            dashed: false,
-            marker: Some(Marker::Diamond),
-        },
+        point(REF_RED, Marker::Diamond),
     ));
     entries.push(LegendEntry::note(""));
     entries.push(LegendEntry::note(&format!(
