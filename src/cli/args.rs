@@ -215,6 +215,11 @@ pub struct OptimizeArgs {
     /// Also print the result file to stdout.
     #[arg(long)]
     pub json: bool,
+    /// With motors as variables: optimise every combination in full instead
+    /// of skipping those whose bound (the optimum without the capability
+    /// constraints) cannot beat the best (same pick, slower; for checks).
+    #[arg(long)]
+    pub exhaustive: bool,
 }
 
 /// The arguments of `isocaster evaluate`.

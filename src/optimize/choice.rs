@@ -136,6 +136,23 @@ impl PlanResult {
             .filter(|c| c.status == RunStatus::Finished)
             .count()
     }
+
+    /// How many combinations were skipped by their bounds.
+    #[must_use]
+    pub fn skipped(&self) -> usize {
+        self.candidates
+            .iter()
+            .filter(|c| c.status == RunStatus::Skipped)
+            .count()
+    }
+}
+
+/// Runs the motor choice of `plan`: by bounds
+/// ([`super::bounded::run_plan_bounded`]), which skips the combinations
+/// that cannot beat the best finished one and picks what
+/// [`run_plan_exhaustive`] picks.
+pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
+    super::bounded::run_plan_bounded(plan, shared)
 }
 
 /// Runs every job of `plan` in parallel (each job's starts in parallel
@@ -145,14 +162,31 @@ impl PlanResult {
 /// the combinations whose every start ran to its end; the chosen one is the
 /// best of them, or (none finished) the best so far of the interrupted ones,
 /// or the first combination's own design.
-pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
+pub fn run_plan_exhaustive(plan: &Plan, shared: &JobMonitor) -> PlanResult {
     let t0 = Instant::now();
     let results: Vec<JobResult> = plan
         .entries
         .par_iter()
         .map(|(_, _, job)| super::run(job, shared))
         .collect();
-    let wall_time_s = t0.elapsed().as_secs_f64();
+    let status: Vec<RunStatus> = results.iter().map(|r| r.status).collect();
+    let mut pr = rank(plan, results, &status, shared);
+    pr.wall_time_s = t0.elapsed().as_secs_f64();
+    pr
+}
+
+/// The plan's result from every combination's result and status: the
+/// finished ones ranked ([`crate::sizing::feasible_first`], ties in
+/// combination order), then the skipped ones in combination order, then
+/// the others (interrupted, not run). The chosen one is the best finished,
+/// or (none finished) the best so far of the interrupted ones, or the
+/// first combination's own design. Wall time left 0 for the caller.
+pub(crate) fn rank(
+    plan: &Plan,
+    results: Vec<JobResult>,
+    status: &[RunStatus],
+    shared: &JobMonitor,
+) -> PlanResult {
     let better = |i: &usize, j: &usize| {
         let (a, b) = (
             &results[*i].best().assessment,
@@ -161,9 +195,7 @@ pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
         crate::sizing::feasible_first(a.rank_key(), b.rank_key()).then(i.cmp(j))
     };
     let of = |st: RunStatus| -> Vec<usize> {
-        let mut v: Vec<usize> = (0..results.len())
-            .filter(|&i| results[i].status == st)
-            .collect();
+        let mut v: Vec<usize> = (0..results.len()).filter(|&i| status[i] == st).collect();
         v.sort_by(better);
         v
     };
@@ -191,27 +223,34 @@ pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
                 feasible: Some(best.assessment.feasible()),
                 tightest_constraint: worst.map(|(k, _)| k.name().to_string()),
                 tightest_value: worst.map(|(_, g)| g),
+                bound: None,
             }
         })
         .collect();
-    candidates.extend(
-        (0..results.len())
-            .filter(|&i| results[i].status != RunStatus::Finished)
-            .map(|i| CandidateSummary {
-                rank: None,
-                motors: plan.entries[i].0.clone(),
-                status: results[i].status,
-                objective: None,
-                feasible: None,
-                tightest_constraint: None,
-                tightest_value: None,
-            }),
-    );
+    for st in [RunStatus::Skipped, RunStatus::Interrupted, RunStatus::NotRun] {
+        candidates.extend(
+            (0..results.len())
+                .filter(|&i| status[i] == st)
+                .map(|i| CandidateSummary {
+                    rank: None,
+                    motors: plan.entries[i].0.clone(),
+                    status: st,
+                    objective: None,
+                    feasible: None,
+                    tightest_constraint: None,
+                    tightest_value: None,
+                    bound: None,
+                }),
+        );
+    }
+    let unfinished = status
+        .iter()
+        .any(|s| matches!(s, RunStatus::Interrupted | RunStatus::NotRun));
     PlanResult {
         best,
-        interrupted: shared.interrupted() || results.iter().any(|r| r.interrupted),
+        interrupted: shared.interrupted() || unfinished || results.iter().any(|r| r.interrupted),
         evaluations: results.iter().map(|r| r.evaluations).sum(),
-        wall_time_s,
+        wall_time_s: 0.0,
         results,
         candidates,
     }
@@ -246,9 +285,15 @@ pub fn result_file<'a>(
             r.interrupted = pr.interrupted;
             let n = plan.entries.len();
             let finished = pr.finished();
+            let skipped = pr.skipped();
             r.notes.push(if finished == n {
                 format!(
                     "motors chosen from {n} combinations: {} (result.candidates ranks them all); re-optimising this result keeps these motors",
+                    combo.label()
+                )
+            } else if finished + skipped == n {
+                format!(
+                    "motors chosen from {n} combinations: {} (result.candidates ranks the {finished} optimised; the other {skipped} are skipped: their bounds, the optimum of the combination without the capability constraints, cannot beat it); re-optimising this result keeps these motors",
                     combo.label()
                 )
             } else if finished > 0 {

@@ -15,6 +15,7 @@
 //! and seeded from the job seed; the best is chosen in start order).
 
 pub mod active;
+pub mod bounded;
 pub mod choice;
 pub mod problem;
 pub mod progress;
@@ -240,7 +241,7 @@ pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
 
 /// The best start by [`crate::sizing::feasible_first`]; ties go to the
 /// earlier start.
-fn choose_best(starts: &[StartResult]) -> usize {
+pub(crate) fn choose_best(starts: &[StartResult]) -> usize {
     let mut best = 0;
     for (i, s) in starts.iter().enumerate() {
         let worse = crate::sizing::feasible_first(

@@ -213,9 +213,19 @@ pub fn optimize_text(
                 .iter()
                 .filter(|c| c.status == crate::spec::RunStatus::Finished)
                 .count();
+            let skipped = r
+                .candidates
+                .iter()
+                .filter(|c| c.status == crate::spec::RunStatus::Skipped)
+                .count();
+            let skipped = if skipped > 0 {
+                format!(", {skipped} skipped by their bounds")
+            } else {
+                String::new()
+            };
             let _ = writeln!(
                 s,
-                "{}: {} motor combinations ({finished} finished), {evaluations} evaluations in {wall:.3} s on {threads}",
+                "{}: {} motor combinations ({finished} finished{skipped}), {evaluations} evaluations in {wall:.3} s on {threads}",
                 e.name,
                 r.candidates.len(),
             );
@@ -348,7 +358,7 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "\nMotor combinations, best first (each optimised over the continuous variables; only finished ones are ranked):"
+        "\nMotor combinations, best first (each optimised over the continuous variables; only finished ones are ranked; a skipped one's objective is at least its bound):"
     );
     let mut t = Table::new([
         "rank",
@@ -390,15 +400,20 @@ pub fn rank_cell(x: &crate::optimize::choice::CandidateSummary) -> String {
     x.rank.map_or_else(|| "-".to_string(), |r| r.to_string())
 }
 
-/// What stands for the objective of a combination that did not finish.
+/// What stands for the objective of a combination that did not finish:
+/// its status, and a skipped one's bound (its objective is at least that).
 #[must_use]
 pub fn status_cell(x: &crate::optimize::choice::CandidateSummary) -> String {
-    match x.status {
-        crate::spec::RunStatus::Finished => "-",
-        crate::spec::RunStatus::Interrupted => "interrupted",
-        crate::spec::RunStatus::NotRun => "not run",
+    match (x.status, x.bound) {
+        (crate::spec::RunStatus::Skipped, Some(b)) if x.feasible == Some(false) => {
+            format!("skipped (none feasible; bound {})", num(b, 8))
+        }
+        (crate::spec::RunStatus::Skipped, Some(b)) => format!("skipped (>= {})", num(b, 8)),
+        (crate::spec::RunStatus::Skipped, None) => "skipped".to_string(),
+        (crate::spec::RunStatus::Finished, _) => "-".to_string(),
+        (crate::spec::RunStatus::Interrupted, _) => "interrupted".to_string(),
+        (crate::spec::RunStatus::NotRun, _) => "not run".to_string(),
     }
-    .to_string()
 }
 
 /// Feasibility of a candidate: "yes", `no` or "-" (did not finish).

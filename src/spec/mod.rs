@@ -559,6 +559,10 @@ pub enum RunStatus {
     /// Interrupted before any start began: only the problem's own design
     /// was evaluated.
     NotRun,
+    /// A motor combination whose bound (its optimum without the
+    /// capability constraints) exceeds the chosen combination's objective:
+    /// it cannot be the best, and its full job did not run.
+    Skipped,
 }
 
 /// Largest number of motor combinations one problem may ask for.
@@ -598,6 +602,11 @@ pub struct CandidateSummary {
     pub tightest_constraint: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tightest_value: Option<f64>,
+    /// The combination's bound: the optimum of its relaxation (without
+    /// the capability constraints), a lower bound of its objective; equal
+    /// to `objective` when the relaxed optimum satisfied every constraint.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bound: Option<f64>,
 }
 
 /// The status of a candidate written before statuses existed.

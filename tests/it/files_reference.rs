@@ -242,6 +242,7 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
                 feasible: Some(true),
                 tightest_constraint: Some("drive_speed".into()),
                 tightest_value: Some(-0.1),
+                bound: Some(1.05),
             }],
         }),
     }

@@ -34,4 +34,5 @@ mod reproduce;
 mod simulate;
 mod sizing;
 mod spec11;
+mod speed;
 mod sweep_simulate;
