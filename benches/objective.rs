@@ -115,8 +115,29 @@ fn bench_capability(c: &mut Criterion) {
         steer_peak_torque: 0.2,
     };
     let mut ws = Workspace::new(360);
+    // SPEC 11.3 included: linear_max, tip_over and tip_ratio at every sample.
+    let rest = isocaster::capability::AtRest {
+        com: [0.0, 0.0],
+        com_height: Some(0.4),
+        g: 9.81,
+    };
     c.bench_function("n4_k360_capability", |bch| {
-        bch.iter(|| design::evaluate_thesis(black_box(&p), black_box(&betas), &plan, &tr, &mut ws))
+        bch.iter(|| {
+            design::evaluate_thesis(
+                black_box(&p),
+                black_box(&betas),
+                &plan,
+                &tr,
+                Some(&rest),
+                &mut ws,
+            )
+        })
+    });
+    // SPEC 8's values alone (what `n4_k360_capability` measured before SPEC 11.3).
+    c.bench_function("n4_k360_capability_spec8", |bch| {
+        bch.iter(|| {
+            design::evaluate_thesis(black_box(&p), black_box(&betas), &plan, &tr, None, &mut ws)
+        })
     });
     let coupled = Transmission {
         coupling: 1.5,
@@ -124,12 +145,21 @@ fn bench_capability(c: &mut Criterion) {
     };
     c.bench_function("n4_k360_capability_coupled", |bch| {
         bch.iter(|| {
-            design::evaluate_thesis(black_box(&p), black_box(&betas), &plan, &coupled, &mut ws)
+            design::evaluate_thesis(
+                black_box(&p),
+                black_box(&betas),
+                &plan,
+                &coupled,
+                None,
+                &mut ws,
+            )
         })
     });
     c.bench_function("n7_k360_capability_offgrid", |bch| {
         let betas = model::polar_angles(7);
-        bch.iter(|| design::evaluate_thesis(black_box(&p), black_box(&betas), &plan, &tr, &mut ws))
+        bch.iter(|| {
+            design::evaluate_thesis(black_box(&p), black_box(&betas), &plan, &tr, None, &mut ws)
+        })
     });
 }
 

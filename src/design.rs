@@ -58,8 +58,21 @@ pub struct Design {
     pub margin_min: Option<f64>,
     /// The capability constraints and `constraints.kappa_max` (SPEC 8).
     pub limits: crate::capability::assess::Limits,
-    /// The physical model's data, when `model` is `physical` (SPEC 7).
+    /// The physical model's data, when `model` is `physical` (SPEC 7), its
+    /// payload combined into the chassis (SPEC 11.4); with load cases, the
+    /// first case's.
     pub physical: Option<PhysicalModel>,
+    /// The load cases (SPEC 11.4), each the physical model with its payload
+    /// combined; empty without `load_cases`.
+    pub cases: Vec<LoadCase>,
+}
+
+/// One load case (SPEC 11.4): its name and the physical model with its
+/// payload body combined into the chassis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadCase {
+    pub name: String,
+    pub physical: Physical,
 }
 
 /// The `physical` block as written (for names in reports) and validated.
@@ -70,6 +83,26 @@ pub struct PhysicalModel {
 }
 
 impl Design {
+    /// The design of each load case (SPEC 11.4), evaluated whole: the same
+    /// design with that case's physical model and no cases; empty without
+    /// load cases.
+    #[must_use]
+    pub fn case_designs(&self) -> Vec<(String, Design)> {
+        self.cases
+            .iter()
+            .map(|c| {
+                let mut d = Design {
+                    cases: Vec::new(),
+                    ..self.clone()
+                };
+                if let Some(pm) = &mut d.physical {
+                    pm.data = c.physical;
+                }
+                (c.name.clone(), d)
+            })
+            .collect()
+    }
+
     /// Number of wheels `N`.
     #[must_use]
     pub fn wheel_count(&self) -> usize {

@@ -151,14 +151,15 @@ pub fn capability_of(d: &Design, ws: &mut capability::Workspace) -> Option<Desig
     let s = d.sizing.as_ref()?;
     let tr = capability::Transmission::from_sizing(s)?;
     let model = d.inertia_model();
-    let tip = assess::tipping_of(&model, s.g);
+    let rest = assess::rest_of(&model, s.g);
     Some(assess::of_model(
         &d.caster,
         &d.betas,
         &d.objective,
         &model,
         &tr,
-        tip.as_ref(),
+        &rest,
+        s.steer.friction_coefficient,
         ws,
     ))
 }

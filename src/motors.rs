@@ -729,7 +729,7 @@ pub fn markdown(
         o,
         "- g = {} m/s^2; payload {} kg; load sharing `{}`; link masses {}",
         format::sheet(spec.g),
-        format::sheet(spec.payload),
+        format::sheet(spec.payload.unwrap_or(0.0)),
         spec.load_sharing.as_str(),
         if spec.include_link_masses {
             "included"

@@ -269,6 +269,8 @@ impl PhysicalSpec {
             yaw_inertia: c.yaw_inertia,
             com: c.com,
             com_height: c.com_height,
+            chassis_mass: c.mass,
+            payload: 0.0,
             fork_offset: self.fork.com_offset,
             fork_yaw: self.fork.yaw_inertia,
             wheel_spin: self.wheel.spin_inertia,
@@ -366,6 +368,55 @@ impl MotorRotors {
     }
 }
 
+/// A rigid body that moves with the base frame {B} (SPEC 11.4): the chassis,
+/// a payload, or both combined.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    /// Mass [kg].
+    pub mass: f64,
+    /// Centre of mass in {B} [m].
+    pub com: [f64; 2],
+    /// Height of the centre of mass above the floor [m], when known.
+    pub com_height: Option<f64>,
+    /// Yaw inertia about its own centre of mass [kg m^2].
+    pub yaw_inertia: f64,
+}
+
+impl Body {
+    /// The two bodies as one (SPEC 11.4): `M' = M + m_p`,
+    /// `c' = (M c + m_p c_p) / M'`, `z' = (M z_c + m_p z_p) / M'`,
+    /// `I' = I_c + M |c - c'|^2 + I_p + m_p |c_p - c'|^2`. The height is
+    /// known when both are (or when one body is massless and the other's is).
+    #[must_use]
+    pub fn combine(&self, p: &Body) -> Body {
+        let m = self.mass + p.mass;
+        if m <= 0.0 {
+            return *self;
+        }
+        let (wa, wb) = (self.mass / m, p.mass / m);
+        let com = [
+            wa * self.com[0] + wb * p.com[0],
+            wa * self.com[1] + wb * p.com[1],
+        ];
+        let com_height = match (self.com_height, p.com_height) {
+            (Some(a), Some(b)) => Some(wa * a + wb * b),
+            (Some(a), None) if p.mass == 0.0 => Some(a),
+            (None, Some(b)) if self.mass == 0.0 => Some(b),
+            _ => None,
+        };
+        let d2 = |q: [f64; 2]| (q[0] - com[0]).powi(2) + (q[1] - com[1]).powi(2);
+        Body {
+            mass: m,
+            com,
+            com_height,
+            yaw_inertia: self.yaw_inertia
+                + self.mass * d2(self.com)
+                + p.yaw_inertia
+                + p.mass * d2(p.com),
+        }
+    }
+}
+
 /// The validated `physical` block, `Copy` and allocation free so that the
 /// optimiser can evaluate it millions of times. Defaults that depend on the
 /// design parameters (`e = b`, `I_f = I2`, ...) are resolved per design.
@@ -379,6 +430,11 @@ pub struct Physical {
     pub com: [f64; 2],
     /// Height of the chassis centre of mass `z_c` [m].
     pub com_height: Option<f64>,
+    /// The chassis's own mass without any payload [kg] (`physical.chassis.mass`).
+    pub chassis_mass: f64,
+    /// The payload carried as a body (SPEC 11.4) and already combined into
+    /// `mass`, `com`, `com_height` and `yaw_inertia` [kg].
+    pub payload: f64,
     fork_offset: Option<f64>,
     fork_yaw: Option<f64>,
     wheel_spin: Option<f64>,
@@ -410,6 +466,34 @@ pub struct BodyShare {
 }
 
 impl Physical {
+    /// The chassis (with any payload combined so far) as a [`Body`].
+    #[must_use]
+    pub fn body(&self) -> Body {
+        Body {
+            mass: self.mass,
+            com: self.com,
+            com_height: self.com_height,
+            yaw_inertia: self.yaw_inertia,
+        }
+    }
+
+    /// The model with the payload body `p` combined into the chassis
+    /// (SPEC 11.4, [`Body::combine`]): `Lambda_aug`, tipping and sizing then
+    /// carry it. Sizing's `m_total` counts `payload` and the chassis's own
+    /// mass apart (SPEC 7).
+    #[must_use]
+    pub fn with_payload(&self, p: &Body) -> Physical {
+        let c = self.body().combine(p);
+        Physical {
+            mass: c.mass,
+            com: c.com,
+            com_height: c.com_height,
+            yaw_inertia: c.yaw_inertia,
+            payload: self.payload + p.mass,
+            ..*self
+        }
+    }
+
     /// The entries of `physical.rotors`.
     #[must_use]
     pub fn rotors(&self) -> &[Rotor] {
@@ -548,6 +632,8 @@ impl Physical {
             yaw_inertia: about_origin - mass * (c[0] * c[0] + c[1] * c[1]),
             com: c,
             com_height: None,
+            chassis_mass: mass,
+            payload: 0.0,
             fork_offset: Some(p.b),
             fork_yaw: Some(li.i2),
             wheel_spin: Some(0.0),

@@ -127,8 +127,11 @@ pub struct SizingSpec {
     /// Gravitational acceleration [m/s^2] (default 9.81; thesis 9.8).
     #[serde(default = "default_g")]
     pub g: f64,
-    /// Payload carried by the base [kg] (thesis 100).
-    pub payload: f64,
+    /// Payload carried by the base [kg] (thesis 100); required but with
+    /// `load_cases` (SPEC 11.4), where it must be absent. In the physical
+    /// model a point mass at the chassis's centre of mass and height.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub payload: Option<f64>,
     /// `single` (whole mass on one wheel) or `equal` (default).
     #[serde(default)]
     pub load_sharing: LoadSharing,
@@ -304,7 +307,9 @@ impl SizingSpec {
     /// (the catalogue itself is read by [`crate::spec::resolve_sizing`]).
     pub fn validate(&self) -> Result<(), (String, String)> {
         positive("g", self.g)?;
-        non_negative("payload", self.payload)?;
+        if let Some(m) = self.payload {
+            non_negative("payload", m)?;
+        }
 
         let d = &self.drive;
         positive("drive.rolling_coefficient", d.rolling_coefficient)?;
@@ -436,11 +441,13 @@ pub fn size_model(
     physical: Option<&Physical>,
 ) -> Sizing {
     let n = n_wheels.max(1) as f64;
-    let links = match physical {
-        None => n * (p.m1 + p.m2 + p.m3),
-        Some(ph) => ph.mass + n * (p.m1 + p.m2),
+    // The physical model carries its payload as a body (SPEC 11.4), combined
+    // into the chassis at validation: `physical.payload` is the one to count.
+    let (payload, links) = match physical {
+        None => (s.payload.unwrap_or(0.0), n * (p.m1 + p.m2 + p.m3)),
+        Some(ph) => (ph.payload, ph.chassis_mass + n * (p.m1 + p.m2)),
     };
-    let total_mass = s.payload + if s.include_link_masses { links } else { 0.0 };
+    let total_mass = payload + if s.include_link_masses { links } else { 0.0 };
     let load_mass = match s.load_sharing {
         LoadSharing::Single => total_mass,
         LoadSharing::Equal => total_mass / n,

@@ -91,6 +91,23 @@ pub fn stability_margin_reference(p: &CasterParams, betas: &[f64]) -> f64 {
     (signed_distance(&hull, [0.0, 0.0]) - p.b) / p.h
 }
 
+/// The stability margin measured from the centre of mass `com` in {B}
+/// instead of the base centre (SPEC 4 in the physical model, issue 18):
+/// `(d - b) / h`, `d` the signed distance from `com` to the hull of the
+/// steering axes. Equals [`stability_margin`] (its fast form, used then)
+/// when `com` is the base centre.
+#[must_use]
+pub fn stability_margin_from(p: &CasterParams, betas: &[f64], com: [f64; 2]) -> f64 {
+    if com == [0.0, 0.0] || betas.is_empty() {
+        return stability_margin(p, betas);
+    }
+    let points: Vec<[f64; 2]> = betas
+        .iter()
+        .map(|&beta| steering_axis_position(p.h, beta))
+        .collect();
+    (signed_distance(&convex_hull(&points), com) - p.b) / p.h
+}
+
 fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 }
@@ -100,28 +117,37 @@ fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 /// point, or two for a segment, in degenerate cases).
 #[must_use]
 pub fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let mut pts: Vec<[f64; 2]> = points.to_vec();
-    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    pts.dedup();
-    if pts.len() < 3 {
-        return pts;
+    let (mut sorted, mut hull) = (Vec::new(), Vec::new());
+    convex_hull_into(points, &mut sorted, &mut hull);
+    hull
+}
+
+/// [`convex_hull`] into `hull`, with `sorted` as scratch: allocation free
+/// once both buffers have grown to `2 points.len()`.
+pub fn convex_hull_into(points: &[[f64; 2]], sorted: &mut Vec<[f64; 2]>, hull: &mut Vec<[f64; 2]>) {
+    sorted.clear();
+    sorted.extend_from_slice(points);
+    sorted.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    sorted.dedup();
+    hull.clear();
+    if sorted.len() < 3 {
+        hull.extend_from_slice(sorted);
+        return;
     }
-    let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * pts.len());
-    for &pt in &pts {
+    for &pt in sorted.iter() {
         while hull.len() >= 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], pt) <= 0.0 {
             hull.pop();
         }
         hull.push(pt);
     }
     let lower = hull.len() + 1;
-    for &pt in pts.iter().rev().skip(1) {
+    for &pt in sorted.iter().rev().skip(1) {
         while hull.len() >= lower && cross(hull[hull.len() - 2], hull[hull.len() - 1], pt) <= 0.0 {
             hull.pop();
         }
         hull.push(pt);
     }
     hull.pop();
-    hull
 }
 
 fn dist_to_segment(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {

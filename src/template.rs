@@ -76,7 +76,8 @@ const THESIS: &str = r#"{
     }
   },
   "constraints": {
-    "stability_margin_min": 0.25
+    "stability_margin_min": 0.25,
+    "motors_cannot_slip": false
   },
   "variables": {
     "b": [0.01, 0.1],
@@ -189,7 +190,9 @@ const PHYSICAL: &str = r#"{
     }
   },
   "constraints": {
-    "stability_margin_min": 0.25
+    "stability_margin_min": 0.25,
+    "motors_cannot_tip": false,
+    "motors_cannot_slip": false
   },
   "variables": {
     "b": [0.01, 0.1],

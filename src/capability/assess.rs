@@ -10,7 +10,8 @@
 
 use super::Transmission;
 use super::design::{self, CapabilityValue, Extreme, ModelSymmetry, SamplingPlan, Workspace};
-use super::tipping::{self, Tipping};
+use super::rest::{self, AtRest};
+use super::tipping::Tipping;
 use crate::model::CasterParams;
 use crate::objective::{InertiaModel, Metric, ObjectiveConfig, ObjectiveValue};
 use crate::physical;
@@ -26,23 +27,36 @@ pub struct Limits {
     pub angular_acceleration_min: Option<f64>,
     /// `constraints.kappa_max`: `g = kappa_max / limit - 1`.
     pub kappa_max: Option<f64>,
+    /// `constraints.motors_cannot_tip`: `motors_tip`, `g = tip_ratio - 1` (SPEC 11.3).
+    pub motors_cannot_tip: bool,
+    /// `constraints.motors_cannot_slip`: `motors_slip`, `g = slip_ratio - 1` (SPEC 11.3).
+    pub motors_cannot_slip: bool,
 }
 
 impl Limits {
     /// Whether a constraint needs the capability at every sample.
     #[must_use]
     pub fn need_capability(&self) -> bool {
-        self.acceleration_min.is_some() || self.angular_acceleration_min.is_some()
+        self.acceleration_min.is_some()
+            || self.angular_acceleration_min.is_some()
+            || self.motors_cannot_tip
+            || self.motors_cannot_slip
     }
 }
 
 /// The capability of one design: the values of [`design::evaluate_with`]
-/// and, with a known centre-of-mass height, `tip_over`.
+/// with SPEC 11.3's (`linear_max`; with a known centre-of-mass height
+/// `tip_over` and `tip_ratio`) and `slip_ratio`, `safe`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DesignCapability {
     pub value: CapabilityValue,
     /// `acceleration.tip_over` [m/s^2] and its sample.
     pub tip_over: Option<Extreme>,
+    /// `acceleration.slip_ratio = linear_max / (mu g)` (SPEC 11.3), its sample
+    /// that of `linear_max`.
+    pub slip_ratio: Extreme,
+    /// `acceleration.safe = min(linear_min, tip_over, mu g)` [m/s^2] (SPEC 11.3).
+    pub safe: f64,
 }
 
 /// What tipping needs of a model (SPEC 8): the physical model's chassis
@@ -50,33 +64,53 @@ pub struct DesignCapability {
 /// thesis's model, which has no centre-of-mass height.
 #[must_use]
 pub fn tipping_of(model: &InertiaModel, g: f64) -> Option<Tipping> {
+    let r = rest_of(model, g);
+    r.com_height.map(|z| Tipping {
+        com: r.com,
+        com_height: z,
+        g,
+    })
+}
+
+/// What SPEC 11.3 needs of a model: the centre of mass (the physical
+/// chassis's with its payload, the base centre in the thesis's), its height
+/// when known, and gravity `g`.
+#[must_use]
+pub fn rest_of(model: &InertiaModel, g: f64) -> AtRest {
     match model {
-        InertiaModel::Thesis => None,
-        InertiaModel::Physical { physical, .. } => physical.com_height.map(|z| Tipping {
-            com: physical.com,
-            com_height: z,
+        InertiaModel::Thesis => AtRest {
+            com: [0.0, 0.0],
+            com_height: None,
             g,
-        }),
+        },
+        InertiaModel::Physical { physical, .. } => AtRest {
+            com: physical.com,
+            com_height: physical.com_height,
+            g,
+        },
     }
 }
 
 /// The capability of the base of modules `p` at `betas` in `model` over the
-/// samples of `cfg` (SPEC 8), per-sample values left in `ws`.
+/// samples of `cfg` (SPEC 8 and 11.3), per-sample values left in `ws`; `mu`
+/// is the tyre-floor friction coefficient (`sizing.steer.friction_coefficient`).
 ///
 /// # Panics
 /// If `ws` was built for another `K`.
+#[allow(clippy::too_many_arguments)]
 pub fn of_model(
     p: &CasterParams,
     betas: &[f64],
     cfg: &ObjectiveConfig,
     model: &InertiaModel,
     tr: &Transmission,
-    tip: Option<&Tipping>,
+    rest: &AtRest,
+    mu: f64,
     ws: &mut Workspace,
 ) -> DesignCapability {
     let plan = SamplingPlan::of(cfg);
     let value = match model {
-        InertiaModel::Thesis => design::evaluate_thesis(p, betas, &plan, tr, ws),
+        InertiaModel::Thesis => design::evaluate_thesis(p, betas, &plan, tr, Some(rest), ws),
         InertiaModel::Physical {
             physical: phys,
             motors,
@@ -86,13 +120,29 @@ pub fn of_model(
             } else {
                 ModelSymmetry::None
             };
-            design::evaluate_with(p, betas, &plan, tr, symmetry, ws, |phis| {
+            design::evaluate_with(p, betas, &plan, tr, symmetry, Some(rest), ws, |phis| {
                 physical::lambda_aug(p, phys, motors, betas, phis)
             })
         }
     };
-    let tip_over = tip.map(|t| tipping::evaluate(p, betas, &plan, t, ws));
-    DesignCapability { value, tip_over }
+    let linear_max = value.linear_max.unwrap_or(Extreme {
+        value: f64::NAN,
+        sample: 0,
+    });
+    DesignCapability {
+        value,
+        tip_over: value.tip_over,
+        slip_ratio: Extreme {
+            value: rest::slip_ratio(linear_max.value, mu, rest.g),
+            sample: linear_max.sample,
+        },
+        safe: rest::safe(
+            value.linear_min.value,
+            value.tip_over.map(|t| t.value),
+            mu,
+            rest.g,
+        ),
+    }
 }
 
 /// The section of the zonotope at `theta_ddot = 0` at sample `k` in `model`

@@ -48,6 +48,7 @@ use std::f64::consts::TAU;
 use nalgebra::Matrix3;
 
 use super::heading::{self, Moments};
+use super::rest::{self, AtRest};
 use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_generators};
 use crate::model::CasterParams;
 use crate::objective::{ObjectiveConfig, Steering};
@@ -135,6 +136,31 @@ pub struct Extreme {
 }
 
 impl Extreme {
+    /// Maximum of `values` and its first index; a NaN counts as the worst
+    /// value (the `value` of SPEC 11.3's maxima).
+    #[must_use]
+    pub fn max_of(values: &[f64]) -> Extreme {
+        let mut best = Extreme {
+            value: f64::NEG_INFINITY,
+            sample: 0,
+        };
+        for (k, &v) in values.iter().enumerate() {
+            if v.is_nan() {
+                return Extreme {
+                    value: v,
+                    sample: k,
+                };
+            }
+            if v > best.value {
+                best = Extreme {
+                    value: v,
+                    sample: k,
+                };
+            }
+        }
+        best
+    }
+
     /// Minimum of `values` and its first index; a NaN counts as the worst value.
     #[must_use]
     pub fn min_of(values: &[f64]) -> Extreme {
@@ -169,6 +195,12 @@ pub struct CapabilityValue {
     pub angular_min: Extreme,
     /// `min_k linear_along` [m/s^2] (heading pattern; `None` for `common`).
     pub linear_along: Option<Extreme>,
+    /// `max_k linear_max` [m/s^2] (SPEC 11.3), when asked for ([`AtRest`]).
+    pub linear_max: Option<Extreme>,
+    /// `min_k a_tip` [m/s^2] (SPEC 8's `tip_over`), with a centre-of-mass height.
+    pub tip_over: Option<Extreme>,
+    /// `max_k tip_ratio` (SPEC 11.3), with a centre-of-mass height.
+    pub tip_ratio: Option<Extreme>,
 }
 
 /// Sines and cosines of one wheel at one sample: `phi` and `beta + phi`.
@@ -191,7 +223,15 @@ pub struct Workspace {
     angular: Vec<f64>,
     along: Vec<f64>,
     tip: Vec<f64>,
+    linear_max: Vec<f64>,
+    tip_ratio: Vec<f64>,
     has_along: bool,
+    planar: Vec<[f64; 2]>,
+    contacts: Vec<[f64; 2]>,
+    sorted: Vec<[f64; 2]>,
+    hull: Vec<[f64; 2]>,
+    axis_hull: Vec<[f64; 2]>,
+    axis_normals: Vec<([f64; 2], f64)>,
     phis: Vec<f64>,
     trig: Vec<WheelTrig>,
     gens: Vec<[f64; 3]>,
@@ -217,7 +257,15 @@ impl Workspace {
             angular: vec![0.0; samples],
             along: vec![0.0; samples],
             tip: vec![0.0; samples],
+            linear_max: vec![0.0; samples],
+            tip_ratio: vec![0.0; samples],
             has_along: false,
+            planar: Vec::with_capacity(MAX_STACK_GENERATORS),
+            contacts: Vec::with_capacity(8),
+            sorted: Vec::with_capacity(8),
+            hull: Vec::with_capacity(16),
+            axis_hull: Vec::with_capacity(16),
+            axis_normals: Vec::with_capacity(16),
             phis: Vec::with_capacity(8),
             trig: Vec::with_capacity(8),
             gens: Vec::with_capacity(MAX_STACK_GENERATORS),
@@ -258,6 +306,20 @@ impl Workspace {
 
     pub(super) fn tip_mut(&mut self) -> &mut Vec<f64> {
         &mut self.tip
+    }
+
+    /// `linear_max` per sample [m/s^2] of the last evaluation with [`AtRest`]
+    /// (SPEC 11.3).
+    #[must_use]
+    pub fn linear_max(&self) -> &[f64] {
+        &self.linear_max
+    }
+
+    /// `tip_ratio` per sample of the last evaluation with [`AtRest`] and a
+    /// centre-of-mass height (SPEC 11.3).
+    #[must_use]
+    pub fn tip_ratio(&self) -> &[f64] {
+        &self.tip_ratio
     }
 
     /// Fills `phis` and `trig` for sample `k` without trigonometric calls
@@ -427,18 +489,25 @@ fn rotate(l: &Sym3, sb: f64, cb: f64) -> Sym3 {
 /// placement, pattern, `K` and coupling permit. A sample whose `Lambda_aug`
 /// is not positive definite gives NaN.
 ///
+/// With `rest` also SPEC 11.3's `linear_max` and, with its centre-of-mass
+/// height, SPEC 8's `tip_over` and SPEC 11.3's `tip_ratio` (see
+/// [`super::rest`]); a centre of mass off the base centre disables the
+/// symmetry shortcuts.
+///
 /// # Panics
 /// If `ws` was built for another `K`.
+#[allow(clippy::too_many_arguments)]
 pub fn evaluate_with(
     p: &CasterParams,
     betas: &[f64],
     plan: &SamplingPlan,
     tr: &Transmission,
     symmetry: ModelSymmetry,
+    rest: Option<&AtRest>,
     ws: &mut Workspace,
     mut lambda_aug: impl FnMut(&[f64]) -> Matrix3<f64>,
 ) -> CapabilityValue {
-    run(p, betas, plan, tr, symmetry, ws, |phis, _, _| {
+    run(p, betas, plan, tr, symmetry, rest, ws, |phis, _, _| {
         Sym3::from_matrix(&lambda_aug(phis))
     })
 }
@@ -447,6 +516,7 @@ pub fn evaluate_with(
 /// (SPEC 2, thesis 4.9), which has both symmetries: `Lambda_i` from the
 /// frame-{E} closed form as its exact trigonometric series
 /// ([`LambdaSeries`]) turned into {B}, with no trigonometric call in the loop.
+/// `rest` as in [`evaluate_with`].
 ///
 /// # Panics
 /// If `ws` was built for another `K`.
@@ -455,6 +525,7 @@ pub fn evaluate_thesis(
     betas: &[f64],
     plan: &SamplingPlan,
     tr: &Transmission,
+    rest: Option<&AtRest>,
     ws: &mut Workspace,
 ) -> CapabilityValue {
     let series = LambdaSeries::new(&WheelKernel::new(p));
@@ -464,6 +535,7 @@ pub fn evaluate_thesis(
         plan,
         tr,
         ModelSymmetry::RotationMirror,
+        rest,
         ws,
         |_, trig, beta_sc| {
             let mut acc = Sym3::default();
@@ -535,24 +607,176 @@ fn nan_sample(dir: Option<[f64; 2]>) -> SampleCapability {
     }
 }
 
+/// The generators `Lambda^-1 w` of the wheels at the sample in `trig`
+/// (SPEC 8) into `gens`, `li` the inverse of `Lambda_aug`.
+fn fill_generators(
+    gens: &mut Vec<[f64; 3]>,
+    trig: &[WheelTrig],
+    li: &Sym3,
+    p: &CasterParams,
+    tr: &Transmission,
+) {
+    let (td_rho, td_phi) = tr.drive_joint_torques();
+    let ts_phi = tr.steer_joint_torque();
+    let (ir, ib, h, b) = (1.0 / p.r, 1.0 / p.b, p.h, p.b);
+    gens.clear();
+    for t in trig {
+        // Rows rho and phi of B_J_i^-1 (thesis 3.10).
+        let rho = [t.cbp * ir, -t.sbp * ir, h * t.s * ir];
+        let phi = [-t.sbp * ib, -t.cbp * ib, (b + h * t.c) * ib];
+        let wd = [
+            td_rho * rho[0] + td_phi * phi[0],
+            td_rho * rho[1] + td_phi * phi[1],
+            td_rho * rho[2] + td_phi * phi[2],
+        ];
+        let wsr = [ts_phi * phi[0], ts_phi * phi[1], ts_phi * phi[2]];
+        gens.push(mul_sym3(li, wd));
+        gens.push(mul_sym3(li, wsr));
+    }
+}
+
+/// The centre-of-mass generators `P a_j` (SPEC 11.3) at a heading sample
+/// into `planar`, in the factored form of [`heading`]: every drive wrench is
+/// `(P_d, z_i)` and every steering wrench `(Q_s, z'_i)` with shared planar
+/// parts, so with `R = P Lambda^-1` (2x3) each generator is
+/// `R_xy P_d + R_z z_i` (two multiply-adds). `false` when `lam` is singular.
+#[allow(clippy::too_many_arguments)]
+fn heading_planar(
+    planar: &mut Vec<[f64; 2]>,
+    lam: &Sym3,
+    moments: &[Moments],
+    (c, s): (f64, f64),
+    r: f64,
+    b: f64,
+    tr: &Transmission,
+    com: [f64; 2],
+) -> bool {
+    planar.clear();
+    let Some(li) = inverse_sym3(lam) else {
+        return false;
+    };
+    let [cx, cy] = com;
+    let r0 = [li.xx - cy * li.xz, li.xy - cy * li.yz, li.xz - cy * li.zz];
+    let r1 = [li.xy + cx * li.xz, li.yy + cx * li.yz, li.yz + cx * li.zz];
+    let (t_rho, t_phi) = tr.drive_joint_torques();
+    let t_s = tr.steer_joint_torque();
+    let pd = [
+        t_rho * c / r - t_phi * s / b,
+        -t_rho * s / r - t_phi * c / b,
+    ];
+    let qs = [-t_s * s / b, -t_s * c / b];
+    let bd = [r0[0] * pd[0] + r0[1] * pd[1], r1[0] * pd[0] + r1[1] * pd[1]];
+    let bs = [r0[0] * qs[0] + r0[1] * qs[1], r1[0] * qs[0] + r1[1] * qs[1]];
+    let col = [r0[2], r1[2]];
+    for m in moments {
+        planar.push([bd[0] + m.drive * col[0], bd[1] + m.drive * col[1]]);
+        planar.push([bs[0] + m.steer * col[0], bs[1] + m.steer * col[1]]);
+    }
+    true
+}
+
+/// SPEC 11.3's values at sample `k` (and SPEC 8's `a_tip`) into `ws`, from
+/// the centre-of-mass generators in `ws.planar` (`have_gens` false:
+/// `Lambda_aug` singular, NaN).
+fn rest_sample(
+    ws: &mut Workspace,
+    k: usize,
+    p: &CasterParams,
+    beta_sc: &[(f64, f64)],
+    rest: &AtRest,
+    have_gens: bool,
+    heading: bool,
+) {
+    ws.linear_max[k] = if have_gens {
+        rest::zonogon_max_norm(&ws.planar)
+    } else {
+        f64::NAN
+    };
+    let Some(z) = rest.com_height else { return };
+    // Contact points c_i = p_i - b (cos(beta + phi), -sin(beta + phi)) (SPEC 8).
+    if heading {
+        // Every wheel rolls along u_k: the contact hull is the steering axes'
+        // hull moved by -b u_k, with the same edge normals m_e; the distances
+        // move by m_e . (-b u_k).
+        let (dx, dy) = (-p.b * ws.cos_a[k], p.b * ws.sin_a[k]);
+        if ws.axis_normals.len() >= 3 && have_gens {
+            let mut nearest = f64::INFINITY;
+            let mut worst = 0.0_f64;
+            for &(m, d0) in &ws.axis_normals {
+                let d = d0 + m[0] * dx + m[1] * dy;
+                nearest = nearest.min(d);
+                let reach: f64 = ws
+                    .planar
+                    .iter()
+                    .map(|v| (m[0] * v[0] + m[1] * v[1]).abs())
+                    .sum();
+                worst = worst.max(reach / d);
+            }
+            if nearest > 0.0 {
+                ws.tip[k] = rest.g * nearest / z;
+                ws.tip_ratio[k] = worst * z / rest.g;
+                return;
+            }
+        }
+        ws.hull.clear();
+        for v in &ws.axis_hull {
+            ws.hull.push([v[0] + dx, v[1] + dy]);
+        }
+    } else {
+        ws.contacts.clear();
+        for (t, &(sb, cb)) in ws.trig.iter().zip(beta_sc) {
+            ws.contacts
+                .push([-p.h * cb - p.b * t.cbp, p.h * sb + p.b * t.sbp]);
+        }
+        crate::stability::convex_hull_into(&ws.contacts, &mut ws.sorted, &mut ws.hull);
+    }
+    let (tip, ratio) = rest::tip_values(&ws.hull, &ws.planar, rest.com, z, rest.g);
+    ws.tip[k] = tip;
+    ws.tip_ratio[k] = if have_gens { ratio } else { f64::NAN };
+}
+
+#[allow(clippy::too_many_arguments)]
 fn run(
     p: &CasterParams,
     betas: &[f64],
     plan: &SamplingPlan,
     tr: &Transmission,
     symmetry: ModelSymmetry,
+    rest: Option<&AtRest>,
     ws: &mut Workspace,
     mut lambda_of: impl FnMut(&[f64], &[WheelTrig], &[(f64, f64)]) -> Sym3,
 ) -> CapabilityValue {
     assert_eq!(ws.samples, plan.samples, "workspace built for another K");
     let k_all = plan.samples;
+    // An off-centre centre of mass turns and mirrors with nothing.
+    let symmetry = match rest {
+        Some(r) if r.com != [0.0, 0.0] => ModelSymmetry::None,
+        _ => symmetry,
+    };
     let red = reduction(betas, plan, tr, symmetry);
     let beta_sc: Vec<(f64, f64)> = betas.iter().map(|b| b.sin_cos()).collect();
-    let (td_rho, td_phi) = tr.drive_joint_torques();
-    let ts_phi = tr.steer_joint_torque();
-    let (ir, ib, h, b) = (1.0 / p.r, 1.0 / p.b, p.h, p.b);
+    let (h, b) = (p.h, p.b);
     let heading = plan.steering == Steering::Heading;
     ws.has_along = heading;
+    if heading && rest.is_some_and(|r| r.com_height.is_some()) {
+        ws.contacts.clear();
+        for &(sb, cb) in &beta_sc {
+            ws.contacts.push([-h * cb, h * sb]);
+        }
+        crate::stability::convex_hull_into(&ws.contacts, &mut ws.sorted, &mut ws.axis_hull);
+        ws.axis_normals.clear();
+        let (hull, com) = (&ws.axis_hull, rest.map_or([0.0, 0.0], |r| r.com));
+        if hull.len() >= 3 {
+            for i in 0..hull.len() {
+                let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+                let (tx, ty) = (b[0] - a[0], b[1] - a[1]);
+                let len = (tx * tx + ty * ty).sqrt();
+                let m = [ty / len, -tx / len];
+                ws.axis_normals
+                    .push((m, m[0] * (a[0] - com[0]) + m[1] * (a[1] - com[1])));
+            }
+        }
+    }
     for k in 0..k_all {
         if red.rep(k) != k {
             continue;
@@ -560,6 +784,8 @@ fn run(
         ws.set_sample(betas, &beta_sc, plan.steering, k);
         let lam = lambda_of(&ws.phis, &ws.trig, &beta_sc);
         let dir = heading.then(|| [ws.cos_a[k], -ws.sin_a[k]]);
+        let mut have_gens = false;
+        let mut have_planar = false;
         let value = if heading {
             // O(N^2) in wrench space, no inverse (see `heading`).
             if !positive_definite(&lam) {
@@ -569,25 +795,25 @@ fn run(
                 for t in &ws.trig {
                     ws.moments.push(heading::moments(t.s, t.c, h, p.r, b, tr));
                 }
+                if let Some(rest) = rest {
+                    have_planar = heading_planar(
+                        &mut ws.planar,
+                        &lam,
+                        &ws.moments,
+                        (ws.cos_a[k], ws.sin_a[k]),
+                        p.r,
+                        b,
+                        tr,
+                        rest.com,
+                    );
+                }
                 heading::sample(&lam, &ws.moments, (ws.cos_a[k], ws.sin_a[k]), p.r, b, tr)
             }
         } else {
             match inverse_sym3(&lam) {
                 Some(li) => {
-                    ws.gens.clear();
-                    for t in &ws.trig {
-                        // Rows rho and phi of B_J_i^-1 (thesis 3.10).
-                        let rho = [t.cbp * ir, -t.sbp * ir, h * t.s * ir];
-                        let phi = [-t.sbp * ib, -t.cbp * ib, (b + h * t.c) * ib];
-                        let wd = [
-                            td_rho * rho[0] + td_phi * phi[0],
-                            td_rho * rho[1] + td_phi * phi[1],
-                            td_rho * rho[2] + td_phi * phi[2],
-                        ];
-                        let wsr = [ts_phi * phi[0], ts_phi * phi[1], ts_phi * phi[2]];
-                        ws.gens.push(mul_sym3(&li, wd));
-                        ws.gens.push(mul_sym3(&li, wsr));
-                    }
+                    fill_generators(&mut ws.gens, &ws.trig, &li, p, tr);
+                    have_gens = true;
                     sample_from_generators(&ws.gens, dir)
                 }
                 None => nan_sample(dir),
@@ -596,6 +822,16 @@ fn run(
         ws.linear[k] = value.linear_min;
         ws.angular[k] = value.angular_min;
         ws.along[k] = value.linear_along.unwrap_or(f64::NAN);
+        if let Some(rest) = rest {
+            if !heading {
+                ws.planar.clear();
+                for a in &ws.gens {
+                    ws.planar.push(rest::com_acceleration(*a, rest.com));
+                }
+                have_planar = have_gens;
+            }
+            rest_sample(ws, k, p, &beta_sc, rest, have_planar, heading);
+        }
     }
     for k in 0..k_all {
         let r = red.rep(k);
@@ -603,12 +839,19 @@ fn run(
             ws.linear[k] = ws.linear[r];
             ws.angular[k] = ws.angular[r];
             ws.along[k] = ws.along[r];
+            ws.linear_max[k] = ws.linear_max[r];
+            ws.tip[k] = ws.tip[r];
+            ws.tip_ratio[k] = ws.tip_ratio[r];
         }
     }
+    let tipping = rest.is_some_and(|r| r.com_height.is_some());
     CapabilityValue {
         linear_min: Extreme::min_of(&ws.linear),
         angular_min: Extreme::min_of(&ws.angular),
         linear_along: heading.then(|| Extreme::min_of(&ws.along)),
+        linear_max: rest.map(|_| Extreme::max_of(&ws.linear_max)),
+        tip_over: tipping.then(|| Extreme::min_of(&ws.tip)),
+        tip_ratio: tipping.then(|| Extreme::max_of(&ws.tip_ratio)),
     }
 }
 

@@ -45,7 +45,8 @@
 //! per-sample values; `heading` the same values in `O(N^2)` at heading
 //! samples (where all wheels roll the same way); [`design`] samples a design over the steering
 //! patterns of SPEC 2 (with the symmetry shortcuts proved in its docs);
-//! [`tipping`] the tip-over limit; [`section`] the polygon of planar
+//! [`tipping`] the tip-over limit; [`rest`] what the motors can do to the
+//! base at rest (SPEC 11.3: `linear_max`, `tip_ratio`, `slip_ratio`, `safe`); [`section`] the polygon of planar
 //! accelerations for `capability.svg`; [`matching`] SPEC 9's one-axis
 //! inertia matching.
 
@@ -53,6 +54,7 @@ pub mod assess;
 pub mod design;
 mod heading;
 pub mod matching;
+pub mod rest;
 pub mod section;
 pub mod tipping;
 
@@ -61,6 +63,7 @@ use nalgebra::{Matrix3, Vector3};
 use crate::sizing::SizingSpec;
 
 pub use design::{CapabilityValue, Extreme, ModelSymmetry, SamplingPlan, Workspace};
+pub use rest::AtRest;
 pub use section::section_polygon;
 pub use tipping::{Tipping, contact_points};
 

@@ -467,18 +467,21 @@ pub fn assess_design_full(m: &JobModel, s: &mut Scratch) -> (Assessment, Constra
     );
     let (sz, mut c) = (sc.sizing, sc.constraints);
     let cap = if m.needs_capability() {
-        sizing.and_then(Transmission::from_sizing).map(|tr| {
-            let tip = assess::tipping_of(inertia, sizing.map_or(9.81, |z| z.g));
-            assess::of_model(
-                &s.caster,
-                &s.betas,
-                &m.objective,
-                inertia,
-                &tr,
-                tip.as_ref(),
-                &mut s.cap,
-            )
-        })
+        sizing
+            .and_then(|z| Some((z, Transmission::from_sizing(z)?)))
+            .map(|(z, tr)| {
+                let rest = assess::rest_of(inertia, z.g);
+                assess::of_model(
+                    &s.caster,
+                    &s.betas,
+                    &m.objective,
+                    inertia,
+                    &tr,
+                    &rest,
+                    z.steer.friction_coefficient,
+                    &mut s.cap,
+                )
+            })
     } else {
         None
     };

@@ -14,7 +14,7 @@ use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::catalogue::MotorChoice;
-use crate::design::{Design, ModelKind, PhysicalModel};
+use crate::design::{Design, LoadCase, ModelKind, PhysicalModel};
 use crate::error::{InputError, compact};
 use crate::model::{CasterParams, PARAM_NAMES, polar_angles};
 use crate::objective::{Metric, ObjectiveConfig, Steering};
@@ -50,6 +50,10 @@ pub struct ProblemFile {
     pub objective: ObjectiveSpec,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sizing: Option<SizingSpec>,
+    /// Payloads that change, each a body combined with the chassis
+    /// (SPEC 11.4; physical model only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub load_cases: Option<Vec<LoadCaseSpec>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub constraints: Option<ConstraintsSpec>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -216,6 +220,31 @@ impl Default for Weights {
     }
 }
 
+/// Most entries of `load_cases` (SPEC 11.4).
+pub const MAX_LOAD_CASES: usize = 64;
+/// Longest load-case name [characters].
+pub const MAX_CASE_NAME: usize = 64;
+
+/// One entry of `load_cases` (SPEC 11.4): a payload body carried by the
+/// chassis.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoadCaseSpec {
+    /// A unique plain name (no control characters), shown in reports.
+    pub name: String,
+    /// Payload mass `m_p` [kg], `>= 0`.
+    pub payload: f64,
+    /// Its centre of mass in {B} [m] (default the chassis's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub com: Option<[f64; 2]>,
+    /// Its height above the floor [m] (default the chassis's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub com_height: Option<f64>,
+    /// Its yaw inertia about its own centre of mass [kg m^2] (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yaw_inertia: Option<f64>,
+}
+
 /// `constraints`.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -232,6 +261,14 @@ pub struct ConstraintsSpec {
     /// Largest acceptable `kappa_max` of the objective's condition number.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub kappa_max: Option<f64>,
+    /// `motors_tip`: the motors must not be able to tip the base
+    /// (`tip_ratio <= 1`, SPEC 11.3).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub motors_cannot_tip: bool,
+    /// `motors_slip`: the motors must not be able to spin the wheels
+    /// (`slip_ratio <= 1`, SPEC 11.3).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub motors_cannot_slip: bool,
 }
 
 /// `variables`: the free design parameters with their bounds `[lo, hi]`,

@@ -178,7 +178,8 @@ impl ProblemFile {
                 ));
             }
         }
-        let limits = self.capability_limits(file, &o.metric, sizing.as_ref())?;
+        let (physical, cases) = self.validate_load_cases(file, physical, sizing.as_ref())?;
+        let limits = self.capability_limits(file, &o.metric, sizing.as_ref(), physical.as_ref())?;
         let design = Design {
             name,
             caster: self.design,
@@ -195,6 +196,7 @@ impl ProblemFile {
             margin_min,
             limits,
             physical,
+            cases,
         };
         if let Some(r) = &self.result {
             check_evaluation(file, &r.evaluation, &design)?;
@@ -210,6 +212,7 @@ impl ProblemFile {
         file: &Path,
         metric: &Metric,
         sizing: Option<&SizingSpec>,
+        physical: Option<&PhysicalModel>,
     ) -> Result<crate::capability::assess::Limits, InputError> {
         let c = self.constraints.clone().unwrap_or_default();
         let rated = sizing
@@ -240,11 +243,163 @@ impl ProblemFile {
                 }
             }
         }
+        for (key, on, tipping) in [
+            ("constraints.motors_cannot_tip", c.motors_cannot_tip, true),
+            ("constraints.motors_cannot_slip", c.motors_cannot_slip, false),
+        ] {
+            if !on {
+                continue;
+            }
+            if !rated {
+                return Err(InputError::new(file, key, NEED));
+            }
+            if tipping && physical.is_none_or(|p| p.data.com_height.is_none()) {
+                return Err(InputError::new(
+                    file,
+                    key,
+                    "needs the centre-of-mass height: \"model\": \"physical\" with physical.chassis.com_height",
+                ));
+            }
+        }
         Ok(crate::capability::assess::Limits {
             acceleration_min: c.acceleration_min,
             angular_acceleration_min: c.angular_acceleration_min,
             kappa_max: c.kappa_max,
+            motors_cannot_tip: c.motors_cannot_tip,
+            motors_cannot_slip: c.motors_cannot_slip,
         })
+    }
+
+    /// `sizing.payload` and `load_cases` (SPEC 11.4). Without load cases the
+    /// payload is required with a `sizing` block and, in the physical model,
+    /// becomes a point mass at the chassis's centre of mass and height. Load
+    /// cases are for the physical model only, without `sizing.payload`; at
+    /// most [`MAX_LOAD_CASES`], unique plain names, each value in range. Returns
+    /// the physical model (the first case's with load cases) and the cases.
+    fn validate_load_cases(
+        &self,
+        file: &Path,
+        physical: Option<PhysicalModel>,
+        sizing: Option<&SizingSpec>,
+    ) -> Result<(Option<PhysicalModel>, Vec<LoadCase>), InputError> {
+        use crate::physical::{Body, MAX_INERTIA, MAX_LENGTH, MAX_MASS};
+        let err = |k: String, m: String| InputError::new(file, k, m);
+        let Some(specs) = &self.load_cases else {
+            let payload = match sizing {
+                Some(s) => match s.payload {
+                    Some(m) => m,
+                    None => {
+                        return Err(err(
+                            "sizing.payload".into(),
+                            "missing (required without load_cases) [kg]".into(),
+                        ));
+                    }
+                },
+                None => 0.0,
+            };
+            let physical = physical.map(|mut pm| {
+                let d = pm.data;
+                pm.data = d.with_payload(&Body {
+                    mass: payload,
+                    com: d.com,
+                    com_height: d.com_height,
+                    yaw_inertia: 0.0,
+                });
+                pm
+            });
+            return Ok((physical, Vec::new()));
+        };
+        let Some(pm) = physical else {
+            return Err(err(
+                "load_cases".into(),
+                "only for \"model\": \"physical\" (the thesis model has no chassis to carry them)".into(),
+            ));
+        };
+        if sizing.is_some_and(|s| s.payload.is_some()) {
+            return Err(err(
+                "sizing.payload".into(),
+                "must be absent with load_cases (each case gives its payload)".into(),
+            ));
+        }
+        if specs.is_empty() {
+            return Err(err("load_cases".into(), "needs at least one case (or remove the key)".into()));
+        }
+        if specs.len() > MAX_LOAD_CASES {
+            return Err(err(
+                "load_cases".into(),
+                format!("at most {MAX_LOAD_CASES} cases (got {})", specs.len()),
+            ));
+        }
+        let mut cases: Vec<LoadCase> = Vec::with_capacity(specs.len());
+        let base = pm.data;
+        for (i, c) in specs.iter().enumerate() {
+            let key = |f: &str| format!("load_cases[{i}].{f}");
+            let plain = !c.name.trim().is_empty()
+                && c.name.chars().count() <= MAX_CASE_NAME
+                && !c.name.chars().any(char::is_control);
+            if !plain {
+                return Err(err(
+                    key("name"),
+                    format!(
+                        "must be a plain name of 1 to {MAX_CASE_NAME} characters without control characters (got {:?})",
+                        c.name
+                    ),
+                ));
+            }
+            if let Some(j) = cases.iter().position(|d| d.name == c.name) {
+                return Err(err(
+                    key("name"),
+                    format!("{:?} is also the name of load_cases[{j}]", c.name),
+                ));
+            }
+            let range = |f: &str, v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str| {
+                let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
+                if ok {
+                    Ok(())
+                } else {
+                    let rel = if lo_strict { ">" } else { ">=" };
+                    Err(err(
+                        key(f),
+                        format!(
+                            "must be a finite {what} {rel} {} and <= {} (got {})",
+                            compact(lo),
+                            compact(hi),
+                            compact(v)
+                        ),
+                    ))
+                }
+            };
+            range("payload", c.payload, 0.0, false, MAX_MASS, "mass [kg]")?;
+            let com = c.com.unwrap_or(base.com);
+            for (j, &x) in com.iter().enumerate() {
+                range(&format!("com[{j}]"), x, -MAX_LENGTH, false, MAX_LENGTH, "length [m]")?;
+            }
+            if let Some(z) = c.com_height {
+                range("com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
+                if base.com_height.is_none() {
+                    return Err(err(
+                        key("com_height"),
+                        "needs physical.chassis.com_height (the combined height weighs both)".into(),
+                    ));
+                }
+            }
+            let yaw = c.yaw_inertia.unwrap_or(0.0);
+            range("yaw_inertia", yaw, 0.0, false, MAX_INERTIA, "inertia [kg m^2]")?;
+            cases.push(LoadCase {
+                name: c.name.clone(),
+                physical: base.with_payload(&Body {
+                    mass: c.payload,
+                    com,
+                    com_height: c.com_height.or(base.com_height),
+                    yaw_inertia: yaw,
+                }),
+            });
+        }
+        let first = PhysicalModel {
+            spec: pm.spec,
+            data: cases[0].physical,
+        };
+        Ok((Some(first), cases))
     }
 
     /// Checks the design parameters and the `model`/`physical` keys

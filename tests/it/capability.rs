@@ -435,6 +435,7 @@ fn non_spanning_generators_give_zero() {
         &betas,
         &plan,
         &thesis_transmission().with_torques_scaled(0.0),
+        None,
         &mut ws,
     );
     assert_eq!(v.linear_min.value, 0.0);
@@ -452,9 +453,16 @@ fn full_loop(
     tr: &Transmission,
 ) -> (capability::CapabilityValue, Workspace) {
     let mut ws = Workspace::new(plan.samples);
-    let v = design::evaluate_with(p, betas, plan, tr, ModelSymmetry::None, &mut ws, |phis| {
-        opspace::lambda_aug(p, betas, phis)
-    });
+    let v = design::evaluate_with(
+        p,
+        betas,
+        plan,
+        tr,
+        ModelSymmetry::None,
+        None,
+        &mut ws,
+        |phis| opspace::lambda_aug(p, betas, phis),
+    );
     (v, ws)
 }
 
@@ -514,7 +522,7 @@ fn thesis_path_and_shortcuts_equal_the_full_loop() {
                         samples: k,
                     };
                     let mut ws = Workspace::new(k);
-                    let fast = design::evaluate_thesis(&p, betas, &plan, &tr, &mut ws);
+                    let fast = design::evaluate_thesis(&p, betas, &plan, &tr, None, &mut ws);
                     let (full, ws_full) = full_loop(&p, betas, &plan, &tr);
                     let what = format!("{betas:?} {steering:?} K={k} C={}", tr.coupling);
                     assert_same_samples(&ws, &ws_full, 1e-11, &what);
@@ -664,7 +672,7 @@ fn heading_capability_is_drive_limited() {
             let closed =
                 tr.drive_efficiency * tr.drive_ratio * tr.drive_peak_torque / (p.r * (p.m2 + p.m3));
             let mut ws = Workspace::new(k);
-            design::evaluate_thesis(&p, betas, &plan, &tr, &mut ws);
+            design::evaluate_thesis(&p, betas, &plan, &tr, None, &mut ws);
             let along = ws.linear_along().expect("heading");
             for (&a, &lin) in along.iter().zip(ws.linear_min()) {
                 assert_rel(a, closed, 1e-12, "drive-limited along");
@@ -683,7 +691,7 @@ fn heading_capability_is_drive_limited() {
                 steer_peak_torque: 0.002,
                 ..tr
             };
-            design::evaluate_thesis(&p, betas, &plan, &weak, &mut ws);
+            design::evaluate_thesis(&p, betas, &plan, &weak, None, &mut ws);
             let along = ws.linear_along().expect("heading");
             if polar && c == 0.0 {
                 for &x in along {
@@ -730,9 +738,16 @@ fn scaling_laws() {
         let mut w1 = Workspace::new(90);
         let mut w2 = Workspace::new(90);
         let mut w3 = Workspace::new(90);
-        let v1 = design::evaluate_thesis(&p, &betas, &plan, &tr, &mut w1);
-        let v2 = design::evaluate_thesis(&p, &betas, &plan, &tr.with_torques_scaled(2.0), &mut w2);
-        let v3 = design::evaluate_thesis(&heavy, &betas, &plan, &tr, &mut w3);
+        let v1 = design::evaluate_thesis(&p, &betas, &plan, &tr, None, &mut w1);
+        let v2 = design::evaluate_thesis(
+            &p,
+            &betas,
+            &plan,
+            &tr.with_torques_scaled(2.0),
+            None,
+            &mut w2,
+        );
+        let v3 = design::evaluate_thesis(&heavy, &betas, &plan, &tr, None, &mut w3);
         for s in 0..90 {
             assert_rel(
                 w2.linear_min()[s],
@@ -1053,7 +1068,7 @@ fn capability_svg_of_the_worst_sample() {
         samples: 72,
     };
     let mut ws = Workspace::new(72);
-    let v = design::evaluate_thesis(&p, &betas, &plan, &tr, &mut ws);
+    let v = design::evaluate_thesis(&p, &betas, &plan, &tr, None, &mut ws);
     let tip = Tipping {
         com: [0.0, 0.0],
         com_height: 0.6,
@@ -1170,13 +1185,23 @@ fn physical_model_through_the_closure() {
     let lam = |phis: &[f64]| physical::lambda_aug(&p, &phys, &motors, &betas, phis);
     let mut full = Workspace::new(72);
     let mut rot = Workspace::new(72);
-    let v_full = design::evaluate_with(&p, &betas, &plan, &tr, ModelSymmetry::None, &mut full, lam);
+    let v_full = design::evaluate_with(
+        &p,
+        &betas,
+        &plan,
+        &tr,
+        ModelSymmetry::None,
+        None,
+        &mut full,
+        lam,
+    );
     let v_rot = design::evaluate_with(
         &p,
         &betas,
         &plan,
         &tr,
         ModelSymmetry::Rotation,
+        None,
         &mut rot,
         lam,
     );

@@ -140,7 +140,7 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
         },
         sizing: Some(SizingSpec {
             g: 9.81,
-            payload: 100.0,
+            payload: Some(100.0),
             load_sharing: LoadSharing::Equal,
             include_link_masses: true,
             drive: DriveSpec {
@@ -169,7 +169,10 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
             acceleration_min: Some(1.5),
             angular_acceleration_min: Some(4.0),
             kappa_max: Some(1.2),
+            motors_cannot_tip: false,
+            motors_cannot_slip: true,
         }),
+        load_cases: None,
         variables: Some(VariablesSpec {
             b: Some([0.01, 0.1]),
             r: Some([0.01, 0.1]),
@@ -397,12 +400,15 @@ fn the_reference_examples_are_the_init_templates_and_valid_problems() {
             // (they are in FILES.md, checked above).
             || k == "constraints.acceleration_min"
             || k == "constraints.angular_acceleration_min"
-            || k == "constraints.kappa_max";
+            || k == "constraints.kappa_max"
+            // Load cases replace sizing.payload (SPEC 11.4): not beside it.
+            || k.starts_with("load_cases");
         if elsewhere {
             continue;
         }
         let thesis_only = k == "design.m3";
         let physical_only = k.starts_with("physical")
+            || k == "constraints.motors_cannot_tip"
             || k.ends_with("rotor_inertia")
             || k == "sizing.drive.coupling";
         if !physical_only {

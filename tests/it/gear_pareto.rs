@@ -73,6 +73,7 @@ fn evaluate_reports_capability_and_constraints() {
         &plan,
         &tr,
         ModelSymmetry::None,
+        None,
         &mut ws,
         |phis| physical::lambda_aug(&d.caster, &pm.data, &motors, &d.betas, phis),
     );

@@ -23,6 +23,7 @@ mod plots_ux;
 mod reliability;
 mod report_html;
 mod reproduce;
+mod rest;
 mod simulate;
 mod sizing;
 mod sweep_simulate;

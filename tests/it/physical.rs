@@ -610,7 +610,12 @@ fn physical_sizing() {
     let p = &d.caster;
     let z = sizing::size_model(p, 4, s, Some(&pm.data));
     let n = 4.0;
-    let m_total = s.payload + pm.data.mass + n * (p.m1 + p.m2);
+    // The payload is a body (SPEC 11.4): combined into the chassis for
+    // Lambda_aug and tipping, counted once in m_total with the chassis's own mass.
+    let payload = s.payload.unwrap();
+    assert_eq!(pm.data.payload, payload);
+    assert!(rel(pm.data.mass, pm.spec.chassis.mass + payload) < 1e-15);
+    let m_total = payload + pm.spec.chassis.mass + n * (p.m1 + p.m2);
     assert!(rel(z.total_mass, m_total) < 1e-15);
     let m_load = m_total / n;
     let ci = pm.data.caster(p);

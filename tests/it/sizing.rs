@@ -183,9 +183,9 @@ fn round_trip_and_unknown_keys() {
                          "motor": {"rated_torque": 1, "max_speed_rpm": 1, "stall": 2}}}),
         json!({"payload": 1, "load_sharing": "half", "drive": {"rolling_coefficient": 0.1, "v_max": 1, "stages": [1]},
                "steer": {"friction_coefficient": 0.8, "turn_rate": 0.5, "stages": [1]}}),
-        // A required key missing.
-        json!({"drive": {"rolling_coefficient": 0.1, "v_max": 1, "stages": [1]},
-               "steer": {"friction_coefficient": 0.8, "turn_rate": 0.5, "stages": [1]}}),
+        // A required key missing (`payload` is optional here: with
+        // `load_cases` it must be absent; its absence otherwise is a
+        // validation error, tests/bad_inputs/payload_missing.json).
         json!({"payload": 1, "drive": {"rolling_coefficient": 0.1, "v_max": 1},
                "steer": {"friction_coefficient": 0.8, "turn_rate": 0.5, "stages": [1]}}),
     ] {
@@ -666,7 +666,7 @@ proptest! {
     fn power_is_torque_times_speed(v in 0.1..3.0f64, payload in 0.0..500.0f64, a in 0.0..3.0f64) {
         let (p, mut s) = thesis();
         s.drive.v_max = v;
-        s.payload = payload;
+        s.payload = Some(payload);
         s.drive.acceleration = a;
         let z = size(&p, 4, &s);
         for m in [&z.drive, &z.steer] {

@@ -1,0 +1,573 @@
+//! SPEC 11.3 (what the motors can do to the base at rest) and SPEC 11.4 (the
+//! payload as a body) against references that share no code with the
+//! implementation: `Lambda_aug` assembled body by body from point
+//! velocities (chassis, payload, forks, wheels, rotors) with nalgebra's
+//! inverses of (3.9), every corner combination `lambda_j = +-1` of the peak
+//! torques pushed through it, and the zero-moment point of each corner
+//! against a contact hull found by brute force.
+
+use std::f64::consts::TAU;
+
+use isocaster::capability::design::{self, ModelSymmetry, SamplingPlan, Workspace};
+use isocaster::capability::{AtRest, Transmission, rest};
+use isocaster::model::CasterParams;
+use isocaster::objective::Steering;
+use isocaster::physical::{self, Body, MotorRotors, Physical, Rotor};
+use nalgebra::{Matrix3, RowVector3, Vector3};
+
+use crate::physical::{Rng, random_caster, random_motors, random_physical};
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(1e-300)
+}
+
+/// (3.9) as the thesis prints it, for wheel `beta` at steering angle `phi`.
+fn bj(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
+    let (sb, cb) = beta.sin_cos();
+    let (sbp, cbp) = (beta + phi).sin_cos();
+    Matrix3::new(
+        p.h * sb + p.b * sbp,
+        p.r * cbp,
+        p.h * sb,
+        p.h * cb + p.b * cbp,
+        -p.r * sbp,
+        p.h * cb,
+        1.0,
+        0.0,
+        1.0,
+    )
+}
+
+/// Velocity rows (2x3, twist -> velocity) of a point `q` fixed in the chassis.
+fn chassis_point(q: [f64; 2]) -> [RowVector3<f64>; 2] {
+    [
+        RowVector3::new(1.0, 0.0, -q[1]),
+        RowVector3::new(0.0, 1.0, q[0]),
+    ]
+}
+
+/// What the oracle knows of a physical base: the chassis and a payload as
+/// two separate bodies, the caster's inertial data and every rotor.
+struct Bodies {
+    chassis: Body,
+    payload: Body,
+    e: f64,
+    fork_yaw: f64,
+    wheel_yaw: f64,
+    wheel_spin: f64,
+    rotors: Vec<Rotor>,
+}
+
+impl Bodies {
+    fn of(p: &CasterParams, raw: &Physical, payload: Body, motors: &MotorRotors) -> Bodies {
+        let ci = raw.caster(p);
+        let mut rotors = raw.rotors().to_vec();
+        rotors.push(motors.drive());
+        rotors.push(motors.steer());
+        Bodies {
+            chassis: raw.body(),
+            payload,
+            e: ci.e,
+            fork_yaw: ci.fork_yaw,
+            wheel_yaw: ci.wheel_yaw,
+            wheel_spin: ci.wheel_spin,
+            rotors,
+        }
+    }
+
+    /// `Lambda_aug` from `T = sum 1/2 m |v|^2 + 1/2 I w^2` body by body.
+    fn lambda(&self, p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix3<f64> {
+        let yaw = RowVector3::new(0.0, 0.0, 1.0);
+        let mut l = Matrix3::zeros();
+        let mut point = |m: f64, rows: &[RowVector3<f64>; 2]| {
+            for r in rows {
+                l += m * r.transpose() * r;
+            }
+        };
+        for body in [&self.chassis, &self.payload] {
+            point(body.mass, &chassis_point(body.com));
+        }
+        let mut l =
+            l + (self.chassis.yaw_inertia + self.payload.yaw_inertia) * yaw.transpose() * yaw;
+        for (&beta, &phi) in betas.iter().zip(phis) {
+            let k = bj(p, beta, phi).try_inverse().expect("b r != 0");
+            let (sig, rho, phid) = (
+                k.row(0).into_owned(),
+                k.row(1).into_owned(),
+                k.row(2).into_owned(),
+            );
+            let axis = [-p.h * beta.cos(), p.h * beta.sin()];
+            let u = [(beta + phi).cos(), -(beta + phi).sin()];
+            let axle = [axis[0] - p.b * u[0], axis[1] - p.b * u[1]];
+            let fork = [axle[0] + self.e * u[0], axle[1] + self.e * u[1]];
+            // A point q on the fork: v = v_axis + sigma_dot x (q - axis).
+            let on_fork = |q: [f64; 2]| {
+                let base = chassis_point(axis);
+                let d = [q[0] - axis[0], q[1] - axis[1]];
+                [base[0] - d[1] * sig, base[1] + d[0] * sig]
+            };
+            for (m, rows) in [(p.m2, on_fork(fork)), (p.m1, on_fork(axle))] {
+                for r in &rows {
+                    l += m * r.transpose() * r;
+                }
+            }
+            l += (self.fork_yaw + self.wheel_yaw) * sig.transpose() * sig;
+            l += self.wheel_spin * rho.transpose() * rho;
+            for r in &self.rotors {
+                let g = r.steer * phid + r.wheel * rho + r.chassis * yaw;
+                l += r.inertia * g.transpose() * g;
+            }
+        }
+        l
+    }
+
+    fn com(&self) -> [f64; 2] {
+        let m = self.chassis.mass + self.payload.mass;
+        [
+            (self.chassis.mass * self.chassis.com[0] + self.payload.mass * self.payload.com[0]) / m,
+            (self.chassis.mass * self.chassis.com[1] + self.payload.mass * self.payload.com[1]) / m,
+        ]
+    }
+
+    fn com_height(&self) -> f64 {
+        let m = self.chassis.mass + self.payload.mass;
+        (self.chassis.mass * self.chassis.com_height.unwrap()
+            + self.payload.mass * self.payload.com_height.unwrap())
+            / m
+    }
+}
+
+/// The motors' accelerations at their peak torques (SPEC 8's generators)
+/// from virtual work, `F = (B_J^-1)^T tau`, and `nalgebra`'s inverse of `Lambda`.
+fn generators(
+    p: &CasterParams,
+    betas: &[f64],
+    phis: &[f64],
+    lam: &Matrix3<f64>,
+    tr: &Transmission,
+) -> Vec<Vector3<f64>> {
+    let li = lam.try_inverse().expect("spd");
+    let mut out = vec![];
+    for (&beta, &phi) in betas.iter().zip(phis) {
+        let kt = bj(p, beta, phi).try_inverse().unwrap().transpose();
+        let td = tr.drive_peak_torque * tr.drive_efficiency;
+        let drive = Vector3::new(0.0, td * tr.drive_ratio, td * tr.coupling);
+        let steer = Vector3::new(
+            0.0,
+            0.0,
+            tr.steer_peak_torque * tr.steer_efficiency * tr.steer_ratio,
+        );
+        out.push(li * kt * drive);
+        out.push(li * kt * steer);
+    }
+    out
+}
+
+/// Every corner `sum_j lambda_j a_j`, `lambda_j = +-1`.
+fn corners(gens: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
+    (0..1u32 << gens.len())
+        .map(|mask| {
+            gens.iter()
+                .enumerate()
+                .map(|(j, a)| if mask >> j & 1 == 1 { *a } else { -*a })
+                .sum()
+        })
+        .collect()
+}
+
+/// Edges `(i, j)` of the convex hull of `pts`, counter-clockwise, found by
+/// brute force: every other point strictly to the left of `i -> j`.
+fn hull_edges(pts: &[[f64; 2]]) -> Vec<([f64; 2], [f64; 2])> {
+    let mut out = vec![];
+    for (i, a) in pts.iter().enumerate() {
+        for (j, b) in pts.iter().enumerate() {
+            if i == j {
+                continue;
+            }
+            let left = pts.iter().enumerate().all(|(k, c)| {
+                k == i
+                    || k == j
+                    || (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0.0
+            });
+            if left {
+                out.push((*a, *b));
+            }
+        }
+    }
+    out
+}
+
+/// The oracle's values at one configuration: `(linear_max, tip_over, tip_ratio)`.
+/// The zero-moment point of corner `a` at scale `t` is `c - t (z/g) P a`; it
+/// leaves the hull across edge `e` at `t_e = d_e / (-(m_e . P a) z / g)`, so the
+/// corner's ratio is `1 / min_e t_e`; checked by stepping the point across.
+fn oracle(
+    corners: &[Vector3<f64>],
+    contacts: &[[f64; 2]],
+    c: [f64; 2],
+    z: f64,
+    g: f64,
+) -> (f64, f64, f64) {
+    let pa = |a: &Vector3<f64>| [a.x - c[1] * a.z, a.y + c[0] * a.z];
+    let linear_max = corners
+        .iter()
+        .map(|a| {
+            let v = pa(a);
+            v[0].hypot(v[1])
+        })
+        .fold(0.0, f64::max);
+    let edges = hull_edges(contacts);
+    assert!(edges.len() >= 3, "a hull with an inside");
+    let normal = |(a, b): ([f64; 2], [f64; 2])| {
+        let (tx, ty) = (b[0] - a[0], b[1] - a[1]);
+        let l = tx.hypot(ty);
+        let m = [ty / l, -tx / l];
+        (m, m[0] * (a[0] - c[0]) + m[1] * (a[1] - c[1]))
+    };
+    let inside = |q: [f64; 2]| {
+        edges
+            .iter()
+            .all(|&(a, b)| (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]) >= 0.0)
+    };
+    let d_min = edges
+        .iter()
+        .map(|&e| normal(e).1)
+        .fold(f64::INFINITY, f64::min);
+    if d_min <= 0.0 {
+        // Outside: it tips at rest; the ratio is infinite.
+        return (linear_max, f64::NEG_INFINITY, f64::INFINITY);
+    }
+    let mut tip_ratio = 0.0_f64;
+    for a in corners {
+        let s = pa(a).map(|v| v * z / g);
+        let ratio = edges
+            .iter()
+            .map(|&e| {
+                let (m, d) = normal(e);
+                -(m[0] * s[0] + m[1] * s[1]) / d
+            })
+            .fold(0.0, f64::max);
+        if ratio > 0.0 {
+            // The zero-moment point is inside just before 1/ratio, outside just after.
+            let q = |t: f64| [c[0] - t * s[0], c[1] - t * s[1]];
+            assert!(inside(q((1.0 - 1e-9) / ratio)) && !inside(q((1.0 + 1e-9) / ratio)));
+        }
+        tip_ratio = tip_ratio.max(ratio);
+    }
+    (linear_max, g * d_min / z, tip_ratio)
+}
+
+fn random_transmission(rng: &mut Rng) -> Transmission {
+    Transmission {
+        drive_ratio: rng.uniform(4.0, 30.0),
+        drive_efficiency: rng.uniform(0.6, 0.97),
+        coupling: rng.uniform(-3.0, 3.0),
+        drive_peak_torque: rng.uniform(0.3, 3.0),
+        steer_ratio: rng.uniform(8.0, 80.0),
+        steer_efficiency: rng.uniform(0.5, 0.95),
+        steer_peak_torque: rng.uniform(0.1, 2.0),
+    }
+}
+
+/// `linear_max`, `tip_over` and `tip_ratio` at every sample of random
+/// physical designs (off-centre chassis and payload, non-polar placements,
+/// rotors, coupled drives, both patterns) against the corner oracle.
+#[test]
+fn linear_max_and_tip_ratio_against_corners_and_zmp() {
+    let mut rng = Rng(0x51ab_77c3_0d2e_9f41);
+    let (mut inside, mut outside) = (0, 0);
+    for case in 0..24 {
+        let p = random_caster(&mut rng);
+        let (_, raw) = random_physical(&mut rng);
+        let motors = random_motors(&mut rng);
+        let tr = random_transmission(&mut rng);
+        let n = 3 + case % 3;
+        let betas: Vec<f64> = (0..n)
+            .map(|i| TAU * i as f64 / n as f64 + rng.uniform(-0.25, 0.25))
+            .collect();
+        let payload = Body {
+            mass: rng.uniform(2.0, 30.0),
+            com: [rng.uniform(-0.06, 0.06), rng.uniform(-0.06, 0.06)],
+            com_height: Some(rng.uniform(0.3, 0.9)),
+            yaw_inertia: rng.uniform(0.0, 0.6),
+        };
+        let bodies = Bodies::of(&p, &raw, payload, &motors);
+        let ph = raw.with_payload(&payload);
+        let steering = if case % 2 == 0 {
+            Steering::Heading
+        } else {
+            Steering::Common
+        };
+        let plan = SamplingPlan {
+            steering,
+            samples: 7,
+        };
+        let g = 9.81;
+        let at_rest = AtRest {
+            com: ph.com,
+            com_height: ph.com_height,
+            g,
+        };
+        let mut ws = Workspace::new(plan.samples);
+        let v = design::evaluate_with(
+            &p,
+            &betas,
+            &plan,
+            &tr,
+            ModelSymmetry::None,
+            Some(&at_rest),
+            &mut ws,
+            |phis| physical::lambda_aug(&p, &ph, &motors, &betas, phis),
+        );
+        let (c, z) = (bodies.com(), bodies.com_height());
+        assert!(rel(ph.com[0], c[0]) < 1e-12 && rel(ph.com[1], c[1]) < 1e-12);
+        assert!(rel(ph.com_height.unwrap(), z) < 1e-13);
+        let mut worst = (0.0_f64, f64::INFINITY, 0.0_f64);
+        for k in 0..plan.samples {
+            let phis = plan.steering_angles(&betas, k);
+            let lam = bodies.lambda(&p, &betas, &phis);
+            let gens = generators(&p, &betas, &phis, &lam, &tr);
+            let contacts: Vec<[f64; 2]> = betas
+                .iter()
+                .zip(&phis)
+                .map(|(&b, &f)| {
+                    [
+                        -p.h * b.cos() - p.b * (b + f).cos(),
+                        p.h * b.sin() + p.b * (b + f).sin(),
+                    ]
+                })
+                .collect();
+            let (lmax, tip, ratio) = oracle(&corners(&gens), &contacts, c, z, g);
+            let what = format!("case {case} sample {k}");
+            assert!(
+                rel(ws.linear_max()[k], lmax) < 1e-9,
+                "{what}: linear_max {} vs {lmax}",
+                ws.linear_max()[k]
+            );
+            if tip == f64::NEG_INFINITY {
+                outside += 1;
+                assert!(
+                    ws.tip_over()[k] <= 0.0,
+                    "{what}: outside, tip_over {}",
+                    ws.tip_over()[k]
+                );
+                assert_eq!(ws.tip_ratio()[k], f64::INFINITY, "{what}");
+                worst = (
+                    worst.0.max(lmax),
+                    worst.1.min(ws.tip_over()[k]),
+                    f64::INFINITY,
+                );
+                continue;
+            }
+            inside += 1;
+            assert!(
+                rel(ws.tip_over()[k], tip) < 1e-9,
+                "{what}: tip_over {} vs {tip}",
+                ws.tip_over()[k]
+            );
+            assert!(
+                rel(ws.tip_ratio()[k], ratio) < 1e-9,
+                "{what}: tip_ratio {} vs {ratio}",
+                ws.tip_ratio()[k]
+            );
+            worst = (worst.0.max(lmax), worst.1.min(tip), worst.2.max(ratio));
+        }
+        assert!(rel(v.linear_max.unwrap().value, worst.0) < 1e-9);
+        assert!(rel(v.tip_over.unwrap().value, worst.1) < 1e-9);
+        let r = v.tip_ratio.unwrap().value;
+        assert!(r == worst.2 || rel(r, worst.2) < 1e-9);
+        // Not trivial: the motors reach a few m/s^2 and the ratios are O(1).
+        assert!(worst.0 > 0.05 && worst.2 > 1e-3, "case {case}: {worst:?}");
+    }
+    assert!(inside > 100, "{inside} samples inside, {outside} outside");
+}
+
+/// The thesis's model with its symmetry shortcuts (four polar wheels, mirror
+/// and rotation) gives the same per-sample `linear_max` and `tip_ratio` as
+/// the oracle with the thesis's `Lambda_aug`, and a centre of mass off the
+/// centre turns the shortcuts off.
+#[test]
+fn thesis_shortcuts_keep_the_rest_values() {
+    let p = CasterParams {
+        b: 0.027,
+        r: 0.058,
+        h: 0.31,
+        t: 0.03,
+        w: 0.1,
+        m1: 1.3,
+        m2: 3.4,
+        m3: 37.0,
+    };
+    let betas = isocaster::model::polar_angles(4);
+    let tr = Transmission {
+        drive_ratio: 14.0,
+        drive_efficiency: 0.85,
+        coupling: 0.0,
+        drive_peak_torque: 0.9,
+        steer_ratio: 60.0,
+        steer_efficiency: 0.7,
+        steer_peak_torque: 0.3,
+    };
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: 24,
+    };
+    for com in [[0.0, 0.0], [0.043, -0.021]] {
+        let at_rest = AtRest {
+            com,
+            com_height: Some(0.47),
+            g: 9.79,
+        };
+        let mut ws = Workspace::new(24);
+        design::evaluate_thesis(&p, &betas, &plan, &tr, Some(&at_rest), &mut ws);
+        for k in 0..24 {
+            let phis = plan.steering_angles(&betas, k);
+            let lam = isocaster::opspace::lambda_aug(&p, &betas, &phis);
+            let gens = generators(&p, &betas, &phis, &lam, &tr);
+            let contacts: Vec<[f64; 2]> = betas
+                .iter()
+                .zip(&phis)
+                .map(|(&b, &f)| {
+                    [
+                        -p.h * b.cos() - p.b * (b + f).cos(),
+                        p.h * b.sin() + p.b * (b + f).sin(),
+                    ]
+                })
+                .collect();
+            let (lmax, tip, ratio) = oracle(&corners(&gens), &contacts, com, 0.47, 9.79);
+            assert!(rel(ws.linear_max()[k], lmax) < 1e-9, "{com:?} {k}");
+            assert!(rel(ws.tip_over()[k], tip) < 1e-9, "{com:?} {k}");
+            assert!(rel(ws.tip_ratio()[k], ratio) < 1e-9, "{com:?} {k}");
+        }
+    }
+}
+
+/// `zonogon_max_norm` against every corner, with parallel, opposite and zero
+/// generators among random ones.
+#[test]
+fn zonogon_max_norm_against_corners() {
+    let mut rng = Rng(0x0123_4567_89ab_cdef);
+    for case in 0..200 {
+        let n = 1 + case % 9;
+        let mut g: Vec<[f64; 2]> = (0..n)
+            .map(|_| [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)])
+            .collect();
+        if case % 3 == 0 {
+            let k = rng.uniform(-2.5, 2.5);
+            g.push([k * g[0][0], k * g[0][1]]);
+        }
+        if case % 5 == 0 {
+            g.push([0.0, 0.0]);
+        }
+        let brute = (0..1u32 << g.len())
+            .map(|mask| {
+                let mut v = [0.0, 0.0];
+                for (j, a) in g.iter().enumerate() {
+                    let s = if mask >> j & 1 == 1 { 1.0 } else { -1.0 };
+                    v[0] += s * a[0];
+                    v[1] += s * a[1];
+                }
+                v[0].hypot(v[1])
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            rel(rest::zonogon_max_norm(&g), brute) < 1e-12,
+            "case {case}"
+        );
+    }
+    assert_eq!(rest::zonogon_max_norm(&[]), 0.0);
+    assert_eq!(rest::zonogon_max_norm(&[[0.0, 0.0]]), 0.0);
+    assert!(rest::zonogon_max_norm(&[[f64::NAN, 1.0]]).is_nan());
+    // One segment: the sum of the lengths along it.
+    assert!(rel(rest::zonogon_max_norm(&[[0.3, 0.4], [-0.6, -0.8]]), 1.5) < 1e-15);
+}
+
+/// `slip_ratio` and `safe` as SPEC 11.3 defines them.
+#[test]
+fn slip_ratio_and_safe() {
+    assert!(rel(rest::slip_ratio(7.3, 0.62, 9.81), 7.3 / (0.62 * 9.81)) < 1e-15);
+    assert_eq!(rest::safe(2.4, Some(3.1), 0.7, 9.8), 2.4);
+    assert!(rel(rest::safe(8.0, Some(9.0), 0.61, 9.8), 0.61 * 9.8) < 1e-15);
+    assert_eq!(rest::safe(5.5, Some(4.25), 0.9, 9.8), 4.25);
+    assert_eq!(rest::safe(5.5, None, 0.9, 9.8), 5.5);
+    assert!(rest::safe(f64::NAN, None, 0.9, 9.8).is_nan());
+}
+
+/// SPEC 11.4's combined body: its kinetic energy is the two bodies' summed,
+/// for random twists; its height is the mass-weighted mean.
+#[test]
+fn combined_body_is_the_two_bodies() {
+    let mut rng = Rng(0x7777_1234_5555_9999);
+    for _ in 0..100 {
+        let a = Body {
+            mass: rng.uniform(10.0, 80.0),
+            com: [rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)],
+            com_height: Some(rng.uniform(0.1, 0.5)),
+            yaw_inertia: rng.uniform(0.3, 5.0),
+        };
+        let b = Body {
+            mass: rng.uniform(0.5, 30.0),
+            com: [rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4)],
+            com_height: Some(rng.uniform(0.2, 1.2)),
+            yaw_inertia: rng.uniform(0.0, 1.0),
+        };
+        let c = a.combine(&b);
+        let energy = |body: &Body, x: [f64; 3]| {
+            let v = [x[0] - x[2] * body.com[1], x[1] + x[2] * body.com[0]];
+            0.5 * body.mass * (v[0] * v[0] + v[1] * v[1]) + 0.5 * body.yaw_inertia * x[2] * x[2]
+        };
+        for _ in 0..4 {
+            let x = [
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-1.0, 1.0),
+                rng.uniform(-2.0, 2.0),
+            ];
+            assert!(rel(energy(&c, x), energy(&a, x) + energy(&b, x)) < 1e-12);
+        }
+        // The moment about the floor is kept.
+        let zc = c.com_height.unwrap();
+        assert!(
+            rel(
+                c.mass * zc,
+                a.mass * a.com_height.unwrap() + b.mass * b.com_height.unwrap()
+            ) < 1e-13
+        );
+    }
+}
+
+/// A load case's `Lambda_aug` (the payload combined into the chassis) equals
+/// the kinetic energy of the two bodies summed, with the casters, for random
+/// designs and twists.
+#[test]
+fn load_case_lambda_is_the_two_bodies_energy() {
+    let mut rng = Rng(0x2468_ace0_1357_9bdf);
+    for case in 0..40 {
+        let p = random_caster(&mut rng);
+        let (_, raw) = random_physical(&mut rng);
+        let motors = random_motors(&mut rng);
+        let n = 3 + case % 3;
+        let betas: Vec<f64> = (0..n)
+            .map(|i| TAU * i as f64 / n as f64 + rng.uniform(-0.3, 0.3))
+            .collect();
+        let phis: Vec<f64> = (0..n).map(|_| rng.uniform(-3.0, 3.0)).collect();
+        let payload = Body {
+            mass: rng.uniform(1.0, 25.0),
+            com: [rng.uniform(-0.35, 0.35), rng.uniform(-0.15, 0.15)],
+            com_height: Some(rng.uniform(0.4, 0.9)),
+            yaw_inertia: rng.uniform(0.0, 0.5),
+        };
+        let ph = raw.with_payload(&payload);
+        let closed = physical::lambda_aug(&p, &ph, &motors, &betas, &phis);
+        let bodies = Bodies::of(&p, &raw, payload, &motors).lambda(&p, &betas, &phis);
+        let err = (closed - bodies).abs().max() / bodies.abs().max();
+        assert!(err < 1e-11, "case {case}: {err}");
+        // The payload adds m_p I to the translational block, wherever it sits.
+        let without = physical::lambda_aug(&p, &raw, &motors, &betas, &phis);
+        let d = closed - without;
+        assert!(rel(d[(0, 0)], payload.mass) < 1e-11 && rel(d[(1, 1)], payload.mass) < 1e-11);
+        assert!(d[(0, 1)].abs() < 1e-9 * payload.mass);
+        // Sizing counts it once, beside the chassis's own mass.
+        assert_eq!(ph.payload, payload.mass);
+        assert_eq!(ph.chassis_mass, raw.mass);
+    }
+}
