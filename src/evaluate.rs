@@ -1,5 +1,12 @@
-//! The full evaluation of one design: metrics (SPEC 2), sizing (SPEC 3),
-//! stability (SPEC 4) and constraints, as `isocaster evaluate` shows it.
+//! The one evaluation of a design: metrics (SPEC 2), sizing (SPEC 3),
+//! stability (SPEC 4), capability (SPEC 8) and every constraint.
+//!
+//! [`assess`] evaluates a validated [`Design`] (the model, in Pinocchio's
+//! Model/Data split) into a [`Scratch`] (the data it writes); the optimiser
+//! (per candidate, with the job's [`Goal`]), sweep, pareto, compare and
+//! evaluate all call it, so every constraint is computed in this one place
+//! and every command agrees on feasibility ([`Assessed::feasible`]).
+//! [`evaluate_design`] adds what `isocaster evaluate` reports besides.
 
 use serde::Serialize;
 
@@ -9,16 +16,15 @@ use crate::design::{ModelKind, PhysicalModel};
 use crate::model::CasterParams;
 use crate::objective::{self, InertiaModel, Metric, ObjectiveValue, Steering, Workspace};
 use crate::opspace;
-use crate::physical::{Equivalent, Physical};
+use crate::physical::Equivalent;
 
 fn is_thesis(m: &ModelKind) -> bool {
     *m == ModelKind::Thesis
 }
-use crate::sizing::{self, ConstraintReport, Constraints, Sizing};
+use crate::sizing::{self, ConstraintKind, ConstraintReport, Constraints, Sizing};
 use crate::stability;
 
-/// A constraint counts as satisfied when `g <= FEASIBILITY_TOL`.
-pub const FEASIBILITY_TOL: f64 = 1e-9;
+pub use crate::sizing::FEASIBILITY_TOL;
 
 /// One sample of the objective: steering sample angle and condition number.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -129,6 +135,18 @@ pub struct AccelerationReport {
     /// The tip-over limit [m/s^2], when `physical.chassis.com_height` is known.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tip_over: Option<f64>,
+    /// The largest centre-of-mass acceleration the motors can produce at
+    /// rest [m/s^2] (SPEC 11.3).
+    pub linear_max: f64,
+    /// Above 1 the motors can tip the base over (SPEC 11.3), when
+    /// `com_height` is known.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_ratio: Option<f64>,
+    /// `linear_max / (mu g)`: above 1 the motors can spin the wheels (SPEC 11.3).
+    pub slip_ratio: f64,
+    /// `min(linear_min, tip_over, mu g)` [m/s^2]: the acceleration limit to
+    /// set in the controller (SPEC 11.3).
+    pub safe: f64,
 }
 
 impl AccelerationReport {
@@ -140,28 +158,32 @@ impl AccelerationReport {
             angular_min: c.value.angular_min.value,
             linear_along: c.value.linear_along.map(|e| e.value),
             tip_over: c.tip_over.map(|e| e.value),
+            linear_max: c.value.linear_max.map_or(f64::NAN, |e| e.value),
+            tip_ratio: c.value.tip_ratio.map(|e| e.value),
+            slip_ratio: c.slip_ratio.value,
+            safe: c.safe,
         }
     }
 }
 
+/// One load case's evaluation in `evaluate --json`'s `cases` (SPEC 11.4).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CaseReport {
+    pub name: String,
+    pub metrics: Metrics,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub acceleration: Option<AccelerationReport>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sizing: Option<Sizing>,
+    pub constraints: Vec<ConstraintReport>,
+    pub feasible: bool,
+}
+
 /// The capability of design `d` (SPEC 8) when both motors have a rating,
-/// per-sample values in `ws`.
+/// per-sample values in `s.capability`.
 #[must_use]
-pub fn capability_of(d: &Design, ws: &mut capability::Workspace) -> Option<DesignCapability> {
-    let s = d.sizing.as_ref()?;
-    let tr = capability::Transmission::from_sizing(s)?;
-    let model = d.inertia_model();
-    let rest = assess::rest_of(&model, s.g);
-    Some(assess::of_model(
-        &d.caster,
-        &d.betas,
-        &d.objective,
-        &model,
-        &tr,
-        &rest,
-        s.steer.friction_coefficient,
-        ws,
-    ))
+pub fn capability_of(d: &Design, s: &mut Scratch) -> Option<DesignCapability> {
+    assess(d, &Goal::default(), true, s).capability
 }
 
 /// Everything `evaluate` reports about a design.
@@ -187,75 +209,392 @@ pub struct Evaluation {
     /// The constraint with the largest `g`, when there is any.
     pub tightest_constraint: Option<String>,
     pub feasible: bool,
+    /// With load cases (SPEC 11.4), each case evaluated whole.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cases: Option<Vec<CaseReport>>,
 }
 
-/// The motor sizing, stability margin and the constraints they give of one
-/// design: what the optimiser adds to every objective evaluation.
+/// The scratch space an evaluation writes into (Pinocchio's `Data` beside
+/// its `Model`, the validated [`Design`]): the per-sample condition numbers
+/// and the per-sample capability. Built once per thread (an optimiser
+/// start, a sweep worker); [`assess`] allocates nothing else.
+pub struct Scratch {
+    /// The condition numbers `kappa_k` of the last evaluation (SPEC 2).
+    pub kappa: Workspace,
+    /// The capability per sample of the last evaluation that computed it
+    /// (SPEC 8).
+    pub capability: capability::Workspace,
+    points: Vec<[f64; 2]>,
+    sorted: Vec<[f64; 2]>,
+    hull: Vec<[f64; 2]>,
+}
+
+impl Scratch {
+    /// A scratch space for designs sampled `samples` times.
+    #[must_use]
+    pub fn new(samples: usize) -> Self {
+        Scratch {
+            kappa: Workspace::new(samples),
+            capability: capability::Workspace::new(samples),
+            points: Vec::with_capacity(8),
+            sorted: Vec::with_capacity(8),
+            hull: Vec::with_capacity(16),
+        }
+    }
+}
+
+/// What an optimisation asks of a design beyond the design itself: a
+/// Pareto front's epsilon-constraint on a second objective and, at one end
+/// of the front, `motor_torque` as the objective (SPEC 9). The default asks
+/// nothing more.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Goal {
+    /// The epsilon-constraint `pareto_epsilon`.
+    pub epsilon: Option<Epsilon>,
+    /// Minimise `motor_torque` (SPEC 9) instead of the objective metric.
+    pub minimise_motor_torque: bool,
+}
+
+/// A second objective bounded by `epsilon` (the Pareto front's
+/// epsilon-constraint, SPEC 9): `g = value / epsilon - 1`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SizingAndConstraints {
+pub struct Epsilon {
+    pub objective: SecondObjective,
+    pub epsilon: f64,
+}
+
+/// What a Pareto front's second objective is (SPEC 9).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SecondObjective {
+    /// A metric of SPEC 2 or 8, weighted as the file's objective.
+    Metric(Metric),
+    /// The larger of the two motors' peak torque over its peak rating.
+    MotorTorque,
+}
+
+impl Goal {
+    /// Whether evaluating `d` for this goal needs the capability at every
+    /// sample: an acceleration metric, a capability constraint, or an
+    /// acceleration metric as the epsilon-constraint's objective.
+    #[must_use]
+    pub fn needs_capability(&self, d: &Design) -> bool {
+        d.objective.metric.is_acceleration()
+            || d.limits.need_capability()
+            || matches!(
+                self.epsilon,
+                Some(Epsilon {
+                    objective: SecondObjective::Metric(m),
+                    ..
+                }) if m.is_acceleration()
+            )
+    }
+}
+
+/// What one evaluation of a design found: every value the commands report
+/// or rank by, and every constraint's `g`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Assessed {
+    /// The condition-number objective of the design's model (SPEC 2), for
+    /// every metric; its `kappa_k` are in [`Scratch::kappa`].
+    pub kappa: ObjectiveValue,
+    /// The objective minimised: the metric's (SPEC 2, or SPEC 8's for an
+    /// acceleration metric with a capability), or `motor_torque` when the
+    /// goal says so (its `objective` field; the rest as the metric's).
+    pub objective: ObjectiveValue,
     /// The motor sizing (SPEC 3), when there is a sizing block.
     pub sizing: Option<Sizing>,
     /// The support-polygon stability margin (SPEC 4) [m].
     pub stability_margin: f64,
-    /// The sizing and stability constraints `g` (no capability ones).
+    /// The capability (SPEC 8), when it was computed and both motors have a
+    /// rating.
+    pub capability: Option<DesignCapability>,
+    /// Every constraint's `g` (SPEC 3, 4, 8, 9, 11), with load cases its
+    /// largest over the cases (SPEC 11.4).
     pub constraints: Constraints,
+    /// With load cases: the case of the largest objective (whose values
+    /// `objective`, `kappa`, `sizing` and `stability_margin` are) and each
+    /// constraint's deciding case, indices into `Design::cases`.
+    pub deciding: Option<Deciding>,
 }
 
-/// The sizing, stability margin and constraints of the design with
-/// `caster` and `betas`: cheap, allocation free.
-#[must_use]
-pub fn sizing_and_constraints(
-    caster: &CasterParams,
-    betas: &[f64],
-    sizing_spec: Option<&sizing::SizingSpec>,
-    margin_min: Option<f64>,
-    physical: Option<&Physical>,
-) -> SizingAndConstraints {
-    let sz = sizing_spec.map(|s| sizing::size_model(caster, betas.len(), s, physical));
-    let margin = stability::stability_margin(caster, betas);
-    let c = sizing::constraints(sz.as_ref(), margin, margin_min);
-    SizingAndConstraints {
-        sizing: sz,
-        stability_margin: margin,
-        constraints: c,
+/// Which load case decides what (SPEC 11.4), as indices into `Design::cases`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Deciding {
+    /// The case with the largest objective.
+    pub objective: usize,
+    /// Per [`ConstraintKind::index`], the case with the largest `g`.
+    pub constraints: [usize; sizing::CONSTRAINT_KINDS],
+}
+
+impl Assessed {
+    /// Feasible: every constraint [`sizing::satisfied`] and the objective a
+    /// finite number (a design whose objective is not is never feasible).
+    #[must_use]
+    pub fn feasible(&self) -> bool {
+        self.constraints.is_feasible() && self.objective.objective.is_finite()
     }
 }
 
-/// [`sizing_and_constraints`] of design `d` as it is.
+/// Evaluates design `d` for `goal` into `s`: the one evaluation every
+/// command uses (evaluate, optimize, sweep, compare, pareto). The capability
+/// is computed when the goal needs it or `with_capability` asks for it (and
+/// both motors have a rating). With load cases (SPEC 11.4) every case is
+/// evaluated whole: the objective is the largest case objective, each
+/// constraint's `g` its largest over the cases, each capability value its
+/// worst ([`Assessed::deciding`] says which case); `s` then holds the last
+/// case's per-sample values. Allocation free.
+pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -> Assessed {
+    if d.cases.is_empty() {
+        return assess_case(
+            d,
+            d.physical.as_ref().map(|p| &p.data),
+            goal,
+            with_capability,
+            s,
+        );
+    }
+    let mut best: Option<Assessed> = None;
+    let mut deciding = Deciding {
+        objective: 0,
+        constraints: [0; sizing::CONSTRAINT_KINDS],
+    };
+    for (i, case) in d.cases.iter().enumerate() {
+        let a = assess_case(d, Some(&case.physical), goal, with_capability, s);
+        let Some(b) = best.as_mut() else {
+            best = Some(a);
+            continue;
+        };
+        let worse = |x: f64, y: f64| x.is_nan() || (!y.is_nan() && x > y);
+        for (k, g) in a.constraints.iter() {
+            if b.constraints.get(k).is_none_or(|h| worse(g, h)) {
+                b.constraints.set(k, Some(g));
+                deciding.constraints[k.index()] = i;
+            }
+        }
+        b.capability = match (b.capability, a.capability) {
+            (Some(x), Some(y)) => Some(x.worst(&y)),
+            (x, y) => x.or(y),
+        };
+        if worse(a.objective.objective, b.objective.objective) {
+            deciding.objective = i;
+            b.kappa = a.kappa;
+            b.objective = a.objective;
+            b.sizing = a.sizing;
+            b.stability_margin = a.stability_margin;
+        }
+    }
+    best.map(|b| Assessed {
+        deciding: Some(deciding),
+        ..b
+    })
+    .expect("at least one load case")
+}
+
+/// [`assess`] of `d` with the physical model `physical` (a load case's, or
+/// the design's own; `None` for the thesis's model).
+fn assess_case(
+    d: &Design,
+    physical: Option<&crate::physical::Physical>,
+    goal: &Goal,
+    with_capability: bool,
+    s: &mut Scratch,
+) -> Assessed {
+    let inertia = crate::design::inertia_model(physical, d.sizing.as_ref());
+    let kv = objective::evaluate_model(&d.caster, &d.betas, &d.objective, &inertia, &mut s.kappa);
+    let sz = d
+        .sizing
+        .as_ref()
+        .map(|spec| sizing::size_model(&d.caster, d.betas.len(), spec, physical));
+    // In the physical model the margin is measured from the centre of mass
+    // (issue 18), and the base must stand: the centre of mass inside the
+    // contact hull at every sample (`upright`, always on).
+    let com = physical.map_or([0.0, 0.0], |p| p.com);
+    let margin = if com == [0.0, 0.0] {
+        stability::stability_margin(&d.caster, &d.betas)
+    } else {
+        s.points.clear();
+        for &beta in &d.betas {
+            s.points
+                .push(crate::model::steering_axis_position(d.caster.h, beta));
+        }
+        stability::convex_hull_into(&s.points, &mut s.sorted, &mut s.hull);
+        (stability::signed_distance(&s.hull, com) - d.caster.b) / d.caster.h
+    };
+    let mut c = sizing::constraints(sz.as_ref(), margin, d.margin_min);
+    if physical.is_some() {
+        let plan = capability::SamplingPlan::of(&d.objective);
+        let dist = capability::tipping::support_distance(
+            &d.caster,
+            &d.betas,
+            &plan,
+            com,
+            &mut s.points,
+            &mut s.sorted,
+            &mut s.hull,
+        );
+        c.set(ConstraintKind::Upright, Some(-dist.value / d.caster.h));
+    }
+    let cap = if with_capability || goal.needs_capability(d) {
+        d.sizing.as_ref().and_then(|spec| {
+            let tr = capability::Transmission::from_sizing(spec)?;
+            let rest = assess::rest_of(&inertia, spec.g);
+            Some(assess::of_model(
+                &d.caster,
+                &d.betas,
+                &d.objective,
+                &inertia,
+                &tr,
+                &rest,
+                spec.steer.friction_coefficient,
+                &mut s.capability,
+            ))
+        })
+    } else {
+        None
+    };
+    assess::constraints_into(&mut c, &d.limits, cap.as_ref(), kv.kappa_max);
+    let mut v = cap
+        .as_ref()
+        .and_then(|_| assess::objective_of(&d.objective, &s.capability))
+        .unwrap_or(kv);
+    if let Some(e) = &goal.epsilon {
+        let b = match e.objective {
+            SecondObjective::MotorTorque => sz.as_ref().map_or(f64::NAN, motor_torque_ratio),
+            SecondObjective::Metric(metric) if metric == d.objective.metric => v.objective,
+            SecondObjective::Metric(metric) => second_metric(d, metric, s, &inertia, kv.objective),
+        };
+        let g = if b.is_nan() {
+            f64::NAN
+        } else {
+            b / e.epsilon - 1.0
+        };
+        c.set(ConstraintKind::ParetoEpsilon, Some(g));
+    }
+    if goal.minimise_motor_torque {
+        v.objective = sz.as_ref().map_or(f64::NAN, motor_torque_ratio);
+    }
+    Assessed {
+        kappa: kv,
+        objective: v,
+        sizing: sz,
+        stability_margin: margin,
+        capability: cap,
+        constraints: c,
+        deciding: None,
+    }
+}
+
+/// [`assess`] of `d` as it is, capability included, in a scratch space of
+/// its own (allocated): for a single design.
 #[must_use]
-pub fn design_constraints(d: &Design) -> SizingAndConstraints {
-    sizing_and_constraints(
-        &d.caster,
-        &d.betas,
-        d.sizing.as_ref(),
-        d.margin_min,
-        d.physical.as_ref().map(|p| &p.data),
+pub fn assess_once(d: &Design) -> Assessed {
+    assess(
+        d,
+        &Goal::default(),
+        true,
+        &mut Scratch::new(d.objective.samples),
     )
 }
 
+/// `motor_torque` of SPEC 9: the larger of the two motors' required peak
+/// torque over its peak rating (NaN when a motor has no rating).
+#[must_use]
+pub fn motor_torque_ratio(sz: &Sizing) -> f64 {
+    let one = |m: &sizing::MotorSizing| {
+        m.rating
+            .as_ref()
+            .map_or(f64::NAN, |r| m.motor_peak_torque / r.peak())
+    };
+    one(&sz.drive).max(one(&sz.steer))
+}
+
+/// The value of a second metric (the epsilon-constraint's) of `d`,
+/// weighted as the file's objective; `kappa_objective` is the objective
+/// metric's kappa value (reused when the metric is a kappa one of the same
+/// kind). Overwrites the `kappa_k` in `s` for another condition number.
+fn second_metric(
+    d: &Design,
+    metric: Metric,
+    s: &mut Scratch,
+    inertia: &InertiaModel,
+    kappa_objective: f64,
+) -> f64 {
+    let cfg = objective::ObjectiveConfig {
+        metric,
+        ..d.objective
+    };
+    if metric.is_acceleration() {
+        // The capability is in `s.capability` (needs_capability said so).
+        return assess::objective_of(&cfg, &s.capability).map_or(f64::NAN, |v| v.objective);
+    }
+    let same_kappa = matches!(
+        (d.objective.metric, metric),
+        (
+            Metric::LinearAcceleration | Metric::AngularAcceleration,
+            Metric::Translational
+        )
+    );
+    if same_kappa {
+        return kappa_objective;
+    }
+    objective::evaluate_model(&d.caster, &d.betas, &cfg, inertia, &mut s.kappa).objective
+}
+
 /// Evaluates a design completely: everything `isocaster evaluate` reports
-/// (the hot-path objective alone is [`objective::evaluate`]).
+/// (the hot-path objective alone is [`objective::evaluate`]). With load
+/// cases (SPEC 11.4) every case is evaluated whole into `cases`; the
+/// top-level metrics, sizing and margin are the case of the largest
+/// objective's, each constraint the largest over the cases with its `case`,
+/// each acceleration value its worst.
 #[must_use]
 pub fn evaluate_design(d: &Design) -> Evaluation {
-    let mut ws = Workspace::new(d.objective.samples);
-    let model = d.inertia_model();
-    let kv: ObjectiveValue =
-        objective::evaluate_model(&d.caster, &d.betas, &d.objective, &model, &mut ws);
-    let mut cws = capability::Workspace::new(d.objective.samples);
-    let cap = capability_of(d, &mut cws);
-    // The acceleration metrics' objective (SPEC 8); kappa stays reported.
-    let v = match cap
-        .as_ref()
-        .and_then(|_| assess::objective_of(&d.objective, &cws))
-    {
-        Some(a) => ObjectiveValue {
-            kappa_max: kv.kappa_max,
-            kappa_mean: kv.kappa_mean,
-            objective: a.objective,
-            worst_sample: a.worst_sample,
-        },
-        None => kv,
+    if d.cases.is_empty() {
+        return evaluate_one(d);
+    }
+    let a = assess_once(d);
+    let deciding = a.deciding.expect("load cases");
+    let evals: Vec<(String, Evaluation)> = d
+        .case_designs()
+        .into_iter()
+        .map(|(name, cd)| (name, evaluate_one(&cd)))
+        .collect();
+    let mut top = evals[deciding.objective].1.clone();
+    top.constraints = a.constraints.report();
+    for r in &mut top.constraints {
+        if let Some(k) = ConstraintKind::from_name(&r.name) {
+            r.case = Some(d.cases[deciding.constraints[k.index()]].name.clone());
+        }
+    }
+    top.tightest_constraint = a.constraints.worst().map(|(k, _)| k.name().to_string());
+    top.feasible = a.feasible();
+    top.acceleration = a.capability.as_ref().map(AccelerationReport::of);
+    top.cases = Some(
+        evals
+            .into_iter()
+            .map(|(name, e)| CaseReport {
+                name,
+                metrics: e.metrics,
+                acceleration: e.acceleration,
+                sizing: e.sizing,
+                constraints: e.constraints,
+                feasible: e.feasible,
+            })
+            .collect(),
+    );
+    top
+}
+
+/// [`evaluate_design`] of a design without load cases.
+fn evaluate_one(d: &Design) -> Evaluation {
+    let mut s = Scratch::new(d.objective.samples);
+    let a = assess(d, &Goal::default(), true, &mut s);
+    // The kappa fields stay the condition number's whatever the metric.
+    let v = ObjectiveValue {
+        kappa_max: a.kappa.kappa_max,
+        kappa_mean: a.kappa.kappa_mean,
+        ..a.objective
     };
+    let ws = &s.kappa;
     let samples: Vec<Sample> = ws
         .kappas()
         .iter()
@@ -272,6 +611,7 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
         .iter()
         .map(|&b| d.objective.steering_angle(worst, b))
         .collect();
+    let model = d.inertia_model();
     let lambda_w_aug = match &model {
         InertiaModel::Thesis => opspace::lambda_w_aug(&d.caster, &phis),
         // The physical model: the yaw entry of Lambda_aug at the worst sample.
@@ -279,12 +619,7 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
             objective::lambda_aug_model(&d.caster, &d.betas, &d.objective, &model, worst)[(2, 2)]
         }
     };
-    let SizingAndConstraints {
-        sizing: sz,
-        stability_margin: margin,
-        constraints: mut c,
-    } = design_constraints(d);
-    assess::constraints_into(&mut c, &d.limits, cap.as_ref(), kv.kappa_max);
+    let c = &a.constraints;
     Evaluation {
         name: d.name.clone(),
         model: d.model(),
@@ -305,12 +640,12 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
             lambda_w_aug,
             samples,
         },
-        sizing: sz,
-        stability_margin: margin,
-        acceleration: cap.as_ref().map(AccelerationReport::of),
-        constraints: c.report(FEASIBILITY_TOL),
+        sizing: a.sizing,
+        stability_margin: a.stability_margin,
+        acceleration: a.capability.as_ref().map(AccelerationReport::of),
+        constraints: c.report(),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
-        // A design whose objective is not a finite number is never feasible.
-        feasible: c.is_feasible(FEASIBILITY_TOL) && v.objective.is_finite(),
+        feasible: a.feasible(),
+        cases: None,
     }
 }

@@ -326,10 +326,11 @@ impl Rotor {
     }
 }
 
-/// The motors of the sizing block as rotating elements (SPEC 7): the drive
-/// rotor turns at `G_drive rho_dot + C phi_dot`, the steering rotor at
-/// `G_steer phi_dot`. All zero when the file has no sizing or no rotor
-/// inertias.
+/// The motors of the sizing block as rotating elements (SPEC 7, 11.6): the
+/// drive rotor turns at `G_drive rho_dot + C phi_dot + c_theta,d theta_dot`,
+/// the steering rotor at `G_steer phi_dot + c_theta,s theta_dot`, with
+/// `c_theta` 1 for a motor on the chassis (vertical axis) and 0 for one on
+/// the fork. All zero when the file has no sizing or no rotor inertias.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MotorRotors {
     /// `drive.motor.rotor_inertia` [kg m^2].
@@ -342,6 +343,10 @@ pub struct MotorRotors {
     pub steer_inertia: f64,
     /// `G_steer`.
     pub steer_ratio: f64,
+    /// `c_theta` of the drive rotor: 1 on the chassis, 0 on the fork (SPEC 11.6).
+    pub drive_chassis: f64,
+    /// `c_theta` of the steering rotor: 1 on the chassis, 0 on the fork (SPEC 11.6).
+    pub steer_chassis: f64,
 }
 
 impl MotorRotors {
@@ -352,7 +357,7 @@ impl MotorRotors {
             inertia: self.drive_inertia,
             steer: self.coupling,
             wheel: self.drive_ratio,
-            chassis: 0.0,
+            chassis: self.drive_chassis,
         }
     }
 
@@ -363,7 +368,7 @@ impl MotorRotors {
             inertia: self.steer_inertia,
             steer: self.steer_ratio,
             wheel: 0.0,
-            chassis: 0.0,
+            chassis: self.steer_chassis,
         }
     }
 }
@@ -415,6 +420,60 @@ impl Body {
                 + p.mass * d2(p.com),
         }
     }
+}
+
+/// Checks the motors of the sizing block as rotating elements of the
+/// physical model (SPEC 7), with the limits of `physical.rotors`: each rotor
+/// inertia at most [`MAX_INERTIA`], each gear ratio and the coupling at most
+/// [`MAX_COEFFICIENT`] in magnitude. Keys from the file root
+/// (`sizing.drive.stages`, `sizing.drive.coupling`,
+/// `sizing.drive.motor.rotor_inertia`).
+pub fn check_motor_rotors(m: &MotorRotors) -> Result<(), KeyError> {
+    let c = crate::error::compact;
+    for (key, v, max, what) in [
+        (
+            "sizing.drive.motor.rotor_inertia",
+            m.drive_inertia,
+            MAX_INERTIA,
+            "kg m^2",
+        ),
+        (
+            "sizing.steer.motor.rotor_inertia",
+            m.steer_inertia,
+            MAX_INERTIA,
+            "kg m^2",
+        ),
+        (
+            "sizing.drive.stages",
+            m.drive_ratio,
+            MAX_COEFFICIENT,
+            "(the total drive ratio)",
+        ),
+        (
+            "sizing.steer.stages",
+            m.steer_ratio,
+            MAX_COEFFICIENT,
+            "(the total steering ratio)",
+        ),
+        (
+            "sizing.drive.coupling",
+            m.coupling,
+            MAX_COEFFICIENT,
+            "(a rate coefficient)",
+        ),
+    ] {
+        if !(v.abs() <= max) {
+            return Err((
+                key.to_string(),
+                format!(
+                    "{} is beyond what the physical model evaluates: at most {} {what} in magnitude",
+                    c(v),
+                    c(max)
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The validated `physical` block, `Copy` and allocation free so that the

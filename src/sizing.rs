@@ -16,7 +16,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::catalogue::{MotorChoice, MotorLine, MotorSpec, ResolvedMotor};
+use crate::catalogue::{MotorChoice, MotorLine, MotorSpec, Mount, ResolvedMotor};
 use crate::dynamics::LinkInertias;
 use crate::model::CasterParams;
 use crate::physical::{MotorRotors, Physical};
@@ -181,11 +181,34 @@ impl SteerSpec {
 }
 
 impl SizingSpec {
-    /// The two motors as rotating elements of the physical model (SPEC 7):
-    /// rotor inertias, gear ratios and the drive's coupling to the steering.
+    /// Where the drive motor sits (SPEC 11.6): `drive.motor.mount`, default
+    /// the chassis when `drive.coupling` is non-zero (the drive passes
+    /// through the steering axis) and the fork otherwise.
+    #[must_use]
+    pub fn drive_mount(&self) -> Mount {
+        let given = self.drive.motor.as_ref().and_then(MotorSpec::mount);
+        given.unwrap_or(if self.drive.coupling != 0.0 {
+            Mount::Chassis
+        } else {
+            Mount::Fork
+        })
+    }
+
+    /// Where the steering motor sits (SPEC 11.6): `steer.motor.mount`, default the chassis.
+    #[must_use]
+    pub fn steer_mount(&self) -> Mount {
+        let given = self.steer.motor.as_ref().and_then(MotorSpec::mount);
+        given.unwrap_or(Mount::Chassis)
+    }
+
+    /// The two motors as rotating elements of the physical model (SPEC 7,
+    /// 11.6): rotor inertias, gear ratios, the drive's coupling to the
+    /// steering and the mounts' yaw terms.
     #[must_use]
     pub fn motor_rotors(&self) -> MotorRotors {
         MotorRotors {
+            drive_chassis: self.drive_mount().c_theta(),
+            steer_chassis: self.steer_mount().c_theta(),
             drive_inertia: self
                 .drive
                 .resolved_motor()
@@ -600,12 +623,19 @@ pub enum ConstraintKind {
     AngularAcceleration,
     /// `g = kappa_max / constraints.kappa_max - 1`.
     KappaMax,
+    /// `g = tip_ratio - 1` (SPEC 11.3, `constraints.motors_cannot_tip`).
+    MotorsTip,
+    /// `g = slip_ratio - 1` (SPEC 11.3, `constraints.motors_cannot_slip`).
+    MotorsSlip,
+    /// The centre of mass inside the contact hull at every sample, at rest
+    /// (issue 18; physical model, always on): `g = -d_min / h`.
+    Upright,
     /// The epsilon-constraint of a Pareto front, `g = B / epsilon - 1` (SPEC 9).
     ParetoEpsilon,
 }
 
 /// Number of constraint kinds (the length of [`ConstraintKind::ALL`]).
-pub const CONSTRAINT_KINDS: usize = 12;
+pub const CONSTRAINT_KINDS: usize = 15;
 
 impl ConstraintKind {
     /// Every kind, in report order.
@@ -621,6 +651,9 @@ impl ConstraintKind {
         ConstraintKind::TipOver,
         ConstraintKind::AngularAcceleration,
         ConstraintKind::KappaMax,
+        ConstraintKind::MotorsTip,
+        ConstraintKind::MotorsSlip,
+        ConstraintKind::Upright,
         ConstraintKind::ParetoEpsilon,
     ];
 
@@ -639,6 +672,9 @@ impl ConstraintKind {
             ConstraintKind::TipOver => "tip_over",
             ConstraintKind::AngularAcceleration => "angular_acceleration",
             ConstraintKind::KappaMax => "kappa_max",
+            ConstraintKind::MotorsTip => "motors_tip",
+            ConstraintKind::MotorsSlip => "motors_slip",
+            ConstraintKind::Upright => "upright",
             ConstraintKind::ParetoEpsilon => "pareto_epsilon",
         }
     }
@@ -648,6 +684,13 @@ impl ConstraintKind {
     #[inline]
     pub fn index(self) -> usize {
         self as usize
+    }
+
+    /// A constraint of the motors or the stability margin (SPEC 3, 4): what
+    /// a motor sheet lists.
+    #[must_use]
+    pub fn is_motor_or_stability(self) -> bool {
+        self.index() <= ConstraintKind::StabilityMargin.index()
     }
 
     /// The kind of a name from [`ConstraintKind::name`].
@@ -673,6 +716,9 @@ pub struct ConstraintReport {
     /// The constraint value `g` (feasible when `g <= 0`).
     pub value: f64,
     pub satisfied: bool,
+    /// With load cases (SPEC 11.4): the case whose `g` this is (the largest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub case: Option<String>,
 }
 
 #[inline]
@@ -684,9 +730,18 @@ fn violation(g: f64) -> f64 {
     }
 }
 
+/// A constraint is satisfied when `g <= FEASIBILITY_TOL` (and not NaN): the
+/// one feasibility rule of every command. It is zero, the optimiser's rule
+/// (whose polish lands on `g <= 0` exactly), so that no command reports a
+/// design feasible that another rejects, and no reported design exceeds a
+/// rating by a rounding slack.
+pub const FEASIBILITY_TOL: f64 = 0.0;
+
+/// `g` satisfies its constraint (false for NaN).
+#[must_use]
 #[inline]
-fn satisfied(g: f64, tol: f64) -> bool {
-    g <= tol // false for NaN
+pub fn satisfied(g: f64) -> bool {
+    g <= FEASIBILITY_TOL // false for NaN
 }
 
 impl Constraints {
@@ -714,6 +769,19 @@ impl Constraints {
         ConstraintKind::ALL
             .into_iter()
             .filter_map(|k| self.get(k).map(|g| (k, g)))
+    }
+
+    /// The motor and stability constraints alone
+    /// ([`ConstraintKind::is_motor_or_stability`]), as a motor sheet shows them.
+    #[must_use]
+    pub fn motor_and_stability(&self) -> Constraints {
+        let mut c = *self;
+        for k in ConstraintKind::ALL {
+            if !k.is_motor_or_stability() {
+                c.set(k, None);
+            }
+        }
+        c
     }
 
     /// Number of constraints that apply.
@@ -745,20 +813,21 @@ impl Constraints {
         })
     }
 
-    /// True when every applicable `g <= tol` (and none is NaN).
+    /// True when every applicable constraint is [`satisfied`].
     #[must_use]
-    pub fn is_feasible(&self, tol: f64) -> bool {
-        self.iter().all(|(_, g)| satisfied(g, tol))
+    pub fn is_feasible(&self) -> bool {
+        self.iter().all(|(_, g)| satisfied(g))
     }
 
-    /// The applicable constraints as report lines, `satisfied` when `g <= tol`.
+    /// The applicable constraints as report lines ([`satisfied`]).
     #[must_use]
-    pub fn report(&self, tol: f64) -> Vec<ConstraintReport> {
+    pub fn report(&self) -> Vec<ConstraintReport> {
         self.iter()
             .map(|(k, g)| ConstraintReport {
                 name: k.name().to_string(),
                 value: g,
-                satisfied: satisfied(g, tol),
+                satisfied: satisfied(g),
+                case: None,
             })
             .collect()
     }

@@ -59,6 +59,56 @@ pub struct DesignCapability {
     pub safe: f64,
 }
 
+impl DesignCapability {
+    /// Each value's worst of the two (SPEC 11.4's top level over load
+    /// cases): the smallest `linear_min`, `angular_min`, `linear_along`,
+    /// `tip_over`, `safe`; the largest `linear_max`, `tip_ratio`,
+    /// `slip_ratio`. A NaN is the worst.
+    #[must_use]
+    pub fn worst(&self, o: &DesignCapability) -> DesignCapability {
+        fn lo(a: Extreme, b: Extreme) -> Extreme {
+            if a.value.is_nan() || (!b.value.is_nan() && a.value <= b.value) {
+                a
+            } else {
+                b
+            }
+        }
+        fn hi(a: Extreme, b: Extreme) -> Extreme {
+            if a.value.is_nan() || (!b.value.is_nan() && a.value >= b.value) {
+                a
+            } else {
+                b
+            }
+        }
+        let both =
+            |x: Option<Extreme>, y: Option<Extreme>, f: fn(Extreme, Extreme) -> Extreme| match (
+                x, y,
+            ) {
+                (Some(a), Some(b)) => Some(f(a, b)),
+                (a, b) => a.or(b),
+            };
+        let (a, b) = (&self.value, &o.value);
+        let value = CapabilityValue {
+            linear_min: lo(a.linear_min, b.linear_min),
+            angular_min: lo(a.angular_min, b.angular_min),
+            linear_along: both(a.linear_along, b.linear_along, lo),
+            linear_max: both(a.linear_max, b.linear_max, hi),
+            tip_over: both(a.tip_over, b.tip_over, lo),
+            tip_ratio: both(a.tip_ratio, b.tip_ratio, hi),
+        };
+        DesignCapability {
+            value,
+            tip_over: value.tip_over,
+            slip_ratio: hi(self.slip_ratio, o.slip_ratio),
+            safe: if self.safe.is_nan() || o.safe.is_nan() {
+                f64::NAN
+            } else {
+                self.safe.min(o.safe)
+            },
+        }
+    }
+}
+
 /// What tipping needs of a model (SPEC 8): the physical model's chassis
 /// centre of mass and `com_height`, with gravity `g`; `None` for the
 /// thesis's model, which has no centre-of-mass height.
@@ -186,7 +236,8 @@ fn lower_bound_g(min: f64, value: f64) -> f64 {
 /// Writes the capability constraints of `limits` into `c` (SPEC 8):
 /// `acceleration` (`acceleration_min / linear_min - 1`), `tip_over`
 /// (`acceleration_min / tip_over - 1`, when tipping is known) and
-/// `angular_acceleration`; `cap` is `None` when the design has no
+/// `angular_acceleration`, `motors_tip` (`tip_ratio - 1`) and `motors_slip`
+/// (`slip_ratio - 1`, SPEC 11.3); `cap` is `None` when the design has no
 /// transmission (then they are not set). Also `kappa_max` from the
 /// objective's worst condition number `kappa_max`.
 pub fn constraints_into(
@@ -210,6 +261,15 @@ pub fn constraints_into(
                 ConstraintKind::AngularAcceleration,
                 Some(lower_bound_g(wmin, cap.value.angular_min.value)),
             );
+        }
+    }
+    if let Some(cap) = cap {
+        if limits.motors_cannot_tip {
+            let g = cap.value.tip_ratio.map_or(f64::NAN, |t| t.value - 1.0);
+            c.set(ConstraintKind::MotorsTip, Some(g));
+        }
+        if limits.motors_cannot_slip {
+            c.set(ConstraintKind::MotorsSlip, Some(cap.slip_ratio.value - 1.0));
         }
     }
     if let Some(kmax) = limits.kappa_max {

@@ -69,3 +69,48 @@ pub fn evaluate(
     }
     Extreme::min_of(out)
 }
+
+/// The smallest signed distance [m] over the samples of `plan` from the
+/// centre of mass `com` to the contact hull (SPEC 8; negative outside), with
+/// its sample: the `upright` check (issue 18). `contacts`, `sorted` and
+/// `hull` are scratch buffers (allocation free once grown).
+#[allow(clippy::too_many_arguments)]
+pub fn support_distance(
+    p: &CasterParams,
+    betas: &[f64],
+    plan: &SamplingPlan,
+    com: [f64; 2],
+    contacts: &mut Vec<[f64; 2]>,
+    sorted: &mut Vec<[f64; 2]>,
+    hull: &mut Vec<[f64; 2]>,
+) -> Extreme {
+    let mut best = Extreme {
+        value: f64::INFINITY,
+        sample: 0,
+    };
+    for k in 0..plan.samples {
+        let a = plan.angle(k);
+        contacts.clear();
+        for &beta in betas {
+            let phi = match plan.steering {
+                crate::objective::Steering::Heading => a - beta,
+                crate::objective::Steering::Common => a,
+            };
+            let q = steering_axis_position(p.h, beta);
+            let (s, c) = (beta + phi).sin_cos();
+            contacts.push([q[0] - p.b * c, q[1] + p.b * s]);
+        }
+        crate::stability::convex_hull_into(contacts, sorted, hull);
+        let d = signed_distance(hull, com);
+        if d.is_nan() || d < best.value {
+            best = Extreme {
+                value: d,
+                sample: k,
+            };
+            if d.is_nan() {
+                break;
+            }
+        }
+    }
+    best
+}

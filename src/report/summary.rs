@@ -141,24 +141,79 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         if let Some(v) = a.tip_over {
             let _ = writeln!(s, "  tip_over      {} m/s^2", num(v, 5));
         }
+        let _ = writeln!(
+            s,
+            "What the motors can do at rest (SPEC 11.3, worst over the samples{})",
+            if e.cases.is_some() {
+                " and load cases"
+            } else {
+                ""
+            }
+        );
+        let _ = writeln!(s, "  linear_max    {} m/s^2", num(a.linear_max, 5));
+        if let Some(v) = a.tip_ratio {
+            let _ = writeln!(s, "  tip_ratio     {}", num(v, 5));
+        }
+        let _ = writeln!(s, "  slip_ratio    {}", num(a.slip_ratio, 5));
+        let _ = writeln!(s, "  safe          {} m/s^2", num(a.safe, 5));
+        s.push_str(&rest_verdict(a));
     }
     if !e.constraints.is_empty() {
         let _ = writeln!(
             s,
             "\nConstraints (g = required / rating - 1, satisfied when g <= 0; the motor sheet's margin is -g)"
         );
-        let mut t = Table::new(["constraint", "g", "satisfied"]);
+        let cases = e.constraints.iter().any(|c| c.case.is_some());
+        let mut t = if cases {
+            Table::new(["constraint", "g", "satisfied", "deciding case"])
+        } else {
+            Table::new(["constraint", "g", "satisfied"])
+        };
         for c in &e.constraints {
-            t.row([
+            let mut row = vec![
                 c.name.clone(),
                 num(c.value, 4),
                 if c.satisfied { "yes" } else { "NO" }.to_string(),
-            ]);
+            ];
+            if cases {
+                row.push(c.case.clone().unwrap_or_default());
+            }
+            t.row(row);
         }
         s.push_str(&t.render_indented(2));
     }
     let _ = writeln!(s, "\nFeasible: {}", if e.feasible { "yes" } else { "NO" });
     s
+}
+
+/// The plain words of SPEC 11.3: whether the motors can tip or slip the base
+/// and the acceleration limit to set in the controller.
+#[must_use]
+pub fn rest_verdict(a: &crate::evaluate::AccelerationReport) -> String {
+    let tip = a.tip_ratio.is_some_and(|r| !(r <= 1.0));
+    let slip = !(a.slip_ratio <= 1.0);
+    let what = match (tip, slip) {
+        (true, true) => "can tip the base over and spin its wheels",
+        (true, false) => "can tip the base over",
+        (false, true) => "can spin the wheels (slip)",
+        (false, false) => "",
+    };
+    if what.is_empty() {
+        let tipping = if a.tip_ratio.is_some() {
+            "neither tip nor slip the base"
+        } else {
+            "not slip the base (tipping unknown: no com_height)"
+        };
+        format!(
+            "  At their peak torques the motors {tipping}; every direction reaches {} m/s^2 (safe).\n",
+            num(a.safe, 5)
+        )
+    } else {
+        format!(
+            "  WARNING: at their peak torques the motors {what}: limit the controller's acceleration to safe = {} m/s^2.\n",
+            num(a.safe, 5)
+        )
+    }
 }
 
 /// Summary of an optimisation job (printed on stderr).
@@ -171,21 +226,47 @@ pub fn optimize_text(
 ) -> String {
     let mut s = String::new();
     let r = rf.result.as_ref();
-    let _ = writeln!(
-        s,
-        "{}: {} starts, {} evaluations in {:.3} s on {} thread{}{}",
-        e.name,
-        res.starts.len(),
-        res.evaluations,
-        res.wall_time_s,
+    // The whole job's figures (every motor combination) are the result's.
+    let (evaluations, wall, interrupted) = r
+        .map_or((res.evaluations, res.wall_time_s, res.interrupted), |r| {
+            (r.evaluations, r.wall_time_s, r.interrupted)
+        });
+    let threads = format!(
+        "{} thread{}{}",
         res.threads,
         if res.threads == 1 { "" } else { "s" },
-        if res.interrupted {
-            " (interrupted)"
-        } else {
-            ""
-        }
+        if interrupted { " (interrupted)" } else { "" }
     );
+    match r.filter(|r| !r.candidates.is_empty()) {
+        Some(r) => {
+            let finished = r
+                .candidates
+                .iter()
+                .filter(|c| c.status == crate::spec::RunStatus::Finished)
+                .count();
+            let _ = writeln!(
+                s,
+                "{}: {} motor combinations ({finished} finished), {evaluations} evaluations in {wall:.3} s on {threads}",
+                e.name,
+                r.candidates.len(),
+            );
+            let _ = writeln!(
+                s,
+                "chosen combination: {} starts, {} evaluations in {:.3} s",
+                res.starts.len(),
+                r.winner_evaluations.unwrap_or(res.evaluations),
+                r.winner_wall_time_s.unwrap_or(res.wall_time_s),
+            );
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "{}: {} starts, {evaluations} evaluations in {wall:.3} s on {threads}",
+                e.name,
+                res.starts.len(),
+            );
+        }
+    }
     let mut t = Table::new(["start", "evaluations", "objective", "feasible"]);
     for st in &res.starts {
         t.row([
@@ -312,7 +393,7 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     .align(2, super::table::Align::Left);
     for x in c {
         t.row([
-            x.rank.to_string(),
+            rank_cell(x),
             x.motors
                 .drive_motor
                 .clone()
@@ -321,8 +402,9 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
                 .steer_motor
                 .clone()
                 .unwrap_or_else(|| "(fixed)".into()),
-            with_unit(num(x.objective, 8), unit),
-            if x.feasible { "yes" } else { "NO" }.to_string(),
+            x.objective
+                .map_or_else(|| status_cell(x), |o| with_unit(num(o, 8), unit)),
+            feasible_cell(x, "NO"),
             match (&x.tightest_constraint, x.tightest_value) {
                 (Some(n), Some(g)) => format!("{n} (g = {})", num(g, 3)),
                 _ => "-".to_string(),
@@ -333,6 +415,33 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     s
 }
 
+/// The rank of a candidate ("-" for one that did not finish).
+#[must_use]
+pub fn rank_cell(x: &crate::optimize::choice::CandidateSummary) -> String {
+    x.rank.map_or_else(|| "-".to_string(), |r| r.to_string())
+}
+
+/// What stands for the objective of a combination that did not finish.
+#[must_use]
+pub fn status_cell(x: &crate::optimize::choice::CandidateSummary) -> String {
+    match x.status {
+        crate::spec::RunStatus::Finished => "-",
+        crate::spec::RunStatus::Interrupted => "interrupted",
+        crate::spec::RunStatus::NotRun => "not run",
+    }
+    .to_string()
+}
+
+/// Feasibility of a candidate: "yes", `no` or "-" (did not finish).
+#[must_use]
+pub fn feasible_cell(x: &crate::optimize::choice::CandidateSummary, no: &str) -> String {
+    match x.feasible {
+        Some(true) => "yes".to_string(),
+        Some(false) => no.to_string(),
+        None => "-".to_string(),
+    }
+}
+
 /// The ranking of motor combinations as a Markdown section.
 #[must_use]
 pub fn candidates_markdown(c: &[crate::optimize::choice::CandidateSummary]) -> String {
@@ -340,7 +449,7 @@ pub fn candidates_markdown(c: &[crate::optimize::choice::CandidateSummary]) -> S
     let _ = writeln!(s, "\n## Motor combinations\n");
     let _ = writeln!(
         s,
-        "Every combination of the listed motors, each optimised over the continuous variables; best first (feasible before infeasible, then by objective).\n"
+        "Every combination of the listed motors, each optimised over the continuous variables; best first (feasible before infeasible, then by objective). An interrupted choice ranks only the combinations that finished.\n"
     );
     let _ = writeln!(
         s,
@@ -351,11 +460,11 @@ pub fn candidates_markdown(c: &[crate::optimize::choice::CandidateSummary]) -> S
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | {} | {} |",
-            x.rank,
+            rank_cell(x),
             x.motors.drive_motor.as_deref().unwrap_or("(fixed)"),
             x.motors.steer_motor.as_deref().unwrap_or("(fixed)"),
-            num(x.objective, 8),
-            if x.feasible { "yes" } else { "no" },
+            x.objective.map_or_else(|| status_cell(x), |o| num(o, 8)),
+            feasible_cell(x, "no"),
             match (&x.tightest_constraint, x.tightest_value) {
                 (Some(n), Some(g)) => format!("{n} ({})", num(g, 3)),
                 _ => "-".to_string(),

@@ -165,6 +165,10 @@ impl ProblemFile {
             }
             None => None,
         };
+        if let (Some(_), Some(sz)) = (&physical, &sizing) {
+            crate::physical::check_motor_rotors(&sz.motor_rotors())
+                .map_err(|(k, m)| InputError::new(file, k, m))?;
+        }
         let margin_min = self
             .constraints
             .as_ref()
@@ -245,7 +249,11 @@ impl ProblemFile {
         }
         for (key, on, tipping) in [
             ("constraints.motors_cannot_tip", c.motors_cannot_tip, true),
-            ("constraints.motors_cannot_slip", c.motors_cannot_slip, false),
+            (
+                "constraints.motors_cannot_slip",
+                c.motors_cannot_slip,
+                false,
+            ),
         ] {
             if !on {
                 continue;
@@ -312,7 +320,8 @@ impl ProblemFile {
         let Some(pm) = physical else {
             return Err(err(
                 "load_cases".into(),
-                "only for \"model\": \"physical\" (the thesis model has no chassis to carry them)".into(),
+                "only for \"model\": \"physical\" (the thesis model has no chassis to carry them)"
+                    .into(),
             ));
         };
         if sizing.is_some_and(|s| s.payload.is_some()) {
@@ -322,7 +331,10 @@ impl ProblemFile {
             ));
         }
         if specs.is_empty() {
-            return Err(err("load_cases".into(), "needs at least one case (or remove the key)".into()));
+            return Err(err(
+                "load_cases".into(),
+                "needs at least one case (or remove the key)".into(),
+            ));
         }
         if specs.len() > MAX_LOAD_CASES {
             return Err(err(
@@ -372,19 +384,34 @@ impl ProblemFile {
             range("payload", c.payload, 0.0, false, MAX_MASS, "mass [kg]")?;
             let com = c.com.unwrap_or(base.com);
             for (j, &x) in com.iter().enumerate() {
-                range(&format!("com[{j}]"), x, -MAX_LENGTH, false, MAX_LENGTH, "length [m]")?;
+                range(
+                    &format!("com[{j}]"),
+                    x,
+                    -MAX_LENGTH,
+                    false,
+                    MAX_LENGTH,
+                    "length [m]",
+                )?;
             }
             if let Some(z) = c.com_height {
                 range("com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
                 if base.com_height.is_none() {
                     return Err(err(
                         key("com_height"),
-                        "needs physical.chassis.com_height (the combined height weighs both)".into(),
+                        "needs physical.chassis.com_height (the combined height weighs both)"
+                            .into(),
                     ));
                 }
             }
             let yaw = c.yaw_inertia.unwrap_or(0.0);
-            range("yaw_inertia", yaw, 0.0, false, MAX_INERTIA, "inertia [kg m^2]")?;
+            range(
+                "yaw_inertia",
+                yaw,
+                0.0,
+                false,
+                MAX_INERTIA,
+                "inertia [kg m^2]",
+            )?;
             cases.push(LoadCase {
                 name: c.name.clone(),
                 physical: base.with_payload(&Body {
@@ -520,7 +547,24 @@ impl ProblemFile {
                 return Err(InputError::new(
                     file,
                     key,
-                    format!("bounds must be finite with 1 <= lower < upper (got [{lo}, {hi}])"),
+                    format!(
+                        "bounds must be finite with 1 <= lower < upper (got [{}, {}])",
+                        compact(lo),
+                        compact(hi)
+                    ),
+                ));
+            }
+            if self.model == ModelKind::Physical && hi > crate::physical::MAX_COEFFICIENT {
+                // The rotor behind it is a rotating element of the model
+                // (SPEC 7): its rate coefficient has the model's limit.
+                return Err(InputError::new(
+                    file,
+                    key,
+                    format!(
+                        "upper bound {} is beyond what the physical model evaluates: a gear ratio is a rotor's rate coefficient, at most {} (the whole search box must lie inside)",
+                        compact(hi),
+                        compact(crate::physical::MAX_COEFFICIENT)
+                    ),
                 ));
             }
         }
@@ -741,7 +785,14 @@ pub(crate) fn names_of(
     file: &Path,
     which: &str,
     names: &MotorNames,
-) -> Result<(String, crate::catalogue::CurrentLimits, Vec<String>), InputError> {
+) -> Result<
+    (
+        crate::catalogue::Catalogue,
+        crate::catalogue::CurrentLimits,
+        Vec<String>,
+    ),
+    InputError,
+> {
     let key = format!("variables.{which}_motor");
     let block = pf.sizing.as_ref().and_then(|s| match which {
         "drive" => s.drive.motor.as_ref(),
@@ -768,8 +819,20 @@ pub(crate) fn names_of(
     if list.is_empty() {
         return Err(InputError::new(file, key, "lists no motor"));
     }
+    if list.len() > MAX_COMBINATIONS {
+        // Refused before the names are checked (each against the others).
+        return Err(InputError::new(
+            file,
+            key,
+            format!(
+                "{} motors: at most {MAX_COMBINATIONS} motor combinations in all (drive motors x steering motors)",
+                list.len()
+            ),
+        ));
+    }
+    let mut seen = std::collections::HashSet::with_capacity(list.len());
     for (i, n) in list.iter().enumerate() {
-        if list[..i].contains(n) {
+        if !seen.insert(n.as_str()) {
             return Err(InputError::new(
                 file,
                 format!("{key}[{i}]"),
@@ -786,7 +849,7 @@ pub(crate) fn names_of(
             return Err(InputError::new(file, k, m));
         }
     }
-    Ok((catalogue.clone(), *limits, list))
+    Ok((cat, *limits, list))
 }
 
 /// Checks `variables.drive_motor` / `steer_motor` (called by file
@@ -796,17 +859,27 @@ pub fn validate_choices(
     file: &Path,
     vars: &VariablesSpec,
 ) -> Result<(), InputError> {
-    let mut count = 1usize;
-    for (which, names) in [("drive", &vars.drive_motor), ("steer", &vars.steer_motor)] {
+    // The limit is on the combinations (SPEC 10): the product of the two
+    // lists' lengths ("all": every motor of the catalogue), a fixed motor
+    // counting 1.
+    let mut counts = [1usize; 2];
+    for (i, (which, names)) in [("drive", &vars.drive_motor), ("steer", &vars.steer_motor)]
+        .into_iter()
+        .enumerate()
+    {
         if let Some(names) = names {
-            count = count.saturating_mul(names_of(pf, file, which, names)?.2.len());
+            counts[i] = names_of(pf, file, which, names)?.2.len();
         }
     }
+    let count = counts[0].saturating_mul(counts[1]);
     if count > MAX_COMBINATIONS {
         return Err(InputError::new(
             file,
-            "variables",
-            format!("{count} motor combinations: at most {MAX_COMBINATIONS}"),
+            "variables.steer_motor",
+            format!(
+                "{} steering motors with {} drive motors (variables.drive_motor) make {count} motor combinations: at most {MAX_COMBINATIONS}",
+                counts[1], counts[0]
+            ),
         ));
     }
     Ok(())

@@ -46,6 +46,7 @@ pub struct Evaluation {
     pub constraints: Vec<Constraint>,
     pub tightest_constraint: Option<String>,
     pub feasible: bool,
+    pub cases: Option<Vec<Case>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -172,6 +173,22 @@ pub struct Acceleration {
     pub angular_min: f64,
     pub linear_along: f64,
     pub tip_over: Option<f64>,
+    pub linear_max: f64,
+    pub tip_ratio: Option<f64>,
+    pub slip_ratio: f64,
+    pub safe: f64,
+}
+
+/// One entry of `evaluate --json`'s `cases` (SPEC 11.4).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    pub name: String,
+    pub metrics: Metrics,
+    pub acceleration: Option<Acceleration>,
+    pub sizing: Option<Sizing>,
+    pub constraints: Vec<Constraint>,
+    pub feasible: bool,
 }
 
 #[derive(Debug, Deserialize)]
@@ -180,6 +197,8 @@ pub struct Constraint {
     pub name: String,
     pub value: f64,
     pub satisfied: bool,
+    /// The deciding load case (SPEC 11.4).
+    pub case: Option<String>,
 }
 
 // -------------------------------------------------------------- compare --

@@ -24,7 +24,7 @@ use crate::optimize::problem::{Evaluator, LagrangianProblem};
 /// argmin's (an interrupt, a failed simplex); the polish stops there and
 /// the best so far stands.
 pub fn polish(ev: &Evaluator) -> Result<(), ArgminError> {
-    let space = &ev.model.space;
+    let space = &ev.job.space;
     let widths = space.widths();
     let dim = space.dim();
     let mut lambda = [0.0; crate::sizing::CONSTRAINT_KINDS];
@@ -44,7 +44,7 @@ pub fn polish(ev: &Evaluator) -> Result<(), ArgminError> {
         };
         let nm =
             NelderMead::new(super::nelder_mead::simplex(&z0, size)).with_sd_tolerance(1e-15)?;
-        let res = Executor::new(lp, nm)
+        let res = Executor::new(super::Unfailing(lp), nm)
             .configure(|s| s.max_iters(200 * dim as u64 + 200).counting(true))
             .add_observer(ev.observer(false), ObserverMode::Always)
             .run()?;
@@ -99,7 +99,7 @@ fn restore(ev: &Evaluator, x: &[f64]) {
 /// `step * width` along every coordinate, doubling on success and halving on
 /// failure down to `1e-13 * width`.
 fn compass(ev: &Evaluator, widths: &[f64], step: f64) {
-    let space = &ev.model.space;
+    let space = &ev.job.space;
     let best = ev.best().expect("evaluated");
     let mut x = best.x.clone();
     let mut fx = best.assessment.cost;
