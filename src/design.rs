@@ -5,6 +5,7 @@
 //! It sits above the model data ([`crate::model`], [`crate::physical`]), the
 //! objective and the sizing, and combines them; nothing below imports it.
 
+use crate::footprint::Geometry;
 use crate::model::CasterParams;
 use crate::objective::{InertiaModel, ObjectiveConfig};
 use crate::physical::{MotorRotors, Physical, PhysicalSpec};
@@ -65,6 +66,8 @@ pub struct Design {
     /// The load cases (SPEC 11.4), each the physical model with its payload
     /// combined; empty without `load_cases`.
     pub cases: Vec<LoadCase>,
+    /// The footprint: outline, clearance, housing radius (SPEC 11.1).
+    pub geometry: Option<Geometry>,
 }
 
 /// One load case (SPEC 11.4): its name and the physical model with its

@@ -21,10 +21,16 @@ use crate::physical::Equivalent;
 fn is_thesis(m: &ModelKind) -> bool {
     *m == ModelKind::Thesis
 }
+use crate::footprint::Geometry;
 use crate::sizing::{self, ConstraintKind, ConstraintReport, Constraints, Sizing};
 use crate::stability;
 
 pub use crate::sizing::FEASIBILITY_TOL;
+
+/// Relative spread of the condition number over the samples below which a
+/// curve counts as constant ([`Metrics::constant`]): far above round-off
+/// (about 1e-15), far below any difference a design change makes.
+pub const CONSTANT_SPREAD: f64 = 1e-9;
 
 /// One sample of the objective: steering sample angle and condition number.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -42,8 +48,17 @@ pub struct Metrics {
     pub kappa_mean: f64,
     pub kappa_min: f64,
     pub objective: f64,
-    /// Sample angle of the worst condition number [deg].
+    /// Sample angle of the worst condition number [deg]; noise when
+    /// `constant` (then every sample is the worst).
     pub worst_angle_deg: f64,
+    /// The condition number is the same at every sample (its spread
+    /// `kappa_max - kappa_min` is at most [`CONSTANT_SPREAD`] of
+    /// `kappa_max`): "constant over heading", no worst angle. In the
+    /// physical model every translational curve under the heading pattern
+    /// is constant: `A_phys` does not depend on the steering angle, so the
+    /// translational block of `Lambda_aug` at heading `a` is `R(-a) T R(-a)^T`
+    /// with one `T` (tested in `tests/it/constant.rs`).
+    pub constant: bool,
     /// Rotational kinetic energy of the base at the worst sample,
     /// `Lambda_w,aug` (thesis 4.20) [kg m^2]; in the physical model the yaw
     /// entry of `Lambda_aug` (the inertia a pure rotation about the base
@@ -186,6 +201,86 @@ pub fn capability_of(d: &Design, s: &mut Scratch) -> Option<DesignCapability> {
     assess(d, &Goal::default(), true, s).capability
 }
 
+/// `Lambda_aug` [kg, kg m, kg m^2] in {B} at one steering configuration.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LambdaAt {
+    /// Steering angles `phi_i` [rad], one per wheel.
+    pub phi_rad: Vec<f64>,
+    /// The 3x3 matrix, rows `(x, y, theta)`.
+    pub matrix: [[f64; 3]; 3],
+}
+
+impl LambdaAt {
+    /// `Lambda_aug` of design `d` at steering angles `phis` (one per wheel).
+    #[must_use]
+    pub fn of(d: &Design, phis: &[f64]) -> LambdaAt {
+        let m = objective::lambda_aug_at(&d.caster, &d.betas, &d.inertia_model(), phis);
+        LambdaAt {
+            phi_rad: phis.to_vec(),
+            matrix: std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)])),
+        }
+    }
+}
+
+/// `Lambda_aug` at the worst sample and at configurations asked for
+/// (`evaluate --steering-deg`), for checks against simulators (SPEC 12).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LambdaReport {
+    /// At the objective's worst sample.
+    pub worst: LambdaAt,
+    /// At each configuration asked for, in order (empty unless asked).
+    pub at: Vec<LambdaAt>,
+}
+
+impl LambdaReport {
+    /// `Lambda_aug` of design `d` at its worst sample (of evaluation `e`)
+    /// and at each configuration of `at` (steering angles [rad], one per wheel).
+    #[must_use]
+    pub fn of(d: &Design, e: &Evaluation, at: &[Vec<f64>]) -> LambdaReport {
+        let worst = e.metrics.worst_angle_deg.to_radians();
+        let phis: Vec<f64> = d
+            .betas
+            .iter()
+            .map(|&b| d.objective.steering_angle(worst, b))
+            .collect();
+        LambdaReport {
+            worst: LambdaAt::of(d, &phis),
+            at: at.iter().map(|phis| LambdaAt::of(d, phis)).collect(),
+        }
+    }
+}
+
+/// The footprint of a design (SPEC 11.1), when it has a `geometry` block.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FootprintReport {
+    /// The radius `s` each caster sweeps about its steering axis [m].
+    pub swept_radius: f64,
+    /// `geometry.clearance` [m].
+    pub clearance: f64,
+    /// The smallest signed distance from a steering axis to the outline [m]
+    /// (positive inside; the swept circle and the clearance fit when it is
+    /// at least `swept_radius + clearance`); without an outline, absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub edge_distance_min: Option<f64>,
+    /// The smallest distance between two steering axes [m] (the circles are
+    /// clear when it is at least `2 swept_radius + clearance`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub axis_spacing_min: Option<f64>,
+}
+
+impl FootprintReport {
+    /// The footprint of modules `p` at `betas` in `geo`.
+    #[must_use]
+    pub fn of(geo: &Geometry, p: &CasterParams, betas: &[f64]) -> Self {
+        FootprintReport {
+            swept_radius: geo.swept_radius(p),
+            clearance: geo.clearance,
+            edge_distance_min: geo.edge_distance_min(p, betas),
+            axis_spacing_min: crate::footprint::axis_spacing_min(p.h, betas),
+        }
+    }
+}
+
 /// Everything `evaluate` reports about a design.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Evaluation {
@@ -202,6 +297,9 @@ pub struct Evaluation {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sizing: Option<Sizing>,
     pub stability_margin: f64,
+    /// The footprint (SPEC 11.1), when the design has a `geometry` block.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub footprint: Option<FootprintReport>,
     /// The acceleration capability (SPEC 8), when both motors have a rating.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub acceleration: Option<AccelerationReport>,
@@ -212,6 +310,10 @@ pub struct Evaluation {
     /// With load cases (SPEC 11.4), each case evaluated whole.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cases: Option<Vec<CaseReport>>,
+    /// `Lambda_aug` at the worst sample and at asked configurations:
+    /// `evaluate --json` only (see [`LambdaReport::of`]), not in results.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lambda_aug: Option<LambdaReport>,
 }
 
 /// The scratch space an evaluation writes into (Pinocchio's `Data` beside
@@ -434,6 +536,17 @@ fn assess_case(
         );
         c.set(ConstraintKind::Upright, Some(-dist.value / d.caster.h));
     }
+    // The footprint (SPEC 11.1), with an outline.
+    if let Some(geo) = &d.geometry {
+        c.set(
+            ConstraintKind::CasterInside,
+            geo.caster_inside(&d.caster, &d.betas),
+        );
+        c.set(
+            ConstraintKind::CasterClearance,
+            geo.caster_clearance(&d.caster, &d.betas),
+        );
+    }
     let cap = if with_capability || goal.needs_capability(d) {
         d.sizing.as_ref().and_then(|spec| {
             let tr = capability::Transmission::from_sizing(spec)?;
@@ -637,15 +750,21 @@ fn evaluate_one(d: &Design) -> Evaluation {
             kappa_min,
             objective: v.objective,
             worst_angle_deg: worst.to_degrees(),
+            constant: v.kappa_max - kappa_min <= CONSTANT_SPREAD * v.kappa_max.abs(),
             lambda_w_aug,
             samples,
         },
         sizing: a.sizing,
         stability_margin: a.stability_margin,
+        footprint: d
+            .geometry
+            .as_ref()
+            .map(|g| FootprintReport::of(g, &d.caster, &d.betas)),
         acceleration: a.capability.as_ref().map(AccelerationReport::of),
         constraints: c.report(),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
         feasible: a.feasible(),
         cases: None,
+        lambda_aug: None,
     }
 }

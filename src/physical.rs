@@ -150,7 +150,12 @@ fn bounded(
         let rel = if lo_strict { ">" } else { ">=" };
         Err((
             format!("physical.{key}"),
-            format!("must be a finite {what} {rel} {lo} and <= {hi} (got {v})"),
+            format!(
+                "must be a finite {what} {rel} {} and <= {} (got {})",
+                crate::error::compact(lo),
+                crate::error::compact(hi),
+                crate::error::compact(v)
+            ),
         ))
     }
 }
@@ -462,7 +467,7 @@ pub fn check_motor_rotors(m: &MotorRotors) -> Result<(), KeyError> {
             "(a rate coefficient)",
         ),
     ] {
-        if !(v.abs() <= max) {
+        if v.is_nan() || v.abs() > max {
             return Err((
                 key.to_string(),
                 format!(

@@ -150,7 +150,9 @@ pub fn convex_hull_into(points: &[[f64; 2]], sorted: &mut Vec<[f64; 2]>, hull: &
     hull.pop();
 }
 
-fn dist_to_segment(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+/// Distance from `q` to the closed segment `a b` [m] (a point when `a = b`).
+#[must_use]
+pub fn dist_to_segment(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let len2 = dx * dx + dy * dy;
     let t = if len2 > 0.0 {

@@ -41,6 +41,25 @@ pub fn contact_points(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Vec<[f64
         .collect()
 }
 
+/// The tip-safe polygon at one configuration (SPEC 11.3): the centre-of-mass
+/// accelerations `a` [m/s^2] whose zero-moment point `c - (z_c / g) a` stays
+/// in the hull of the [`contact_points`], i.e. the vertices
+/// `(g / z_c) (c - p)` for each hull vertex `p` (the hull reflected through
+/// `c` and scaled), counter-clockwise as the hull is.
+#[must_use]
+pub fn tip_safe_polygon(
+    p: &CasterParams,
+    betas: &[f64],
+    phis: &[f64],
+    tip: &Tipping,
+) -> Vec<[f64; 2]> {
+    let s = tip.g / tip.com_height;
+    convex_hull(&contact_points(p, betas, phis))
+        .iter()
+        .map(|v| [s * (tip.com[0] - v[0]), s * (tip.com[1] - v[1])])
+        .collect()
+}
+
 /// The tip-over acceleration at one configuration, `a_tip = g d / z_c`
 /// [m/s^2] (SPEC 8), `d` the signed distance from the centre of mass to the
 /// hull of the [`contact_points`] ([`crate::stability::signed_distance`]).

@@ -2,7 +2,7 @@
 //! and the two that need no input, `init` and `reproduce`.
 
 use anyhow::Context;
-use isocaster::error::{InputError, Result};
+use isocaster::error::{InputError, Result, quote_path};
 use isocaster::evaluate;
 use isocaster::io::write_atomic;
 use isocaster::report::summary;
@@ -18,15 +18,34 @@ pub(crate) fn init(a: &InitArgs) -> Result<()> {
     if !a.force && file.exists() {
         return Err(usage(format!(
             "init: {} exists (use --force to overwrite it)",
-            file.display()
+            quote_path(file)
         )));
     }
-    // The name must be a plain name (it becomes a directory under results/).
-    let name = file
-        .file_stem()
+    // The design is named after the file (docs/FILES.md, `name`): NAME.json
+    // with NAME a plain name without dots (it becomes results/NAME/).
+    let stem = file
+        .file_name()
         .and_then(|s| s.to_str())
-        .filter(|s| isocaster::spec::is_plain_name(s))
-        .unwrap_or("my-base");
+        .and_then(|s| s.strip_suffix(".json"));
+    let Some(name) = stem.filter(|s| !s.contains('.') && isocaster::spec::is_plain_name(s)) else {
+        return Err(usage(format!(
+            "init: {}: the file must be named NAME.json, NAME a plain name without dots \
+             (not empty, no '.', '/', '\\' or control character; it names the design and \
+             its results/NAME/ directory)",
+            quote_path(file)
+        )));
+    };
+    // The directory must exist: init writes one file, it creates no directory.
+    let dir = file
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    if !dir.is_dir() {
+        return Err(usage(format!(
+            "init: directory {} does not exist (create it first)",
+            quote_path(dir)
+        )));
+    }
     let text = isocaster::template::problem_text(a.model, name);
     // The template must read back: a broken template is a bug, not bad input.
     isocaster::spec::parse(&text, file)
@@ -36,7 +55,7 @@ pub(crate) fn init(a: &InitArgs) -> Result<()> {
     if !a.quiet {
         eprintln!(
             "wrote {} ({} model; every key is described in docs/FILES.md)",
-            file.display(),
+            quote_path(file),
             a.model.as_str()
         );
     }
@@ -73,8 +92,14 @@ pub(crate) fn reproduce(a: &ReproduceArgs) -> Result<()> {
 /// relies on, unless `--quiet`) or JSON.
 pub(crate) fn evaluate(a: &EvaluateArgs) -> Result<()> {
     let (_, d) = load(&a.file)?;
-    let e = evaluate::evaluate_design(&d);
+    let configs = a
+        .steering_deg
+        .iter()
+        .map(|s| steering_config(s, d.wheel_count()))
+        .collect::<Result<Vec<_>>>()?;
+    let mut e = evaluate::evaluate_design(&d);
     if a.json {
+        e.lambda_aug = Some(evaluate::LambdaReport::of(&d, &e, &configs));
         print_stdout(&to_json(&e)?)?;
     } else {
         let mut text = summary::evaluation_text(&e);
@@ -84,6 +109,31 @@ pub(crate) fn evaluate(a: &EvaluateArgs) -> Result<()> {
         print_stdout(&text)?;
     }
     Ok(())
+}
+
+/// One `--steering-deg` value: `n` comma-separated finite angles [deg], in radians.
+fn steering_config(s: &str, n: usize) -> Result<Vec<f64>> {
+    let phis: Vec<f64> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && v.abs() <= 1e6)
+        })
+        .collect::<Option<Vec<f64>>>()
+        .ok_or_else(|| {
+            usage(format!(
+                "--steering-deg {s:?}: give {n} finite angles in degrees, comma-separated"
+            ))
+        })?;
+    if phis.len() != n {
+        return Err(usage(format!(
+            "--steering-deg {s:?}: {} angles for {n} wheels (one per wheel)",
+            phis.len()
+        )));
+    }
+    Ok(phis.into_iter().map(f64::to_radians).collect())
 }
 
 /// `isocaster compare`: the candidates ranked, in the chosen format.

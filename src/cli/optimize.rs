@@ -7,9 +7,11 @@ use std::sync::atomic::Ordering;
 use anyhow::Context;
 use isocaster::error::Result;
 use isocaster::evaluate;
+use isocaster::export::{Base, Format};
 use isocaster::io::{OutputDir, write_atomic};
 use isocaster::optimize::{self, Overrides, problem::JobMonitor};
 use isocaster::report;
+use isocaster::report::html::Simulation;
 use isocaster::spec::{self, ProblemFile};
 
 use super::args::OptimizeArgs;
@@ -102,42 +104,118 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
     Ok(())
 }
 
-/// `capability.svg` of a design with both motor ratings (SPEC 8): at the
-/// steering sample of the worst `linear_min`, the reachable translational
-/// accelerations with the `linear_min` and tip-over circles; `None` without
-/// ratings.
+/// `capability.svg` of a design with both motor ratings (SPEC 8, 11.3): at
+/// the steering sample of the worst `linear_min`, the reachable
+/// translational accelerations with the `linear_min` circle, the tip-safe
+/// polygon, the friction disc and `safe`; with load cases (SPEC 11.4) the
+/// case with the smallest `safe`. `None` without ratings.
 fn capability_figure(d: &isocaster::design::Design) -> Result<Option<String>> {
-    use isocaster::capability::{self, assess};
+    use isocaster::capability::{self, assess, tipping};
     let Some(s) = &d.sizing else { return Ok(None) };
     let Some(tr) = capability::Transmission::from_sizing(s) else {
         return Ok(None);
     };
+    // Each load case as a design of its own (the design itself without).
+    let designs: Vec<(Option<&str>, isocaster::design::Design)> = if d.cases.is_empty() {
+        vec![(None, d.clone())]
+    } else {
+        d.cases
+            .iter()
+            .map(|c| {
+                let mut e = d.clone();
+                e.cases.clear();
+                if let Some(pm) = e.physical.as_mut() {
+                    pm.data = c.physical;
+                }
+                (Some(c.name.as_str()), e)
+            })
+            .collect()
+    };
     let mut ws = evaluate::Scratch::new(d.objective.samples);
-    let Some(cap) = evaluate::capability_of(d, &mut ws) else {
+    let mut pick: Option<(usize, f64)> = None;
+    for (i, (_, e)) in designs.iter().enumerate() {
+        if let Some(cap) = evaluate::capability_of(e, &mut ws) {
+            if pick.is_none_or(|(_, v)| cap.safe < v) {
+                pick = Some((i, cap.safe));
+            }
+        }
+    }
+    let Some((i, _)) = pick else { return Ok(None) };
+    let (case, e) = &designs[i];
+    let Some(cap) = evaluate::capability_of(e, &mut ws) else {
         return Ok(None);
     };
     let k = cap.value.linear_min.sample;
-    let model = d.inertia_model();
-    let polygon = assess::section_of_model(&d.caster, &d.betas, &d.objective, &model, &tr, k);
+    let model = e.inertia_model();
+    let polygon = assess::section_of_model(&e.caster, &e.betas, &e.objective, &model, &tr, k);
     if polygon.len() < 3 {
         return Ok(None);
     }
     let tip = cap.tip_over.map(|_| ws.capability.tip_over()[k]);
+    let rest = assess::rest_of(&model, s.g);
+    let tip_polygon: Option<Vec<[f64; 2]>> = rest.com_height.map(|z| {
+        let a = e.objective.angle(k);
+        let phis: Vec<f64> = e
+            .betas
+            .iter()
+            .map(|&b| e.objective.steering_angle(a, b))
+            .collect();
+        let t = tipping::Tipping {
+            com: rest.com,
+            com_height: z,
+            g: s.g,
+        };
+        tipping::tip_safe_polygon(&e.caster, &e.betas, &phis, &t)
+    });
     let svg =
         report::capability_plot::capability_svg(&report::capability_plot::CapabilityFigure {
             name: &d.name,
-            sample_angle: d.objective.angle(k),
-            steering: d.objective.steering.as_str(),
+            sample_angle: e.objective.angle(k),
+            steering: e.objective.steering.as_str(),
             polygon: &polygon,
             linear_min: cap.value.linear_min.value,
             tip_over: tip,
+            tip_polygon: tip_polygon.as_deref(),
+            tip_over_worst: cap.tip_over.map(|t| (t.value, e.objective.angle(t.sample))),
+            friction: Some(s.steer.friction_coefficient * s.g),
+            safe: Some(cap.safe),
+            case: *case,
         })?;
     Ok(Some(svg))
 }
 
+/// `base.svg` (SPEC 11.1): the base as built, at the objective's worst
+/// steering sample `worst_deg`.
+pub(crate) fn base_figure(d: &isocaster::design::Design, worst_deg: f64) -> Result<String> {
+    let worst = worst_deg.to_radians();
+    let phis: Vec<f64> = d
+        .betas
+        .iter()
+        .map(|&b| d.objective.steering_angle(worst, b))
+        .collect();
+    let geo = d.geometry.as_ref();
+    let housing = geo.map_or(0.0, |g| g.housing_radius);
+    let sample = format!("worst sample a = {worst_deg:.1}°");
+    let title = format!("{}: footprint", d.name);
+    Ok(report::plot::footprint_picture(
+        &report::plot::FootprintFigure {
+            title: &title,
+            caster: &d.caster,
+            betas: &d.betas,
+            phis: &phis,
+            sample: &sample,
+            swept_radius: isocaster::footprint::swept_radius(&d.caster, housing),
+            clearance: geo.map_or(0.0, |g| g.clearance),
+            outline: geo.and_then(|g| g.outline.as_ref()).map(|o| o.vertices()),
+            com: d.physical.as_ref().map_or([0.0, 0.0], |p| p.data.com),
+        },
+    )?)
+}
+
 /// Every file `optimize` can write into its output directory.
-const OPTIMIZE_OUTPUTS: [&str; 10] = [
+const OPTIMIZE_OUTPUTS: [&str; 11] = [
     "result.json",
+    "base.svg",
     "capability.svg",
     "history.csv",
     "motors.md",
@@ -216,10 +294,19 @@ fn write_result_dir(
         .collect();
     let cnpp = report::plot::cnpp(
         &format!(
-            "{}: condition number of Λ ({}, {} steering)",
+            "{}: condition number of Λ ({}, {} steering){}",
             e.name,
             e.metrics.metric.as_str(),
-            e.metrics.steering.as_str()
+            e.metrics.steering.as_str(),
+            if e.metrics.constant {
+                format!(
+                    ": constant {:.6} over {}",
+                    e.metrics.kappa_max,
+                    e.metrics.steering.noun()
+                )
+            } else {
+                String::new()
+            }
         ),
         &[(
             format!("best design, κ max {:.6}", e.metrics.kappa_max),
@@ -236,6 +323,13 @@ fn write_result_dir(
         0,
         ("cnpp.svg: condition number polar plot".to_string(), cnpp),
     );
+    let base = base_figure(&d, e.metrics.worst_angle_deg)?;
+    write_atomic(&dir.join("base.svg"), base.as_bytes())?;
+    written.push("base.svg");
+    plots.push((
+        "base.svg: the footprint: outline, swept circles, wheels and support polygon at the worst sample, centre of mass".to_string(),
+        base,
+    ));
     if let Some(svg) = capability_figure(&d)? {
         write_atomic(&dir.join("capability.svg"), svg.as_bytes())?;
         written.push("capability.svg");
@@ -283,9 +377,31 @@ fn write_result_dir(
             ),
         );
     }
-    let html = report::html::report_html(rf, e, motors_md.as_deref(), &plots);
+    // The MuJoCo export beside every physical-model result (SPEC 12).
+    let mut known: Vec<String> = OPTIMIZE_OUTPUTS.iter().map(|s| s.to_string()).collect();
+    let mut exported: Vec<String> = vec![];
+    let sim = if d.physical.is_some() {
+        Some(match Base::of(&d, &dir.join("result.json")) {
+            Ok(base) => {
+                super::export::write_files(&base, Format::Mjcf, dir)?;
+                exported = base.file_names(Format::Mjcf);
+                known.extend(exported.iter().cloned());
+                Simulation::Exported {
+                    model: exported[0].clone(),
+                    scene: dir.join("scene.xml").display().to_string(),
+                }
+            }
+            Err(err) => Simulation::NotExported(format!("{}: {}", err.key, err.message)),
+        })
+    } else {
+        known.push("scene.xml".into());
+        None
+    };
+    let html = report::html::report_html(rf, e, motors_md.as_deref(), &plots, sim.as_ref());
     write_atomic(&dir.join("report.html"), html.as_bytes())?;
     written.push("report.html");
-    owned.remove_stale(&OPTIMIZE_OUTPUTS, &written);
+    written.extend(exported.iter().map(String::as_str));
+    let known: Vec<&str> = known.iter().map(String::as_str).collect();
+    owned.remove_stale(&known, &written);
     Ok(())
 }

@@ -82,12 +82,12 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         m.steering.as_str(),
         m.samples.len()
     );
-    let _ = writeln!(
-        s,
-        "  kappa max   {}  (at {} deg)",
-        num(m.kappa_max, 6),
-        num(m.worst_angle_deg, 4)
-    );
+    let at = if m.constant {
+        format!("constant over {}", m.steering.noun())
+    } else {
+        format!("at {} deg", num(m.worst_angle_deg, 4))
+    };
+    let _ = writeln!(s, "  kappa max   {}  ({at})", num(m.kappa_max, 6));
     let _ = writeln!(s, "  kappa mean  {}", num(m.kappa_mean, 6));
     let _ = writeln!(s, "  kappa min   {}", num(m.kappa_min, 6));
     let unit = objective_unit(m.metric);
@@ -128,6 +128,30 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         "\nStability margin  {} {MARGIN_UNIT} (the centre's distance to the support polygon's edge, minus b, over h)",
         num(e.stability_margin, 5)
     );
+    if let Some(f) = &e.footprint {
+        let _ = writeln!(
+            s,
+            "\nFootprint (SPEC 11.1)\n  swept radius s  {} m (each caster about its steering axis), clearance c {} m",
+            num(f.swept_radius, 5),
+            num(f.clearance, 5)
+        );
+        if let Some(d) = f.edge_distance_min {
+            let _ = writeln!(
+                s,
+                "  nearest axis to the outline  {} m (fits when >= s + c = {} m)",
+                num(d, 5),
+                num(f.swept_radius + f.clearance, 5)
+            );
+        }
+        if let Some(d) = f.axis_spacing_min {
+            let _ = writeln!(
+                s,
+                "  closest two axes  {} m (clear when >= 2 s + c = {} m)",
+                num(d, 5),
+                num(2.0 * f.swept_radius + f.clearance, 5)
+            );
+        }
+    }
     if let Some(a) = &e.acceleration {
         let _ = writeln!(
             s,
@@ -190,8 +214,8 @@ pub fn evaluation_text(e: &Evaluation) -> String {
 /// and the acceleration limit to set in the controller.
 #[must_use]
 pub fn rest_verdict(a: &crate::evaluate::AccelerationReport) -> String {
-    let tip = a.tip_ratio.is_some_and(|r| !(r <= 1.0));
-    let slip = !(a.slip_ratio <= 1.0);
+    let tip = a.tip_ratio.is_some_and(|r| r > 1.0 || r.is_nan());
+    let slip = a.slip_ratio > 1.0 || a.slip_ratio.is_nan();
     let what = match (tip, slip) {
         (true, true) => "can tip the base over and spin its wheels",
         (true, false) => "can tip the base over",
@@ -379,7 +403,7 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "\nMotor combinations, best first (each optimised over the continuous variables):"
+        "\nMotor combinations, best first (each optimised over the continuous variables; only finished ones are ranked):"
     );
     let mut t = Table::new([
         "rank",

@@ -16,6 +16,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use crate::catalogue::MotorChoice;
 use crate::design::{Design, LoadCase, ModelKind, PhysicalModel};
 use crate::error::{InputError, compact};
+use crate::footprint::GeometrySpec;
 use crate::model::{CasterParams, PARAM_NAMES, polar_angles};
 use crate::objective::{Metric, ObjectiveConfig, Steering};
 use crate::physical::PhysicalSpec;
@@ -46,6 +47,9 @@ pub struct ProblemFile {
     /// The physical model's bodies (SPEC 7); only with `"model": "physical"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub physical: Option<PhysicalSpec>,
+    /// The chassis outline and the casters' housings (SPEC 11.1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub geometry: Option<GeometrySpec>,
     #[serde(default)]
     pub objective: ObjectiveSpec,
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -536,6 +540,10 @@ pub fn is_plain_name(name: &str) -> bool {
             .any(|c| c == '/' || c == '\\' || c.is_control())
 }
 
+/// Widest range of a free gear ratio (`variables.drive_ratio`,
+/// `variables.steer_ratio`): upper at most this times lower.
+pub const MAX_RATIO_SPAN: f64 = 1e6;
+
 /// Most independent starts of a job (`solver.restarts`).
 pub const MAX_RESTARTS: usize = 1000;
 /// Most iterations of a start's global phase (`solver.iterations`).
@@ -599,8 +607,8 @@ impl Combination {
     pub fn label(&self) -> String {
         format!(
             "{} / {}",
-            self.drive_motor.as_deref().unwrap_or("(fixed)"),
-            self.steer_motor.as_deref().unwrap_or("(fixed)")
+            crate::format::printable(self.drive_motor.as_deref().unwrap_or("(fixed)")),
+            crate::format::printable(self.steer_motor.as_deref().unwrap_or("(fixed)"))
         )
     }
 }

@@ -184,6 +184,10 @@ impl ProblemFile {
         }
         let (physical, cases) = self.validate_load_cases(file, physical, sizing.as_ref())?;
         let limits = self.capability_limits(file, &o.metric, sizing.as_ref(), physical.as_ref())?;
+        let geometry = match &self.geometry {
+            Some(g) => Some(g.validate().map_err(|(k, m)| InputError::new(file, k, m))?),
+            None => None,
+        };
         let design = Design {
             name,
             caster: self.design,
@@ -201,6 +205,7 @@ impl ProblemFile {
             limits,
             physical,
             cases,
+            geometry,
         };
         if let Some(r) = &self.result {
             check_evaluation(file, &r.evaluation, &design)?;
@@ -554,6 +559,21 @@ impl ProblemFile {
                     ),
                 ));
             }
+            if hi > MAX_RATIO_SPAN * lo {
+                // The solver searches a ratio's range evenly: a range wider
+                // than this leaves its low end (where the optimum usually
+                // is) to a sliver of the search box.
+                return Err(InputError::new(
+                    file,
+                    key,
+                    format!(
+                        "bounds [{}, {}] are wider than the solver can search: upper at most {} x lower",
+                        compact(lo),
+                        compact(hi),
+                        compact(MAX_RATIO_SPAN)
+                    ),
+                ));
+            }
             if self.model == ModelKind::Physical && hi > crate::physical::MAX_COEFFICIENT {
                 // The rotor behind it is a rotating element of the model
                 // (SPEC 7): its rate coefficient has the model's limit.
@@ -836,7 +856,7 @@ pub(crate) fn names_of(
             return Err(InputError::new(
                 file,
                 format!("{key}[{i}]"),
-                format!("`{n}` is listed twice"),
+                format!("`{}` is listed twice", crate::format::printable(n)),
             ));
         }
         // Resolving checks the name and the block's current limits for this motor.

@@ -1089,12 +1089,59 @@ fn capability_svg_of_the_worst_sample() {
         polygon: &poly,
         linear_min: v.linear_min.value,
         tip_over: Some(ws.tip_over()[k]),
+        tip_polygon: None,
+        tip_over_worst: None,
+        friction: None,
+        safe: None,
+        case: None,
     })
     .expect("renders");
     assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
     assert!(svg.contains(&format!("a = {:.1}°", plan.angle(k).to_degrees())));
     assert!(svg.contains(&format!("linear_min = {:.3}", v.linear_min.value)));
-    assert!(svg.contains("tip-over limit"));
+    assert!(svg.contains(&format!("tip_over = {:.3}", ws.tip_over()[k])));
+}
+
+/// `capability.svg` of a committed result (SPEC 11.3): its legend shows the
+/// evaluation's own `linear_min`, `tip_over` (worst over the samples),
+/// `safe` and `mu g`, and it draws the tip-safe polygon (a closed dashed
+/// path of the contact hull's vertex count, not a circle's 181 points).
+#[test]
+fn capability_svg_shows_the_evaluations_numbers() {
+    let dir = crate::common::root().join("results/thesis-four-wheel-physical");
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).unwrap()).unwrap();
+    let a = &r["result"]["evaluation"]["acceleration"];
+    let svg = std::fs::read_to_string(dir.join("capability.svg")).unwrap();
+    let f = |k: &str| format!("{:.3}", a[k].as_f64().unwrap());
+    assert!(
+        svg.contains(&format!("linear_min = {}", f("linear_min"))),
+        "linear_min"
+    );
+    assert!(
+        svg.contains(&format!("tip_over = {}", f("tip_over"))),
+        "tip_over"
+    );
+    assert!(svg.contains(&format!("safe = {}", f("safe"))), "safe");
+    let p: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(
+            crate::common::root().join("problems/thesis-four-wheel-physical.json"),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let mu_g = p["sizing"]["steer"]["friction_coefficient"]
+        .as_f64()
+        .unwrap()
+        * p["sizing"]["g"].as_f64().unwrap_or(9.81);
+    assert!(svg.contains(&format!("μg = {mu_g:.3}")), "friction disc");
+    // The tip-safe polygon: four contact points, a closed path of 5 points
+    // in the tip colour.
+    let tip_paths = svg
+        .lines()
+        .filter(|l| l.contains("stroke=\"#FF7F0E\"") && l.contains("<polyline"))
+        .collect::<Vec<_>>();
+    assert!(!tip_paths.is_empty(), "no tip-safe outline");
 }
 
 /// A non-finite generator gives NaN, not a silent +inf or 0; the design

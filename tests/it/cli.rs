@@ -359,7 +359,7 @@ fn optimise_is_an_alias_and_threads_are_counted_in_the_singular() {
 }
 
 /// The subcommands, in the order `--help` lists them.
-const COMMANDS: [&str; 9] = [
+const COMMANDS: [&str; 10] = [
     "optimize",
     "evaluate",
     "compare",
@@ -369,6 +369,7 @@ const COMMANDS: [&str; 9] = [
     "pareto",
     "reproduce",
     "init",
+    "export",
 ];
 
 /// What the help of every option that takes a value must mention: its unit,
@@ -391,6 +392,8 @@ const VALUE_HELP: &[(&str, &[&str])] = &[
     ("--objectives", &["translational", "motor_torque"]),
     ("--points", &["number of"]),
     ("--model", &["possible values"]),
+    ("--case", &["load case"]),
+    ("--steering-deg", &["[deg]", "one per wheel"]),
 ];
 
 /// One option of a `--help` page: `(long name, value name or "", help)`.
@@ -605,6 +608,42 @@ fn evaluate_summary_is_readable() {
     }
 }
 
+/// SPEC 11.4: in the physical model `sizing.payload` is a point mass at the
+/// chassis's centre of mass and height, so moving it into `physical.chassis.mass`
+/// changes neither the metric nor the capability (the payload shares the
+/// chassis's centre of mass, so its yaw inertia term is 0).
+#[test]
+fn payload_is_a_body_in_the_metric() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut p: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("problems/thesis-four-wheel-physical.json")).unwrap(),
+    )
+    .unwrap();
+    let m_p = p["sizing"]["payload"].as_f64().unwrap();
+    assert!(m_p > 1.0);
+    let m = p["physical"]["chassis"]["mass"].as_f64().unwrap();
+    p["physical"]["chassis"]["mass"] = (m + m_p).into();
+    p["sizing"]["payload"] = 0.0.into();
+    let f = dir.path().join("moved.json");
+    std::fs::write(&f, serde_json::to_string(&p).unwrap()).unwrap();
+    let a = evaluate_json("problems/thesis-four-wheel-physical.json");
+    let b = evaluate_json(f.to_str().unwrap());
+    for key in ["kappa_max", "kappa_mean", "objective"] {
+        let (x, y) = (
+            a["metrics"][key].as_f64().unwrap(),
+            b["metrics"][key].as_f64().unwrap(),
+        );
+        assert!((x - y).abs() <= 1e-12 * y.abs(), "{key}: {x} vs {y}");
+    }
+    for key in ["linear_min", "angular_min", "tip_over", "linear_max"] {
+        let (x, y) = (
+            a["acceleration"][key].as_f64().unwrap(),
+            b["acceleration"][key].as_f64().unwrap(),
+        );
+        assert!((x - y).abs() <= 1e-12 * y.abs(), "{key}: {x} vs {y}");
+    }
+}
+
 /// Every shipped problem evaluates to its reference kappa_max: the golden
 /// value of its design (`golden::kappa`), to the digits the reference has.
 /// A problem added without an entry here fails.
@@ -631,8 +670,8 @@ fn every_shipped_problem_evaluates() {
         ("thesis-four-wheel", four),
         ("thesis-three-wheel", (k::FIG_4_15_N3, k::TOL)),
         ("three-wheel", (k::THREE_WHEEL, 1e-12)),
-        ("tidybot-class", (k::TIDYBOT, 5e-4)),
-        ("tidybot-motor-choice", (k::TIDYBOT, 5e-4)),
+        ("tidybot-class", (k::TIDYBOT, 5e-6)),
+        ("tidybot-motor-choice", (k::TIDYBOT, 5e-6)),
         ("xr4000-no-rotors", (k::XR4000_NO_ROTORS, 5e-5)),
         ("xr4000", (k::XR4000, 5e-5)),
     ];
@@ -729,7 +768,9 @@ fn init_writes_problems_that_evaluate_and_optimise() {
         assert_eq!(e.status.code(), Some(0), "{}", stderr(&e));
         let e: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
         assert_eq!(e["feasible"], true, "{model}: {e}");
-        assert_eq!(e["constraints"].as_array().unwrap().len(), 7);
+        // Sizing 6, stability, footprint 2; the physical model's `upright`.
+        let n = if physical { 10 } else { 9 };
+        assert_eq!(e["constraints"].as_array().unwrap().len(), n, "{model}");
 
         let out = dir.path().join(format!("out-{model}"));
         let o = run(&["optimize", f, "-o", out.to_str().unwrap(), "-q"]);

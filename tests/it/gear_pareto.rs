@@ -119,7 +119,16 @@ fn acceleration_block_only_with_ratings() {
     keys.sort_unstable();
     assert_eq!(
         keys,
-        ["angular_min", "linear_along", "linear_min", "tip_over"]
+        [
+            "angular_min",
+            "linear_along",
+            "linear_max",
+            "linear_min",
+            "safe",
+            "slip_ratio",
+            "tip_over",
+            "tip_ratio"
+        ]
     );
 }
 

@@ -76,18 +76,21 @@ pub mod kappa {
     /// `tests/data/kappa_reference.py`: 1.1156856213806417723.
     pub const FIVE_WHEEL: f64 = 1.115_685_621_380_642;
     /// kappa_max of the same design in the physical model with realistic
-    /// rotors (`problems/thesis-four-wheel-physical.json`), recorded from
-    /// isocaster; `physical.rs` checks the model body by body.
-    pub const THESIS_FOUR_WHEEL_PHYSICAL: f64 = 5.298_299_639;
+    /// rotors and its 100 kg payload a body (SPEC 11.4)
+    /// (`problems/thesis-four-wheel-physical.json`), recorded from
+    /// isocaster; `physical.rs` checks the model body by body and
+    /// `cli::payload_is_a_body_in_the_metric` that the payload counts as
+    /// chassis mass would.
+    pub const THESIS_FOUR_WHEEL_PHYSICAL: f64 = 4.017_880_442;
 
     /// Holmberg's Nomad XR4000 (SPEC 7, README), translational kappa_max
     /// with its rotors (`problems/xr4000.json`), to the 4 decimals quoted.
     pub const XR4000: f64 = 1.6553;
     /// The same without rotors and gears (`problems/xr4000-no-rotors.json`).
     pub const XR4000_NO_ROTORS: f64 = 1.3990;
-    /// A TidyBot++-class base (`problems/tidybot-class.json`, README), to
-    /// the 4 significant digits quoted.
-    pub const TIDYBOT: f64 = 5.741;
+    /// A TidyBot++-class base (`problems/tidybot-class.json`, README), its
+    /// 10 kg payload a body: SPEC 11.3's fact, to the 6 digits quoted.
+    pub const TIDYBOT: f64 = 4.87147;
 }
 
 /// The kinematic simulation of SPEC 5 (thesis 3.4, Figs. 3.11–3.16): four

@@ -190,7 +190,7 @@ fn check_interrupted_choice(
         )
     };
     assert!(
-        finished.windows(2).all(|w| key(&w[0]) <= key(&w[1])),
+        finished.windows(2).all(|w| key(w[0]) <= key(w[1])),
         "SIG{sig}: ranked by objective: {finished:?}"
     );
     // A ranked combination is a finished one: its objective is that of the
@@ -249,7 +249,9 @@ fn check_interrupted_choice(
 #[test]
 fn signals_during_a_motor_choice_rank_only_finished_combinations() {
     let dir = tempfile::tempdir().unwrap();
-    let solver = json!({"name": "particle-swarm", "seed": 2, "restarts": 2, "iterations": 60});
+    // Long enough (several seconds on an idle machine) that the last moment
+    // below is well inside the job, not at its end.
+    let solver = json!({"name": "particle-swarm", "seed": 2, "restarts": 2, "iterations": 240, "patience": 0});
     let p = choice_problem(dir.path(), "sigchoice", 8, solver, |_| {});
     let ps = p.to_str().unwrap();
     let mut mixed = false;
@@ -270,6 +272,21 @@ fn signals_during_a_motor_choice_rank_only_finished_combinations() {
         assert!(running, "SIG{sig}: the job ended before the signal");
         let done = check_interrupted_choice(dir.path(), &p, &o, &out, 64, sig);
         mixed |= done > 0;
+    }
+    // On a loaded machine the later moments may still precede the first
+    // finished combination: later ones then, while the job still runs.
+    for delay_ms in [1500, 3000, 6000] {
+        if mixed {
+            break;
+        }
+        i += 1;
+        let out = dir.path().join(format!("out{i}"));
+        let args = ["optimize", "--json", "--quiet", "--threads", "1", ps];
+        let (o, running) = interrupt(&args, &out, "INT", Duration::from_millis(delay_ms));
+        if !running {
+            break;
+        }
+        mixed |= check_interrupted_choice(dir.path(), &p, &o, &out, 64, "INT") > 0;
     }
     assert!(mixed, "no signal came after a combination finished");
 }
@@ -374,7 +391,7 @@ fn signals_stop_pareto_keeping_only_finished_points() {
             "--objectives",
             "translational,motor_torque",
             "--points",
-            "40",
+            "400",
             "--threads",
             "1",
             "--json",
@@ -389,7 +406,7 @@ fn signals_stop_pareto_keeping_only_finished_points() {
         let v: Value = serde_json::from_slice(&o.stdout).unwrap();
         assert_eq!(v["interrupted"], true, "SIG{sig}");
         let points = v["points"].as_array().unwrap();
-        assert!(points.len() < 40, "SIG{sig}");
+        assert!(points.len() < 400, "SIG{sig}");
         seen_points |= points.len() >= 2;
         let mut files: Vec<String> = std::fs::read_dir(&out)
             .unwrap()

@@ -571,3 +571,68 @@ fn load_case_lambda_is_the_two_bodies_energy() {
         assert_eq!(ph.chassis_mass, raw.mass);
     }
 }
+
+/// The tip-safe polygon drawn in `capability.svg` (SPEC 11.3) against brute
+/// force: contact points typed in from SPEC 1 (`p_i - b (cos(beta_i +
+/// phi_i), -sin(beta_i + phi_i))`), the hull by [`hull_edges`]; an
+/// acceleration on the polygon's boundary puts the zero-moment point
+/// `c - (z/g) a` on the hull's boundary, 0.98 of it inside, 1.02 of it
+/// outside (off-centre centre of mass, random non-polar placements).
+#[test]
+fn tip_safe_polygon_is_where_the_zmp_stays_in_the_hull() {
+    use isocaster::capability::tipping::{Tipping, tip_safe_polygon};
+    let mut rng = Rng(0x3141_5926_5358_9793);
+    for _ in 0..60 {
+        let p = random_caster(&mut rng);
+        let n = 3 + (rng.uniform(0.0, 4.0) as usize).min(3);
+        let betas: Vec<f64> = (0..n)
+            .map(|i| TAU * i as f64 / n as f64 + rng.uniform(-0.3, 0.3))
+            .collect();
+        let phis: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, TAU)).collect();
+        let contacts: Vec<[f64; 2]> = betas
+            .iter()
+            .zip(&phis)
+            .map(|(&b, &f)| {
+                [
+                    -p.h * b.cos() - p.b * (b + f).cos(),
+                    p.h * b.sin() + p.b * (b + f).sin(),
+                ]
+            })
+            .collect();
+        let edges = hull_edges(&contacts);
+        // Signed distance to the hull: the smallest over its edges (inside > 0).
+        let inside = |q: [f64; 2]| {
+            edges
+                .iter()
+                .map(|(a, b)| {
+                    let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+                    (ex * (q[1] - a[1]) - ey * (q[0] - a[0])) / ex.hypot(ey)
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        let com = [rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05)];
+        if inside(com) <= 1e-3 {
+            continue;
+        }
+        let tip = Tipping {
+            com,
+            com_height: rng.uniform(0.15, 0.9),
+            g: 9.81,
+        };
+        let poly = tip_safe_polygon(&p, &betas, &phis, &tip);
+        assert_eq!(poly.len(), edges.len(), "one vertex per hull vertex");
+        let zmp = |a: [f64; 2], s: f64| {
+            let k = tip.com_height / tip.g * s;
+            [com[0] - k * a[0], com[1] - k * a[1]]
+        };
+        for (i, v) in poly.iter().enumerate() {
+            let w = poly[(i + 1) % poly.len()];
+            for t in [0.0, 0.37, 0.81] {
+                let a = [v[0] + t * (w[0] - v[0]), v[1] + t * (w[1] - v[1])];
+                assert!(inside(zmp(a, 1.0)).abs() < 1e-12, "on the boundary");
+                assert!(inside(zmp(a, 0.98)) > 0.0, "inside");
+                assert!(inside(zmp(a, 1.02)) < 0.0, "outside");
+            }
+        }
+    }
+}

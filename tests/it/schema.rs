@@ -42,11 +42,39 @@ pub struct Evaluation {
     pub metrics: Metrics,
     pub sizing: Option<Sizing>,
     pub stability_margin: f64,
+    pub footprint: Option<Footprint>,
     pub acceleration: Option<Acceleration>,
     pub constraints: Vec<Constraint>,
     pub tightest_constraint: Option<String>,
     pub feasible: bool,
     pub cases: Option<Vec<Case>>,
+    /// `evaluate --json` only (not in results): `Lambda_aug` at the worst
+    /// sample and at `--steering-deg` configurations.
+    pub lambda_aug: Option<LambdaReport>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LambdaReport {
+    pub worst: LambdaAt,
+    pub at: Vec<LambdaAt>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LambdaAt {
+    pub phi_rad: Vec<f64>,
+    pub matrix: [[f64; 3]; 3],
+}
+
+/// `footprint` (SPEC 11.1), with a `geometry` block.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Footprint {
+    pub swept_radius: f64,
+    pub clearance: f64,
+    pub edge_distance_min: Option<f64>,
+    pub axis_spacing_min: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -96,6 +124,7 @@ pub struct Metrics {
     pub kappa_min: f64,
     pub objective: f64,
     pub worst_angle_deg: f64,
+    pub constant: bool,
     pub lambda_w_aug: f64,
     pub samples: Vec<Sample>,
 }
@@ -496,6 +525,9 @@ fn committed_result_files_parse_strictly() {
     let mut n = 0;
     for dir in std::fs::read_dir(root().join("results")).unwrap() {
         let dir = dir.unwrap().path();
+        if !dir.is_dir() {
+            continue;
+        }
         for e in std::fs::read_dir(&dir).unwrap() {
             let f = e.unwrap().path();
             let name = f.file_name().unwrap().to_string_lossy().into_owned();

@@ -1,0 +1,63 @@
+//! `isocaster export`: the designed base as MJCF or URDF (SPEC 12).
+
+use std::path::Path;
+
+use isocaster::error::{InputError, Result};
+use isocaster::export::{self, Base, Format};
+use isocaster::io::write_atomic;
+
+use super::args::{ExportArgs, ExportFormat};
+use super::{claim_out, load, print_stdout, to_json};
+
+/// Writes the export files of `base` in `format` into `dir` (atomically).
+pub(crate) fn write_files(base: &Base, format: Format, dir: &Path) -> Result<()> {
+    let texts = match format {
+        Format::Mjcf => vec![export::mjcf(base), export::scene(base)],
+        Format::Urdf => vec![export::urdf(base)],
+    };
+    for (name, text) in base.file_names(format).iter().zip(texts) {
+        write_atomic(&dir.join(name), text.as_bytes())?;
+    }
+    Ok(())
+}
+
+/// `isocaster export FILE [--format mjcf|urdf] [-o DIR] [--case NAME]`.
+pub(crate) fn run(a: &ExportArgs) -> Result<()> {
+    let (_, mut d) = load(&a.file)?;
+    // With load cases the design's physical model is the first case's; --case
+    // picks another (SPEC 11.4, 12).
+    if let Some(case) = &a.case {
+        let Some(c) = d.cases.iter().find(|c| &c.name == case) else {
+            let names: Vec<String> = d.cases.iter().map(|c| format!("{:?}", c.name)).collect();
+            let msg = if names.is_empty() {
+                format!("--case {case:?}: the file has no load cases")
+            } else {
+                format!(
+                    "--case {case:?} names no case (the cases: {})",
+                    names.join(", ")
+                )
+            };
+            return Err(
+                InputError::new(&a.file, "load_cases", isocaster::format::printable(&msg)).into(),
+            );
+        };
+        let data = c.physical;
+        if let Some(pm) = d.physical.as_mut() {
+            pm.data = data;
+        }
+    }
+    let base = Base::of(&d, &a.file)?;
+    let format = match a.format {
+        ExportFormat::Mjcf => Format::Mjcf,
+        ExportFormat::Urdf => Format::Urdf,
+    };
+    let (dir, _owned) = claim_out(a.out.as_deref(), Path::new("results").join(&d.name))?;
+    write_files(&base, format, &dir)?;
+    let summary = export::Summary::of(&base, format, &dir);
+    if a.json {
+        print_stdout(&to_json(&summary)?)?;
+    } else if !a.quiet {
+        print_stdout(&summary.text())?;
+    }
+    Ok(())
+}
