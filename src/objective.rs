@@ -299,6 +299,9 @@ pub struct Workspace {
     lo: Vec<f64>,
     /// Samples the fast path could not vouch for (see [`evaluate_model`]).
     flag: Vec<bool>,
+    /// Samples of the last `full` evaluation whose Newton iteration did not
+    /// settle and that were solved by Jacobi instead.
+    jacobi: usize,
     /// One off-grid wheel's `(m0, u, v, zz)` at every sample.
     scratch: Columns,
     /// Whether the sample loops may use AVX2 (see [`Workspace::set_vector_extensions`]).
@@ -377,6 +380,7 @@ impl Workspace {
             kappa: vec![0.0; samples],
             lo: vec![0.0; samples],
             flag: vec![false; samples],
+            jacobi: 0,
             scratch: Columns {
                 m0: vec![0.0; samples],
                 u: vec![0.0; samples],
@@ -407,6 +411,23 @@ impl Workspace {
     #[must_use]
     pub fn refined(&self) -> usize {
         self.flag.iter().filter(|&&f| f).count()
+    }
+
+    /// Whether the last evaluation recomputed sample `q` in double-double.
+    ///
+    /// # Panics
+    /// If `q >= K`.
+    #[must_use]
+    pub fn refined_at(&self, q: usize) -> bool {
+        self.flag[q]
+    }
+
+    /// How many samples of the last evaluation of the `full` metric fell
+    /// back from the arrowhead's Newton iteration to Jacobi (0 for ordinary
+    /// designs: Newton settles from its bounds in a few passes).
+    #[must_use]
+    pub fn jacobi(&self) -> usize {
+        self.jacobi
     }
 
     /// `kappa_k` of the last [`evaluate`], `k = 0 .. K-1`.
@@ -494,6 +515,7 @@ pub fn evaluate_model(
 ) -> ObjectiveValue {
     assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
     ws.setup_wheels(betas, cfg.steering);
+    ws.jacobi = 0;
     let length = cfg.characteristic_length.unwrap_or(p.h);
     match model {
         InertiaModel::Thesis => {
@@ -606,6 +628,7 @@ pub fn evaluate_exact(
 ) -> ObjectiveValue {
     assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
     ws.setup_wheels(betas, cfg.steering);
+    ws.jacobi = 0;
     ws.flag.fill(true);
     refine(p, cfg, ws);
     summarize(cfg, &ws.kappa)
@@ -1138,6 +1161,7 @@ fn full<K: Kernel>(series: &K, ws: &mut Workspace, length: f64) {
             if a.done[q] {
                 continue;
             }
+            ws.jacobi += 1;
             let m = total.at(&ws.grid.at(q));
             let finite = [m.xx, m.xy, m.xz, m.yy, m.yz, m.zz]
                 .iter()

@@ -71,6 +71,11 @@ fn check(
     let vb = objective::evaluate_model(p, betas, cfg, model, &mut base);
     prop_assert_eq!(v, vb);
     prop_assert_eq!(base.kappas(), &kap[..]);
+    // The error bound of `full` also carries `|A| |E_J^-1|^2 (1 + 1/L)^2`,
+    // large against the matrix at the small-`b`, small-`r` corner of the
+    // domain, where it refines well-conditioned samples too (by design):
+    // `full` is held to the fast path by `ordinary_designs_stay_on_the_fast_path`.
+    let ordinary = |kappa: f64| kappa < ORDINARY && cfg.metric == Metric::Translational;
     for (q, &x) in kap.iter().enumerate() {
         let r = kappa_reference_model(p, betas, cfg, model, cfg.angle(q));
         prop_assert!(
@@ -78,9 +83,24 @@ fn check(
             "betas {betas:?} sample {q}: fast {x} vs reference {r} ({:e})",
             rel(x, r)
         );
+        // An ordinary sample stays on the fast path: a broken table, series
+        // or kernel must fail here rather than hide behind the double-double
+        // refinement, which would get it right slowly.
+        if ordinary(r) {
+            prop_assert!(
+                !ws.refined_at(q),
+                "betas {betas:?} sample {q} (kappa {r}) refined"
+            );
+            prop_assert!(!base.refined_at(q));
+        }
     }
     Ok(())
 }
+
+/// A condition number below which a sample is ordinary: the fast path's
+/// error bound vouches for it (it refines only where `kappa` nears
+/// `TOLERANCE / f64::EPSILON`, some 1e5 and above).
+const ORDINARY: f64 = 1e3;
 
 fn config(metric: Metric, steering: Steering, k: usize, length: Option<f64>) -> ObjectiveConfig {
     ObjectiveConfig {
@@ -238,4 +258,53 @@ fn mirror_pairs_on_and_off() {
             .unwrap();
         }
     }
+}
+
+/// Ordinary designs of both models (the middle of the domain, polar,
+/// turned and random placements, both steering patterns and metrics) stay
+/// on the fast path: no sample is recomputed in double-double, and the
+/// Newton iteration of `full` falls back to Jacobi for at most 5 % of the
+/// samples of an evaluation (those with nearly repeated eigenvalues, where
+/// Newton converges slowly: 6 samples of the 800 evaluations). A broken table, series,
+/// kernel or Newton step then fails here instead of hiding behind the
+/// exact fallbacks, which would get every value right, slowly.
+#[test]
+fn ordinary_designs_stay_on_the_fast_path() {
+    let mut rng = Rng(0x5eed_f00d);
+    let mut jacobi = 0;
+    for case in 0..200 {
+        let mut p = random_caster(&mut rng);
+        p.b = rng.uniform(0.03, 0.09);
+        p.m3 = rng.uniform(10.0, 50.0);
+        let n = 3 + case % 4;
+        let placement = [Placement::Polar, Placement::Turned, Placement::Random][case % 3];
+        let r: Vec<f64> = (0..8).map(|_| rng.uniform(0.0, TAU)).collect();
+        let model = if case % 2 == 0 {
+            InertiaModel::Thesis
+        } else {
+            let (_, physical) = random_physical(&mut rng);
+            InertiaModel::Physical {
+                physical,
+                motors: random_motors(&mut rng),
+            }
+        };
+        let k = [36, 360][case / 2 % 2];
+        let b = betas(placement, n, k, &r, &[]);
+        for steering in [Steering::Heading, Steering::Common] {
+            for metric in [Metric::Translational, Metric::Full] {
+                let cfg = config(metric, steering, k, None);
+                let mut ws = Workspace::new(k);
+                objective::evaluate_model(&p, &b, &cfg, &model, &mut ws);
+                let what = format!("case {case} {metric:?} {steering:?} {p:?} at {b:?}");
+                assert_eq!(ws.refined(), 0, "{what}");
+                assert!(20 * ws.jacobi() <= k, "{} Jacobi: {what}", ws.jacobi());
+                jacobi += ws.jacobi();
+                for (q, &x) in ws.kappas().iter().enumerate() {
+                    let r = kappa_reference_model(&p, &b, &cfg, &model, cfg.angle(q));
+                    assert!(rel(x, r) <= 1e-12, "sample {q}: {x} vs {r}, {what}");
+                }
+            }
+        }
+    }
+    assert!(jacobi <= 10, "{jacobi} samples solved by Jacobi");
 }
