@@ -51,7 +51,30 @@ pub(crate) fn init(a: &InitArgs) -> Result<()> {
     isocaster::spec::parse(&text, file)
         .and_then(|pf| pf.validate_problem(file))
         .map_err(|e| anyhow::anyhow!("internal: the init template does not validate: {e}"))?;
-    write_atomic(file, text.as_bytes())?;
+    // The target is a regular file or nothing: init replaces no directory,
+    // device, FIFO or socket and follows no dangling link. Every failure to
+    // write it is about the path asked for (exit 2, naming it).
+    if std::fs::symlink_metadata(file).is_ok() {
+        let what = match std::fs::metadata(file) {
+            Err(_) => Some("a symbolic link to nothing"),
+            Ok(t) if t.is_dir() => Some("a directory"),
+            Ok(t) if !t.is_file() => Some("not a regular file (a device, FIFO or socket)"),
+            Ok(_) => None,
+        };
+        if let Some(what) = what {
+            return Err(usage(format!("init: {} is {what}", quote_path(file))));
+        }
+    }
+    write_atomic(file, text.as_bytes()).map_err(|e| {
+        if e.chain().count() == 1 {
+            // write_atomic's own refusal, which names the file.
+            return usage(format!("init: {e}"));
+        }
+        let cause = e.root_cause().to_string();
+        // The OS's words without its number: "Permission denied".
+        let cause = cause.split(" (os error").next().unwrap_or(&cause);
+        usage(format!("init: cannot write {}: {cause}", quote_path(file)))
+    })?;
     if !a.quiet {
         eprintln!(
             "wrote {} ({} model; every key is described in docs/FILES.md)",

@@ -1267,3 +1267,52 @@ fn init_templates_let_the_fork_and_wheel_follow_the_design() {
         "{follows:?} vs {frozen:?}"
     );
 }
+
+/// Every way `init` can fail to write its target exits 2 with one line
+/// that names the target (not the temporary file beside it) and why
+/// (issue 18 item 10): a directory where nothing can be created (`/proc`),
+/// a directory, a FIFO, a dangling link at the target, a missing directory.
+#[test]
+fn init_failures_name_the_target_and_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::create_dir(d.join("taken.json")).unwrap();
+    let fifo = d.join("pipe.json");
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    std::os::unix::fs::symlink(d.join("gone/x.json"), d.join("dangling.json")).unwrap();
+    let cases: [(std::path::PathBuf, &str); 5] = [
+        ("/proc/nope.json".into(), "cannot write /proc/nope.json: "),
+        (d.join("taken.json"), "is a directory"),
+        (fifo.clone(), "is not a regular file"),
+        (d.join("dangling.json"), "is a symbolic link to nothing"),
+        (d.join("missing/x.json"), "does not exist (create it first)"),
+    ];
+    for (target, want) in cases {
+        let t = target.to_str().unwrap();
+        let o = run(&["init", t, "--force"]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{t}: {err}");
+        assert_eq!(err.lines().count(), 1, "{t}: {err}");
+        assert!(err.contains(want), "{t}: {err}");
+        assert!(!err.contains(".tmp") && !err.contains("os error"), "{t}: {err}");
+        if !t.starts_with("/proc") {
+            let shown = if want.starts_with("does not") {
+                d.join("missing")
+            } else {
+                target.clone()
+            };
+            assert!(err.contains(shown.to_str().unwrap()), "{t}: {err}");
+        }
+    }
+    // Nothing was created or replaced.
+    assert!(d.join("taken.json").is_dir());
+    assert!(!d.join("missing").exists() && !d.join("gone").exists());
+    use std::os::unix::fs::FileTypeExt;
+    assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
+}
