@@ -150,6 +150,18 @@ pub struct AccelerationReport {
     /// The tip-over limit [m/s^2], when `physical.chassis.com_height` is known.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tip_over: Option<f64>,
+    /// The largest centre-of-mass acceleration the motors can produce at
+    /// rest [m/s^2] (SPEC 11.3).
+    pub linear_max: f64,
+    /// Above 1 the motors can tip the base over (SPEC 11.3), when
+    /// `com_height` is known.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_ratio: Option<f64>,
+    /// `linear_max / (mu g)`: above 1 the motors can spin the wheels (SPEC 11.3).
+    pub slip_ratio: f64,
+    /// `min(linear_min, tip_over, mu g)` [m/s^2]: the acceleration limit to
+    /// set in the controller (SPEC 11.3).
+    pub safe: f64,
 }
 
 impl AccelerationReport {
@@ -161,8 +173,25 @@ impl AccelerationReport {
             angular_min: c.value.angular_min.value,
             linear_along: c.value.linear_along.map(|e| e.value),
             tip_over: c.tip_over.map(|e| e.value),
+            linear_max: c.value.linear_max.map_or(f64::NAN, |e| e.value),
+            tip_ratio: c.value.tip_ratio.map(|e| e.value),
+            slip_ratio: c.slip_ratio.value,
+            safe: c.safe,
         }
     }
+}
+
+/// One load case's evaluation in `evaluate --json`'s `cases` (SPEC 11.4).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CaseReport {
+    pub name: String,
+    pub metrics: Metrics,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub acceleration: Option<AccelerationReport>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sizing: Option<Sizing>,
+    pub constraints: Vec<ConstraintReport>,
+    pub feasible: bool,
 }
 
 /// The capability of design `d` (SPEC 8) when both motors have a rating,
@@ -278,6 +307,9 @@ pub struct Evaluation {
     /// The constraint with the largest `g`, when there is any.
     pub tightest_constraint: Option<String>,
     pub feasible: bool,
+    /// With load cases (SPEC 11.4), each case evaluated whole.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cases: Option<Vec<CaseReport>>,
     /// `Lambda_aug` at the worst sample and at asked configurations:
     /// `evaluate --json` only (see [`LambdaReport::of`]), not in results.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -294,6 +326,9 @@ pub struct Scratch {
     /// The capability per sample of the last evaluation that computed it
     /// (SPEC 8).
     pub capability: capability::Workspace,
+    points: Vec<[f64; 2]>,
+    sorted: Vec<[f64; 2]>,
+    hull: Vec<[f64; 2]>,
 }
 
 impl Scratch {
@@ -303,6 +338,9 @@ impl Scratch {
         Scratch {
             kappa: Workspace::new(samples),
             capability: capability::Workspace::new(samples),
+            points: Vec::with_capacity(8),
+            sorted: Vec::with_capacity(8),
+            hull: Vec::with_capacity(16),
         }
     }
 }
@@ -372,8 +410,22 @@ pub struct Assessed {
     /// The capability (SPEC 8), when it was computed and both motors have a
     /// rating.
     pub capability: Option<DesignCapability>,
-    /// Every constraint's `g` (SPEC 3, 4, 8, 9).
+    /// Every constraint's `g` (SPEC 3, 4, 8, 9, 11), with load cases its
+    /// largest over the cases (SPEC 11.4).
     pub constraints: Constraints,
+    /// With load cases: the case of the largest objective (whose values
+    /// `objective`, `kappa`, `sizing` and `stability_margin` are) and each
+    /// constraint's deciding case, indices into `Design::cases`.
+    pub deciding: Option<Deciding>,
+}
+
+/// Which load case decides what (SPEC 11.4), as indices into `Design::cases`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Deciding {
+    /// The case with the largest objective.
+    pub objective: usize,
+    /// Per [`ConstraintKind::index`], the case with the largest `g`.
+    pub constraints: [usize; sizing::CONSTRAINT_KINDS],
 }
 
 impl Assessed {
@@ -388,20 +440,102 @@ impl Assessed {
 /// Evaluates design `d` for `goal` into `s`: the one evaluation every
 /// command uses (evaluate, optimize, sweep, compare, pareto). The capability
 /// is computed when the goal needs it or `with_capability` asks for it (and
-/// both motors have a rating). Allocation free.
+/// both motors have a rating). With load cases (SPEC 11.4) every case is
+/// evaluated whole: the objective is the largest case objective, each
+/// constraint's `g` its largest over the cases, each capability value its
+/// worst ([`Assessed::deciding`] says which case); `s` then holds the last
+/// case's per-sample values. Allocation free.
 pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -> Assessed {
-    let inertia = d.inertia_model();
-    let kv = objective::evaluate_model(&d.caster, &d.betas, &d.objective, &inertia, &mut s.kappa);
-    let sz = d.sizing.as_ref().map(|spec| {
-        sizing::size_model(
-            &d.caster,
-            d.betas.len(),
-            spec,
+    if d.cases.is_empty() {
+        return assess_case(
+            d,
             d.physical.as_ref().map(|p| &p.data),
-        )
-    });
-    let margin = stability::stability_margin(&d.caster, &d.betas);
+            goal,
+            with_capability,
+            s,
+        );
+    }
+    let mut best: Option<Assessed> = None;
+    let mut deciding = Deciding {
+        objective: 0,
+        constraints: [0; sizing::CONSTRAINT_KINDS],
+    };
+    for (i, case) in d.cases.iter().enumerate() {
+        let a = assess_case(d, Some(&case.physical), goal, with_capability, s);
+        let Some(b) = best.as_mut() else {
+            best = Some(a);
+            continue;
+        };
+        let worse = |x: f64, y: f64| x.is_nan() || (!y.is_nan() && x > y);
+        for (k, g) in a.constraints.iter() {
+            if b.constraints.get(k).is_none_or(|h| worse(g, h)) {
+                b.constraints.set(k, Some(g));
+                deciding.constraints[k.index()] = i;
+            }
+        }
+        b.capability = match (b.capability, a.capability) {
+            (Some(x), Some(y)) => Some(x.worst(&y)),
+            (x, y) => x.or(y),
+        };
+        if worse(a.objective.objective, b.objective.objective) {
+            deciding.objective = i;
+            b.kappa = a.kappa;
+            b.objective = a.objective;
+            b.sizing = a.sizing;
+            b.stability_margin = a.stability_margin;
+        }
+    }
+    best.map(|b| Assessed {
+        deciding: Some(deciding),
+        ..b
+    })
+    .expect("at least one load case")
+}
+
+/// [`assess`] of `d` with the physical model `physical` (a load case's, or
+/// the design's own; `None` for the thesis's model).
+fn assess_case(
+    d: &Design,
+    physical: Option<&crate::physical::Physical>,
+    goal: &Goal,
+    with_capability: bool,
+    s: &mut Scratch,
+) -> Assessed {
+    let inertia = crate::design::inertia_model(physical, d.sizing.as_ref());
+    let kv = objective::evaluate_model(&d.caster, &d.betas, &d.objective, &inertia, &mut s.kappa);
+    let sz = d
+        .sizing
+        .as_ref()
+        .map(|spec| sizing::size_model(&d.caster, d.betas.len(), spec, physical));
+    // In the physical model the margin is measured from the centre of mass
+    // (issue 18), and the base must stand: the centre of mass inside the
+    // contact hull at every sample (`upright`, always on).
+    let com = physical.map_or([0.0, 0.0], |p| p.com);
+    let margin = if com == [0.0, 0.0] {
+        stability::stability_margin(&d.caster, &d.betas)
+    } else {
+        s.points.clear();
+        for &beta in &d.betas {
+            s.points
+                .push(crate::model::steering_axis_position(d.caster.h, beta));
+        }
+        stability::convex_hull_into(&s.points, &mut s.sorted, &mut s.hull);
+        (stability::signed_distance(&s.hull, com) - d.caster.b) / d.caster.h
+    };
     let mut c = sizing::constraints(sz.as_ref(), margin, d.margin_min);
+    if physical.is_some() {
+        let plan = capability::SamplingPlan::of(&d.objective);
+        let dist = capability::tipping::support_distance(
+            &d.caster,
+            &d.betas,
+            &plan,
+            com,
+            &mut s.points,
+            &mut s.sorted,
+            &mut s.hull,
+        );
+        c.set(ConstraintKind::Upright, Some(-dist.value / d.caster.h));
+    }
     // The footprint (SPEC 11.1), with an outline.
     if let Some(geo) = &d.geometry {
         c.set(
@@ -416,14 +550,15 @@ pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -
     let cap = if with_capability || goal.needs_capability(d) {
         d.sizing.as_ref().and_then(|spec| {
             let tr = capability::Transmission::from_sizing(spec)?;
-            let tip = assess::tipping_of(&inertia, spec.g);
+            let rest = assess::rest_of(&inertia, spec.g);
             Some(assess::of_model(
                 &d.caster,
                 &d.betas,
                 &d.objective,
                 &inertia,
                 &tr,
-                tip.as_ref(),
+                &rest,
+                spec.steer.friction_coefficient,
                 &mut s.capability,
             ))
         })
@@ -458,6 +593,7 @@ pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -
         stability_margin: margin,
         capability: cap,
         constraints: c,
+        deciding: None,
     }
 }
 
@@ -518,9 +654,51 @@ fn second_metric(
 }
 
 /// Evaluates a design completely: everything `isocaster evaluate` reports
-/// (the hot-path objective alone is [`objective::evaluate`]).
+/// (the hot-path objective alone is [`objective::evaluate`]). With load
+/// cases (SPEC 11.4) every case is evaluated whole into `cases`; the
+/// top-level metrics, sizing and margin are the case of the largest
+/// objective's, each constraint the largest over the cases with its `case`,
+/// each acceleration value its worst.
 #[must_use]
 pub fn evaluate_design(d: &Design) -> Evaluation {
+    if d.cases.is_empty() {
+        return evaluate_one(d);
+    }
+    let a = assess_once(d);
+    let deciding = a.deciding.expect("load cases");
+    let evals: Vec<(String, Evaluation)> = d
+        .case_designs()
+        .into_iter()
+        .map(|(name, cd)| (name, evaluate_one(&cd)))
+        .collect();
+    let mut top = evals[deciding.objective].1.clone();
+    top.constraints = a.constraints.report();
+    for r in &mut top.constraints {
+        if let Some(k) = ConstraintKind::from_name(&r.name) {
+            r.case = Some(d.cases[deciding.constraints[k.index()]].name.clone());
+        }
+    }
+    top.tightest_constraint = a.constraints.worst().map(|(k, _)| k.name().to_string());
+    top.feasible = a.feasible();
+    top.acceleration = a.capability.as_ref().map(AccelerationReport::of);
+    top.cases = Some(
+        evals
+            .into_iter()
+            .map(|(name, e)| CaseReport {
+                name,
+                metrics: e.metrics,
+                acceleration: e.acceleration,
+                sizing: e.sizing,
+                constraints: e.constraints,
+                feasible: e.feasible,
+            })
+            .collect(),
+    );
+    top
+}
+
+/// [`evaluate_design`] of a design without load cases.
+fn evaluate_one(d: &Design) -> Evaluation {
     let mut s = Scratch::new(d.objective.samples);
     let a = assess(d, &Goal::default(), true, &mut s);
     // The kappa fields stay the condition number's whatever the metric.
@@ -586,6 +764,7 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
         constraints: c.report(),
         tightest_constraint: c.worst().map(|(k, _)| k.name().to_string()),
         feasible: a.feasible(),
+        cases: None,
         lambda_aug: None,
     }
 }

@@ -194,8 +194,11 @@ pub struct SizingSpec {
     /// Gravitational acceleration [m/s^2] (default 9.81; thesis 9.8).
     #[serde(default = "default_g")]
     pub g: f64,
-    /// Payload carried by the base [kg] (thesis 100).
-    pub payload: f64,
+    /// Payload carried by the base [kg] (thesis 100); required but with
+    /// `load_cases` (SPEC 11.4), where it must be absent. In the physical
+    /// model a point mass at the chassis's centre of mass and height.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub payload: Option<f64>,
     /// `single` (whole mass on one wheel) or `equal` (default).
     #[serde(default)]
     pub load_sharing: LoadSharing,
@@ -414,7 +417,9 @@ impl SizingSpec {
     /// (the catalogue itself is read by [`crate::spec::resolve_sizing`]).
     pub fn validate(&self) -> Result<(), (String, String)> {
         positive("g", self.g)?;
-        non_negative("payload", self.payload)?;
+        if let Some(m) = self.payload {
+            non_negative("payload", m)?;
+        }
 
         let d = &self.drive;
         positive("drive.rolling_coefficient", d.rolling_coefficient)?;
@@ -565,11 +570,13 @@ pub fn size_model(
     physical: Option<&Physical>,
 ) -> Sizing {
     let n = n_wheels.max(1) as f64;
-    let links = match physical {
-        None => n * (p.m1 + p.m2 + p.m3),
-        Some(ph) => ph.mass + n * (p.m1 + p.m2),
+    // The physical model carries its payload as a body (SPEC 11.4), combined
+    // into the chassis at validation: `physical.payload` is the one to count.
+    let (payload, links) = match physical {
+        None => (s.payload.unwrap_or(0.0), n * (p.m1 + p.m2 + p.m3)),
+        Some(ph) => (ph.payload, ph.chassis_mass + n * (p.m1 + p.m2)),
     };
-    let total_mass = s.payload + if s.include_link_masses { links } else { 0.0 };
+    let total_mass = payload + if s.include_link_masses { links } else { 0.0 };
     let load_mass = match s.load_sharing {
         LoadSharing::Single => total_mass,
         LoadSharing::Equal => total_mass / n,
@@ -735,12 +742,19 @@ pub enum ConstraintKind {
     AngularAcceleration,
     /// `g = kappa_max / constraints.kappa_max - 1`.
     KappaMax,
+    /// `g = tip_ratio - 1` (SPEC 11.3, `constraints.motors_cannot_tip`).
+    MotorsTip,
+    /// `g = slip_ratio - 1` (SPEC 11.3, `constraints.motors_cannot_slip`).
+    MotorsSlip,
+    /// The centre of mass inside the contact hull at every sample, at rest
+    /// (issue 18; physical model, always on): `g = -d_min / h`.
+    Upright,
     /// The epsilon-constraint of a Pareto front, `g = B / epsilon - 1` (SPEC 9).
     ParetoEpsilon,
 }
 
 /// Number of constraint kinds (the length of [`ConstraintKind::ALL`]).
-pub const CONSTRAINT_KINDS: usize = 16;
+pub const CONSTRAINT_KINDS: usize = 19;
 
 impl ConstraintKind {
     /// Every kind, in report order.
@@ -760,6 +774,9 @@ impl ConstraintKind {
         ConstraintKind::TipOver,
         ConstraintKind::AngularAcceleration,
         ConstraintKind::KappaMax,
+        ConstraintKind::MotorsTip,
+        ConstraintKind::MotorsSlip,
+        ConstraintKind::Upright,
         ConstraintKind::ParetoEpsilon,
     ];
 
@@ -782,6 +799,9 @@ impl ConstraintKind {
             ConstraintKind::TipOver => "tip_over",
             ConstraintKind::AngularAcceleration => "angular_acceleration",
             ConstraintKind::KappaMax => "kappa_max",
+            ConstraintKind::MotorsTip => "motors_tip",
+            ConstraintKind::MotorsSlip => "motors_slip",
+            ConstraintKind::Upright => "upright",
             ConstraintKind::ParetoEpsilon => "pareto_epsilon",
         }
     }
@@ -823,6 +843,9 @@ pub struct ConstraintReport {
     /// The constraint value `g` (feasible when `g <= 0`).
     pub value: f64,
     pub satisfied: bool,
+    /// With load cases (SPEC 11.4): the case whose `g` this is (the largest).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub case: Option<String>,
 }
 
 /// How far `g` violates its constraint: `max(0, g)`, infinite for NaN.
@@ -933,6 +956,7 @@ impl Constraints {
                 name: k.name().to_string(),
                 value: g,
                 satisfied: satisfied(g),
+                case: None,
             })
             .collect()
     }

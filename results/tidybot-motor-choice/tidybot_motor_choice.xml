@@ -6,7 +6,7 @@
   <worldbody>
     <body name="chassis" pos="0 0 0">
       <freejoint name="chassis"/>
-      <inertial pos="0 0 0.2" mass="34" diaginertia="0.76725 0.76725 1.5345"/>
+      <inertial pos="0 0 0.2" mass="44" diaginertia="0.76725 0.76725 1.5345"/>
       <geom name="chassis_com" type="sphere" size="0.02" pos="0 0 0.2" contype="0" conaffinity="0" rgba="0.3 0.4 0.8 0.6"/>
       <body name="caster1_drive_rotor" pos="-0.19014796323802227 0.17014810512148446 0.08">
         <joint name="caster1_drive_rotor" type="hinge" axis="0 0 1"/>

@@ -41,6 +41,25 @@ pub fn contact_points(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Vec<[f64
         .collect()
 }
 
+/// The tip-safe polygon at one configuration (SPEC 11.3): the centre-of-mass
+/// accelerations `a` [m/s^2] whose zero-moment point `c - (z_c / g) a` stays
+/// in the hull of the [`contact_points`], i.e. the vertices
+/// `(g / z_c) (c - p)` for each hull vertex `p` (the hull reflected through
+/// `c` and scaled), counter-clockwise as the hull is.
+#[must_use]
+pub fn tip_safe_polygon(
+    p: &CasterParams,
+    betas: &[f64],
+    phis: &[f64],
+    tip: &Tipping,
+) -> Vec<[f64; 2]> {
+    let s = tip.g / tip.com_height;
+    convex_hull(&contact_points(p, betas, phis))
+        .iter()
+        .map(|v| [s * (tip.com[0] - v[0]), s * (tip.com[1] - v[1])])
+        .collect()
+}
+
 /// The tip-over acceleration at one configuration, `a_tip = g d / z_c`
 /// [m/s^2] (SPEC 8), `d` the signed distance from the centre of mass to the
 /// hull of the [`contact_points`] ([`crate::stability::signed_distance`]).
@@ -68,4 +87,49 @@ pub fn evaluate(
         *v = tip_over_at(p, betas, &plan.steering_angles(betas, k), tip);
     }
     Extreme::min_of(out)
+}
+
+/// The smallest signed distance [m] over the samples of `plan` from the
+/// centre of mass `com` to the contact hull (SPEC 8; negative outside), with
+/// its sample: the `upright` check (issue 18). `contacts`, `sorted` and
+/// `hull` are scratch buffers (allocation free once grown).
+#[allow(clippy::too_many_arguments)]
+pub fn support_distance(
+    p: &CasterParams,
+    betas: &[f64],
+    plan: &SamplingPlan,
+    com: [f64; 2],
+    contacts: &mut Vec<[f64; 2]>,
+    sorted: &mut Vec<[f64; 2]>,
+    hull: &mut Vec<[f64; 2]>,
+) -> Extreme {
+    let mut best = Extreme {
+        value: f64::INFINITY,
+        sample: 0,
+    };
+    for k in 0..plan.samples {
+        let a = plan.angle(k);
+        contacts.clear();
+        for &beta in betas {
+            let phi = match plan.steering {
+                crate::objective::Steering::Heading => a - beta,
+                crate::objective::Steering::Common => a,
+            };
+            let q = steering_axis_position(p.h, beta);
+            let (s, c) = (beta + phi).sin_cos();
+            contacts.push([q[0] - p.b * c, q[1] + p.b * s]);
+        }
+        crate::stability::convex_hull_into(contacts, sorted, hull);
+        let d = signed_distance(hull, com);
+        if d.is_nan() || d < best.value {
+            best = Extreme {
+                value: d,
+                sample: k,
+            };
+            if d.is_nan() {
+                break;
+            }
+        }
+    }
+    best
 }

@@ -23,15 +23,28 @@ pub(crate) fn write_files(base: &Base, format: Format, dir: &Path) -> Result<()>
 
 /// `isocaster export FILE [--format mjcf|urdf] [-o DIR] [--case NAME]`.
 pub(crate) fn run(a: &ExportArgs) -> Result<()> {
-    let (_, d) = load(&a.file)?;
+    let (_, mut d) = load(&a.file)?;
+    // With load cases the design's physical model is the first case's; --case
+    // picks another (SPEC 11.4, 12).
     if let Some(case) = &a.case {
-        // This version has no load cases (SPEC 11.4): --case names none.
-        return Err(InputError::new(
-            &a.file,
-            "load_cases",
-            format!("--case {case:?}: the file has no load cases"),
-        )
-        .into());
+        let Some(c) = d.cases.iter().find(|c| &c.name == case) else {
+            let names: Vec<String> = d.cases.iter().map(|c| format!("{:?}", c.name)).collect();
+            let msg = if names.is_empty() {
+                format!("--case {case:?}: the file has no load cases")
+            } else {
+                format!(
+                    "--case {case:?} names no case (the cases: {})",
+                    names.join(", ")
+                )
+            };
+            return Err(
+                InputError::new(&a.file, "load_cases", isocaster::format::printable(&msg)).into(),
+            );
+        };
+        let data = c.physical;
+        if let Some(pm) = d.physical.as_mut() {
+            pm.data = data;
+        }
     }
     let base = Base::of(&d, &a.file)?;
     let format = match a.format {

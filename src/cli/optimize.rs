@@ -110,35 +110,82 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
     Ok(())
 }
 
-/// `capability.svg` of a design with both motor ratings (SPEC 8): at the
-/// steering sample of the worst `linear_min`, the reachable translational
-/// accelerations with the `linear_min` and tip-over circles; `None` without
-/// ratings.
+/// `capability.svg` of a design with both motor ratings (SPEC 8, 11.3): at
+/// the steering sample of the worst `linear_min`, the reachable
+/// translational accelerations with the `linear_min` circle, the tip-safe
+/// polygon, the friction disc and `safe`; with load cases (SPEC 11.4) the
+/// case with the smallest `safe`. `None` without ratings.
 fn capability_figure(d: &isocaster::design::Design) -> Result<Option<String>> {
-    use isocaster::capability::{self, assess};
+    use isocaster::capability::{self, assess, tipping};
     let Some(s) = &d.sizing else { return Ok(None) };
     let Some(tr) = capability::Transmission::from_sizing(s) else {
         return Ok(None);
     };
+    // Each load case as a design of its own (the design itself without).
+    let designs: Vec<(Option<&str>, isocaster::design::Design)> = if d.cases.is_empty() {
+        vec![(None, d.clone())]
+    } else {
+        d.cases
+            .iter()
+            .map(|c| {
+                let mut e = d.clone();
+                e.cases.clear();
+                if let Some(pm) = e.physical.as_mut() {
+                    pm.data = c.physical;
+                }
+                (Some(c.name.as_str()), e)
+            })
+            .collect()
+    };
     let mut ws = evaluate::Scratch::new(d.objective.samples);
-    let Some(cap) = evaluate::capability_of(d, &mut ws) else {
+    let mut pick: Option<(usize, f64)> = None;
+    for (i, (_, e)) in designs.iter().enumerate() {
+        if let Some(cap) = evaluate::capability_of(e, &mut ws) {
+            if pick.is_none_or(|(_, v)| cap.safe < v) {
+                pick = Some((i, cap.safe));
+            }
+        }
+    }
+    let Some((i, _)) = pick else { return Ok(None) };
+    let (case, e) = &designs[i];
+    let Some(cap) = evaluate::capability_of(e, &mut ws) else {
         return Ok(None);
     };
     let k = cap.value.linear_min.sample;
-    let model = d.inertia_model();
-    let polygon = assess::section_of_model(&d.caster, &d.betas, &d.objective, &model, &tr, k);
+    let model = e.inertia_model();
+    let polygon = assess::section_of_model(&e.caster, &e.betas, &e.objective, &model, &tr, k);
     if polygon.len() < 3 {
         return Ok(None);
     }
     let tip = cap.tip_over.map(|_| ws.capability.tip_over()[k]);
+    let rest = assess::rest_of(&model, s.g);
+    let tip_polygon: Option<Vec<[f64; 2]>> = rest.com_height.map(|z| {
+        let a = e.objective.angle(k);
+        let phis: Vec<f64> = e
+            .betas
+            .iter()
+            .map(|&b| e.objective.steering_angle(a, b))
+            .collect();
+        let t = tipping::Tipping {
+            com: rest.com,
+            com_height: z,
+            g: s.g,
+        };
+        tipping::tip_safe_polygon(&e.caster, &e.betas, &phis, &t)
+    });
     let svg =
         report::capability_plot::capability_svg(&report::capability_plot::CapabilityFigure {
             name: &d.name,
-            sample_angle: d.objective.angle(k),
-            steering: d.objective.steering.as_str(),
+            sample_angle: e.objective.angle(k),
+            steering: e.objective.steering.as_str(),
             polygon: &polygon,
             linear_min: cap.value.linear_min.value,
             tip_over: tip,
+            tip_polygon: tip_polygon.as_deref(),
+            tip_over_worst: cap.tip_over.map(|t| (t.value, e.objective.angle(t.sample))),
+            friction: Some(s.steer.friction_coefficient * s.g),
+            safe: Some(cap.safe),
+            case: *case,
         })?;
     Ok(Some(svg))
 }

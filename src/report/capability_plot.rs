@@ -1,10 +1,13 @@
-//! `capability.svg` (SPEC 8, issue 11): at one steering sample, the planar
+//! `capability.svg` (SPEC 8, 11.3): at one steering sample, the planar
 //! accelerations `(x_ddot, y_ddot)` that the motors reach with
 //! `theta_ddot = 0` (the section of the acceleration zonotope, from
 //! [`crate::capability::section_polygon`]), the `linear_min` circle (every
-//! direction reachable up to it) and, when the centre-of-mass height is
-//! known, the tip-over circle `a_tip`. Axes in m/s^2 with equal aspect;
-//! the legend sits in a strip under the plot, so it never covers data.
+//! direction reachable up to it), when the centre-of-mass height is known
+//! the tip-safe polygon `{a : c - (z_c / g) a in hull}` (the accelerations
+//! that keep the zero-moment point inside the contact polygon), and the
+//! friction disc `mu g`. Axes in m/s^2 with equal aspect; the legend sits in
+//! a strip under the plot, so it never covers data, and its numbers are the
+//! evaluation's (worst over the samples).
 //!
 //! House style of [`super::plot`]: white background, bold title, light
 //! grid, red for the reference circle, text as SVG `<text>` in `sans-serif`.
@@ -19,6 +22,7 @@ const ZONE_FILL: RGBColor = RGBColor(198, 219, 239);
 const ZONE_EDGE: RGBColor = RGBColor(31, 119, 180);
 const REF_RED: RGBColor = RGBColor(214, 39, 40);
 const TIP_ORANGE: RGBColor = RGBColor(255, 127, 14);
+const FRICTION_GREEN: RGBColor = RGBColor(44, 160, 44);
 const AXIS_GREY: RGBColor = RGBColor(60, 60, 60);
 const GRID: RGBColor = RGBColor(225, 225, 225);
 
@@ -37,6 +41,19 @@ pub struct CapabilityFigure<'a> {
     pub linear_min: f64,
     /// The tip-over limit `a_tip` at this sample [m/s^2], when known.
     pub tip_over: Option<f64>,
+    /// The tip-safe polygon at this sample [m/s^2], when the centre-of-mass
+    /// height is known: `(g / z_c) (c - p)` for each vertex `p` of the
+    /// contact hull (SPEC 11.3).
+    pub tip_polygon: Option<&'a [[f64; 2]]>,
+    /// `acceleration.tip_over` [m/s^2] and its sample angle [rad]: the worst
+    /// over the samples, as `evaluate` reports it.
+    pub tip_over_worst: Option<(f64, f64)>,
+    /// The friction disc's radius `mu g` [m/s^2], when known.
+    pub friction: Option<f64>,
+    /// `acceleration.safe` [m/s^2], the controller's limit, when known.
+    pub safe: Option<f64>,
+    /// The load case drawn (SPEC 11.4), named in the title.
+    pub case: Option<&'a str>,
 }
 
 fn font(px: f64) -> TextStyle<'static> {
@@ -78,15 +95,23 @@ pub fn capability_svg(fig: &CapabilityFigure<'_>) -> Result<String> {
         .map(|v| v[0].hypot(v[1]))
         .fold(fig.linear_min, f64::max);
     let tip = fig.tip_over.filter(|t| t.is_finite() && *t > 0.0);
-    let lim = reach.max(tip.unwrap_or(0.0)).max(1e-9) * 1.12;
+    let tip_poly = fig
+        .tip_polygon
+        .filter(|p| p.len() >= 3 && p.iter().flatten().all(|v| v.is_finite()) && tip.is_some());
+    let friction = fig.friction.filter(|f| f.is_finite() && *f > 0.0);
+    let tip_reach = tip_poly.map_or(tip.unwrap_or(0.0), |p| {
+        p.iter().map(|v| v[0].hypot(v[1])).fold(0.0, f64::max)
+    });
+    let lim = reach.max(tip_reach).max(friction.unwrap_or(0.0)).max(1e-9) * 1.12;
 
-    let (w, h) = (760u32, 860u32);
+    let (w, h) = (760u32, 930u32);
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
         root.fill(&WHITE)?;
+        let case = fig.case.map(|c| format!(" ({c})")).unwrap_or_default();
         let title = format!(
-            "{}: reachable accelerations at θ̈ = 0, {} sample a = {:.1}°",
+            "{}{case}: accelerations at θ̈ = 0, {} sample a = {:.1}°",
             fig.name,
             fig.steering,
             fig.sample_angle.to_degrees()
@@ -151,13 +176,37 @@ pub fn capability_svg(fig: &CapabilityFigure<'_>) -> Result<String> {
             circle(fig.linear_min),
             REF_RED.stroke_width(2),
         )])?;
-        if let Some(t) = tip {
+        if let Some(sf) = fig.safe.filter(|v| v.is_finite() && *v > 0.0) {
+            chart.draw_series([PathElement::new(circle(sf), BLACK.stroke_width(1))])?;
+        }
+        if let Some(f) = friction {
             chart.draw_series([DashedPathElement::new(
-                circle(t),
-                8,
-                6,
-                TIP_ORANGE.stroke_width(2),
+                circle(f),
+                3,
+                4,
+                FRICTION_GREEN.stroke_width(2),
             )])?;
+        }
+        match (tip_poly, tip) {
+            (Some(poly), _) => {
+                let mut closed: Vec<(f64, f64)> = poly.iter().map(|v| (v[0], v[1])).collect();
+                closed.push(closed[0]);
+                chart.draw_series([DashedPathElement::new(
+                    closed,
+                    8,
+                    6,
+                    TIP_ORANGE.stroke_width(2),
+                )])?;
+            }
+            (None, Some(t)) => {
+                chart.draw_series([DashedPathElement::new(
+                    circle(t),
+                    8,
+                    6,
+                    TIP_ORANGE.stroke_width(2),
+                )])?;
+            }
+            (None, None) => {}
         }
 
         // Legend strip under the plot.
@@ -175,20 +224,49 @@ pub fn capability_svg(fig: &CapabilityFigure<'_>) -> Result<String> {
                 false,
             ),
         ];
+        // The evaluation's tip_over (worst over the samples) beside this
+        // sample's, when they differ as printed.
+        let tip_label = |t: f64| match fig.tip_over_worst {
+            Some((w, a)) if format!("{w:.3}") != format!("{t:.3}") => format!(
+                "{t:.3} m/s² here; tip_over = {w:.3} at a = {:.1}°",
+                a.to_degrees()
+            ),
+            _ => format!("tip_over = {t:.3} m/s²"),
+        };
         match (fig.tip_over, tip) {
             (_, Some(t)) => entries.push((
-                format!("tip-over limit = {t:.3} m/s²"),
+                if tip_poly.is_some() {
+                    format!("keeps the base upright ({})", tip_label(t))
+                } else {
+                    tip_label(t)
+                },
                 TIP_ORANGE,
                 false,
                 true,
             )),
             (Some(t), None) => entries.push((
-                format!("tips at rest (tip-over limit {t:.3} m/s²)"),
+                format!("tips over at rest (tip_over = {t:.3} m/s²)"),
                 TIP_ORANGE,
                 false,
                 true,
             )),
             (None, None) => {}
+        }
+        if let Some(f) = friction {
+            entries.push((
+                format!("friction μg = {f:.3} m/s² (beyond it the wheels slip)"),
+                FRICTION_GREEN,
+                false,
+                true,
+            ));
+        }
+        if let Some(sf) = fig.safe.filter(|v| v.is_finite()) {
+            entries.push((
+                format!("safe = {sf:.3} m/s² (the controller's limit)"),
+                BLACK,
+                false,
+                false,
+            ));
         }
         for (i, (label, colour, filled, dashed)) in entries.into_iter().enumerate() {
             let y = 22 + 26 * i as i32;
@@ -240,12 +318,17 @@ mod tests {
             polygon: &poly,
             linear_min: 1.2,
             tip_over: Some(1.8),
+            tip_polygon: None,
+            tip_over_worst: Some((1.8, 0.5)),
+            friction: None,
+            safe: None,
+            case: None,
         };
         let svg = capability_svg(&fig).expect("renders");
         assert!(svg.starts_with("<svg"));
         assert!(svg.contains("28.6°"), "title names the sample angle");
         assert!(svg.contains("linear_min = 1.200"));
-        assert!(svg.contains("tip-over limit = 1.800"));
+        assert!(svg.contains("tip_over = 1.800"));
         let bad = CapabilityFigure {
             polygon: &poly[..2],
             ..fig.clone()

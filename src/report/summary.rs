@@ -165,24 +165,79 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         if let Some(v) = a.tip_over {
             let _ = writeln!(s, "  tip_over      {} m/s^2", num(v, 5));
         }
+        let _ = writeln!(
+            s,
+            "What the motors can do at rest (SPEC 11.3, worst over the samples{})",
+            if e.cases.is_some() {
+                " and load cases"
+            } else {
+                ""
+            }
+        );
+        let _ = writeln!(s, "  linear_max    {} m/s^2", num(a.linear_max, 5));
+        if let Some(v) = a.tip_ratio {
+            let _ = writeln!(s, "  tip_ratio     {}", num(v, 5));
+        }
+        let _ = writeln!(s, "  slip_ratio    {}", num(a.slip_ratio, 5));
+        let _ = writeln!(s, "  safe          {} m/s^2", num(a.safe, 5));
+        s.push_str(&rest_verdict(a));
     }
     if !e.constraints.is_empty() {
         let _ = writeln!(
             s,
             "\nConstraints (g = required / rating - 1, satisfied when g <= 0; the motor sheet's margin is -g)"
         );
-        let mut t = Table::new(["constraint", "g", "satisfied"]);
+        let cases = e.constraints.iter().any(|c| c.case.is_some());
+        let mut t = if cases {
+            Table::new(["constraint", "g", "satisfied", "deciding case"])
+        } else {
+            Table::new(["constraint", "g", "satisfied"])
+        };
         for c in &e.constraints {
-            t.row([
+            let mut row = vec![
                 c.name.clone(),
                 num(c.value, 4),
                 if c.satisfied { "yes" } else { "NO" }.to_string(),
-            ]);
+            ];
+            if cases {
+                row.push(c.case.clone().unwrap_or_default());
+            }
+            t.row(row);
         }
         s.push_str(&t.render_indented(2));
     }
     let _ = writeln!(s, "\nFeasible: {}", if e.feasible { "yes" } else { "NO" });
     s
+}
+
+/// The plain words of SPEC 11.3: whether the motors can tip or slip the base
+/// and the acceleration limit to set in the controller.
+#[must_use]
+pub fn rest_verdict(a: &crate::evaluate::AccelerationReport) -> String {
+    let tip = a.tip_ratio.is_some_and(|r| r > 1.0 || r.is_nan());
+    let slip = a.slip_ratio > 1.0 || a.slip_ratio.is_nan();
+    let what = match (tip, slip) {
+        (true, true) => "can tip the base over and spin its wheels",
+        (true, false) => "can tip the base over",
+        (false, true) => "can spin the wheels (slip)",
+        (false, false) => "",
+    };
+    if what.is_empty() {
+        let tipping = if a.tip_ratio.is_some() {
+            "neither tip nor slip the base"
+        } else {
+            "not slip the base (tipping unknown: no com_height)"
+        };
+        format!(
+            "  At their peak torques the motors {tipping}; every direction reaches {} m/s^2 (safe).\n",
+            num(a.safe, 5)
+        )
+    } else {
+        format!(
+            "  WARNING: at their peak torques the motors {what}: limit the controller's acceleration to safe = {} m/s^2.\n",
+            num(a.safe, 5)
+        )
+    }
 }
 
 /// Summary of an optimisation job (printed on stderr).

@@ -608,6 +608,42 @@ fn evaluate_summary_is_readable() {
     }
 }
 
+/// SPEC 11.4: in the physical model `sizing.payload` is a point mass at the
+/// chassis's centre of mass and height, so moving it into `physical.chassis.mass`
+/// changes neither the metric nor the capability (the payload shares the
+/// chassis's centre of mass, so its yaw inertia term is 0).
+#[test]
+fn payload_is_a_body_in_the_metric() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut p: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("problems/thesis-four-wheel-physical.json")).unwrap(),
+    )
+    .unwrap();
+    let m_p = p["sizing"]["payload"].as_f64().unwrap();
+    assert!(m_p > 1.0);
+    let m = p["physical"]["chassis"]["mass"].as_f64().unwrap();
+    p["physical"]["chassis"]["mass"] = (m + m_p).into();
+    p["sizing"]["payload"] = 0.0.into();
+    let f = dir.path().join("moved.json");
+    std::fs::write(&f, serde_json::to_string(&p).unwrap()).unwrap();
+    let a = evaluate_json("problems/thesis-four-wheel-physical.json");
+    let b = evaluate_json(f.to_str().unwrap());
+    for key in ["kappa_max", "kappa_mean", "objective"] {
+        let (x, y) = (
+            a["metrics"][key].as_f64().unwrap(),
+            b["metrics"][key].as_f64().unwrap(),
+        );
+        assert!((x - y).abs() <= 1e-12 * y.abs(), "{key}: {x} vs {y}");
+    }
+    for key in ["linear_min", "angular_min", "tip_over", "linear_max"] {
+        let (x, y) = (
+            a["acceleration"][key].as_f64().unwrap(),
+            b["acceleration"][key].as_f64().unwrap(),
+        );
+        assert!((x - y).abs() <= 1e-12 * y.abs(), "{key}: {x} vs {y}");
+    }
+}
+
 /// Every shipped problem evaluates to its reference kappa_max: the golden
 /// value of its design (`golden::kappa`), to the digits the reference has.
 /// A problem added without an entry here fails.
@@ -634,8 +670,8 @@ fn every_shipped_problem_evaluates() {
         ("thesis-four-wheel", four),
         ("thesis-three-wheel", (k::FIG_4_15_N3, k::TOL)),
         ("three-wheel", (k::THREE_WHEEL, 1e-12)),
-        ("tidybot-class", (k::TIDYBOT, 5e-4)),
-        ("tidybot-motor-choice", (k::TIDYBOT, 5e-4)),
+        ("tidybot-class", (k::TIDYBOT, 5e-6)),
+        ("tidybot-motor-choice", (k::TIDYBOT, 5e-6)),
         ("xr4000-no-rotors", (k::XR4000_NO_ROTORS, 5e-5)),
         ("xr4000", (k::XR4000, 5e-5)),
     ];
@@ -732,7 +768,9 @@ fn init_writes_problems_that_evaluate_and_optimise() {
         assert_eq!(e.status.code(), Some(0), "{}", stderr(&e));
         let e: serde_json::Value = serde_json::from_slice(&e.stdout).unwrap();
         assert_eq!(e["feasible"], true, "{model}: {e}");
-        assert_eq!(e["constraints"].as_array().unwrap().len(), 9);
+        // Sizing 6, stability, footprint 2; the physical model's `upright`.
+        let n = if physical { 10 } else { 9 };
+        assert_eq!(e["constraints"].as_array().unwrap().len(), n, "{model}");
 
         let out = dir.path().join(format!("out-{model}"));
         let o = run(&["optimize", f, "-o", out.to_str().unwrap(), "-q"]);
@@ -1266,4 +1304,53 @@ fn init_templates_let_the_fork_and_wheel_follow_the_design() {
         (follows.0 - frozen.0).abs() > 1e-6 * frozen.0,
         "{follows:?} vs {frozen:?}"
     );
+}
+
+/// Every way `init` can fail to write its target exits 2 with one line
+/// that names the target (not the temporary file beside it) and why
+/// (issue 18 item 10): a directory where nothing can be created (`/proc`),
+/// a directory, a FIFO, a dangling link at the target, a missing directory.
+#[test]
+fn init_failures_name_the_target_and_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::create_dir(d.join("taken.json")).unwrap();
+    let fifo = d.join("pipe.json");
+    assert!(
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
+    std::os::unix::fs::symlink(d.join("gone/x.json"), d.join("dangling.json")).unwrap();
+    let cases: [(std::path::PathBuf, &str); 5] = [
+        ("/proc/nope.json".into(), "cannot write /proc/nope.json: "),
+        (d.join("taken.json"), "is a directory"),
+        (fifo.clone(), "is not a regular file"),
+        (d.join("dangling.json"), "is a symbolic link to nothing"),
+        (d.join("missing/x.json"), "does not exist (create it first)"),
+    ];
+    for (target, want) in cases {
+        let t = target.to_str().unwrap();
+        let o = run(&["init", t, "--force"]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{t}: {err}");
+        assert_eq!(err.lines().count(), 1, "{t}: {err}");
+        assert!(err.contains(want), "{t}: {err}");
+        assert!(!err.contains(".tmp") && !err.contains("os error"), "{t}: {err}");
+        if !t.starts_with("/proc") {
+            let shown = if want.starts_with("does not") {
+                d.join("missing")
+            } else {
+                target.clone()
+            };
+            assert!(err.contains(shown.to_str().unwrap()), "{t}: {err}");
+        }
+    }
+    // Nothing was created or replaced.
+    assert!(d.join("taken.json").is_dir());
+    assert!(!d.join("missing").exists() && !d.join("gone").exists());
+    use std::os::unix::fs::FileTypeExt;
+    assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
 }

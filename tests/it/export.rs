@@ -224,11 +224,12 @@ fn mjcf_of_tidybot_has_the_spec_structure() {
         assert_eq!(site.nums("pos"), [0.0, 0.0, -0.0508]);
         assert_eq!(site.bodies.last().unwrap(), &format!("caster{i}_wheel"));
     }
-    // Chassis: M at (c_x, c_y, z_c), principal (I_c/2, I_c/2, I_c).
+    // Chassis: M at (c_x, c_y, z_c), principal (I_c/2, I_c/2, I_c); M holds
+    // the 10 kg payload, a body at the chassis's centre of mass (SPEC 11.4).
     assert_eq!(all(&els, "freejoint").len(), 1);
     assert_eq!(all(&els, "freejoint")[0].name(), "chassis");
     let ci = inertial_of(&els, "chassis");
-    assert_eq!(ci.nums("mass"), [34.0]);
+    assert_eq!(ci.nums("mass"), [44.0]);
     assert_eq!(ci.nums("pos"), [0.0, 0.0, 0.2]);
     assert_eq!(ci.nums("diaginertia"), [0.76725, 0.76725, 1.5345]);
     // Ties: per caster and rotor a fixed tendon rotor - c_phi steer - c_rho
@@ -494,7 +495,7 @@ fn urdf_structure_and_limits() {
         .map(|m| m.nums("value")[0])
         .collect();
     assert_eq!(masses.len(), 1 + 2 * 4, "the contact links are massless");
-    assert!(close(masses.iter().sum::<f64>(), 34.0 + 4.0 * (0.8 + 0.3)));
+    assert!(close(masses.iter().sum::<f64>(), 44.0 + 4.0 * (0.8 + 0.3)));
     let izz: Vec<f64> = all(&els, "inertia")
         .iter()
         .map(|m| m.nums("izz")[0])
@@ -550,4 +551,73 @@ fn optimize_writes_the_mjcf_beside_a_physical_result() {
         html.contains("python -m mujoco.viewer --mjcf=") && html.contains("scene.xml"),
         "report.html says how to open it"
     );
+}
+
+/// `--case` picks a load case's combined body (SPEC 11.4, 12): the chassis
+/// carries `M' = M + m_p` at `c' = (M c + m_p c_p) / M'`, height
+/// `z' = (M z + m_p z_p) / M'`, yaw moment `I_c + M |c - c'|^2 + I_p +
+/// m_p |c_p - c'|^2` (typed in here from the numbers below); without
+/// `--case` the first case; an unknown name exits 2 listing the cases.
+#[test]
+fn case_picks_the_combined_body() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut v = tidybot();
+    v["sizing"].as_object_mut().unwrap().remove("payload");
+    v["load_cases"] = json!([
+        { "name": "arm folded", "payload": 15.0, "com_height": 0.55, "yaw_inertia": 0.2 },
+        { "name": "arm reaching", "payload": 15.0, "com": [0.35, -0.1], "com_height": 0.7 }
+    ]);
+    let f = write_json(tmp.path(), "arm.json", &v);
+    let (m, i_c, z) = (34.0, 1.5345, 0.2);
+    let m2 = m + 15.0;
+    let chassis = |args: &[&str]| {
+        let out = tmp.path().join("out");
+        let mut a = vec![f.to_str().unwrap(), "-o", out.to_str().unwrap(), "-q"];
+        a.extend_from_slice(args);
+        let o = export(&a);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let xml = std::fs::read_to_string(out.join("tidybot_class.xml")).unwrap();
+        let (els, _) = parse(&xml);
+        let ci = inertial_of(&els, "chassis");
+        (ci.nums("mass"), ci.nums("pos"), ci.nums("diaginertia"))
+    };
+    // Folded: on the chassis's vertical, higher.
+    let z_f = (m * z + 15.0 * 0.55) / m2;
+    let i_f = i_c + 0.2;
+    for args in [&[][..], &["--case", "arm folded"][..]] {
+        let (mass, pos, di) = chassis(args);
+        assert!(close(mass[0], m2), "{mass:?}");
+        assert!(
+            pos[0].abs() < 1e-15 && pos[1].abs() < 1e-15 && close(pos[2], z_f),
+            "{pos:?}"
+        );
+        assert!(close(di[2], i_f) && close(di[0], i_f / 2.0), "{di:?}");
+    }
+    // Reaching: off the centre.
+    let c = [15.0 * 0.35 / m2, 15.0 * -0.1 / m2];
+    let z_r = (m * z + 15.0 * 0.7) / m2;
+    let d2 = |p: [f64; 2]| (p[0] - c[0]).powi(2) + (p[1] - c[1]).powi(2);
+    let i_r = i_c + m * d2([0.0, 0.0]) + 15.0 * d2([0.35, -0.1]);
+    let (mass, pos, di) = chassis(&["--case", "arm reaching"]);
+    assert!(close(mass[0], m2));
+    assert!(
+        close(pos[0], c[0]) && close(pos[1], c[1]) && close(pos[2], z_r),
+        "{pos:?}"
+    );
+    assert!(close(di[2], i_r), "{di:?} vs {i_r}");
+    // An unknown name: one line naming the key and the cases.
+    let o = export(&[
+        f.to_str().unwrap(),
+        "--case",
+        "arm up",
+        "-o",
+        tmp.path().join("x").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("load_cases") && e.contains("\"arm reaching\""),
+        "{e}"
+    );
+    assert_eq!(e.trim().lines().count(), 1, "{e}");
 }

@@ -73,6 +73,7 @@ fn evaluate_reports_capability_and_constraints() {
         &plan,
         &tr,
         ModelSymmetry::None,
+        None,
         &mut ws,
         |phis| physical::lambda_aug(&d.caster, &pm.data, &motors, &d.betas, phis),
     );
@@ -118,7 +119,16 @@ fn acceleration_block_only_with_ratings() {
     keys.sort_unstable();
     assert_eq!(
         keys,
-        ["angular_min", "linear_along", "linear_min", "tip_over"]
+        [
+            "angular_min",
+            "linear_along",
+            "linear_max",
+            "linear_min",
+            "safe",
+            "slip_ratio",
+            "tip_over",
+            "tip_ratio"
+        ]
     );
 }
 

@@ -47,6 +47,7 @@ pub struct Evaluation {
     pub constraints: Vec<Constraint>,
     pub tightest_constraint: Option<String>,
     pub feasible: bool,
+    pub cases: Option<Vec<Case>>,
     /// `evaluate --json` only (not in results): `Lambda_aug` at the worst
     /// sample and at `--steering-deg` configurations.
     pub lambda_aug: Option<LambdaReport>,
@@ -201,6 +202,22 @@ pub struct Acceleration {
     pub angular_min: f64,
     pub linear_along: f64,
     pub tip_over: Option<f64>,
+    pub linear_max: f64,
+    pub tip_ratio: Option<f64>,
+    pub slip_ratio: f64,
+    pub safe: f64,
+}
+
+/// One entry of `evaluate --json`'s `cases` (SPEC 11.4).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    pub name: String,
+    pub metrics: Metrics,
+    pub acceleration: Option<Acceleration>,
+    pub sizing: Option<Sizing>,
+    pub constraints: Vec<Constraint>,
+    pub feasible: bool,
 }
 
 #[derive(Debug, Deserialize)]
@@ -209,6 +226,8 @@ pub struct Constraint {
     pub name: String,
     pub value: f64,
     pub satisfied: bool,
+    /// The deciding load case (SPEC 11.4).
+    pub case: Option<String>,
 }
 
 // -------------------------------------------------------------- compare --
@@ -506,6 +525,9 @@ fn committed_result_files_parse_strictly() {
     let mut n = 0;
     for dir in std::fs::read_dir(root().join("results")).unwrap() {
         let dir = dir.unwrap().path();
+        if !dir.is_dir() {
+            continue;
+        }
         for e in std::fs::read_dir(&dir).unwrap() {
             let f = e.unwrap().path();
             let name = f.file_name().unwrap().to_string_lossy().into_owned();
