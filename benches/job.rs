@@ -1,9 +1,20 @@
-//! Criterion benchmark of a whole optimisation job: the four-wheel thesis
-//! problem (`problems/thesis-four-wheel.json`, default settings), on one
-//! and on two threads. `cargo bench --bench job`.
+//! Benchmarks of whole optimisation jobs. `cargo bench --bench job`.
+//!
+//! - `job_thesis_four_wheel` (criterion): the four-wheel thesis problem
+//!   (`problems/thesis-four-wheel.json`, default settings) on one and on
+//!   two threads.
+//! - `motor_choice_060` (one timed run each, it takes minutes): the motor
+//!   choice of `benches/data/motor-choice-060.json` (36 combinations, issue
+//!   23) by bounds and exhaustively, on the default thread pool; checks that
+//!   both pick the same motors with the same objective (1e-9 relative) and
+//!   prints both wall times. `cargo bench --bench job -- motor_choice` runs
+//!   only it.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use std::time::Instant;
 
+use criterion::{Criterion, criterion_group};
+
+use isocaster::optimize::choice::{Plan, run_plan, run_plan_exhaustive};
 use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
 
 fn bench_job(c: &mut Criterion) {
@@ -26,4 +37,56 @@ fn bench_job(c: &mut Criterion) {
 }
 
 criterion_group!(benches, bench_job);
-criterion_main!(benches);
+
+/// The motor choice of issue 23 by bounds and exhaustively: same pick and
+/// objective (panics otherwise), both wall times printed.
+fn motor_choice() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/data/motor-choice-060.json");
+    let pf = isocaster::spec::read(&path).expect("benchmark problem");
+    let plan = Plan::prepare(&pf, &path, &Overrides::default()).expect("valid problem");
+    let t = Instant::now();
+    let b = run_plan(&plan, &JobMonitor::new());
+    let tb = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let e = run_plan_exhaustive(&plan, &JobMonitor::new());
+    let te = t.elapsed().as_secs_f64();
+    let (ob, oe) = (
+        b.results[b.best].best().assessment.objective,
+        e.results[e.best].best().assessment.objective,
+    );
+    let rel = (ob - oe).abs() / oe.abs();
+    assert_eq!(
+        plan.entries[b.best].0, plan.entries[e.best].0,
+        "the bounded choice picked other motors than the exhaustive one"
+    );
+    assert!(rel <= 1e-9, "objective {ob} against the exhaustive {oe}");
+    assert!(!b.interrupted && !e.interrupted);
+    println!(
+        "motor_choice_060: {} combinations on {} threads; bounded {tb:.2} s ({} finished, {} skipped, {} evaluations), exhaustive {te:.2} s ({} evaluations): {:.1}x; same pick {}, objective {ob:.12} (relative difference {rel:.1e}); target <= 10 s",
+        plan.entries.len(),
+        rayon::current_num_threads(),
+        b.finished(),
+        b.skipped(),
+        b.evaluations,
+        e.evaluations,
+        te / tb,
+        plan.entries[b.best].0.label(),
+    );
+}
+
+fn main() {
+    let filters: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    benches();
+    if filters.is_empty()
+        || filters
+            .iter()
+            .any(|f| "motor_choice_060".contains(f.as_str()))
+    {
+        motor_choice();
+    }
+    Criterion::default().configure_from_args().final_summary();
+}

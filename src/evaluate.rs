@@ -329,6 +329,8 @@ pub struct Scratch {
     points: Vec<[f64; 2]>,
     sorted: Vec<[f64; 2]>,
     hull: Vec<[f64; 2]>,
+    axes: Vec<[f64; 2]>,
+    trig: capability::tipping::ContactTrig,
 }
 
 impl Scratch {
@@ -341,6 +343,8 @@ impl Scratch {
             points: Vec::with_capacity(8),
             sorted: Vec::with_capacity(8),
             hull: Vec::with_capacity(16),
+            axes: Vec::with_capacity(8),
+            trig: capability::tipping::ContactTrig::default(),
         }
     }
 }
@@ -530,6 +534,8 @@ fn assess_case(
             &d.betas,
             &plan,
             com,
+            &mut s.trig,
+            &mut s.axes,
             &mut s.points,
             &mut s.sorted,
             &mut s.hull,

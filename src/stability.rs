@@ -153,6 +153,12 @@ pub fn convex_hull_into(points: &[[f64; 2]], sorted: &mut Vec<[f64; 2]>, hull: &
 /// Distance from `q` to the closed segment `a b` [m] (a point when `a = b`).
 #[must_use]
 pub fn dist_to_segment(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let e = offset_to_segment(q, a, b);
+    e[0].hypot(e[1])
+}
+
+/// The offset from `q` to the nearest point of the closed segment `a b`.
+fn offset_to_segment(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let len2 = dx * dx + dy * dy;
     let t = if len2 > 0.0 {
@@ -160,8 +166,7 @@ pub fn dist_to_segment(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     } else {
         0.0
     };
-    let (ex, ey) = (a[0] + t * dx - q[0], a[1] + t * dy - q[1]);
-    ex.hypot(ey)
+    [a[0] + t * dx - q[0], a[1] + t * dy - q[1]]
 }
 
 /// Signed distance from `q` to the boundary of the convex polygon `hull`
@@ -176,9 +181,16 @@ pub fn signed_distance(hull: &[[f64; 2]], q: [f64; 2]) -> f64 {
         _ => {
             let n = hull.len();
             let edges = || (0..n).map(|i| (hull[i], hull[(i + 1) % n]));
-            let nearest = edges()
-                .map(|(a, b)| dist_to_segment(q, a, b))
-                .fold(f64::INFINITY, f64::min);
+            // The nearest edge by squared distance, one `hypot` for it.
+            let mut nearest = (f64::INFINITY, None);
+            for (a, b) in edges() {
+                let e = offset_to_segment(q, a, b);
+                let d2 = e[0] * e[0] + e[1] * e[1];
+                if d2 < nearest.0 || (nearest.1.is_none() && !d2.is_nan()) {
+                    nearest = (d2, Some(e));
+                }
+            }
+            let nearest = nearest.1.map_or(f64::INFINITY, |e| e[0].hypot(e[1]));
             let inside = n >= 3 && edges().all(|(a, b)| cross(a, b, q) >= 0.0);
             if inside { nearest } else { -nearest }
         }

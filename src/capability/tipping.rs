@@ -89,16 +89,54 @@ pub fn evaluate(
     Extreme::min_of(out)
 }
 
+/// The `sin_cos` of `beta_i + phi_i` at every sample of a sampling plan,
+/// kept while the betas and the plan stay the same (a fixed placement: the
+/// same table for every design of a job).
+#[derive(Clone, Debug, Default)]
+pub struct ContactTrig {
+    betas: Vec<f64>,
+    plan: Option<(usize, crate::objective::Steering)>,
+    /// `(sin, cos)` of sample `k`, wheel `i` at `k * betas.len() + i`.
+    table: Vec<(f64, f64)>,
+}
+
+impl ContactTrig {
+    /// The table of `betas` under `plan`, recomputed only when either changed.
+    fn of(&mut self, betas: &[f64], plan: &SamplingPlan) -> &[(f64, f64)] {
+        let key = Some((plan.samples, plan.steering));
+        if self.betas != betas || self.plan != key {
+            self.betas.clear();
+            self.betas.extend_from_slice(betas);
+            self.plan = key;
+            self.table.clear();
+            for k in 0..plan.samples {
+                let a = plan.angle(k);
+                for &beta in betas {
+                    let phi = match plan.steering {
+                        crate::objective::Steering::Heading => a - beta,
+                        crate::objective::Steering::Common => a,
+                    };
+                    self.table.push((beta + phi).sin_cos());
+                }
+            }
+        }
+        &self.table
+    }
+}
+
 /// The smallest signed distance [m] over the samples of `plan` from the
 /// centre of mass `com` to the contact hull (SPEC 8; negative outside), with
-/// its sample: the `upright` check (issue 18). `contacts`, `sorted` and
-/// `hull` are scratch buffers (allocation free once grown).
+/// its sample: the `upright` check (issue 18). `axes`, `contacts`, `sorted`
+/// and `hull` are scratch buffers (allocation free once grown); `trig`
+/// keeps the contact directions while the betas and the plan stay.
 #[allow(clippy::too_many_arguments)]
 pub fn support_distance(
     p: &CasterParams,
     betas: &[f64],
     plan: &SamplingPlan,
     com: [f64; 2],
+    trig: &mut ContactTrig,
+    axes: &mut Vec<[f64; 2]>,
     contacts: &mut Vec<[f64; 2]>,
     sorted: &mut Vec<[f64; 2]>,
     hull: &mut Vec<[f64; 2]>,
@@ -107,16 +145,13 @@ pub fn support_distance(
         value: f64::INFINITY,
         sample: 0,
     };
+    axes.clear();
+    axes.extend(betas.iter().map(|&beta| steering_axis_position(p.h, beta)));
+    let n = betas.len();
+    let table = trig.of(betas, plan);
     for k in 0..plan.samples {
-        let a = plan.angle(k);
         contacts.clear();
-        for &beta in betas {
-            let phi = match plan.steering {
-                crate::objective::Steering::Heading => a - beta,
-                crate::objective::Steering::Common => a,
-            };
-            let q = steering_axis_position(p.h, beta);
-            let (s, c) = (beta + phi).sin_cos();
+        for (q, &(s, c)) in axes.iter().zip(&table[k * n..(k + 1) * n]) {
             contacts.push([q[0] - p.b * c, q[1] + p.b * s]);
         }
         crate::stability::convex_hull_into(contacts, sorted, hull);

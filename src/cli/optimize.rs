@@ -47,13 +47,15 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
         "{spinner} [{elapsed_precise}] starts {pos}/{len} {wide_msg}",
     );
     let res = std::thread::scope(|s| {
-        let h = s.spawn(|| pool.install(|| {
+        let h = s.spawn(|| {
+            pool.install(|| {
                 if a.exhaustive {
                     optimize::choice::run_plan_exhaustive(&plan, &monitor)
                 } else {
                     optimize::choice::run_plan(&plan, &monitor)
                 }
-            }));
+            })
+        });
         while !h.is_finished() {
             std::thread::sleep(std::time::Duration::from_millis(40));
             if INTERRUPTED.load(Ordering::SeqCst) {

@@ -4,28 +4,40 @@
 //!
 //! The relaxation of a combination is its job without the constraints
 //! that need the capability at every sample (`constraints.acceleration_min`,
-//! `constraints.angular_acceleration_min`, ...: [`relaxation`]); its
-//! objective and every other constraint (motor sizing, stability,
-//! footprint) stay. Fewer constraints on the same objective over the same
-//! box: its optimum is a lower bound of the combination's, and it costs a
-//! fraction (no capability per candidate). Then, per combination:
+//! `constraints.angular_acceleration_min`, `constraints.motors_cannot_tip`,
+//! `constraints.motors_cannot_slip`: [`relaxation`]); its objective and
+//! every other constraint (motor sizing, stability, `kappa_max`, footprint)
+//! stay. Fewer constraints on the same objective over the same box: its
+//! global optimum is a lower bound of the combination's, and it costs a
+//! fraction (no capability per candidate).
 //!
-//! - the relaxed optimum satisfies the dropped constraints too: it is the
-//!   combination's optimum (nothing feasible is better, since nothing
-//!   relaxed-feasible is). The combination is finished, its starts
-//!   re-assessed under every constraint; its `bound` equals its objective.
-//! - no relaxed design is feasible: no design is; once some combination is
-//!   feasible this one is skipped (`skipped`, `feasible: false`).
-//! - otherwise its relaxed optimum is its bound. In the order of the
-//!   bounds, a combination whose bound exceeds the best finished objective
-//!   (by more than [`BOUND_MARGIN`] relative, far above the polish's
-//!   accuracy) is skipped; any other runs its full job, its first start
-//!   warm-started from its relaxed optimum.
+//! What is not proven: the relaxation is solved by the same global
+//! optimiser as the job, so its "optimum" is the best design the starts
+//! found. It is a lower bound of the combination's optimum only when those
+//! starts found the relaxation's global optimum (to the polish's accuracy),
+//! which the code does not check. The skips therefore keep margins
+//! ([`SCREEN_MARGIN`], [`BOUND_MARGIN`]), and `optimize --exhaustive`
+//! ([`super::choice::run_plan_exhaustive`]) is there to check a pick.
 //!
-//! The pick is the exhaustive run's ([`super::choice::run_plan_exhaustive`]):
-//! a skipped combination's optimum is at least its bound, above the chosen
-//! one. When the objective itself needs the capability (an acceleration
-//! metric) no relaxation is cheaper and every combination runs in full, as
+//! 1. The screen: the first start of every relaxation, in parallel (a start
+//!    depends only on its index and seed, so it is also the first start of
+//!    the whole relaxation).
+//! 2. In the order of the screens, with the best finished combination so
+//!    far as the incumbent:
+//!    - a feasible screen above the incumbent by more than [`SCREEN_MARGIN`]
+//!      relative: skipped, its bound the screen's value;
+//!    - otherwise the rest of its relaxation runs ([`super::run_continuing`]).
+//!      Its optimum satisfies the dropped constraints too: it is the
+//!      combination's optimum (nothing feasible is better, since nothing
+//!      relaxed-feasible is), finished with its starts re-assessed under
+//!      every constraint, its `bound` equal to its objective. No relaxed
+//!      design feasible while the incumbent is: skipped (`feasible: false`).
+//!      Its optimum above the incumbent by more than [`BOUND_MARGIN`]:
+//!      skipped. Otherwise its full job runs, every start knowing the
+//!      relaxed optimum as the problem's own design.
+//!
+//! When the objective itself needs the capability (an acceleration metric)
+//! no relaxation is cheaper and every combination runs in full, as
 //! exhaustively.
 
 use std::cmp::Ordering;
@@ -37,9 +49,17 @@ use super::choice::{Plan, PlanResult};
 use super::problem::{Assessment, Evaluator, JobMonitor};
 use super::{Job, JobResult, RunStatus};
 
-/// Relative margin by which a bound must exceed the best finished objective
-/// for its combination to be skipped.
-pub const BOUND_MARGIN: f64 = 1e-9;
+/// Relative margin by which a whole relaxation's optimum must exceed the
+/// best finished objective for its combination to be skipped: far above
+/// the spread of the starts that reach one optimum (about 1e-11 on the
+/// benchmark of issue 23).
+pub const BOUND_MARGIN: f64 = 1e-6;
+
+/// Relative margin by which the first start of a relaxation must exceed the
+/// best finished objective for its combination to be skipped without the
+/// rest of its relaxation: how far one start may miss the relaxation's
+/// optimum before a better combination could be skipped.
+pub const SCREEN_MARGIN: f64 = 5e-3;
 
 /// The relaxation of `job`: the same objective over the same box without
 /// the constraints that need the capability at every sample; `None` when
@@ -51,7 +71,10 @@ pub fn relaxation(job: &Job) -> Option<Job> {
         return None;
     }
     let mut r = job.clone();
-    r.design.limits = crate::capability::assess::Limits::default();
+    r.design.limits = crate::capability::assess::Limits {
+        kappa_max: job.design.limits.kappa_max,
+        ..Default::default()
+    };
     (!r.goal.needs_capability(&r.design)).then_some(r)
 }
 
@@ -96,35 +119,35 @@ pub fn run_plan_bounded(plan: &Plan, shared: &JobMonitor) -> PlanResult {
     }
     let n = plan.entries.len();
     let mut evaluations = 0;
-    // 1. Every relaxation, in parallel.
-    let bounds: Vec<Option<JobResult>> = relaxed
+    // 1. The screen: the first start of every relaxation, in parallel.
+    let screens: Vec<Option<JobResult>> = relaxed
         .par_iter()
-        .map(|r| r.as_ref().map(|j| super::run(j, shared)))
+        .map(|r| {
+            r.as_ref().map(|j| {
+                let mut first = j.clone();
+                first.settings.restarts = 1;
+                super::run(&first, shared)
+            })
+        })
         .collect();
     let mut outcome: Vec<Option<Outcome>> = (0..n).map(|_| None).collect();
     let mut pending = Vec::new();
-    for (i, b) in bounds.into_iter().enumerate() {
-        let Some(r) = b else {
+    for (i, sc) in screens.into_iter().enumerate() {
+        let Some(sc) = sc else {
             pending.push((i, None));
             continue;
         };
-        evaluations += r.evaluations;
-        let full = reassessed(&plan.entries[i].2, r.clone());
-        outcome[i] = match r.status {
-            RunStatus::NotRun => Some(Outcome::NotRun(full)),
-            RunStatus::Finished if full.starts[r.best].assessment.feasible() => {
-                // The relaxed optimum satisfies every constraint.
-                let bound = r.best().assessment.objective;
-                Some(Outcome::Finished(full, Some(bound)))
-            }
+        evaluations += sc.evaluations;
+        outcome[i] = match sc.status {
             RunStatus::Finished => {
-                pending.push((i, Some(r)));
+                pending.push((i, Some(sc)));
                 None
             }
-            _ => Some(Outcome::Interrupted(full)),
+            RunStatus::NotRun => Some(Outcome::NotRun(reassessed(&plan.entries[i].2, sc))),
+            _ => Some(Outcome::Interrupted(reassessed(&plan.entries[i].2, sc))),
         };
     }
-    // 2. The others in the order of their bounds (unbounded ones first).
+    // 2. The others in the order of their screens (unbounded ones first).
     pending.sort_by(|a, b| {
         let key = |r: &Option<JobResult>| r.as_ref().map(|r| r.best().assessment.rank_key());
         match (key(&a.1), key(&b.1)) {
@@ -135,24 +158,61 @@ pub fn run_plan_bounded(plan: &Plan, shared: &JobMonitor) -> PlanResult {
         }
         .then(a.0.cmp(&b.0))
     });
-    for (i, r) in pending {
-        let incumbent = best_finished(&outcome);
-        if let (Some(inc), Some(r)) = (incumbent, r.as_ref()) {
-            let b = r.best().assessment;
-            let beaten = !b.feasible()
-                || b.objective > inc.objective + BOUND_MARGIN * inc.objective.abs();
-            if inc.feasible() && beaten {
-                outcome[i] = Some(Outcome::Skipped(b, r.clone()));
-                continue;
+    for (i, sc) in pending {
+        let job = &plan.entries[i].2;
+        if let Some(sc) = &sc
+            && beaten(
+                &sc.best().assessment,
+                best_finished(&outcome),
+                SCREEN_MARGIN,
+            )
+        {
+            let a = sc.best().assessment;
+            outcome[i] = Some(Outcome::Skipped(a, reassessed(job, sc.clone())));
+            continue;
+        }
+        // The whole relaxation: its other starts.
+        let relaxed_run = sc.map(|sc| {
+            let done = sc.evaluations;
+            let r = super::run_continuing(
+                relaxed[i].as_ref().expect("a screened relaxation"),
+                shared,
+                sc.starts,
+            );
+            evaluations += r.evaluations - done;
+            r
+        });
+        if let Some(r) = &relaxed_run {
+            let full = reassessed(job, r.clone());
+            match r.status {
+                RunStatus::Finished if full.starts[r.best].assessment.feasible() => {
+                    // The relaxed optimum satisfies every constraint.
+                    let bound = r.best().assessment.objective;
+                    outcome[i] = Some(Outcome::Finished(full, Some(bound)));
+                    continue;
+                }
+                RunStatus::Finished => {
+                    let b = r.best().assessment;
+                    let inc = best_finished(&outcome);
+                    let none_feasible = !b.feasible() && inc.is_some_and(|a| a.feasible());
+                    if none_feasible || beaten(&b, inc, BOUND_MARGIN) {
+                        outcome[i] = Some(Outcome::Skipped(b, full));
+                        continue;
+                    }
+                }
+                _ => {
+                    outcome[i] = Some(Outcome::Interrupted(full));
+                    continue;
+                }
             }
         }
-        let mut job = plan.entries[i].2.clone();
-        if let Some(r) = &r {
+        let mut job = job.clone();
+        if let Some(r) = &relaxed_run {
             job.x0.clone_from(&r.best().x);
         }
         let res = super::run(&job, shared);
         evaluations += res.evaluations;
-        let bound = r.map(|r| r.best().assessment.objective);
+        let bound = relaxed_run.map(|r| r.best().assessment.objective);
         outcome[i] = Some(match res.status {
             RunStatus::Finished => Outcome::Finished(res, bound),
             RunStatus::NotRun => Outcome::NotRun(res),
@@ -164,6 +224,16 @@ pub fn run_plan_bounded(plan: &Plan, shared: &JobMonitor) -> PlanResult {
         .map(|o| o.expect("every combination decided"))
         .collect();
     finish(plan, outcome, shared, evaluations, t0)
+}
+
+/// Whether the feasible relaxed value `bound` exceeds the feasible
+/// incumbent `inc` by more than `margin` relative.
+fn beaten(bound: &Assessment, inc: Option<Assessment>, margin: f64) -> bool {
+    inc.is_some_and(|inc| {
+        inc.feasible()
+            && bound.feasible()
+            && bound.objective > inc.objective + margin * inc.objective.abs()
+    })
 }
 
 /// The best finished combination's assessment (feasibility rules).

@@ -227,21 +227,23 @@ pub(crate) fn rank(
             }
         })
         .collect();
-    for st in [RunStatus::Skipped, RunStatus::Interrupted, RunStatus::NotRun] {
-        candidates.extend(
-            (0..results.len())
-                .filter(|&i| status[i] == st)
-                .map(|i| CandidateSummary {
-                    rank: None,
-                    motors: plan.entries[i].0.clone(),
-                    status: st,
-                    objective: None,
-                    feasible: None,
-                    tightest_constraint: None,
-                    tightest_value: None,
-                    bound: None,
-                }),
-        );
+    for st in [
+        RunStatus::Skipped,
+        RunStatus::Interrupted,
+        RunStatus::NotRun,
+    ] {
+        candidates.extend((0..results.len()).filter(|&i| status[i] == st).map(|i| {
+            CandidateSummary {
+                rank: None,
+                motors: plan.entries[i].0.clone(),
+                status: st,
+                objective: None,
+                feasible: None,
+                tightest_constraint: None,
+                tightest_value: None,
+                bound: None,
+            }
+        }));
     }
     let unfinished = status
         .iter()

@@ -196,8 +196,17 @@ impl JobResult {
 /// Runs every start of `job` in parallel on the current rayon pool.
 /// `shared` carries progress counters out and the interrupt flag in.
 pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
+    run_continuing(job, shared, Vec::new())
+}
+
+/// [`run`] of `job` whose first `done.len()` starts are `done` (the same
+/// starts of a job that differs at most in `solver.restarts`, finished):
+/// only the other starts run. A start depends only on the job's settings,
+/// its index and seed, so the result is [`run`]'s.
+pub fn run_continuing(job: &Job, shared: &JobMonitor, done: Vec<StartResult>) -> JobResult {
     let t0 = Instant::now();
-    let ran: Vec<Option<StartResult>> = (0..job.settings.restarts)
+    let first = done.len().min(job.settings.restarts);
+    let ran: Vec<Option<StartResult>> = (first..job.settings.restarts)
         .into_par_iter()
         .map(|i| {
             let ev = Evaluator::new(job, shared);
@@ -208,7 +217,8 @@ pub fn run(job: &Job, shared: &JobMonitor) -> JobResult {
         .collect();
     // Only the starts that ran count; interrupted before any did, the job's
     // answer is the problem's own design, evaluated (past the interrupt).
-    let mut starts: Vec<StartResult> = ran.into_iter().flatten().collect();
+    let mut starts: Vec<StartResult> = done.into_iter().take(first).collect();
+    starts.extend(ran.into_iter().flatten());
     let status = if starts.is_empty() {
         RunStatus::NotRun
     } else if starts.len() < job.settings.restarts || starts.iter().any(|s| s.cut_short) {

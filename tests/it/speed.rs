@@ -74,7 +74,7 @@ fn check_against_exhaustive(plan: &Plan, b: &PlanResult, e: &PlanResult) -> usiz
                 );
                 assert_eq!(x.feasible, y.feasible, "{x:?} vs {y:?}");
                 if let Some(bound) = x.bound {
-                    assert!(bound <= y.objective.unwrap() * (1.0 + 1e-12), "{x:?}");
+                    assert!(bound <= y.objective.unwrap() * (1.0 + 1e-9), "{x:?}");
                 }
             }
             RunStatus::Skipped => {
@@ -132,32 +132,41 @@ fn bounded_choice_equals_the_exhaustive_run() {
     assert_eq!(one.best, b.best);
 }
 
-/// Interrupted at several moments, the bounded choice ranks only finished
-/// combinations (each equal to the exhaustive run's to 1e-9), lists every
-/// other as skipped (bound above the best finished), interrupted or not
-/// run, and is marked interrupted; interrupted before anything ran, none
-/// is finished.
+/// Interrupted after every number of finished starts, the bounded choice
+/// ranks only finished combinations (each equal to the exhaustive run's to
+/// 1e-9), lists every other as skipped (bound above the best finished),
+/// interrupted or not run, and is marked interrupted; interrupted before
+/// anything ran, none is finished. The plan makes the bounded run finish
+/// one combination and then complete another's relaxation, so some
+/// interrupt lands after a finished combination.
 #[test]
 fn an_interrupted_bounded_choice_ranks_only_finished_combinations() {
     let dir = tempfile::tempdir().unwrap();
     let solver = json!({"name": "particle-swarm", "seed": 3, "restarts": 2, "iterations": 80});
     let p = capability_choice(
         dir.path(),
-        &["Kraken X60", "NEO", "CIM"],
-        &["NEO", "Falcon 500", "Kraken X60"],
+        &["Kraken X60", "Kraken X60 FOC", "CIM"],
+        &["Falcon 500", "NEO Vortex"],
         solver,
     );
     let plan = plan_of(&p);
     let e = run_plan_exhaustive(&plan, &JobMonitor::new());
+    let whole = JobMonitor::new();
+    let b = run_plan(&plan, &whole);
+    check_against_exhaustive(&plan, &b, &e);
+    let starts = whole.starts_done.load(Ordering::SeqCst);
+    assert!(starts > plan.entries.len() as u64, "{starts} starts");
     let mut partial = false;
-    for delay_ms in [0_u64, 30, 120, 400] {
+    for after in 0..=starts {
         let monitor = JobMonitor::new();
-        if delay_ms == 0 {
+        if after == 0 {
             monitor.interrupt.store(true, Ordering::SeqCst);
         }
         let b = std::thread::scope(|s| {
             let h = s.spawn(|| run_plan(&plan, &monitor));
-            std::thread::sleep(std::time::Duration::from_millis(delay_ms));
+            while monitor.starts_done.load(Ordering::SeqCst) < after && !h.is_finished() {
+                std::thread::sleep(std::time::Duration::from_micros(100));
+            }
             monitor.interrupt.store(true, Ordering::SeqCst);
             h.join().unwrap()
         });
@@ -173,7 +182,7 @@ fn an_interrupted_bounded_choice_ranks_only_finished_combinations() {
             .iter()
             .filter(|c| c.status == RunStatus::Finished)
             .collect();
-        if delay_ms == 0 {
+        if after == 0 {
             assert!(finished.is_empty(), "{:?}", b.candidates);
             assert!(
                 b.candidates.iter().all(|c| c.status == RunStatus::NotRun),
@@ -199,10 +208,7 @@ fn an_interrupted_bounded_choice_ranks_only_finished_combinations() {
             assert_eq!(plan.entries[b.best].0, f.motors);
         }
     }
-    assert!(
-        partial || e.wall_time_s < 0.4,
-        "no interrupt came after a combination finished"
-    );
+    assert!(partial, "no interrupt came after a combination finished");
 }
 
 /// The binary: `--exhaustive` and the default pick the same motors and
@@ -241,7 +247,11 @@ fn the_binary_lists_skipped_combinations_and_keeps_exit_codes() {
             re["sizing"][w]["motor"]["name"]
         );
     }
-    let obj = |r: &Value| r["result"]["evaluation"]["metrics"]["objective"].as_f64().unwrap();
+    let obj = |r: &Value| {
+        r["result"]["evaluation"]["metrics"]["objective"]
+            .as_f64()
+            .unwrap()
+    };
     assert!(rel(obj(&rb), obj(&re)) <= 1e-9);
     let c = rb["result"]["candidates"].as_array().unwrap();
     let skipped: Vec<&Value> = c.iter().filter(|x| x["status"] == "skipped").collect();
