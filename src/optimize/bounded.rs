@@ -27,10 +27,11 @@
 //!    - a feasible screen above the incumbent by more than [`SCREEN_MARGIN`]
 //!      relative: skipped, its bound the screen's value;
 //!    - otherwise the rest of its relaxation runs ([`super::run_continuing`]).
-//!      Its optimum satisfies the dropped constraints too: it is the
-//!      combination's optimum (nothing feasible is better, since nothing
-//!      relaxed-feasible is), finished with its starts re-assessed under
-//!      every constraint, its `bound` equal to its objective. No relaxed
+//!      Its optimum satisfies the dropped constraints too, or another
+//!      start's design does within [`SOLVED_TOLERANCE`] of that optimum:
+//!      that is the combination's optimum (nothing feasible is better,
+//!      since nothing relaxed-feasible is), finished with its starts
+//!      re-assessed under every constraint, its `bound` the relaxed optimum. No relaxed
 //!      design feasible while the incumbent is: skipped (`feasible: false`).
 //!      Its optimum above the incumbent by more than [`BOUND_MARGIN`]:
 //!      skipped. Otherwise its full job runs, every start knowing the
@@ -54,6 +55,11 @@ use super::{Job, JobResult, RunStatus};
 /// the spread of the starts that reach one optimum (about 1e-11 on the
 /// benchmark of issue 23).
 pub const BOUND_MARGIN: f64 = 1e-6;
+
+/// How far [relative] above the relaxation's optimum a design satisfying
+/// every constraint may be and still count as the combination's optimum:
+/// an order below the 1e-9 to which the pick must equal the exhaustive one.
+pub const SOLVED_TOLERANCE: f64 = 1e-10;
 
 /// Relative margin by which the first start of a relaxation must exceed the
 /// best finished objective for its combination to be skipped without the
@@ -185,8 +191,9 @@ pub fn run_plan_bounded(plan: &Plan, shared: &JobMonitor) -> PlanResult {
         if let Some(r) = &relaxed_run {
             let full = reassessed(job, r.clone());
             match r.status {
-                RunStatus::Finished if full.starts[r.best].assessment.feasible() => {
-                    // The relaxed optimum satisfies every constraint.
+                RunStatus::Finished if solves(&r.best().assessment, &full.best().assessment) => {
+                    // A start's design satisfies every constraint at the
+                    // relaxed optimum.
                     let bound = r.best().assessment.objective;
                     outcome[i] = Some(Outcome::Finished(full, Some(bound)));
                     continue;
@@ -224,6 +231,15 @@ pub fn run_plan_bounded(plan: &Plan, shared: &JobMonitor) -> PlanResult {
         .map(|o| o.expect("every combination decided"))
         .collect();
     finish(plan, outcome, shared, evaluations, t0)
+}
+
+/// Whether `full`, the best start of a relaxation re-assessed under every
+/// constraint, solves the combination: feasible, its objective at most
+/// [`SOLVED_TOLERANCE`] relative above `relaxed`, the relaxation's best.
+fn solves(relaxed: &Assessment, full: &Assessment) -> bool {
+    full.feasible()
+        && relaxed.feasible()
+        && full.objective <= relaxed.objective + SOLVED_TOLERANCE * relaxed.objective.abs()
 }
 
 /// Whether the feasible relaxed value `bound` exceeds the feasible

@@ -150,9 +150,13 @@ impl PlanResult {
 /// Runs the motor choice of `plan`: by bounds
 /// ([`super::bounded::run_plan_bounded`]), which skips the combinations
 /// that cannot beat the best finished one and picks what
-/// [`run_plan_exhaustive`] picks.
+/// [`run_plan_exhaustive`] picks; a single job (no motor choice) as it is.
 pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
-    super::bounded::run_plan_bounded(plan, shared)
+    if plan.is_choice() {
+        super::bounded::run_plan_bounded(plan, shared)
+    } else {
+        run_plan_exhaustive(plan, shared)
+    }
 }
 
 /// Runs every job of `plan` in parallel (each job's starts in parallel
