@@ -314,8 +314,19 @@ pub struct Sweep {
     pub points: Vec<Point>,
     /// Index of the best point: the smallest `value` among the feasible
     /// points (among all when none is feasible), NaN last; ties to the first.
+    /// `None` when the sweep has `no_effect`.
     pub best: Option<usize>,
+    /// The swept parameters have no effect on the metric: it is the same
+    /// (within [`NO_EFFECT_TOL`] relative) at every point that counts (the
+    /// feasible ones when any is, else all; at least two), so no point is
+    /// better than another except by feasibility (issue 21 item 1: `h`
+    /// under the translational metric).
+    pub no_effect: bool,
 }
+
+/// Relative spread of the metric over a sweep below which it has no effect
+/// ([`Sweep::no_effect`]): ten digits, far above an evaluation's round-off.
+pub const NO_EFFECT_TOL: f64 = 1e-10;
 
 impl Sweep {
     /// Number of values on the y axis (1 for a one-axis sweep).
@@ -447,7 +458,8 @@ pub fn run_until(
         return None;
     }
     let constrained = !evaluate::assess_once(d).constraints.is_empty();
-    let best = best_index(&points);
+    let no_effect = no_effect(&points);
+    let best = if no_effect { None } else { best_index(&points) };
     Some(Sweep {
         name: d.name.clone(),
         metric,
@@ -456,7 +468,25 @@ pub fn run_until(
         constrained,
         points,
         best,
+        no_effect,
     })
+}
+
+/// Whether `points` all tie ([`Sweep::no_effect`]).
+fn no_effect(points: &[Point]) -> bool {
+    let any_feasible = points.iter().any(|p| p.feasible);
+    let counted: Vec<f64> = points
+        .iter()
+        .filter(|p| p.feasible || !any_feasible)
+        .map(|p| p.value)
+        .collect();
+    let Some(&v0) = counted.first() else {
+        return false;
+    };
+    counted.len() >= 2
+        && counted
+            .iter()
+            .all(|v| v.is_finite() && (v - v0).abs() <= NO_EFFECT_TOL * v0.abs().max(1.0))
 }
 
 fn best_index(points: &[Point]) -> Option<usize> {
@@ -670,6 +700,25 @@ pub fn summary(s: &Sweep) -> String {
     if s.constrained {
         let f = s.points.iter().filter(|p| p.feasible).count();
         let _ = writeln!(out, "feasible: {f} of {n}");
+    }
+    if s.no_effect {
+        let swept = match &s.y {
+            Some(y) => format!("{} and {}", s.x.name, y.name),
+            None => s.x.name.to_string(),
+        };
+        let feasible = s.points.iter().filter(|p| p.feasible).count();
+        let p = s.points.iter().find(|p| p.feasible).unwrap_or(&s.points[0]);
+        let (which, but) = if feasible > 0 && feasible < s.points.len() {
+            ("feasible point", " except for feasibility")
+        } else {
+            ("point", "")
+        };
+        let _ = writeln!(
+            out,
+            "no effect: {} is {} at every {which} (to 1e-10): {swept} does not matter here{but}, so no point is the best",
+            s.metric.as_str(),
+            format::fixed_trimmed(p.value, 9),
+        );
     }
     if let Some(i) = s.best {
         let p = &s.points[i];

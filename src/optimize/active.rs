@@ -15,6 +15,13 @@
 //! constraint `g = required / rating - 1`, `g <= e` is the same as a rating
 //! larger by the factor `1 + e`; for the stability margin
 //! `g = (m_min - m) / m_min`, it is `m_min` smaller by the factor `1 - e`.
+//!
+//! A variable that neither the objective nor any constraint depends on is
+//! *flat* ([`flat_variables`]: issue 21 item 1): the optimiser's value of
+//! it is arbitrary, so the result keeps the problem's own value and the
+//! active set lists it as `flat` (the translational metric does not depend
+//! on `h`, for one: only the footprint, the stability margin or the `full`
+//! metric decide it).
 
 use super::Job;
 use super::problem::Scratch;
@@ -29,10 +36,94 @@ pub const FD_STEP: f64 = 1e-6;
 
 pub use crate::spec::ActiveEntry;
 
-/// The active set and its multipliers at `x`, plus the KKT residual
-/// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`).
+/// Relative tolerance below which two values of the objective count as
+/// the same in [`flat_variables`]: far above the round-off of an
+/// evaluation (about 1e-15), far below any effect an optimiser could use.
+pub const FLAT_TOL: f64 = 1e-10;
+
+/// Fractions of a variable's range at which [`flat_variables`] probes the
+/// objective (besides the value at `x`): both bounds and uneven interior
+/// points, so that no symmetric dependence hides.
+pub const FLAT_PROBES: [f64; 7] = [0.0, 0.137, 0.29, 0.5, 0.643, 0.781, 1.0];
+
+/// Bisection steps that find each end of a flat variable's feasible range.
+const RANGE_STEPS: usize = 48;
+
+/// A variable the objective does not depend on ([`flat_variables`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Flat {
+    /// Its coordinate in `x`.
+    pub index: usize,
+    /// The range about its value at `x` over which the design stays
+    /// feasible (moving it alone): every value in it is as good.
+    pub feasible: [f64; 2],
+}
+
+/// The variables of `job` that the objective does not depend on at `x`:
+/// moving variable `i` alone to each of [`FLAT_PROBES`] across its range
+/// leaves the objective within [`FLAT_TOL`] (relative) of its value at
+/// `x`, and finite. The constraints may depend on it (the footprint and the
+/// `upright` constraint depend on `h`, the translational metric does not):
+/// then each is as good as any other where the design stays feasible, and
+/// [`Flat::feasible`] is that range (found by bisection, the connected
+/// part that holds `x`; the whole range when `x` is infeasible).
 #[must_use]
-pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
+pub fn flat_variables(job: &Job, x: &[f64]) -> Vec<Flat> {
+    let (lo, hi) = job.space.bounds();
+    let mut scratch = Scratch::new(job);
+    let mut eval = |x: &[f64]| {
+        scratch.decode(job, x);
+        scratch.assess(job).0
+    };
+    let a0 = eval(x);
+    let f0 = a0.objective;
+    if !f0.is_finite() {
+        return Vec::new();
+    }
+    let same = |f: f64| f.is_finite() && (f - f0).abs() <= FLAT_TOL * f0.abs().max(1.0);
+    let mut xp = x.to_vec();
+    let mut out = Vec::new();
+    for i in 0..x.len() {
+        let flat = FLAT_PROBES.iter().all(|&t| {
+            xp[i] = lo[i] + t * (hi[i] - lo[i]);
+            same(eval(&xp).objective)
+        });
+        if !flat {
+            xp[i] = x[i];
+            continue;
+        }
+        let mut end = |to: f64| {
+            xp[i] = to;
+            if !a0.feasible || eval(&xp).feasible {
+                return to;
+            }
+            // x[i] is feasible, `to` is not: bisect between them.
+            let (mut ok, mut bad) = (x[i], to);
+            for _ in 0..RANGE_STEPS {
+                let mid = 0.5 * (ok + bad);
+                xp[i] = mid;
+                if eval(&xp).feasible {
+                    ok = mid;
+                } else {
+                    bad = mid;
+                }
+            }
+            ok
+        };
+        let feasible = [end(lo[i]), end(hi[i])];
+        xp[i] = x[i];
+        out.push(Flat { index: i, feasible });
+    }
+    out
+}
+
+/// The active set and its multipliers at `x`, plus the KKT residual
+/// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`); the variables
+/// in `flat` ([`flat_variables`]) are listed as `flat` and take no part in
+/// the KKT system (the objective's gradient along them is zero).
+#[must_use]
+pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64) {
+    let is_flat = |i: usize| flat.iter().any(|f| f.index == i);
     let space = &job.space;
     let names = space.names();
     let (lo, hi) = space.bounds();
@@ -47,6 +138,7 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
     let cons: Vec<(ConstraintKind, f64)> = c0.iter().filter(|(_, g)| *g >= -ACTIVE_TOL).collect();
     // (index, +1 upper / -1 lower); angles have no bounds.
     let bounds: Vec<(usize, f64)> = (0..np)
+        .filter(|&i| !is_flat(i))
         .filter_map(|i| {
             let w = hi[i] - lo[i];
             if hi[i] - x[i] <= BOUND_TOL * w {
@@ -58,8 +150,30 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
             }
         })
         .collect();
+    let flat_entries = flat.iter().map(|f| {
+        let name = &names[f.index];
+        ActiveEntry {
+            kind: "flat".into(),
+            name: name.clone(),
+            value: x[f.index],
+            bound: None,
+            sensitivity: 0.0,
+            unit: format!("per {}", unit_of(name)),
+            explanation: format!(
+                "the objective does not depend on {name} (probed across its range): any {name} in [{}, {}] {} is as good{}; fix it, or add what should decide it (the full metric, a stability margin)",
+                crate::error::compact(f.feasible[0]),
+                crate::error::compact(f.feasible[1]),
+                variable_unit(name),
+                if f.feasible == [lo[f.index], hi[f.index]] {
+                    " (its whole range)"
+                } else {
+                    " (beyond, a constraint fails)"
+                }
+            ),
+        }
+    });
     if cons.is_empty() && bounds.is_empty() {
-        return (Vec::new(), 0.0);
+        return (flat_entries.collect(), 0.0);
     }
     let n = x.len();
     let k = cons.len() + bounds.len();
@@ -127,10 +241,7 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
     }
     for (j, &(i, s)) in bounds.iter().enumerate() {
         let name = &names[i];
-        let unit = match variable_unit(name) {
-            "" => "unit of ratio",
-            u => u,
-        };
+        let unit = unit_of(name);
         let (which, dir) = if s > 0.0 {
             ("upper", "raising")
         } else {
@@ -146,7 +257,17 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
             explanation: format!("at its {which} bound; {dir} the bound by d improves the objective by about sensitivity * d"),
         });
     }
+    out.extend(flat_entries);
     (out, residual)
+}
+
+/// The unit of relaxation of variable `name`: its unit, or "unit of
+/// ratio" for a gear ratio.
+fn unit_of(name: &str) -> &'static str {
+    match variable_unit(name) {
+        "" => "unit of ratio",
+        u => u,
+    }
 }
 
 /// The unit of the search variable `name` ([`super::space::SearchSpace::names`]):

@@ -11,7 +11,18 @@ use super::{Job, JobResult};
 /// problem's `variables` and `solver` so that it re-optimises.
 pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile, Evaluation) {
     let best = res.best();
-    let d = job.design_at(&best.x);
+    // A flat variable's value is the optimiser's accident: keep the
+    // problem's own where it is feasible (issue 21 item 1). The objective
+    // does not depend on it, and the design stays feasible.
+    let flat = super::active::flat_variables(job, &best.x);
+    let mut x = best.x.clone();
+    for f in &flat {
+        let v = job.x0[f.index];
+        if (f.feasible[0]..=f.feasible[1]).contains(&v) {
+            x[f.index] = v;
+        }
+    }
+    let d = job.design_at(&x);
     let e = evaluate::evaluate_design(&d);
     let mut out = pf.clone();
     out.name = Some(job.design.name.clone());
@@ -28,7 +39,23 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
     // `variables` and `solver` stay (SPEC 6), so `optimize` of a result
     // re-optimises it, its design seeding the first start.
     let mut notes = job.notes.clone();
-    let (active, residual) = super::active::active_set(job, &best.x);
+    let names = job.space.names();
+    for f in &flat {
+        let (name, unit) = (&names[f.index], super::active::variable_unit(&names[f.index]));
+        let v = x[f.index];
+        let kept = if v == job.x0[f.index] {
+            "kept at the problem's value"
+        } else {
+            "the problem's value is infeasible: left at the optimiser's"
+        };
+        notes.push(format!(
+            "{name} has no effect on the objective: any {name} in [{}, {}] {unit} is as good; {kept} {}; fix it, or add what should decide it",
+            crate::error::compact(f.feasible[0]),
+            crate::error::compact(f.feasible[1]),
+            crate::format::with_unit(crate::error::compact(v), unit)
+        ));
+    }
+    let (active, residual) = super::active::active_set(job, &x, &flat);
     if residual > 0.1 {
         notes.push(format!(
             "sensitivities are rough: the KKT conditions hold only to a relative residual of {residual:.2}"

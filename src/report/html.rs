@@ -294,12 +294,13 @@ pub fn report_html(
                     &[
                         kind,
                         escape(&a.name),
-                        match a.bound {
-                            Some(_) => escape(&crate::format::with_unit(
+                        if a.kind == "constraint" {
+                            num(a.value, 6)
+                        } else {
+                            escape(&crate::format::with_unit(
                                 num(a.value, 6),
                                 crate::optimize::active::variable_unit(&a.name),
-                            )),
-                            None => num(a.value, 6),
+                            ))
                         },
                         num(a.sensitivity, 4),
                         escape(&a.unit),

@@ -374,12 +374,13 @@ pub fn optimize_text(
                     None => a.kind.clone(),
                 },
                 a.name.clone(),
-                match a.bound {
-                    Some(_) => with_unit(
+                if a.kind == "constraint" {
+                    num(a.value, 6)
+                } else {
+                    with_unit(
                         num(a.value, 6),
                         crate::optimize::active::variable_unit(&a.name),
-                    ),
-                    None => num(a.value, 6),
+                    )
                 },
                 num(a.sensitivity, 4),
                 a.unit.clone(),

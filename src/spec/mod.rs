@@ -557,7 +557,8 @@ pub const MAX_POPULATION: usize = 10_000;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ActiveEntry {
-    /// `"constraint"` or `"bound"`.
+    /// `"constraint"`, `"bound"` (a variable at a bound) or `"flat"` (a
+    /// variable nothing depends on, kept at the problem's value).
     pub kind: String,
     /// The constraint (`drive_speed`) or the variable (`b`).
     pub name: String,

@@ -17,6 +17,7 @@ mod compare;
 mod constant;
 mod export;
 mod fast_paths;
+mod flat;
 mod files_reference;
 mod gear_pareto;
 mod interrupts;
