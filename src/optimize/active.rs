@@ -136,9 +136,11 @@ pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64
     };
     let (_, c0) = eval(x);
     let cons: Vec<(ConstraintKind, f64)> = c0.iter().filter(|(_, g)| *g >= -ACTIVE_TOL).collect();
-    // (index, +1 upper / -1 lower); angles have no bounds.
-    let bounds: Vec<(usize, f64)> = (0..np)
-        .filter(|&i| !is_flat(i))
+    // (index, +1 upper / -1 lower): the parameters and the gear ratios;
+    // placement angles (after the parameters) have no bounds.
+    let angles = np..np + if space.placement { space.wheels - 1 } else { 0 };
+    let bounds: Vec<(usize, f64)> = (0..x.len())
+        .filter(|&i| !is_flat(i) && !angles.contains(&i))
         .filter_map(|i| {
             let w = hi[i] - lo[i];
             if hi[i] - x[i] <= BOUND_TOL * w {

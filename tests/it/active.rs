@@ -84,9 +84,10 @@ fn names(active: &[ActiveEntry]) -> Vec<String> {
         .collect()
 }
 
-/// Every entry's sensitivity predicts the re-solved objective to 10 %.
+/// Every entry's sensitivity predicts the re-solved objective to 10 %
+/// (flat variables have none: nothing to relax).
 fn check_against_resolves(name: &str, v: &Value, f0: f64, active: &[ActiveEntry]) {
-    for a in active {
+    for a in active.iter().filter(|a| a.kind != "flat") {
         let (relaxed, d) = relax(v, a);
         let (f1, _) = solve(&relaxed);
         let actual = f0 - f1;
@@ -176,4 +177,23 @@ fn optimize_writes_the_active_set() {
     // The result (with its active set) still reads as a problem file.
     let o = run(&["evaluate", out.join("result.json").to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// A gear ratio at a bound is in the active set like any parameter, with a
+/// sensitivity that predicts the re-solve (the ratios were left out before:
+/// a steering ratio pinned at its bound was silent).
+#[test]
+fn a_gear_ratio_at_its_bound_is_active_with_a_checked_sensitivity() {
+    let mut v = problem("gear-ratio");
+    // The free optimum's drive ratio is 16.36 (where the drive speed
+    // binds): a bound at 14 holds it below.
+    v["variables"]["drive_ratio"] = serde_json::json!([1.0, 14.0]);
+    let (f0, active) = solve(&v);
+    let n = names(&active);
+    assert!(n.contains(&"drive_ratio:upper".to_string()), "{n:?}");
+    assert!(!n.contains(&"drive_speed".to_string()), "{n:?}");
+    let a = active.iter().find(|a| a.name == "drive_ratio").unwrap();
+    assert_eq!(a.unit, "per unit of ratio");
+    assert!((a.value - 14.0).abs() < 1e-9 * 14.0, "{a:?}");
+    check_against_resolves("gear-ratio", &v, f0, &active);
 }
