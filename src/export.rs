@@ -381,7 +381,7 @@ fn mjcf_inner(b: &Base) -> io::Result<String> {
         .write_inner_content(|w| {
             comment(
                 w,
-                "Written by isocaster export (SPEC 12): the physical model's bodies, hinges, \
+                "Written by isocaster export: the physical model's bodies, hinges, \
                  rotor ties and actuators. Open scene.xml, which adds the floor.",
             )?;
             w.create_element("compiler")
@@ -753,7 +753,7 @@ fn urdf_inner(b: &Base) -> io::Result<String> {
         .write_inner_content(|w| {
             comment(
                 w,
-                "Written by isocaster export (SPEC 12). z up, the base centre at the origin on \
+                "Written by isocaster export. z up, the base centre at the origin on \
                  the floor, steering and wheel angles 0 at this pose.",
             )?;
             comment(w, URDF_LIMITS)?;

@@ -527,7 +527,7 @@ fn steering_rate_note(p: &CasterParams, spec: &SizingSpec, sizing: &Sizing) -> S
     let need = kinematic_steering_rate(p, v, w);
     match spec.steer.turn_rate {
         TurnRate::Kinematic => format!(
-            "Steering rate: sized for {} rev/s (`\"turn_rate\": \"kinematic\"`, SPEC 11.2), the fastest steering relative to the chassis that a holonomic base needs to take any twist at once whatever way its casters point: phi_dot_max = (v_max + yaw_rate_max h) / b + yaw_rate_max = ({} m/s + {} rad/s x {} m) / {} m + {} rad/s = {} rad/s. Through G_steer = {} the steering motor turns at {} rpm.",
+            "Steering rate: sized for {} rev/s (`\"turn_rate\": \"kinematic\"`), the fastest steering relative to the chassis that a holonomic base needs to take any twist at once whatever way its casters point: phi_dot_max = (v_max + yaw_rate_max h) / b + yaw_rate_max = ({} m/s + {} rad/s x {} m) / {} m + {} rad/s = {} rad/s. Through G_steer = {} the steering motor turns at {} rpm.",
             format::sheet(sizing.turn_rate),
             format::sheet(v),
             format::sheet(w),
@@ -567,7 +567,7 @@ pub fn markdown(
     let _ = writeln!(o, "# Motor specification: {name}\n");
     let _ = writeln!(
         o,
-        "Per wheel of a base of {n_wheels} powered caster module{} (SPEC 3, thesis Appendix A).\n",
+        "Per wheel of a base of {n_wheels} powered caster module{} (thesis Appendix A).\n",
         if n_wheels == 1 { "" } else { "s" }
     );
 

@@ -131,7 +131,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
     if let Some(f) = &e.footprint {
         let _ = writeln!(
             s,
-            "\nFootprint (SPEC 11.1)\n  swept radius s  {} m (each caster about its steering axis), clearance c {} m",
+            "\nFootprint\n  swept radius s  {} m (each caster about its steering axis), clearance c {} m",
             num(f.swept_radius, 5),
             num(f.clearance, 5)
         );
@@ -155,7 +155,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
     if let Some(a) = &e.acceleration {
         let _ = writeln!(
             s,
-            "\nAcceleration capability (SPEC 8, minimum over the samples)"
+            "\nAcceleration capability (minimum over the samples)"
         );
         let _ = writeln!(s, "  linear_min    {} m/s^2", num(a.linear_min, 5));
         let _ = writeln!(s, "  angular_min   {} rad/s^2", num(a.angular_min, 5));
@@ -167,7 +167,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         }
         let _ = writeln!(
             s,
-            "What the motors can do at rest (SPEC 11.3, worst over the samples{})",
+            "What the motors can do at rest (worst over the samples{})",
             if e.cases.is_some() {
                 " and load cases"
             } else {

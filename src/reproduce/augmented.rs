@@ -191,7 +191,7 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             Verdict::from_bool(same_shape && iso),
         )
         .with_why("The Theorem holds for the 2x2 translational matrices Λ_v (4.13) with common \
-                  steering; the full 3x3 Λ is not isotropic there (SPEC 2).")
+                  steering; the full 3x3 Λ is not isotropic there.")
         .with_numbers((0..4).map(|i| (format!("kappa_{}", ["a", "b", "c", "d"][i]), kap[i])).collect()));
     }
     Ok(entries)

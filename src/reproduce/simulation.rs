@@ -182,7 +182,7 @@ pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
                 (
                     format!(
                         "{twist_txt} for {duration} s = 15 b/v (RK4, 1500 steps): final angles \
-                         {finals_txt} (SPEC 5: {{0, −π/2, 0, π/2}} for ẋ, {{−π/2, 0, π/2, 0}} \
+                         {finals_txt} (expected: {{0, −π/2, 0, π/2}} for ẋ, {{−π/2, 0, π/2, 0}} \
                          for ẏ); largest error {e} rad, every wheel within 1e-3 rad by \
                          t = {st} s = {stb} b/v. Final drive rates ρ̇ = {rates_txt} rad/s: \
                          wheel {w} drives backwards.",
@@ -194,7 +194,7 @@ pub(super) fn figs3_11_16(out: &Path) -> Result<Vec<Entry>> {
                     format!(
                         "Wheel {w} stays at 0 on an unstable equilibrium (φ̇ = v sin φ / b): \
                          floating-point rounding grows at the rate v/b and would swing it to π \
-                         over a longer run, as a real caster does (SPEC 5); the thesis's plot \
+                         over a longer run, as a real caster does; the thesis's plot \
                          shows only the start.",
                         w = neg + 1
                     ),

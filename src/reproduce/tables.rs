@@ -67,7 +67,7 @@ pub(super) fn table4_1(out: &Path) -> Result<Vec<Entry>> {
                 files.take(),
                 "isocaster's `CasterParams::thesis()` is that design, with t 0.03 m (inside the \
                    range; the thesis never states t) and w 0.1 m (the thesis never gives the width \
-                   of link 3, SPEC errata). The SPEC's Table 1 lists the same ranges."
+                   of link 3)."
                     .into(),
                 Verdict::from_bool(all_in),
             )
@@ -232,7 +232,7 @@ pub(super) fn appendix_a(out: &Path) -> Result<Vec<Entry>> {
             .with_why(
                 "Agree to the thesis's printing: 2200.2 rpm is printed 2200, and 0.81667 N m is \
               printed 0.8166 (truncated, not rounded). Conventions the thesis leaves implicit \
-              (SPEC errata): it states 25 kg per wheel but computes with the whole 100 kg \
+              (isocaster follows its numbers): it states 25 kg per wheel but computes with the whole 100 kg \
               (`load_sharing: single`); the swivel distance 0.019 m is not the design offset \
               0.02 m; the wheel radius 0.0625 m is not the 0.06 m of the chapter 4 plots; the \
               steering motor gets no safety factor while the drive motor gets 2.",

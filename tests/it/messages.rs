@@ -129,11 +129,13 @@ fn init_names_the_target_and_refuses_what_the_docs_forbid() {
         (o.status.code(), stderr(&o))
     };
     // An unwritable place: the message names the file asked for, not ours.
+    // An unwritable place is the user's input (exit 2), in the OS's words
+    // without its number.
     let (code, err) = run("/proc/nope.json");
-    assert_eq!(code, Some(1), "{err}");
+    assert_eq!(code, Some(2), "{err}");
     assert_eq!(
         err.trim_end(),
-        "error: cannot write /proc/nope.json: No such file or directory (os error 2)"
+        "error: init: cannot write /proc/nope.json: No such file or directory"
     );
     let (code, err) = run("/nonexistent/dir/x.json");
     assert_eq!(code, Some(2), "{err}");

@@ -366,6 +366,7 @@ pub struct Sweep {
     pub points: Vec<SweepPoint>,
     /// Index of the best point.
     pub best: Option<usize>,
+    pub no_effect: bool,
 }
 
 #[derive(Debug, Deserialize)]
