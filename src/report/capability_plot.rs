@@ -104,23 +104,31 @@ pub fn capability_svg(fig: &CapabilityFigure<'_>) -> Result<String> {
     });
     let lim = reach.max(tip_reach).max(friction.unwrap_or(0.0)).max(1e-9) * 1.12;
 
-    let (w, h) = (760u32, 930u32);
+    let (w, h) = (760u32, 950u32);
     let mut buf = String::new();
     {
         let root = SVGBackend::with_string(&mut buf, (w, h)).into_drawing_area();
         root.fill(&WHITE)?;
         let case = fig.case.map(|c| format!(" ({c})")).unwrap_or_default();
-        let title = format!(
-            "{}{case}: accelerations at θ̈ = 0, {} sample a = {:.1}°",
-            fig.name,
+        // Two lines: the design (and load case) in bold, then what is drawn,
+        // so that long names and case names fit the 760 px width.
+        let what = format!(
+            "accelerations at θ̈ = 0, {} sample a = {:.1}°",
             fig.steering,
             fig.sample_angle.to_degrees()
         );
-        let (top, rest) = root.split_vertically(40);
+        let (top, rest) = root.split_vertically(60);
         top.draw(&Text::new(
-            title,
-            ((w / 2) as i32, 22),
+            format!("{}{case}", fig.name),
+            ((w / 2) as i32, 20),
             TextStyle::from((FONT_FAMILY, 16.0 * 1.24, FontStyle::Bold).into_font())
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Center, VPos::Center)),
+        ))?;
+        top.draw(&Text::new(
+            what,
+            ((w / 2) as i32, 45),
+            TextStyle::from((FONT_FAMILY, 15.0).into_font())
                 .color(&BLACK)
                 .pos(Pos::new(HPos::Center, VPos::Center)),
         ))?;

@@ -657,6 +657,7 @@ fn every_shipped_problem_evaluates() {
         ("five-wheel", (k::FIVE_WHEEL, 1e-12)),
         ("free-placement", four),
         ("gear-ratio", (k::THESIS_FOUR_WHEEL_PHYSICAL, 1e-8)),
+        ("mobile-manipulator", (k::MOBILE_MANIPULATOR, 1e-8)),
         ("motor-limits", four),
         ("pareto-isotropy-torque", four),
         ("table-4-1", four),

@@ -91,6 +91,11 @@ pub mod kappa {
     /// A TidyBot++-class base (`problems/tidybot-class.json`, README), its
     /// 10 kg payload a body: SPEC 11.3's fact, to the 6 digits quoted.
     pub const TIDYBOT: f64 = 4.87147;
+    /// `problems/mobile-manipulator.json`'s own (starting) design: the
+    /// worst `full`-metric kappa_max over its three arm load cases. A
+    /// regression value (no outside source has this base), first computed
+    /// when the problem was added.
+    pub const MOBILE_MANIPULATOR: f64 = 2.613_812_229;
 }
 
 /// The kinematic simulation of SPEC 5 (thesis 3.4, Figs. 3.11–3.16): four
