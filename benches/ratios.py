@@ -33,6 +33,9 @@ def main():
         "n4_k360_heading_full",
         "n4_k360_physical",
         "n4_k360_capability",
+        "n4_k360_capability_spec8",
+        "candidate_load_cases_1",
+        "candidate_load_cases_3",
     ]}
     base = t["n4_k360_heading_translational"]
     rows = []
@@ -51,6 +54,10 @@ def main():
          f"<= {1.3 * 7 / 4:.3f}", t["n7_k360_heading_translational_offgrid"] <= 1.3 * 7 / 4 * base),
         ("physical / translational", t["n4_k360_physical"] / base, "<= 1.5", t["n4_k360_physical"] <= 1.5 * base),
         ("capability / translational", t["n4_k360_capability"] / base, "<= 5", t["n4_k360_capability"] <= 5 * base),
+        ("capability with at-rest values / without", t["n4_k360_capability"] / t["n4_k360_capability_spec8"],
+         "<= 1.5", t["n4_k360_capability"] <= 1.5 * t["n4_k360_capability_spec8"]),
+        ("3 load cases / 1 (a whole candidate)", t["candidate_load_cases_3"] / t["candidate_load_cases_1"],
+         "<= 3.5", t["candidate_load_cases_3"] <= 3.5 * t["candidate_load_cases_1"]),
     ]
     for name, us in t.items():
         print(f"{name:40} {us:9.3f} us")

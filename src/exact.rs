@@ -208,6 +208,26 @@ impl KernelDd {
     }
 }
 
+/// `Lambda^E(phi) = E_J^-T A E_J^-1` of a caster with a general constant
+/// joint-space inertia `a` (the physical model's `A_phys`, SPEC 7), from
+/// `s = sin phi`, `c = cos phi`, with the rows of `E_J^-1` of
+/// [`crate::physical::lambda_e`], in double-double.
+#[must_use]
+pub fn lambda_e_general(a: &[[Dd; 3]; 3], b: Dd, r: Dd, h: Dd, s: f64, c: f64) -> Sym3Dd {
+    let (s, c) = (Dd::from(s), Dd::from(c));
+    let k1 = [s / b, c / b, -(h * c) / b];
+    let k2 = [c / r, -(s / r), h * s / r];
+    let k3 = [-k1[0], -k1[1], Dd::from(1.0) - k1[2]];
+    let mut ak = [[Dd::default(); 3]; 3];
+    for m in 0..3 {
+        for (i, row) in a.iter().enumerate() {
+            ak[i][m] = row[0] * k1[m] + row[1] * k2[m] + row[2] * k3[m];
+        }
+    }
+    let e = |m: usize, n: usize| k1[m] * ak[0][n] + k2[m] * ak[1][n] + k3[m] * ak[2][n];
+    [e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)]
+}
+
 /// The Schur complement of `zz` (`Lambda_v` from `Lambda`) as
 /// `(m0, u, v)`: `m0 I + [[u, v], [v, -u]]`.
 #[must_use]

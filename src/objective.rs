@@ -567,11 +567,51 @@ pub fn evaluate_model(
             }
         }
         InertiaModel::Physical { physical, motors } => {
-            // No Schur complement: the translational block is read directly
-            // (the double-double path covers the thesis model only).
+            // No Schur complement: the translational block is read directly.
             let kernel = physical.kernel(p, motors);
             dispatch(&kernel, cfg.metric, ws, length);
-            ws.flag.fill(false);
+            // Absolute error bound of the fast path's matrices, as in the
+            // thesis branch: the series' entries (each bounded by the sum
+            // of its coefficients' magnitudes, 8-point DFT and evaluation
+            // carrying PHYSICAL_SERIES_ROUNDING of it), the cancellation
+            // inside `E_J^-T A E_J^-1` (`|A| |E_J^-1|^2`: a heavy rotor
+            // reflected through a small offset), and the chassis.
+            let [xx, xy, xz, yy, yz, zz] = kernel.series.entry_bounds();
+            let ch = kernel.chassis;
+            let a = physical.joint_inertia(p, motors);
+            let a_norm: f64 = a.iter().flatten().map(|v| v.abs()).sum();
+            let k_max = ((p.b + p.h) / p.b)
+                .max(p.h / p.r)
+                .max(1.0 / p.b)
+                .max(1.0 / p.r);
+            let ak = a_norm * k_max * k_max;
+            let n = betas.len() as f64;
+            let sr = PHYSICAL_SERIES_ROUNDING;
+            let delta = match cfg.metric {
+                Metric::Translational
+                | Metric::LinearAcceleration
+                | Metric::AngularAcceleration => {
+                    ROUNDING * (n * (sr * (xx + yy + 2.0 * xy) + ak) + ch.xx.abs() + ch.yy.abs())
+                }
+                Metric::Full => {
+                    let il = 1.0 / length;
+                    let series = xx + yy + 2.0 * xy + zz * il * il + 2.0 * (xz + yz) * il;
+                    let chassis = ch.xx.abs()
+                        + ch.yy.abs()
+                        + (ch.zz.abs() * il + 2.0 * (ch.xz.abs() + ch.yz.abs())) * il;
+                    ROUNDING * (n * (sr * series + ak * (1.0 + il).powi(2)) + chassis)
+                }
+            };
+            let threshold = 2.0 * delta / TOLERANCE;
+            let mut flagged = false;
+            for q in 0..ws.samples {
+                let f = ws.lo[q].is_nan() || ws.lo[q] <= threshold || !ws.kappa[q].is_finite();
+                ws.flag[q] = f;
+                flagged |= f;
+            }
+            if flagged {
+                refine_physical(p, physical, motors, cfg, ws);
+            }
         }
     }
     summarize(cfg, &ws.kappa)
@@ -646,22 +686,68 @@ pub const TOLERANCE: f64 = 1e-10;
 /// (`fast_path_agrees_with_double_double_across_the_domain`).
 const ROUNDING: f64 = 2.0 * f64::EPSILON;
 
+/// The physical model's series ([`crate::physical::PhysicalSeries`]) carry
+/// more rounding than the thesis's closed forms: each coefficient is an
+/// 8-point DFT (weights up to 1/4) of entries bounded by the coefficients'
+/// magnitude sum, and an entry sums five terms; 16 bounds both.
+const PHYSICAL_SERIES_ROUNDING: f64 = 16.0;
+
 /// Recomputes in double-double ([`crate::exact`]) every sample that the
 /// fast path flagged: those whose smallest eigenvalue is not above the
 /// threshold that the error bound sets, or that came out non-finite. The
 /// steering angles (as sines and cosines) are those of the fast path.
 fn refine(p: &CasterParams, cfg: &ObjectiveConfig, ws: &mut Workspace) {
-    use crate::exact::{Dd, KernelDd, kappa2, kappa3, schur_xy};
+    use crate::exact::KernelDd;
     let kernel = KernelDd::new(p);
-    let k = ws.samples;
     let l = cfg.characteristic_length.unwrap_or(p.h);
-    let il = Dd::from(1.0) / Dd::from(l);
+    refine_samples(cfg, ws, l, None, |s, c| kernel.lambda_e(s, c));
+}
+
+/// [`refine`] for the physical model (issue 18 item 7): `Lambda_aug =
+/// Lambda_chassis + sum_i R_i Lambda^E_i R_i^T` in double-double, with
+/// `A_phys` formed exactly ([`crate::physical::Physical::joint_inertia_dd`]),
+/// the translational metric read off the translational block (no Schur
+/// complement, as the fast path).
+fn refine_physical(
+    p: &CasterParams,
+    physical: &crate::physical::Physical,
+    motors: &crate::physical::MotorRotors,
+    cfg: &ObjectiveConfig,
+    ws: &mut Workspace,
+) {
+    use crate::exact::{Dd, lambda_e_general};
+    let a = physical.joint_inertia_dd(p, motors);
+    let (b, r, h) = (Dd::from(p.b), Dd::from(p.r), Dd::from(p.h));
+    let ch = physical.lambda_chassis();
+    let chassis = [ch.xx, ch.xy, ch.xz, ch.yy, ch.yz, ch.zz].map(Dd::from);
+    let l = cfg.characteristic_length.unwrap_or(p.h);
+    refine_samples(cfg, ws, l, Some(chassis), |s, c| {
+        lambda_e_general(&a, b, r, h, s, c)
+    });
+}
+
+/// The double-double recomputation of the flagged samples of `ws` from
+/// each caster's frame-{E} matrix `lambda_e(sin phi, cos phi)`. Without
+/// `chassis` (the thesis model) the translational metric is the sum of
+/// the casters' Schur complements (4.13); with it (the physical model), the
+/// chassis matrix in {B} is added and the translational block read off.
+fn refine_samples(
+    cfg: &ObjectiveConfig,
+    ws: &mut Workspace,
+    length: f64,
+    chassis: Option<crate::exact::Sym3Dd>,
+    lambda_e: impl Fn(f64, f64) -> crate::exact::Sym3Dd,
+) {
+    use crate::exact::{Dd, kappa2, kappa3, schur_xy};
+    let k = ws.samples;
+    let il = Dd::from(1.0) / Dd::from(length);
+    let schur = chassis.is_none() && !matches!(cfg.metric, Metric::Full);
     for q in 0..k {
         if !ws.flag[q] {
             continue;
         }
         let mut acc2 = [Dd::default(); 3];
-        let mut acc3 = [Dd::default(); 6];
+        let mut acc3 = chassis.unwrap_or([Dd::default(); 6]);
         for w in &ws.wheels {
             let (s, c) = match w.shift {
                 Some(m) => {
@@ -673,43 +759,51 @@ fn refine(p: &CasterParams, cfg: &ObjectiveConfig, ws: &mut Workspace) {
                     (sa * w.cb - ca * w.sb, ca * w.cb + sa * w.sb)
                 }
             };
-            let le = kernel.lambda_e(s, c);
-            match cfg.metric {
-                Metric::Translational
-                | Metric::LinearAcceleration
-                | Metric::AngularAcceleration => {
-                    let [m0, u, v] = schur_xy(&le);
-                    acc2[0] = acc2[0] + m0;
-                    acc2[1] = acc2[1] + u * w.c2 + v * w.s2;
-                    acc2[2] = acc2[2] + v * w.c2 - u * w.s2;
-                }
-                Metric::Full => {
-                    let [xx, xy, xz, yy, yz, zz] = le;
-                    let m0 = (xx + yy) * 0.5;
-                    let u = (xx - yy) * 0.5;
-                    let u2 = u * w.c2 + xy * w.s2;
-                    let v2 = xy * w.c2 - u * w.s2;
-                    let r = [
-                        m0 + u2,
-                        v2,
-                        xz * w.cb + yz * w.sb,
-                        m0 - u2,
-                        yz * w.cb - xz * w.sb,
-                        zz,
-                    ];
-                    for (a, x) in acc3.iter_mut().zip(r) {
-                        *a = *a + x;
-                    }
+            let le = lambda_e(s, c);
+            // The rotations by beta and 2 beta made orthogonal in
+            // double-double: `f64` cosines and sines miss `c^2 + s^2 = 1`
+            // by an ulp, which would scale a heavy rotor's share, and with
+            // it the smallest eigenvalue, by that much.
+            let unit = |c: f64, s: f64| {
+                let (c, s) = (Dd::from(c), Dd::from(s));
+                let n = (c * c + s * s).sqrt();
+                (c / n, s / n)
+            };
+            let (c2, s2) = unit(w.c2, w.s2);
+            if schur {
+                let [m0, u, v] = schur_xy(&le);
+                acc2[0] = acc2[0] + m0;
+                acc2[1] = acc2[1] + u * c2 + v * s2;
+                acc2[2] = acc2[2] + v * c2 - u * s2;
+            } else {
+                let (cb, sb) = unit(w.cb, w.sb);
+                let [xx, xy, xz, yy, yz, zz] = le;
+                let m0 = (xx + yy) * 0.5;
+                let u = (xx - yy) * 0.5;
+                let u2 = u * c2 + xy * s2;
+                let v2 = xy * c2 - u * s2;
+                let r = [
+                    m0 + u2,
+                    v2,
+                    xz * cb + yz * sb,
+                    m0 - u2,
+                    yz * cb - xz * sb,
+                    zz,
+                ];
+                for (a, x) in acc3.iter_mut().zip(r) {
+                    *a = *a + x;
                 }
             }
         }
-        ws.kappa[q] = match cfg.metric {
-            Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
-                kappa2(&acc2)
-            }
-            Metric::Full => {
+        ws.kappa[q] = match (cfg.metric, schur) {
+            (Metric::Full, _) => {
                 let [xx, xy, xz, yy, yz, zz] = acc3;
                 kappa3(&[xx, xy, xz * il, yy, yz * il, zz * il * il])
+            }
+            (_, true) => kappa2(&acc2),
+            (_, false) => {
+                let [xx, xy, _, yy, _, _] = acc3;
+                kappa2(&[(xx + yy) * 0.5, (xx - yy) * 0.5, xy])
             }
         };
     }

@@ -615,6 +615,42 @@ impl Physical {
         a
     }
 
+    /// [`Physical::joint_inertia`] in double-double: the fork and wheel
+    /// shares from their `f64` values, every rotor's `J g g^T` formed
+    /// exactly from its `f64` inputs (a heavy rotor's rank-one share stays
+    /// rank one, which is what the smallest eigenvalue of `Lambda_aug`
+    /// depends on).
+    #[must_use]
+    pub fn joint_inertia_dd(
+        &self,
+        p: &CasterParams,
+        motors: &MotorRotors,
+    ) -> [[crate::exact::Dd; 3]; 3] {
+        use crate::exact::Dd;
+        let (fork, wheel) = self.link_shares(p);
+        let mut a = [[Dd::default(); 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] = Dd::from(fork[i][j]) + Dd::from(wheel[i][j]);
+            }
+        }
+        let extra = [motors.drive(), motors.steer()];
+        for r in self.rotors().iter().chain(&extra) {
+            let g = [
+                Dd::from(r.chassis),
+                Dd::from(r.wheel),
+                Dd::from(r.steer) + Dd::from(r.chassis),
+            ];
+            let j = Dd::from(r.inertia);
+            for i in 0..3 {
+                for k in 0..3 {
+                    a[i][k] = a[i][k] + j * g[i] * g[k];
+                }
+            }
+        }
+        a
+    }
+
     /// Every body's share of `A_phys`, in the order fork, wheel,
     /// `physical.rotors`, drive motor rotor, steering motor rotor (the motors
     /// only when their inertia is not zero). Their sum is [`Physical::joint_inertia`].
@@ -801,6 +837,14 @@ impl PhysicalSeries {
             }
         }
         PhysicalSeries { coef }
+    }
+
+    /// A bound on each entry's magnitude at every angle, `[xx, xy, xz, yy,
+    /// yz, zz]`: the sum of its coefficients' magnitudes (for the error
+    /// bound of the fast path, `objective::evaluate_model`).
+    #[must_use]
+    pub fn entry_bounds(&self) -> [f64; 6] {
+        self.coef.map(|c| c.iter().map(|v| v.abs()).sum())
     }
 
     /// The coefficients as a [`Fourier3`] (no third harmonic).

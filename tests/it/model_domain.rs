@@ -200,3 +200,84 @@ fn wide_ratio_bounds_are_refused_and_wide_allowed_ones_are_searched() {
         "{best} vs the seed's {seed_objective}"
     );
 }
+
+/// The physical model's kappa near singular (issue 18 item 7): a heavy
+/// rotor reflected through a small offset makes `Lambda_aug` nearly
+/// singular; the fast path's error bound flags such samples and they are
+/// recomputed in double-double. The reference shares no code with the
+/// evaluation: under the heading pattern every caster points the way the
+/// base moves, so in that frame the translational block is
+/// `M I + n T_E` with `T_E` from the joint velocities of a pure
+/// translation `(vx, vy)` at `phi = 0`, `q_dot = (vy / b, vx / r, -vy / b)`:
+/// the fork and wheel give `diag(A_rr / r^2, A_ss / b^2)` and each rotor,
+/// turning at `c_rho vx / r - c_phi vy / b`, its rank-one share; whatever
+/// the placement, every heading gives the same kappa.
+#[test]
+fn a_nearly_singular_physical_base_is_computed_to_1e_9() {
+    use isocaster::exact::Dd;
+    let (b, r, h, t, m1, m2) = (0.023, 0.061, 0.27, 0.03, 1.3, 2.1);
+    let (mass, e, fork_yaw, spin, wheel_yaw) = (37.0, 0.017, 0.0031, 0.0024, 0.0013);
+    let dir = tempfile::tempdir().unwrap();
+    // (rotors as (J, c_phi, c_rho), placement angles in degrees)
+    let cases: [(&[(f64, f64, f64)], [f64; 4]); 4] = [
+        (&[(1e6, 1e4, 0.0)], [0.0, 90.0, 180.0, 270.0]),
+        (&[(1e6, 1e4, 0.0)], [0.0, 97.3, 181.1, 265.9]),
+        (&[(3.7e2, 2.3e3, 1.7e2), (5.1e-5, 12.8, 0.0)], [0.0, 90.0, 180.0, 270.0]),
+        // An ordinary base: the fast path alone, the same answer.
+        (&[(5.8e-5, 12.8, 0.0), (5.8e-5, 0.0, 8.14)], [12.0, 101.0, 199.0, 288.0]),
+    ];
+    for (rotors, angles) in cases {
+        let rot: Vec<Value> = rotors
+            .iter()
+            .map(|&(j, s, w)| json!({"inertia": j, "steer": s, "wheel": w}))
+            .collect();
+        let pf = json!({
+            "name": "heavy-rotor",
+            "model": "physical",
+            "wheels": {"count": 4, "placement": {"angles_deg": angles}},
+            "design": {"b": b, "r": r, "h": h, "t": t, "m1": m1, "m2": m2},
+            "physical": {
+                "chassis": {"mass": mass, "yaw_inertia": 1.9},
+                "fork": {"com_offset": e, "yaw_inertia": fork_yaw},
+                "wheel": {"spin_inertia": spin, "yaw_inertia": wheel_yaw},
+                "rotors": rot
+            },
+            "objective": {"metric": "translational", "steering": "heading", "samples": 36}
+        });
+        let path = dir.path().join("p.json");
+        std::fs::write(&path, pf.to_string()).unwrap();
+        let o = bin()
+            .args(["evaluate", path.to_str().unwrap(), "--json"])
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+        let got = v["metrics"]["kappa_max"].as_f64().unwrap();
+        let kmin = v["metrics"]["kappa_min"].as_f64().unwrap();
+        // The reference, in double-double.
+        let d = Dd::from;
+        let (bd, rd) = (d(b), d(r));
+        let a_ss = d(wheel_yaw) + d(fork_yaw) + d(m2) * d(e) * d(e);
+        let a_rr = (d(m1) + d(m2)) * rd * rd + d(spin);
+        let (mut txx, mut txy, mut tyy) = (a_rr / (rd * rd), d(0.0), a_ss / (bd * bd));
+        for &(j, s, w) in rotors {
+            // Rate per unit vx: c_rho / r; per unit vy: -c_phi / b.
+            let (gx, gy) = (d(w) / rd, -(d(s) / bd));
+            txx = txx + d(j) * gx * gx;
+            txy = txy + d(j) * gx * gy;
+            tyy = tyy + d(j) * gy * gy;
+        }
+        let n = d(4.0);
+        let (txx, txy, tyy) = (d(mass) + n * txx, n * txy, d(mass) + n * tyy);
+        let m0 = (txx + tyy) * 0.5;
+        let u = (txx - tyy) * 0.5;
+        let hi = m0 + (u * u + txy * txy).sqrt();
+        let lo = (txx * tyy - txy * txy) / hi;
+        let want = (hi / lo).to_f64();
+        let rel = |x: f64| (x - want).abs() / want;
+        assert!(
+            rel(got) <= 1e-9 && rel(kmin) <= 1e-9,
+            "{rotors:?} at {angles:?}: kappa max {got:e}, min {kmin:e}, reference {want:e}"
+        );
+    }
+}
