@@ -18,6 +18,7 @@ mod constant;
 mod export;
 mod fast_paths;
 mod files_reference;
+mod flat;
 mod gear_pareto;
 mod interrupts;
 mod math;
