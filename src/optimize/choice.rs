@@ -179,9 +179,36 @@ pub fn run_plan_exhaustive(plan: &Plan, shared: &JobMonitor) -> PlanResult {
     pr
 }
 
+/// Relative difference below which two feasible combinations' objectives
+/// tie: rounding in the last digits must not decide the pick (and the
+/// choice by bounds and the exhaustive one then pick the same).
+pub const TIE: f64 = 1e-12;
+
+/// `ranked` (combination indices, best first) with the feasible ones that
+/// tie with the best ([`TIE`]) in combination order.
+fn ties_in_order(mut ranked: Vec<usize>, results: &[JobResult]) -> Vec<usize> {
+    let Some(&top) = ranked.first() else {
+        return ranked;
+    };
+    let a = results[top].best().assessment;
+    if !a.feasible() {
+        return ranked;
+    }
+    let tied = ranked
+        .iter()
+        .take_while(|&&i| {
+            let b = results[i].best().assessment;
+            b.feasible() && b.objective <= a.objective + TIE * a.objective.abs()
+        })
+        .count();
+    ranked[..tied].sort_unstable();
+    ranked
+}
+
 /// The plan's result from every combination's result and status: the
 /// finished ones ranked ([`crate::sizing::feasible_first`], ties in
-/// combination order), then the skipped ones in combination order, then
+/// combination order; the feasible ones within [`TIE`] of the best in
+/// combination order too), then the skipped ones in combination order, then
 /// the others (interrupted, not run). The chosen one is the best finished,
 /// or (none finished) the best so far of the interrupted ones, or the
 /// first combination's own design. Wall time left 0 for the caller.
@@ -203,7 +230,7 @@ pub(crate) fn rank(
         v.sort_by(better);
         v
     };
-    let finished = of(RunStatus::Finished);
+    let finished = ties_in_order(of(RunStatus::Finished), &results);
     let best = finished
         .first()
         .or(of(RunStatus::Interrupted).first())
@@ -321,4 +348,61 @@ pub fn result_file<'a>(
         }
     }
     (rf, e, res)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::optimize::problem::Assessment;
+    use crate::optimize::solvers::StartResult;
+
+    fn result(objective: f64, feasible: bool) -> JobResult {
+        let assessment = Assessment {
+            objective,
+            feasible,
+            violation: if feasible { 0.0 } else { 0.5 },
+            max_g: if feasible { -0.1 } else { 0.5 },
+            cost: objective,
+        };
+        JobResult {
+            best: 0,
+            starts: vec![StartResult {
+                start: 0,
+                seed: 1,
+                evaluations: 10,
+                x: vec![0.5],
+                assessment,
+                history: Vec::new(),
+                solver_error: None,
+                cut_short: false,
+            }],
+            planned_starts: 1,
+            evaluations: 10,
+            wall_time_s: 0.0,
+            interrupted: false,
+            status: RunStatus::Finished,
+            threads: 1,
+        }
+    }
+
+    /// Objectives within 1e-12 of the best tie and go in combination
+    /// order; one 2e-12 above does not join them, nor an infeasible one.
+    #[test]
+    fn ties_with_the_best_go_in_combination_order() {
+        let results = vec![
+            result(1.0 + 2e-12, true),
+            result(1.0 + 3e-16, true),
+            result(1.0, true),
+            result(0.5, false),
+            result(1.0 + 4e-13, true),
+        ];
+        assert_eq!(
+            ties_in_order(vec![2, 1, 4, 0, 3], &results),
+            [1, 2, 4, 0, 3]
+        );
+        // No feasible best: the order stays.
+        let results = vec![result(2.0, false), result(1.0, false)];
+        assert_eq!(ties_in_order(vec![1, 0], &results), [1, 0]);
+        assert!(ties_in_order(Vec::new(), &results).is_empty());
+    }
 }

@@ -219,7 +219,8 @@ fn a_nearly_singular_physical_base_is_computed_to_1e_9() {
     let (mass, e, fork_yaw, spin, wheel_yaw) = (37.0, 0.017, 0.0031, 0.0024, 0.0013);
     let dir = tempfile::tempdir().unwrap();
     // (rotors as (J, c_phi, c_rho), placement angles in degrees)
-    let cases: [(&[(f64, f64, f64)], [f64; 4]); 4] = [
+    type Case<'a> = (&'a [(f64, f64, f64)], [f64; 4]);
+    let cases: [Case; 4] = [
         (&[(1e6, 1e4, 0.0)], [0.0, 90.0, 180.0, 270.0]),
         (&[(1e6, 1e4, 0.0)], [0.0, 97.3, 181.1, 265.9]),
         (
