@@ -98,6 +98,9 @@ pub struct ContactTrig {
     plan: Option<(usize, crate::objective::Steering)>,
     /// `(sin, cos)` of sample `k`, wheel `i` at `k * betas.len() + i`.
     table: Vec<(f64, f64)>,
+    /// The smallest sample of the last [`support_distance`], computed first
+    /// by the next.
+    last_sample: usize,
 }
 
 impl ContactTrig {
@@ -141,22 +144,51 @@ pub fn support_distance(
     sorted: &mut Vec<[f64; 2]>,
     hull: &mut Vec<[f64; 2]>,
 ) -> Extreme {
-    let mut best = Extreme {
-        value: f64::INFINITY,
-        sample: 0,
-    };
     axes.clear();
     axes.extend(betas.iter().map(|&beta| steering_axis_position(p.h, beta)));
     let n = betas.len();
+    let samples = plan.samples;
+    let first = trig.last_sample.min(samples.saturating_sub(1));
     let table = trig.of(betas, plan);
-    for k in 0..plan.samples {
+    let at = |k: usize, contacts: &mut Vec<[f64; 2]>, sorted: &mut _, hull: &mut _| {
         contacts.clear();
         for (q, &(s, c)) in axes.iter().zip(&table[k * n..(k + 1) * n]) {
             contacts.push([q[0] - p.b * c, q[1] + p.b * s]);
         }
         crate::stability::convex_hull_into(contacts, sorted, hull);
-        let d = signed_distance(hull, com);
-        if d.is_nan() || d < best.value {
+        signed_distance(hull, com)
+    };
+    // Between samples every contact moves along its circle of radius b by
+    // at most b times the angle between them, and the signed distance by no
+    // more: a sample whose bound from the last computed one exceeds the
+    // best so far is not the smallest and is not computed. The last call's
+    // smallest sample is computed first, so the best starts near the end.
+    let step = p.b * std::f64::consts::TAU / samples as f64;
+    let mut best = Extreme {
+        value: f64::INFINITY,
+        sample: 0,
+    };
+    let mut anchor = None;
+    if samples > 0 {
+        let d = at(first, contacts, sorted, hull);
+        if !d.is_nan() {
+            best = Extreme {
+                value: d,
+                sample: first,
+            };
+            anchor = Some((first, d));
+        }
+    }
+    for k in 0..samples {
+        if let Some((j, dj)) = anchor {
+            let apart = k.abs_diff(j).min(samples - k.abs_diff(j)) as f64;
+            let margin = 1e-9 * (dj.abs() + p.b + p.h);
+            if k == first || dj - step * apart - margin > best.value {
+                continue;
+            }
+        }
+        let d = at(k, contacts, sorted, hull);
+        if d.is_nan() || d < best.value || (d == best.value && k < best.sample) {
             best = Extreme {
                 value: d,
                 sample: k,
@@ -165,6 +197,106 @@ pub fn support_distance(
                 break;
             }
         }
+        if anchor.is_some() {
+            anchor = Some((k, d));
+        }
     }
+    trig.last_sample = best.sample;
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::objective::Steering;
+
+    /// Every sample's signed distance, the smallest and its first sample:
+    /// what [`support_distance`] skips samples to find.
+    fn every_sample(
+        p: &CasterParams,
+        betas: &[f64],
+        plan: &SamplingPlan,
+        com: [f64; 2],
+    ) -> Extreme {
+        let mut best = Extreme {
+            value: f64::INFINITY,
+            sample: 0,
+        };
+        for k in 0..plan.samples {
+            let phis = plan.steering_angles(betas, k);
+            let d = signed_distance(&convex_hull(&contact_points(p, betas, &phis)), com);
+            if d < best.value {
+                best = Extreme {
+                    value: d,
+                    sample: k,
+                };
+            }
+        }
+        best
+    }
+
+    /// On 400 seeded bases (2 to 7 wheels, both steering patterns, centres
+    /// of mass inside and outside, one scratch space carried from design to
+    /// design as in a job) the skipping search finds the same value and
+    /// sample as every sample does, bit for bit.
+    #[test]
+    fn support_distance_equals_every_sample() {
+        let mut z = 0x2545_f491_4f6c_dd1d_u64;
+        let mut u = move || {
+            z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut x = z;
+            x = (x ^ (x >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            x = (x ^ (x >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            ((x ^ (x >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut trig = ContactTrig::default();
+        let (mut axes, mut contacts, mut sorted, mut hull) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for case in 0..400 {
+            let n = 2 + case % 6;
+            let mut p = CasterParams::thesis();
+            p.b = 0.005 + 0.1 * u();
+            p.h = 0.1 + 0.4 * u();
+            // Repeat a base now and then, as a job does near its optimum.
+            let betas: Vec<f64> = (0..n)
+                .map(|i| {
+                    let even = std::f64::consts::TAU * i as f64 / n as f64;
+                    if case % 3 == 0 {
+                        even
+                    } else {
+                        even + 0.6 * (u() - 0.5)
+                    }
+                })
+                .collect();
+            let steering = if case % 2 == 0 {
+                Steering::Heading
+            } else {
+                Steering::Common
+            };
+            let plan = SamplingPlan {
+                steering,
+                samples: [1, 7, 36, 360][case % 4],
+            };
+            let com = [0.3 * (u() - 0.5) * p.h, 0.3 * (u() - 0.5) * p.h];
+            let com = if case % 5 == 0 { [1.5 * p.h, 0.0] } else { com };
+            let want = every_sample(&p, &betas, &plan, com);
+            let got = support_distance(
+                &p,
+                &betas,
+                &plan,
+                com,
+                &mut trig,
+                &mut axes,
+                &mut contacts,
+                &mut sorted,
+                &mut hull,
+            );
+            assert_eq!(
+                got.value.to_bits(),
+                want.value.to_bits(),
+                "case {case}: {got:?} vs {want:?}"
+            );
+            assert_eq!(got.sample, want.sample, "case {case}");
+        }
+    }
 }
