@@ -99,13 +99,17 @@ fn bench_candidate(c: &mut Criterion) {
     // Load cases: `problems/mobile-manipulator.json` (three arm cases) and
     // the same job with its first case alone; the target is 3 cases at
     // most 3.5x one.
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/mobile-manipulator.json");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/mobile-manipulator.json");
     let three = isocaster::spec::read(&path).expect("shipped problem");
     let mut one = three.clone();
     if let Some(cases) = &mut one.load_cases {
         cases.truncate(1);
     }
-    for (name, pf) in [("candidate_load_cases_3", three), ("candidate_load_cases_1", one)] {
+    for (name, pf) in [
+        ("candidate_load_cases_3", three),
+        ("candidate_load_cases_1", one),
+    ] {
         let job = Job::prepare(&pf, &path, &Overrides::default()).expect("valid problem");
         let shared = JobMonitor::new();
         let ev = Evaluator::new(&job, &shared);

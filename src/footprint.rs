@@ -150,10 +150,6 @@ impl<'de> Deserialize<'de> for Outline {
     }
 }
 
-fn is_zero(x: &f64) -> bool {
-    *x == 0.0
-}
-
 /// The top-level `geometry` block (SPEC 11.1).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -163,11 +159,11 @@ pub struct GeometrySpec {
     pub outline: Option<Outline>,
     /// The gap `c` kept between a swept circle and the outline, and between
     /// two swept circles [m] (default 0).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub clearance: f64,
     /// Smallest radius swept about a steering axis [m]: the housing or
     /// fork, when it reaches beyond the wheel (default 0).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub housing_radius: f64,
 }
 

@@ -41,12 +41,8 @@ pub struct CasterParams {
     /// Link 3 (the share of the base carried by this module) mass [kg].
     /// Thesis model only: the physical model's chassis replaces it, and a
     /// physical design omits it (read as 0).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub m3: f64,
-}
-
-fn is_zero(x: &f64) -> bool {
-    *x == 0.0
 }
 
 /// One design parameter of [`CasterParams`]: the single table that

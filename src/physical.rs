@@ -85,10 +85,6 @@ pub struct WheelSpec {
     pub yaw_inertia: Option<f64>,
 }
 
-fn is_zero(x: &f64) -> bool {
-    *x == 0.0
-}
-
 /// One entry of `physical.rotors`: a rotating element of every caster with
 /// inertia `J` about its own axis and absolute rate
 /// `omega = steer phi_dot + wheel rho_dot + chassis theta_dot`.
@@ -101,13 +97,13 @@ pub struct RotorSpec {
     /// Inertia `J_k` about its own axis [kg m^2].
     pub inertia: f64,
     /// `c_phi`: rate per unit steering rate (relative to the chassis).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub steer: f64,
     /// `c_rho`: rate per unit wheel rate (relative to the fork).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub wheel: f64,
     /// `c_theta`: rate per unit chassis yaw rate.
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub chassis: f64,
 }
 

@@ -33,10 +33,6 @@ fn default_one() -> f64 {
 fn default_true() -> bool {
     true
 }
-fn is_zero(x: &f64) -> bool {
-    *x == 0.0
-}
-
 /// How the load is shared among the wheels (SPEC 3).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -79,12 +75,12 @@ pub struct DriveSpec {
     #[serde(default = "default_one")]
     pub safety_factor: f64,
     /// Linear acceleration `a` [m/s^2] that sets the peak torque (default 0).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub acceleration: f64,
     /// Coupling `C` of the drive motor to the steering rate (SPEC 7): the
     /// drive rotor turns at `G_drive rho_dot + C phi_dot`. Non-zero when the
     /// drive passes through the steering axis (default 0).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub coupling: f64,
     /// The motor: ratings or a catalogue motor (SPEC 10); `None`: no drive constraints.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -114,7 +110,7 @@ pub struct SteerSpec {
     pub safety_factor: f64,
     /// Angular acceleration `alpha` about the steering axis [rad/s^2] that
     /// sets the peak torque (default 0).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub angular_acceleration: f64,
     /// The motor: ratings or a catalogue motor (SPEC 10); `None`: no steering constraints.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -207,7 +203,7 @@ pub struct SizingSpec {
     pub include_link_masses: bool,
     /// The largest yaw rate of the base [rad/s] that `"turn_rate":
     /// "kinematic"` sizes the steering for (SPEC 11.2; default 0).
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
     pub yaw_rate_max: f64,
     pub drive: DriveSpec,
     pub steer: SteerSpec,
@@ -507,11 +503,11 @@ pub struct MotorSizing {
     /// Motor-side torque that accelerates the motor's own rotor [N m]
     /// (physical model: `J_d G_drive a / r` or `J_s G_steer alpha`, SPEC 7),
     /// included in the peak torque before the safety factor; 0 otherwise.
-    #[serde(skip_serializing_if = "is_zero")]
+    #[serde(skip_serializing_if = "crate::strict::is_zero")]
     pub rotor_torque: f64,
     /// The rotor inertia reflected to the wheel side, `J G^2` [kg m^2]
     /// (physical model; 0 otherwise).
-    #[serde(skip_serializing_if = "is_zero")]
+    #[serde(skip_serializing_if = "crate::strict::is_zero")]
     pub reflected_inertia: f64,
     /// The torque-speed line of a catalogue motor (SPEC 10): the speed
     /// constraint is then the line check.

@@ -285,6 +285,14 @@ pub fn humanize(msg: &str) -> String {
     s
 }
 
+/// Whether `x` is exactly zero: serde's `skip_serializing_if` for optional
+/// numbers whose default is 0 (one definition for every file schema).
+#[must_use]
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde passes a reference
+pub fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
 #[cfg(test)]
 mod tests {
     use super::humanize;

@@ -41,7 +41,10 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
     let mut notes = job.notes.clone();
     let names = job.space.names();
     for f in &flat {
-        let (name, unit) = (&names[f.index], super::active::variable_unit(&names[f.index]));
+        let (name, unit) = (
+            &names[f.index],
+            super::active::variable_unit(&names[f.index]),
+        );
         let v = x[f.index];
         let kept = if v == job.x0[f.index] {
             "kept at the problem's value"

@@ -153,10 +153,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         }
     }
     if let Some(a) = &e.acceleration {
-        let _ = writeln!(
-            s,
-            "\nAcceleration capability (minimum over the samples)"
-        );
+        let _ = writeln!(s, "\nAcceleration capability (minimum over the samples)");
         let _ = writeln!(s, "  linear_min    {} m/s^2", num(a.linear_min, 5));
         let _ = writeln!(s, "  angular_min   {} rad/s^2", num(a.angular_min, 5));
         if let Some(v) = a.linear_along {

@@ -1340,7 +1340,10 @@ fn init_failures_name_the_target_and_exit_2() {
         assert_eq!(err.lines().count(), 1, "{t}: {err}");
         assert!(err.contains(want), "{t}: {err}");
         // Not the temporary file beside it (`.NAME.PID.tmp`), no OS number.
-        assert!(!err.contains(".tmp ") && !err.ends_with(".tmp\n"), "{t}: {err}");
+        assert!(
+            !err.contains(".tmp ") && !err.ends_with(".tmp\n"),
+            "{t}: {err}"
+        );
         assert!(!err.contains("os error"), "{t}: {err}");
         if !t.starts_with("/proc") {
             let shown = if want.starts_with("does not") {

@@ -219,12 +219,19 @@ fn a_nearly_singular_physical_base_is_computed_to_1e_9() {
     let (mass, e, fork_yaw, spin, wheel_yaw) = (37.0, 0.017, 0.0031, 0.0024, 0.0013);
     let dir = tempfile::tempdir().unwrap();
     // (rotors as (J, c_phi, c_rho), placement angles in degrees)
-    let cases: [(&[(f64, f64, f64)], [f64; 4]); 4] = [
+    type Rotors<'a> = &'a [(f64, f64, f64)];
+    let cases: [(Rotors, [f64; 4]); 4] = [
         (&[(1e6, 1e4, 0.0)], [0.0, 90.0, 180.0, 270.0]),
         (&[(1e6, 1e4, 0.0)], [0.0, 97.3, 181.1, 265.9]),
-        (&[(3.7e2, 2.3e3, 1.7e2), (5.1e-5, 12.8, 0.0)], [0.0, 90.0, 180.0, 270.0]),
+        (
+            &[(3.7e2, 2.3e3, 1.7e2), (5.1e-5, 12.8, 0.0)],
+            [0.0, 90.0, 180.0, 270.0],
+        ),
         // An ordinary base: the fast path alone, the same answer.
-        (&[(5.8e-5, 12.8, 0.0), (5.8e-5, 0.0, 8.14)], [12.0, 101.0, 199.0, 288.0]),
+        (
+            &[(5.8e-5, 12.8, 0.0), (5.8e-5, 0.0, 8.14)],
+            [12.0, 101.0, 199.0, 288.0],
+        ),
     ];
     for (rotors, angles) in cases {
         let rot: Vec<Value> = rotors
