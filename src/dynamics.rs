@@ -30,6 +30,14 @@ impl LinkInertias {
             i3: p.m3 * (4.0 * p.h * p.h + p.w * p.w) / 12.0,
         }
     }
+
+    /// The wheel's inertia about its axle as a uniform disk, `m1 r^2 / 2`:
+    /// the default spin inertia (SPEC 7) and the one the thesis's sizing
+    /// accelerates (A.5).
+    #[must_use]
+    pub fn wheel_spin(p: &CasterParams) -> f64 {
+        0.5 * p.m1 * p.r * p.r
+    }
 }
 
 /// The coefficients of `A(phi)` that do not depend on `phi`, so that

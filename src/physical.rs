@@ -569,7 +569,7 @@ impl Physical {
             e: self.fork_offset.unwrap_or(p.b),
             fork_yaw: self.fork_yaw.unwrap_or(li.i2),
             wheel_yaw: self.wheel_yaw.unwrap_or(li.i1),
-            wheel_spin: self.wheel_spin.unwrap_or(0.5 * p.m1 * p.r * p.r),
+            wheel_spin: self.wheel_spin.unwrap_or(LinkInertias::wheel_spin(p)),
         }
     }
 

@@ -587,7 +587,9 @@ pub fn size_model(
     let g_drive = d.gear_ratio();
     let f_roll = d.rolling_coefficient * weight;
     let t_roll = f_roll * p.r;
-    let i_spin = caster.map_or(0.5 * p.m1 * p.r * p.r, |c| c.wheel_spin);
+    let i_spin = caster.map_or(crate::dynamics::LinkInertias::wheel_spin(p), |c| {
+        c.wheel_spin
+    });
     let t_acc = load_mass * d.acceleration * p.r + i_spin * d.acceleration / p.r;
     let wheel_rpm = 60.0 * d.v_max / (std::f64::consts::TAU * p.r);
     let mut drive = motor(
