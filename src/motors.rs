@@ -190,6 +190,175 @@ struct Row<'a> {
 /// motor sheet and in `evaluate`'s summary.
 pub const MARGIN_CONVENTION: &str = "Margin = 1 - required / rating, the share of the rating left unused; it is -g of the constraint g = required / rating - 1 (a torque margin of +40.1 % is g = -0.401), and a negative margin (g > 0) fails.";
 
+/// A margin under this share [%] is flagged on the sheet as tight.
+pub const TIGHT_MARGIN_PCT: f64 = 10.0;
+
+/// The limits of the constraints a motor sheet lists beyond the motors'
+/// ratings: from the design file's `constraints` block.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SheetLimits {
+    /// `constraints.acceleration_min` [m/s^2] (`acceleration`, `tip_over`).
+    pub acceleration_min: Option<f64>,
+    /// `constraints.angular_acceleration_min` [rad/s^2].
+    pub angular_acceleration_min: Option<f64>,
+    /// `constraints.stability_margin_min` [of h].
+    pub margin_min: Option<f64>,
+}
+
+impl SheetLimits {
+    /// The limits of design `d`.
+    #[must_use]
+    pub fn of(d: &crate::design::Design) -> Self {
+        SheetLimits {
+            acceleration_min: d.limits.acceleration_min,
+            angular_acceleration_min: d.limits.angular_acceleration_min,
+            margin_min: d.margin_min,
+        }
+    }
+}
+
+/// One line of the sheet's constraint table: what is bounded, its value,
+/// its limit and the margin.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Check {
+    /// The constraint's name (`drive_torque`, `tip_over`, ...).
+    pub name: &'static str,
+    /// What is bounded and how, with its unit, e.g. `"continuous drive
+    /// motor torque [N m] <= rated torque"`.
+    pub what: &'static str,
+    /// The value the constraint measured.
+    pub value: f64,
+    /// Its limit (NaN when unknown).
+    pub limit: f64,
+    /// The constraint value `g` (met when `<= 0`).
+    pub g: f64,
+}
+
+impl Check {
+    /// Margin in percent, `-100 g`: for an upper bound `1 - value / limit`,
+    /// for a lower bound `1 - limit / value`, for the stability margin
+    /// `(margin - margin_min) / margin_min`.
+    #[must_use]
+    pub fn margin_pct(&self) -> f64 {
+        -100.0 * self.g
+    }
+
+    /// `**fails: -3.0 % margin**` below 0, `**tight: 3.0 % margin**`
+    /// below [`TIGHT_MARGIN_PCT`], empty otherwise.
+    #[must_use]
+    pub fn flag(&self) -> String {
+        margin_flag(self.margin_pct())
+    }
+}
+
+/// The flag of a margin of `pct` percent (see [`Check::flag`]).
+fn margin_flag(pct: f64) -> String {
+    if pct.is_nan() || pct < 0.0 {
+        format!("**fails: {} margin**", fmt_pct(Some(pct)))
+    } else if pct < TIGHT_MARGIN_PCT {
+        format!("**tight: {} margin**", fmt_pct(Some(pct)))
+    } else {
+        String::new()
+    }
+}
+
+/// The checks of the motor sheet: every constraint in `c` that involves a
+/// motor ([`ConstraintKind::on_motor_sheet`]) with its value and limit.
+/// The value is the one the constraint measured, recovered from `g` and
+/// the limit (`g = value / limit - 1` for an upper bound, `limit / value -
+/// 1` for a lower one), so that value, limit and margin agree with `g`
+/// whichever load case decided it.
+#[must_use]
+pub fn checks(sizing: &Sizing, c: &Constraints, limits: &SheetLimits) -> Vec<Check> {
+    use ConstraintKind as K;
+    let upper = |limit: f64, g: f64| limit * (1.0 + g);
+    let lower = |limit: f64, g: f64| limit / (1.0 + g);
+    let rating = |m: &MotorSizing, which: u8| -> f64 {
+        let Some(r) = m.rating else { return f64::NAN };
+        match (which, m.line) {
+            (0, _) => r.rated_torque,
+            (1, _) => r.peak(),
+            (2, Some(l)) => l.speed_at_torque(m.motor_torque),
+            (2, None) => r.max_speed_rpm,
+            (_, Some(l)) => l.speed_at_torque(m.motor_peak_torque),
+            (_, None) => f64::NAN,
+        }
+    };
+    c.iter()
+        .filter_map(|(k, g)| {
+            let (what, limit, value) = match k {
+                K::DriveTorque => {
+                    let l = rating(&sizing.drive, 0);
+                    ("continuous drive motor torque [N m] <= rated torque", l, upper(l, g))
+                }
+                K::DrivePeakTorque => {
+                    let l = rating(&sizing.drive, 1);
+                    ("peak drive motor torque [N m] <= peak rating", l, upper(l, g))
+                }
+                K::DriveSpeed => {
+                    let l = rating(&sizing.drive, 2);
+                    ("drive motor speed [rpm] <= speed limit at the continuous torque", l, upper(l, g))
+                }
+                K::DrivePeakSpeed => {
+                    let l = rating(&sizing.drive, 3);
+                    ("drive motor speed [rpm] <= line speed at the peak torque", l, upper(l, g))
+                }
+                K::SteerTorque => {
+                    let l = rating(&sizing.steer, 0);
+                    ("continuous steering motor torque [N m] <= rated torque", l, upper(l, g))
+                }
+                K::SteerPeakTorque => {
+                    let l = rating(&sizing.steer, 1);
+                    ("peak steering motor torque [N m] <= peak rating", l, upper(l, g))
+                }
+                K::SteerSpeed => {
+                    let l = rating(&sizing.steer, 2);
+                    ("steering motor speed [rpm] <= speed limit at the continuous torque", l, upper(l, g))
+                }
+                K::SteerPeakSpeed => {
+                    let l = rating(&sizing.steer, 3);
+                    ("steering motor speed [rpm] <= line speed at the peak torque", l, upper(l, g))
+                }
+                K::StabilityMargin => {
+                    let l = limits.margin_min.unwrap_or(f64::NAN);
+                    let scale = if l == 0.0 { 1.0 } else { l.abs() };
+                    ("stability margin [of h] >= stability_margin_min", l, l - g * scale)
+                }
+                K::Acceleration => {
+                    let l = limits.acceleration_min.unwrap_or(f64::NAN);
+                    ("acceleration the motors reach in every direction, linear_min [m/s^2] >= acceleration_min", l, lower(l, g))
+                }
+                K::TipOver => {
+                    let l = limits.acceleration_min.unwrap_or(f64::NAN);
+                    ("acceleration that tips the base, tip_over [m/s^2] >= acceleration_min", l, lower(l, g))
+                }
+                K::AngularAcceleration => {
+                    let l = limits.angular_acceleration_min.unwrap_or(f64::NAN);
+                    ("angular acceleration the motors reach, angular_min [rad/s^2] >= angular_acceleration_min", l, lower(l, g))
+                }
+                K::MotorsTip => (
+                    "tip_ratio: peak-torque acceleration over the tip-over limit <= 1 (motors_cannot_tip)",
+                    1.0,
+                    upper(1.0, g),
+                ),
+                K::MotorsSlip => (
+                    "slip_ratio: peak-torque acceleration over mu g <= 1 (motors_cannot_slip)",
+                    1.0,
+                    upper(1.0, g),
+                ),
+                _ => return None,
+            };
+            Some(Check {
+                name: k.name(),
+                what,
+                value,
+                limit,
+                g,
+            })
+        })
+        .collect()
+}
+
 /// Margin in percent, `(1 - required / rating) * 100` (`-100 g`); `None`
 /// without a rating or when undefined.
 fn margin_pct(rating: Option<f64>, required: f64) -> Option<f64> {
@@ -422,6 +591,16 @@ fn fmt_opt(v: Option<f64>) -> String {
     v.map(format::sheet).unwrap_or_else(|| "—".into())
 }
 
+/// [`fmt_pct`] with the flag of a margin under [`TIGHT_MARGIN_PCT`]
+/// (`+0.0 % **tight**`).
+fn flagged_pct(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x.is_nan() || x < 0.0 => format!("{} **fails**", fmt_pct(v)),
+        Some(x) if x < TIGHT_MARGIN_PCT => format!("{} **tight**", fmt_pct(v)),
+        _ => fmt_pct(v),
+    }
+}
+
 fn fmt_pct(v: Option<f64>) -> String {
     v.map(|x| format!("{:+.1} %", x))
         .unwrap_or_else(|| "—".into())
@@ -551,7 +730,11 @@ fn steering_rate_note(p: &CasterParams, spec: &SizingSpec, sizing: &Sizing) -> S
 
 /// The Markdown sheet: design parameters, sizing inputs, a summary table
 /// with one row per motor (`| drive | ...` and `| steer | ...`), the
-/// derivation of each requirement, and the constraints.
+/// derivation of each requirement, and the constraints: every one that
+/// involves a motor ([`checks`], with `limits` for those beyond the
+/// ratings) with its value, limit and margin, a margin under
+/// [`TIGHT_MARGIN_PCT`] flagged in bold, and the tight ones named again
+/// under the summary.
 #[must_use]
 pub fn markdown(
     name: &str,
@@ -560,8 +743,10 @@ pub fn markdown(
     spec: &SizingSpec,
     sizing: &Sizing,
     constraints: &Constraints,
+    limits: &SheetLimits,
 ) -> String {
     let rs = rows(spec, sizing, constraints);
+    let checks = checks(sizing, constraints, limits);
     let mut o = String::new();
     // Writing to a String cannot fail.
     let _ = writeln!(o, "# Motor specification: {name}\n");
@@ -596,10 +781,23 @@ pub fn markdown(
             fmt_opt(r.rated),
             fmt_opt(r.peak),
             fmt_opt(r.max_speed),
-            fmt_pct(r.torque_margin),
-            fmt_pct(r.peak_margin),
-            fmt_pct(r.speed_margin),
+            flagged_pct(r.torque_margin),
+            flagged_pct(r.peak_margin),
+            flagged_pct(r.speed_margin),
             r.pass,
+        );
+    }
+    let tight: Vec<String> = checks
+        .iter()
+        .filter(|c| !c.flag().is_empty())
+        .map(|c| format!("{} ({})", c.name, fmt_pct(Some(c.margin_pct()))))
+        .collect();
+    if !tight.is_empty() {
+        let _ = writeln!(
+            o,
+            "\n**Under {} % margin: {}.** Nothing is left there for what the model leaves out (friction, voltage sag, wear, a heavier payload); the Constraints table below has each value and limit.",
+            TIGHT_MARGIN_PCT,
+            tight.join(", ")
         );
     }
 
@@ -812,22 +1010,32 @@ pub fn markdown(
     );
 
     let _ = writeln!(o, "\n## Constraints\n");
-    if constraints.is_empty() {
+    if checks.is_empty() {
         let _ = writeln!(
             o,
-            "No constraint applies (no motor rating, no stability minimum)."
+            "No constraint applies (no motor rating, no stability minimum, no acceleration minimum)."
         );
     } else {
-        let _ = writeln!(o, "{MARGIN_CONVENTION}\n");
-        let _ = writeln!(o, "| constraint | g (met when <= 0) | satisfied |");
-        let _ = writeln!(o, "|---|---:|---|");
-        for (k, g) in constraints.iter() {
+        let _ = writeln!(
+            o,
+            "Every constraint that involves a motor. Margin = -g: for an upper bound 1 - value / limit, for a lower bound (an acceleration the base must reach) 1 - limit / value, for the stability margin (margin - margin_min) / margin_min; under {TIGHT_MARGIN_PCT} % it is flagged, below 0 the constraint fails.\n"
+        );
+        let _ = writeln!(
+            o,
+            "| constraint | what is bounded | value | limit | g (met when <= 0) | margin | note |"
+        );
+        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---|");
+        for c in &checks {
             let _ = writeln!(
                 o,
-                "| {} | {} | {} |",
-                k.name(),
-                format::sheet(g),
-                if g <= 0.0 { "yes" } else { "no" }
+                "| {} | {} | {} | {} | {} | {} | {} |",
+                c.name,
+                c.what,
+                format::sheet(c.value),
+                format::sheet(c.limit),
+                format::sheet(c.g),
+                fmt_pct(Some(c.margin_pct())),
+                c.flag(),
             );
         }
         let _ = writeln!(

@@ -813,11 +813,31 @@ impl ConstraintKind {
         self as usize
     }
 
-    /// A constraint of the motors or the stability margin (SPEC 3, 4): what
-    /// a motor sheet lists.
+    /// A constraint that involves a motor, or the stability margin (SPEC 3,
+    /// 4, 8, 11.3): what a motor sheet lists. The motors' torques and
+    /// speeds, the peak torque at speed, and what the motors must reach or
+    /// must not do: `acceleration`, `tip_over`, `angular_acceleration`,
+    /// `motors_tip`, `motors_slip`.
     #[must_use]
-    pub fn is_motor_or_stability(self) -> bool {
-        self.index() <= ConstraintKind::StabilityMargin.index()
+    pub fn on_motor_sheet(self) -> bool {
+        use ConstraintKind as K;
+        matches!(
+            self,
+            K::DriveTorque
+                | K::DrivePeakTorque
+                | K::DriveSpeed
+                | K::DrivePeakSpeed
+                | K::SteerTorque
+                | K::SteerPeakTorque
+                | K::SteerSpeed
+                | K::SteerPeakSpeed
+                | K::StabilityMargin
+                | K::Acceleration
+                | K::TipOver
+                | K::AngularAcceleration
+                | K::MotorsTip
+                | K::MotorsSlip
+        )
     }
 
     /// The kind of a name from [`ConstraintKind::name`].
@@ -900,13 +920,13 @@ impl Constraints {
             .filter_map(|k| self.get(k).map(|g| (k, g)))
     }
 
-    /// The motor and stability constraints alone
-    /// ([`ConstraintKind::is_motor_or_stability`]), as a motor sheet shows them.
+    /// The constraints a motor sheet shows
+    /// ([`ConstraintKind::on_motor_sheet`]) alone.
     #[must_use]
-    pub fn motor_and_stability(&self) -> Constraints {
+    pub fn motor_sheet(&self) -> Constraints {
         let mut c = *self;
         for k in ConstraintKind::ALL {
-            if !k.is_motor_or_stability() {
+            if !k.on_motor_sheet() {
                 c.set(k, None);
             }
         }

@@ -191,10 +191,18 @@ pub(crate) fn motors(a: &MotorsArgs) -> Result<()> {
     };
     let sc = evaluate::assess_once(&d);
     let sz = sc.sizing.expect("sizing present");
-    let c = &sc.constraints.motor_and_stability();
+    let c = &sc.constraints.motor_sheet();
     let n = d.wheel_count();
     let text = match format {
-        SheetFormat::Md => isocaster::motors::markdown(&d.name, &d.caster, n, spec, &sz, c),
+        SheetFormat::Md => isocaster::motors::markdown(
+            &d.name,
+            &d.caster,
+            n,
+            spec,
+            &sz,
+            c,
+            &isocaster::motors::SheetLimits::of(&d),
+        ),
         SheetFormat::Csv => isocaster::motors::csv(&d.name, &d.caster, n, spec, &sz, c)
             .context("cannot write CSV")?,
         SheetFormat::Json => to_json(&isocaster::motors::json(

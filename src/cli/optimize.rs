@@ -249,9 +249,17 @@ fn write_result_dir(
     if let Some(spec) = &d.sizing {
         let sc = evaluate::assess_once(&d);
         let sz = sc.sizing.expect("sizing present");
-        let c = sc.constraints.motor_and_stability();
+        let c = sc.constraints.motor_sheet();
         let n = d.wheel_count();
-        let md = isocaster::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c);
+        let md = isocaster::motors::markdown(
+            &d.name,
+            &d.caster,
+            n,
+            spec,
+            &sz,
+            &c,
+            &isocaster::motors::SheetLimits::of(&d),
+        );
         let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {
             Some(r) => md + &report::summary::candidates_markdown(&r.candidates),
             None => md,

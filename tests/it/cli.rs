@@ -1338,7 +1338,10 @@ fn init_failures_name_the_target_and_exit_2() {
         assert_eq!(o.status.code(), Some(2), "{t}: {err}");
         assert_eq!(err.lines().count(), 1, "{t}: {err}");
         assert!(err.contains(want), "{t}: {err}");
-        assert!(!err.contains(".tmp") && !err.contains("os error"), "{t}: {err}");
+        assert!(
+            !err.contains(".tmp") && !err.contains("os error"),
+            "{t}: {err}"
+        );
         if !t.starts_with("/proc") {
             let shown = if want.starts_with("does not") {
                 d.join("missing")

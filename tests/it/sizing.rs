@@ -793,7 +793,11 @@ fn json_sheet() {
 #[test]
 fn markdown_sheet() {
     let (p, s, z, c) = sheet_inputs();
-    let md = motors::markdown("thesis-appendix-a", &p, 4, &s, &z, &c);
+    let limits = motors::SheetLimits {
+        margin_min: Some(0.25),
+        ..Default::default()
+    };
+    let md = motors::markdown("thesis-appendix-a", &p, 4, &s, &z, &c, &limits);
     assert!(md.starts_with("# Motor specification: thesis-appendix-a"));
     let drive: Vec<&str> = md.lines().filter(|l| l.starts_with("| drive |")).collect();
     let steer: Vec<&str> = md.lines().filter(|l| l.starts_with("| steer |")).collect();
@@ -826,4 +830,125 @@ fn markdown_sheet() {
     assert!(md.contains("4x3") && md.contains("1.5x50"));
     assert!(md.contains("stability_margin"));
     assert!(md.contains("0.019 m"));
+}
+
+/// The cells of every body row of the Markdown table under the heading
+/// `## {section}` of `md`, by the first cell.
+fn md_table(md: &str, section: &str) -> Vec<Vec<String>> {
+    let head = format!("## {section}\n");
+    let start = md
+        .find(&head)
+        .unwrap_or_else(|| panic!("no {section}: {md}"));
+    let body = &md[start + head.len()..];
+    let body = &body[..body.find("\n## ").unwrap_or(body.len())];
+    body.lines()
+        .filter(|l| l.starts_with('|'))
+        .skip(2) // header, alignment
+        .map(|l| {
+            l.trim_matches('|')
+                .split(" | ")
+                .map(|c| c.trim().to_string())
+                .collect()
+        })
+        .collect()
+}
+
+/// `motors.md` of a shipped problem lists every constraint that involves a
+/// motor (issue 21 item 5: `acceleration` and `tip_over` too, as `evaluate`
+/// shows them) with its value, its limit and its margin `-100 g`; the value
+/// is the one evaluate measured, and every margin under 10 % is flagged in
+/// bold and named under the summary.
+#[test]
+fn motor_sheet_lists_every_motor_constraint_with_value_limit_and_margin() {
+    use crate::common::*;
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let problem = root().join("problems/gear-ratio.json");
+    let o = run(&[
+        "optimize",
+        problem.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = std::fs::read_to_string(out.join("motors.md")).unwrap();
+    let o = run(&[
+        "evaluate",
+        out.join("result.json").to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let ev: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let rows = md_table(&md, "Constraints");
+    let row = |name: &str| rows.iter().find(|r| r[0] == name);
+    let num = |s: &str| -> f64 { s.trim_end_matches(" %").parse().unwrap() };
+    let mut listed = 0;
+    for c in ev["constraints"].as_array().unwrap() {
+        let name = c["name"].as_str().unwrap();
+        let kind = ConstraintKind::from_name(name).unwrap();
+        let Some(r) = row(name) else {
+            assert!(
+                !kind.on_motor_sheet(),
+                "{name} missing from motors.md:\n{md}"
+            );
+            continue;
+        };
+        assert!(kind.on_motor_sheet(), "{name} is not a motor constraint");
+        assert_eq!(r.len(), 7, "{r:?}");
+        listed += 1;
+        let g = c["value"].as_f64().unwrap();
+        assert!(
+            (num(&r[4]) - g).abs() <= 1e-4 * g.abs().max(1e-3),
+            "{name}: {r:?} vs g {g}"
+        );
+        let margin = num(&r[5]);
+        assert!(
+            (margin + 100.0 * g).abs() <= 0.051,
+            "{name}: margin {margin} vs g {g}"
+        );
+        if margin < 10.0 {
+            assert!(r[6].starts_with("**tight: "), "{name} not flagged: {r:?}");
+            assert!(
+                md.contains(&format!("{name} ({})", r[5])),
+                "{name} not under the summary"
+            );
+        } else {
+            assert!(r[6].is_empty(), "{name} flagged at {margin} %: {r:?}");
+        }
+    }
+    // drive_torque..steer_speed, stability_margin, acceleration, tip_over.
+    assert_eq!(listed, 9, "{md}");
+    assert!(row("kappa_max").is_none() && row("upright").is_none());
+    // Value and limit: an upper bound (g = value / limit - 1) ...
+    let drive = row("drive_torque").unwrap();
+    let g = num(&drive[4]);
+    assert!(
+        (num(&drive[2]) / num(&drive[3]) - 1.0 - g).abs() < 1e-4,
+        "{drive:?}"
+    );
+    // ... and a lower bound: the accelerations evaluate reports, against
+    // the problem's acceleration_min of 1 m/s^2.
+    let acc = &ev["acceleration"];
+    for (name, key) in [("acceleration", "linear_min"), ("tip_over", "tip_over")] {
+        let r = row(name).unwrap();
+        let v = acc[key].as_f64().unwrap();
+        assert!(
+            (num(&r[2]) - v).abs() <= 1e-4 * v,
+            "{name}: {r:?} vs {key} {v}"
+        );
+        assert_eq!(num(&r[3]), 1.0, "{r:?}");
+        assert!(v > 2.0, "{name} {v}: not a trivial margin");
+    }
+    // The optimum runs the drive motor at its speed limit: 0 % margin,
+    // flagged in the constraint table, the summary table and under it.
+    let speed = row("drive_speed").unwrap();
+    assert_eq!(speed[6], "**tight: +0.0 % margin**", "{speed:?}");
+    let summary = md_table(&md, "Summary");
+    let drive = summary.iter().find(|r| r[0] == "drive").unwrap();
+    assert_eq!(drive[12], "+0.0 % **tight**", "{drive:?}");
+    assert!(
+        md.contains("**Under 10 % margin: drive_speed (+0.0 %).**"),
+        "{md}"
+    );
 }
