@@ -71,7 +71,7 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
     // A panic of the job is reported by main, once, after unwinding.
     let plan_res = res.unwrap_or_else(|payload| std::panic::resume_unwind(payload));
     let (rf, e, res) = optimize::choice::result_file(&plan, &plan_res);
-    write_result_dir(&owned, &rf, &e, res)?;
+    write_result_dir(&owned, &rf, &e, &plan, &plan_res)?;
     if a.json {
         print_stdout(&to_json(&rf)?)?;
     }
@@ -212,6 +212,166 @@ pub(crate) fn base_figure(d: &isocaster::design::Design, worst_deg: f64) -> Resu
     )?)
 }
 
+/// A job's best feasible objective after `e` evaluations of each of its
+/// starts (the starts side by side: at each start's feasible improvement,
+/// the best over all starts so far), as steps up to the longest start.
+fn best_so_far(res: &isocaster::optimize::JobResult) -> Vec<(f64, f64)> {
+    let mut pts: Vec<(f64, f64)> = res
+        .starts
+        .iter()
+        .flat_map(|s| &s.history)
+        .filter(|h| h.violation <= 0.0 && h.objective.is_finite())
+        .map(|h| (h.evaluations as f64, h.objective))
+        .collect();
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut best: Vec<(f64, f64)> = Vec::with_capacity(pts.len());
+    for (x, y) in pts {
+        match best.last_mut() {
+            Some(last) if y >= last.1 => {}
+            Some(last) if x == last.0 => last.1 = y,
+            _ => best.push((x, y)),
+        }
+    }
+    let end = res.starts.iter().map(|s| s.evaluations).max().unwrap_or(0);
+    report::plot::steps(&best, end as f64)
+}
+
+/// How many of a motor choice's combinations `convergence.svg` draws in
+/// colour, each in the legend (the chosen one and the next best); the
+/// rest are grey, one legend entry.
+const CONVERGENCE_COLOURED: usize = 5;
+
+/// `convergence.svg` and its caption: the best feasible objective against
+/// evaluations, per start for one job; for a motor choice, per
+/// combination (each one's best over its starts, [`best_so_far`]), the
+/// chosen one first and wide, the next best in colour, the rest grey. A
+/// log objective axis when the values span a decade. `None` when nothing
+/// feasible was found.
+fn convergence_figure(
+    e: &evaluate::Evaluation,
+    plan: &optimize::choice::Plan,
+    pr: &optimize::choice::PlanResult,
+) -> Result<Option<(String, String)>> {
+    let res = &pr.results[pr.best];
+    let choice = plan.is_choice();
+    let (series, looks, muted, title, x_label, caption) = if choice {
+        // The finished combinations by rank, then the others.
+        let order: Vec<usize> = pr
+            .candidates
+            .iter()
+            .filter_map(|c| plan.entries.iter().position(|(m, _, _)| *m == c.motors))
+            .collect();
+        let series: Vec<report::plot::Series> = order
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| {
+                let label = format!(
+                    "{}. {}{}",
+                    k + 1,
+                    plan.entries[i].0.label(),
+                    if i == pr.best { " (chosen)" } else { "" }
+                );
+                (label, best_so_far(&pr.results[i]))
+            })
+            .filter(|(_, p)| !p.is_empty())
+            .collect();
+        let n = series.len();
+        let muted = (n > CONVERGENCE_COLOURED).then(|| {
+            (
+                CONVERGENCE_COLOURED,
+                format!("{}.–{n}. (grey)", CONVERGENCE_COLOURED + 1),
+            )
+        });
+        let looks = vec![report::plot::Look {
+            width: 4,
+            ..Default::default()
+        }];
+        (
+            series,
+            looks,
+            muted,
+            format!("{}: best feasible objective per motor combination", e.name),
+            "evaluations of each start",
+            format!(
+                "convergence.svg: best feasible objective of each of the {} motor combinations (over its starts), the chosen one wide",
+                plan.entries.len()
+            ),
+        )
+    } else {
+        let series: Vec<report::plot::Series> = res
+            .starts
+            .iter()
+            .map(|s| {
+                let pts: Vec<(f64, f64)> = s
+                    .history
+                    .iter()
+                    .filter(|h| h.violation <= 0.0)
+                    .map(|h| (h.evaluations as f64, h.objective))
+                    .collect();
+                (
+                    format!("start {}", s.start),
+                    report::plot::steps(&pts, s.evaluations as f64),
+                )
+            })
+            .filter(|(_, p): &report::plot::Series| !p.is_empty())
+            .collect();
+        (
+            series,
+            Vec::new(),
+            None,
+            format!("{}: best feasible objective per start", e.name),
+            "evaluations of the start",
+            "convergence.svg: best feasible objective of each start".to_string(),
+        )
+    };
+    if series.is_empty() {
+        return Ok(None);
+    }
+    let ys: Vec<f64> = series
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|q| q.1))
+        .collect();
+    let unit = evaluate::objective_unit(e.metrics.metric);
+    // A condition-number objective is at least w_max + w_mean (κ >= 1): a
+    // log scale of its excess when that spans a decade and the values do not.
+    let cfg = &plan.entries[pr.best].2.design.objective;
+    let floor = (unit.is_empty()).then_some(cfg.w_max + cfg.w_mean);
+    let positive = ys.iter().all(|&y| y > 0.0);
+    let (log_y, y_floor) = match floor {
+        _ if positive && report::plot::front::spans_decade(&ys) => (true, None),
+        Some(fl) if report::plot::log_above(&ys, fl) => (true, Some(fl)),
+        _ => (false, None),
+    };
+    let y_label = match unit {
+        "" => "objective w_max κ_max + w_mean κ_mean".to_string(),
+        unit => format!("objective w_max max + w_mean mean of 1 / capability [{unit}]"),
+    };
+    let y_label = match (log_y, y_floor) {
+        (false, _) => y_label,
+        (true, None) => format!("{y_label}, log scale"),
+        (true, Some(fl)) => format!(
+            "objective, log scale of (value − {})",
+            isocaster::format::short(fl)
+        ),
+    };
+    let svg = report::plot::lines(
+        &title,
+        x_label,
+        &y_label,
+        &series,
+        &report::plot::LineOpts {
+            log_x: true,
+            log_y,
+            y_floor,
+            markers: false,
+            looks,
+            muted_from: muted,
+            ..Default::default()
+        },
+    )?;
+    Ok(Some((caption, svg)))
+}
+
 /// Every file `optimize` can write into its output directory.
 const OPTIMIZE_OUTPUTS: [&str; 11] = [
     "result.json",
@@ -234,8 +394,10 @@ fn write_result_dir(
     owned: &OutputDir,
     rf: &ProblemFile,
     e: &evaluate::Evaluation,
-    res: &isocaster::optimize::JobResult,
+    plan: &optimize::choice::Plan,
+    plan_res: &optimize::choice::PlanResult,
 ) -> Result<()> {
+    let res = &plan_res.results[plan_res.best];
     let dir = owned.path();
     let mut written = vec!["result.json", "history.csv", "cnpp.svg"];
     write_atomic(&dir.join("result.json"), to_json(rf)?.as_bytes())?;
@@ -300,26 +462,20 @@ fn write_result_dir(
         .iter()
         .map(|s| (s.angle_rad, s.kappa))
         .collect();
+    // A constant curve says so in its legend entry (its worst angle is noise).
+    let label = if e.metrics.constant {
+        format!("κ constant = {:.6}", e.metrics.kappa_max)
+    } else {
+        format!("best design, κ max {:.6}", e.metrics.kappa_max)
+    };
     let cnpp = report::plot::cnpp(
         &format!(
-            "{}: condition number of Λ ({}, {} steering){}",
+            "{}: condition number of Λ ({}, {} steering)",
             e.name,
             e.metrics.metric.as_str(),
             e.metrics.steering.as_str(),
-            if e.metrics.constant {
-                format!(
-                    ": constant {:.6} over {}",
-                    e.metrics.kappa_max,
-                    e.metrics.steering.noun()
-                )
-            } else {
-                String::new()
-            }
         ),
-        &[(
-            format!("best design, κ max {:.6}", e.metrics.kappa_max),
-            pts,
-        )],
+        &[(label, pts)],
         None,
         match e.metrics.steering {
             isocaster::objective::Steering::Heading => "heading a = β_i + φ_i [°]",
@@ -346,44 +502,10 @@ fn write_result_dir(
             svg,
         ));
     }
-    let series: Vec<report::plot::Series> = res
-        .starts
-        .iter()
-        .map(|s| {
-            let pts: Vec<(f64, f64)> = s
-                .history
-                .iter()
-                .filter(|h| h.violation <= 0.0)
-                .map(|h| (h.evaluations as f64, h.objective))
-                .collect();
-            (
-                format!("start {}", s.start),
-                report::plot::steps(&pts, s.evaluations as f64),
-            )
-        })
-        .filter(|(_, p): &report::plot::Series| !p.is_empty())
-        .collect();
-    if !series.is_empty() {
-        let conv = report::plot::lines(
-            &format!("{}: best feasible objective per start", e.name),
-            "evaluations of the start",
-            "objective w_max κ_max + w_mean κ_mean",
-            &series,
-            &report::plot::LineOpts {
-                log_x: true,
-                markers: false,
-                ..Default::default()
-            },
-        )?;
+    if let Some((caption, conv)) = convergence_figure(e, plan, plan_res)? {
         write_atomic(&dir.join("convergence.svg"), conv.as_bytes())?;
         written.push("convergence.svg");
-        plots.insert(
-            1,
-            (
-                "convergence.svg: best feasible objective of each start".to_string(),
-                conv,
-            ),
-        );
+        plots.insert(1, (caption, conv));
     }
     // The MuJoCo export beside every physical-model result (SPEC 12).
     let mut known: Vec<String> = OPTIMIZE_OUTPUTS.iter().map(|s| s.to_string()).collect();

@@ -148,6 +148,41 @@ fn optimize_writes_candidates_and_a_self_contained_result() {
     assert!(r["variables"].get("drive_motor").is_none());
     let md = std::fs::read_to_string(out.join("motors.md")).unwrap();
     assert!(md.contains("## Motor combinations"), "{md}");
+    // convergence.svg (issue 21 item 6): one best-so-far curve per
+    // combination, each in the legend by rank, the chosen one wide.
+    let conv = std::fs::read_to_string(out.join("convergence.svg")).unwrap();
+    let texts = svg_texts(&conv);
+    for (k, x) in c.iter().enumerate() {
+        let label = format!(
+            "{}. {} / {}{}",
+            k + 1,
+            x["drive_motor"].as_str().unwrap(),
+            x["steer_motor"].as_str().unwrap(),
+            if k == 0 { " (chosen)" } else { "" }
+        );
+        assert!(texts.contains(&label), "{label}: {texts:?}");
+    }
+    let curves: Vec<(String, String)> = conv
+        .split("<polyline")
+        .skip(1)
+        .map(|p| {
+            let attr = |k: &str| {
+                let i = p.find(&format!("{k}=\"")).unwrap() + k.len() + 2;
+                p[i..i + p[i..].find('"').unwrap()].to_string()
+            };
+            (attr("stroke"), attr("stroke-width"))
+        })
+        .filter(|(colour, _)| colour != "#3C3C3C") // the frame
+        .collect();
+    // Each curve and its legend glyph.
+    assert_eq!(curves.len(), 2 * c.len(), "{curves:?}");
+    let colours: std::collections::BTreeSet<&String> = curves.iter().map(|x| &x.0).collect();
+    assert_eq!(colours.len(), c.len(), "{curves:?}");
+    assert_eq!(
+        curves.iter().filter(|x| x.1 == "4").count(),
+        2,
+        "{curves:?}"
+    );
     // Moved away from every catalogue, it still evaluates and re-optimises.
     let moved = tmp.path().join("moved.json");
     std::fs::copy(out.join("result.json"), &moved).unwrap();

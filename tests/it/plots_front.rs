@@ -28,10 +28,20 @@ fn ticks(svg: &str, x_axis: bool) -> Vec<f64> {
                     .all(|x| (x - d[0]).abs() <= 1e-9 * d[0].abs().max(1e-12))
                     || v.windows(2)
                         .all(|w| (w[1] / w[0] - v[1] / v[0]).abs() < 1e-9)
+                    || (v.windows(2).all(|w| w[1] > w[0]) && v.iter().all(|&x| round_above_one(x)))
             }
         })
         .max_by_key(Vec::len)
         .unwrap_or_default()
+}
+
+/// `x = 1 + m 10^k` with `m` 1, 2 or 5: a tick of a log axis of κ - 1.
+fn round_above_one(x: f64) -> bool {
+    let e = x - 1.0;
+    e > 0.0 && {
+        let m = e / 10f64.powf(e.log10().floor());
+        [1.0, 2.0, 5.0, 10.0].iter().any(|n| (m - n).abs() < 1e-6)
+    }
 }
 
 fn sample(a: &[f64], b: &[f64]) -> Front {
@@ -57,11 +67,53 @@ fn sample(a: &[f64], b: &[f64]) -> Front {
     }
 }
 
+/// The shipped front's κ (1.0167 ... 1.5334): ten points within 0.05 of
+/// each other and one at 1.53. Their excess over κ's floor of 1 spans a
+/// decade, so the axis is a log scale of κ - 1 (issue 21 item 6: ten
+/// points squashed against one outlier), its ticks round (1 + m 10^k, m 1,
+/// 2 or 5) and labelled with κ, the ten points spread out.
+#[test]
+fn front_of_condition_numbers_near_one_uses_a_log_scale_of_the_excess() {
+    let a = [
+        1.01671, 1.01689, 1.01807, 1.01962, 1.02171, 1.02459, 1.02874, 1.03504, 1.04527, 1.06349,
+        1.53339,
+    ];
+    let b: Vec<f64> = (0..11).map(|i| 0.84 - 0.06 * i as f64).collect();
+    let svg = front(&sample(&a, &b)).unwrap();
+    let texts = svg_texts(&svg);
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.ends_with("log scale of (value − 1)")),
+        "{texts:?}"
+    );
+    let xs = ticks(&svg, true);
+    assert!(xs.len() >= 4, "{xs:?}");
+    for x in &xs {
+        assert!(round_above_one(*x), "{x} is not 1 + m 10^k: {xs:?}");
+    }
+    for t in ["1.02", "1.05", "1.1", "1.2", "1.5"] {
+        assert!(texts.iter().any(|x| x == t), "tick {t}: {xs:?}");
+    }
+    let cx: Vec<f64> = svg_elements(&svg, "circle")
+        .iter()
+        .map(|c| c.attr("cx").parse().unwrap())
+        .collect();
+    let (spread, total) = (cx[9] - cx[0], cx[10] - cx[0]);
+    // On a linear axis they would take 9 %.
+    assert!(
+        spread > 0.3 * total,
+        "the ten points take {spread} of {total} px"
+    );
+}
+
 #[test]
 fn front_ticks_are_round_and_stop_at_the_floor() {
-    let a = [1.01671, 1.01807, 1.03504, 1.06349, 1.53339];
+    // kappa 1 (to 1e-5) at one end: linear, stopping at 1.
+    let a = [1.00001, 1.13504, 1.26349, 1.4, 1.53339];
     let b = [0.836252, 0.709835, 0.393792, 0.267375, 0.204167];
     let svg = front(&sample(&a, &b)).unwrap();
+    assert!(!svg_texts(&svg).iter().any(|t| t.contains("log scale")));
     let xs = ticks(&svg, true);
     assert!(xs.len() >= 4, "{xs:?}");
     // Round numbers: each tick a multiple of the step, the step 1, 2 or 5 x 10^k.
@@ -128,9 +180,19 @@ fn front_uses_a_log_axis_when_an_objective_spans_a_decade() {
     let spread = cx[9] - cx[0];
     let total = cx[10] - cx[0];
     assert!(spread > 0.25 * total, "{spread} of {total}");
-    // Without the outlier, linear.
+    // Without the outlier the values span less than a decade: no log
+    // scale of the value (their excess over 1, 0.2 ... 3, does span one).
     let svg = front(&sample(&a[..10], &b[..10])).unwrap();
-    assert!(!svg_texts(&svg).iter().any(|t| t.contains("log scale")));
+    let texts = svg_texts(&svg);
+    assert!(
+        !texts.iter().any(|t| t.ends_with(", log scale")),
+        "{texts:?}"
+    );
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.ends_with("log scale of (value − 1)"))
+    );
 }
 
 #[test]

@@ -17,6 +17,11 @@ pub(super) struct Axis {
     pub(super) step: f64,
     pub(super) decimals: usize,
     pub(super) sci: bool,
+    /// On a log axis, the value at its `-inf`: the axis is log10 of
+    /// `value - offset` (0 for an ordinary log axis; 1 for a condition
+    /// number, so that κ 1.02 and 1.5 are told apart), labelled with the
+    /// value.
+    pub(super) offset: f64,
 }
 
 impl Axis {
@@ -41,6 +46,7 @@ impl Axis {
             step,
             decimals,
             sci,
+            offset: 0.0,
         }
     }
 
@@ -104,6 +110,16 @@ impl Axis {
             step: 1.0,
             decimals: 0,
             sci: false,
+            offset: 0.0,
+        }
+    }
+
+    /// Logarithmic axis of `value - offset` over `[lo, hi]` (log10 of the
+    /// excess), labelled with the value ([`Axis::offset`]).
+    pub(super) fn log10_above(lo: f64, hi: f64, offset: f64) -> Axis {
+        Axis {
+            offset,
+            ..Axis::log10(lo, hi)
         }
     }
 
@@ -117,6 +133,12 @@ impl Axis {
 
     /// Tick label of plotting-space value `v`.
     pub(super) fn fmt(&self, v: f64) -> String {
+        if self.log && self.offset != 0.0 {
+            // The value with the decimals its excess needs (1.005, 1.02, 3).
+            let excess = format::short(10f64.powf(v));
+            let decimals = excess.split('.').nth(1).map_or(0, str::len);
+            return format!("{:.*}", decimals, 10f64.powf(v) + self.offset);
+        }
         if self.log {
             return format::short(10f64.powf(v));
         }
@@ -218,6 +240,26 @@ pub(super) fn sane_range(lo: f64, hi: f64) -> (f64, f64) {
     } else {
         (lo, hi)
     }
+}
+
+/// Whether an axis over `v` is drawn as log10 of `v - floor`: every value
+/// above the floor by at least 1e-4 of it, and the excesses spanning a
+/// decade or more (condition numbers of 1.02 and 1.5 against one of 6).
+#[must_use]
+pub fn log_above(v: &[f64], floor: f64) -> bool {
+    let ex: Vec<f64> = v
+        .iter()
+        .filter(|x| x.is_finite())
+        .map(|x| x - floor)
+        .collect();
+    let lo = ex.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ex.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    floor > 0.0 && lo >= 1e-4 * floor && hi / lo >= 10.0
+}
+
+/// [`transform`] of `v - offset`.
+pub(super) fn transform_above(v: f64, log: bool, offset: f64) -> Option<f64> {
+    transform(v - offset, log)
 }
 
 pub(super) fn transform(v: f64, log: bool) -> Option<f64> {

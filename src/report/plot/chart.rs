@@ -50,6 +50,14 @@ pub(super) fn text_width(s: &str, px: f64) -> i32 {
 pub(super) fn draw_title<'a>(area: &Area<'a>, title: &str, px: f64) -> Result<Area<'a>> {
     let (w, _) = area.dim_in_pixel();
     let th = (px * 1.9).round() as i32;
+    // A title wider than the figure is set smaller (bold is about 10 %
+    // wider than the estimate), never below 11 px.
+    let fits = f64::from(w.saturating_sub(24)) / (1.1 * f64::from(text_width(title, px).max(1)));
+    let px = if fits < 1.0 {
+        (px * fits).max(11.0)
+    } else {
+        px
+    };
     let (top, rest) = area.split_vertically(th);
     top.draw(&Text::new(
         title.to_string(),

@@ -91,18 +91,28 @@ pub fn front(f: &Front) -> Result<String> {
     let height = (90.0 + 16.0 * (cells.len() + notes.len()) as f64).max(600.0) as u32;
     let a: Vec<f64> = f.points.iter().map(|p| p.a).collect();
     let b: Vec<f64> = f.points.iter().map(|p| p.b).collect();
-    let (log_x, log_y) = (spans_decade(&a), spans_decade(&b));
+    // A log axis where the values span a decade, or where their excess
+    // over the floor does (κ 1.02 ... 1.5: log of κ - 1).
+    let scale = |v: &[f64], floor: Option<f64>| -> (bool, f64) {
+        match floor {
+            Some(fl) if !spans_decade(v) && log_above(v, fl) => (true, fl),
+            _ => (spans_decade(v), 0.0),
+        }
+    };
+    let ((log_x, off_x), (log_y, off_y)) = (scale(&a, f.a_floor), scale(&b, f.b_floor));
     render((width, height), |root| {
         let body = draw_title(root, &f.title, 18.0)?;
         let (left, right) = body.split_horizontally(chart_w);
         let left = left.shrink((0, 0), (chart_w as u32, 560.min(height - 40)));
-        let xa = objective_axis(&a, log_x, f.a_floor);
-        let ya = objective_axis(&b, log_y, f.b_floor);
+        let xa = objective_axis(&a, log_x, off_x, f.a_floor);
+        let ya = objective_axis(&b, log_y, off_y, f.b_floor);
         let mut chart = build_chart(&left, &xa, &ya, &fonts, 0)?;
-        let x_label = format!("{}{}", f.a_label, log_note(log_x));
-        let y_label = format!("{}{}", f.b_label, log_note(log_y));
+        let x_label = format!("{}{}", f.a_label, log_note(log_x, off_x));
+        let y_label = format!("{}{}", f.b_label, log_note(log_y, off_y));
         draw_mesh(&mut chart, &xa, &ya, &x_label, &y_label, &fonts, true)?;
-        let at = |p: &FrontPoint| transform(p.a, log_x).zip(transform(p.b, log_y));
+        let at = |p: &FrontPoint| {
+            transform_above(p.a, log_x, off_x).zip(transform_above(p.b, log_y, off_y))
+        };
         let kept: Vec<(f64, f64)> = f
             .points
             .iter()
@@ -158,14 +168,24 @@ pub fn front(f: &Front) -> Result<String> {
     })
 }
 
-fn log_note(log: bool) -> &'static str {
-    if log { ", log scale" } else { "" }
+/// What an axis label adds for its scale: nothing (linear), ", log scale",
+/// or ", log scale of (value - 1)" for a log axis above a floor of 1.
+pub(super) fn log_note(log: bool, offset: f64) -> String {
+    match (log, offset) {
+        (false, _) => String::new(),
+        (true, o) if o == 0.0 => ", log scale".to_string(),
+        (true, o) => format!(", log scale of (value − {})", format::short(o)),
+    }
 }
 
-/// The axis of one objective: log10 when `log`, else linear with nice
-/// ticks; padded by 6 % but never below `floor`.
-fn objective_axis(v: &[f64], log: bool, floor: Option<f64>) -> Axis {
-    let t: Vec<f64> = v.iter().filter_map(|&x| transform(x, log)).collect();
+/// The axis of one objective: log10 (of the value less `offset`) when
+/// `log`, else linear with nice ticks; padded by 6 % but never below
+/// `floor`.
+fn objective_axis(v: &[f64], log: bool, offset: f64, floor: Option<f64>) -> Axis {
+    let t: Vec<f64> = v
+        .iter()
+        .filter_map(|&x| transform_above(x, log, offset))
+        .collect();
     let lo = t.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = t.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let (lo, hi) = if lo.is_finite() {
@@ -175,13 +195,13 @@ fn objective_axis(v: &[f64], log: bool, floor: Option<f64>) -> Axis {
     };
     let pad = 0.06 * (hi - lo);
     let mut l = lo - pad;
-    if let Some(fl) = floor.and_then(|fl| transform(fl, log)) {
+    if let Some(fl) = floor.and_then(|fl| transform_above(fl, log, offset)) {
         if lo >= fl {
             l = l.max(fl);
         }
     }
     if log {
-        Axis::log10(l, hi + pad)
+        Axis::log10_above(l, hi + pad, offset)
     } else {
         Axis::exact(l, hi + pad, 6)
     }

@@ -9,6 +9,10 @@ pub struct LineOpts {
     pub log_x: bool,
     /// Logarithmic y axis (non-positive y values are skipped).
     pub log_y: bool,
+    /// With `log_y`: the axis is log10 of `y - y_floor`, labelled with `y`
+    /// (values at or below the floor are skipped), for values with a known
+    /// lower limit such as a condition number's 1 ([`super::log_above`]).
+    pub y_floor: Option<f64>,
     /// Draw a marker at every data point (a different shape per series).
     pub markers: bool,
     /// Horizontal reference line `(y, label)`, dashed red across the plot,
@@ -19,6 +23,12 @@ pub struct LineOpts {
     /// A [`Look`] per series (by index; missing ones drawn as usual), for
     /// curves that coincide.
     pub looks: Vec<Look>,
+    /// `(n, label)`: the series from index `n` on are drawn thin and grey
+    /// beneath the others, with one legend entry `label` for all of them
+    /// (many curves of which the first `n` matter: a motor choice's
+    /// combinations, the chosen one first). The coloured ones are then
+    /// drawn in reverse order, the first on top.
+    pub muted_from: Option<(usize, String)>,
 }
 
 /// A staircase through `pts` (a best-so-far history `(x, y)`, x
@@ -126,6 +136,14 @@ pub fn panels_with_limits(
     })
 }
 
+/// How [`LineOpts::muted_from`]'s series are drawn.
+const MUTED: LineStyle = LineStyle {
+    color: MUTED_GREY,
+    width: 1,
+    dashed: false,
+    marker: None,
+};
+
 /// The body of [`lines`] and one panel of [`panels`].
 pub(super) fn draw_line_chart(
     root: &Area<'_>,
@@ -139,7 +157,12 @@ pub(super) fn draw_line_chart(
     // Transform to plotting space (log10 on log axes), breaking lines at
     // skipped values.
     let tx = |v: f64| transform(v, opts.log_x);
-    let ty = |v: f64| transform(v, opts.log_y);
+    let yoff = if opts.log_y {
+        opts.y_floor.unwrap_or(0.0)
+    } else {
+        0.0
+    };
+    let ty = |v: f64| transform_above(v, opts.log_y, yoff);
     let segs: Vec<Vec<Vec<(f64, f64)>>> = series
         .iter()
         .map(|(_, pts)| split_finite(pts.iter().map(|&(x, y)| tx(x).zip(ty(y)))))
@@ -185,7 +208,7 @@ pub(super) fn draw_line_chart(
     };
     let make_y = |lo: f64, hi: f64| {
         if opts.log_y {
-            Axis::log10(lo, hi)
+            Axis::log10_above(lo, hi, yoff)
         } else {
             Axis::exact(lo, hi, 7)
         }
@@ -194,9 +217,11 @@ pub(super) fn draw_line_chart(
     let mut ya = make_y(ylo - ypad, yhi + ypad);
 
     // Legend entries.
+    let muted = |i: usize| opts.muted_from.as_ref().is_some_and(|(n, _)| i >= *n);
     let mut entries: Vec<LegendEntry> = series
         .iter()
         .enumerate()
+        .filter(|(i, _)| !muted(*i))
         .map(|(i, (l, _))| {
             let mut st = look_of(&opts.looks, i).style(series_style(i), i);
             if opts.markers {
@@ -205,6 +230,11 @@ pub(super) fn draw_line_chart(
             LegendEntry::line(l, st)
         })
         .collect();
+    if let Some((n, l)) = &opts.muted_from {
+        if series.len() > *n {
+            entries.push(LegendEntry::line(l, MUTED));
+        }
+    }
     if let Some((_, l)) = hline {
         entries.push(LegendEntry::line(
             l,
@@ -278,7 +308,17 @@ pub(super) fn draw_line_chart(
             ))?;
         }
     }
-    for (i, ss) in segs.iter().enumerate() {
+    for ss in segs.iter().enumerate().filter(|(i, _)| muted(*i)) {
+        for seg in ss.1 {
+            draw_polyline(&mut chart, seg, &MUTED)?;
+        }
+    }
+    // With muted series the first is the one that matters: drawn last, on top.
+    let mut order: Vec<usize> = (0..segs.len()).filter(|&i| !muted(i)).collect();
+    if opts.muted_from.is_some() {
+        order.reverse();
+    }
+    for (i, ss) in order.into_iter().map(|i| (i, &segs[i])) {
         let look = look_of(&opts.looks, i);
         let style = look.style(series_style(i), i);
         for seg in ss {

@@ -62,6 +62,8 @@ const AXIS_GREY: RGBColor = RGBColor(60, 60, 60);
 const GRID_BOLD: RGBColor = RGBColor(215, 215, 215);
 const GRID_LIGHT: RGBColor = RGBColor(238, 238, 238);
 const TEXT_GREY: RGBColor = RGBColor(90, 90, 90);
+/// Curves in the background ([`LineOpts::muted_from`]).
+const MUTED_GREY: RGBColor = RGBColor(175, 175, 175);
 const MASK_FILL: RGBColor = RGBColor(185, 185, 185);
 const MASK_HATCH: RGBColor = RGBColor(110, 110, 110);
 const FONT_FAMILY: &str = "sans-serif";
@@ -94,6 +96,7 @@ use chart::*;
 use legend::*;
 use style::*;
 
+pub use axis::log_above;
 pub use front::{Front, FrontPoint, front};
 pub use geometry::{FootprintFigure, base_picture, ellipses, footprint_picture};
 pub use heatmap::{Heatmap, heatmap};

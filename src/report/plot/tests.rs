@@ -727,3 +727,122 @@ fn base_picture_shows_support_polygon_margin_and_conventions() {
     // One dot per contact point (radius 3, filled) plus the legend's.
     assert!(svg.matches("r=\"3\"").count() >= 4);
 }
+
+/// The polylines of `svg` as (stroke colour, stroke width).
+fn strokes(svg: &str) -> Vec<(String, String)> {
+    svg.split("<polyline")
+        .skip(1)
+        .map(|p| {
+            let attr = |k: &str| {
+                let i = p.find(&format!("{k}=\"")).expect(k) + k.len() + 2;
+                p[i..i + p[i..].find('"').unwrap()].to_string()
+            };
+            (attr("stroke"), attr("stroke-width"))
+        })
+        .collect()
+}
+
+/// `muted_from`: a motor choice's 9 combinations, 3 in colour (the first
+/// wide) and 6 grey beneath them with one legend entry: 3 + 1 legend
+/// entries, 3 coloured curves (and their legend glyphs), 6 grey curves
+/// plus the grey glyph; the first drawn last, on top.
+#[test]
+fn muted_series_are_grey_with_one_legend_entry() {
+    let series: Vec<Series> = (0..9)
+        .map(|k| {
+            let y = 1.1 + 0.1 * k as f64;
+            (
+                format!("combination {k}"),
+                vec![(1.0, 3.0), (10.0, y), (100.0, y)],
+            )
+        })
+        .collect();
+    let opts = LineOpts {
+        log_x: true,
+        looks: vec![Look {
+            width: 4,
+            ..Look::default()
+        }],
+        muted_from: Some((3, "4.–9. (grey)".into())),
+        ..LineOpts::default()
+    };
+    let svg = lines("choice", "evaluations", "objective", &series, &opts).unwrap();
+    let texts = svg_texts(&svg);
+    for k in 0..3 {
+        assert!(texts.contains(&format!("combination {k}")), "{texts:?}");
+    }
+    for k in 3..9 {
+        assert!(
+            !texts.contains(&format!("combination {k}")),
+            "{k} in the legend"
+        );
+    }
+    assert!(texts.iter().any(|t| t == "4.–9. (grey)"));
+    let st = strokes(&svg);
+    let grey = format!(
+        "#{:02X}{:02X}{:02X}",
+        MUTED_GREY.0, MUTED_GREY.1, MUTED_GREY.2
+    );
+    assert_eq!(st.iter().filter(|s| s.0 == grey).count(), 6 + 1, "{st:?}");
+    let wide: Vec<&(String, String)> = st.iter().filter(|s| s.1 == "4").collect();
+    assert_eq!(wide.len(), 2, "curve and legend glyph: {st:?}");
+    // The wide one is the last curve drawn (before the legend's glyphs).
+    let curves: Vec<&(String, String)> = st
+        .iter()
+        .filter(|s| {
+            s.0 == grey
+                || PALETTE
+                    .iter()
+                    .any(|p| s.0 == format!("#{:02X}{:02X}{:02X}", p.0, p.1, p.2))
+        })
+        .collect();
+    assert_eq!(curves[6 + 2].1, "4", "{curves:?}");
+}
+
+/// A log axis of `value - 1` (condition numbers near 1): ticks at
+/// `1 + m 10^k` labelled with the value, with the decimals the excess
+/// needs.
+#[test]
+fn log_axis_above_a_floor_labels_the_value() {
+    let a = Axis::log10_above((0.004f64).log10(), (0.6f64).log10(), 1.0);
+    let labels: Vec<String> = a.major.iter().map(|&v| a.fmt(v)).collect();
+    for t in ["1.005", "1.01", "1.02", "1.05", "1.1", "1.2", "1.5"] {
+        assert!(labels.iter().any(|l| l == t), "{t}: {labels:?}");
+    }
+    assert!(log_above(&[1.0167, 1.02, 1.53], 1.0));
+    assert!(!log_above(&[1.2, 1.5, 1.9], 1.0), "excess within a decade");
+    assert!(!log_above(&[1.0 + 1e-9, 1.5], 1.0), "at the floor: linear");
+}
+
+/// A title wider than its figure is set smaller so that it fits.
+#[test]
+fn long_titles_are_set_smaller() {
+    let pts = vec![(0.0, 1.0), (1.0, 2.0)];
+    let short = lines(
+        "short",
+        "x",
+        "y",
+        &[("a".into(), pts.clone())],
+        &LineOpts::default(),
+    )
+    .unwrap();
+    let long_title = "a-rather-long-problem-name-physical: best feasible objective per motor combination, all of them";
+    let long = lines(
+        long_title,
+        "x",
+        "y",
+        &[("a".into(), pts)],
+        &LineOpts::default(),
+    )
+    .unwrap();
+    let size = |svg: &str, t: &str| -> f64 {
+        let i = svg.find(t).unwrap();
+        let tag = &svg[svg[..i].rfind("<text").unwrap()..i];
+        let j = tag.find("font-size=\"").unwrap() + 11;
+        tag[j..j + tag[j..].find('"').unwrap()].parse().unwrap()
+    };
+    let (s, l) = (size(&short, "short"), size(&long, long_title));
+    assert!(l < 0.8 * s, "{l} vs {s}");
+    // Estimated bold width within the 800 px figure.
+    assert!(long_title.chars().count() as f64 * 0.6 * 1.1 * l <= 800.0);
+}
