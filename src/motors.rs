@@ -795,7 +795,7 @@ pub fn markdown(
     if !tight.is_empty() {
         let _ = writeln!(
             o,
-            "\n**Under {} % margin: {}.** Nothing is left there for what the model leaves out (friction, voltage sag, wear, a heavier payload); the Constraints table below has each value and limit.",
+            "\n**Under {} % margin: {}.** Nothing is left there for what the model leaves out (friction, voltage sag, wear, a heavier payload); the Constraints table has each value and limit.",
             TIGHT_MARGIN_PCT,
             tight.join(", ")
         );

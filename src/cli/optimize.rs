@@ -405,6 +405,7 @@ fn write_result_dir(
     write_atomic(&dir.join("history.csv"), hist.as_bytes())?;
     let mut plots: Vec<(String, String)> = Vec::new();
     let mut motors_md = None;
+    let mut checks = Vec::new();
     let d = rf
         .validate(&dir.join("result.json"))
         .map_err(|err| anyhow::anyhow!("internal: result does not validate: {err}"))?;
@@ -422,6 +423,7 @@ fn write_result_dir(
             &c,
             &isocaster::motors::SheetLimits::of(&d),
         );
+        checks = isocaster::motors::checks(&sz, &c, &isocaster::motors::SheetLimits::of(&d));
         let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {
             Some(r) => md + &report::summary::candidates_markdown(&r.candidates),
             None => md,
@@ -490,10 +492,6 @@ fn write_result_dir(
     let base = base_figure(&d, e.metrics.worst_angle_deg)?;
     write_atomic(&dir.join("base.svg"), base.as_bytes())?;
     written.push("base.svg");
-    plots.push((
-        "base.svg: the footprint: outline, swept circles, wheels and support polygon at the worst sample, centre of mass".to_string(),
-        base,
-    ));
     if let Some(svg) = capability_figure(&d)? {
         write_atomic(&dir.join("capability.svg"), svg.as_bytes())?;
         written.push("capability.svg");
@@ -527,7 +525,20 @@ fn write_result_dir(
         known.push("scene.xml".into());
         None
     };
-    let html = report::html::report_html(rf, e, motors_md.as_deref(), &plots, sim.as_ref());
+    let job = &plan.entries[plan_res.best].2;
+    let holds = isocaster::optimize::active::holds(job, &res.best().x);
+    let html = report::html::report_html(
+        rf,
+        e,
+        &report::html::Parts {
+            motors_md: motors_md.as_deref(),
+            checks: &checks,
+            top_view: Some(&base),
+            holds: &holds,
+            plots: &plots,
+            sim: sim.as_ref(),
+        },
+    );
     write_atomic(&dir.join("report.html"), html.as_bytes())?;
     written.push("report.html");
     written.extend(exported.iter().map(String::as_str));

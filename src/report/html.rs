@@ -29,9 +29,9 @@ pub fn escape(s: &str) -> String {
 const CSS: &str = "body{font-family:system-ui,-apple-system,'Segoe UI',sans-serif;max-width:1100px;margin:1.5em auto;padding:0 1em;color:#222;line-height:1.4}
 h1{font-size:1.6em;margin-bottom:.2em}h2{font-size:1.25em;border-bottom:1px solid #ddd;padding-bottom:.2em;margin-top:1.6em}h3{font-size:1.05em}
 table{border-collapse:collapse;margin:.5em 0 1em;font-size:.92em}th,td{border:1px solid #ccc;padding:.25em .6em}th{background:#f3f3f3;text-align:left}
-td.n{text-align:right;font-variant-numeric:tabular-nums}.ok{color:#1a7f37;font-weight:600}.bad{color:#c62828;font-weight:600}
+td.n{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}.ok{color:#1a7f37;font-weight:600}.bad{color:#c62828;font-weight:600}
 .desc{color:#555}.plots{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0;flex:1 1 480px;max-width:100%}figure svg{width:100%;height:auto;border:1px solid #eee}
-figcaption{font-size:.85em;color:#555}.wide{overflow-x:auto}.note{color:#8a5a00}";
+figcaption{font-size:.85em;color:#555}figure.top{max-width:640px}.wide{overflow-x:auto}.note{color:#8a5a00}";
 
 fn row(s: &mut String, cells: &[String], numeric: &[bool]) {
     s.push_str("<tr>");
@@ -53,8 +53,46 @@ fn head(s: &mut String, cols: &[&str]) {
     s.push_str("</tr>\n");
 }
 
+/// Inline Markdown text as HTML: escaped, backticks dropped, `**bold**`
+/// as `<strong>`.
+fn inline(t: &str) -> String {
+    let e = escape(&t.replace('`', ""));
+    let parts: Vec<&str> = e.split("**").collect();
+    if parts.len() < 3 {
+        return e;
+    }
+    let mut o = String::with_capacity(e.len() + 16);
+    for (i, p) in parts.iter().enumerate() {
+        if i % 2 == 1 && i + 1 < parts.len() {
+            let _ = write!(o, "<strong>{p}</strong>");
+        } else {
+            if i % 2 == 1 {
+                o.push_str("**");
+            }
+            o.push_str(p);
+        }
+    }
+    o
+}
+
+/// `md` without its `## {name}` sections (each up to the next `## ` heading).
+#[must_use]
+pub fn without_sections(md: &str, names: &[&str]) -> String {
+    let mut o = String::with_capacity(md.len());
+    let mut skip = false;
+    for line in md.split_inclusive('\n') {
+        if let Some(h) = line.trim_end().strip_prefix("## ") {
+            skip = names.contains(&h);
+        }
+        if !skip {
+            o.push_str(line);
+        }
+    }
+    o
+}
+
 /// Markdown (the subset `motors.md` uses: `#` headings, `|` tables, `-`
-/// lists, paragraphs) as HTML, every text escaped.
+/// lists, paragraphs, `**bold**`) as HTML, every text escaped.
 #[must_use]
 pub fn markdown_to_html(md: &str) -> String {
     let mut s = String::new();
@@ -84,7 +122,7 @@ pub fn markdown_to_html(md: &str) -> String {
             s.push_str("<tr>");
             for c in cells {
                 let tag = if header { "th" } else { "td" };
-                let _ = write!(s, "<{tag}>{}</{tag}>", escape(&c.replace('`', "")));
+                let _ = write!(s, "<{tag}>{}</{tag}>", inline(c));
             }
             s.push_str("</tr>\n");
             header = false;
@@ -93,13 +131,13 @@ pub fn markdown_to_html(md: &str) -> String {
                 s.push_str("<ul>");
                 in_list = true;
             }
-            let _ = write!(s, "<li>{}</li>", escape(&t.replace('`', "")));
+            let _ = write!(s, "<li>{}</li>", inline(t));
         } else if let Some(t) = l.strip_prefix("## ") {
             let _ = writeln!(s, "<h3>{}</h3>", escape(t));
         } else if l.starts_with("# ") {
             // The page has its own headings.
         } else if !l.is_empty() {
-            let _ = writeln!(s, "<p>{}</p>", escape(&l.replace('`', "")));
+            let _ = writeln!(s, "<p>{}</p>", inline(l));
         }
     }
     if in_table {
@@ -128,18 +166,44 @@ pub enum Simulation {
     NotExported(String),
 }
 
-/// The page of a result: `rf` the result file, `e` its evaluation,
-/// `motors_md` the motor sheet (Markdown) when the design is sized, `plots`
-/// `(caption, SVG text)` in display order, `sim` the MuJoCo export beside a
-/// physical-model result.
+/// What [`report_html`] shows beside the result file and its evaluation.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Parts<'a> {
+    /// The motor sheet (Markdown) when the design is sized. The page shows
+    /// its Design parameters, Constraints and Motor combinations sections
+    /// elsewhere, once: they are left out of it here.
+    pub motors_md: Option<&'a str>,
+    /// The motor sheet's checks ([`crate::motors::checks`]): the value,
+    /// limit and margin of each constraint that involves a motor, in the
+    /// page's constraint table.
+    pub checks: &'a [crate::motors::Check],
+    /// `base.svg`, shown under the design as its top view.
+    pub top_view: Option<&'a str>,
+    /// What holds each free variable at the optimum.
+    pub holds: &'a [crate::optimize::active::Hold],
+    /// `(caption, SVG text)` of the other plots, in display order.
+    pub plots: &'a [(String, String)],
+    /// The MuJoCo export beside a physical-model result.
+    pub sim: Option<&'a Simulation>,
+}
+
+/// The sections of the motor sheet that the page shows elsewhere.
+const SHOWN_ELSEWHERE: [&str; 3] = ["Design parameters", "Constraints", "Motor combinations"];
+
+/// The page of a result: `rf` the result file, `e` its evaluation, and
+/// the [`Parts`] around them. Each fact once: the motor combinations in
+/// one table, the constraints in one (with value, limit and margin where
+/// a motor is involved), the evaluations and wall time in one sentence.
 #[must_use]
-pub fn report_html(
-    rf: &ProblemFile,
-    e: &Evaluation,
-    motors_md: Option<&str>,
-    plots: &[(String, String)],
-    sim: Option<&Simulation>,
-) -> String {
+pub fn report_html(rf: &ProblemFile, e: &Evaluation, parts: &Parts<'_>) -> String {
+    let Parts {
+        motors_md,
+        checks,
+        top_view,
+        holds,
+        plots,
+        sim,
+    } = *parts;
     let mut s = String::new();
     let name = escape(&e.name);
     let _ = write!(
@@ -253,22 +317,64 @@ pub fn report_html(
         &[false, true, false],
     );
     s.push_str("</table>\n");
+    if let Some(svg) = top_view {
+        let _ = writeln!(
+            s,
+            "<h3>Top view</h3>\n<figure class=\"top\">{}<figcaption>base.svg: the base from above: outline, swept circles, wheels and support polygon at the worst sample, centre of mass</figcaption></figure>",
+            inline_svg(svg)
+        );
+    }
 
     s.push_str("<h2>Constraints</h2>\n");
     if e.constraints.is_empty() {
         s.push_str("<p>No constraint applies.</p>\n");
     } else {
-        head(&mut s, &["constraint", "g (met when ≤ 0)", "status"]);
+        s.push_str("<p>Margin = -g: for an upper bound 1 - value / limit, for a lower bound 1 - limit / value; under 10 % it is flagged.</p>\n");
+        head(
+            &mut s,
+            &[
+                "constraint",
+                "what is bounded",
+                "value",
+                "limit",
+                "g (met when ≤ 0)",
+                "margin",
+                "status",
+            ],
+        );
         for c in &e.constraints {
-            let st = if c.satisfied {
-                "<span class=\"ok\">met</span>"
+            let check = checks.iter().find(|k| k.name == c.name);
+            let st = if !c.satisfied {
+                "<span class=\"bad\">violated</span>".to_string()
+            } else if let Some(f) = check
+                .map(crate::motors::Check::flag)
+                .filter(|f| !f.is_empty())
+            {
+                format!("<span class=\"ok\">met</span>, {}", inline(&f))
             } else {
-                "<span class=\"bad\">violated</span>"
+                "<span class=\"ok\">met</span>".to_string()
+            };
+            let (what, value, limit, margin) = match check {
+                Some(k) => (
+                    escape(k.what),
+                    num(k.value, 6),
+                    num(k.limit, 6),
+                    format!("{:+.1} %", k.margin_pct()),
+                ),
+                None => Default::default(),
             };
             row(
                 &mut s,
-                &[escape(&c.name), num(c.value, 6), st.into()],
-                &[false, true, false],
+                &[
+                    escape(&c.name),
+                    what,
+                    value,
+                    limit,
+                    num(c.value, 6),
+                    margin,
+                    st,
+                ],
+                &[false, false, true, true, true, true, false],
             );
         }
         s.push_str("</table>\n");
@@ -306,6 +412,26 @@ pub fn report_html(
                         escape(&a.explanation),
                     ],
                     &[false, false, true, true, false, false],
+                );
+            }
+            s.push_str("</table>\n");
+        }
+        if !holds.is_empty() {
+            s.push_str("<h3>What holds each variable</h3>\n");
+            head(&mut s, &["variable", "value", "held by", "why"]);
+            for h in holds {
+                row(
+                    &mut s,
+                    &[
+                        escape(&h.name),
+                        escape(&crate::format::with_unit(
+                            num(h.value, 6),
+                            crate::optimize::active::variable_unit(&h.name),
+                        )),
+                        escape(&h.held_by),
+                        escape(&h.why),
+                    ],
+                    &[false, true, false, false],
                 );
             }
             s.push_str("</table>\n");
@@ -374,7 +500,7 @@ pub fn report_html(
     }
     if let Some(md) = motors_md {
         s.push_str("<h2>Motor sheet</h2>\n");
-        s.push_str(&markdown_to_html(md));
+        s.push_str(&markdown_to_html(&without_sections(md, &SHOWN_ELSEWHERE)));
     }
 
     if !plots.is_empty() {

@@ -148,6 +148,13 @@ fn optimize_writes_candidates_and_a_self_contained_result() {
     assert!(r["variables"].get("drive_motor").is_none());
     let md = std::fs::read_to_string(out.join("motors.md")).unwrap();
     assert!(md.contains("## Motor combinations"), "{md}");
+    // report.html lists the combinations once (issue 21 item 7).
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert_eq!(
+        html.matches("<th>steer motor</th>").count(),
+        1,
+        "combinations twice"
+    );
     // convergence.svg (issue 21 item 6): one best-so-far curve per
     // combination, each in the legend by rank, the chosen one wide.
     let conv = std::fs::read_to_string(out.join("convergence.svg")).unwrap();

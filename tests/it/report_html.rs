@@ -77,6 +77,25 @@ fn texts(doc: &scraper::Html, sel: &str) -> Vec<String> {
         .collect()
 }
 
+/// The cells (`th` and `td`) of every table row of `doc`, whitespace folded.
+fn row_cells(doc: &scraper::Html) -> Vec<Vec<String>> {
+    let tr = scraper::Selector::parse("tr").unwrap();
+    let cell = scraper::Selector::parse("th, td").unwrap();
+    doc.select(&tr)
+        .map(|r| {
+            r.select(&cell)
+                .map(|c| {
+                    c.text()
+                        .collect::<String>()
+                        .split_whitespace()
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                })
+                .collect()
+        })
+        .collect()
+}
+
 /// The DOM of a report (of result `r`) shows the objective and kappa max,
 /// every constraint in a table cell, every active entry (a variable at a
 /// bound with its value and unit in a cell), the motor sheet and the "why"
@@ -119,6 +138,61 @@ fn dom_checks(html: &str, r: &serde_json::Value) {
         headings.contains("Motor sheet") && headings.contains("Why the optimum is here"),
         "{headings}"
     );
+    // Each fact once (issue 21 item 7): the wall time in one sentence, the
+    // motor sheet without the sections the page shows elsewhere.
+    let wall = format!("{:.3} s", r["result"]["wall_time_s"].as_f64().unwrap());
+    assert_eq!(body.matches(&wall).count(), 1, "wall time {wall}");
+    let h3 = texts(&doc, "h3");
+    for once in ["Constraints", "Design parameters", "Motor combinations"] {
+        assert!(!h3.iter().any(|h| h == once), "{once} twice: {h3:?}");
+    }
+    // The constraint table has value, limit and margin of a motor constraint.
+    let rows = row_cells(&doc);
+    let drive_row = rows
+        .iter()
+        .find(|t| t[0] == "drive_peak_torque" && t.len() == 7)
+        .expect("drive_peak_torque row");
+    assert!(
+        drive_row[1].starts_with("peak drive motor torque [N m]"),
+        "{drive_row:?}"
+    );
+    let g = drive_row[4].parse::<f64>().unwrap();
+    assert_eq!(
+        drive_row[5],
+        format!("{:+.1} %", -100.0 * g),
+        "{drive_row:?}"
+    );
+    // The top view: base.svg under the design.
+    let top = scraper::Selector::parse("figure.top svg").unwrap();
+    assert_eq!(doc.select(&top).count(), 1, "no top view");
+    assert!(h3.iter().any(|h| h == "Top view"), "{h3:?}");
+    // What holds each free variable: a row each, a bound's says so.
+    let vars: Vec<&String> = r["variables"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .filter(|k| !k.ends_with("_motor"))
+        .collect();
+    assert!(vars.len() >= 3, "{vars:?}");
+    let holds: Vec<&Vec<String>> = rows
+        .iter()
+        .skip_while(|t| t[..] != ["variable", "value", "held by", "why"])
+        .skip(1)
+        .take(vars.len())
+        .collect();
+    assert_eq!(holds.len(), vars.len(), "{rows:?}");
+    let mut shown: Vec<&String> = holds.iter().map(|r| &r[0]).collect();
+    shown.sort();
+    assert_eq!(shown, vars, "{holds:?}");
+    for row in &holds {
+        assert!(!row[2].is_empty() && !row[3].is_empty(), "{row:?}");
+    }
+    for a in active.iter().filter(|a| a["kind"] == "bound") {
+        let name = a["name"].as_str().unwrap();
+        let which = a["bound"].as_str().unwrap();
+        let row = holds.iter().find(|r| r[0] == name).unwrap();
+        assert_eq!(row[2], format!("its {which} bound"), "{row:?}");
+    }
     let svg = scraper::Selector::parse("svg").unwrap();
     assert!(
         doc.select(&svg).count() >= 4,

@@ -173,7 +173,7 @@ pub fn front(f: &Front) -> Result<String> {
 pub(super) fn log_note(log: bool, offset: f64) -> String {
     match (log, offset) {
         (false, _) => String::new(),
-        (true, o) if o == 0.0 => ", log scale".to_string(),
+        (true, 0.0) => ", log scale".to_string(),
         (true, o) => format!(", log scale of (value − {})", format::short(o)),
     }
 }
