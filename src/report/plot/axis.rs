@@ -86,6 +86,11 @@ impl Axis {
                 major = mantissa_ticks(lo, hi, &[1, 2, 5]);
                 minor = mantissa_ticks(lo, hi, &[3, 4, 6, 7, 8, 9]);
             }
+            if major.len() < 4 {
+                // About one decade: 3 as well, so that at least four are labelled.
+                major = mantissa_ticks(lo, hi, &[1, 2, 3, 5]);
+                minor = mantissa_ticks(lo, hi, &[4, 6, 7, 8, 9]);
+            }
         } else {
             major = mantissa_ticks(lo, hi, &[1, 2, 5]);
             if major.len() < 3 {

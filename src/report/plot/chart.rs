@@ -54,7 +54,7 @@ pub(super) fn draw_title<'a>(area: &Area<'a>, title: &str, px: f64) -> Result<Ar
     // wider than the estimate), never below 11 px.
     let fits = f64::from(w.saturating_sub(24)) / (1.1 * f64::from(text_width(title, px).max(1)));
     let px = if fits < 1.0 {
-        (px * fits).max(11.0)
+        ((px * fits * 10.0).floor() / 10.0).max(11.0)
     } else {
         px
     };
