@@ -262,6 +262,60 @@ fn margin_flag(pct: f64) -> String {
     }
 }
 
+/// The motors' own constraints: (kind, steering motor?, which rating of
+/// [`checks`]' (0 rated torque, 1 peak, 2 speed limit at the continuous
+/// torque, 3 line speed at the peak torque), what is bounded).
+const MOTOR_CHECKS: [(ConstraintKind, bool, u8, &str); 8] = [
+    (
+        ConstraintKind::DriveTorque,
+        false,
+        0,
+        "continuous drive motor torque [N m] <= rated torque",
+    ),
+    (
+        ConstraintKind::DrivePeakTorque,
+        false,
+        1,
+        "peak drive motor torque [N m] <= peak rating",
+    ),
+    (
+        ConstraintKind::DriveSpeed,
+        false,
+        2,
+        "drive motor speed [rpm] <= speed limit at the continuous torque",
+    ),
+    (
+        ConstraintKind::DrivePeakSpeed,
+        false,
+        3,
+        "drive motor speed [rpm] <= line speed at the peak torque",
+    ),
+    (
+        ConstraintKind::SteerTorque,
+        true,
+        0,
+        "continuous steering motor torque [N m] <= rated torque",
+    ),
+    (
+        ConstraintKind::SteerPeakTorque,
+        true,
+        1,
+        "peak steering motor torque [N m] <= peak rating",
+    ),
+    (
+        ConstraintKind::SteerSpeed,
+        true,
+        2,
+        "steering motor speed [rpm] <= speed limit at the continuous torque",
+    ),
+    (
+        ConstraintKind::SteerPeakSpeed,
+        true,
+        3,
+        "steering motor speed [rpm] <= line speed at the peak torque",
+    ),
+];
+
 /// The checks of the motor sheet: every constraint in `c` that involves a
 /// motor ([`ConstraintKind::on_motor_sheet`]) with its value and limit.
 /// The value is the one the constraint measured, recovered from `g` and
@@ -286,39 +340,17 @@ pub fn checks(sizing: &Sizing, c: &Constraints, limits: &SheetLimits) -> Vec<Che
     };
     c.iter()
         .filter_map(|(k, g)| {
+            if let Some(&(_, steer, which, what)) = MOTOR_CHECKS.iter().find(|c| c.0 == k) {
+                let l = rating(if steer { &sizing.steer } else { &sizing.drive }, which);
+                return Some(Check {
+                    name: k.name(),
+                    what,
+                    value: upper(l, g),
+                    limit: l,
+                    g,
+                });
+            }
             let (what, limit, value) = match k {
-                K::DriveTorque => {
-                    let l = rating(&sizing.drive, 0);
-                    ("continuous drive motor torque [N m] <= rated torque", l, upper(l, g))
-                }
-                K::DrivePeakTorque => {
-                    let l = rating(&sizing.drive, 1);
-                    ("peak drive motor torque [N m] <= peak rating", l, upper(l, g))
-                }
-                K::DriveSpeed => {
-                    let l = rating(&sizing.drive, 2);
-                    ("drive motor speed [rpm] <= speed limit at the continuous torque", l, upper(l, g))
-                }
-                K::DrivePeakSpeed => {
-                    let l = rating(&sizing.drive, 3);
-                    ("drive motor speed [rpm] <= line speed at the peak torque", l, upper(l, g))
-                }
-                K::SteerTorque => {
-                    let l = rating(&sizing.steer, 0);
-                    ("continuous steering motor torque [N m] <= rated torque", l, upper(l, g))
-                }
-                K::SteerPeakTorque => {
-                    let l = rating(&sizing.steer, 1);
-                    ("peak steering motor torque [N m] <= peak rating", l, upper(l, g))
-                }
-                K::SteerSpeed => {
-                    let l = rating(&sizing.steer, 2);
-                    ("steering motor speed [rpm] <= speed limit at the continuous torque", l, upper(l, g))
-                }
-                K::SteerPeakSpeed => {
-                    let l = rating(&sizing.steer, 3);
-                    ("steering motor speed [rpm] <= line speed at the peak torque", l, upper(l, g))
-                }
                 K::StabilityMargin => {
                     let l = limits.margin_min.unwrap_or(f64::NAN);
                     let scale = if l == 0.0 { 1.0 } else { l.abs() };
