@@ -526,7 +526,8 @@ fn write_result_dir(
         None
     };
     let job = &plan.entries[plan_res.best].2;
-    let holds = isocaster::optimize::active::holds(job, &res.best().x);
+    let (x, flat) = isocaster::optimize::result::result_x(job, res);
+    let holds = isocaster::optimize::active::holds(job, &x, &flat);
     let html = report::html::report_html(
         rf,
         e,

@@ -15,6 +15,13 @@
 //! constraint `g = required / rating - 1`, `g <= e` is the same as a rating
 //! larger by the factor `1 + e`; for the stability margin
 //! `g = (m_min - m) / m_min`, it is `m_min` smaller by the factor `1 - e`.
+//!
+//! A variable that neither the objective nor any constraint depends on is
+//! *flat* ([`flat_variables`]: issue 21 item 1): the optimiser's value of
+//! it is arbitrary, so the result keeps the problem's own value and the
+//! active set lists it as `flat` (the translational metric does not depend
+//! on `h`, for one: only the footprint, the stability margin or the `full`
+//! metric decide it).
 
 use super::Job;
 use super::problem::Scratch;
@@ -29,20 +36,102 @@ pub const FD_STEP: f64 = 1e-6;
 
 pub use crate::spec::ActiveEntry;
 
+/// Relative tolerance below which two values of the objective count as
+/// the same in [`flat_variables`]: far above the round-off of an
+/// evaluation (about 1e-15), far below any effect an optimiser could use.
+pub const FLAT_TOL: f64 = 1e-10;
+
+/// Fractions of a variable's range at which [`flat_variables`] probes the
+/// objective (besides the value at `x`): both bounds and uneven interior
+/// points, so that no symmetric dependence hides.
+pub const FLAT_PROBES: [f64; 7] = [0.0, 0.137, 0.29, 0.5, 0.643, 0.781, 1.0];
+
+/// Bisection steps that find each end of a flat variable's feasible range.
+const RANGE_STEPS: usize = 48;
+
+/// A variable the objective does not depend on ([`flat_variables`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Flat {
+    /// Its coordinate in `x`.
+    pub index: usize,
+    /// The range about its value at `x` over which the design stays
+    /// feasible (moving it alone): every value in it is as good.
+    pub feasible: [f64; 2],
+}
+
+/// The variables of `job` that the objective does not depend on at `x`:
+/// moving variable `i` alone to each of [`FLAT_PROBES`] across its range
+/// leaves the objective within [`FLAT_TOL`] (relative) of its value at
+/// `x`, and finite. The constraints may depend on it (the footprint and the
+/// `upright` constraint depend on `h`, the translational metric does not):
+/// then each is as good as any other where the design stays feasible, and
+/// [`Flat::feasible`] is that range (found by bisection, the connected
+/// part that holds `x`; the whole range when `x` is infeasible).
+#[must_use]
+pub fn flat_variables(job: &Job, x: &[f64]) -> Vec<Flat> {
+    let (lo, hi) = job.space.bounds();
+    let mut scratch = Scratch::new(job);
+    let mut eval = |x: &[f64]| {
+        scratch.decode(job, x);
+        scratch.assess(job).0
+    };
+    let a0 = eval(x);
+    let f0 = a0.objective;
+    if !f0.is_finite() {
+        return Vec::new();
+    }
+    let same = |f: f64| f.is_finite() && (f - f0).abs() <= FLAT_TOL * f0.abs().max(1.0);
+    let mut xp = x.to_vec();
+    let mut out = Vec::new();
+    for i in 0..x.len() {
+        let flat = FLAT_PROBES.iter().all(|&t| {
+            xp[i] = lo[i] + t * (hi[i] - lo[i]);
+            same(eval(&xp).objective)
+        });
+        if !flat {
+            xp[i] = x[i];
+            continue;
+        }
+        let mut end = |to: f64| {
+            xp[i] = to;
+            if !a0.feasible || eval(&xp).feasible {
+                return to;
+            }
+            // x[i] is feasible, `to` is not: bisect between them.
+            let (mut ok, mut bad) = (x[i], to);
+            for _ in 0..RANGE_STEPS {
+                let mid = 0.5 * (ok + bad);
+                xp[i] = mid;
+                if eval(&xp).feasible {
+                    ok = mid;
+                } else {
+                    bad = mid;
+                }
+            }
+            ok
+        };
+        let feasible = [end(lo[i]), end(hi[i])];
+        xp[i] = x[i];
+        out.push(Flat { index: i, feasible });
+    }
+    out
+}
+
 /// The first-order picture at `x`: the active constraints and bounds, the
 /// gradients of the objective and of each active constraint (central
-/// differences), the multipliers and the KKT residual.
+/// differences), the multipliers and the KKT residual. The variables in
+/// `flat` have no bound entry; placement angles have no bounds.
 struct Kkt {
     names: Vec<String>,
-    /// The variables' ranges `hi - lo`.
-    range: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
     /// The objective at `x`.
     f: f64,
     /// Active constraints `(kind, g)`.
     cons: Vec<(ConstraintKind, f64)>,
     /// Variables at a bound: (index, +1 upper / -1 lower).
     bounds: Vec<(usize, f64)>,
-    /// `grad f`.
+    /// `grad f` (zeros when not computed).
     gf: nalgebra::DVector<f64>,
     /// Columns: `grad g_j` of the active constraints, then `s_i e_i` of the
     /// bounds.
@@ -53,7 +142,10 @@ struct Kkt {
     residual: f64,
 }
 
-fn kkt(job: &Job, x: &[f64], always_gradient: bool) -> Kkt {
+/// [`Kkt`] at `x`; without active constraints or bounds the gradients are
+/// computed only when `always_gradient`.
+fn kkt(job: &Job, x: &[f64], flat: &[Flat], always_gradient: bool) -> Kkt {
+    let is_flat = |i: usize| flat.iter().any(|f| f.index == i);
     let space = &job.space;
     let names = space.names();
     let (lo, hi) = space.bounds();
@@ -66,8 +158,11 @@ fn kkt(job: &Job, x: &[f64], always_gradient: bool) -> Kkt {
     };
     let (f, c0) = eval(x);
     let cons: Vec<(ConstraintKind, f64)> = c0.iter().filter(|(_, g)| *g >= -ACTIVE_TOL).collect();
-    // (index, +1 upper / -1 lower); angles have no bounds.
-    let bounds: Vec<(usize, f64)> = (0..np)
+    // (index, +1 upper / -1 lower): the parameters and the gear ratios;
+    // placement angles (after the parameters) have no bounds.
+    let angles = np..np + if space.placement { space.wheels - 1 } else { 0 };
+    let bounds: Vec<(usize, f64)> = (0..x.len())
+        .filter(|&i| !is_flat(i) && !angles.contains(&i))
         .filter_map(|i| {
             let w = hi[i] - lo[i];
             if hi[i] - x[i] <= BOUND_TOL * w {
@@ -80,14 +175,14 @@ fn kkt(job: &Job, x: &[f64], always_gradient: bool) -> Kkt {
         })
         .collect();
     let n = x.len();
-    let range: Vec<f64> = (0..n).map(|i| hi[i] - lo[i]).collect();
     let k = cons.len() + bounds.len();
     let mut gf = nalgebra::DVector::<f64>::zeros(n);
     let mut a = nalgebra::DMatrix::<f64>::zeros(n, k);
     if k == 0 && !always_gradient {
         return Kkt {
             names,
-            range,
+            lo,
+            hi,
             f,
             cons,
             bounds,
@@ -134,7 +229,8 @@ fn kkt(job: &Job, x: &[f64], always_gradient: bool) -> Kkt {
     let residual = if scale > 0.0 { resid / scale } else { 0.0 };
     Kkt {
         names,
-        range,
+        lo,
+        hi,
         f,
         cons,
         bounds,
@@ -146,113 +242,147 @@ fn kkt(job: &Job, x: &[f64], always_gradient: bool) -> Kkt {
 }
 
 /// What holds one free variable where it is at the optimum (report.html's
-/// "what decides each variable").
+/// "What holds each variable").
 #[derive(Clone, Debug, PartialEq)]
 pub struct Hold {
     /// The variable ([`super::space::SearchSpace::names`]).
     pub name: String,
     /// Its value at the optimum, in [`variable_unit`].
     pub value: f64,
-    /// What holds it: its bound (`"upper bound"`), the active constraints
-    /// that balance the objective's pull along it (`"drive_speed"`), or
-    /// nothing (an interior optimum: zero gradient).
+    /// What holds it: its bound (`"its upper bound"`), the active
+    /// constraints that balance the objective's pull along it
+    /// (`"drive_speed"`), or nothing (interior, or flat).
     pub held_by: String,
     /// The numbers behind it, in words.
     pub why: String,
 }
 
 /// A share of the objective below which its change over a variable's whole
-/// range counts as zero (a stationary objective).
+/// range counts as zero (a stationary objective) in [`holds`].
 pub const ZERO_GRADIENT: f64 = 1e-4;
 
-/// What holds each free variable at `x` (from the active set, [`active_set`]'s
-/// KKT system): a variable at a bound is held by it; otherwise by the active
-/// constraints whose term `mu_j dg_j/dx_i` balances the objective's
-/// gradient along it (those within a tenth of the largest); with none, it is
-/// in the interior, where the objective's gradient is zero (its change over
-/// the whole range under [`ZERO_GRADIENT`] of the objective) or, if not, the
-/// search stopped short of a stationary point.
+/// What holds each free variable at `x` (from the active set's KKT
+/// system): a variable in `flat` ([`flat_variables`]) nothing, the
+/// objective does not depend on it; a variable at a bound its bound; else
+/// the active constraints whose term `mu_j dg_j/dx_i` balances the
+/// objective's gradient along it (those within a tenth of the largest);
+/// with none it is in the interior, where the objective's gradient is zero
+/// (its first-order change over the whole range under [`ZERO_GRADIENT`] of
+/// the objective) or, if not, the search stopped short of a stationary
+/// point.
 #[must_use]
-pub fn holds(job: &Job, x: &[f64]) -> Vec<Hold> {
-    let k = kkt(job, x, true);
+pub fn holds(job: &Job, x: &[f64], flat: &[Flat]) -> Vec<Hold> {
+    let k = kkt(job, x, flat, true);
     let nc = k.cons.len();
+    let small = ZERO_GRADIENT * k.f.abs().max(1e-12);
     (0..x.len())
         .map(|i| {
             let name = k.names[i].clone();
-            let slope = k.gf[i] * k.range[i];
+            let range = k.hi[i] - k.lo[i];
+            let hold = |held_by: String, why: String| Hold {
+                name: name.clone(),
+                value: x[i],
+                held_by,
+                why,
+            };
+            if let Some(f) = flat.iter().find(|f| f.index == i) {
+                return hold(
+                    "nothing (flat)".into(),
+                    format!(
+                        "the objective does not depend on it: any value in [{}, {}] is as good",
+                        crate::error::compact(f.feasible[0]),
+                        crate::error::compact(f.feasible[1])
+                    ),
+                );
+            }
             if let Some(j) = k.bounds.iter().position(|&(b, _)| b == i) {
                 let which = if k.bounds[j].1 > 0.0 { "upper" } else { "lower" };
-                return Hold {
-                    name,
-                    value: x[i],
-                    held_by: format!("its {which} bound"),
-                    why: format!(
+                return hold(
+                    format!("its {which} bound"),
+                    format!(
                         "the objective would improve beyond it (by about {} per {})",
                         crate::format::short(k.lambda[nc + j]),
-                        match variable_unit(&k.names[i]) {
-                            "" => "unit of ratio",
-                            u => u,
-                        }
+                        unit_of(&k.names[i])
                     ),
-                };
+                );
             }
             let terms: Vec<(usize, f64)> = (0..nc)
-                .map(|j| (j, (k.lambda[j] * k.a[(i, j)]).abs()))
+                .map(|j| (j, (k.lambda[j] * k.a[(i, j)]).abs() * range))
                 .filter(|(_, t)| t.is_finite())
                 .collect();
             let top = terms.iter().map(|t| t.1).fold(0.0, f64::max);
-            let tiny = ZERO_GRADIENT * k.f.abs().max(1e-12) / k.range[i].max(1e-300);
             let by: Vec<&str> = terms
                 .iter()
-                .filter(|(_, t)| *t > tiny && *t >= 0.1 * top)
+                .filter(|(_, t)| *t > small && *t >= 0.1 * top)
                 .map(|(j, _)| k.cons[*j].0.name())
                 .collect();
+            let slope = (k.gf[i] * range).abs();
             if !by.is_empty() {
-                Hold {
-                    name,
-                    value: x[i],
-                    held_by: by.join(", "),
-                    why: "an active constraint: moving the variable either way would violate it or worsen the objective".to_string(),
-                }
-            } else if slope.abs() <= ZERO_GRADIENT * k.f.abs().max(1e-12) {
-                Hold {
-                    name,
-                    value: x[i],
-                    held_by: "nothing (interior)".to_string(),
-                    why: format!(
-                        "zero gradient: the objective is stationary in it (changes by {} over its whole range, to first order)",
-                        crate::format::short(slope.abs())
+                hold(
+                    by.join(", "),
+                    "active: moving the variable either way violates it or worsens the objective".into(),
+                )
+            } else if slope <= small {
+                hold(
+                    "nothing (interior)".into(),
+                    format!(
+                        "zero gradient: the objective is stationary in it (to first order it changes by {} over the whole range)",
+                        crate::format::short(slope)
                     ),
-                }
+                )
             } else {
-                Hold {
-                    name,
-                    value: x[i],
-                    held_by: "nothing (interior)".to_string(),
-                    why: format!(
-                        "the objective still changes by {} over its range along it, to first order: the search stopped short of a stationary point",
-                        crate::format::short(slope.abs())
+                hold(
+                    "nothing (interior)".into(),
+                    format!(
+                        "to first order the objective still changes by {} over its range: the search stopped short of a stationary point",
+                        crate::format::short(slope)
                     ),
-                }
+                )
             }
         })
         .collect()
 }
 
 /// The active set and its multipliers at `x`, plus the KKT residual
-/// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`).
+/// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`); the variables
+/// in `flat` ([`flat_variables`]) are listed as `flat` and take no part in
+/// the KKT system (the objective's gradient along them is zero).
 #[must_use]
-pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
+pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64) {
     let Kkt {
         names,
+        lo,
+        hi,
         cons,
         bounds,
         lambda,
         residual,
         ..
-    } = kkt(job, x, false);
+    } = kkt(job, x, flat, false);
+    let flat_entries = flat.iter().map(|f| {
+        let name = &names[f.index];
+        ActiveEntry {
+            kind: "flat".into(),
+            name: name.clone(),
+            value: x[f.index],
+            bound: None,
+            sensitivity: 0.0,
+            unit: format!("per {}", unit_of(name)),
+            explanation: format!(
+                "the objective does not depend on {name} (probed across its range): any {name} in [{}, {}] {} is as good{}; fix it, or add what should decide it (the full metric, a stability margin)",
+                crate::error::compact(f.feasible[0]),
+                crate::error::compact(f.feasible[1]),
+                variable_unit(name),
+                if f.feasible == [lo[f.index], hi[f.index]] {
+                    " (its whole range)"
+                } else {
+                    " (beyond, a constraint fails)"
+                }
+            ),
+        }
+    });
     if cons.is_empty() && bounds.is_empty() {
-        return (Vec::new(), 0.0);
+        return (flat_entries.collect(), 0.0);
     }
     let k = cons.len() + bounds.len();
     let mut out = Vec::with_capacity(k);
@@ -286,10 +416,7 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
     }
     for (j, &(i, s)) in bounds.iter().enumerate() {
         let name = &names[i];
-        let unit = match variable_unit(name) {
-            "" => "unit of ratio",
-            u => u,
-        };
+        let unit = unit_of(name);
         let (which, dir) = if s > 0.0 {
             ("upper", "raising")
         } else {
@@ -305,7 +432,17 @@ pub fn active_set(job: &Job, x: &[f64]) -> (Vec<ActiveEntry>, f64) {
             explanation: format!("at its {which} bound; {dir} the bound by d improves the objective by about sensitivity * d"),
         });
     }
+    out.extend(flat_entries);
     (out, residual)
+}
+
+/// The unit of relaxation of variable `name`: its unit, or "unit of
+/// ratio" for a gear ratio.
+fn unit_of(name: &str) -> &'static str {
+    match variable_unit(name) {
+        "" => "unit of ratio",
+        u => u,
+    }
 }
 
 /// The unit of the search variable `name` ([`super::space::SearchSpace::names`]):

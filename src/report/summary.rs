@@ -131,7 +131,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
     if let Some(f) = &e.footprint {
         let _ = writeln!(
             s,
-            "\nFootprint (SPEC 11.1)\n  swept radius s  {} m (each caster about its steering axis), clearance c {} m",
+            "\nFootprint\n  swept radius s  {} m (each caster about its steering axis), clearance c {} m",
             num(f.swept_radius, 5),
             num(f.clearance, 5)
         );
@@ -153,10 +153,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         }
     }
     if let Some(a) = &e.acceleration {
-        let _ = writeln!(
-            s,
-            "\nAcceleration capability (SPEC 8, minimum over the samples)"
-        );
+        let _ = writeln!(s, "\nAcceleration capability (minimum over the samples)");
         let _ = writeln!(s, "  linear_min    {} m/s^2", num(a.linear_min, 5));
         let _ = writeln!(s, "  angular_min   {} rad/s^2", num(a.angular_min, 5));
         if let Some(v) = a.linear_along {
@@ -167,7 +164,7 @@ pub fn evaluation_text(e: &Evaluation) -> String {
         }
         let _ = writeln!(
             s,
-            "What the motors can do at rest (SPEC 11.3, worst over the samples{})",
+            "What the motors can do at rest (worst over the samples{})",
             if e.cases.is_some() {
                 " and load cases"
             } else {
@@ -374,12 +371,13 @@ pub fn optimize_text(
                     None => a.kind.clone(),
                 },
                 a.name.clone(),
-                match a.bound {
-                    Some(_) => with_unit(
+                if a.kind == "constraint" {
+                    num(a.value, 6)
+                } else {
+                    with_unit(
                         num(a.value, 6),
                         crate::optimize::active::variable_unit(&a.name),
-                    ),
-                    None => num(a.value, 6),
+                    )
                 },
                 num(a.sensitivity, 4),
                 a.unit.clone(),

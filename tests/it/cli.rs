@@ -657,6 +657,7 @@ fn every_shipped_problem_evaluates() {
         ("five-wheel", (k::FIVE_WHEEL, 1e-12)),
         ("free-placement", four),
         ("gear-ratio", (k::THESIS_FOUR_WHEEL_PHYSICAL, 1e-8)),
+        ("mobile-manipulator", (k::MOBILE_MANIPULATOR, 1e-8)),
         ("motor-limits", four),
         ("pareto-isotropy-torque", four),
         ("table-4-1", four),
@@ -1338,10 +1339,12 @@ fn init_failures_name_the_target_and_exit_2() {
         assert_eq!(o.status.code(), Some(2), "{t}: {err}");
         assert_eq!(err.lines().count(), 1, "{t}: {err}");
         assert!(err.contains(want), "{t}: {err}");
+        // Not the temporary file beside it (`.NAME.PID.tmp`), no OS number.
         assert!(
-            !err.contains(".tmp") && !err.contains("os error"),
+            !err.contains(".tmp ") && !err.ends_with(".tmp\n"),
             "{t}: {err}"
         );
+        assert!(!err.contains("os error"), "{t}: {err}");
         if !t.starts_with("/proc") {
             let shown = if want.starts_with("does not") {
                 d.join("missing")
