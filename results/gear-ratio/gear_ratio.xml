@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="utf-8"?>
 <mujoco model="gear-ratio">
-  <!-- Written by isocaster export (SPEC 12): the physical model's bodies, hinges, rotor ties and actuators. Open scene.xml, which adds the floor. -->
+  <!-- Written by isocaster export: the physical model's bodies, hinges, rotor ties and actuators. Open scene.xml, which adds the floor. -->
   <compiler angle="radian" inertiafromgeom="false"/>
   <option gravity="0 0 -9.8"/>
   <worldbody>
@@ -14,13 +14,13 @@
       </body>
       <body name="caster1_fork" pos="-0.325 0 0.0625" quat="1 0 0 -0">
         <joint name="caster1_steer" type="hinge" axis="0 0 -1" damping="0.01"/>
-        <inertial pos="0 0 0" mass="3" diaginertia="0.002637236676412158 0.002637236676412158 0.002637236676412158"/>
-        <geom name="caster1_fork" type="capsule" fromto="0 0 0.0625 -0.04075137023968835 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+        <inertial pos="0 0 0" mass="3" diaginertia="0.0013765625 0.0013765625 0.0013765625"/>
+        <geom name="caster1_fork" type="capsule" fromto="0 0 0.0625 -0.02 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
         <body name="caster1_drive_rotor" pos="0 0 0.03125">
           <joint name="caster1_drive_rotor" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="1e-14" diaginertia="0.00012 0.00012 1e-14"/>
         </body>
-        <body name="caster1_wheel" pos="-0.04075137023968835 0 0">
+        <body name="caster1_wheel" pos="-0.02 0 0">
           <joint name="caster1_wheel" type="hinge" axis="0 1 0" damping="0.01"/>
           <inertial pos="0 0 0" mass="1" diaginertia="0.0010515625 0.001953125 0.0010515625"/>
           <geom name="caster1_wheel" type="cylinder" size="0.0625 0.015" zaxis="0 1 0" friction="0.8 0.005 0.0001" rgba="0.15 0.15 0.15 1"/>
@@ -33,13 +33,13 @@
       </body>
       <body name="caster2_fork" pos="-1.9900510486144492e-17 0.325 0.0625" quat="0.7071067811865476 0 0 -0.7071067811865475">
         <joint name="caster2_steer" type="hinge" axis="0 0 -1" damping="0.01"/>
-        <inertial pos="0 0 0" mass="3" diaginertia="0.002637236676412158 0.002637236676412158 0.002637236676412158"/>
-        <geom name="caster2_fork" type="capsule" fromto="0 0 0.0625 -0.04075137023968835 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+        <inertial pos="0 0 0" mass="3" diaginertia="0.0013765625 0.0013765625 0.0013765625"/>
+        <geom name="caster2_fork" type="capsule" fromto="0 0 0.0625 -0.02 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
         <body name="caster2_drive_rotor" pos="0 0 0.03125">
           <joint name="caster2_drive_rotor" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="1e-14" diaginertia="0.00012 0.00012 1e-14"/>
         </body>
-        <body name="caster2_wheel" pos="-0.04075137023968835 0 0">
+        <body name="caster2_wheel" pos="-0.02 0 0">
           <joint name="caster2_wheel" type="hinge" axis="0 1 0" damping="0.01"/>
           <inertial pos="0 0 0" mass="1" diaginertia="0.0010515625 0.001953125 0.0010515625"/>
           <geom name="caster2_wheel" type="cylinder" size="0.0625 0.015" zaxis="0 1 0" friction="0.8 0.005 0.0001" rgba="0.15 0.15 0.15 1"/>
@@ -52,13 +52,13 @@
       </body>
       <body name="caster3_fork" pos="0.325 3.9801020972288984e-17 0.0625" quat="6.123233995736766e-17 0 0 -1">
         <joint name="caster3_steer" type="hinge" axis="0 0 -1" damping="0.01"/>
-        <inertial pos="0 0 0" mass="3" diaginertia="0.002637236676412158 0.002637236676412158 0.002637236676412158"/>
-        <geom name="caster3_fork" type="capsule" fromto="0 0 0.0625 -0.04075137023968835 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+        <inertial pos="0 0 0" mass="3" diaginertia="0.0013765625 0.0013765625 0.0013765625"/>
+        <geom name="caster3_fork" type="capsule" fromto="0 0 0.0625 -0.02 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
         <body name="caster3_drive_rotor" pos="0 0 0.03125">
           <joint name="caster3_drive_rotor" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="1e-14" diaginertia="0.00012 0.00012 1e-14"/>
         </body>
-        <body name="caster3_wheel" pos="-0.04075137023968835 0 0">
+        <body name="caster3_wheel" pos="-0.02 0 0">
           <joint name="caster3_wheel" type="hinge" axis="0 1 0" damping="0.01"/>
           <inertial pos="0 0 0" mass="1" diaginertia="0.0010515625 0.001953125 0.0010515625"/>
           <geom name="caster3_wheel" type="cylinder" size="0.0625 0.015" zaxis="0 1 0" friction="0.8 0.005 0.0001" rgba="0.15 0.15 0.15 1"/>
@@ -71,13 +71,13 @@
       </body>
       <body name="caster4_fork" pos="5.970153145843347e-17 -0.325 0.0625" quat="-0.7071067811865475 0 0 -0.7071067811865476">
         <joint name="caster4_steer" type="hinge" axis="0 0 -1" damping="0.01"/>
-        <inertial pos="0 0 0" mass="3" diaginertia="0.002637236676412158 0.002637236676412158 0.002637236676412158"/>
-        <geom name="caster4_fork" type="capsule" fromto="0 0 0.0625 -0.04075137023968835 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
+        <inertial pos="0 0 0" mass="3" diaginertia="0.0013765625 0.0013765625 0.0013765625"/>
+        <geom name="caster4_fork" type="capsule" fromto="0 0 0.0625 -0.02 0 0" size="0.00625" contype="0" conaffinity="0" rgba="0.5 0.5 0.5 1"/>
         <body name="caster4_drive_rotor" pos="0 0 0.03125">
           <joint name="caster4_drive_rotor" type="hinge" axis="0 1 0"/>
           <inertial pos="0 0 0" mass="1e-14" diaginertia="0.00012 0.00012 1e-14"/>
         </body>
-        <body name="caster4_wheel" pos="-0.04075137023968835 0 0">
+        <body name="caster4_wheel" pos="-0.02 0 0">
           <joint name="caster4_wheel" type="hinge" axis="0 1 0" damping="0.01"/>
           <inertial pos="0 0 0" mass="1" diaginertia="0.0010515625 0.001953125 0.0010515625"/>
           <geom name="caster4_wheel" type="cylinder" size="0.0625 0.015" zaxis="0 1 0" friction="0.8 0.005 0.0001" rgba="0.15 0.15 0.15 1"/>

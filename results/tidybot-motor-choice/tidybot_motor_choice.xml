@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="utf-8"?>
 <mujoco model="tidybot-motor-choice">
-  <!-- Written by isocaster export (SPEC 12): the physical model's bodies, hinges, rotor ties and actuators. Open scene.xml, which adds the floor. -->
+  <!-- Written by isocaster export: the physical model's bodies, hinges, rotor ties and actuators. Open scene.xml, which adds the floor. -->
   <compiler angle="radian" inertiafromgeom="false"/>
   <option gravity="0 0 -9.81"/>
   <worldbody>
