@@ -289,9 +289,13 @@ pub fn holds(job: &Job, x: &[f64], flat: &[Flat]) -> Vec<Hold> {
                 return hold(
                     "nothing (flat)".into(),
                     format!(
-                        "the objective does not depend on it: any value in [{}, {}] is as good",
+                        "the objective does not depend on it: any value in [{}, {}]{} is as good",
                         crate::error::compact(f.feasible[0]),
-                        crate::error::compact(f.feasible[1])
+                        crate::error::compact(f.feasible[1]),
+                        match variable_unit(&k.names[i]) {
+                            "" => String::new(),
+                            u => format!(" {u}"),
+                        }
                     ),
                 );
             }

@@ -197,3 +197,41 @@ fn a_gear_ratio_at_its_bound_is_active_with_a_checked_sensitivity() {
     assert!((a.value - 14.0).abs() < 1e-9 * 14.0, "{a:?}");
     check_against_resolves("gear-ratio", &v, f0, &active);
 }
+
+/// What holds each variable (report.html, issue 21 item 7) at the
+/// gear-ratio optimum: `b` nothing (flat: the acceleration objective does
+/// not depend on it, the result keeps the problem's 0.02 m), the drive
+/// ratio the drive motor's speed limit (active, g = 0), the steering ratio
+/// nothing (interior, zero gradient); in the order of the search space.
+#[test]
+fn holds_name_the_bound_the_constraint_or_a_zero_gradient() {
+    let path = root().join("problems/gear-ratio.json");
+    let pf = spec::read(&path).unwrap();
+    let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let res = pool.install(|| optimize::run(&job, &JobMonitor::new()));
+    let (x, flat) = optimize::result::result_x(&job, &res);
+    let holds = optimize::active::holds(&job, &x, &flat);
+    let names: Vec<&str> = holds.iter().map(|h| h.name.as_str()).collect();
+    assert_eq!(names, ["b", "drive_ratio", "steer_ratio"]);
+    assert_eq!(holds[0].held_by, "nothing (flat)", "{:?}", holds[0]);
+    assert_eq!(holds[0].value, 0.02);
+    assert!(holds[0].why.contains(" m is as good"), "{:?}", holds[0]);
+    assert_eq!(holds[1].held_by, "drive_speed", "{:?}", holds[1]);
+    assert!((holds[1].value - 16.3625).abs() < 1e-3, "{:?}", holds[1]);
+    assert_eq!(holds[2].held_by, "nothing (interior)", "{:?}", holds[2]);
+    assert!(holds[2].why.starts_with("zero gradient"), "{:?}", holds[2]);
+    // A bound holds a variable: the drive ratio capped below its optimum.
+    let mut v: Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    v["variables"]["drive_ratio"][1] = serde_json::json!(14.0);
+    let pf = spec::parse(&v.to_string(), &path).unwrap();
+    let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
+    let res = pool.install(|| optimize::run(&job, &JobMonitor::new()));
+    let (x, flat) = optimize::result::result_x(&job, &res);
+    let holds = optimize::active::holds(&job, &x, &flat);
+    assert_eq!(holds[1].held_by, "its upper bound", "{:?}", holds[1]);
+    assert!(holds[1].why.contains("per unit of ratio"), "{:?}", holds[1]);
+}
