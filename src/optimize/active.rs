@@ -178,22 +178,9 @@ fn kkt(job: &Job, x: &[f64], flat: &[Flat], always_gradient: bool) -> Kkt {
     let k = cons.len() + bounds.len();
     let mut gf = nalgebra::DVector::<f64>::zeros(n);
     let mut a = nalgebra::DMatrix::<f64>::zeros(n, k);
-    if k == 0 && !always_gradient {
-        return Kkt {
-            names,
-            lo,
-            hi,
-            f,
-            cons,
-            bounds,
-            gf,
-            a,
-            lambda: nalgebra::DVector::zeros(0),
-            residual: 0.0,
-        };
-    }
     let mut xp = x.to_vec();
-    for i in 0..n {
+    let fd = k > 0 || always_gradient;
+    for i in (0..n).filter(|_| fd) {
         let h = FD_STEP * (hi[i] - lo[i]).max(x[i].abs()).max(1e-12);
         xp[i] = x[i] + h;
         let (fp, cp) = eval(&xp);
@@ -215,18 +202,18 @@ fn kkt(job: &Job, x: &[f64], flat: &[Flat], always_gradient: bool) -> Kkt {
     // can compute) has no multipliers: NaN, never a panic or an endless SVD
     // (nalgebra's SVD neither converges nor sorts on non-finite entries).
     let finite = a.iter().chain(rhs.iter()).all(|v| v.is_finite());
-    let lambda = if k == 0 {
-        nalgebra::DVector::zeros(0)
+    let (lambda, residual) = if k == 0 {
+        (nalgebra::DVector::zeros(0), 0.0)
     } else {
-        finite
+        let lambda = finite
             .then(|| nalgebra::linalg::SVD::try_new(a.clone(), true, true, f64::EPSILON, 10_000))
             .flatten()
             .and_then(|svd| svd.solve(&rhs, 1e-12).ok())
-            .unwrap_or_else(|| nalgebra::DVector::from_element(k, f64::NAN))
+            .unwrap_or_else(|| nalgebra::DVector::from_element(k, f64::NAN));
+        let resid = (&a * &lambda - &rhs).norm();
+        let scale = gf.norm();
+        (lambda, if scale > 0.0 { resid / scale } else { 0.0 })
     };
-    let resid = (&a * &lambda - &rhs).norm();
-    let scale = gf.norm();
-    let residual = if scale > 0.0 { resid / scale } else { 0.0 };
     Kkt {
         names,
         lo,
