@@ -6,14 +6,14 @@ use crate::spec::{Placement, ProblemFile, ResultBlock, StartSummary};
 
 use super::{Job, JobResult};
 
-/// The result file: a design file of the best design (valid input to
-/// `evaluate`, `compare` and `motors`) plus its `result` block, keeping the
-/// problem's `variables` and `solver` so that it re-optimises.
-pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile, Evaluation) {
+/// The search vector of the result's design and the flat variables
+/// ([`super::active::flat_variables`]) of the best start: a flat
+/// variable's value is the optimiser's accident, so the problem's own is
+/// kept where it is feasible (issue 21 item 1). The objective does not
+/// depend on it, and the design stays feasible.
+#[must_use]
+pub fn result_x(job: &Job, res: &JobResult) -> (Vec<f64>, Vec<super::active::Flat>) {
     let best = res.best();
-    // A flat variable's value is the optimiser's accident: keep the
-    // problem's own where it is feasible (issue 21 item 1). The objective
-    // does not depend on it, and the design stays feasible.
     let flat = super::active::flat_variables(job, &best.x);
     let mut x = best.x.clone();
     for f in &flat {
@@ -22,6 +22,14 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
             x[f.index] = v;
         }
     }
+    (x, flat)
+}
+
+/// The result file: a design file of the best design (valid input to
+/// `evaluate`, `compare` and `motors`) plus its `result` block, keeping the
+/// problem's `variables` and `solver` so that it re-optimises.
+pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile, Evaluation) {
+    let (x, flat) = result_x(job, res);
     let d = job.design_at(&x);
     let e = evaluate::evaluate_design(&d);
     let mut out = pf.clone();
