@@ -117,12 +117,34 @@ pub fn flat_variables(job: &Job, x: &[f64]) -> Vec<Flat> {
     out
 }
 
-/// The active set and its multipliers at `x`, plus the KKT residual
-/// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`); the variables
-/// in `flat` ([`flat_variables`]) are listed as `flat` and take no part in
-/// the KKT system (the objective's gradient along them is zero).
-#[must_use]
-pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64) {
+/// The first-order picture at `x`: the active constraints and bounds, the
+/// gradients of the objective and of each active constraint (central
+/// differences), the multipliers and the KKT residual. The variables in
+/// `flat` have no bound entry; placement angles have no bounds.
+struct Kkt {
+    names: Vec<String>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    /// The objective at `x`.
+    f: f64,
+    /// Active constraints `(kind, g)`.
+    cons: Vec<(ConstraintKind, f64)>,
+    /// Variables at a bound: (index, +1 upper / -1 lower).
+    bounds: Vec<(usize, f64)>,
+    /// `grad f` (zeros when not computed).
+    gf: nalgebra::DVector<f64>,
+    /// Columns: `grad g_j` of the active constraints, then `s_i e_i` of the
+    /// bounds.
+    a: nalgebra::DMatrix<f64>,
+    /// The multipliers, one per column of `a` (NaN when not computable).
+    lambda: nalgebra::DVector<f64>,
+    /// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`).
+    residual: f64,
+}
+
+/// [`Kkt`] at `x`; without active constraints or bounds the gradients are
+/// computed only when `always_gradient`.
+fn kkt(job: &Job, x: &[f64], flat: &[Flat], always_gradient: bool) -> Kkt {
     let is_flat = |i: usize| flat.iter().any(|f| f.index == i);
     let space = &job.space;
     let names = space.names();
@@ -134,7 +156,7 @@ pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64
         let (a, c) = scratch.assess(job);
         (a.objective, c)
     };
-    let (_, c0) = eval(x);
+    let (f, c0) = eval(x);
     let cons: Vec<(ConstraintKind, f64)> = c0.iter().filter(|(_, g)| *g >= -ACTIVE_TOL).collect();
     // (index, +1 upper / -1 lower): the parameters and the gear ratios;
     // placement angles (after the parameters) have no bounds.
@@ -152,6 +174,182 @@ pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64
             }
         })
         .collect();
+    let n = x.len();
+    let k = cons.len() + bounds.len();
+    let mut gf = nalgebra::DVector::<f64>::zeros(n);
+    let mut a = nalgebra::DMatrix::<f64>::zeros(n, k);
+    let mut xp = x.to_vec();
+    let fd = k > 0 || always_gradient;
+    for i in (0..n).filter(|_| fd) {
+        let h = FD_STEP * (hi[i] - lo[i]).max(x[i].abs()).max(1e-12);
+        xp[i] = x[i] + h;
+        let (fp, cp) = eval(&xp);
+        xp[i] = x[i] - h;
+        let (fm, cm) = eval(&xp);
+        xp[i] = x[i];
+        gf[i] = (fp - fm) / (2.0 * h);
+        for (j, (kind, _)) in cons.iter().enumerate() {
+            let gp = cp.get(*kind).unwrap_or(f64::NAN);
+            let gm = cm.get(*kind).unwrap_or(f64::NAN);
+            a[(i, j)] = (gp - gm) / (2.0 * h);
+        }
+    }
+    for (j, &(i, s)) in bounds.iter().enumerate() {
+        a[(i, cons.len() + j)] = s;
+    }
+    let rhs = -&gf;
+    // A gradient the model could not evaluate (a neighbour outside what it
+    // can compute) has no multipliers: NaN, never a panic or an endless SVD
+    // (nalgebra's SVD neither converges nor sorts on non-finite entries).
+    let finite = a.iter().chain(rhs.iter()).all(|v| v.is_finite());
+    let (lambda, residual) = if k == 0 {
+        (nalgebra::DVector::zeros(0), 0.0)
+    } else {
+        let lambda = finite
+            .then(|| nalgebra::linalg::SVD::try_new(a.clone(), true, true, f64::EPSILON, 10_000))
+            .flatten()
+            .and_then(|svd| svd.solve(&rhs, 1e-12).ok())
+            .unwrap_or_else(|| nalgebra::DVector::from_element(k, f64::NAN));
+        let resid = (&a * &lambda - &rhs).norm();
+        let scale = gf.norm();
+        (lambda, if scale > 0.0 { resid / scale } else { 0.0 })
+    };
+    Kkt {
+        names,
+        lo,
+        hi,
+        f,
+        cons,
+        bounds,
+        gf,
+        a,
+        lambda,
+        residual,
+    }
+}
+
+/// What holds one free variable where it is at the optimum (report.html's
+/// "What holds each variable").
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hold {
+    /// The variable ([`super::space::SearchSpace::names`]).
+    pub name: String,
+    /// Its value at the optimum, in [`variable_unit`].
+    pub value: f64,
+    /// What holds it: its bound (`"its upper bound"`), the active
+    /// constraints that balance the objective's pull along it
+    /// (`"drive_speed"`), or nothing (interior, or flat).
+    pub held_by: String,
+    /// The numbers behind it, in words.
+    pub why: String,
+}
+
+/// A share of the objective below which its change over a variable's whole
+/// range counts as zero (a stationary objective) in [`holds`].
+pub const ZERO_GRADIENT: f64 = 1e-4;
+
+/// What holds each free variable at `x` (from the active set's KKT
+/// system): a variable in `flat` ([`flat_variables`]) nothing, the
+/// objective does not depend on it; a variable at a bound its bound; else
+/// the active constraints whose term `mu_j dg_j/dx_i` balances the
+/// objective's gradient along it (those within a tenth of the largest);
+/// with none it is in the interior, where the objective's gradient is zero
+/// (its first-order change over the whole range under [`ZERO_GRADIENT`] of
+/// the objective) or, if not, the search stopped short of a stationary
+/// point.
+#[must_use]
+pub fn holds(job: &Job, x: &[f64], flat: &[Flat]) -> Vec<Hold> {
+    let k = kkt(job, x, flat, true);
+    let nc = k.cons.len();
+    let small = ZERO_GRADIENT * k.f.abs().max(1e-12);
+    (0..x.len())
+        .map(|i| {
+            let name = k.names[i].clone();
+            let range = k.hi[i] - k.lo[i];
+            let hold = |held_by: String, why: String| Hold {
+                name: name.clone(),
+                value: x[i],
+                held_by,
+                why,
+            };
+            if let Some(f) = flat.iter().find(|f| f.index == i) {
+                return hold(
+                    "nothing (flat)".into(),
+                    format!(
+                        "the objective does not depend on it: any value in [{}, {}]{} is as good",
+                        crate::error::compact(f.feasible[0]),
+                        crate::error::compact(f.feasible[1]),
+                        match variable_unit(&k.names[i]) {
+                            "" => String::new(),
+                            u => format!(" {u}"),
+                        }
+                    ),
+                );
+            }
+            if let Some(j) = k.bounds.iter().position(|&(b, _)| b == i) {
+                let which = if k.bounds[j].1 > 0.0 { "upper" } else { "lower" };
+                return hold(
+                    format!("its {which} bound"),
+                    format!(
+                        "the objective would improve beyond it (by about {} per {})",
+                        crate::format::short(k.lambda[nc + j]),
+                        unit_of(&k.names[i])
+                    ),
+                );
+            }
+            let terms: Vec<(usize, f64)> = (0..nc)
+                .map(|j| (j, (k.lambda[j] * k.a[(i, j)]).abs() * range))
+                .filter(|(_, t)| t.is_finite())
+                .collect();
+            let top = terms.iter().map(|t| t.1).fold(0.0, f64::max);
+            let by: Vec<&str> = terms
+                .iter()
+                .filter(|(_, t)| *t > small && *t >= 0.1 * top)
+                .map(|(j, _)| k.cons[*j].0.name())
+                .collect();
+            let slope = (k.gf[i] * range).abs();
+            if !by.is_empty() {
+                hold(
+                    by.join(", "),
+                    "active: moving the variable either way violates it or worsens the objective".into(),
+                )
+            } else if slope <= small {
+                hold(
+                    "nothing (interior)".into(),
+                    format!(
+                        "zero gradient: the objective is stationary in it (to first order it changes by {} over the whole range)",
+                        crate::format::short(slope)
+                    ),
+                )
+            } else {
+                hold(
+                    "nothing (interior)".into(),
+                    format!(
+                        "to first order the objective still changes by {} over its range: the search stopped short of a stationary point",
+                        crate::format::short(slope)
+                    ),
+                )
+            }
+        })
+        .collect()
+}
+
+/// The active set and its multipliers at `x`, plus the KKT residual
+/// `|grad f + A lambda| / |grad f|` (0 when `grad f = 0`); the variables
+/// in `flat` ([`flat_variables`]) are listed as `flat` and take no part in
+/// the KKT system (the objective's gradient along them is zero).
+#[must_use]
+pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64) {
+    let Kkt {
+        names,
+        lo,
+        hi,
+        cons,
+        bounds,
+        lambda,
+        residual,
+        ..
+    } = kkt(job, x, flat, false);
     let flat_entries = flat.iter().map(|f| {
         let name = &names[f.index];
         ActiveEntry {
@@ -177,41 +375,7 @@ pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64
     if cons.is_empty() && bounds.is_empty() {
         return (flat_entries.collect(), 0.0);
     }
-    let n = x.len();
     let k = cons.len() + bounds.len();
-    let mut gf = nalgebra::DVector::<f64>::zeros(n);
-    let mut a = nalgebra::DMatrix::<f64>::zeros(n, k);
-    let mut xp = x.to_vec();
-    for i in 0..n {
-        let h = FD_STEP * (hi[i] - lo[i]).max(x[i].abs()).max(1e-12);
-        xp[i] = x[i] + h;
-        let (fp, cp) = eval(&xp);
-        xp[i] = x[i] - h;
-        let (fm, cm) = eval(&xp);
-        xp[i] = x[i];
-        gf[i] = (fp - fm) / (2.0 * h);
-        for (j, (kind, _)) in cons.iter().enumerate() {
-            let gp = cp.get(*kind).unwrap_or(f64::NAN);
-            let gm = cm.get(*kind).unwrap_or(f64::NAN);
-            a[(i, j)] = (gp - gm) / (2.0 * h);
-        }
-    }
-    for (j, &(i, s)) in bounds.iter().enumerate() {
-        a[(i, cons.len() + j)] = s;
-    }
-    let rhs = -&gf;
-    // A gradient the model could not evaluate (a neighbour outside what it
-    // can compute) has no multipliers: NaN, never a panic or an endless SVD
-    // (nalgebra's SVD neither converges nor sorts on non-finite entries).
-    let finite = a.iter().chain(rhs.iter()).all(|v| v.is_finite());
-    let lambda = finite
-        .then(|| nalgebra::linalg::SVD::try_new(a.clone(), true, true, f64::EPSILON, 10_000))
-        .flatten()
-        .and_then(|svd| svd.solve(&rhs, 1e-12).ok())
-        .unwrap_or_else(|| nalgebra::DVector::from_element(k, f64::NAN));
-    let resid = (&a * &lambda - &rhs).norm();
-    let scale = gf.norm();
-    let residual = if scale > 0.0 { resid / scale } else { 0.0 };
     let mut out = Vec::with_capacity(k);
     for (j, (kind, g)) in cons.iter().enumerate() {
         let explanation = match kind {
