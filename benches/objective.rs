@@ -97,13 +97,17 @@ fn bench_candidate(c: &mut Criterion) {
         c.bench_function(name, |bch| bch.iter(|| ev.assess(black_box(&job.x0))));
     }
     // Load cases: `problems/mobile-manipulator.json` (three arm cases) and
-    // the same job with its first case alone; the target is 3 cases at
-    // most 3.5x one.
+    // the same job with one of them alone, the arm reaching forward (its
+    // centre of mass off the base centre: no rotational symmetry, the
+    // capability at every sample; the folded arm's is computed once and
+    // rotated, which would make one case unfairly cheap). The target is 3
+    // cases at most 3.5x one.
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/mobile-manipulator.json");
     let three = isocaster::spec::read(&path).expect("shipped problem");
     let mut one = three.clone();
     if let Some(cases) = &mut one.load_cases {
+        cases.remove(0);
         cases.truncate(1);
     }
     for (name, pf) in [
