@@ -33,11 +33,7 @@ pub fn contact_points(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Vec<[f64
     betas
         .iter()
         .zip(phis)
-        .map(|(&beta, &phi)| {
-            let a = steering_axis_position(p.h, beta);
-            let (s, c) = (beta + phi).sin_cos();
-            [a[0] - p.b * c, a[1] + p.b * s]
-        })
+        .map(|(&beta, &phi)| crate::model::contact_point(p.h, p.b, beta, phi))
         .collect()
 }
 
