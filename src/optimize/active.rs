@@ -378,23 +378,7 @@ pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64
     let k = cons.len() + bounds.len();
     let mut out = Vec::with_capacity(k);
     for (j, (kind, g)) in cons.iter().enumerate() {
-        let explanation = match kind {
-            ConstraintKind::StabilityMargin => {
-                "g = (margin_min - margin) / margin_min; relaxing by e lowers margin_min by the factor 1 - e"
-            }
-            ConstraintKind::CasterInside => {
-                "g = max_i (s + c - d_i) / (s + c); relaxing by e lets each swept circle (with its clearance) reach e (s + c) beyond the outline"
-            }
-            ConstraintKind::CasterClearance => {
-                "g = max_{i<j} (2 s + c - |p_i - p_j|) / (2 s + c); relaxing by e lets neighbouring swept circles overlap by e (2 s + c)"
-            }
-            ConstraintKind::DrivePeakSpeed | ConstraintKind::SteerPeakSpeed => {
-                "g = n / n_line(T_pk) - 1; relaxing by e is a torque-speed line whose speed at the peak torque is larger by the factor 1 + e"
-            }
-            _ => {
-                "g = required / rating - 1; relaxing by e is a motor rating larger by the factor 1 + e"
-            }
-        };
+        let explanation = explanation(*kind);
         out.push(ActiveEntry {
             kind: "constraint".into(),
             name: kind.name().into(),
@@ -446,5 +430,87 @@ pub fn variable_unit(name: &str) -> &'static str {
         n if n.starts_with("beta_") => "rad",
         n if n.ends_with("_ratio") => "",
         _ => "m",
+    }
+}
+
+/// What relaxing constraint `kind` by `e` (`g <= e` instead of `g <= 0`)
+/// means, in words, from the form of its `g`.
+#[must_use]
+pub fn explanation(kind: ConstraintKind) -> &'static str {
+    use ConstraintKind as K;
+    match kind {
+        K::DriveTorque
+        | K::DrivePeakTorque
+        | K::DriveSpeed
+        | K::SteerTorque
+        | K::SteerPeakTorque
+        | K::SteerSpeed => {
+            "g = required / rating - 1; relaxing by e is a motor rating larger by the factor 1 + e"
+        }
+        K::DrivePeakSpeed | K::SteerPeakSpeed => {
+            "g = n / n_line(T_pk) - 1; relaxing by e is a torque-speed line whose speed at the peak torque is larger by the factor 1 + e"
+        }
+        K::StabilityMargin => {
+            "g = (margin_min - margin) / margin_min; relaxing by e lowers margin_min by the factor 1 - e"
+        }
+        K::CasterInside => {
+            "g = max_i (s + c - d_i) / (s + c); relaxing by e lets each swept circle (with its clearance) reach e (s + c) beyond the outline"
+        }
+        K::CasterClearance => {
+            "g = max_{i<j} (2 s + c - |p_i - p_j|) / (2 s + c); relaxing by e lets neighbouring swept circles overlap by e (2 s + c)"
+        }
+        K::Acceleration => {
+            "g = acceleration_min / linear_min - 1; relaxing by e accepts an acceleration_min smaller by the factor 1 / (1 + e)"
+        }
+        K::TipOver => {
+            "g = acceleration_min / tip_over - 1; relaxing by e accepts a base that tips at an acceleration smaller by the factor 1 / (1 + e) than acceleration_min"
+        }
+        K::AngularAcceleration => {
+            "g = angular_acceleration_min / angular_min - 1; relaxing by e accepts an angular_acceleration_min smaller by the factor 1 / (1 + e)"
+        }
+        K::KappaMax => {
+            "g = kappa_max / limit - 1; relaxing by e is a limit on kappa_max larger by the factor 1 + e"
+        }
+        K::MotorsTip => {
+            "g = tip_ratio - 1; relaxing by e lets the motors reach (1 + e) times the acceleration that tips the base"
+        }
+        K::MotorsSlip => {
+            "g = slip_ratio - 1; relaxing by e lets the motors reach (1 + e) times mu g, the acceleration at which the wheels slip"
+        }
+        K::Upright => {
+            "g = -d_min / h; relaxing by e lets the centre of mass lie up to e h outside the contact hull"
+        }
+        K::ParetoEpsilon => {
+            "g = B / epsilon - 1; relaxing by e moves this Pareto point's bound on the second objective up by the factor 1 + e"
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each constraint's explanation names its own quantity: only the six
+    /// motor ratings speak of "a motor rating" (the capability constraints
+    /// used to get that text too).
+    #[test]
+    fn each_constraint_is_explained_in_its_own_terms() {
+        for k in ConstraintKind::ALL {
+            let e = explanation(k);
+            let rating = e.contains("motor rating");
+            let is_rating = matches!(
+                k,
+                ConstraintKind::DriveTorque
+                    | ConstraintKind::DrivePeakTorque
+                    | ConstraintKind::DriveSpeed
+                    | ConstraintKind::SteerTorque
+                    | ConstraintKind::SteerPeakTorque
+                    | ConstraintKind::SteerSpeed
+            );
+            assert_eq!(rating, is_rating, "{}: {e}", k.name());
+            assert!(e.starts_with("g = "), "{}: {e}", k.name());
+        }
+        assert!(explanation(ConstraintKind::Acceleration).contains("acceleration_min"));
+        assert!(explanation(ConstraintKind::Upright).contains("contact hull"));
     }
 }
