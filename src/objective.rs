@@ -533,10 +533,7 @@ pub fn evaluate_model(
             // up to `(b + h) / b`, `h / r`, `1 / b`, `1 / r`).
             let ic = crate::dynamics::InertiaCoeffs::of(p);
             let a_norm = ic.a11 + ic.hb + ic.a22 + 2.0 * ic.a33 + 2.0 * ic.rh2;
-            let k_max = ((p.b + p.h) / p.b)
-                .max(p.h / p.r)
-                .max(1.0 / p.b)
-                .max(1.0 / p.r);
+            let k_max = inverse_jacobian_bound(p);
             let ak = a_norm * k_max * k_max;
             let delta = match cfg.metric {
                 Metric::Translational
@@ -554,15 +551,7 @@ pub fn evaluate_model(
                         * (xx + yy + zz * il * il + 2.0 * (xz + yz) * il + ak * (1.0 + il).powi(2))
                 }
             };
-            let threshold = 2.0 * delta / TOLERANCE;
-            let mut flagged = false;
-            for q in 0..ws.samples {
-                // Also NaN and non-finite values.
-                let f = ws.lo[q].is_nan() || ws.lo[q] <= threshold || !ws.kappa[q].is_finite();
-                ws.flag[q] = f;
-                flagged |= f;
-            }
-            if flagged {
+            if flag_unvouched(ws, delta) {
                 refine(p, cfg, ws);
             }
         }
@@ -580,10 +569,7 @@ pub fn evaluate_model(
             let ch = kernel.chassis;
             let a = physical.joint_inertia(p, motors);
             let a_norm: f64 = a.iter().flatten().map(|v| v.abs()).sum();
-            let k_max = ((p.b + p.h) / p.b)
-                .max(p.h / p.r)
-                .max(1.0 / p.b)
-                .max(1.0 / p.r);
+            let k_max = inverse_jacobian_bound(p);
             let ak = a_norm * k_max * k_max;
             let n = betas.len() as f64;
             let sr = PHYSICAL_SERIES_ROUNDING;
@@ -602,19 +588,36 @@ pub fn evaluate_model(
                     ROUNDING * (n * (sr * series + ak * (1.0 + il).powi(2)) + chassis)
                 }
             };
-            let threshold = 2.0 * delta / TOLERANCE;
-            let mut flagged = false;
-            for q in 0..ws.samples {
-                let f = ws.lo[q].is_nan() || ws.lo[q] <= threshold || !ws.kappa[q].is_finite();
-                ws.flag[q] = f;
-                flagged |= f;
-            }
-            if flagged {
+            if flag_unvouched(ws, delta) {
                 refine_physical(p, physical, motors, cfg, ws);
             }
         }
     }
     summarize(cfg, &ws.kappa)
+}
+
+/// A bound on the entries of `E_J^-1` (3.10): `(b + h) / b`, `h / r`,
+/// `1 / b`, `1 / r`, the scale of the cancellation in `E_J^-T A E_J^-1`.
+fn inverse_jacobian_bound(p: &CasterParams) -> f64 {
+    ((p.b + p.h) / p.b)
+        .max(p.h / p.r)
+        .max(1.0 / p.b)
+        .max(1.0 / p.r)
+}
+
+/// Flags the samples of `ws` that the fast path cannot vouch for, given
+/// the absolute error bound `delta` of its matrices: a smallest eigenvalue
+/// not above `2 delta / TOLERANCE` (then `kappa` may be off by more than
+/// `TOLERANCE` relative), NaN, or a non-finite `kappa`. Whether any was.
+fn flag_unvouched(ws: &mut Workspace, delta: f64) -> bool {
+    let threshold = 2.0 * delta / TOLERANCE;
+    let mut flagged = false;
+    for q in 0..ws.samples {
+        let f = ws.lo[q].is_nan() || ws.lo[q] <= threshold || !ws.kappa[q].is_finite();
+        ws.flag[q] = f;
+        flagged |= f;
+    }
+    flagged
 }
 
 /// Runs the fast path ([`run`]) compiled for AVX2 when the CPU has it and
