@@ -134,3 +134,25 @@ fn sweeping_a_flat_variable_says_no_effect() {
     assert!(j["best"].as_u64().is_some(), "{text}");
     assert!(text.contains("best feasible ("), "{text}");
 }
+
+/// A small effect is not flat: in the thesis model `h` moves the
+/// translational objective a little (link 3, the rod of base, is `h`
+/// long: about 1e-4 relative across [0.15, 0.45] m), far above the 1e-10
+/// that counts as no effect.
+#[test]
+fn a_small_effect_is_not_flat() {
+    let r = optimize(
+        r#"{
+  "name": "thesis-h",
+  "wheels": { "count": 4, "placement": "polar" },
+  "design": { "b": 0.02, "r": 0.0625, "h": 0.2837, "t": 0.03, "w": 0.1,
+              "m1": 1.3, "m2": 3.7, "m3": 42.0 },
+  "objective": { "metric": "translational", "steering": "heading", "samples": 36 },
+  "variables": { "b": [0.01, 0.1], "h": [0.15, 0.45] },
+  "solver": { "name": "particle-swarm", "seed": 5, "restarts": 2, "iterations": 40 }
+}"#,
+    );
+    let active = r["result"]["active"].as_array().unwrap();
+    assert!(!active.iter().any(|a| a["kind"] == "flat"), "{active:?}");
+    assert_ne!(r["design"]["h"].as_f64(), Some(0.2837));
+}
