@@ -557,7 +557,9 @@ pub fn evaluate_model(
         }
         InertiaModel::Physical { physical, motors } => {
             // No Schur complement: the translational block is read directly.
-            let kernel = physical.kernel(p, motors);
+            // `A_phys` once: for the kernel and for the error bound.
+            let a = physical.joint_inertia(p, motors);
+            let kernel = crate::physical::PhysicalKernel::new(p, &a, physical.lambda_chassis());
             dispatch(&kernel, cfg.metric, ws, length);
             // Absolute error bound of the fast path's matrices, as in the
             // thesis branch: the series' entries (each bounded by the sum
@@ -567,7 +569,6 @@ pub fn evaluate_model(
             // reflected through a small offset), and the chassis.
             let [xx, xy, xz, yy, yz, zz] = kernel.series.entry_bounds();
             let ch = kernel.chassis;
-            let a = physical.joint_inertia(p, motors);
             let a_norm: f64 = a.iter().flatten().map(|v| v.abs()).sum();
             let k_max = inverse_jacobian_bound(p);
             let ak = a_norm * k_max * k_max;

@@ -16,12 +16,12 @@
 //! larger by the factor `1 + e`; for the stability margin
 //! `g = (m_min - m) / m_min`, it is `m_min` smaller by the factor `1 - e`.
 //!
-//! A variable that neither the objective nor any constraint depends on is
-//! *flat* ([`flat_variables`]: issue 21 item 1): the optimiser's value of
-//! it is arbitrary, so the result keeps the problem's own value and the
-//! active set lists it as `flat` (the translational metric does not depend
-//! on `h`, for one: only the footprint, the stability margin or the `full`
-//! metric decide it).
+//! A variable that the objective does not depend on is *flat*
+//! ([`flat_variables`]: issue 21 item 1): the optimiser's value of it is
+//! arbitrary within the range where the design stays feasible, so the
+//! result keeps the problem's own value there and the active set lists it
+//! as `flat` (the translational metric does not depend on `h`, for one:
+//! only the footprint, the stability margin or `upright` do).
 
 use super::Job;
 use super::problem::Scratch;
@@ -57,6 +57,21 @@ pub struct Flat {
     /// The range about its value at `x` over which the design stays
     /// feasible (moving it alone): every value in it is as good.
     pub feasible: [f64; 2],
+}
+
+impl Flat {
+    /// The feasible range as text, `[lo, hi] unit` (no unit for a ratio).
+    #[must_use]
+    pub fn range_text(&self, unit: &str) -> String {
+        crate::format::with_unit(
+            format!(
+                "[{}, {}]",
+                crate::error::compact(self.feasible[0]),
+                crate::error::compact(self.feasible[1])
+            ),
+            unit,
+        )
+    }
 }
 
 /// The variables of `job` that the objective does not depend on at `x`:
@@ -276,13 +291,8 @@ pub fn holds(job: &Job, x: &[f64], flat: &[Flat]) -> Vec<Hold> {
                 return hold(
                     "nothing (flat)".into(),
                     format!(
-                        "the objective does not depend on it: any value in [{}, {}]{} is as good",
-                        crate::error::compact(f.feasible[0]),
-                        crate::error::compact(f.feasible[1]),
-                        match variable_unit(&k.names[i]) {
-                            "" => String::new(),
-                            u => format!(" {u}"),
-                        }
+                        "the objective does not depend on it: any value in {} is as good",
+                        f.range_text(variable_unit(&k.names[i]))
                     ),
                 );
             }
@@ -360,10 +370,8 @@ pub fn active_set(job: &Job, x: &[f64], flat: &[Flat]) -> (Vec<ActiveEntry>, f64
             sensitivity: 0.0,
             unit: format!("per {}", unit_of(name)),
             explanation: format!(
-                "the objective does not depend on {name} (probed across its range): any {name} in [{}, {}] {} is as good{}; fix it, or add what should decide it (the full metric, a stability margin)",
-                crate::error::compact(f.feasible[0]),
-                crate::error::compact(f.feasible[1]),
-                variable_unit(name),
+                "the objective does not depend on {name} (probed across its range): any {name} in {} is as good{}; fix it, or add what should decide it (the full metric, a stability margin)",
+                f.range_text(variable_unit(name)),
                 if f.feasible == [lo[f.index], hi[f.index]] {
                     " (its whole range)"
                 } else {

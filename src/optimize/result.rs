@@ -60,9 +60,8 @@ pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile
             "the problem's value is infeasible: left at the optimiser's"
         };
         notes.push(format!(
-            "{name} has no effect on the objective: any {name} in [{}, {}] {unit} is as good; {kept} {}; fix it, or add what should decide it",
-            crate::error::compact(f.feasible[0]),
-            crate::error::compact(f.feasible[1]),
+            "{name} has no effect on the objective: any {name} in {} is as good; {kept} {}; fix it, or add what should decide it",
+            f.range_text(unit),
             crate::format::with_unit(crate::error::compact(v), unit)
         ));
     }
