@@ -9,6 +9,12 @@
 //!   both pick the same motors with the same objective (1e-9 relative) and
 //!   prints both wall times. `cargo bench --bench job -- motor_choice` runs
 //!   only it.
+//! - `pareto_060` (one timed run each): the 11-point front of translational
+//!   isotropy against motor torque of `benches/data/pareto-060.json` (the
+//!   same base with its own motors, issue 23 target 2), warm-started and
+//!   with every point solved independently; checks that every point's
+//!   objectives agree to 1e-9 relative and prints both wall times.
+//!   `cargo bench --bench job -- pareto` runs only it.
 
 use std::time::Instant;
 
@@ -75,6 +81,56 @@ fn motor_choice() {
     );
 }
 
+/// The front of issue 23 target 2, warm and independent: every point's
+/// objectives agree to 1e-9 (panics otherwise), both wall times printed.
+fn pareto_060() {
+    use isocaster::pareto::{self, Solving};
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/data/pareto-060.json");
+    let pf = isocaster::spec::read(&path).expect("benchmark problem");
+    let base = Job::prepare(&pf, &path, &Overrides::default()).expect("valid problem");
+    let (a, b) = pareto::parse_objectives("translational,motor_torque").expect("two criteria");
+    let front = |solving| {
+        let t = Instant::now();
+        let f = pareto::trace(
+            &base,
+            a,
+            b,
+            pareto::DEFAULT_POINTS,
+            solving,
+            |job, from| Some(pareto::solve(job, &JobMonitor::new(), from)),
+            |_| {},
+        );
+        (f, t.elapsed().as_secs_f64())
+    };
+    let (warm, tw) = front(Solving::Warm);
+    let (independent, ti) = front(Solving::Independent);
+    let mut worst: f64 = 0.0;
+    for (i, (p, q)) in warm.points.iter().zip(&independent.points).enumerate() {
+        for (v, w) in [(p.a, q.a), (p.b, q.b)] {
+            let rel = (v - w).abs() / w.abs();
+            assert!(rel <= 1e-9, "point {i}: warm {v} against independent {w}");
+            worst = worst.max(rel);
+        }
+        assert_eq!(p.feasible, q.feasible, "point {i}");
+    }
+    println!(
+        "pareto_060: {} points on {} threads; warm {tw:.2} s ({} evaluations), independent {ti:.2} s ({} evaluations): {:.1}x; largest relative difference of an objective {worst:.1e}; target <= 5 s",
+        warm.points.len(),
+        rayon::current_num_threads(),
+        warm.points
+            .iter()
+            .map(|p| p.result.evaluations)
+            .sum::<u64>(),
+        independent
+            .points
+            .iter()
+            .map(|p| p.result.evaluations)
+            .sum::<u64>(),
+        ti / tw,
+    );
+}
+
 fn main() {
     let filters: Vec<String> = std::env::args()
         .skip(1)
@@ -87,6 +143,9 @@ fn main() {
             .any(|f| "motor_choice_060".contains(f.as_str()))
     {
         motor_choice();
+    }
+    if filters.is_empty() || filters.iter().any(|f| "pareto_060".contains(f.as_str())) {
+        pareto_060();
     }
     Criterion::default().configure_from_args().final_summary();
 }

@@ -12,6 +12,7 @@
 
 use crate::objective::{Metric, ObjectiveConfig};
 use crate::optimize::problem::{Epsilon, Evaluator, JobMonitor, SecondObjective};
+use crate::optimize::solvers::{Duals, WarmStart};
 use crate::optimize::{Job, JobResult};
 
 /// One objective of a front (SPEC 9): a metric, or `motor_torque`.
@@ -203,86 +204,167 @@ pub fn mark_dominated(points: &mut [Point]) {
     }
 }
 
+/// How the interior points of a front are solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Solving {
+    /// Each by the local polish alone from its neighbour's design
+    /// ([`crate::optimize::run_warm`]), in two chains that run at once:
+    /// from `A*` towards the middle, each point from the one before it and
+    /// its multipliers, and from `B*` towards the middle, each point from
+    /// the one after it (whose design satisfies the tighter epsilon, so
+    /// the chain starts feasible). The default; measured on the benchmark
+    /// front, every point equals its independent job's to 3e-11.
+    Warm,
+    /// Each by the problem's full multi-start job, independently of the
+    /// others (`pareto --independent`): the check of a warm front.
+    Independent,
+}
+
+/// Solves `job` as [`trace`] asks: by its full multi-start job when `from`
+/// is empty, else locally from the warm starts `from` (the caller owns the
+/// thread pool).
+#[must_use]
+pub fn solve(job: &Job, shared: &JobMonitor, from: &[WarmStart]) -> JobResult {
+    if from.is_empty() {
+        crate::optimize::run(job, shared)
+    } else {
+        crate::optimize::run_warm(job, shared, from)
+    }
+}
+
 /// Traces the front of `a` against `b` with `n >= 2` points, the ends
-/// included. `run` runs one job (the caller owns threads, progress and the
-/// interrupt: it returns `None` once interrupted, and the finished points
-/// are kept); `done(i)` is called after each point.
+/// included. `run(job, from)` runs one job as [`solve`] does (the caller
+/// owns threads, progress and the interrupt: it returns `None` once
+/// interrupted, and the finished points are kept): the ends by the full
+/// job, the interior points as `solving` says (the two chains of
+/// [`Solving::Warm`] call `run` from two threads at once). `done(j)` is
+/// called after point `j`.
 pub fn trace(
     base: &Job,
     a: Criterion,
     b: Criterion,
     n: usize,
-    mut run: impl FnMut(&Job) -> Option<JobResult>,
-    mut done: impl FnMut(usize),
+    solving: Solving,
+    run: impl Fn(&Job, &[WarmStart]) -> Option<JobResult> + Sync,
+    done: impl Fn(usize) + Sync,
 ) -> Front {
     let n = n.max(2);
-    let mut points = Vec::with_capacity(n);
-    let mut interrupted = false;
-    let finish = |job: Job, epsilon: Option<f64>, res: JobResult, points: &mut Vec<Point>| {
+    let point = |job: Job, epsilon: Option<f64>, from: &[WarmStart]| -> Option<Point> {
+        let res = run(&job, from).filter(|r| !r.interrupted)?;
         let x = res.best().x.clone();
-        let feasible = res.feasible();
-        points.push(Point {
+        Some(Point {
             epsilon,
             a: value_at(base, a, &x),
             b: value_at(base, b, &x),
+            feasible: res.feasible(),
             job,
             result: res,
             x,
-            feasible,
             dominated: false,
-        });
+        })
+    };
+    let finish = |mut points: Vec<Point>, interrupted: bool| {
+        mark_dominated(&mut points);
+        Front {
+            a,
+            b,
+            points,
+            interrupted,
+        }
     };
     // The ends first: A* and B*.
-    let ends = [job_for(base, a, None), job_for(base, b, None)];
-    let mut end_points = Vec::new();
-    for job in ends {
-        match run(&job) {
-            Some(res) if !res.interrupted => {
-                finish(job, None, res, &mut end_points);
-                done(end_points.len() - 1);
+    let Some(end_a) = point(job_for(base, a, None), None, &[]) else {
+        return finish(Vec::new(), true);
+    };
+    done(0);
+    let Some(end_b) = point(job_for(base, b, None), None, &[]) else {
+        return finish(vec![end_a], true);
+    };
+    done(n - 1);
+    let (b_hi, b_lo) = (end_a.b, end_b.b);
+    let epsilon_job = |j: usize| {
+        let eps = b_hi + (b_lo - b_hi) * j as f64 / (n - 1) as f64;
+        let job = job_for(
+            base,
+            a,
+            Some(Epsilon {
+                objective: b,
+                epsilon: eps,
+            }),
+        );
+        (job, eps)
+    };
+    // One chain of warm-started points `js`, each from the point before it
+    // in the chain (`first`, point `first_index`, for the first): the
+    // points it finished, and whether it was interrupted.
+    let chain = |js: Vec<usize>, first: &Point, first_index: usize| -> (Vec<Point>, bool) {
+        let mut out: Vec<Point> = Vec::new();
+        let mut from_index = first_index;
+        for j in js {
+            let (mut job, eps) = epsilon_job(j);
+            let prev = out.last().unwrap_or(first);
+            let mut warm = WarmStart::from_start(prev.result.best());
+            if first_index == n - 1 {
+                // B's chain polishes from zero multipliers: the end B's
+                // belong to the other objective, and measured on the
+                // benchmark front (`benches/job.rs pareto_060`) a
+                // neighbour's, carried into a design that satisfies the
+                // tighter bound, stalled the polish up to 2.5e-5 above the
+                // point's optimum.
+                warm.duals = Duals::default();
             }
-            _ => {
-                interrupted = true;
-                break;
+            job.notes.push(format!(
+                "solved locally from the design of {} (epsilon's neighbour), not by a global search: `pareto --independent` solves every point from scratch",
+                point_name(from_index)
+            ));
+            match point(job, Some(eps), std::slice::from_ref(&warm)) {
+                Some(p) => {
+                    done(j);
+                    out.push(p);
+                    from_index = j;
+                }
+                None => return (out, true),
             }
         }
-    }
-    if end_points.len() == 2 {
-        let end_b = end_points.pop().expect("two ends");
-        points.push(end_points.pop().expect("two ends"));
-        let (b_hi, b_lo) = (points[0].b, end_b.b);
-        for j in 1..n - 1 {
-            let eps = b_hi + (b_lo - b_hi) * j as f64 / (n - 1) as f64;
-            let job = job_for(
-                base,
-                a,
-                Some(Epsilon {
-                    objective: b,
-                    epsilon: eps,
-                }),
+        (out, false)
+    };
+    let (interior, interrupted) = match solving {
+        Solving::Independent => {
+            let mut out = Vec::new();
+            let mut interrupted = false;
+            for j in 1..n - 1 {
+                let (job, eps) = epsilon_job(j);
+                match point(job, Some(eps), &[]) {
+                    Some(p) => {
+                        done(j);
+                        out.push(p);
+                    }
+                    None => {
+                        interrupted = true;
+                        break;
+                    }
+                }
+            }
+            (out, interrupted)
+        }
+        Solving::Warm => {
+            // A's chain takes the first half (the larger when odd).
+            let mid = (n - 1) / 2 + 1;
+            let ((from_a, stop_a), (mut from_b, stop_b)) = rayon::join(
+                || chain((1..mid).collect(), &end_a, 0),
+                || chain((mid..n - 1).rev().collect(), &end_b, n - 1),
             );
-            match run(&job) {
-                Some(res) if !res.interrupted => {
-                    finish(job, Some(eps), res, &mut points);
-                    done(points.len());
-                }
-                _ => {
-                    interrupted = true;
-                    break;
-                }
-            }
+            from_b.reverse();
+            let mut out = from_a;
+            out.extend(from_b);
+            (out, stop_a || stop_b)
         }
-        points.push(end_b);
-    } else {
-        points.extend(end_points);
-    }
-    mark_dominated(&mut points);
-    Front {
-        a,
-        b,
-        points,
-        interrupted,
-    }
+    };
+    let mut points = Vec::with_capacity(n);
+    points.push(end_a);
+    points.extend(interior);
+    points.push(end_b);
+    finish(points, interrupted)
 }
 
 /// The objective settings of criterion `c` under `cfg` (the weights stay).

@@ -375,6 +375,13 @@ pub struct ParetoArgs {
     /// Number of points, the two ends included (2 to 1000).
     #[arg(long, default_value_t = 11, value_parser = RangedU64ValueParser::<usize>::new().range(2..=pareto::MAX_POINTS as u64))]
     pub points: usize,
+    /// Solve every interior point by the problem's full multi-start job,
+    /// from scratch. By default the two ends get the full job and each
+    /// interior point is polished locally from the designs of the previous
+    /// point and of the B optimum, which is several times faster; this
+    /// option checks such a front.
+    #[arg(long)]
+    pub independent: bool,
     /// Output directory [default: results/<problem name>/].
     #[arg(short, long, value_name = "DIR")]
     pub out: Option<PathBuf>,

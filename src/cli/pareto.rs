@@ -58,28 +58,34 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
         a.points as u64,
         "{spinner} [{elapsed_precise}] points {pos}/{len} {wide_msg}",
     );
-    let run_job = |job: &Job| -> Option<optimize::JobResult> {
-        if INTERRUPTED.load(Ordering::SeqCst) {
-            return None;
-        }
-        let monitor = JobMonitor::new();
-        let res = std::thread::scope(|s| {
-            let h = s.spawn(|| pool.install(|| optimize::run(job, &monitor)));
-            while !h.is_finished() {
-                std::thread::sleep(std::time::Duration::from_millis(40));
-                if INTERRUPTED.load(Ordering::SeqCst) {
-                    monitor.interrupt.store(true, Ordering::SeqCst);
-                }
-                bar.set_message(format!(
-                    "{} evaluations",
-                    monitor.evaluations.load(Ordering::Relaxed)
-                ));
+    let run_job =
+        |job: &Job, from: &[optimize::solvers::WarmStart]| -> Option<optimize::JobResult> {
+            if INTERRUPTED.load(Ordering::SeqCst) {
+                return None;
             }
-            h.join()
-        });
-        res.ok()
+            let monitor = JobMonitor::new();
+            let res = std::thread::scope(|s| {
+                let h = s.spawn(|| pool.install(|| pareto::solve(job, &monitor, from)));
+                while !h.is_finished() {
+                    std::thread::sleep(std::time::Duration::from_millis(40));
+                    if INTERRUPTED.load(Ordering::SeqCst) {
+                        monitor.interrupt.store(true, Ordering::SeqCst);
+                    }
+                    bar.set_message(format!(
+                        "{} evaluations",
+                        monitor.evaluations.load(Ordering::Relaxed)
+                    ));
+                }
+                h.join()
+            });
+            res.ok()
+        };
+    let solving = if a.independent {
+        pareto::Solving::Independent
+    } else {
+        pareto::Solving::Warm
     };
-    let front = pareto::trace(&base, ca, cb, a.points, run_job, |_| bar.inc(1));
+    let front = pareto::trace(&base, ca, cb, a.points, solving, run_job, |_| bar.inc(1));
     bar.finish_and_clear();
     let mut out_points = Vec::new();
     let mut written = Vec::new();

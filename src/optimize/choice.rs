@@ -375,6 +375,7 @@ mod tests {
                 history: Vec::new(),
                 solver_error: None,
                 cut_short: false,
+                duals: None,
             }],
             planned_starts: 1,
             evaluations: 10,

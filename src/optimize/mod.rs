@@ -215,13 +215,47 @@ pub fn run_continuing(job: &Job, shared: &JobMonitor, done: Vec<StartResult>) ->
             r
         })
         .collect();
-    // Only the starts that ran count; interrupted before any did, the job's
-    // answer is the problem's own design, evaluated (past the interrupt).
     let mut starts: Vec<StartResult> = done.into_iter().take(first).collect();
     starts.extend(ran.into_iter().flatten());
+    assemble(job, shared, starts, job.settings.restarts, t0)
+}
+
+/// `job` solved locally from `from` (warm starts, issue 23): start `i` is
+/// the polish ([`solvers::polish`]) from `from[i]`'s design and duals,
+/// with no global search, all in parallel. A Pareto front seeds each point from its
+/// solved neighbours this way ([`crate::pareto::trace`]); the result is the
+/// best local optimum reached, not a global search's, so the caller says
+/// which designs seeded it.
+pub fn run_warm(job: &Job, shared: &JobMonitor, from: &[solvers::WarmStart]) -> JobResult {
+    let t0 = Instant::now();
+    let ran: Vec<Option<StartResult>> = from
+        .par_iter()
+        .enumerate()
+        .map(|(i, w)| {
+            let ev = Evaluator::new(job, shared);
+            let r = solvers::run_warm_start(&ev, &job.settings, i, w);
+            shared.starts_done.fetch_add(1, Ordering::Relaxed);
+            r
+        })
+        .collect();
+    let starts = ran.into_iter().flatten().collect();
+    assemble(job, shared, starts, from.len(), t0)
+}
+
+/// The job's result from the starts that ran, of `planned` (the best by
+/// [`choose_best`]). Only the starts that ran count; interrupted before any
+/// did, the job's answer is the problem's own design, evaluated (past the
+/// interrupt).
+fn assemble(
+    job: &Job,
+    shared: &JobMonitor,
+    mut starts: Vec<StartResult>,
+    planned: usize,
+    t0: Instant,
+) -> JobResult {
     let status = if starts.is_empty() {
         RunStatus::NotRun
-    } else if starts.len() < job.settings.restarts || starts.iter().any(|s| s.cut_short) {
+    } else if starts.len() < planned || starts.iter().any(|s| s.cut_short) {
         RunStatus::Interrupted
     } else {
         RunStatus::Finished
@@ -239,7 +273,7 @@ pub fn run_continuing(job: &Job, shared: &JobMonitor, done: Vec<StartResult>) ->
     let best = choose_best(&starts);
     JobResult {
         best,
-        planned_starts: job.settings.restarts,
+        planned_starts: planned,
         evaluations: starts.iter().map(|s| s.evaluations).sum(),
         starts,
         wall_time_s: t0.elapsed().as_secs_f64(),

@@ -253,9 +253,29 @@ fn pareto_front_ends_and_points() {
     let path = problem("pareto-isotropy-torque");
     let base = job_of(&path, |_| {});
     let (a, b) = pareto::parse_objectives("translational,motor_torque").unwrap();
-    let front = pareto::trace(&base, a, b, 6, |j| Some(run_job(j)), |_| {});
+    let solve = |j: &Job, from: &[isocaster::optimize::solvers::WarmStart]| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        Some(pool.install(|| pareto::solve(j, &JobMonitor::new(), from)))
+    };
+    let front = pareto::trace(&base, a, b, 6, pareto::Solving::Warm, solve, |_| {});
     assert!(!front.interrupted);
     assert_eq!(front.points.len(), 6);
+    // Each warm-started interior point is its independent full job's
+    // optimum (1e-9), and says how it was solved.
+    for p in &front.points[1..5] {
+        let independent = run_job(&p.job);
+        assert!(
+            rel(p.a, independent.best().assessment.objective) <= 1e-9,
+            "warm {} against independent {}",
+            p.a,
+            independent.best().assessment.objective
+        );
+        assert_eq!(p.result.planned_starts, 1);
+        assert!(p.job.notes.iter().any(|n| n.contains("solved locally")));
+    }
     // End A: `optimize` of the file itself (its metric is translational).
     let ra = run_job(&base);
     assert!(rel(front.points[0].a, ra.best().assessment.objective) <= 1e-9);
@@ -453,7 +473,10 @@ fn pareto_front_is_thread_count_independent() {
             a,
             b,
             4,
-            |j| Some(pool.install(|| optimize::run(j, &JobMonitor::new()))),
+            pareto::Solving::Warm,
+            |j: &Job, from: &[isocaster::optimize::solvers::WarmStart]| {
+                Some(pool.install(|| pareto::solve(j, &JobMonitor::new(), from)))
+            },
             |_| {},
         )
     };

@@ -13,7 +13,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use super::Settings;
 use super::problem::{Evaluator, HistoryPoint};
 use crate::spec::SolverName;
-pub use polish::polish;
+pub use polish::{Duals, FROM_SEARCH, polish};
 
 /// A cost that never errors: argmin's Nelder-Mead unwraps the costs of its
 /// initial simplex (`NelderMead::init`), so the evaluator's "interrupted"
@@ -49,6 +49,9 @@ pub struct StartResult {
     /// Whether the interrupt stopped the start before it ended on its own
     /// (its best is a best so far, not the start's answer).
     pub cut_short: bool,
+    /// The duals the start's polish ended with (`None` without a polish):
+    /// what a warm start from this start's design continues from.
+    pub duals: Option<Duals>,
 }
 
 /// The seed of start `i` of a job seeded with `seed` (SplitMix64 of both).
@@ -108,15 +111,74 @@ pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> O
         SolverName::Lbfgs => lbfgs::run(ev, settings, space.to_unbounded(&start)),
     };
     // The polish starts from the best so far, whatever stopped the solver.
-    let polished = if settings.polish { polish(ev) } else { Ok(()) };
+    let polished = if settings.polish {
+        polish(ev, FROM_SEARCH, Duals::default()).map(Some)
+    } else {
+        Ok(None)
+    };
     // An interrupt shows as an error of the executor: not the solver's.
-    let solver_error = [outcome, polished]
+    let duals = polished.as_ref().ok().copied().flatten();
+    let solver_error = [outcome, polished.map(|_| ())]
         .into_iter()
         .find_map(Result::err)
         .filter(|_| !ev.cut_short())
         .map(|e| e.to_string());
     let mut r = finish_start(ev, i, seed);
     r.solver_error = solver_error;
+    r.duals = duals;
+    Some(r)
+}
+
+/// The first simplex's edge of a warm start's polish (see [`polish`]).
+pub const WARM_SIMPLEX: f64 = 0.01;
+
+/// Where a warm start begins: a solved neighbour's design and the duals its
+/// polish ended with (default ones when it had none).
+#[derive(Clone, Debug)]
+pub struct WarmStart {
+    pub x: Vec<f64>,
+    pub duals: Duals,
+}
+
+impl WarmStart {
+    /// The warm start from `s`, a finished start of a neighbouring job.
+    #[must_use]
+    pub fn from_start(s: &StartResult) -> WarmStart {
+        // The multipliers carry over; the penalty starts afresh, since the
+        // neighbour's may have grown large enough to make the first rounds
+        // ill-conditioned.
+        let lambda = s.duals.unwrap_or_default().lambda;
+        WarmStart {
+            x: s.x.clone(),
+            duals: Duals {
+                lambda,
+                ..Duals::default()
+            },
+        }
+    }
+}
+
+/// Runs warm start `i` of a job: the polish alone from `from` (a solved
+/// neighbour's design and duals: a Pareto front's previous point, say),
+/// with no global search. `None` when the job was interrupted before the
+/// start made its first evaluation.
+pub fn run_warm_start(
+    ev: &Evaluator,
+    settings: &Settings,
+    i: usize,
+    from: &WarmStart,
+) -> Option<StartResult> {
+    let seed = start_seed(settings.seed, i);
+    if ev.cost(&from.x).is_err() {
+        return None;
+    }
+    let polished = polish(ev, WARM_SIMPLEX, from.duals);
+    let mut r = finish_start(ev, i, seed);
+    r.duals = polished.as_ref().ok().copied();
+    r.solver_error = polished
+        .err()
+        .filter(|_| !ev.cut_short())
+        .map(|e| e.to_string());
     Some(r)
 }
 
@@ -137,5 +199,6 @@ pub fn finish_start(ev: &Evaluator, i: usize, seed: u64) -> StartResult {
         history: ev.history(),
         solver_error: None,
         cut_short: ev.cut_short(),
+        duals: None,
     }
 }

@@ -6,6 +6,29 @@ use argmin::solver::neldermead::NelderMead;
 
 use crate::optimize::problem::{Evaluator, LagrangianProblem};
 
+/// The first simplex's edge of the polish after a global search.
+pub const FROM_SEARCH: f64 = 0.1;
+
+/// The augmented-Lagrangian state a polish ends with: one multiplier per
+/// constraint kind and the penalty `rho`. A warm start that continues a
+/// solved neighbour (the previous point of a Pareto front) begins from
+/// its neighbour's, which are near its own, instead of from zero.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Duals {
+    pub lambda: [f64; crate::sizing::CONSTRAINT_KINDS],
+    pub rho: f64,
+}
+
+impl Default for Duals {
+    /// No multipliers, `rho = 10`: the start of a polish after a search.
+    fn default() -> Self {
+        Duals {
+            lambda: [0.0; crate::sizing::CONSTRAINT_KINDS],
+            rho: 10.0,
+        }
+    }
+}
+
 /// Local polish of the start's best, in three steps:
 ///
 /// 1. augmented-Lagrangian rounds, each an argmin Nelder-Mead solve of the
@@ -20,21 +43,30 @@ use crate::optimize::problem::{Evaluator, LagrangianProblem};
 /// Every evaluation is tracked by its feasibility-rules cost, so the polish
 /// never returns anything worse than what it started from.
 ///
+/// The rounds begin from `duals` with a first simplex of edge `size` in
+/// the bounded coordinates; each round halves it (down to `1e-4`), and the
+/// rounds stop once the design is feasible and the simplex has shrunk a
+/// hundredfold. A warm start passes its neighbour's duals and a smaller
+/// simplex. Returns the duals of the last round.
+///
 /// # Errors
 /// argmin's (an interrupt, a failed simplex); the polish stops there and
 /// the best so far stands.
-pub fn polish(ev: &Evaluator) -> Result<(), ArgminError> {
+pub fn polish(ev: &Evaluator, size: f64, duals: Duals) -> Result<Duals, ArgminError> {
     let space = &ev.job.space;
     let widths = space.widths();
     let dim = space.dim();
-    let mut lambda = [0.0; crate::sizing::CONSTRAINT_KINDS];
-    let mut rho = 10.0;
+    let Duals {
+        mut lambda,
+        mut rho,
+    } = duals;
     let mut x = ev.best().expect("evaluated").x;
-    let mut size = 0.1;
+    let size0 = size;
+    let mut size = size;
     let mut prev_violation = f64::INFINITY;
     for _outer in 0..12 {
         if ev.interrupted() {
-            return Ok(());
+            return Ok(Duals { lambda, rho });
         }
         let z0 = space.to_unbounded(&x);
         let lp = LagrangianProblem {
@@ -49,7 +81,7 @@ pub fn polish(ev: &Evaluator) -> Result<(), ArgminError> {
             .add_observer(ev.observer(false), ObserverMode::Always)
             .run()?;
         let Some(zb) = res.state().get_best_param() else {
-            return Ok(());
+            return Ok(Duals { lambda, rho });
         };
         space.from_unbounded(zb, &mut x);
         let (a, c) = ev.assess_full(&x);
@@ -62,14 +94,16 @@ pub fn polish(ev: &Evaluator) -> Result<(), ArgminError> {
         }
         prev_violation = a.violation;
         size = (size * 0.5).max(1e-4);
-        if a.violation < 1e-13 && ev.best().is_some_and(|b| b.assessment.feasible()) && size <= 1e-3
+        if a.violation < 1e-13
+            && ev.best().is_some_and(|b| b.assessment.feasible())
+            && size <= size0 / 100.0
         {
             break;
         }
     }
     restore(ev, &x);
     compass(ev, &widths, 1e-3);
-    Ok(())
+    Ok(Duals { lambda, rho })
 }
 
 /// Bisection on the segment from the best feasible design to `x` for the
