@@ -57,6 +57,7 @@ pub mod opspace;
 pub mod optimize;
 pub mod pareto;
 pub mod physical;
+pub mod plot;
 pub mod report;
 pub mod reproduce;
 pub mod simulate;

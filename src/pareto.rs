@@ -375,36 +375,3 @@ pub fn config_of(cfg: &ObjectiveConfig, c: Criterion) -> ObjectiveConfig {
         SecondObjective::MotorTorque => *cfg,
     }
 }
-
-/// `pareto.csv`: one row per point (dominated ones too, marked), pymoo's
-/// shape: `point, A, B, <variables>, feasible, dominated, epsilon, g_epsilon`.
-#[must_use]
-pub fn csv(front: &Front) -> String {
-    let names = front
-        .points
-        .first()
-        .map_or_else(Vec::new, |p| p.job.space.names());
-    let mut s = format!(
-        "point,{},{}",
-        criterion_name(front.a),
-        criterion_name(front.b)
-    );
-    for n in &names {
-        s.push(',');
-        s.push_str(n);
-    }
-    s.push_str(",feasible,dominated,epsilon\n");
-    for (i, p) in front.points.iter().enumerate() {
-        s.push_str(&format!("{i},{},{}", p.a, p.b));
-        for v in &p.x {
-            s.push_str(&format!(",{v}"));
-        }
-        s.push_str(&format!(
-            ",{},{},{}\n",
-            p.feasible,
-            p.dominated,
-            p.epsilon.map_or(String::new(), |e| e.to_string())
-        ));
-    }
-    s
-}

@@ -169,9 +169,9 @@ pub(crate) fn compare(a: &CompareArgs) -> Result<()> {
     }
     let ranked = isocaster::compare::rank(items);
     let text = match format {
-        TableFormat::Text => isocaster::compare::text(&ranked),
-        TableFormat::Md => isocaster::compare::markdown(&ranked),
-        TableFormat::Csv => isocaster::compare::csv(&ranked).context("cannot write CSV")?,
+        TableFormat::Text => isocaster::report::compare::text(&ranked),
+        TableFormat::Md => isocaster::report::compare::markdown(&ranked),
+        TableFormat::Csv => isocaster::report::compare::csv(&ranked).context("cannot write CSV")?,
         TableFormat::Json => to_json(&ranked)?,
     };
     print_stdout(&text)

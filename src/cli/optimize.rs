@@ -205,8 +205,8 @@ pub(crate) fn base_figure(d: &isocaster::design::Design, worst_deg: f64) -> Resu
     let housing = geo.map_or(0.0, |g| g.housing_radius);
     let sample = format!("worst sample a = {worst_deg:.1}°");
     let title = format!("{}: footprint", d.name);
-    Ok(report::plot::footprint_picture(
-        &report::plot::FootprintFigure {
+    Ok(isocaster::plot::footprint_picture(
+        &isocaster::plot::FootprintFigure {
             title: &title,
             caster: &d.caster,
             betas: &d.betas,
@@ -241,7 +241,7 @@ fn best_so_far(res: &isocaster::optimize::JobResult) -> Vec<(f64, f64)> {
         }
     }
     let end = res.starts.iter().map(|s| s.evaluations).max().unwrap_or(0);
-    report::plot::steps(&best, end as f64)
+    isocaster::plot::steps(&best, end as f64)
 }
 
 /// How many of a motor choice's combinations `convergence.svg` draws in
@@ -269,7 +269,7 @@ fn convergence_figure(
             .iter()
             .filter_map(|c| plan.entries.iter().position(|(m, _, _)| *m == c.motors))
             .collect();
-        let series: Vec<report::plot::Series> = order
+        let series: Vec<isocaster::plot::Series> = order
             .iter()
             .enumerate()
             .map(|(k, &i)| {
@@ -290,7 +290,7 @@ fn convergence_figure(
                 format!("{}.–{n}. (grey)", CONVERGENCE_COLOURED + 1),
             )
         });
-        let looks = vec![report::plot::Look {
+        let looks = vec![isocaster::plot::Look {
             width: 4,
             ..Default::default()
         }];
@@ -306,7 +306,7 @@ fn convergence_figure(
             ),
         )
     } else {
-        let series: Vec<report::plot::Series> = res
+        let series: Vec<isocaster::plot::Series> = res
             .starts
             .iter()
             .map(|s| {
@@ -318,10 +318,10 @@ fn convergence_figure(
                     .collect();
                 (
                     format!("start {}", s.start),
-                    report::plot::steps(&pts, s.evaluations as f64),
+                    isocaster::plot::steps(&pts, s.evaluations as f64),
                 )
             })
-            .filter(|(_, p): &report::plot::Series| !p.is_empty())
+            .filter(|(_, p): &isocaster::plot::Series| !p.is_empty())
             .collect();
         (
             series,
@@ -346,8 +346,8 @@ fn convergence_figure(
     let floor = (unit.is_empty()).then_some(cfg.w_max + cfg.w_mean);
     let positive = ys.iter().all(|&y| y > 0.0);
     let (log_y, y_floor) = match floor {
-        _ if positive && report::plot::front::spans_decade(&ys) => (true, None),
-        Some(fl) if report::plot::log_above(&ys, fl) => (true, Some(fl)),
+        _ if positive && isocaster::plot::front::spans_decade(&ys) => (true, None),
+        Some(fl) if isocaster::plot::log_above(&ys, fl) => (true, Some(fl)),
         _ => (false, None),
     };
     let y_label = match unit {
@@ -362,12 +362,12 @@ fn convergence_figure(
             isocaster::format::short(fl)
         ),
     };
-    let svg = report::plot::lines(
+    let svg = isocaster::plot::lines(
         &title,
         x_label,
         &y_label,
         &series,
-        &report::plot::LineOpts {
+        &isocaster::plot::LineOpts {
             log_x: true,
             log_y,
             y_floor,
@@ -478,7 +478,7 @@ fn write_result_dir(
     } else {
         format!("best design, κ max {:.6}", e.metrics.kappa_max)
     };
-    let cnpp = report::plot::cnpp(
+    let cnpp = isocaster::plot::cnpp(
         &format!(
             "{}: condition number of Λ ({}, {} steering)",
             e.name,

@@ -120,7 +120,10 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     // The point files of an earlier run (more points, other dominated
     // ones, two-digit names) go: the directory holds this front only.
     owned.remove_stale_matching(pareto::is_point_file, &written);
-    write_atomic(&dir.join("pareto.csv"), pareto::csv(&front).as_bytes())?;
+    write_atomic(
+        &dir.join("pareto.csv"),
+        isocaster::report::pareto::csv(&front).as_bytes(),
+    )?;
     let title = format!(
         "{}: {} against {}",
         base.design.name,
@@ -129,7 +132,7 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     );
     write_atomic(
         &dir.join("pareto.svg"),
-        isocaster::report::pareto_plot::pareto_svg(&front, &title)?.as_bytes(),
+        isocaster::report::pareto::pareto_svg(&front, &title)?.as_bytes(),
     )?;
     if a.json {
         print_stdout(&to_json(&serde_json::json!({

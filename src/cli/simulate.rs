@@ -8,7 +8,7 @@ use isocaster::design::Design;
 use isocaster::error::Result;
 use isocaster::evaluate;
 use isocaster::io::write_atomic;
-use isocaster::report::plot::{self, Panel};
+use isocaster::plot::{self, Panel};
 use isocaster::simulate::{self, SimulationSpec};
 
 use super::args::{Numbers, SimulateArgs};
@@ -37,8 +37,8 @@ fn steering_rate_limit(d: &Design) -> Option<(f64, String)> {
             lim,
             format!(
                 "steering motor {src} {} rpm / G_steer {}",
-                isocaster::report::format::fixed_trimmed(rpm, 1),
-                isocaster::report::format::fixed_trimmed(m.gear_ratio, 3)
+                isocaster::format::fixed_trimmed(rpm, 1),
+                isocaster::format::fixed_trimmed(m.gear_ratio, 3)
             ),
         )
     })
@@ -116,7 +116,7 @@ pub(crate) fn run(a: &SimulateArgs) -> Result<()> {
         .step_by(stride)
         .chain((len > 0 && (len - 1) % stride != 0).then_some(len - 1))
         .collect();
-    let fmt = |v: f64| isocaster::report::format::fixed_trimmed(v, 4);
+    let fmt = |v: f64| isocaster::format::fixed_trimmed(v, 4);
     let series = |f: &dyn Fn(&simulate::WheelSeries, usize) -> f64| -> Vec<plot::Series> {
         sim.wheels
             .iter()

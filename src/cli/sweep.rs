@@ -97,15 +97,15 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             isocaster::error::quote_path(&dir)
         )));
     };
-    let csv = sweep::csv(&s).context("cannot write sweep.csv")?;
+    let csv = isocaster::report::sweep::csv(&s).context("cannot write sweep.csv")?;
     write_atomic(&dir.join("sweep.csv"), csv.as_bytes())?;
-    let svg = sweep::svg(&s).context("cannot draw sweep.svg")?;
+    let svg = isocaster::report::sweep::svg(&s).context("cannot draw sweep.svg")?;
     write_atomic(&dir.join("sweep.svg"), svg.as_bytes())?;
     if a.json {
         print_stdout(&to_json(&s)?)?;
     }
     if !a.quiet {
-        eprint!("{}", sweep::summary(&s));
+        eprint!("{}", isocaster::report::sweep::summary(&s));
         eprintln!(
             "wrote {} and {}",
             dir.join("sweep.csv").display(),

@@ -9,7 +9,7 @@
 //! a strip under the plot, so it never covers data, and its numbers are the
 //! evaluation's (worst over the samples).
 //!
-//! House style of [`super::plot`]: white background, bold title, light
+//! House style of [`crate::plot`]: white background, bold title, light
 //! grid, red for the reference circle, text as SVG `<text>` in `sans-serif`.
 
 use anyhow::{Result, ensure};

@@ -1,5 +1,5 @@
 //! The torque-speed plot of a catalogue motor (SPEC 10), drawn with
-//! `plotters` in the house style of [`crate::report::plot`]: white
+//! `plotters` in the house style of [`crate::plot`]: white
 //! background, a title, labelled axes, a light grid, text as SVG `<text>` in
 //! the generic `sans-serif` family.
 //!
@@ -33,7 +33,7 @@ const GRID_BOLD: RGBColor = RGBColor(215, 215, 215);
 const GRID_LIGHT: RGBColor = RGBColor(238, 238, 238);
 
 /// A text style rendering at `px` pixels (plotters' SVG backend writes
-/// `font-size = size / 1.24`, as in [`crate::report::plot`]).
+/// `font-size = size / 1.24`, as in [`crate::plot`]).
 fn font(px: f64) -> TextStyle<'static> {
     TextStyle::from((FONT_FAMILY, px * 1.24).into_font()).color(&BLACK)
 }

@@ -113,5 +113,5 @@ impl Table {
 }
 
 /// Formats a number with `sig` significant digits, plain or scientific,
-/// whichever reads better ([`crate::report::format::table`]).
-pub use super::format::table as num;
+/// whichever reads better ([`crate::format::table`]).
+pub use crate::format::table as num;

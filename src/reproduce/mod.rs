@@ -43,13 +43,13 @@ use nalgebra::{DMatrix, Matrix2};
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::format::{degrees, deviation, significant, ten_digits};
 use crate::io::write_atomic;
 use crate::kinematics::{self, Ellipse};
 use crate::model::{self, CasterParams};
 use crate::objective::{self, ObjectiveConfig, Workspace};
 use crate::opspace::{self, Sym2};
-use crate::report::format::{degrees, deviation, significant, ten_digits};
-use crate::report::plot::{self, Heatmap, LineOpts, Look, Panel, Series};
+use crate::plot::{self, Heatmap, LineOpts, Look, Panel, Series};
 use crate::simulate::{self, Simulation, SimulationSpec};
 use crate::sizing;
 use crate::spec;

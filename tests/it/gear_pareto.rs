@@ -302,7 +302,7 @@ fn pareto_front_ends_and_points() {
     assert!(front.points[5].b < 0.5 * front.points[0].b);
     assert!(front.points[5].a > front.points[0].a);
     // The point files validate as result files and re-evaluate.
-    let csv = pareto::csv(&front);
+    let csv = isocaster::report::pareto::csv(&front);
     assert_eq!(csv.lines().count(), 7);
     assert!(csv.starts_with("point,translational,motor_torque,b,steer_ratio,feasible"));
 }

@@ -21,6 +21,7 @@ mod files_reference;
 mod flat;
 mod gear_pareto;
 mod interrupts;
+mod layers;
 mod math;
 mod messages;
 mod model_domain;

@@ -3,7 +3,7 @@
 //! spans a decade, a table with every design value of every point, units.
 
 use crate::common::*;
-use isocaster::report::plot::{Front, FrontPoint, front};
+use isocaster::plot::{Front, FrontPoint, front};
 
 /// The numbers of the tick labels along one axis: the `<text>` elements
 /// at the same x (y axis, `x_axis = false`) or the same y (x axis).

@@ -848,16 +848,13 @@ fn the_motor_sheet_says_which_steering_rate() {
     let rate = (1.2 + 0.8 * 0.325) / 0.02 + 0.8;
     assert!(md.contains("\"kinematic\""), "{md}");
     assert!(
-        md.contains(&format!(
-            "= {} rad/s",
-            isocaster::report::format::sheet(rate)
-        )),
+        md.contains(&format!("= {} rad/s", isocaster::format::sheet(rate))),
         "{md}"
     );
     assert!(
         md.contains(&format!(
             "sized for {} rev/s",
-            isocaster::report::format::sheet(rate / TAU)
+            isocaster::format::sheet(rate / TAU)
         )),
         "{md}"
     );

@@ -24,7 +24,7 @@
 //! [`base_picture`]); below them the primitives they share: `chart`
 //! (canvas, fonts, frames), `axis` (ticks and their labels), `legend`,
 //! `style` (palette, markers, the [`Look`] of curves that coincide). Numbers in labels come from
-//! [`crate::report::format`].
+//! [`crate::format`].
 
 use std::ops::Range;
 
@@ -37,8 +37,8 @@ use plotters::prelude::*;
 use plotters::style::FontTransform;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use crate::format;
 use crate::kinematics::Ellipse;
-use crate::report::format;
 
 /// Default size of a single figure, in pixels.
 pub const DEFAULT_SIZE: (u32, u32) = (800, 600);

@@ -1,5 +1,5 @@
-//! `pareto.svg`: a traced front (SPEC 9) drawn with the house plot style
-//! ([`crate::report::plot::front`]).
+//! A traced front (SPEC 9) for people and machines: `pareto.csv`, and
+//! `pareto.svg` drawn with the house plot style ([`crate::plot::front`]).
 
 use anyhow::Result;
 
@@ -7,7 +7,7 @@ use crate::objective::Metric;
 use crate::optimize::active::variable_unit;
 use crate::optimize::problem::SecondObjective;
 use crate::pareto::{Criterion, Front, criterion_name, criterion_unit};
-use crate::report::plot;
+use crate::plot;
 
 /// The axis label of criterion `c`, with what it measures and its unit.
 #[must_use]
@@ -71,4 +71,38 @@ pub fn pareto_svg(front: &Front, title: &str) -> Result<String> {
             })
             .collect(),
     })
+}
+
+/// `pareto.csv`: one row per point (dominated ones too, marked), pymoo's
+/// shape: `point, A, B, <variables>, feasible, dominated, epsilon` (the
+/// ends have no epsilon).
+#[must_use]
+pub fn csv(front: &Front) -> String {
+    let names = front
+        .points
+        .first()
+        .map_or_else(Vec::new, |p| p.job.space.names());
+    let mut s = format!(
+        "point,{},{}",
+        criterion_name(front.a),
+        criterion_name(front.b)
+    );
+    for n in &names {
+        s.push(',');
+        s.push_str(n);
+    }
+    s.push_str(",feasible,dominated,epsilon\n");
+    for (i, p) in front.points.iter().enumerate() {
+        s.push_str(&format!("{i},{},{}", p.a, p.b));
+        for v in &p.x {
+            s.push_str(&format!(",{v}"));
+        }
+        s.push_str(&format!(
+            ",{},{},{}\n",
+            p.feasible,
+            p.dominated,
+            p.epsilon.map_or(String::new(), |e| e.to_string())
+        ));
+    }
+    s
 }

@@ -7,7 +7,7 @@ use super::*;
 /// rest to [`Default`]:
 ///
 /// ```
-/// # use isocaster::report::plot::{Heatmap, heatmap};
+/// # use isocaster::plot::{Heatmap, heatmap};
 /// let z = vec![vec![1.0, 2.0], vec![3.0, 4.0]];
 /// let svg = heatmap(&Heatmap {
 ///     title: "κ over b and r",

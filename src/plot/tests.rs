@@ -710,8 +710,8 @@ fn base_picture_shows_support_polygon_margin_and_conventions() {
     let margin = h / 2f64.sqrt() - b;
     let want = format!(
         "margin d − b = {} m ({} h)",
-        crate::report::format::short(margin),
-        crate::report::format::short(margin / h)
+        crate::format::short(margin),
+        crate::format::short(margin / h)
     );
     for t in [
         "support polygon (steering axes)",

@@ -1,0 +1,165 @@
+//! The fast path's error bound and the double-double refinement of the
+//! samples it cannot vouch for (the objective's accuracy promise,
+//! [`TOLERANCE`]).
+
+#[allow(clippy::wildcard_imports)]
+use super::*;
+
+/// A bound on the entries of `E_J^-1` (3.10): `(b + h) / b`, `h / r`,
+/// `1 / b`, `1 / r`, the scale of the cancellation in `E_J^-T A E_J^-1`.
+pub(super) fn inverse_jacobian_bound(p: &CasterParams) -> f64 {
+    ((p.b + p.h) / p.b)
+        .max(p.h / p.r)
+        .max(1.0 / p.b)
+        .max(1.0 / p.r)
+}
+
+/// Flags the samples of `ws` that the fast path cannot vouch for, given
+/// the absolute error bound `delta` of its matrices: a smallest eigenvalue
+/// not above `2 delta / TOLERANCE` (then `kappa` may be off by more than
+/// `TOLERANCE` relative), NaN, or a non-finite `kappa`. Whether any was.
+pub(super) fn flag_unvouched(ws: &mut Workspace, delta: f64) -> bool {
+    let threshold = 2.0 * delta / TOLERANCE;
+    let mut flagged = false;
+    for q in 0..ws.samples {
+        let f = ws.lo[q].is_nan() || ws.lo[q] <= threshold || !ws.kappa[q].is_finite();
+        ws.flag[q] = f;
+        flagged |= f;
+    }
+    flagged
+}
+
+/// Relative accuracy that every `kappa_k` is computed to (the fast path's
+/// error bound is held 10 times below the promised 1e-9).
+pub const TOLERANCE: f64 = 1e-10;
+
+/// Rounding error of the fast path's per-wheel matrices, in units of the
+/// bound on their entries (`f64::EPSILON` times a safety factor of 2). Over
+/// 3000 random designs across the domain the fast path's worst error at a
+/// factor of 1 was 8.7e-12 relative (below `TOLERANCE`); the bound first
+/// failed at a factor of 1e-3: a margin of about 1000
+/// (`fast_path_agrees_with_double_double_across_the_domain`).
+pub(super) const ROUNDING: f64 = 2.0 * f64::EPSILON;
+
+/// The physical model's series ([`crate::physical::PhysicalSeries`]) carry
+/// more rounding than the thesis's closed forms: each coefficient is an
+/// 8-point DFT (weights up to 1/4) of entries bounded by the coefficients'
+/// magnitude sum, and an entry sums five terms; 16 bounds both.
+pub(super) const PHYSICAL_SERIES_ROUNDING: f64 = 16.0;
+
+/// Recomputes in double-double ([`crate::exact`]) every sample that the
+/// fast path flagged: those whose smallest eigenvalue is not above the
+/// threshold that the error bound sets, or that came out non-finite. The
+/// steering angles (as sines and cosines) are those of the fast path.
+pub(super) fn refine(p: &CasterParams, cfg: &ObjectiveConfig, ws: &mut Workspace) {
+    use crate::exact::KernelDd;
+    let kernel = KernelDd::new(p);
+    let l = cfg.characteristic_length.unwrap_or(p.h);
+    refine_samples(cfg, ws, l, None, |s, c| kernel.lambda_e(s, c));
+}
+
+/// [`refine`] for the physical model (issue 18 item 7): `Lambda_aug =
+/// Lambda_chassis + sum_i R_i Lambda^E_i R_i^T` in double-double, with
+/// `A_phys` formed exactly ([`crate::physical::Physical::joint_inertia_dd`]),
+/// the translational metric read off the translational block (no Schur
+/// complement, as the fast path).
+pub(super) fn refine_physical(
+    p: &CasterParams,
+    physical: &crate::physical::Physical,
+    motors: &crate::physical::MotorRotors,
+    cfg: &ObjectiveConfig,
+    ws: &mut Workspace,
+) {
+    use crate::exact::{Dd, lambda_e_general};
+    let a = physical.joint_inertia_dd(p, motors);
+    let (b, r, h) = (Dd::from(p.b), Dd::from(p.r), Dd::from(p.h));
+    let ch = physical.lambda_chassis();
+    let chassis = [ch.xx, ch.xy, ch.xz, ch.yy, ch.yz, ch.zz].map(Dd::from);
+    let l = cfg.characteristic_length.unwrap_or(p.h);
+    refine_samples(cfg, ws, l, Some(chassis), |s, c| {
+        lambda_e_general(&a, b, r, h, s, c)
+    });
+}
+
+/// The double-double recomputation of the flagged samples of `ws` from
+/// each caster's frame-{E} matrix `lambda_e(sin phi, cos phi)`. Without
+/// `chassis` (the thesis model) the translational metric is the sum of
+/// the casters' Schur complements (4.13); with it (the physical model), the
+/// chassis matrix in {B} is added and the translational block read off.
+pub(super) fn refine_samples(
+    cfg: &ObjectiveConfig,
+    ws: &mut Workspace,
+    length: f64,
+    chassis: Option<crate::exact::Sym3Dd>,
+    lambda_e: impl Fn(f64, f64) -> crate::exact::Sym3Dd,
+) {
+    use crate::exact::{Dd, kappa2, kappa3, schur_xy};
+    let k = ws.samples;
+    let il = Dd::from(1.0) / Dd::from(length);
+    let schur = chassis.is_none() && !matches!(cfg.metric, Metric::Full);
+    for q in 0..k {
+        if !ws.flag[q] {
+            continue;
+        }
+        let mut acc2 = [Dd::default(); 3];
+        let mut acc3 = chassis.unwrap_or([Dd::default(); 6]);
+        for w in &ws.wheels {
+            let (s, c) = match w.shift {
+                Some(m) => {
+                    let j = (q + k - m) % k;
+                    (ws.sin_a[j], ws.cos_a[j])
+                }
+                None => {
+                    let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
+                    (sa * w.cb - ca * w.sb, ca * w.cb + sa * w.sb)
+                }
+            };
+            let le = lambda_e(s, c);
+            // The rotations by beta and 2 beta made orthogonal in
+            // double-double: `f64` cosines and sines miss `c^2 + s^2 = 1`
+            // by an ulp, which would scale a heavy rotor's share, and with
+            // it the smallest eigenvalue, by that much.
+            let unit = |c: f64, s: f64| {
+                let (c, s) = (Dd::from(c), Dd::from(s));
+                let n = (c * c + s * s).sqrt();
+                (c / n, s / n)
+            };
+            let (c2, s2) = unit(w.c2, w.s2);
+            if schur {
+                let [m0, u, v] = schur_xy(&le);
+                acc2[0] = acc2[0] + m0;
+                acc2[1] = acc2[1] + u * c2 + v * s2;
+                acc2[2] = acc2[2] + v * c2 - u * s2;
+            } else {
+                let (cb, sb) = unit(w.cb, w.sb);
+                let [xx, xy, xz, yy, yz, zz] = le;
+                let m0 = (xx + yy) * 0.5;
+                let u = (xx - yy) * 0.5;
+                let u2 = u * c2 + xy * s2;
+                let v2 = xy * c2 - u * s2;
+                let r = [
+                    m0 + u2,
+                    v2,
+                    xz * cb + yz * sb,
+                    m0 - u2,
+                    yz * cb - xz * sb,
+                    zz,
+                ];
+                for (a, x) in acc3.iter_mut().zip(r) {
+                    *a = *a + x;
+                }
+            }
+        }
+        ws.kappa[q] = match (cfg.metric, schur) {
+            (Metric::Full, _) => {
+                let [xx, xy, xz, yy, yz, zz] = acc3;
+                kappa3(&[xx, xy, xz * il, yy, yz * il, zz * il * il])
+            }
+            (_, true) => kappa2(&acc2),
+            (_, false) => {
+                let [xx, xy, _, yy, _, _] = acc3;
+                kappa2(&[(xx + yy) * 0.5, (xx - yy) * 0.5, xy])
+            }
+        };
+    }
+}

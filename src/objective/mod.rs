@@ -1,0 +1,689 @@
+//! The design objective: the condition number of the base's kinetic energy
+//! matrix sampled over steering angles (SPEC 2). This is the hot path of
+//! every job.
+//!
+//! For sample `k` the steering angles are `phi_i = a_k - beta_i` (`heading`:
+//! the base translates, every wheel rolls the same way) or `phi_i = a_k`
+//! (`common`), with `a_k = 2 pi k / K`. The metric is `kappa(Lambda_v,aug)`
+//! (`translational`) or `kappa(D Lambda_aug D)` (`full`), and the objective is
+//! `f = w_max max_k kappa_k + w_mean mean_k kappa_k`.
+//!
+//! [`evaluate`] allocates nothing once its [`Workspace`] exists (the
+//! workspace holds every column for its `K`; only a design with more than
+//! 16 wheels grows the wheel list, once) and calls no trigonometric
+//! function beyond two per wheel. The translational metric of the thesis
+//! model (a Schur complement per wheel, rational in `phi`) tabulates the
+//! frame-{E} matrix `Lambda^E(phi)` once per evaluation on the sample grid
+//! (half of it, by the symmetry `Lambda^E(-phi) = D1 Lambda^E(phi) D1`);
+//! every wheel on the grid reads it with an index shift, a wheel off the
+//! grid is evaluated sample by sample, and one that mirrors another about a
+//! grid angle reads that wheel's values backwards. The `full` metric and the
+//! physical model's translational block are sums of `Lambda^E`, whose entries
+//! are trigonometric polynomials of degree three: `lambda_aug_fourier`
+//! sums them once per design, for any number and placement of wheels. A 2x2
+//! symmetric matrix is carried as `m0 I + [[u, v], [v, -u]]`, so rotating it
+//! by `theta` rotates `(u, v)` by `2 theta` and its condition number is
+//! `(m0 + |(u, v)|) / (m0 - |(u, v)|)`; a 3x3 one's extreme eigenvalues come
+//! from its [`Arrowhead`] form. The sample loops vectorise (structure of
+//! arrays) and are also compiled for AVX2, chosen at run time with
+//! bit-identical results.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::CasterParams;
+use crate::opspace::{
+    self, Arrowhead, Fourier3, Harmonics, LambdaSeries, Sym2, Sym3, WheelKernel, kappa_from,
+};
+use crate::physical::{self, MotorRotors, Physical, PhysicalKernel};
+
+mod bound;
+mod kernels;
+mod reference;
+
+pub use bound::TOLERANCE;
+use bound::{
+    PHYSICAL_SERIES_ROUNDING, ROUNDING, flag_unvouched, inverse_jacobian_bound, refine,
+    refine_physical,
+};
+use kernels::{HarmonicGrid, full, translational};
+pub use reference::{kappa_reference, kappa_reference_model, lambda_aug_at, lambda_aug_model};
+
+/// Which kinetic energy a design is evaluated with: the thesis's chain
+/// (SPEC 1–2) or the physical model (SPEC 7) with its chassis, bodies and the
+/// sizing block's motor rotors. `Copy`: the optimiser holds one per job.
+// The physical variant carries its rotors inline (no heap in the hot path);
+// a job builds one model and passes it by reference.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum InertiaModel {
+    /// `Lambda_aug = sum_i Lambda_i` (4.9); `translational` is
+    /// `kappa(Lambda_v,aug)` (4.19).
+    #[default]
+    Thesis,
+    /// `Lambda_aug = Lambda_chassis + sum_i (B_J_i^-1)^T A_phys B_J_i^-1`;
+    /// `translational` is `kappa` of its top-left 2x2 block (SPEC 7).
+    Physical {
+        physical: Physical,
+        motors: MotorRotors,
+    },
+}
+
+/// What the sample loops need of a model: the frame-{E} matrix of one
+/// wheel, its translational part, and a constant added in {B}.
+trait Kernel {
+    /// Whether `Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`,
+    /// so that half of the grid is enough.
+    const MIRROR: bool;
+    /// Whether the translational matrix is a Schur complement (the thesis's
+    /// `Lambda_v`, rational in `phi`, sampled wheel by wheel) or a block of
+    /// `Lambda^E` (a trigonometric polynomial, summed before sampling).
+    const SCHUR: bool;
+    /// The translational matrix in {E}: `Lambda_v^E` (the Schur complement,
+    /// 4.13) for the thesis, the top-left block of `Lambda^E` for the
+    /// physical model.
+    fn xy(&self, h: &Harmonics) -> Sym2;
+    /// [`Kernel::xy`] with the `zz` entry of `Lambda^E` (for the error bound
+    /// of the Schur complement; infinite when there is none).
+    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64);
+    /// A matrix added to every sample's sum in {B} (the chassis).
+    fn offset(&self) -> Option<Sym3>;
+    /// `Lambda^E(phi)` as a trigonometric polynomial.
+    fn fourier(&self) -> Fourier3;
+}
+
+impl Kernel for LambdaSeries {
+    const MIRROR: bool = true;
+    const SCHUR: bool = true;
+    #[inline(always)]
+    fn xy(&self, h: &Harmonics) -> Sym2 {
+        LambdaSeries::at(self, h).schur_xy()
+    }
+    #[inline(always)]
+    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64) {
+        let l = LambdaSeries::at(self, h);
+        (l.schur_xy(), l.zz)
+    }
+    #[inline(always)]
+    fn offset(&self) -> Option<Sym3> {
+        None
+    }
+    fn fourier(&self) -> Fourier3 {
+        LambdaSeries::fourier(self)
+    }
+}
+
+impl Kernel for PhysicalKernel {
+    const MIRROR: bool = false;
+    const SCHUR: bool = false;
+    #[inline(always)]
+    fn xy(&self, h: &Harmonics) -> Sym2 {
+        let l = self.series.at(h);
+        Sym2 {
+            xx: l.xx,
+            xy: l.xy,
+            yy: l.yy,
+        }
+    }
+    #[inline(always)]
+    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64) {
+        (self.xy(h), f64::INFINITY)
+    }
+    #[inline(always)]
+    fn offset(&self) -> Option<Sym3> {
+        Some(self.chassis)
+    }
+    fn fourier(&self) -> Fourier3 {
+        self.series.fourier()
+    }
+}
+
+/// Which kinetic energy matrix the condition number is taken of (SPEC 2),
+/// or which acceleration capability is the objective (SPEC 8).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Metric {
+    /// `kappa(Lambda_v,aug)`, the thesis's (4.19).
+    #[default]
+    Translational,
+    /// `kappa(D Lambda_aug D)`, `D = diag(1, 1, 1/L)`.
+    Full,
+    /// Per sample `1 / linear_min` [s^2/m] (SPEC 8); needs both motor
+    /// ratings. [`evaluate_model`] leaves the translational `kappa_k` for it;
+    /// the objective comes from [`crate::capability::assess`].
+    LinearAcceleration,
+    /// Per sample `1 / angular_min` [s^2/rad] (SPEC 8), as
+    /// [`Metric::LinearAcceleration`].
+    AngularAcceleration,
+}
+
+impl Metric {
+    /// The name as written in files.
+    #[must_use]
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Metric::Translational => "translational",
+            Metric::Full => "full",
+            Metric::LinearAcceleration => "linear_acceleration",
+            Metric::AngularAcceleration => "angular_acceleration",
+        }
+    }
+
+    /// Whether the metric is an acceleration capability (SPEC 8).
+    #[must_use]
+    pub fn is_acceleration(&self) -> bool {
+        matches!(
+            self,
+            Metric::LinearAcceleration | Metric::AngularAcceleration
+        )
+    }
+}
+
+impl Steering {
+    /// The name as written in files.
+    #[must_use]
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Steering::Heading => "heading",
+            Steering::Common => "common",
+        }
+    }
+
+    /// What the sample angle is, in prose: "heading" (where the base
+    /// drives) or "steering angle" (the common angle of every wheel).
+    #[must_use]
+    pub fn noun(&self) -> &'static str {
+        match self {
+            Steering::Heading => "heading",
+            Steering::Common => "steering angle",
+        }
+    }
+}
+
+/// How the steering angles follow the sample angle `a_k` (SPEC 2).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Steering {
+    /// `phi_i = a_k - beta_i`: pure translation in direction `a_k`, every
+    /// wheel rolling the same way (thesis Figs. 4.15–4.19).
+    #[default]
+    Heading,
+    /// `phi_i = a_k` for every wheel (the Dynamically Isotropic Configuration theorem).
+    Common,
+}
+
+/// The objective's settings, validated (see [`crate::spec`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjectiveConfig {
+    pub metric: Metric,
+    pub steering: Steering,
+    /// Number of samples `K >= 1`.
+    pub samples: usize,
+    /// Weight of the worst case, `>= 0`.
+    pub w_max: f64,
+    /// Weight of the mean, `>= 0`.
+    pub w_mean: f64,
+    /// Characteristic length `L` of the `full` metric; `None` means `h`.
+    pub characteristic_length: Option<f64>,
+}
+
+impl Default for ObjectiveConfig {
+    fn default() -> Self {
+        ObjectiveConfig {
+            metric: Metric::default(),
+            steering: Steering::default(),
+            samples: 360,
+            w_max: 0.5,
+            w_mean: 0.5,
+            characteristic_length: None,
+        }
+    }
+}
+
+impl ObjectiveConfig {
+    /// Sample angle `a_k = 2 pi k / K` [rad].
+    #[must_use]
+    pub fn angle(&self, k: usize) -> f64 {
+        std::f64::consts::TAU * k as f64 / self.samples as f64
+    }
+
+    /// Steering angle of the wheel at `beta` for sample angle `a` (SPEC 2).
+    #[must_use]
+    pub fn steering_angle(&self, a: f64, beta: f64) -> f64 {
+        match self.steering {
+            Steering::Heading => a - beta,
+            Steering::Common => a,
+        }
+    }
+}
+
+/// The value of the objective for one design.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ObjectiveValue {
+    /// `max_k kappa_k`.
+    pub kappa_max: f64,
+    /// `mean_k kappa_k`.
+    pub kappa_mean: f64,
+    /// `w_max kappa_max + w_mean kappa_mean`.
+    pub objective: f64,
+    /// Index `k` of the worst sample.
+    pub worst_sample: usize,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct WheelSlot {
+    /// `cos 2 beta`, `sin 2 beta`, `cos beta`, `sin beta`.
+    c2: f64,
+    s2: f64,
+    cb: f64,
+    sb: f64,
+    /// Grid shift `m` with `phi = a_(k - m)`, when the wheel is on the grid.
+    shift: Option<usize>,
+    /// `(i, m)` when the wheel is off the grid and mirrors wheel `i < self`
+    /// about the grid angle `a_m`: `beta = a_m - beta_i` (to 1e-13 rad).
+    mirror_of: Option<(usize, usize)>,
+}
+
+/// Scratch space of [`evaluate`] for a fixed number of samples: the sample
+/// grid's sines and cosines, the tables of `Lambda^E` and the per-sample sums.
+/// Build it once per thread and reuse it for every design.
+#[derive(Clone, Debug)]
+pub struct Workspace {
+    samples: usize,
+    cos_a: Vec<f64>,
+    sin_a: Vec<f64>,
+    /// `cos n a_k`, `sin n a_k` of the grid, `n = 1, 2, 3`.
+    grid: HarmonicGrid,
+    t_m0: Vec<f64>,
+    t_u: Vec<f64>,
+    t_v: Vec<f64>,
+    /// `zz` of `Lambda^E` beside the table (or one wheel's samples).
+    t_zz: Vec<f64>,
+
+    acc_m0: Vec<f64>,
+    acc_u: Vec<f64>,
+    acc_v: Vec<f64>,
+    /// The `full` metric's per-sample arrowhead and root iterates.
+    arrow: Arrow,
+    /// The steering pattern of the last [`Workspace::setup_wheels`].
+    steering: Steering,
+    kappa: Vec<f64>,
+    /// Smallest eigenvalue of every sample (fast path).
+    lo: Vec<f64>,
+    /// Samples the fast path could not vouch for (see [`evaluate_model`]).
+    flag: Vec<bool>,
+    /// Samples of the last `full` evaluation whose Newton iteration did not
+    /// settle and that were solved by Jacobi instead.
+    jacobi: usize,
+    /// One off-grid wheel's `(m0, u, v, zz)` at every sample.
+    scratch: Columns,
+    /// Whether the sample loops may use AVX2 (see [`Workspace::set_vector_extensions`]).
+    vector_extensions: bool,
+    wheels: Vec<WheelSlot>,
+}
+
+/// Per sample: the arrowhead `d1, d2, z, p1 = q1^2, p2 = q2^2` of the
+/// `full` metric ([`full`]), the iterates for its smallest and largest
+/// eigenvalue, and whether both have converged.
+#[derive(Clone, Debug)]
+struct Arrow {
+    d1: Vec<f64>,
+    d2: Vec<f64>,
+    z: Vec<f64>,
+    p1: Vec<f64>,
+    p2: Vec<f64>,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    done: Vec<bool>,
+    finite: Vec<bool>,
+}
+
+impl Arrow {
+    fn new(k: usize) -> Self {
+        let z = vec![0.0; k];
+        Arrow {
+            d1: z.clone(),
+            d2: z.clone(),
+            z: z.clone(),
+            p1: z.clone(),
+            p2: z.clone(),
+            lo: z.clone(),
+            hi: z,
+            done: vec![false; k],
+            finite: vec![false; k],
+        }
+    }
+}
+
+/// Four columns of `K` numbers.
+#[derive(Clone, Debug)]
+struct Columns {
+    m0: Vec<f64>,
+    u: Vec<f64>,
+    v: Vec<f64>,
+    zz: Vec<f64>,
+}
+
+impl Workspace {
+    /// A workspace for `samples` steering samples (`K >= 1`).
+    ///
+    /// # Panics
+    /// If `samples == 0`.
+    #[must_use]
+    pub fn new(samples: usize) -> Self {
+        assert!(samples > 0, "at least one sample");
+        let (sin_a, cos_a): (Vec<f64>, Vec<f64>) = (0..samples)
+            .map(|k| (std::f64::consts::TAU * k as f64 / samples as f64).sin_cos())
+            .unzip();
+        Workspace {
+            samples,
+            grid: HarmonicGrid::of_grid(samples),
+            cos_a,
+            sin_a,
+            t_m0: vec![0.0; samples],
+            t_u: vec![0.0; samples],
+            t_v: vec![0.0; samples],
+            t_zz: vec![0.0; samples],
+
+            acc_m0: vec![0.0; samples],
+            acc_u: vec![0.0; samples],
+            acc_v: vec![0.0; samples],
+            arrow: Arrow::new(samples),
+            steering: Steering::Heading,
+            kappa: vec![0.0; samples],
+            lo: vec![0.0; samples],
+            flag: vec![false; samples],
+            jacobi: 0,
+            scratch: Columns {
+                m0: vec![0.0; samples],
+                u: vec![0.0; samples],
+                v: vec![0.0; samples],
+                zz: vec![0.0; samples],
+            },
+            vector_extensions: true,
+            wheels: Vec::with_capacity(16),
+        }
+    }
+
+    /// Whether the sample loops may use the CPU's AVX2 when it has it (the
+    /// default) or must keep to baseline x86-64. The results are
+    /// bit-identical either way; this is for tests and benchmarks.
+    pub fn set_vector_extensions(&mut self, allowed: bool) {
+        self.vector_extensions = allowed;
+    }
+
+    /// The number of samples `K`.
+    #[must_use]
+    pub fn samples(&self) -> usize {
+        self.samples
+    }
+
+    /// How many samples the last evaluation recomputed in double-double
+    /// (0 for the designs of the shipped problems: their fast path vouches
+    /// for every sample).
+    #[must_use]
+    pub fn refined(&self) -> usize {
+        self.flag.iter().filter(|&&f| f).count()
+    }
+
+    /// Whether the last evaluation recomputed sample `q` in double-double.
+    ///
+    /// # Panics
+    /// If `q >= K`.
+    #[must_use]
+    pub fn refined_at(&self, q: usize) -> bool {
+        self.flag[q]
+    }
+
+    /// How many samples of the last evaluation of the `full` metric fell
+    /// back from the arrowhead's Newton iteration to Jacobi (0 for ordinary
+    /// designs: Newton settles from its bounds in a few passes).
+    #[must_use]
+    pub fn jacobi(&self) -> usize {
+        self.jacobi
+    }
+
+    /// `kappa_k` of the last [`evaluate`], `k = 0 .. K-1`.
+    #[must_use]
+    pub fn kappas(&self) -> &[f64] {
+        &self.kappa
+    }
+
+    fn setup_wheels(&mut self, betas: &[f64], steering: Steering) {
+        let k = self.samples as f64;
+        self.steering = steering;
+        self.wheels.clear();
+        for &beta in betas {
+            let (s2, c2) = (2.0 * beta).sin_cos();
+            let (sb, cb) = beta.sin_cos();
+            let shift = match steering {
+                Steering::Common => Some(0),
+                Steering::Heading => {
+                    let m = beta.rem_euclid(std::f64::consts::TAU) / std::f64::consts::TAU * k;
+                    let mr = m.round();
+                    if (m - mr).abs() < 1e-9 * k.max(1.0) {
+                        Some((mr as usize) % self.samples)
+                    } else {
+                        None
+                    }
+                }
+            };
+            let mirror_of = match (steering, shift) {
+                (Steering::Heading, None) => {
+                    self.wheels
+                        .iter()
+                        .zip(betas)
+                        .enumerate()
+                        .find_map(|(i, (wi, &bi))| {
+                            if wi.shift.is_some() || wi.mirror_of.is_some() {
+                                return None;
+                            }
+                            let m = (bi + beta) / std::f64::consts::TAU * k;
+                            let mr = m.round();
+                            let err = (m - mr) * std::f64::consts::TAU / k;
+                            (err.abs() < 1e-13)
+                                .then(|| (i, (mr as i64).rem_euclid(self.samples as i64) as usize))
+                        })
+                }
+                _ => None,
+            };
+            self.wheels.push(WheelSlot {
+                c2,
+                s2,
+                cb,
+                sb,
+                shift,
+                mirror_of,
+            });
+        }
+    }
+}
+
+/// Evaluates the objective of the base with identical modules `p` placed at
+/// `betas` in the thesis model (SPEC 2), leaving `kappa_k` in `ws`
+/// ([`Workspace::kappas`]).
+///
+/// # Panics
+/// If `ws` was built for another number of samples than `cfg.samples`.
+pub fn evaluate(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    ws: &mut Workspace,
+) -> ObjectiveValue {
+    evaluate_model(p, betas, cfg, &InertiaModel::Thesis, ws)
+}
+
+/// Evaluates the objective in either model (SPEC 2, SPEC 7), leaving
+/// `kappa_k` in `ws`.
+///
+/// # Panics
+/// If `ws` was built for another number of samples than `cfg.samples`.
+pub fn evaluate_model(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    model: &InertiaModel,
+    ws: &mut Workspace,
+) -> ObjectiveValue {
+    assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
+    ws.setup_wheels(betas, cfg.steering);
+    ws.jacobi = 0;
+    let length = cfg.characteristic_length.unwrap_or(p.h);
+    match model {
+        InertiaModel::Thesis => {
+            let series = LambdaSeries::new(&WheelKernel::new(p));
+            let zz_min = dispatch(&series, cfg.metric, ws, length);
+            // Absolute error bound of the fast path's matrices (see
+            // `ROUNDING`): a sample whose smallest eigenvalue is below
+            // `threshold` may be off by more than `TOLERANCE` relative and
+            // is recomputed in double-double.
+            let [xx, yy, zz, xz, yz] = series.entry_bounds();
+            let n = betas.len() as f64;
+            // `Lambda^E = K^T A K` is formed from `A K`, whose terms cancel
+            // when `A` is nearly singular (a heavy base share far out): its
+            // rounding is of the order of `|A| |K|^2`, `K = E_J^-1` (entries
+            // up to `(b + h) / b`, `h / r`, `1 / b`, `1 / r`).
+            let ic = crate::dynamics::InertiaCoeffs::of(p);
+            let a_norm = ic.a11 + ic.hb + ic.a22 + 2.0 * ic.a33 + 2.0 * ic.rh2;
+            let k_max = inverse_jacobian_bound(p);
+            let ak = a_norm * k_max * k_max;
+            let delta = match cfg.metric {
+                Metric::Translational
+                | Metric::LinearAcceleration
+                | Metric::AngularAcceleration => {
+                    // The Schur complement `xx - xz^2 / zz` also carries the
+                    // errors of `xz^2 / zz`, amplified where `zz` is small.
+                    let schur = (xz * xz + yz * yz) / zz_min * (1.0 + zz / zz_min);
+                    ROUNDING * n * (xx + yy + schur + ak)
+                }
+                Metric::Full => {
+                    let il = 1.0 / length;
+                    ROUNDING
+                        * n
+                        * (xx + yy + zz * il * il + 2.0 * (xz + yz) * il + ak * (1.0 + il).powi(2))
+                }
+            };
+            if flag_unvouched(ws, delta) {
+                refine(p, cfg, ws);
+            }
+        }
+        InertiaModel::Physical { physical, motors } => {
+            // No Schur complement: the translational block is read directly.
+            // `A_phys` once: for the kernel and for the error bound.
+            let a = physical.joint_inertia(p, motors);
+            let kernel = crate::physical::PhysicalKernel::new(p, &a, physical.lambda_chassis());
+            dispatch(&kernel, cfg.metric, ws, length);
+            // Absolute error bound of the fast path's matrices, as in the
+            // thesis branch: the series' entries (each bounded by the sum
+            // of its coefficients' magnitudes, 8-point DFT and evaluation
+            // carrying PHYSICAL_SERIES_ROUNDING of it), the cancellation
+            // inside `E_J^-T A E_J^-1` (`|A| |E_J^-1|^2`: a heavy rotor
+            // reflected through a small offset), and the chassis.
+            let [xx, xy, xz, yy, yz, zz] = kernel.series.entry_bounds();
+            let ch = kernel.chassis;
+            let a_norm: f64 = a.iter().flatten().map(|v| v.abs()).sum();
+            let k_max = inverse_jacobian_bound(p);
+            let ak = a_norm * k_max * k_max;
+            let n = betas.len() as f64;
+            let sr = PHYSICAL_SERIES_ROUNDING;
+            let delta = match cfg.metric {
+                Metric::Translational
+                | Metric::LinearAcceleration
+                | Metric::AngularAcceleration => {
+                    ROUNDING * (n * (sr * (xx + yy + 2.0 * xy) + ak) + ch.xx.abs() + ch.yy.abs())
+                }
+                Metric::Full => {
+                    let il = 1.0 / length;
+                    let series = xx + yy + 2.0 * xy + zz * il * il + 2.0 * (xz + yz) * il;
+                    let chassis = ch.xx.abs()
+                        + ch.yy.abs()
+                        + (ch.zz.abs() * il + 2.0 * (ch.xz.abs() + ch.yz.abs())) * il;
+                    ROUNDING * (n * (sr * series + ak * (1.0 + il).powi(2)) + chassis)
+                }
+            };
+            if flag_unvouched(ws, delta) {
+                refine_physical(p, physical, motors, cfg, ws);
+            }
+        }
+    }
+    summarize(cfg, &ws.kappa)
+}
+
+/// Runs the fast path ([`run`]) compiled for AVX2 when the CPU has it and
+/// the workspace allows it, for the baseline x86-64 (SSE2) otherwise. The
+/// two give bit-identical results: the loops neither fuse multiply-adds nor
+/// reorder sums, so only the width of the vector registers differs.
+fn dispatch<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if ws.vector_extensions && std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked just above.
+            return unsafe { run_avx2(kernel, metric, ws, length) };
+        }
+    }
+    run(kernel, metric, ws, length)
+}
+
+/// [`run`] compiled with AVX2 (every loop below it is inlined into it).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn run_avx2<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
+    run(kernel, metric, ws, length)
+}
+
+/// Runs the fast path; returns the smallest `zz` of `Lambda^E` met by the
+/// translational metric (infinite otherwise).
+#[inline(always)]
+fn run<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
+    match metric {
+        Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
+            translational(kernel, ws)
+        }
+        Metric::Full => {
+            full(kernel, ws, length);
+            f64::INFINITY
+        }
+    }
+}
+
+/// [`evaluate`] with every sample computed in double-double (the path that
+/// `evaluate` takes for the samples its fast path cannot vouch for): a
+/// reference for tests, some 100 times slower.
+///
+/// # Panics
+/// As [`evaluate`].
+pub fn evaluate_exact(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    ws: &mut Workspace,
+) -> ObjectiveValue {
+    assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
+    ws.setup_wheels(betas, cfg.steering);
+    ws.jacobi = 0;
+    ws.flag.fill(true);
+    refine(p, cfg, ws);
+    summarize(cfg, &ws.kappa)
+}
+
+fn summarize(cfg: &ObjectiveConfig, kappa: &[f64]) -> ObjectiveValue {
+    let mut max = f64::NEG_INFINITY;
+    let mut worst = 0;
+    let mut sum = 0.0;
+    for (k, &x) in kappa.iter().enumerate() {
+        // NaN counts as the worst possible value.
+        let x = if x.is_nan() { f64::INFINITY } else { x };
+        if x > max {
+            max = x;
+            worst = k;
+        }
+        sum += x;
+    }
+    let mean = sum / kappa.len() as f64;
+    ObjectiveValue {
+        kappa_max: max,
+        kappa_mean: mean,
+        objective: cfg.w_max * max + cfg.w_mean * mean,
+        worst_sample: worst,
+    }
+}
