@@ -364,6 +364,35 @@ pub fn trace(
     points.push(end_a);
     points.extend(interior);
     points.push(end_b);
+    if solving == Solving::Warm && !interrupted {
+        // The repair pass: a point's design satisfies every looser bound,
+        // so the optimum of `A` cannot fall as epsilon tightens. A warm
+        // point above its tighter neighbour is a local optimum of a chain;
+        // it is polished again from that neighbour's design, from the
+        // tightest end up, so that a repair carries on to the next point.
+        for j in (1..n - 1).rev() {
+            let (here, tighter) = (&points[j], &points[j + 1]);
+            if !tighter.feasible || (tighter.a >= here.a * (1.0 - 1e-12) && here.feasible) {
+                continue;
+            }
+            let mut warm = WarmStart::from_start(tighter.result.best());
+            if j + 1 == n - 1 {
+                warm.duals = Duals::default();
+            }
+            let (mut job, eps) = epsilon_job(j);
+            job.notes.push(format!(
+                "solved locally from the design of {} (the tighter neighbour), whose {} was lower than that of this point's first local solve ({}): not by a global search, `pareto --independent` solves every point from scratch",
+                point_name(j + 1),
+                criterion_name(a),
+                crate::error::compact(here.a)
+            ));
+            match point(job, Some(eps), std::slice::from_ref(&warm)) {
+                Some(p) if p.feasible && (p.a < here.a || !here.feasible) => points[j] = p,
+                Some(_) => {}
+                None => return finish(points, true),
+            }
+        }
+    }
     finish(points, interrupted)
 }
 

@@ -457,6 +457,58 @@ fn pareto_points_are_limited() {
     );
 }
 
+/// The repair pass of a warm front: a point whose local solve ends above
+/// its tighter neighbour (here forced: point 2's first solve is a one-particle,
+/// one-iteration job without a polish) is polished again from that
+/// neighbour's design, and lands on its independent optimum (1e-9).
+#[test]
+fn a_warm_point_above_its_tighter_neighbour_is_repaired() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let path = problem("pareto-isotropy-torque");
+    let base = job_of(&path, |_| {});
+    let (a, b) = pareto::parse_objectives("translational,motor_torque").unwrap();
+    let sabotaged = AtomicBool::new(false);
+    let solve = |j: &Job, from: &[optimize::solvers::WarmStart]| {
+        let from_point_1 = j
+            .notes
+            .iter()
+            .any(|n| n.contains("design of point-001 (epsilon"));
+        if from_point_1 && !sabotaged.swap(true, Ordering::SeqCst) {
+            let mut poor = j.clone();
+            poor.settings.restarts = 1;
+            poor.settings.iterations = 1;
+            poor.settings.population = 2;
+            poor.settings.polish = false;
+            return Some(optimize::run(&poor, &JobMonitor::new()));
+        }
+        Some(pareto::solve(j, &JobMonitor::new(), from))
+    };
+    let front = pareto::trace(&base, a, b, 6, pareto::Solving::Warm, solve, |_| {});
+    assert!(
+        sabotaged.load(Ordering::SeqCst),
+        "point 2 was solved from point 1"
+    );
+    let p = &front.points[2];
+    assert!(
+        p.job.notes.iter().any(|n| n.contains("tighter neighbour")),
+        "{:?}",
+        p.job.notes
+    );
+    let independent = run_job(&p.job);
+    assert!(
+        rel(p.a, independent.best().assessment.objective) <= 1e-9,
+        "repaired {} against independent {}",
+        p.a,
+        independent.best().assessment.objective
+    );
+    for w in front.points[1..5].windows(2) {
+        assert!(
+            w[0].a <= w[1].a * (1.0 + 1e-12),
+            "A falls as epsilon tightens"
+        );
+    }
+}
+
 /// A front is deterministic for a seed and independent of the thread count.
 #[test]
 fn pareto_front_is_thread_count_independent() {
