@@ -396,6 +396,36 @@ impl Goal {
     }
 }
 
+/// The objective a job minimises, whatever it measures (a condition
+/// number, an inverse acceleration, `motor_torque`): its value, in the
+/// unit of [`objective_unit`], and the sample the metric is worst at.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Minimised {
+    pub value: f64,
+    /// Index `k` of the metric's worst sample (for `motor_torque`, the
+    /// metric's: the torque has no samples).
+    pub worst_sample: usize,
+}
+
+impl From<ObjectiveValue> for Minimised {
+    /// A condition-number objective.
+    fn from(v: ObjectiveValue) -> Self {
+        Minimised {
+            value: v.objective,
+            worst_sample: v.worst_sample,
+        }
+    }
+}
+
+impl From<assess::AccelerationObjective> for Minimised {
+    fn from(v: assess::AccelerationObjective) -> Self {
+        Minimised {
+            value: v.objective,
+            worst_sample: v.worst_sample,
+        }
+    }
+}
+
 /// What one evaluation of a design found: every value the commands report
 /// or rank by, and every constraint's `g`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -405,8 +435,8 @@ pub struct Assessed {
     pub kappa: ObjectiveValue,
     /// The objective minimised: the metric's (SPEC 2, or SPEC 8's for an
     /// acceleration metric with a capability), or `motor_torque` when the
-    /// goal says so (its `objective` field; the rest as the metric's).
-    pub objective: ObjectiveValue,
+    /// goal says so.
+    pub objective: Minimised,
     /// The motor sizing (SPEC 3), when there is a sizing block.
     pub sizing: Option<Sizing>,
     /// The support-polygon stability margin (SPEC 4) [m].
@@ -437,7 +467,7 @@ impl Assessed {
     /// finite number (a design whose objective is not is never feasible).
     #[must_use]
     pub fn feasible(&self) -> bool {
-        self.constraints.is_feasible() && self.objective.objective.is_finite()
+        self.constraints.is_feasible() && self.objective.value.is_finite()
     }
 }
 
@@ -481,7 +511,7 @@ pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -
             (Some(x), Some(y)) => Some(x.worst(&y)),
             (x, y) => x.or(y),
         };
-        if worse(a.objective.objective, b.objective.objective) {
+        if worse(a.objective.value, b.objective.value) {
             deciding.objective = i;
             b.kappa = a.kappa;
             b.objective = a.objective;
@@ -572,14 +602,14 @@ fn assess_case(
         None
     };
     assess::constraints_into(&mut c, &d.limits, cap.as_ref(), kv.kappa_max);
-    let mut v = cap
+    let mut v: Minimised = cap
         .as_ref()
         .and_then(|_| assess::objective_of(&d.objective, &s.capability))
-        .unwrap_or(kv);
+        .map_or(kv.into(), Minimised::from);
     if let Some(e) = &goal.epsilon {
         let b = match e.objective {
             SecondObjective::MotorTorque => sz.as_ref().map_or(f64::NAN, motor_torque_ratio),
-            SecondObjective::Metric(metric) if metric == d.objective.metric => v.objective,
+            SecondObjective::Metric(metric) if metric == d.objective.metric => v.value,
             SecondObjective::Metric(metric) => second_metric(d, metric, s, &inertia, kv.objective),
         };
         let g = if b.is_nan() {
@@ -590,7 +620,7 @@ fn assess_case(
         c.set(ConstraintKind::ParetoEpsilon, Some(g));
     }
     if goal.minimise_motor_torque {
-        v.objective = sz.as_ref().map_or(f64::NAN, motor_torque_ratio);
+        v.value = sz.as_ref().map_or(f64::NAN, motor_torque_ratio);
     }
     Assessed {
         kappa: kv,
@@ -707,12 +737,8 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
 fn evaluate_one(d: &Design) -> Evaluation {
     let mut s = Scratch::new(d.objective.samples);
     let a = assess(d, &Goal::default(), true, &mut s);
-    // The kappa fields stay the condition number's whatever the metric.
-    let v = ObjectiveValue {
-        kappa_max: a.kappa.kappa_max,
-        kappa_mean: a.kappa.kappa_mean,
-        ..a.objective
-    };
+    // The kappa fields are the condition number's whatever the metric.
+    let (v, minimised) = (a.kappa, a.objective);
     let ws = &s.kappa;
     let samples: Vec<Sample> = ws
         .kappas()
@@ -724,7 +750,7 @@ fn evaluate_one(d: &Design) -> Evaluation {
         })
         .collect();
     let kappa_min = ws.kappas().iter().cloned().fold(f64::INFINITY, f64::min);
-    let worst = d.objective.angle(v.worst_sample);
+    let worst = d.objective.angle(minimised.worst_sample);
     let phis: Vec<f64> = d
         .betas
         .iter()
@@ -754,7 +780,7 @@ fn evaluate_one(d: &Design) -> Evaluation {
             kappa_max: v.kappa_max,
             kappa_mean: v.kappa_mean,
             kappa_min,
-            objective: v.objective,
+            objective: minimised.value,
             worst_angle_deg: worst.to_degrees(),
             constant: v.kappa_max - kappa_min <= CONSTANT_SPREAD * v.kappa_max.abs(),
             lambda_w_aug,

@@ -377,7 +377,7 @@ fn point(d: &Design, metric: SweepMetric, x: f64, y: Option<f64>, s: &mut Scratc
         value: f64::NAN,
         kappa_max: a.kappa.kappa_max,
         kappa_mean: a.kappa.kappa_mean,
-        objective: a.objective.objective,
+        objective: a.objective.value,
         kinematic,
         stability_margin: a.stability_margin,
         feasible: a.feasible(),

@@ -13,7 +13,7 @@ use super::design::{self, CapabilityValue, Extreme, ModelSymmetry, SamplingPlan,
 use super::rest::{self, AtRest};
 use super::tipping::Tipping;
 use crate::model::CasterParams;
-use crate::objective::{InertiaModel, Metric, ObjectiveConfig, ObjectiveValue};
+use crate::objective::{InertiaModel, Metric, ObjectiveConfig};
 use crate::physical;
 use crate::sizing::{ConstraintKind, Constraints};
 
@@ -282,14 +282,27 @@ pub fn constraints_into(
     }
 }
 
+/// The objective of an acceleration metric (SPEC 8) and what it is made of.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AccelerationObjective {
+    /// `max_k 1 / a_k` [s^2/m or s^2/rad] (infinite where `a_k` is not
+    /// positive).
+    pub inverse_max: f64,
+    /// `mean_k 1 / a_k`.
+    pub inverse_mean: f64,
+    /// `w_max inverse_max + w_mean inverse_mean`.
+    pub objective: f64,
+    /// The sample of `inverse_max`: the worst.
+    pub worst_sample: usize,
+}
+
 /// The objective of an acceleration metric (SPEC 8): per-sample value
 /// `1 / linear_min` [s^2/m] or `1 / angular_min` [s^2/rad] from the last
 /// capability evaluation in `ws`, weighted as `kappa` is
-/// (`w_max max + w_mean mean`); the maximum's sample is the worst. The
-/// `kappa_max` / `kappa_mean` fields hold the max and mean of `1/a`.
+/// (`w_max max + w_mean mean`); the maximum's sample is the worst.
 /// `None` for a condition-number metric. Allocation free.
 #[must_use]
-pub fn objective_of(cfg: &ObjectiveConfig, ws: &Workspace) -> Option<ObjectiveValue> {
+pub fn objective_of(cfg: &ObjectiveConfig, ws: &Workspace) -> Option<AccelerationObjective> {
     let values = match cfg.metric {
         Metric::LinearAcceleration => ws.linear_min(),
         Metric::AngularAcceleration => ws.angular_min(),
@@ -311,9 +324,9 @@ pub fn objective_of(cfg: &ObjectiveConfig, ws: &Workspace) -> Option<ObjectiveVa
         sum += v;
     }
     let mean = sum / values.len() as f64;
-    Some(ObjectiveValue {
-        kappa_max: max,
-        kappa_mean: mean,
+    Some(AccelerationObjective {
+        inverse_max: max,
+        inverse_mean: mean,
         objective: cfg.w_max * max + cfg.w_mean * mean,
         worst_sample: worst,
     })

@@ -79,7 +79,7 @@ impl Assessment {
             .iter()
             .map(|(_, g)| if g.is_nan() { INFEASIBLE } else { g })
             .fold(f64::NEG_INFINITY, f64::max);
-        let v = a.objective.objective;
+        let v = a.objective.value;
         let objective = if v.is_finite() {
             v.min(OBJECTIVE_CAP)
         } else {
