@@ -258,3 +258,66 @@ impl SearchSpace {
         lo.iter().zip(&hi).map(|(l, h)| h - l).collect()
     }
 }
+
+/// Placements of `n` wheels (`beta_1 = 0` first) that cancel the low
+/// harmonics `S_p = sum_i exp(j p beta_i)` of the wheel angles. At heading
+/// `a` each wheel adds a matrix that depends on `a - beta_i` only, turned by
+/// `beta_i` (SPEC 2), so the `p`-th Fourier term of the wheels' sum carries
+/// `S_p` (its anisotropic part `S_(p+2)`) and a term whose `S_p` vanishes
+/// adds nothing at any heading: the placement's whole say in the metric is
+/// through the `S_p`. The free-placement optimum lies on or next to the
+/// placements that cancel the low ones, in a valley that is flat to first
+/// order (the high harmonics weigh little).
+///
+/// 1. Polar, `beta_i = 2 pi (i - 1) / n`: `S_p = 0` for every `p` that `n`
+///    does not divide.
+/// 2. For even `n`: polar with its second half (wheels `n/2 + 1 .. n`,
+///    the first half turned by `pi`) turned on by `t = pi / n`, half the
+///    spacing. Then `S_p = (1 + exp(j p (pi + t))) A_p`, `A_p` the first
+///    half's sum, which vanishes for every even `p` below `n` whatever `t`;
+///    at `t = pi / n` also `S_n`, and so every even harmonic below `2 n`
+///    (the doubled angles `2 beta_i` are equally spaced), where polar
+///    leaves `S_n = n`. The translational metric in the heading pattern
+///    sees the even harmonics only (a wheel moved by `pi`, to the other side
+///    of the centre, adds the same matrix), so this placement is more
+///    isotropic than polar for it; its largest gap is wider (`3 pi / n`),
+///    and the segment from polar to it (every `t` in `[0, pi / n]`) stays
+///    in the valley, which is where a stability margin that it breaks cuts
+///    the valley.
+///
+/// Seeds for the search, not answers: each is tried at the start's best
+/// design and the search goes on from the better.
+#[must_use]
+pub fn isotropic_placements(n: usize) -> Vec<Vec<f64>> {
+    let polar: Vec<f64> = (0..n).map(|i| TAU * i as f64 / n as f64).collect();
+    let mut out = Vec::new();
+    if n >= 4 && n % 2 == 0 {
+        let turn = 0.5 * TAU / n as f64;
+        let half = polar
+            .iter()
+            .enumerate()
+            .map(|(i, b)| if 2 * i >= n { b + turn } else { *b })
+            .collect();
+        out.push(polar);
+        out.push(half);
+    } else if n > 0 {
+        out.push(polar);
+    }
+    out
+}
+
+impl SearchSpace {
+    /// `x` with its free angles set to `betas[1..]` relative to `betas[0]`
+    /// (unchanged without free placement).
+    #[must_use]
+    pub fn with_placement(&self, x: &[f64], betas: &[f64]) -> Vec<f64> {
+        let mut y = x.to_vec();
+        if self.placement {
+            let np = self.params.len();
+            for (v, b) in y[np..np + self.angles()].iter_mut().zip(&betas[1..]) {
+                *v = (b - betas[0]).rem_euclid(TAU);
+            }
+        }
+        y
+    }
+}

@@ -27,6 +27,7 @@ mod model_domain;
 mod motor_choice;
 mod optimize;
 mod physical;
+mod placement;
 mod plots_front;
 mod plots_ux;
 mod reliability;

@@ -11,7 +11,7 @@ use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::Settings;
-use super::problem::{Evaluator, HistoryPoint};
+use super::problem::{Evaluator, HistoryPoint, INFEASIBLE};
 use crate::spec::SolverName;
 pub use polish::polish;
 
@@ -108,7 +108,10 @@ pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> O
         SolverName::Lbfgs => lbfgs::run(ev, settings, space.to_unbounded(&start)),
     };
     // The polish starts from the best so far, whatever stopped the solver.
-    let polished = if settings.polish { polish(ev) } else { Ok(()) };
+    let mut polished = if settings.polish { polish(ev) } else { Ok(()) };
+    if space.placement && polished.is_ok() && seed_placements(ev) && settings.polish {
+        polished = polish(ev);
+    }
     // An interrupt shows as an error of the executor: not the solver's.
     let solver_error = [outcome, polished]
         .into_iter()
@@ -118,6 +121,45 @@ pub fn run_start(ev: &Evaluator, settings: &Settings, i: usize, x0: &[f64]) -> O
     let mut r = finish_start(ev, i, seed);
     r.solver_error = solver_error;
     Some(r)
+}
+
+/// Tries the isotropic placements ([`super::space::isotropic_placements`])
+/// at the start's best design, each in place of its angles; true when one
+/// of them (or a point between them) became the best by more than
+/// [`swarm::SETTLED`] relative. An infeasible placement (a stability margin
+/// that its wider gap breaks) gives way to the feasible point nearest it on
+/// the segment from the last feasible one, which runs along the valley of
+/// isotropic placements to where the constraint cuts it, or, with none
+/// yet, from the start's best. A segment whose first `2^-30` (1e-9 of it)
+/// is already infeasible is left alone: its feasible part is its start to
+/// that fraction, where the objective moves by 1e-9 of its change along the
+/// whole segment at most (to first order).
+/// The same few points for every seed: a search that ends beside the
+/// valley still ends in it.
+fn seed_placements(ev: &Evaluator) -> bool {
+    let space = &ev.job.space;
+    let Some(start) = ev.best() else { return false };
+    let mut from = start.assessment.feasible().then(|| start.x.clone());
+    for betas in super::space::isotropic_placements(space.wheels) {
+        if ev.interrupted() {
+            break;
+        }
+        let y = space.with_placement(&start.x, &betas);
+        let Ok(cost) = ev.cost(&y) else { break };
+        if cost < INFEASIBLE {
+            from = Some(y);
+            continue;
+        }
+        let Some(f) = &from else { continue };
+        let t = (-30.0_f64).exp2();
+        let probe: Vec<f64> = f.iter().zip(&y).map(|(a, b)| a + t * (b - a)).collect();
+        if ev.cost(&probe).is_ok_and(|c| c < INFEASIBLE) {
+            polish::restore_from(ev, f, &y);
+        }
+    }
+    let c = start.assessment.cost;
+    ev.best()
+        .is_some_and(|b| b.assessment.cost < c - swarm::SETTLED * c.abs())
 }
 
 /// The result of start `i` (seeded `seed`) from what its evaluator tracked.

@@ -4,7 +4,7 @@ use argmin::core::observers::ObserverMode;
 use argmin::core::{Error as ArgminError, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 
-use crate::optimize::problem::{Evaluator, LagrangianProblem};
+use crate::optimize::problem::{Evaluator, INFEASIBLE, LagrangianProblem};
 
 /// Local polish of the start's best, in three steps:
 ///
@@ -80,15 +80,22 @@ fn restore(ev: &Evaluator, x: &[f64]) {
         let _ = ev.cost(x);
         return;
     }
+    restore_from(ev, &best.x, x);
+}
+
+/// Bisection on the segment from the feasible `from` to the infeasible `x`
+/// for the feasible point nearest `x`, every point tracked (a cost below
+/// [`INFEASIBLE`] is a feasible design's, so one evaluation a step).
+pub(super) fn restore_from(ev: &Evaluator, from: &[f64], x: &[f64]) {
     let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
     let mut p = x.to_vec();
     for _ in 0..60 {
         let t = 0.5 * (lo + hi);
-        for ((pi, bi), xi) in p.iter_mut().zip(&best.x).zip(x) {
+        for ((pi, bi), xi) in p.iter_mut().zip(from).zip(x) {
             *pi = bi + t * (xi - bi);
         }
         match ev.cost(&p) {
-            Ok(_) if ev.assess(&p).feasible() => lo = t,
+            Ok(c) if c < INFEASIBLE => lo = t,
             Ok(_) => hi = t,
             Err(_) => return,
         }
