@@ -14,14 +14,21 @@ use isocaster::spec;
 /// `problems/free-placement.json` (placement, b, r, m3 free) with `wheels`
 /// wheels, seeded `seed`, with `patience` when given.
 fn family_job(wheels: usize, seed: u64, patience: Option<u64>) -> (Job, JobResult) {
+    family_job_with(wheels, |s| {
+        s.seed = seed;
+        if patience.is_some() {
+            s.patience = patience;
+        }
+    })
+}
+
+/// `problems/free-placement.json` with `wheels` wheels and its solver
+/// settings edited by `edit`, run on two threads.
+fn family_job_with(wheels: usize, edit: impl FnOnce(&mut spec::SolverSpec)) -> (Job, JobResult) {
     let path = root().join("problems/free-placement.json");
     let mut pf = spec::read(&path).unwrap();
     pf.wheels.count = wheels;
-    let s = pf.solver.as_mut().unwrap();
-    s.seed = seed;
-    if patience.is_some() {
-        s.patience = patience;
-    }
+    edit(pf.solver.as_mut().unwrap());
     let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(2)
@@ -196,6 +203,57 @@ fn the_stopping_rule_does_not_decide_the_free_placement_optimum() {
             settled.evaluations,
             full.evaluations
         );
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// More seeds than the default test's (the nine and two more).
+/// Run with `cargo test --release --test it -- placement:: --ignored`.
+#[test]
+#[ignore]
+fn free_placement_reaches_the_best_known_optimum_on_more_seeds() {
+    let mut failures = Vec::new();
+    for wheels in 3..=7 {
+        for seed in [2, 3, 4, 5, 6, 8, 11, 42] {
+            let (job, res) = family_job(wheels, seed, None);
+            let g = gap(wheels, &job, &res);
+            println!("{wheels} wheels, seed {seed}: {g:e} from the best known");
+            if g.abs() > 1e-9 {
+                failures.push(format!("{wheels} wheels, seed {seed}: {g:e}"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// The long search behind tests/free_placement_optima.json: 48 starts of
+/// 600 iterations, the swarm never stopped early. Prints each optimum; no
+/// start may beat the fixture (it would be stale) and the best must match
+/// it to 1e-9. Run with `--ignored` (minutes).
+#[test]
+#[ignore]
+fn long_search_matches_the_free_placement_fixture() {
+    let mut failures = Vec::new();
+    for wheels in 3..=7 {
+        let (job, res) = family_job_with(wheels, |s| {
+            s.seed = 7;
+            s.restarts = Some(48);
+            s.iterations = Some(600);
+            s.patience = Some(0);
+        });
+        let d = job.design_at(&res.best().x);
+        let g = gap(wheels, &job, &res);
+        println!(
+            "{wheels} wheels: objective {:.13} ({g:e} from the fixture), b {}, r {}, m3 {}, angles {:?}",
+            res.best().assessment.objective,
+            d.caster.b,
+            d.caster.r,
+            d.caster.m3,
+            d.angles_deg()
+        );
+        if g.abs() > 1e-9 || g < -1e-12 {
+            failures.push(format!("{wheels} wheels: {g:e} from the fixture"));
+        }
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
