@@ -261,29 +261,32 @@ impl SearchSpace {
 
 /// Placements of `n` wheels (`beta_1 = 0` first) that cancel the low
 /// harmonics `S_p = sum_i exp(j p beta_i)` of the wheel angles. At heading
-/// `a` each wheel adds a matrix that depends on `a - beta_i` only, turned by
-/// `beta_i` (SPEC 2), so the `p`-th Fourier term of the wheels' sum carries
-/// `S_p` (its anisotropic part `S_(p+2)`) and a term whose `S_p` vanishes
-/// adds nothing at any heading: the placement's whole say in the metric is
-/// through the `S_p`. The free-placement optimum lies on or next to the
-/// placements that cancel the low ones, in a valley that is flat to first
-/// order (the high harmonics weigh little).
+/// `a` wheel `i` adds its own-frame matrix at `phi = a - beta_i`, turned by
+/// `-beta_i` (SPEC 1 and 2). As Fourier series in `a`, the `k`-th term of
+/// the sum's isotropic part (half its trace) carries `conj(S_k)`, that of
+/// its anisotropic part (traceless, turned at twice the angle)
+/// `conj(S_(k+2))`: the placement acts only through the `S_p`, and a term
+/// whose `S_p` vanishes adds nothing at any heading. The wheels' own
+/// anisotropy (`k = -2`, `S_0 = n`) stays whatever the placement; the
+/// free-placement optimum lies on or next to the placements that cancel the
+/// low `S_p`, in a valley that is flat to first order (the high harmonics
+/// weigh little).
 ///
 /// 1. Polar, `beta_i = 2 pi (i - 1) / n`: `S_p = 0` for every `p` that `n`
 ///    does not divide.
-/// 2. For even `n`: polar with its second half (wheels `n/2 + 1 .. n`,
-///    the first half turned by `pi`) turned on by `t = pi / n`, half the
+/// 2. For even `n`: polar with its second half (wheels `n/2 + 1 .. n`, the
+///    first half turned by `pi`) turned on by `t = pi / n`, half the
 ///    spacing. Then `S_p = (1 + exp(j p (pi + t))) A_p`, `A_p` the first
-///    half's sum, which vanishes for every even `p` below `n` whatever `t`;
-///    at `t = pi / n` also `S_n`, and so every even harmonic below `2 n`
-///    (the doubled angles `2 beta_i` are equally spaced), where polar
-///    leaves `S_n = n`. The translational metric in the heading pattern
-///    sees the even harmonics only (a wheel moved by `pi`, to the other side
-///    of the centre, adds the same matrix), so this placement is more
-///    isotropic than polar for it; its largest gap is wider (`3 pi / n`),
-///    and the segment from polar to it (every `t` in `[0, pi / n]`) stays
-///    in the valley, which is where a stability margin that it breaks cuts
-///    the valley.
+///    half's sum, which vanishes for every even `p` below `n` whatever `t`,
+///    and at `t = pi / n` also for `p = n`: every even harmonic below `2 n`
+///    vanishes (the doubled angles `2 beta_i` are equally spaced), where
+///    polar leaves `S_n = n`. The translational metric in the heading
+///    pattern sees the even harmonics only (a wheel moved by `pi`, to the
+///    other side of the centre, adds the same matrix), so for it this
+///    placement is the more isotropic; its largest gap is wider (`3 pi / n`
+///    against `2 pi / n`), so a stability margin may forbid it. The segment
+///    from polar to it (`t` from 0 to `pi / n`) stays in the valley, and
+///    where the margin cuts the segment is where it cuts the valley.
 ///
 /// Seeds for the search, not answers: each is tried at the start's best
 /// design and the search goes on from the better.

@@ -23,18 +23,15 @@ fn family_job(wheels: usize, seed: u64, patience: Option<u64>) -> (Job, JobResul
 }
 
 /// `problems/free-placement.json` with `wheels` wheels and its solver
-/// settings edited by `edit`, run on two threads.
+/// settings edited by `edit` (a job's result does not depend on the
+/// number of threads).
 fn family_job_with(wheels: usize, edit: impl FnOnce(&mut spec::SolverSpec)) -> (Job, JobResult) {
     let path = root().join("problems/free-placement.json");
     let mut pf = spec::read(&path).unwrap();
     pf.wheels.count = wheels;
     edit(pf.solver.as_mut().unwrap());
     let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(2)
-        .build()
-        .unwrap();
-    let res = pool.install(|| optimize::run(&job, &JobMonitor::new()));
+    let res = optimize::run(&job, &JobMonitor::new());
     (job, res)
 }
 
@@ -159,24 +156,29 @@ fn a_wheel_moved_by_half_a_turn_leaves_the_translational_objective() {
     assert!((c.metrics.objective - a.metrics.objective).abs() > 1e-4);
 }
 
-/// The default job of every wheel count reaches the best known optimum to
-/// 1e-9 relative on each of several seeds (before the isotropic seeds, six
-/// wheels missed it by up to 4.4e-5 depending on the seed, seven by 1e-6).
-#[test]
-fn free_placement_reaches_the_best_known_optimum_on_every_seed() {
+/// The default job of every wheel count from 3 to 7 on each of `seeds`
+/// reaches the best known optimum to 1e-9 relative.
+fn default_reaches_the_best_known_optimum(seeds: &[u64]) {
     let mut failures = Vec::new();
     for wheels in 3..=7 {
-        for seed in [0, 1, 7] {
+        for &seed in seeds {
             let (job, res) = family_job(wheels, seed, None);
             let g = gap(wheels, &job, &res);
+            println!("{wheels} wheels, seed {seed}: {g:e} from the best known");
             if g.abs() > 1e-9 {
-                failures.push(format!(
-                    "{wheels} wheels, seed {seed}: {g:e} from the best known"
-                ));
+                failures.push(format!("{wheels} wheels, seed {seed}: {g:e}"));
             }
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// The default job reaches the best known optimum on several seeds (before
+/// the isotropic seeds, five, six and seven wheels missed it on these by
+/// up to 4.2e-5, 1.4e-5 and 1.8e-5 relative).
+#[test]
+fn free_placement_reaches_the_best_known_optimum_on_every_seed() {
+    default_reaches_the_best_known_optimum(&[0, 1, 7]);
 }
 
 /// The swarm's stopping rule (`solver.patience`, default 30) does not
@@ -212,18 +214,7 @@ fn the_stopping_rule_does_not_decide_the_free_placement_optimum() {
 #[test]
 #[ignore]
 fn free_placement_reaches_the_best_known_optimum_on_more_seeds() {
-    let mut failures = Vec::new();
-    for wheels in 3..=7 {
-        for seed in [2, 3, 4, 5, 6, 8, 11, 42] {
-            let (job, res) = family_job(wheels, seed, None);
-            let g = gap(wheels, &job, &res);
-            println!("{wheels} wheels, seed {seed}: {g:e} from the best known");
-            if g.abs() > 1e-9 {
-                failures.push(format!("{wheels} wheels, seed {seed}: {g:e}"));
-            }
-        }
-    }
-    assert!(failures.is_empty(), "{failures:#?}");
+    default_reaches_the_best_known_optimum(&[2, 3, 4, 5, 6, 8, 11, 42]);
 }
 
 /// The long search behind tests/free_placement_optima.json: 48 starts of
