@@ -58,28 +58,34 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
         a.points as u64,
         "{spinner} [{elapsed_precise}] points {pos}/{len} {wide_msg}",
     );
-    let run_job = |job: &Job| -> Option<optimize::JobResult> {
-        if INTERRUPTED.load(Ordering::SeqCst) {
-            return None;
-        }
-        let monitor = JobMonitor::new();
-        let res = std::thread::scope(|s| {
-            let h = s.spawn(|| pool.install(|| optimize::run(job, &monitor)));
-            while !h.is_finished() {
-                std::thread::sleep(std::time::Duration::from_millis(40));
-                if INTERRUPTED.load(Ordering::SeqCst) {
-                    monitor.interrupt.store(true, Ordering::SeqCst);
-                }
-                bar.set_message(format!(
-                    "{} evaluations",
-                    monitor.evaluations.load(Ordering::Relaxed)
-                ));
+    let run_job =
+        |job: &Job, from: &[optimize::solvers::WarmStart]| -> Option<optimize::JobResult> {
+            if INTERRUPTED.load(Ordering::SeqCst) {
+                return None;
             }
-            h.join()
-        });
-        res.ok()
+            let monitor = JobMonitor::new();
+            let res = std::thread::scope(|s| {
+                let h = s.spawn(|| pool.install(|| pareto::solve(job, &monitor, from)));
+                while !h.is_finished() {
+                    std::thread::sleep(std::time::Duration::from_millis(40));
+                    if INTERRUPTED.load(Ordering::SeqCst) {
+                        monitor.interrupt.store(true, Ordering::SeqCst);
+                    }
+                    bar.set_message(format!(
+                        "{} evaluations",
+                        monitor.evaluations.load(Ordering::Relaxed)
+                    ));
+                }
+                h.join()
+            });
+            res.ok()
+        };
+    let solving = if a.independent {
+        pareto::Solving::Independent
+    } else {
+        pareto::Solving::Warm
     };
-    let front = pareto::trace(&base, ca, cb, a.points, run_job, |_| bar.inc(1));
+    let front = pareto::trace(&base, ca, cb, a.points, solving, run_job, |_| bar.inc(1));
     bar.finish_and_clear();
     let mut out_points = Vec::new();
     let mut written = Vec::new();
@@ -114,7 +120,10 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     // The point files of an earlier run (more points, other dominated
     // ones, two-digit names) go: the directory holds this front only.
     owned.remove_stale_matching(pareto::is_point_file, &written);
-    write_atomic(&dir.join("pareto.csv"), pareto::csv(&front).as_bytes())?;
+    write_atomic(
+        &dir.join("pareto.csv"),
+        isocaster::report::pareto::csv(&front).as_bytes(),
+    )?;
     let title = format!(
         "{}: {} against {}",
         base.design.name,
@@ -123,7 +132,7 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     );
     write_atomic(
         &dir.join("pareto.svg"),
-        isocaster::report::pareto_plot::pareto_svg(&front, &title)?.as_bytes(),
+        isocaster::report::pareto::pareto_svg(&front, &title)?.as_bytes(),
     )?;
     if a.json {
         print_stdout(&to_json(&serde_json::json!({
