@@ -126,10 +126,11 @@ pub enum ModelSymmetry {
     RotationMirror,
 }
 
-/// A minimum over the samples and where it is attained.
+/// The worst value over the samples, a minimum ([`Extreme::min_of`]) or a
+/// maximum ([`Extreme::max_of`]), and where it is attained.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Extreme {
-    /// The minimum (NaN when some sample is NaN).
+    /// The extreme value (NaN when some sample is NaN).
     pub value: f64,
     /// The first sample index `k` attaining it.
     pub sample: usize,
@@ -186,7 +187,8 @@ impl Extreme {
     }
 }
 
-/// The capability of a design (SPEC 8): each value's minimum over the samples.
+/// The capability of a design (SPEC 8): each value's worst over the
+/// samples (the minimum of an acceleration, the maximum of a ratio).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct CapabilityValue {
     /// `min_k linear_min` [m/s^2].

@@ -464,13 +464,10 @@ impl CostFunction for BoundedProblem<'_, '_> {
 }
 
 /// argmin problem in the unbounded coordinates `z` of
-/// [`SearchSpace::from_unbounded`] (for simplex, annealing and L-BFGS).
+/// [`SearchSpace::from_unbounded`]: the feasibility-rules cost, for the
+/// simplex.
 pub struct UnboundedProblem<'e, 'a> {
     pub eval: &'e Evaluator<'a>,
-    /// Random source of the annealing moves.
-    pub rng: RefCell<Xoshiro256PlusPlus>,
-    /// Log-sum-exp sharpness and penalty weight of the smooth surrogate.
-    pub smooth: (f64, f64),
 }
 
 impl CostFunction for UnboundedProblem<'_, '_> {
@@ -481,7 +478,22 @@ impl CostFunction for UnboundedProblem<'_, '_> {
     }
 }
 
-impl argmin::solver::simulatedannealing::Anneal for UnboundedProblem<'_, '_> {
+/// [`UnboundedProblem`] with the random moves of simulated annealing.
+pub struct AnnealingProblem<'e, 'a> {
+    pub eval: &'e Evaluator<'a>,
+    /// Random source of the moves.
+    pub rng: RefCell<Xoshiro256PlusPlus>,
+}
+
+impl CostFunction for AnnealingProblem<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, z: &Self::Param) -> Result<f64, ArgminError> {
+        self.eval.with_z(z, |x| self.eval.cost(x))
+    }
+}
+
+impl argmin::solver::simulatedannealing::Anneal for AnnealingProblem<'_, '_> {
     type Param = Vec<f64>;
     type Output = Vec<f64>;
     type Float = f64;
@@ -514,17 +526,23 @@ impl CostFunction for LagrangianProblem<'_, '_> {
     }
 }
 
-/// Cost of the smooth surrogate for L-BFGS, in `z`.
-pub struct SmoothProblem<'e, 'a>(pub &'e UnboundedProblem<'e, 'a>);
+/// The smooth surrogate of the cost ([`Evaluator::smooth_cost`]) in `z`,
+/// for L-BFGS.
+pub struct SmoothProblem<'e, 'a> {
+    pub eval: &'e Evaluator<'a>,
+    /// Log-sum-exp sharpness.
+    pub sharpness: f64,
+    /// Weight of the constraint penalty.
+    pub penalty: f64,
+}
 
 impl CostFunction for SmoothProblem<'_, '_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, z: &Self::Param) -> Result<f64, ArgminError> {
-        let (beta, pen) = self.0.smooth;
-        self.0
-            .eval
-            .with_z(z, |x| self.0.eval.smooth_cost(x, beta, pen))
+        self.eval.with_z(z, |x| {
+            self.eval.smooth_cost(x, self.sharpness, self.penalty)
+        })
     }
 }
 

@@ -9,7 +9,7 @@ use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::optimize::Settings;
-use crate::optimize::problem::{Evaluator, UnboundedProblem};
+use crate::optimize::problem::{AnnealingProblem, Evaluator};
 
 /// Anneals from `z0` (unbounded coordinates) at initial temperature
 /// `settings.temperature`, moves drawn from `moves`, acceptance from
@@ -25,10 +25,9 @@ pub fn run(
     moves: u64,
     accept: u64,
 ) -> Result<(), ArgminError> {
-    let up = UnboundedProblem {
+    let up = AnnealingProblem {
         eval: ev,
         rng: RefCell::new(Xoshiro256PlusPlus::seed_from_u64(moves)),
-        smooth: (0.0, 0.0),
     };
     let sa = SimulatedAnnealing::new_with_rng(
         settings.temperature,

@@ -1,17 +1,13 @@
 //! argmin's L-BFGS on the smooth surrogate of the cost, with a penalty
 //! continuation.
 
-use std::cell::RefCell;
-
 use argmin::core::observers::ObserverMode;
 use argmin::core::{Error as ArgminError, Executor, State};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
-use rand::SeedableRng;
-use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::optimize::Settings;
-use crate::optimize::problem::{Evaluator, SmoothProblem, UnboundedProblem};
+use crate::optimize::problem::{Evaluator, SmoothProblem};
 
 /// Three L-BFGS solves from `z0` (unbounded coordinates), each from the
 /// previous one's best, with a sharper log-sum-exp and a heavier penalty.
@@ -25,12 +21,11 @@ pub fn run(ev: &Evaluator, settings: &Settings, z0: Vec<f64>) -> Result<(), Argm
         if ev.interrupted() {
             break;
         }
-        let up = UnboundedProblem {
+        let sp = SmoothProblem {
             eval: ev,
-            rng: RefCell::new(Xoshiro256PlusPlus::seed_from_u64(0)),
-            smooth: (beta, pen),
+            sharpness: beta,
+            penalty: pen,
         };
-        let sp = SmoothProblem(&up);
         let solver =
             LBFGS::new(MoreThuenteLineSearch::new(), 7).with_tolerance_grad(settings.tolerance)?;
         let r = Executor::new(sp, solver)

@@ -1,12 +1,8 @@
 //! argmin's Nelder-Mead simplex on the bounded parameterisation.
 
-use std::cell::RefCell;
-
 use argmin::core::observers::ObserverMode;
 use argmin::core::{Error as ArgminError, Executor};
 use argmin::solver::neldermead::NelderMead;
-use rand::SeedableRng;
-use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::optimize::problem::{Evaluator, UnboundedProblem};
 
@@ -31,11 +27,7 @@ pub fn simplex(z0: &[f64], size: f64) -> Vec<Vec<f64>> {
 /// # Errors
 /// argmin's, e.g. when the job is interrupted.
 pub fn run(ev: &Evaluator, z0: &[f64], size: f64, tol: f64, iters: u64) -> Result<(), ArgminError> {
-    let up = UnboundedProblem {
-        eval: ev,
-        rng: RefCell::new(Xoshiro256PlusPlus::seed_from_u64(0)),
-        smooth: (0.0, 0.0),
-    };
+    let up = UnboundedProblem { eval: ev };
     let nm = NelderMead::new(simplex(z0, size)).with_sd_tolerance(tol)?;
     Executor::new(super::Unfailing(up), nm)
         .configure(|s| s.max_iters(iters).counting(true))
