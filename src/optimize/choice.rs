@@ -125,6 +125,10 @@ pub struct PlanResult {
     pub evaluations: u64,
     /// Wall time of the whole plan.
     pub wall_time_s: f64,
+    /// Per combination: the one whose optimal design it took, when the
+    /// choice by bounds finished it with a dominating combination's design
+    /// ([`super::bounded`]); `None` for one optimised itself.
+    pub design_of: Vec<Option<usize>>,
 }
 
 impl PlanResult {
@@ -180,9 +184,12 @@ pub fn run_plan_exhaustive(plan: &Plan, shared: &JobMonitor) -> PlanResult {
 }
 
 /// Relative difference below which two feasible combinations' objectives
-/// tie: rounding in the last digits must not decide the pick (and the
-/// choice by bounds and the exhaustive one then pick the same).
-pub const TIE: f64 = 1e-12;
+/// tie: rounding, and the optimiser's spread over runs that reach one
+/// optimum (a few 1e-12 on the benchmarks of issue 23: two combinations
+/// whose motors differ only in a rating the optimum does not reach), must
+/// not decide the pick, so that the choice by bounds and the exhaustive one
+/// pick the same; an order below the 1e-9 to which they must agree.
+pub const TIE: f64 = 1e-10;
 
 /// `ranked` (combination indices, best first) with the feasible ones that
 /// tie with the best ([`TIE`]) in combination order.
@@ -284,6 +291,7 @@ pub(crate) fn rank(
         interrupted: shared.interrupted() || unfinished || results.iter().any(|r| r.interrupted),
         evaluations: results.iter().map(|r| r.evaluations).sum(),
         wall_time_s: 0.0,
+        design_of: vec![None; results.len()],
         results,
         candidates,
     }
@@ -326,7 +334,7 @@ pub fn result_file<'a>(
                 )
             } else if finished + skipped == n {
                 format!(
-                    "motors chosen from {n} combinations: {} (result.candidates ranks the {finished} optimised; the other {skipped} are skipped: their bounds, the optimum of the combination without the capability constraints, cannot beat it); re-optimising this result keeps these motors",
+                    "motors chosen from {n} combinations: {} (result.candidates ranks the {finished} optimised; the other {skipped} are skipped: their bounds, the optimum of the combination without the capability constraints or of one whose motors are at least as strong, cannot beat it); re-optimising this result keeps these motors",
                     combo.label()
                 )
             } else if finished > 0 {
@@ -345,6 +353,13 @@ pub fn result_file<'a>(
                     combo.label()
                 )
             });
+            if let Some(m) = pr.design_of[pr.best] {
+                r.notes.push(format!(
+                    "the design is the optimum found for {} (the same rotors, each motor at least as strong in every rating): it satisfies the constraints of {} too, so nothing with these motors does better; its starts are that combination's, re-assessed",
+                    plan.entries[m].0.label(),
+                    combo.label()
+                ));
+            }
         }
     }
     (rf, e, res)
@@ -385,16 +400,16 @@ mod tests {
         }
     }
 
-    /// Objectives within 1e-12 of the best tie and go in combination
-    /// order; one 2e-12 above does not join them, nor an infeasible one.
+    /// Objectives within 1e-10 of the best tie and go in combination
+    /// order; one 2e-10 above does not join them, nor an infeasible one.
     #[test]
     fn ties_with_the_best_go_in_combination_order() {
         let results = vec![
-            result(1.0 + 2e-12, true),
+            result(1.0 + 2e-10, true),
             result(1.0 + 3e-16, true),
             result(1.0, true),
             result(0.5, false),
-            result(1.0 + 4e-13, true),
+            result(1.0 + 4e-11, true),
         ];
         assert_eq!(
             ties_in_order(vec![2, 1, 4, 0, 3], &results),

@@ -604,7 +604,7 @@ pub enum RunStatus {
 }
 
 /// Largest number of motor combinations one problem may ask for.
-pub const MAX_COMBINATIONS: usize = 256;
+pub const MAX_COMBINATIONS: usize = 4096;
 
 impl Combination {
     /// `drive / steer` for tables.

@@ -402,38 +402,39 @@ fn sweep_refuses_acceleration_metrics() {
     assert!(stderr(&o).contains("objective.metric"), "{}", stderr(&o));
 }
 
-/// Issue 18 item 11: the limit is on motor combinations, 256 (drive
+/// Issue 18 item 11: the limit is on motor combinations, 4096 (issue 23
+/// target 4 asks for 50 x 50; drive
 /// motors x steering motors, a fixed motor counting 1), as docs/FILES.md
-/// says: 16 x 16 and one list of 256 (the other motor fixed) are accepted,
-/// 65 names too (the docs once said 64); 17 x 16 and 257 names (a list or
-/// "all" of a catalogue of 257) are refused
+/// says: 64 x 64 and one list of 4096 (the other motor fixed) are accepted,
+/// 65 names too (the docs once said 64); 65 x 64 and 4097 names (a list or
+/// "all" of a catalogue of 4097) are refused
 /// with exit 2 naming the key and the limit.
 #[test]
-fn motor_combinations_are_limited_to_256() {
+fn motor_combinations_are_limited_to_4096() {
     let dir = tempfile::tempdir().unwrap();
     let names = |n: usize| -> Vec<String> { (0..n).map(|i| format!("V{i:03}")).collect() };
     let solver = json!({"name": "particle-swarm", "seed": 1, "restarts": 1, "iterations": 5});
     let cases: [(&str, Value, Option<Value>, Option<&str>); 7] = [
-        ("sq16", json!(names(16)), Some(json!(names(16))), None),
-        ("all256", json!("all"), None, None),
+        ("sq64", json!(names(64)), Some(json!(names(64))), None),
+        ("all4096", json!("all"), None, None),
         ("list65", json!(names(65)), None, None),
-        ("list256", json!(names(256)), None, None),
+        ("list4096", json!(names(4096)), None, None),
         (
-            "r17x16",
-            json!(names(17)),
-            Some(json!(names(16))),
+            "r65x64",
+            json!(names(65)),
+            Some(json!(names(64))),
             Some("variables.steer_motor"),
         ),
-        ("all257", json!("all"), None, Some("variables.drive_motor")),
+        ("all4097", json!("all"), None, Some("variables.drive_motor")),
         (
-            "list257",
-            json!(names(257)),
+            "list4097",
+            json!(names(4097)),
             None,
             Some("variables.drive_motor"),
         ),
     ];
     for (name, drive, steer, refused) in cases {
-        let n = if name.ends_with("257") { 257 } else { 256 };
+        let n = if name.ends_with("4097") { 4097 } else { 4096 };
         let p = crate::interrupts::choice_problem(dir.path(), name, n, solver.clone(), |v| {
             v["variables"]["drive_motor"] = drive.clone();
             match &steer {
@@ -454,11 +455,11 @@ fn motor_combinations_are_limited_to_256() {
                 assert_eq!(o.status.code(), Some(2), "{name}: {err}");
                 assert_eq!(err.lines().count(), 1, "{err}");
                 assert!(err.contains(&format!(": {key}: ")), "{name}: {err}");
-                assert!(err.contains("at most 256"), "{name}: {err}");
+                assert!(err.contains("at most 4096"), "{name}: {err}");
                 let count = match name {
-                    "all257" => "257 motors",
-                    "r17x16" => "272 motor combinations",
-                    _ => "256 motor names",
+                    "all4097" => "4097 motors",
+                    "r65x64" => "4160 motor combinations",
+                    _ => "4096 motor names",
                 };
                 assert!(err.contains(count), "{name}: {err}");
             }
@@ -466,5 +467,5 @@ fn motor_combinations_are_limited_to_256() {
     }
     let docs = std::fs::read_to_string(root().join("docs/FILES.md")).unwrap();
     assert!(!docs.contains("at most 64 distinct names"));
-    assert!(docs.contains("number at most 256"));
+    assert!(docs.contains("number at most 4096"));
 }

@@ -271,3 +271,134 @@ fn the_binary_lists_skipped_combinations_and_keeps_exit_codes() {
     );
     crate::schema::read_result(&out_b.join("result.json"));
 }
+
+/// Issue 23 target 4 in small: a catalogue with one motor at several
+/// voltages and ratings (same rotor, one stronger than the other in every
+/// figure) and a copy of one motor under another name. The dominated
+/// combinations are decided by their dominators (finished with a
+/// dominator's design and the very same objective, or skipped with the
+/// dominator's bound), and the choice equals the exhaustive run's: same
+/// motors (the copy, later in the list, ties with its original and is
+/// ranked after it), every finished objective to 1e-9, every bound below
+/// its combination's optimum.
+#[test]
+fn dominated_motors_are_decided_by_their_dominators() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifty: Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("benches/data/frc-motors-50.json")).unwrap(),
+    )
+    .unwrap();
+    let pick = |name: &str| {
+        fifty["motors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| m["name"] == name)
+            .unwrap()
+            .clone()
+    };
+    let drive = [
+        "Kraken X60 10 V 30 A",
+        "Kraken X60 12 V 20 A",
+        "Kraken X60 12 V 40 A",
+        "CIM 12 V 30 A",
+        "Kraken X60 FOC 12 V 40 A",
+    ];
+    let steer = [
+        "NEO 8 V 30 A",
+        "NEO 10 V 30 A",
+        "NEO 12 V 30 A",
+        "Falcon 500 12 V 30 A",
+    ];
+    let mut motors: Vec<Value> = drive.iter().chain(&steer).map(|n| pick(n)).collect();
+    let mut copy = pick("Kraken X60 12 V 40 A");
+    copy["name"] = json!("Kraken X60 12 V 40 A copy");
+    motors.push(copy);
+    std::fs::write(
+        dir.path().join("cat.json"),
+        serde_json::to_string(&json!({ "motors": motors })).unwrap(),
+    )
+    .unwrap();
+    let solver = json!({"name": "particle-swarm", "seed": 5, "restarts": 2, "iterations": 80});
+    let mut drive: Vec<&str> = drive.to_vec();
+    drive.push("Kraken X60 12 V 40 A copy");
+    let p = capability_choice(dir.path(), &drive, &steer, solver);
+    let mut v: Value = serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
+    for w in ["drive", "steer"] {
+        let m = &mut v["sizing"][w]["motor"];
+        m["catalogue"] = json!("cat.json");
+        m["name"] = json!(if w == "drive" { drive[0] } else { steer[0] });
+        m.as_object_mut().unwrap().remove("continuous_current");
+    }
+    std::fs::write(&p, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    let plan = plan_of(&p);
+    assert_eq!(plan.entries.len(), 24);
+    let doms = isocaster::optimize::bounded::dominators(&plan);
+    let label = |i: usize| plan.entries[i].0.label();
+    // Maximal: the 12 V 40 A Kraken, the CIM and the FOC Kraken with the
+    // 12 V NEO and the Falcon; the copy is dominated by its original.
+    let maximal: Vec<String> = (0..24).filter(|&i| doms[i].is_empty()).map(label).collect();
+    assert_eq!(
+        maximal,
+        [
+            "Kraken X60 12 V 40 A / NEO 12 V 30 A",
+            "Kraken X60 12 V 40 A / Falcon 500 12 V 30 A",
+            "CIM 12 V 30 A / NEO 12 V 30 A",
+            "CIM 12 V 30 A / Falcon 500 12 V 30 A",
+            "Kraken X60 FOC 12 V 40 A / NEO 12 V 30 A",
+            "Kraken X60 FOC 12 V 40 A / Falcon 500 12 V 30 A",
+        ]
+    );
+    let first = |d: &str, s: &str| (0..24).find(|&i| label(i) == format!("{d} / {s}")).unwrap();
+    let copy = first("Kraken X60 12 V 40 A copy", "NEO 12 V 30 A");
+    assert_eq!(doms[copy], [first("Kraken X60 12 V 40 A", "NEO 12 V 30 A")]);
+    // The 10 V Kraken is below both 12 V 40 A Krakens (the FOC has the same
+    // rotor, a larger stall torque and a free speed above the 10 V one's).
+    let low = first("Kraken X60 10 V 30 A", "NEO 8 V 30 A");
+    assert_eq!(doms[low].len(), 2, "{:?}", doms[low]);
+    let e = run_plan_exhaustive(&plan, &JobMonitor::new());
+    let b = run_plan(&plan, &JobMonitor::new());
+    let skipped = check_against_exhaustive(&plan, &b, &e);
+    assert!(!b.interrupted);
+    assert!(
+        b.evaluations * 3 < e.evaluations,
+        "{} vs {}",
+        b.evaluations,
+        e.evaluations
+    );
+    let cand = |i: usize| {
+        b.candidates
+            .iter()
+            .find(|c| c.motors == plan.entries[i].0)
+            .unwrap()
+    };
+    // Decided by dominance: a finished one at its dominator's objective,
+    // bit for bit, and skipped ones with a bound.
+    let tied = (0..24).filter(|&i| !doms[i].is_empty()).any(|i| {
+        let c = cand(i);
+        c.status == RunStatus::Finished && doms[i].iter().any(|&m| cand(m).objective == c.objective)
+    });
+    assert!(tied, "{:?}", b.candidates);
+    let dominated_skips = (0..24)
+        .filter(|&i| !doms[i].is_empty() && cand(i).status == RunStatus::Skipped)
+        .inspect(|&i| assert!(cand(i).bound.is_some_and(f64::is_finite), "{:?}", cand(i)))
+        .count();
+    assert!(dominated_skips > 0 && skipped >= dominated_skips);
+    // The copy ties with its original and comes after it.
+    let (o, c) = (
+        cand(first("Kraken X60 12 V 40 A", "NEO 12 V 30 A")),
+        cand(copy),
+    );
+    if o.status == RunStatus::Finished {
+        assert_eq!(c.status, RunStatus::Finished);
+        assert_eq!(c.objective, o.objective);
+        assert!(c.rank > o.rank, "{o:?} {c:?}");
+    }
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| run_plan(&plan, &JobMonitor::new()));
+    assert_eq!(one.candidates, b.candidates);
+    assert_eq!(one.best, b.best);
+}
