@@ -57,19 +57,22 @@ fn bench_job(c: &mut Criterion) {
 
 criterion_group!(benches, bench_job);
 
-/// The motor choice of issue 23 by bounds and exhaustively: same pick and
-/// objective (panics otherwise), both wall times printed.
-fn motor_choice() {
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/data/motor-choice-060.json");
-    let pf = isocaster::spec::read(&path).expect("benchmark problem");
-    let plan = Plan::prepare(&pf, &path, &Overrides::default()).expect("valid problem");
+/// The choice of `plan` by bounds and exhaustively, each with its wall
+/// time [s].
+fn both(plan: &Plan) -> (PlanResult, f64, PlanResult, f64) {
     let t = Instant::now();
-    let b = run_plan(&plan, &JobMonitor::new());
+    let b = run_plan(plan, &JobMonitor::new());
     let tb = t.elapsed().as_secs_f64();
     let t = Instant::now();
-    let e = run_plan_exhaustive(&plan, &JobMonitor::new());
+    let e = run_plan_exhaustive(plan, &JobMonitor::new());
     let te = t.elapsed().as_secs_f64();
+    (b, tb, e, te)
+}
+
+/// Panics unless the bounded choice `b` and the exhaustive `e` of `plan`
+/// pick the same motors with the same objective (1e-9 relative), neither
+/// interrupted; returns the objective and the relative difference.
+fn same_pick(plan: &Plan, b: &PlanResult, e: &PlanResult) -> (f64, f64) {
     let (ob, oe) = (
         b.results[b.best].best().assessment.objective,
         e.results[e.best].best().assessment.objective,
@@ -81,6 +84,18 @@ fn motor_choice() {
     );
     assert!(rel <= 1e-9, "objective {ob} against the exhaustive {oe}");
     assert!(!b.interrupted && !e.interrupted);
+    (ob, rel)
+}
+
+/// The motor choice of issue 23 by bounds and exhaustively: same pick and
+/// objective (panics otherwise), both wall times printed.
+fn motor_choice() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/data/motor-choice-060.json");
+    let pf = isocaster::spec::read(&path).expect("benchmark problem");
+    let plan = Plan::prepare(&pf, &path, &Overrides::default()).expect("valid problem");
+    let (b, tb, e, te) = both(&plan);
+    let (ob, rel) = same_pick(&plan, &b, &e);
     println!(
         "motor_choice_060: {} combinations on {} threads; bounded {tb:.2} s ({} finished, {} skipped, {} evaluations), exhaustive {te:.2} s ({} evaluations): {:.1}x; same pick {}, objective {ob:.12} (relative difference {rel:.1e}); target <= 10 s",
         plan.entries.len(),
@@ -206,25 +221,12 @@ fn motor_choice_2500() {
     v.drive_motor = Some(MotorNames::List(names.clone()));
     v.steer_motor = Some(MotorNames::List(names.clone()));
     let sp = Plan::prepare(&sub, &path, &Overrides::default()).expect("valid sub-problem");
-    let t = Instant::now();
-    let sb = run_plan(&sp, &JobMonitor::new());
-    let tsb = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    let se = run_plan_exhaustive(&sp, &JobMonitor::new());
-    let tse = t.elapsed().as_secs_f64();
+    let (sb, tsb, se, tse) = both(&sp);
     let all: Vec<usize> = (0..sp.entries.len()).collect();
     check_combinations(&sp, &sb, &all, &se);
-    let (ob, oe) = (
-        sb.results[sb.best].best().assessment.objective,
-        se.results[se.best].best().assessment.objective,
-    );
-    assert_eq!(
-        sp.entries[sb.best].0, sp.entries[se.best].0,
-        "the bounded choice picked other motors than the exhaustive one"
-    );
-    assert!((ob - oe).abs() <= 1e-9 * oe.abs(), "{ob} against {oe}");
+    let (ob, rel) = same_pick(&sp, &sb, &se);
     println!(
-        "motor_choice_2500 (a): {} combinations of {names:?}: bounded {tsb:.2} s ({} finished, {} skipped), exhaustive {tse:.2} s: {:.1}x; same pick {}, objective {ob:.12} (exhaustive {oe:.12})",
+        "motor_choice_2500 (a): {} combinations of {names:?}: bounded {tsb:.2} s ({} finished, {} skipped), exhaustive {tse:.2} s: {:.1}x; same pick {}, objective {ob:.12} (relative difference {rel:.1e})",
         sp.entries.len(),
         sb.finished(),
         sb.skipped(),

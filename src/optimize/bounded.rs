@@ -117,9 +117,14 @@
 //! with the margins above (skipped). The exhaustive pick is the best
 //! objective, ties within [`super::choice::TIE`] in combination order; every
 //! combination that could tie the pick is finished (a skipped bound exceeds
-//! the pick by a margin), so the ranking of step 1 to 3 makes the same pick
-//! up to the optimiser's own spread over runs of tied combinations
-//! (about 1e-12 on the benchmark).
+//! the pick by a margin), and a combination finished in step 2 has its
+//! dominator's objective exactly, where its own job would have reached it
+//! to the optimiser's spread (a few 1e-12 on the benchmark, below `TIE`):
+//! so the ranking of steps 1 to 3 makes the exhaustive pick.
+//!
+//! The comparison is exact: a figure below another's in its last bit (a
+//! catalogue's rounding) breaks that dominance, and the weaker combination
+//! is then decided by its own screen and relaxation: slower, as exact.
 //!
 //! When the objective itself needs the capability (an acceleration metric)
 //! no relaxation is cheaper and no dominance holds: every combination runs

@@ -103,6 +103,18 @@ fn check_against_exhaustive(plan: &Plan, b: &PlanResult, e: &PlanResult) -> usiz
     skipped
 }
 
+/// The bounded choice of `plan` on one thread equals `b` (its run on the
+/// default pool): every candidate and the pick.
+fn same_on_one_thread(plan: &Plan, b: &PlanResult) {
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| run_plan(plan, &JobMonitor::new()));
+    assert_eq!(one.candidates, b.candidates);
+    assert_eq!(one.best, b.best);
+}
+
 /// A 4 x 3 choice with the acceleration and tip-over constraints: the
 /// bounded run skips some combinations and agrees with the exhaustive run,
 /// on one thread and two (the bounded run is deterministic).
@@ -123,13 +135,7 @@ fn bounded_choice_equals_the_exhaustive_run() {
     assert!(skipped > 0, "nothing skipped: {:?}", b.candidates);
     assert!(!b.interrupted);
     assert!(b.evaluations < e.evaluations);
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(|| run_plan(&plan, &JobMonitor::new()));
-    assert_eq!(one.candidates, b.candidates);
-    assert_eq!(one.best, b.best);
+    same_on_one_thread(&plan, &b);
 }
 
 /// Interrupted after every number of finished starts, the bounded choice
@@ -389,16 +395,9 @@ fn dominated_motors_are_decided_by_their_dominators() {
         cand(first("Kraken X60 12 V 40 A", "NEO 12 V 30 A")),
         cand(copy),
     );
-    if o.status == RunStatus::Finished {
-        assert_eq!(c.status, RunStatus::Finished);
-        assert_eq!(c.objective, o.objective);
-        assert!(c.rank > o.rank, "{o:?} {c:?}");
-    }
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(|| run_plan(&plan, &JobMonitor::new()));
-    assert_eq!(one.candidates, b.candidates);
-    assert_eq!(one.best, b.best);
+    assert_eq!(o.status, RunStatus::Finished);
+    assert_eq!(c.status, RunStatus::Finished);
+    assert_eq!(c.objective, o.objective);
+    assert!(c.rank > o.rank, "{o:?} {c:?}");
+    same_on_one_thread(&plan, &b);
 }
