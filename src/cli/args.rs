@@ -153,7 +153,8 @@ pub enum Command {
     ///
     /// Epsilon-constraint: the two single-objective optima are the ends;
     /// between them the points minimise A subject to B <= epsilon for
-    /// evenly spaced epsilon, each with the full constrained solver. Writes
+    /// evenly spaced epsilon (constraint `pareto_epsilon`), each polished
+    /// from its solved neighbour's design (see --independent). Writes
     /// DIR/pareto.csv, DIR/pareto.svg and each point as a result file
     /// DIR/point-NNN.json; dominated points are dropped and reported, and
     /// the point files of an earlier run removed. Ctrl-C keeps the finished
@@ -377,9 +378,9 @@ pub struct ParetoArgs {
     pub points: usize,
     /// Solve every interior point by the problem's full multi-start job,
     /// from scratch. By default the two ends get the full job and each
-    /// interior point is polished locally from the designs of the previous
-    /// point and of the B optimum, which is several times faster; this
-    /// option checks such a front.
+    /// interior point is polished locally from its solved neighbour's
+    /// design (two chains, from the A end and from the B end, run at
+    /// once), about four times faster; this option checks such a front.
     #[arg(long)]
     pub independent: bool,
     /// Output directory [default: results/<problem name>/].
