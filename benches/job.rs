@@ -85,7 +85,7 @@ fn same_pick(plan: &Plan, b: &PlanResult, e: &PlanResult) -> (f64, f64) {
     );
     let rel = (ob - oe).abs() / oe.abs();
     assert_eq!(
-        plan.entries[b.best].0, plan.entries[e.best].0,
+        plan.entries[b.best].motors, plan.entries[e.best].motors,
         "the bounded choice picked other motors than the exhaustive one"
     );
     assert!(rel <= 1e-9, "objective {ob} against the exhaustive {oe}");
@@ -111,7 +111,7 @@ fn motor_choice() {
         b.evaluations,
         e.evaluations,
         te / tb,
-        plan.entries[b.best].0.label(),
+        plan.entries[b.best].motors.label(),
     );
 }
 
@@ -148,11 +148,11 @@ fn check_combinations(plan: &Plan, b: &PlanResult, idx: &[usize], e: &PlanResult
         let c = b
             .candidates
             .iter()
-            .find(|c| c.motors == plan.entries[i].0)
+            .find(|c| c.motors == plan.entries[i].motors)
             .expect("every combination is a candidate");
         let y = e.results[k].best().assessment;
         assert_eq!(e.results[k].status, RunStatus::Finished);
-        let label = plan.entries[i].0.label();
+        let label = plan.entries[i].motors.label();
         match c.status {
             RunStatus::Finished => {
                 let x = c.objective.expect("a finished objective");
@@ -210,7 +210,7 @@ fn motor_choice_2500() {
         b.finished(),
         b.skipped(),
         b.evaluations,
-        plan.entries[b.best].0.label(),
+        plan.entries[b.best].motors.label(),
     );
     // (a) A sub-catalogue of 10 motors: bounded against exhaustive.
     let names: Vec<String> = {
@@ -237,7 +237,7 @@ fn motor_choice_2500() {
         sb.finished(),
         sb.skipped(),
         tse / tsb,
-        sp.entries[sb.best].0.label(),
+        sp.entries[sb.best].motors.label(),
     );
     // (b) The whole catalogue: the full jobs of the finished, the maximal
     // and 24 random skipped combinations.
@@ -245,7 +245,7 @@ fn motor_choice_2500() {
     let status = |i: usize| {
         b.candidates
             .iter()
-            .find(|c| c.motors == plan.entries[i].0)
+            .find(|c| c.motors == plan.entries[i].motors)
             .map(|c| c.status)
     };
     let skipped: Vec<usize> = (0..n)
@@ -283,7 +283,7 @@ fn motor_choice_2500() {
     // one's bound exceeds the pick by a margin): their exhaustive ranking
     // picks what the exhaustive run of all 2500 would.
     assert_eq!(
-        sp.entries[e.best].0, plan.entries[b.best].0,
+        sp.entries[e.best].motors, plan.entries[b.best].motors,
         "the exhaustive ranking of the finished and maximal combinations picks other motors"
     );
     println!(

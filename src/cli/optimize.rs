@@ -32,7 +32,7 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
         solver: a.solver,
     };
     let plan = optimize::choice::Plan::prepare(&pf, file, &ov)?;
-    let job = &plan.entries[0].2;
+    let job = &plan.entries[0].job;
     let (dir, owned) = claim_out(out, Path::new("results").join(&job.design.name))?;
     if !quiet {
         for n in &job.notes {
@@ -267,7 +267,7 @@ fn convergence_figure(
         let order: Vec<usize> = pr
             .candidates
             .iter()
-            .filter_map(|c| plan.entries.iter().position(|(m, _, _)| *m == c.motors))
+            .filter_map(|c| plan.entries.iter().position(|e| e.motors == c.motors))
             .collect();
         let series: Vec<isocaster::plot::Series> = order
             .iter()
@@ -276,7 +276,7 @@ fn convergence_figure(
                 let label = format!(
                     "{}. {}{}",
                     k + 1,
-                    plan.entries[i].0.label(),
+                    plan.entries[i].motors.label(),
                     if i == pr.best { " (chosen)" } else { "" }
                 );
                 (label, best_so_far(&pr.results[i]))
@@ -342,7 +342,7 @@ fn convergence_figure(
     let unit = evaluate::objective_unit(e.metrics.metric);
     // A condition-number objective is at least w_max + w_mean (κ >= 1): a
     // log scale of its excess when that spans a decade and the values do not.
-    let cfg = &plan.entries[pr.best].2.design.objective;
+    let cfg = &plan.entries[pr.best].job.design.objective;
     let floor = (unit.is_empty()).then_some(cfg.w_max + cfg.w_mean);
     let positive = ys.iter().all(|&y| y > 0.0);
     let (log_y, y_floor) = match floor {
@@ -533,7 +533,7 @@ fn write_result_dir(
         known.push("scene.xml".into());
         None
     };
-    let job = &plan.entries[plan_res.best].2;
+    let job = &plan.entries[plan_res.best].job;
     let (x, flat) = isocaster::optimize::result::result_x(job, res);
     let holds = isocaster::optimize::active::holds(job, &x, &flat);
     let html = report::html::report_html(

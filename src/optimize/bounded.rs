@@ -214,7 +214,7 @@ enum Outcome {
 /// skipped (its bound exceeds a finished one's objective).
 pub fn run_plan_bounded(plan: &Plan, shared: &JobMonitor) -> PlanResult {
     let t0 = Instant::now();
-    let relaxed: Vec<Option<Job>> = plan.entries.iter().map(|e| relaxation(&e.2)).collect();
+    let relaxed: Vec<Option<Job>> = plan.entries.iter().map(|e| relaxation(&e.job)).collect();
     let dominators = dominators(plan);
     if relaxed.iter().all(Option::is_none) && dominators.iter().all(Vec::is_empty) {
         return super::choice::run_plan_exhaustive(plan, shared);
@@ -305,9 +305,9 @@ fn decide(
         match sc.status {
             RunStatus::Finished => pending.push((i, Some(sc))),
             RunStatus::NotRun => {
-                outcome[i] = Some(Outcome::NotRun(reassessed(&plan.entries[i].2, sc)));
+                outcome[i] = Some(Outcome::NotRun(reassessed(&plan.entries[i].job, sc)));
             }
-            _ => outcome[i] = Some(Outcome::Interrupted(reassessed(&plan.entries[i].2, sc))),
+            _ => outcome[i] = Some(Outcome::Interrupted(reassessed(&plan.entries[i].job, sc))),
         }
     }
     // 2. The others in the order of their screens (unbounded ones first).
@@ -337,7 +337,7 @@ fn one(
     shared: &JobMonitor,
     evaluations: &mut u64,
 ) -> Outcome {
-    let job = &plan.entries[i].2;
+    let job = &plan.entries[i].job;
     if let Some(sc) = &sc
         && beaten(&sc.best().assessment, best_finished(outcome), SCREEN_MARGIN)
     {
@@ -437,14 +437,14 @@ fn at_least(a: Option<ResolvedMotor>, b: Option<ResolvedMotor>, equal_peaks: boo
 /// motors cannot be ordered ([`motor_order`]).
 pub fn dominators(plan: &Plan) -> Vec<Vec<usize>> {
     let n = plan.entries.len();
-    let Some(equal_peaks) = motor_order(&plan.entries[0].2) else {
+    let Some(equal_peaks) = motor_order(&plan.entries[0].job) else {
         return vec![Vec::new(); n];
     };
     let motors: Vec<Option<(Option<ResolvedMotor>, Option<ResolvedMotor>)>> = plan
         .entries
         .iter()
         .map(|e| {
-            let s = e.2.design.sizing.as_ref()?;
+            let s = e.job.design.sizing.as_ref()?;
             Some((s.drive.resolved_motor(), s.steer.resolved_motor()))
         })
         .collect();
@@ -483,7 +483,7 @@ fn by_dominators(
     outcome: &[Option<Outcome>],
     inc: Option<Assessment>,
 ) -> (Decided, u64) {
-    let job = &plan.entries[c].2;
+    let job = &plan.entries[c].job;
     let result_of = |m: usize| match &outcome[m] {
         Some(
             Outcome::Finished(r, _)
@@ -629,7 +629,7 @@ fn finish(
         let i = plan
             .entries
             .iter()
-            .position(|e| e.0 == c.motors)
+            .position(|e| e.motors == c.motors)
             .expect("a candidate of the plan");
         c.bound = bound[i];
         if c.status == RunStatus::Skipped {

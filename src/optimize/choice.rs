@@ -24,9 +24,18 @@ use crate::spec::{MotorNames, ProblemFile, RunStatus, names_of};
 /// motor is a variable).
 #[derive(Clone, Debug)]
 pub struct Plan {
-    /// `(combination, its problem file, its job)`, in combination order
-    /// (drive names outer, steering names inner, each in list order).
-    pub entries: Vec<(Combination, ProblemFile, Job)>,
+    /// One per combination, in combination order (drive names outer,
+    /// steering names inner, each in list order).
+    pub entries: Vec<Entry>,
+}
+
+/// One motor combination of a [`Plan`]: the motors, the problem file with
+/// them written in, and its job.
+#[derive(Clone, Debug)]
+pub struct Entry {
+    pub motors: Combination,
+    pub problem: ProblemFile,
+    pub job: Job,
 }
 
 impl Plan {
@@ -35,11 +44,11 @@ impl Plan {
         let vars = pf.variables.clone().unwrap_or_default();
         if vars.drive_motor.is_none() && vars.steer_motor.is_none() {
             return Ok(Plan {
-                entries: vec![(
-                    Combination::default(),
-                    pf.clone(),
-                    Job::prepare(pf, file, ov)?,
-                )],
+                entries: vec![Entry {
+                    motors: Combination::default(),
+                    problem: pf.clone(),
+                    job: Job::prepare(pf, file, ov)?,
+                }],
             });
         }
         let pick = |which: &str,
@@ -90,7 +99,11 @@ impl Plan {
                     steer_motor: s.as_ref().and_then(|m| m.name().map(str::to_string)),
                 };
                 let job = Job::prepare(&p, file, ov)?;
-                entries.push((combo, p, job));
+                entries.push(Entry {
+                    motors: combo,
+                    problem: p,
+                    job,
+                });
             }
         }
         Ok(Plan { entries })
@@ -99,13 +112,13 @@ impl Plan {
     /// Whether the motors are variables (more than the problem's own job).
     #[must_use]
     pub fn is_choice(&self) -> bool {
-        self.entries.len() > 1 || self.entries[0].0 != Combination::default()
+        self.entries.len() > 1 || self.entries[0].motors != Combination::default()
     }
 
     /// Starts over all jobs (for progress).
     #[must_use]
     pub fn total_starts(&self) -> usize {
-        self.entries.iter().map(|e| e.2.settings.restarts).sum()
+        self.entries.iter().map(|e| e.job.settings.restarts).sum()
     }
 }
 
@@ -175,7 +188,7 @@ pub fn run_plan_exhaustive(plan: &Plan, shared: &JobMonitor) -> PlanResult {
     let results: Vec<JobResult> = plan
         .entries
         .par_iter()
-        .map(|(_, _, job)| super::run(job, shared))
+        .map(|e| super::run(&e.job, shared))
         .collect();
     let status: Vec<RunStatus> = results.iter().map(|r| r.status).collect();
     let mut pr = rank(plan, results, &status, shared);
@@ -247,7 +260,9 @@ pub(crate) fn rank(
         .iter()
         .enumerate()
         .map(|(rank, &i)| {
-            let (combo, _, job) = &plan.entries[i];
+            let Entry {
+                motors: combo, job, ..
+            } = &plan.entries[i];
             let best = results[i].best();
             let d = job.design_at(&best.x);
             let mut s = crate::evaluate::Scratch::new(d.objective.samples);
@@ -273,7 +288,7 @@ pub(crate) fn rank(
         candidates.extend((0..results.len()).filter(|&i| status[i] == st).map(|i| {
             CandidateSummary {
                 rank: None,
-                motors: plan.entries[i].0.clone(),
+                motors: plan.entries[i].motors.clone(),
                 status: st,
                 objective: None,
                 feasible: None,
@@ -309,7 +324,11 @@ pub fn result_file<'a>(
     plan: &Plan,
     pr: &'a PlanResult,
 ) -> (ProblemFile, crate::evaluate::Evaluation, &'a JobResult) {
-    let (combo, pf, job) = &plan.entries[pr.best];
+    let Entry {
+        motors: combo,
+        problem: pf,
+        job,
+    } = &plan.entries[pr.best];
     let res = &pr.results[pr.best];
     let (mut rf, e) = super::result::result_file(pf, job, res);
     if plan.is_choice() {
@@ -356,7 +375,7 @@ pub fn result_file<'a>(
             if let Some(m) = pr.design_of[pr.best] {
                 r.notes.push(format!(
                     "the design is the optimum found for {} (the same rotors, each motor at least as strong in every rating): it satisfies the constraints of {} too, so nothing with these motors does better; its starts are that combination's, re-assessed",
-                    plan.entries[m].0.label(),
+                    plan.entries[m].motors.label(),
                     combo.label()
                 ));
             }

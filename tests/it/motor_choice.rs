@@ -81,7 +81,7 @@ fn choice_matches_brute_force_over_combinations() {
         .filter(|b| b.3)
         .min_by(|a, b| a.2.total_cmp(&b.2))
         .unwrap();
-    let chosen = &plan.entries[pr.best].0;
+    let chosen = &plan.entries[pr.best].motors;
     assert_eq!(chosen.drive_motor.as_deref(), Some(best.0));
     assert_eq!(chosen.steer_motor.as_deref(), Some(best.1));
     assert_eq!(pr.candidates[0].rank, Some(1));

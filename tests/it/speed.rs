@@ -94,7 +94,10 @@ fn check_against_exhaustive(plan: &Plan, b: &PlanResult, e: &PlanResult) -> usiz
             s => panic!("unexpected status {s:?}"),
         }
     }
-    assert_eq!(plan.entries[b.best].0, plan.entries[e.best].0, "same pick");
+    assert_eq!(
+        plan.entries[b.best].motors, plan.entries[e.best].motors,
+        "same pick"
+    );
     let (ob, oe) = (
         b.results[b.best].best().assessment.objective,
         e.results[e.best].best().assessment.objective,
@@ -211,7 +214,7 @@ fn an_interrupted_bounded_choice_ranks_only_finished_combinations() {
             }
         }
         if let Some(f) = finished.first() {
-            assert_eq!(plan.entries[b.best].0, f.motors);
+            assert_eq!(plan.entries[b.best].motors, f.motors);
         }
     }
     assert!(partial, "no interrupt came after a combination finished");
@@ -340,7 +343,7 @@ fn dominated_motors_are_decided_by_their_dominators() {
     let plan = plan_of(&p);
     assert_eq!(plan.entries.len(), 24);
     let doms = isocaster::optimize::bounded::dominators(&plan);
-    let label = |i: usize| plan.entries[i].0.label();
+    let label = |i: usize| plan.entries[i].motors.label();
     // Maximal: the 12 V 40 A Kraken, the CIM and the FOC Kraken with the
     // 12 V NEO and the Falcon; the copy is dominated by its original.
     let maximal: Vec<String> = (0..24).filter(|&i| doms[i].is_empty()).map(label).collect();
@@ -375,7 +378,7 @@ fn dominated_motors_are_decided_by_their_dominators() {
     let cand = |i: usize| {
         b.candidates
             .iter()
-            .find(|c| c.motors == plan.entries[i].0)
+            .find(|c| c.motors == plan.entries[i].motors)
             .unwrap()
     };
     // Decided by dominance: a finished one at its dominator's objective,
