@@ -125,7 +125,7 @@ fn bench_candidate(c: &mut Criterion) {
 /// thesis's model and transmission: to be compared with
 /// `n4_k360_heading_translational` of the same run.
 fn bench_capability(c: &mut Criterion) {
-    use isocaster::capability::{SamplingPlan, Transmission, Workspace, design};
+    use isocaster::capability::{CapabilityWorkspace, SamplingPlan, Transmission, design};
     let p = CasterParams::thesis();
     let betas = model::polar_angles(4);
     let plan = SamplingPlan {
@@ -141,7 +141,7 @@ fn bench_capability(c: &mut Criterion) {
         steer_efficiency: 1.0,
         steer_peak_torque: 0.2,
     };
-    let mut ws = Workspace::new(360);
+    let mut ws = CapabilityWorkspace::new(360);
     // SPEC 11.3 included: linear_max, tip_over and tip_ratio at every sample.
     let rest = isocaster::capability::AtRest {
         com: [0.0, 0.0],

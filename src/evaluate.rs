@@ -325,7 +325,7 @@ pub struct Scratch {
     pub kappa: Workspace,
     /// The capability per sample of the last evaluation that computed it
     /// (SPEC 8).
-    pub capability: capability::Workspace,
+    pub capability: capability::CapabilityWorkspace,
     points: Vec<[f64; 2]>,
     sorted: Vec<[f64; 2]>,
     hull: Vec<[f64; 2]>,
@@ -339,7 +339,7 @@ impl Scratch {
     pub fn new(samples: usize) -> Self {
         Scratch {
             kappa: Workspace::new(samples),
-            capability: capability::Workspace::new(samples),
+            capability: capability::CapabilityWorkspace::new(samples),
             points: Vec::with_capacity(8),
             sorted: Vec::with_capacity(8),
             hull: Vec::with_capacity(16),

@@ -9,7 +9,9 @@
 //! values, [`objective_of`] the acceleration metrics' objective.
 
 use super::Transmission;
-use super::design::{self, CapabilityValue, Extreme, ModelSymmetry, SamplingPlan, Workspace};
+use super::design::{
+    self, CapabilityValue, CapabilityWorkspace, Extreme, ModelSymmetry, SamplingPlan,
+};
 use super::rest::{self, AtRest};
 use super::tipping::Tipping;
 use crate::model::CasterParams;
@@ -156,7 +158,7 @@ pub fn of_model(
     tr: &Transmission,
     rest: &AtRest,
     mu: f64,
-    ws: &mut Workspace,
+    ws: &mut CapabilityWorkspace,
 ) -> DesignCapability {
     let plan = SamplingPlan::of(cfg);
     let value = match model {
@@ -302,7 +304,10 @@ pub struct AccelerationObjective {
 /// (`w_max max + w_mean mean`); the maximum's sample is the worst.
 /// `None` for a condition-number metric. Allocation free.
 #[must_use]
-pub fn objective_of(cfg: &ObjectiveConfig, ws: &Workspace) -> Option<AccelerationObjective> {
+pub fn objective_of(
+    cfg: &ObjectiveConfig,
+    ws: &CapabilityWorkspace,
+) -> Option<AccelerationObjective> {
     let values = match cfg.metric {
         Metric::LinearAcceleration => ws.linear_min(),
         Metric::AngularAcceleration => ws.angular_min(),

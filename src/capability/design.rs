@@ -11,7 +11,7 @@
 //! The kinetic energy matrix comes from the model: [`evaluate_with`] takes
 //! any `Lambda_aug(phis)` (e.g. the physical model's), [`evaluate_thesis`]
 //! uses the thesis's `sum_i Lambda_i` (SPEC 2) without trigonometry in the
-//! loop. Both share one allocation-free loop ([`Workspace`]).
+//! loop. Both share one allocation-free loop ([`CapabilityWorkspace`]).
 //!
 //! # Symmetry shortcuts (heading pattern)
 //!
@@ -217,7 +217,7 @@ struct WheelTrig {
 /// Scratch space and per-sample results of [`evaluate_with`] and
 /// [`evaluate_thesis`] for a fixed `K`. Build once per thread and reuse.
 #[derive(Clone, Debug)]
-pub struct Workspace {
+pub struct CapabilityWorkspace {
     samples: usize,
     sin_a: Vec<f64>,
     cos_a: Vec<f64>,
@@ -240,18 +240,18 @@ pub struct Workspace {
     moments: Vec<Moments>,
 }
 
-impl Workspace {
+impl CapabilityWorkspace {
     /// A workspace for `samples` steering samples.
     ///
     /// # Panics
     /// If `samples == 0`.
     #[must_use]
-    pub fn new(samples: usize) -> Workspace {
+    pub fn new(samples: usize) -> CapabilityWorkspace {
         assert!(samples > 0, "at least one sample");
         let (sin_a, cos_a) = (0..samples)
             .map(|k| (TAU * k as f64 / samples as f64).sin_cos())
             .unzip();
-        Workspace {
+        CapabilityWorkspace {
             samples,
             sin_a,
             cos_a,
@@ -506,7 +506,7 @@ pub fn evaluate_with(
     tr: &Transmission,
     symmetry: ModelSymmetry,
     rest: Option<&AtRest>,
-    ws: &mut Workspace,
+    ws: &mut CapabilityWorkspace,
     mut lambda_aug: impl FnMut(&[f64]) -> Matrix3<f64>,
 ) -> CapabilityValue {
     run(p, betas, plan, tr, symmetry, rest, ws, |phis, _, _| {
@@ -528,7 +528,7 @@ pub fn evaluate_thesis(
     plan: &SamplingPlan,
     tr: &Transmission,
     rest: Option<&AtRest>,
-    ws: &mut Workspace,
+    ws: &mut CapabilityWorkspace,
 ) -> CapabilityValue {
     let series = LambdaSeries::new(&WheelKernel::new(p));
     run(
@@ -681,7 +681,7 @@ fn heading_planar(
 /// the centre-of-mass generators in `ws.planar` (`have_gens` false:
 /// `Lambda_aug` singular, NaN).
 fn rest_sample(
-    ws: &mut Workspace,
+    ws: &mut CapabilityWorkspace,
     k: usize,
     p: &CasterParams,
     beta_sc: &[(f64, f64)],
@@ -745,7 +745,7 @@ fn run(
     tr: &Transmission,
     symmetry: ModelSymmetry,
     rest: Option<&AtRest>,
-    ws: &mut Workspace,
+    ws: &mut CapabilityWorkspace,
     mut lambda_of: impl FnMut(&[f64], &[WheelTrig], &[(f64, f64)]) -> Sym3,
 ) -> CapabilityValue {
     assert_eq!(ws.samples, plan.samples, "workspace built for another K");

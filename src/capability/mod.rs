@@ -62,7 +62,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::sizing::SizingSpec;
 
-pub use design::{CapabilityValue, Extreme, ModelSymmetry, SamplingPlan, Workspace};
+pub use design::{CapabilityValue, CapabilityWorkspace, Extreme, ModelSymmetry, SamplingPlan};
 pub use rest::AtRest;
 pub use section::section_polygon;
 pub use tipping::{Tipping, contact_points};

@@ -9,7 +9,7 @@
 //! distance from `c` to the nearest hull edge (SPEC 4's convention: negative
 //! outside the hull; two wheels span only a segment, so `d <= 0`).
 
-use super::design::{Extreme, SamplingPlan, Workspace};
+use super::design::{CapabilityWorkspace, Extreme, SamplingPlan};
 use crate::model::{CasterParams, steering_axis_position};
 use crate::stability::{convex_hull, signed_distance};
 
@@ -65,7 +65,7 @@ pub fn tip_over_at(p: &CasterParams, betas: &[f64], phis: &[f64], tip: &Tipping)
     tip.g * signed_distance(&hull, tip.com) / tip.com_height
 }
 
-/// `a_tip` at every sample of `plan` (left in [`Workspace::tip_over`]) and
+/// `a_tip` at every sample of `plan` (left in [`CapabilityWorkspace::tip_over`]) and
 /// its minimum, `acceleration.tip_over` (SPEC 8).
 ///
 /// # Panics
@@ -75,7 +75,7 @@ pub fn evaluate(
     betas: &[f64],
     plan: &SamplingPlan,
     tip: &Tipping,
-    ws: &mut Workspace,
+    ws: &mut CapabilityWorkspace,
 ) -> Extreme {
     assert_eq!(ws.samples(), plan.samples, "workspace built for another K");
     let out = ws.tip_mut();

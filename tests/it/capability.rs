@@ -13,8 +13,8 @@
 use std::f64::consts::{FRAC_PI_4, PI, SQRT_2, TAU};
 
 use isocaster::capability::{
-    self, Facets, ModelSymmetry, SampleCapability, SamplingPlan, Tipping, Transmission, Workspace,
-    design, matching, section_polygon, tipping,
+    self, CapabilityWorkspace, Facets, ModelSymmetry, SampleCapability, SamplingPlan, Tipping,
+    Transmission, design, matching, section_polygon, tipping,
 };
 use isocaster::kinematics;
 use isocaster::model::{self, CasterParams};
@@ -429,7 +429,7 @@ fn non_spanning_generators_give_zero() {
         steering: Steering::Heading,
         samples: 12,
     };
-    let mut ws = Workspace::new(12);
+    let mut ws = CapabilityWorkspace::new(12);
     let v = design::evaluate_thesis(
         &p,
         &betas,
@@ -451,8 +451,8 @@ fn full_loop(
     betas: &[f64],
     plan: &SamplingPlan,
     tr: &Transmission,
-) -> (capability::CapabilityValue, Workspace) {
-    let mut ws = Workspace::new(plan.samples);
+) -> (capability::CapabilityValue, CapabilityWorkspace) {
+    let mut ws = CapabilityWorkspace::new(plan.samples);
     let v = design::evaluate_with(
         p,
         betas,
@@ -466,7 +466,7 @@ fn full_loop(
     (v, ws)
 }
 
-fn assert_same_samples(a: &Workspace, b: &Workspace, tol: f64, what: &str) {
+fn assert_same_samples(a: &CapabilityWorkspace, b: &CapabilityWorkspace, tol: f64, what: &str) {
     for k in 0..a.samples() {
         assert_rel(
             a.linear_min()[k],
@@ -521,7 +521,7 @@ fn thesis_path_and_shortcuts_equal_the_full_loop() {
                         steering,
                         samples: k,
                     };
-                    let mut ws = Workspace::new(k);
+                    let mut ws = CapabilityWorkspace::new(k);
                     let fast = design::evaluate_thesis(&p, betas, &plan, &tr, None, &mut ws);
                     let (full, ws_full) = full_loop(&p, betas, &plan, &tr);
                     let what = format!("{betas:?} {steering:?} K={k} C={}", tr.coupling);
@@ -671,7 +671,7 @@ fn heading_capability_is_drive_limited() {
             };
             let closed =
                 tr.drive_efficiency * tr.drive_ratio * tr.drive_peak_torque / (p.r * (p.m2 + p.m3));
-            let mut ws = Workspace::new(k);
+            let mut ws = CapabilityWorkspace::new(k);
             design::evaluate_thesis(&p, betas, &plan, &tr, None, &mut ws);
             let along = ws.linear_along().expect("heading");
             for (&a, &lin) in along.iter().zip(ws.linear_min()) {
@@ -735,9 +735,9 @@ fn scaling_laws() {
             steering,
             samples: 90,
         };
-        let mut w1 = Workspace::new(90);
-        let mut w2 = Workspace::new(90);
-        let mut w3 = Workspace::new(90);
+        let mut w1 = CapabilityWorkspace::new(90);
+        let mut w2 = CapabilityWorkspace::new(90);
+        let mut w3 = CapabilityWorkspace::new(90);
         let v1 = design::evaluate_thesis(&p, &betas, &plan, &tr, None, &mut w1);
         let v2 = design::evaluate_thesis(
             &p,
@@ -913,7 +913,7 @@ fn tipping_over_the_samples() {
         com_height: 0.5,
         g: 9.81,
     };
-    let mut ws = Workspace::new(36);
+    let mut ws = CapabilityWorkspace::new(36);
     let e = tipping::evaluate(&p, &betas, &plan, &tip, &mut ws);
     let vals: Vec<f64> = (0..36)
         .map(|k| tipping::tip_over_at(&p, &betas, &plan.steering_angles(&betas, k), &tip))
@@ -1067,7 +1067,7 @@ fn capability_svg_of_the_worst_sample() {
         steering: Steering::Common,
         samples: 72,
     };
-    let mut ws = Workspace::new(72);
+    let mut ws = CapabilityWorkspace::new(72);
     let v = design::evaluate_thesis(&p, &betas, &plan, &tr, None, &mut ws);
     let tip = Tipping {
         com: [0.0, 0.0],
@@ -1231,8 +1231,8 @@ fn physical_model_through_the_closure() {
         samples: 72,
     };
     let lam = |phis: &[f64]| physical::lambda_aug(&p, &phys, &motors, &betas, phis);
-    let mut full = Workspace::new(72);
-    let mut rot = Workspace::new(72);
+    let mut full = CapabilityWorkspace::new(72);
+    let mut rot = CapabilityWorkspace::new(72);
     let v_full = design::evaluate_with(
         &p,
         &betas,

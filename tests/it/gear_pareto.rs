@@ -66,7 +66,7 @@ fn evaluate_reports_capability_and_constraints() {
     let pm = d.physical.as_ref().unwrap();
     let motors = d.motor_rotors();
     let plan = SamplingPlan::of(&d.objective);
-    let mut ws = capability::Workspace::new(d.objective.samples);
+    let mut ws = capability::CapabilityWorkspace::new(d.objective.samples);
     let v = capability::design::evaluate_with(
         &d.caster,
         &d.betas,

@@ -8,7 +8,7 @@
 
 use std::f64::consts::TAU;
 
-use isocaster::capability::design::{self, ModelSymmetry, SamplingPlan, Workspace};
+use isocaster::capability::design::{self, CapabilityWorkspace, ModelSymmetry, SamplingPlan};
 use isocaster::capability::{AtRest, Transmission, rest};
 use isocaster::model::CasterParams;
 use isocaster::objective::Steering;
@@ -308,7 +308,7 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
             com_height: ph.com_height,
             g,
         };
-        let mut ws = Workspace::new(plan.samples);
+        let mut ws = CapabilityWorkspace::new(plan.samples);
         let v = design::evaluate_with(
             &p,
             &betas,
@@ -418,7 +418,7 @@ fn thesis_shortcuts_keep_the_rest_values() {
             com_height: Some(0.47),
             g: 9.79,
         };
-        let mut ws = Workspace::new(24);
+        let mut ws = CapabilityWorkspace::new(24);
         design::evaluate_thesis(&p, &betas, &plan, &tr, Some(&at_rest), &mut ws);
         for k in 0..24 {
             let phis = plan.steering_angles(&betas, k);
