@@ -58,7 +58,7 @@ pub struct Design {
     /// `constraints.stability_margin_min`.
     pub margin_min: Option<f64>,
     /// The capability constraints and `constraints.kappa_max` (SPEC 8).
-    pub limits: crate::capability::assess::Limits,
+    pub limits: crate::capability::assess::SampledLimits,
     /// The physical model's data, when `model` is `physical` (SPEC 7), its
     /// payload combined into the chassis (SPEC 11.4); with load cases, the
     /// first case's.

@@ -4,7 +4,7 @@
 //! [`of_model`] picks the model's `Lambda_aug` (the thesis's fast series, or
 //! the physical model's, which claims [`ModelSymmetry::Rotation`] only when
 //! its chassis centre of mass is at the base centre) and adds the tip-over
-//! limit when the centre-of-mass height is known. [`Limits`] holds the
+//! limit when the centre-of-mass height is known. [`SampledLimits`] holds the
 //! capability constraints of a design; [`constraints_into`] writes their `g`
 //! values, [`objective_of`] the acceleration metrics' objective.
 
@@ -19,10 +19,12 @@ use crate::objective::{InertiaModel, Metric, ObjectiveConfig};
 use crate::physical;
 use crate::sizing::{ConstraintKind, Constraints};
 
-/// The capability constraints of a design (`constraints` block, SPEC 8),
-/// and the condition-number limit `constraints.kappa_max`.
+/// The limits a design's per-sample values are held to: the capability
+/// constraints (`constraints` block, SPEC 8, 11.3) and the
+/// condition-number limit `constraints.kappa_max`, each checked against
+/// its worst sample.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Limits {
+pub struct SampledLimits {
     /// `constraints.acceleration_min` [m/s^2]: `acceleration` and `tip_over`.
     pub acceleration_min: Option<f64>,
     /// `constraints.angular_acceleration_min` [rad/s^2].
@@ -35,7 +37,7 @@ pub struct Limits {
     pub motors_cannot_slip: bool,
 }
 
-impl Limits {
+impl SampledLimits {
     /// Whether a constraint needs the capability at every sample.
     #[must_use]
     pub fn need_capability(&self) -> bool {
@@ -244,7 +246,7 @@ fn lower_bound_g(min: f64, value: f64) -> f64 {
 /// objective's worst condition number `kappa_max`.
 pub fn constraints_into(
     c: &mut Constraints,
-    limits: &Limits,
+    limits: &SampledLimits,
     cap: Option<&DesignCapability>,
     kappa_max: f64,
 ) {

@@ -169,7 +169,7 @@ pub fn relaxation(job: &Job) -> Option<Job> {
         return None;
     }
     let mut r = job.clone();
-    r.design.limits = crate::capability::assess::Limits {
+    r.design.limits = crate::capability::assess::SampledLimits {
         kappa_max: job.design.limits.kappa_max,
         ..Default::default()
     };

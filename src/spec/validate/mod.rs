@@ -228,7 +228,7 @@ impl ProblemFile {
         metric: &Metric,
         sizing: Option<&SizingSpec>,
         physical: Option<&PhysicalModel>,
-    ) -> Result<crate::capability::assess::Limits, InputError> {
+    ) -> Result<crate::capability::assess::SampledLimits, InputError> {
         let c = self.constraints.clone().unwrap_or_default();
         let rated = sizing
             .and_then(crate::capability::Transmission::from_sizing)
@@ -280,7 +280,7 @@ impl ProblemFile {
                 ));
             }
         }
-        Ok(crate::capability::assess::Limits {
+        Ok(crate::capability::assess::SampledLimits {
             acceleration_min: c.acceleration_min,
             angular_acceleration_min: c.angular_acceleration_min,
             kappa_max: c.kappa_max,
