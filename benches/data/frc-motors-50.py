@@ -5,7 +5,7 @@ continuous (thermal) rating at 20 A and at 30 A, and the two Krakens at 12 V
 rated at 40 A too: 6 x 4 x 2 + 2 = 50 motors.
 
 A motor at voltage V follows the DC-motor model of the 12 V datasheet
-(src/catalogue.rs): the winding resistance R = 12 / stall_current_12, the
+(src/catalogue/): the winding resistance R = 12 / stall_current_12, the
 torque constant k_t = stall_torque_12 / (stall_current_12 - free_current) and
 the free current (friction and iron losses) stay; so
 
