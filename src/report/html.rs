@@ -354,12 +354,16 @@ pub fn report_html(rf: &ProblemFile, e: &Evaluation, parts: &Parts<'_>) -> Strin
             } else {
                 "<span class=\"ok\">met</span>".to_string()
             };
-            let (what, value, limit, margin) = match check {
-                Some(k) => (
-                    escape(k.what),
-                    num(k.value, 6),
-                    num(k.limit, 6),
-                    format!("{:+.1} %", k.margin_pct()),
+            let kappa_limit = rf.constraints.as_ref().and_then(|k| k.kappa_max);
+            let (what, value, limit, margin) = match check
+                .map(|k| (k.what, k.value, k.limit))
+                .or_else(|| derived_check(&c.name, c.value, kappa_limit))
+            {
+                Some((what, value, limit)) => (
+                    escape(what),
+                    num(value, 6),
+                    num(limit, 6),
+                    format!("{:+.1} %", -100.0 * c.value),
                 ),
                 None => Default::default(),
             };
@@ -524,8 +528,43 @@ pub fn report_html(rf: &ProblemFile, e: &Evaluation, parts: &Parts<'_>) -> Strin
     s
 }
 
+/// What, value and limit of a constraint that the motor sheet leaves out,
+/// recovered from its `g`: `kappa_max` (`g = kappa_max / limit - 1`,
+/// `kappa_limit` the file's `constraints.kappa_max`) and `upright`
+/// (`g = -d_min / h`, the value `d_min / h` against 0). `None` for the
+/// others.
+fn derived_check(name: &str, g: f64, kappa_limit: Option<f64>) -> Option<(&'static str, f64, f64)> {
+    match name {
+        "kappa_max" => kappa_limit.map(|l| {
+            (
+                "worst condition number over the samples <= constraints.kappa_max",
+                l * (1.0 + g),
+                l,
+            )
+        }),
+        "upright" => Some((
+            "distance of the centre of mass inside the contact hull at rest, worst sample [of h] >= 0",
+            -g,
+            0.0,
+        )),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    /// `kappa_max` and `upright` rows get their value and limit back from
+    /// `g` (limit 1.8 and g = -0.25: kappa 1.35; g = -0.0375: d_min = 0.0375 h).
+    #[test]
+    fn kappa_max_and_upright_rows_recover_value_and_limit() {
+        let (_, v, l) = super::derived_check("kappa_max", -0.25, Some(1.8)).unwrap();
+        assert!((v - 1.35).abs() < 1e-12 && l == 1.8, "{v} {l}");
+        assert!(super::derived_check("kappa_max", -0.25, None).is_none());
+        let (_, v, l) = super::derived_check("upright", -0.0375, None).unwrap();
+        assert!((v - 0.0375).abs() < 1e-15 && l == 0.0, "{v} {l}");
+        assert!(super::derived_check("caster_inside", -0.2, Some(1.8)).is_none());
+    }
+
     use super::*;
 
     #[test]
