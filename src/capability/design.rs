@@ -540,30 +540,24 @@ pub fn evaluate_thesis(
         rest,
         ws,
         |_, trig, beta_sc| {
-            let mut acc = Sym3::default();
-            for (t, &(sb, cb)) in trig.iter().zip(beta_sc) {
-                let l = rotate(&series.at(&Harmonics::from_cs(t.c, t.s)), sb, cb);
-                acc.xx += l.xx;
-                acc.xy += l.xy;
-                acc.xz += l.xz;
-                acc.yy += l.yy;
-                acc.yz += l.yz;
-                acc.zz += l.zz;
-            }
-            acc
+            thesis_sum(
+                &series,
+                trig.iter().zip(beta_sc).map(|(t, &bsc)| ((t.s, t.c), bsc)),
+            )
         },
     )
 }
 
-/// The thesis's `Lambda_aug` as [`evaluate_thesis`] computes it, for the
-/// steering angles `phis` (tests compare it with [`crate::opspace::lambda_aug`]).
-#[must_use]
-pub fn thesis_lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix3<f64> {
-    let series = LambdaSeries::new(&WheelKernel::new(p));
+/// `Lambda_aug = sum_i R(beta_i) Lambda_i^E(phi_i) R(beta_i)^T` of the
+/// thesis's series, from each wheel's `((sin, cos) of phi_i, (sin, cos) of
+/// beta_i)`, summed in wheel order.
+#[inline]
+fn thesis_sum(
+    series: &LambdaSeries,
+    wheels: impl Iterator<Item = ((f64, f64), (f64, f64))>,
+) -> Sym3 {
     let mut acc = Sym3::default();
-    for (&b, &f) in betas.iter().zip(phis) {
-        let (s, c) = f.sin_cos();
-        let (sb, cb) = b.sin_cos();
+    for ((s, c), (sb, cb)) in wheels {
         let l = rotate(&series.at(&Harmonics::from_cs(c, s)), sb, cb);
         acc.xx += l.xx;
         acc.xy += l.xy;
@@ -572,7 +566,22 @@ pub fn thesis_lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matri
         acc.yz += l.yz;
         acc.zz += l.zz;
     }
-    acc.to_matrix()
+    acc
+}
+
+/// The thesis's `Lambda_aug` as [`evaluate_thesis`] computes it, for the
+/// steering angles `phis` (tests compare it with [`crate::opspace::lambda_aug`]).
+#[must_use]
+pub fn thesis_lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix3<f64> {
+    let series = LambdaSeries::new(&WheelKernel::new(p));
+    thesis_sum(
+        &series,
+        betas
+            .iter()
+            .zip(phis)
+            .map(|(&b, &f)| (f.sin_cos(), b.sin_cos())),
+    )
+    .to_matrix()
 }
 
 /// The section of the zonotope at `theta_ddot = 0` at sample `k` of `plan`
