@@ -315,22 +315,13 @@ pub fn objective_of(
         Metric::AngularAcceleration => ws.angular_min(),
         Metric::Translational | Metric::Full => return None,
     };
-    let mut max = f64::NEG_INFINITY;
-    let mut worst = 0;
-    let mut sum = 0.0;
-    for (k, &a) in values.iter().enumerate() {
-        let v = if a.is_nan() || a <= 0.0 {
+    let (max, mean, worst) = crate::objective::max_mean_worst(values.iter().map(|&a| {
+        if a.is_nan() || a <= 0.0 {
             f64::INFINITY
         } else {
             1.0 / a
-        };
-        if v > max {
-            max = v;
-            worst = k;
         }
-        sum += v;
-    }
-    let mean = sum / values.len() as f64;
+    }));
     Some(AccelerationObjective {
         inverse_max: max,
         inverse_mean: mean,

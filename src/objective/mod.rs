@@ -667,11 +667,26 @@ pub fn evaluate_exact(
 }
 
 fn summarize(cfg: &ObjectiveConfig, kappa: &[f64]) -> ObjectiveValue {
+    let (max, mean, worst) = max_mean_worst(kappa.iter().copied());
+    ObjectiveValue {
+        kappa_max: max,
+        kappa_mean: mean,
+        objective: cfg.w_max * max + cfg.w_mean * mean,
+        worst_sample: worst,
+    }
+}
+
+/// `(max, mean, the first sample of the max)` of per-sample values, a NaN
+/// counting as the worst possible value (`+inf`): the summary that both
+/// objectives, `kappa`'s and an acceleration metric's
+/// ([`crate::capability::assess::objective_of`]), weight.
+#[inline]
+pub fn max_mean_worst(values: impl ExactSizeIterator<Item = f64>) -> (f64, f64, usize) {
+    let n = values.len();
     let mut max = f64::NEG_INFINITY;
     let mut worst = 0;
     let mut sum = 0.0;
-    for (k, &x) in kappa.iter().enumerate() {
-        // NaN counts as the worst possible value.
+    for (k, x) in values.enumerate() {
         let x = if x.is_nan() { f64::INFINITY } else { x };
         if x > max {
             max = x;
@@ -679,11 +694,5 @@ fn summarize(cfg: &ObjectiveConfig, kappa: &[f64]) -> ObjectiveValue {
         }
         sum += x;
     }
-    let mean = sum / kappa.len() as f64;
-    ObjectiveValue {
-        kappa_max: max,
-        kappa_mean: mean,
-        objective: cfg.w_max * max + cfg.w_mean * mean,
-        worst_sample: worst,
-    }
+    (max, sum / n as f64, worst)
 }
