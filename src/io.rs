@@ -256,6 +256,17 @@ fn pid_alive(pid: u32) -> bool {
     }
 }
 
+/// `v` as pretty-printed JSON with a final newline: the text of every
+/// JSON file and `--json` output.
+///
+/// # Errors
+/// When `v` cannot be serialised (a map with non-string keys).
+pub fn json_text<T: serde::Serialize>(v: &T) -> Result<String> {
+    let mut s = serde_json::to_string_pretty(v).context("cannot serialise to JSON")?;
+    s.push('\n');
+    Ok(s)
+}
+
 /// The text of a CSV writer that wrote into memory.
 pub fn finish_csv(w: csv::Writer<Vec<u8>>) -> Result<String, csv::Error> {
     let bytes = w

@@ -4,22 +4,9 @@ use std::path::Path;
 
 use isocaster::error::{InputError, Result};
 use isocaster::export::{self, Base, Format};
-use isocaster::io::write_atomic;
 
 use super::args::{ExportArgs, ExportFormat};
 use super::{claim_out, load, print_stdout, to_json};
-
-/// Writes the export files of `base` in `format` into `dir` (atomically).
-pub(crate) fn write_files(base: &Base, format: Format, dir: &Path) -> Result<()> {
-    let texts = match format {
-        Format::Mjcf => vec![export::mjcf(base), export::scene(base)],
-        Format::Urdf => vec![export::urdf(base)],
-    };
-    for (name, text) in base.file_names(format).iter().zip(texts) {
-        write_atomic(&dir.join(name), text.as_bytes())?;
-    }
-    Ok(())
-}
 
 /// `isocaster export FILE [--format mjcf|urdf] [-o DIR] [--case NAME]`.
 pub(crate) fn run(a: &ExportArgs) -> Result<()> {
@@ -52,7 +39,7 @@ pub(crate) fn run(a: &ExportArgs) -> Result<()> {
         ExportFormat::Urdf => Format::Urdf,
     };
     let (dir, _owned) = claim_out(a.out.as_deref(), Path::new("results").join(&d.name))?;
-    write_files(&base, format, &dir)?;
+    export::write_files(&base, format, &dir)?;
     let summary = export::Summary::of(&base, format, &dir);
     if a.json {
         print_stdout(&to_json(&summary)?)?;

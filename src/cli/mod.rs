@@ -70,9 +70,7 @@ pub(crate) fn load(file: &Path) -> Result<(ProblemFile, Design)> {
 }
 
 pub(crate) fn to_json<T: serde::Serialize>(v: &T) -> Result<String> {
-    let mut s = serde_json::to_string_pretty(v).context("cannot serialise to JSON")?;
-    s.push('\n');
-    Ok(s)
+    Ok(isocaster::io::json_text(v)?)
 }
 
 /// A progress bar on stderr, drawn only when stderr is a terminal and the

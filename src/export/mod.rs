@@ -687,6 +687,24 @@ fn scene_inner(b: &Base) -> io::Result<String> {
     Ok(finish(w))
 }
 
+/// Writes the files of `base` in `format` into `dir`, each atomically
+/// ([`crate::io::write_atomic`]), and returns their names
+/// ([`Base::file_names`]).
+///
+/// # Errors
+/// When a file cannot be written.
+pub fn write_files(base: &Base, format: Format, dir: &Path) -> anyhow::Result<Vec<String>> {
+    let texts = match format {
+        Format::Mjcf => vec![mjcf(base), scene(base)],
+        Format::Urdf => vec![urdf(base)],
+    };
+    let names = base.file_names(format);
+    for (name, text) in names.iter().zip(texts) {
+        crate::io::write_atomic(&dir.join(name), text.as_bytes())?;
+    }
+    Ok(names)
+}
+
 /// What an export wrote, for the command's summary and `--json`.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Summary {

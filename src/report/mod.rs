@@ -2,6 +2,8 @@
 
 pub mod capability_plot;
 pub mod compare;
+pub mod directory;
+pub mod figures;
 pub mod html;
 pub mod motor_plot;
 pub mod pareto;

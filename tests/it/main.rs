@@ -32,6 +32,7 @@ mod placement;
 mod plots_front;
 mod plots_ux;
 mod reliability;
+mod report_directory;
 mod report_html;
 mod reproduce;
 mod rest;
