@@ -255,6 +255,40 @@ pub fn min_stable_steps(p: &CasterParams, twist: &[f64; 3], duration: f64) -> f6
     (duration * l / STABLE_STEP).ceil().max(1.0)
 }
 
+/// The largest steering rate the sizing's steering motor allows [rad/s]:
+/// its maximum speed (a catalogue motor's free speed) over `G_steer`, with
+/// where it comes from; `None` without sizing or steering motor rating.
+#[must_use]
+pub fn steering_rate_limit(d: &crate::design::Design) -> Option<(f64, String)> {
+    let m = crate::evaluate::assess_once(d).sizing?.steer;
+    let (rpm, src) = match (&m.line, &m.rating) {
+        (Some(l), _) => (l.free_speed_rpm, "free speed"),
+        (None, Some(r)) => (r.max_speed_rpm, "max_speed_rpm"),
+        _ => return None,
+    };
+    let lim = rpm * std::f64::consts::TAU / 60.0 / m.gear_ratio;
+    (lim.is_finite() && lim > 0.0).then(|| {
+        (
+            lim,
+            format!(
+                "steering motor {src} {} rpm / G_steer {}",
+                crate::format::fixed_trimmed(rpm, 1),
+                crate::format::fixed_trimmed(m.gear_ratio, 3)
+            ),
+        )
+    })
+}
+
+/// The largest steering rate `|phi_dot|` of any wheel at any sample
+/// [rad/s] (0 without samples).
+#[must_use]
+pub fn peak_steering_rate(sim: &Simulation) -> f64 {
+    sim.wheels
+        .iter()
+        .flat_map(|w| w.phi_dot.iter())
+        .fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
 /// Steering angles `phi_i(T)` [rad] at the last sample, one per wheel
 /// (unwrapped, as integrated).
 #[must_use]

@@ -5,7 +5,6 @@ use std::sync::atomic::Ordering;
 
 use isocaster::error::Result;
 use isocaster::format::with_unit;
-use isocaster::io::write_atomic;
 use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
 use isocaster::{pareto, spec};
 
@@ -87,22 +86,14 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
     };
     let front = pareto::trace(&base, ca, cb, a.points, solving, run_job, |_| bar.inc(1));
     bar.finish_and_clear();
-    let mut out_points = Vec::new();
-    let mut written = Vec::new();
-    for (i, p) in front.points.iter().enumerate() {
-        let name = pareto::point_file(i);
-        let file = if p.dominated {
-            None
-        } else {
-            let (mut rf, _) = optimize::result::result_file(&pf, &p.job, &p.result);
-            rf.name = Some(format!("{}-{}", base.design.name, pareto::point_name(i)));
-            write_atomic(&dir.join(&name), to_json(&rf)?.as_bytes())?;
-            written.push(name.clone());
-            Some(name)
-        };
-        out_points.push(ParetoPointJson {
+    isocaster::report::directory::write_pareto_dir(&owned, &pf, &base, &front, (ca, cb))?;
+    let out_points: Vec<ParetoPointJson> = front
+        .points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| ParetoPointJson {
             point: i,
-            file,
+            file: (!p.dominated).then(|| pareto::point_file(i)),
             a: p.a,
             b: p.b,
             variables: p
@@ -115,25 +106,8 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             epsilon: p.epsilon,
             feasible: p.feasible,
             dominated: p.dominated,
-        });
-    }
-    // The point files of an earlier run (more points, other dominated
-    // ones, two-digit names) go: the directory holds this front only.
-    owned.remove_stale_matching(pareto::is_point_file, &written);
-    write_atomic(
-        &dir.join("pareto.csv"),
-        isocaster::report::pareto::csv(&front).as_bytes(),
-    )?;
-    let title = format!(
-        "{}: {} against {}",
-        base.design.name,
-        pareto::criterion_name(ca),
-        pareto::criterion_name(cb)
-    );
-    write_atomic(
-        &dir.join("pareto.svg"),
-        isocaster::report::pareto::pareto_svg(&front, &title)?.as_bytes(),
-    )?;
+        })
+        .collect();
     if a.json {
         print_stdout(&to_json(&serde_json::json!({
             "objectives": [pareto::criterion_name(ca), pareto::criterion_name(cb)],

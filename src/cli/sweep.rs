@@ -2,9 +2,7 @@
 
 use std::path::Path;
 
-use anyhow::Context;
 use isocaster::error::{InputError, Result};
-use isocaster::io::write_atomic;
 use isocaster::sweep;
 
 use super::args::SweepArgs;
@@ -80,7 +78,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
         }
     }
     let default = Path::new("results").join(&d.name).join("sweep");
-    let (dir, _owned) = claim_out(a.out.as_deref(), default)?;
+    let (dir, owned) = claim_out(a.out.as_deref(), default)?;
     let bar = progress_bar(
         a.quiet,
         total as u64,
@@ -97,10 +95,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             isocaster::error::quote_path(&dir)
         )));
     };
-    let csv = isocaster::report::sweep::csv(&s).context("cannot write sweep.csv")?;
-    write_atomic(&dir.join("sweep.csv"), csv.as_bytes())?;
-    let svg = isocaster::report::sweep::svg(&s).context("cannot draw sweep.svg")?;
-    write_atomic(&dir.join("sweep.svg"), svg.as_bytes())?;
+    isocaster::report::directory::write_sweep_dir(&owned, &s)?;
     if a.json {
         print_stdout(&to_json(&s)?)?;
     }

@@ -172,7 +172,7 @@ pub fn write_optimize_dir(
         plots.insert(1, (caption, conv));
     }
     // The MuJoCo export beside every physical-model result (SPEC 12).
-    let mut known: Vec<String> = OPTIMIZE_OUTPUTS.iter().map(|s| s.to_string()).collect();
+    let mut known = names(&OPTIMIZE_OUTPUTS);
     let mut exported: Vec<String> = vec![];
     let sim = if d.physical.is_some() {
         Some(match Base::of(&d, &dir.join("result.json")) {
@@ -208,4 +208,98 @@ pub fn write_optimize_dir(
     files.put("report.html", &page)?;
     files.written.extend(exported);
     Ok(files.finish(owned, known))
+}
+
+/// Every file `sweep` writes.
+pub const SWEEP_OUTPUTS: [&str; 2] = ["sweep.csv", "sweep.svg"];
+
+/// Writes the output directory of a sweep: `sweep.csv` and `sweep.svg`
+/// ([`super::sweep`]).
+///
+/// # Errors
+/// When a file cannot be written or drawn.
+pub fn write_sweep_dir(owned: &OutputDir, s: &crate::sweep::Sweep) -> Result<Written> {
+    let mut files = Files::new(owned.path());
+    let csv = super::sweep::csv(s).context("cannot write sweep.csv")?;
+    files.put("sweep.csv", &csv)?;
+    let svg = super::sweep::svg(s).context("cannot draw sweep.svg")?;
+    files.put("sweep.svg", &svg)?;
+    Ok(files.finish(owned, names(&SWEEP_OUTPUTS)))
+}
+
+/// Every file `simulate` writes.
+pub const SIMULATE_OUTPUTS: [&str; 3] = ["simulation.csv", "simulation.svg", "base.svg"];
+
+/// Writes the output directory of a simulation: `simulation.csv` (every
+/// sample), `simulation.svg` and `base.svg` ([`super::simulation`]).
+///
+/// # Errors
+/// When a file cannot be written or drawn.
+pub fn write_simulation_dir(
+    owned: &OutputDir,
+    d: &crate::design::Design,
+    spec: &crate::simulate::SimulationSpec,
+    sim: &crate::simulate::Simulation,
+    steer_limit: Option<&(f64, String)>,
+) -> Result<Written> {
+    let mut files = Files::new(owned.path());
+    let csv = crate::simulate::csv(sim).context("cannot write simulation.csv")?;
+    files.put("simulation.csv", &csv)?;
+    files.put(
+        "simulation.svg",
+        &super::simulation::simulation_svg(d, spec, sim, steer_limit)?,
+    )?;
+    files.put(
+        "base.svg",
+        &super::simulation::simulation_base_svg(d, spec, sim)?,
+    )?;
+    Ok(files.finish(owned, names(&SIMULATE_OUTPUTS)))
+}
+
+/// Every file `pareto` writes by name, besides the point files
+/// ([`crate::pareto::point_file`]).
+pub const PARETO_OUTPUTS: [&str; 2] = ["pareto.csv", "pareto.svg"];
+
+/// Writes the output directory of a traced front: a result file
+/// ([`crate::pareto::point_file`]) for every point that is not dominated,
+/// named `<design>-<point>`, then `pareto.csv` and `pareto.svg`
+/// ([`super::pareto`]). The point files of an earlier run that this one
+/// does not write go too (more points, other dominated ones).
+///
+/// # Errors
+/// When a file cannot be written or drawn.
+pub fn write_pareto_dir(
+    owned: &OutputDir,
+    pf: &ProblemFile,
+    base: &crate::optimize::Job,
+    front: &crate::pareto::Front,
+    objectives: (crate::pareto::Criterion, crate::pareto::Criterion),
+) -> Result<Written> {
+    use crate::pareto;
+    let mut files = Files::new(owned.path());
+    for (i, p) in front
+        .points
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| !p.dominated)
+    {
+        let (mut rf, _) = crate::optimize::result::result_file(pf, &p.job, &p.result);
+        rf.name = Some(format!("{}-{}", base.design.name, pareto::point_name(i)));
+        files.put(&pareto::point_file(i), &json_text(&rf)?)?;
+    }
+    owned.remove_stale_matching(pareto::is_point_file, &files.written);
+    files.put("pareto.csv", &super::pareto::csv(front))?;
+    let (ca, cb) = objectives;
+    let title = format!(
+        "{}: {} against {}",
+        base.design.name,
+        pareto::criterion_name(ca),
+        pareto::criterion_name(cb)
+    );
+    files.put("pareto.svg", &super::pareto::pareto_svg(front, &title)?)?;
+    Ok(files.finish(owned, names(&PARETO_OUTPUTS)))
+}
+
+fn names(list: &[&str]) -> Vec<String> {
+    list.iter().map(|s| s.to_string()).collect()
 }

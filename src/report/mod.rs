@@ -7,6 +7,7 @@ pub mod figures;
 pub mod html;
 pub mod motor_plot;
 pub mod pareto;
+pub mod simulation;
 pub mod summary;
 pub mod sweep;
 pub mod table;
