@@ -277,20 +277,7 @@ pub fn report_html(rf: &ProblemFile, e: &Evaluation, parts: &Parts<'_>) -> Strin
 
     s.push_str("<h2>Design</h2>\n");
     head(&mut s, &["parameter", "value", "unit"]);
-    let d = &e.design;
-    for (k, v, u) in [
-        ("b", d.b, "m"),
-        ("r", d.r, "m"),
-        ("h", d.h, "m"),
-        ("t", d.t, "m"),
-        ("w", d.w, "m"),
-        ("m1", d.m1, "kg"),
-        ("m2", d.m2, "kg"),
-        ("m3", d.m3, "kg"),
-    ] {
-        if e.physical.is_some() && (k == "m3" || k == "w") {
-            continue;
-        }
+    for (k, v, u) in super::summary::design_params(e) {
         row(
             &mut s,
             &[k.into(), num(v, 8), u.into()],
@@ -448,17 +435,7 @@ pub fn report_html(rf: &ProblemFile, e: &Evaluation, parts: &Parts<'_>) -> Strin
 
     if let Some(r) = r.filter(|r| !r.candidates.is_empty()) {
         s.push_str("<h2>Motor choice: every combination</h2>\n");
-        head(
-            &mut s,
-            &[
-                "rank",
-                "drive motor",
-                "steer motor",
-                "objective",
-                "feasible",
-                "tightest constraint",
-            ],
-        );
+        head(&mut s, &super::summary::CANDIDATE_COLUMNS);
         for c in &r.candidates {
             let tight = match (&c.tightest_constraint, c.tightest_value) {
                 (Some(n), Some(g)) => format!("{} (g = {})", escape(n), num(g, 3)),

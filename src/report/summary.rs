@@ -7,11 +7,44 @@ use crate::evaluate::{Evaluation, objective_unit};
 use crate::format::with_unit;
 use crate::stability::MARGIN_UNIT;
 
+/// The design parameters of an evaluation's model as `(name, value,
+/// unit)`, in the order of [`crate::model::PARAMS`]: all of them for the
+/// thesis model; without `w` and `m3`, which it does not use, for the
+/// physical model.
+#[must_use]
+pub fn design_params(e: &Evaluation) -> Vec<(&'static str, f64, &'static str)> {
+    crate::model::PARAMS
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| e.physical.is_none() || !matches!(p.name, "w" | "m3"))
+        .map(|(i, p)| (p.name, e.design.get(i), p.unit))
+        .collect()
+}
+
+/// Design parameters as `name value unit` (four significant digits),
+/// comma-separated.
+fn params_text(params: &[(&str, f64, &str)]) -> String {
+    let items: Vec<String> = params
+        .iter()
+        .map(|(name, v, unit)| format!("{name} {} {unit}", num(*v, 4)))
+        .collect();
+    items.join(", ")
+}
+
+/// The columns of the ranking of motor combinations (text and report.html).
+pub const CANDIDATE_COLUMNS: [&str; 6] = [
+    "rank",
+    "drive motor",
+    "steer motor",
+    "objective",
+    "feasible",
+    "tightest constraint",
+];
+
 /// Multi-line human summary of an evaluation.
 #[must_use]
 pub fn evaluation_text(e: &Evaluation) -> String {
     let mut s = String::new();
-    let d = &e.design;
     let angles: Vec<String> = e.wheels.angles_deg.iter().map(|a| num(*a, 4)).collect();
     let _ = writeln!(
         s,
@@ -22,30 +55,19 @@ pub fn evaluation_text(e: &Evaluation) -> String {
     );
     match &e.physical {
         None => {
-            let _ = writeln!(
-                s,
-                "  b {} m, r {} m, h {} m, t {} m, w {} m, m1 {} kg, m2 {} kg, m3 {} kg",
-                num(d.b, 4),
-                num(d.r, 4),
-                num(d.h, 4),
-                num(d.t, 4),
-                num(d.w, 4),
-                num(d.m1, 4),
-                num(d.m2, 4),
-                num(d.m3, 4)
-            );
+            let _ = writeln!(s, "  {}", params_text(&design_params(e)));
         }
         Some(ph) => {
-            let _ = writeln!(
-                s,
-                "  physical model: b {} m, r {} m, h {} m, t {} m, wheel m1 {} kg, fork m2 {} kg",
-                num(d.b, 4),
-                num(d.r, 4),
-                num(d.h, 4),
-                num(d.t, 4),
-                num(d.m1, 4),
-                num(d.m2, 4),
-            );
+            // The physical model's m1 and m2 are the wheel's and the fork's.
+            let params: Vec<(&str, f64, &str)> = design_params(e)
+                .into_iter()
+                .map(|(k, v, u)| match k {
+                    "m1" => ("wheel m1", v, u),
+                    "m2" => ("fork m2", v, u),
+                    _ => (k, v, u),
+                })
+                .collect();
+            let _ = writeln!(s, "  physical model: {}", params_text(&params));
             let _ = writeln!(
                 s,
                 "\nWhat the base's kinetic energy is made of (equivalent masses seen by one wheel at phi = 0)"
@@ -413,16 +435,9 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
         s,
         "\nMotor combinations, best first (each optimised over the continuous variables; only finished ones are ranked; a skipped one's objective is at least its bound):"
     );
-    let mut t = Table::new([
-        "rank",
-        "drive motor",
-        "steer motor",
-        "objective",
-        "feasible",
-        "tightest constraint",
-    ])
-    .align(1, super::table::Align::Left)
-    .align(2, super::table::Align::Left);
+    let mut t = Table::new(CANDIDATE_COLUMNS)
+        .align(1, super::table::Align::Left)
+        .align(2, super::table::Align::Left);
     for x in c {
         t.row([
             rank_cell(x),
