@@ -215,37 +215,32 @@ fn product(stages: &[f64]) -> f64 {
     stages.iter().product()
 }
 
-impl DriveSpec {
-    /// Total drive gear ratio `G_drive`, the product of the stages.
-    #[must_use]
-    #[inline]
-    pub fn gear_ratio(&self) -> f64 {
-        product(&self.stages)
-    }
+/// The gear ratio and the motor of a drive or steering spec: both hold
+/// `stages` and `motor` alike.
+macro_rules! gear_and_motor {
+    ($($spec:ty, $ratio:literal);*) => {$(
+        impl $spec {
+            #[doc = concat!("Total ", $ratio, ", the product of the stages.")]
+            #[must_use]
+            #[inline]
+            pub fn gear_ratio(&self) -> f64 {
+                product(&self.stages)
+            }
 
-    /// The motor's ratings and line, when it has a resolved motor (SPEC 3, 10).
-    #[must_use]
-    #[inline]
-    pub fn resolved_motor(&self) -> Option<ResolvedMotor> {
-        self.motor.as_ref().and_then(MotorSpec::resolved)
-    }
+            /// The motor's ratings and line, when it has a resolved motor (SPEC 3, 10).
+            #[must_use]
+            #[inline]
+            pub fn resolved_motor(&self) -> Option<ResolvedMotor> {
+                self.motor.as_ref().and_then(MotorSpec::resolved)
+            }
+        }
+    )*};
 }
 
-impl SteerSpec {
-    /// Total steering gear ratio `G_steer`, the product of the stages.
-    #[must_use]
-    #[inline]
-    pub fn gear_ratio(&self) -> f64 {
-        product(&self.stages)
-    }
-
-    /// The motor's ratings and line, when it has a resolved motor (SPEC 3, 10).
-    #[must_use]
-    #[inline]
-    pub fn resolved_motor(&self) -> Option<ResolvedMotor> {
-        self.motor.as_ref().and_then(MotorSpec::resolved)
-    }
-}
+gear_and_motor!(
+    DriveSpec, "drive gear ratio `G_drive`";
+    SteerSpec, "steering gear ratio `G_steer`"
+);
 
 impl SizingSpec {
     /// The steering rate `n_turn` [rev/s] that modules `p` are sized for
@@ -324,40 +319,29 @@ fn finite(key: &str, v: f64) -> Result<(), KeyError> {
     }
 }
 
-fn positive(key: &str, v: f64) -> Result<(), KeyError> {
+/// `v` finite and `rule` (`"> 0"`) true of it, as `holds` says.
+fn bounded(key: &str, v: f64, holds: bool, rule: &str) -> Result<(), KeyError> {
     finite(key, v)?;
-    if v > 0.0 {
+    if holds {
         Ok(())
     } else {
         err(
             key,
-            format!("must be > 0 (got {})", crate::error::compact(v)),
+            format!("must be {rule} (got {})", crate::error::compact(v)),
         )
     }
+}
+
+fn positive(key: &str, v: f64) -> Result<(), KeyError> {
+    bounded(key, v, v > 0.0, "> 0")
 }
 
 fn non_negative(key: &str, v: f64) -> Result<(), KeyError> {
-    finite(key, v)?;
-    if v >= 0.0 {
-        Ok(())
-    } else {
-        err(
-            key,
-            format!("must be >= 0 (got {})", crate::error::compact(v)),
-        )
-    }
+    bounded(key, v, v >= 0.0, ">= 0")
 }
 
 fn efficiency(key: &str, v: f64) -> Result<(), KeyError> {
-    finite(key, v)?;
-    if v > 0.0 && v <= 1.0 {
-        Ok(())
-    } else {
-        err(
-            key,
-            format!("must be in (0, 1] (got {})", crate::error::compact(v)),
-        )
-    }
+    bounded(key, v, v > 0.0 && v <= 1.0, "in (0, 1]")
 }
 
 fn stages(key: &str, s: &[f64]) -> Result<(), KeyError> {
