@@ -193,6 +193,18 @@ pub enum Command {
     Export(ExportArgs),
 }
 
+/// The options of the jobs that run on worker threads with a progress bar
+/// (`optimize`, `sweep`, `pareto`).
+#[derive(Debug, Args)]
+pub struct JobOptions {
+    /// Worker threads [default: all cores, or RAYON_NUM_THREADS].
+    #[arg(long, value_name = "N", value_parser = threads_parser())]
+    pub threads: Option<usize>,
+    /// No progress bar and no summary on stderr.
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
 /// The arguments of `isocaster optimize`.
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
@@ -207,12 +219,8 @@ pub struct OptimizeArgs {
     /// Solver (overrides solver.name).
     #[arg(long, value_parser = solver_parser())]
     pub solver: Option<SolverName>,
-    /// Worker threads [default: all cores, or RAYON_NUM_THREADS].
-    #[arg(long, value_name = "N", value_parser = threads_parser())]
-    pub threads: Option<usize>,
-    /// No progress bar and no summary on stderr.
-    #[arg(short, long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub job: JobOptions,
     /// Also print the result file to stdout.
     #[arg(long)]
     pub json: bool,
@@ -299,12 +307,8 @@ pub struct SweepArgs {
     /// Output directory [default: results/<name>/sweep/].
     #[arg(short, long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Worker threads [default: all cores, or RAYON_NUM_THREADS].
-    #[arg(long, value_name = "N", value_parser = threads_parser())]
-    pub threads: Option<usize>,
-    /// No progress bar and no summary on stderr.
-    #[arg(short, long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub job: JobOptions,
     /// Also print the sweep (axes, points, best) as JSON on stdout.
     #[arg(long)]
     pub json: bool,
@@ -386,12 +390,8 @@ pub struct ParetoArgs {
     /// Output directory [default: results/<problem name>/].
     #[arg(short, long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// Worker threads [default: all cores, or RAYON_NUM_THREADS].
-    #[arg(long, value_name = "N", value_parser = threads_parser())]
-    pub threads: Option<usize>,
-    /// No progress bar and no summary on stderr.
-    #[arg(short, long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub job: JobOptions,
     /// Print the front (points with both objectives, variables,
     /// feasibility, dominated) as JSON on stdout.
     #[arg(long)]

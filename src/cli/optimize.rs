@@ -19,7 +19,7 @@ use super::{
 /// `isocaster optimize`: the job, its files in the output directory, the
 /// summary on stderr.
 pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
-    let (file, out, quiet) = (a.file.as_path(), a.out.as_deref(), a.quiet);
+    let (file, out, quiet) = (a.file.as_path(), a.out.as_deref(), a.job.quiet);
     INTERRUPTED.store(false, Ordering::SeqCst);
     install_interrupt_handler()?;
     let pf = spec::read(file)?;
@@ -35,7 +35,7 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
             eprintln!("note: {n}");
         }
     }
-    let pool = thread_pool(a.threads)?;
+    let pool = thread_pool(a.job.threads)?;
     let monitor = JobMonitor::new();
     let bar = progress_bar(
         quiet,

@@ -51,9 +51,9 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
         a.out.as_deref(),
         Path::new("results").join(&base.design.name),
     )?;
-    let pool = thread_pool(a.threads)?;
+    let pool = thread_pool(a.job.threads)?;
     let bar = progress_bar(
-        a.quiet,
+        a.job.quiet,
         a.points as u64,
         "{spinner} [{elapsed_precise}] points {pos}/{len} {wide_msg}",
     );
@@ -115,7 +115,7 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             "points": out_points,
         }))?)?;
     }
-    for p in out_points.iter().filter(|p| p.dominated && !a.quiet) {
+    for p in out_points.iter().filter(|p| p.dominated && !a.job.quiet) {
         eprintln!(
             "note: {} ({} {}, {} {}) is dominated: dropped",
             pareto::point_name(p.point),
@@ -125,7 +125,7 @@ pub(crate) fn run(a: &ParetoArgs) -> Result<()> {
             with_unit(p.b.to_string(), pareto::criterion_unit(cb)),
         );
     }
-    if !a.quiet {
+    if !a.job.quiet {
         eprintln!(
             "{} points ({} kept) in {}",
             front.points.len(),

@@ -80,11 +80,11 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     let default = Path::new("results").join(&d.name).join("sweep");
     let (dir, owned) = claim_out(a.out.as_deref(), default)?;
     let bar = progress_bar(
-        a.quiet,
+        a.job.quiet,
         total as u64,
         "{spinner} [{elapsed_precise}] {bar:30} {pos}/{len} grid points, eta {eta}",
     );
-    let pool = thread_pool(a.threads)?;
+    let pool = thread_pool(a.job.threads)?;
     let s = pool
         .install(|| sweep::run_until(&d, &x, y.as_ref(), a.metric, &|| bar.inc(1), &INTERRUPTED));
     bar.finish_and_clear();
@@ -99,7 +99,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
     if a.json {
         print_stdout(&to_json(&s)?)?;
     }
-    if !a.quiet {
+    if !a.job.quiet {
         eprint!("{}", isocaster::report::sweep::summary(&s));
         eprintln!(
             "wrote {} and {}",
