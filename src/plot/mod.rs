@@ -56,17 +56,23 @@ const PALETTE: [RGBColor; 9] = [
     RGBColor(188, 189, 34),  // olive
     RGBColor(23, 190, 207),  // cyan
 ];
+/// The first three series colours, by name, for figures drawn outside
+/// this module in the house style ([`crate::report`]).
+pub const BLUE: RGBColor = PALETTE[0];
+pub const ORANGE: RGBColor = PALETTE[1];
+pub const GREEN: RGBColor = PALETTE[2];
 /// Reference lines: isotropy circle, `hline`.
-const REF_RED: RGBColor = RGBColor(214, 39, 40);
-const AXIS_GREY: RGBColor = RGBColor(60, 60, 60);
-const GRID_BOLD: RGBColor = RGBColor(215, 215, 215);
-const GRID_LIGHT: RGBColor = RGBColor(238, 238, 238);
+pub const REF_RED: RGBColor = RGBColor(214, 39, 40);
+pub const AXIS_GREY: RGBColor = RGBColor(60, 60, 60);
+pub const GRID_BOLD: RGBColor = RGBColor(215, 215, 215);
+pub const GRID_LIGHT: RGBColor = RGBColor(238, 238, 238);
 const TEXT_GREY: RGBColor = RGBColor(90, 90, 90);
 /// Curves in the background ([`LineOpts::muted_from`]).
 const MUTED_GREY: RGBColor = RGBColor(175, 175, 175);
 const MASK_FILL: RGBColor = RGBColor(185, 185, 185);
 const MASK_HATCH: RGBColor = RGBColor(110, 110, 110);
-const FONT_FAMILY: &str = "sans-serif";
+/// The font of every figure's text.
+pub const FONT_FAMILY: &str = "sans-serif";
 /// Estimated advance of one character, in units of the font size.
 const CHAR_W: f64 = 0.6;
 /// Most legend rows shown; the rest are summarised in one row.

@@ -17,13 +17,12 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-const FONT_FAMILY: &str = "sans-serif";
+use crate::plot::{
+    AXIS_GREY, BLUE as ZONE_EDGE, FONT_FAMILY, GREEN as FRICTION_GREEN, ORANGE as TIP_ORANGE,
+    REF_RED,
+};
+
 const ZONE_FILL: RGBColor = RGBColor(198, 219, 239);
-const ZONE_EDGE: RGBColor = RGBColor(31, 119, 180);
-const REF_RED: RGBColor = RGBColor(214, 39, 40);
-const TIP_ORANGE: RGBColor = RGBColor(255, 127, 14);
-const FRICTION_GREEN: RGBColor = RGBColor(44, 160, 44);
-const AXIS_GREY: RGBColor = RGBColor(60, 60, 60);
 const GRID: RGBColor = RGBColor(225, 225, 225);
 
 /// What [`capability_svg`] draws.
@@ -134,14 +133,17 @@ pub fn capability_svg(fig: &CapabilityFigure<'_>) -> Result<String> {
         ))?;
         // A square plotting area: 720 wide less the y labels, as tall.
         let (chart_area, legend_area) = rest.split_vertically(720);
-        let probe = ChartBuilder::on(&chart_area)
-            .margin_left(10)
-            .margin_right(30)
-            .margin_top(10)
-            .margin_bottom(10)
-            .x_label_area_size(50)
-            .y_label_area_size(70)
-            .build_cartesian_2d(-lim..lim, -lim..lim)?;
+        let chart_on = |xl: f64, yl: f64| {
+            ChartBuilder::on(&chart_area)
+                .margin_left(10)
+                .margin_right(30)
+                .margin_top(10)
+                .margin_bottom(10)
+                .x_label_area_size(50)
+                .y_label_area_size(70)
+                .build_cartesian_2d(-xl..xl, -yl..yl)
+        };
+        let probe = chart_on(lim, lim)?;
         // Equal aspect: widen whichever range has more pixels per unit.
         let (pw, ph) = probe.plotting_area().dim_in_pixel();
         drop(probe);
@@ -150,14 +152,7 @@ pub fn capability_svg(fig: &CapabilityFigure<'_>) -> Result<String> {
         } else {
             (lim, lim * ph as f64 / pw as f64)
         };
-        let mut chart = ChartBuilder::on(&chart_area)
-            .margin_left(10)
-            .margin_right(30)
-            .margin_top(10)
-            .margin_bottom(10)
-            .x_label_area_size(50)
-            .y_label_area_size(70)
-            .build_cartesian_2d(-xl..xl, -yl..yl)?;
+        let mut chart = chart_on(xl, yl)?;
         chart
             .configure_mesh()
             .light_line_style(GRID.mix(0.5))

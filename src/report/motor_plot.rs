@@ -18,19 +18,14 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::catalogue::MotorLine;
+use crate::plot::{
+    AXIS_GREY, BLUE as LINE_BLUE, DEFAULT_SIZE as SIZE, FONT_FAMILY, GREEN as POINT_GREEN,
+    GRID_BOLD, GRID_LIGHT, ORANGE as POINT_ORANGE, REF_RED as LIMIT_RED,
+};
 use crate::sizing::MotorSizing;
 
-const SIZE: (u32, u32) = (800, 600);
-const FONT_FAMILY: &str = "sans-serif";
-const LINE_BLUE: RGBColor = RGBColor(31, 119, 180);
-const POINT_ORANGE: RGBColor = RGBColor(255, 127, 14);
-const POINT_GREEN: RGBColor = RGBColor(44, 160, 44);
-const LIMIT_RED: RGBColor = RGBColor(214, 39, 40);
 const RATING_GREY: RGBColor = RGBColor(127, 127, 127);
 const REGION_FILL: RGBColor = RGBColor(222, 235, 247);
-const AXIS_GREY: RGBColor = RGBColor(60, 60, 60);
-const GRID_BOLD: RGBColor = RGBColor(215, 215, 215);
-const GRID_LIGHT: RGBColor = RGBColor(238, 238, 238);
 
 /// A text style rendering at `px` pixels (plotters' SVG backend writes
 /// `font-size = size / 1.24`, as in [`crate::plot`]).
