@@ -82,28 +82,13 @@ pub fn heatmap(spec: &Heatmap<'_>) -> Result<String> {
         xs.iter().chain(ys).all(|v| v.is_finite()),
         "heatmap: grid coordinates must be finite"
     );
-    ensure!(
-        z.len() == ys.len() && z.iter().all(|row| row.len() == xs.len()),
-        "heatmap: z must have {} rows of {} values",
-        ys.len(),
-        xs.len()
-    );
+    grid_shape("z", z, ys.len(), xs.len())?;
     if let Some(m) = mask {
-        ensure!(
-            m.len() == ys.len() && m.iter().all(|row| row.len() == xs.len()),
-            "heatmap: mask must have {} rows of {} values",
-            ys.len(),
-            xs.len()
-        );
+        grid_shape("mask", m, ys.len(), xs.len())?;
     }
     let masked = |iy: usize, ix: usize| mask.is_some_and(|m| m[iy][ix]);
     if let Some(l) = mask_labels {
-        ensure!(
-            l.len() == ys.len() && l.iter().all(|row| row.len() == xs.len()),
-            "heatmap: mask_labels must have {} rows of {} values",
-            ys.len(),
-            xs.len()
-        );
+        grid_shape("mask_labels", l, ys.len(), xs.len())?;
     }
     // Distinct failure labels of the masked cells, in first-seen order;
     // hatch style = position + 1.
@@ -331,4 +316,13 @@ pub(super) fn cell_edges(c: &[f64]) -> Vec<f64> {
     let n = c.len();
     e.push(c[n - 1] + (c[n - 1] - c[n - 2]) / 2.0);
     e
+}
+
+/// That the grid `what` has `rows` rows of `cols` values each.
+fn grid_shape<T>(what: &str, grid: &[Vec<T>], rows: usize, cols: usize) -> Result<()> {
+    ensure!(
+        grid.len() == rows && grid.iter().all(|row| row.len() == cols),
+        "heatmap: {what} must have {rows} rows of {cols} values"
+    );
+    Ok(())
 }
