@@ -192,22 +192,20 @@ pub(crate) fn motors(a: &MotorsArgs) -> Result<()> {
     let sc = evaluate::assess_once(&d);
     let sz = sc.sizing.expect("sizing present");
     let c = &sc.constraints.motor_sheet();
-    let n = d.wheel_count();
+    let sheet = isocaster::motors::Sheet {
+        name: &d.name,
+        caster: &d.caster,
+        wheels: d.wheel_count(),
+        spec,
+        sizing: &sz,
+        constraints: c,
+    };
     let text = match format {
-        SheetFormat::Md => isocaster::motors::markdown(
-            &d.name,
-            &d.caster,
-            n,
-            spec,
-            &sz,
-            c,
-            &isocaster::motors::SheetLimits::of(&d),
-        ),
-        SheetFormat::Csv => isocaster::motors::csv(&d.name, &d.caster, n, spec, &sz, c)
-            .context("cannot write CSV")?,
-        SheetFormat::Json => to_json(&isocaster::motors::json(
-            &d.name, &d.caster, n, spec, &sz, c,
-        ))?,
+        SheetFormat::Md => {
+            isocaster::motors::markdown(&sheet, &isocaster::motors::SheetLimits::of(&d))
+        }
+        SheetFormat::Csv => isocaster::motors::csv(&sheet).context("cannot write CSV")?,
+        SheetFormat::Json => to_json(&isocaster::motors::json(&sheet))?,
     };
     match &a.out {
         Some(dir) => {

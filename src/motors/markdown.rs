@@ -4,6 +4,15 @@
 #[allow(clippy::wildcard_imports)]
 use super::*;
 
+/// One row of a Markdown table, `| a | b |`.
+fn md_row(o: &mut String, cells: &[&dyn std::fmt::Display]) {
+    o.push('|');
+    for c in cells {
+        let _ = write!(o, " {c} |");
+    }
+    o.push('\n');
+}
+
 /// The "Catalogue motors" section of the Markdown sheet (nothing without a
 /// catalogue motor).
 pub(super) fn catalogue_markdown(o: &mut String, cat: &[Option<CatalogueRow<'_>>; 2]) {
@@ -19,23 +28,24 @@ pub(super) fn catalogue_markdown(o: &mut String, cat: &[Option<CatalogueRow<'_>>
     let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for c in &rows {
         let l = &c.line;
-        let _ = writeln!(
+        md_row(
             o,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-            c.motor,
-            format::markdown_text(c.part),
-            format::sheet(l.voltage),
-            format::sheet(l.torque_constant),
-            format::sheet(l.stall_torque),
-            format::sheet(l.free_speed_rpm),
-            format::sheet(l.current_limit),
-            fmt_opt(l.continuous_current),
-            if l.rotor_inertia_given {
-                format::sheet(c.rotor)
-            } else {
-                "0 (not in the datasheet)".to_string()
-            },
-            format::sheet(c.reflected),
+            &[
+                &c.motor,
+                &format::markdown_text(c.part),
+                &format::sheet(l.voltage),
+                &format::sheet(l.torque_constant),
+                &format::sheet(l.stall_torque),
+                &format::sheet(l.free_speed_rpm),
+                &format::sheet(l.current_limit),
+                &fmt_opt(l.continuous_current),
+                &if l.rotor_inertia_given {
+                    format::sheet(c.rotor)
+                } else {
+                    "0 (not in the datasheet)".to_string()
+                },
+                &format::sheet(c.reflected),
+            ],
         );
     }
     let _ = writeln!(
@@ -49,25 +59,31 @@ pub(super) fn catalogue_markdown(o: &mut String, cat: &[Option<CatalogueRow<'_>>
     let _ = writeln!(o, "|---|---:|---:|---:|---:|---:|---:|---:|");
     for c in &rows {
         let p = &c.points;
-        let _ = writeln!(
+        md_row(
             o,
-            "| {} continuous | {} | {} | {} | {} | {} | — | — |",
-            c.motor,
-            format::sheet(p.continuous_torque),
-            format::sheet(p.continuous_speed_rpm),
-            format::sheet(p.continuous_current),
-            format::sheet(p.line_speed_rpm),
-            fmt_pct(p.line_speed_margin_pct),
+            &[
+                &format!("{} continuous", c.motor),
+                &format::sheet(p.continuous_torque),
+                &format::sheet(p.continuous_speed_rpm),
+                &format::sheet(p.continuous_current),
+                &format::sheet(p.line_speed_rpm),
+                &fmt_pct(p.line_speed_margin_pct),
+                &"—",
+                &"—",
+            ],
         );
-        let _ = writeln!(
+        md_row(
             o,
-            "| {} peak | {} | 0 | {} | {} | — | {} | {} |",
-            c.motor,
-            format::sheet(p.peak_torque),
-            format::sheet(p.peak_current),
-            format::sheet(c.line.speed_at_torque(p.peak_torque)),
-            format::sheet(p.current_limit_torque),
-            fmt_pct(p.current_limit_margin_pct),
+            &[
+                &format!("{} peak", c.motor),
+                &format::sheet(p.peak_torque),
+                &"0",
+                &format::sheet(p.peak_current),
+                &format::sheet(c.line.speed_at_torque(p.peak_torque)),
+                &"—",
+                &format::sheet(p.current_limit_torque),
+                &fmt_pct(p.current_limit_margin_pct),
+            ],
         );
     }
     let _ = writeln!(o);
@@ -134,15 +150,9 @@ pub(super) fn steering_rate_note(p: &CasterParams, spec: &SizingSpec, sizing: &S
 /// [`TIGHT_MARGIN_PCT`] flagged in bold, and the tight ones named again
 /// under the summary.
 #[must_use]
-pub fn markdown(
-    name: &str,
-    p: &CasterParams,
-    n_wheels: usize,
-    spec: &SizingSpec,
-    sizing: &Sizing,
-    constraints: &Constraints,
-    limits: &SheetLimits,
-) -> String {
+pub fn markdown(sheet: &Sheet<'_>, limits: &SheetLimits) -> String {
+    let (name, p, n_wheels) = (sheet.name, sheet.caster, sheet.wheels);
+    let (spec, sizing, constraints) = (sheet.spec, sheet.sizing, sheet.constraints);
     let rs = rows(spec, sizing, constraints);
     let checks = checks(sizing, constraints, limits);
     let mut o = String::new();
@@ -166,23 +176,24 @@ pub fn markdown(
     );
     for r in &rs {
         let m = r.m;
-        let _ = writeln!(
-            o,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-            r.motor,
-            format::sheet(r.load_mass),
-            format::sheet(m.gear_ratio),
-            format::sheet(m.motor_torque),
-            format::sheet(m.motor_peak_torque),
-            format::sheet(m.motor_speed_rpm),
-            format::sheet(m.motor_power),
-            fmt_opt(r.rated),
-            fmt_opt(r.peak),
-            fmt_opt(r.max_speed),
-            flagged_pct(r.torque_margin),
-            flagged_pct(r.peak_margin),
-            flagged_pct(r.speed_margin),
-            r.pass,
+        md_row(
+            &mut o,
+            &[
+                &r.motor,
+                &format::sheet(r.load_mass),
+                &format::sheet(m.gear_ratio),
+                &format::sheet(m.motor_torque),
+                &format::sheet(m.motor_peak_torque),
+                &format::sheet(m.motor_speed_rpm),
+                &format::sheet(m.motor_power),
+                &fmt_opt(r.rated),
+                &fmt_opt(r.peak),
+                &fmt_opt(r.max_speed),
+                &flagged_pct(r.torque_margin),
+                &flagged_pct(r.peak_margin),
+                &flagged_pct(r.speed_margin),
+                &r.pass,
+            ],
         );
     }
     let tight: Vec<String> = checks
@@ -351,19 +362,13 @@ pub fn markdown(
         "| b [m] | r [m] | h [m] | t [m] | w [m] | m1 [kg] | m2 [kg] | m3 [kg] | wheels |"
     );
     let _ = writeln!(o, "|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
-    let _ = writeln!(
-        o,
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
-        format::sheet(p.b),
-        format::sheet(p.r),
-        format::sheet(p.h),
-        format::sheet(p.t),
-        format::sheet(p.w),
-        format::sheet(p.m1),
-        format::sheet(p.m2),
-        format::sheet(p.m3),
-        n_wheels
-    );
+    let values: Vec<String> = (0..crate::model::PARAMS.len())
+        .map(|i| format::sheet(p.get(i)))
+        .collect();
+    let mut cells: Vec<&dyn std::fmt::Display> =
+        values.iter().map(|v| v as &dyn std::fmt::Display).collect();
+    cells.push(&n_wheels);
+    md_row(&mut o, &cells);
 
     let _ = writeln!(o, "\n## Sizing inputs\n");
     let _ = writeln!(
@@ -424,16 +429,17 @@ pub fn markdown(
         );
         let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---|");
         for c in &checks {
-            let _ = writeln!(
-                o,
-                "| {} | {} | {} | {} | {} | {} | {} |",
-                c.name,
-                c.what,
-                format::sheet(c.value),
-                format::sheet(c.limit),
-                format::sheet(c.g),
-                fmt_pct(Some(c.margin_pct())),
-                c.flag(),
+            md_row(
+                &mut o,
+                &[
+                    &c.name,
+                    &c.what,
+                    &format::sheet(c.value),
+                    &format::sheet(c.limit),
+                    &format::sheet(c.g),
+                    &fmt_pct(Some(c.margin_pct())),
+                    &c.flag(),
+                ],
             );
         }
         let _ = writeln!(

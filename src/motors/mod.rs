@@ -468,18 +468,24 @@ fn opt_text(v: Option<f64>) -> String {
     v.map(format::csv_cell).unwrap_or_default()
 }
 
+/// What every rendering of the motor sheet ([`markdown`], [`csv`],
+/// [`json`]) is made of: the design's name, parameters and wheel count,
+/// its sizing block, the sizing computed from it and the constraints.
+#[derive(Clone, Copy, Debug)]
+pub struct Sheet<'a> {
+    pub name: &'a str,
+    pub caster: &'a CasterParams,
+    pub wheels: usize,
+    pub spec: &'a SizingSpec,
+    pub sizing: &'a Sizing,
+    pub constraints: &'a Constraints,
+}
+
 /// The CSV sheet: a header of [`CSV_COLUMNS`] and one row per motor
 /// (`drive`, `steer`). The design parameters and sizing inputs are in the
 /// Markdown and JSON sheets; CSV keeps one table shape.
-pub fn csv(
-    name: &str,
-    p: &CasterParams,
-    n_wheels: usize,
-    spec: &SizingSpec,
-    sizing: &Sizing,
-    constraints: &Constraints,
-) -> Result<String, csv::Error> {
-    let _ = (name, p, n_wheels);
+pub fn csv(sheet: &Sheet<'_>) -> Result<String, csv::Error> {
+    let (spec, sizing, constraints) = (sheet.spec, sheet.sizing, sheet.constraints);
     let cat = catalogue_rows(spec, sizing);
     let with_catalogue = cat.iter().any(Option::is_some);
     let mut w = csv::Writer::from_writer(Vec::new());
@@ -554,14 +560,9 @@ fn num(x: f64) -> Value {
 ///   "constraints": [ {"name", "value", "satisfied"} ], "feasible": bool }
 /// ```
 #[must_use]
-pub fn json(
-    name: &str,
-    p: &CasterParams,
-    n_wheels: usize,
-    spec: &SizingSpec,
-    sizing: &Sizing,
-    constraints: &Constraints,
-) -> Value {
+pub fn json(sheet: &Sheet<'_>) -> Value {
+    let (name, p, n_wheels) = (sheet.name, sheet.caster, sheet.wheels);
+    let (spec, sizing, constraints) = (sheet.spec, sheet.sizing, sheet.constraints);
     let cat = catalogue_rows(spec, sizing);
     let motors: Vec<Value> = rows(spec, sizing, constraints)
         .iter()

@@ -111,17 +111,23 @@ pub fn write_optimize_dir(
         let sc = crate::evaluate::assess_once(&d);
         let sz = sc.sizing.expect("sizing present");
         let c = sc.constraints.motor_sheet();
-        let n = d.wheel_count();
+        let sheet = crate::motors::Sheet {
+            name: &d.name,
+            caster: &d.caster,
+            wheels: d.wheel_count(),
+            spec,
+            sizing: &sz,
+            constraints: &c,
+        };
         let limits = crate::motors::SheetLimits::of(&d);
-        let md = crate::motors::markdown(&d.name, &d.caster, n, spec, &sz, &c, &limits);
+        let md = crate::motors::markdown(&sheet, &limits);
         checks = crate::motors::checks(&sz, &c, &limits);
         let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {
             Some(r) => md + &super::summary::candidates_markdown(&r.candidates),
             None => md,
         };
         files.put("motors.md", &md)?;
-        let csv = crate::motors::csv(&d.name, &d.caster, n, spec, &sz, &c)
-            .context("cannot write motors.csv")?;
+        let csv = crate::motors::csv(&sheet).context("cannot write motors.csv")?;
         files.put("motors.csv", &csv)?;
         // Catalogue motors (SPEC 10): the torque-speed line with the
         // operating points.

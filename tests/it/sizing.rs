@@ -682,6 +682,24 @@ proptest! {
 
 // ----------------------------------------------------------- motor sheet --
 
+/// The motor sheet of a four-wheel base named `name`.
+fn sheet<'a>(
+    name: &'a str,
+    p: &'a CasterParams,
+    s: &'a SizingSpec,
+    z: &'a sizing::Sizing,
+    c: &'a Constraints,
+) -> motors::Sheet<'a> {
+    motors::Sheet {
+        name,
+        caster: p,
+        wheels: 4,
+        spec: s,
+        sizing: z,
+        constraints: c,
+    }
+}
+
 fn sheet_inputs() -> (CasterParams, SizingSpec, sizing::Sizing, Constraints) {
     let (p, s) = thesis();
     let z = size(&p, 4, &s);
@@ -692,7 +710,7 @@ fn sheet_inputs() -> (CasterParams, SizingSpec, sizing::Sizing, Constraints) {
 #[test]
 fn csv_sheet() {
     let (p, s, z, c) = sheet_inputs();
-    let text = motors::csv("thesis-appendix-a", &p, 4, &s, &z, &c).unwrap();
+    let text = motors::csv(&sheet("thesis-appendix-a", &p, &s, &z, &c)).unwrap();
     let mut rd = csv::Reader::from_reader(text.as_bytes());
     let headers: Vec<String> = rd.headers().unwrap().iter().map(String::from).collect();
     assert_eq!(headers, motors::CSV_COLUMNS);
@@ -737,7 +755,7 @@ fn csv_sheet() {
     );
     let z = size(&p, 4, &s);
     let c = sizing::constraints(Some(&z), 0.5, None);
-    let text = motors::csv("x", &p, 4, &s, &z, &c).unwrap();
+    let text = motors::csv(&sheet("x", &p, &s, &z, &c)).unwrap();
     let mut rd = csv::Reader::from_reader(text.as_bytes());
     let rows: Vec<csv::StringRecord> = rd.records().map(Result::unwrap).collect();
     assert_eq!(&rows[0][col("rated_torque_nm")], "");
@@ -750,7 +768,7 @@ fn csv_sheet() {
 #[test]
 fn json_sheet() {
     let (p, s, z, c) = sheet_inputs();
-    let v = motors::json("thesis-appendix-a", &p, 4, &s, &z, &c);
+    let v = motors::json(&sheet("thesis-appendix-a", &p, &s, &z, &c));
     let v: Value = serde_json::from_str(&serde_json::to_string(&v).unwrap()).unwrap();
     assert_eq!(v["name"], "thesis-appendix-a");
     assert_eq!(v["wheels"], 4);
@@ -785,7 +803,7 @@ fn json_sheet() {
     s.steer.motor = None;
     let z = size(&p, 4, &s);
     let c = sizing::constraints(Some(&z), 0.5, None);
-    let v = motors::json("x", &p, 4, &s, &z, &c);
+    let v = motors::json(&sheet("x", &p, &s, &z, &c));
     assert!(v["motors"][1]["rated_torque_nm"].is_null());
     assert_eq!(v["motors"][1]["pass"], "n/a");
 }
@@ -797,7 +815,7 @@ fn markdown_sheet() {
         margin_min: Some(0.25),
         ..Default::default()
     };
-    let md = motors::markdown("thesis-appendix-a", &p, 4, &s, &z, &c, &limits);
+    let md = motors::markdown(&sheet("thesis-appendix-a", &p, &s, &z, &c), &limits);
     assert!(md.starts_with("# Motor specification: thesis-appendix-a"));
     let drive: Vec<&str> = md.lines().filter(|l| l.starts_with("| drive |")).collect();
     let steer: Vec<&str> = md.lines().filter(|l| l.starts_with("| steer |")).collect();
