@@ -69,38 +69,20 @@ fn rows(c: &[Candidate]) -> Vec<(String, Vec<String>)> {
             (_, None) => "other metric".to_string(),
         }),
     ));
-    r.push((
-        "drive torque N m".into(),
-        col(&|x| opt(x.drive_motor_torque, 5)),
-    ));
-    r.push((
-        "drive peak N m".into(),
-        col(&|x| opt(x.drive_motor_peak_torque, 5)),
-    ));
-    r.push((
-        "drive speed rpm".into(),
-        col(&|x| opt(x.drive_motor_speed_rpm, 5)),
-    ));
-    r.push((
-        "drive power W".into(),
-        col(&|x| opt(x.drive_motor_power, 4)),
-    ));
-    r.push((
-        "steer torque N m".into(),
-        col(&|x| opt(x.steer_motor_torque, 5)),
-    ));
-    r.push((
-        "steer peak N m".into(),
-        col(&|x| opt(x.steer_motor_peak_torque, 5)),
-    ));
-    r.push((
-        "steer speed rpm".into(),
-        col(&|x| opt(x.steer_motor_speed_rpm, 5)),
-    ));
-    r.push((
-        "steer power W".into(),
-        col(&|x| opt(x.steer_motor_power, 4)),
-    ));
+    // The motors' requirements (`-` without sizing), with their digits.
+    let motor: [(&str, fn(&Candidate) -> Option<f64>, usize); 8] = [
+        ("drive torque N m", |x| x.drive_motor_torque, 5),
+        ("drive peak N m", |x| x.drive_motor_peak_torque, 5),
+        ("drive speed rpm", |x| x.drive_motor_speed_rpm, 5),
+        ("drive power W", |x| x.drive_motor_power, 4),
+        ("steer torque N m", |x| x.steer_motor_torque, 5),
+        ("steer peak N m", |x| x.steer_motor_peak_torque, 5),
+        ("steer speed rpm", |x| x.steer_motor_speed_rpm, 5),
+        ("steer power W", |x| x.steer_motor_power, 4),
+    ];
+    for (label, value, digits) in motor {
+        r.push((label.into(), col(&|x| opt(value(x), digits))));
+    }
     r.push((
         format!("stability margin ({})", crate::stability::MARGIN_UNIT),
         col(&|x| num(x.stability_margin, 5)),
