@@ -9,14 +9,14 @@ use crate::stability::MARGIN_UNIT;
 
 /// The design parameters of an evaluation's model as `(name, value,
 /// unit)`, in the order of [`crate::model::PARAMS`]: all of them for the
-/// thesis model; without `w` and `m3`, which it does not use, for the
-/// physical model.
+/// thesis model; for the physical model those it uses
+/// ([`crate::model::Param::physical`]: not `w` and `m3`).
 #[must_use]
 pub fn design_params(e: &Evaluation) -> Vec<(&'static str, f64, &'static str)> {
     crate::model::PARAMS
         .iter()
         .enumerate()
-        .filter(|(_, p)| e.physical.is_none() || !matches!(p.name, "w" | "m3"))
+        .filter(|(_, p)| e.physical.is_none() || p.physical)
         .map(|(i, p)| (p.name, e.design.get(i), p.unit))
         .collect()
 }
