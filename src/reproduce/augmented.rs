@@ -21,17 +21,20 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             rows.push(ellipse_row(&format!("phi {d} deg"), [0.0, 0.0], &e, &[k]));
             items.push((format!("φ = {d}°"), [0.0, 0.0], e, lv));
         }
-        let svg = plot::ellipses(
-            "Fig. 4.12: inertia ellipses xᵀΛ_v x = 1 of one wheel",
+        files.ellipses(
+            "fig4_12",
+            [
+                "Fig. 4.12: inertia ellipses xᵀΛ_v x = 1 of one wheel",
+                "x [kg^-1/2]",
+                "y [kg^-1/2]",
+            ],
             &items
                 .iter()
                 .map(|(l, c, e, _)| (l.clone(), *c, *e))
                 .collect::<Vec<_>>(),
-            "x [kg^-1/2]",
-            "y [kg^-1/2]",
+            &ell_header,
+            &rows,
         )?;
-        files.svg("fig4_12.svg", &svg)?;
-        files.csv("fig4_12.csv", &ell_header, &rows)?;
         let asp: Vec<f64> = items.iter().map(|i| i.2.aspect()).collect();
         let (lo, hi) = range_of(asp.iter().copied());
         let l0 = items[0].3;
@@ -109,14 +112,17 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             ));
             items.push((format!("four wheels, heading {d}°"), [0.0, 0.0], e));
         }
-        let svg = plot::ellipses(
-            "Fig. 4.13: inertia ellipses of Λ_v,aug, four polar wheels",
+        files.ellipses(
+            "fig4_13",
+            [
+                "Fig. 4.13: inertia ellipses of Λ_v,aug, four polar wheels",
+                "x [kg^-1/2]",
+                "y [kg^-1/2]",
+            ],
             &items,
-            "x [kg^-1/2]",
-            "y [kg^-1/2]",
+            &ell_header,
+            &rows,
         )?;
-        files.svg("fig4_13.svg", &svg)?;
-        files.csv("fig4_13.csv", &ell_header, &rows)?;
         entries.push(
             claims::FIG4_13
                 .entry(
@@ -166,14 +172,17 @@ pub(super) fn figs4_12_14(out: &Path) -> Result<Vec<Entry>> {
             rows.push(ellipse_row(label, c, e, &[k]));
             items.push((format!("{label}: κ = {}", significant(k, 4)), c, *e));
         }
-        let svg = plot::ellipses(
-            "Fig. 4.14: inertia ellipses, every wheel at φ = 30°",
+        files.ellipses(
+            "fig4_14",
+            [
+                "Fig. 4.14: inertia ellipses, every wheel at φ = 30°",
+                "x [kg^-1/2] (ellipses placed side by side)",
+                "y [kg^-1/2]",
+            ],
             &items,
-            "x [kg^-1/2] (ellipses placed side by side)",
-            "y [kg^-1/2]",
+            &ell_header,
+            &rows,
         )?;
-        files.svg("fig4_14.svg", &svg)?;
-        files.csv("fig4_14.csv", &ell_header, &rows)?;
         let same_shape = (kap[1] / kap[0] - 1.0).abs() < 1e-12;
         let size_ratio = ells[0].lengths[0] / ells[1].lengths[0];
         let iso = (kap[2] - 1.0).abs() < 1e-9 && (kap[3] - 1.0).abs() < 1e-9;
@@ -364,14 +373,17 @@ pub(super) fn figs4_16_17(out: &Path) -> Result<Vec<Entry>> {
         let label = format!("sum Λ_v,aug: κ {}", significant(ks, 5));
         rows.push(ellipse_row(&label, [0.0, 0.0], &es, &[ks]));
         items.push((label, [0.0, 0.0], es));
-        let svg = plot::ellipses(
-            "Fig. 4.16: four wheels moving in x: each wheel and the sum",
+        files.ellipses(
+            "fig4_16",
+            [
+                "Fig. 4.16: four wheels moving in x: each wheel and the sum",
+                "x [kg^-1/2] (wheels placed schematically)",
+                "y [kg^-1/2]",
+            ],
             &items,
-            "x [kg^-1/2] (wheels placed schematically)",
-            "y [kg^-1/2]",
+            &ellipse_columns("kappa"),
+            &rows,
         )?;
-        files.svg("fig4_16.svg", &svg)?;
-        files.csv("fig4_16.csv", &ellipse_columns("kappa"), &rows)?;
         let k1 = Sym2::from_matrix(&mats[0]).kappa();
         let k3 = Sym2::from_matrix(&mats[2]).kappa();
         let k13 = Sym2::from_matrix(&(mats[0] + mats[2])).kappa();

@@ -37,6 +37,23 @@ impl<'a> Files<'a> {
         Ok(())
     }
 
+    /// `<stem>.svg`, the ellipses `items` drawn by [`plot::ellipses`] with
+    /// `labels` (title, x axis, y axis), and `<stem>.csv`, their `rows`
+    /// under `header`.
+    pub(super) fn ellipses(
+        &mut self,
+        stem: &str,
+        labels: [&str; 3],
+        items: &[(String, [f64; 2], crate::kinematics::Ellipse)],
+        header: &[&str],
+        rows: &[Vec<String>],
+    ) -> Result<()> {
+        let [title, x_label, y_label] = labels;
+        let svg = plot::ellipses(title, items, x_label, y_label)?;
+        self.svg(&format!("{stem}.svg"), &svg)?;
+        self.csv(&format!("{stem}.csv"), header, rows)
+    }
+
     pub(super) fn take(&mut self) -> Vec<String> {
         std::mem::take(&mut self.names)
     }

@@ -281,14 +281,17 @@ pub(super) fn fig3_7(out: &Path) -> Result<Vec<Entry>> {
         rows.push(ellipse_row(&format!("phi {d} deg"), [0.0, 0.0], &e, &[d]));
         items.push((format!("φ = {d}°"), [0.0, 0.0], e));
     }
-    let svg = plot::ellipses(
-        "Fig. 3.7: velocity ellipses (3.21) of one wheel, thesis design",
+    files.ellipses(
+        "fig3_7",
+        [
+            "Fig. 3.7: velocity ellipses (3.21) of one wheel, thesis design",
+            "ẋ [m/s per unit (ρ̇, φ̇)]",
+            "ẏ [m/s per unit (ρ̇, φ̇)]",
+        ],
         &items,
-        "ẋ [m/s per unit (ρ̇, φ̇)]",
-        "ẏ [m/s per unit (ρ̇, φ̇)]",
+        &ellipse_columns("phi_deg"),
+        &rows,
     )?;
-    files.svg("fig3_7.svg", &svg)?;
-    files.csv("fig3_7.csv", &ellipse_columns("phi_deg"), &rows)?;
     let (lo, hi) = range_of(aspects.iter().copied());
     let e0 = &items[0].2;
     let e90 = &items[3].2;
