@@ -11,6 +11,9 @@ fn opt(v: Option<f64>, sig: usize) -> String {
     v.map(|x| num(x, sig)).unwrap_or_else(|| "-".to_string())
 }
 
+/// A quantity of a candidate that it may not have.
+type OptionalValue = fn(&Candidate) -> Option<f64>;
+
 /// The rows of the side-by-side table: `(quantity, value per candidate)`.
 fn rows(c: &[Candidate]) -> Vec<(String, Vec<String>)> {
     let col = |f: &dyn Fn(&Candidate) -> String| c.iter().map(f).collect::<Vec<_>>();
@@ -70,7 +73,7 @@ fn rows(c: &[Candidate]) -> Vec<(String, Vec<String>)> {
         }),
     ));
     // The motors' requirements (`-` without sizing), with their digits.
-    let motor: [(&str, fn(&Candidate) -> Option<f64>, usize); 8] = [
+    let motor: [(&str, OptionalValue, usize); 8] = [
         ("drive torque N m", |x| x.drive_motor_torque, 5),
         ("drive peak N m", |x| x.drive_motor_peak_torque, 5),
         ("drive speed rpm", |x| x.drive_motor_speed_rpm, 5),
