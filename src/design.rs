@@ -42,6 +42,54 @@ impl ModelKind {
     }
 }
 
+/// The kinetic energy a design is evaluated with, and its data: the one
+/// place that says which model a design uses (`model`, SPEC 1–2 and 7).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum Model {
+    /// The thesis's chain (SPEC 1–2): each module carries a share `m3` of
+    /// the base.
+    #[default]
+    Thesis,
+    /// Chassis, forks, travelling wheels and rotors (SPEC 7), with the load
+    /// cases (SPEC 11.4).
+    Physical(Box<PhysicalModel>),
+}
+
+impl Model {
+    /// The model's name as written in files.
+    #[must_use]
+    pub fn kind(&self) -> ModelKind {
+        match self {
+            Model::Thesis => ModelKind::Thesis,
+            Model::Physical(_) => ModelKind::Physical,
+        }
+    }
+
+    /// The physical model's data; `None` for the thesis's.
+    #[must_use]
+    pub fn physical(&self) -> Option<&PhysicalModel> {
+        match self {
+            Model::Thesis => None,
+            Model::Physical(pm) => Some(pm),
+        }
+    }
+
+    /// [`Model::physical`], mutable.
+    pub fn physical_mut(&mut self) -> Option<&mut PhysicalModel> {
+        match self {
+            Model::Thesis => None,
+            Model::Physical(pm) => Some(pm),
+        }
+    }
+
+    /// The load cases (SPEC 11.4); empty for the thesis's model and without
+    /// `load_cases`.
+    #[must_use]
+    pub fn cases(&self) -> &[LoadCase] {
+        self.physical().map_or(&[], |pm| &pm.cases)
+    }
+}
+
 /// A validated design.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Design {
@@ -59,13 +107,8 @@ pub struct Design {
     pub margin_min: Option<f64>,
     /// The capability constraints and `constraints.kappa_max` (SPEC 8).
     pub limits: crate::capability::assess::SampledLimits,
-    /// The physical model's data, when `model` is `physical` (SPEC 7), its
-    /// payload combined into the chassis (SPEC 11.4); with load cases, the
-    /// first case's.
-    pub physical: Option<PhysicalModel>,
-    /// The load cases (SPEC 11.4), each the physical model with its payload
-    /// combined; empty without `load_cases`.
-    pub cases: Vec<LoadCase>,
+    /// Which kinetic energy, with its data.
+    pub model: Model,
     /// The footprint: outline, clearance, housing radius (SPEC 11.1).
     pub geometry: Option<Geometry>,
 }
@@ -78,11 +121,16 @@ pub struct LoadCase {
     pub physical: Physical,
 }
 
-/// The `physical` block as written (for names in reports) and validated.
+/// The physical model (SPEC 7): the `physical` block as written (for names
+/// in reports) and validated, its payload combined into the chassis (SPEC
+/// 11.4; with load cases, the first case's), and the load cases.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PhysicalModel {
     pub spec: PhysicalSpec,
     pub data: Physical,
+    /// The load cases, each with its payload combined; empty without
+    /// `load_cases`.
+    pub cases: Vec<LoadCase>,
 }
 
 impl Design {
@@ -91,19 +139,22 @@ impl Design {
     /// load cases.
     #[must_use]
     pub fn case_designs(&self) -> Vec<(String, Design)> {
-        self.cases
+        self.model
+            .cases()
             .iter()
-            .map(|c| {
-                let mut d = Design {
-                    cases: Vec::new(),
-                    ..self.clone()
-                };
-                if let Some(pm) = &mut d.physical {
-                    pm.data = c.physical;
-                }
-                (c.name.clone(), d)
-            })
+            .map(|c| (c.name.clone(), self.with_case(c)))
             .collect()
+    }
+
+    /// The design with load case `c`'s physical model and no cases.
+    #[must_use]
+    pub fn with_case(&self, c: &LoadCase) -> Design {
+        let mut d = self.clone();
+        if let Some(pm) = d.model.physical_mut() {
+            pm.data = c.physical;
+            pm.cases.clear();
+        }
+        d
     }
 
     /// Number of wheels `N`.
@@ -116,16 +167,6 @@ impl Design {
     #[must_use]
     pub fn angles_deg(&self) -> Vec<f64> {
         self.betas.iter().map(|b| b.to_degrees()).collect()
-    }
-
-    /// Which model the design uses.
-    #[must_use]
-    pub fn model(&self) -> ModelKind {
-        if self.physical.is_some() {
-            ModelKind::Physical
-        } else {
-            ModelKind::Thesis
-        }
     }
 
     /// The motors of the sizing block as rotating elements (SPEC 7); zero
@@ -141,10 +182,7 @@ impl Design {
     /// The kinetic energy model the objective evaluates.
     #[must_use]
     pub fn inertia_model(&self) -> InertiaModel {
-        inertia_model(
-            self.physical.as_ref().map(|p| &p.data),
-            self.sizing.as_ref(),
-        )
+        inertia_model(self.model.physical().map(|p| &p.data), self.sizing.as_ref())
     }
 }
 

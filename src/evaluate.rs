@@ -480,10 +480,10 @@ impl Assessed {
 /// worst ([`Assessed::deciding`] says which case); `s` then holds the last
 /// case's per-sample values. Allocation free.
 pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -> Assessed {
-    if d.cases.is_empty() {
+    if d.model.cases().is_empty() {
         return assess_case(
             d,
-            d.physical.as_ref().map(|p| &p.data),
+            d.model.physical().map(|p| &p.data),
             goal,
             with_capability,
             s,
@@ -494,7 +494,7 @@ pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -
         objective: 0,
         constraints: [0; sizing::CONSTRAINT_KINDS],
     };
-    for (i, case) in d.cases.iter().enumerate() {
+    for (i, case) in d.model.cases().iter().enumerate() {
         let a = assess_case(d, Some(&case.physical), goal, with_capability, s);
         let Some(b) = best.as_mut() else {
             best = Some(a);
@@ -697,7 +697,7 @@ fn second_metric(
 /// each acceleration value its worst.
 #[must_use]
 pub fn evaluate_design(d: &Design) -> Evaluation {
-    if d.cases.is_empty() {
+    if d.model.cases().is_empty() {
         return evaluate_one(d);
     }
     let a = assess_once(d);
@@ -711,7 +711,11 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
     top.constraints = a.constraints.report();
     for r in &mut top.constraints {
         if let Some(k) = ConstraintKind::from_name(&r.name) {
-            r.case = Some(d.cases[deciding.constraints[k.index()]].name.clone());
+            r.case = Some(
+                d.model.cases()[deciding.constraints[k.index()]]
+                    .name
+                    .clone(),
+            );
         }
     }
     top.tightest_constraint = a.constraints.worst().map(|(k, _)| k.name().to_string());
@@ -767,8 +771,8 @@ fn evaluate_one(d: &Design) -> Evaluation {
     let c = &a.constraints;
     Evaluation {
         name: d.name.clone(),
-        model: d.model(),
-        physical: d.physical.as_ref().map(|pm| PhysicalReport::of(d, pm)),
+        model: d.model.kind(),
+        physical: d.model.physical().map(|pm| PhysicalReport::of(d, pm)),
         wheels: WheelsReport {
             count: d.wheel_count(),
             angles_deg: d.angles_deg(),

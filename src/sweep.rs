@@ -165,7 +165,7 @@ impl Axis {
     /// Checks that the swept parameter exists in the design's model: the
     /// physical model has no `w` or `m3` (its chassis replaces link 3).
     pub fn check_model(&self, d: &Design) -> Result<(), String> {
-        if d.physical.is_some() && !crate::spec::PHYSICAL_VARIABLES.contains(&self.name) {
+        if d.model.physical().is_some() && !crate::spec::PHYSICAL_VARIABLES.contains(&self.name) {
             return Err(format!(
                 "`{}` is not a parameter of the physical model (one of {})",
                 self.name,

@@ -27,8 +27,9 @@ pub(crate) fn run(a: &ExportArgs) -> Result<()> {
     // With load cases the design's physical model is the first case's; --case
     // picks another (SPEC 11.4, 12).
     if let Some(case) = &a.case {
-        let Some(c) = d.cases.iter().find(|c| &c.name == case) else {
-            let names: Vec<String> = d.cases.iter().map(|c| format!("{:?}", c.name)).collect();
+        let cases = d.model.cases();
+        let Some(c) = cases.iter().find(|c| &c.name == case) else {
+            let names: Vec<String> = cases.iter().map(|c| format!("{:?}", c.name)).collect();
             let msg = if names.is_empty() {
                 format!("--case {case:?}: the file has no load cases")
             } else {
@@ -41,10 +42,7 @@ pub(crate) fn run(a: &ExportArgs) -> Result<()> {
                 InputError::new(&a.file, "load_cases", isocaster::format::printable(&msg)).into(),
             );
         };
-        let data = c.physical;
-        if let Some(pm) = d.physical.as_mut() {
-            pm.data = data;
-        }
+        d = d.with_case(c);
     }
     let base = Base::of(&d, &a.file)?;
     let format = match a.format {

@@ -124,19 +124,13 @@ fn capability_figure(d: &isocaster::design::Design) -> Result<Option<String>> {
         return Ok(None);
     };
     // Each load case as a design of its own (the design itself without).
-    let designs: Vec<(Option<&str>, isocaster::design::Design)> = if d.cases.is_empty() {
+    let designs: Vec<(Option<&str>, isocaster::design::Design)> = if d.model.cases().is_empty() {
         vec![(None, d.clone())]
     } else {
-        d.cases
+        d.model
+            .cases()
             .iter()
-            .map(|c| {
-                let mut e = d.clone();
-                e.cases.clear();
-                if let Some(pm) = e.physical.as_mut() {
-                    pm.data = c.physical;
-                }
-                (Some(c.name.as_str()), e)
-            })
+            .map(|c| (Some(c.name.as_str()), d.with_case(c)))
             .collect()
     };
     let mut ws = evaluate::Scratch::new(d.objective.samples);
@@ -215,7 +209,7 @@ pub(crate) fn base_figure(d: &isocaster::design::Design, worst_deg: f64) -> Resu
             swept_radius: isocaster::footprint::swept_radius(&d.caster, housing),
             clearance: geo.map_or(0.0, |g| g.clearance),
             outline: geo.and_then(|g| g.outline.as_ref()).map(|o| o.vertices()),
-            com: d.physical.as_ref().map_or([0.0, 0.0], |p| p.data.com),
+            com: d.model.physical().map_or([0.0, 0.0], |p| p.data.com),
         },
     )?)
 }
@@ -516,7 +510,7 @@ fn write_result_dir(
     // The MuJoCo export beside every physical-model result (SPEC 12).
     let mut known: Vec<String> = OPTIMIZE_OUTPUTS.iter().map(|s| s.to_string()).collect();
     let mut exported: Vec<String> = vec![];
-    let sim = if d.physical.is_some() {
+    let sim = if d.model.physical().is_some() {
         Some(match Base::of(&d, &dir.join("result.json")) {
             Ok(base) => {
                 super::export::write_files(&base, Format::Mjcf, dir)?;

@@ -63,7 +63,7 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             if let (Some(ya), Some(v)) = (&y, yv) {
                 *c.get_mut(ya.index) = v;
             }
-            let checked = if d.physical.is_some() {
+            let checked = if d.model.physical().is_some() {
                 c.check_params(&isocaster::spec::PHYSICAL_PARAMS)
             } else {
                 c.check()

@@ -179,7 +179,7 @@ impl Base {
     /// it): a thesis-model design, or a rotor whose `c_theta` is not 0 or 1,
     /// is bad input.
     pub fn of(d: &Design, file: &Path) -> Result<Base, InputError> {
-        let Some(pm) = &d.physical else {
+        let Some(pm) = d.model.physical() else {
             return Err(InputError::new(
                 file,
                 "model",

@@ -48,9 +48,13 @@ use bound::{
 use kernels::{HarmonicGrid, full, translational};
 pub use reference::{kappa_reference, kappa_reference_model, lambda_aug_at, lambda_aug_model};
 
-/// Which kinetic energy a design is evaluated with: the thesis's chain
+/// The kinetic energy the sample loops evaluate: the thesis's chain
 /// (SPEC 1–2) or the physical model (SPEC 7) with its chassis, bodies and the
-/// sizing block's motor rotors. `Copy`: the optimiser holds one per job.
+/// sizing block's motor rotors. Not a second choice of model: it is built
+/// from a design's [`crate::design::Model`] (one load case's data) and its
+/// current sizing by [`crate::design::inertia_model`], once per evaluation,
+/// because the motors' reflected inertia moves with the gear ratios. `Copy`:
+/// no heap in the hot path.
 // The physical variant carries its rotors inline (no heap in the hot path);
 // a job builds one model and passes it by reference.
 #[allow(clippy::large_enum_variant)]

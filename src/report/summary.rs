@@ -526,7 +526,7 @@ pub fn assumptions_text(d: &crate::design::Design) -> String {
         None => items
             .push("no `sizing` block: no motor is sized and no motor constraint applies".into()),
         Some(sz) => {
-            let physical = d.physical.is_some();
+            let physical = d.model.physical().is_some();
             let motors = [
                 (
                     "drive",

@@ -14,7 +14,7 @@ use serde::de::{self, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::catalogue::MotorChoice;
-use crate::design::{Design, LoadCase, ModelKind, PhysicalModel};
+use crate::design::{Design, LoadCase, Model, ModelKind, PhysicalModel};
 use crate::error::{InputError, compact};
 use crate::footprint::GeometrySpec;
 use crate::model::{CasterParams, PARAM_NAMES, polar_angles};

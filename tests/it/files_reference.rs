@@ -408,7 +408,7 @@ fn the_reference_examples_are_the_init_templates_and_valid_problems() {
         let file = common::root().join("problems/x.json");
         let pf = isocaster::spec::parse(&text, &file).unwrap();
         let d = pf.validate_problem(&file).unwrap();
-        assert_eq!(d.physical.is_some(), kind == ModelKind::Physical);
+        assert_eq!(d.model.physical().is_some(), kind == ModelKind::Physical);
         // The template sets every key the schema has for its model.
         let mut have = BTreeSet::new();
         keys(

@@ -63,7 +63,7 @@ fn evaluate_reports_capability_and_constraints() {
     let acc = e.acceleration.expect("both motors rated");
     let s = d.sizing.as_ref().unwrap();
     let tr = capability::Transmission::from_sizing(s).unwrap();
-    let pm = d.physical.as_ref().unwrap();
+    let pm = d.model.physical().unwrap();
     let motors = d.motor_rotors();
     let plan = SamplingPlan::of(&d.objective);
     let mut ws = capability::CapabilityWorkspace::new(d.objective.samples);

@@ -463,7 +463,7 @@ fn xr4000_numbers() {
     // Holmberg's A(0, 0) with his own rate model: the fork, the wheel's yaw
     // (0) and J c_theta^2 for every rotor.
     let p = &with.caster;
-    let ph = &with.physical.as_ref().unwrap().data;
+    let ph = &with.model.physical().unwrap().data;
     let a = ph.joint_inertia(p, &MotorRotors::default());
     let want = 3.32e-3 + 2.72 * 0.0099 * 0.0099 + 4.78e-4 + 1.74e-5 + 7.11e-5 + 8.53e-5;
     assert!(rel(a[0][0], want) < 1e-14, "{} vs {want}", a[0][0]);
@@ -611,7 +611,7 @@ fn physical_sizing() {
     let path = common::root().join("problems/tidybot-class.json");
     let (_, d) = isocaster::spec::load(&path).unwrap();
     let s = d.sizing.as_ref().unwrap();
-    let pm = d.physical.as_ref().unwrap();
+    let pm = d.model.physical().unwrap();
     let p = &d.caster;
     let z = sizing::size_model(p, 4, s, Some(&pm.data));
     let n = 4.0;
@@ -742,7 +742,7 @@ fn motor_mounts_add_the_chassis_yaw_rate() {
             (motors.drive_chassis, motors.steer_chassis),
             (want_cd, want_cs)
         );
-        let pm = &d.physical.as_ref().unwrap().data;
+        let pm = &d.model.physical().unwrap().data;
         // The same machine with the motors as hand-written rotors.
         let hand = [
             Rotor {

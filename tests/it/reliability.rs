@@ -755,7 +755,7 @@ fn shipped_designs_take_the_fast_path() {
             continue;
         }
         let (pf, d) = isocaster::spec::load(&path).unwrap();
-        if d.physical.is_some() {
+        if d.model.physical().is_some() {
             // The physical model has no Schur complement and no refinement.
             continue;
         }

@@ -505,7 +505,7 @@ fn spec_facts_kinematic_turn_rate() {
     let (_, d) = isocaster::spec::load(&path).unwrap();
     let mut s = d.sizing.clone().unwrap();
     s.steer.turn_rate = TurnRate::Kinematic;
-    let pm = d.physical.as_ref().unwrap();
+    let pm = d.model.physical().unwrap();
     let z = sizing::size_model(&d.caster, 4, &s, Some(&pm.data));
     assert_eq!(
         (d.caster.b, s.drive.v_max, s.steer.gear_ratio()),
@@ -559,7 +559,7 @@ fn peak_at_speed_against_the_torque_speed_line() {
         .unwrap()
         .1;
     let mut signs = [0usize; 2];
-    for physical in [None, phys.physical.as_ref().map(|m| &m.data)] {
+    for physical in [None, phys.model.physical().map(|m| &m.data)] {
         for g_ratio in [3.0, 6.5, 12.0, 20.0, 40.0] {
             s.drive.stages = vec![g_ratio];
             s.steer.stages = vec![g_ratio * 4.0];

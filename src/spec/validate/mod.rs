@@ -188,7 +188,7 @@ impl ProblemFile {
                 ));
             }
         }
-        let (physical, cases) = self.validate_load_cases(file, physical, sizing.as_ref())?;
+        let physical = self.validate_load_cases(file, physical, sizing.as_ref())?;
         let limits = self.capability_limits(file, &o.metric, sizing.as_ref(), physical.as_ref())?;
         let geometry = match &self.geometry {
             Some(g) => Some(g.validate().map_err(|(k, m)| InputError::new(file, k, m))?),
@@ -209,8 +209,7 @@ impl ProblemFile {
             sizing,
             margin_min,
             limits,
-            physical,
-            cases,
+            model: physical.map_or(Model::Thesis, |pm| Model::Physical(Box::new(pm))),
             geometry,
         };
         if let Some(r) = &self.result {
@@ -294,13 +293,14 @@ impl ProblemFile {
     /// becomes a point mass at the chassis's centre of mass and height. Load
     /// cases are for the physical model only, without `sizing.payload`; at
     /// most [`MAX_LOAD_CASES`], unique plain names, each value in range. Returns
-    /// the physical model (the first case's with load cases) and the cases.
+    /// the physical model (the first case's data with load cases) holding
+    /// its cases.
     fn validate_load_cases(
         &self,
         file: &Path,
         physical: Option<PhysicalModel>,
         sizing: Option<&SizingSpec>,
-    ) -> Result<(Option<PhysicalModel>, Vec<LoadCase>), InputError> {
+    ) -> Result<Option<PhysicalModel>, InputError> {
         use crate::physical::{Body, MAX_INERTIA, MAX_LENGTH, MAX_MASS};
         let err = |k: String, m: String| InputError::new(file, k, m);
         let Some(specs) = &self.load_cases else {
@@ -326,7 +326,7 @@ impl ProblemFile {
                 });
                 pm
             });
-            return Ok((physical, Vec::new()));
+            return Ok(physical);
         };
         let Some(pm) = physical else {
             return Err(err(
@@ -433,11 +433,11 @@ impl ProblemFile {
                 }),
             });
         }
-        let first = PhysicalModel {
+        Ok(Some(PhysicalModel {
             spec: pm.spec,
             data: cases[0].physical,
-        };
-        Ok((Some(first), cases))
+            cases,
+        }))
     }
 
     /// Checks the design parameters and the `model`/`physical` keys
@@ -510,6 +510,7 @@ impl ProblemFile {
                 Ok(Some(PhysicalModel {
                     spec: spec.clone(),
                     data,
+                    cases: Vec::new(),
                 }))
             }
         }
