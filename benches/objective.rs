@@ -16,27 +16,27 @@ fn bench_objective(c: &mut Criterion) {
             "n4_k360_heading_translational",
             4,
             Steering::Heading,
-            Metric::Translational,
+            Metric::TRANSLATIONAL,
         ),
         (
             "n3_k360_heading_translational",
             3,
             Steering::Heading,
-            Metric::Translational,
+            Metric::TRANSLATIONAL,
         ),
         (
             "n7_k360_heading_translational_offgrid",
             7,
             Steering::Heading,
-            Metric::Translational,
+            Metric::TRANSLATIONAL,
         ),
         (
             "n4_k360_common_translational",
             4,
             Steering::Common,
-            Metric::Translational,
+            Metric::TRANSLATIONAL,
         ),
-        ("n4_k360_heading_full", 4, Steering::Heading, Metric::Full),
+        ("n4_k360_heading_full", 4, Steering::Heading, Metric::FULL),
     ];
     for &(name, n, steering, metric) in cases {
         let cfg = ObjectiveConfig {

@@ -14,7 +14,9 @@ use crate::capability::{self, assess, assess::DesignCapability};
 use crate::design::Design;
 use crate::design::{ModelKind, PhysicalModel};
 use crate::model::CasterParams;
-use crate::objective::{self, InertiaModel, Metric, ObjectiveValue, Steering, Workspace};
+use crate::objective::{
+    self, AccelerationMetric, InertiaModel, Metric, ObjectiveValue, Steering, Workspace,
+};
 use crate::opspace;
 use crate::physical::Equivalent;
 
@@ -73,9 +75,9 @@ pub struct Metrics {
 #[must_use]
 pub fn objective_unit(metric: Metric) -> &'static str {
     match metric {
-        Metric::Translational | Metric::Full => "",
-        Metric::LinearAcceleration => "s^2/m",
-        Metric::AngularAcceleration => "s^2/rad",
+        Metric::Condition(_) => "",
+        Metric::Acceleration(AccelerationMetric::Linear) => "s^2/m",
+        Metric::Acceleration(AccelerationMetric::Angular) => "s^2/rad",
     }
 }
 
@@ -676,13 +678,7 @@ fn second_metric(
         // The capability is in `s.capability` (needs_capability said so).
         return assess::objective_of(&cfg, &s.capability).map_or(f64::NAN, |v| v.objective);
     }
-    let same_kappa = matches!(
-        (d.objective.metric, metric),
-        (
-            Metric::LinearAcceleration | Metric::AngularAcceleration,
-            Metric::Translational
-        )
-    );
+    let same_kappa = d.objective.metric.is_acceleration() && metric == Metric::TRANSLATIONAL;
     if same_kappa {
         return kappa_objective;
     }

@@ -25,14 +25,10 @@ pub const DEFAULT_POINTS: usize = 11;
 /// `linear_acceleration`, `angular_acceleration` or `motor_torque`.
 #[must_use]
 pub fn criterion(name: &str) -> Option<Criterion> {
-    Some(match name {
-        "translational" => SecondObjective::Metric(Metric::Translational),
-        "full" => SecondObjective::Metric(Metric::Full),
-        "linear_acceleration" => SecondObjective::Metric(Metric::LinearAcceleration),
-        "angular_acceleration" => SecondObjective::Metric(Metric::AngularAcceleration),
-        "motor_torque" => SecondObjective::MotorTorque,
-        _ => return None,
-    })
+    match name {
+        "motor_torque" => Some(SecondObjective::MotorTorque),
+        _ => Metric::from_name(name).map(SecondObjective::Metric),
+    }
 }
 
 /// The name of a criterion as [`criterion`] reads it.

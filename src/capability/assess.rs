@@ -15,7 +15,7 @@ use super::design::{
 use super::rest::{self, AtRest};
 use super::tipping::Tipping;
 use crate::model::CasterParams;
-use crate::objective::{InertiaModel, Metric, ObjectiveConfig};
+use crate::objective::{AccelerationMetric, InertiaModel, Metric, ObjectiveConfig};
 use crate::physical;
 use crate::sizing::{ConstraintKind, Constraints};
 
@@ -311,9 +311,9 @@ pub fn objective_of(
     ws: &CapabilityWorkspace,
 ) -> Option<AccelerationObjective> {
     let values = match cfg.metric {
-        Metric::LinearAcceleration => ws.linear_min(),
-        Metric::AngularAcceleration => ws.angular_min(),
-        Metric::Translational | Metric::Full => return None,
+        Metric::Acceleration(AccelerationMetric::Linear) => ws.linear_min(),
+        Metric::Acceleration(AccelerationMetric::Angular) => ws.angular_min(),
+        Metric::Condition(_) => return None,
     };
     let (max, mean, worst) = crate::objective::max_mean_worst(values.iter().map(|&a| {
         if a.is_nan() || a <= 0.0 {

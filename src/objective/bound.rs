@@ -96,7 +96,7 @@ pub(super) fn refine_samples(
     use crate::exact::{Dd, kappa2, kappa3, schur_xy};
     let k = ws.samples;
     let il = Dd::from(1.0) / Dd::from(length);
-    let schur = chassis.is_none() && !matches!(cfg.metric, Metric::Full);
+    let schur = chassis.is_none() && cfg.metric.condition() == ConditionMetric::Translational;
     for q in 0..k {
         if !ws.flag[q] {
             continue;
@@ -150,8 +150,8 @@ pub(super) fn refine_samples(
                 }
             }
         }
-        ws.kappa[q] = match (cfg.metric, schur) {
-            (Metric::Full, _) => {
+        ws.kappa[q] = match (cfg.metric.condition(), schur) {
+            (ConditionMetric::Full, _) => {
                 let [xx, xy, xz, yy, yz, zz] = acc3;
                 kappa3(&[xx, xy, xz * il, yy, yz * il, zz * il * il])
             }

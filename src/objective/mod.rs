@@ -141,44 +141,113 @@ impl Kernel for PhysicalKernel {
     }
 }
 
-/// Which kinetic energy matrix the condition number is taken of (SPEC 2),
-/// or which acceleration capability is the objective (SPEC 8).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Metric {
+/// The condition numbers the sample loops compute (SPEC 2): which kinetic
+/// energy matrix `kappa` is taken of.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ConditionMetric {
     /// `kappa(Lambda_v,aug)`, the thesis's (4.19).
     #[default]
     Translational,
     /// `kappa(D Lambda_aug D)`, `D = diag(1, 1, 1/L)`.
     Full,
-    /// Per sample `1 / linear_min` [s^2/m] (SPEC 8); needs both motor
-    /// ratings. [`evaluate_model`] leaves the translational `kappa_k` for it;
-    /// the objective comes from [`crate::capability::assess`].
-    LinearAcceleration,
-    /// Per sample `1 / angular_min` [s^2/rad] (SPEC 8), as
-    /// [`Metric::LinearAcceleration`].
-    AngularAcceleration,
+}
+
+/// The acceleration capabilities an objective can be (SPEC 8): per sample
+/// the inverse of the guaranteed acceleration, computed by
+/// [`crate::capability::assess`] (needs both motor ratings).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AccelerationMetric {
+    /// `1 / linear_min` [s^2/m].
+    Linear,
+    /// `1 / angular_min` [s^2/rad].
+    Angular,
+}
+
+/// The objective's metric, `objective.metric` in files: a condition number
+/// (SPEC 2) or an acceleration capability (SPEC 8).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Metric {
+    /// A condition number of `Lambda`, computed by [`evaluate_model`].
+    Condition(ConditionMetric),
+    /// An acceleration capability; [`evaluate_model`] computes the
+    /// translational `kappa_k` beside it ([`Metric::condition`]).
+    Acceleration(AccelerationMetric),
+}
+
+impl Default for Metric {
+    fn default() -> Self {
+        Metric::TRANSLATIONAL
+    }
 }
 
 impl Metric {
+    /// `translational`: `kappa(Lambda_v,aug)` (4.19).
+    pub const TRANSLATIONAL: Metric = Metric::Condition(ConditionMetric::Translational);
+    /// `full`: `kappa(D Lambda_aug D)`.
+    pub const FULL: Metric = Metric::Condition(ConditionMetric::Full);
+    /// `linear_acceleration`: `1 / linear_min` [s^2/m].
+    pub const LINEAR_ACCELERATION: Metric = Metric::Acceleration(AccelerationMetric::Linear);
+    /// `angular_acceleration`: `1 / angular_min` [s^2/rad].
+    pub const ANGULAR_ACCELERATION: Metric = Metric::Acceleration(AccelerationMetric::Angular);
+    /// Every metric, in the order of the documentation.
+    pub const ALL: [Metric; 4] = [
+        Metric::TRANSLATIONAL,
+        Metric::FULL,
+        Metric::LINEAR_ACCELERATION,
+        Metric::ANGULAR_ACCELERATION,
+    ];
+
     /// The name as written in files.
     #[must_use]
     pub fn as_str(&self) -> &'static str {
         match self {
-            Metric::Translational => "translational",
-            Metric::Full => "full",
-            Metric::LinearAcceleration => "linear_acceleration",
-            Metric::AngularAcceleration => "angular_acceleration",
+            Metric::Condition(ConditionMetric::Translational) => "translational",
+            Metric::Condition(ConditionMetric::Full) => "full",
+            Metric::Acceleration(AccelerationMetric::Linear) => "linear_acceleration",
+            Metric::Acceleration(AccelerationMetric::Angular) => "angular_acceleration",
         }
+    }
+
+    /// The metric named `name` ([`Metric::as_str`]).
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Metric> {
+        Metric::ALL.into_iter().find(|m| m.as_str() == name)
     }
 
     /// Whether the metric is an acceleration capability (SPEC 8).
     #[must_use]
     pub fn is_acceleration(&self) -> bool {
-        matches!(
-            self,
-            Metric::LinearAcceleration | Metric::AngularAcceleration
-        )
+        matches!(self, Metric::Acceleration(_))
+    }
+
+    /// The condition number the sample loops compute for this metric: the
+    /// metric itself, or the translational one beside an acceleration
+    /// capability (reported, not minimised).
+    #[must_use]
+    pub fn condition(&self) -> ConditionMetric {
+        match self {
+            Metric::Condition(c) => *c,
+            Metric::Acceleration(_) => ConditionMetric::Translational,
+        }
+    }
+}
+
+impl Serialize for Metric {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+impl<'de> Deserialize<'de> for Metric {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        const NAMES: &[&str] = &[
+            "translational",
+            "full",
+            "linear_acceleration",
+            "angular_acceleration",
+        ];
+        let name = <std::borrow::Cow<'de, str>>::deserialize(d)?;
+        Metric::from_name(&name).ok_or_else(|| serde::de::Error::unknown_variant(&name, NAMES))
     }
 }
 
@@ -536,7 +605,7 @@ pub fn evaluate_model(
     match model {
         InertiaModel::Thesis => {
             let series = LambdaSeries::new(&WheelKernel::new(p));
-            let zz_min = dispatch(&series, cfg.metric, ws, length);
+            let zz_min = dispatch(&series, cfg.metric.condition(), ws, length);
             // Absolute error bound of the fast path's matrices (see
             // `ROUNDING`): a sample whose smallest eigenvalue is below
             // `threshold` may be off by more than `TOLERANCE` relative and
@@ -551,16 +620,14 @@ pub fn evaluate_model(
             let a_norm = ic.a11 + ic.hb + ic.a22 + 2.0 * ic.a33 + 2.0 * ic.rh2;
             let k_max = inverse_jacobian_bound(p);
             let ak = a_norm * k_max * k_max;
-            let delta = match cfg.metric {
-                Metric::Translational
-                | Metric::LinearAcceleration
-                | Metric::AngularAcceleration => {
+            let delta = match cfg.metric.condition() {
+                ConditionMetric::Translational => {
                     // The Schur complement `xx - xz^2 / zz` also carries the
                     // errors of `xz^2 / zz`, amplified where `zz` is small.
                     let schur = (xz * xz + yz * yz) / zz_min * (1.0 + zz / zz_min);
                     ROUNDING * n * (xx + yy + schur + ak)
                 }
-                Metric::Full => {
+                ConditionMetric::Full => {
                     let il = 1.0 / length;
                     ROUNDING
                         * n
@@ -576,7 +643,7 @@ pub fn evaluate_model(
             // `A_phys` once: for the kernel and for the error bound.
             let a = physical.joint_inertia(p, motors);
             let kernel = crate::physical::PhysicalKernel::new(p, &a, physical.lambda_chassis());
-            dispatch(&kernel, cfg.metric, ws, length);
+            dispatch(&kernel, cfg.metric.condition(), ws, length);
             // Absolute error bound of the fast path's matrices, as in the
             // thesis branch: the series' entries (each bounded by the sum
             // of its coefficients' magnitudes, 8-point DFT and evaluation
@@ -590,13 +657,11 @@ pub fn evaluate_model(
             let ak = a_norm * k_max * k_max;
             let n = betas.len() as f64;
             let sr = PHYSICAL_SERIES_ROUNDING;
-            let delta = match cfg.metric {
-                Metric::Translational
-                | Metric::LinearAcceleration
-                | Metric::AngularAcceleration => {
+            let delta = match cfg.metric.condition() {
+                ConditionMetric::Translational => {
                     ROUNDING * (n * (sr * (xx + yy + 2.0 * xy) + ak) + ch.xx.abs() + ch.yy.abs())
                 }
-                Metric::Full => {
+                ConditionMetric::Full => {
                     let il = 1.0 / length;
                     let series = xx + yy + 2.0 * xy + zz * il * il + 2.0 * (xz + yz) * il;
                     let chassis = ch.xx.abs()
@@ -617,7 +682,12 @@ pub fn evaluate_model(
 /// the workspace allows it, for the baseline x86-64 (SSE2) otherwise. The
 /// two give bit-identical results: the loops neither fuse multiply-adds nor
 /// reorder sums, so only the width of the vector registers differs.
-fn dispatch<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
+fn dispatch<K: Kernel>(
+    kernel: &K,
+    metric: ConditionMetric,
+    ws: &mut Workspace,
+    length: f64,
+) -> f64 {
     #[cfg(target_arch = "x86_64")]
     {
         if ws.vector_extensions && std::arch::is_x86_feature_detected!("avx2") {
@@ -631,19 +701,22 @@ fn dispatch<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f
 /// [`run`] compiled with AVX2 (every loop below it is inlined into it).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn run_avx2<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
+fn run_avx2<K: Kernel>(
+    kernel: &K,
+    metric: ConditionMetric,
+    ws: &mut Workspace,
+    length: f64,
+) -> f64 {
     run(kernel, metric, ws, length)
 }
 
 /// Runs the fast path; returns the smallest `zz` of `Lambda^E` met by the
 /// translational metric (infinite otherwise).
 #[inline(always)]
-fn run<K: Kernel>(kernel: &K, metric: Metric, ws: &mut Workspace, length: f64) -> f64 {
+fn run<K: Kernel>(kernel: &K, metric: ConditionMetric, ws: &mut Workspace, length: f64) -> f64 {
     match metric {
-        Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
-            translational(kernel, ws)
-        }
-        Metric::Full => {
+        ConditionMetric::Translational => translational(kernel, ws),
+        ConditionMetric::Full => {
             full(kernel, ws, length);
             f64::INFINITY
         }

@@ -55,24 +55,22 @@ pub fn kappa_reference_model(
 ) -> f64 {
     if let InertiaModel::Physical { .. } = model {
         let l = Sym3::from_matrix(&lambda_aug_model(p, betas, cfg, model, a));
-        return match cfg.metric {
-            Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
-                Sym2 {
-                    xx: l.xx,
-                    xy: l.xy,
-                    yy: l.yy,
-                }
-                .kappa()
+        return match cfg.metric.condition() {
+            ConditionMetric::Translational => Sym2 {
+                xx: l.xx,
+                xy: l.xy,
+                yy: l.yy,
             }
-            Metric::Full => l.scaled(cfg.characteristic_length.unwrap_or(p.h)).kappa(),
+            .kappa(),
+            ConditionMetric::Full => l.scaled(cfg.characteristic_length.unwrap_or(p.h)).kappa(),
         };
     }
     let phis: Vec<f64> = betas.iter().map(|&b| cfg.steering_angle(a, b)).collect();
-    match cfg.metric {
-        Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
+    match cfg.metric.condition() {
+        ConditionMetric::Translational => {
             opspace::Sym2::from_matrix(&opspace::lambda_v_aug(p, betas, &phis)).kappa()
         }
-        Metric::Full => Sym3::from_matrix(&opspace::lambda_aug(p, betas, &phis))
+        ConditionMetric::Full => Sym3::from_matrix(&opspace::lambda_aug(p, betas, &phis))
             .scaled(cfg.characteristic_length.unwrap_or(p.h))
             .kappa(),
     }

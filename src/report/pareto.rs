@@ -13,7 +13,7 @@ use crate::plot;
 #[must_use]
 pub fn criterion_label(c: Criterion) -> String {
     let what = match c {
-        SecondObjective::Metric(Metric::Translational | Metric::Full) => "κ objective",
+        SecondObjective::Metric(Metric::Condition(_)) => "κ objective",
         SecondObjective::Metric(_) => "1 / capability",
         SecondObjective::MotorTorque => "peak torque / rating",
     };
@@ -26,11 +26,7 @@ pub fn criterion_label(c: Criterion) -> String {
 /// The smallest value criterion `c` can take where one is known: a
 /// condition number is at least 1.
 fn floor(c: Criterion) -> Option<f64> {
-    matches!(
-        c,
-        SecondObjective::Metric(Metric::Translational | Metric::Full)
-    )
-    .then_some(1.0)
+    matches!(c, SecondObjective::Metric(Metric::Condition(_))).then_some(1.0)
 }
 
 /// `pareto.svg` of `front`, titled `title`.

@@ -75,7 +75,7 @@ fn check(
     // large against the matrix at the small-`b`, small-`r` corner of the
     // domain, where it refines well-conditioned samples too (by design):
     // `full` is held to the fast path by `ordinary_designs_stay_on_the_fast_path`.
-    let ordinary = |kappa: f64| kappa < ORDINARY && cfg.metric == Metric::Translational;
+    let ordinary = |kappa: f64| kappa < ORDINARY && cfg.metric == Metric::TRANSLATIONAL;
     for (q, &x) in kap.iter().enumerate() {
         let r = kappa_reference_model(p, betas, cfg, model, cfg.angle(q));
         prop_assert!(
@@ -134,7 +134,7 @@ proptest! {
         m in prop::collection::vec(0usize..360, 8),
         k in prop::sample::select(vec![1usize, 7, 36, 360]),
         steering in prop::sample::select(vec![Steering::Heading, Steering::Common]),
-        metric in prop::sample::select(vec![Metric::Translational, Metric::Full]),
+        metric in prop::sample::select(vec![Metric::TRANSLATIONAL, Metric::FULL]),
         length in prop::option::of(0.05..1.0f64),
     ) {
         let b = betas(kind, n, k, &r, &m);
@@ -151,7 +151,7 @@ proptest! {
         m in prop::collection::vec(0usize..360, 8),
         k in prop::sample::select(vec![1usize, 7, 36, 360]),
         steering in prop::sample::select(vec![Steering::Heading, Steering::Common]),
-        metric in prop::sample::select(vec![Metric::Translational, Metric::Full]),
+        metric in prop::sample::select(vec![Metric::TRANSLATIONAL, Metric::FULL]),
         length in prop::option::of(0.05..1.0f64),
     ) {
         let mut rng = Rng(seed);
@@ -248,7 +248,7 @@ fn mirror_pairs_on_and_off() {
         let b0 = 0.4321;
         let m = 97;
         let betas = [b0, TAU * m as f64 / k as f64 - b0 + shift, 2.0, 4.4];
-        for metric in [Metric::Translational, Metric::Full] {
+        for metric in [Metric::TRANSLATIONAL, Metric::FULL] {
             check(
                 &p,
                 &betas,
@@ -291,7 +291,7 @@ fn ordinary_designs_stay_on_the_fast_path() {
         let k = [36, 360][case / 2 % 2];
         let b = betas(placement, n, k, &r, &[]);
         for steering in [Steering::Heading, Steering::Common] {
-            for metric in [Metric::Translational, Metric::Full] {
+            for metric in [Metric::TRANSLATIONAL, Metric::FULL] {
                 let cfg = config(metric, steering, k, None);
                 let mut ws = Workspace::new(k);
                 objective::evaluate_model(&p, &b, &cfg, &model, &mut ws);

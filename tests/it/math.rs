@@ -234,13 +234,13 @@ fn kappa_literal(p: &CasterParams, betas: &[f64], cfg: &ObjectiveConfig, a: f64)
         l3 += lambda_literal(&j, &am);
     }
     match cfg.metric {
-        Metric::Translational => kappa2(&lv),
-        Metric::Full => {
+        Metric::TRANSLATIONAL => kappa2(&lv),
+        Metric::FULL => {
             let l = cfg.characteristic_length.unwrap_or(p.h);
             let d = Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, 1.0 / l));
             kappa3(&(d * l3 * d))
         }
-        Metric::LinearAcceleration | Metric::AngularAcceleration => {
+        Metric::LINEAR_ACCELERATION | Metric::ANGULAR_ACCELERATION => {
             unreachable!("not a condition-number metric")
         }
     }
@@ -789,7 +789,7 @@ proptest! {
         offset in 0.0..TAU,
         k in prop::sample::select(vec![1usize, 7, 36, 360]),
     ) {
-        let cfg = cfg_of(Metric::Translational, Steering::Common, k);
+        let cfg = cfg_of(Metric::TRANSLATIONAL, Steering::Common, k);
         for betas in [
             model::polar_angles(n),
             model::polar_angles(n).iter().map(|b| b + offset).collect(),
@@ -812,7 +812,7 @@ proptest! {
 fn non_isotropic_configurations() {
     let p = CasterParams::thesis();
     let k = 360;
-    let cfg = cfg_of(Metric::Translational, Steering::Common, k);
+    let cfg = cfg_of(Metric::TRANSLATIONAL, Steering::Common, k);
     let kap = kappas_of(&p, &[0.0, PI], &cfg);
     let max = kap.iter().copied().fold(0.0, f64::max);
     assert!(max > 1.0 + 1e-3, "two wheels at 180 deg: kappa_max {max}");
@@ -823,7 +823,7 @@ fn non_isotropic_configurations() {
             "sample {q}: {x} vs single wheel {single}"
         );
     }
-    let full = cfg_of(Metric::Full, Steering::Common, k);
+    let full = cfg_of(Metric::FULL, Steering::Common, k);
     for betas in [vec![0.0, FRAC_PI_2], model::polar_angles(3)] {
         let kap = kappas_of(&p, &betas, &full);
         let max = kap.iter().copied().fold(0.0, f64::max);
@@ -877,7 +877,7 @@ proptest! {
         grid in prop::collection::vec(0usize..360, 8),
         k in prop::sample::select(vec![1usize, 7, 36, 360]),
         steering in prop::sample::select(vec![Steering::Heading, Steering::Common]),
-        metric in prop::sample::select(vec![Metric::Translational, Metric::Full]),
+        metric in prop::sample::select(vec![Metric::TRANSLATIONAL, Metric::FULL]),
         length in prop::option::of(0.05..1.0f64),
         w_max in 0.0..2.0f64,
         w_mean in 0.0..2.0f64,
@@ -894,7 +894,7 @@ proptest! {
         let mut ws = Workspace::new(k);
         // Dirty the workspace with another design and the other settings first.
         let decoy = ObjectiveConfig {
-            metric: if metric == Metric::Full { Metric::Translational } else { Metric::Full },
+            metric: if metric == Metric::FULL { Metric::TRANSLATIONAL } else { Metric::FULL },
             steering: if steering == Steering::Heading { Steering::Common } else { Steering::Heading },
             ..cfg
         };
@@ -933,7 +933,7 @@ fn objective_summary_default_weights() {
     assert_eq!((cfg.w_max, cfg.w_mean, cfg.samples), (0.5, 0.5, 360));
     assert_eq!(
         (cfg.metric, cfg.steering),
-        (Metric::Translational, Steering::Heading)
+        (Metric::TRANSLATIONAL, Steering::Heading)
     );
     let mut ws = Workspace::new(360);
     let v = objective::evaluate(&p, &model::polar_angles(4), &cfg, &mut ws);
@@ -1056,7 +1056,7 @@ fn thesis_single_wheel_mirror_about_90_degrees() {
     let kap = kappas_of(
         &p,
         &[0.0],
-        &cfg_of(Metric::Translational, Steering::Common, 360),
+        &cfg_of(Metric::TRANSLATIONAL, Steering::Common, 360),
     );
     for q in 0..360 {
         let mirror = (540 - q) % 360; // pi - phi

@@ -247,3 +247,38 @@ fn motor_names_reach_motors_md_as_text() {
     let bars = row.matches('|').count() - row.matches("\\|").count();
     assert_eq!(bars, 11, "{row}");
 }
+
+/// `objective.metric` keeps its four file names through the split into
+/// condition-number and acceleration metrics (issue 19 item 3): each name
+/// reads back to its metric and writes back to itself, only the acceleration
+/// ones are acceleration metrics, the condition number the sample loops
+/// compute is the metric's own or the translational one, and a wrong name is
+/// one line naming the key and the names there are.
+#[test]
+fn metric_names_read_and_write_back_and_a_wrong_one_is_named() {
+    use isocaster::objective::{ConditionMetric, Metric};
+    let names = [
+        ("translational", false, ConditionMetric::Translational),
+        ("full", false, ConditionMetric::Full),
+        ("linear_acceleration", true, ConditionMetric::Translational),
+        ("angular_acceleration", true, ConditionMetric::Translational),
+    ];
+    for (name, acc, cond) in names {
+        let m: Metric = serde_json::from_value(json!(name)).unwrap();
+        assert_eq!(m.as_str(), name);
+        assert_eq!(serde_json::to_value(m).unwrap(), json!(name));
+        assert_eq!(m.is_acceleration(), acc, "{name}");
+        assert_eq!(m.condition(), cond, "{name}");
+    }
+    assert_eq!(Metric::ALL.map(|m| m.as_str()), names.map(|n| n.0));
+    let dir = tempfile::tempdir().unwrap();
+    let f = tidybot(dir.path(), "metric.json", |v| {
+        v["objective"]["metric"] = json!("lineal_acceleration");
+    });
+    let err = one_line(
+        &["evaluate", f.to_str().unwrap()],
+        "expected one of `translational`, `full`, `linear_acceleration`, `angular_acceleration`",
+    );
+    assert!(err.contains("objective.metric"), "{err}");
+    assert!(err.contains("lineal_acceleration"), "{err}");
+}

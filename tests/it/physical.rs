@@ -493,9 +493,9 @@ fn physical_objective_matches_reference() {
         };
         let cfg = ObjectiveConfig {
             metric: if case % 2 == 0 {
-                Metric::Translational
+                Metric::TRANSLATIONAL
             } else {
-                Metric::Full
+                Metric::FULL
             },
             steering: if case % 4 < 2 {
                 Steering::Heading

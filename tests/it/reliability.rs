@@ -59,7 +59,7 @@ const REFERENCE: [(f64, [f64; 5]); 2] = [
 #[test]
 fn kappa_at_tiny_offsets_matches_the_high_precision_reference() {
     for (b, want) in REFERENCE {
-        let k = kappas(b, 36, Metric::Translational);
+        let k = kappas(b, 36, Metric::TRANSLATIONAL);
         for (i, w) in want.iter().enumerate() {
             let got = k[i];
             assert!(
@@ -117,9 +117,9 @@ fn fast_path_agrees_with_double_double_across_the_domain() {
         }
         let cfg = ObjectiveConfig {
             metric: if cases % 2 == 0 {
-                Metric::Translational
+                Metric::TRANSLATIONAL
             } else {
-                Metric::Full
+                Metric::FULL
             },
             steering: if cases % 5 == 0 {
                 Steering::Common
@@ -771,7 +771,7 @@ fn shipped_designs_take_the_fast_path() {
             c
         };
         for caster in [d.caster, corner(0), corner(1)] {
-            for metric in [Metric::Translational, Metric::Full] {
+            for metric in [Metric::TRANSLATIONAL, Metric::FULL] {
                 let cfg = ObjectiveConfig {
                     metric,
                     ..d.objective
