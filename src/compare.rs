@@ -50,7 +50,7 @@ pub struct Candidate {
     pub feasible: bool,
 }
 
-/// Ranks evaluated candidates ([`crate::sizing::feasible_first`]: feasible
+/// Ranks evaluated candidates ([`crate::constraint::feasible_first`]: feasible
 /// ones by objective, infeasible ones by total violation); ties keep the
 /// order given.
 #[must_use]
@@ -58,7 +58,7 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
     let mut order: Vec<usize> = (0..items.len()).collect();
     order.sort_by(|&i, &j| {
         let (a, b) = (&items[i].1, &items[j].1);
-        crate::sizing::feasible_first(rank_key(a), rank_key(b)).then(i.cmp(&j))
+        crate::constraint::feasible_first(rank_key(a), rank_key(b)).then(i.cmp(&j))
     });
     let best = order
         .first()
@@ -123,12 +123,12 @@ pub fn rank(items: Vec<(String, Evaluation)>) -> Vec<Candidate> {
 }
 
 /// `(feasible, objective, violation)` of an evaluation, the key of
-/// [`crate::sizing::feasible_first`].
+/// [`crate::constraint::feasible_first`].
 fn rank_key(e: &Evaluation) -> (bool, f64, f64) {
     let violation = e
         .constraints
         .iter()
-        .map(|c| crate::sizing::violation(c.value))
+        .map(|c| crate::constraint::violation(c.value))
         .sum();
     (e.feasible, e.metrics.objective, violation)
 }

@@ -23,11 +23,12 @@ use crate::physical::Equivalent;
 fn is_thesis(m: &ModelKind) -> bool {
     *m == ModelKind::Thesis
 }
+use crate::constraint::{ConstraintKind, ConstraintReport, Constraints};
 use crate::footprint::Geometry;
-use crate::sizing::{self, ConstraintKind, ConstraintReport, Constraints, Sizing};
+use crate::sizing::{self, Sizing};
 use crate::stability;
 
-pub use crate::sizing::FEASIBILITY_TOL;
+pub use crate::constraint::FEASIBILITY_TOL;
 
 /// Relative spread of the condition number over the samples below which a
 /// curve counts as constant ([`Metrics::constant`]): far above round-off
@@ -461,11 +462,11 @@ pub struct Deciding {
     /// The case with the largest objective.
     pub objective: usize,
     /// Per [`ConstraintKind::index`], the case with the largest `g`.
-    pub constraints: [usize; sizing::CONSTRAINT_KINDS],
+    pub constraints: [usize; crate::constraint::CONSTRAINT_KINDS],
 }
 
 impl Assessed {
-    /// Feasible: every constraint [`sizing::satisfied`] and the objective a
+    /// Feasible: every constraint [`constraint::satisfied`] and the objective a
     /// finite number (a design whose objective is not is never feasible).
     #[must_use]
     pub fn feasible(&self) -> bool {
@@ -494,7 +495,7 @@ pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -
     let mut best: Option<Assessed> = None;
     let mut deciding = Deciding {
         objective: 0,
-        constraints: [0; sizing::CONSTRAINT_KINDS],
+        constraints: [0; crate::constraint::CONSTRAINT_KINDS],
     };
     for (i, case) in d.model.cases().iter().enumerate() {
         let a = assess_case(d, Some(&case.physical), goal, with_capability, s);

@@ -39,6 +39,7 @@
 pub mod capability;
 pub mod catalogue;
 pub mod compare;
+pub mod constraint;
 pub mod design;
 pub mod dynamics;
 pub mod error;

@@ -14,10 +14,10 @@ use super::design::{
 };
 use super::rest::{self, AtRest};
 use super::tipping::Tipping;
+use crate::constraint::{ConstraintKind, Constraints};
 use crate::model::CasterParams;
 use crate::objective::{AccelerationMetric, InertiaModel, Metric, ObjectiveConfig};
 use crate::physical;
-use crate::sizing::{ConstraintKind, Constraints};
 
 /// The limits a design's per-sample values are held to: the capability
 /// constraints (`constraints` block, SPEC 8, 11.3) and the

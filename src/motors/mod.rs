@@ -45,11 +45,10 @@ use std::fmt::Write as _;
 use serde_json::{Value, json};
 
 use crate::catalogue::{LinePoints, MotorLine, MotorSpec};
+use crate::constraint::{ConstraintKind, Constraints};
 use crate::format;
 use crate::model::CasterParams;
-use crate::sizing::{
-    ConstraintKind, Constraints, MotorSizing, Sizing, SizingSpec, TurnRate, kinematic_steering_rate,
-};
+use crate::sizing::{MotorSizing, Sizing, SizingSpec, TurnRate, kinematic_steering_rate};
 
 mod markdown;
 

@@ -25,7 +25,7 @@
 
 use super::Job;
 use super::problem::Scratch;
-use crate::sizing::ConstraintKind;
+use crate::constraint::ConstraintKind;
 
 /// A constraint counts as active when `g >= -ACTIVE_TOL` (`g` is relative).
 pub const ACTIVE_TOL: f64 = 1e-6;

@@ -317,7 +317,7 @@ fn decide(
             (None, None) => Ordering::Equal,
             (None, Some(_)) => Ordering::Less,
             (Some(_), None) => Ordering::Greater,
-            (Some(x), Some(y)) => crate::sizing::feasible_first(x, y),
+            (Some(x), Some(y)) => crate::constraint::feasible_first(x, y),
         }
         .then(a.0.cmp(&b.0))
     });
@@ -580,7 +580,7 @@ fn best_finished(outcome: &[Option<Outcome>]) -> Option<Assessment> {
             Some(Outcome::Finished(r, _)) => Some(r.best().assessment),
             _ => None,
         })
-        .min_by(|a, b| crate::sizing::feasible_first(a.rank_key(), b.rank_key()))
+        .min_by(|a, b| crate::constraint::feasible_first(a.rank_key(), b.rank_key()))
 }
 
 /// The plan's result from every combination's outcome.

@@ -178,7 +178,7 @@ pub fn run_plan(plan: &Plan, shared: &JobMonitor) -> PlanResult {
 
 /// Runs every job of `plan` in parallel (each job's starts in parallel
 /// too) and chooses the best of the finished ones
-/// ([`crate::sizing::feasible_first`]), ties in combination order. Deterministic: each job is,
+/// ([`crate::constraint::feasible_first`]), ties in combination order. Deterministic: each job is,
 /// and the choice depends only on their results. Interrupted, it ranks only
 /// the combinations whose every start ran to its end; the chosen one is the
 /// best of them, or (none finished) the best so far of the interrupted ones,
@@ -226,7 +226,7 @@ fn ties_in_order(mut ranked: Vec<usize>, results: &[JobResult]) -> Vec<usize> {
 }
 
 /// The plan's result from every combination's result and status: the
-/// finished ones ranked ([`crate::sizing::feasible_first`], ties in
+/// finished ones ranked ([`crate::constraint::feasible_first`], ties in
 /// combination order; the feasible ones within [`TIE`] of the best in
 /// combination order too), then the skipped ones in combination order, then
 /// the others (interrupted, not run). The chosen one is the best finished,
@@ -243,7 +243,7 @@ pub(crate) fn rank(
             &results[*i].best().assessment,
             &results[*j].best().assessment,
         );
-        crate::sizing::feasible_first(a.rank_key(), b.rank_key()).then(i.cmp(j))
+        crate::constraint::feasible_first(a.rank_key(), b.rank_key()).then(i.cmp(j))
     };
     let of = |st: RunStatus| -> Vec<usize> {
         let mut v: Vec<usize> = (0..results.len()).filter(|&i| status[i] == st).collect();

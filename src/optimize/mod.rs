@@ -283,12 +283,12 @@ fn assemble(
     }
 }
 
-/// The best start by [`crate::sizing::feasible_first`]; ties go to the
+/// The best start by [`crate::constraint::feasible_first`]; ties go to the
 /// earlier start.
 pub(crate) fn choose_best(starts: &[StartResult]) -> usize {
     let mut best = 0;
     for (i, s) in starts.iter().enumerate() {
-        let worse = crate::sizing::feasible_first(
+        let worse = crate::constraint::feasible_first(
             s.assessment.rank_key(),
             starts[best].assessment.rank_key(),
         );

@@ -19,10 +19,10 @@ use rand::Rng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use super::Job;
+use crate::constraint::{CONSTRAINT_KINDS, Constraints, FEASIBILITY_TOL};
 use crate::design::Design;
 use crate::evaluate;
 use crate::model::CasterParams;
-use crate::sizing::{CONSTRAINT_KINDS, Constraints, FEASIBILITY_TOL};
 
 /// Cost offset of every infeasible design.
 pub const INFEASIBLE: f64 = 1e9;
@@ -48,7 +48,7 @@ pub struct Assessment {
 
 impl Assessment {
     /// `(feasible, objective, violation)`, the key of
-    /// [`crate::sizing::feasible_first`].
+    /// [`crate::constraint::feasible_first`].
     #[must_use]
     pub fn rank_key(&self) -> (bool, f64, f64) {
         (self.feasible, self.objective, self.violation)

@@ -352,7 +352,7 @@ fn pareto_points_agree_with_evaluate() {
 #[test]
 fn the_feasibility_tolerance_is_one_rule_at_its_boundary() {
     use isocaster::optimize::{Job, Overrides, problem::assess_design};
-    assert_eq!(isocaster::sizing::FEASIBILITY_TOL, 0.0);
+    assert_eq!(isocaster::constraint::FEASIBILITY_TOL, 0.0);
     let t = tempfile::tempdir().unwrap();
     let dir = t.path();
     let src = root().join("problems/thesis-four-wheel.json");
@@ -391,7 +391,7 @@ fn the_feasibility_tolerance_is_one_rule_at_its_boundary() {
 /// `compare` is given them in; and the rule itself on plain keys.
 #[test]
 fn infeasible_designs_rank_by_violation() {
-    use isocaster::sizing::feasible_first;
+    use isocaster::constraint::feasible_first;
     use std::cmp::Ordering::{Equal, Greater, Less};
     assert_eq!(feasible_first((true, 5.0, 0.0), (false, 1.0, 0.1)), Less);
     assert_eq!(feasible_first((true, 1.0, 0.0), (true, 2.0, 0.0)), Less);

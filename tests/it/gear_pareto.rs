@@ -7,8 +7,8 @@ use crate::common::*;
 use std::path::{Path, PathBuf};
 
 use isocaster::capability::{self, ModelSymmetry, SamplingPlan, tipping};
+use isocaster::constraint::{CONSTRAINT_KINDS, ConstraintKind};
 use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
-use isocaster::sizing::{CONSTRAINT_KINDS, ConstraintKind};
 use isocaster::{evaluate, pareto, physical, spec};
 
 fn rel(a: f64, b: f64) -> f64 {

@@ -4,11 +4,10 @@
 use std::f64::consts::{PI, TAU};
 
 use isocaster::CasterParams;
+use isocaster::constraint::{ConstraintKind, Constraints};
 use isocaster::model::polar_angles;
 use isocaster::motors;
-use isocaster::sizing::{
-    self, ConstraintKind, Constraints, LoadSharing, MotorRating, SizingSpec, size,
-};
+use isocaster::sizing::{self, LoadSharing, MotorRating, SizingSpec, size};
 use isocaster::stability::{
     convex_hull, largest_gap, signed_distance, stability_margin, stability_margin_reference,
 };

@@ -15,7 +15,7 @@ pub const FROM_SEARCH: f64 = 0.1;
 /// its neighbour's, which are near its own, instead of from zero.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Duals {
-    pub lambda: [f64; crate::sizing::CONSTRAINT_KINDS],
+    pub lambda: [f64; crate::constraint::CONSTRAINT_KINDS],
     pub rho: f64,
 }
 
@@ -23,7 +23,7 @@ impl Default for Duals {
     /// No multipliers, `rho = 10`: the start of a polish after a search.
     fn default() -> Self {
         Duals {
-            lambda: [0.0; crate::sizing::CONSTRAINT_KINDS],
+            lambda: [0.0; crate::constraint::CONSTRAINT_KINDS],
             rho: 10.0,
         }
     }
