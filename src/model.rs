@@ -164,6 +164,61 @@ pub const PARAM_NAMES: [&str; 8] = {
     n
 };
 
+/// Which parameters of [`PARAMS`] the physical model takes.
+#[derive(Clone, Copy)]
+enum InPhysical {
+    /// The ones it uses ([`Param::physical`]).
+    Used,
+    /// The ones it checks: those it uses, and those with a default, which
+    /// always hold a value (`w`, unused there but checked); `m3` is refused
+    /// instead.
+    Checked,
+}
+
+const fn takes(p: &Param, which: InPhysical) -> bool {
+    match which {
+        InPhysical::Used => p.physical,
+        InPhysical::Checked => p.physical || p.default.is_some(),
+    }
+}
+
+/// How many rows of [`PARAMS`] `which` takes.
+const fn count_params(which: InPhysical) -> usize {
+    let (mut i, mut n) = (0, 0);
+    while i < PARAMS.len() {
+        if takes(&PARAMS[i], which) {
+            n += 1;
+        }
+        i += 1;
+    }
+    n
+}
+
+/// The names of the rows of [`PARAMS`] that `which` takes, in order.
+const fn names_in_physical<const N: usize>(which: InPhysical) -> [&'static str; N] {
+    let mut out = [""; N];
+    let (mut i, mut n) = (0, 0);
+    while i < PARAMS.len() {
+        if takes(&PARAMS[i], which) {
+            out[n] = PARAMS[i].name;
+            n += 1;
+        }
+        i += 1;
+    }
+    out
+}
+
+/// The design parameters the physical model uses, the ones that can be free
+/// there (the rows of [`PARAMS`] with [`Param::physical`]).
+pub const PHYSICAL_VARIABLES: [&str; count_params(InPhysical::Used)] =
+    names_in_physical(InPhysical::Used);
+
+/// The design parameters the physical model checks: the ones it uses and
+/// `w`, which has a default (so always a value) though only the thesis's
+/// model uses it.
+pub const PHYSICAL_PARAMS: [&str; count_params(InPhysical::Checked)] =
+    names_in_physical(InPhysical::Checked);
+
 /// The row of [`PARAMS`] named `name`.
 #[must_use]
 pub fn param(name: &str) -> Option<&'static Param> {

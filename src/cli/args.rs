@@ -15,26 +15,73 @@ use isocaster::spec::SolverName;
 use isocaster::sweep::{Axis, SweepMetric};
 
 /// Design omnidirectional mobile bases driven by powered caster wheels.
-///
-/// isocaster evaluates and optimises the dynamic isotropy of a base (the
-/// condition number of its operational-space kinetic energy matrix over
-/// steering angles), sizes its drive and steering motors, and exports motor
-/// specifications. Files are JSON, every key described in docs/FILES.md;
-/// `isocaster init FILE` writes a complete problem file to start from. Every
-/// command but `init` and `reproduce` takes a design, problem or result file.
-///
-/// Limits: files up to 16 MiB, 2-64 wheels, up to 100000 samples, 1000
-/// restarts, 1e9 iterations, 10000 particles; lengths in [1e-6, 100] m,
-/// masses in [1e-6, 1e6] kg, ratios of lengths up to 1e6, of masses 1e9.
-/// SIGINT, SIGTERM and SIGHUP stop `optimize` (best design so far written;
-/// a motor choice ranks only the combinations that finished), `pareto`
-/// (finished points written), `sweep` and `simulate` (partial output
-/// discarded); each exits 1.
 #[derive(Debug, Parser)]
-#[command(name = "isocaster", version, propagate_version = true)]
+#[command(name = "isocaster", version, propagate_version = true, long_about = cli_long_about())]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+}
+
+/// A limit as the help writes it: `1e9`, `1e-6`, `100`.
+fn compact(v: f64) -> String {
+    if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// `isocaster --help`: the limits come from the constants that enforce
+/// them, so the text cannot drift from the checks.
+fn cli_long_about() -> String {
+    use isocaster::model::{LENGTH_RANGE, MASS_RANGE, MAX_MASS_RATIO, MAX_RATIO};
+    use isocaster::spec::{MAX_ITERATIONS, MAX_POPULATION, MAX_RESTARTS, MAX_SAMPLES, MAX_WHEELS};
+    format!(
+        "Design omnidirectional mobile bases driven by powered caster wheels.\n\n\
+         isocaster evaluates and optimises the dynamic isotropy of a base (the \
+         condition number of its operational-space kinetic energy matrix over \
+         steering angles), sizes its drive and steering motors, and exports motor \
+         specifications. Files are JSON, every key described in docs/FILES.md; \
+         `isocaster init FILE` writes a complete problem file to start from. Every \
+         command but `init` and `reproduce` takes a design, problem or result file.\n\n\
+         Limits: files up to {} MiB, 2-{MAX_WHEELS} wheels, up to {MAX_SAMPLES} samples, \
+         {MAX_RESTARTS} restarts, {} iterations, {MAX_POPULATION} particles; lengths in \
+         [{}, {}] m, masses in [{}, {}] kg, ratios of lengths up to {}, of masses {}. \
+         SIGINT, SIGTERM and SIGHUP stop `optimize` (best design so far written; a \
+         motor choice ranks only the combinations that finished), `pareto` (finished \
+         points written), `sweep` and `simulate` (partial output discarded); each \
+         exits 1.",
+        isocaster::input::MAX_FILE_BYTES >> 20,
+        compact(MAX_ITERATIONS as f64),
+        compact(LENGTH_RANGE[0]),
+        compact(LENGTH_RANGE[1]),
+        compact(MASS_RANGE[0]),
+        compact(MASS_RANGE[1]),
+        compact(MAX_RATIO),
+        compact(MAX_MASS_RATIO),
+    )
+}
+
+/// `isocaster optimize --help`, its limits from the constants that enforce
+/// them.
+fn optimize_long_about() -> String {
+    use isocaster::spec::{MAX_ITERATIONS, MAX_POPULATION, MAX_RESTARTS};
+    format!(
+        "Optimise a problem: find the best feasible design within its bounds \
+         (`optimise` is accepted too).\n\n\
+         Runs `solver.restarts` independent starts in parallel (seeded from the job \
+         seed, so the same problem and seed give the same result whatever the number \
+         of threads), polishes each best onto its active constraints, and writes \
+         DIR/result.json (the best design as a design file plus a `result` block), \
+         history.csv, motors.md, motors.csv, cnpp.svg and convergence.svg (and \
+         removes those of an earlier run that this one does not write). Ctrl-C, \
+         SIGTERM or SIGHUP stops the job and writes the best design of the starts \
+         that ran, marked `interrupted`. Limits: solver.restarts <= {MAX_RESTARTS}, \
+         solver.iterations <= {}, solver.population <= {MAX_POPULATION}. Exit 0 when \
+         a feasible design was found, 1 when none was (the least infeasible is \
+         written) or the job was interrupted, 2 on bad input.",
+        compact(MAX_ITERATIONS as f64),
+    )
 }
 
 /// Output format of a comparison.
@@ -65,20 +112,7 @@ pub enum SheetFormat {
 pub enum Command {
     /// Optimise a problem: find the best feasible design within its bounds
     /// (`optimise` is accepted too).
-    ///
-    /// Runs `solver.restarts` independent starts in parallel (seeded from the
-    /// job seed, so the same problem and seed give the same result whatever
-    /// the number of threads), polishes each best onto its active
-    /// constraints, and writes DIR/result.json (the best design as a design
-    /// file plus a `result` block), history.csv, motors.md, motors.csv,
-    /// cnpp.svg and convergence.svg (and removes those of an earlier run that
-    /// this one does not write). Ctrl-C, SIGTERM or SIGHUP stops the job and
-    /// writes the best design of the starts that ran, marked `interrupted`.
-    /// Limits: solver.restarts <= 1000, solver.iterations <= 1e9,
-    /// solver.population <= 10000. Exit 0 when a feasible
-    /// design was found, 1 when none was (the least infeasible is written) or
-    /// the job was interrupted, 2 on bad input.
-    #[command(alias = "optimise")]
+    #[command(alias = "optimise", long_about = optimize_long_about())]
     Optimize(OptimizeArgs),
     /// Evaluate a design: condition numbers over steering angles, motor
     /// sizing, stability margin and constraints.

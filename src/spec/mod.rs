@@ -75,13 +75,7 @@ fn is_thesis(m: &ModelKind) -> bool {
 /// Longest `description` accepted [characters].
 pub const MAX_DESCRIPTION: usize = 10_000;
 
-/// The design parameters that the physical model uses (`m3` is the
-/// thesis's base share, replaced by `physical.chassis`).
-pub const PHYSICAL_PARAMS: [&str; 7] = ["b", "r", "h", "t", "w", "m1", "m2"];
-
-/// The design parameters that can be free in the physical model (`w` is
-/// only the thesis's link-3 width).
-pub const PHYSICAL_VARIABLES: [&str; 6] = ["b", "r", "h", "t", "m1", "m2"];
+pub use crate::model::{PHYSICAL_PARAMS, PHYSICAL_VARIABLES};
 
 /// `wheels`: how many identical modules and where.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

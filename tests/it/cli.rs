@@ -1360,3 +1360,35 @@ fn init_failures_name_the_target_and_exit_2() {
     use std::os::unix::fs::FileTypeExt;
     assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
 }
+
+/// The limits in `--help` are the ones the checks enforce (issue 19 item 5:
+/// written from the constants, not typed again).
+#[test]
+fn help_limits_are_the_enforced_constants() {
+    use isocaster::model::{LENGTH_RANGE, MASS_RANGE};
+    use isocaster::spec::{MAX_POPULATION, MAX_RESTARTS, MAX_SAMPLES, MAX_WHEELS};
+    let top = crate::common::stdout(&crate::common::run(&["--help"]));
+    for want in [
+        format!("2-{MAX_WHEELS} wheels"),
+        format!("up to {MAX_SAMPLES} samples"),
+        format!("{MAX_RESTARTS} restarts"),
+        format!("{MAX_POPULATION} particles"),
+        format!("files up to {} MiB", isocaster::input::MAX_FILE_BYTES >> 20),
+        format!("lengths in [{:e}, {}] m", LENGTH_RANGE[0], LENGTH_RANGE[1]),
+        format!("masses in [{:e}, {:e}] kg", MASS_RANGE[0], MASS_RANGE[1]),
+        "1e9 iterations".to_string(),
+    ] {
+        assert!(top.contains(&want), "--help lacks {want:?}:\n{top}");
+    }
+    let opt = crate::common::stdout(&crate::common::run(&["optimize", "--help"]));
+    for want in [
+        format!("solver.restarts <= {MAX_RESTARTS}"),
+        format!("solver.population <= {MAX_POPULATION}"),
+        "solver.iterations <= 1e9".to_string(),
+    ] {
+        assert!(
+            opt.contains(&want),
+            "optimize --help lacks {want:?}:\n{opt}"
+        );
+    }
+}

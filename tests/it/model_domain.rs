@@ -288,3 +288,22 @@ fn a_nearly_singular_physical_base_is_computed_to_1e_9() {
         );
     }
 }
+
+/// The physical model's parameter lists come from the one parameter table
+/// (issue 19 item 5): it uses `b, r, h, t, m1, m2` (the free ones), checks
+/// those and `w` (a default, so always a value), and neither list has `m3`;
+/// the table's `models` column says the same.
+#[test]
+fn the_physical_parameter_lists_follow_the_parameter_table() {
+    use isocaster::model::{PARAMS, PHYSICAL_PARAMS, PHYSICAL_VARIABLES};
+    assert_eq!(PHYSICAL_VARIABLES, ["b", "r", "h", "t", "m1", "m2"]);
+    assert_eq!(PHYSICAL_PARAMS, ["b", "r", "h", "t", "w", "m1", "m2"]);
+    for p in &PARAMS {
+        assert_eq!(
+            PHYSICAL_VARIABLES.contains(&p.name),
+            p.models.contains("physical"),
+            "{}",
+            p.name
+        );
+    }
+}
