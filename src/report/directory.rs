@@ -180,7 +180,7 @@ pub fn write_optimize_dir(
     // The MuJoCo export beside every physical-model result (SPEC 12).
     let mut known = names(&OPTIMIZE_OUTPUTS);
     let mut exported: Vec<String> = vec![];
-    let sim = if d.physical.is_some() {
+    let sim = if d.model.physical().is_some() {
         Some(match Base::of(&d, &dir.join("result.json")) {
             Ok(base) => {
                 exported = crate::export::write_files(&base, Format::Mjcf, dir)?;

@@ -20,19 +20,13 @@ pub fn capability_figure(d: &Design) -> Result<Option<String>> {
         return Ok(None);
     };
     // Each load case as a design of its own (the design itself without).
-    let designs: Vec<(Option<&str>, Design)> = if d.cases.is_empty() {
+    let designs: Vec<(Option<&str>, Design)> = if d.model.cases().is_empty() {
         vec![(None, d.clone())]
     } else {
-        d.cases
+        d.model
+            .cases()
             .iter()
-            .map(|c| {
-                let mut e = d.clone();
-                e.cases.clear();
-                if let Some(pm) = e.physical.as_mut() {
-                    pm.data = c.physical;
-                }
-                (Some(c.name.as_str()), e)
-            })
+            .map(|c| (Some(c.name.as_str()), d.with_case(c)))
             .collect()
     };
     let mut ws = evaluate::Scratch::new(d.objective.samples);
@@ -109,7 +103,7 @@ pub fn base_figure(d: &Design, worst_deg: f64) -> Result<String> {
         swept_radius: crate::footprint::swept_radius(&d.caster, housing),
         clearance: geo.map_or(0.0, |g| g.clearance),
         outline: geo.and_then(|g| g.outline.as_ref()).map(|o| o.vertices()),
-        com: d.physical.as_ref().map_or([0.0, 0.0], |p| p.data.com),
+        com: d.model.physical().map_or([0.0, 0.0], |p| p.data.com),
     })?)
 }
 

@@ -7,8 +7,8 @@ use crate::common::*;
 use std::path::{Path, PathBuf};
 
 use isocaster::capability::{self, ModelSymmetry, SamplingPlan, tipping};
+use isocaster::constraint::{CONSTRAINT_KINDS, ConstraintKind};
 use isocaster::optimize::{self, Job, Overrides, problem::JobMonitor};
-use isocaster::sizing::{CONSTRAINT_KINDS, ConstraintKind};
 use isocaster::{evaluate, pareto, physical, spec};
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -63,7 +63,7 @@ fn evaluate_reports_capability_and_constraints() {
     let acc = e.acceleration.expect("both motors rated");
     let s = d.sizing.as_ref().unwrap();
     let tr = capability::Transmission::from_sizing(s).unwrap();
-    let pm = d.physical.as_ref().unwrap();
+    let pm = d.model.physical().unwrap();
     let motors = d.motor_rotors();
     let plan = SamplingPlan::of(&d.objective);
     let mut ws = capability::CapabilityWorkspace::new(d.objective.samples);
