@@ -389,24 +389,9 @@ fn point(d: &Design, metric: SweepMetric, x: f64, y: Option<f64>, s: &mut Scratc
 
 /// Runs a sweep of `d` over `x` (and `y`), in parallel on the current rayon
 /// pool; `on_point` is called once per finished point (from any worker),
-/// e.g. to advance a progress bar.
-///
-/// # Panics
-/// If `x` and `y` sweep the same parameter.
-pub fn run(
-    d: &Design,
-    x: &Axis,
-    y: Option<&Axis>,
-    metric: SweepMetric,
-    on_point: &(dyn Fn() + Sync),
-) -> Sweep {
-    let never = std::sync::atomic::AtomicBool::new(false);
-    run_until(d, x, y, metric, on_point, &never).expect("a sweep that is never stopped finishes")
-}
-
-/// [`run`] that gives up as soon as `stop` is set (by a signal handler):
-/// the workers finish the point they are on and start no other; `None`
-/// then, since a partial grid is not a sweep.
+/// e.g. to advance a progress bar. Gives up as soon as `stop` is set (by a
+/// signal handler): the workers finish the point they are on and start no
+/// other; `None` then, since a partial grid is not a sweep.
 ///
 /// # Panics
 /// If `x` and `y` sweep the same parameter.
