@@ -1,6 +1,6 @@
 //! The validated design aggregate: everything needed to evaluate a base,
 //! built from a design, problem or result file by
-//! [`crate::spec::ProblemFile::validate`].
+//! [`crate::spec::DesignFile::validate`].
 //!
 //! It sits above the model data ([`crate::model`], [`crate::physical`]), the
 //! objective and the sizing, and combines them; nothing below imports it.

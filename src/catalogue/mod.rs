@@ -64,7 +64,7 @@
 //! # Cost
 //!
 //! A motor block is resolved once, at validation ([`crate::spec::resolve_sizing`], called
-//! by `ProblemFile::validate`), into a [`ResolvedMotor`]: a small `Copy`
+//! by `DesignFile::validate`), into a [`ResolvedMotor`]: a small `Copy`
 //! value of ratings and line, so that [`crate::sizing::size`] and
 //! [`crate::sizing::constraints`] do no I/O and no allocation. A resolved
 //! catalogue pick becomes the inline form, so that the design's sizing block

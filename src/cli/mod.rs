@@ -17,7 +17,7 @@ use anyhow::Context;
 use isocaster::design::Design;
 use isocaster::error::Result;
 use isocaster::io::OutputDir;
-use isocaster::spec::{self, ProblemFile};
+use isocaster::spec::{self, DesignFile};
 
 use args::{Cli, Command};
 
@@ -65,7 +65,7 @@ pub(crate) fn claim_out(out: Option<&Path>, default: PathBuf) -> Result<(PathBuf
 }
 
 /// Reads and validates a design, problem or result file.
-pub(crate) fn load(file: &Path) -> Result<(ProblemFile, Design)> {
+pub(crate) fn load(file: &Path) -> Result<(DesignFile, Design)> {
     Ok(spec::load(file)?)
 }
 

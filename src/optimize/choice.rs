@@ -18,7 +18,7 @@ use super::{Job, JobResult, Overrides, problem::JobMonitor};
 use crate::catalogue::MotorSpec;
 use crate::error::InputError;
 pub use crate::spec::{CandidateSummary, Combination, MAX_COMBINATIONS};
-use crate::spec::{MotorNames, ProblemFile, RunStatus, names_of};
+use crate::spec::{DesignFile, MotorNames, RunStatus, names_of};
 
 /// The jobs of a problem: one per motor combination (a single one when no
 /// motor is a variable).
@@ -34,13 +34,13 @@ pub struct Plan {
 #[derive(Clone, Debug)]
 pub struct Entry {
     pub motors: Combination,
-    pub problem: ProblemFile,
+    pub problem: DesignFile,
     pub job: Job,
 }
 
 impl Plan {
     /// The jobs of problem `pf` (read from `file`).
-    pub fn prepare(pf: &ProblemFile, file: &Path, ov: &Overrides) -> Result<Plan, InputError> {
+    pub fn prepare(pf: &DesignFile, file: &Path, ov: &Overrides) -> Result<Plan, InputError> {
         let vars = pf.variables.clone().unwrap_or_default();
         if vars.drive_motor.is_none() && vars.steer_motor.is_none() {
             return Ok(Plan {
@@ -323,7 +323,7 @@ pub(crate) fn rank(
 pub fn result_file<'a>(
     plan: &Plan,
     pr: &'a PlanResult,
-) -> (ProblemFile, crate::evaluate::Evaluation, &'a JobResult) {
+) -> (DesignFile, crate::evaluate::Evaluation, &'a JobResult) {
     let Entry {
         motors: combo,
         problem: pf,

@@ -33,7 +33,7 @@ use crate::design::Design;
 use crate::error::InputError;
 use crate::evaluate::Goal;
 pub use crate::spec::RunStatus;
-use crate::spec::{ProblemFile, SolverName};
+use crate::spec::{DesignFile, SolverName};
 use problem::{Evaluator, JobMonitor};
 use solvers::StartResult;
 use space::SearchSpace;
@@ -87,7 +87,7 @@ pub struct Job {
 
 impl Job {
     /// Validates a problem file into a job.
-    pub fn prepare(pf: &ProblemFile, file: &Path, ov: &Overrides) -> Result<Job, InputError> {
+    pub fn prepare(pf: &DesignFile, file: &Path, ov: &Overrides) -> Result<Job, InputError> {
         let mut design = pf.validate_problem(file)?;
         let vars = pf.variables.clone().unwrap_or_default();
         let space = SearchSpace::new(&vars, design.wheel_count());

@@ -2,7 +2,7 @@
 //! design file plus the `result` block, and the convergence history.
 
 use crate::evaluate::{self, Evaluation};
-use crate::spec::{Placement, ProblemFile, ResultBlock, StartSummary};
+use crate::spec::{DesignFile, Placement, ResultBlock, StartSummary};
 
 use super::{Job, JobResult};
 
@@ -28,7 +28,7 @@ pub fn result_x(job: &Job, res: &JobResult) -> (Vec<f64>, Vec<super::active::Fla
 /// The result file: a design file of the best design (valid input to
 /// `evaluate`, `compare` and `motors`) plus its `result` block, keeping the
 /// problem's `variables` and `solver` so that it re-optimises.
-pub fn result_file(pf: &ProblemFile, job: &Job, res: &JobResult) -> (ProblemFile, Evaluation) {
+pub fn result_file(pf: &DesignFile, job: &Job, res: &JobResult) -> (DesignFile, Evaluation) {
     let (x, flat) = result_x(job, res);
     let d = job.design_at(&x);
     let e = evaluate::evaluate_design(&d);

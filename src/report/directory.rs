@@ -12,7 +12,7 @@ use crate::evaluate::Evaluation;
 use crate::export::{Base, Format};
 use crate::io::{OutputDir, json_text, write_atomic};
 use crate::optimize::choice::{Plan, PlanResult};
-use crate::spec::ProblemFile;
+use crate::spec::DesignFile;
 
 use super::figures;
 use super::html::{self, Simulation};
@@ -90,7 +90,7 @@ pub const OPTIMIZE_OUTPUTS: [&str; 11] = [
 /// When a file cannot be written or drawn.
 pub fn write_optimize_dir(
     owned: &OutputDir,
-    rf: &ProblemFile,
+    rf: &DesignFile,
     e: &Evaluation,
     plan: &Plan,
     plan_res: &PlanResult,
@@ -276,7 +276,7 @@ pub const PARETO_OUTPUTS: [&str; 2] = ["pareto.csv", "pareto.svg"];
 /// When a file cannot be written or drawn.
 pub fn write_pareto_dir(
     owned: &OutputDir,
-    pf: &ProblemFile,
+    pf: &DesignFile,
     base: &crate::optimize::Job,
     front: &crate::pareto::Front,
     objectives: (crate::pareto::Criterion, crate::pareto::Criterion),

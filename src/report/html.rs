@@ -5,7 +5,7 @@
 use std::fmt::Write;
 
 use crate::evaluate::Evaluation;
-use crate::spec::ProblemFile;
+use crate::spec::DesignFile;
 
 use super::table::num;
 
@@ -195,7 +195,7 @@ const SHOWN_ELSEWHERE: [&str; 3] = ["Design parameters", "Constraints", "Motor c
 /// one table, the constraints in one (with value, limit and margin where
 /// a motor is involved), the evaluations and wall time in one sentence.
 #[must_use]
-pub fn report_html(rf: &ProblemFile, e: &Evaluation, parts: &Parts<'_>) -> String {
+pub fn report_html(rf: &DesignFile, e: &Evaluation, parts: &Parts<'_>) -> String {
     let Parts {
         motors_md,
         checks,

@@ -262,7 +262,7 @@ pub fn rest_verdict(a: &crate::evaluate::AccelerationReport) -> String {
 /// Summary of an optimisation job (printed on stderr).
 #[must_use]
 pub fn optimize_text(
-    rf: &crate::spec::ProblemFile,
+    rf: &crate::spec::DesignFile,
     e: &Evaluation,
     res: &crate::optimize::JobResult,
     dir: &std::path::Path,

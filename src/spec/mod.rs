@@ -4,7 +4,7 @@
 //! Unknown keys are errors at every level (a typo must not pass silently).
 //! Serde alone does not say where a type error is; [`parse`] runs it through
 //! `serde_path_to_error` so every message carries its dotted key path.
-//! The schema's types are here; [`ProblemFile::validate_problem`] and the
+//! The schema's types are here; [`DesignFile::validate_problem`] and the
 //! checks behind it are in `validate.rs`.
 
 use std::fmt;
@@ -27,12 +27,11 @@ pub const MAX_WHEELS: usize = 64;
 /// Largest number of steering samples accepted.
 pub const MAX_SAMPLES: usize = 100_000;
 
-/// A problem, design or result file (SPEC 6). A design file is a problem
-/// file without `variables` and `solver`; a result file is a design file
-/// plus a `result` block.
+/// Every isocaster file (SPEC 6): a design file, which a problem file is
+/// with `variables` and `solver`, and a result file with a `result` block.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ProblemFile {
+pub struct DesignFile {
     /// Name of the design; defaults to the file's stem.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
@@ -499,7 +498,7 @@ pub struct StartSummary {
 /// Parses the text of a problem, design or result file
 /// ([`crate::input::parse_json`]). Errors name the key path (`design.b`,
 /// `wheels.placement.angles_deg[2]`, ...).
-pub fn parse(text: &str, file: &Path) -> Result<ProblemFile, InputError> {
+pub fn parse(text: &str, file: &Path) -> Result<DesignFile, InputError> {
     crate::input::parse_json(text, file)
 }
 
@@ -507,12 +506,12 @@ pub use crate::input::MAX_FILE_BYTES;
 
 /// Reads and parses a file ([`crate::input::read_text`]: a regular file
 /// of at most [`MAX_FILE_BYTES`]).
-pub fn read(path: &Path) -> Result<ProblemFile, InputError> {
+pub fn read(path: &Path) -> Result<DesignFile, InputError> {
     parse(&crate::input::read_text(path, "")?, path)
 }
 
 /// Reads, parses and validates a file.
-pub fn load(path: &Path) -> Result<(ProblemFile, Design), InputError> {
+pub fn load(path: &Path) -> Result<(DesignFile, Design), InputError> {
     let pf = read(path)?;
     let d = pf.validate(path)?;
     Ok((pf, d))

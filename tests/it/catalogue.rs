@@ -12,7 +12,7 @@ use isocaster::catalogue::{Catalogue, CurrentLimits, Datasheet, MotorChoice, Mot
 use isocaster::constraint::ConstraintKind as K;
 use isocaster::report::motor_plot::motor_plot;
 use isocaster::sizing::{self, MotorRating, SizingSpec, size};
-use isocaster::spec::{self, ProblemFile};
+use isocaster::spec::{self, DesignFile};
 use isocaster::{CasterParams, motors};
 use serde_json::{Value, json};
 
@@ -358,7 +358,7 @@ fn resolved_designs_are_self_contained() {
     assert_eq!(motor.name(), Some("Kraken X60"));
     rel(motor.rating().unwrap().peak(), 7.09 / 364.0 * 78.0, 1e-14);
 
-    let mut inline: ProblemFile = pf.clone();
+    let mut inline: DesignFile = pf.clone();
     inline.sizing = d.sizing.clone();
     let text = serde_json::to_string_pretty(&inline).unwrap();
     assert!(text.contains("\"datasheet\"") && !text.contains("\"catalogue\""));

@@ -15,7 +15,7 @@ use isocaster::optimize::choice::{CandidateSummary, Combination};
 use isocaster::physical::{ChassisSpec, ForkSpec, PhysicalSpec, RotorSpec, WheelSpec};
 use isocaster::sizing::{DriveSpec, LoadSharing, MotorRating, SizingSpec, SteerSpec};
 use isocaster::spec::{
-    ConstraintsSpec, MotorNames, ObjectiveSpec, Placement, ProblemFile, ResultBlock, SolverName,
+    ConstraintsSpec, DesignFile, MotorNames, ObjectiveSpec, Placement, ResultBlock, SolverName,
     SolverSpec, StartSummary, VariablesSpec, Weights, WheelsSpec,
 };
 use serde_json::Value;
@@ -86,8 +86,8 @@ fn datasheet() -> Datasheet {
 }
 
 /// A file with every key of the schema set to a value that serialises.
-fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> ProblemFile {
-    ProblemFile {
+fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> DesignFile {
+    DesignFile {
         name: Some("x".into()),
         description: Some("d".into()),
         model: ModelKind::Physical,

@@ -28,7 +28,7 @@ fn run_job(job: &Job) -> optimize::JobResult {
     pool.install(|| optimize::run(job, &shared))
 }
 
-fn job_of(path: &Path, edit: impl FnOnce(&mut spec::ProblemFile)) -> Job {
+fn job_of(path: &Path, edit: impl FnOnce(&mut spec::DesignFile)) -> Job {
     let mut pf = spec::read(path).unwrap();
     edit(&mut pf);
     Job::prepare(&pf, path, &Overrides::default()).unwrap()

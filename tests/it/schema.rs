@@ -6,7 +6,7 @@
 //! Covered: `evaluate --json` (and a result's `result.evaluation`),
 //! `compare --json`, `motors --json`, `sweep --json`, `simulate --json`,
 //! `reproduce --json`, `pareto --json` and `result.json` (its problem part
-//! and `result` block through the library's strict `ProblemFile`, its
+//! and `result` block through the library's strict `DesignFile`, its
 //! evaluation through [`Evaluation`]).
 
 #![allow(dead_code)] // fields are read by some tests only; all are checked by serde
@@ -439,10 +439,10 @@ pub struct ReproduceEntry {
 
 /// `result.json` of `optimize` (and the point files of `pareto`): the
 /// problem part and the `result` block read by the library's strict
-/// `ProblemFile`, the evaluation inside as an [`Evaluation`].
+/// `DesignFile`, the evaluation inside as an [`Evaluation`].
 #[track_caller]
-pub fn result_file(what: &str, text: &str) -> (isocaster::spec::ProblemFile, Evaluation) {
-    let file: isocaster::spec::ProblemFile = parse(what, text);
+pub fn result_file(what: &str, text: &str) -> (isocaster::spec::DesignFile, Evaluation) {
+    let file: isocaster::spec::DesignFile = parse(what, text);
     let result = file
         .result
         .as_ref()

@@ -1,4 +1,4 @@
-//! The validation of a [`ProblemFile`] into a [`Design`]: every key's
+//! The validation of a [`DesignFile`] into a [`Design`]: every key's
 //! range, the keys each model rejects, the sizing's catalogue picks, and a
 //! result file's evaluation block against the file's own design.
 
@@ -29,7 +29,7 @@ fn check_positive(file: &Path, key: &str, v: f64) -> Result<(), InputError> {
     }
 }
 
-impl ProblemFile {
+impl DesignFile {
     /// The design's name: `name`, or the file's stem.
     #[must_use]
     pub fn name_or_stem(&self, file: &Path) -> String {
@@ -41,7 +41,7 @@ impl ProblemFile {
     }
 
     /// Validates everything a design needs (not `variables`/`solver`, see
-    /// [`ProblemFile::validate_problem`]).
+    /// [`DesignFile::validate_problem`]).
     pub fn validate(&self, file: &Path) -> Result<Design, InputError> {
         // The name becomes a directory under results/: keep it one plain path
         // component, whether it is given or taken from the file's stem.
@@ -516,7 +516,7 @@ impl ProblemFile {
         }
     }
 
-    /// Validates `variables` and `solver` on top of [`ProblemFile::validate`].
+    /// Validates `variables` and `solver` on top of [`DesignFile::validate`].
     pub fn validate_problem(&self, file: &Path) -> Result<Design, InputError> {
         let d = self.validate(file)?;
         if self.variables.is_none() {

@@ -91,7 +91,7 @@ pub(super) fn shape_matches(
 
 /// The catalogue a motor block picks from, and the names a list means.
 pub(crate) fn names_of(
-    pf: &ProblemFile,
+    pf: &DesignFile,
     file: &Path,
     which: &str,
     names: &MotorNames,
@@ -165,7 +165,7 @@ pub(crate) fn names_of(
 /// Checks `variables.drive_motor` / `steer_motor` (called by file
 /// validation, so a bad list is refused before any work).
 pub fn validate_choices(
-    pf: &ProblemFile,
+    pf: &DesignFile,
     file: &Path,
     vars: &VariablesSpec,
 ) -> Result<(), InputError> {
