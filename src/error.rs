@@ -82,6 +82,45 @@ pub fn compact(v: f64) -> String {
     }
 }
 
+/// A bad value found by a check: the dotted key from the file root and
+/// what is wrong with it (the caller adds the file).
+pub type KeyError = (String, String);
+
+/// `v` at `key` is finite and `holds` (what `rule` says of it, `"> 0"`);
+/// the one form of every such message: `must be a finite number (got v)`,
+/// `must be > 0 (got v)`.
+pub fn check_value(key: &str, v: f64, holds: bool, rule: &str) -> Result<(), KeyError> {
+    if !v.is_finite() {
+        return Err((
+            key.to_string(),
+            format!("must be a finite number (got {})", compact(v)),
+        ));
+    }
+    if holds {
+        Ok(())
+    } else {
+        Err((
+            key.to_string(),
+            format!("must be {rule} (got {})", compact(v)),
+        ))
+    }
+}
+
+/// [`check_value`]: finite.
+pub fn check_finite(key: &str, v: f64) -> Result<(), KeyError> {
+    check_value(key, v, true, "finite")
+}
+
+/// [`check_value`]: `> 0`.
+pub fn check_positive(key: &str, v: f64) -> Result<(), KeyError> {
+    check_value(key, v, v > 0.0, "> 0")
+}
+
+/// [`check_value`]: `>= 0`.
+pub fn check_non_negative(key: &str, v: f64) -> Result<(), KeyError> {
+    check_value(key, v, v >= 0.0, ">= 0")
+}
+
 /// Any error of a command.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {

@@ -16,10 +16,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::constraint::{ConstraintKind, Constraints};
-
 use crate::catalogue::{MotorChoice, MotorLine, MotorSpec, Mount, ResolvedMotor};
+use crate::constraint::{ConstraintKind, Constraints};
 use crate::dynamics::LinkInertias;
+use crate::error::KeyError;
 use crate::model::CasterParams;
 use crate::physical::{MotorRotors, Physical};
 
@@ -304,34 +304,17 @@ impl SizingSpec {
     }
 }
 
-type KeyError = (String, String);
-
 fn err(key: &str, message: String) -> Result<(), KeyError> {
     Err((format!("sizing.{key}"), message))
 }
 
-fn finite(key: &str, v: f64) -> Result<(), KeyError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        err(
-            key,
-            format!("must be a finite number (got {})", crate::error::compact(v)),
-        )
-    }
+/// [`crate::error::check_value`] of `sizing.{key}`.
+fn bounded(key: &str, v: f64, holds: bool, rule: &str) -> Result<(), KeyError> {
+    crate::error::check_value(&format!("sizing.{key}"), v, holds, rule)
 }
 
-/// `v` finite and `rule` (`"> 0"`) true of it, as `holds` says.
-fn bounded(key: &str, v: f64, holds: bool, rule: &str) -> Result<(), KeyError> {
-    finite(key, v)?;
-    if holds {
-        Ok(())
-    } else {
-        err(
-            key,
-            format!("must be {rule} (got {})", crate::error::compact(v)),
-        )
-    }
+fn finite(key: &str, v: f64) -> Result<(), KeyError> {
+    bounded(key, v, true, "finite")
 }
 
 fn positive(key: &str, v: f64) -> Result<(), KeyError> {

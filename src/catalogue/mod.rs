@@ -78,7 +78,9 @@ use std::path::{Path, PathBuf};
 use serde::de::{self, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::error::{InputError, compact, quote_path};
+use crate::error::{
+    InputError, check_finite, check_non_negative, check_positive, compact, quote_path,
+};
 
 mod motor_block;
 
@@ -120,7 +122,7 @@ impl MotorRating {
 }
 
 /// A key path and what is wrong with it.
-pub type KeyError = (String, String);
+pub use crate::error::KeyError;
 
 // ------------------------------------------------------------ datasheets --
 
@@ -216,38 +218,6 @@ impl From<CatalogueMotor> for EntryFile {
             mass: d.mass,
             source: d.source,
         }
-    }
-}
-
-fn check_finite(key: &str, v: f64) -> Result<(), KeyError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err((
-            key.to_string(),
-            format!("must be a finite number (got {})", compact(v)),
-        ))
-    }
-}
-
-fn check_positive(key: &str, v: f64) -> Result<(), KeyError> {
-    check_finite(key, v)?;
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err((key.to_string(), format!("must be > 0 (got {})", compact(v))))
-    }
-}
-
-fn check_non_negative(key: &str, v: f64) -> Result<(), KeyError> {
-    check_finite(key, v)?;
-    if v >= 0.0 {
-        Ok(())
-    } else {
-        Err((
-            key.to_string(),
-            format!("must be >= 0 (got {})", compact(v)),
-        ))
     }
 }
 
