@@ -248,7 +248,7 @@ pub fn kappa2(m: &[Dd; 3]) -> f64 {
     let hi = m0 + r2.sqrt();
     let det = m0 * m0 - r2;
     let lo = det / hi;
-    crate::opspace::kappa_from(lo.to_f64(), hi.to_f64())
+    crate::linalg::kappa_from(lo.to_f64(), hi.to_f64())
 }
 
 /// Condition number of a symmetric positive definite 3x3 matrix given in
@@ -257,7 +257,7 @@ pub fn kappa2(m: &[Dd; 3]) -> f64 {
 /// rounding of `M` and of `M^-1` formed in double-double by the adjugate.
 #[must_use]
 pub fn kappa3(m: &Sym3Dd) -> f64 {
-    use crate::opspace::Sym3;
+    use crate::linalg::Sym3;
     let [xx, xy, xz, yy, yz, zz] = *m;
     // Cofactors.
     let cxx = yy * zz - yz * yz;

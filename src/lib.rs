@@ -10,6 +10,7 @@
 //! - [`design`]: the validated design aggregate (model data, objective, sizing).
 //! - [`kinematics`]: wheel Jacobians and their inverses (thesis 3.1–3.2).
 //! - [`dynamics`]: link inertias, `A(phi)`, `B`, `C` (thesis 4.1).
+//! - [`linalg`]: small symmetric matrices, arrowhead eigenvalues, trigonometric series.
 //! - [`opspace`]: `Lambda_i`, the augmented object, ellipses (thesis 4.2).
 //! - [`capability`]: the acceleration zonotope, tipping, inertia matching (SPEC 8, 9).
 //! - [`objective`]: the sampled condition number objective (the hot path).
@@ -50,6 +51,7 @@ pub mod format;
 pub mod input;
 pub mod io;
 pub mod kinematics;
+pub mod linalg;
 pub mod model;
 pub mod motors;
 pub mod objective;

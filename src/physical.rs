@@ -31,8 +31,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::LinkInertias;
 use crate::kinematics;
+use crate::linalg::{Fourier3, Harmonics, Sym3};
 use crate::model::CasterParams;
-use crate::opspace::{Fourier3, Harmonics, Sym3};
 
 /// Largest number of entries of `physical.rotors` accepted.
 pub const MAX_ROTORS: usize = 16;

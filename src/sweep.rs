@@ -352,7 +352,7 @@ pub fn kinematic_condition(p: &CasterParams, betas: &[f64], cfg: &ObjectiveConfi
             let j = actuated_inverse(p, beta, cfg.steering_angle(a, beta));
             g += j.transpose() * j;
         }
-        let ev = crate::opspace::Sym3::from_matrix(&g).eigenvalues();
+        let ev = crate::linalg::Sym3::from_matrix(&g).eigenvalues();
         let (lo, hi) = (ev[0], ev[2]);
         let kappa = if lo <= 0.0 || !lo.is_finite() || !hi.is_finite() {
             f64::INFINITY

@@ -50,9 +50,10 @@ use nalgebra::Matrix3;
 use super::heading::{self, Moments};
 use super::rest::{self, AtRest};
 use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_generators};
+use crate::linalg::{Harmonics, Sym3};
 use crate::model::CasterParams;
 use crate::objective::{ObjectiveConfig, Steering};
-use crate::opspace::{Harmonics, LambdaSeries, Sym3, WheelKernel};
+use crate::opspace::{LambdaSeries, WheelKernel};
 
 /// Tolerance [rad] of the placement tests of the symmetry shortcuts.
 const ANGLE_TOL: f64 = 1e-12;

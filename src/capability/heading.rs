@@ -36,7 +36,7 @@
 //! wrenches span `R^3` iff `[P, Q] != 0` and some `z_i` or `z'_i` differ.
 
 use super::{SPAN_EPS, SampleCapability, Transmission};
-use crate::opspace::Sym3;
+use crate::linalg::Sym3;
 
 /// Best `D / sqrt(q)` so far as `(D, q)`, from `+inf`.
 #[derive(Clone, Copy)]

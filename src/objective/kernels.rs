@@ -453,14 +453,14 @@ pub(super) const NEWTON_PASSES: usize = 12;
 
 /// One Newton step ([`Arrowhead::newton`]) on both extreme eigenvalues of
 /// every sample; returns how many samples are still moving (a step above
-/// [`opspace::NEWTON_TOLERANCE`] relative).
+/// [`linalg::NEWTON_TOLERANCE`] relative).
 #[inline(always)]
 pub(super) fn newton_pass(a: &mut Arrow, k: usize) -> usize {
     let (d1, d2, z) = (&a.d1[..k], &a.d2[..k], &a.z[..k]);
     let (p1, p2) = (&a.p1[..k], &a.p2[..k]);
     let (xlo, xhi, done) = (&mut a.lo[..k], &mut a.hi[..k], &mut a.done[..k]);
     let finite = &a.finite[..k];
-    let tol = opspace::NEWTON_TOLERANCE;
+    let tol = linalg::NEWTON_TOLERANCE;
     let mut open = 0usize;
     for q in 0..k {
         let w = Arrowhead {

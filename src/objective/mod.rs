@@ -30,10 +30,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::linalg::{self, Arrowhead, Fourier3, Harmonics, Sym2, Sym3, kappa_from};
 use crate::model::CasterParams;
-use crate::opspace::{
-    self, Arrowhead, Fourier3, Harmonics, LambdaSeries, Sym2, Sym3, WheelKernel, kappa_from,
-};
+use crate::opspace::{self, LambdaSeries, WheelKernel};
 use crate::physical::{self, MotorRotors, Physical, PhysicalKernel};
 
 mod bound;

@@ -70,7 +70,7 @@ pub fn kappa_reference_model(
     let phis: Vec<f64> = betas.iter().map(|&b| cfg.steering_angle(a, b)).collect();
     match cfg.metric {
         Metric::Translational | Metric::LinearAcceleration | Metric::AngularAcceleration => {
-            opspace::Sym2::from_matrix(&opspace::lambda_v_aug(p, betas, &phis)).kappa()
+            Sym2::from_matrix(&opspace::lambda_v_aug(p, betas, &phis)).kappa()
         }
         Metric::Full => Sym3::from_matrix(&opspace::lambda_aug(p, betas, &phis))
             .scaled(cfg.characteristic_length.unwrap_or(p.h))

@@ -9,11 +9,11 @@
 
 use std::f64::consts::TAU;
 
+use isocaster::linalg::{Arrowhead, Sym3};
 use isocaster::model::{CasterParams, polar_angles};
 use isocaster::objective::{
     self, InertiaModel, Metric, ObjectiveConfig, Steering, Workspace, kappa_reference_model,
 };
-use isocaster::opspace::{Arrowhead, Sym3};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use proptest::prelude::*;
 

@@ -18,9 +18,10 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 use isocaster::dynamics::{self, ANGULAR_JACOBIANS, LinkInertias};
 use isocaster::kinematics;
+use isocaster::linalg::Sym2;
 use isocaster::model::{self, CasterParams};
 use isocaster::objective::{self, Metric, ObjectiveConfig, Steering, Workspace};
-use isocaster::opspace::{self, Sym2};
+use isocaster::opspace;
 use nalgebra::{
     DMatrix, Matrix2, Matrix2x3, Matrix3, RowVector3, SymmetricEigen, Vector2, Vector3,
 };

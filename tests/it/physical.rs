@@ -550,7 +550,7 @@ fn physical_translational_is_the_block() {
     let got = kappa_reference_model(&p, &betas, &cfg, &model, a);
     assert!(rel(got, want) < 1e-12);
     // ... which differs from the Schur complement here (a chassis off centre).
-    let schur = opspace::Sym3::from_matrix(&l).schur_xy().kappa();
+    let schur = isocaster::linalg::Sym3::from_matrix(&l).schur_xy().kappa();
     assert!(rel(schur, want) > 1e-6);
 }
 
