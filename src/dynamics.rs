@@ -75,14 +75,18 @@ impl InertiaCoeffs {
     #[must_use]
     #[inline]
     pub fn at(&self, s: f64, c: f64) -> Matrix3<f64> {
+        let a = self.rows(s, c);
+        Matrix3::from_fn(|i, j| a[i][j])
+    }
+
+    /// [`InertiaCoeffs::at`] as rows, for the sample loops.
+    #[must_use]
+    #[inline(always)]
+    pub fn rows(&self, s: f64, c: f64) -> [[f64; 3]; 3] {
         let a11 = self.a11 + self.hb * c;
         let a13 = self.a33 + 0.5 * self.hb * c;
         let a12 = -self.rh2 * s;
-        Matrix3::new(
-            a11, a12, a13, //
-            a12, self.a22, a12, //
-            a13, a12, self.a33,
-        )
+        [[a11, a12, a13], [a12, self.a22, a12], [a13, a12, self.a33]]
     }
 }
 

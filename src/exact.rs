@@ -211,7 +211,7 @@ impl KernelDd {
 /// `Lambda^E(phi) = E_J^-T A E_J^-1` of a caster with a general constant
 /// joint-space inertia `a` (the physical model's `A_phys`, SPEC 7), from
 /// `s = sin phi`, `c = cos phi`, with the rows of `E_J^-1` of
-/// [`crate::physical::lambda_e`], in double-double.
+/// [`crate::opspace::lambda_e_general`], in double-double.
 #[must_use]
 pub fn lambda_e_general(a: &[[Dd; 3]; 3], b: Dd, r: Dd, h: Dd, s: f64, c: f64) -> Sym3Dd {
     let (s, c) = (Dd::from(s), Dd::from(c));

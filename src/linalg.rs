@@ -402,10 +402,48 @@ pub struct Fourier3 {
 }
 
 impl Fourier3 {
+    /// The polynomial through the values `f(sin x_j, cos x_j)` at the eight
+    /// angles `x_j = 2 pi j / 8`: the 8-point discrete Fourier transform
+    /// `c0 = sum_j f_j / 8`, `c_n = sum_j f_j cos n x_j / 4`,
+    /// `s_n = sum_j f_j sin n x_j / 4` (`n = 1, 2, 3`), summed in `j` order.
+    /// Exact (to rounding) when every entry of `f` is a trigonometric
+    /// polynomial of degree at most three, for then no harmonic aliases
+    /// onto another.
+    #[must_use]
+    pub fn interpolate(f: impl Fn(f64, f64) -> Sym3) -> Fourier3 {
+        let mut o = Fourier3::default();
+        for j in 0..8 {
+            let (s, c) = (std::f64::consts::TAU * j as f64 / 8.0).sin_cos();
+            let h = Harmonics::from_cs(c, s);
+            let m = f(s, c);
+            let values = [m.xx, m.xy, m.xz, m.yy, m.yz, m.zz];
+            for (a, v) in o.entries_mut().into_iter().zip(values) {
+                a[0] += v / 8.0;
+                for n in 0..3 {
+                    a[1 + 2 * n] += v * h.c[n] / 4.0;
+                    a[2 + 2 * n] += v * h.s[n] / 4.0;
+                }
+            }
+        }
+        o
+    }
+
     /// The entries in the order `xx, xy, xz, yy, yz, zz`.
     #[must_use]
     pub fn entries(&self) -> [&[f64; 7]; 6] {
         [&self.xx, &self.xy, &self.xz, &self.yy, &self.yz, &self.zz]
+    }
+
+    /// The entries, mutable, in the order of [`Fourier3::entries`].
+    pub fn entries_mut(&mut self) -> [&mut [f64; 7]; 6] {
+        [
+            &mut self.xx,
+            &mut self.xy,
+            &mut self.xz,
+            &mut self.yy,
+            &mut self.yz,
+            &mut self.zz,
+        ]
     }
 
     /// The matrix at the angle with harmonics `h`.

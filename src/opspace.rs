@@ -42,32 +42,8 @@ impl WheelKernel {
     #[must_use]
     #[inline(always)]
     pub fn lambda_e(&self, s: f64, c: f64) -> Sym3 {
-        let (ib, ir, h) = (self.inv_b, self.inv_r, self.h);
-        // Rows of E_J^-1: sigma_dot, rho_dot, phi_dot per unit (x_dot, y_dot, theta_dot).
-        let k1 = [s * ib, c * ib, -h * c * ib];
-        let k2 = [c * ir, -s * ir, h * s * ir];
-        let k3 = [-k1[0], -k1[1], 1.0 - k1[2]];
-        let ic = &self.ic;
-        let a11 = ic.a11 + ic.hb * c;
-        let a13 = ic.a33 + 0.5 * ic.hb * c;
-        let a12 = -ic.rh2 * s;
-        let (a22, a33) = (ic.a22, ic.a33);
-        // A K, column by column of K (= op-space axis m).
-        let mut ak = [[0.0; 3]; 3];
-        for m in 0..3 {
-            ak[0][m] = a11 * k1[m] + a12 * k2[m] + a13 * k3[m];
-            ak[1][m] = a12 * k1[m] + a22 * k2[m] + a12 * k3[m];
-            ak[2][m] = a13 * k1[m] + a12 * k2[m] + a33 * k3[m];
-        }
-        let e = |m: usize, n: usize| k1[m] * ak[0][n] + k2[m] * ak[1][n] + k3[m] * ak[2][n];
-        Sym3 {
-            xx: e(0, 0),
-            xy: e(0, 1),
-            xz: e(0, 2),
-            yy: e(1, 1),
-            yz: e(1, 2),
-            zz: e(2, 2),
-        }
+        let a = self.ic.rows(s, c);
+        lambda_e_general(&a, self.inv_b, self.inv_r, self.h, s, c)
     }
 
     /// Frame-{E} translational kinetic energy matrix `Lambda_v^E(phi)` (4.13).
@@ -78,13 +54,43 @@ impl WheelKernel {
     }
 }
 
+/// Frame-{E} kinetic energy matrix of one caster whose joint-space inertia
+/// at the steering angle `phi` is `a` (thesis 4.8 with the thesis's `A(phi)`
+/// of 4.2; SPEC 7 with the physical model's constant `A_phys`):
+/// `E_J^-T A E_J^-1`, from `s = sin phi`, `c = cos phi`, with the rows of
+/// `E_J^-1` from (3.10) at `beta = 0`: `sigma_dot = (s, c, -h c) / b . x_dot`,
+/// `rho_dot = (c, -s, h s) / r . x_dot`, `phi_dot = theta_dot - sigma_dot`.
+#[must_use]
+#[inline(always)]
+pub fn lambda_e_general(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64, s: f64, c: f64) -> Sym3 {
+    let k1 = [s * inv_b, c * inv_b, -h * c * inv_b];
+    let k2 = [c * inv_r, -s * inv_r, h * s * inv_r];
+    let k3 = [-k1[0], -k1[1], 1.0 - k1[2]];
+    let mut ak = [[0.0; 3]; 3];
+    for m in 0..3 {
+        for (i, row) in a.iter().enumerate() {
+            ak[i][m] = row[0] * k1[m] + row[1] * k2[m] + row[2] * k3[m];
+        }
+    }
+    let e = |m: usize, n: usize| k1[m] * ak[0][n] + k2[m] * ak[1][n] + k3[m] * ak[2][n];
+    Sym3 {
+        xx: e(0, 0),
+        xy: e(0, 1),
+        xz: e(0, 2),
+        yy: e(1, 1),
+        yz: e(1, 2),
+        zz: e(2, 2),
+    }
+}
+
 /// `Lambda^E(phi)` as a trigonometric polynomial. Every entry of
 /// `E_J^-T A E_J^-1` is a product of three factors of degree one in
 /// `(cos phi, sin phi)`, so it has degree three; by the symmetry
 /// `Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`, the entries
 /// `xx, yy, zz, yz` are even (cosines only) and `xy, xz` odd (sines only).
 /// The 22 coefficients are found exactly by an 8-point discrete Fourier
-/// transform of [`WheelKernel::lambda_e`]; evaluating the series costs 22
+/// transform of [`WheelKernel::lambda_e`] ([`Fourier3::interpolate`]);
+/// evaluating the series costs 22
 /// multiply-adds and no division.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct LambdaSeries {
@@ -98,27 +104,13 @@ impl LambdaSeries {
     /// The series of `Lambda^E` of the module behind `kernel`.
     #[must_use]
     pub fn new(kernel: &WheelKernel) -> Self {
-        let mut even = [[0.0; 4]; 4];
-        let mut odd = [[0.0; 3]; 2];
-        for j in 0..8 {
-            let (s, c) = (std::f64::consts::TAU * j as f64 / 8.0).sin_cos();
-            let h = Harmonics::from_cs(c, s);
-            let l = kernel.lambda_e(s, c);
-            let ev = [l.xx, l.yy, l.zz, l.yz];
-            let od = [l.xy, l.xz];
-            for (e, &f) in even.iter_mut().zip(&ev) {
-                e[0] += f / 8.0;
-                for n in 0..3 {
-                    e[n + 1] += f * h.c[n] / 4.0;
-                }
-            }
-            for (o, &f) in odd.iter_mut().zip(&od) {
-                for (on, sn) in o.iter_mut().zip(&h.s) {
-                    *on += f * sn / 4.0;
-                }
-            }
+        let f = Fourier3::interpolate(|s, c| kernel.lambda_e(s, c));
+        let even = |a: &[f64; 7]| [a[0], a[1], a[3], a[5]];
+        let odd = |a: &[f64; 7]| [a[2], a[4], a[6]];
+        LambdaSeries {
+            even: [even(&f.xx), even(&f.yy), even(&f.zz), even(&f.yz)],
+            odd: [odd(&f.xy), odd(&f.xz)],
         }
-        LambdaSeries { even, odd }
     }
 
     /// Bounds on `|xx|, |yy|, |zz|, |xz|, |yz|` of `Lambda^E(phi)` over every

@@ -33,6 +33,7 @@ use crate::dynamics::LinkInertias;
 use crate::kinematics;
 use crate::linalg::{Fourier3, Harmonics, Sym3};
 use crate::model::CasterParams;
+use crate::opspace;
 
 /// Largest number of entries of `physical.rotors` accepted.
 pub const MAX_ROTORS: usize = 16;
@@ -775,39 +776,12 @@ impl Physical {
 // ---------------------------------------------------------------------------
 // Operational space.
 
-/// Frame-{E} kinetic energy matrix of one caster with constant joint-space
-/// inertia `a` (SPEC 7): `E_J^-T A E_J^-1`, from `s = sin phi`,
-/// `c = cos phi`, with the rows of `E_J^-1` from (3.10) at `beta = 0`:
-/// `sigma_dot = (s, c, -h c) / b . x_dot`, `rho_dot = (c, -s, h s) / r . x_dot`,
-/// `phi_dot = theta_dot - sigma_dot`.
-#[must_use]
-#[inline(always)]
-pub fn lambda_e(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64, s: f64, c: f64) -> Sym3 {
-    let k1 = [s * inv_b, c * inv_b, -h * c * inv_b];
-    let k2 = [c * inv_r, -s * inv_r, h * s * inv_r];
-    let k3 = [-k1[0], -k1[1], 1.0 - k1[2]];
-    let mut ak = [[0.0; 3]; 3];
-    for m in 0..3 {
-        for (i, row) in a.iter().enumerate() {
-            ak[i][m] = row[0] * k1[m] + row[1] * k2[m] + row[2] * k3[m];
-        }
-    }
-    let e = |m: usize, n: usize| k1[m] * ak[0][n] + k2[m] * ak[1][n] + k3[m] * ak[2][n];
-    Sym3 {
-        xx: e(0, 0),
-        xy: e(0, 1),
-        xz: e(0, 2),
-        yy: e(1, 1),
-        yz: e(1, 2),
-        zz: e(2, 2),
-    }
-}
-
 /// `E_J^-T A_phys E_J^-1` as a trigonometric polynomial of degree two in
 /// `phi` (each entry is a quadratic form in the rows of `E_J^-1`, which are
 /// of degree one): coefficients `[c0, c1, s1, c2, s2]` of the entries
 /// `xx, xy, xz, yy, yz, zz`, found exactly by an 8-point discrete Fourier
-/// transform (no aliasing below degree four). Evaluating it costs 24
+/// transform ([`Fourier3::interpolate`]; its third harmonic, rounding
+/// alone, is dropped). Evaluating it costs 24
 /// multiply-adds.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PhysicalSeries {
@@ -818,21 +792,10 @@ impl PhysicalSeries {
     /// The series of the caster with joint-space inertia `a`.
     #[must_use]
     pub fn new(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64) -> Self {
-        let mut coef = [[0.0; 5]; 6];
-        for j in 0..8 {
-            let (s, c) = (std::f64::consts::TAU * j as f64 / 8.0).sin_cos();
-            let hm = Harmonics::from_cs(c, s);
-            let l = lambda_e(a, inv_b, inv_r, h, s, c);
-            let f = [l.xx, l.xy, l.xz, l.yy, l.yz, l.zz];
-            for (cf, &v) in coef.iter_mut().zip(&f) {
-                cf[0] += v / 8.0;
-                cf[1] += v * hm.c[0] / 4.0;
-                cf[2] += v * hm.s[0] / 4.0;
-                cf[3] += v * hm.c[1] / 4.0;
-                cf[4] += v * hm.s[1] / 4.0;
-            }
+        let f = Fourier3::interpolate(|s, c| opspace::lambda_e_general(a, inv_b, inv_r, h, s, c));
+        PhysicalSeries {
+            coef: f.entries().map(|e| [e[0], e[1], e[2], e[3], e[4]]),
         }
-        PhysicalSeries { coef }
     }
 
     /// A bound on each entry's magnitude at every angle, `[xx, xy, xz, yy,

@@ -596,7 +596,7 @@ fn equivalent_masses() {
         [0.0021, 0.017, 0.0009],
         [-0.0013, 0.0009, 0.0052],
     ];
-    let le = physical::lambda_e(&a, 1.0 / p.b, 1.0 / p.r, p.h, 0.0, 1.0);
+    let le = opspace::lambda_e_general(&a, 1.0 / p.b, 1.0 / p.r, p.h, 0.0, 1.0);
     let q = Equivalent::of(&p, &a);
     assert!(rel(q.mass_along, le.xx) < 1e-13);
     assert!(rel(q.mass_across, le.yy) < 1e-13);
