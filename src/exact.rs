@@ -257,37 +257,13 @@ pub fn kappa2(m: &[Dd; 3]) -> f64 {
 /// rounding of `M` and of `M^-1` formed in double-double by the adjugate.
 #[must_use]
 pub fn kappa3(m: &Sym3Dd) -> f64 {
-    use crate::linalg::Sym3;
-    let [xx, xy, xz, yy, yz, zz] = *m;
-    // Cofactors.
-    let cxx = yy * zz - yz * yz;
-    let cxy = xz * yz - xy * zz;
-    let cxz = xy * yz - xz * yy;
-    let cyy = xx * zz - xz * xz;
-    let cyz = xy * xz - xx * yz;
-    let czz = xx * yy - xy * xy;
-    let det = xx * cxx + xy * cxy + xz * cxz;
+    use crate::linalg::{Sym3, cofactors};
+    let (adj, det) = cofactors(*m);
     if det.hi.is_nan() || det.hi <= 0.0 || !det.hi.is_finite() {
         return f64::INFINITY;
     }
-    let f = |x: Dd| x.to_f64();
-    let g = |x: Dd| (x / det).to_f64();
-    let a = Sym3 {
-        xx: f(xx),
-        xy: f(xy),
-        xz: f(xz),
-        yy: f(yy),
-        yz: f(yz),
-        zz: f(zz),
-    };
-    let inv = Sym3 {
-        xx: g(cxx),
-        xy: g(cxy),
-        xz: g(cxz),
-        yy: g(cyy),
-        yz: g(cyz),
-        zz: g(czz),
-    };
+    let a = Sym3::from_array(m.map(Dd::to_f64));
+    let inv = Sym3::from_array(adj.map(|x| (x / det).to_f64()));
     let hi = a.eigenvalues()[2];
     let inv_hi = inv.eigenvalues()[2];
     if hi > 0.0 && inv_hi > 0.0 && hi.is_finite() && inv_hi.is_finite() {

@@ -9,6 +9,8 @@
 //! these types live in [`crate::opspace`], [`crate::physical`],
 //! [`crate::objective`] and [`crate::capability`].
 
+use std::ops::{Add, Mul, Sub};
+
 use nalgebra::{Matrix2, Matrix3};
 
 /// A symmetric 2x2 matrix `[[xx, xy], [xy, yy]]`.
@@ -222,6 +224,71 @@ impl Sym3 {
         ev
     }
 
+    /// The entries in the order `xx, xy, xz, yy, yz, zz`.
+    #[must_use]
+    #[inline(always)]
+    pub fn to_array(&self) -> [f64; 6] {
+        [self.xx, self.xy, self.xz, self.yy, self.yz, self.zz]
+    }
+
+    /// From the entries in the order of [`Sym3::to_array`].
+    #[must_use]
+    #[inline(always)]
+    pub fn from_array([xx, xy, xz, yy, yz, zz]: [f64; 6]) -> Self {
+        Sym3 {
+            xx,
+            xy,
+            xz,
+            yy,
+            yz,
+            zz,
+        }
+    }
+
+    /// The inverse by the adjugate ([`cofactors`]); `None` unless the
+    /// determinant is finite and `> 0` (for a symmetric matrix that is
+    /// positive definite or has two negative eigenvalues: callers that need
+    /// positive definiteness check it with [`Sym3::is_positive_definite`]).
+    #[must_use]
+    #[inline]
+    pub fn inverse(&self) -> Option<Sym3> {
+        let (c, det) = cofactors(self.to_array());
+        if !(det > 0.0 && det.is_finite()) {
+            return None;
+        }
+        let id = 1.0 / det;
+        Some(Sym3::from_array(c.map(|x| x * id)))
+    }
+
+    /// Sylvester's criterion: every leading principal minor (`xx`, the
+    /// top-left 2x2 determinant, the determinant) finite and `> 0`.
+    #[must_use]
+    #[inline]
+    pub fn is_positive_definite(&self) -> bool {
+        let (c, det) = cofactors(self.to_array());
+        self.xx > 0.0 && c[5] > 0.0 && det > 0.0 && det.is_finite()
+    }
+
+    /// The product `M v`.
+    #[must_use]
+    #[inline(always)]
+    pub fn mul_vec(&self, v: [f64; 3]) -> [f64; 3] {
+        [
+            self.xx * v[0] + self.xy * v[1] + self.xz * v[2],
+            self.xy * v[0] + self.yy * v[1] + self.yz * v[2],
+            self.xz * v[0] + self.yz * v[1] + self.zz * v[2],
+        ]
+    }
+
+    /// `T M T^T` with `T = blockdiag(Rot(-beta), 1)` ([`rotated_z`]): a
+    /// frame-{E} matrix of the wheel at `beta` seen in {B} (thesis 4.8,
+    /// SPEC 1), from `cos beta`, `sin beta`, `cos 2 beta`, `sin 2 beta`.
+    #[must_use]
+    #[inline(always)]
+    pub fn rotated(&self, cb: f64, sb: f64, c2: f64, s2: f64) -> Sym3 {
+        Sym3::from_array(rotated_z(self.to_array(), cb, sb, c2, s2))
+    }
+
     /// Condition number `lambda_max / lambda_min` (SPEC 2).
     #[must_use]
     pub fn kappa(&self) -> f64 {
@@ -237,6 +304,53 @@ impl Sym3 {
         let ev = self.eigenvalues();
         kappa_from(ev[0], ev[2])
     }
+}
+
+/// The cofactors of a symmetric 3x3 matrix `[xx, xy, xz, yy, yz, zz]` in
+/// the same order (the adjugate, which is symmetric too) and its
+/// determinant `xx c_xx + xy c_xy + xz c_xz`, so that `M^-1 = adj / det`.
+/// Generic so that the double-double fallback (`crate::exact`) forms them
+/// with the same operations.
+#[must_use]
+#[inline(always)]
+pub fn cofactors<T>([xx, xy, xz, yy, yz, zz]: [T; 6]) -> ([T; 6], T)
+where
+    T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T>,
+{
+    let c_xx = yy * zz - yz * yz;
+    let c_xy = xz * yz - xy * zz;
+    let c_xz = xy * yz - xz * yy;
+    let c_yy = xx * zz - xz * xz;
+    let c_yz = xy * xz - xx * yz;
+    let c_zz = xx * yy - xy * xy;
+    let det = xx * c_xx + xy * c_xy + xz * c_xz;
+    ([c_xx, c_xy, c_xz, c_yy, c_yz, c_zz], det)
+}
+
+/// `T M T^T` with `T = blockdiag(Rot(-beta), 1)` for a symmetric 3x3
+/// matrix `[xx, xy, xz, yy, yz, zz]`, from `cos beta`, `sin beta`,
+/// `cos 2 beta`, `sin 2 beta`: with `m0 = (xx + yy) / 2`, `u = (xx - yy) / 2`,
+/// the pair `(u, xy)` turns by `-2 beta`, `(xz, yz)` by `-beta`, and `m0`,
+/// `zz` stay. Generic so that the double-double fallback turns its
+/// matrices with the same operations.
+#[must_use]
+#[inline(always)]
+pub fn rotated_z<T>([xx, xy, xz, yy, yz, zz]: [T; 6], cb: T, sb: T, c2: T, s2: T) -> [T; 6]
+where
+    T: Copy + Add<Output = T> + Sub<Output = T> + Mul<Output = T> + Mul<f64, Output = T>,
+{
+    let m0 = (xx + yy) * 0.5;
+    let u = (xx - yy) * 0.5;
+    let u2 = u * c2 + xy * s2;
+    let v2 = xy * c2 - u * s2;
+    [
+        m0 + u2,
+        v2,
+        xz * cb + yz * sb,
+        m0 - u2,
+        yz * cb - xz * sb,
+        zz,
+    ]
 }
 
 /// `cos n phi`, `sin n phi` for `n = 1, 2, 3`.
@@ -504,16 +618,13 @@ impl Fourier3 {
     pub fn rotated(&self, cb: f64, sb: f64, c2: f64, s2: f64) -> Fourier3 {
         let mut o = Fourier3::default();
         for t in 0..7 {
-            let (xx, xy, xz, yy, yz) = (self.xx[t], self.xy[t], self.xz[t], self.yy[t], self.yz[t]);
-            let m0 = 0.5 * (xx + yy);
-            let u = 0.5 * (xx - yy);
-            let u2 = u * c2 + xy * s2;
-            o.xx[t] = m0 + u2;
-            o.yy[t] = m0 - u2;
-            o.xy[t] = xy * c2 - u * s2;
-            o.xz[t] = cb * xz + sb * yz;
-            o.yz[t] = -sb * xz + cb * yz;
-            o.zz[t] = self.zz[t];
+            let m = [
+                self.xx[t], self.xy[t], self.xz[t], self.yy[t], self.yz[t], self.zz[t],
+            ];
+            let r = rotated_z(m, cb, sb, c2, s2);
+            for (a, x) in o.entries_mut().into_iter().zip(r) {
+                a[t] = x;
+            }
         }
         o
     }
@@ -615,5 +726,237 @@ mod tests {
             .kappa(),
             1.0
         );
+    }
+
+    /// A reproducible stream of numbers in `[-1, 1)` (xorshift).
+    fn stream(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        }
+    }
+
+    /// A random symmetric positive definite matrix with eigenvalues in
+    /// `[0.5, 3.5]`.
+    fn spd(rnd: &mut impl FnMut() -> f64) -> Matrix3<f64> {
+        let q = nalgebra::Rotation3::new(nalgebra::Vector3::new(
+            rnd() * 3.0,
+            rnd() * 3.0,
+            rnd() * 3.0,
+        ));
+        let l = nalgebra::Vector3::new(2.0 + 1.5 * rnd(), 2.0 + 1.5 * rnd(), 2.0 + 1.5 * rnd());
+        q.matrix() * Matrix3::from_diagonal(&l) * q.matrix().transpose()
+    }
+
+    /// The cofactors are the adjugate (`adj M M = det M I`) and the
+    /// determinant is nalgebra's; the inverse is nalgebra's and `None` where
+    /// the determinant is not positive and finite.
+    #[test]
+    fn cofactors_and_inverse_match_nalgebra() {
+        let mut rnd = stream(0x9e37_79b9_7f4a_7c15);
+        for case in 0..500 {
+            // Symmetric, not always definite: det of either sign.
+            let g = Matrix3::from_fn(|_, _| rnd() * 2.0);
+            let m = g + g.transpose();
+            let s = Sym3::from_matrix(&m);
+            let (adj, det) = cofactors(s.to_array());
+            let adj = Sym3::from_array(adj).to_matrix();
+            let scale = m.norm().powi(3);
+            assert!(
+                (det - m.determinant()).abs() <= 1e-13 * scale,
+                "case {case}"
+            );
+            assert!(
+                (adj * m - Matrix3::identity() * det).norm() <= 1e-13 * scale,
+                "case {case}"
+            );
+            match s.inverse() {
+                Some(inv) => {
+                    assert!(det > 0.0, "case {case}");
+                    let theirs = m.try_inverse().expect("invertible");
+                    assert!(
+                        (inv.to_matrix() * m - Matrix3::identity()).norm()
+                            <= 1e-10 * theirs.norm() * m.norm(),
+                        "case {case}"
+                    );
+                }
+                None => assert!(det <= 0.0, "case {case}: det {det}"),
+            }
+            let p = spd(&mut rnd);
+            let ours = Sym3::from_matrix(&p).inverse().expect("SPD").to_matrix();
+            let theirs = p.try_inverse().expect("SPD");
+            assert!(
+                (ours - theirs).norm() <= 1e-14 * theirs.norm(),
+                "case {case}"
+            );
+        }
+        let m = Matrix3::new(4.0, 0.7, -0.3, 0.7, 3.0, 0.2, -0.3, 0.2, 0.9);
+        let (adj, det) = cofactors(Sym3::from_matrix(&m).to_array());
+        // By hand: det = 4 (2.7 - 0.04) - 0.7 (0.63 + 0.06) - 0.3 (0.14 + 0.9).
+        assert!((det - 9.845).abs() <= 1e-13);
+        assert!((adj[0] - 2.66).abs() <= 1e-14 && (adj[5] - 11.51).abs() <= 1e-14);
+        assert!(Sym3::default().inverse().is_none());
+        let two_negative = Sym3 {
+            xx: -1.0,
+            yy: -2.0,
+            zz: 3.0,
+            ..Sym3::default()
+        };
+        assert_eq!(two_negative.inverse().map(|i| i.yy), Some(-0.5));
+        let nan = Sym3 {
+            xy: f64::NAN,
+            ..two_negative
+        };
+        assert!(nan.inverse().is_none());
+    }
+
+    /// Sylvester's criterion against the eigenvalues, and at its edges.
+    #[test]
+    fn positive_definite_by_sylvester() {
+        let mut rnd = stream(0x2545_f491_4f6c_dd1d);
+        for case in 0..500 {
+            let g = Matrix3::from_fn(|_, _| rnd());
+            let m = g + g.transpose() + Matrix3::identity() * (1.5 * rnd());
+            let ev = m.symmetric_eigenvalues();
+            let lo = ev.min();
+            if lo.abs() > 1e-9 {
+                assert_eq!(
+                    Sym3::from_matrix(&m).is_positive_definite(),
+                    lo > 0.0,
+                    "case {case}: {ev:?}"
+                );
+            }
+        }
+        let d = |xx: f64, yy: f64, zz: f64| Sym3 {
+            xx,
+            yy,
+            zz,
+            ..Sym3::default()
+        };
+        assert!(d(1.0, 2.0, 3.0).is_positive_definite());
+        assert!(!d(-1.0, -2.0, 3.0).is_positive_definite()); // det > 0, xx < 0
+        assert!(!d(1.0, -2.0, -3.0).is_positive_definite()); // det > 0, 2x2 minor < 0
+        assert!(!d(1.0, 2.0, 0.0).is_positive_definite()); // det = 0
+        assert!(!d(1.0, 2.0, f64::INFINITY).is_positive_definite());
+        assert!(!d(f64::NAN, 2.0, 3.0).is_positive_definite());
+        // The leading 2x2 minor decides: xx yy - xy^2 = 0 here.
+        let s = Sym3 {
+            xy: 1.0,
+            ..d(1.0, 1.0, 1.0)
+        };
+        assert!(!s.is_positive_definite());
+    }
+
+    /// `rotated` is `T M T^T` with `T = blockdiag(Rot(-beta), 1)`, the
+    /// product `M v` nalgebra's, and `Fourier3::rotated` turns every
+    /// coefficient the same way.
+    #[test]
+    fn rotation_about_z_is_the_congruence() {
+        let mut rnd = stream(0x1234_5678_9abc_def1);
+        for case in 0..500 {
+            let m = spd(&mut rnd) + Matrix3::from_fn(|i, j| if i == j { 0.0 } else { rnd() });
+            let m = (m + m.transpose()) * 0.5;
+            let beta = rnd() * 4.0;
+            let (sb, cb) = beta.sin_cos();
+            let (s2, c2) = (2.0 * beta).sin_cos();
+            let t = Matrix3::new(cb, sb, 0.0, -sb, cb, 0.0, 0.0, 0.0, 1.0);
+            let theirs = t * m * t.transpose();
+            let ours = Sym3::from_matrix(&m).rotated(cb, sb, c2, s2).to_matrix();
+            assert!((ours - theirs).norm() <= 1e-14 * m.norm(), "case {case}");
+            let v = [rnd(), rnd(), rnd()];
+            let mv = m * nalgebra::Vector3::from(v);
+            let ours = Sym3::from_matrix(&m).mul_vec(v);
+            for k in 0..3 {
+                assert!((ours[k] - mv[k]).abs() <= 1e-14 * m.norm(), "case {case}");
+            }
+        }
+        // A quarter turn swaps xx and yy, flips xy, and turns (xz, yz).
+        let m = Sym3 {
+            xx: 1.0,
+            xy: 0.25,
+            xz: 0.5,
+            yy: 3.0,
+            yz: -2.0,
+            zz: 7.0,
+        };
+        let r = m.rotated(0.0, 1.0, -1.0, 0.0);
+        assert_eq!(
+            r,
+            Sym3 {
+                xx: 3.0,
+                xy: -0.25,
+                xz: -2.0,
+                yy: 1.0,
+                yz: -0.5,
+                zz: 7.0,
+            }
+        );
+        let mut f = Fourier3::default();
+        for (k, a) in f.entries_mut().into_iter().enumerate() {
+            for (t, x) in a.iter_mut().enumerate() {
+                *x = (k * 7 + t) as f64 - 20.0;
+            }
+        }
+        let (sb, cb) = 0.7f64.sin_cos();
+        let (s2, c2) = 1.4f64.sin_cos();
+        let fr = f.rotated(cb, sb, c2, s2);
+        for t in 0..7 {
+            let col = |g: &Fourier3| Sym3::from_array(g.entries().map(|a| a[t]));
+            assert_eq!(col(&fr), col(&f).rotated(cb, sb, c2, s2), "term {t}");
+        }
+    }
+
+    /// The 8-point transform recovers every coefficient of a degree-3
+    /// polynomial, and the series agrees with it at other angles.
+    #[test]
+    fn interpolate_recovers_degree_three_polynomials() {
+        let mut rnd = stream(0x0ddb_1a5e_5bad_5eed);
+        for case in 0..200 {
+            let mut want = Fourier3::default();
+            for a in want.entries_mut() {
+                for x in a.iter_mut() {
+                    *x = rnd() * 10.0;
+                }
+            }
+            let got = Fourier3::interpolate(|s, c| want.at(&Harmonics::from_cs(c, s)));
+            for (g, w) in got.entries().into_iter().zip(want.entries()) {
+                for t in 0..7 {
+                    assert!((g[t] - w[t]).abs() <= 1e-13, "case {case}: {g:?} vs {w:?}");
+                }
+            }
+            let x = rnd() * 3.0;
+            let h = Harmonics::from_cs(x.cos(), x.sin());
+            let (a, b) = (got.at(&h).to_array(), want.at(&h).to_array());
+            for k in 0..6 {
+                assert!((a[k] - b[k]).abs() <= 1e-12, "case {case}");
+            }
+        }
+        // One term each: the coefficient lands in its own slot.
+        let got = Fourier3::interpolate(|s, c| {
+            let h = Harmonics::from_cs(c, s);
+            Sym3 {
+                xx: 2.0,
+                xy: 3.0 * h.s[2],
+                xz: -h.c[1],
+                yy: 0.5 * h.c[0],
+                yz: 4.0 * h.s[0],
+                zz: -1.5 * h.s[1],
+            }
+        });
+        let expect = [
+            [2.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.0],
+            [0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0],
+            [0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0, -1.5, 0.0, 0.0],
+        ];
+        for (g, w) in got.entries().into_iter().zip(&expect) {
+            for t in 0..7 {
+                assert!((g[t] - w[t]).abs() <= 1e-15, "{g:?} vs {w:?}");
+            }
+        }
     }
 }

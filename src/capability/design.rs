@@ -429,61 +429,6 @@ fn reduction(
     Reduction { period, mirror }
 }
 
-/// Closed-form inverse of a symmetric positive definite 3x3 matrix (adjugate
-/// over determinant); `None` unless the determinant is finite and `> 0`.
-#[inline]
-fn inverse_sym3(l: &Sym3) -> Option<Sym3> {
-    let c_xx = l.yy * l.zz - l.yz * l.yz;
-    let c_xy = l.xz * l.yz - l.xy * l.zz;
-    let c_xz = l.xy * l.yz - l.xz * l.yy;
-    let det = l.xx * c_xx + l.xy * c_xy + l.xz * c_xz;
-    if !(det > 0.0 && det.is_finite()) {
-        return None;
-    }
-    let id = 1.0 / det;
-    Some(Sym3 {
-        xx: c_xx * id,
-        xy: c_xy * id,
-        xz: c_xz * id,
-        yy: (l.xx * l.zz - l.xz * l.xz) * id,
-        yz: (l.xy * l.xz - l.xx * l.yz) * id,
-        zz: (l.xx * l.yy - l.xy * l.xy) * id,
-    })
-}
-
-/// Sylvester's criterion: every leading minor finite and `> 0`.
-#[inline]
-fn positive_definite(l: &Sym3) -> bool {
-    let m2 = l.xx * l.yy - l.xy * l.xy;
-    let det = l.xx * (l.yy * l.zz - l.yz * l.yz) - l.xy * (l.xy * l.zz - l.xz * l.yz)
-        + l.xz * (l.xy * l.yz - l.xz * l.yy);
-    l.xx > 0.0 && m2 > 0.0 && det > 0.0 && det.is_finite()
-}
-
-#[inline(always)]
-fn mul_sym3(m: &Sym3, v: [f64; 3]) -> [f64; 3] {
-    [
-        m.xx * v[0] + m.xy * v[1] + m.xz * v[2],
-        m.xy * v[0] + m.yy * v[1] + m.yz * v[2],
-        m.xz * v[0] + m.yz * v[1] + m.zz * v[2],
-    ]
-}
-
-/// `T Lambda T^T` with `T = blockdiag(Rot(-beta), 1)` (thesis 4.8 in {B}),
-/// from `sin beta`, `cos beta`.
-#[inline]
-fn rotate(l: &Sym3, sb: f64, cb: f64) -> Sym3 {
-    let (cc, ss, cs) = (cb * cb, sb * sb, cb * sb);
-    Sym3 {
-        xx: cc * l.xx + 2.0 * cs * l.xy + ss * l.yy,
-        xy: cs * (l.yy - l.xx) + (cc - ss) * l.xy,
-        yy: ss * l.xx - 2.0 * cs * l.xy + cc * l.yy,
-        xz: cb * l.xz + sb * l.yz,
-        yz: -sb * l.xz + cb * l.yz,
-        zz: l.zz,
-    }
-}
-
 /// The capability of the base of modules `p` at `betas` over the samples of
 /// `plan` (SPEC 8), with `Lambda_aug` from `lambda_aug(phis)` (about the base
 /// centre, in {B}, for the steering angles `phis`, one per wheel): per-sample
@@ -559,7 +504,8 @@ fn thesis_sum(
 ) -> Sym3 {
     let mut acc = Sym3::default();
     for ((s, c), (sb, cb)) in wheels {
-        let l = rotate(&series.at(&Harmonics::from_cs(c, s)), sb, cb);
+        let (c2, s2) = (cb * cb - sb * sb, 2.0 * sb * cb);
+        let l = series.at(&Harmonics::from_cs(c, s)).rotated(cb, sb, c2, s2);
         acc.xx += l.xx;
         acc.xy += l.xy;
         acc.xz += l.xz;
@@ -642,8 +588,8 @@ fn fill_generators(
             td_rho * rho[2] + td_phi * phi[2],
         ];
         let wsr = [ts_phi * phi[0], ts_phi * phi[1], ts_phi * phi[2]];
-        gens.push(mul_sym3(li, wd));
-        gens.push(mul_sym3(li, wsr));
+        gens.push(li.mul_vec(wd));
+        gens.push(li.mul_vec(wsr));
     }
 }
 
@@ -664,7 +610,7 @@ fn heading_planar(
     com: [f64; 2],
 ) -> bool {
     planar.clear();
-    let Some(li) = inverse_sym3(lam) else {
+    let Some(li) = lam.inverse() else {
         return false;
     };
     let [cx, cy] = com;
@@ -800,7 +746,7 @@ fn run(
         let mut have_planar = false;
         let value = if heading {
             // O(N^2) in wrench space, no inverse (see `heading`).
-            if !positive_definite(&lam) {
+            if !lam.is_positive_definite() {
                 nan_sample(dir)
             } else {
                 ws.moments.clear();
@@ -822,7 +768,7 @@ fn run(
                 heading::sample(&lam, &ws.moments, (ws.cos_a[k], ws.sin_a[k]), p.r, b, tr)
             }
         } else {
-            match inverse_sym3(&lam) {
+            match lam.inverse() {
                 Some(li) => {
                     fill_generators(&mut ws.gens, &ws.trig, &li, p, tr);
                     have_gens = true;
@@ -891,16 +837,5 @@ mod tests {
         assert_eq!(r.rep(46), 44);
         assert_eq!(r.rep(90), 0);
         assert_eq!(r.rep(359), 1);
-    }
-
-    #[test]
-    fn symmetric_inverse_matches_nalgebra() {
-        let m = Matrix3::new(4.0, 0.7, -0.3, 0.7, 3.0, 0.2, -0.3, 0.2, 0.9);
-        let ours = inverse_sym3(&Sym3::from_matrix(&m))
-            .expect("SPD")
-            .to_matrix();
-        let theirs = m.try_inverse().expect("SPD");
-        assert!((ours - theirs).norm() <= 1e-14 * theirs.norm());
-        assert!(inverse_sym3(&Sym3::default()).is_none());
     }
 }

@@ -132,19 +132,7 @@ pub(super) fn refine_samples(
                 acc2[2] = acc2[2] + v * c2 - u * s2;
             } else {
                 let (cb, sb) = unit(w.cb, w.sb);
-                let [xx, xy, xz, yy, yz, zz] = le;
-                let m0 = (xx + yy) * 0.5;
-                let u = (xx - yy) * 0.5;
-                let u2 = u * c2 + xy * s2;
-                let v2 = xy * c2 - u * s2;
-                let r = [
-                    m0 + u2,
-                    v2,
-                    xz * cb + yz * sb,
-                    m0 - u2,
-                    yz * cb - xz * sb,
-                    zz,
-                ];
+                let r = crate::linalg::rotated_z(le, cb, sb, c2, s2);
                 for (a, x) in acc3.iter_mut().zip(r) {
                     *a = *a + x;
                 }
