@@ -200,21 +200,27 @@ pub fn lambda_w(p: &CasterParams, phi: f64) -> f64 {
 /// `Lambda_aug = sum_i Lambda_i(beta_i, phi_i)`.
 #[must_use]
 pub fn lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix3<f64> {
+    wheel_sum(Matrix3::zeros(), betas, phis, |b, f| lambda(p, b, f))
+}
+
+/// `zero + sum_i f(beta_i, phi_i)`, summed in wheel order.
+fn wheel_sum<T: std::ops::Add<Output = T>>(
+    zero: T,
+    betas: &[f64],
+    phis: &[f64],
+    f: impl Fn(f64, f64) -> T,
+) -> T {
     betas
         .iter()
         .zip(phis)
-        .map(|(&b, &f)| lambda(p, b, f))
-        .fold(Matrix3::zeros(), |a, m| a + m)
+        .map(|(&b, &phi)| f(b, phi))
+        .fold(zero, |a, m| a + m)
 }
 
 /// Translational augmented matrix (thesis 4.19): `sum_i Lambda_v,i`.
 #[must_use]
 pub fn lambda_v_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix2<f64> {
-    betas
-        .iter()
-        .zip(phis)
-        .map(|(&b, &f)| lambda_v(p, b, f))
-        .fold(Matrix2::zeros(), |a, m| a + m)
+    wheel_sum(Matrix2::zeros(), betas, phis, |b, f| lambda_v(p, b, f))
 }
 
 /// Rotational augmented scalar (thesis 4.20): `sum_i Lambda_w,i`.

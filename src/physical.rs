@@ -132,6 +132,35 @@ pub const MAX_COEFFICIENT: f64 = 1e5;
 
 type KeyError = (String, String);
 
+/// What is wrong with a value `v` of the physical model that must be finite,
+/// above `lo` (or at least `lo` unless `lo_strict`) and at most `hi`; `what`
+/// names its kind and unit. `None` when it is in range.
+#[must_use]
+pub fn range_message(v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str) -> Option<String> {
+    let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
+    let rel = if lo_strict { ">" } else { ">=" };
+    (!ok).then(|| {
+        format!(
+            "must be a finite {what} {rel} {} and <= {} (got {})",
+            crate::error::compact(lo),
+            crate::error::compact(hi),
+            crate::error::compact(v)
+        )
+    })
+}
+
+/// Checks a centre of mass `(c_x, c_y)` in {B}: each coordinate a finite
+/// length of at most [`MAX_LENGTH`] in magnitude. On failure the index of
+/// the coordinate and what is wrong.
+pub fn check_com(com: &[f64; 2]) -> Result<(), (usize, String)> {
+    for (i, &x) in com.iter().enumerate() {
+        if let Some(m) = range_message(x, -MAX_LENGTH, false, MAX_LENGTH, "length [m]") {
+            return Err((i, m));
+        }
+    }
+    Ok(())
+}
+
 fn bounded(
     key: &str,
     v: f64,
@@ -140,21 +169,8 @@ fn bounded(
     hi: f64,
     what: &str,
 ) -> Result<(), KeyError> {
-    let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
-    if ok {
-        Ok(())
-    } else {
-        let rel = if lo_strict { ">" } else { ">=" };
-        Err((
-            format!("physical.{key}"),
-            format!(
-                "must be a finite {what} {rel} {} and <= {} (got {})",
-                crate::error::compact(lo),
-                crate::error::compact(hi),
-                crate::error::compact(v)
-            ),
-        ))
-    }
+    range_message(v, lo, lo_strict, hi, what)
+        .map_or(Ok(()), |m| Err((format!("physical.{key}"), m)))
 }
 
 impl PhysicalSpec {
@@ -172,16 +188,7 @@ impl PhysicalSpec {
             MAX_INERTIA,
             "inertia [kg m^2]",
         )?;
-        for (i, &x) in c.com.iter().enumerate() {
-            bounded(
-                &format!("chassis.com[{i}]"),
-                x,
-                -MAX_LENGTH,
-                false,
-                MAX_LENGTH,
-                "length [m]",
-            )?;
-        }
+        check_com(&c.com).map_err(|(i, m)| (format!("physical.chassis.com[{i}]"), m))?;
         if let Some(z) = c.com_height {
             bounded("chassis.com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
         }

@@ -52,7 +52,7 @@ use super::rest::{self, AtRest};
 use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_generators};
 use crate::linalg::{Harmonics, Sym3};
 use crate::model::CasterParams;
-use crate::objective::{ObjectiveConfig, Steering};
+use crate::objective::{ObjectiveConfig, Steering, sample_angle, sample_sin_cos};
 use crate::opspace::{LambdaSeries, WheelKernel};
 
 /// Tolerance [rad] of the placement tests of the symmetry shortcuts.
@@ -77,10 +77,10 @@ impl SamplingPlan {
         }
     }
 
-    /// Sample angle `a_k = 2 pi k / K` [rad] (SPEC 2).
+    /// Sample angle `a_k = 2 pi k / K` [rad] (SPEC 2, [`sample_angle`]).
     #[must_use]
     pub fn angle(&self, k: usize) -> f64 {
-        TAU * k as f64 / self.samples as f64
+        sample_angle(k, self.samples)
     }
 
     /// Steering angles `phi_i` of sample `k` (SPEC 2), one per `beta`.
@@ -142,32 +142,21 @@ impl Extreme {
     /// value (the `value` of SPEC 11.3's maxima).
     #[must_use]
     pub fn max_of(values: &[f64]) -> Extreme {
-        let mut best = Extreme {
-            value: f64::NEG_INFINITY,
-            sample: 0,
-        };
-        for (k, &v) in values.iter().enumerate() {
-            if v.is_nan() {
-                return Extreme {
-                    value: v,
-                    sample: k,
-                };
-            }
-            if v > best.value {
-                best = Extreme {
-                    value: v,
-                    sample: k,
-                };
-            }
-        }
-        best
+        Extreme::first_best(values, f64::NEG_INFINITY, |v, best| v > best)
     }
 
     /// Minimum of `values` and its first index; a NaN counts as the worst value.
     #[must_use]
     pub fn min_of(values: &[f64]) -> Extreme {
+        Extreme::first_best(values, f64::INFINITY, |v, best| v < best)
+    }
+
+    /// The first value that `better` prefers to all before it (from `start`
+    /// for an empty slice), or the first NaN.
+    #[inline]
+    fn first_best(values: &[f64], start: f64, better: impl Fn(f64, f64) -> bool) -> Extreme {
         let mut best = Extreme {
-            value: f64::INFINITY,
+            value: start,
             sample: 0,
         };
         for (k, &v) in values.iter().enumerate() {
@@ -177,7 +166,7 @@ impl Extreme {
                     sample: k,
                 };
             }
-            if v < best.value {
+            if better(v, best.value) {
                 best = Extreme {
                     value: v,
                     sample: k,
@@ -249,9 +238,7 @@ impl CapabilityWorkspace {
     #[must_use]
     pub fn new(samples: usize) -> CapabilityWorkspace {
         assert!(samples > 0, "at least one sample");
-        let (sin_a, cos_a) = (0..samples)
-            .map(|k| (TAU * k as f64 / samples as f64).sin_cos())
-            .unzip();
+        let (sin_a, cos_a) = sample_sin_cos(samples);
         CapabilityWorkspace {
             samples,
             sin_a,
@@ -329,7 +316,7 @@ impl CapabilityWorkspace {
     /// (angle addition from the tabulated `a_k` and the wheels' `beta`).
     fn set_sample(&mut self, betas: &[f64], beta_sc: &[(f64, f64)], steering: Steering, k: usize) {
         let (sa, ca) = (self.sin_a[k], self.cos_a[k]);
-        let a = TAU * k as f64 / self.samples as f64;
+        let a = sample_angle(k, self.samples);
         self.phis.clear();
         self.trig.clear();
         for (&beta, &(sb, cb)) in betas.iter().zip(beta_sc) {
@@ -616,13 +603,7 @@ fn heading_planar(
     let [cx, cy] = com;
     let r0 = [li.xx - cy * li.xz, li.xy - cy * li.yz, li.xz - cy * li.zz];
     let r1 = [li.xy + cx * li.xz, li.yy + cx * li.yz, li.yz + cx * li.zz];
-    let (t_rho, t_phi) = tr.drive_joint_torques();
-    let t_s = tr.steer_joint_torque();
-    let pd = [
-        t_rho * c / r - t_phi * s / b,
-        -t_rho * s / r - t_phi * c / b,
-    ];
-    let qs = [-t_s * s / b, -t_s * c / b];
+    let (pd, qs) = heading::planar_parts((c, s), r, b, tr);
     let bd = [r0[0] * pd[0] + r0[1] * pd[1], r1[0] * pd[0] + r1[1] * pd[1]];
     let bs = [r0[0] * qs[0] + r0[1] * qs[1], r1[0] * qs[0] + r1[1] * qs[1]];
     let col = [r0[2], r1[2]];

@@ -83,13 +83,25 @@ pub(super) fn moments(s: f64, c: f64, h: f64, r: f64, b: f64, tr: &Transmission)
     }
 }
 
+/// The shared planar parts `(P, Q)` of the drive and steering wrenches at
+/// the heading sample `(cos a, sin a) = (c, s)` (module doc):
+/// `P = tau_rho (c, -s) / r + tau_phi,d (-s, -c) / b`, `Q = tau_phi,s (-s, -c) / b`.
 #[inline(always)]
-fn mul(l: &Sym3, v: [f64; 3]) -> [f64; 3] {
-    [
-        l.xx * v[0] + l.xy * v[1] + l.xz * v[2],
-        l.xy * v[0] + l.yy * v[1] + l.yz * v[2],
-        l.xz * v[0] + l.yz * v[1] + l.zz * v[2],
-    ]
+pub(super) fn planar_parts(
+    (c, s): (f64, f64),
+    r: f64,
+    b: f64,
+    tr: &Transmission,
+) -> ([f64; 2], [f64; 2]) {
+    let (t_rho, t_phi) = tr.drive_joint_torques();
+    let t_s = tr.steer_joint_torque();
+    (
+        [
+            t_rho * c / r - t_phi * s / b,
+            -t_rho * s / r - t_phi * c / b,
+        ],
+        [-t_s * s / b, -t_s * c / b],
+    )
 }
 
 /// SPEC 8's three values at the heading sample `a` with `(cos a, sin a) = (c, s)`,
@@ -109,13 +121,7 @@ pub(super) fn sample(
         angular_min: 0.0,
         linear_along: Some(0.0),
     };
-    let (t_rho, t_phi) = tr.drive_joint_torques();
-    let t_s = tr.steer_joint_torque();
-    let p = [
-        t_rho * c / r - t_phi * s / b,
-        -t_rho * s / r - t_phi * c / b,
-    ];
-    let q = [-t_s * s / b, -t_s * c / b];
+    let (p, q) = planar_parts((c, s), r, b, tr);
     let pq = p[0] * q[1] - p[1] * q[0];
     // Spread sums S_j, S'_l and the scale of the wrenches.
     let mut scale = p[0].abs().max(p[1].abs()).max(q[0].abs()).max(q[1].abs());
@@ -159,9 +165,9 @@ pub(super) fn sample(
         let nu = v[0] * u[0] + v[1] * u[1];
         alo.offer(d, nu * nu);
     };
-    let a_vec = mul(lambda, [p[1], -p[0], 0.0]);
-    let b_vec = mul(lambda, [-q[1], q[0], 0.0]);
-    let c_vec = mul(lambda, [0.0, 0.0, pq]);
+    let a_vec = lambda.mul_vec([p[1], -p[0], 0.0]);
+    let b_vec = lambda.mul_vec([-q[1], q[0], 0.0]);
+    let c_vec = lambda.mul_vec([0.0, 0.0, pq]);
     let nn = n as f64 * apq;
     offer(nn, a_vec);
     offer(nn, b_vec);

@@ -226,17 +226,26 @@ pub struct Facets {
 #[must_use]
 pub fn spans(gens: &[Vector3<f64>]) -> bool {
     let amax = gens.iter().map(|a| a.norm()).fold(0.0, f64::max);
-    let mut dmax = 0.0_f64;
-    for j in 0..gens.len() {
-        for l in j + 1..gens.len() {
+    let dmax = faces(gens).fold(0.0_f64, |m, f| m.max(f.3));
+    dmax > SPAN_EPS * amax * amax * amax
+}
+
+/// The faces of the zonotope of `gens` (SPEC 8), pair by pair in the order
+/// `(0, 1), (0, 2), ..., (1, 2), ...`: `(j, l, n, d_jl)` with
+/// `n = a_j x a_l` and `d_jl = sum_m |n . a_m|`, for every pair whose `n`
+/// is not parallel to rounding ([`PARALLEL_EPS`]).
+pub fn faces(gens: &[Vector3<f64>]) -> impl Iterator<Item = (usize, usize, Vector3<f64>, f64)> {
+    let g = gens.len();
+    (0..g)
+        .flat_map(move |j| (j + 1..g).map(move |l| (j, l)))
+        .filter_map(move |(j, l)| {
             let n = gens[j].cross(&gens[l]);
             if n.norm() <= PARALLEL_EPS * gens[j].norm() * gens[l].norm() {
-                continue;
+                return None;
             }
-            dmax = dmax.max(gens.iter().map(|a| n.dot(a).abs()).sum());
-        }
-    }
-    dmax > SPAN_EPS * amax * amax * amax
+            let d: f64 = gens.iter().map(|a| n.dot(a).abs()).sum();
+            Some((j, l, n, d))
+        })
 }
 
 /// The bounds of SPEC 8 computed literally from the generators, with the
@@ -273,18 +282,11 @@ pub fn facets(gens: &[Vector3<f64>], direction: Option<[f64; 2]>) -> Facets {
             };
         }
     };
-    for j in 0..gens.len() {
-        for l in j + 1..gens.len() {
-            let n = gens[j].cross(&gens[l]);
-            if n.norm() <= PARALLEL_EPS * gens[j].norm() * gens[l].norm() {
-                continue;
-            }
-            let d: f64 = gens.iter().map(|a| n.dot(a).abs()).sum();
-            consider(&mut linear, d, n.x.hypot(n.y), j, l, n);
-            consider(&mut angular, d, n.z.abs(), j, l, n);
-            if let (Some(f), Some(u)) = (along.as_mut(), direction) {
-                consider(f, d, (n.x * u[0] + n.y * u[1]).abs(), j, l, n);
-            }
+    for (j, l, n, d) in faces(gens) {
+        consider(&mut linear, d, n.x.hypot(n.y), j, l, n);
+        consider(&mut angular, d, n.z.abs(), j, l, n);
+        if let (Some(f), Some(u)) = (along.as_mut(), direction) {
+            consider(f, d, (n.x * u[0] + n.y * u[1]).abs(), j, l, n);
         }
     }
     Facets {

@@ -11,7 +11,7 @@
 
 use nalgebra::Vector3;
 
-use super::{PARALLEL_EPS, spans};
+use super::{faces, spans};
 
 /// Vertices `(x_ddot, y_ddot)` [m/s^2] of the section of `Z` at
 /// `theta_ddot = 0`, counter-clockwise, without repeated points; empty when
@@ -25,17 +25,10 @@ pub fn section_polygon(gens: &[Vector3<f64>]) -> Vec<[f64; 2]> {
     let by: f64 = gens.iter().map(|a| a.y.abs()).sum::<f64>() * 1.01;
     let mut poly = vec![[-bx, -by], [bx, -by], [bx, by], [-bx, by]];
     let mut next = Vec::with_capacity(2 * gens.len() * gens.len());
-    for j in 0..gens.len() {
-        for l in j + 1..gens.len() {
-            let n = gens[j].cross(&gens[l]);
-            if n.norm() <= PARALLEL_EPS * gens[j].norm() * gens[l].norm() {
-                continue;
-            }
-            let d: f64 = gens.iter().map(|a| n.dot(a).abs()).sum();
-            for sign in [1.0, -1.0] {
-                clip(&poly, [sign * n.x, sign * n.y], d, &mut next);
-                std::mem::swap(&mut poly, &mut next);
-            }
+    for (_, _, n, d) in faces(gens) {
+        for sign in [1.0, -1.0] {
+            clip(&poly, [sign * n.x, sign * n.y], d, &mut next);
+            std::mem::swap(&mut poly, &mut next);
         }
     }
     let scale = bx.max(by);

@@ -20,14 +20,14 @@ pub(super) struct HarmonicGrid {
 
 impl HarmonicGrid {
     fn zeros(k: usize) -> Self {
-        let z = vec![0.0; k];
+        let [c1, c2, c3, s1, s2, s3] = std::array::from_fn(|_| vec![0.0; k]);
         HarmonicGrid {
-            c1: z.clone(),
-            c2: z.clone(),
-            c3: z.clone(),
-            s1: z.clone(),
-            s2: z.clone(),
-            s3: z,
+            c1,
+            c2,
+            c3,
+            s1,
+            s2,
+            s3,
         }
     }
 
@@ -36,7 +36,7 @@ impl HarmonicGrid {
     pub(super) fn of_grid(k: usize) -> Self {
         let mut g = HarmonicGrid::zeros(k);
         for j in 0..k {
-            let a = std::f64::consts::TAU * j as f64 / k as f64;
+            let a = sample_angle(j, k);
             (g.s1[j], g.c1[j]) = a.sin_cos();
             (g.s2[j], g.c2[j]) = (2.0 * a).sin_cos();
             (g.s3[j], g.c3[j]) = (3.0 * a).sin_cos();

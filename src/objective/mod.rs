@@ -238,11 +238,27 @@ impl Default for ObjectiveConfig {
     }
 }
 
+/// Sample angle `a_k = 2 pi k / K` [rad] of `K = samples` (SPEC 2).
+#[must_use]
+#[inline]
+pub fn sample_angle(k: usize, samples: usize) -> f64 {
+    std::f64::consts::TAU * k as f64 / samples as f64
+}
+
+/// `(sin a_k, cos a_k)` of every sample angle ([`sample_angle`]), as two
+/// columns.
+#[must_use]
+pub fn sample_sin_cos(samples: usize) -> (Vec<f64>, Vec<f64>) {
+    (0..samples)
+        .map(|k| sample_angle(k, samples).sin_cos())
+        .unzip()
+}
+
 impl ObjectiveConfig {
-    /// Sample angle `a_k = 2 pi k / K` [rad].
+    /// Sample angle `a_k = 2 pi k / K` [rad] ([`sample_angle`]).
     #[must_use]
     pub fn angle(&self, k: usize) -> f64 {
-        std::f64::consts::TAU * k as f64 / self.samples as f64
+        sample_angle(k, self.samples)
     }
 
     /// Steering angle of the wheel at `beta` for sample angle `a` (SPEC 2).
@@ -338,17 +354,18 @@ struct Arrow {
 
 impl Arrow {
     fn new(k: usize) -> Self {
-        let z = vec![0.0; k];
+        let [d1, d2, z, p1, p2, lo, hi] = std::array::from_fn(|_| vec![0.0; k]);
+        let [done, finite] = std::array::from_fn(|_| vec![false; k]);
         Arrow {
-            d1: z.clone(),
-            d2: z.clone(),
-            z: z.clone(),
-            p1: z.clone(),
-            p2: z.clone(),
-            lo: z.clone(),
-            hi: z,
-            done: vec![false; k],
-            finite: vec![false; k],
+            d1,
+            d2,
+            z,
+            p1,
+            p2,
+            lo,
+            hi,
+            done,
+            finite,
         }
     }
 }
@@ -370,9 +387,7 @@ impl Workspace {
     #[must_use]
     pub fn new(samples: usize) -> Self {
         assert!(samples > 0, "at least one sample");
-        let (sin_a, cos_a): (Vec<f64>, Vec<f64>) = (0..samples)
-            .map(|k| (std::f64::consts::TAU * k as f64 / samples as f64).sin_cos())
-            .unzip();
+        let (sin_a, cos_a) = sample_sin_cos(samples);
         Workspace {
             samples,
             grid: HarmonicGrid::of_grid(samples),
@@ -445,6 +460,17 @@ impl Workspace {
     #[must_use]
     pub fn kappas(&self) -> &[f64] {
         &self.kappa
+    }
+
+    /// Readies the workspace for one evaluation of the wheels at `betas`
+    /// under `cfg`: the wheel slots, no Jacobi fallback counted yet.
+    ///
+    /// # Panics
+    /// If the workspace was built for another number of samples than `cfg.samples`.
+    fn begin(&mut self, betas: &[f64], cfg: &ObjectiveConfig) {
+        assert_eq!(self.samples, cfg.samples, "workspace built for another K");
+        self.setup_wheels(betas, cfg.steering);
+        self.jacobi = 0;
     }
 
     fn setup_wheels(&mut self, betas: &[f64], steering: Steering) {
@@ -524,9 +550,7 @@ pub fn evaluate_model(
     model: &InertiaModel,
     ws: &mut Workspace,
 ) -> ObjectiveValue {
-    assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
-    ws.setup_wheels(betas, cfg.steering);
-    ws.jacobi = 0;
+    ws.begin(betas, cfg);
     let length = cfg.characteristic_length.unwrap_or(p.h);
     match model {
         InertiaModel::Thesis => {
@@ -657,9 +681,7 @@ pub fn evaluate_exact(
     cfg: &ObjectiveConfig,
     ws: &mut Workspace,
 ) -> ObjectiveValue {
-    assert_eq!(ws.samples, cfg.samples, "workspace built for another K");
-    ws.setup_wheels(betas, cfg.steering);
-    ws.jacobi = 0;
+    ws.begin(betas, cfg);
     ws.flag.fill(true);
     refine(p, cfg, ws);
     summarize(cfg, &ws.kappa)

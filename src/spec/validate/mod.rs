@@ -301,7 +301,7 @@ impl ProblemFile {
         physical: Option<PhysicalModel>,
         sizing: Option<&SizingSpec>,
     ) -> Result<(Option<PhysicalModel>, Vec<LoadCase>), InputError> {
-        use crate::physical::{Body, MAX_INERTIA, MAX_LENGTH, MAX_MASS};
+        use crate::physical::{Body, MAX_INERTIA, MAX_LENGTH, MAX_MASS, check_com, range_message};
         let err = |k: String, m: String| InputError::new(file, k, m);
         let Some(specs) = &self.load_cases else {
             let payload = match sizing {
@@ -376,34 +376,11 @@ impl ProblemFile {
                 ));
             }
             let range = |f: &str, v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str| {
-                let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
-                if ok {
-                    Ok(())
-                } else {
-                    let rel = if lo_strict { ">" } else { ">=" };
-                    Err(err(
-                        key(f),
-                        format!(
-                            "must be a finite {what} {rel} {} and <= {} (got {})",
-                            compact(lo),
-                            compact(hi),
-                            compact(v)
-                        ),
-                    ))
-                }
+                range_message(v, lo, lo_strict, hi, what).map_or(Ok(()), |m| Err(err(key(f), m)))
             };
             range("payload", c.payload, 0.0, false, MAX_MASS, "mass [kg]")?;
             let com = c.com.unwrap_or(base.com);
-            for (j, &x) in com.iter().enumerate() {
-                range(
-                    &format!("com[{j}]"),
-                    x,
-                    -MAX_LENGTH,
-                    false,
-                    MAX_LENGTH,
-                    "length [m]",
-                )?;
-            }
+            check_com(&com).map_err(|(j, m)| err(key(&format!("com[{j}]")), m))?;
             if let Some(z) = c.com_height {
                 range("com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
                 if base.com_height.is_none() {
