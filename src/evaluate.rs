@@ -14,18 +14,21 @@ use crate::capability::{self, assess, assess::DesignCapability};
 use crate::design::Design;
 use crate::design::{ModelKind, PhysicalModel};
 use crate::model::CasterParams;
-use crate::objective::{self, InertiaModel, Metric, ObjectiveValue, Steering, Workspace};
+use crate::objective::{
+    self, AccelerationMetric, InertiaModel, Metric, ObjectiveValue, Steering, Workspace,
+};
 use crate::opspace;
 use crate::physical::Equivalent;
 
 fn is_thesis(m: &ModelKind) -> bool {
     *m == ModelKind::Thesis
 }
+use crate::constraint::{ConstraintKind, ConstraintReport, Constraints};
 use crate::footprint::Geometry;
-use crate::sizing::{self, ConstraintKind, ConstraintReport, Constraints, Sizing};
+use crate::sizing::{self, Sizing};
 use crate::stability;
 
-pub use crate::sizing::FEASIBILITY_TOL;
+pub use crate::constraint::FEASIBILITY_TOL;
 
 /// Relative spread of the condition number over the samples below which a
 /// curve counts as constant ([`Metrics::constant`]): far above round-off
@@ -73,9 +76,9 @@ pub struct Metrics {
 #[must_use]
 pub fn objective_unit(metric: Metric) -> &'static str {
     match metric {
-        Metric::Translational | Metric::Full => "",
-        Metric::LinearAcceleration => "s^2/m",
-        Metric::AngularAcceleration => "s^2/rad",
+        Metric::Condition(_) => "",
+        Metric::Acceleration(AccelerationMetric::Linear) => "s^2/m",
+        Metric::Acceleration(AccelerationMetric::Angular) => "s^2/rad",
     }
 }
 
@@ -459,11 +462,11 @@ pub struct Deciding {
     /// The case with the largest objective.
     pub objective: usize,
     /// Per [`ConstraintKind::index`], the case with the largest `g`.
-    pub constraints: [usize; sizing::CONSTRAINT_KINDS],
+    pub constraints: [usize; crate::constraint::CONSTRAINT_KINDS],
 }
 
 impl Assessed {
-    /// Feasible: every constraint [`sizing::satisfied`] and the objective a
+    /// Feasible: every constraint [`constraint::satisfied`] and the objective a
     /// finite number (a design whose objective is not is never feasible).
     #[must_use]
     pub fn feasible(&self) -> bool {
@@ -480,10 +483,10 @@ impl Assessed {
 /// worst ([`Assessed::deciding`] says which case); `s` then holds the last
 /// case's per-sample values. Allocation free.
 pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -> Assessed {
-    if d.cases.is_empty() {
+    if d.model.cases().is_empty() {
         return assess_case(
             d,
-            d.physical.as_ref().map(|p| &p.data),
+            d.model.physical().map(|p| &p.data),
             goal,
             with_capability,
             s,
@@ -492,9 +495,9 @@ pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -
     let mut best: Option<Assessed> = None;
     let mut deciding = Deciding {
         objective: 0,
-        constraints: [0; sizing::CONSTRAINT_KINDS],
+        constraints: [0; crate::constraint::CONSTRAINT_KINDS],
     };
-    for (i, case) in d.cases.iter().enumerate() {
+    for (i, case) in d.model.cases().iter().enumerate() {
         let a = assess_case(d, Some(&case.physical), goal, with_capability, s);
         let Some(b) = best.as_mut() else {
             best = Some(a);
@@ -676,13 +679,7 @@ fn second_metric(
         // The capability is in `s.capability` (needs_capability said so).
         return assess::objective_of(&cfg, &s.capability).map_or(f64::NAN, |v| v.objective);
     }
-    let same_kappa = matches!(
-        (d.objective.metric, metric),
-        (
-            Metric::LinearAcceleration | Metric::AngularAcceleration,
-            Metric::Translational
-        )
-    );
+    let same_kappa = d.objective.metric.is_acceleration() && metric == Metric::TRANSLATIONAL;
     if same_kappa {
         return kappa_objective;
     }
@@ -697,7 +694,7 @@ fn second_metric(
 /// each acceleration value its worst.
 #[must_use]
 pub fn evaluate_design(d: &Design) -> Evaluation {
-    if d.cases.is_empty() {
+    if d.model.cases().is_empty() {
         return evaluate_one(d);
     }
     let a = assess_once(d);
@@ -711,7 +708,11 @@ pub fn evaluate_design(d: &Design) -> Evaluation {
     top.constraints = a.constraints.report();
     for r in &mut top.constraints {
         if let Some(k) = ConstraintKind::from_name(&r.name) {
-            r.case = Some(d.cases[deciding.constraints[k.index()]].name.clone());
+            r.case = Some(
+                d.model.cases()[deciding.constraints[k.index()]]
+                    .name
+                    .clone(),
+            );
         }
     }
     top.tightest_constraint = a.constraints.worst().map(|(k, _)| k.name().to_string());
@@ -767,8 +768,8 @@ fn evaluate_one(d: &Design) -> Evaluation {
     let c = &a.constraints;
     Evaluation {
         name: d.name.clone(),
-        model: d.model(),
-        physical: d.physical.as_ref().map(|pm| PhysicalReport::of(d, pm)),
+        model: d.model.kind(),
+        physical: d.model.physical().map(|pm| PhysicalReport::of(d, pm)),
         wheels: WheelsReport {
             count: d.wheel_count(),
             angles_deg: d.angles_deg(),

@@ -10,8 +10,9 @@ use std::f64::consts::{PI, TAU};
 
 use isocaster::CasterParams;
 use isocaster::catalogue::{Catalogue, CurrentLimits};
+use isocaster::constraint::ConstraintKind as K;
 use isocaster::footprint::{Geometry, GeometrySpec, Outline, Polygon, swept_radius};
-use isocaster::sizing::{self, ConstraintKind as K, SizingSpec, TurnRate, size};
+use isocaster::sizing::{self, SizingSpec, TurnRate, size};
 use nalgebra::{Matrix3, Vector3};
 use rand::{Rng, SeedableRng, rngs::StdRng};
 use serde_json::{Value, json};
@@ -505,7 +506,7 @@ fn spec_facts_kinematic_turn_rate() {
     let (_, d) = isocaster::spec::load(&path).unwrap();
     let mut s = d.sizing.clone().unwrap();
     s.steer.turn_rate = TurnRate::Kinematic;
-    let pm = d.physical.as_ref().unwrap();
+    let pm = d.model.physical().unwrap();
     let z = sizing::size_model(&d.caster, 4, &s, Some(&pm.data));
     assert_eq!(
         (d.caster.b, s.drive.v_max, s.steer.gear_ratio()),
@@ -559,7 +560,7 @@ fn peak_at_speed_against_the_torque_speed_line() {
         .unwrap()
         .1;
     let mut signs = [0usize; 2];
-    for physical in [None, phys.physical.as_ref().map(|m| &m.data)] {
+    for physical in [None, phys.model.physical().map(|m| &m.data)] {
         for g_ratio in [3.0, 6.5, 12.0, 20.0, 40.0] {
             s.drive.stages = vec![g_ratio];
             s.steer.stages = vec![g_ratio * 4.0];
