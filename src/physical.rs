@@ -31,8 +31,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::LinkInertias;
 use crate::kinematics;
+use crate::linalg::{Fourier3, Harmonics, Sym3};
 use crate::model::CasterParams;
-use crate::opspace::{Fourier3, Harmonics, Sym3};
+use crate::opspace;
 
 /// Largest number of entries of `physical.rotors` accepted.
 pub const MAX_ROTORS: usize = 16;
@@ -131,6 +132,35 @@ pub const MAX_COEFFICIENT: f64 = 1e5;
 
 type KeyError = (String, String);
 
+/// What is wrong with a value `v` of the physical model that must be finite,
+/// above `lo` (or at least `lo` unless `lo_strict`) and at most `hi`; `what`
+/// names its kind and unit. `None` when it is in range.
+#[must_use]
+pub fn range_message(v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str) -> Option<String> {
+    let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
+    let rel = if lo_strict { ">" } else { ">=" };
+    (!ok).then(|| {
+        format!(
+            "must be a finite {what} {rel} {} and <= {} (got {})",
+            crate::error::compact(lo),
+            crate::error::compact(hi),
+            crate::error::compact(v)
+        )
+    })
+}
+
+/// Checks a centre of mass `(c_x, c_y)` in {B}: each coordinate a finite
+/// length of at most [`MAX_LENGTH`] in magnitude. On failure the index of
+/// the coordinate and what is wrong.
+pub fn check_com(com: &[f64; 2]) -> Result<(), (usize, String)> {
+    for (i, &x) in com.iter().enumerate() {
+        if let Some(m) = range_message(x, -MAX_LENGTH, false, MAX_LENGTH, "length [m]") {
+            return Err((i, m));
+        }
+    }
+    Ok(())
+}
+
 fn bounded(
     key: &str,
     v: f64,
@@ -139,21 +169,8 @@ fn bounded(
     hi: f64,
     what: &str,
 ) -> Result<(), KeyError> {
-    let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
-    if ok {
-        Ok(())
-    } else {
-        let rel = if lo_strict { ">" } else { ">=" };
-        Err((
-            format!("physical.{key}"),
-            format!(
-                "must be a finite {what} {rel} {} and <= {} (got {})",
-                crate::error::compact(lo),
-                crate::error::compact(hi),
-                crate::error::compact(v)
-            ),
-        ))
-    }
+    range_message(v, lo, lo_strict, hi, what)
+        .map_or(Ok(()), |m| Err((format!("physical.{key}"), m)))
 }
 
 impl PhysicalSpec {
@@ -171,16 +188,7 @@ impl PhysicalSpec {
             MAX_INERTIA,
             "inertia [kg m^2]",
         )?;
-        for (i, &x) in c.com.iter().enumerate() {
-            bounded(
-                &format!("chassis.com[{i}]"),
-                x,
-                -MAX_LENGTH,
-                false,
-                MAX_LENGTH,
-                "length [m]",
-            )?;
-        }
+        check_com(&c.com).map_err(|(i, m)| (format!("physical.chassis.com[{i}]"), m))?;
         if let Some(z) = c.com_height {
             bounded("chassis.com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
         }
@@ -775,39 +783,12 @@ impl Physical {
 // ---------------------------------------------------------------------------
 // Operational space.
 
-/// Frame-{E} kinetic energy matrix of one caster with constant joint-space
-/// inertia `a` (SPEC 7): `E_J^-T A E_J^-1`, from `s = sin phi`,
-/// `c = cos phi`, with the rows of `E_J^-1` from (3.10) at `beta = 0`:
-/// `sigma_dot = (s, c, -h c) / b . x_dot`, `rho_dot = (c, -s, h s) / r . x_dot`,
-/// `phi_dot = theta_dot - sigma_dot`.
-#[must_use]
-#[inline(always)]
-pub fn lambda_e(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64, s: f64, c: f64) -> Sym3 {
-    let k1 = [s * inv_b, c * inv_b, -h * c * inv_b];
-    let k2 = [c * inv_r, -s * inv_r, h * s * inv_r];
-    let k3 = [-k1[0], -k1[1], 1.0 - k1[2]];
-    let mut ak = [[0.0; 3]; 3];
-    for m in 0..3 {
-        for (i, row) in a.iter().enumerate() {
-            ak[i][m] = row[0] * k1[m] + row[1] * k2[m] + row[2] * k3[m];
-        }
-    }
-    let e = |m: usize, n: usize| k1[m] * ak[0][n] + k2[m] * ak[1][n] + k3[m] * ak[2][n];
-    Sym3 {
-        xx: e(0, 0),
-        xy: e(0, 1),
-        xz: e(0, 2),
-        yy: e(1, 1),
-        yz: e(1, 2),
-        zz: e(2, 2),
-    }
-}
-
 /// `E_J^-T A_phys E_J^-1` as a trigonometric polynomial of degree two in
 /// `phi` (each entry is a quadratic form in the rows of `E_J^-1`, which are
 /// of degree one): coefficients `[c0, c1, s1, c2, s2]` of the entries
 /// `xx, xy, xz, yy, yz, zz`, found exactly by an 8-point discrete Fourier
-/// transform (no aliasing below degree four). Evaluating it costs 24
+/// transform ([`Fourier3::interpolate`]; its third harmonic, rounding
+/// alone, is dropped). Evaluating it costs 24
 /// multiply-adds.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PhysicalSeries {
@@ -818,21 +799,10 @@ impl PhysicalSeries {
     /// The series of the caster with joint-space inertia `a`.
     #[must_use]
     pub fn new(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64) -> Self {
-        let mut coef = [[0.0; 5]; 6];
-        for j in 0..8 {
-            let (s, c) = (std::f64::consts::TAU * j as f64 / 8.0).sin_cos();
-            let hm = Harmonics::from_cs(c, s);
-            let l = lambda_e(a, inv_b, inv_r, h, s, c);
-            let f = [l.xx, l.xy, l.xz, l.yy, l.yz, l.zz];
-            for (cf, &v) in coef.iter_mut().zip(&f) {
-                cf[0] += v / 8.0;
-                cf[1] += v * hm.c[0] / 4.0;
-                cf[2] += v * hm.s[0] / 4.0;
-                cf[3] += v * hm.c[1] / 4.0;
-                cf[4] += v * hm.s[1] / 4.0;
-            }
+        let f = Fourier3::interpolate(|s, c| opspace::lambda_e_general(a, inv_b, inv_r, h, s, c));
+        PhysicalSeries {
+            coef: f.entries().map(|e| [e[0], e[1], e[2], e[3], e[4]]),
         }
-        PhysicalSeries { coef }
     }
 
     /// A bound on each entry's magnitude at every angle, `[xx, xy, xz, yy,

@@ -50,9 +50,10 @@ use nalgebra::Matrix3;
 use super::heading::{self, Moments};
 use super::rest::{self, AtRest};
 use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_generators};
+use crate::linalg::{Harmonics, Sym3};
 use crate::model::CasterParams;
-use crate::objective::{ObjectiveConfig, Steering};
-use crate::opspace::{Harmonics, LambdaSeries, Sym3, WheelKernel};
+use crate::objective::{ObjectiveConfig, Steering, sample_angle, sample_sin_cos};
+use crate::opspace::{LambdaSeries, WheelKernel};
 
 /// Tolerance [rad] of the placement tests of the symmetry shortcuts.
 const ANGLE_TOL: f64 = 1e-12;
@@ -76,10 +77,10 @@ impl SamplingPlan {
         }
     }
 
-    /// Sample angle `a_k = 2 pi k / K` [rad] (SPEC 2).
+    /// Sample angle `a_k = 2 pi k / K` [rad] (SPEC 2, [`sample_angle`]).
     #[must_use]
     pub fn angle(&self, k: usize) -> f64 {
-        TAU * k as f64 / self.samples as f64
+        sample_angle(k, self.samples)
     }
 
     /// Steering angles `phi_i` of sample `k` (SPEC 2), one per `beta`.
@@ -141,32 +142,21 @@ impl Extreme {
     /// value (the `value` of SPEC 11.3's maxima).
     #[must_use]
     pub fn max_of(values: &[f64]) -> Extreme {
-        let mut best = Extreme {
-            value: f64::NEG_INFINITY,
-            sample: 0,
-        };
-        for (k, &v) in values.iter().enumerate() {
-            if v.is_nan() {
-                return Extreme {
-                    value: v,
-                    sample: k,
-                };
-            }
-            if v > best.value {
-                best = Extreme {
-                    value: v,
-                    sample: k,
-                };
-            }
-        }
-        best
+        Extreme::first_best(values, f64::NEG_INFINITY, |v, best| v > best)
     }
 
     /// Minimum of `values` and its first index; a NaN counts as the worst value.
     #[must_use]
     pub fn min_of(values: &[f64]) -> Extreme {
+        Extreme::first_best(values, f64::INFINITY, |v, best| v < best)
+    }
+
+    /// The first value that `better` prefers to all before it (from `start`
+    /// for an empty slice), or the first NaN.
+    #[inline]
+    fn first_best(values: &[f64], start: f64, better: impl Fn(f64, f64) -> bool) -> Extreme {
         let mut best = Extreme {
-            value: f64::INFINITY,
+            value: start,
             sample: 0,
         };
         for (k, &v) in values.iter().enumerate() {
@@ -176,7 +166,7 @@ impl Extreme {
                     sample: k,
                 };
             }
-            if v < best.value {
+            if better(v, best.value) {
                 best = Extreme {
                     value: v,
                     sample: k,
@@ -248,9 +238,7 @@ impl CapabilityWorkspace {
     #[must_use]
     pub fn new(samples: usize) -> CapabilityWorkspace {
         assert!(samples > 0, "at least one sample");
-        let (sin_a, cos_a) = (0..samples)
-            .map(|k| (TAU * k as f64 / samples as f64).sin_cos())
-            .unzip();
+        let (sin_a, cos_a) = sample_sin_cos(samples);
         CapabilityWorkspace {
             samples,
             sin_a,
@@ -328,7 +316,7 @@ impl CapabilityWorkspace {
     /// (angle addition from the tabulated `a_k` and the wheels' `beta`).
     fn set_sample(&mut self, betas: &[f64], beta_sc: &[(f64, f64)], steering: Steering, k: usize) {
         let (sa, ca) = (self.sin_a[k], self.cos_a[k]);
-        let a = TAU * k as f64 / self.samples as f64;
+        let a = sample_angle(k, self.samples);
         self.phis.clear();
         self.trig.clear();
         for (&beta, &(sb, cb)) in betas.iter().zip(beta_sc) {
@@ -428,61 +416,6 @@ fn reduction(
     Reduction { period, mirror }
 }
 
-/// Closed-form inverse of a symmetric positive definite 3x3 matrix (adjugate
-/// over determinant); `None` unless the determinant is finite and `> 0`.
-#[inline]
-fn inverse_sym3(l: &Sym3) -> Option<Sym3> {
-    let c_xx = l.yy * l.zz - l.yz * l.yz;
-    let c_xy = l.xz * l.yz - l.xy * l.zz;
-    let c_xz = l.xy * l.yz - l.xz * l.yy;
-    let det = l.xx * c_xx + l.xy * c_xy + l.xz * c_xz;
-    if !(det > 0.0 && det.is_finite()) {
-        return None;
-    }
-    let id = 1.0 / det;
-    Some(Sym3 {
-        xx: c_xx * id,
-        xy: c_xy * id,
-        xz: c_xz * id,
-        yy: (l.xx * l.zz - l.xz * l.xz) * id,
-        yz: (l.xy * l.xz - l.xx * l.yz) * id,
-        zz: (l.xx * l.yy - l.xy * l.xy) * id,
-    })
-}
-
-/// Sylvester's criterion: every leading minor finite and `> 0`.
-#[inline]
-fn positive_definite(l: &Sym3) -> bool {
-    let m2 = l.xx * l.yy - l.xy * l.xy;
-    let det = l.xx * (l.yy * l.zz - l.yz * l.yz) - l.xy * (l.xy * l.zz - l.xz * l.yz)
-        + l.xz * (l.xy * l.yz - l.xz * l.yy);
-    l.xx > 0.0 && m2 > 0.0 && det > 0.0 && det.is_finite()
-}
-
-#[inline(always)]
-fn mul_sym3(m: &Sym3, v: [f64; 3]) -> [f64; 3] {
-    [
-        m.xx * v[0] + m.xy * v[1] + m.xz * v[2],
-        m.xy * v[0] + m.yy * v[1] + m.yz * v[2],
-        m.xz * v[0] + m.yz * v[1] + m.zz * v[2],
-    ]
-}
-
-/// `T Lambda T^T` with `T = blockdiag(Rot(-beta), 1)` (thesis 4.8 in {B}),
-/// from `sin beta`, `cos beta`.
-#[inline]
-fn rotate(l: &Sym3, sb: f64, cb: f64) -> Sym3 {
-    let (cc, ss, cs) = (cb * cb, sb * sb, cb * sb);
-    Sym3 {
-        xx: cc * l.xx + 2.0 * cs * l.xy + ss * l.yy,
-        xy: cs * (l.yy - l.xx) + (cc - ss) * l.xy,
-        yy: ss * l.xx - 2.0 * cs * l.xy + cc * l.yy,
-        xz: cb * l.xz + sb * l.yz,
-        yz: -sb * l.xz + cb * l.yz,
-        zz: l.zz,
-    }
-}
-
 /// The capability of the base of modules `p` at `betas` over the samples of
 /// `plan` (SPEC 8), with `Lambda_aug` from `lambda_aug(phis)` (about the base
 /// centre, in {B}, for the steering angles `phis`, one per wheel): per-sample
@@ -558,7 +491,8 @@ fn thesis_sum(
 ) -> Sym3 {
     let mut acc = Sym3::default();
     for ((s, c), (sb, cb)) in wheels {
-        let l = rotate(&series.at(&Harmonics::from_cs(c, s)), sb, cb);
+        let (c2, s2) = (cb * cb - sb * sb, 2.0 * sb * cb);
+        let l = series.at(&Harmonics::from_cs(c, s)).rotated(cb, sb, c2, s2);
         acc.xx += l.xx;
         acc.xy += l.xy;
         acc.xz += l.xz;
@@ -641,8 +575,8 @@ fn fill_generators(
             td_rho * rho[2] + td_phi * phi[2],
         ];
         let wsr = [ts_phi * phi[0], ts_phi * phi[1], ts_phi * phi[2]];
-        gens.push(mul_sym3(li, wd));
-        gens.push(mul_sym3(li, wsr));
+        gens.push(li.mul_vec(wd));
+        gens.push(li.mul_vec(wsr));
     }
 }
 
@@ -663,19 +597,13 @@ fn heading_planar(
     com: [f64; 2],
 ) -> bool {
     planar.clear();
-    let Some(li) = inverse_sym3(lam) else {
+    let Some(li) = lam.inverse() else {
         return false;
     };
     let [cx, cy] = com;
     let r0 = [li.xx - cy * li.xz, li.xy - cy * li.yz, li.xz - cy * li.zz];
     let r1 = [li.xy + cx * li.xz, li.yy + cx * li.yz, li.yz + cx * li.zz];
-    let (t_rho, t_phi) = tr.drive_joint_torques();
-    let t_s = tr.steer_joint_torque();
-    let pd = [
-        t_rho * c / r - t_phi * s / b,
-        -t_rho * s / r - t_phi * c / b,
-    ];
-    let qs = [-t_s * s / b, -t_s * c / b];
+    let (pd, qs) = heading::planar_parts((c, s), r, b, tr);
     let bd = [r0[0] * pd[0] + r0[1] * pd[1], r1[0] * pd[0] + r1[1] * pd[1]];
     let bs = [r0[0] * qs[0] + r0[1] * qs[1], r1[0] * qs[0] + r1[1] * qs[1]];
     let col = [r0[2], r1[2]];
@@ -799,7 +727,7 @@ fn run(
         let mut have_planar = false;
         let value = if heading {
             // O(N^2) in wrench space, no inverse (see `heading`).
-            if !positive_definite(&lam) {
+            if !lam.is_positive_definite() {
                 nan_sample(dir)
             } else {
                 ws.moments.clear();
@@ -821,7 +749,7 @@ fn run(
                 heading::sample(&lam, &ws.moments, (ws.cos_a[k], ws.sin_a[k]), p.r, b, tr)
             }
         } else {
-            match inverse_sym3(&lam) {
+            match lam.inverse() {
                 Some(li) => {
                     fill_generators(&mut ws.gens, &ws.trig, &li, p, tr);
                     have_gens = true;
@@ -890,16 +818,5 @@ mod tests {
         assert_eq!(r.rep(46), 44);
         assert_eq!(r.rep(90), 0);
         assert_eq!(r.rep(359), 1);
-    }
-
-    #[test]
-    fn symmetric_inverse_matches_nalgebra() {
-        let m = Matrix3::new(4.0, 0.7, -0.3, 0.7, 3.0, 0.2, -0.3, 0.2, 0.9);
-        let ours = inverse_sym3(&Sym3::from_matrix(&m))
-            .expect("SPD")
-            .to_matrix();
-        let theirs = m.try_inverse().expect("SPD");
-        assert!((ours - theirs).norm() <= 1e-14 * theirs.norm());
-        assert!(inverse_sym3(&Sym3::default()).is_none());
     }
 }
