@@ -8,7 +8,7 @@
 use crate::footprint::Geometry;
 use crate::model::CasterParams;
 use crate::objective::{InertiaModel, ObjectiveConfig};
-use crate::physical::{MotorRotors, Physical, PhysicalSpec};
+use crate::physical::{Bodies, MotorRotors, PhysicalSpec};
 use crate::sizing::SizingSpec;
 
 /// Which kinetic energy the design is evaluated with (`model`, SPEC 7).
@@ -118,7 +118,7 @@ pub struct Design {
 #[derive(Clone, Debug, PartialEq)]
 pub struct LoadCase {
     pub name: String,
-    pub physical: Physical,
+    pub physical: Bodies,
 }
 
 /// The physical model (SPEC 7): the `physical` block as written (for names
@@ -127,7 +127,7 @@ pub struct LoadCase {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PhysicalModel {
     pub spec: PhysicalSpec,
-    pub data: Physical,
+    pub data: Bodies,
     /// The load cases, each with its payload combined; empty without
     /// `load_cases`.
     pub cases: Vec<LoadCase>,
@@ -189,7 +189,7 @@ impl Design {
 /// The kinetic energy model of a design with physical data `physical`
 /// (`None`: the thesis's) and sizing block `sizing`.
 #[must_use]
-pub fn inertia_model(physical: Option<&Physical>, sizing: Option<&SizingSpec>) -> InertiaModel {
+pub fn inertia_model(physical: Option<&Bodies>, sizing: Option<&SizingSpec>) -> InertiaModel {
     match physical {
         None => InertiaModel::Thesis,
         Some(p) => InertiaModel::Physical {

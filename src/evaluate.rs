@@ -533,7 +533,7 @@ pub fn assess(d: &Design, goal: &Goal, with_capability: bool, s: &mut Scratch) -
 /// the design's own; `None` for the thesis's model).
 fn assess_case(
     d: &Design,
-    physical: Option<&crate::physical::Physical>,
+    physical: Option<&crate::physical::Bodies>,
     goal: &Goal,
     with_capability: bool,
     s: &mut Scratch,

@@ -146,7 +146,7 @@ pub type Sym3Dd = [Dd; 6];
 /// The joint-space inertia coefficients of [`crate::dynamics::InertiaCoeffs`]
 /// in double-double: `(a11, hb, a22, a33, rh2)`.
 #[derive(Clone, Copy, Debug)]
-pub struct KernelDd {
+pub struct ModuleConstantsDd {
     a11: Dd,
     hb: Dd,
     a22: Dd,
@@ -157,7 +157,7 @@ pub struct KernelDd {
     h: Dd,
 }
 
-impl KernelDd {
+impl ModuleConstantsDd {
     /// The coefficients of (4.2) for the module `p` (the formulas of
     /// [`crate::dynamics::LinkInertias`]), from the exact parameters with
     /// double-double operations.
@@ -171,7 +171,7 @@ impl KernelDd {
         let i2 = m2 * (b * b * 4.0 + r * r) * twelfth;
         let i3 = m3 * (h * h * 4.0 + w * w) * twelfth;
         let a33 = i3 + m3 * h * h * 0.25;
-        KernelDd {
+        ModuleConstantsDd {
             a11: i1 + i2 + a33 + m1 * r * r + (m2 + m3) * b * b,
             hb: m3 * h * b,
             a22: r * r * (m2 + m3),
@@ -184,7 +184,7 @@ impl KernelDd {
     }
 
     /// `Lambda^E(phi) = E_J^-T A E_J^-1` from `s = sin phi`, `c = cos phi`, as
-    /// [`crate::opspace::WheelKernel::lambda_e`] computes it.
+    /// [`crate::opspace::ModuleConstants::lambda_e`] computes it.
     #[must_use]
     pub fn lambda_e(&self, s: f64, c: f64) -> Sym3Dd {
         let (s, c) = (Dd::from(s), Dd::from(c));

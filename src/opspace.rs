@@ -16,18 +16,18 @@ use crate::model::CasterParams;
 /// Everything about one module that the frame-{E} kinetic energy matrix
 /// needs and that does not depend on the steering angle.
 #[derive(Clone, Copy, Debug)]
-pub struct WheelKernel {
+pub struct ModuleConstants {
     ic: InertiaCoeffs,
     h: f64,
     inv_b: f64,
     inv_r: f64,
 }
 
-impl WheelKernel {
-    /// Precomputes the kernel of module `p`.
+impl ModuleConstants {
+    /// Precomputes the constants of module `p`.
     #[must_use]
     pub fn new(p: &CasterParams) -> Self {
-        WheelKernel {
+        ModuleConstants {
             ic: InertiaCoeffs::of(p),
             h: p.h,
             inv_b: 1.0 / p.b,
@@ -89,7 +89,7 @@ pub fn lambda_e_general(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64, s: f6
 /// `Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`, the entries
 /// `xx, yy, zz, yz` are even (cosines only) and `xy, xz` odd (sines only).
 /// The 22 coefficients are found exactly by an 8-point discrete Fourier
-/// transform of [`WheelKernel::lambda_e`] ([`Fourier3::interpolate`]);
+/// transform of [`ModuleConstants::lambda_e`] ([`Fourier3::interpolate`]);
 /// evaluating the series costs 22
 /// multiply-adds and no division.
 #[derive(Clone, Copy, Debug, Default)]
@@ -101,10 +101,10 @@ pub struct LambdaSeries {
 }
 
 impl LambdaSeries {
-    /// The series of `Lambda^E` of the module behind `kernel`.
+    /// The series of `Lambda^E` of the module behind `module`.
     #[must_use]
-    pub fn new(kernel: &WheelKernel) -> Self {
-        let f = Fourier3::interpolate(|s, c| kernel.lambda_e(s, c));
+    pub fn new(module: &ModuleConstants) -> Self {
+        let f = Fourier3::interpolate(|s, c| module.lambda_e(s, c));
         let even = |a: &[f64; 7]| [a[0], a[1], a[3], a[5]];
         let odd = |a: &[f64; 7]| [a[2], a[4], a[6]];
         LambdaSeries {
@@ -175,7 +175,7 @@ impl LambdaSeries {
 #[must_use]
 pub fn lambda(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
     let (s, c) = phi.sin_cos();
-    let le = WheelKernel::new(p).lambda_e(s, c).to_matrix();
+    let le = ModuleConstants::new(p).lambda_e(s, c).to_matrix();
     let t = kinematics::rotation_b_e(beta);
     t * le * t.transpose()
 }
@@ -193,7 +193,7 @@ pub fn lambda_v(p: &CasterParams, beta: f64, phi: f64) -> Matrix2<f64> {
 #[must_use]
 pub fn lambda_w(p: &CasterParams, phi: f64) -> f64 {
     let (s, c) = phi.sin_cos();
-    WheelKernel::new(p).lambda_e(s, c).schur_z()
+    ModuleConstants::new(p).lambda_e(s, c).schur_z()
 }
 
 /// Augmented-object kinetic energy matrix of the base (thesis 4.9):

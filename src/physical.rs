@@ -177,7 +177,7 @@ impl PhysicalSpec {
     /// Checks every value; on failure returns the key path from the file root
     /// and what is wrong. Masses must be `> 0`, inertias `>= 0`, lengths
     /// finite and at most [`MAX_LENGTH`], rotor coefficients finite.
-    pub fn validate(&self) -> Result<Physical, KeyError> {
+    pub fn validate(&self) -> Result<Bodies, KeyError> {
         let c = &self.chassis;
         bounded("chassis.mass", c.mass, 0.0, true, MAX_MASS, "mass [kg]")?;
         bounded(
@@ -273,7 +273,7 @@ impl PhysicalSpec {
                 chassis: r.chassis,
             };
         }
-        Ok(Physical {
+        Ok(Bodies {
             mass: c.mass,
             yaw_inertia: c.yaw_inertia,
             com: c.com,
@@ -485,11 +485,13 @@ pub fn check_motor_rotors(m: &MotorRotors) -> Result<(), KeyError> {
     Ok(())
 }
 
-/// The validated `physical` block, `Copy` and allocation free so that the
+/// The bodies of the physical model, validated from the `physical` block
+/// ([`PhysicalSpec`], as written): the chassis with its payload, the fork,
+/// the wheel and the rotors. `Copy` and allocation free so that the
 /// optimiser can evaluate it millions of times. Defaults that depend on the
 /// design parameters (`e = b`, `I_f = I2`, ...) are resolved per design.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Physical {
+pub struct Bodies {
     /// Chassis mass `M` [kg].
     pub mass: f64,
     /// Chassis yaw inertia `I_c` about its centre of mass [kg m^2].
@@ -533,7 +535,7 @@ pub struct BodyShare {
     pub a: [[f64; 3]; 3],
 }
 
-impl Physical {
+impl Bodies {
     /// The chassis (with any payload combined so far) as a [`Body`].
     #[must_use]
     pub fn body(&self) -> Body {
@@ -550,9 +552,9 @@ impl Physical {
     /// carry it. Sizing's `m_total` counts `payload` and the chassis's own
     /// mass apart (SPEC 7).
     #[must_use]
-    pub fn with_payload(&self, p: &Body) -> Physical {
+    pub fn with_payload(&self, p: &Body) -> Bodies {
         let c = self.body().combine(p);
-        Physical {
+        Bodies {
             mass: c.mass,
             com: c.com,
             com_height: c.com_height,
@@ -619,7 +621,7 @@ impl Physical {
         a
     }
 
-    /// [`Physical::joint_inertia`] in double-double: the fork and wheel
+    /// [`Bodies::joint_inertia`] in double-double: the fork and wheel
     /// shares from their `f64` values, every rotor's `J g g^T` formed
     /// exactly from its `f64` inputs (a heavy rotor's rank-one share stays
     /// rank one, which is what the smallest eigenvalue of `Lambda_aug`
@@ -657,7 +659,7 @@ impl Physical {
 
     /// Every body's share of `A_phys`, in the order fork, wheel,
     /// `physical.rotors`, drive motor rotor, steering motor rotor (the motors
-    /// only when their inertia is not zero). Their sum is [`Physical::joint_inertia`].
+    /// only when their inertia is not zero). Their sum is [`Bodies::joint_inertia`].
     #[must_use]
     pub fn body_shares(
         &self,
@@ -718,7 +720,7 @@ impl Physical {
     /// `p_i / 2`, yaw inertia `sum (I3 + m3 |p_i / 2|^2) - M |c|^2`; the fork
     /// on the steering axis with `I_f = I2`; no rotors; wheel inertias 0.
     #[must_use]
-    pub fn thesis_equivalent(p: &CasterParams, betas: &[f64]) -> Physical {
+    pub fn thesis_equivalent(p: &CasterParams, betas: &[f64]) -> Bodies {
         let n = betas.len() as f64;
         let li = LinkInertias::of(p);
         let mut c = [0.0, 0.0];
@@ -731,7 +733,7 @@ impl Physical {
             about_origin += li.i3 + p.m3 * (half[0] * half[0] + half[1] * half[1]);
         }
         let mass = n * p.m3;
-        Physical {
+        Bodies {
             mass,
             yaw_inertia: about_origin - mass * (c[0] * c[0] + c[1] * c[1]),
             com: c,
@@ -747,14 +749,14 @@ impl Physical {
         }
     }
 
-    /// Builds a [`Physical`] directly (library use and tests); rotors beyond
+    /// Builds a [`Bodies`] directly (library use and tests); rotors beyond
     /// [`MAX_ROTORS`] are an error.
     pub fn new(
         chassis: &ChassisSpec,
         fork: &ForkSpec,
         wheel: &WheelSpec,
         rotors: &[Rotor],
-    ) -> Result<Physical, KeyError> {
+    ) -> Result<Bodies, KeyError> {
         let spec = PhysicalSpec {
             chassis: chassis.clone(),
             fork: fork.clone(),
@@ -773,10 +775,10 @@ impl Physical {
         spec.validate()
     }
 
-    /// The evaluation kernel of design `p` with the sizing block's motors.
+    /// The `Lambda` the objective samples of design `p` with the sizing block's motors.
     #[must_use]
-    pub fn kernel(&self, p: &CasterParams, motors: &MotorRotors) -> PhysicalKernel {
-        PhysicalKernel::new(p, &self.joint_inertia(p, motors), self.lambda_chassis())
+    pub fn lambda(&self, p: &CasterParams, motors: &MotorRotors) -> PhysicalLambda {
+        PhysicalLambda::new(p, &self.joint_inertia(p, motors), self.lambda_chassis())
     }
 }
 
@@ -852,16 +854,16 @@ impl PhysicalSeries {
 /// What the objective needs of a physical design: the frame-{E} series of
 /// one caster and the chassis matrix in {B}.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct PhysicalKernel {
+pub struct PhysicalLambda {
     pub series: PhysicalSeries,
     pub chassis: Sym3,
 }
 
-impl PhysicalKernel {
-    /// The kernel of design `p` with joint-space inertia `a` and chassis matrix `chassis`.
+impl PhysicalLambda {
+    /// The `Lambda` of design `p` with joint-space inertia `a` and chassis matrix `chassis`.
     #[must_use]
     pub fn new(p: &CasterParams, a: &[[f64; 3]; 3], chassis: Sym3) -> Self {
-        PhysicalKernel {
+        PhysicalLambda {
             series: PhysicalSeries::new(a, 1.0 / p.b, 1.0 / p.r, p.h),
             chassis,
         }
@@ -879,7 +881,7 @@ fn to_matrix(a: &[[f64; 3]; 3]) -> Matrix3<f64> {
 #[must_use]
 pub fn lambda_aug(
     p: &CasterParams,
-    phys: &Physical,
+    phys: &Bodies,
     motors: &MotorRotors,
     betas: &[f64],
     phis: &[f64],

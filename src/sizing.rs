@@ -21,7 +21,7 @@ use crate::constraint::{ConstraintKind, Constraints};
 use crate::dynamics::LinkInertias;
 use crate::error::KeyError;
 use crate::model::CasterParams;
-use crate::physical::{MotorRotors, Physical};
+use crate::physical::{Bodies, MotorRotors};
 
 /// Default gravitational acceleration [m/s^2] (the thesis uses 9.8).
 pub const DEFAULT_G: f64 = 9.81;
@@ -532,7 +532,7 @@ pub fn size_model(
     p: &CasterParams,
     n_wheels: usize,
     s: &SizingSpec,
-    physical: Option<&Physical>,
+    physical: Option<&Bodies>,
 ) -> Sizing {
     let n = n_wheels.max(1) as f64;
     // The physical model carries its payload as a body (SPEC 11.4), combined

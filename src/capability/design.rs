@@ -53,7 +53,7 @@ use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_ge
 use crate::linalg::{Harmonics, Sym3};
 use crate::model::CasterParams;
 use crate::objective::{ObjectiveConfig, Steering, sample_angle, sample_sin_cos};
-use crate::opspace::{LambdaSeries, WheelKernel};
+use crate::opspace::{LambdaSeries, ModuleConstants};
 
 /// Tolerance [rad] of the placement tests of the symmetry shortcuts.
 const ANGLE_TOL: f64 = 1e-12;
@@ -463,7 +463,7 @@ pub fn evaluate_thesis(
     rest: Option<&AtRest>,
     ws: &mut CapabilityWorkspace,
 ) -> CapabilityValue {
-    let series = LambdaSeries::new(&WheelKernel::new(p));
+    let series = LambdaSeries::new(&ModuleConstants::new(p));
     run(
         p,
         betas,
@@ -507,7 +507,7 @@ fn thesis_sum(
 /// steering angles `phis` (tests compare it with [`crate::opspace::lambda_aug`]).
 #[must_use]
 pub fn thesis_lambda_aug(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Matrix3<f64> {
-    let series = LambdaSeries::new(&WheelKernel::new(p));
+    let series = LambdaSeries::new(&ModuleConstants::new(p));
     thesis_sum(
         &series,
         betas

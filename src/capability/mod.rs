@@ -323,7 +323,7 @@ pub fn sample_from_generators(gens: &[[f64; 3]], direction: Option<[f64; 2]>) ->
             for (i, a) in gens.iter().enumerate() {
                 (x[i], y[i], z[i]) = (a[0], a[1], a[2]);
             }
-            kernel(g, &x, &y, &z, direction)
+            sample_loop(g, &x, &y, &z, direction)
         }
     }
 }
@@ -381,7 +381,7 @@ impl Best {
     }
 }
 
-/// [`kernel`] on stack columns padded with zero generators to `L`, a
+/// [`sample_loop`] on stack columns padded with zero generators to `L`, a
 /// multiple of four (a zero generator adds nothing to any `d_jl`).
 #[inline]
 fn padded<const L: usize>(gens: &[[f64; 3]], direction: Option<[f64; 2]>) -> SampleCapability {
@@ -389,13 +389,13 @@ fn padded<const L: usize>(gens: &[[f64; 3]], direction: Option<[f64; 2]>) -> Sam
     for (i, a) in gens.iter().enumerate() {
         (x[i], y[i], z[i]) = (a[0], a[1], a[2]);
     }
-    kernel(gens.len(), &x, &y, &z, direction)
+    sample_loop(gens.len(), &x, &y, &z, direction)
 }
 
 /// The loop of [`sample_from_generators`]: `g` generators in the columns
 /// `x, y, z` (length a multiple of four, zero past `g`).
 #[inline(always)]
-fn kernel(
+fn sample_loop(
     g: usize,
     x: &[f64],
     y: &[f64],

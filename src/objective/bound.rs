@@ -52,20 +52,20 @@ pub(super) const PHYSICAL_SERIES_ROUNDING: f64 = 16.0;
 /// threshold that the error bound sets, or that came out non-finite. The
 /// steering angles (as sines and cosines) are those of the fast path.
 pub(super) fn refine(p: &CasterParams, cfg: &ObjectiveConfig, ws: &mut Workspace) {
-    use crate::exact::KernelDd;
-    let kernel = KernelDd::new(p);
+    use crate::exact::ModuleConstantsDd;
+    let module = ModuleConstantsDd::new(p);
     let l = cfg.characteristic_length.unwrap_or(p.h);
-    refine_samples(cfg, ws, l, None, |s, c| kernel.lambda_e(s, c));
+    refine_samples(cfg, ws, l, None, |s, c| module.lambda_e(s, c));
 }
 
 /// [`refine`] for the physical model (issue 18 item 7): `Lambda_aug =
 /// Lambda_chassis + sum_i R_i Lambda^E_i R_i^T` in double-double, with
-/// `A_phys` formed exactly ([`crate::physical::Physical::joint_inertia_dd`]),
+/// `A_phys` formed exactly ([`crate::physical::Bodies::joint_inertia_dd`]),
 /// the translational metric read off the translational block (no Schur
 /// complement, as the fast path).
 pub(super) fn refine_physical(
     p: &CasterParams,
-    physical: &crate::physical::Physical,
+    physical: &crate::physical::Bodies,
     motors: &crate::physical::MotorRotors,
     cfg: &ObjectiveConfig,
     ws: &mut Workspace,

@@ -32,11 +32,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::linalg::{self, Arrowhead, Fourier3, Harmonics, Sym2, Sym3, kappa_from};
 use crate::model::CasterParams;
-use crate::opspace::{self, LambdaSeries, WheelKernel};
-use crate::physical::{self, MotorRotors, Physical, PhysicalKernel};
+use crate::opspace::{self, LambdaSeries, ModuleConstants};
+use crate::physical::{self, Bodies, MotorRotors, PhysicalLambda};
 
 mod bound;
-mod kernels;
+mod loops;
 mod reference;
 
 pub use bound::TOLERANCE;
@@ -44,7 +44,7 @@ use bound::{
     PHYSICAL_SERIES_ROUNDING, ROUNDING, flag_unvouched, inverse_jacobian_bound, refine,
     refine_physical,
 };
-use kernels::{HarmonicGrid, full, translational};
+use loops::{HarmonicGrid, full, translational};
 pub use reference::{kappa_reference, kappa_reference_model, lambda_aug_at, lambda_aug_model};
 
 /// The kinetic energy the sample loops evaluate: the thesis's chain
@@ -66,14 +66,14 @@ pub enum InertiaModel {
     /// `Lambda_aug = Lambda_chassis + sum_i (B_J_i^-1)^T A_phys B_J_i^-1`;
     /// `translational` is `kappa` of its top-left 2x2 block (SPEC 7).
     Physical {
-        physical: Physical,
+        physical: Bodies,
         motors: MotorRotors,
     },
 }
 
 /// What the sample loops need of a model: the frame-{E} matrix of one
 /// wheel, its translational part, and a constant added in {B}.
-trait Kernel {
+trait LambdaSource {
     /// Whether `Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`,
     /// so that half of the grid is enough.
     const MIRROR: bool;
@@ -85,7 +85,7 @@ trait Kernel {
     /// 4.13) for the thesis, the top-left block of `Lambda^E` for the
     /// physical model.
     fn xy(&self, h: &Harmonics) -> Sym2;
-    /// [`Kernel::xy`] with the `zz` entry of `Lambda^E` (for the error bound
+    /// [`LambdaSource::xy`] with the `zz` entry of `Lambda^E` (for the error bound
     /// of the Schur complement; infinite when there is none).
     fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64);
     /// A matrix added to every sample's sum in {B} (the chassis).
@@ -94,7 +94,7 @@ trait Kernel {
     fn fourier(&self) -> Fourier3;
 }
 
-impl Kernel for LambdaSeries {
+impl LambdaSource for LambdaSeries {
     const MIRROR: bool = true;
     const SCHUR: bool = true;
     #[inline(always)]
@@ -115,7 +115,7 @@ impl Kernel for LambdaSeries {
     }
 }
 
-impl Kernel for PhysicalKernel {
+impl LambdaSource for PhysicalLambda {
     const MIRROR: bool = false;
     const SCHUR: bool = false;
     #[inline(always)]
@@ -627,7 +627,7 @@ pub fn evaluate_model(
     let length = cfg.characteristic_length.unwrap_or(p.h);
     match model {
         InertiaModel::Thesis => {
-            let series = LambdaSeries::new(&WheelKernel::new(p));
+            let series = LambdaSeries::new(&ModuleConstants::new(p));
             let zz_min = dispatch(&series, cfg.metric.condition(), ws, length);
             // Absolute error bound of the fast path's matrices (see
             // `ROUNDING`): a sample whose smallest eigenvalue is below
@@ -663,18 +663,18 @@ pub fn evaluate_model(
         }
         InertiaModel::Physical { physical, motors } => {
             // No Schur complement: the translational block is read directly.
-            // `A_phys` once: for the kernel and for the error bound.
+            // `A_phys` once: for the series and for the error bound.
             let a = physical.joint_inertia(p, motors);
-            let kernel = crate::physical::PhysicalKernel::new(p, &a, physical.lambda_chassis());
-            dispatch(&kernel, cfg.metric.condition(), ws, length);
+            let lambda = crate::physical::PhysicalLambda::new(p, &a, physical.lambda_chassis());
+            dispatch(&lambda, cfg.metric.condition(), ws, length);
             // Absolute error bound of the fast path's matrices, as in the
             // thesis branch: the series' entries (each bounded by the sum
             // of its coefficients' magnitudes, 8-point DFT and evaluation
             // carrying PHYSICAL_SERIES_ROUNDING of it), the cancellation
             // inside `E_J^-T A E_J^-1` (`|A| |E_J^-1|^2`: a heavy rotor
             // reflected through a small offset), and the chassis.
-            let [xx, xy, xz, yy, yz, zz] = kernel.series.entry_bounds();
-            let ch = kernel.chassis;
+            let [xx, xy, xz, yy, yz, zz] = lambda.series.entry_bounds();
+            let ch = lambda.chassis;
             let a_norm: f64 = a.iter().flatten().map(|v| v.abs()).sum();
             let k_max = inverse_jacobian_bound(p);
             let ak = a_norm * k_max * k_max;
@@ -705,8 +705,8 @@ pub fn evaluate_model(
 /// the workspace allows it, for the baseline x86-64 (SSE2) otherwise. The
 /// two give bit-identical results: the loops neither fuse multiply-adds nor
 /// reorder sums, so only the width of the vector registers differs.
-fn dispatch<K: Kernel>(
-    kernel: &K,
+fn dispatch<K: LambdaSource>(
+    source: &K,
     metric: ConditionMetric,
     ws: &mut Workspace,
     length: f64,
@@ -715,32 +715,37 @@ fn dispatch<K: Kernel>(
     {
         if ws.vector_extensions && std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2, checked just above.
-            return unsafe { run_avx2(kernel, metric, ws, length) };
+            return unsafe { run_avx2(source, metric, ws, length) };
         }
     }
-    run(kernel, metric, ws, length)
+    run(source, metric, ws, length)
 }
 
 /// [`run`] compiled with AVX2 (every loop below it is inlined into it).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn run_avx2<K: Kernel>(
-    kernel: &K,
+fn run_avx2<K: LambdaSource>(
+    source: &K,
     metric: ConditionMetric,
     ws: &mut Workspace,
     length: f64,
 ) -> f64 {
-    run(kernel, metric, ws, length)
+    run(source, metric, ws, length)
 }
 
 /// Runs the fast path; returns the smallest `zz` of `Lambda^E` met by the
 /// translational metric (infinite otherwise).
 #[inline(always)]
-fn run<K: Kernel>(kernel: &K, metric: ConditionMetric, ws: &mut Workspace, length: f64) -> f64 {
+fn run<K: LambdaSource>(
+    source: &K,
+    metric: ConditionMetric,
+    ws: &mut Workspace,
+    length: f64,
+) -> f64 {
     match metric {
-        ConditionMetric::Translational => translational(kernel, ws),
+        ConditionMetric::Translational => translational(source, ws),
         ConditionMetric::Full => {
-            full(kernel, ws, length);
+            full(source, ws, length);
             f64::INFINITY
         }
     }

@@ -84,7 +84,7 @@ fn check(
             rel(x, r)
         );
         // An ordinary sample stays on the fast path: a broken table, series
-        // or kernel must fail here rather than hide behind the double-double
+        // or sample loop must fail here rather than hide behind the double-double
         // refinement, which would get it right slowly.
         if ordinary(r) {
             prop_assert!(
@@ -266,7 +266,7 @@ fn mirror_pairs_on_and_off() {
 /// Newton iteration of `full` falls back to Jacobi for at most 5 % of the
 /// samples of an evaluation (those with nearly repeated eigenvalues, where
 /// Newton converges slowly: 6 samples of the 800 evaluations). A broken table, series,
-/// kernel or Newton step then fails here instead of hiding behind the
+/// sample loop or Newton step then fails here instead of hiding behind the
 /// exact fallbacks, which would get every value right, slowly.
 #[test]
 fn ordinary_designs_stay_on_the_fast_path() {

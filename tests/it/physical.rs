@@ -15,7 +15,7 @@ use isocaster::objective::{
 };
 use isocaster::opspace;
 use isocaster::physical::{
-    self, ChassisSpec, Equivalent, ForkSpec, MotorRotors, Physical, PhysicalSpec, Rotor, RotorSpec,
+    self, Bodies, ChassisSpec, Equivalent, ForkSpec, MotorRotors, PhysicalSpec, Rotor, RotorSpec,
     WheelSpec,
 };
 use isocaster::sizing;
@@ -49,7 +49,7 @@ pub(crate) fn random_caster(rng: &mut Rng) -> CasterParams {
 
 /// A random physical model: off-centre chassis, fork centre of mass off the
 /// steering axis, explicit inertias, three rotors with mixed coefficients.
-pub(crate) fn random_physical(rng: &mut Rng) -> (PhysicalSpec, Physical) {
+pub(crate) fn random_physical(rng: &mut Rng) -> (PhysicalSpec, Bodies) {
     let spec = PhysicalSpec {
         chassis: ChassisSpec {
             mass: rng.uniform(20.0, 90.0),
@@ -183,7 +183,7 @@ fn energy_by_bodies(
     p: &CasterParams,
     betas: &[f64],
     phis: &[f64],
-    ph: &Physical,
+    ph: &Bodies,
     motors: &MotorRotors,
     xd: [f64; 3],
     theta0: f64,
@@ -317,7 +317,7 @@ fn thesis_is_the_physical_model_of_a_massless_wheel() {
                 .collect()
         };
         let phis: Vec<f64> = (0..n).map(|_| rng.uniform(-3.1, 3.1)).collect();
-        let ph = Physical::thesis_equivalent(&p, &betas);
+        let ph = Bodies::thesis_equivalent(&p, &betas);
         let ours = physical::lambda_aug(&p, &ph, &MotorRotors::default(), &betas, &phis);
         let thesis = opspace::lambda_aug(&p, &betas, &phis);
         assert!(
@@ -758,7 +758,7 @@ fn motor_mounts_add_the_chassis_yaw_rate() {
                 chassis: want_cs,
             },
         ];
-        let ph = Physical::new(
+        let ph = Bodies::new(
             &ChassisSpec {
                 mass: pm.mass,
                 yaw_inertia: pm.yaw_inertia,

@@ -12,7 +12,7 @@ use isocaster::capability::design::{self, CapabilityWorkspace, ModelSymmetry, Sa
 use isocaster::capability::{AtRest, Transmission, rest};
 use isocaster::model::CasterParams;
 use isocaster::objective::Steering;
-use isocaster::physical::{self, Body, MotorRotors, Physical, Rotor};
+use isocaster::physical::{self, Bodies, Body, MotorRotors, Rotor};
 use nalgebra::{Matrix3, RowVector3, Vector3};
 
 use crate::physical::{Rng, random_caster, random_motors, random_physical};
@@ -48,7 +48,7 @@ fn chassis_point(q: [f64; 2]) -> [RowVector3<f64>; 2] {
 
 /// What the oracle knows of a physical base: the chassis and a payload as
 /// two separate bodies, the caster's inertial data and every rotor.
-struct Bodies {
+struct Oracle {
     chassis: Body,
     payload: Body,
     e: f64,
@@ -58,13 +58,13 @@ struct Bodies {
     rotors: Vec<Rotor>,
 }
 
-impl Bodies {
-    fn of(p: &CasterParams, raw: &Physical, payload: Body, motors: &MotorRotors) -> Bodies {
+impl Oracle {
+    fn of(p: &CasterParams, raw: &Bodies, payload: Body, motors: &MotorRotors) -> Oracle {
         let ci = raw.caster(p);
         let mut rotors = raw.rotors().to_vec();
         rotors.push(motors.drive());
         rotors.push(motors.steer());
-        Bodies {
+        Oracle {
             chassis: raw.body(),
             payload,
             e: ci.e,
@@ -291,7 +291,7 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
             com_height: Some(rng.uniform(0.3, 0.9)),
             yaw_inertia: rng.uniform(0.0, 0.6),
         };
-        let bodies = Bodies::of(&p, &raw, payload, &motors);
+        let bodies = Oracle::of(&p, &raw, payload, &motors);
         let ph = raw.with_payload(&payload);
         let steering = if case % 2 == 0 {
             Steering::Heading
@@ -558,7 +558,7 @@ fn load_case_lambda_is_the_two_bodies_energy() {
         };
         let ph = raw.with_payload(&payload);
         let closed = physical::lambda_aug(&p, &ph, &motors, &betas, &phis);
-        let bodies = Bodies::of(&p, &raw, payload, &motors).lambda(&p, &betas, &phis);
+        let bodies = Oracle::of(&p, &raw, payload, &motors).lambda(&p, &betas, &phis);
         let err = (closed - bodies).abs().max() / bodies.abs().max();
         assert!(err < 1e-11, "case {case}: {err}");
         // The payload adds m_p I to the translational block, wherever it sits.

@@ -1,4 +1,4 @@
-//! The sample kernels of the objective: the tabulated translational metric
+//! The sample loops of the objective: the tabulated translational metric
 //! of the thesis model, the Fourier sums of `Lambda_aug` for the `full`
 //! metric and the physical model, and the arrowhead eigenvalues with
 //! Newton's method.
@@ -58,7 +58,12 @@ impl HarmonicGrid {
 /// first `n` angles of `h`, into `m0, u, v, zz`. One straight loop: it
 /// vectorises.
 #[inline(always)]
-pub(super) fn tabulate_xy<K: Kernel>(series: &K, h: &HarmonicGrid, n: usize, out: [&mut [f64]; 4]) {
+pub(super) fn tabulate_xy<K: LambdaSource>(
+    series: &K,
+    h: &HarmonicGrid,
+    n: usize,
+    out: [&mut [f64]; 4],
+) {
     let [m0, u, v, zz] = out;
     let (m0, u, v, zz) = (&mut m0[..n], &mut u[..n], &mut v[..n], &mut zz[..n]);
     let (c1, c2, c3) = (&h.c1[..n], &h.c2[..n], &h.c3[..n]);
@@ -75,7 +80,7 @@ pub(super) fn tabulate_xy<K: Kernel>(series: &K, h: &HarmonicGrid, n: usize, out
 /// The translational `Lambda^E` at the angle with harmonics `h` as
 /// `[m0, u, v]` (`m0 I + [[u, v], [v, -u]]`), and its `zz` entry.
 #[inline(always)]
-pub(super) fn muv_zz<K: Kernel>(series: &K, h: &Harmonics) -> [f64; 4] {
+pub(super) fn muv_zz<K: LambdaSource>(series: &K, h: &Harmonics) -> [f64; 4] {
     let (l, zz) = series.xy_zz(h);
     [0.5 * (l.xx + l.yy), 0.5 * (l.xx - l.yy), l.xy, zz]
 }
@@ -99,10 +104,10 @@ pub(super) fn min_of(x: &[f64]) -> f64 {
 }
 
 /// Tabulates the translational `Lambda^E(a_j)` as `(m0, u, v)` on the whole
-/// grid; for a mirror-symmetric kernel it computes `j = 0 ..= K/2` and
+/// grid; for a mirror-symmetric source it computes `j = 0 ..= K/2` and
 /// mirrors the rest (`v -> -v` under `phi -> -phi`).
 #[inline(always)]
-pub(super) fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
+pub(super) fn tabulate_translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> f64 {
     let k = ws.samples;
     let half = k / 2;
     let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
@@ -127,7 +132,7 @@ pub(super) fn tabulate_translational<K: Kernel>(series: &K, ws: &mut Workspace) 
 /// block of `Lambda_aug`: the block's polynomial in the sample angle
 /// ([`lambda_aug_fourier`]) evaluated at every sample.
 #[inline(always)]
-pub(super) fn translational_block<K: Kernel>(series: &K, ws: &mut Workspace) {
+pub(super) fn translational_block<K: LambdaSource>(series: &K, ws: &mut Workspace) {
     let k = ws.samples;
     let total = lambda_aug_fourier(series, ws);
     let g = &ws.grid;
@@ -154,7 +159,7 @@ pub(super) fn translational_block<K: Kernel>(series: &K, ws: &mut Workspace) {
 }
 
 #[inline(always)]
-pub(super) fn translational<K: Kernel>(series: &K, ws: &mut Workspace) -> f64 {
+pub(super) fn translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> f64 {
     if !K::SCHUR {
         translational_block(series, ws);
         return f64::INFINITY;
@@ -272,7 +277,7 @@ pub(super) fn accumulate(
 /// its `zz` at every sample into `cols`, and rotated into {B} onto `acc`.
 /// Returns the smallest `zz`. One straight loop: it vectorises.
 #[inline(always)]
-pub(super) fn off_grid_wheel<K: Kernel>(
+pub(super) fn off_grid_wheel<K: LambdaSource>(
     series: &K,
     (ca, sa): (&[f64], &[f64]),
     w: &WheelSlot,
@@ -356,7 +361,7 @@ pub(super) fn add_reversed(
 /// delayed by its placement (`heading`, `phi = a - beta`) or not (`common`),
 /// rotated into {B} and summed (4.9). Degree three whatever the number and
 /// the placement of the wheels, so a sample costs the same for any design.
-pub(super) fn lambda_aug_fourier<K: Kernel>(series: &K, ws: &Workspace) -> Fourier3 {
+pub(super) fn lambda_aug_fourier<K: LambdaSource>(series: &K, ws: &Workspace) -> Fourier3 {
     let f = series.fourier();
     let mut total = Fourier3::default();
     for w in &ws.wheels {
@@ -380,7 +385,7 @@ pub(super) fn lambda_aug_fourier<K: Kernel>(series: &K, ws: &Workspace) -> Fouri
 /// have not converged after [`NEWTON_PASSES`] passes, or are not finite, fall
 /// back to Jacobi ([`Sym3::eigenvalues`]).
 #[inline(always)]
-pub(super) fn full<K: Kernel>(series: &K, ws: &mut Workspace, length: f64) {
+pub(super) fn full<K: LambdaSource>(series: &K, ws: &mut Workspace, length: f64) {
     let k = ws.samples;
     let total = lambda_aug_fourier(series, ws).scaled(length);
     let g = &ws.grid;
