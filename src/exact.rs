@@ -187,24 +187,12 @@ impl KernelDd {
     /// [`crate::opspace::WheelKernel::lambda_e`] computes it.
     #[must_use]
     pub fn lambda_e(&self, s: f64, c: f64) -> Sym3Dd {
-        let (s, c) = (Dd::from(s), Dd::from(c));
-        let (b, r, h) = (self.b, self.r, self.h);
-        let k1 = [s / b, c / b, -(h * c) / b];
-        let k2 = [c / r, -s / r, h * s / r];
-        let one = Dd::from(1.0);
-        let k3 = [-k1[0], -k1[1], one - k1[2]];
-        let a11 = self.a11 + self.hb * c;
-        let a13 = self.a33 + self.hb * c * 0.5;
-        let a12 = -(self.rh2 * s);
-        let (a22, a33) = (self.a22, self.a33);
-        let mut ak = [[Dd::default(); 3]; 3];
-        for m in 0..3 {
-            ak[0][m] = a11 * k1[m] + a12 * k2[m] + a13 * k3[m];
-            ak[1][m] = a12 * k1[m] + a22 * k2[m] + a12 * k3[m];
-            ak[2][m] = a13 * k1[m] + a12 * k2[m] + a33 * k3[m];
-        }
-        let e = |m: usize, n: usize| k1[m] * ak[0][n] + k2[m] * ak[1][n] + k3[m] * ak[2][n];
-        [e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2)]
+        let (sd, cd) = (Dd::from(s), Dd::from(c));
+        let a11 = self.a11 + self.hb * cd;
+        let a13 = self.a33 + self.hb * cd * 0.5;
+        let a12 = -(self.rh2 * sd);
+        let a = [[a11, a12, a13], [a12, self.a22, a12], [a13, a12, self.a33]];
+        lambda_e_general(&a, self.b, self.r, self.h, s, c)
     }
 }
 

@@ -847,6 +847,40 @@ mod tests {
             ..d(1.0, 1.0, 1.0)
         };
         assert!(!s.is_positive_definite());
+        // Here the determinant is -(xz - yz)^2 < 0 but rounds to a positive
+        // number; the 2x2 minor, exactly 0, still says no.
+        let rounded = Sym3 {
+            xy: 1.0,
+            xz: 1.813_589_493_222_744_8,
+            yz: 1.813_590_367_009_101,
+            ..d(1.0, 1.0, 9_476_640_685_633_228.0)
+        };
+        assert!(cofactors(rounded.to_array()).1 > 0.0);
+        assert!(rounded.inverse().is_some());
+        assert!(!rounded.is_positive_definite());
+    }
+
+    /// `D M D` with `D = diag(1, 1, 1/l)`.
+    #[test]
+    fn scaled_divides_the_rotational_row_and_column() {
+        let m = Sym3 {
+            xx: 1.0,
+            xy: 2.0,
+            xz: 3.0,
+            yy: 4.0,
+            yz: 5.0,
+            zz: 6.0,
+        };
+        let want = Sym3 {
+            xz: 1.5,
+            yz: 2.5,
+            zz: 1.5,
+            ..m
+        };
+        assert_eq!(m.scaled(2.0), want);
+        let mut f = Fourier3::default();
+        f.add_constant(&m);
+        assert_eq!(f.scaled(2.0).entries().map(|a| a[0]), want.to_array());
     }
 
     /// `rotated` is `T M T^T` with `T = blockdiag(Rot(-beta), 1)`, the
