@@ -2,9 +2,7 @@
 
 use std::path::Path;
 
-use anyhow::Context;
 use isocaster::error::{InputError, Result};
-use isocaster::io::write_atomic;
 use isocaster::sweep;
 
 use super::args::SweepArgs;
@@ -80,13 +78,13 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
         }
     }
     let default = Path::new("results").join(&d.name).join("sweep");
-    let (dir, _owned) = claim_out(a.out.as_deref(), default)?;
+    let (dir, owned) = claim_out(a.out.as_deref(), default)?;
     let bar = progress_bar(
-        a.quiet,
+        a.job.quiet,
         total as u64,
         "{spinner} [{elapsed_precise}] {bar:30} {pos}/{len} grid points, eta {eta}",
     );
-    let pool = thread_pool(a.threads)?;
+    let pool = thread_pool(a.job.threads)?;
     let s = pool
         .install(|| sweep::run_until(&d, &x, y.as_ref(), a.metric, &|| bar.inc(1), &INTERRUPTED));
     bar.finish_and_clear();
@@ -97,14 +95,11 @@ pub(crate) fn run(a: &SweepArgs) -> Result<()> {
             isocaster::error::quote_path(&dir)
         )));
     };
-    let csv = isocaster::report::sweep::csv(&s).context("cannot write sweep.csv")?;
-    write_atomic(&dir.join("sweep.csv"), csv.as_bytes())?;
-    let svg = isocaster::report::sweep::svg(&s).context("cannot draw sweep.svg")?;
-    write_atomic(&dir.join("sweep.svg"), svg.as_bytes())?;
+    isocaster::report::directory::write_sweep_dir(&owned, &s)?;
     if a.json {
         print_stdout(&to_json(&s)?)?;
     }
-    if !a.quiet {
+    if !a.job.quiet {
         eprint!("{}", isocaster::report::sweep::summary(&s));
         eprintln!(
             "wrote {} and {}",
