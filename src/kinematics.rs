@@ -6,6 +6,8 @@
 //! `X_dot = (x_dot, y_dot, theta_dot)` of the base centre. Lengths in metres,
 //! angles in radians.
 
+use std::ops::{Mul, Neg, Sub};
+
 use nalgebra::{DMatrix, Matrix2, Matrix2x3, Matrix3, Matrix3x2, SymmetricEigen, Vector2};
 
 use crate::model::CasterParams;
@@ -91,6 +93,40 @@ pub fn jacobian_b(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
         0.0,
         1.0,
     )
+}
+
+/// The rows `(sigma, rho, phi)` of the closed-form inverse `E_J^-1` of the
+/// frame-{E} wheel Jacobian (thesis 3.10 at `beta = 0`), from `s = sin phi`,
+/// `c = cos phi`, with `one` the unit and `over_b`, `over_r` division by `b`
+/// and by `r`:
+///
+/// ```text
+/// sigma_dot = (s, c, -h c) / b . x_dot
+/// rho_dot   = (c, -s, h s) / r . x_dot
+/// phi_dot   = theta_dot - sigma_dot
+/// ```
+///
+/// The one definition of these rows for every kinetic energy matrix
+/// `E_J^-T A E_J^-1`: generic so that `f64` (which multiplies by
+/// precomputed reciprocals) and the double-double fallback
+/// (`crate::exact`, which divides) form them with the same operations.
+#[must_use]
+#[inline(always)]
+pub fn e_inverse_rows<T>(
+    s: T,
+    c: T,
+    h: T,
+    one: T,
+    over_b: impl Fn(T) -> T,
+    over_r: impl Fn(T) -> T,
+) -> [[T; 3]; 3]
+where
+    T: Copy + Neg<Output = T> + Sub<Output = T> + Mul<Output = T>,
+{
+    let sigma = [over_b(s), over_b(c), over_b(-(h * c))];
+    let rho = [over_r(c), -over_r(s), over_r(h * s)];
+    let phi = [-sigma[0], -sigma[1], one - sigma[2]];
+    [sigma, rho, phi]
 }
 
 /// Closed-form inverse of the frame-{B} wheel Jacobian (thesis 3.10); exists
@@ -290,6 +326,29 @@ pub fn velocity_ellipse(p: &CasterParams, beta: f64, phi: f64) -> Ellipse {
 mod tests {
     use super::*;
     use crate::model::{CasterParams, contact_point, steering_axis_position};
+
+    /// The rows of (3.10) at `beta = 0` invert the frame-{E} Jacobian and
+    /// agree with the frame-{B} closed form [`jacobian_b_inverse`].
+    #[test]
+    fn e_inverse_rows_invert_jacobian_e() {
+        let mut p = CasterParams::thesis();
+        for &(h, b, r) in &[(0.325, 0.02, 0.05), (0.4, 0.1, 0.08), (0.2, -0.05, 0.03)] {
+            (p.h, p.b, p.r) = (h, b, r);
+            for i in 0..24 {
+                let phi = 0.29 * f64::from(i) - 3.1;
+                let (s, c) = phi.sin_cos();
+                let rows = e_inverse_rows(s, c, h, 1.0, |x| x / b, |x| x / r);
+                let m = Matrix3::from_fn(|i, j| rows[i][j]);
+                let closed = jacobian_b_inverse(&p, 0.0, phi);
+                assert!(
+                    (m - closed).abs().max() < 1e-12 * closed.abs().max(),
+                    "{m} vs {closed}"
+                );
+                let prod = m * jacobian_e(&p, phi);
+                assert!((prod - Matrix3::identity()).abs().max() < 1e-12, "{prod}");
+            }
+        }
+    }
 
     #[test]
     fn contact_point_matches_jacobian_columns() {

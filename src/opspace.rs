@@ -58,14 +58,11 @@ impl ModuleConstants {
 /// at the steering angle `phi` is `a` (thesis 4.8 with the thesis's `A(phi)`
 /// of 4.2; SPEC 7 with the physical model's constant `A_phys`):
 /// `E_J^-T A E_J^-1`, from `s = sin phi`, `c = cos phi`, with the rows of
-/// `E_J^-1` from (3.10) at `beta = 0`: `sigma_dot = (s, c, -h c) / b . x_dot`,
-/// `rho_dot = (c, -s, h s) / r . x_dot`, `phi_dot = theta_dot - sigma_dot`.
+/// `E_J^-1` (3.10) at `beta = 0` from [`kinematics::e_inverse_rows`].
 #[must_use]
 #[inline(always)]
 pub fn lambda_e_general(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64, s: f64, c: f64) -> Sym3 {
-    let k1 = [s * inv_b, c * inv_b, -h * c * inv_b];
-    let k2 = [c * inv_r, -s * inv_r, h * s * inv_r];
-    let k3 = [-k1[0], -k1[1], 1.0 - k1[2]];
+    let [k1, k2, k3] = kinematics::e_inverse_rows(s, c, h, 1.0, |x| x * inv_b, |x| x * inv_r);
     let mut ak = [[0.0; 3]; 3];
     for m in 0..3 {
         for (i, row) in a.iter().enumerate() {
