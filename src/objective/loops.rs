@@ -425,10 +425,17 @@ pub(super) fn full<K: LambdaSource>(series: &K, ws: &mut Workspace, length: f64)
         open = newton_pass(&mut ws.arrow, k);
     }
     let a = &ws.arrow;
-    for q in 0..k {
-        let (lo, hi) = (a.lo[q], a.hi[q]);
-        ws.lo[q] = lo;
-        ws.kappa[q] = kappa_from(lo, hi);
+    // Over slices of one length, so that the loop has no bounds checks and
+    // vectorises.
+    let (lo_out, kappa_out) = (&mut ws.lo[..k], &mut ws.kappa[..k]);
+    for (((lo_out, kappa_out), &lo), &hi) in lo_out
+        .iter_mut()
+        .zip(kappa_out.iter_mut())
+        .zip(&a.lo[..k])
+        .zip(&a.hi[..k])
+    {
+        *lo_out = lo;
+        *kappa_out = kappa_from(lo, hi);
     }
     if open > 0 {
         for q in 0..k {
