@@ -95,21 +95,47 @@ pub fn jacobian_b(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
     )
 }
 
-/// The rows `(sigma, rho, phi)` of the closed-form inverse `E_J^-1` of the
-/// frame-{E} wheel Jacobian (thesis 3.10 at `beta = 0`), from `s = sin phi`,
-/// `c = cos phi`, with `one` the unit and `over_b`, `over_r` division by `b`
-/// and by `r`:
+/// The rows `(sigma, rho, phi)` of the closed-form inverse `B_J^-1` of the
+/// frame-{B} wheel Jacobian (thesis 3.10), from `(sd, cd)` the sine and
+/// cosine of the wheel's direction `beta + phi` and `(s, c)` those of the
+/// steering angle `phi`, with `one` the unit and `over_b`, `over_r` division
+/// by `b` and by `r`:
 ///
 /// ```text
-/// sigma_dot = (s, c, -h c) / b . x_dot
-/// rho_dot   = (c, -s, h s) / r . x_dot
+/// sigma_dot = (sd, cd, -h c) / b . x_dot
+/// rho_dot   = (cd, -sd, h s) / r . x_dot
 /// phi_dot   = theta_dot - sigma_dot
 /// ```
 ///
-/// The one definition of these rows for every kinetic energy matrix
-/// `E_J^-T A E_J^-1`: generic so that `f64` (which multiplies by
-/// precomputed reciprocals) and the double-double fallback
-/// (`crate::exact`, which divides) form them with the same operations.
+/// The one definition of these rows (the independent reference
+/// [`jacobian_b_inverse`] aside): the kinetic energy matrices
+/// `E_J^-T A E_J^-1` ([`e_inverse_rows`]) and the capability's wheel
+/// generators (SPEC 8) use it. Generic so that `f64` (which multiplies by
+/// precomputed reciprocals) and the double-double fallback (`crate::exact`,
+/// which divides) form them with the same operations.
+#[must_use]
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn b_inverse_rows<T>(
+    (sd, cd): (T, T),
+    (s, c): (T, T),
+    h: T,
+    one: T,
+    over_b: impl Fn(T) -> T,
+    over_r: impl Fn(T) -> T,
+) -> [[T; 3]; 3]
+where
+    T: Copy + Neg<Output = T> + Sub<Output = T> + Mul<Output = T>,
+{
+    let sigma = [over_b(sd), over_b(cd), over_b(-(h * c))];
+    let rho = [over_r(cd), -over_r(sd), over_r(h * s)];
+    let phi = [-sigma[0], -sigma[1], one - sigma[2]];
+    [sigma, rho, phi]
+}
+
+/// The rows of the frame-{E} inverse `E_J^-1` (thesis 3.10 at `beta = 0`):
+/// [`b_inverse_rows`] with the wheel's direction equal to `phi`, from
+/// `s = sin phi`, `c = cos phi`.
 #[must_use]
 #[inline(always)]
 pub fn e_inverse_rows<T>(
@@ -123,10 +149,7 @@ pub fn e_inverse_rows<T>(
 where
     T: Copy + Neg<Output = T> + Sub<Output = T> + Mul<Output = T>,
 {
-    let sigma = [over_b(s), over_b(c), over_b(-(h * c))];
-    let rho = [over_r(c), -over_r(s), over_r(h * s)];
-    let phi = [-sigma[0], -sigma[1], one - sigma[2]];
-    [sigma, rho, phi]
+    b_inverse_rows((s, c), (s, c), h, one, over_b, over_r)
 }
 
 /// Closed-form inverse of the frame-{B} wheel Jacobian (thesis 3.10); exists
@@ -345,6 +368,37 @@ mod tests {
                     "{m} vs {closed}"
                 );
                 let prod = m * jacobian_e(&p, phi);
+                assert!((prod - Matrix3::identity()).abs().max() < 1e-12, "{prod}");
+            }
+        }
+    }
+
+    #[test]
+    fn b_inverse_rows_invert_jacobian_b_at_every_placement() {
+        let mut p = CasterParams::thesis();
+        for &(h, b, r, beta) in &[
+            (0.325, 0.02, 0.05, 0.7),
+            (0.4, 0.1, 0.08, 2.3),
+            (0.2, -0.05, 0.03, -1.9),
+        ] {
+            (p.h, p.b, p.r) = (h, b, r);
+            for i in 0..24 {
+                let phi = 0.29 * f64::from(i) - 3.1;
+                let rows = b_inverse_rows(
+                    (beta + phi).sin_cos(),
+                    phi.sin_cos(),
+                    h,
+                    1.0,
+                    |x| x * (1.0 / b),
+                    |x| x * (1.0 / r),
+                );
+                let m = Matrix3::from_fn(|i, j| rows[i][j]);
+                let closed = jacobian_b_inverse(&p, beta, phi);
+                assert!(
+                    (m - closed).abs().max() < 1e-12 * closed.abs().max(),
+                    "{m} vs {closed}"
+                );
+                let prod = m * jacobian_b(&p, beta, phi);
                 assert!((prod - Matrix3::identity()).abs().max() < 1e-12, "{prod}");
             }
         }

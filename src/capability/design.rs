@@ -50,6 +50,7 @@ use nalgebra::Matrix3;
 use super::heading::{self, Moments};
 use super::rest::{self, AtRest};
 use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_generators};
+use crate::kinematics;
 use crate::linalg::{Harmonics, Sym3};
 use crate::model::CasterParams;
 use crate::objective::{ObjectiveConfig, Steering, sample_angle, sample_sin_cos};
@@ -563,12 +564,18 @@ fn fill_generators(
 ) {
     let (td_rho, td_phi) = tr.drive_joint_torques();
     let ts_phi = tr.steer_joint_torque();
-    let (ir, ib, h, b) = (1.0 / p.r, 1.0 / p.b, p.h, p.b);
+    let (ir, ib) = (1.0 / p.r, 1.0 / p.b);
     gens.clear();
     for t in trig {
         // Rows rho and phi of B_J_i^-1 (thesis 3.10).
-        let rho = [t.cbp * ir, -t.sbp * ir, h * t.s * ir];
-        let phi = [-t.sbp * ib, -t.cbp * ib, (b + h * t.c) * ib];
+        let [_, rho, phi] = kinematics::b_inverse_rows(
+            (t.sbp, t.cbp),
+            (t.s, t.c),
+            p.h,
+            1.0,
+            |x| x * ib,
+            |x| x * ir,
+        );
         let wd = [
             td_rho * rho[0] + td_phi * phi[0],
             td_rho * rho[1] + td_phi * phi[1],
