@@ -102,9 +102,10 @@ pub enum TableFormat {
 pub enum SheetFormat {
     /// Markdown, for people.
     Md,
-    /// CSV, one row per motor, for spreadsheets.
+    /// CSV, one row per motor with its margins, for spreadsheets (the base's
+    /// constraints, such as the acceleration and tipping, are in md and json).
     Csv,
-    /// JSON, for tools.
+    /// JSON, for tools: everything, with the constraint table as `checks`.
     Json,
 }
 

@@ -181,7 +181,7 @@ pub(crate) fn compare(a: &CompareArgs) -> Result<()> {
 pub(crate) fn motors(a: &MotorsArgs) -> Result<()> {
     let format = if a.json { SheetFormat::Json } else { a.format };
     let (_, d) = load(&a.file)?;
-    let Some(spec) = &d.sizing else {
+    if d.sizing.is_none() {
         return Err(InputError::new(
             &a.file,
             "sizing",
@@ -192,18 +192,9 @@ pub(crate) fn motors(a: &MotorsArgs) -> Result<()> {
     let sc = evaluate::assess_once(&d);
     let sz = sc.sizing.expect("sizing present");
     let c = &sc.constraints.motor_sheet();
-    let sheet = isocaster::motors::Sheet {
-        name: &d.name,
-        caster: &d.caster,
-        wheels: d.wheel_count(),
-        spec,
-        sizing: &sz,
-        constraints: c,
-    };
+    let sheet = isocaster::motors::Sheet::of(&d, &sz, c).expect("sizing present");
     let text = match format {
-        SheetFormat::Md => {
-            isocaster::motors::markdown(&sheet, &isocaster::motors::SheetLimits::of(&d))
-        }
+        SheetFormat::Md => isocaster::motors::markdown(&sheet),
         SheetFormat::Csv => isocaster::motors::csv(&sheet).context("cannot write CSV")?,
         SheetFormat::Json => to_json(&isocaster::motors::json(&sheet))?,
     };

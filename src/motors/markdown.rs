@@ -145,16 +145,16 @@ pub(super) fn steering_rate_note(p: &CasterParams, spec: &SizingSpec, sizing: &S
 /// The Markdown sheet: design parameters, sizing inputs, a summary table
 /// with one row per motor (`| drive | ...` and `| steer | ...`), the
 /// derivation of each requirement, and the constraints: every one that
-/// involves a motor ([`checks`], with `limits` for those beyond the
+/// involves a motor ([`checks`], with the sheet's limits for those beyond the
 /// ratings) with its value, limit and margin, a margin under
 /// [`TIGHT_MARGIN_PCT`] flagged in bold, and the tight ones named again
 /// under the summary.
 #[must_use]
-pub fn markdown(sheet: &Sheet<'_>, limits: &SheetLimits) -> String {
+pub fn markdown(sheet: &Sheet<'_>) -> String {
     let (name, p, n_wheels) = (sheet.name, sheet.caster, sheet.wheels);
     let (spec, sizing, constraints) = (sheet.spec, sheet.sizing, sheet.constraints);
     let rs = rows(spec, sizing, constraints);
-    let checks = checks(sizing, constraints, limits);
+    let checks = sheet.checks();
     let mut o = String::new();
     // Writing to a String cannot fail.
     let _ = writeln!(o, "# Motor specification: {name}\n");

@@ -252,6 +252,34 @@ impl Check {
     pub fn flag(&self) -> String {
         margin_flag(self.margin_pct())
     }
+
+    /// `"fails"` below 0 (or NaN), `"tight"` below [`TIGHT_MARGIN_PCT`],
+    /// `"ok"` otherwise: the words of [`Check::flag`].
+    #[must_use]
+    pub fn status(&self) -> &'static str {
+        let pct = self.margin_pct();
+        if pct.is_nan() || pct < 0.0 {
+            "fails"
+        } else if pct < TIGHT_MARGIN_PCT {
+            "tight"
+        } else {
+            "ok"
+        }
+    }
+
+    /// The check as a `checks` entry of the JSON sheet ([`json`]).
+    #[must_use]
+    pub fn to_json(&self) -> Value {
+        json!({
+            "name": self.name,
+            "what": self.what,
+            "value": num(self.value),
+            "limit": num(self.limit),
+            "g": num(self.g),
+            "margin_pct": num(self.margin_pct()),
+            "status": self.status(),
+        })
+    }
 }
 
 /// The flag of a margin of `pct` percent (see [`Check::flag`]).
@@ -469,7 +497,8 @@ fn opt_text(v: Option<f64>) -> String {
 
 /// What every rendering of the motor sheet ([`markdown`], [`csv`],
 /// [`json`]) is made of: the design's name, parameters and wheel count,
-/// its sizing block, the sizing computed from it and the constraints.
+/// its sizing block, the sizing computed from it, the constraints and the
+/// limits of those beyond the motors' ratings.
 #[derive(Clone, Copy, Debug)]
 pub struct Sheet<'a> {
     pub name: &'a str,
@@ -478,11 +507,43 @@ pub struct Sheet<'a> {
     pub spec: &'a SizingSpec,
     pub sizing: &'a Sizing,
     pub constraints: &'a Constraints,
+    pub limits: SheetLimits,
+}
+
+impl<'a> Sheet<'a> {
+    /// The sheet of design `d` with its sizing `sizing` and constraints
+    /// `constraints` (those on the sheet, [`Constraints::motor_sheet`]);
+    /// `None` when `d` has no sizing block.
+    #[must_use]
+    pub fn of(
+        d: &'a crate::design::Design,
+        sizing: &'a Sizing,
+        constraints: &'a Constraints,
+    ) -> Option<Self> {
+        Some(Sheet {
+            name: &d.name,
+            caster: &d.caster,
+            wheels: d.wheel_count(),
+            spec: d.sizing.as_ref()?,
+            sizing,
+            constraints,
+            limits: SheetLimits::of(d),
+        })
+    }
+
+    /// The sheet's constraint table ([`checks`]).
+    #[must_use]
+    pub fn checks(&self) -> Vec<Check> {
+        checks(self.sizing, self.constraints, &self.limits)
+    }
 }
 
 /// The CSV sheet: a header of [`CSV_COLUMNS`] and one row per motor
-/// (`drive`, `steer`). The design parameters and sizing inputs are in the
-/// Markdown and JSON sheets; CSV keeps one table shape.
+/// (`drive`, `steer`), with each motor's own margins. The design parameters,
+/// sizing inputs and the constraints of the base as a whole (the
+/// acceleration the motors reach, tipping, the stability margin) are in the
+/// Markdown and JSON sheets ([`markdown`], [`json`]); CSV keeps one table
+/// shape.
 pub fn csv(sheet: &Sheet<'_>) -> Result<String, csv::Error> {
     let (spec, sizing, constraints) = (sheet.spec, sheet.sizing, sheet.constraints);
     let cat = catalogue_rows(spec, sizing);
@@ -556,8 +617,17 @@ fn num(x: f64) -> Value {
 ///   "load": {"total_mass_kg", "load_per_wheel_kg", "weight_n", "load_sharing"},
 ///   "motors": [ {<CSV_COLUMNS keys>, "gear_stages": [..],
 ///                "catalogue": {<CATALOGUE_COLUMNS keys>} (catalogue motors only)}, .. ],
-///   "constraints": [ {"name", "value", "satisfied"} ], "feasible": bool }
+///   "constraints": [ {"name", "value", "satisfied"} ],
+///   "checks": [ {"name", "what", "value", "limit", "g", "margin_pct", "status"} ],
+///   "feasible": bool }
 /// ```
+///
+/// `constraints` holds each constraint's `g` (met when `<= 0`); `checks` is
+/// the Markdown sheet's constraint table: every constraint that involves a
+/// motor, the motors' ratings and the base's capability alike, with the
+/// value it measured, its limit (null when unknown), `g`, the margin `-100 g`
+/// [%] and `status` `"ok"`, `"tight"` (margin under [`TIGHT_MARGIN_PCT`])
+/// or `"fails"`.
 #[must_use]
 pub fn json(sheet: &Sheet<'_>) -> Value {
     let (name, p, n_wheels) = (sheet.name, sheet.caster, sheet.wheels);
@@ -619,6 +689,7 @@ pub fn json(sheet: &Sheet<'_>) -> Value {
         },
         "motors": motors,
         "constraints": constraints.report(),
+        "checks": sheet.checks().iter().map(Check::to_json).collect::<Vec<_>>(),
         "feasible": constraints.is_feasible(),
     })
 }

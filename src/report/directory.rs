@@ -111,17 +111,9 @@ pub fn write_optimize_dir(
         let sc = crate::evaluate::assess_once(&d);
         let sz = sc.sizing.expect("sizing present");
         let c = sc.constraints.motor_sheet();
-        let sheet = crate::motors::Sheet {
-            name: &d.name,
-            caster: &d.caster,
-            wheels: d.wheel_count(),
-            spec,
-            sizing: &sz,
-            constraints: &c,
-        };
-        let limits = crate::motors::SheetLimits::of(&d);
-        let md = crate::motors::markdown(&sheet, &limits);
-        checks = crate::motors::checks(&sz, &c, &limits);
+        let sheet = crate::motors::Sheet::of(&d, &sz, &c).expect("sizing present");
+        let md = crate::motors::markdown(&sheet);
+        checks = sheet.checks();
         let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {
             Some(r) => md + &super::summary::candidates_markdown(&r.candidates),
             None => md,

@@ -284,7 +284,21 @@ pub struct MotorSheet {
     pub load: Load,
     pub motors: Vec<MotorRow>,
     pub constraints: Vec<Constraint>,
+    pub checks: Vec<Check>,
     pub feasible: bool,
+}
+
+/// One line of the sheet's constraint table (`motors::Check`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Check {
+    pub name: String,
+    pub what: String,
+    pub value: f64,
+    pub limit: Option<f64>,
+    pub g: f64,
+    pub margin_pct: f64,
+    pub status: String,
 }
 
 #[derive(Debug, Deserialize)]
@@ -516,6 +530,66 @@ fn evaluate_and_motors_json_of_every_shipped_problem() {
             let m: MotorSheet = parse(&p, &json_of(&["motors", &p, "--json"]));
             assert_eq!(m.motors.len(), 2, "{p}");
             assert_eq!(m.wheels, ev.wheels.count, "{p}");
+        }
+    }
+}
+
+/// `motors --json`'s `checks` are the Markdown sheet's constraint table:
+/// the base's capability (the acceleration the motors reach, tipping) with
+/// the motors' ratings, each value the one the evaluation measured, each
+/// `g` the constraint's and each margin `-100 g`.
+#[test]
+fn motors_json_checks_carry_the_capability_margins() {
+    let file = root().join("results/gear-ratio/result.json");
+    let file = file.to_str().unwrap();
+    let m: MotorSheet = parse(file, &json_of(&["motors", file, "--json"]));
+    let md = json_of(&["motors", file]);
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap();
+    let acc = &result["result"]["evaluation"]["acceleration"];
+    let names: Vec<&str> = m.checks.iter().map(|c| c.name.as_str()).collect();
+    assert!(
+        names.contains(&"acceleration") && names.contains(&"tip_over"),
+        "{names:?}"
+    );
+    for c in &m.checks {
+        let g = m
+            .constraints
+            .iter()
+            .find(|k| k.name == c.name)
+            .unwrap()
+            .value;
+        assert_eq!(c.g, g, "{}", c.name);
+        // serde_json reads floats to within an ulp, not always exactly.
+        let pct = -100.0 * c.g;
+        assert!((c.margin_pct - pct).abs() <= 1e-14 * pct.abs(), "{c:?}");
+        assert_eq!(
+            c.status,
+            if c.margin_pct < 10.0 { "tight" } else { "ok" },
+            "{}",
+            c.name
+        );
+        let row = md
+            .lines()
+            .find(|l| l.starts_with(&format!("| {} | {} |", c.name, c.what)))
+            .unwrap_or_else(|| panic!("{} not in the Markdown table:\n{md}", c.name));
+        assert!(
+            row.contains(&format!("{:+.1} %", c.margin_pct)),
+            "{row} vs {c:?}"
+        );
+        let measured = match c.name.as_str() {
+            "acceleration" => Some(acc["linear_min"].as_f64().unwrap()),
+            "tip_over" => Some(acc["tip_over"].as_f64().unwrap()),
+            _ => None,
+        };
+        if let Some(v) = measured {
+            assert_eq!(c.limit, Some(1.0), "{}", c.name);
+            assert!(
+                (c.value - v).abs() <= 1e-12 * v,
+                "{}: {} vs {v}",
+                c.name,
+                c.value
+            );
         }
     }
 }

@@ -696,6 +696,10 @@ fn sheet<'a>(
         spec: s,
         sizing: z,
         constraints: c,
+        limits: motors::SheetLimits {
+            margin_min: Some(0.25),
+            ..Default::default()
+        },
     }
 }
 
@@ -810,11 +814,7 @@ fn json_sheet() {
 #[test]
 fn markdown_sheet() {
     let (p, s, z, c) = sheet_inputs();
-    let limits = motors::SheetLimits {
-        margin_min: Some(0.25),
-        ..Default::default()
-    };
-    let md = motors::markdown(&sheet("thesis-appendix-a", &p, &s, &z, &c), &limits);
+    let md = motors::markdown(&sheet("thesis-appendix-a", &p, &s, &z, &c));
     assert!(md.starts_with("# Motor specification: thesis-appendix-a"));
     let drive: Vec<&str> = md.lines().filter(|l| l.starts_with("| drive |")).collect();
     let steer: Vec<&str> = md.lines().filter(|l| l.starts_with("| steer |")).collect();
@@ -968,4 +968,36 @@ fn motor_sheet_lists_every_motor_constraint_with_value_limit_and_margin() {
         md.contains("**Under 10 % margin: drive_speed (+0.0 %).**"),
         "{md}"
     );
+}
+
+/// A check's status follows its margin: below 0 (or NaN) it fails, under
+/// 10 % it is tight, and the JSON entry carries the same words.
+#[test]
+fn check_status_follows_the_margin() {
+    let check = |g: f64| motors::Check {
+        name: "drive_torque",
+        what: "continuous drive motor torque [N m] <= rated torque",
+        value: 0.37 * (1.0 + g),
+        limit: 0.37,
+        g,
+    };
+    for (g, status) in [
+        (0.031, "fails"),
+        (f64::NAN, "fails"),
+        (-0.0999, "tight"),
+        (-0.1001, "ok"),
+        (-0.62, "ok"),
+    ] {
+        let c = check(g);
+        assert_eq!(c.status(), status, "g = {g}");
+        let v = c.to_json();
+        assert_eq!(v["status"], status, "g = {g}");
+        assert_eq!(v["limit"], 0.37);
+        if g.is_finite() {
+            assert_eq!(v["margin_pct"].as_f64(), Some(-100.0 * g));
+        } else {
+            assert!(v["margin_pct"].is_null());
+        }
+        assert_eq!(c.flag().is_empty(), status == "ok", "g = {g}: {}", c.flag());
+    }
 }
