@@ -52,7 +52,7 @@ use super::rest::{self, AtRest};
 use super::{MAX_STACK_GENERATORS, SampleCapability, Transmission, sample_from_generators};
 use crate::linalg::{Harmonics, Sym3};
 use crate::model::CasterParams;
-use crate::objective::{ObjectiveConfig, Steering, sample_angle, sample_sin_cos};
+use crate::objective::{ObjectiveConfig, SampleGrid, Steering, sample_angle};
 use crate::opspace::{LambdaSeries, ModuleConstants};
 
 /// Tolerance [rad] of the placement tests of the symmetry shortcuts.
@@ -208,9 +208,8 @@ struct WheelTrig {
 /// [`evaluate_thesis`] for a fixed `K`. Build once per thread and reuse.
 #[derive(Clone, Debug)]
 pub struct CapabilityWorkspace {
-    samples: usize,
-    sin_a: Vec<f64>,
-    cos_a: Vec<f64>,
+    /// `K` and the grid's `sin a_k`, `cos a_k`.
+    angles: SampleGrid,
     linear: Vec<f64>,
     angular: Vec<f64>,
     along: Vec<f64>,
@@ -237,18 +236,17 @@ impl CapabilityWorkspace {
     /// If `samples == 0`.
     #[must_use]
     pub fn new(samples: usize) -> CapabilityWorkspace {
-        assert!(samples > 0, "at least one sample");
-        let (sin_a, cos_a) = sample_sin_cos(samples);
+        let angles = SampleGrid::new(samples);
+        let [linear, angular, along, tip, linear_max, tip_ratio] =
+            std::array::from_fn(|_| vec![0.0; samples]);
         CapabilityWorkspace {
-            samples,
-            sin_a,
-            cos_a,
-            linear: vec![0.0; samples],
-            angular: vec![0.0; samples],
-            along: vec![0.0; samples],
-            tip: vec![0.0; samples],
-            linear_max: vec![0.0; samples],
-            tip_ratio: vec![0.0; samples],
+            angles,
+            linear,
+            angular,
+            along,
+            tip,
+            linear_max,
+            tip_ratio,
             has_along: false,
             planar: Vec::with_capacity(MAX_STACK_GENERATORS),
             contacts: Vec::with_capacity(8),
@@ -266,7 +264,7 @@ impl CapabilityWorkspace {
     /// The number of samples `K`.
     #[must_use]
     pub fn samples(&self) -> usize {
-        self.samples
+        self.angles.samples
     }
 
     /// `linear_min` per sample [m/s^2] of the last evaluation.
@@ -315,8 +313,8 @@ impl CapabilityWorkspace {
     /// Fills `phis` and `trig` for sample `k` without trigonometric calls
     /// (angle addition from the tabulated `a_k` and the wheels' `beta`).
     fn set_sample(&mut self, betas: &[f64], beta_sc: &[(f64, f64)], steering: Steering, k: usize) {
-        let (sa, ca) = (self.sin_a[k], self.cos_a[k]);
-        let a = sample_angle(k, self.samples);
+        let (sa, ca) = (self.angles.sin_a[k], self.angles.cos_a[k]);
+        let a = sample_angle(k, self.angles.samples);
         self.phis.clear();
         self.trig.clear();
         for (&beta, &(sb, cb)) in betas.iter().zip(beta_sc) {
@@ -442,9 +440,15 @@ pub fn evaluate_with(
     ws: &mut CapabilityWorkspace,
     mut lambda_aug: impl FnMut(&[f64]) -> Matrix3<f64>,
 ) -> CapabilityValue {
-    run(p, betas, plan, tr, symmetry, rest, ws, |phis, _, _| {
-        Sym3::from_matrix(&lambda_aug(phis))
-    })
+    let base = Base {
+        p,
+        betas,
+        plan,
+        tr,
+        symmetry,
+        rest,
+    };
+    run(&base, ws, |phis, _, _| Sym3::from_matrix(&lambda_aug(phis)))
 }
 
 /// [`evaluate_with`] for the thesis's model, `Lambda_aug = sum_i Lambda_i`
@@ -464,21 +468,20 @@ pub fn evaluate_thesis(
     ws: &mut CapabilityWorkspace,
 ) -> CapabilityValue {
     let series = LambdaSeries::new(&ModuleConstants::new(p));
-    run(
+    let base = Base {
         p,
         betas,
         plan,
         tr,
-        ModelSymmetry::RotationMirror,
+        symmetry: ModelSymmetry::RotationMirror,
         rest,
-        ws,
-        |_, trig, beta_sc| {
-            thesis_sum(
-                &series,
-                trig.iter().zip(beta_sc).map(|(t, &bsc)| ((t.s, t.c), bsc)),
-            )
-        },
-    )
+    };
+    run(&base, ws, |_, trig, beta_sc| {
+        thesis_sum(
+            &series,
+            trig.iter().zip(beta_sc).map(|(t, &bsc)| ((t.s, t.c), bsc)),
+        )
+    })
 }
 
 /// `Lambda_aug = sum_i R(beta_i) Lambda_i^E(phi_i) R(beta_i)^T` of the
@@ -637,7 +640,7 @@ fn rest_sample(
         // Every wheel rolls along u_k: the contact hull is the steering axes'
         // hull moved by -b u_k, with the same edge normals m_e; the distances
         // move by m_e . (-b u_k).
-        let (dx, dy) = (-p.b * ws.cos_a[k], p.b * ws.sin_a[k]);
+        let (dx, dy) = (-p.b * ws.angles.cos_a[k], p.b * ws.angles.sin_a[k]);
         if ws.axis_normals.len() >= 3 && have_gens {
             let mut nearest = f64::INFINITY;
             let mut worst = 0.0_f64;
@@ -674,18 +677,38 @@ fn rest_sample(
     ws.tip_ratio[k] = if have_gens { ratio } else { f64::NAN };
 }
 
-#[allow(clippy::too_many_arguments)]
-fn run(
-    p: &CasterParams,
-    betas: &[f64],
-    plan: &SamplingPlan,
-    tr: &Transmission,
+/// What [`evaluate_with`] and [`evaluate_thesis`] evaluate: the base of
+/// modules `p` at `betas`, the samples, the transmission, what the model
+/// guarantees and the base at rest.
+struct Base<'a> {
+    p: &'a CasterParams,
+    betas: &'a [f64],
+    plan: &'a SamplingPlan,
+    tr: &'a Transmission,
     symmetry: ModelSymmetry,
-    rest: Option<&AtRest>,
+    rest: Option<&'a AtRest>,
+}
+
+/// The capability of `base` (SPEC 8) with `Lambda_aug` in {B} from
+/// `lambda_of(phis, trig, beta_sc)`: the body of [`evaluate_with`] and
+/// [`evaluate_thesis`].
+fn run(
+    base: &Base,
     ws: &mut CapabilityWorkspace,
     mut lambda_of: impl FnMut(&[f64], &[WheelTrig], &[(f64, f64)]) -> Sym3,
 ) -> CapabilityValue {
-    assert_eq!(ws.samples, plan.samples, "workspace built for another K");
+    let &Base {
+        p,
+        betas,
+        plan,
+        tr,
+        symmetry,
+        rest,
+    } = base;
+    assert_eq!(
+        ws.angles.samples, plan.samples,
+        "workspace built for another K"
+    );
     let k_all = plan.samples;
     // An off-centre centre of mass turns and mirrors with nothing.
     let symmetry = match rest {
@@ -722,7 +745,7 @@ fn run(
         }
         ws.set_sample(betas, &beta_sc, plan.steering, k);
         let lam = lambda_of(&ws.phis, &ws.trig, &beta_sc);
-        let dir = heading.then(|| [ws.cos_a[k], -ws.sin_a[k]]);
+        let dir = heading.then(|| [ws.angles.cos_a[k], -ws.angles.sin_a[k]]);
         let mut have_gens = false;
         let mut have_planar = false;
         let value = if heading {
@@ -739,14 +762,21 @@ fn run(
                         &mut ws.planar,
                         &lam,
                         &ws.moments,
-                        (ws.cos_a[k], ws.sin_a[k]),
+                        (ws.angles.cos_a[k], ws.angles.sin_a[k]),
                         p.r,
                         b,
                         tr,
                         rest.com,
                     );
                 }
-                heading::sample(&lam, &ws.moments, (ws.cos_a[k], ws.sin_a[k]), p.r, b, tr)
+                heading::sample(
+                    &lam,
+                    &ws.moments,
+                    (ws.angles.cos_a[k], ws.angles.sin_a[k]),
+                    p.r,
+                    b,
+                    tr,
+                )
             }
         } else {
             match lam.inverse() {

@@ -21,7 +21,7 @@ pub(super) fn inverse_jacobian_bound(p: &CasterParams) -> f64 {
 pub(super) fn flag_unvouched(ws: &mut Workspace, delta: f64) -> bool {
     let threshold = 2.0 * delta / TOLERANCE;
     let mut flagged = false;
-    for q in 0..ws.samples {
+    for q in 0..ws.angles.samples {
         let f = ws.lo[q].is_nan() || ws.lo[q] <= threshold || !ws.kappa[q].is_finite();
         ws.flag[q] = f;
         flagged |= f;
@@ -94,7 +94,7 @@ pub(super) fn refine_samples(
     lambda_e: impl Fn(f64, f64) -> crate::exact::Sym3Dd,
 ) {
     use crate::exact::{Dd, kappa2, kappa3, schur_xy};
-    let k = ws.samples;
+    let k = ws.angles.samples;
     let il = Dd::from(1.0) / Dd::from(length);
     let schur = chassis.is_none() && cfg.metric.condition() == ConditionMetric::Translational;
     for q in 0..k {
@@ -107,10 +107,10 @@ pub(super) fn refine_samples(
             let (s, c) = match w.shift {
                 Some(m) => {
                     let j = (q + k - m) % k;
-                    (ws.sin_a[j], ws.cos_a[j])
+                    (ws.angles.sin_a[j], ws.angles.cos_a[j])
                 }
                 None => {
-                    let (sa, ca) = (ws.sin_a[q], ws.cos_a[q]);
+                    let (sa, ca) = (ws.angles.sin_a[q], ws.angles.cos_a[q]);
                     (sa * w.cb - ca * w.sb, ca * w.cb + sa * w.sb)
                 }
             };

@@ -108,7 +108,7 @@ pub(super) fn min_of(x: &[f64]) -> f64 {
 /// mirrors the rest (`v -> -v` under `phi -> -phi`).
 #[inline(always)]
 pub(super) fn tabulate_translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> f64 {
-    let k = ws.samples;
+    let k = ws.angles.samples;
     let half = k / 2;
     let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
     tabulate_xy(
@@ -133,7 +133,7 @@ pub(super) fn tabulate_translational<K: LambdaSource>(series: &K, ws: &mut Works
 /// ([`lambda_aug_fourier`]) evaluated at every sample.
 #[inline(always)]
 pub(super) fn translational_block<K: LambdaSource>(series: &K, ws: &mut Workspace) {
-    let k = ws.samples;
+    let k = ws.angles.samples;
     let total = lambda_aug_fourier(series, ws);
     let g = &ws.grid;
     let (c1, c2, c3) = (&g.c1[..k], &g.c2[..k], &g.c3[..k]);
@@ -164,7 +164,7 @@ pub(super) fn translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> 
         translational_block(series, ws);
         return f64::INFINITY;
     }
-    let k = ws.samples;
+    let k = ws.angles.samples;
     let mut zz_min = f64::INFINITY;
     if ws.wheels.iter().any(|w| w.shift.is_some()) {
         zz_min = tabulate_translational(series, ws);
@@ -211,7 +211,7 @@ pub(super) fn translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> 
         let s = &mut ws.scratch;
         let zz = off_grid_wheel(
             series,
-            (&ws.cos_a, &ws.sin_a),
+            (&ws.angles.cos_a, &ws.angles.sin_a),
             &w,
             [&mut s.m0, &mut s.u, &mut s.v, &mut s.zz],
             [&mut ws.acc_m0, &mut ws.acc_u, &mut ws.acc_v],
@@ -386,7 +386,7 @@ pub(super) fn lambda_aug_fourier<K: LambdaSource>(series: &K, ws: &Workspace) ->
 /// back to Jacobi ([`Sym3::eigenvalues`]).
 #[inline(always)]
 pub(super) fn full<K: LambdaSource>(series: &K, ws: &mut Workspace, length: f64) {
-    let k = ws.samples;
+    let k = ws.angles.samples;
     let total = lambda_aug_fourier(series, ws).scaled(length);
     let g = &ws.grid;
     let (c1, c2h, c3) = (&g.c1[..k], &g.c2[..k], &g.c3[..k]);

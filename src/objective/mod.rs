@@ -318,13 +318,33 @@ pub fn sample_angle(k: usize, samples: usize) -> f64 {
     std::f64::consts::TAU * k as f64 / samples as f64
 }
 
-/// `(sin a_k, cos a_k)` of every sample angle ([`sample_angle`]), as two
-/// columns.
-#[must_use]
-pub fn sample_sin_cos(samples: usize) -> (Vec<f64>, Vec<f64>) {
-    (0..samples)
-        .map(|k| sample_angle(k, samples).sin_cos())
-        .unzip()
+/// The `K` sample angles `a_k = 2 pi k / K` ([`sample_angle`]) as the
+/// sample loops read them: `K` and the columns `sin a_k`, `cos a_k`. One
+/// grid serves the objective's [`Workspace`] and the capability's.
+#[derive(Clone, Debug)]
+pub(crate) struct SampleGrid {
+    /// `K`.
+    pub(crate) samples: usize,
+    pub(crate) sin_a: Vec<f64>,
+    pub(crate) cos_a: Vec<f64>,
+}
+
+impl SampleGrid {
+    /// The grid of `samples` angles.
+    ///
+    /// # Panics
+    /// If `samples == 0`.
+    pub(crate) fn new(samples: usize) -> SampleGrid {
+        assert!(samples > 0, "at least one sample");
+        let (sin_a, cos_a) = (0..samples)
+            .map(|k| sample_angle(k, samples).sin_cos())
+            .unzip();
+        SampleGrid {
+            samples,
+            sin_a,
+            cos_a,
+        }
+    }
 }
 
 impl ObjectiveConfig {
@@ -376,9 +396,8 @@ struct WheelSlot {
 /// Build it once per thread and reuse it for every design.
 #[derive(Clone, Debug)]
 pub struct Workspace {
-    samples: usize,
-    cos_a: Vec<f64>,
-    sin_a: Vec<f64>,
+    /// `K` and the grid's `sin a_k`, `cos a_k`.
+    angles: SampleGrid,
     /// `cos n a_k`, `sin n a_k` of the grid, `n = 1, 2, 3`.
     grid: HarmonicGrid,
     t_m0: Vec<f64>,
@@ -459,13 +478,9 @@ impl Workspace {
     /// If `samples == 0`.
     #[must_use]
     pub fn new(samples: usize) -> Self {
-        assert!(samples > 0, "at least one sample");
-        let (sin_a, cos_a) = sample_sin_cos(samples);
         Workspace {
-            samples,
+            angles: SampleGrid::new(samples),
             grid: HarmonicGrid::of_grid(samples),
-            cos_a,
-            sin_a,
             t_m0: vec![0.0; samples],
             t_u: vec![0.0; samples],
             t_v: vec![0.0; samples],
@@ -501,7 +516,7 @@ impl Workspace {
     /// The number of samples `K`.
     #[must_use]
     pub fn samples(&self) -> usize {
-        self.samples
+        self.angles.samples
     }
 
     /// How many samples the last evaluation recomputed in double-double
@@ -541,13 +556,16 @@ impl Workspace {
     /// # Panics
     /// If the workspace was built for another number of samples than `cfg.samples`.
     fn begin(&mut self, betas: &[f64], cfg: &ObjectiveConfig) {
-        assert_eq!(self.samples, cfg.samples, "workspace built for another K");
+        assert_eq!(
+            self.angles.samples, cfg.samples,
+            "workspace built for another K"
+        );
         self.setup_wheels(betas, cfg.steering);
         self.jacobi = 0;
     }
 
     fn setup_wheels(&mut self, betas: &[f64], steering: Steering) {
-        let k = self.samples as f64;
+        let k = self.angles.samples as f64;
         self.steering = steering;
         self.wheels.clear();
         for &beta in betas {
@@ -559,7 +577,7 @@ impl Workspace {
                     let m = beta.rem_euclid(std::f64::consts::TAU) / std::f64::consts::TAU * k;
                     let mr = m.round();
                     if (m - mr).abs() < 1e-9 * k.max(1.0) {
-                        Some((mr as usize) % self.samples)
+                        Some((mr as usize) % self.angles.samples)
                     } else {
                         None
                     }
@@ -578,8 +596,12 @@ impl Workspace {
                             let m = (bi + beta) / std::f64::consts::TAU * k;
                             let mr = m.round();
                             let err = (m - mr) * std::f64::consts::TAU / k;
-                            (err.abs() < 1e-13)
-                                .then(|| (i, (mr as i64).rem_euclid(self.samples as i64) as usize))
+                            (err.abs() < 1e-13).then(|| {
+                                (
+                                    i,
+                                    (mr as i64).rem_euclid(self.angles.samples as i64) as usize,
+                                )
+                            })
                         })
                 }
                 _ => None,
