@@ -199,13 +199,13 @@ impl ModuleConstantsDd {
 /// `Lambda^E(phi) = E_J^-T A E_J^-1` of a caster with a general constant
 /// joint-space inertia `a` (the physical model's `A_phys`, SPEC 7), from
 /// `s = sin phi`, `c = cos phi`, with the rows of `E_J^-1` (3.10) of
-/// [`crate::kinematics::e_inverse_rows`], as
+/// [`crate::kinematics::b_inverse_rows`] at `beta = 0`, as
 /// [`crate::opspace::lambda_e_general`] forms them, in double-double.
 #[must_use]
 pub fn lambda_e_general(a: &[[Dd; 3]; 3], b: Dd, r: Dd, h: Dd, s: f64, c: f64) -> Sym3Dd {
     let (s, c) = (Dd::from(s), Dd::from(c));
     let [k1, k2, k3] =
-        crate::kinematics::e_inverse_rows(s, c, h, Dd::from(1.0), |x| x / b, |x| x / r);
+        crate::kinematics::b_inverse_rows((s, c), (s, c), h, Dd::from(1.0), |x| x / b, |x| x / r);
     let mut ak = [[Dd::default(); 3]; 3];
     for m in 0..3 {
         for (i, row) in a.iter().enumerate() {

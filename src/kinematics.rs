@@ -107,15 +107,14 @@ pub fn jacobian_b(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
 /// phi_dot   = theta_dot - sigma_dot
 /// ```
 ///
-/// The one definition of these rows (the independent reference
-/// [`jacobian_b_inverse`] aside): the kinetic energy matrices
-/// `E_J^-T A E_J^-1` ([`e_inverse_rows`]) and the capability's wheel
-/// generators (SPEC 8) use it. Generic so that `f64` (which multiplies by
+/// At `beta = 0`, `(sd, cd) = (s, c)`, they are the rows of the frame-{E}
+/// inverse `E_J^-1`. The one definition of these rows (the independent
+/// reference [`jacobian_b_inverse`] aside): the kinetic energy matrices
+/// `E_J^-T A E_J^-1` and the capability's wheel generators (SPEC 8) use it. Generic so that `f64` (which multiplies by
 /// precomputed reciprocals) and the double-double fallback (`crate::exact`,
 /// which divides) form them with the same operations.
 #[must_use]
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 pub fn b_inverse_rows<T>(
     (sd, cd): (T, T),
     (s, c): (T, T),
@@ -131,25 +130,6 @@ where
     let rho = [over_r(cd), -over_r(sd), over_r(h * s)];
     let phi = [-sigma[0], -sigma[1], one - sigma[2]];
     [sigma, rho, phi]
-}
-
-/// The rows of the frame-{E} inverse `E_J^-1` (thesis 3.10 at `beta = 0`):
-/// [`b_inverse_rows`] with the wheel's direction equal to `phi`, from
-/// `s = sin phi`, `c = cos phi`.
-#[must_use]
-#[inline(always)]
-pub fn e_inverse_rows<T>(
-    s: T,
-    c: T,
-    h: T,
-    one: T,
-    over_b: impl Fn(T) -> T,
-    over_r: impl Fn(T) -> T,
-) -> [[T; 3]; 3]
-where
-    T: Copy + Neg<Output = T> + Sub<Output = T> + Mul<Output = T>,
-{
-    b_inverse_rows((s, c), (s, c), h, one, over_b, over_r)
 }
 
 /// Closed-form inverse of the frame-{B} wheel Jacobian (thesis 3.10); exists
@@ -353,14 +333,14 @@ mod tests {
     /// The rows of (3.10) at `beta = 0` invert the frame-{E} Jacobian and
     /// agree with the frame-{B} closed form [`jacobian_b_inverse`].
     #[test]
-    fn e_inverse_rows_invert_jacobian_e() {
+    fn b_inverse_rows_at_beta_0_invert_jacobian_e() {
         let mut p = CasterParams::thesis();
         for &(h, b, r) in &[(0.325, 0.02, 0.05), (0.4, 0.1, 0.08), (0.2, -0.05, 0.03)] {
             (p.h, p.b, p.r) = (h, b, r);
             for i in 0..24 {
                 let phi = 0.29 * f64::from(i) - 3.1;
                 let (s, c) = phi.sin_cos();
-                let rows = e_inverse_rows(s, c, h, 1.0, |x| x / b, |x| x / r);
+                let rows = b_inverse_rows((s, c), (s, c), h, 1.0, |x| x / b, |x| x / r);
                 let m = Matrix3::from_fn(|i, j| rows[i][j]);
                 let closed = jacobian_b_inverse(&p, 0.0, phi);
                 assert!(

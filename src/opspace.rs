@@ -58,11 +58,12 @@ impl ModuleConstants {
 /// at the steering angle `phi` is `a` (thesis 4.8 with the thesis's `A(phi)`
 /// of 4.2; SPEC 7 with the physical model's constant `A_phys`):
 /// `E_J^-T A E_J^-1`, from `s = sin phi`, `c = cos phi`, with the rows of
-/// `E_J^-1` (3.10) at `beta = 0` from [`kinematics::e_inverse_rows`].
+/// `E_J^-1` (3.10), [`kinematics::b_inverse_rows`] at `beta = 0`.
 #[must_use]
 #[inline(always)]
 pub fn lambda_e_general(a: &[[f64; 3]; 3], inv_b: f64, inv_r: f64, h: f64, s: f64, c: f64) -> Sym3 {
-    let [k1, k2, k3] = kinematics::e_inverse_rows(s, c, h, 1.0, |x| x * inv_b, |x| x * inv_r);
+    let [k1, k2, k3] =
+        kinematics::b_inverse_rows((s, c), (s, c), h, 1.0, |x| x * inv_b, |x| x * inv_r);
     let mut ak = [[0.0; 3]; 3];
     for m in 0..3 {
         for (i, row) in a.iter().enumerate() {
