@@ -8,7 +8,7 @@
 use crate::footprint::Geometry;
 use crate::model::CasterParams;
 use crate::objective::{InertiaModel, ObjectiveConfig};
-use crate::physical::{Bodies, MotorRotors, PhysicalSpec};
+use crate::physical::{Bodies, MotorRotors};
 use crate::sizing::SizingSpec;
 
 /// Which kinetic energy the design is evaluated with (`model`, SPEC 7).
@@ -121,12 +121,14 @@ pub struct LoadCase {
     pub physical: Bodies,
 }
 
-/// The physical model (SPEC 7): the `physical` block as written (for names
-/// in reports) and validated, its payload combined into the chassis (SPEC
-/// 11.4; with load cases, the first case's), and the load cases.
+/// The physical model (SPEC 7): the bodies of the `physical` block, its
+/// payload combined into the chassis (SPEC 11.4; with load cases, the first
+/// case's), the rotors' names for reports, and the load cases.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PhysicalModel {
-    pub spec: PhysicalSpec,
+    /// The label of each entry of `physical.rotors` in tables (its `name`,
+    /// or `rotor N`), in file order.
+    pub rotor_names: Vec<String>,
     pub data: Bodies,
     /// The load cases, each with its payload combined; empty without
     /// `load_cases`.

@@ -125,7 +125,7 @@ impl PhysicalReport {
             mass_across: ch.yy,
             yaw_inertia: ch.zz,
         }];
-        for share in pm.data.body_shares(&pm.spec, p, &d.motor_rotors()) {
+        for share in pm.data.body_shares(&pm.rotor_names, p, &d.motor_rotors()) {
             let e = Equivalent::of(p, &share.a);
             bodies.push(BodyReport {
                 body: share.name,

@@ -23,11 +23,13 @@
 //! coupled drive motor, couples `rho` with `phi`).
 //!
 //! Layering: this module sits beside [`crate::dynamics`]; it knows the caster
-//! parameters and the kinematics, not the sizing block. The two motors of the
-//! sizing block enter as a [`MotorRotors`] value that [`crate::sizing`] builds.
+//! parameters and the kinematics, not the file schema nor the sizing block.
+//! `crate::spec` checks the `physical` block and builds a [`Bodies`] from
+//! plain values ([`Bodies::new`]); the two motors of the sizing block enter
+//! as a [`MotorRotors`] value that [`crate::sizing`] builds.
 
 use nalgebra::Matrix3;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use crate::dynamics::LinkInertias;
 use crate::kinematics;
@@ -35,272 +37,8 @@ use crate::linalg::{Fourier3, Harmonics, Sym3};
 use crate::model::CasterParams;
 use crate::opspace;
 
-/// Largest number of entries of `physical.rotors` accepted.
+/// Most rotating elements a [`Bodies`] holds (the entries of `physical.rotors`).
 pub const MAX_ROTORS: usize = 16;
-
-// ---------------------------------------------------------------------------
-// File schema (`physical` block, SPEC 7).
-
-/// `physical.chassis`: everything that moves with the base frame {B}.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ChassisSpec {
-    /// Mass `M` [kg] (frame, payload, steering housings), required.
-    pub mass: f64,
-    /// Yaw inertia `I_c` about its own centre of mass [kg m^2], required.
-    pub yaw_inertia: f64,
-    /// Centre of mass `c = (c_x, c_y)` in {B} [m] (default `[0, 0]`).
-    #[serde(default)]
-    pub com: [f64; 2],
-    /// Height `z_c` of the centre of mass above the floor [m]; needed by the
-    /// tip-over check (SPEC 8), no default.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub com_height: Option<f64>,
-}
-
-/// `physical.fork`: link 2, whose heading is the wheel's heading.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ForkSpec {
-    /// Distance `e` of its centre of mass from the wheel axle along the
-    /// rolling direction towards the steering axis [m] (default `b`: on the
-    /// steering axis, as the thesis has it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub com_offset: Option<f64>,
-    /// Yaw inertia `I_f` about its centre of mass [kg m^2] (default the
-    /// thesis's `I2 = m2 (4 b^2 + r^2) / 12`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub yaw_inertia: Option<f64>,
-}
-
-/// `physical.wheel`: link 1, mass `m1` at the axle.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct WheelSpec {
-    /// Spin inertia `I_s` about the axle [kg m^2] (default `m1 r^2 / 2`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub spin_inertia: Option<f64>,
-    /// Yaw inertia `I_w` about a vertical axis through the axle [kg m^2]
-    /// (default the thesis's `I1 = m1 (3 r^2 + t^2) / 12`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub yaw_inertia: Option<f64>,
-}
-
-/// One entry of `physical.rotors`: a rotating element of every caster with
-/// inertia `J` about its own axis and absolute rate
-/// `omega = steer phi_dot + wheel rho_dot + chassis theta_dot`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RotorSpec {
-    /// A label for tables (default `rotor N`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
-    /// Inertia `J_k` about its own axis [kg m^2].
-    pub inertia: f64,
-    /// `c_phi`: rate per unit steering rate (relative to the chassis).
-    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
-    pub steer: f64,
-    /// `c_rho`: rate per unit wheel rate (relative to the fork).
-    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
-    pub wheel: f64,
-    /// `c_theta`: rate per unit chassis yaw rate.
-    #[serde(default, skip_serializing_if = "crate::strict::is_zero")]
-    pub chassis: f64,
-}
-
-/// The `physical` block (SPEC 7).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PhysicalSpec {
-    pub chassis: ChassisSpec,
-    #[serde(default)]
-    pub fork: ForkSpec,
-    #[serde(default)]
-    pub wheel: WheelSpec,
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub rotors: Vec<RotorSpec>,
-}
-
-/// Largest length accepted anywhere in the model [m].
-pub const MAX_LENGTH: f64 = 100.0;
-/// Largest mass accepted [kg].
-pub const MAX_MASS: f64 = 1e6;
-/// Largest inertia accepted [kg m^2].
-pub const MAX_INERTIA: f64 = 1e6;
-/// Largest rate coefficient of a rotor accepted (a gear ratio).
-pub const MAX_COEFFICIENT: f64 = 1e5;
-
-type KeyError = (String, String);
-
-/// What is wrong with a value `v` of the physical model that must be finite,
-/// above `lo` (or at least `lo` unless `lo_strict`) and at most `hi`; `what`
-/// names its kind and unit. `None` when it is in range.
-#[must_use]
-pub fn range_message(v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str) -> Option<String> {
-    let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
-    let rel = if lo_strict { ">" } else { ">=" };
-    (!ok).then(|| {
-        format!(
-            "must be a finite {what} {rel} {} and <= {} (got {})",
-            crate::error::compact(lo),
-            crate::error::compact(hi),
-            crate::error::compact(v)
-        )
-    })
-}
-
-/// Checks a centre of mass `(c_x, c_y)` in {B}: each coordinate a finite
-/// length of at most [`MAX_LENGTH`] in magnitude. On failure the index of
-/// the coordinate and what is wrong.
-pub fn check_com(com: &[f64; 2]) -> Result<(), (usize, String)> {
-    for (i, &x) in com.iter().enumerate() {
-        if let Some(m) = range_message(x, -MAX_LENGTH, false, MAX_LENGTH, "length [m]") {
-            return Err((i, m));
-        }
-    }
-    Ok(())
-}
-
-fn bounded(
-    key: &str,
-    v: f64,
-    lo: f64,
-    lo_strict: bool,
-    hi: f64,
-    what: &str,
-) -> Result<(), KeyError> {
-    range_message(v, lo, lo_strict, hi, what)
-        .map_or(Ok(()), |m| Err((format!("physical.{key}"), m)))
-}
-
-impl PhysicalSpec {
-    /// Checks every value; on failure returns the key path from the file root
-    /// and what is wrong. Masses must be `> 0`, inertias `>= 0`, lengths
-    /// finite and at most [`MAX_LENGTH`], rotor coefficients finite.
-    pub fn validate(&self) -> Result<Bodies, KeyError> {
-        let c = &self.chassis;
-        bounded("chassis.mass", c.mass, 0.0, true, MAX_MASS, "mass [kg]")?;
-        bounded(
-            "chassis.yaw_inertia",
-            c.yaw_inertia,
-            0.0,
-            false,
-            MAX_INERTIA,
-            "inertia [kg m^2]",
-        )?;
-        check_com(&c.com).map_err(|(i, m)| (format!("physical.chassis.com[{i}]"), m))?;
-        if let Some(z) = c.com_height {
-            bounded("chassis.com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
-        }
-        if let Some(e) = self.fork.com_offset {
-            bounded(
-                "fork.com_offset",
-                e,
-                -MAX_LENGTH,
-                false,
-                MAX_LENGTH,
-                "length [m]",
-            )?;
-        }
-        if let Some(j) = self.fork.yaw_inertia {
-            bounded(
-                "fork.yaw_inertia",
-                j,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
-        }
-        if let Some(j) = self.wheel.spin_inertia {
-            bounded(
-                "wheel.spin_inertia",
-                j,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
-        }
-        if let Some(j) = self.wheel.yaw_inertia {
-            bounded(
-                "wheel.yaw_inertia",
-                j,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
-        }
-        if self.rotors.len() > MAX_ROTORS {
-            return Err((
-                "physical.rotors".into(),
-                format!(
-                    "at most {MAX_ROTORS} rotating elements (got {})",
-                    self.rotors.len()
-                ),
-            ));
-        }
-        let mut rotors = [Rotor::default(); MAX_ROTORS];
-        for (i, r) in self.rotors.iter().enumerate() {
-            let k = |f: &str| format!("rotors[{i}].{f}");
-            bounded(
-                &k("inertia"),
-                r.inertia,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
-            for (f, v) in [
-                ("steer", r.steer),
-                ("wheel", r.wheel),
-                ("chassis", r.chassis),
-            ] {
-                bounded(
-                    &k(f),
-                    v,
-                    -MAX_COEFFICIENT,
-                    false,
-                    MAX_COEFFICIENT,
-                    "rate coefficient",
-                )?;
-            }
-            rotors[i] = Rotor {
-                inertia: r.inertia,
-                steer: r.steer,
-                wheel: r.wheel,
-                chassis: r.chassis,
-            };
-        }
-        Ok(Bodies {
-            mass: c.mass,
-            yaw_inertia: c.yaw_inertia,
-            com: c.com,
-            com_height: c.com_height,
-            chassis_mass: c.mass,
-            payload: 0.0,
-            fork_offset: self.fork.com_offset,
-            fork_yaw: self.fork.yaw_inertia,
-            wheel_spin: self.wheel.spin_inertia,
-            wheel_yaw: self.wheel.yaw_inertia,
-            rotors,
-            n_rotors: self.rotors.len(),
-        })
-    }
-
-    /// The label of rotor `i` in tables.
-    #[must_use]
-    pub fn rotor_name(&self, i: usize) -> String {
-        self.rotors
-            .get(i)
-            .and_then(|r| r.name.clone())
-            .unwrap_or_else(|| format!("rotor {}", i + 1))
-    }
-}
-
-// ---------------------------------------------------------------------------
-// Validated model data.
 
 /// A rotating element: inertia `J` and the rate coefficients
 /// `(c_phi, c_rho, c_theta)` = `(steer, wheel, chassis)` (SPEC 7).
@@ -431,63 +169,23 @@ impl Body {
     }
 }
 
-/// Checks the motors of the sizing block as rotating elements of the
-/// physical model (SPEC 7), with the limits of `physical.rotors`: each rotor
-/// inertia at most [`MAX_INERTIA`], each gear ratio and the coupling at most
-/// [`MAX_COEFFICIENT`] in magnitude. Keys from the file root
-/// (`sizing.drive.stages`, `sizing.drive.coupling`,
-/// `sizing.drive.motor.rotor_inertia`).
-pub fn check_motor_rotors(m: &MotorRotors) -> Result<(), KeyError> {
-    let c = crate::error::compact;
-    for (key, v, max, what) in [
-        (
-            "sizing.drive.motor.rotor_inertia",
-            m.drive_inertia,
-            MAX_INERTIA,
-            "kg m^2",
-        ),
-        (
-            "sizing.steer.motor.rotor_inertia",
-            m.steer_inertia,
-            MAX_INERTIA,
-            "kg m^2",
-        ),
-        (
-            "sizing.drive.stages",
-            m.drive_ratio,
-            MAX_COEFFICIENT,
-            "(the total drive ratio)",
-        ),
-        (
-            "sizing.steer.stages",
-            m.steer_ratio,
-            MAX_COEFFICIENT,
-            "(the total steering ratio)",
-        ),
-        (
-            "sizing.drive.coupling",
-            m.coupling,
-            MAX_COEFFICIENT,
-            "(a rate coefficient)",
-        ),
-    ] {
-        if v.is_nan() || v.abs() > max {
-            return Err((
-                key.to_string(),
-                format!(
-                    "{} is beyond what the physical model evaluates: at most {} {what} in magnitude",
-                    c(v),
-                    c(max)
-                ),
-            ));
-        }
-    }
-    Ok(())
+/// The fork's and the wheel's inertial data as given (SPEC 7); `None`: the
+/// default, resolved per design ([`Bodies::caster`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CasterLinks {
+    /// Fork centre-of-mass offset `e` from the axle [m] (default `b`).
+    pub fork_offset: Option<f64>,
+    /// Fork yaw inertia `I_f` [kg m^2] (default `I2`).
+    pub fork_yaw: Option<f64>,
+    /// Wheel spin inertia `I_s` [kg m^2] (default `m1 r^2 / 2`).
+    pub wheel_spin: Option<f64>,
+    /// Wheel yaw inertia `I_w` [kg m^2] (default `I1`).
+    pub wheel_yaw: Option<f64>,
 }
 
-/// The bodies of the physical model, validated from the `physical` block
-/// ([`PhysicalSpec`], as written): the chassis with its payload, the fork,
-/// the wheel and the rotors. `Copy` and allocation free so that the
+/// The bodies of the physical model, built from validated values (the
+/// `physical` block is checked by `crate::spec::PhysicalSpec::validate`):
+/// the chassis with its payload, the fork, the wheel and the rotors. `Copy` and allocation free so that the
 /// optimiser can evaluate it millions of times. Defaults that depend on the
 /// design parameters (`e = b`, `I_f = I2`, ...) are resolved per design.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -505,10 +203,7 @@ pub struct Bodies {
     /// The payload carried as a body (SPEC 11.4) and already combined into
     /// `mass`, `com`, `com_height` and `yaw_inertia` [kg].
     pub payload: f64,
-    fork_offset: Option<f64>,
-    fork_yaw: Option<f64>,
-    wheel_spin: Option<f64>,
-    wheel_yaw: Option<f64>,
+    links: CasterLinks,
     rotors: [Rotor; MAX_ROTORS],
     n_rotors: usize,
 }
@@ -536,6 +231,31 @@ pub struct BodyShare {
 }
 
 impl Bodies {
+    /// The bodies of a chassis, its casters' links and the rotors of each
+    /// caster, from validated values (no range checks); `None` with more
+    /// than [`MAX_ROTORS`] rotors. No payload yet ([`Bodies::with_payload`]).
+    #[must_use]
+    pub fn new(chassis: &Body, links: CasterLinks, rotors: &[Rotor]) -> Option<Bodies> {
+        let mut b = Bodies::without_rotors(chassis, links);
+        b.rotors.get_mut(..rotors.len())?.copy_from_slice(rotors);
+        b.n_rotors = rotors.len();
+        Some(b)
+    }
+
+    fn without_rotors(chassis: &Body, links: CasterLinks) -> Bodies {
+        Bodies {
+            mass: chassis.mass,
+            yaw_inertia: chassis.yaw_inertia,
+            com: chassis.com,
+            com_height: chassis.com_height,
+            chassis_mass: chassis.mass,
+            payload: 0.0,
+            links,
+            rotors: [Rotor::default(); MAX_ROTORS],
+            n_rotors: 0,
+        }
+    }
+
     /// The chassis (with any payload combined so far) as a [`Body`].
     #[must_use]
     pub fn body(&self) -> Body {
@@ -575,11 +295,12 @@ impl Bodies {
     #[must_use]
     pub fn caster(&self, p: &CasterParams) -> CasterInertia {
         let li = LinkInertias::of(p);
+        let l = &self.links;
         CasterInertia {
-            e: self.fork_offset.unwrap_or(p.b),
-            fork_yaw: self.fork_yaw.unwrap_or(li.i2),
-            wheel_yaw: self.wheel_yaw.unwrap_or(li.i1),
-            wheel_spin: self.wheel_spin.unwrap_or(LinkInertias::wheel_spin(p)),
+            e: l.fork_offset.unwrap_or(p.b),
+            fork_yaw: l.fork_yaw.unwrap_or(li.i2),
+            wheel_yaw: l.wheel_yaw.unwrap_or(li.i1),
+            wheel_spin: l.wheel_spin.unwrap_or(LinkInertias::wheel_spin(p)),
         }
     }
 
@@ -659,14 +380,16 @@ impl Bodies {
 
     /// Every body's share of `A_phys`, in the order fork, wheel,
     /// `physical.rotors`, drive motor rotor, steering motor rotor (the motors
-    /// only when their inertia is not zero). Their sum is [`Bodies::joint_inertia`].
+    /// only when their inertia is not zero), `rotor_names` naming the rotors
+    /// (one each, in order). Their sum is [`Bodies::joint_inertia`].
     #[must_use]
     pub fn body_shares(
         &self,
-        spec: &PhysicalSpec,
+        rotor_names: &[String],
         p: &CasterParams,
         motors: &MotorRotors,
     ) -> Vec<BodyShare> {
+        debug_assert_eq!(rotor_names.len(), self.n_rotors, "one name per rotor");
         let (fork, wheel) = self.link_shares(p);
         let mut out = vec![
             BodyShare {
@@ -678,9 +401,9 @@ impl Bodies {
                 a: wheel,
             },
         ];
-        for (i, r) in self.rotors().iter().enumerate() {
+        for (r, name) in self.rotors().iter().zip(rotor_names) {
             out.push(BodyShare {
-                name: spec.rotor_name(i),
+                name: name.clone(),
                 a: r.joint_inertia(),
             });
         }
@@ -733,46 +456,19 @@ impl Bodies {
             about_origin += li.i3 + p.m3 * (half[0] * half[0] + half[1] * half[1]);
         }
         let mass = n * p.m3;
-        Bodies {
+        let chassis = Body {
             mass,
-            yaw_inertia: about_origin - mass * (c[0] * c[0] + c[1] * c[1]),
             com: c,
             com_height: None,
-            chassis_mass: mass,
-            payload: 0.0,
+            yaw_inertia: about_origin - mass * (c[0] * c[0] + c[1] * c[1]),
+        };
+        let links = CasterLinks {
             fork_offset: Some(p.b),
             fork_yaw: Some(li.i2),
             wheel_spin: Some(0.0),
             wheel_yaw: Some(0.0),
-            rotors: [Rotor::default(); MAX_ROTORS],
-            n_rotors: 0,
-        }
-    }
-
-    /// Builds a [`Bodies`] directly (library use and tests); rotors beyond
-    /// [`MAX_ROTORS`] are an error.
-    pub fn new(
-        chassis: &ChassisSpec,
-        fork: &ForkSpec,
-        wheel: &WheelSpec,
-        rotors: &[Rotor],
-    ) -> Result<Bodies, KeyError> {
-        let spec = PhysicalSpec {
-            chassis: chassis.clone(),
-            fork: fork.clone(),
-            wheel: wheel.clone(),
-            rotors: rotors
-                .iter()
-                .map(|r| RotorSpec {
-                    name: None,
-                    inertia: r.inertia,
-                    steer: r.steer,
-                    wheel: r.wheel,
-                    chassis: r.chassis,
-                })
-                .collect(),
         };
-        spec.validate()
+        Bodies::without_rotors(&chassis, links)
     }
 
     /// The `Lambda` the objective samples of design `p` with the sizing block's motors.

@@ -205,7 +205,7 @@ impl Base {
         .map(|s| s.to_string())
         .collect();
         for (i, r) in ph.rotors().iter().enumerate() {
-            let label = pm.spec.rotor_name(i);
+            let label = pm.rotor_names[i].clone();
             let on_chassis = if r.chassis == 1.0 {
                 true
             } else if r.chassis == 0.0 {

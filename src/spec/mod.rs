@@ -19,7 +19,6 @@ use crate::error::{InputError, compact};
 use crate::footprint::GeometrySpec;
 use crate::model::{CasterParams, PARAM_NAMES, polar_angles};
 use crate::objective::{Metric, ObjectiveConfig, Steering};
-use crate::physical::PhysicalSpec;
 use crate::sizing::SizingSpec;
 
 /// Largest wheel count accepted.
@@ -645,6 +644,11 @@ fn finished() -> RunStatus {
     RunStatus::Finished
 }
 
+mod physical;
 mod validate;
+pub use physical::{
+    ChassisSpec, ForkSpec, MAX_COEFFICIENT, MAX_INERTIA, MAX_LENGTH, MAX_MASS, PhysicalSpec,
+    RotorSpec, WheelSpec, check_com, check_motor_rotors, range_message,
+};
 pub(crate) use validate::names_of;
 pub use validate::{resolve_sizing, validate_choices};

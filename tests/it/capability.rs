@@ -1173,9 +1173,8 @@ fn non_finite_input_gives_nan() {
 /// symmetry its model has.
 #[test]
 fn physical_model_through_the_closure() {
-    use isocaster::physical::{
-        self, ChassisSpec, ForkSpec, MotorRotors, PhysicalSpec, RotorSpec, WheelSpec,
-    };
+    use isocaster::physical::{self, MotorRotors};
+    use isocaster::spec::{ChassisSpec, ForkSpec, PhysicalSpec, RotorSpec, WheelSpec};
     let p = CasterParams {
         b: 0.0199,
         r: 0.055,

@@ -12,11 +12,11 @@ use isocaster::catalogue::{CatalogueMotor, CurrentLimits, Datasheet, MotorSpec};
 use isocaster::design::ModelKind;
 use isocaster::model::CasterParams;
 use isocaster::optimize::choice::{CandidateSummary, Combination};
-use isocaster::physical::{ChassisSpec, ForkSpec, PhysicalSpec, RotorSpec, WheelSpec};
 use isocaster::sizing::{DriveSpec, LoadSharing, MotorRating, SizingSpec, SteerSpec};
 use isocaster::spec::{
-    ConstraintsSpec, DesignFile, MotorNames, ObjectiveSpec, Placement, ResultBlock, SolverName,
-    SolverSpec, StartSummary, VariablesSpec, Weights, WheelsSpec,
+    ChassisSpec, ConstraintsSpec, DesignFile, ForkSpec, MotorNames, ObjectiveSpec, PhysicalSpec,
+    Placement, ResultBlock, RotorSpec, SolverName, SolverSpec, StartSummary, VariablesSpec,
+    Weights, WheelSpec, WheelsSpec,
 };
 use serde_json::Value;
 

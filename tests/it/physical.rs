@@ -14,11 +14,9 @@ use isocaster::objective::{
     self, InertiaModel, Metric, ObjectiveConfig, Steering, Workspace, kappa_reference_model,
 };
 use isocaster::opspace;
-use isocaster::physical::{
-    self, Bodies, ChassisSpec, Equivalent, ForkSpec, MotorRotors, PhysicalSpec, Rotor, RotorSpec,
-    WheelSpec,
-};
+use isocaster::physical::{self, Bodies, CasterLinks, Equivalent, MotorRotors, Rotor};
 use isocaster::sizing;
+use isocaster::spec::{ChassisSpec, ForkSpec, PhysicalSpec, RotorSpec, WheelSpec};
 use nalgebra::{Matrix3, Vector3};
 
 /// A small deterministic generator (xorshift64*), uniform in `[lo, hi)`.
@@ -619,8 +617,8 @@ fn physical_sizing() {
     // Lambda_aug and tipping, counted once in m_total with the chassis's own mass.
     let payload = s.payload.unwrap();
     assert_eq!(pm.data.payload, payload);
-    assert!(rel(pm.data.mass, pm.spec.chassis.mass + payload) < 1e-15);
-    let m_total = payload + pm.spec.chassis.mass + n * (p.m1 + p.m2);
+    assert!(rel(pm.data.mass, pm.data.chassis_mass + payload) < 1e-15);
+    let m_total = payload + pm.data.chassis_mass + n * (p.m1 + p.m2);
     assert!(rel(z.total_mass, m_total) < 1e-15);
     let m_load = m_total / n;
     let ci = pm.data.caster(p);
@@ -758,18 +756,7 @@ fn motor_mounts_add_the_chassis_yaw_rate() {
                 chassis: want_cs,
             },
         ];
-        let ph = Bodies::new(
-            &ChassisSpec {
-                mass: pm.mass,
-                yaw_inertia: pm.yaw_inertia,
-                com: pm.com,
-                com_height: pm.com_height,
-            },
-            &ForkSpec::default(),
-            &WheelSpec::default(),
-            &hand,
-        )
-        .unwrap();
+        let ph = Bodies::new(&pm.body(), CasterLinks::default(), &hand).unwrap();
         for _ in 0..4 {
             let phis: Vec<f64> = (0..4).map(|_| rng.uniform(-3.1, 3.1)).collect();
             let l = physical::lambda_aug(&d.caster, pm, &motors, &d.betas, &phis);

@@ -172,8 +172,7 @@ impl DesignFile {
             None => None,
         };
         if let (Some(_), Some(sz)) = (&physical, &sizing) {
-            crate::physical::check_motor_rotors(&sz.motor_rotors())
-                .map_err(|(k, m)| InputError::new(file, k, m))?;
+            check_motor_rotors(&sz.motor_rotors()).map_err(|(k, m)| InputError::new(file, k, m))?;
         }
         let margin_min = self
             .constraints
@@ -301,7 +300,7 @@ impl DesignFile {
         physical: Option<PhysicalModel>,
         sizing: Option<&SizingSpec>,
     ) -> Result<Option<PhysicalModel>, InputError> {
-        use crate::physical::{Body, MAX_INERTIA, MAX_LENGTH, MAX_MASS, check_com, range_message};
+        use crate::physical::Body;
         let err = |k: String, m: String| InputError::new(file, k, m);
         let Some(specs) = &self.load_cases else {
             let payload = match sizing {
@@ -411,7 +410,7 @@ impl DesignFile {
             });
         }
         Ok(Some(PhysicalModel {
-            spec: pm.spec,
+            rotor_names: pm.rotor_names,
             data: cases[0].physical,
             cases,
         }))
@@ -485,7 +484,7 @@ impl DesignFile {
                     .validate()
                     .map_err(|(k, m)| InputError::new(file, k, m))?;
                 Ok(Some(PhysicalModel {
-                    spec: spec.clone(),
+                    rotor_names: spec.rotor_names(),
                     data,
                     cases: Vec::new(),
                 }))
@@ -558,7 +557,7 @@ impl DesignFile {
                     ),
                 ));
             }
-            if self.model == ModelKind::Physical && hi > crate::physical::MAX_COEFFICIENT {
+            if self.model == ModelKind::Physical && hi > MAX_COEFFICIENT {
                 // The rotor behind it is a rotating element of the model
                 // (SPEC 7): its rate coefficient has the model's limit.
                 return Err(InputError::new(
@@ -567,7 +566,7 @@ impl DesignFile {
                     format!(
                         "upper bound {} is beyond what the physical model evaluates: a gear ratio is a rotor's rate coefficient, at most {} (the whole search box must lie inside)",
                         compact(hi),
-                        compact(crate::physical::MAX_COEFFICIENT)
+                        compact(MAX_COEFFICIENT)
                     ),
                 ));
             }
