@@ -214,7 +214,7 @@ fn motor_choice_2500() {
     );
     // (a) A sub-catalogue of 10 motors: bounded against exhaustive.
     let names: Vec<String> = {
-        let all = isocaster::catalogue::Catalogue::load(&path.with_file_name("frc-motors-50.json"))
+        let all = isocaster::spec::Catalogue::load(&path.with_file_name("frc-motors-50.json"))
             .expect("the fixture catalogue");
         let all: Vec<String> = all.names().map(str::to_string).collect();
         sample(2500, all.len(), 10)

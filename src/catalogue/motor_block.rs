@@ -206,42 +206,6 @@ impl MotorSpec {
             }
         }
     }
-
-    /// This block with a catalogue pick read from its catalogue (the path
-    /// relative to the directory of `file`, the problem file) and made
-    /// inline; other forms unchanged. Errors name the problem file and
-    /// `key.catalogue` / `key.name` / `key.current_limit` /
-    /// `key.continuous_current`, or the catalogue file and its key.
-    pub fn resolve(&self, file: &Path, key: &str) -> Result<MotorSpec, InputError> {
-        let MotorChoice::Catalogue {
-            catalogue,
-            name,
-            limits,
-        } = &self.choice
-        else {
-            return Ok(self.clone());
-        };
-        let dir = file.parent().unwrap_or(Path::new(""));
-        let path = dir.join(catalogue);
-        if let Err(e) = std::fs::metadata(&path) {
-            return Err(InputError::new(
-                file,
-                format!("{key}.catalogue"),
-                format!("cannot read catalogue {}: {e}", quote_path(&path)),
-            ));
-        }
-        let cat = Catalogue::load(&path).map_err(|e| InputError {
-            message: format!(
-                "{} (the catalogue of {}, {key}.catalogue)",
-                e.message,
-                quote_path(file)
-            ),
-            ..e
-        })?;
-        cat.motor_spec(name, *limits)
-            .map(|m| m.with_mount(self.mount))
-            .map_err(|(k, m)| InputError::new(file, format!("{key}.{k}"), m))
-    }
 }
 
 /// Every key a motor block may hold, of any form; the form is told by the

@@ -4,8 +4,10 @@
 //! Unknown keys are errors at every level (a typo must not pass silently).
 //! Serde alone does not say where a type error is; [`parse`] runs it through
 //! `serde_path_to_error` so every message carries its dotted key path.
-//! The schema's types are here; [`DesignFile::validate_problem`] and the
-//! checks behind it are in `validate.rs`.
+//! The schema's types are here, the `physical` block's with its range
+//! checks in `physical.rs`; [`DesignFile::validate_problem`] and the checks
+//! behind it are in `validate/`. Catalogue files (SPEC 10), which motor
+//! blocks name, are read and looked up in `catalogue.rs` ([`Catalogue`]).
 
 use std::fmt;
 use std::path::Path;
@@ -644,8 +646,10 @@ fn finished() -> RunStatus {
     RunStatus::Finished
 }
 
+mod catalogue;
 mod physical;
 mod validate;
+pub use catalogue::{Catalogue, CatalogueMotor, MAX_MOTORS, NEAR_MATCHES, resolve_pick};
 pub use physical::{
     ChassisSpec, ForkSpec, MAX_COEFFICIENT, MAX_INERTIA, MAX_LENGTH, MAX_MASS, PhysicalSpec,
     RotorSpec, WheelSpec, check_com, check_motor_rotors, range_message,

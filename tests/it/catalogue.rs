@@ -8,10 +8,11 @@ use crate::golden::appendix_a as A;
 
 use std::path::Path;
 
-use isocaster::catalogue::{Catalogue, CurrentLimits, Datasheet, MotorChoice, MotorSpec};
+use isocaster::catalogue::{CurrentLimits, Datasheet, MotorChoice, MotorSpec};
 use isocaster::constraint::ConstraintKind as K;
 use isocaster::report::motor_plot::motor_plot;
 use isocaster::sizing::{self, MotorRating, SizingSpec, size};
+use isocaster::spec::Catalogue;
 use isocaster::spec::{self, DesignFile};
 use isocaster::{CasterParams, motors};
 use serde_json::{Value, json};

@@ -8,15 +8,15 @@ use crate::common;
 
 use std::collections::BTreeSet;
 
-use isocaster::catalogue::{CatalogueMotor, CurrentLimits, Datasheet, MotorSpec};
+use isocaster::catalogue::{CurrentLimits, Datasheet, MotorSpec};
 use isocaster::design::ModelKind;
 use isocaster::model::CasterParams;
 use isocaster::optimize::choice::{CandidateSummary, Combination};
 use isocaster::sizing::{DriveSpec, LoadSharing, MotorRating, SizingSpec, SteerSpec};
 use isocaster::spec::{
-    ChassisSpec, ConstraintsSpec, DesignFile, ForkSpec, MotorNames, ObjectiveSpec, PhysicalSpec,
-    Placement, ResultBlock, RotorSpec, SolverName, SolverSpec, StartSummary, VariablesSpec,
-    Weights, WheelSpec, WheelsSpec,
+    CatalogueMotor, ChassisSpec, ConstraintsSpec, DesignFile, ForkSpec, MotorNames, ObjectiveSpec,
+    PhysicalSpec, Placement, ResultBlock, RotorSpec, SolverName, SolverSpec, StartSummary,
+    VariablesSpec, Weights, WheelSpec, WheelsSpec,
 };
 use serde_json::Value;
 

@@ -9,10 +9,11 @@
 use std::f64::consts::{PI, TAU};
 
 use isocaster::CasterParams;
-use isocaster::catalogue::{Catalogue, CurrentLimits};
+use isocaster::catalogue::CurrentLimits;
 use isocaster::constraint::ConstraintKind as K;
 use isocaster::footprint::{Geometry, GeometrySpec, Outline, Polygon, swept_radius};
 use isocaster::sizing::{self, SizingSpec, TurnRate, size};
+use isocaster::spec::Catalogue;
 use nalgebra::{Matrix3, Vector3};
 use rand::{Rng, SeedableRng, rngs::StdRng};
 use serde_json::{Value, json};

@@ -6,16 +6,16 @@
 use super::*;
 
 /// The sizing block with every catalogue pick read and made inline
-/// ([`crate::catalogue::MotorSpec::resolve`]), for the validated design: `file` is the problem
+/// ([`resolve_pick`]), for the validated design: `file` is the problem
 /// file (catalogue paths are relative to its directory). Assumes
 /// [`SizingSpec::validate`] passed.
 pub fn resolve_sizing(spec: &SizingSpec, file: &Path) -> Result<SizingSpec, InputError> {
     let mut out = spec.clone();
     if let Some(m) = &spec.drive.motor {
-        out.drive.motor = Some(m.resolve(file, "sizing.drive.motor")?);
+        out.drive.motor = Some(resolve_pick(m, file, "sizing.drive.motor")?);
     }
     if let Some(m) = &spec.steer.motor {
-        out.steer.motor = Some(m.resolve(file, "sizing.steer.motor")?);
+        out.steer.motor = Some(resolve_pick(m, file, "sizing.steer.motor")?);
     }
     Ok(out)
 }
@@ -95,14 +95,7 @@ pub(crate) fn names_of(
     file: &Path,
     which: &str,
     names: &MotorNames,
-) -> Result<
-    (
-        crate::catalogue::Catalogue,
-        crate::catalogue::CurrentLimits,
-        Vec<String>,
-    ),
-    InputError,
-> {
+) -> Result<(Catalogue, crate::catalogue::CurrentLimits, Vec<String>), InputError> {
     let key = format!("variables.{which}_motor");
     let block = pf.sizing.as_ref().and_then(|s| match which {
         "drive" => s.drive.motor.as_ref(),
@@ -121,7 +114,7 @@ pub(crate) fn names_of(
         ));
     };
     let path = file.parent().unwrap_or(Path::new("")).join(catalogue);
-    let cat = crate::catalogue::Catalogue::load(&path)?;
+    let cat = Catalogue::load(&path)?;
     let list: Vec<String> = match names {
         MotorNames::All => cat.names().map(str::to_string).collect(),
         MotorNames::List(v) => v.clone(),
