@@ -652,7 +652,7 @@ mod validate;
 pub use catalogue::{Catalogue, CatalogueMotor, MAX_MOTORS, NEAR_MATCHES, resolve_pick};
 pub use physical::{
     ChassisSpec, ForkSpec, MAX_COEFFICIENT, MAX_INERTIA, MAX_LENGTH, MAX_MASS, PhysicalSpec,
-    RotorSpec, WheelSpec, check_com, check_motor_rotors, range_message,
+    RotorSpec, ValueRange, WheelSpec, check_com, check_motor_rotors,
 };
 pub(crate) use validate::names_of;
 pub use validate::{resolve_sizing, validate_choices};

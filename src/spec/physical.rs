@@ -98,21 +98,76 @@ pub const MAX_INERTIA: f64 = 1e6;
 /// Largest rate coefficient of a rotor accepted (a gear ratio).
 pub const MAX_COEFFICIENT: f64 = 1e5;
 
-/// What is wrong with a value `v` of the physical model that must be finite,
-/// above `lo` (or at least `lo` unless `lo_strict`) and at most `hi`; `what`
-/// names its kind and unit. `None` when it is in range.
-#[must_use]
-pub fn range_message(v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str) -> Option<String> {
-    let ok = v.is_finite() && (if lo_strict { v > lo } else { v >= lo }) && v <= hi;
-    let rel = if lo_strict { ">" } else { ">=" };
-    (!ok).then(|| {
-        format!(
-            "must be a finite {what} {rel} {} and <= {} (got {})",
-            crate::error::compact(lo),
-            crate::error::compact(hi),
-            crate::error::compact(v)
-        )
-    })
+/// The range of one kind of value of the physical model: finite, above `lo`
+/// (or at least `lo` unless `lo_strict`) and at most `hi`; `what` names the
+/// kind and its unit in messages.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ValueRange {
+    pub lo: f64,
+    pub lo_strict: bool,
+    pub hi: f64,
+    pub what: &'static str,
+}
+
+impl ValueRange {
+    /// A body's mass: `(0, MAX_MASS]`.
+    pub const MASS: ValueRange = ValueRange::above(0.0, MAX_MASS, "mass [kg]");
+    /// A payload's mass, which may be nothing: `[0, MAX_MASS]`.
+    pub const PAYLOAD: ValueRange = ValueRange::at_least(0.0, MAX_MASS, "mass [kg]");
+    /// An inertia: `[0, MAX_INERTIA]`.
+    pub const INERTIA: ValueRange = ValueRange::at_least(0.0, MAX_INERTIA, "inertia [kg m^2]");
+    /// A height above the floor: `(0, MAX_LENGTH]`.
+    pub const HEIGHT: ValueRange = ValueRange::above(0.0, MAX_LENGTH, "length [m]");
+    /// A coordinate or an offset: `[-MAX_LENGTH, MAX_LENGTH]`.
+    pub const COORDINATE: ValueRange = ValueRange::at_least(-MAX_LENGTH, MAX_LENGTH, "length [m]");
+    /// A rotor's rate coefficient: `[-MAX_COEFFICIENT, MAX_COEFFICIENT]`.
+    pub const COEFFICIENT: ValueRange =
+        ValueRange::at_least(-MAX_COEFFICIENT, MAX_COEFFICIENT, "rate coefficient");
+
+    /// `(lo, hi]`.
+    #[must_use]
+    pub const fn above(lo: f64, hi: f64, what: &'static str) -> Self {
+        ValueRange {
+            lo,
+            lo_strict: true,
+            hi,
+            what,
+        }
+    }
+
+    /// `[lo, hi]`.
+    #[must_use]
+    pub const fn at_least(lo: f64, hi: f64, what: &'static str) -> Self {
+        ValueRange {
+            lo,
+            lo_strict: false,
+            hi,
+            what,
+        }
+    }
+
+    /// What is wrong with `v`; `None` when it is in range.
+    #[must_use]
+    pub fn message(&self, v: f64) -> Option<String> {
+        let (lo, hi) = (self.lo, self.hi);
+        let ok = v.is_finite() && (if self.lo_strict { v > lo } else { v >= lo }) && v <= hi;
+        let rel = if self.lo_strict { ">" } else { ">=" };
+        (!ok).then(|| {
+            format!(
+                "must be a finite {} {rel} {} and <= {} (got {})",
+                self.what,
+                crate::error::compact(lo),
+                crate::error::compact(hi),
+                crate::error::compact(v)
+            )
+        })
+    }
+
+    /// Checks `v`, the value of `key`.
+    pub fn check(&self, key: &str, v: f64) -> Result<(), KeyError> {
+        self.message(v)
+            .map_or(Ok(()), |m| Err((key.to_string(), m)))
+    }
 }
 
 /// Checks a centre of mass `(c_x, c_y)` in {B}: each coordinate a finite
@@ -120,83 +175,36 @@ pub fn range_message(v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str) -> O
 /// the coordinate and what is wrong.
 pub fn check_com(com: &[f64; 2]) -> Result<(), (usize, String)> {
     for (i, &x) in com.iter().enumerate() {
-        if let Some(m) = range_message(x, -MAX_LENGTH, false, MAX_LENGTH, "length [m]") {
+        if let Some(m) = ValueRange::COORDINATE.message(x) {
             return Err((i, m));
         }
     }
     Ok(())
 }
 
-fn bounded(
-    key: &str,
-    v: f64,
-    lo: f64,
-    lo_strict: bool,
-    hi: f64,
-    what: &str,
-) -> Result<(), KeyError> {
-    range_message(v, lo, lo_strict, hi, what)
-        .map_or(Ok(()), |m| Err((format!("physical.{key}"), m)))
-}
-
 impl PhysicalSpec {
     /// Checks every value and builds the bodies ([`Bodies::new`]); on
-    /// failure returns the key path from the file root and what is wrong. Masses must be `> 0`, inertias `>= 0`, lengths
-    /// finite and at most [`MAX_LENGTH`], rotor coefficients finite.
+    /// failure returns the key path from the file root and what is wrong.
+    /// The ranges are [`ValueRange`]'s: masses `> 0`, inertias `>= 0`,
+    /// lengths and rotor coefficients finite and bounded.
     pub fn validate(&self) -> Result<Bodies, KeyError> {
         let c = &self.chassis;
-        bounded("chassis.mass", c.mass, 0.0, true, MAX_MASS, "mass [kg]")?;
-        bounded(
-            "chassis.yaw_inertia",
-            c.yaw_inertia,
-            0.0,
-            false,
-            MAX_INERTIA,
-            "inertia [kg m^2]",
-        )?;
+        let check =
+            |key: &str, v: f64, range: ValueRange| range.check(&format!("physical.{key}"), v);
+        check("chassis.mass", c.mass, ValueRange::MASS)?;
+        check("chassis.yaw_inertia", c.yaw_inertia, ValueRange::INERTIA)?;
         check_com(&c.com).map_err(|(i, m)| (format!("physical.chassis.com[{i}]"), m))?;
-        if let Some(z) = c.com_height {
-            bounded("chassis.com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
-        }
-        if let Some(e) = self.fork.com_offset {
-            bounded(
-                "fork.com_offset",
-                e,
-                -MAX_LENGTH,
-                false,
-                MAX_LENGTH,
-                "length [m]",
-            )?;
-        }
-        if let Some(j) = self.fork.yaw_inertia {
-            bounded(
-                "fork.yaw_inertia",
-                j,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
-        }
-        if let Some(j) = self.wheel.spin_inertia {
-            bounded(
-                "wheel.spin_inertia",
-                j,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
-        }
-        if let Some(j) = self.wheel.yaw_inertia {
-            bounded(
-                "wheel.yaw_inertia",
-                j,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
+        let (f, w) = (&self.fork, &self.wheel);
+        for (key, v, range) in [
+            ("chassis.com_height", c.com_height, ValueRange::HEIGHT),
+            ("fork.com_offset", f.com_offset, ValueRange::COORDINATE),
+            ("fork.yaw_inertia", f.yaw_inertia, ValueRange::INERTIA),
+            ("wheel.spin_inertia", w.spin_inertia, ValueRange::INERTIA),
+            ("wheel.yaw_inertia", w.yaw_inertia, ValueRange::INERTIA),
+        ] {
+            if let Some(v) = v {
+                check(key, v, range)?;
+            }
         }
         let too_many = || {
             (
@@ -212,28 +220,13 @@ impl PhysicalSpec {
         }
         let mut rotors = Vec::with_capacity(self.rotors.len());
         for (i, r) in self.rotors.iter().enumerate() {
-            let k = |f: &str| format!("rotors[{i}].{f}");
-            bounded(
-                &k("inertia"),
-                r.inertia,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
-            for (f, v) in [
-                ("steer", r.steer),
-                ("wheel", r.wheel),
-                ("chassis", r.chassis),
+            for (field, v, range) in [
+                ("inertia", r.inertia, ValueRange::INERTIA),
+                ("steer", r.steer, ValueRange::COEFFICIENT),
+                ("wheel", r.wheel, ValueRange::COEFFICIENT),
+                ("chassis", r.chassis, ValueRange::COEFFICIENT),
             ] {
-                bounded(
-                    &k(f),
-                    v,
-                    -MAX_COEFFICIENT,
-                    false,
-                    MAX_COEFFICIENT,
-                    "rate coefficient",
-                )?;
+                check(&format!("rotors[{i}].{field}"), v, range)?;
             }
             rotors.push(Rotor {
                 inertia: r.inertia,
@@ -249,10 +242,10 @@ impl PhysicalSpec {
             yaw_inertia: c.yaw_inertia,
         };
         let links = CasterLinks {
-            fork_offset: self.fork.com_offset,
-            fork_yaw: self.fork.yaw_inertia,
-            wheel_spin: self.wheel.spin_inertia,
-            wheel_yaw: self.wheel.yaw_inertia,
+            fork_offset: f.com_offset,
+            fork_yaw: f.yaw_inertia,
+            wheel_spin: w.spin_inertia,
+            wheel_yaw: w.yaw_inertia,
         };
         Bodies::new(&chassis, links, &rotors).ok_or_else(too_many)
     }

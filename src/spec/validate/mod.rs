@@ -374,14 +374,14 @@ impl DesignFile {
                     format!("{:?} is also the name of load_cases[{j}]", c.name),
                 ));
             }
-            let range = |f: &str, v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str| {
-                range_message(v, lo, lo_strict, hi, what).map_or(Ok(()), |m| Err(err(key(f), m)))
+            let range = |f: &str, v: f64, range: ValueRange| {
+                range.check(&key(f), v).map_err(|(k, m)| err(k, m))
             };
-            range("payload", c.payload, 0.0, false, MAX_MASS, "mass [kg]")?;
+            range("payload", c.payload, ValueRange::PAYLOAD)?;
             let com = c.com.unwrap_or(base.com);
             check_com(&com).map_err(|(j, m)| err(key(&format!("com[{j}]")), m))?;
             if let Some(z) = c.com_height {
-                range("com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
+                range("com_height", z, ValueRange::HEIGHT)?;
                 if base.com_height.is_none() {
                     return Err(err(
                         key("com_height"),
@@ -391,14 +391,7 @@ impl DesignFile {
                 }
             }
             let yaw = c.yaw_inertia.unwrap_or(0.0);
-            range(
-                "yaw_inertia",
-                yaw,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
+            range("yaw_inertia", yaw, ValueRange::INERTIA)?;
             cases.push(LoadCase {
                 name: c.name.clone(),
                 physical: base.with_payload(&Body {
