@@ -185,9 +185,10 @@ pub struct CasterLinks {
 
 /// The bodies of the physical model, built from validated values (the
 /// `physical` block is checked by `crate::spec::PhysicalSpec::validate`):
-/// the chassis with its payload, the fork, the wheel and the rotors. `Copy` and allocation free so that the
-/// optimiser can evaluate it millions of times. Defaults that depend on the
-/// design parameters (`e = b`, `I_f = I2`, ...) are resolved per design.
+/// the chassis with its payload, the fork, the wheel and the rotors. `Copy`
+/// and allocation free so that the optimiser can evaluate it millions of
+/// times. Defaults that depend on the design parameters (`e = b`,
+/// `I_f = I2`, ...) are resolved per design.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bodies {
     /// Chassis mass `M` [kg].

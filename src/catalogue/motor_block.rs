@@ -1,6 +1,6 @@
 //! The motor block of a sizing side (SPEC 3, SPEC 10): ratings or a
-//! catalogue motor, its mount, how it reads and writes, and how a catalogue
-//! pick resolves into ratings.
+//! catalogue motor, its mount, and how it reads and writes. A catalogue
+//! pick is read from its file and made inline by `crate::spec::resolve_pick`.
 
 #[allow(clippy::wildcard_imports)]
 use super::*;
