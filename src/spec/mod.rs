@@ -4,8 +4,10 @@
 //! Unknown keys are errors at every level (a typo must not pass silently).
 //! Serde alone does not say where a type error is; [`parse`] runs it through
 //! `serde_path_to_error` so every message carries its dotted key path.
-//! The schema's types are here; [`DesignFile::validate_problem`] and the
-//! checks behind it are in `validate.rs`.
+//! The schema's types are here, the `physical` block's with its range
+//! checks in `physical.rs`; [`DesignFile::validate_problem`] and the checks
+//! behind it are in `validate/`. Catalogue files (SPEC 10), which motor
+//! blocks name, are read and looked up in `catalogue.rs` ([`Catalogue`]).
 
 use std::fmt;
 use std::path::Path;
@@ -19,7 +21,6 @@ use crate::error::{InputError, compact};
 use crate::footprint::GeometrySpec;
 use crate::model::{CasterParams, PARAM_NAMES, polar_angles};
 use crate::objective::{Metric, ObjectiveConfig, Steering};
-use crate::physical::PhysicalSpec;
 use crate::sizing::SizingSpec;
 
 /// Largest wheel count accepted.
@@ -645,6 +646,13 @@ fn finished() -> RunStatus {
     RunStatus::Finished
 }
 
+mod catalogue;
+mod physical;
 mod validate;
+pub use catalogue::{Catalogue, CatalogueMotor, MAX_MOTORS, NEAR_MATCHES, resolve_pick};
+pub use physical::{
+    ChassisSpec, ForkSpec, MAX_COEFFICIENT, MAX_INERTIA, MAX_LENGTH, MAX_MASS, PhysicalSpec,
+    RotorSpec, ValueRange, WheelSpec, check_com, check_motor_rotors,
+};
 pub(crate) use validate::names_of;
 pub use validate::{resolve_sizing, validate_choices};

@@ -172,8 +172,7 @@ impl DesignFile {
             None => None,
         };
         if let (Some(_), Some(sz)) = (&physical, &sizing) {
-            crate::physical::check_motor_rotors(&sz.motor_rotors())
-                .map_err(|(k, m)| InputError::new(file, k, m))?;
+            check_motor_rotors(&sz.motor_rotors()).map_err(|(k, m)| InputError::new(file, k, m))?;
         }
         let margin_min = self
             .constraints
@@ -301,7 +300,7 @@ impl DesignFile {
         physical: Option<PhysicalModel>,
         sizing: Option<&SizingSpec>,
     ) -> Result<Option<PhysicalModel>, InputError> {
-        use crate::physical::{Body, MAX_INERTIA, MAX_LENGTH, MAX_MASS, check_com, range_message};
+        use crate::physical::Body;
         let err = |k: String, m: String| InputError::new(file, k, m);
         let Some(specs) = &self.load_cases else {
             let payload = match sizing {
@@ -375,14 +374,14 @@ impl DesignFile {
                     format!("{:?} is also the name of load_cases[{j}]", c.name),
                 ));
             }
-            let range = |f: &str, v: f64, lo: f64, lo_strict: bool, hi: f64, what: &str| {
-                range_message(v, lo, lo_strict, hi, what).map_or(Ok(()), |m| Err(err(key(f), m)))
+            let range = |f: &str, v: f64, range: ValueRange| {
+                range.check(&key(f), v).map_err(|(k, m)| err(k, m))
             };
-            range("payload", c.payload, 0.0, false, MAX_MASS, "mass [kg]")?;
+            range("payload", c.payload, ValueRange::PAYLOAD)?;
             let com = c.com.unwrap_or(base.com);
             check_com(&com).map_err(|(j, m)| err(key(&format!("com[{j}]")), m))?;
             if let Some(z) = c.com_height {
-                range("com_height", z, 0.0, true, MAX_LENGTH, "length [m]")?;
+                range("com_height", z, ValueRange::HEIGHT)?;
                 if base.com_height.is_none() {
                     return Err(err(
                         key("com_height"),
@@ -392,14 +391,7 @@ impl DesignFile {
                 }
             }
             let yaw = c.yaw_inertia.unwrap_or(0.0);
-            range(
-                "yaw_inertia",
-                yaw,
-                0.0,
-                false,
-                MAX_INERTIA,
-                "inertia [kg m^2]",
-            )?;
+            range("yaw_inertia", yaw, ValueRange::INERTIA)?;
             cases.push(LoadCase {
                 name: c.name.clone(),
                 physical: base.with_payload(&Body {
@@ -411,7 +403,7 @@ impl DesignFile {
             });
         }
         Ok(Some(PhysicalModel {
-            spec: pm.spec,
+            rotor_names: pm.rotor_names,
             data: cases[0].physical,
             cases,
         }))
@@ -485,7 +477,7 @@ impl DesignFile {
                     .validate()
                     .map_err(|(k, m)| InputError::new(file, k, m))?;
                 Ok(Some(PhysicalModel {
-                    spec: spec.clone(),
+                    rotor_names: spec.rotor_names(),
                     data,
                     cases: Vec::new(),
                 }))
@@ -558,7 +550,7 @@ impl DesignFile {
                     ),
                 ));
             }
-            if self.model == ModelKind::Physical && hi > crate::physical::MAX_COEFFICIENT {
+            if self.model == ModelKind::Physical && hi > MAX_COEFFICIENT {
                 // The rotor behind it is a rotating element of the model
                 // (SPEC 7): its rate coefficient has the model's limit.
                 return Err(InputError::new(
@@ -567,7 +559,7 @@ impl DesignFile {
                     format!(
                         "upper bound {} is beyond what the physical model evaluates: a gear ratio is a rotor's rate coefficient, at most {} (the whole search box must lie inside)",
                         compact(hi),
-                        compact(crate::physical::MAX_COEFFICIENT)
+                        compact(MAX_COEFFICIENT)
                     ),
                 ));
             }
