@@ -1075,3 +1075,134 @@ fn thesis_single_wheel_mirror_about_90_degrees() {
     assert!((kap[0] - kappa::FIG_4_3_PHI0).abs() < kappa::TOL);
     assert!((kap[90] - kappa::FIG_4_3_PHI90).abs() < kappa::TOL);
 }
+
+/// Thesis-like casters with masses and lengths away from 0 and 1, each
+/// with a base share that makes `Lambda^E` anisotropic.
+fn series_casters() -> Vec<CasterParams> {
+    let mut out = Vec::new();
+    for &(b, r, h, m3) in &[
+        (0.02, 0.05, 0.325, 36.0),
+        (0.11, 0.083, 0.41, 7.3),
+        (-0.047, 0.031, 0.23, 18.5),
+    ] {
+        let mut p = CasterParams::thesis();
+        (p.b, p.r, p.h, p.m3) = (b, r, h, m3);
+        out.push(p);
+    }
+    out
+}
+
+/// `LambdaSeries::at` is `Lambda^E(phi)` (thesis 4.8) at every angle, not
+/// only on the 8 interpolation points, and its `fourier` form sums to the
+/// same matrix.
+#[test]
+fn lambda_series_is_lambda_e_at_every_angle() {
+    for p in series_casters() {
+        let module = opspace::ModuleConstants::new(&p);
+        let series = opspace::LambdaSeries::new(&module);
+        let f = series.fourier();
+        for i in 0..37 {
+            let phi = 0.173 * f64::from(i) - 3.05;
+            let (s, c) = phi.sin_cos();
+            let direct = module.lambda_e(s, c);
+            let at = series.at(&isocaster::linalg::Harmonics::from_cs(c, s));
+            let sum = |a: &[f64; 7]| {
+                a[0] + (1..=3)
+                    .map(|n| {
+                        let x = f64::from(n as u8) * phi;
+                        a[2 * n - 1] * x.cos() + a[2 * n] * x.sin()
+                    })
+                    .sum::<f64>()
+            };
+            let scale = direct.xx.abs() + direct.yy.abs() + direct.zz.abs();
+            for (name, d, a, fs) in [
+                ("xx", direct.xx, at.xx, sum(&f.xx)),
+                ("xy", direct.xy, at.xy, sum(&f.xy)),
+                ("xz", direct.xz, at.xz, sum(&f.xz)),
+                ("yy", direct.yy, at.yy, sum(&f.yy)),
+                ("yz", direct.yz, at.yz, sum(&f.yz)),
+                ("zz", direct.zz, at.zz, sum(&f.zz)),
+            ] {
+                assert!(
+                    (a - d).abs() <= 1e-12 * scale,
+                    "{name} at {phi}: {a} vs {d}"
+                );
+                assert!(
+                    (fs - d).abs() <= 1e-12 * scale,
+                    "{name} at {phi}: {fs} vs {d}"
+                );
+            }
+        }
+    }
+}
+
+/// `LambdaSeries::entry_bounds` is, entry by entry, the sum of the
+/// magnitudes of the series' coefficients, so it bounds `|Lambda^E(phi)|`
+/// at every angle.
+#[test]
+fn lambda_series_entry_bounds_are_the_coefficient_sums() {
+    for p in series_casters() {
+        let module = opspace::ModuleConstants::new(&p);
+        let series = opspace::LambdaSeries::new(&module);
+        let f = series.fourier();
+        let abs_sum = |a: &[f64; 7]| a.iter().map(|c| c.abs()).sum::<f64>();
+        let want = [
+            abs_sum(&f.xx),
+            abs_sum(&f.yy),
+            abs_sum(&f.zz),
+            abs_sum(&f.xz),
+            abs_sum(&f.yz),
+        ];
+        let got = series.entry_bounds();
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).abs() <= 1e-14 * w, "{got:?} vs {want:?}");
+        }
+        let mut seen = [0.0f64; 5];
+        for i in 0..720 {
+            let (s, c) = (f64::from(i) * TAU / 720.0).sin_cos();
+            let l = module.lambda_e(s, c);
+            for (m, v) in seen.iter_mut().zip([l.xx, l.yy, l.zz, l.xz, l.yz]) {
+                *m = m.max(v.abs());
+            }
+        }
+        for (k, (g, s)) in got.iter().zip(&seen).enumerate() {
+            assert!(
+                *s <= g * (1.0 + 1e-12),
+                "entry {k}: max {s} over the bound {g}"
+            );
+        }
+        // Not a trivial bound: the base share makes xx and yy exceed 1.
+        assert!(seen[0] > 1.5 && seen[1] > 1.5, "{seen:?}");
+    }
+}
+
+/// `ModuleConstants::lambda_v_e` is the translational block of thesis 4.13:
+/// the inverse of the upper-left 2x2 block of `(Lambda^E)^-1`.
+#[test]
+fn lambda_v_e_is_the_inverse_of_the_translational_block_of_the_inverse() {
+    for p in series_casters() {
+        let module = opspace::ModuleConstants::new(&p);
+        for i in 0..24 {
+            let phi = 0.27 * f64::from(i) - 3.0;
+            let (s, c) = phi.sin_cos();
+            let l = module.lambda_e(s, c);
+            let m = Matrix3::new(l.xx, l.xy, l.xz, l.xy, l.yy, l.yz, l.xz, l.yz, l.zz);
+            let inv = m.try_inverse().unwrap();
+            let block = Matrix2::new(inv[(0, 0)], inv[(0, 1)], inv[(1, 0)], inv[(1, 1)])
+                .try_inverse()
+                .unwrap();
+            let v = module.lambda_v_e(s, c);
+            let scale = block.abs().max();
+            for (got, want) in [
+                (v.xx, block[(0, 0)]),
+                (v.xy, block[(0, 1)]),
+                (v.yy, block[(1, 1)]),
+            ] {
+                assert!(
+                    (got - want).abs() <= 1e-11 * scale,
+                    "{phi}: {got} vs {want}"
+                );
+            }
+        }
+    }
+}
