@@ -151,3 +151,37 @@ pub(super) fn refine_samples(
         };
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The bound is the largest entry of `E_J^-1` (3.10) over every
+    /// steering angle, attained (at `phi = 0` or `pi / 2`), whichever of
+    /// `(b + h) / b`, `h / r`, `1 / b`, `1 / r` is largest.
+    #[test]
+    fn inverse_jacobian_bound_is_the_largest_entry() {
+        let mut p = CasterParams::thesis();
+        // Each case makes another candidate the largest: 1 / b, 1 / r,
+        // (b + h) / b, h / r.
+        for &(b, r, h) in &[
+            (0.02, 0.05, 0.325),
+            (0.3, 0.04, 0.35),
+            (2.5, 3.0, 7.0),
+            (1.5, 0.2, 3.0),
+        ] {
+            (p.b, p.r, p.h) = (b, r, h);
+            let mut largest = 0.0f64;
+            for i in 0..=720 {
+                let phi = f64::from(i) * std::f64::consts::TAU / 720.0;
+                let m = crate::kinematics::jacobian_b_inverse(&p, 0.0, phi);
+                largest = largest.max(m.abs().max());
+            }
+            let bound = inverse_jacobian_bound(&p);
+            assert!(
+                (bound - largest).abs() <= 1e-12 * largest,
+                "b {b} r {r} h {h}: {bound} vs {largest}"
+            );
+        }
+    }
+}
