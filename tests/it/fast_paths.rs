@@ -308,3 +308,41 @@ fn ordinary_designs_stay_on_the_fast_path() {
     }
     assert!(jacobi <= 10, "{jacobi} samples solved by Jacobi");
 }
+
+/// A small, light base (a desk robot: 4 mm offset, 12 mm wheels, grams of
+/// mass, so every eigenvalue of `Lambda_aug` is well under 1 kg) stays on
+/// the fast path under the translational metric: the error bound scales
+/// with the matrices, not with an absolute floor. (Under `full` its every
+/// sample is recomputed in double-double, right but slowly: the bound's
+/// cancellation term `|A| max|E_J^-1|^2 (1 + 1/L)^2` takes the largest
+/// entry of `E_J^-1` whatever its unit, here `1 / b` = 250 1/m, for the
+/// dimensionless `z` column too, about 70 times too cautious. Not yet
+/// fixed: a sharper bound changes which samples are refined.)
+#[test]
+fn a_small_light_base_stays_on_the_fast_path() {
+    let p = CasterParams {
+        b: 0.004,
+        r: 0.012,
+        h: 0.06,
+        t: 0.004,
+        w: 0.008,
+        m1: 0.011,
+        m2: 0.007,
+        m3: 0.09,
+    };
+    let model = InertiaModel::Thesis;
+    for n in [3, 4, 5] {
+        let b = isocaster::model::polar_angles(n);
+        for steering in [Steering::Heading, Steering::Common] {
+            let cfg = config(Metric::TRANSLATIONAL, steering, 36, None);
+            let mut ws = Workspace::new(36);
+            objective::evaluate_model(&p, &b, &cfg, &model, &mut ws);
+            let what = format!("{n} wheels {steering:?}");
+            assert_eq!(ws.refined(), 0, "{what}");
+            for (q, &x) in ws.kappas().iter().enumerate() {
+                let r = kappa_reference_model(&p, &b, &cfg, &model, cfg.angle(q));
+                assert!(rel(x, r) <= 1e-12, "sample {q}: {x} vs {r}, {what}");
+            }
+        }
+    }
+}
