@@ -8,10 +8,20 @@ use super::*;
 /// A bound on the entries of `E_J^-1` (3.10): `(b + h) / b`, `h / r`,
 /// `1 / b`, `1 / r`, the scale of the cancellation in `E_J^-T A E_J^-1`.
 pub(super) fn inverse_jacobian_bound(p: &CasterParams) -> f64 {
-    ((p.b + p.h) / p.b)
-        .max(p.h / p.r)
-        .max(1.0 / p.b)
-        .max(1.0 / p.r)
+    let (xy, z) = inverse_jacobian_column_bounds(p);
+    xy.max(z)
+}
+
+/// Bounds on the entries of `E_J^-1` (3.10) column by column: the `x` and
+/// `y` columns' `max(1 / b, 1 / r)` [1/m] and the `z` column's
+/// `max((b + h) / b, h / r)` (no unit). The `full` metric scales the `z`
+/// row and column of `Lambda` by `1 / L`, so its cancellation term is
+/// `|A| (k_xy + k_z / L)^2`: with one bound for all columns, a small
+/// offset's `1 / b` would stand for the `z` column too.
+pub(super) fn inverse_jacobian_column_bounds(p: &CasterParams) -> (f64, f64) {
+    let xy = (1.0 / p.b).max(1.0 / p.r);
+    let z = ((p.b + p.h) / p.b).max(p.h / p.r);
+    (xy, z)
 }
 
 /// Flags the samples of `ws` that the fast path cannot vouch for, given
@@ -158,9 +168,10 @@ mod tests {
 
     /// The bound is the largest entry of `E_J^-1` (3.10) over every
     /// steering angle, attained (at `phi = 0` or `pi / 2`), whichever of
-    /// `(b + h) / b`, `h / r`, `1 / b`, `1 / r` is largest.
+    /// `(b + h) / b`, `h / r`, `1 / b`, `1 / r` is largest; the column
+    /// bounds are the largest entries of the `x`, `y` columns and of `z`.
     #[test]
-    fn inverse_jacobian_bound_is_the_largest_entry() {
+    fn inverse_jacobian_bounds_are_the_largest_entries() {
         let mut p = CasterParams::thesis();
         // Each case makes another candidate the largest: 1 / b, 1 / r,
         // (b + h) / b, h / r.
@@ -171,16 +182,27 @@ mod tests {
             (1.5, 0.2, 3.0),
         ] {
             (p.b, p.r, p.h) = (b, r, h);
-            let mut largest = 0.0f64;
+            let (mut largest, mut xy, mut z) = (0.0f64, 0.0f64, 0.0f64);
             for i in 0..=720 {
                 let phi = f64::from(i) * std::f64::consts::TAU / 720.0;
-                let m = crate::kinematics::jacobian_b_inverse(&p, 0.0, phi);
-                largest = largest.max(m.abs().max());
+                let m = crate::kinematics::jacobian_b_inverse(&p, 0.0, phi).abs();
+                largest = largest.max(m.max());
+                xy = xy.max(m.column(0).max()).max(m.column(1).max());
+                z = z.max(m.column(2).max());
             }
             let bound = inverse_jacobian_bound(&p);
             assert!(
                 (bound - largest).abs() <= 1e-12 * largest,
                 "b {b} r {r} h {h}: {bound} vs {largest}"
+            );
+            let (bxy, bz) = inverse_jacobian_column_bounds(&p);
+            assert!(
+                (bxy - xy).abs() <= 1e-12 * xy,
+                "b {b} r {r} h {h}: x, y {bxy} vs {xy}"
+            );
+            assert!(
+                (bz - z).abs() <= 1e-12 * z,
+                "b {b} r {r} h {h}: z {bz} vs {z}"
             );
         }
     }

@@ -41,8 +41,8 @@ mod reference;
 
 pub use bound::TOLERANCE;
 use bound::{
-    PHYSICAL_SERIES_ROUNDING, ROUNDING, flag_unvouched, inverse_jacobian_bound, refine,
-    refine_physical,
+    PHYSICAL_SERIES_ROUNDING, ROUNDING, flag_unvouched, inverse_jacobian_bound,
+    inverse_jacobian_column_bounds, refine, refine_physical,
 };
 use loops::{HarmonicGrid, full, translational};
 pub use reference::{kappa_reference, kappa_reference_model, lambda_aug_at, lambda_aug_model};
@@ -660,7 +660,9 @@ pub fn evaluate_model(
             // `Lambda^E = K^T A K` is formed from `A K`, whose terms cancel
             // when `A` is nearly singular (a heavy base share far out): its
             // rounding is of the order of `|A| |K|^2`, `K = E_J^-1` (entries
-            // up to `(b + h) / b`, `h / r`, `1 / b`, `1 / r`).
+            // up to `(b + h) / b`, `h / r`, `1 / b`, `1 / r`); under `full`,
+            // whose `z` row and column are scaled by `1 / L`, of
+            // `|A| (k_xy + k_z / L)^2` with each column's own bound.
             let ic = crate::dynamics::InertiaCoeffs::of(p);
             let a_norm = ic.a11 + ic.hb + ic.a22 + 2.0 * ic.a33 + 2.0 * ic.rh2;
             let k_max = inverse_jacobian_bound(p);
@@ -674,9 +676,9 @@ pub fn evaluate_model(
                 }
                 ConditionMetric::Full => {
                     let il = 1.0 / length;
-                    ROUNDING
-                        * n
-                        * (xx + yy + zz * il * il + 2.0 * (xz + yz) * il + ak * (1.0 + il).powi(2))
+                    let (k_xy, k_z) = inverse_jacobian_column_bounds(p);
+                    let ak_scaled = a_norm * (k_xy + k_z * il).powi(2);
+                    ROUNDING * n * (xx + yy + zz * il * il + 2.0 * (xz + yz) * il + ak_scaled)
                 }
             };
             if flag_unvouched(ws, delta) {
@@ -712,7 +714,9 @@ pub fn evaluate_model(
                     let chassis = ch.xx.abs()
                         + ch.yy.abs()
                         + (ch.zz.abs() * il + 2.0 * (ch.xz.abs() + ch.yz.abs())) * il;
-                    ROUNDING * (n * (sr * series + ak * (1.0 + il).powi(2)) + chassis)
+                    let (k_xy, k_z) = inverse_jacobian_column_bounds(p);
+                    let ak_scaled = a_norm * (k_xy + k_z * il).powi(2);
+                    ROUNDING * (n * (sr * series + ak_scaled) + chassis)
                 }
             };
             if flag_unvouched(ws, delta) {
@@ -788,6 +792,30 @@ pub fn evaluate_exact(
     ws.begin(betas, cfg);
     ws.flag.fill(true);
     refine(p, cfg, ws);
+    summarize(cfg, &ws.kappa)
+}
+
+/// [`evaluate_model`] with every sample computed in double-double, in
+/// either model: the reference for tests of the physical model's error
+/// bound, as [`evaluate_exact`] is for the thesis's.
+///
+/// # Panics
+/// As [`evaluate_model`].
+pub fn evaluate_exact_model(
+    p: &CasterParams,
+    betas: &[f64],
+    cfg: &ObjectiveConfig,
+    model: &InertiaModel,
+    ws: &mut Workspace,
+) -> ObjectiveValue {
+    ws.begin(betas, cfg);
+    ws.flag.fill(true);
+    match model {
+        InertiaModel::Thesis => refine(p, cfg, ws),
+        InertiaModel::Physical { physical, motors } => {
+            refine_physical(p, physical, motors, cfg, ws);
+        }
+    }
     summarize(cfg, &ws.kappa)
 }
 

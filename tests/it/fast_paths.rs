@@ -311,13 +311,11 @@ fn ordinary_designs_stay_on_the_fast_path() {
 
 /// A small, light base (a desk robot: 4 mm offset, 12 mm wheels, grams of
 /// mass, so every eigenvalue of `Lambda_aug` is well under 1 kg) stays on
-/// the fast path under the translational metric: the error bound scales
-/// with the matrices, not with an absolute floor. (Under `full` its every
-/// sample is recomputed in double-double, right but slowly: the bound's
-/// cancellation term `|A| max|E_J^-1|^2 (1 + 1/L)^2` takes the largest
-/// entry of `E_J^-1` whatever its unit, here `1 / b` = 250 1/m, for the
-/// dimensionless `z` column too, about 70 times too cautious. Not yet
-/// fixed: a sharper bound changes which samples are refined.)
+/// the fast path under both metrics: the error bound scales with the
+/// matrices, not with an absolute floor, and under `full` the cancellation
+/// term bounds each column of `E_J^-1` by its own entries (with one bound
+/// for all, `1 / b` = 250 1/m stood for the dimensionless `z` column too,
+/// and every sample of this base was recomputed in double-double).
 #[test]
 fn a_small_light_base_stays_on_the_fast_path() {
     let p = CasterParams {
@@ -334,14 +332,16 @@ fn a_small_light_base_stays_on_the_fast_path() {
     for n in [3, 4, 5] {
         let b = isocaster::model::polar_angles(n);
         for steering in [Steering::Heading, Steering::Common] {
-            let cfg = config(Metric::TRANSLATIONAL, steering, 36, None);
-            let mut ws = Workspace::new(36);
-            objective::evaluate_model(&p, &b, &cfg, &model, &mut ws);
-            let what = format!("{n} wheels {steering:?}");
-            assert_eq!(ws.refined(), 0, "{what}");
-            for (q, &x) in ws.kappas().iter().enumerate() {
-                let r = kappa_reference_model(&p, &b, &cfg, &model, cfg.angle(q));
-                assert!(rel(x, r) <= 1e-12, "sample {q}: {x} vs {r}, {what}");
+            for metric in [Metric::TRANSLATIONAL, Metric::FULL] {
+                let cfg = config(metric, steering, 36, None);
+                let mut ws = Workspace::new(36);
+                objective::evaluate_model(&p, &b, &cfg, &model, &mut ws);
+                let what = format!("{n} wheels {metric:?} {steering:?}");
+                assert_eq!(ws.refined(), 0, "{what}");
+                for (q, &x) in ws.kappas().iter().enumerate() {
+                    let r = kappa_reference_model(&p, &b, &cfg, &model, cfg.angle(q));
+                    assert!(rel(x, r) <= 1e-12, "sample {q}: {x} vs {r}, {what}");
+                }
             }
         }
     }

@@ -144,6 +144,100 @@ fn fast_path_agrees_with_double_double_across_the_domain() {
     eprintln!("fast vs double-double: worst relative difference {worst:.1e}");
 }
 
+/// The physical model's fast path and its double-double path agree to 1e-9
+/// relative on every sample, under both metrics and steering patterns, for
+/// bases scaled from a desk robot to a large vehicle (lengths x 1e-2 to x 5,
+/// masses x 1e-3 to x 1e2) with rotors from light to 1e8 times heavier
+/// (a heavy rotor through a small offset is where the fast path's terms
+/// cancel): the error bound sends every sample it cannot vouch for to
+/// double-double.
+#[test]
+fn physical_fast_path_agrees_with_double_double_across_scales() {
+    use crate::physical::{Rng, random_caster, random_motors, random_physical};
+    use isocaster::objective::InertiaModel;
+    let mut rng = Rng(0x0dd_ba11);
+    let (mut worst, mut refined, mut samples) = (0.0_f64, 0, 0);
+    for case in 0..120 {
+        let ls = 10f64.powf(rng.uniform(-2.0, 0.7));
+        let ms = 10f64.powf(rng.uniform(-3.0, 2.0));
+        let heavy = 10f64.powf(rng.uniform(0.0, 8.0));
+        let mut p = random_caster(&mut rng);
+        (p.b, p.r, p.h, p.t, p.w) = (p.b * ls, p.r * ls, p.h * ls, p.t * ls, p.w * ls);
+        (p.m1, p.m2) = (p.m1 * ms, p.m2 * ms);
+        let (mut spec, _) = random_physical(&mut rng);
+        spec.chassis.mass *= ms;
+        spec.chassis.yaw_inertia *= ms * ls * ls;
+        spec.chassis.com = spec.chassis.com.map(|c| c * ls);
+        spec.chassis.com_height = spec.chassis.com_height.map(|z| z * ls);
+        spec.fork.com_offset = spec.fork.com_offset.map(|e| e * ls);
+        for j in [
+            &mut spec.fork.yaw_inertia,
+            &mut spec.wheel.spin_inertia,
+            &mut spec.wheel.yaw_inertia,
+        ] {
+            *j = j.map(|v| v * ms * ls * ls);
+        }
+        for r in &mut spec.rotors {
+            r.inertia = (r.inertia * ms * ls * ls * heavy).min(9e5);
+        }
+        if case % 2 == 0 {
+            // One heavy rotor geared to the steering alone: the base gets
+            // heavy across the wheels and nearly singular.
+            spec.rotors.truncate(1);
+            (
+                spec.rotors[0].steer,
+                spec.rotors[0].wheel,
+                spec.rotors[0].chassis,
+            ) = (3e3, 0.0, 0.0);
+        }
+        let physical = spec.validate().expect("valid");
+        let mut motors = random_motors(&mut rng);
+        motors.drive_inertia *= ms * ls * ls;
+        motors.steer_inertia *= ms * ls * ls;
+        let model = InertiaModel::Physical { physical, motors };
+        let n = 3 + case % 4;
+        let mut betas = isocaster::model::polar_angles(n);
+        if case % 3 == 0 {
+            betas[1] += 0.1234; // off the grid
+        }
+        for metric in [Metric::TRANSLATIONAL, Metric::FULL] {
+            for steering in [Steering::Heading, Steering::Common] {
+                let cfg = ObjectiveConfig {
+                    metric,
+                    steering,
+                    samples: 36,
+                    ..ObjectiveConfig::default()
+                };
+                let mut ws = Workspace::new(36);
+                objective::evaluate_model(&p, &betas, &cfg, &model, &mut ws);
+                (refined, samples) = (refined + ws.refined(), samples + 36);
+                let fast = ws.kappas().to_vec();
+                objective::evaluate_exact_model(&p, &betas, &cfg, &model, &mut ws);
+                for (q, (a, e)) in fast.iter().zip(ws.kappas()).enumerate() {
+                    if e.is_finite() && *e < 1e12 {
+                        let rel = (a / e - 1.0).abs();
+                        worst = worst.max(rel);
+                        assert!(
+                            rel < 1e-9,
+                            "case {case} {metric:?} {steering:?} sample {q}: {a} vs {e}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+    eprintln!(
+        "physical fast vs double-double: worst relative difference {worst:.1e}, \
+         {refined} of {samples} samples refined"
+    );
+    // The heavy rotors do leave the fast path (a quarter of the samples
+    // here), the others stay on it.
+    assert!(
+        refined > 0 && 2 * refined < samples,
+        "{refined} of {samples}"
+    );
+}
+
 // --- the binary -----------------------------------------------------------
 
 use std::path::{Path, PathBuf};
