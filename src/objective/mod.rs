@@ -789,10 +789,7 @@ pub fn evaluate_exact(
     cfg: &ObjectiveConfig,
     ws: &mut Workspace,
 ) -> ObjectiveValue {
-    ws.begin(betas, cfg);
-    ws.flag.fill(true);
-    refine(p, cfg, ws);
-    summarize(cfg, &ws.kappa)
+    evaluate_exact_model(p, betas, cfg, &InertiaModel::Thesis, ws)
 }
 
 /// [`evaluate_model`] with every sample computed in double-double, in
