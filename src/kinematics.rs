@@ -110,9 +110,10 @@ pub fn jacobian_b(p: &CasterParams, beta: f64, phi: f64) -> Matrix3<f64> {
 /// At `beta = 0`, `(sd, cd) = (s, c)`, they are the rows of the frame-{E}
 /// inverse `E_J^-1`. The one definition of these rows (the independent
 /// reference [`jacobian_b_inverse`] aside): the kinetic energy matrices
-/// `E_J^-T A E_J^-1` and the capability's wheel generators (SPEC 8) use it. Generic so that `f64` (which multiplies by
-/// precomputed reciprocals) and the double-double fallback (`crate::exact`,
-/// which divides) form them with the same operations.
+/// `E_J^-T A E_J^-1` and the capability's wheel generators (SPEC 8) use
+/// it. Generic so that `f64` (which multiplies by precomputed reciprocals)
+/// and the double-double fallback (`crate::exact`, which divides) form them
+/// with the same operations.
 #[must_use]
 #[inline(always)]
 pub fn b_inverse_rows<T>(

@@ -257,14 +257,7 @@ impl Check {
     /// `"ok"` otherwise: the words of [`Check::flag`].
     #[must_use]
     pub fn status(&self) -> &'static str {
-        let pct = self.margin_pct();
-        if pct.is_nan() || pct < 0.0 {
-            "fails"
-        } else if pct < TIGHT_MARGIN_PCT {
-            "tight"
-        } else {
-            "ok"
-        }
+        margin_status(self.margin_pct())
     }
 
     /// The check as a `checks` entry of the JSON sheet ([`json`]).
@@ -284,12 +277,21 @@ impl Check {
 
 /// The flag of a margin of `pct` percent (see [`Check::flag`]).
 fn margin_flag(pct: f64) -> String {
+    match margin_status(pct) {
+        "ok" => String::new(),
+        status => format!("**{status}: {} margin**", fmt_pct(Some(pct))),
+    }
+}
+
+/// `"fails"` below 0 (or NaN), `"tight"` below [`TIGHT_MARGIN_PCT`],
+/// `"ok"` otherwise.
+fn margin_status(pct: f64) -> &'static str {
     if pct.is_nan() || pct < 0.0 {
-        format!("**fails: {} margin**", fmt_pct(Some(pct)))
+        "fails"
     } else if pct < TIGHT_MARGIN_PCT {
-        format!("**tight: {} margin**", fmt_pct(Some(pct)))
+        "tight"
     } else {
-        String::new()
+        "ok"
     }
 }
 
