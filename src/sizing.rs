@@ -2,7 +2,9 @@
 //! on it (SPEC 3 and 4).
 //!
 //! - [`SizingSpec`] is the `sizing` block of a problem, design or result file
-//!   (serde, `deny_unknown_fields`), checked by [`SizingSpec::validate`].
+//!   (serde, `deny_unknown_fields`), checked by [`SizingSpec::validate`];
+//!   its hand-written serde and its checks are the file schema's
+//!   (`spec/sizing.rs`), this module holds the data and the physics.
 //! - [`size`] computes the drive and steering motor requirements of one wheel
 //!   (A.1–A.8 plus the acceleration extension of SPEC 3). It is allocation
 //!   free and costs a few dozen flops, so it can run on every optimiser
@@ -16,10 +18,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::catalogue::{MotorChoice, MotorLine, MotorSpec, Mount, ResolvedMotor};
+use crate::catalogue::{MotorLine, MotorSpec, Mount, ResolvedMotor};
 use crate::constraint::{ConstraintKind, Constraints};
 use crate::dynamics::LinkInertias;
-use crate::error::KeyError;
 use crate::model::CasterParams;
 use crate::physical::{Bodies, MotorRotors};
 
@@ -128,49 +129,6 @@ pub enum TurnRate {
     /// `"kinematic"`: `n_turn = phi_dot_max / (2 pi)` with
     /// [`kinematic_steering_rate`] (SPEC 11.2).
     Kinematic,
-}
-
-const TURN_RATE_EXPECTED: &str = "a number [rev/s] > 0 or \"kinematic\"";
-
-impl Serialize for TurnRate {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        match self {
-            TurnRate::Given(x) => s.serialize_f64(*x),
-            TurnRate::Kinematic => s.serialize_str("kinematic"),
-        }
-    }
-}
-
-impl<'de> Deserialize<'de> for TurnRate {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl serde::de::Visitor<'_> for V {
-            type Value = TurnRate;
-            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str(TURN_RATE_EXPECTED)
-            }
-            fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<TurnRate, E> {
-                Ok(TurnRate::Given(v))
-            }
-            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<TurnRate, E> {
-                Ok(TurnRate::Given(v as f64))
-            }
-            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<TurnRate, E> {
-                Ok(TurnRate::Given(v as f64))
-            }
-            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<TurnRate, E> {
-                if v == "kinematic" {
-                    Ok(TurnRate::Kinematic)
-                } else {
-                    Err(E::custom(format!(
-                        "expected {TURN_RATE_EXPECTED} (got \"{}\")",
-                        crate::error::quote(v)
-                    )))
-                }
-            }
-        }
-        d.deserialize_any(V)
-    }
 }
 
 /// The largest steering rate relative to the chassis that a holonomic base
@@ -301,131 +259,6 @@ impl SizingSpec {
                 .map_or(0.0, |m| m.rating.rotor()),
             steer_ratio: self.steer.gear_ratio(),
         }
-    }
-}
-
-fn err(key: &str, message: String) -> Result<(), KeyError> {
-    Err((format!("sizing.{key}"), message))
-}
-
-/// [`crate::error::check_value`] of `sizing.{key}`.
-fn bounded(key: &str, v: f64, holds: bool, rule: &str) -> Result<(), KeyError> {
-    crate::error::check_value(&format!("sizing.{key}"), v, holds, rule)
-}
-
-fn finite(key: &str, v: f64) -> Result<(), KeyError> {
-    bounded(key, v, true, "finite")
-}
-
-fn positive(key: &str, v: f64) -> Result<(), KeyError> {
-    bounded(key, v, v > 0.0, "> 0")
-}
-
-fn non_negative(key: &str, v: f64) -> Result<(), KeyError> {
-    bounded(key, v, v >= 0.0, ">= 0")
-}
-
-fn efficiency(key: &str, v: f64) -> Result<(), KeyError> {
-    bounded(key, v, v > 0.0 && v <= 1.0, "in (0, 1]")
-}
-
-fn stages(key: &str, s: &[f64]) -> Result<(), KeyError> {
-    if s.is_empty() {
-        return err(
-            key,
-            "must list at least one gear stage ratio (use [1] for a direct drive)".into(),
-        );
-    }
-    for (i, &v) in s.iter().enumerate() {
-        positive(&format!("{key}[{i}]"), v)?;
-    }
-    Ok(())
-}
-
-fn rating(key: &str, m: &MotorRating) -> Result<(), KeyError> {
-    positive(&format!("{key}.rated_torque"), m.rated_torque)?;
-    if let Some(pk) = m.peak_torque {
-        positive(&format!("{key}.peak_torque"), pk)?;
-        if pk < m.rated_torque {
-            return err(
-                &format!("{key}.peak_torque"),
-                format!("must be >= rated_torque (got {pk} < {})", m.rated_torque),
-            );
-        }
-    }
-    positive(&format!("{key}.max_speed_rpm"), m.max_speed_rpm)?;
-    if let Some(j) = m.rotor_inertia {
-        non_negative(&format!("{key}.rotor_inertia"), j)?;
-    }
-    Ok(())
-}
-
-fn motor_block(key: &str, m: &MotorSpec) -> Result<(), KeyError> {
-    match m.choice() {
-        MotorChoice::Rating(r) => rating(key, r),
-        _ => m.validate_block(&format!("sizing.{key}")),
-    }
-}
-
-impl SizingSpec {
-    /// Checks every value of the block; on failure returns the key path from
-    /// the file root (`sizing.drive.stages[1]`) and what is wrong with it.
-    ///
-    /// Rules: every number finite; `g > 0`; `payload >= 0` (an empty base
-    /// is allowed); `rolling_coefficient`, `friction_coefficient`, `v_max`,
-    /// `turn_rate` > 0; `efficiency` in (0, 1]; `safety_factor > 0` (a
-    /// factor below 1, a derating, is accepted); at least one gear stage and
-    /// every stage > 0; `acceleration`, `angular_acceleration` >= 0;
-    /// `swivel_distance` > 0 when given; motor `rated_torque`,
-    /// `peak_torque`, `max_speed_rpm` > 0 and `peak_torque >= rated_torque`;
-    /// a catalogue or datasheet motor as [`MotorSpec::validate_block`] says
-    /// (the catalogue itself is read by [`crate::spec::resolve_sizing`]).
-    pub fn validate(&self) -> Result<(), (String, String)> {
-        positive("g", self.g)?;
-        if let Some(m) = self.payload {
-            non_negative("payload", m)?;
-        }
-
-        let d = &self.drive;
-        positive("drive.rolling_coefficient", d.rolling_coefficient)?;
-        positive("drive.v_max", d.v_max)?;
-        stages("drive.stages", &d.stages)?;
-        efficiency("drive.efficiency", d.efficiency)?;
-        positive("drive.safety_factor", d.safety_factor)?;
-        non_negative("drive.acceleration", d.acceleration)?;
-        finite("drive.coupling", d.coupling)?;
-        if let Some(m) = &d.motor {
-            motor_block("drive.motor", m)?;
-        }
-
-        let s = &self.steer;
-        positive("steer.friction_coefficient", s.friction_coefficient)?;
-        if let Some(ds) = s.swivel_distance {
-            positive("steer.swivel_distance", ds)?;
-        }
-        if let TurnRate::Given(n) = s.turn_rate {
-            positive("steer.turn_rate", n)?;
-        }
-        non_negative("yaw_rate_max", self.yaw_rate_max)?;
-        if self.yaw_rate_max > 0.0 && s.turn_rate != TurnRate::Kinematic {
-            return err(
-                "yaw_rate_max",
-                "is used only with \"turn_rate\": \"kinematic\" (sizing.steer.turn_rate is a number)"
-                    .into(),
-            );
-        }
-        stages("steer.stages", &s.stages)?;
-        efficiency("steer.efficiency", s.efficiency)?;
-        positive("steer.safety_factor", s.safety_factor)?;
-        non_negative("steer.angular_acceleration", s.angular_acceleration)?;
-        if let Some(m) = &s.motor {
-            motor_block("steer.motor", m)?;
-        }
-
-        // Products of valid stages can still overflow.
-        positive("drive.stages", d.gear_ratio())?;
-        positive("steer.stages", s.gear_ratio())?;
-        Ok(())
     }
 }
 

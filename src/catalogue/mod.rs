@@ -48,8 +48,7 @@
 //! is self-contained. To try another motor (one candidate of a motor choice),
 //! swap the block: `crate::spec::Catalogue::motor_spec` gives the resolved inline block.
 
-use serde::de;
-use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use serde::{Deserialize, Serialize};
 
 use crate::error::{check_finite, check_non_negative, check_positive, compact};
 

@@ -648,6 +648,7 @@ fn finished() -> RunStatus {
 
 mod catalogue;
 mod physical;
+mod sizing;
 mod validate;
 pub use catalogue::{Catalogue, CatalogueMotor, MAX_MOTORS, NEAR_MATCHES, resolve_pick};
 pub use physical::{
