@@ -189,10 +189,11 @@ pub(crate) fn motors(a: &MotorsArgs) -> Result<()> {
         )
         .into());
     };
-    let sc = evaluate::assess_once(&d);
-    let sz = sc.sizing.expect("sizing present");
-    let c = &sc.constraints.motor_sheet();
-    let sheet = isocaster::motors::Sheet::of(&d, &sz, c).expect("sizing present");
+    let basis = isocaster::motors::SheetBasis::of(&d);
+    let sheet = basis
+        .as_ref()
+        .and_then(|b| isocaster::motors::Sheet::of(&d, b))
+        .context("internal: the sizing block gives no sizing")?;
     let text = match format {
         SheetFormat::Md => isocaster::motors::markdown(&sheet),
         SheetFormat::Csv => isocaster::motors::csv(&sheet).context("cannot write CSV")?,

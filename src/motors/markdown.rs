@@ -163,6 +163,15 @@ pub fn markdown(sheet: &Sheet<'_>) -> String {
         "Per wheel of a base of {n_wheels} powered caster module{} (thesis Appendix A).\n",
         if n_wheels == 1 { "" } else { "s" }
     );
+    if let Some(c) = sheet.cases {
+        let _ = writeln!(
+            o,
+            "Sized for load case \"{}\", the heaviest of the {} cases (payload {} kg): every motor requirement grows with the mass carried, so this case asks the most of each motor. The constraints are each the worst over the cases (see Constraints).\n",
+            crate::format::markdown_text(&c.sized_for),
+            c.count,
+            format::sheet(sheet.payload)
+        );
+    }
 
     let _ = writeln!(o, "## Summary\n");
     let _ = writeln!(o, "{MARGIN_CONVENTION}\n");
@@ -375,7 +384,7 @@ pub fn markdown(sheet: &Sheet<'_>) -> String {
         o,
         "- g = {} m/s^2; payload {} kg; load sharing `{}`; link masses {}",
         format::sheet(spec.g),
-        format::sheet(spec.payload.unwrap_or(0.0)),
+        format::sheet(sheet.payload),
         spec.load_sharing.as_str(),
         if spec.include_link_masses {
             "included"
@@ -423,24 +432,38 @@ pub fn markdown(sheet: &Sheet<'_>) -> String {
             o,
             "Every constraint that involves a motor. Margin = -g: for an upper bound 1 - value / limit, for a lower bound (an acceleration the base must reach) 1 - limit / value, for the stability margin (margin - margin_min) / margin_min; under {TIGHT_MARGIN_PCT} % it is flagged, below 0 the constraint fails.\n"
         );
+        let with_cases = sheet.cases.is_some();
+        if with_cases {
+            let _ = writeln!(
+                o,
+                "With load cases each constraint is its largest g over the cases, and `case` names the case it comes from.\n"
+            );
+        }
         let _ = writeln!(
             o,
-            "| constraint | what is bounded | value | limit | g (met when <= 0) | margin | note |"
+            "| constraint | what is bounded | value | limit | g (met when <= 0) | margin | note |{}",
+            if with_cases { " case |" } else { "" }
         );
-        let _ = writeln!(o, "|---|---|---:|---:|---:|---:|---|");
+        let _ = writeln!(
+            o,
+            "|---|---|---:|---:|---:|---:|---|{}",
+            if with_cases { "---|" } else { "" }
+        );
         for c in &checks {
-            md_row(
-                &mut o,
-                &[
-                    &c.name,
-                    &c.what,
-                    &format::sheet(c.value),
-                    &format::sheet(c.limit),
-                    &format::sheet(c.g),
-                    &fmt_pct(Some(c.margin_pct())),
-                    &c.flag(),
-                ],
+            let (value, limit, g, margin, flag) = (
+                format::sheet(c.value),
+                format::sheet(c.limit),
+                format::sheet(c.g),
+                fmt_pct(Some(c.margin_pct())),
+                c.flag(),
             );
+            let mut cells: Vec<&dyn std::fmt::Display> =
+                vec![&c.name, &c.what, &value, &limit, &g, &margin, &flag];
+            let case = c.case.as_deref().map(crate::format::markdown_text);
+            if let Some(case) = &case {
+                cells.push(case);
+            }
+            md_row(&mut o, &cells);
         }
         let _ = writeln!(
             o,

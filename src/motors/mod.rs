@@ -235,6 +235,8 @@ pub struct Check {
     pub limit: f64,
     /// The constraint value `g` (met when `<= 0`).
     pub g: f64,
+    /// With load cases, the case that decides it (the largest `g`).
+    pub case: Option<String>,
 }
 
 impl Check {
@@ -263,7 +265,7 @@ impl Check {
     /// The check as a `checks` entry of the JSON sheet ([`json`]).
     #[must_use]
     pub fn to_json(&self) -> Value {
-        json!({
+        let mut v = json!({
             "name": self.name,
             "what": self.what,
             "value": num(self.value),
@@ -271,7 +273,11 @@ impl Check {
             "g": num(self.g),
             "margin_pct": num(self.margin_pct()),
             "status": self.status(),
-        })
+        });
+        if let Some(case) = &self.case {
+            v["case"] = json!(case);
+        }
+        v
     }
 }
 
@@ -381,6 +387,7 @@ pub fn checks(sizing: &Sizing, c: &Constraints, limits: &SheetLimits) -> Vec<Che
                     value: upper(l, g),
                     limit: l,
                     g,
+                    case: None,
                 });
             }
             let (what, limit, value) = match k {
@@ -419,6 +426,7 @@ pub fn checks(sizing: &Sizing, c: &Constraints, limits: &SheetLimits) -> Vec<Che
                 value,
                 limit,
                 g,
+                case: None,
             })
         })
         .collect()
@@ -510,33 +518,140 @@ pub struct Sheet<'a> {
     pub sizing: &'a Sizing,
     pub constraints: &'a Constraints,
     pub limits: SheetLimits,
+    /// The payload [kg] the motor rows are sized for ([`SheetBasis::payload`]).
+    pub payload: f64,
+    /// With load cases, which case is which ([`SheetBasis::cases`]).
+    pub cases: Option<&'a SheetCases>,
 }
 
 impl<'a> Sheet<'a> {
-    /// The sheet of design `d` with its sizing `sizing` and constraints
-    /// `constraints` (those on the sheet, [`Constraints::motor_sheet`]);
-    /// `None` when `d` has no sizing block.
+    /// The sheet of design `d` from what [`SheetBasis::of`] computed for
+    /// it; `None` when `d` has no sizing block.
     #[must_use]
-    pub fn of(
-        d: &'a crate::design::Design,
-        sizing: &'a Sizing,
-        constraints: &'a Constraints,
-    ) -> Option<Self> {
+    pub fn of(d: &'a crate::design::Design, basis: &'a SheetBasis) -> Option<Self> {
         Some(Sheet {
             name: &d.name,
             caster: &d.caster,
             wheels: d.wheel_count(),
             spec: d.sizing.as_ref()?,
-            sizing,
-            constraints,
+            sizing: &basis.sizing,
+            constraints: &basis.constraints,
             limits: SheetLimits::of(d),
+            payload: basis.payload,
+            cases: basis.cases.as_ref(),
         })
     }
 
-    /// The sheet's constraint table ([`checks`]).
+    /// The sheet's constraint table ([`checks`]), each check with its
+    /// deciding load case when the design has load cases.
     #[must_use]
     pub fn checks(&self) -> Vec<Check> {
-        checks(self.sizing, self.constraints, &self.limits)
+        let mut checks = checks(self.sizing, self.constraints, &self.limits);
+        if let Some(cases) = self.cases {
+            for c in &mut checks {
+                c.case =
+                    ConstraintKind::from_name(c.name).map(|k| cases.deciding[k.index()].clone());
+            }
+        }
+        checks
+    }
+}
+
+impl Sheet<'_> {
+    /// The constraints as `evaluate --json` lists them, each with its
+    /// deciding case when the design has load cases.
+    #[must_use]
+    pub fn constraint_report(&self) -> Vec<crate::constraint::ConstraintReport> {
+        let mut report = self.constraints.report();
+        if let Some(cases) = self.cases {
+            for r in &mut report {
+                r.case =
+                    ConstraintKind::from_name(&r.name).map(|k| cases.deciding[k.index()].clone());
+            }
+        }
+        report
+    }
+}
+
+/// What a motor sheet is computed from (SPEC 3, 11.4): the sizing the
+/// motor rows show, the constraints on the sheet
+/// ([`Constraints::motor_sheet`]) and, with load cases, which case each
+/// comes from.
+///
+/// With load cases every constraint is its largest `g` over the cases, as
+/// in `evaluate`, and the motor rows are sized for the heaviest case
+/// (largest total mass; the first of equals): every motor requirement of
+/// SPEC 3 (force, wheel and acceleration torques, and so the motor torques,
+/// power and the speed limit on a motor's line at that torque) grows with
+/// the mass carried and none falls, so the heaviest case asks the most of
+/// each motor, whatever case decides the objective.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SheetBasis {
+    /// The sizing of the motor rows.
+    pub sizing: Sizing,
+    /// The constraints on the sheet.
+    pub constraints: Constraints,
+    /// The payload [kg] the rows are sized for: `sizing.payload`, or the
+    /// heaviest case's.
+    pub payload: f64,
+    /// With load cases, which case is which.
+    pub cases: Option<SheetCases>,
+}
+
+/// The load cases behind a sheet ([`SheetBasis`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SheetCases {
+    /// The case the motor rows are sized for (the heaviest).
+    pub sized_for: String,
+    /// How many cases the design has.
+    pub count: usize,
+    /// Per [`ConstraintKind::index`], the name of the case with the
+    /// largest `g`.
+    pub deciding: Vec<String>,
+}
+
+impl SheetBasis {
+    /// The basis of design `d`'s sheet; `None` without a sizing block.
+    #[must_use]
+    pub fn of(d: &crate::design::Design) -> Option<Self> {
+        let spec = d.sizing.as_ref()?;
+        let a = crate::evaluate::assess_once(d);
+        let constraints = a.constraints.motor_sheet();
+        let (Some(deciding), false) = (a.deciding, d.model.cases().is_empty()) else {
+            let payload = d
+                .model
+                .physical()
+                .map_or(spec.payload.unwrap_or(0.0), |pm| pm.data.payload);
+            return Some(SheetBasis {
+                sizing: a.sizing?,
+                constraints,
+                payload,
+                cases: None,
+            });
+        };
+        let cases = d.model.cases();
+        let mut heaviest: Option<(usize, Sizing)> = None;
+        for (i, c) in cases.iter().enumerate() {
+            let sz = crate::evaluate::assess_once(&d.with_case(c)).sizing?;
+            if heaviest.is_none_or(|(_, h)| sz.total_mass > h.total_mass) {
+                heaviest = Some((i, sz));
+            }
+        }
+        let (i, sizing) = heaviest?;
+        Some(SheetBasis {
+            sizing,
+            constraints,
+            payload: cases[i].physical.payload,
+            cases: Some(SheetCases {
+                sized_for: cases[i].name.clone(),
+                count: cases.len(),
+                deciding: deciding
+                    .constraints
+                    .iter()
+                    .map(|&j| cases[j].name.clone())
+                    .collect(),
+            }),
+        })
     }
 }
 
@@ -688,9 +803,11 @@ pub fn json(sheet: &Sheet<'_>) -> Value {
             "load_per_wheel_kg": num(sizing.load_mass),
             "weight_n": num(sizing.weight),
             "load_sharing": spec.load_sharing.as_str(),
+            "payload_kg": num(sheet.payload),
+            "load_case": sheet.cases.map(|c| c.sized_for.as_str()),
         },
         "motors": motors,
-        "constraints": constraints.report(),
+        "constraints": sheet.constraint_report(),
         "checks": sheet.checks().iter().map(Check::to_json).collect::<Vec<_>>(),
         "feasible": constraints.is_feasible(),
     })

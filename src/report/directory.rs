@@ -108,10 +108,12 @@ pub fn write_optimize_dir(
         .validate(&dir.join("result.json"))
         .map_err(|err| anyhow::anyhow!("internal: result does not validate: {err}"))?;
     if let Some(spec) = &d.sizing {
-        let sc = crate::evaluate::assess_once(&d);
-        let sz = sc.sizing.expect("sizing present");
-        let c = sc.constraints.motor_sheet();
-        let sheet = crate::motors::Sheet::of(&d, &sz, &c).expect("sizing present");
+        let basis = crate::motors::SheetBasis::of(&d);
+        let sheet = basis
+            .as_ref()
+            .and_then(|b| crate::motors::Sheet::of(&d, b))
+            .context("internal: the result's sizing block gives no sizing")?;
+        let sz = &basis.as_ref().expect("sheet above").sizing;
         let md = crate::motors::markdown(&sheet);
         checks = sheet.checks();
         let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {

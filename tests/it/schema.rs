@@ -299,6 +299,9 @@ pub struct Check {
     pub g: f64,
     pub margin_pct: f64,
     pub status: String,
+    /// With load cases, the case that decides it.
+    #[serde(default)]
+    pub case: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -308,6 +311,10 @@ pub struct Load {
     pub total_mass_kg: f64,
     pub load_per_wheel_kg: f64,
     pub weight_n: f64,
+    /// The payload the motor rows are sized for [kg].
+    pub payload_kg: f64,
+    /// With load cases, the case the motor rows are sized for.
+    pub load_case: Option<String>,
 }
 
 /// One motor of the sheet; the same columns as `motors.csv`
@@ -592,6 +599,74 @@ fn motors_json_checks_carry_the_capability_margins() {
             );
         }
     }
+}
+
+/// With load cases the motor sheet sizes the motors for the heaviest case,
+/// not the case that decides the objective (SPEC 11.4): its motor rows are
+/// the largest requirements over the cases that `evaluate --json` reports,
+/// its payload is that case's, and each check names the case that
+/// `evaluate` says decides it, with that case's `g`.
+#[test]
+fn motor_sheet_with_load_cases_sizes_for_the_heaviest_case() {
+    let src = root().join("results/mobile-manipulator/result.json");
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(src).unwrap()).unwrap();
+    // The light case decides the objective (under `full` a payload far
+    // out raises the rotational inertia, so it is not the heaviest one
+    // that decides); the heavy one sits at the centre.
+    v["load_cases"] = serde_json::json!([
+        { "name": "reaching | out", "payload": 9.5, "com": [0.5, 0.05], "com_height": 0.8, "yaw_inertia": 4.0 },
+        { "name": "heavy", "payload": 18.5, "com": [0.02, 0.0], "com_height": 0.45 },
+        { "name": "empty", "payload": 0.0 }
+    ]);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("cases.json");
+    std::fs::write(&file, v.to_string()).unwrap();
+    let file = file.to_str().unwrap();
+    let m: MotorSheet = parse(file, &json_of(&["motors", file, "--json"]));
+    let e: serde_json::Value =
+        serde_json::from_str(&json_of(&["evaluate", file, "--json"])).unwrap();
+    let cases = e["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 3);
+    assert_eq!(m.load.load_case.as_deref(), Some("heavy"));
+    assert_eq!(m.load.payload_kg, 18.5);
+    let heavy = &cases[1]["sizing"];
+    assert_eq!(m.load.total_mass_kg, heavy["total_mass"].as_f64().unwrap());
+    for (row, key) in m.motors.iter().zip(["drive", "steer"]) {
+        assert_eq!(row.motor, key);
+        for (col, field) in [
+            (row.motor_torque_nm, "motor_torque"),
+            (row.motor_peak_torque_nm, "motor_peak_torque"),
+            (row.motor_power_w, "motor_power"),
+        ] {
+            let worst = cases
+                .iter()
+                .map(|c| c["sizing"][key][field].as_f64().unwrap())
+                .fold(f64::NEG_INFINITY, f64::max);
+            assert_eq!(col, worst, "{key}.{field}");
+        }
+    }
+    // The objective is decided elsewhere: the top-level sizing of
+    // `evaluate` is not the heaviest case's.
+    assert_ne!(e["sizing"]["total_mass"], heavy["total_mass"]);
+    let top = e["constraints"].as_array().unwrap();
+    assert!(!m.checks.is_empty());
+    let mut deciders = std::collections::BTreeSet::new();
+    for c in &m.checks {
+        let t = top.iter().find(|t| t["name"] == c.name.as_str()).unwrap();
+        assert_eq!(c.case.as_deref(), t["case"].as_str(), "{}", c.name);
+        assert_eq!(c.g, t["value"].as_f64().unwrap(), "{}", c.name);
+        deciders.insert(c.case.clone().unwrap());
+    }
+    assert!(deciders.len() >= 2, "{deciders:?}");
+    let md = json_of(&["motors", file]);
+    assert!(
+        md.contains("Sized for load case \"heavy\", the heaviest of the 3 cases (payload 18.5 kg)"),
+        "{md}"
+    );
+    assert!(md.contains("payload 18.5 kg; load sharing"), "{md}");
+    // A case name with a table's `|` stays in its cell.
+    assert!(md.contains("| reaching \\| out |"), "{md}");
 }
 
 /// Every committed `result.json` and Pareto point file, read strictly.

@@ -700,6 +700,8 @@ fn sheet<'a>(
             margin_min: Some(0.25),
             ..Default::default()
         },
+        payload: s.payload.unwrap_or(0.0),
+        cases: None,
     }
 }
 
@@ -980,6 +982,7 @@ fn check_status_follows_the_margin() {
         value: 0.37 * (1.0 + g),
         limit: 0.37,
         g,
+        case: None,
     };
     for (g, status) in [
         (0.031, "fails"),
