@@ -110,7 +110,8 @@ pub(super) fn min_of(x: &[f64]) -> f64 {
 pub(super) fn tabulate_translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> f64 {
     let k = ws.angles.samples;
     let half = k / 2;
-    let last = if K::MIRROR { half.min(k - 1) } else { k - 1 };
+    // `K >= 1`, so `half <= k - 1`.
+    let last = if K::MIRROR { half } else { k - 1 };
     tabulate_xy(
         series,
         &ws.grid,
@@ -233,17 +234,16 @@ pub(super) fn translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> 
             }
         }
     }
-    let (om, ou, ov) = match series.offset() {
-        Some(o) => (0.5 * (o.xx + o.yy), 0.5 * (o.xx - o.yy), o.xy),
-        None => (0.0, 0.0, 0.0),
-    };
+    // A Schur source has no offset: a constant added in {B} would not
+    // commute with the Schur complement (the physical model, whose chassis
+    // is one, reads its block directly: `translational_block`).
+    debug_assert!(series.offset().is_none());
     let (am, au, av) = (&ws.acc_m0[..k], &ws.acc_u[..k], &ws.acc_v[..k]);
     let (lo_out, kappa) = (&mut ws.lo[..k], &mut ws.kappa[..k]);
     for q in 0..k {
         // sqrt of the sum of squares, not hypot: no overflow is possible here
         // and libm's hypot costs as much as the rest of the loop.
-        let (u, v) = (au[q] + ou, av[q] + ov);
-        let m0 = am[q] + om;
+        let (u, v, m0) = (au[q], av[q], am[q]);
         let rad = (u * u + v * v).sqrt();
         let (lo, hi) = (m0 - rad, m0 + rad);
         lo_out[q] = lo;
@@ -491,4 +491,106 @@ pub(super) fn newton_pass(a: &mut Arrow, k: usize) -> usize {
         open += usize::from(!ok);
     }
     open
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every harmonic of the grid is `sin_cos` of its own multiple of the
+    /// sample angle, exactly (not a recurrence).
+    #[test]
+    fn harmonic_grid_entries_are_their_own_sin_cos() {
+        for k in [1, 7, 36, 37] {
+            let g = HarmonicGrid::of_grid(k);
+            for j in 0..k {
+                let a = sample_angle(j, k);
+                let h = g.at(j);
+                for n in 0..3 {
+                    let (s, c) = (f64::from(n as u8 + 1) * a).sin_cos();
+                    assert_eq!((h.s[n], h.c[n]), (s, c), "k {k} j {j} n {}", n + 1);
+                }
+            }
+        }
+    }
+
+    /// `min_of` reads every lane and the remainder, and skips NaN.
+    #[test]
+    fn min_of_reads_every_lane_and_skips_nan() {
+        let base = [3.5, 2.25, 7.0, 4.5, 8.0, 6.5, 9.0, 6.0, 2.75];
+        for i in 0..base.len() {
+            let mut x = base;
+            x[i] = 1.125;
+            assert_eq!(min_of(&x), 1.125, "smallest at {i}");
+            x[(i + 3) % base.len()] = f64::NAN;
+            assert_eq!(min_of(&x), 1.125, "smallest at {i}, a NaN beside");
+        }
+        assert_eq!(min_of(&base), 2.25);
+        assert_eq!(min_of(&[f64::NAN; 6]), f64::INFINITY);
+        assert_eq!(min_of(&[]), f64::INFINITY);
+    }
+
+    /// A thesis module whose numbers are not 0 or 1.
+    fn series() -> LambdaSeries {
+        let mut p = CasterParams::thesis();
+        (p.b, p.r, p.m1, p.m2, p.m3) = (0.037, 0.061, 2.3, 1.7, 0.45);
+        LambdaSeries::new(&ModuleConstants::new(&p))
+    }
+
+    /// The mirrored half of the table is the computed half reflected
+    /// exactly (`m0`, `u` even, `v` odd in the angle), and the computed
+    /// half is `muv_zz` at the grid's angles; `zz_min` is the smallest
+    /// `zz` there.
+    #[test]
+    fn mirrored_table_reflects_the_computed_half_exactly() {
+        let s = series();
+        for k in [2, 36, 37, 72] {
+            let mut ws = Workspace::new(k);
+            let zz_min = tabulate_translational(&s, &mut ws);
+            let mut smallest = f64::INFINITY;
+            for j in 0..=k / 2 {
+                let [m0, u, v, zz] = muv_zz(&s, &ws.grid.at(j));
+                assert_eq!(
+                    [ws.t_m0[j], ws.t_u[j], ws.t_v[j]],
+                    [m0, u, v],
+                    "k {k} j {j}"
+                );
+                smallest = smallest.min(zz);
+            }
+            assert_eq!(zz_min, smallest, "k {k}");
+            for j in k / 2 + 1..k {
+                assert_eq!(ws.t_m0[j], ws.t_m0[k - j], "k {k} j {j}");
+                assert_eq!(ws.t_u[j], ws.t_u[k - j], "k {k} j {j}");
+                assert_eq!(ws.t_v[j], -ws.t_v[k - j], "k {k} j {j}");
+            }
+        }
+    }
+
+    /// A source without the mirror symmetry is tabulated at every sample.
+    #[test]
+    fn unmirrored_table_is_computed_at_every_sample() {
+        let p = CasterParams::thesis();
+        let a = [[3.1, 0.27, -0.45], [0.27, 0.83, 0.12], [-0.45, 0.12, 1.9]];
+        let chassis = Sym3 {
+            xx: 41.0,
+            xy: 0.6,
+            xz: -1.3,
+            yy: 39.5,
+            yz: 0.9,
+            zz: 5.7,
+        };
+        let s = PhysicalLambda::new(&p, &a, chassis);
+        for k in [1, 5, 36] {
+            let mut ws = Workspace::new(k);
+            assert_eq!(tabulate_translational(&s, &mut ws), f64::INFINITY);
+            for j in 0..k {
+                let [m0, u, v, _] = muv_zz(&s, &ws.grid.at(j));
+                assert_eq!(
+                    [ws.t_m0[j], ws.t_u[j], ws.t_v[j]],
+                    [m0, u, v],
+                    "k {k} j {j}"
+                );
+            }
+        }
+    }
 }

@@ -88,7 +88,9 @@ trait LambdaSource {
     /// [`LambdaSource::xy`] with the `zz` entry of `Lambda^E` (for the error bound
     /// of the Schur complement; infinite when there is none).
     fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64);
-    /// A matrix added to every sample's sum in {B} (the chassis).
+    /// A matrix added to every sample's sum in {B} (the chassis); `None`
+    /// for a Schur source, whose Schur complement a constant in {B} would
+    /// not commute with.
     fn offset(&self) -> Option<Sym3>;
     /// `Lambda^E(phi)` as a trigonometric polynomial.
     fn fourier(&self) -> Fourier3;
