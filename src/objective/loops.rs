@@ -58,12 +58,7 @@ impl HarmonicGrid {
 /// first `n` angles of `h`, into `m0, u, v, zz`. One straight loop: it
 /// vectorises.
 #[inline(always)]
-pub(super) fn tabulate_xy<K: LambdaSource>(
-    series: &K,
-    h: &HarmonicGrid,
-    n: usize,
-    out: [&mut [f64]; 4],
-) {
+pub(super) fn tabulate_xy(series: &LambdaSeries, h: &HarmonicGrid, n: usize, out: [&mut [f64]; 4]) {
     let [m0, u, v, zz] = out;
     let (m0, u, v, zz) = (&mut m0[..n], &mut u[..n], &mut v[..n], &mut zz[..n]);
     let (c1, c2, c3) = (&h.c1[..n], &h.c2[..n], &h.c3[..n]);
@@ -80,9 +75,10 @@ pub(super) fn tabulate_xy<K: LambdaSource>(
 /// The translational `Lambda^E` at the angle with harmonics `h` as
 /// `[m0, u, v]` (`m0 I + [[u, v], [v, -u]]`), and its `zz` entry.
 #[inline(always)]
-pub(super) fn muv_zz<K: LambdaSource>(series: &K, h: &Harmonics) -> [f64; 4] {
-    let (l, zz) = series.xy_zz(h);
-    [0.5 * (l.xx + l.yy), 0.5 * (l.xx - l.yy), l.xy, zz]
+pub(super) fn muv_zz(series: &LambdaSeries, h: &Harmonics) -> [f64; 4] {
+    let l = series.at(h);
+    let xy = l.schur_xy();
+    [0.5 * (xy.xx + xy.yy), 0.5 * (xy.xx - xy.yy), xy.xy, l.zz]
 }
 
 /// The smallest entry of `x` (NaN entries are skipped; infinite for none),
@@ -103,28 +99,25 @@ pub(super) fn min_of(x: &[f64]) -> f64 {
     m
 }
 
-/// Tabulates the translational `Lambda^E(a_j)` as `(m0, u, v)` on the whole
-/// grid; for a mirror-symmetric source it computes `j = 0 ..= K/2` and
-/// mirrors the rest (`v -> -v` under `phi -> -phi`).
+/// Tabulates the thesis's translational `Lambda_v^E(a_j)` as `(m0, u, v)`
+/// on the whole grid: it computes `j = 0 ..= K/2` and mirrors the rest
+/// (`Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`: `v -> -v`).
+/// Returns the smallest `zz` of the computed half.
 #[inline(always)]
-pub(super) fn tabulate_translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> f64 {
+pub(super) fn tabulate_translational(series: &LambdaSeries, ws: &mut Workspace) -> f64 {
     let k = ws.angles.samples;
     let half = k / 2;
-    // `K >= 1`, so `half <= k - 1`.
-    let last = if K::MIRROR { half } else { k - 1 };
     tabulate_xy(
         series,
         &ws.grid,
-        last + 1,
+        half + 1,
         [&mut ws.t_m0, &mut ws.t_u, &mut ws.t_v, &mut ws.t_zz],
     );
-    let zz_min = min_of(&ws.t_zz[..=last]);
-    if K::MIRROR {
-        for j in half + 1..k {
-            ws.t_m0[j] = ws.t_m0[k - j];
-            ws.t_u[j] = ws.t_u[k - j];
-            ws.t_v[j] = -ws.t_v[k - j];
-        }
+    let zz_min = min_of(&ws.t_zz[..=half]);
+    for j in half + 1..k {
+        ws.t_m0[j] = ws.t_m0[k - j];
+        ws.t_u[j] = ws.t_u[k - j];
+        ws.t_v[j] = -ws.t_v[k - j];
     }
     zz_min
 }
@@ -159,12 +152,12 @@ pub(super) fn translational_block<K: LambdaSource>(series: &K, ws: &mut Workspac
     }
 }
 
+/// The thesis's translational metric, `kappa(Lambda_v,aug)` (4.19), at
+/// every sample: wheels on the grid read the mirrored table shifted, wheels
+/// off it are evaluated sample by sample (or read a mirror wheel's values
+/// backwards). Returns the smallest `zz` of `Lambda^E` met.
 #[inline(always)]
-pub(super) fn translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> f64 {
-    if !K::SCHUR {
-        translational_block(series, ws);
-        return f64::INFINITY;
-    }
+pub(super) fn schur_translational(series: &LambdaSeries, ws: &mut Workspace) -> f64 {
     let k = ws.angles.samples;
     let mut zz_min = f64::INFINITY;
     if ws.wheels.iter().any(|w| w.shift.is_some()) {
@@ -218,26 +211,20 @@ pub(super) fn translational<K: LambdaSource>(series: &K, ws: &mut Workspace) -> 
             [&mut ws.acc_m0, &mut ws.acc_u, &mut ws.acc_v],
         );
         zz_min = zz_min.min(zz);
-        if K::MIRROR {
-            for j in i + 1..ws.wheels.len() {
-                let wj = ws.wheels[j];
-                if let Some((_, m)) = wj.mirror_of.filter(|&(of, _)| of == i) {
-                    accumulate_mirrored(
-                        &ws.scratch,
-                        m,
-                        &wj,
-                        &mut ws.acc_m0,
-                        &mut ws.acc_u,
-                        &mut ws.acc_v,
-                    );
-                }
+        for j in i + 1..ws.wheels.len() {
+            let wj = ws.wheels[j];
+            if let Some((_, m)) = wj.mirror_of.filter(|&(of, _)| of == i) {
+                accumulate_mirrored(
+                    &ws.scratch,
+                    m,
+                    &wj,
+                    &mut ws.acc_m0,
+                    &mut ws.acc_u,
+                    &mut ws.acc_v,
+                );
             }
         }
     }
-    // A Schur source has no offset: a constant added in {B} would not
-    // commute with the Schur complement (the physical model, whose chassis
-    // is one, reads its block directly: `translational_block`).
-    debug_assert!(series.offset().is_none());
     let (am, au, av) = (&ws.acc_m0[..k], &ws.acc_u[..k], &ws.acc_v[..k]);
     let (lo_out, kappa) = (&mut ws.lo[..k], &mut ws.kappa[..k]);
     for q in 0..k {
@@ -277,8 +264,8 @@ pub(super) fn accumulate(
 /// its `zz` at every sample into `cols`, and rotated into {B} onto `acc`.
 /// Returns the smallest `zz`. One straight loop: it vectorises.
 #[inline(always)]
-pub(super) fn off_grid_wheel<K: LambdaSource>(
-    series: &K,
+pub(super) fn off_grid_wheel(
+    series: &LambdaSeries,
     (ca, sa): (&[f64], &[f64]),
     w: &WheelSlot,
     cols: [&mut [f64]; 4],
@@ -562,34 +549,6 @@ mod tests {
                 assert_eq!(ws.t_m0[j], ws.t_m0[k - j], "k {k} j {j}");
                 assert_eq!(ws.t_u[j], ws.t_u[k - j], "k {k} j {j}");
                 assert_eq!(ws.t_v[j], -ws.t_v[k - j], "k {k} j {j}");
-            }
-        }
-    }
-
-    /// A source without the mirror symmetry is tabulated at every sample.
-    #[test]
-    fn unmirrored_table_is_computed_at_every_sample() {
-        let p = CasterParams::thesis();
-        let a = [[3.1, 0.27, -0.45], [0.27, 0.83, 0.12], [-0.45, 0.12, 1.9]];
-        let chassis = Sym3 {
-            xx: 41.0,
-            xy: 0.6,
-            xz: -1.3,
-            yy: 39.5,
-            yz: 0.9,
-            zz: 5.7,
-        };
-        let s = PhysicalLambda::new(&p, &a, chassis);
-        for k in [1, 5, 36] {
-            let mut ws = Workspace::new(k);
-            assert_eq!(tabulate_translational(&s, &mut ws), f64::INFINITY);
-            for j in 0..k {
-                let [m0, u, v, _] = muv_zz(&s, &ws.grid.at(j));
-                assert_eq!(
-                    [ws.t_m0[j], ws.t_u[j], ws.t_v[j]],
-                    [m0, u, v],
-                    "k {k} j {j}"
-                );
             }
         }
     }

@@ -44,7 +44,7 @@ use bound::{
     PHYSICAL_SERIES_ROUNDING, ROUNDING, flag_unvouched, inverse_jacobian_bound,
     inverse_jacobian_column_bounds, refine, refine_physical,
 };
-use loops::{HarmonicGrid, full, translational};
+use loops::{HarmonicGrid, full, schur_translational, translational_block};
 pub use reference::{kappa_reference, kappa_reference_model, lambda_aug_at, lambda_aug_model};
 
 /// The kinetic energy the sample loops evaluate: the thesis's chain
@@ -71,43 +71,25 @@ pub enum InertiaModel {
     },
 }
 
-/// What the sample loops need of a model: the frame-{E} matrix of one
-/// wheel, its translational part, and a constant added in {B}.
+/// What the sample loops need of a model: its frame-{E} matrix as a
+/// trigonometric polynomial, a constant added in {B}, and its translational
+/// metric.
 trait LambdaSource {
-    /// Whether `Lambda^E(-phi) = D1 Lambda^E(phi) D1`, `D1 = diag(-1, 1, 1)`,
-    /// so that half of the grid is enough.
-    const MIRROR: bool;
-    /// Whether the translational matrix is a Schur complement (the thesis's
-    /// `Lambda_v`, rational in `phi`, sampled wheel by wheel) or a block of
-    /// `Lambda^E` (a trigonometric polynomial, summed before sampling).
-    const SCHUR: bool;
-    /// The translational matrix in {E}: `Lambda_v^E` (the Schur complement,
-    /// 4.13) for the thesis, the top-left block of `Lambda^E` for the
-    /// physical model.
-    fn xy(&self, h: &Harmonics) -> Sym2;
-    /// [`LambdaSource::xy`] with the `zz` entry of `Lambda^E` (for the error bound
-    /// of the Schur complement; infinite when there is none).
-    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64);
     /// A matrix added to every sample's sum in {B} (the chassis); `None`
-    /// for a Schur source, whose Schur complement a constant in {B} would
-    /// not commute with.
+    /// for the thesis, whose Schur complement a constant in {B} would not
+    /// commute with.
     fn offset(&self) -> Option<Sym3>;
     /// `Lambda^E(phi)` as a trigonometric polynomial.
     fn fourier(&self) -> Fourier3;
+    /// The translational `kappa_k` (and each sample's smallest eigenvalue)
+    /// into `ws`; returns the smallest `zz` of `Lambda^E` met (for the
+    /// error bound of the Schur complement; infinite when there is none).
+    fn translational(&self, ws: &mut Workspace) -> f64;
 }
 
+/// The thesis: the translational matrix is the Schur complement `Lambda_v`
+/// (4.13), rational in `phi`, sampled wheel by wheel.
 impl LambdaSource for LambdaSeries {
-    const MIRROR: bool = true;
-    const SCHUR: bool = true;
-    #[inline(always)]
-    fn xy(&self, h: &Harmonics) -> Sym2 {
-        LambdaSeries::at(self, h).schur_xy()
-    }
-    #[inline(always)]
-    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64) {
-        let l = LambdaSeries::at(self, h);
-        (l.schur_xy(), l.zz)
-    }
     #[inline(always)]
     fn offset(&self) -> Option<Sym3> {
         None
@@ -115,30 +97,26 @@ impl LambdaSource for LambdaSeries {
     fn fourier(&self) -> Fourier3 {
         LambdaSeries::fourier(self)
     }
+    #[inline(always)]
+    fn translational(&self, ws: &mut Workspace) -> f64 {
+        schur_translational(self, ws)
+    }
 }
 
+/// The physical model: the translational matrix is the top-left block of
+/// `Lambda_aug`, a trigonometric polynomial summed before sampling.
 impl LambdaSource for PhysicalLambda {
-    const MIRROR: bool = false;
-    const SCHUR: bool = false;
-    #[inline(always)]
-    fn xy(&self, h: &Harmonics) -> Sym2 {
-        let l = self.series.at(h);
-        Sym2 {
-            xx: l.xx,
-            xy: l.xy,
-            yy: l.yy,
-        }
-    }
-    #[inline(always)]
-    fn xy_zz(&self, h: &Harmonics) -> (Sym2, f64) {
-        (self.xy(h), f64::INFINITY)
-    }
     #[inline(always)]
     fn offset(&self) -> Option<Sym3> {
         Some(self.chassis)
     }
     fn fourier(&self) -> Fourier3 {
         self.series.fourier()
+    }
+    #[inline(always)]
+    fn translational(&self, ws: &mut Workspace) -> f64 {
+        translational_block(self, ws);
+        f64::INFINITY
     }
 }
 
@@ -771,7 +749,7 @@ fn run<K: LambdaSource>(
     length: f64,
 ) -> f64 {
     match metric {
-        ConditionMetric::Translational => translational(source, ws),
+        ConditionMetric::Translational => source.translational(ws),
         ConditionMetric::Full => {
             full(source, ws, length);
             f64::INFINITY
