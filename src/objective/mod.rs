@@ -826,3 +826,65 @@ pub fn max_mean_worst(values: impl ExactSizeIterator<Item = f64>) -> (f64, f64, 
     }
     (max, sum / n as f64, worst)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every metric's file name reads back as that metric, through
+    /// `from_name` and through serde, and no other name does.
+    #[test]
+    fn metric_names_read_back() {
+        for m in Metric::ALL {
+            assert_eq!(Metric::from_name(m.as_str()), Some(m));
+            let json = serde_json::to_string(&m).unwrap();
+            assert_eq!(json, format!("\"{}\"", m.as_str()));
+            assert_eq!(serde_json::from_str::<Metric>(&json).unwrap(), m);
+        }
+        let names: Vec<&str> = Metric::ALL.iter().map(Metric::as_str).collect();
+        assert_eq!(
+            names,
+            [
+                "translational",
+                "full",
+                "linear_acceleration",
+                "angular_acceleration"
+            ]
+        );
+        assert_eq!(Metric::from_name("Full"), None);
+        assert!(serde_json::from_str::<Metric>("\"xyzzy\"").is_err());
+    }
+
+    /// The acceleration metrics are the two capabilities, and beside them
+    /// the loops compute the translational `kappa`.
+    #[test]
+    fn acceleration_metrics_compute_the_translational_kappa() {
+        for (m, acc) in Metric::ALL.into_iter().zip([false, false, true, true]) {
+            assert_eq!(m.is_acceleration(), acc, "{m:?}");
+        }
+        assert_eq!(Metric::FULL.condition(), ConditionMetric::Full);
+        assert_eq!(
+            Metric::ANGULAR_ACCELERATION.condition(),
+            ConditionMetric::Translational
+        );
+    }
+
+    /// The steering patterns' names are serde's, and their nouns differ.
+    #[test]
+    fn steering_names_are_the_file_names() {
+        for s in [Steering::Heading, Steering::Common] {
+            let json = serde_json::to_string(&s).unwrap();
+            assert_eq!(json, format!("\"{}\"", s.as_str()));
+        }
+        assert_eq!(Steering::Heading.noun(), "heading");
+        assert_eq!(Steering::Common.noun(), "steering angle");
+    }
+
+    /// `samples` is the `K` the workspace was built for.
+    #[test]
+    fn workspace_knows_its_samples() {
+        for k in [3, 37, 360] {
+            assert_eq!(Workspace::new(k).samples(), k);
+        }
+    }
+}
