@@ -887,4 +887,63 @@ mod tests {
             assert_eq!(Workspace::new(k).samples(), k);
         }
     }
+
+    /// `(shift, mirror_of)` of every wheel of `betas` on `K` samples.
+    fn slots(
+        betas: &[f64],
+        k: usize,
+        steering: Steering,
+    ) -> Vec<(Option<usize>, Option<(usize, usize)>)> {
+        let mut ws = Workspace::new(k);
+        ws.setup_wheels(betas, steering);
+        ws.wheels.iter().map(|w| (w.shift, w.mirror_of)).collect()
+    }
+
+    /// A wheel on the grid reads the table shifted by its own sample
+    /// (`beta = a_m`, to 1e-9 of a sample), any turn of it included; one
+    /// off the grid that mirrors an evaluated off-grid wheel about a grid
+    /// angle (to 1e-13 rad) reads that wheel's values backwards, but never
+    /// a wheel that is itself a mirror. Under `common` every wheel reads
+    /// the table unshifted.
+    #[test]
+    fn wheels_are_sorted_onto_the_grid_and_their_mirrors() {
+        let k = 360;
+        let a = |m: f64| std::f64::consts::TAU * m / 360.0;
+        let on = slots(
+            &[a(0.0), a(37.0), a(180.0), a(-10.0), a(397.0)],
+            k,
+            Steering::Heading,
+        );
+        let shifts: Vec<_> = on.iter().map(|s| s.0).collect();
+        assert_eq!(shifts, [Some(0), Some(37), Some(180), Some(350), Some(37)]);
+        assert!(on.iter().all(|s| s.1.is_none()));
+        // 1e-9 of a sample: 1e-7 of one is on the grid, 1e-6 is not.
+        let near = slots(&[a(37.0 + 1e-7), a(37.0 + 1e-6)], k, Steering::Heading);
+        assert_eq!(near, [(Some(37), None), (None, None)]);
+        let x = 0.1234;
+        let off = slots(
+            &[
+                x,
+                a(50.0) - x,
+                a(20.0) + x,
+                a(70.0) - x + 1e-14,
+                a(90.0) - x + 1e-12,
+            ],
+            k,
+            Steering::Heading,
+        );
+        assert_eq!(
+            off,
+            [
+                (None, None),
+                (None, Some((0, 50))),
+                // a mirror of wheel 1 about a_70, which is a mirror itself
+                (None, None),
+                (None, Some((0, 70))),
+                (None, None),
+            ]
+        );
+        let common = slots(&[x, a(50.0) - x, a(37.0)], k, Steering::Common);
+        assert_eq!(common, [(Some(0), None); 3]);
+    }
 }

@@ -211,6 +211,8 @@ fn physical_fast_path_agrees_with_double_double_across_scales() {
                 let mut ws = Workspace::new(36);
                 objective::evaluate_model(&p, &betas, &cfg, &model, &mut ws);
                 (refined, samples) = (refined + ws.refined(), samples + 36);
+                let flagged = (0..36).filter(|&q| ws.refined_at(q)).count();
+                assert_eq!(flagged, ws.refined(), "case {case}: refined_at");
                 let fast = ws.kappas().to_vec();
                 objective::evaluate_exact_model(&p, &betas, &cfg, &model, &mut ws);
                 for (q, (a, e)) in fast.iter().zip(ws.kappas()).enumerate() {
