@@ -888,12 +888,11 @@ mod tests {
         }
     }
 
+    /// A wheel's `(shift, mirror_of)`.
+    type Slot = (Option<usize>, Option<(usize, usize)>);
+
     /// `(shift, mirror_of)` of every wheel of `betas` on `K` samples.
-    fn slots(
-        betas: &[f64],
-        k: usize,
-        steering: Steering,
-    ) -> Vec<(Option<usize>, Option<(usize, usize)>)> {
+    fn slots(betas: &[f64], k: usize, steering: Steering) -> Vec<Slot> {
         let mut ws = Workspace::new(k);
         ws.setup_wheels(betas, steering);
         ws.wheels.iter().map(|w| (w.shift, w.mirror_of)).collect()

@@ -308,7 +308,10 @@ fn ordinary_designs_stay_on_the_fast_path() {
     }
     // Some do fall back (the fallback is exercised, and its values are
     // checked above with the rest), few.
-    assert!((1..=10).contains(&jacobi), "{jacobi} samples solved by Jacobi");
+    assert!(
+        (1..=10).contains(&jacobi),
+        "{jacobi} samples solved by Jacobi"
+    );
 }
 
 /// A small, light base (a desk robot: 4 mm offset, 12 mm wheels, grams of
