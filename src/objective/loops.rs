@@ -552,4 +552,50 @@ mod tests {
             }
         }
     }
+
+    /// A physical base (made-up joint inertia and chassis) whose chassis
+    /// `xx` is `chassis_xx`.
+    fn physical(chassis_xx: f64) -> PhysicalLambda {
+        let mut p = CasterParams::thesis();
+        (p.b, p.r, p.h) = (0.043, 0.057, 0.31);
+        let a = [[3.1, 0.27, -0.45], [0.27, 0.83, 0.12], [-0.45, 0.12, 1.9]];
+        let chassis = Sym3 {
+            xx: chassis_xx,
+            xy: 0.6,
+            xz: -1.3,
+            yy: 39.5,
+            yz: 0.9,
+            zz: 5.7,
+        };
+        PhysicalLambda::new(&p, &a, chassis)
+    }
+
+    /// `full` at every sample is `kappa` of `D Lambda_aug D` from its
+    /// eigenvalues (Newton settles: no Jacobi); a sample with one entry not
+    /// finite never counts as settled and falls back to Jacobi, which calls
+    /// it infinite.
+    #[test]
+    fn full_is_kappa_of_the_scaled_matrix_and_non_finite_falls_back() {
+        let k = 37;
+        let betas = [0.3, 2.1, 4.4];
+        let length = 0.45;
+        let mut ws = Workspace::new(k);
+        ws.setup_wheels(&betas, Steering::Heading);
+        let s = physical(41.0);
+        full(&s, &mut ws, length);
+        assert_eq!(ws.jacobi, 0);
+        let total = lambda_aug_fourier(&s, &ws).scaled(length);
+        for q in 0..k {
+            let ev = total.at(&ws.grid.at(q)).eigenvalues();
+            let kappa = ev[2] / ev[0];
+            assert!((ws.kappa[q] / kappa - 1.0).abs() < 1e-12, "sample {q}");
+            assert!((ws.lo[q] / ev[0] - 1.0).abs() < 1e-12, "sample {q}");
+        }
+        let mut ws = Workspace::new(k);
+        ws.setup_wheels(&betas, Steering::Heading);
+        full(&physical(f64::INFINITY), &mut ws, length);
+        assert_eq!(ws.jacobi, k);
+        assert!(ws.kappa.iter().all(|&x| x == f64::INFINITY));
+        assert!(ws.lo.iter().all(|x| x.is_nan()));
+    }
 }
