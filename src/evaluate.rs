@@ -198,7 +198,9 @@ pub struct CaseReport {
 }
 
 /// The capability of design `d` (SPEC 8) when both motors have a rating,
-/// per-sample values in `s.capability`.
+/// per-sample values in `s.capability`: with load cases the worst over the
+/// cases, and the per-sample values the last case's (as [`assess()`]); for
+/// one case's values pass that case's design ([`Design::with_case`]).
 #[must_use]
 pub fn capability_of(d: &Design, s: &mut Scratch) -> Option<DesignCapability> {
     assess(d, &Goal::default(), true, s).capability
