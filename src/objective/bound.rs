@@ -29,6 +29,7 @@ pub(super) fn inverse_jacobian_column_bounds(p: &CasterParams) -> (f64, f64) {
 /// not above `2 delta / TOLERANCE` (then `kappa` may be off by more than
 /// `TOLERANCE` relative), NaN, or a non-finite `kappa`. Whether any was.
 pub(super) fn flag_unvouched(ws: &mut Workspace, delta: f64) -> bool {
+    ws.error_bound = delta;
     let threshold = 2.0 * delta / TOLERANCE;
     let mut flagged = false;
     for q in 0..ws.angles.samples {

@@ -398,6 +398,9 @@ pub struct Workspace {
     lo: Vec<f64>,
     /// Samples the fast path could not vouch for (see [`evaluate_model`]).
     flag: Vec<bool>,
+    /// The fast path's error bound of the last evaluation (see
+    /// [`Workspace::error_bound`]).
+    error_bound: f64,
     /// Samples of the last `full` evaluation whose Newton iteration did not
     /// settle and that were solved by Jacobi instead.
     jacobi: usize,
@@ -474,6 +477,7 @@ impl Workspace {
             kappa: vec![0.0; samples],
             lo: vec![0.0; samples],
             flag: vec![false; samples],
+            error_bound: f64::NAN,
             jacobi: 0,
             scratch: Columns {
                 m0: vec![0.0; samples],
@@ -505,6 +509,17 @@ impl Workspace {
     #[must_use]
     pub fn refined(&self) -> usize {
         self.flag.iter().filter(|&&f| f).count()
+    }
+
+    /// The absolute error bound of the fast path in the last
+    /// [`evaluate_model`]: of every sample's matrix entries and so of its
+    /// smallest eigenvalue, in the units of `Lambda_v` [kg] (under `full`,
+    /// of `D Lambda_aug D`, also [kg]). A sample whose smallest eigenvalue
+    /// is below `2 bound / TOLERANCE` was recomputed in double-double. NaN
+    /// after [`evaluate_exact_model`], which computes every sample so.
+    #[must_use]
+    pub fn error_bound(&self) -> f64 {
+        self.error_bound
     }
 
     /// Whether the last evaluation recomputed sample `q` in double-double.
@@ -542,6 +557,7 @@ impl Workspace {
         );
         self.setup_wheels(betas, cfg.steering);
         self.jacobi = 0;
+        self.error_bound = f64::NAN;
     }
 
     fn setup_wheels(&mut self, betas: &[f64], steering: Steering) {

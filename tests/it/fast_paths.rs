@@ -351,3 +351,81 @@ fn a_small_light_base_stays_on_the_fast_path() {
         }
     }
 }
+
+/// The fast path's error bound (`Workspace::error_bound`) bounds entries of
+/// `Lambda` [kg], so it has their units: with every mass and inertia times
+/// 4 it is exactly 4 times as large (a power of two scales every rounding
+/// exactly), in both models and under both metrics; under `full`, with
+/// every length and `L` times 2 (and so every inertia times 4), `D
+/// Lambda_aug D` is unchanged and so is the bound; and `N` wheels on the
+/// grid carry `N` times one wheel's rounding (the thesis model, whose bound
+/// has no constant part). After `evaluate_exact_model` there is none.
+#[test]
+fn the_error_bound_has_the_units_of_lambda() {
+    let mut rng = Rng(0xb0_0d);
+    let bound = |p: &CasterParams, b: &[f64], cfg: &ObjectiveConfig, model: &InertiaModel| {
+        let mut ws = Workspace::new(cfg.samples);
+        objective::evaluate_model(p, b, cfg, model, &mut ws);
+        let e = ws.error_bound();
+        objective::evaluate_exact_model(p, b, cfg, model, &mut ws);
+        assert!(ws.error_bound().is_nan());
+        e
+    };
+    for case in 0..12 {
+        let p = random_caster(&mut rng);
+        let mut heavy = p;
+        (heavy.m1, heavy.m2, heavy.m3) = (4.0 * p.m1, 4.0 * p.m2, 4.0 * p.m3);
+        let mut large = p;
+        (large.b, large.r, large.h, large.t, large.w) =
+            (2.0 * p.b, 2.0 * p.r, 2.0 * p.h, 2.0 * p.t, 2.0 * p.w);
+        let (mut spec, physical) = random_physical(&mut rng);
+        let motors = random_motors(&mut rng);
+        spec.chassis.mass *= 4.0;
+        spec.chassis.yaw_inertia *= 4.0;
+        for j in [
+            &mut spec.fork.yaw_inertia,
+            &mut spec.wheel.spin_inertia,
+            &mut spec.wheel.yaw_inertia,
+        ] {
+            *j = j.map(|v| 4.0 * v);
+        }
+        for r in &mut spec.rotors {
+            r.inertia *= 4.0;
+        }
+        let mut heavy_motors = motors;
+        heavy_motors.drive_inertia *= 4.0;
+        heavy_motors.steer_inertia *= 4.0;
+        let thesis = InertiaModel::Thesis;
+        let phys = InertiaModel::Physical { physical, motors };
+        let phys_heavy = InertiaModel::Physical {
+            physical: spec.validate().expect("valid"),
+            motors: heavy_motors,
+        };
+        let k = 36;
+        let n = 3 + case % 3;
+        let mut b = polar_angles(n);
+        if case % 2 == 1 {
+            b[1] += 0.2345; // off the grid
+        }
+        for metric in [Metric::TRANSLATIONAL, Metric::FULL] {
+            for steering in [Steering::Heading, Steering::Common] {
+                let cfg = config(metric, steering, k, Some(0.37));
+                let what = format!("case {case} {metric:?} {steering:?}");
+                let e = bound(&p, &b, &cfg, &thesis);
+                assert!(e > 0.0 && e < 1e-8, "{e}: {what}");
+                assert_eq!(bound(&heavy, &b, &cfg, &thesis), 4.0 * e, "{what}");
+                let ep = bound(&p, &b, &cfg, &phys);
+                assert!(ep > 0.0 && ep < 1e-8, "{ep}: {what}");
+                assert_eq!(bound(&heavy, &b, &cfg, &phys_heavy), 4.0 * ep, "{what}");
+                if metric == Metric::FULL {
+                    let cfg2 = config(metric, steering, k, Some(0.74));
+                    assert_eq!(bound(&large, &b, &cfg2, &thesis), e, "{what}");
+                }
+                if case % 2 == 0 {
+                    let twice: Vec<f64> = polar_angles(2 * n);
+                    assert_eq!(bound(&p, &twice, &cfg, &thesis), 2.0 * e, "{what}");
+                }
+            }
+        }
+    }
+}
