@@ -512,6 +512,11 @@ fn thesis_path_and_shortcuts_equal_the_full_loop() {
         vec![0.0, 1.9, 4.1],
         vec![0.0, 2.0, -2.0],
         model::polar_angles(2),
+        // More than 16 wheels: the heading path's spread sums leave the stack.
+        model::polar_angles(17),
+        (0..18)
+            .map(|i| 0.35 * f64::from(i) + 0.01 * f64::from(i * i))
+            .collect(),
     ];
     for betas in &placements {
         for steering in [Steering::Heading, Steering::Common] {
