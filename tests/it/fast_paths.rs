@@ -372,7 +372,10 @@ fn the_error_bound_has_the_units_of_lambda() {
         e
     };
     for case in 0..12 {
-        let p = random_caster(&mut rng);
+        let mut p = random_caster(&mut rng);
+        // A base share, so that no term of the bound is zero (a mutant
+        // that drops a term keeps the units).
+        p.m3 = rng.uniform(5.0, 40.0);
         let mut heavy = p;
         (heavy.m1, heavy.m2, heavy.m3) = (4.0 * p.m1, 4.0 * p.m2, 4.0 * p.m3);
         let mut large = p;
