@@ -547,29 +547,27 @@ impl<'a> Sheet<'a> {
     #[must_use]
     pub fn checks(&self) -> Vec<Check> {
         let mut checks = checks(self.sizing, self.constraints, &self.limits);
-        if let Some(cases) = self.cases {
-            for c in &mut checks {
-                c.case =
-                    ConstraintKind::from_name(c.name).map(|k| cases.deciding[k.index()].clone());
-            }
+        for c in &mut checks {
+            c.case = self.deciding_case(c.name);
         }
         checks
     }
-}
 
-impl Sheet<'_> {
     /// The constraints as `evaluate --json` lists them, each with its
     /// deciding case when the design has load cases.
     #[must_use]
     pub fn constraint_report(&self) -> Vec<crate::constraint::ConstraintReport> {
         let mut report = self.constraints.report();
-        if let Some(cases) = self.cases {
-            for r in &mut report {
-                r.case =
-                    ConstraintKind::from_name(&r.name).map(|k| cases.deciding[k.index()].clone());
-            }
+        for r in &mut report {
+            r.case = self.deciding_case(&r.name);
         }
         report
+    }
+
+    /// With load cases, the case that decides the constraint named `name`.
+    fn deciding_case(&self, name: &str) -> Option<String> {
+        let cases = self.cases?;
+        ConstraintKind::from_name(name).map(|k| cases.deciding[k.index()].clone())
     }
 }
 

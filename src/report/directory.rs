@@ -113,7 +113,7 @@ pub fn write_optimize_dir(
             .as_ref()
             .and_then(|b| crate::motors::Sheet::of(&d, b))
             .context("internal: the result's sizing block gives no sizing")?;
-        let sz = &basis.as_ref().expect("sheet above").sizing;
+        let sz = sheet.sizing;
         let md = crate::motors::markdown(&sheet);
         checks = sheet.checks();
         let md = match rf.result.as_ref().filter(|r| !r.candidates.is_empty()) {
