@@ -5,13 +5,6 @@
 #[allow(clippy::wildcard_imports)]
 use super::*;
 
-/// A bound on the entries of `E_J^-1` (3.10): `(b + h) / b`, `h / r`,
-/// `1 / b`, `1 / r`, the scale of the cancellation in `E_J^-T A E_J^-1`.
-pub(super) fn inverse_jacobian_bound(p: &CasterParams) -> f64 {
-    let (xy, z) = inverse_jacobian_column_bounds(p);
-    xy.max(z)
-}
-
 /// Bounds on the entries of `E_J^-1` (3.10) column by column: the `x` and
 /// `y` columns' `max(1 / b, 1 / r)` [1/m] and the `z` column's
 /// `max((b + h) / b, h / r)` (no unit). The `full` metric scales the `z`
@@ -167,15 +160,14 @@ pub(super) fn refine_samples(
 mod tests {
     use super::*;
 
-    /// The bound is the largest entry of `E_J^-1` (3.10) over every
-    /// steering angle, attained (at `phi = 0` or `pi / 2`), whichever of
-    /// `(b + h) / b`, `h / r`, `1 / b`, `1 / r` is largest; the column
-    /// bounds are the largest entries of the `x`, `y` columns and of `z`.
+    /// The column bounds are the largest entries of the `x`, `y` columns
+    /// (`1 / b`, `1 / r`) and of the `z` column (`(b + h) / b`, `h / r`) of
+    /// `E_J^-1` (3.10) over every steering angle, attained (at `phi = 0`
+    /// or `pi / 2`).
     #[test]
     fn inverse_jacobian_bounds_are_the_largest_entries() {
         let mut p = CasterParams::thesis();
-        // Each case makes another candidate the largest: 1 / b, 1 / r,
-        // (b + h) / b, h / r.
+        // The cases make each candidate the larger of its column's two.
         for &(b, r, h) in &[
             (0.02, 0.05, 0.325),
             (0.3, 0.04, 0.35),
@@ -183,19 +175,13 @@ mod tests {
             (1.5, 0.2, 3.0),
         ] {
             (p.b, p.r, p.h) = (b, r, h);
-            let (mut largest, mut xy, mut z) = (0.0f64, 0.0f64, 0.0f64);
+            let (mut xy, mut z) = (0.0f64, 0.0f64);
             for i in 0..=720 {
                 let phi = f64::from(i) * std::f64::consts::TAU / 720.0;
                 let m = crate::kinematics::jacobian_b_inverse(&p, 0.0, phi).abs();
-                largest = largest.max(m.max());
                 xy = xy.max(m.column(0).max()).max(m.column(1).max());
                 z = z.max(m.column(2).max());
             }
-            let bound = inverse_jacobian_bound(&p);
-            assert!(
-                (bound - largest).abs() <= 1e-12 * largest,
-                "b {b} r {r} h {h}: {bound} vs {largest}"
-            );
             let (bxy, bz) = inverse_jacobian_column_bounds(&p);
             assert!(
                 (bxy - xy).abs() <= 1e-12 * xy,

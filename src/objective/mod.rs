@@ -41,8 +41,8 @@ mod reference;
 
 pub use bound::TOLERANCE;
 use bound::{
-    PHYSICAL_SERIES_ROUNDING, ROUNDING, flag_unvouched, inverse_jacobian_bound,
-    inverse_jacobian_column_bounds, refine, refine_physical,
+    PHYSICAL_SERIES_ROUNDING, ROUNDING, flag_unvouched, inverse_jacobian_column_bounds, refine,
+    refine_physical,
 };
 use loops::{HarmonicGrid, full, schur_translational, translational_block};
 pub use reference::{kappa_reference, kappa_reference_model, lambda_aug_at, lambda_aug_model};
@@ -654,25 +654,30 @@ pub fn evaluate_model(
             let [xx, yy, zz, xz, yz] = series.entry_bounds();
             let n = betas.len() as f64;
             // `Lambda^E = K^T A K` is formed from `A K`, whose terms cancel
-            // when `A` is nearly singular (a heavy base share far out): its
-            // rounding is of the order of `|A| |K|^2`, `K = E_J^-1` (entries
-            // up to `(b + h) / b`, `h / r`, `1 / b`, `1 / r`); under `full`,
-            // whose `z` row and column are scaled by `1 / L`, of
-            // `|A| (k_xy + k_z / L)^2` with each column's own bound.
+            // when `A` is nearly singular (a heavy base share far out): the
+            // rounding of entry `(i, j)` is of the order of `|A| k_i k_j`,
+            // `K = E_J^-1` with the column bounds `k_xy` [1/m] and `k_z`
+            // (no unit), so every term is in kg. Under `full`, whose `z`
+            // row and column are scaled by `1 / L`, that is
+            // `|A| (k_xy + k_z / L)^2`; under `translational`, that of the
+            // `x`, `y` block, `|A| k_xy^2` (the Schur complement's
+            // amplification is carried by `schur`). Charging the block's
+            // term with the lever `|xz| / zz` too, as for independent
+            // errors, would refine every sample of a 1 cm offset, which
+            // the fast path meets to 1e-12 without it (`fast_paths`).
             let ic = crate::dynamics::InertiaCoeffs::of(p);
             let a_norm = ic.a11 + ic.hb + ic.a22 + 2.0 * ic.a33 + 2.0 * ic.rh2;
-            let k_max = inverse_jacobian_bound(p);
-            let ak = a_norm * k_max * k_max;
+            let (k_xy, k_z) = inverse_jacobian_column_bounds(p);
             let delta = match cfg.metric.condition() {
                 ConditionMetric::Translational => {
                     // The Schur complement `xx - xz^2 / zz` also carries the
                     // errors of `xz^2 / zz`, amplified where `zz` is small.
                     let schur = (xz * xz + yz * yz) / zz_min * (1.0 + zz / zz_min);
+                    let ak = a_norm * k_xy * k_xy;
                     ROUNDING * n * (xx + yy + schur + ak)
                 }
                 ConditionMetric::Full => {
                     let il = 1.0 / length;
-                    let (k_xy, k_z) = inverse_jacobian_column_bounds(p);
                     let ak_scaled = a_norm * (k_xy + k_z * il).powi(2);
                     ROUNDING * n * (xx + yy + zz * il * il + 2.0 * (xz + yz) * il + ak_scaled)
                 }
@@ -691,17 +696,19 @@ pub fn evaluate_model(
             // thesis branch: the series' entries (each bounded by the sum
             // of its coefficients' magnitudes, 8-point DFT and evaluation
             // carrying PHYSICAL_SERIES_ROUNDING of it), the cancellation
-            // inside `E_J^-T A E_J^-1` (`|A| |E_J^-1|^2`: a heavy rotor
+            // inside `E_J^-T A E_J^-1` (`|A| k_i k_j` by columns: a heavy rotor
             // reflected through a small offset), and the chassis.
             let [xx, xy, xz, yy, yz, zz] = lambda.series.entry_bounds();
             let ch = lambda.chassis;
             let a_norm: f64 = a.iter().flatten().map(|v| v.abs()).sum();
-            let k_max = inverse_jacobian_bound(p);
-            let ak = a_norm * k_max * k_max;
+            let (k_xy, k_z) = inverse_jacobian_column_bounds(p);
             let n = betas.len() as f64;
             let sr = PHYSICAL_SERIES_ROUNDING;
             let delta = match cfg.metric.condition() {
                 ConditionMetric::Translational => {
+                    // The block's entries hold the `x` and `y` columns of
+                    // `E_J^-1` only.
+                    let ak = a_norm * k_xy * k_xy;
                     ROUNDING * (n * (sr * (xx + yy + 2.0 * xy) + ak) + ch.xx.abs() + ch.yy.abs())
                 }
                 ConditionMetric::Full => {
@@ -710,7 +717,6 @@ pub fn evaluate_model(
                     let chassis = ch.xx.abs()
                         + ch.yy.abs()
                         + (ch.zz.abs() * il + 2.0 * (ch.xz.abs() + ch.yz.abs())) * il;
-                    let (k_xy, k_z) = inverse_jacobian_column_bounds(p);
                     let ak_scaled = a_norm * (k_xy + k_z * il).powi(2);
                     ROUNDING * (n * (sr * series + ak_scaled) + chassis)
                 }

@@ -14,11 +14,13 @@ use isocaster::model::{CasterParams, polar_angles};
 use isocaster::objective::{
     self, InertiaModel, Metric, ObjectiveConfig, Steering, Workspace, kappa_reference_model,
 };
+use isocaster::physical::MotorRotors;
+use isocaster::spec::PhysicalSpec;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use proptest::prelude::*;
 
 use crate::math::design;
-use crate::physical::{Rng, random_caster, random_motors, random_physical};
+use crate::physical::{Rng, random_caster, random_motors, random_physical, scaled_physical};
 
 /// Where the wheels go.
 #[derive(Clone, Copy, Debug)]
@@ -71,7 +73,7 @@ fn check(
     let vb = objective::evaluate_model(p, betas, cfg, model, &mut base);
     prop_assert_eq!(v, vb);
     prop_assert_eq!(base.kappas(), &kap[..]);
-    // The error bound of `full` also carries `|A| |E_J^-1|^2 (1 + 1/L)^2`,
+    // The error bound of `full` also carries `|A| (k_xy + k_z / L)^2`,
     // large against the matrix at the small-`b`, small-`r` corner of the
     // domain, where it refines well-conditioned samples too (by design):
     // `full` is held to the fast path by `ordinary_designs_stay_on_the_fast_path`.
@@ -355,11 +357,16 @@ fn a_small_light_base_stays_on_the_fast_path() {
 /// The fast path's error bound (`Workspace::error_bound`) bounds entries of
 /// `Lambda` [kg], so it has their units: with every mass and inertia times
 /// 4 it is exactly 4 times as large (a power of two scales every rounding
-/// exactly), in both models and under both metrics; under `full`, with
-/// every length and `L` times 2 (and so every inertia times 4), `D
-/// Lambda_aug D` is unchanged and so is the bound; and `N` wheels on the
-/// grid carry `N` times one wheel's rounding (the thesis model, whose bound
-/// has no constant part). After `evaluate_exact_model` there is none.
+/// exactly), in both models and under both metrics; with every length and
+/// `L` times `s` (and so every inertia times `s^2`), the entries in kg are
+/// unchanged and so is the bound, under either metric. `s = 8` puts `b + h`
+/// above 1 m, where the `z` column of `E_J^-1` (no unit) outgrows the `x`,
+/// `y` columns [1/m]: one bound for all columns (as the translational
+/// metric had) changes with the unit of length there, 5.5 times here. The
+/// fast path's values scale exactly too, so its accuracy, checked at
+/// `s = 1`, is the same at every `s`. `N` wheels on the grid carry `N` times one wheel's
+/// rounding (the thesis model, whose bound has no constant part). After
+/// `evaluate_exact_model` there is none.
 #[test]
 fn the_error_bound_has_the_units_of_lambda() {
     let mut rng = Rng(0xb0_0d);
@@ -371,6 +378,16 @@ fn the_error_bound_has_the_units_of_lambda() {
         assert!(ws.error_bound().is_nan());
         e
     };
+    // The physical model with its masses times `m` and lengths times `s`.
+    let scaled = |spec: &PhysicalSpec, motors: &MotorRotors, m: f64, s: f64| {
+        let mut motors = *motors;
+        motors.drive_inertia *= m * s * s;
+        motors.steer_inertia *= m * s * s;
+        InertiaModel::Physical {
+            physical: scaled_physical(spec, m, s).validate().expect("valid"),
+            motors,
+        }
+    };
     for case in 0..12 {
         let mut p = random_caster(&mut rng);
         // A base share, so that no term of the bound is zero (a mutant
@@ -378,32 +395,11 @@ fn the_error_bound_has_the_units_of_lambda() {
         p.m3 = rng.uniform(5.0, 40.0);
         let mut heavy = p;
         (heavy.m1, heavy.m2, heavy.m3) = (4.0 * p.m1, 4.0 * p.m2, 4.0 * p.m3);
-        let mut large = p;
-        (large.b, large.r, large.h, large.t, large.w) =
-            (2.0 * p.b, 2.0 * p.r, 2.0 * p.h, 2.0 * p.t, 2.0 * p.w);
-        let (mut spec, physical) = random_physical(&mut rng);
+        let (spec, physical) = random_physical(&mut rng);
         let motors = random_motors(&mut rng);
-        spec.chassis.mass *= 4.0;
-        spec.chassis.yaw_inertia *= 4.0;
-        for j in [
-            &mut spec.fork.yaw_inertia,
-            &mut spec.wheel.spin_inertia,
-            &mut spec.wheel.yaw_inertia,
-        ] {
-            *j = j.map(|v| 4.0 * v);
-        }
-        for r in &mut spec.rotors {
-            r.inertia *= 4.0;
-        }
-        let mut heavy_motors = motors;
-        heavy_motors.drive_inertia *= 4.0;
-        heavy_motors.steer_inertia *= 4.0;
         let thesis = InertiaModel::Thesis;
         let phys = InertiaModel::Physical { physical, motors };
-        let phys_heavy = InertiaModel::Physical {
-            physical: spec.validate().expect("valid"),
-            motors: heavy_motors,
-        };
+        let phys_heavy = scaled(&spec, &motors, 4.0, 1.0);
         let k = 36;
         let n = 3 + case % 3;
         let mut b = polar_angles(n);
@@ -420,9 +416,19 @@ fn the_error_bound_has_the_units_of_lambda() {
                 let ep = bound(&p, &b, &cfg, &phys);
                 assert!(ep > 0.0 && ep < 1e-8, "{ep}: {what}");
                 assert_eq!(bound(&heavy, &b, &cfg, &phys_heavy), 4.0 * ep, "{what}");
-                if metric == Metric::FULL {
-                    let cfg2 = config(metric, steering, k, Some(0.74));
-                    assert_eq!(bound(&large, &b, &cfg2, &thesis), e, "{what}");
+                for s in [2.0, 8.0] {
+                    let mut large = p;
+                    (large.b, large.r, large.h, large.t, large.w) =
+                        (s * p.b, s * p.r, s * p.h, s * p.t, s * p.w);
+                    let cfg_s = config(metric, steering, k, Some(0.37 * s));
+                    let what = format!("{what}, lengths x {s}");
+                    assert_eq!(bound(&large, &b, &cfg_s, &thesis), e, "{what}");
+                    let (mut w1, mut ws) = (Workspace::new(k), Workspace::new(k));
+                    let v1 = objective::evaluate_model(&p, &b, &cfg, &thesis, &mut w1);
+                    let vs = objective::evaluate_model(&large, &b, &cfg_s, &thesis, &mut ws);
+                    assert_eq!(v1, vs, "{what}");
+                    let phys_large = scaled(&spec, &motors, 1.0, s);
+                    assert_eq!(bound(&large, &b, &cfg_s, &phys_large), ep, "{what}");
                 }
                 if case % 2 == 0 {
                     let twice: Vec<f64> = polar_angles(2 * n);

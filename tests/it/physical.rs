@@ -77,6 +77,30 @@ pub(crate) fn random_physical(rng: &mut Rng) -> (PhysicalSpec, Bodies) {
     (spec, ph)
 }
 
+/// `spec` with every mass times `mass` and every length times `length`
+/// (every inertia times `mass length^2`; the rotors' gear coefficients have
+/// no unit).
+pub(crate) fn scaled_physical(spec: &PhysicalSpec, mass: f64, length: f64) -> PhysicalSpec {
+    let mut spec = spec.clone();
+    let j = mass * length * length;
+    spec.chassis.mass *= mass;
+    spec.chassis.yaw_inertia *= j;
+    spec.chassis.com = spec.chassis.com.map(|c| c * length);
+    spec.chassis.com_height = spec.chassis.com_height.map(|z| z * length);
+    spec.fork.com_offset = spec.fork.com_offset.map(|e| e * length);
+    for v in [
+        &mut spec.fork.yaw_inertia,
+        &mut spec.wheel.spin_inertia,
+        &mut spec.wheel.yaw_inertia,
+    ] {
+        *v = v.map(|v| v * j);
+    }
+    for r in &mut spec.rotors {
+        r.inertia *= j;
+    }
+    spec
+}
+
 pub(crate) fn random_motors(rng: &mut Rng) -> MotorRotors {
     MotorRotors {
         drive_inertia: rng.uniform(1e-5, 9e-5),

@@ -153,7 +153,7 @@ fn fast_path_agrees_with_double_double_across_the_domain() {
 /// double-double.
 #[test]
 fn physical_fast_path_agrees_with_double_double_across_scales() {
-    use crate::physical::{Rng, random_caster, random_motors, random_physical};
+    use crate::physical::{Rng, random_caster, random_motors, random_physical, scaled_physical};
     use isocaster::objective::InertiaModel;
     let mut rng = Rng(0x0dd_ba11);
     let (mut worst, mut refined, mut samples) = (0.0_f64, 0, 0);
@@ -164,21 +164,9 @@ fn physical_fast_path_agrees_with_double_double_across_scales() {
         let mut p = random_caster(&mut rng);
         (p.b, p.r, p.h, p.t, p.w) = (p.b * ls, p.r * ls, p.h * ls, p.t * ls, p.w * ls);
         (p.m1, p.m2) = (p.m1 * ms, p.m2 * ms);
-        let (mut spec, _) = random_physical(&mut rng);
-        spec.chassis.mass *= ms;
-        spec.chassis.yaw_inertia *= ms * ls * ls;
-        spec.chassis.com = spec.chassis.com.map(|c| c * ls);
-        spec.chassis.com_height = spec.chassis.com_height.map(|z| z * ls);
-        spec.fork.com_offset = spec.fork.com_offset.map(|e| e * ls);
-        for j in [
-            &mut spec.fork.yaw_inertia,
-            &mut spec.wheel.spin_inertia,
-            &mut spec.wheel.yaw_inertia,
-        ] {
-            *j = j.map(|v| v * ms * ls * ls);
-        }
+        let mut spec = scaled_physical(&random_physical(&mut rng).0, ms, ls);
         for r in &mut spec.rotors {
-            r.inertia = (r.inertia * ms * ls * ls * heavy).min(9e5);
+            r.inertia = (r.inertia * heavy).min(9e5);
         }
         if case % 2 == 0 {
             // One heavy rotor geared to the steering alone: the base gets
