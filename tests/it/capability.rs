@@ -12,13 +12,15 @@
 
 use std::f64::consts::{FRAC_PI_4, PI, SQRT_2, TAU};
 
+use isocaster::capability::assess::DesignCapability;
 use isocaster::capability::{
-    self, CapabilityWorkspace, Facets, ModelSymmetry, SampleCapability, SamplingPlan, Tipping,
-    Transmission, design, matching, section_polygon, tipping,
+    self, CapabilityValue, CapabilityWorkspace, Extreme, Facets, ModelSymmetry, SampleCapability,
+    SamplingPlan, Tipping, Transmission, design, matching, section_polygon, tipping,
 };
 use isocaster::kinematics;
 use isocaster::model::{self, CasterParams};
 use isocaster::objective::Steering;
+use isocaster::objective::{InertiaModel, ObjectiveConfig};
 use isocaster::opspace;
 use microlp::{ComparisonOp, OptimizationDirection, Problem};
 use nalgebra::{Matrix3, Vector3};
@@ -1178,63 +1180,21 @@ fn non_finite_input_gives_nan() {
 /// symmetry its model has.
 #[test]
 fn physical_model_through_the_closure() {
-    use isocaster::physical::{self, MotorRotors};
-    use isocaster::spec::{ChassisSpec, ForkSpec, PhysicalSpec, RotorSpec, WheelSpec};
-    let p = CasterParams {
-        b: 0.0199,
-        r: 0.055,
-        h: 0.2159,
-        m1: 0.05,
-        m2: 2.72,
-        ..CasterParams::thesis()
-    };
-    let spec = PhysicalSpec {
-        chassis: ChassisSpec {
-            mass: 50.8,
-            yaw_inertia: 2.1 + 4.0 * (0.022 + 5.2 * 0.2159 * 0.2159),
-            com: [0.0, 0.0],
-            com_height: Some(0.4),
-        },
-        fork: ForkSpec {
-            com_offset: Some(0.0099),
-            yaw_inertia: Some(3.32e-3),
-        },
-        wheel: WheelSpec {
-            spin_inertia: Some(4.0e-4),
-            yaw_inertia: Some(0.0),
-        },
-        rotors: vec![RotorSpec {
-            name: Some("hub".into()),
-            inertia: 4.78e-4,
-            steer: -1.0,
-            wheel: -2.0,
-            chassis: 1.0,
-        }],
-    };
-    let phys = spec.validate().expect("valid");
-    let tr = Transmission {
-        drive_ratio: 85.0 / 35.0 * 2.0,
-        drive_efficiency: 0.85,
-        coupling: 0.0,
-        drive_peak_torque: 0.9,
-        steer_ratio: 4.0,
-        steer_efficiency: 0.85,
-        steer_peak_torque: 0.6,
-    };
-    let motors = MotorRotors {
-        drive_inertia: 8.53e-5,
-        drive_ratio: tr.drive_ratio,
-        coupling: tr.coupling,
-        steer_inertia: 7.11e-5,
-        steer_ratio: tr.steer_ratio,
-        ..Default::default()
+    use isocaster::physical;
+    let (p, model, tr) = physical_base([0.0, 0.0]);
+    let InertiaModel::Physical {
+        physical: phys,
+        motors,
+    } = &model
+    else {
+        unreachable!()
     };
     let betas = model::polar_angles(4);
     let plan = SamplingPlan {
         steering: Steering::Heading,
         samples: 72,
     };
-    let lam = |phis: &[f64]| physical::lambda_aug(&p, &phys, &motors, &betas, phis);
+    let lam = |phis: &[f64]| physical::lambda_aug(&p, phys, motors, &betas, phis);
     let mut full = CapabilityWorkspace::new(72);
     let mut rot = CapabilityWorkspace::new(72);
     let v_full = design::evaluate_with(
@@ -1266,7 +1226,7 @@ fn physical_model_through_the_closure() {
     );
     // The hub's rate mixes rho_dot with theta_dot: Lambda_aug at sample -k
     // is not S Lambda_aug(k) S, so this model may only claim `Rotation`.
-    let lk = physical::lambda_aug(&p, &phys, &motors, &betas, &plan.steering_angles(&betas, 5));
+    let lk = physical::lambda_aug(&p, phys, motors, &betas, &plan.steering_angles(&betas, 5));
     let lm = physical::lambda_aug(
         &p,
         &phys,
@@ -1278,7 +1238,7 @@ fn physical_model_through_the_closure() {
     assert!((s_mat * lk * s_mat - lm).norm() > 1e-3 * lk.norm());
     let k = 7;
     let phis = plan.steering_angles(&betas, k);
-    let l = physical::lambda_aug(&p, &phys, &motors, &betas, &phis);
+    let l = physical::lambda_aug(&p, phys, motors, &betas, &phis);
     let gens = capability::generators(&l, &jinvs(&p, &betas, &phis), &tr).expect("SPD");
     let f = check_against_lp(&gens, plan.direction(k).expect("heading"), "physical");
     assert_rel(
@@ -1329,4 +1289,358 @@ fn transmission_from_sizing() {
     let mut unrated = spec.clone();
     unrated.steer.motor = None;
     assert!(Transmission::from_sizing(&unrated).is_none());
+}
+
+// ---------------------------------------------------------------------------
+// The capability as the tool uses it (`capability::assess`)
+// ---------------------------------------------------------------------------
+
+/// A TidyBot++-like physical base: a hub rotor, the chassis centre of mass
+/// at `com` and 0.4 m high.
+fn physical_base(com: [f64; 2]) -> (CasterParams, InertiaModel, Transmission) {
+    use isocaster::physical::MotorRotors;
+    use isocaster::spec::{ChassisSpec, ForkSpec, PhysicalSpec, RotorSpec, WheelSpec};
+    let p = CasterParams {
+        b: 0.0199,
+        r: 0.055,
+        h: 0.2159,
+        m1: 0.05,
+        m2: 2.72,
+        ..CasterParams::thesis()
+    };
+    let spec = PhysicalSpec {
+        chassis: ChassisSpec {
+            mass: 50.8,
+            yaw_inertia: 5.3,
+            com,
+            com_height: Some(0.4),
+        },
+        fork: ForkSpec {
+            com_offset: Some(0.0099),
+            yaw_inertia: Some(3.32e-3),
+        },
+        wheel: WheelSpec {
+            spin_inertia: Some(4.0e-4),
+            yaw_inertia: Some(1.1e-4),
+        },
+        rotors: vec![RotorSpec {
+            name: Some("hub".into()),
+            inertia: 4.78e-4,
+            steer: -1.0,
+            wheel: -2.0,
+            chassis: 1.0,
+        }],
+    };
+    let tr = Transmission {
+        drive_ratio: 85.0 / 35.0 * 2.0,
+        drive_efficiency: 0.85,
+        coupling: 0.0,
+        drive_peak_torque: 0.9,
+        steer_ratio: 4.0,
+        steer_efficiency: 0.85,
+        steer_peak_torque: 0.6,
+    };
+    let motors = MotorRotors {
+        drive_inertia: 8.53e-5,
+        drive_ratio: tr.drive_ratio,
+        coupling: tr.coupling,
+        steer_inertia: 7.11e-5,
+        steer_ratio: tr.steer_ratio,
+        ..Default::default()
+    };
+    let model = InertiaModel::Physical {
+        physical: spec.validate().expect("valid"),
+        motors,
+    };
+    (p, model, tr)
+}
+
+fn assess_config(steering: Steering, samples: usize) -> ObjectiveConfig {
+    ObjectiveConfig {
+        metric: isocaster::objective::Metric::TRANSLATIONAL,
+        steering,
+        samples,
+        w_max: 0.3,
+        w_mean: 0.7,
+        characteristic_length: None,
+    }
+}
+
+/// `assess::of_model` against the full loop of `design::evaluate_with`
+/// (no symmetry claimed) in the physical model: with the chassis centre of
+/// mass off the base centre the rotation shortcut does not hold (the
+/// tipping edges and the chassis's coupling turn with the base, the centre
+/// of mass does not), and `of_model` must not take it. Its tipping is the
+/// model's (`tipping_of`, `rest_of`), `slip_ratio` is `linear_max / (mu g)`
+/// at `linear_max`'s sample, `safe` the least of `linear_min`, `tip_over`
+/// and `mu g`. At the worst sample the section polygon
+/// (`section_of_model`) has its nearest edge at `linear_min` from the
+/// origin, in both models.
+#[test]
+fn assess_of_model_is_the_full_loop_and_its_section() {
+    use isocaster::capability::assess;
+    let (g, mu) = (9.79, 0.62);
+    let betas = model::polar_angles(4);
+    for com in [[0.031, -0.017], [0.0, 0.0]] {
+        let (p, model, tr) = physical_base(com);
+        for steering in [Steering::Heading, Steering::Common] {
+            let cfg = assess_config(steering, 36);
+            let plan = SamplingPlan::of(&cfg);
+            let what = format!("com {com:?} {steering:?}");
+            let rest = assess::rest_of(&model, g);
+            assert_eq!(rest.com, com, "{what}");
+            assert_eq!(rest.com_height, Some(0.4), "{what}");
+            let tip = assess::tipping_of(&model, g).expect("a height");
+            assert_eq!((tip.com, tip.com_height, tip.g), (com, 0.4, g), "{what}");
+            let mut ws = CapabilityWorkspace::new(36);
+            let cap = assess::of_model(&p, &betas, &cfg, &model, &tr, &rest, mu, &mut ws);
+            let InertiaModel::Physical { physical, motors } = &model else {
+                unreachable!()
+            };
+            // The full loop, no symmetry claimed (or `symmetry`).
+            let by = |symmetry, rest: &capability::AtRest, ws: &mut CapabilityWorkspace| {
+                design::evaluate_with(&p, &betas, &plan, &tr, symmetry, Some(rest), ws, |phis| {
+                    isocaster::physical::lambda_aug(&p, physical, motors, &betas, phis)
+                })
+            };
+            let mut full = CapabilityWorkspace::new(36);
+            let v = by(ModelSymmetry::None, &rest, &mut full);
+            assert_same_samples(&ws, &full, 1e-11, &what);
+            for (a, b) in ws.tip_over().iter().zip(full.tip_over()) {
+                assert_rel(*a, *b, 1e-11, &format!("{what}: tip_over"));
+            }
+            // (The shortcut meets a minimum's ties at other samples.)
+            let (t, vt) = (
+                cap.tip_over.expect("a height"),
+                v.tip_over.expect("a height"),
+            );
+            assert_rel(t.value, vt.value, 1e-11, &format!("{what}: tip_over"));
+            let lmax = cap.value.linear_max.expect("asked for");
+            assert_rel(
+                lmax.value,
+                v.linear_max.expect("asked for").value,
+                1e-11,
+                &what,
+            );
+            assert_rel(cap.slip_ratio.value, lmax.value / (mu * g), 1e-15, &what);
+            assert_eq!(cap.slip_ratio.sample, lmax.sample, "{what}");
+            let safe = cap.value.linear_min.value.min(t.value).min(mu * g);
+            assert_rel(cap.safe, safe, 1e-15, &format!("{what}: safe"));
+            if com != [0.0, 0.0] && steering == Steering::Heading {
+                // The shortcut would be wrong here, and the test can tell;
+                // a centre of mass at rest (`AtRest`, as of a payload) at
+                // the centre does not make the chassis's `Lambda` turn with
+                // the base.
+                let centred = capability::AtRest {
+                    com: [0.0, 0.0],
+                    com_height: None,
+                    g,
+                };
+                let (mut rot, mut full) =
+                    (CapabilityWorkspace::new(36), CapabilityWorkspace::new(36));
+                by(ModelSymmetry::Rotation, &centred, &mut rot);
+                by(ModelSymmetry::None, &centred, &mut full);
+                // (`linear_min` is drive-limited in the heading pattern, the
+                // same at every sample; `angular_min` is not.)
+                let apart = rot
+                    .angular_min()
+                    .iter()
+                    .zip(full.angular_min())
+                    .map(|(a, b)| rel_err(*a, *b))
+                    .fold(0.0, f64::max);
+                assert!(apart > 1e-3, "{what}: {apart}");
+                assess::of_model(&p, &betas, &cfg, &model, &tr, &centred, mu, &mut ws);
+                assert_same_samples(&ws, &full, 1e-11, &format!("{what}, centred at rest"));
+            }
+        }
+    }
+    // The section at the worst sample, in both models.
+    let (pp, phys, tr) = physical_base([0.031, -0.017]);
+    let thesis = (
+        CasterParams::thesis(),
+        InertiaModel::Thesis,
+        thesis_transmission(),
+    );
+    for (p, model, tr) in [(pp, phys, tr), thesis] {
+        let cfg = assess_config(Steering::Common, 24);
+        let rest = assess::rest_of(&model, g);
+        let mut ws = CapabilityWorkspace::new(24);
+        let cap = assess::of_model(&p, &betas, &cfg, &model, &tr, &rest, mu, &mut ws);
+        for k in [cap.value.linear_min.sample, 5] {
+            let poly = assess::section_of_model(&p, &betas, &cfg, &model, &tr, k);
+            assert!(poly.len() >= 4, "{poly:?}");
+            let m = poly.len();
+            let inradius = (0..m)
+                .map(|i| {
+                    let (a, b) = (poly[i], poly[(i + 1) % m]);
+                    (a[0] * b[1] - a[1] * b[0]) / (b[0] - a[0]).hypot(b[1] - a[1])
+                })
+                .fold(f64::INFINITY, f64::min);
+            assert_rel(inradius, ws.linear_min()[k], 1e-9, "section inradius");
+        }
+    }
+    // The thesis's model has no centre-of-mass height: no tipping.
+    assert!(assess::tipping_of(&InertiaModel::Thesis, g).is_none());
+    let rest = assess::rest_of(&InertiaModel::Thesis, g);
+    assert_eq!((rest.com, rest.com_height, rest.g), ([0.0, 0.0], None, g));
+}
+
+fn extreme(value: f64, sample: usize) -> Extreme {
+    Extreme { value, sample }
+}
+
+fn capability_of(v: [f64; 8], s: usize) -> DesignCapability {
+    let value = CapabilityValue {
+        linear_min: extreme(v[0], s),
+        angular_min: extreme(v[1], s),
+        linear_along: Some(extreme(v[2], s)),
+        linear_max: Some(extreme(v[3], s)),
+        tip_over: Some(extreme(v[4], s)),
+        tip_ratio: Some(extreme(v[5], s)),
+    };
+    DesignCapability {
+        value,
+        tip_over: value.tip_over,
+        slip_ratio: extreme(v[6], s),
+        safe: v[7],
+    }
+}
+
+/// SPEC 11.4's worst over load cases: the smaller of the minima, the larger
+/// of the maxima, the first on a tie, a NaN over any number (on either
+/// side), and a value that only one side has.
+#[test]
+fn assess_worst_of_two_capabilities() {
+    let a = capability_of([3.1, 7.3, 2.9, 4.4, 5.2, 0.61, 0.71, 2.8], 1);
+    let b = capability_of([2.7, 8.1, 3.3, 4.9, 4.6, 0.55, 0.83, 2.6], 2);
+    let want = |w: &DesignCapability| {
+        let v = &w.value;
+        (
+            (v.linear_min, v.angular_min, v.linear_along),
+            (v.linear_max, v.tip_over, v.tip_ratio),
+            (w.tip_over, w.slip_ratio, w.safe),
+        )
+    };
+    let expected = (
+        (extreme(2.7, 2), extreme(7.3, 1), Some(extreme(2.9, 1))),
+        (
+            Some(extreme(4.9, 2)),
+            Some(extreme(4.6, 2)),
+            Some(extreme(0.61, 1)),
+        ),
+        (Some(extreme(4.6, 2)), extreme(0.83, 2), 2.6),
+    );
+    assert_eq!(want(&a.worst(&b)), expected);
+    assert_eq!(want(&b.worst(&a)), expected);
+    // A tie keeps the first's sample.
+    let tie = capability_of([3.1, 7.3, 2.9, 4.4, 5.2, 0.61, 0.71, 2.8], 4);
+    let w = a.worst(&tie);
+    assert_eq!(w.value.linear_min.sample, 1);
+    assert_eq!(w.value.tip_ratio.map(|e| e.sample), Some(1));
+    assert_eq!(w.slip_ratio.sample, 1);
+    let w = tie.worst(&a);
+    assert_eq!(w.value.linear_min.sample, 4);
+    assert_eq!(w.slip_ratio.sample, 4);
+    // A NaN is the worst, on either side.
+    let nan = capability_of([f64::NAN; 8], 3);
+    for w in [a.worst(&nan), nan.worst(&a)] {
+        assert!(w.value.linear_min.value.is_nan() && w.value.linear_min.sample == 3);
+        assert!(w.value.angular_min.value.is_nan());
+        assert!(w.value.linear_max.expect("both").value.is_nan());
+        assert!(w.value.tip_ratio.expect("both").value.is_nan());
+        assert!(w.slip_ratio.value.is_nan() && w.slip_ratio.sample == 3);
+        assert!(w.safe.is_nan());
+    }
+    // One side without a value: the other's.
+    let mut none = b;
+    (
+        none.value.linear_along,
+        none.value.tip_over,
+        none.value.tip_ratio,
+    ) = (None, None, None);
+    none.value.linear_max = None;
+    for w in [a.worst(&none), none.worst(&a)] {
+        assert_eq!(w.value.linear_along, Some(extreme(2.9, 1)));
+        assert_eq!(w.value.linear_max, Some(extreme(4.4, 1)));
+        assert_eq!(w.value.tip_over, Some(extreme(5.2, 1)));
+        assert_eq!(w.value.tip_ratio, Some(extreme(0.61, 1)));
+    }
+    let w = none.worst(&none);
+    assert_eq!(
+        (w.value.tip_over, w.tip_over, w.value.linear_max),
+        (None, None, None)
+    );
+}
+
+/// Which limits need the capability, and the `g` values they write: every
+/// capability constraint from its value and limit, none without a
+/// transmission, `kappa_max` always (NaN stays NaN).
+#[test]
+fn assess_constraints_from_their_values() {
+    use isocaster::capability::assess::{self, SampledLimits};
+    use isocaster::constraint::{ConstraintKind as K, Constraints};
+    assert!(!SampledLimits::default().need_capability());
+    let kappa_only = SampledLimits {
+        kappa_max: Some(1.2),
+        ..SampledLimits::default()
+    };
+    assert!(!kappa_only.need_capability());
+    for one in [
+        SampledLimits {
+            acceleration_min: Some(1.5),
+            ..SampledLimits::default()
+        },
+        SampledLimits {
+            angular_acceleration_min: Some(2.5),
+            ..SampledLimits::default()
+        },
+        SampledLimits {
+            motors_cannot_tip: true,
+            ..SampledLimits::default()
+        },
+        SampledLimits {
+            motors_cannot_slip: true,
+            ..SampledLimits::default()
+        },
+    ] {
+        assert!(one.need_capability(), "{one:?}");
+    }
+    let all = SampledLimits {
+        acceleration_min: Some(1.5),
+        angular_acceleration_min: Some(2.5),
+        kappa_max: Some(1.25),
+        motors_cannot_tip: true,
+        motors_cannot_slip: true,
+    };
+    let cap = capability_of([3.0, 2.0, 2.9, 4.4, 1.2, 1.6, 0.75, 1.2], 1);
+    let mut c = Constraints::new();
+    assess::constraints_into(&mut c, &all, Some(&cap), 1.5);
+    let close = |k: K, want: f64| {
+        let g = c.get(k).expect("set");
+        assert!((g - want).abs() <= 1e-15, "{k:?}: {g} vs {want}");
+    };
+    close(K::Acceleration, 1.5 / 3.0 - 1.0);
+    close(K::TipOver, 1.5 / 1.2 - 1.0);
+    close(K::AngularAcceleration, 2.5 / 2.0 - 1.0);
+    close(K::MotorsTip, 1.6 - 1.0);
+    close(K::MotorsSlip, 0.75 - 1.0);
+    close(K::KappaMax, 1.5 / 1.25 - 1.0);
+    assert_eq!(c.len(), 6);
+    // No transmission: only `kappa_max`, NaN when the objective was.
+    let mut c = Constraints::new();
+    assess::constraints_into(&mut c, &all, None, f64::NAN);
+    assert_eq!(c.len(), 1);
+    assert!(c.get(K::KappaMax).expect("set").is_nan());
+    // A value at or below zero cannot meet a lower bound; without a
+    // tipping value neither `tip_over` nor `motors_tip` is met.
+    let mut stuck = cap;
+    stuck.value.linear_min.value = -0.0;
+    stuck.value.angular_min.value = -2.0;
+    (stuck.tip_over, stuck.value.tip_over, stuck.value.tip_ratio) = (None, None, None);
+    let mut c = Constraints::new();
+    assess::constraints_into(&mut c, &all, Some(&stuck), 1.5);
+    assert_eq!(c.get(K::Acceleration), Some(f64::INFINITY));
+    assert_eq!(c.get(K::AngularAcceleration), Some(f64::INFINITY));
+    assert_eq!(c.get(K::TipOver), None);
+    assert!(c.get(K::MotorsTip).expect("set").is_nan());
 }
