@@ -1227,13 +1227,7 @@ fn physical_model_through_the_closure() {
     // The hub's rate mixes rho_dot with theta_dot: Lambda_aug at sample -k
     // is not S Lambda_aug(k) S, so this model may only claim `Rotation`.
     let lk = physical::lambda_aug(&p, phys, motors, &betas, &plan.steering_angles(&betas, 5));
-    let lm = physical::lambda_aug(
-        &p,
-        &phys,
-        &motors,
-        &betas,
-        &plan.steering_angles(&betas, 67),
-    );
+    let lm = physical::lambda_aug(&p, phys, motors, &betas, &plan.steering_angles(&betas, 67));
     let s_mat = Matrix3::from_diagonal(&Vector3::new(1.0, -1.0, -1.0));
     assert!((s_mat * lk * s_mat - lm).norm() > 1e-3 * lk.norm());
     let k = 7;
