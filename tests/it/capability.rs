@@ -1638,3 +1638,58 @@ fn assess_constraints_from_their_values() {
     assert_eq!(c.get(K::TipOver), None);
     assert!(c.get(K::MotorsTip).expect("set").is_nan());
 }
+
+/// The heading path's test for generators that do not span is free of
+/// units: with both peak torques times `k = 2^-30, 1, 2^30` every value is
+/// `k` times as large (and a zero stays zero). Also at its edges: a steering
+/// torque `1e-14` of the drive's (`|p x q|` below `SPAN_EPS` of the scale
+/// squared: no lateral acceleration, every value 0) and `1e-9` of it (a
+/// weak but spanning base), a single wheel (every wheel alike: the spread
+/// sums are 0 and the zonotope is flat), and no torque (scale 0). A
+/// threshold of another power of the scale moves with `k`.
+#[test]
+fn heading_span_test_is_free_of_units() {
+    let p = CasterParams::thesis();
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: 24,
+    };
+    let values = |betas: &[f64], tr: &Transmission| {
+        let mut ws = CapabilityWorkspace::new(24);
+        design::evaluate_thesis(&p, betas, &plan, tr, None, &mut ws);
+        let along = ws.linear_along().expect("heading").to_vec();
+        [ws.linear_min().to_vec(), ws.angular_min().to_vec(), along]
+    };
+    let weak = |ratio: f64| Transmission {
+        steer_peak_torque: ratio * thesis_transmission().drive_peak_torque,
+        ..thesis_transmission()
+    };
+    let cases = [
+        (model::polar_angles(4), weak(1e-14), false),
+        (model::polar_angles(4), weak(1e-9), true),
+        (vec![0.7], thesis_transmission(), false),
+        // No torque at all: nothing spans, not even at the threshold 0.
+        (
+            model::polar_angles(4),
+            thesis_transmission().with_torques_scaled(0.0),
+            false,
+        ),
+    ];
+    for (betas, tr, spans) in cases {
+        let one = values(&betas, &tr);
+        let what = format!("{} wheels, steering {}", betas.len(), tr.steer_peak_torque);
+        for v in one.iter().flatten() {
+            assert!(if spans { *v > 0.0 } else { *v == 0.0 }, "{what}: {v}");
+        }
+        for k in [2f64.powi(-30), 2f64.powi(30)] {
+            let scaled = values(&betas, &tr.with_torques_scaled(k));
+            for (a, b) in scaled.iter().flatten().zip(one.iter().flatten()) {
+                assert!(
+                    (a - k * b).abs() <= 1e-12 * (k * b).abs(),
+                    "{what}, torques x {k}: {a} vs {}",
+                    k * b
+                );
+            }
+        }
+    }
+}
