@@ -482,6 +482,65 @@ fn zonogon_max_norm_against_corners() {
     assert!(rel(rest::zonogon_max_norm(&[[0.3, 0.4], [-0.6, -0.8]]), 1.5) < 1e-15);
 }
 
+/// `zonogon_max_norm` against an independent route for any number of
+/// generators: every vertex of the zonogon is `sum_j sign(g_j . u) g_j` for
+/// a direction `u` between two consecutive normals of the generators, so
+/// the largest `|v|` over those `2 G` directions is the answer (`O(G^2)`, no
+/// sorting). Beyond 32 generators (off the stack), and with generators on
+/// both sides of the `x` axis, where turning them into the upper half-plane
+/// must put `(1, 0)` and `(-1, 0)` on one side.
+#[test]
+fn zonogon_max_norm_of_many_generators() {
+    let by_directions = |g: &[[f64; 2]]| {
+        let mut normals: Vec<f64> = g
+            .iter()
+            .filter(|a| a[0] != 0.0 || a[1] != 0.0)
+            .flat_map(|a| {
+                let t = a[1].atan2(a[0]) + std::f64::consts::FRAC_PI_2;
+                [t, t + std::f64::consts::PI]
+            })
+            .map(|t| t.rem_euclid(std::f64::consts::TAU))
+            .collect();
+        normals.sort_by(f64::total_cmp);
+        let m = normals.len();
+        (0..m)
+            .map(|i| {
+                let next = if i + 1 < m {
+                    normals[i + 1]
+                } else {
+                    normals[0] + std::f64::consts::TAU
+                };
+                let t = 0.5 * (normals[i] + next);
+                let u = [t.cos(), t.sin()];
+                let mut v = [0.0, 0.0];
+                for a in g {
+                    let s = (a[0] * u[0] + a[1] * u[1]).signum();
+                    v[0] += s * a[0];
+                    v[1] += s * a[1];
+                }
+                v[0].hypot(v[1])
+            })
+            .fold(0.0, f64::max)
+    };
+    let mut rng = Rng(0x2a_7e57);
+    for n in [5, 31, 32, 33, 40, 70] {
+        let g: Vec<[f64; 2]> = (0..n)
+            .map(|_| [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)])
+            .collect();
+        let (got, want) = (rest::zonogon_max_norm(&g), by_directions(&g));
+        assert!(rel(got, want) < 1e-12, "{n} generators: {got} vs {want}");
+    }
+    // On the `x` axis, both ways, with others above and below it.
+    for g in [
+        vec![[1.3, 0.0], [-2.1, 0.0], [0.5, 1.7]],
+        vec![[-2.1, 0.0], [0.7, -1.1], [1.3, 0.0], [0.4, 0.9]],
+        vec![[2.0, 0.0], [-0.3, 0.0], [0.0, 0.0], [-1.2, 0.8], [0.6, -0.2]],
+    ] {
+        let (got, want) = (rest::zonogon_max_norm(&g), by_directions(&g));
+        assert!(rel(got, want) < 1e-12, "{g:?}: {got} vs {want}");
+    }
+}
+
 /// `slip_ratio` and `safe` as SPEC 11.3 defines them.
 #[test]
 fn slip_ratio_and_safe() {
