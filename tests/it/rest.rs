@@ -534,7 +534,13 @@ fn zonogon_max_norm_of_many_generators() {
     for g in [
         vec![[1.3, 0.0], [-2.1, 0.0], [0.5, 1.7]],
         vec![[-2.1, 0.0], [0.7, -1.1], [1.3, 0.0], [0.4, 0.9]],
-        vec![[2.0, 0.0], [-0.3, 0.0], [0.0, 0.0], [-1.2, 0.8], [0.6, -0.2]],
+        vec![
+            [2.0, 0.0],
+            [-0.3, 0.0],
+            [0.0, 0.0],
+            [-1.2, 0.8],
+            [0.6, -0.2],
+        ],
     ] {
         let (got, want) = (rest::zonogon_max_norm(&g), by_directions(&g));
         assert!(rel(got, want) < 1e-12, "{g:?}: {got} vs {want}");
