@@ -48,8 +48,8 @@ pub fn com_acceleration(a: [f64; 3], c: [f64; 2]) -> [f64; 2] {
 /// `-S + 2 (g_(1) + .. + g_(k))`, `k = 0 .. G` (`S` their sum) and the others
 /// their negatives: the largest `|v|` is the largest of these. `O(G log G)`
 /// with no trigonometry (angles compared by cross products), allocation free
-/// up to 32 generators. 0 without a non-zero generator; NaN when a generator
-/// is not finite.
+/// up to 32 generators. Zero generators are left out. 0 without a non-zero
+/// generator; NaN when a generator is not finite.
 #[must_use]
 pub fn zonogon_max_norm(g: &[[f64; 2]]) -> f64 {
     if g.iter().flatten().any(|v| !v.is_finite()) {
@@ -64,18 +64,25 @@ pub fn zonogon_max_norm(g: &[[f64; 2]]) -> f64 {
         &mut heap
     };
     let mut sum = [0.0, 0.0];
-    for (o, v) in buf.iter_mut().zip(g) {
+    let mut len = 0;
+    // A zero generator adds nothing, and it would compare equal to every
+    // other in the sort below (its cross products are 0), which stops an
+    // insertion sort from moving a generator past it: it is left out.
+    for v in g.iter().filter(|v| v[0] != 0.0 || v[1] != 0.0) {
         // Into the upper half-plane: angle in [0, pi).
-        *o = if v[1] < 0.0 || (v[1] == 0.0 && v[0] < 0.0) {
+        let o = if v[1] < 0.0 || (v[1] == 0.0 && v[0] < 0.0) {
             [-v[0], -v[1]]
         } else {
             *v
         };
+        buf[len] = o;
+        len += 1;
         sum[0] += o[0];
         sum[1] += o[1];
     }
-    // Insertion sort by angle: a before b when a x b > 0 (a valid order in a
-    // half-plane; parallel generators compare equal).
+    let buf = &mut buf[..len];
+    // Insertion sort by angle: a before b when a x b > 0 (a strict weak
+    // order of non-zero vectors in a half-plane; parallel ones compare equal).
     for i in 1..buf.len() {
         let x = buf[i];
         let mut j = i;

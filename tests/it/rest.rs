@@ -486,9 +486,9 @@ fn zonogon_max_norm_against_corners() {
 /// generators: every vertex of the zonogon is `sum_j sign(g_j . u) g_j` for
 /// a direction `u` between two consecutive normals of the generators, so
 /// the largest `|v|` over those `2 G` directions is the answer (`O(G^2)`, no
-/// sorting). Beyond 32 generators (off the stack), and with generators on
+/// sorting). Beyond 32 generators (off the stack), with generators on
 /// both sides of the `x` axis, where turning them into the upper half-plane
-/// must put `(1, 0)` and `(-1, 0)` on one side.
+/// must put `(1, 0)` and `(-1, 0)` on one side, and with zero generators.
 #[test]
 fn zonogon_max_norm_of_many_generators() {
     let by_directions = |g: &[[f64; 2]]| {
@@ -524,14 +524,37 @@ fn zonogon_max_norm_of_many_generators() {
     };
     let mut rng = Rng(0x2a_7e57);
     for n in [5, 31, 32, 33, 40, 70] {
-        let g: Vec<[f64; 2]> = (0..n)
+        let mut g: Vec<[f64; 2]> = (0..n)
             .map(|_| [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)])
             .collect();
+        if n % 2 == 1 {
+            // Zero generators among the others.
+            g[1] = [0.0, 0.0];
+            g[n / 2] = [-0.0, 0.0];
+        }
         let (got, want) = (rest::zonogon_max_norm(&g), by_directions(&g));
         assert!(rel(got, want) < 1e-12, "{n} generators: {got} vs {want}");
     }
-    // On the `x` axis, both ways, with others above and below it.
+    // On the `x` axis, both ways, with others above and below it; zero
+    // generators before others (a zero one compares equal to every other
+    // by cross products, and stopped the sort there: 4.95 for 8.33).
     for g in [
+        vec![
+            [-1.9, 0.0],
+            [2.3, 0.0],
+            [-0.2, 1.2],
+            [-1.7, 1.5],
+            [2.4, 1.2],
+        ],
+        vec![[-2.0, 0.0], [0.0, 0.0], [2.5, 0.7], [0.5, -1.2]],
+        vec![
+            [2.4, -0.0],
+            [-2.1, 1.5],
+            [0.0, 0.0],
+            [-2.0, 0.0],
+            [-1.1, 1.9],
+            [-0.0, 0.0],
+        ],
         vec![[1.3, 0.0], [-2.1, 0.0], [0.5, 1.7]],
         vec![[-2.1, 0.0], [0.7, -1.1], [1.3, 0.0], [0.4, 0.9]],
         vec![
