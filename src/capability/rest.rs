@@ -92,6 +92,7 @@ pub fn zonogon_max_norm(g: &[[f64; 2]]) -> f64 {
         }
         buf[j] = x;
     }
+    // The walk from `-S` ends at `S`, of the same norm.
     let mut v = [-sum[0], -sum[1]];
     let mut best = v[0] * v[0] + v[1] * v[1];
     for a in buf.iter() {

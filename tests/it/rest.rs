@@ -570,6 +570,32 @@ fn zonogon_max_norm_of_many_generators() {
     }
 }
 
+/// `tip_values` by hand on a 0.6 m x 0.4 m contact rectangle: `a_tip = g
+/// min_e d_e / z_c` and `tip_ratio = max_e sum_j |m_e . g_j| z_c / (g d_e)`
+/// (here the right edge's, 2.0 / 0.15, over the bottom's 1.9 / 0.15); with
+/// the centre of mass outside (0.2 m beyond the right edge) or a hull with
+/// no inside (a segment), `a_tip = g d / z_c` with the signed distance
+/// `d < 0` and an infinite ratio; a NaN generator makes the ratio NaN.
+#[test]
+fn tip_values_by_hand() {
+    let (z_c, g) = (0.45, 9.79);
+    let hull = [[-0.3, -0.2], [0.3, -0.2], [0.3, 0.2], [-0.3, 0.2]];
+    let gens = [[1.2, 0.4], [-0.3, 0.9], [0.5, -0.6]];
+    let (a_tip, ratio) = rest::tip_values(&hull, &gens, [0.15, -0.05], z_c, g);
+    assert!(rel(a_tip, g * 0.15 / z_c) < 1e-14, "{a_tip}");
+    assert!(rel(ratio, 2.0 / 0.15 * z_c / g) < 1e-14, "{ratio}");
+    let (a_tip, ratio) = rest::tip_values(&hull, &gens, [0.5, 0.0], z_c, g);
+    assert!(rel(a_tip, -g * 0.2 / z_c) < 1e-14, "{a_tip}");
+    assert_eq!(ratio, f64::INFINITY);
+    let segment = [[-0.3, 0.0], [0.3, 0.0]];
+    let (a_tip, ratio) = rest::tip_values(&segment, &gens, [0.1, 0.1], z_c, g);
+    assert!(rel(a_tip, -g * 0.1 / z_c) < 1e-14, "{a_tip}");
+    assert_eq!(ratio, f64::INFINITY);
+    let nan = [[1.2, 0.4], [f64::NAN, 0.9]];
+    let (a_tip, ratio) = rest::tip_values(&hull, &nan, [0.15, -0.05], z_c, g);
+    assert!(rel(a_tip, g * 0.15 / z_c) < 1e-14 && ratio.is_nan());
+}
+
 /// `slip_ratio` and `safe` as SPEC 11.3 defines them.
 #[test]
 fn slip_ratio_and_safe() {
