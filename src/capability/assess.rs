@@ -315,13 +315,12 @@ pub fn objective_of(
         Metric::Acceleration(AccelerationMetric::Angular) => ws.angular_min(),
         Metric::Condition(_) => return None,
     };
-    let (max, mean, worst) = crate::objective::max_mean_worst(values.iter().map(|&a| {
-        if a.is_nan() || a <= 0.0 {
-            f64::INFINITY
-        } else {
-            1.0 / a
-        }
-    }));
+    // Not positive (NaN included): infinite.
+    let (max, mean, worst) = crate::objective::max_mean_worst(
+        values
+            .iter()
+            .map(|&a| if a > 0.0 { 1.0 / a } else { f64::INFINITY }),
+    );
     Some(AccelerationObjective {
         inverse_max: max,
         inverse_mean: mean,

@@ -1693,3 +1693,86 @@ fn heading_span_test_is_free_of_units() {
         }
     }
 }
+
+/// An acceleration metric's objective (SPEC 8): `1 / a_k` weighted as
+/// `kappa` is, its maximum's sample the worst; a sample that cannot
+/// accelerate (no torque: `a_k = 0`) or NaN (a singular `Lambda_aug`)
+/// makes it infinite, and a condition-number metric has none.
+#[test]
+fn assess_objective_of_acceleration_metrics() {
+    use isocaster::capability::assess;
+    use isocaster::objective::{AccelerationMetric, Metric};
+    let p = CasterParams::thesis();
+    let betas = [0.0, 2.2, 4.0];
+    let tr = thesis_transmission();
+    let rest = assess::rest_of(&InertiaModel::Thesis, 9.81);
+    for (metric, pick) in [
+        (AccelerationMetric::Linear, 0),
+        (AccelerationMetric::Angular, 1),
+    ] {
+        let cfg = ObjectiveConfig {
+            metric: Metric::Acceleration(metric),
+            ..assess_config(Steering::Common, 12)
+        };
+        let mut ws = CapabilityWorkspace::new(12);
+        assess::of_model(
+            &p,
+            &betas,
+            &cfg,
+            &InertiaModel::Thesis,
+            &tr,
+            &rest,
+            0.8,
+            &mut ws,
+        );
+        let a = [ws.linear_min(), ws.angular_min()][pick].to_vec();
+        let inv: Vec<f64> = a.iter().map(|v| 1.0 / v).collect();
+        let max = inv.iter().copied().fold(0.0, f64::max);
+        let mean = inv.iter().sum::<f64>() / 12.0;
+        let o = assess::objective_of(&cfg, &ws).expect("an acceleration metric");
+        assert_rel(o.inverse_max, max, 1e-15, "max");
+        assert_rel(o.inverse_mean, mean, 1e-15, "mean");
+        assert_rel(o.objective, 0.3 * max + 0.7 * mean, 1e-15, "objective");
+        assert_eq!(inv[o.worst_sample], max);
+        assert!(
+            inv.iter().filter(|&&v| v != max).count() > 0,
+            "{metric:?} varies"
+        );
+        let mut none = CapabilityWorkspace::new(12);
+        let zero = tr.with_torques_scaled(0.0);
+        assess::of_model(
+            &p,
+            &betas,
+            &cfg,
+            &InertiaModel::Thesis,
+            &zero,
+            &rest,
+            0.8,
+            &mut none,
+        );
+        let o = assess::objective_of(&cfg, &none).expect("an acceleration metric");
+        assert_eq!(
+            (o.inverse_max, o.inverse_mean),
+            (f64::INFINITY, f64::INFINITY)
+        );
+        let plan = SamplingPlan::of(&cfg);
+        design::evaluate_with(
+            &p,
+            &betas,
+            &plan,
+            &tr,
+            ModelSymmetry::None,
+            None,
+            &mut none,
+            |_| Matrix3::zeros(),
+        );
+        assert!(none.linear_min().iter().all(|v| v.is_nan()));
+        let o = assess::objective_of(&cfg, &none).expect("an acceleration metric");
+        assert_eq!(
+            (o.inverse_max, o.inverse_mean),
+            (f64::INFINITY, f64::INFINITY)
+        );
+    }
+    let cfg = assess_config(Steering::Common, 12);
+    assert!(assess::objective_of(&cfg, &CapabilityWorkspace::new(12)).is_none());
+}
