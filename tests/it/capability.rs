@@ -1776,3 +1776,53 @@ fn assess_objective_of_acceleration_metrics() {
     let cfg = assess_config(Steering::Common, 12);
     assert!(assess::objective_of(&cfg, &CapabilityWorkspace::new(12)).is_none());
 }
+
+/// A section that reaches the zonotope's extent `sum |a_x|` (or
+/// `sum |a_y|`): the vertex `sum sign(a_jx) a_j` has `theta_ddot = 0`
+/// when the generators' `z` cancel there, so the polygon must not be
+/// clipped by the box it starts from; it is the rectangle by hand, and no
+/// two of its vertices (cyclically) are the same point, though the box's
+/// edges and the faces' lines meet there.
+#[test]
+fn section_polygon_reaching_the_box() {
+    let cases = [
+        // x: (+-1, +-0.3, +-0.5) pairs cancel in z; the third is free.
+        (
+            vec![
+                Vector3::new(1.0, 0.3, 0.5),
+                Vector3::new(1.0, -0.3, -0.5),
+                Vector3::new(0.0, 1.0, 0.2),
+            ],
+            2.0,
+        ),
+        (
+            vec![
+                Vector3::new(0.3, 1.0, 0.5),
+                Vector3::new(-0.3, 1.0, -0.5),
+                Vector3::new(1.0, 0.0, 0.2),
+            ],
+            2.0,
+        ),
+    ];
+    for (i, (gens, reach)) in cases.iter().enumerate() {
+        let poly = section_polygon(gens);
+        let (xmax, ymax) = poly.iter().fold((0.0f64, 0.0f64), |(x, y), v| {
+            (x.max(v[0].abs()), y.max(v[1].abs()))
+        });
+        let extent = if i == 0 { xmax } else { ymax };
+        assert_rel(extent, *reach, 1e-12, "the section reaches sum |a|");
+        // Every vertex is reached by the LP, and no two are one point.
+        let m = poly.len();
+        assert!(m >= 4, "{poly:?}");
+        for k in 0..m {
+            let (a, b) = (poly[k], poly[(k + 1) % m]);
+            assert!(
+                (a[0] - b[0]).hypot(a[1] - b[1]) > 1e-9,
+                "repeated {k}: {poly:?}"
+            );
+            let r = a[0].hypot(a[1]);
+            let lp = lp_reach(gens, [a[0] / r, a[1] / r, 0.0]);
+            assert_rel(lp, r, 1e-9, "vertex on the boundary");
+        }
+    }
+}
