@@ -1826,3 +1826,39 @@ fn section_polygon_reaching_the_box() {
         }
     }
 }
+
+/// Polar bases at 48 angles, steered by heading and in common, with and
+/// without coupling: faces of the zonotope meet at the section's vertices
+/// (three lines through a point), where clipping leaves a vertex twice; the
+/// polygon keeps each once, the first and the last included.
+#[test]
+fn section_polygon_has_no_repeated_vertex() {
+    let p = CasterParams::thesis();
+    for n in [2usize, 3, 4, 6] {
+        for coupling in [0.0, 0.9] {
+            let tr = Transmission {
+                coupling,
+                ..thesis_transmission()
+            };
+            let betas = model::polar_angles(n);
+            for i in 0..48 {
+                let a = f64::from(i) * TAU / 48.0;
+                for heading in [true, false] {
+                    let phis: Vec<f64> = betas
+                        .iter()
+                        .map(|b| if heading { a - b } else { a })
+                        .collect();
+                    let poly = section_polygon(&thesis_generators(&p, &betas, &phis, &tr));
+                    let m = poly.len();
+                    assert!(m >= 4, "{n} wheels at {a}: {poly:?}");
+                    let scale = poly.iter().map(|v| v[0].hypot(v[1])).fold(0.0, f64::max);
+                    for k in 0..m {
+                        let (x, y) = (poly[k], poly[(k + 1) % m]);
+                        let gap = (x[0] - y[0]).hypot(x[1] - y[1]);
+                        assert!(gap > 1e-9 * scale, "{n} wheels at {a}: {k} repeated");
+                    }
+                }
+            }
+        }
+    }
+}
