@@ -249,7 +249,7 @@ pub fn faces(gens: &[Vector3<f64>]) -> impl Iterator<Item = (usize, usize, Vecto
 }
 
 /// The bounds of SPEC 8 computed literally from the generators, with the
-/// minimising faces: for every pair `(j, l)` with `n = a_j x a_l` not
+/// minimising faces (at a tie the first in pair order): for every pair `(j, l)` with `n = a_j x a_l` not
 /// parallel to rounding ([`PARALLEL_EPS`]), `d_jl = sum_m |n . a_m|`, and the
 /// minima of `d_jl / |(n_x, n_y)|`, `d_jl / |n_z|` and, with `direction = Some(u)`,
 /// `d_jl / |n . (u_x, u_y, 0)|` (zero denominators skipped). Zero for all when

@@ -444,6 +444,88 @@ fn non_spanning_generators_give_zero() {
     assert_eq!(v.angular_min.value, 0.0);
 }
 
+/// `facets` reports the first minimising face in pair order (SPEC 8's
+/// faces `(0, 1), (0, 2), ...`): a box of generators `(2, 0, 0)`,
+/// `(0, 2, 0)`, `(0, 0, 3)` has the faces `(0, 2)` and `(1, 2)` at the
+/// same `linear_min` 2 and only `(0, 1)` bounding the rotation, 3.
+#[test]
+fn facets_report_the_first_minimising_face() {
+    let gens = [
+        Vector3::new(2.0, 0.0, 0.0),
+        Vector3::new(0.0, 2.0, 0.0),
+        Vector3::new(0.0, 0.0, 3.0),
+    ];
+    let f = capability::facets(&gens, Some([0.6, 0.8]));
+    assert_eq!((f.linear.value, f.linear.pair), (2.0, Some((0, 2))));
+    assert_eq!(f.linear.normal, Vector3::new(0.0, -6.0, 0.0));
+    assert_eq!((f.angular.value, f.angular.pair), (3.0, Some((0, 1))));
+    // Along (0.6, 0.8): the face (1, 2) (normal along x) gives 2 / 0.6, the
+    // face (0, 2) (along y) 2 / 0.8, the smaller.
+    let along = f.along.expect("direction");
+    assert_eq!(along.pair, Some((0, 2)));
+    assert!((along.value - 2.0 / 0.8).abs() <= 1e-15);
+}
+
+/// The span test of the generators is free of units (SPEC 8: `d_jl` against
+/// `SPAN_EPS max |a|^3`, both cubic in the generators): three generators,
+/// two in the plane and one lifted by `t`, so that every `d_jl` is
+/// `|det| = 3.81 t`, at 4 and at 1/4 of the threshold. Scaled by
+/// `k = 2^-30, 2^30` they span or not as before, in the literal test
+/// (`spans`, `facets`) and in the fast one (`sample_from_generators`), and
+/// every value is `k` times as large. A threshold of another power of
+/// `max |a|` moves with `k`.
+#[test]
+fn span_test_of_the_generators_is_free_of_units() {
+    let (a0, a1): ([f64; 2], [f64; 2]) = ([1.5, 0.2], [-0.3, 2.5]);
+    let det = a0[0] * a1[1] - a0[1] * a1[0];
+    let amax = (a1[0] * a1[0] + a1[1] * a1[1]).sqrt();
+    for (times, spans) in [(4.0, true), (0.25, false)] {
+        let t = times * capability::SPAN_EPS * amax.powi(3) / det;
+        let one = [
+            Vector3::new(a0[0], a0[1], 0.0),
+            Vector3::new(a1[0], a1[1], 0.0),
+            Vector3::new(0.7, 0.9, t),
+        ];
+        let values = |k: f64| {
+            let gens: Vec<Vector3<f64>> = one.iter().map(|a| a * k).collect();
+            let f = capability::facets(&gens, Some([0.6, 0.8]));
+            let s = capability::sample_from_generators(&as_arrays(&gens), Some([0.6, 0.8]));
+            assert_eq!(
+                capability::spans(&gens),
+                spans,
+                "x {k}, {times} of the threshold"
+            );
+            let v = [
+                f.linear.value,
+                f.angular.value,
+                f.along.expect("direction").value,
+            ];
+            let w = [
+                s.linear_min,
+                s.angular_min,
+                s.linear_along.expect("direction"),
+            ];
+            for (a, b) in v.iter().zip(&w) {
+                assert!((a - b).abs() <= 1e-9 * a.abs(), "x {k}: {a} vs {b}");
+            }
+            v
+        };
+        let base = values(1.0);
+        for v in base {
+            assert!(if spans { v > 0.0 } else { v == 0.0 }, "{times}: {v}");
+        }
+        for k in [2f64.powi(-30), 2f64.powi(30)] {
+            for (a, b) in values(k).iter().zip(base) {
+                assert!(
+                    (a - k * b).abs() <= 1e-12 * (k * b).abs(),
+                    "x {k}: {a} vs {}",
+                    k * b
+                );
+            }
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------
 // Design level: the fast thesis path and the symmetry shortcuts
 // ---------------------------------------------------------------------------
