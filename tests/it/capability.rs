@@ -469,58 +469,72 @@ fn facets_report_the_first_minimising_face() {
 /// The span test of the generators is free of units (SPEC 8: `d_jl` against
 /// `SPAN_EPS max |a|^3`, both cubic in the generators): three generators,
 /// two in the plane and one lifted by `t`, so that every `d_jl` is
-/// `|det| = 3.81 t`, at 4 and at 1/4 of the threshold. Scaled by
+/// `|det| = 3.81 t`, at 4 and at 1/4 of the threshold, as given and turned
+/// by 70 degrees about `x` (so that the largest generator is mostly along
+/// `z`: each coordinate's term of `|a|^2` decides some case). Scaled by
 /// `k = 2^-30, 2^30` they span or not as before, in the literal test
-/// (`spans`, `facets`) and in the fast one (`sample_from_generators`), and
-/// every value is `k` times as large. A threshold of another power of
-/// `max |a|` moves with `k`.
+/// (`spans`, `facets`) and in the fast one (`sample_from_generators`),
+/// and every value is `k` times as large. A threshold of another power of
+/// `max |a|`, or a norm that leaves a coordinate out, moves the verdict.
 #[test]
 fn span_test_of_the_generators_is_free_of_units() {
+    use nalgebra::Rotation3;
     let (a0, a1): ([f64; 2], [f64; 2]) = ([1.5, 0.2], [-0.3, 2.5]);
     let det = a0[0] * a1[1] - a0[1] * a1[0];
     let amax = (a1[0] * a1[0] + a1[1] * a1[1]).sqrt();
+    let turns = [
+        Rotation3::identity(),
+        Rotation3::from_axis_angle(&Vector3::x_axis(), 70f64.to_radians()),
+    ];
     for (times, spans) in [(4.0, true), (0.25, false)] {
         let t = times * capability::SPAN_EPS * amax.powi(3) / det;
-        let one = [
-            Vector3::new(a0[0], a0[1], 0.0),
-            Vector3::new(a1[0], a1[1], 0.0),
-            Vector3::new(0.7, 0.9, t),
-        ];
-        let values = |k: f64| {
-            let gens: Vec<Vector3<f64>> = one.iter().map(|a| a * k).collect();
-            let f = capability::facets(&gens, Some([0.6, 0.8]));
-            let s = capability::sample_from_generators(&as_arrays(&gens), Some([0.6, 0.8]));
-            assert_eq!(
-                capability::spans(&gens),
-                spans,
-                "x {k}, {times} of the threshold"
-            );
-            let v = [
-                f.linear.value,
-                f.angular.value,
-                f.along.expect("direction").value,
+        for (turned, rot) in turns.iter().enumerate() {
+            let one = [
+                rot * Vector3::new(a0[0], a0[1], 0.0),
+                rot * Vector3::new(a1[0], a1[1], 0.0),
+                rot * Vector3::new(0.7, 0.9, t),
             ];
-            let w = [
-                s.linear_min,
-                s.angular_min,
-                s.linear_along.expect("direction"),
-            ];
-            for (a, b) in v.iter().zip(&w) {
-                assert!((a - b).abs() <= 1e-9 * a.abs(), "x {k}: {a} vs {b}");
-            }
-            v
-        };
-        let base = values(1.0);
-        for v in base {
-            assert!(if spans { v > 0.0 } else { v == 0.0 }, "{times}: {v}");
-        }
-        for k in [2f64.powi(-30), 2f64.powi(30)] {
-            for (a, b) in values(k).iter().zip(base) {
-                assert!(
-                    (a - k * b).abs() <= 1e-12 * (k * b).abs(),
-                    "x {k}: {a} vs {}",
-                    k * b
-                );
+            let what = format!("{times} of the threshold, turned {turned}");
+            let values = |k: f64| {
+                let gens: Vec<Vector3<f64>> = one.iter().map(|a| a * k).collect();
+                assert_eq!(capability::spans(&gens), spans, "{what}, x {k}");
+                let f = capability::facets(&gens, Some([0.6, 0.8]));
+                let s = capability::sample_from_generators(&as_arrays(&gens), Some([0.6, 0.8]));
+                let v = [
+                    f.linear.value,
+                    f.angular.value,
+                    f.along.expect("direction").value,
+                ];
+                let w = [
+                    s.linear_min,
+                    s.angular_min,
+                    s.linear_along.expect("direction"),
+                ];
+                for x in v.iter().chain(&w) {
+                    assert!(
+                        if spans { *x > 0.0 } else { *x == 0.0 },
+                        "{what}, x {k}: {x}"
+                    );
+                }
+                // Unturned, `d_jl` is computed without cancellation: the
+                // two routes agree closely (turned, `d_jl` is the rounding
+                // of products 1e12 times as large).
+                if turned == 0 {
+                    for (a, b) in v.iter().zip(&w) {
+                        assert!((a - b).abs() <= 1e-9 * a.abs(), "{what}, x {k}: {a} vs {b}");
+                    }
+                }
+                [v, w]
+            };
+            let base = values(1.0);
+            for k in [2f64.powi(-30), 2f64.powi(30)] {
+                for (a, b) in values(k).iter().flatten().zip(base.iter().flatten()) {
+                    assert!(
+                        (a - k * b).abs() <= 1e-12 * (k * b).abs(),
+                        "{what}, x {k}: {a} vs {}",
+                        k * b
+                    );
+                }
             }
         }
     }
