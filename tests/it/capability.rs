@@ -1268,6 +1268,23 @@ fn non_finite_input_gives_nan() {
     assert!(e.value.is_nan() && e.sample == 1);
 }
 
+/// `Extreme`: the extreme value and the first sample attaining it (the
+/// heading a report names), a NaN the worst wherever it is, `start` for no
+/// samples.
+#[test]
+fn extreme_is_the_first_sample_attaining_it() {
+    use capability::Extreme;
+    let e = |value, sample| Extreme { value, sample };
+    assert_eq!(Extreme::min_of(&[3.5, 1.25, 2.0, 1.25]), e(1.25, 1));
+    assert_eq!(Extreme::max_of(&[1.25, 3.5, 2.0, 3.5]), e(3.5, 1));
+    assert_eq!(Extreme::min_of(&[-2.0, 4.0]), e(-2.0, 0));
+    assert_eq!(Extreme::max_of(&[-2.0, 4.0]), e(4.0, 1));
+    let nan = Extreme::max_of(&[1.25, 7.0, f64::NAN, 9.0]);
+    assert!(nan.value.is_nan() && nan.sample == 2);
+    assert_eq!(Extreme::min_of(&[]), e(f64::INFINITY, 0));
+    assert_eq!(Extreme::max_of(&[]), e(f64::NEG_INFINITY, 0));
+}
+
 /// The physical model (SPEC 7) through the closure interface: its
 /// `Lambda_aug` plugs into `evaluate_with`; with the chassis centred the
 /// rotation shortcut equals the full loop, and the LP agrees at a sample.
