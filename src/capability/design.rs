@@ -856,4 +856,40 @@ mod tests {
         assert_eq!(r.rep(90), 0);
         assert_eq!(r.rep(359), 1);
     }
+
+    /// `is_polar`'s tolerance is on the angle (radians), not on the index
+    /// `x = angle / step`: with four wheels (`step = pi/2`) a wheel moved
+    /// by `0.5 ANGLE_TOL` is still polar, by `1.5 ANGLE_TOL` it is not.
+    #[test]
+    fn polar_tolerance_is_an_angle() {
+        let moved = |d: f64| {
+            let mut b: Vec<f64> = crate::model::polar_angles(4)
+                .iter()
+                .map(|b| b + 0.3)
+                .collect();
+            b[2] += d;
+            b
+        };
+        assert!(is_polar(&moved(0.5 * ANGLE_TOL)));
+        assert!(!is_polar(&moved(1.5 * ANGLE_TOL)));
+        assert!(!is_polar(&moved(-1.5 * ANGLE_TOL)));
+    }
+
+    /// `wrap` maps to `(-pi, pi]`: `pi` stays, `-pi` becomes `pi`, angles
+    /// above `pi` come down by `2 pi`, slightly negative ones stay negative.
+    #[test]
+    fn wrap_is_onto_minus_pi_exclusive_to_pi() {
+        use std::f64::consts::PI;
+        assert_eq!(wrap(PI), PI);
+        assert_eq!(wrap(-PI), PI);
+        assert_eq!(wrap(1.25), 1.25);
+        assert!((wrap(4.0) - (4.0 - TAU)).abs() <= 1e-15);
+        assert!((wrap(-4.0) - (TAU - 4.0)).abs() <= 1e-15);
+        assert!((wrap(7.5) - (7.5 - TAU)).abs() <= 1e-15);
+        let w = wrap(-1e-13);
+        assert!(w < 0.0 && (w + 1e-13).abs() <= 1e-15, "{w}");
+        // Mirror symmetry through a sum just below 2 pi.
+        assert!(is_mirror_symmetric(&[2.5, TAU - 2.5 - 1e-14]));
+        assert!(!is_mirror_symmetric(&[2.5, TAU - 2.5 - 1e-10]));
+    }
 }
