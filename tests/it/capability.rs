@@ -1356,6 +1356,62 @@ fn physical_model_through_the_closure() {
     );
 }
 
+/// A model that claims only `Rotation` is not given the mirror shortcut,
+/// even with mirror-symmetric wheels and no drive coupling (where the
+/// thesis's model would take it). `K = 70`, which 4 does not divide, so no
+/// rotation shortcut applies either, and the model is the thesis's
+/// `Lambda_aug` with a chiral term (a coupling of `x` with `theta` and a
+/// stretch of `y`, both functions of the heading `a` with no parity), whose
+/// values have no mirror. The claim's values equal the full loop's.
+#[test]
+fn a_rotation_claim_gets_no_mirror_shortcut() {
+    let p = CasterParams {
+        b: 0.037,
+        r: 0.048,
+        h: 0.26,
+        ..CasterParams::thesis()
+    };
+    let betas = model::polar_angles(4);
+    let tr = thesis_transmission();
+    assert_eq!(tr.coupling, 0.0);
+    let k = 70;
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: k,
+    };
+    let lam = |phis: &[f64]| {
+        let mut l = opspace::lambda_aug(&p, &betas, phis);
+        let a = phis[0] + betas[0];
+        let c = 0.3 * (l[(0, 0)] * l[(2, 2)]).sqrt() * (a + 0.4).sin();
+        l[(0, 2)] += c;
+        l[(2, 0)] += c;
+        l[(1, 1)] *= 1.0 + 0.2 * (a + 0.7).sin();
+        l
+    };
+    let mut full = CapabilityWorkspace::new(k);
+    let mut rot = CapabilityWorkspace::new(k);
+    let run = |symmetry, ws: &mut CapabilityWorkspace| {
+        design::evaluate_with(&p, &betas, &plan, &tr, symmetry, None, ws, lam)
+    };
+    run(ModelSymmetry::None, &mut full);
+    let v = run(ModelSymmetry::Rotation, &mut rot);
+    assert_same_samples(&rot, &full, 1e-11, "rotation claim");
+    assert_eq!(
+        v.angular_min.value,
+        full.angular_min()
+            .iter()
+            .cloned()
+            .fold(f64::INFINITY, f64::min)
+    );
+    // The mirror would be wrong here: the values are not mirror symmetric.
+    for values in [full.linear_min(), full.angular_min()] {
+        let gap = (1..k)
+            .map(|s| rel_err(values[k - s], values[s]))
+            .fold(0.0, f64::max);
+        assert!(gap > 1e-3, "mirror gap {gap:e}");
+    }
+}
+
 /// The transmission of a `sizing` block (SPEC 3, 8): gear ratios as stage
 /// products, peak torques defaulting to the rated ones, coupling; `None`
 /// unless both motors are rated.
