@@ -218,6 +218,9 @@ pub struct CapabilityWorkspace {
     linear_max: Vec<f64>,
     tip_ratio: Vec<f64>,
     has_along: bool,
+    /// Heading samples of the last evaluation whose tipping values came
+    /// from the contact hull, not from the steering axes' edge normals.
+    tip_from_hull: usize,
     planar: Vec<[f64; 2]>,
     contacts: Vec<[f64; 2]>,
     sorted: Vec<[f64; 2]>,
@@ -249,6 +252,7 @@ impl CapabilityWorkspace {
             linear_max,
             tip_ratio,
             has_along: false,
+            tip_from_hull: 0,
             planar: Vec::with_capacity(MAX_STACK_GENERATORS),
             contacts: Vec::with_capacity(8),
             sorted: Vec::with_capacity(8),
@@ -309,6 +313,17 @@ impl CapabilityWorkspace {
     #[must_use]
     pub fn tip_ratio(&self) -> &[f64] {
         &self.tip_ratio
+    }
+
+    /// Of the heading samples the last evaluation computed (the symmetry
+    /// shortcuts skip some), how many took their tipping values from the
+    /// contact hull rather than from the steering axes' hull moved by
+    /// `-b u_k` (the shortcut; exact whenever the centre of mass is strictly
+    /// inside): those with the centre of mass on or outside the hull, or
+    /// `Lambda_aug` singular. A check that the shortcut is taken.
+    #[must_use]
+    pub fn tip_hull_samples(&self) -> usize {
+        self.tip_from_hull
     }
 
     /// Fills `phis` and `trig` for sample `k` without trigonometric calls
@@ -667,6 +682,7 @@ fn rest_sample(
                 return;
             }
         }
+        ws.tip_from_hull += 1;
         ws.hull.clear();
         for v in &ws.axis_hull {
             ws.hull.push([v[0] + dx, v[1] + dy]);
@@ -727,6 +743,7 @@ fn run(
     let (h, b) = (p.h, p.b);
     let heading = plan.steering == Steering::Heading;
     ws.has_along = heading;
+    ws.tip_from_hull = 0;
     if heading && rest.is_some_and(|r| r.com_height.is_some()) {
         ws.contacts.clear();
         for &(sb, cb) in &beta_sc {

@@ -197,7 +197,10 @@ fn hull_edges(pts: &[[f64; 2]]) -> Vec<([f64; 2], [f64; 2])> {
     out
 }
 
-/// The oracle's values at one configuration: `(linear_max, tip_over, tip_ratio)`.
+/// The oracle's values at one configuration: `(linear_max, tip_over, tip_ratio)`;
+/// with the centre of mass on or outside the hull `tip_over` is `g/z` times
+/// minus the distance to the hull (the nearest of its edges as segments) and
+/// `tip_ratio` infinite.
 /// The zero-moment point of corner `a` at scale `t` is `c - t (z/g) P a`; it
 /// leaves the hull across edge `e` at `t_e = d_e / (-(m_e . P a) z / g)`, so the
 /// corner's ratio is `1 / min_e t_e`; checked by stepping the point across.
@@ -235,7 +238,16 @@ fn oracle(
         .fold(f64::INFINITY, f64::min);
     if d_min <= 0.0 {
         // Outside: it tips at rest; the ratio is infinite.
-        return (linear_max, f64::NEG_INFINITY, f64::INFINITY);
+        let dist = edges
+            .iter()
+            .map(|&(a, b)| {
+                let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+                let t = (((c[0] - a[0]) * ex + (c[1] - a[1]) * ey) / (ex * ex + ey * ey))
+                    .clamp(0.0, 1.0);
+                (a[0] + t * ex - c[0]).hypot(a[1] + t * ey - c[1])
+            })
+            .fold(f64::INFINITY, f64::min);
+        return (linear_max, -g * dist / z, f64::INFINITY);
     }
     let mut tip_ratio = 0.0_f64;
     for a in corners {
@@ -275,7 +287,7 @@ fn random_transmission(rng: &mut Rng) -> Transmission {
 #[test]
 fn linear_max_and_tip_ratio_against_corners_and_zmp() {
     let mut rng = Rng(0x51ab_77c3_0d2e_9f41);
-    let (mut inside, mut outside) = (0, 0);
+    let (mut inside, mut outside, mut heading_outside) = (0, 0, 0);
     for case in 0..24 {
         let p = random_caster(&mut rng);
         let (_, raw) = random_physical(&mut rng);
@@ -285,12 +297,20 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
         let betas: Vec<f64> = (0..n)
             .map(|i| TAU * i as f64 / n as f64 + rng.uniform(-0.25, 0.25))
             .collect();
-        let payload = Body {
+        let mut payload = Body {
             mass: rng.uniform(2.0, 30.0),
             com: [rng.uniform(-0.06, 0.06), rng.uniform(-0.06, 0.06)],
             com_height: Some(rng.uniform(0.3, 0.9)),
             yaw_inertia: rng.uniform(0.0, 0.6),
         };
+        if case % 4 == 0 {
+            // A heavy payload near the edge of the hull (heading pattern):
+            // the centre of mass leaves the hull at some samples.
+            let t = rng.uniform(0.0, TAU);
+            let rad = rng.uniform(0.8, 1.05) * p.h * (std::f64::consts::PI / n as f64).cos();
+            payload.mass = rng.uniform(150.0, 250.0);
+            payload.com = [rad * t.cos(), rad * t.sin()];
+        }
         let bodies = Oracle::of(&p, &raw, payload, &motors);
         let ph = raw.with_payload(&payload);
         let steering = if case % 2 == 0 {
@@ -323,6 +343,7 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
         assert!(rel(ph.com[0], c[0]) < 1e-12 && rel(ph.com[1], c[1]) < 1e-12);
         assert!(rel(ph.com_height.unwrap(), z) < 1e-13);
         let mut worst = (0.0_f64, f64::INFINITY, 0.0_f64);
+        let mut outside_here = 0;
         for k in 0..plan.samples {
             let phis = plan.steering_angles(&betas, k);
             let lam = bodies.lambda(&p, &betas, &phis);
@@ -344,11 +365,12 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
                 "{what}: linear_max {} vs {lmax}",
                 ws.linear_max()[k]
             );
-            if tip == f64::NEG_INFINITY {
+            if ratio == f64::INFINITY {
                 outside += 1;
+                outside_here += 1;
                 assert!(
-                    ws.tip_over()[k] <= 0.0,
-                    "{what}: outside, tip_over {}",
+                    ws.tip_over()[k] <= 0.0 && rel(ws.tip_over()[k], tip) < 1e-9,
+                    "{what}: outside, tip_over {} vs {tip}",
                     ws.tip_over()[k]
                 );
                 assert_eq!(ws.tip_ratio()[k], f64::INFINITY, "{what}");
@@ -372,6 +394,16 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
             );
             worst = (worst.0.max(lmax), worst.1.min(tip), worst.2.max(ratio));
         }
+        // The heading shortcut (the axes' hull moved by -b u_k) is taken at
+        // every sample with the centre of mass inside, and only there: a
+        // broken shortcut must not hide behind the exact hull.
+        let from_hull = if steering == Steering::Heading {
+            heading_outside += outside_here;
+            outside_here
+        } else {
+            0
+        };
+        assert_eq!(ws.tip_hull_samples(), from_hull, "case {case}");
         assert!(rel(v.linear_max.unwrap().value, worst.0) < 1e-9);
         assert!(rel(v.tip_over.unwrap().value, worst.1) < 1e-9);
         let r = v.tip_ratio.unwrap().value;
@@ -379,7 +411,10 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
         // Not trivial: the motors reach a few m/s^2 and the ratios are O(1).
         assert!(worst.0 > 0.05 && worst.2 > 1e-3, "case {case}: {worst:?}");
     }
-    assert!(inside > 100, "{inside} samples inside, {outside} outside");
+    assert!(
+        inside > 100 && heading_outside > 0,
+        "{inside} samples inside, {outside} outside ({heading_outside} heading)"
+    );
 }
 
 /// The thesis's model with its symmetry shortcuts (four polar wheels, mirror
@@ -439,6 +474,7 @@ fn thesis_shortcuts_keep_the_rest_values() {
             assert!(rel(ws.tip_over()[k], tip) < 1e-9, "{com:?} {k}");
             assert!(rel(ws.tip_ratio()[k], ratio) < 1e-9, "{com:?} {k}");
         }
+        assert_eq!(ws.tip_hull_samples(), 0, "{com:?}: the shortcut");
     }
 }
 
