@@ -417,6 +417,120 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
     );
 }
 
+/// Where the heading shortcut does not apply it is not taken: two wheels
+/// span only a segment (no edge normals; `tip_over` is minus `g/z` times
+/// the distance to the segment, `tip_ratio` infinite) and a singular
+/// `Lambda_aug` has no generators (`tip_ratio` NaN, `tip_over` still the
+/// geometry's); every sample then comes from the contact hull.
+#[test]
+fn heading_shortcut_needs_an_inside_and_generators() {
+    let p = CasterParams {
+        b: 0.033,
+        r: 0.061,
+        h: 0.29,
+        ..CasterParams::thesis()
+    };
+    let tr = Transmission {
+        drive_ratio: 14.0,
+        drive_efficiency: 0.85,
+        coupling: 0.0,
+        drive_peak_torque: 0.9,
+        steer_ratio: 60.0,
+        steer_efficiency: 0.7,
+        steer_peak_torque: 0.3,
+    };
+    let k = 12;
+    let plan = SamplingPlan {
+        steering: Steering::Heading,
+        samples: k,
+    };
+    let (com, z, g) = ([0.012, 0.021], 0.45, 9.79);
+    let at_rest = AtRest {
+        com,
+        com_height: Some(z),
+        g,
+    };
+    // Two wheels: a segment.
+    let two = [0.0, 3.0];
+    let mut ws = CapabilityWorkspace::new(k);
+    design::evaluate_with(
+        &p,
+        &two,
+        &plan,
+        &tr,
+        ModelSymmetry::None,
+        Some(&at_rest),
+        &mut ws,
+        |phis| isocaster::opspace::lambda_aug(&p, &two, phis),
+    );
+    assert_eq!(ws.tip_hull_samples(), k, "two wheels");
+    for s in 0..k {
+        let phis = plan.steering_angles(&two, s);
+        let c: Vec<[f64; 2]> = two
+            .iter()
+            .zip(&phis)
+            .map(|(&b, &f)| {
+                [
+                    -p.h * b.cos() - p.b * (b + f).cos(),
+                    p.h * b.sin() + p.b * (b + f).sin(),
+                ]
+            })
+            .collect();
+        let (ex, ey) = (c[1][0] - c[0][0], c[1][1] - c[0][1]);
+        let t = (((com[0] - c[0][0]) * ex + (com[1] - c[0][1]) * ey) / (ex * ex + ey * ey))
+            .clamp(0.0, 1.0);
+        let dist = (c[0][0] + t * ex - com[0]).hypot(c[0][1] + t * ey - com[1]);
+        assert!(dist > 1e-3);
+        assert!(
+            rel(ws.tip_over()[s], -g * dist / z) < 1e-12,
+            "sample {s}: {} vs {}",
+            ws.tip_over()[s],
+            -g * dist / z
+        );
+        assert_eq!(ws.tip_ratio()[s], f64::INFINITY, "sample {s}");
+        assert!(ws.linear_max()[s] > 0.1, "sample {s}");
+    }
+    // A singular Lambda_aug: no generators, no tip_ratio.
+    let four = isocaster::model::polar_angles(4);
+    let mut sing = CapabilityWorkspace::new(k);
+    let mut full = CapabilityWorkspace::new(k);
+    design::evaluate_with(
+        &p,
+        &four,
+        &plan,
+        &tr,
+        ModelSymmetry::None,
+        Some(&at_rest),
+        &mut sing,
+        |_| Matrix3::from_diagonal(&Vector3::new(40.0, 40.0, 0.0)),
+    );
+    design::evaluate_with(
+        &p,
+        &four,
+        &plan,
+        &tr,
+        ModelSymmetry::None,
+        Some(&at_rest),
+        &mut full,
+        |phis| isocaster::opspace::lambda_aug(&p, &four, phis),
+    );
+    assert_eq!(sing.tip_hull_samples(), k, "singular");
+    assert_eq!(full.tip_hull_samples(), 0, "regular");
+    for s in 0..k {
+        assert!(
+            sing.tip_ratio()[s].is_nan(),
+            "sample {s}: {}",
+            sing.tip_ratio()[s]
+        );
+        assert!(full.tip_ratio()[s] > 0.0 && full.tip_ratio()[s].is_finite());
+        assert!(full.tip_over()[s] > 0.0);
+        assert!(
+            rel(sing.tip_over()[s], full.tip_over()[s]) < 1e-12,
+            "sample {s}"
+        );
+    }
+}
+
 /// The thesis's model with its symmetry shortcuts (four polar wheels, mirror
 /// and rotation) gives the same per-sample `linear_max` and `tip_ratio` as
 /// the oracle with the thesis's `Lambda_aug`, and a centre of mass off the
