@@ -97,6 +97,8 @@ pub struct ContactTrig {
     /// The smallest sample of the last [`support_distance`], computed first
     /// by the next.
     last_sample: usize,
+    /// How many samples the last [`support_distance`] computed.
+    computed: usize,
 }
 
 impl ContactTrig {
@@ -120,6 +122,13 @@ impl ContactTrig {
             }
         }
         &self.table
+    }
+
+    /// How many samples the last [`support_distance`] computed (the rest it
+    /// skipped by the bound): a check that the skipping works.
+    #[must_use]
+    pub fn samples_computed(&self) -> usize {
+        self.computed
     }
 }
 
@@ -165,7 +174,9 @@ pub fn support_distance(
         sample: 0,
     };
     let mut anchor = None;
+    let mut computed = 0;
     if samples > 0 {
+        computed += 1;
         let d = at(first, contacts, sorted, hull);
         if !d.is_nan() {
             best = Extreme {
@@ -183,6 +194,7 @@ pub fn support_distance(
                 continue;
             }
         }
+        computed += 1;
         let d = at(k, contacts, sorted, hull);
         if d.is_nan() || d < best.value || (d == best.value && k < best.sample) {
             best = Extreme {
@@ -198,6 +210,7 @@ pub fn support_distance(
         }
     }
     trig.last_sample = best.sample;
+    trig.computed = computed;
     best
 }
 
@@ -229,6 +242,91 @@ mod tests {
             }
         }
         best
+    }
+
+    fn search(
+        p: &CasterParams,
+        betas: &[f64],
+        plan: &SamplingPlan,
+        com: [f64; 2],
+        trig: &mut ContactTrig,
+    ) -> Extreme {
+        let (mut axes, mut contacts, mut sorted, mut hull) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        support_distance(
+            p,
+            betas,
+            plan,
+            com,
+            trig,
+            &mut axes,
+            &mut contacts,
+            &mut sorted,
+            &mut hull,
+        )
+    }
+
+    /// The contact table follows the betas and the plan: a change of either
+    /// alone (same plan, other betas; same betas, other pattern; other `K`)
+    /// gives what every sample gives.
+    #[test]
+    fn contact_table_follows_betas_and_plan() {
+        let p = CasterParams {
+            b: 0.041,
+            h: 0.27,
+            ..CasterParams::thesis()
+        };
+        let a = [0.1, 1.9, 3.3, 4.6];
+        let b = [0.3, 1.4, 2.9, 5.1];
+        let plan = |steering, samples| SamplingPlan { steering, samples };
+        let (h36, c36, c20) = (
+            plan(Steering::Heading, 36),
+            plan(Steering::Common, 36),
+            plan(Steering::Common, 20),
+        );
+        let com = [0.013, -0.022];
+        let mut trig = ContactTrig::default();
+        for (betas, plan) in [(&a, h36), (&b, h36), (&b, c36), (&b, c20), (&a, c20)] {
+            let got = search(&p, betas, &plan, com, &mut trig);
+            let want = every_sample(&p, betas, &plan, com);
+            assert_eq!(
+                got.value.to_bits(),
+                want.value.to_bits(),
+                "{betas:?} {plan:?}"
+            );
+            assert_eq!(got.sample, want.sample, "{betas:?} {plan:?}");
+        }
+    }
+
+    /// The bound skips most samples: at `K = 360` a base searched again
+    /// (as a job does near its optimum) computes only the samples near its
+    /// smallest.
+    #[test]
+    fn support_distance_skips_most_samples() {
+        let p = CasterParams {
+            b: 0.035,
+            h: 0.31,
+            ..CasterParams::thesis()
+        };
+        let betas = [0.05, 1.62, 3.1, 4.75];
+        let com = [0.021, -0.012];
+        for steering in [Steering::Heading, Steering::Common] {
+            let plan = SamplingPlan {
+                steering,
+                samples: 360,
+            };
+            let mut trig = ContactTrig::default();
+            let first = search(&p, &betas, &plan, com, &mut trig);
+            let cold = trig.samples_computed();
+            let again = search(&p, &betas, &plan, com, &mut trig);
+            let warm = trig.samples_computed();
+            assert_eq!(first, again);
+            assert_eq!(first, every_sample(&p, &betas, &plan, com));
+            assert!(
+                cold <= 360 && warm < 60,
+                "{steering:?}: {cold} then {warm} of 360"
+            );
+        }
     }
 
     /// On 400 seeded bases (2 to 7 wheels, both steering patterns, centres
