@@ -298,6 +298,33 @@ mod tests {
         }
     }
 
+    /// At a tie the first sample wins, whichever the search computed first:
+    /// with `b = 0` every sample has the same contacts (the steering axes),
+    /// and a search that starts at the last call's smallest sample still
+    /// reports sample 0.
+    #[test]
+    fn ties_report_the_first_sample() {
+        let mut p = CasterParams {
+            b: 0.035,
+            h: 0.31,
+            ..CasterParams::thesis()
+        };
+        let betas = [0.05, 1.62, 3.1, 4.75];
+        let plan = SamplingPlan {
+            steering: Steering::Common,
+            samples: 36,
+        };
+        let com = [0.021, -0.012];
+        let mut trig = ContactTrig::default();
+        let before = search(&p, &betas, &plan, com, &mut trig);
+        assert!(before.sample > 0, "{before:?}");
+        p.b = 0.0;
+        let tie = search(&p, &betas, &plan, com, &mut trig);
+        assert_eq!(tie, every_sample(&p, &betas, &plan, com));
+        assert_eq!(tie.sample, 0);
+        assert_eq!(trig.samples_computed(), 36);
+    }
+
     /// The bound skips most samples: at `K = 360` a base searched again
     /// (as a job does near its optimum) computes only the samples near its
     /// smallest.
