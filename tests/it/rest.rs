@@ -197,6 +197,13 @@ fn hull_edges(pts: &[[f64; 2]]) -> Vec<([f64; 2], [f64; 2])> {
     out
 }
 
+/// Distance from `q` to the segment from `a` to `b`.
+fn segment_distance(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+    let t = (((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (ex * ex + ey * ey)).clamp(0.0, 1.0);
+    (a[0] + t * ex - q[0]).hypot(a[1] + t * ey - q[1])
+}
+
 /// The oracle's values at one configuration: `(linear_max, tip_over, tip_ratio)`;
 /// with the centre of mass on or outside the hull `tip_over` is `g/z` times
 /// minus the distance to the hull (the nearest of its edges as segments) and
@@ -240,12 +247,7 @@ fn oracle(
         // Outside: it tips at rest; the ratio is infinite.
         let dist = edges
             .iter()
-            .map(|&(a, b)| {
-                let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
-                let t = (((c[0] - a[0]) * ex + (c[1] - a[1]) * ey) / (ex * ex + ey * ey))
-                    .clamp(0.0, 1.0);
-                (a[0] + t * ex - c[0]).hypot(a[1] + t * ey - c[1])
-            })
+            .map(|&(a, b)| segment_distance(c, a, b))
             .fold(f64::INFINITY, f64::min);
         return (linear_max, -g * dist / z, f64::INFINITY);
     }
@@ -476,10 +478,7 @@ fn heading_shortcut_needs_an_inside_and_generators() {
                 ]
             })
             .collect();
-        let (ex, ey) = (c[1][0] - c[0][0], c[1][1] - c[0][1]);
-        let t = (((com[0] - c[0][0]) * ex + (com[1] - c[0][1]) * ey) / (ex * ex + ey * ey))
-            .clamp(0.0, 1.0);
-        let dist = (c[0][0] + t * ex - com[0]).hypot(c[0][1] + t * ey - com[1]);
+        let dist = segment_distance(com, c[0], c[1]);
         assert!(dist > 1e-3);
         assert!(
             rel(ws.tip_over()[s], -g * dist / z) < 1e-12,
