@@ -197,6 +197,34 @@ fn hull_edges(pts: &[[f64; 2]]) -> Vec<([f64; 2], [f64; 2])> {
     out
 }
 
+/// Contact points `p_i - b (cos(beta_i + phi_i), -sin(beta_i + phi_i))`
+/// written out from SPEC 8 (not the library's).
+fn contact_points(p: &CasterParams, betas: &[f64], phis: &[f64]) -> Vec<[f64; 2]> {
+    betas
+        .iter()
+        .zip(phis)
+        .map(|(&b, &f)| {
+            [
+                -p.h * b.cos() - p.b * (b + f).cos(),
+                p.h * b.sin() + p.b * (b + f).sin(),
+            ]
+        })
+        .collect()
+}
+
+/// A transmission without drive coupling (the mirror shortcut applies).
+fn uncoupled_transmission() -> Transmission {
+    Transmission {
+        drive_ratio: 14.0,
+        drive_efficiency: 0.85,
+        coupling: 0.0,
+        drive_peak_torque: 0.9,
+        steer_ratio: 60.0,
+        steer_efficiency: 0.7,
+        steer_peak_torque: 0.3,
+    }
+}
+
 /// Distance from `q` to the segment from `a` to `b`.
 fn segment_distance(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
@@ -350,16 +378,7 @@ fn linear_max_and_tip_ratio_against_corners_and_zmp() {
             let phis = plan.steering_angles(&betas, k);
             let lam = bodies.lambda(&p, &betas, &phis);
             let gens = generators(&p, &betas, &phis, &lam, &tr);
-            let contacts: Vec<[f64; 2]> = betas
-                .iter()
-                .zip(&phis)
-                .map(|(&b, &f)| {
-                    [
-                        -p.h * b.cos() - p.b * (b + f).cos(),
-                        p.h * b.sin() + p.b * (b + f).sin(),
-                    ]
-                })
-                .collect();
+            let contacts = contact_points(&p, &betas, &phis);
             let (lmax, tip, ratio) = oracle(&corners(&gens), &contacts, c, z, g);
             let what = format!("case {case} sample {k}");
             assert!(
@@ -432,15 +451,7 @@ fn heading_shortcut_needs_an_inside_and_generators() {
         h: 0.29,
         ..CasterParams::thesis()
     };
-    let tr = Transmission {
-        drive_ratio: 14.0,
-        drive_efficiency: 0.85,
-        coupling: 0.0,
-        drive_peak_torque: 0.9,
-        steer_ratio: 60.0,
-        steer_efficiency: 0.7,
-        steer_peak_torque: 0.3,
-    };
+    let tr = uncoupled_transmission();
     let k = 12;
     let plan = SamplingPlan {
         steering: Steering::Heading,
@@ -468,16 +479,7 @@ fn heading_shortcut_needs_an_inside_and_generators() {
     assert_eq!(ws.tip_hull_samples(), k, "two wheels");
     for s in 0..k {
         let phis = plan.steering_angles(&two, s);
-        let c: Vec<[f64; 2]> = two
-            .iter()
-            .zip(&phis)
-            .map(|(&b, &f)| {
-                [
-                    -p.h * b.cos() - p.b * (b + f).cos(),
-                    p.h * b.sin() + p.b * (b + f).sin(),
-                ]
-            })
-            .collect();
+        let c = contact_points(&p, &two, &phis);
         let dist = segment_distance(com, c[0], c[1]);
         assert!(dist > 1e-3);
         assert!(
@@ -547,15 +549,7 @@ fn thesis_shortcuts_keep_the_rest_values() {
         m3: 37.0,
     };
     let betas = isocaster::model::polar_angles(4);
-    let tr = Transmission {
-        drive_ratio: 14.0,
-        drive_efficiency: 0.85,
-        coupling: 0.0,
-        drive_peak_torque: 0.9,
-        steer_ratio: 60.0,
-        steer_efficiency: 0.7,
-        steer_peak_torque: 0.3,
-    };
+    let tr = uncoupled_transmission();
     let plan = SamplingPlan {
         steering: Steering::Heading,
         samples: 24,
@@ -572,16 +566,7 @@ fn thesis_shortcuts_keep_the_rest_values() {
             let phis = plan.steering_angles(&betas, k);
             let lam = isocaster::opspace::lambda_aug(&p, &betas, &phis);
             let gens = generators(&p, &betas, &phis, &lam, &tr);
-            let contacts: Vec<[f64; 2]> = betas
-                .iter()
-                .zip(&phis)
-                .map(|(&b, &f)| {
-                    [
-                        -p.h * b.cos() - p.b * (b + f).cos(),
-                        p.h * b.sin() + p.b * (b + f).sin(),
-                    ]
-                })
-                .collect();
+            let contacts = contact_points(&p, &betas, &phis);
             let (lmax, tip, ratio) = oracle(&corners(&gens), &contacts, com, 0.47, 9.79);
             assert!(rel(ws.linear_max()[k], lmax) < 1e-9, "{com:?} {k}");
             assert!(rel(ws.tip_over()[k], tip) < 1e-9, "{com:?} {k}");
@@ -852,16 +837,7 @@ fn tip_safe_polygon_is_where_the_zmp_stays_in_the_hull() {
             .map(|i| TAU * i as f64 / n as f64 + rng.uniform(-0.3, 0.3))
             .collect();
         let phis: Vec<f64> = (0..n).map(|_| rng.uniform(0.0, TAU)).collect();
-        let contacts: Vec<[f64; 2]> = betas
-            .iter()
-            .zip(&phis)
-            .map(|(&b, &f)| {
-                [
-                    -p.h * b.cos() - p.b * (b + f).cos(),
-                    p.h * b.sin() + p.b * (b + f).sin(),
-                ]
-            })
-            .collect();
+        let contacts = contact_points(&p, &betas, &phis);
         let edges = hull_edges(&contacts);
         // Signed distance to the hull: the smallest over its edges (inside > 0).
         let inside = |q: [f64; 2]| {
