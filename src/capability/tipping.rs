@@ -266,6 +266,16 @@ mod tests {
         )
     }
 
+    /// Four wheels near the polar placement, the centre of mass off the centre.
+    fn four_wheels_off_centre() -> (CasterParams, [f64; 4], [f64; 2]) {
+        let p = CasterParams {
+            b: 0.035,
+            h: 0.31,
+            ..CasterParams::thesis()
+        };
+        (p, [0.05, 1.62, 3.1, 4.75], [0.021, -0.012])
+    }
+
     /// The contact table follows the betas and the plan: a change of either
     /// alone (same plan, other betas; same betas, other pattern; other `K`)
     /// gives what every sample gives.
@@ -304,17 +314,11 @@ mod tests {
     /// reports sample 0.
     #[test]
     fn ties_report_the_first_sample() {
-        let mut p = CasterParams {
-            b: 0.035,
-            h: 0.31,
-            ..CasterParams::thesis()
-        };
-        let betas = [0.05, 1.62, 3.1, 4.75];
+        let (mut p, betas, com) = four_wheels_off_centre();
         let plan = SamplingPlan {
             steering: Steering::Common,
             samples: 36,
         };
-        let com = [0.021, -0.012];
         let mut trig = ContactTrig::default();
         let before = search(&p, &betas, &plan, com, &mut trig);
         assert!(before.sample > 0, "{before:?}");
@@ -330,13 +334,7 @@ mod tests {
     /// smallest.
     #[test]
     fn support_distance_skips_most_samples() {
-        let p = CasterParams {
-            b: 0.035,
-            h: 0.31,
-            ..CasterParams::thesis()
-        };
-        let betas = [0.05, 1.62, 3.1, 4.75];
-        let com = [0.021, -0.012];
+        let (p, betas, com) = four_wheels_off_centre();
         for steering in [Steering::Heading, Steering::Common] {
             let plan = SamplingPlan {
                 steering,
