@@ -665,8 +665,11 @@ pub fn evaluate_model(
             // term with the lever `|xz| / zz` too, as for independent
             // errors, would refine every sample of a 1 cm offset, which
             // the fast path meets to 1e-12 without it (`fast_paths`).
+            // `|A|` is the sum of the magnitudes of `A(phi)`'s nine entries
+            // over every `phi`, as in the physical branch: (4.2) is `A0 +
+            // Ac cos phi + As sin phi`, bounded by its coefficients' sums.
             let ic = crate::dynamics::InertiaCoeffs::of(p);
-            let a_norm = ic.a11 + ic.hb + ic.a22 + 2.0 * ic.a33 + 2.0 * ic.rh2;
+            let a_norm = ic.a11 + 2.0 * ic.hb + ic.a22 + 3.0 * ic.a33 + 4.0 * ic.rh2;
             let (k_xy, k_z) = inverse_jacobian_column_bounds(p);
             let delta = match cfg.metric.condition() {
                 ConditionMetric::Translational => {

@@ -438,3 +438,142 @@ fn the_error_bound_has_the_units_of_lambda() {
         }
     }
 }
+
+/// `|A|` of the thesis chain: the sum over its nine entries of the largest
+/// magnitude over every `phi`, from `A(phi) = A0 + Ac cos phi + As sin phi`
+/// (4.2) read off `A` at `0`, `pi` and `pi / 2`.
+fn thesis_inertia_norm(p: &CasterParams) -> f64 {
+    let at = |phi: f64| isocaster::dynamics::joint_inertia(p, phi);
+    let (a0, api, a90) = (
+        at(0.0),
+        at(std::f64::consts::PI),
+        at(std::f64::consts::FRAC_PI_2),
+    );
+    let mean = (a0 + api) / 2.0;
+    let cos = (a0 - api) / 2.0;
+    let sin = a90 - mean;
+    (mean.abs() + cos.abs() + sin.abs()).sum()
+}
+
+/// The fast path's error bound is the sum that `evaluate_model` writes out,
+/// term by term, with every term non-zero and of a different size: the
+/// thesis's `2 eps n (xx + yy + (xz^2 + yz^2) / zz_min (1 + zz / zz_min) +
+/// |A| k_xy^2)` under `translational` and `2 eps n (xx + yy + zz / L^2 +
+/// 2 (xz + yz) / L + |A| (k_xy + k_z / L)^2)` under `full`; the physical
+/// model's with its series' entries times 16 and the chassis added once.
+/// `zz_min` is the smallest `zz` of `Lambda^E` that the loops meet: the
+/// grid's when a wheel reads the table (every wheel under `common`), each
+/// other wheel's own samples. The units test above cannot see a term
+/// subtracted or two multiplied where they should add; this one can. That
+/// the bound holds is the business of the agreement tests.
+#[test]
+fn the_error_bound_is_the_sum_of_its_terms() {
+    use isocaster::opspace::{LambdaSeries, ModuleConstants};
+    use isocaster::physical::PhysicalLambda;
+    let eps2 = 2.0 * f64::EPSILON;
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    let mut rng = Rng(0x7e_57_ab);
+    let (k, length) = (36, 0.37);
+    let il = 1.0 / length;
+    for case in 0..8 {
+        let mut p = random_caster(&mut rng);
+        p.m3 = rng.uniform(5.0, 40.0);
+        let (_, physical) = random_physical(&mut rng);
+        let motors = random_motors(&mut rng);
+        let n = 3 + case % 3;
+        let mut b = polar_angles(n);
+        match case % 4 {
+            1 => b[1] += 0.2345,
+            2 => b.iter_mut().for_each(|x| *x += 0.0123),
+            3 => (b[1], b[2]) = (b[1] + 0.2345, b[2] + 0.61),
+            _ => {}
+        }
+        let nf = n as f64;
+        let k_xy = (1.0 / p.b).max(1.0 / p.r);
+        let k_z = ((p.b + p.h) / p.b).max(p.h / p.r);
+        let module = ModuleConstants::new(&p);
+        let zz_at = |phi: f64| {
+            let (s, c) = phi.sin_cos();
+            module.lambda_e(s, c).zz
+        };
+        let grid = |q: usize| TAU * q as f64 / k as f64;
+        let grid_min = (0..k).map(|q| zz_at(grid(q))).fold(f64::INFINITY, f64::min);
+        let on_grid = |beta: f64| {
+            let m = beta.rem_euclid(TAU) / TAU * k as f64;
+            (m - m.round()).abs() < 1e-9
+        };
+        let [xx, yy, zz, xz, yz] = LambdaSeries::new(&module).entry_bounds();
+        let a_norm = thesis_inertia_norm(&p);
+        let a_phys = physical.joint_inertia(&p, &motors);
+        let lambda = PhysicalLambda::new(&p, &a_phys, physical.lambda_chassis());
+        let [pxx, pxy, pxz, pyy, pyz, pzz] = lambda.series.entry_bounds();
+        let ch = lambda.chassis;
+        let ap_norm: f64 = a_phys.iter().flatten().map(|v| v.abs()).sum();
+        let models = [
+            InertiaModel::Thesis,
+            InertiaModel::Physical { physical, motors },
+        ];
+        for steering in [Steering::Heading, Steering::Common] {
+            let zz_min = match steering {
+                Steering::Common => grid_min,
+                Steering::Heading => {
+                    let own = b
+                        .iter()
+                        .filter(|&&x| !on_grid(x))
+                        .flat_map(|&beta| (0..k).map(move |q| grid(q) - beta));
+                    let table = if b.iter().any(|&x| on_grid(x)) {
+                        grid_min
+                    } else {
+                        f64::INFINITY
+                    };
+                    own.map(zz_at).fold(table, f64::min)
+                }
+            };
+            assert!(zz_min < zz, "case {case}: zz_min {zz_min} vs bound {zz}");
+            for metric in [Metric::TRANSLATIONAL, Metric::FULL] {
+                let expected = match metric {
+                    Metric::TRANSLATIONAL => [
+                        eps2 * nf
+                            * (xx
+                                + yy
+                                + (xz * xz + yz * yz) / zz_min * (1.0 + zz / zz_min)
+                                + a_norm * k_xy * k_xy),
+                        eps2 * (nf * (16.0 * (pxx + pyy + 2.0 * pxy) + ap_norm * k_xy * k_xy)
+                            + ch.xx.abs()
+                            + ch.yy.abs()),
+                    ],
+                    _ => [
+                        eps2 * nf
+                            * (xx
+                                + yy
+                                + zz * il * il
+                                + 2.0 * (xz + yz) * il
+                                + a_norm * (k_xy + k_z * il).powi(2)),
+                        eps2 * (nf
+                            * (16.0
+                                * (pxx
+                                    + pyy
+                                    + 2.0 * pxy
+                                    + pzz * il * il
+                                    + 2.0 * (pxz + pyz) * il)
+                                + ap_norm * (k_xy + k_z * il).powi(2))
+                            + ch.xx.abs()
+                            + ch.yy.abs()
+                            + ch.zz.abs() * il * il
+                            + 2.0 * (ch.xz.abs() + ch.yz.abs()) * il),
+                    ],
+                };
+                let cfg = config(metric, steering, k, Some(length));
+                for (model, want) in models.iter().zip(expected) {
+                    let mut ws = Workspace::new(k);
+                    objective::evaluate_model(&p, &b, &cfg, model, &mut ws);
+                    let got = ws.error_bound();
+                    assert!(
+                        rel(got, want) < 1e-12,
+                        "case {case} {metric:?} {steering:?} {model:?}: {got} vs {want}"
+                    );
+                }
+            }
+        }
+    }
+}
