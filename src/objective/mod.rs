@@ -364,12 +364,22 @@ struct WheelSlot {
     s2: f64,
     cb: f64,
     sb: f64,
-    /// Grid shift `m` with `phi = a_(k - m)`, when the wheel is on the grid.
+    /// Grid shift `m` with `phi = a_(k - m)`, when the wheel is on the grid
+    /// (`beta = a_m` to [`GRID_SNAP`]).
     shift: Option<usize>,
     /// `(i, m)` when the wheel is off the grid and mirrors wheel `i < self`
-    /// about the grid angle `a_m`: `beta = a_m - beta_i` (to 1e-13 rad).
+    /// about the grid angle `a_m`: `beta = a_m - beta_i` (to [`GRID_SNAP`]).
     mirror_of: Option<(usize, usize)>,
 }
+
+/// How close [rad] a wheel's `beta` must be to a grid angle `a_m` to read
+/// the table of `Lambda^E` on the grid shifted by `m`, or `beta + beta_i`
+/// to mirror wheel `i`'s values about `a_m`: the rounding of a placement
+/// typed in degrees or computed as `2 pi i / N`, not more. The wheel is
+/// then computed at `a_m`, and a steering angle off by `delta` moves
+/// `kappa` by about `delta |d kappa / d phi|`: 6e-10 relative at `delta =
+/// 6e-9` on the thesis base, beyond [`TOLERANCE`], and below 1e-14 at this.
+const GRID_SNAP: f64 = 1e-13;
 
 /// Scratch space of [`evaluate`] for a fixed number of samples: the sample
 /// grid's sines and cosines, the tables of `Lambda^E` and the per-sample sums.
@@ -572,7 +582,7 @@ impl Workspace {
                 Steering::Heading => {
                     let m = beta.rem_euclid(std::f64::consts::TAU) / std::f64::consts::TAU * k;
                     let mr = m.round();
-                    if (m - mr).abs() < 1e-9 * k.max(1.0) {
+                    if ((m - mr) * std::f64::consts::TAU / k).abs() < GRID_SNAP {
                         Some((mr as usize) % self.angles.samples)
                     } else {
                         None
@@ -592,7 +602,7 @@ impl Workspace {
                             let m = (bi + beta) / std::f64::consts::TAU * k;
                             let mr = m.round();
                             let err = (m - mr) * std::f64::consts::TAU / k;
-                            (err.abs() < 1e-13).then(|| {
+                            (err.abs() < GRID_SNAP).then(|| {
                                 (
                                     i,
                                     (mr as i64).rem_euclid(self.angles.samples as i64) as usize,
@@ -924,7 +934,7 @@ mod tests {
     }
 
     /// A wheel on the grid reads the table shifted by its own sample
-    /// (`beta = a_m`, to 1e-9 of a sample), any turn of it included; one
+    /// (`beta = a_m`, to 1e-13 rad), any turn of it included; one
     /// off the grid that mirrors an evaluated off-grid wheel about a grid
     /// angle (to 1e-13 rad) reads that wheel's values backwards, but never
     /// a wheel that is itself a mirror. Under `common` every wheel reads
@@ -941,9 +951,30 @@ mod tests {
         let shifts: Vec<_> = on.iter().map(|s| s.0).collect();
         assert_eq!(shifts, [Some(0), Some(37), Some(180), Some(350), Some(37)]);
         assert!(on.iter().all(|s| s.1.is_none()));
-        // 1e-9 of a sample: 1e-7 of one is on the grid, 1e-6 is not.
-        let near = slots(&[a(37.0 + 1e-7), a(37.0 + 1e-6)], k, Steering::Heading);
-        assert_eq!(near, [(Some(37), None), (None, None)]);
+        // 1e-13 rad: 6e-14 rad off is on the grid, 1.5e-13 rad is not
+        // (a sample is 0.0175 rad), on either side and a turn away; the
+        // two off it mirror each other about a_74.
+        let near = slots(
+            &[
+                a(37.0) + 6e-14,
+                a(37.0) + 1.5e-13,
+                a(37.0) - 6e-14,
+                a(37.0) - 1.5e-13,
+                a(397.0) - 6e-14,
+            ],
+            k,
+            Steering::Heading,
+        );
+        assert_eq!(
+            near,
+            [
+                (Some(37), None),
+                (None, None),
+                (Some(37), None),
+                (None, Some((1, 74))),
+                (Some(37), None)
+            ]
+        );
         let x = 0.1234;
         let off = slots(
             &[

@@ -577,3 +577,34 @@ fn the_error_bound_is_the_sum_of_its_terms() {
         }
     }
 }
+
+/// A wheel a little off a grid angle is computed where it is, not at the
+/// grid angle: only the rounding of a placement (below 1e-13 rad) reads the
+/// grid's table. Snapping within 1e-9 of a turn (6e-9 rad), as the loops
+/// once did, was 5.8e-10 relative off the reference on the thesis base.
+#[test]
+fn a_wheel_near_the_grid_is_computed_where_it_is() {
+    let mut rng = Rng(0x9e1d);
+    let k = 360;
+    let cfg = config(Metric::TRANSLATIONAL, Steering::Heading, k, None);
+    let mut designs = vec![CasterParams::thesis()];
+    designs.extend((0..3).map(|_| random_caster(&mut rng)));
+    for p in &designs {
+        for d in [-6e-9, -2e-10, 3e-12, 4e-11, 1e-9, 6e-9] {
+            let mut b = polar_angles(4);
+            b[0] += d;
+            b[2] -= 0.5 * d;
+            let mut ws = Workspace::new(k);
+            objective::evaluate(p, &b, &cfg, &mut ws);
+            assert_eq!(ws.refined(), 0, "{d:e}");
+            for q in 0..k {
+                let want = kappa_reference_model(p, &b, &cfg, &InertiaModel::Thesis, cfg.angle(q));
+                let got = ws.kappas()[q];
+                assert!(
+                    (got - want).abs() <= 1e-12 * want,
+                    "d {d:e} sample {q}: {got} vs {want}"
+                );
+            }
+        }
+    }
+}
