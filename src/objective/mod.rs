@@ -418,6 +418,8 @@ pub struct Workspace {
     scratch: Columns,
     /// Whether the sample loops may use AVX2 (see [`Workspace::set_vector_extensions`]).
     vector_extensions: bool,
+    /// Whether the last fast path ran the AVX2 build ([`Workspace::ran_avx2`]).
+    ran_avx2: bool,
     wheels: Vec<WheelSlot>,
 }
 
@@ -496,6 +498,7 @@ impl Workspace {
                 zz: vec![0.0; samples],
             },
             vector_extensions: true,
+            ran_avx2: false,
             wheels: Vec::with_capacity(16),
         }
     }
@@ -505,6 +508,14 @@ impl Workspace {
     /// bit-identical either way; this is for tests and benchmarks.
     pub fn set_vector_extensions(&mut self, allowed: bool) {
         self.vector_extensions = allowed;
+    }
+
+    /// Whether the last [`evaluate_model`] ran the AVX2 build of the sample
+    /// loops (never after `set_vector_extensions(false)`): what lets the
+    /// tests that compare the two builds know they did.
+    #[must_use]
+    pub fn ran_avx2(&self) -> bool {
+        self.ran_avx2
     }
 
     /// The number of samples `K`.
@@ -755,10 +766,12 @@ fn dispatch<K: LambdaSource>(
     #[cfg(target_arch = "x86_64")]
     {
         if ws.vector_extensions && std::arch::is_x86_feature_detected!("avx2") {
+            ws.ran_avx2 = true;
             // SAFETY: the CPU has AVX2, checked just above.
             return unsafe { run_avx2(source, metric, ws, length) };
         }
     }
+    ws.ran_avx2 = false;
     run(source, metric, ws, length)
 }
 

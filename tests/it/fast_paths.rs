@@ -57,6 +57,18 @@ fn rel(a: f64, b: f64) -> f64 {
     if a == b { 0.0 } else { (a - b).abs() / b.abs() }
 }
 
+/// Whether the sample loops' AVX2 build can run here.
+fn cpu_has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// Evaluates `model` at `betas`, checks every sample against the reference
 /// to 1e-12 and the baseline (no AVX2) build bit for bit.
 fn check(
@@ -71,6 +83,9 @@ fn check(
     let mut base = Workspace::new(cfg.samples);
     base.set_vector_extensions(false);
     let vb = objective::evaluate_model(p, betas, cfg, model, &mut base);
+    // The two builds ran: AVX2 where the CPU has it, then the baseline.
+    prop_assert_eq!(ws.ran_avx2(), cpu_has_avx2());
+    prop_assert!(!base.ran_avx2());
     prop_assert_eq!(v, vb);
     prop_assert_eq!(base.kappas(), &kap[..]);
     // The error bound of `full` also carries `|A| (k_xy + k_z / L)^2`,
