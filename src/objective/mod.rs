@@ -378,7 +378,7 @@ struct WheelSlot {
 /// typed in degrees or computed as `2 pi i / N`, not more. The wheel is
 /// then computed at `a_m`, and a steering angle off by `delta` moves
 /// `kappa` by about `delta |d kappa / d phi|`: 6e-10 relative at `delta =
-/// 6e-9` on the thesis base, beyond [`TOLERANCE`], and below 1e-14 at this.
+/// 6e-9` on the thesis base, beyond [`TOLERANCE`], and about 1e-14 at this.
 const GRID_SNAP: f64 = 1e-13;
 
 /// Scratch space of [`evaluate`] for a fixed number of samples: the sample

@@ -515,7 +515,7 @@ fn the_error_bound_is_the_sum_of_its_terms() {
         let grid_min = (0..k).map(|q| zz_at(grid(q))).fold(f64::INFINITY, f64::min);
         let on_grid = |beta: f64| {
             let m = beta.rem_euclid(TAU) / TAU * k as f64;
-            (m - m.round()).abs() < 1e-9
+            ((m - m.round()) * TAU / k as f64).abs() < 1e-13
         };
         let [xx, yy, zz, xz, yz] = LambdaSeries::new(&module).entry_bounds();
         let a_norm = thesis_inertia_norm(&p);
