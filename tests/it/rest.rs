@@ -463,19 +463,24 @@ fn heading_shortcut_needs_an_inside_and_generators() {
         com_height: Some(z),
         g,
     };
+    // Evaluated with no symmetry shortcut, at rest at `com`.
+    let run = |betas: &[f64], lambda_aug: &dyn Fn(&[f64]) -> Matrix3<f64>| {
+        let mut ws = CapabilityWorkspace::new(k);
+        design::evaluate_with(
+            &p,
+            betas,
+            &plan,
+            &tr,
+            ModelSymmetry::None,
+            Some(&at_rest),
+            &mut ws,
+            lambda_aug,
+        );
+        ws
+    };
     // Two wheels: a segment.
     let two = [0.0, 3.0];
-    let mut ws = CapabilityWorkspace::new(k);
-    design::evaluate_with(
-        &p,
-        &two,
-        &plan,
-        &tr,
-        ModelSymmetry::None,
-        Some(&at_rest),
-        &mut ws,
-        |phis| isocaster::opspace::lambda_aug(&p, &two, phis),
-    );
+    let ws = run(&two, &|phis| isocaster::opspace::lambda_aug(&p, &two, phis));
     assert_eq!(ws.tip_hull_samples(), k, "two wheels");
     for s in 0..k {
         let phis = plan.steering_angles(&two, s);
@@ -493,28 +498,12 @@ fn heading_shortcut_needs_an_inside_and_generators() {
     }
     // A singular Lambda_aug: no generators, no tip_ratio.
     let four = isocaster::model::polar_angles(4);
-    let mut sing = CapabilityWorkspace::new(k);
-    let mut full = CapabilityWorkspace::new(k);
-    design::evaluate_with(
-        &p,
-        &four,
-        &plan,
-        &tr,
-        ModelSymmetry::None,
-        Some(&at_rest),
-        &mut sing,
-        |_| Matrix3::from_diagonal(&Vector3::new(40.0, 40.0, 0.0)),
-    );
-    design::evaluate_with(
-        &p,
-        &four,
-        &plan,
-        &tr,
-        ModelSymmetry::None,
-        Some(&at_rest),
-        &mut full,
-        |phis| isocaster::opspace::lambda_aug(&p, &four, phis),
-    );
+    let sing = run(&four, &|_| {
+        Matrix3::from_diagonal(&Vector3::new(40.0, 40.0, 0.0))
+    });
+    let full = run(&four, &|phis| {
+        isocaster::opspace::lambda_aug(&p, &four, phis)
+    });
     assert_eq!(sing.tip_hull_samples(), k, "singular");
     assert_eq!(full.tip_hull_samples(), 0, "regular");
     for s in 0..k {
