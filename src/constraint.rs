@@ -41,10 +41,13 @@ pub enum ConstraintKind {
     Upright,
     /// The epsilon-constraint of a Pareto front, `g = B / epsilon - 1` (SPEC 9).
     ParetoEpsilon,
+    /// The objective held at its optimum while `objective.tie_break`
+    /// decides among the designs that reach it: `g = f / (f* (1 + tol)) - 1`.
+    TieBreak,
 }
 
 /// Number of constraint kinds (the length of [`ConstraintKind::ALL`]).
-pub const CONSTRAINT_KINDS: usize = 19;
+pub const CONSTRAINT_KINDS: usize = 20;
 
 impl ConstraintKind {
     /// Every kind, in report order.
@@ -68,6 +71,7 @@ impl ConstraintKind {
         ConstraintKind::MotorsSlip,
         ConstraintKind::Upright,
         ConstraintKind::ParetoEpsilon,
+        ConstraintKind::TieBreak,
     ];
 
     /// The name used in reports and files (SPEC 3): `drive_torque`, ...
@@ -93,6 +97,7 @@ impl ConstraintKind {
             ConstraintKind::MotorsSlip => "motors_slip",
             ConstraintKind::Upright => "upright",
             ConstraintKind::ParetoEpsilon => "pareto_epsilon",
+            ConstraintKind::TieBreak => "tie_break",
         }
     }
 

@@ -362,6 +362,10 @@ impl Scratch {
 pub struct Goal {
     /// The epsilon-constraint `pareto_epsilon`.
     pub epsilon: Option<Epsilon>,
+    /// The constraint `tie_break`: the problem's own objective held within
+    /// its tolerance of the optimum while a second objective decides
+    /// (`objective.tie_break`).
+    pub tie: Option<Epsilon>,
     /// Minimise `motor_torque` (SPEC 9) instead of the objective metric.
     pub minimise_motor_torque: bool,
 }
@@ -383,21 +387,72 @@ pub enum SecondObjective {
     MotorTorque,
 }
 
+impl SecondObjective {
+    /// Every name [`SecondObjective::from_name`] reads, as a list for
+    /// messages.
+    pub const NAMES: &'static str =
+        "translational, full, linear_acceleration, angular_acceleration, motor_torque";
+
+    /// The objective named `name`: `translational`, `full`,
+    /// `linear_acceleration`, `angular_acceleration` or `motor_torque`.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<SecondObjective> {
+        match name {
+            "motor_torque" => Some(SecondObjective::MotorTorque),
+            _ => Metric::from_name(name).map(SecondObjective::Metric),
+        }
+    }
+
+    /// Its name, as [`SecondObjective::from_name`] reads it.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SecondObjective::Metric(m) => m.as_str(),
+            SecondObjective::MotorTorque => "motor_torque",
+        }
+    }
+
+    /// The unit of its values as summaries show them: that of the
+    /// metric's objective ([`objective_unit`]); `motor_torque` is a ratio
+    /// of torques (dimensionless).
+    #[must_use]
+    pub fn unit(self) -> &'static str {
+        match self {
+            SecondObjective::Metric(m) => objective_unit(m),
+            SecondObjective::MotorTorque => "",
+        }
+    }
+
+    /// Whether it needs both motors rated (the acceleration metrics and
+    /// `motor_torque`).
+    #[must_use]
+    pub fn needs_ratings(self) -> bool {
+        match self {
+            SecondObjective::Metric(m) => m.is_acceleration(),
+            SecondObjective::MotorTorque => true,
+        }
+    }
+}
+
 impl Goal {
     /// Whether evaluating `d` for this goal needs the capability at every
     /// sample: an acceleration metric, a capability constraint, or an
     /// acceleration metric as the epsilon-constraint's objective.
     #[must_use]
     pub fn needs_capability(&self, d: &Design) -> bool {
-        d.objective.metric.is_acceleration()
-            || d.limits.need_capability()
-            || matches!(
-                self.epsilon,
+        let bounded = |e: Option<Epsilon>| {
+            matches!(
+                e,
                 Some(Epsilon {
                     objective: SecondObjective::Metric(m),
                     ..
                 }) if m.is_acceleration()
             )
+        };
+        d.objective.metric.is_acceleration()
+            || d.limits.need_capability()
+            || bounded(self.epsilon)
+            || bounded(self.tie)
     }
 }
 
@@ -611,7 +666,11 @@ fn assess_case(
         .as_ref()
         .and_then(|_| assess::objective_of(&d.objective, &s.capability))
         .map_or(kv.into(), Minimised::from);
-    if let Some(e) = &goal.epsilon {
+    for (e, kind) in [
+        (&goal.epsilon, ConstraintKind::ParetoEpsilon),
+        (&goal.tie, ConstraintKind::TieBreak),
+    ] {
+        let Some(e) = e else { continue };
         let b = match e.objective {
             SecondObjective::MotorTorque => sz.as_ref().map_or(f64::NAN, motor_torque_ratio),
             SecondObjective::Metric(metric) if metric == d.objective.metric => v.value,
@@ -622,7 +681,7 @@ fn assess_case(
         } else {
             b / e.epsilon - 1.0
         };
-        c.set(ConstraintKind::ParetoEpsilon, Some(g));
+        c.set(kind, Some(g));
     }
     if goal.minimise_motor_torque {
         v.value = sz.as_ref().map_or(f64::NAN, motor_torque_ratio);

@@ -10,7 +10,7 @@
 //! job runs with the problem's seed, so the front is deterministic for a
 //! seed and independent of the thread count.
 
-use crate::objective::{Metric, ObjectiveConfig};
+use crate::objective::ObjectiveConfig;
 use crate::optimize::problem::{Epsilon, Evaluator, JobMonitor, SecondObjective};
 use crate::optimize::solvers::{Duals, WarmStart};
 use crate::optimize::{Job, JobResult};
@@ -21,40 +21,27 @@ pub type Criterion = SecondObjective;
 /// Default number of points of a front, the ends included.
 pub const DEFAULT_POINTS: usize = 11;
 
-/// The criterion named `name`: `translational`, `full`,
-/// `linear_acceleration`, `angular_acceleration` or `motor_torque`.
+/// The criterion named `name` ([`SecondObjective::from_name`]).
 #[must_use]
 pub fn criterion(name: &str) -> Option<Criterion> {
-    match name {
-        "motor_torque" => Some(SecondObjective::MotorTorque),
-        _ => Metric::from_name(name).map(SecondObjective::Metric),
-    }
+    SecondObjective::from_name(name)
 }
 
 /// The name of a criterion as [`criterion`] reads it.
 #[must_use]
 pub fn criterion_name(c: Criterion) -> &'static str {
-    match c {
-        SecondObjective::Metric(m) => m.as_str(),
-        SecondObjective::MotorTorque => "motor_torque",
-    }
+    c.as_str()
 }
 
-/// The unit of criterion `c`'s values as summaries show them: that of the
-/// metric's objective ([`crate::evaluate::objective_unit`]); `motor_torque`
-/// is a ratio of torques (dimensionless).
+/// The unit of criterion `c`'s values ([`SecondObjective::unit`]).
 #[must_use]
 pub fn criterion_unit(c: Criterion) -> &'static str {
-    match c {
-        SecondObjective::Metric(m) => crate::evaluate::objective_unit(m),
-        SecondObjective::MotorTorque => "",
-    }
+    c.unit()
 }
 
 /// `A,B`, two objective names, parsed; `Err` says what is wrong.
 pub fn parse_objectives(s: &str) -> Result<(Criterion, Criterion), String> {
-    const KNOWN: &str =
-        "translational, full, linear_acceleration, angular_acceleration, motor_torque";
+    const KNOWN: &str = SecondObjective::NAMES;
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     if parts.len() != 2 {
         return Err(format!("expected two names A,B (got `{s}`)"));
@@ -72,17 +59,11 @@ pub fn parse_objectives(s: &str) -> Result<(Criterion, Criterion), String> {
     Ok((out[0], out[1]))
 }
 
-/// The job that minimises `a`, with `B <= epsilon` when `epsilon` is given.
+/// The job that minimises `a`, with `B <= epsilon` when `epsilon` is given
+/// ([`Job::minimising`]).
 #[must_use]
 pub fn job_for(base: &Job, a: Criterion, epsilon: Option<Epsilon>) -> Job {
-    let mut job = base.clone();
-    match a {
-        SecondObjective::Metric(m) => {
-            job.design.objective.metric = m;
-            job.goal.minimise_motor_torque = false;
-        }
-        SecondObjective::MotorTorque => job.goal.minimise_motor_torque = true,
-    }
+    let mut job = base.minimising(a);
     job.goal.epsilon = epsilon;
     job
 }
@@ -101,17 +82,13 @@ pub fn value_at(base: &Job, c: Criterion, x: &[f64]) -> f64 {
 /// acceleration metrics and `motor_torque` need both motor ratings).
 #[must_use]
 pub fn available(job: &Job, c: Criterion) -> bool {
-    let rated = job
-        .design
-        .sizing
-        .as_ref()
-        .and_then(crate::capability::Transmission::from_sizing)
-        .is_some();
-    match c {
-        SecondObjective::Metric(m) if m.is_acceleration() => rated,
-        SecondObjective::Metric(_) => true,
-        SecondObjective::MotorTorque => rated,
-    }
+    !c.needs_ratings()
+        || job
+            .design
+            .sizing
+            .as_ref()
+            .and_then(crate::capability::Transmission::from_sizing)
+            .is_some()
 }
 
 /// One point of a front.

@@ -16,7 +16,7 @@ const NAME: &str = "my-base";
 /// Appendix A) with b, r and m3 free.
 const THESIS: &str = r#"{
   "name": "my-base",
-  "description": "Written by `isocaster init` (thesis model): the thesis's four-wheel base with its Appendix A drive in a 1.0 x 1.0 m outline (geometry); every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2, m3 in kg; m3 is the share of the base carried by EACH module, so 4 wheels x 50 kg = a 200 kg platform), geometry (your chassis outline), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. The steering is sized for the rate a holonomic base needs (turn_rate \"kinematic\": (v_max + yaw_rate_max h) / b + yaw_rate_max, 9.5 rev/s at b = 0.02 m and 1.2 m/s, where the thesis assumed 0.5 rev/s), hence a 10:1 steering gear and a faster steering motor than the thesis's. Keys that are left out follow the design, also while b or h are optimised: sizing.steer.swivel_distance = b and objective.characteristic_length = h. Keys at their default may be deleted.",
+  "description": "Written by `isocaster init` (thesis model): the thesis's four-wheel base with its Appendix A drive in a 1.0 x 1.0 m outline (geometry); every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2, m3 in kg; m3 is the share of the base carried by EACH module, so 4 wheels x 50 kg = a 200 kg platform), geometry (your chassis outline), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. The steering is sized for the rate a holonomic base needs (turn_rate \"kinematic\": (v_max + yaw_rate_max h) / b + yaw_rate_max, 9.5 rev/s at b = 0.02 m and 1.2 m/s, where the thesis assumed 0.5 rev/s), hence a 10:1 steering gear and a faster steering motor than the thesis's. Where several designs reach the optimum, objective.tie_break chooses the one whose motors are least loaded (motor_torque: peak torque over rating). Keys that are left out follow the design, also while b or h are optimised: sizing.steer.swivel_distance = b and objective.characteristic_length = h. Keys at their default may be deleted.",
   "model": "thesis",
 @DESIGN@,
     "m3": 50.0
@@ -50,7 +50,7 @@ const THESIS: &str = r#"{
 /// rotor inertias and one extra rotating element.
 const PHYSICAL: &str = r#"{
   "name": "my-base",
-  "description": "Written by `isocaster init` (physical model): a four-wheel base whose chassis (physical.chassis: frame, payload, housings) is one 200 kg body, with realistic motor rotor inertias, in a 1.0 x 1.0 m outline (geometry); the steering is sized for the rate a holonomic base needs (turn_rate \"kinematic\": (v_max + yaw_rate_max h) / b + yaw_rate_max, 9.5 rev/s at b = 0.02 m and 1.2 m/s); every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2 in kg per module), physical (masses in kg, inertias in kg m^2, lengths in m), geometry (your chassis outline), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. Keys that are left out follow the design, also while b, r or h are optimised: physical.fork.com_offset = b (the fork's centre of mass on the steering axis), physical.fork.yaw_inertia = m2 (4 b^2 + r^2) / 12, physical.wheel.spin_inertia = m1 r^2 / 2, physical.wheel.yaw_inertia = m1 (3 r^2 + t^2) / 12, sizing.steer.swivel_distance = b and objective.characteristic_length = h. Write a value only where your hardware fixes it. Keys at their default may be deleted.",
+  "description": "Written by `isocaster init` (physical model): a four-wheel base whose chassis (physical.chassis: frame, payload, housings) is one 200 kg body, with realistic motor rotor inertias, in a 1.0 x 1.0 m outline (geometry); the steering is sized for the rate a holonomic base needs (turn_rate \"kinematic\": (v_max + yaw_rate_max h) / b + yaw_rate_max, 9.5 rev/s at b = 0.02 m and 1.2 m/s); every key is described in docs/FILES.md. Edit design (lengths in m; m1, m2 in kg per module), physical (masses in kg, inertias in kg m^2, lengths in m), geometry (your chassis outline), sizing (your payload, speed, gears and motors), constraints and the bounds under variables, then run `isocaster evaluate` and `isocaster optimize` on this file. This model reaches kappa = 1 along a curve of (b, r), so many designs are optimal: objective.tie_break chooses the one whose motors are least loaded (motor_torque: peak torque over rating). Keys that are left out follow the design, also while b, r or h are optimised: physical.fork.com_offset = b (the fork's centre of mass on the steering axis), physical.fork.yaw_inertia = m2 (4 b^2 + r^2) / 12, physical.wheel.spin_inertia = m1 r^2 / 2, physical.wheel.yaw_inertia = m1 (3 r^2 + t^2) / 12, sizing.steer.swivel_distance = b and objective.characteristic_length = h. Write a value only where your hardware fixes it. Keys at their default may be deleted.",
   "model": "physical",
 @DESIGN@
   },
@@ -129,7 +129,9 @@ const COMMON: &str = r#"  "geometry": {
     "weights": {
       "max": @W_MAX@,
       "mean": @W_MEAN@
-    }
+    },
+    "tie_break": "motor_torque",
+    "tie_tolerance": @TIE_TOLERANCE@
   },
   "sizing": {
     "g": 9.81,
@@ -188,7 +190,11 @@ pub fn problem_text(model: ModelKind, name: &str) -> String {
         .replace("@STEERING@", o.steering.as_str())
         .replace("@SAMPLES@", &o.samples.to_string())
         .replace("@W_MAX@", &number(o.w_max))
-        .replace("@W_MEAN@", &number(o.w_mean));
+        .replace("@W_MEAN@", &number(o.w_mean))
+        .replace(
+            "@TIE_TOLERANCE@",
+            &number(crate::spec::DEFAULT_TIE_TOLERANCE),
+        );
     text.replacen(
         &format!("\"name\": \"{NAME}\""),
         &format!("\"name\": {quoted}"),

@@ -45,11 +45,15 @@ pub(crate) fn run(a: &OptimizeArgs) -> Result<()> {
     let res = std::thread::scope(|s| {
         let h = s.spawn(|| {
             pool.install(|| {
-                if a.exhaustive {
+                let mut pr = if a.exhaustive {
                     optimize::choice::run_plan_exhaustive(&plan, &monitor)
                 } else {
                     optimize::choice::run_plan(&plan, &monitor)
-                }
+                };
+                // Still under the progress loop, so that a signal stops them.
+                optimize::tie_break::break_ties(&plan, &mut pr, &monitor);
+                optimize::choice::find_undecided(&plan, &mut pr, &monitor);
+                pr
             })
         });
         while !h.is_finished() {

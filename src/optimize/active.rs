@@ -265,7 +265,9 @@ pub const ZERO_GRADIENT: f64 = 1e-4;
 
 /// What holds each free variable at `x` (from the active set's KKT
 /// system): a variable in `flat` ([`flat_variables`]) nothing, the
-/// objective does not depend on it; a variable at a bound its bound; else
+/// objective does not depend on it; one in `undecided`
+/// ([`super::undecided::undecided`]) nothing, the optimum moves along it;
+/// a variable at a bound its bound; else
 /// the active constraints whose term `mu_j dg_j/dx_i` balances the
 /// objective's gradient along it (those within a tenth of the largest);
 /// with none it is in the interior, where the objective's gradient is zero
@@ -273,7 +275,12 @@ pub const ZERO_GRADIENT: f64 = 1e-4;
 /// the objective) or, if not, the search stopped short of a stationary
 /// point.
 #[must_use]
-pub fn holds(job: &Job, x: &[f64], flat: &[Flat]) -> Vec<Hold> {
+pub fn holds(
+    job: &Job,
+    x: &[f64],
+    flat: &[Flat],
+    undecided: &[super::undecided::Undecided],
+) -> Vec<Hold> {
     let k = kkt(job, x, flat, true);
     let nc = k.cons.len();
     let small = ZERO_GRADIENT * k.f.abs().max(1e-12);
@@ -293,6 +300,15 @@ pub fn holds(job: &Job, x: &[f64], flat: &[Flat]) -> Vec<Hold> {
                     format!(
                         "the objective does not depend on it: any value in {} is as good",
                         f.range_text(variable_unit(&k.names[i]))
+                    ),
+                );
+            }
+            if let Some(u) = undecided.iter().find(|u| u.index == i) {
+                return hold(
+                    "nothing (undecided)".into(),
+                    format!(
+                        "the optimum is not a point: {}, all reach the same objective",
+                        u.describe(job)
                     ),
                 );
             }
@@ -490,6 +506,9 @@ pub fn explanation(kind: ConstraintKind) -> &'static str {
         }
         K::ParetoEpsilon => {
             "g = B / epsilon - 1; relaxing by e moves this Pareto point's bound on the second objective up by the factor 1 + e"
+        }
+        K::TieBreak => {
+            "g = f / (f* (1 + tie_tolerance)) - 1; relaxing by e accepts an objective larger by the factor 1 + e than the optimum's tolerance allows"
         }
     }
 }

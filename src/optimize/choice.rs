@@ -142,6 +142,13 @@ pub struct PlanResult {
     /// choice by bounds finished it with a dominating combination's design
     /// ([`super::bounded`]); `None` for one optimised itself.
     pub design_of: Vec<Option<usize>>,
+    /// The variables the chosen design's optimum does not decide
+    /// ([`find_undecided`]; empty until it runs).
+    pub undecided: Vec<super::undecided::Undecided>,
+    /// The second stage of `objective.tie_break`
+    /// ([`super::tie_break::break_ties`]; `None` until it runs, or without
+    /// one).
+    pub tie_break: Option<super::tie_break::TieBreak>,
 }
 
 impl PlanResult {
@@ -194,6 +201,33 @@ pub fn run_plan_exhaustive(plan: &Plan, shared: &JobMonitor) -> PlanResult {
     let mut pr = rank(plan, results, &status, shared);
     pr.wall_time_s = t0.elapsed().as_secs_f64();
     pr
+}
+
+/// Probes the chosen design of a finished plan for the variables its
+/// optimum does not decide ([`super::undecided::undecided`], at the
+/// result's design: [`super::result::result_x`], by the job that decided
+/// it: [`deciding`]) and keeps them in
+/// `pr.undecided`, for the result file and the report. Nothing for an
+/// interrupted plan (its design is a best so far), nor when `shared` is
+/// interrupted during the probes.
+pub fn find_undecided(plan: &Plan, pr: &mut PlanResult, shared: &JobMonitor) {
+    if pr.interrupted {
+        return;
+    }
+    let (job, res) = deciding(plan, pr);
+    let (x, flat) = super::result::result_x(job, res);
+    pr.undecided = super::undecided::undecided(job, &x, &flat, shared);
+}
+
+/// The job that decided the chosen design, and its result: the
+/// tie-break's ([`super::tie_break::break_ties`]) when it decided, else
+/// the chosen combination's.
+#[must_use]
+pub fn deciding<'a>(plan: &'a Plan, pr: &'a PlanResult) -> (&'a Job, &'a JobResult) {
+    match &pr.tie_break {
+        Some(t) if t.decided => (&t.job, &t.result),
+        _ => (&plan.entries[pr.best].job, &pr.results[pr.best]),
+    }
 }
 
 /// Relative difference below which two feasible combinations' objectives
@@ -309,6 +343,8 @@ pub(crate) fn rank(
         design_of: vec![None; results.len()],
         results,
         candidates,
+        undecided: Vec::new(),
+        tie_break: None,
     }
 }
 
@@ -330,7 +366,8 @@ pub fn result_file<'a>(
         job,
     } = &plan.entries[pr.best];
     let res = &pr.results[pr.best];
-    let (mut rf, e) = super::result::result_file(pf, job, res);
+    let (mut rf, e) =
+        super::result::result_file(pf, job, res, pr.tie_break.as_ref(), &pr.undecided);
     if plan.is_choice() {
         if let Some(v) = rf.variables.as_mut() {
             v.drive_motor = None;

@@ -9,6 +9,8 @@
 //! - [`progress`]: the argmin observer that publishes a start's progress.
 //! - [`result`]: the result file and the convergence history.
 //! - [`active`]: the active set of the optimum and its sensitivities.
+//! - [`undecided`]: the variables an optimum that is not a point leaves open.
+//! - [`tie_break`]: the second objective that decides among them.
 //!
 //! A job is reproducible: the same problem and seed give the same result,
 //! bit for bit, whatever the number of threads (every start is sequential
@@ -22,6 +24,8 @@ pub mod progress;
 pub mod result;
 pub mod solvers;
 pub mod space;
+pub mod tie_break;
+pub mod undecided;
 
 use std::path::Path;
 use std::sync::atomic::Ordering;
@@ -31,7 +35,7 @@ use rayon::prelude::*;
 
 use crate::design::Design;
 use crate::error::InputError;
-use crate::evaluate::Goal;
+use crate::evaluate::{Goal, SecondObjective};
 pub use crate::spec::RunStatus;
 use crate::spec::{DesignFile, SolverName};
 use problem::{Evaluator, JobMonitor};
@@ -83,6 +87,9 @@ pub struct Job {
     pub x0: Vec<f64>,
     /// What the job changed about the problem (clamped values, defaults).
     pub notes: Vec<String>,
+    /// `objective.tie_break` and its tolerance: the objective that decides
+    /// among the designs tying with the optimum ([`tie_break`]).
+    pub tie_break: Option<(SecondObjective, f64)>,
 }
 
 impl Job {
@@ -139,6 +146,20 @@ impl Job {
                 crate::error::compact(now)
             ));
         }
+        // Validated with the file: a known name, not the metric.
+        let tie_break = pf
+            .objective
+            .tie_break
+            .as_deref()
+            .and_then(SecondObjective::from_name)
+            .map(|c| {
+                (
+                    c,
+                    pf.objective
+                        .tie_tolerance
+                        .unwrap_or(crate::spec::DEFAULT_TIE_TOLERANCE),
+                )
+            });
         Ok(Job {
             design,
             space,
@@ -146,7 +167,24 @@ impl Job {
             settings,
             x0,
             notes,
+            tie_break,
         })
+    }
+
+    /// The job that minimises `c` in place of the problem's objective
+    /// (its weights and samples kept), asking the same of a design
+    /// otherwise.
+    #[must_use]
+    pub fn minimising(&self, c: SecondObjective) -> Job {
+        let mut job = self.clone();
+        match c {
+            SecondObjective::Metric(m) => {
+                job.design.objective.metric = m;
+                job.goal.minimise_motor_torque = false;
+            }
+            SecondObjective::MotorTorque => job.goal.minimise_motor_torque = true,
+        }
+        job
     }
 
     /// The design that `x` describes.

@@ -4,6 +4,7 @@
 use crate::evaluate::{self, Evaluation};
 use crate::spec::{DesignFile, Placement, ResultBlock, StartSummary};
 
+use super::tie_break::TieBreak;
 use super::{Job, JobResult};
 
 /// The search vector of the result's design and the flat variables
@@ -27,9 +28,24 @@ pub fn result_x(job: &Job, res: &JobResult) -> (Vec<f64>, Vec<super::active::Fla
 
 /// The result file: a design file of the best design (valid input to
 /// `evaluate`, `compare` and `motors`) plus its `result` block, keeping the
-/// problem's `variables` and `solver` so that it re-optimises.
-pub fn result_file(pf: &DesignFile, job: &Job, res: &JobResult) -> (DesignFile, Evaluation) {
-    let (x, flat) = result_x(job, res);
+/// problem's `variables` and `solver` so that it re-optimises; the
+/// `undecided` variables ([`super::undecided::undecided`] of its design)
+/// join `result.active` and the notes. With `tie` (`objective.tie_break`)
+/// that decided, the design is the tie-break's, and its job explains it
+/// (the active set, the flat and undecided variables); the starts are the
+/// job's.
+pub fn result_file(
+    pf: &DesignFile,
+    job: &Job,
+    res: &JobResult,
+    tie: Option<&TieBreak>,
+    undecided: &[super::undecided::Undecided],
+) -> (DesignFile, Evaluation) {
+    // The job that decided the design: the tie-break's, when it ran.
+    let (dj, dres) = tie
+        .filter(|t| t.decided)
+        .map_or((job, res), |t| (&t.job, &t.result));
+    let (x, flat) = result_x(dj, dres);
     let d = job.design_at(&x);
     let e = evaluate::evaluate_design(&d);
     let mut out = pf.clone();
@@ -47,6 +63,9 @@ pub fn result_file(pf: &DesignFile, job: &Job, res: &JobResult) -> (DesignFile, 
     // `variables` and `solver` stay (SPEC 6), so `optimize` of a result
     // re-optimises it, its design seeding the first start.
     let mut notes = job.notes.clone();
+    if let Some(t) = tie {
+        notes.push(t.note());
+    }
     let names = job.space.names();
     for f in &flat {
         let (name, unit) = (
@@ -65,7 +84,9 @@ pub fn result_file(pf: &DesignFile, job: &Job, res: &JobResult) -> (DesignFile, 
             crate::format::with_unit(crate::error::compact(v), unit)
         ));
     }
-    let (active, residual) = super::active::active_set(job, &x, &flat);
+    let (mut active, residual) = super::active::active_set(dj, &x, &flat);
+    active.extend(undecided.iter().map(|u| u.entry(dj, &x)));
+    notes.extend(super::undecided::notes(undecided, dj));
     if residual > 0.1 {
         notes.push(format!(
             "sensitivities are rough: the KKT conditions hold only to a relative residual of {residual:.2}"
@@ -89,8 +110,8 @@ pub fn result_file(pf: &DesignFile, job: &Job, res: &JobResult) -> (DesignFile, 
     out.result = Some(ResultBlock {
         solver: job.settings.solver.as_str().to_string(),
         seed: job.settings.seed,
-        evaluations: res.evaluations,
-        wall_time_s: res.wall_time_s,
+        evaluations: res.evaluations + tie.map_or(0, |t| t.result.evaluations),
+        wall_time_s: res.wall_time_s + tie.map_or(0.0, |t| t.result.wall_time_s),
         winner_evaluations: None,
         winner_wall_time_s: None,
         interrupted: res.interrupted,
@@ -112,6 +133,7 @@ pub fn result_file(pf: &DesignFile, job: &Job, res: &JobResult) -> (DesignFile, 
         active,
         evaluation: serde_json::to_value(&e).unwrap_or(serde_json::Value::Null),
         candidates: Vec::new(),
+        tie_break: tie.map(TieBreak::summary),
     });
     (out, e)
 }

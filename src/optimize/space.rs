@@ -251,6 +251,29 @@ impl SearchSpace {
         z
     }
 
+    /// The space with coordinate `i` of `x` fixed (no longer searched):
+    /// `None` for a placement angle (the angles are free together) or an
+    /// index beyond [`SearchSpace::dim`].
+    #[must_use]
+    pub fn without(&self, i: usize) -> Option<SearchSpace> {
+        let np = self.params.len();
+        let start = np + self.angles();
+        let mut s = self.clone();
+        if i < np {
+            s.params.remove(i);
+        } else if i >= start && i < self.dim() {
+            let (drive, _) = self.ratios().nth(i - start)?;
+            if drive {
+                s.drive_ratio = None;
+            } else {
+                s.steer_ratio = None;
+            }
+        } else {
+            return None;
+        }
+        Some(s)
+    }
+
     /// Width of each coordinate's range.
     #[must_use]
     pub fn widths(&self) -> Vec<f64> {

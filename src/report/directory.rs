@@ -190,9 +190,9 @@ pub fn write_optimize_dir(
         known.push("scene.xml".into());
         None
     };
-    let job = &plan.entries[plan_res.best].job;
-    let (x, flat) = crate::optimize::result::result_x(job, res);
-    let holds = crate::optimize::active::holds(job, &x, &flat);
+    let (job, decided) = crate::optimize::choice::deciding(plan, plan_res);
+    let (x, flat) = crate::optimize::result::result_x(job, decided);
+    let holds = crate::optimize::active::holds(job, &x, &flat, &plan_res.undecided);
     let page = html::report_html(
         rf,
         e,
@@ -283,7 +283,7 @@ pub fn write_pareto_dir(
         .enumerate()
         .filter(|(_, p)| !p.dominated)
     {
-        let (mut rf, _) = crate::optimize::result::result_file(pf, &p.job, &p.result);
+        let (mut rf, _) = crate::optimize::result::result_file(pf, &p.job, &p.result, None, &[]);
         rf.name = Some(format!("{}-{}", base.design.name, pareto::point_name(i)));
         files.put(&pareto::point_file(i), &json_text(&rf)?)?;
     }

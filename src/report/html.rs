@@ -376,7 +376,17 @@ pub fn report_html(rf: &DesignFile, e: &Evaluation, parts: &Parts<'_>) -> String
         if r.active.is_empty() {
             s.push_str("<p>No constraint is active and no variable is at a bound: the optimum is interior.</p>\n");
         } else {
-            s.push_str("<p>Sensitivity: the decrease of the objective per unit of relaxation (a Lagrange-multiplier estimate from the KKT conditions).</p>\n");
+            let of = match r.tie_break.as_ref().filter(|t| t.decided) {
+                Some(t) => format!(
+                    "of {} (the tie-break that chose this design among the optima: <code>objective.tie_break</code>)",
+                    escape(&t.objective)
+                ),
+                None => "of the objective".to_string(),
+            };
+            let _ = writeln!(
+                s,
+                "<p>Sensitivity: the decrease {of} per unit of relaxation (a Lagrange-multiplier estimate from the KKT conditions).</p>"
+            );
             head(
                 &mut s,
                 &["kind", "name", "value", "sensitivity", "unit", "meaning"],

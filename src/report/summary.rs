@@ -390,10 +390,14 @@ pub fn optimize_text(
         ));
     }
     if let Some(r) = r.filter(|r| !r.active.is_empty()) {
-        let _ = writeln!(
-            s,
-            "\nWhy the optimum is here (active set; sensitivity = objective decrease per unit of relaxation):"
-        );
+        let what = match r.tie_break.as_ref().filter(|t| t.decided) {
+            Some(t) => format!(
+                "active set of the tie-break; sensitivity = decrease of {} per unit of relaxation",
+                t.objective
+            ),
+            None => "active set; sensitivity = objective decrease per unit of relaxation".into(),
+        };
+        let _ = writeln!(s, "\nWhy the optimum is here ({what}):");
         let mut t = Table::new(["active", "name", "value", "sensitivity", "unit"])
             .align(4, super::table::Align::Left);
         for a in &r.active {

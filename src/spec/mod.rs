@@ -163,7 +163,24 @@ pub struct ObjectiveSpec {
     /// `L` of the `full` metric [m]; defaults to `h`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub characteristic_length: Option<f64>,
+    /// The second objective that decides among the designs whose objective
+    /// ties with the optimum (`optimize`): a name of
+    /// [`crate::evaluate::SecondObjective::from_name`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tie_break: Option<String>,
+    /// How far above the optimum (relative) still ties for `tie_break`;
+    /// default [`DEFAULT_TIE_TOLERANCE`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tie_tolerance: Option<f64>,
 }
+
+/// The default of `objective.tie_tolerance`: the spread of a local solve at
+/// a kink of the objective, with room (see
+/// [`crate::optimize::undecided::UNDECIDED_TOL`]).
+pub const DEFAULT_TIE_TOLERANCE: f64 = 1e-9;
+
+/// The range of `objective.tie_tolerance`.
+pub const TIE_TOLERANCE_RANGE: [f64; 2] = [1e-12, 0.5];
 
 // The objective's defaults have one source: `ObjectiveConfig::default`.
 fn default_metric() -> Metric {
@@ -195,6 +212,8 @@ impl Default for ObjectiveSpec {
             samples: o.samples,
             weights: Weights::default(),
             characteristic_length: o.characteristic_length,
+            tie_break: None,
+            tie_tolerance: None,
         }
     }
 }
@@ -482,6 +501,32 @@ pub struct ResultBlock {
     /// With motors as variables (SPEC 10): every combination, ranked.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub candidates: Vec<CandidateSummary>,
+    /// With `objective.tie_break`: what the second stage decided.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tie_break: Option<TieBreakSummary>,
+}
+
+/// `result.tie_break`: the second objective that decided among the designs
+/// tying with the optimum.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TieBreakSummary {
+    /// Its name (`objective.tie_break`).
+    pub objective: String,
+    /// `objective.tie_tolerance`.
+    pub tolerance: f64,
+    /// The optimum of the problem's objective, `f*`.
+    pub optimum: f64,
+    /// The tie-break objective at the optimiser's design.
+    pub before: f64,
+    /// The tie-break objective at the result's design.
+    pub value: f64,
+    /// Whether the tie-break chose the design (it improved on the
+    /// optimiser's by more than 1e-6, relative); if not, the optimum is a
+    /// point and the optimiser's design stands.
+    pub decided: bool,
+    /// Evaluations of the second stage.
+    pub evaluations: u64,
 }
 
 /// One start of a multi-start job.

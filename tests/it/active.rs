@@ -36,7 +36,7 @@ fn solve(v: &Value) -> (f64, Vec<ActiveEntry>) {
         .unwrap();
     let res = pool.install(|| optimize::run(&job, &shared));
     assert!(res.feasible());
-    let (rf, _) = optimize::result::result_file(&pf, &job, &res);
+    let (rf, _) = optimize::result::result_file(&pf, &job, &res, None, &[]);
     let r = rf.result.unwrap();
     (res.best().assessment.objective, r.active)
 }
@@ -214,7 +214,7 @@ fn holds_name_the_bound_the_constraint_or_a_zero_gradient() {
         .unwrap();
     let res = pool.install(|| optimize::run(&job, &JobMonitor::new()));
     let (x, flat) = optimize::result::result_x(&job, &res);
-    let holds = optimize::active::holds(&job, &x, &flat);
+    let holds = optimize::active::holds(&job, &x, &flat, &[]);
     let names: Vec<&str> = holds.iter().map(|h| h.name.as_str()).collect();
     assert_eq!(names, ["b", "drive_ratio", "steer_ratio"]);
     assert_eq!(holds[0].held_by, "nothing (flat)", "{:?}", holds[0]);
@@ -231,7 +231,7 @@ fn holds_name_the_bound_the_constraint_or_a_zero_gradient() {
     let job = Job::prepare(&pf, &path, &Overrides::default()).unwrap();
     let res = pool.install(|| optimize::run(&job, &JobMonitor::new()));
     let (x, flat) = optimize::result::result_x(&job, &res);
-    let holds = optimize::active::holds(&job, &x, &flat);
+    let holds = optimize::active::holds(&job, &x, &flat, &[]);
     assert_eq!(holds[1].held_by, "its upper bound", "{:?}", holds[1]);
     assert!(holds[1].why.contains("per unit of ratio"), "{:?}", holds[1]);
 }

@@ -142,6 +142,8 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> DesignFile {
                 mean: 0.5,
             },
             characteristic_length: Some(0.3),
+            tie_break: Some("motor_torque".into()),
+            tie_tolerance: Some(1e-6),
         },
         sizing: Some(SizingSpec {
             g: 9.81,
@@ -247,6 +249,15 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> DesignFile {
                 tightest_value: Some(-0.1),
                 bound: Some(1.05),
             }],
+            tie_break: Some(isocaster::spec::TieBreakSummary {
+                objective: "motor_torque".into(),
+                tolerance: 1e-9,
+                optimum: 1.0,
+                before: 0.9,
+                value: 0.6,
+                evaluations: 100,
+                decided: true,
+            }),
         }),
     }
 }

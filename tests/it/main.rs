@@ -41,3 +41,4 @@ mod sizing;
 mod spec11;
 mod speed;
 mod sweep_simulate;
+mod undecided;

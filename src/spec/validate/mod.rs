@@ -4,6 +4,7 @@
 
 #[allow(clippy::wildcard_imports)]
 use super::*;
+use crate::evaluate::SecondObjective;
 
 mod shape;
 
@@ -187,6 +188,7 @@ impl DesignFile {
                 ));
             }
         }
+        self.validate_tie_break(file, sizing.as_ref())?;
         let physical = self.validate_load_cases(file, physical, sizing.as_ref())?;
         let limits = self.capability_limits(file, &o.metric, sizing.as_ref(), physical.as_ref())?;
         let geometry = match &self.geometry {
@@ -215,6 +217,77 @@ impl DesignFile {
             check_evaluation(file, &r.evaluation, &design)?;
         }
         Ok(design)
+    }
+
+    /// `objective.tie_break` and `objective.tie_tolerance`: a known name
+    /// other than the metric (the ones that read motor ratings need both),
+    /// and a tolerance in [`super::TIE_TOLERANCE_RANGE`] that comes with a
+    /// `tie_break`.
+    fn validate_tie_break(
+        &self,
+        file: &Path,
+        sizing: Option<&SizingSpec>,
+    ) -> Result<(), InputError> {
+        let o = &self.objective;
+        if let Some(t) = o.tie_tolerance {
+            let [lo, hi] = super::TIE_TOLERANCE_RANGE;
+            if o.tie_break.is_none() {
+                return Err(InputError::new(
+                    file,
+                    "objective.tie_tolerance",
+                    "needs objective.tie_break (the objective that decides among the ties)",
+                ));
+            }
+            if !(lo..=hi).contains(&t) {
+                return Err(InputError::new(
+                    file,
+                    "objective.tie_tolerance",
+                    format!(
+                        "must be in [{}, {}] (got {})",
+                        compact(lo),
+                        compact(hi),
+                        compact(t)
+                    ),
+                ));
+            }
+        }
+        let Some(name) = &o.tie_break else {
+            return Ok(());
+        };
+        let key = "objective.tie_break";
+        let c = SecondObjective::from_name(name).ok_or_else(|| {
+            InputError::new(
+                file,
+                key,
+                format!(
+                    "unknown objective {} (expected one of {})",
+                    crate::error::quote(name),
+                    SecondObjective::NAMES
+                ),
+            )
+        })?;
+        if c == SecondObjective::Metric(o.metric) {
+            return Err(InputError::new(
+                file,
+                key,
+                format!(
+                    "is objective.metric itself ({name}): name another objective to decide among its ties"
+                ),
+            ));
+        }
+        let rated = sizing
+            .and_then(crate::capability::Transmission::from_sizing)
+            .is_some();
+        if c.needs_ratings() && !rated {
+            return Err(InputError::new(
+                file,
+                key,
+                format!(
+                    "{name} needs both motors rated (sizing.drive.motor and sizing.steer.motor)"
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// The capability constraints (SPEC 8) and `constraints.kappa_max`,

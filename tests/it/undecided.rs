@@ -1,0 +1,356 @@
+//! Optima that are not points: the variables an optimum does not decide
+//! (`optimize::undecided`) and `objective.tie_break`, which decides them.
+//!
+//! The base is `isocaster init --model physical`: four polar casters
+//! under the heading pattern have a translational `Lambda_aug` that is a
+//! multiple of the identity exactly when each wheel's rolling and lateral
+//! inertia balance, one equation in `(b, r)`, so `kappa = 1` along a curve
+//! and the optimiser's point on it is an accident. The references here do
+//! not use the optimiser: designs are evaluated by `evaluate::assess_once`,
+//! and the curve is found by a golden-section search of `r` at fixed `b`
+//! (kappa is V-shaped in `r` about the curve).
+
+use crate::common::*;
+
+use isocaster::design::{Design, ModelKind};
+use isocaster::evaluate::{self, SecondObjective};
+use isocaster::optimize::choice::{Plan, PlanResult, find_undecided, run_plan};
+use isocaster::optimize::problem::JobMonitor;
+use isocaster::optimize::tie_break::break_ties;
+use isocaster::optimize::undecided::{Limit, UNDECIDED_TOL};
+use isocaster::optimize::{Job, Overrides};
+use isocaster::{spec, template};
+use serde_json::Value;
+
+/// The physical template, `edit`ed.
+fn physical(edit: impl FnOnce(&mut Value)) -> Value {
+    let mut v: Value =
+        serde_json::from_str(&template::problem_text(ModelKind::Physical, "base")).unwrap();
+    edit(&mut v);
+    v
+}
+
+fn without_tie_break(v: &mut Value) {
+    let o = v["objective"].as_object_mut().unwrap();
+    o.remove("tie_break");
+    o.remove("tie_tolerance");
+}
+
+/// The plan of problem `v`, run on 2 threads (and its tie-break and
+/// undecided probes, as `optimize` runs them).
+fn solve(v: &Value) -> (Plan, PlanResult) {
+    let path = root().join("problems/undecided.json");
+    let pf = spec::parse(&serde_json::to_string(v).unwrap(), &path).unwrap();
+    let plan = Plan::prepare(&pf, &path, &Overrides::default()).unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let shared = JobMonitor::new();
+    let pr = pool.install(|| {
+        let mut pr = run_plan(&plan, &shared);
+        assert!(!pr.interrupted);
+        break_ties(&plan, &mut pr, &shared);
+        find_undecided(&plan, &mut pr, &shared);
+        pr
+    });
+    (plan, pr)
+}
+
+fn job(plan: &Plan) -> &Job {
+    &plan.entries[0].job
+}
+
+/// The design of `job` with `b` and `r` replaced.
+fn with_br(job: &Job, b: f64, r: f64) -> Design {
+    let mut d = job.design.clone();
+    d.caster.b = b;
+    d.caster.r = r;
+    d
+}
+
+/// At fixed `b`: the `r` of least objective by golden section over the
+/// bounds of `r` (the objective is V-shaped about the curve), and its
+/// assessment.
+fn valley_r(job: &Job, b: f64) -> (f64, evaluate::Assessed) {
+    let f = |r: f64| evaluate::assess_once(&with_br(job, b, r)).objective.value;
+    let (mut lo, mut hi) = (0.03, 0.1);
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..80 {
+        let (x1, x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if f(x1) <= f(x2) {
+            hi = x2;
+        } else {
+            lo = x1;
+        }
+    }
+    let r = 0.5 * (lo + hi);
+    (r, evaluate::assess_once(&with_br(job, b, r)))
+}
+
+/// Without a tie-break, `b` and `r` are undecided: each end of the ranges
+/// found is a feasible design at the optimum's objective (evaluated apart
+/// from the optimiser), the ranges hold the optimiser's values and span
+/// more than a tenth of b's bounds, and beyond each end of b's range the
+/// best feasible r of a golden-section search stays clearly above the
+/// optimum (the curve leaves the feasible set there). `h` (flat under the
+/// translational metric) is not free here; nothing else is undecided.
+#[test]
+fn an_isotropic_curve_leaves_b_and_r_undecided() {
+    let v = physical(without_tie_break);
+    let (plan, pr) = solve(&v);
+    let job = job(&plan);
+    let res = &pr.results[pr.best];
+    let f0 = res.best().assessment.objective;
+    assert!((f0 - 1.0).abs() < 1e-9, "isotropic: {f0}");
+    let names = job.space.names();
+    let found: Vec<&str> = pr
+        .undecided
+        .iter()
+        .map(|u| names[u.index].as_str())
+        .collect();
+    assert_eq!(found, ["b", "r"]);
+    let x = &res.best().x;
+    for u in &pr.undecided {
+        let i = u.index;
+        assert!(
+            u.range[0] <= x[i] && x[i] <= u.range[1],
+            "{:?} holds {}",
+            u.range,
+            x[i]
+        );
+        for end in &u.ends {
+            let d = job.design_at(end);
+            let a = evaluate::assess_once(&d);
+            assert!(a.feasible(), "end {end:?} is feasible");
+            assert!(
+                a.objective.value <= f0 * (1.0 + UNDECIDED_TOL),
+                "end {end:?}: {} against {f0}",
+                a.objective.value
+            );
+        }
+        // The ends' values of the variable are the range's.
+        assert_eq!([u.ends[0][i], u.ends[1][i]], u.range);
+        // b and r follow each other.
+        let followers: Vec<usize> = u.followers(job).iter().map(|f| f.0).collect();
+        assert_eq!(followers, [1 - i]);
+    }
+    let b = &pr.undecided[0];
+    assert!(
+        b.range[1] - b.range[0] > 0.1 * (0.1 - 0.01),
+        "{:?}",
+        b.range
+    );
+    // What ends b's range is named: a constraint on each side here.
+    for l in b.limits {
+        assert!(matches!(l, Limit::Constraint(_)), "{:?}", b.limits);
+    }
+    // Beyond each end no feasible design reaches the optimum: the golden
+    // section's r at b 2 % of b's bounds outside (projected onto the
+    // feasible designs by clamping it into the feasible r nearest it on a
+    // fine grid) stays above it by far more than the tolerance.
+    for bb in [b.range[0] - 0.0018, b.range[1] + 0.0018] {
+        let best_feasible = (0..=2000)
+            .map(|k| 0.03 + 0.07 * k as f64 / 2000.0)
+            .map(|r| evaluate::assess_once(&with_br(job, bb, r)))
+            .filter(evaluate::Assessed::feasible)
+            .map(|a| a.objective.value)
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            best_feasible > f0 * (1.0 + 1e-6),
+            "b = {bb}: {best_feasible}"
+        );
+    }
+    // Inside, the curve is there: at b's midpoint the golden section
+    // reaches the optimum with a feasible design.
+    let (_, a) = valley_r(job, 0.5 * (b.range[0] + b.range[1]));
+    assert!(a.feasible() && a.objective.value <= f0 * (1.0 + 1e-9));
+    // The result says so: active entries of kind `undecided`, one note for
+    // the pair.
+    let (rf, _, _) = isocaster::optimize::choice::result_file(&plan, &pr);
+    let r = rf.result.unwrap();
+    let kinds: Vec<(&str, &str)> = r
+        .active
+        .iter()
+        .map(|a| (a.kind.as_str(), a.name.as_str()))
+        .collect();
+    assert_eq!(kinds, [("undecided", "b"), ("undecided", "r")]);
+    let notes: Vec<&String> = r
+        .notes
+        .iter()
+        .filter(|n| n.contains("does not decide"))
+        .collect();
+    assert_eq!(notes.len(), 1, "{notes:?}");
+    assert!(notes[0].contains("b and r"), "{}", notes[0]);
+}
+
+/// The thesis's four-wheel optimum is a point (b and m3 at their bounds,
+/// r on drive_speed): nothing is undecided, and a tie-break finds nothing
+/// to decide and leaves the design as it was, bit for bit.
+#[test]
+fn a_point_optimum_leaves_nothing_undecided() {
+    let text = std::fs::read_to_string(root().join("problems/thesis-four-wheel.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    let (plan, pr) = solve(&v);
+    assert!(pr.undecided.is_empty(), "{:?}", pr.undecided);
+    v["objective"]["tie_break"] = "motor_torque".into();
+    let (plan_tb, pr_tb) = solve(&v);
+    let tb = pr_tb.tie_break.as_ref().expect("the tie-break ran");
+    assert!(!tb.decided);
+    assert!(tb.before - tb.after <= 1e-6 * tb.before);
+    assert!(pr_tb.undecided.is_empty());
+    let (rf, _, _) = isocaster::optimize::choice::result_file(&plan, &pr);
+    let (rf_tb, _, _) = isocaster::optimize::choice::result_file(&plan_tb, &pr_tb);
+    assert_eq!(rf.design, rf_tb.design);
+    let s = rf_tb.result.unwrap().tie_break.unwrap();
+    assert!(!s.decided);
+    assert_eq!(s.value, s.before);
+}
+
+/// With `tie_break: motor_torque` the physical template's result is the
+/// design of least motor load on the curve: at the optimum's objective
+/// (within the tolerance), feasible, its motor_torque the one reported and
+/// well below the optimiser's design's; and no design the golden section
+/// finds on the curve (b on a grid over the undecided range, r where
+/// kappa is least) has a lower motor_torque. Nothing is left undecided.
+#[test]
+fn tie_break_chooses_the_least_loaded_design_on_the_curve() {
+    let (plan, pr) = solve(&physical(without_tie_break));
+    let f0 = pr.results[pr.best].best().assessment.objective;
+    let b_range = pr.undecided[0].range;
+    let (plan_tb, pr_tb) = solve(&physical(|_| {}));
+    let tb = pr_tb.tie_break.as_ref().expect("the tie-break ran");
+    assert_eq!(tb.criterion, SecondObjective::MotorTorque);
+    assert!(tb.decided);
+    assert!(
+        tb.after < 0.9 * tb.before,
+        "{} against {}",
+        tb.after,
+        tb.before
+    );
+    assert!(pr_tb.undecided.is_empty(), "{:?}", pr_tb.undecided);
+    let (rf, e, _) = isocaster::optimize::choice::result_file(&plan_tb, &pr_tb);
+    assert!(e.feasible);
+    assert!(e.metrics.objective <= f0 * (1.0 + 1e-9) * (1.0 + 1e-12));
+    let torque = evaluate::motor_torque_ratio(e.sizing.as_ref().unwrap());
+    assert!(
+        (torque - tb.after).abs() <= 1e-12 * tb.after,
+        "{torque} against {}",
+        tb.after
+    );
+    let s = rf.result.unwrap().tie_break.unwrap();
+    assert_eq!((s.objective.as_str(), s.value), ("motor_torque", tb.after));
+    // The reference: the curve by golden section, b over its range.
+    let job = job(&plan);
+    let mut best = f64::INFINITY;
+    for k in 0..=16 {
+        let b = b_range[0] + (b_range[1] - b_range[0]) * f64::from(k) / 16.0;
+        let (_, a) = valley_r(job, b);
+        if a.feasible() && a.objective.value <= f0 * (1.0 + 1e-9) {
+            best = best.min(evaluate::motor_torque_ratio(a.sizing.as_ref().unwrap()));
+        }
+    }
+    assert!(best.is_finite());
+    assert!(
+        tb.after <= best * (1.0 + 1e-9),
+        "{} against {best}",
+        tb.after
+    );
+    // The grid's best is near: within its spacing's worth.
+    assert!(best <= tb.after * 1.05, "{best} against {}", tb.after);
+}
+
+/// An interrupt stops the probes: nothing is reported undecided then (a
+/// half-probed answer could be wrong), and the tie-break does not run.
+#[test]
+fn an_interrupt_leaves_nothing_half_probed() {
+    let path = root().join("problems/undecided.json");
+    let v = physical(|_| {});
+    let pf = spec::parse(&serde_json::to_string(&v).unwrap(), &path).unwrap();
+    let plan = Plan::prepare(&pf, &path, &Overrides::default()).unwrap();
+    let shared = JobMonitor::new();
+    let mut pr = run_plan(&plan, &shared);
+    shared
+        .interrupt
+        .store(true, std::sync::atomic::Ordering::SeqCst);
+    break_ties(&plan, &mut pr, &shared);
+    assert!(pr.tie_break.is_none());
+    let job = job(&plan);
+    let x = pr.results[0].best().x.clone();
+    assert!(isocaster::optimize::undecided::undecided(job, &x, &[], &shared).is_empty());
+}
+
+/// Bad `objective.tie_break` and `objective.tie_tolerance` get one line
+/// naming the file and the key, and exit 2, from every command that reads
+/// the file.
+#[test]
+fn bad_tie_break_keys_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    type Edit = Box<dyn Fn(&mut Value)>;
+    let cases: Vec<(&str, Edit, &str)> = vec![
+        (
+            "objective.tie_break",
+            Box::new(|v| v["objective"]["tie_break"] = "cheapest".into()),
+            "unknown objective",
+        ),
+        (
+            "objective.tie_break",
+            Box::new(|v| v["objective"]["tie_break"] = "translational".into()),
+            "objective.metric itself",
+        ),
+        (
+            "objective.tie_break",
+            Box::new(|v| v["objective"]["tie_break"] = serde_json::json!(["motor_torque"])),
+            "",
+        ),
+        (
+            "objective.tie_tolerance",
+            Box::new(|v| v["objective"]["tie_tolerance"] = 0.0.into()),
+            "must be in [1e-12, 0.5]",
+        ),
+        (
+            "objective.tie_tolerance",
+            Box::new(|v| {
+                v["objective"].as_object_mut().unwrap().remove("tie_break");
+            }),
+            "needs objective.tie_break",
+        ),
+        (
+            "objective.tie_break",
+            Box::new(|v| {
+                v["sizing"]["drive"]
+                    .as_object_mut()
+                    .unwrap()
+                    .remove("motor");
+            }),
+            "needs both motors rated",
+        ),
+    ];
+    for (k, (key, edit, says)) in cases.iter().enumerate() {
+        let v = physical(edit);
+        let file = dir.path().join(format!("bad-{k}.json"));
+        std::fs::write(&file, serde_json::to_string(&v).unwrap()).unwrap();
+        let out = dir.path().join("out");
+        for args in [
+            vec!["evaluate", file.to_str().unwrap()],
+            vec![
+                "optimize",
+                file.to_str().unwrap(),
+                "-o",
+                out.to_str().unwrap(),
+            ],
+        ] {
+            let cmd = args[0];
+            let o = run(&args);
+            let err = stderr(&o);
+            assert_eq!(o.status.code(), Some(2), "{cmd} case {k}: {err}");
+            assert_eq!(err.trim().lines().count(), 1, "{cmd} case {k}: {err}");
+            assert!(
+                err.contains(key) && err.contains(says),
+                "{cmd} case {k}: {err}"
+            );
+            assert!(err.contains(&format!("bad-{k}.json")), "{err}");
+        }
+    }
+    assert!(!dir.path().join("out").exists(), "nothing written");
+}
