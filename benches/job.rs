@@ -3,6 +3,10 @@
 //! - `job_thesis_four_wheel` (criterion): the four-wheel thesis problem
 //!   (`problems/thesis-four-wheel.json`, default settings) on one and on
 //!   two threads.
+//! - `after_the_job` (criterion): the job alone and the job with what
+//!   `optimize` does after it (the tie-break, the probes for undecided
+//!   variables) on the physical `init` template with and without its
+//!   tie-break and on the thesis four-wheel problem, on two threads.
 //! - `motor_choice_060` (one timed run each, it takes minutes): the motor
 //!   choice of `benches/data/motor-choice-060.json` (36 combinations, issue
 //!   23) by bounds and exhaustively, on the default thread pool; checks that
@@ -61,7 +65,56 @@ fn bench_job(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_job);
+/// What `optimize` does after the job, against the job: the tie-break and
+/// the probes for undecided variables, on the physical `init` template
+/// (an optimum along a curve, decided by `tie_break: motor_torque`; and
+/// without the tie-break, b and r undecided) and on the thesis four-wheel
+/// problem (a point optimum: two probes per variable), on two threads.
+fn bench_after_job(c: &mut Criterion) {
+    use isocaster::design::ModelKind;
+    use isocaster::optimize::choice::find_undecided;
+    use isocaster::optimize::tie_break::break_ties;
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let template = isocaster::template::problem_text(ModelKind::Physical, "template");
+    let mut untied: serde_json::Value = serde_json::from_str(&template).unwrap();
+    let o = untied["objective"].as_object_mut().unwrap();
+    o.remove("tie_break");
+    o.remove("tie_tolerance");
+    let thesis = std::fs::read_to_string(dir.join("problems/thesis-four-wheel.json")).unwrap();
+    let cases = [
+        ("physical_tie_break", template.clone()),
+        ("physical_undecided", untied.to_string()),
+        ("thesis_point", thesis),
+    ];
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let mut g = c.benchmark_group("after_the_job");
+    g.sample_size(10);
+    for (name, text) in cases {
+        let path = dir.join("problems/bench.json");
+        let pf = isocaster::spec::parse(&text, &path).expect("valid problem");
+        let plan = Plan::prepare(&pf, &path, &Overrides::default()).expect("valid problem");
+        g.bench_function(format!("{name}_job"), |b| {
+            b.iter(|| pool.install(|| run_plan(&plan, &JobMonitor::new())))
+        });
+        g.bench_function(format!("{name}_job_and_after"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    let shared = JobMonitor::new();
+                    let mut pr = run_plan(&plan, &shared);
+                    break_ties(&plan, &mut pr, &shared);
+                    find_undecided(&plan, &mut pr, &shared);
+                    pr
+                })
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_job, bench_after_job);
 
 /// The choice of `plan` by bounds and exhaustively, each with its wall
 /// time [s].

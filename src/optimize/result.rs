@@ -85,8 +85,9 @@ pub fn result_file(
         ));
     }
     let (mut active, residual) = super::active::active_set(dj, &x, &flat);
-    active.extend(undecided.iter().map(|u| u.entry(dj, &x)));
-    notes.extend(super::undecided::notes(undecided, dj));
+    let tie_break = tie.map(|t| t.criterion);
+    active.extend(undecided.iter().map(|u| u.entry(dj, &x, tie_break)));
+    notes.extend(super::undecided::notes(undecided, dj, tie_break));
     if residual > 0.1 {
         notes.push(format!(
             "sensitivities are rough: the KKT conditions hold only to a relative residual of {residual:.2}"

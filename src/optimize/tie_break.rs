@@ -32,8 +32,9 @@ pub struct TieBreak {
     pub after: f64,
     /// Whether the tie-break's design is the result: it improves
     /// `criterion` by more than [`DECIDES`] (relative). Otherwise the
-    /// optimum is a point to within the tolerance, and the optimiser's
-    /// design (and its explanation) stands.
+    /// optimum is a point to within the tolerance, or `criterion` does not
+    /// depend on where on the set of optima the design is, and the
+    /// optimiser's design (and its explanation) stands.
     pub decided: bool,
     /// The job of the second stage: `criterion` minimised with the
     /// constraint `tie_break`.
@@ -135,7 +136,7 @@ impl TieBreak {
         let unit = self.criterion.unit();
         if !self.decided {
             return format!(
-                "objective.tie_break {}: nothing to decide, the optimum is a point: no design within {} (relative) of the optimum objective {} has a {} lower by more than {} (relative) than the optimiser's, {}",
+                "objective.tie_break {}: the design stays the optimiser's: no design within {} (relative) of the optimum objective {} has a {} lower by more than {} (relative) than its {}",
                 self.criterion.as_str(),
                 crate::error::compact(self.tolerance),
                 crate::format::table(self.optimum, 10),

@@ -22,7 +22,7 @@
 use rayon::prelude::*;
 
 use super::active::{ACTIVE_TOL, BOUND_TOL, Flat};
-use super::problem::{Assessment, Evaluator, JobMonitor};
+use super::problem::{Assessment, Evaluator, JobMonitor, SecondObjective};
 use super::solvers::{Duals, WarmStart};
 use super::{Job, run_warm};
 use crate::constraint::ConstraintKind;
@@ -313,7 +313,12 @@ pub fn undecided(job: &Job, x: &[f64], flat: &[Flat], shared: &JobMonitor) -> Ve
 impl Undecided {
     /// Its `result.active` entry (kind `undecided`).
     #[must_use]
-    pub fn entry(&self, job: &Job, x: &[f64]) -> super::active::ActiveEntry {
+    pub fn entry(
+        &self,
+        job: &Job,
+        x: &[f64],
+        tie_break: Option<SecondObjective>,
+    ) -> super::active::ActiveEntry {
         let name = job.space.names()[self.index].clone();
         let unit = super::active::variable_unit(&name);
         super::active::ActiveEntry {
@@ -330,8 +335,9 @@ impl Undecided {
                 }
             ),
             explanation: format!(
-                "the optimum is not a point: {}, every design reaches the same objective (within {UNDECIDED_TOL:e}, the others re-optimised); the optimiser's {name} is one of them. Fix {name}, or add what should decide it (a constraint, or a second objective: objective.tie_break)",
-                self.describe(job)
+                "the optimum is not a point: {}, every design reaches the same objective (within {UNDECIDED_TOL:e}, the others re-optimised); the optimiser's {name} is one of them. {}",
+                self.describe(job),
+                remedy(&name, tie_break)
             ),
             name,
         }
@@ -342,7 +348,11 @@ impl Undecided {
 /// move together (a variable that follows one already noted is not noted
 /// again).
 #[must_use]
-pub fn notes(undecided: &[Undecided], job: &Job) -> Vec<String> {
+pub fn notes(
+    undecided: &[Undecided],
+    job: &Job,
+    tie_break: Option<SecondObjective>,
+) -> Vec<String> {
     let names = job.space.names();
     let mut noted: Vec<usize> = Vec::new();
     let mut out = Vec::new();
@@ -356,10 +366,25 @@ pub fn notes(undecided: &[Undecided], job: &Job) -> Vec<String> {
         let who: Vec<&str> = group.iter().map(|&j| names[j].as_str()).collect();
         let name = &names[u.index];
         out.push(format!(
-            "the optimum does not decide {}: {}, every design reaches the same objective; fix {name}, or add what should decide it (a constraint, or objective.tie_break)",
+            "the optimum does not decide {}: {}, every design reaches the same objective. {}",
             who.join(" and "),
-            u.describe(job)
+            u.describe(job),
+            remedy(name, tie_break)
         ));
     }
     out
+}
+
+/// What to do about undecided variable `name`, knowing the job's
+/// `objective.tie_break` (which then did not decide it).
+fn remedy(name: &str, tie_break: Option<SecondObjective>) -> String {
+    match tie_break {
+        None => format!(
+            "Fix {name}, or add what should decide it (a constraint, or a second objective: objective.tie_break)"
+        ),
+        Some(c) => format!(
+            "objective.tie_break {} does not decide it either: fix {name}, or choose a tie-break that depends on it",
+            c.as_str()
+        ),
+    }
 }

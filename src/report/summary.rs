@@ -338,7 +338,18 @@ pub fn optimize_text(
         ]);
     }
     s.push_str(&t.render_indented(2));
-    let _ = writeln!(s, "\nBest design (start {}):", res.best().start);
+    match r.and_then(|r| r.tie_break.as_ref()).filter(|t| t.decided) {
+        Some(t) => {
+            let _ = writeln!(
+                s,
+                "\nBest design (the tie-break's: least {} among the optima):",
+                t.objective
+            );
+        }
+        None => {
+            let _ = writeln!(s, "\nBest design (start {}):", res.best().start);
+        }
+    }
     let mut t = Table::new(["parameter", "value"]).align(1, super::table::Align::Left);
     let d = &e.design;
     for (i, p) in crate::model::PARAMS.iter().enumerate() {

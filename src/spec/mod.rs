@@ -522,8 +522,8 @@ pub struct TieBreakSummary {
     /// The tie-break objective at the result's design.
     pub value: f64,
     /// Whether the tie-break chose the design (it improved on the
-    /// optimiser's by more than 1e-6, relative); if not, the optimum is a
-    /// point and the optimiser's design stands.
+    /// optimiser's by more than 1e-6, relative); if not, the optimiser's
+    /// design stands.
     pub decided: bool,
     /// Evaluations of the second stage.
     pub evaluations: u64,

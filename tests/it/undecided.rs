@@ -354,3 +354,34 @@ fn bad_tie_break_keys_are_refused() {
     }
     assert!(!dir.path().join("out").exists(), "nothing written");
 }
+
+/// A tie-break that does not depend on where on the set of optima the
+/// design is decides nothing: gear-ratio's acceleration optimum leaves the
+/// steering ratio undecided over a range, and `motor_torque` (the larger
+/// motor's load: the drive's here) does not depend on it. The design stays
+/// the optimiser's, and the note says the tie-break does not decide it.
+#[test]
+fn a_tie_break_that_ignores_the_set_decides_nothing() {
+    let text = std::fs::read_to_string(root().join("problems/gear-ratio.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    v["objective"]["tie_break"] = "motor_torque".into();
+    let (plan, pr) = solve(&v);
+    let tb = pr.tie_break.as_ref().expect("the tie-break ran");
+    assert!(!tb.decided, "{} -> {}", tb.before, tb.after);
+    let names = job(&plan).space.names();
+    let found: Vec<&str> = pr
+        .undecided
+        .iter()
+        .map(|u| names[u.index].as_str())
+        .collect();
+    assert_eq!(found, ["steer_ratio"]);
+    let (rf, _, _) = isocaster::optimize::choice::result_file(&plan, &pr);
+    let notes = rf.result.unwrap().notes;
+    assert!(
+        notes
+            .iter()
+            .any(|n| n.contains("steer_ratio")
+                && n.contains("motor_torque does not decide it either")),
+        "{notes:?}"
+    );
+}
