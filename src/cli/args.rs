@@ -71,10 +71,18 @@ fn optimize_long_about() -> String {
          (`optimise` is accepted too).\n\n\
          Runs `solver.restarts` independent starts in parallel (seeded from the job \
          seed, so the same problem and seed give the same result whatever the number \
-         of threads), polishes each best onto its active constraints, and writes \
+         of threads) and polishes each best onto its active constraints. Then it \
+         explains the optimum: the active constraints and bounds with their \
+         sensitivities, and the variables it does not decide (fixed a little \
+         either way with the others re-optimised, the objective does not rise: \
+         the optimum is a curve of designs); `objective.tie_break` (a second \
+         objective, e.g. motor_torque) chooses among such designs. It writes \
          DIR/result.json (the best design as a design file plus a `result` block), \
-         history.csv, motors.md, motors.csv, cnpp.svg and convergence.svg (and \
-         removes those of an earlier run that this one does not write). Ctrl-C, \
+         report.html (all of it on one page), history.csv, motors.md, motors.csv, \
+         cnpp.svg, convergence.svg, base.svg, capability.svg (both motors rated), \
+         the catalogue motors' torque-speed plots and, in the physical model, the \
+         MuJoCo export (and removes those of an earlier run that this one does not \
+         write). Ctrl-C, \
          SIGTERM or SIGHUP stops the job and writes the best design of the starts \
          that ran, marked `interrupted`. Limits: solver.restarts <= {MAX_RESTARTS}, \
          solver.iterations <= {}, solver.population <= {MAX_POPULATION}. Exit 0 when \

@@ -281,8 +281,10 @@ impl Check {
     }
 }
 
-/// The flag of a margin of `pct` percent (see [`Check::flag`]).
-fn margin_flag(pct: f64) -> String {
+/// The flag of a margin of `pct` percent (see [`Check::flag`]): empty at
+/// 10 % and more.
+#[must_use]
+pub fn margin_flag(pct: f64) -> String {
     match margin_status(pct) {
         "ok" => String::new(),
         status => format!("**{status}: {} margin**", fmt_pct(Some(pct))),

@@ -311,6 +311,7 @@ pub(crate) fn rank(
                 tightest_constraint: worst.map(|(k, _)| k.name().to_string()),
                 tightest_value: worst.map(|(_, g)| g),
                 bound: None,
+                tie_break: None,
             }
         })
         .collect();
@@ -329,6 +330,7 @@ pub(crate) fn rank(
                 tightest_constraint: None,
                 tightest_value: None,
                 bound: None,
+                tie_break: None,
             }
         }));
     }

@@ -45,7 +45,8 @@ pub const EDGE_STEPS: usize = 5;
 pub struct Undecided {
     /// Its coordinate in `x`.
     pub index: usize,
-    /// The values found to reach the optimum (the optimiser's inside).
+    /// The values found to reach the optimum; the optimiser's value is
+    /// inside.
     pub range: [f64; 2],
     /// The designs (whole search vectors) at the two ends of `range`: how
     /// the other variables follow it.
@@ -67,8 +68,8 @@ pub enum Limit {
 }
 
 impl Limit {
-    /// In words, after the value it limits: `its bound`, `drive_speed`,
-    /// `the objective rising`.
+    /// In words, after the value it limits: `its bound`, `drive_speed
+    /// beyond`, `the objective rising beyond`.
     fn text(self) -> String {
         match self {
             Limit::Bound => "its bound".into(),
@@ -91,7 +92,8 @@ impl Undecided {
             .collect()
     }
 
-    /// In words: `b in [0.017, 0.032] m, with r from 0.048 m to 0.068 m`.
+    /// In words: `b from 0.01844 m (drive_speed beyond) to 0.03222 m
+    /// (steer_peak_torque beyond), with r from 0.0461 m to 0.0692 m`.
     #[must_use]
     pub fn describe(&self, job: &Job) -> String {
         let names = job.space.names();

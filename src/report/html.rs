@@ -335,6 +335,9 @@ pub fn report_html(rf: &DesignFile, e: &Evaluation, parts: &Parts<'_>) -> String
                 "<span class=\"bad\">violated</span>".to_string()
             } else if let Some(f) = check
                 .map(crate::motors::Check::flag)
+                .or_else(|| {
+                    footprint_check(&c.name).map(|_| crate::motors::margin_flag(-100.0 * c.value))
+                })
                 .filter(|f| !f.is_empty())
             {
                 format!("<span class=\"ok\">met</span>, {}", inline(&f))
@@ -352,7 +355,14 @@ pub fn report_html(rf: &DesignFile, e: &Evaluation, parts: &Parts<'_>) -> String
                     num(limit, 6),
                     format!("{:+.1} %", -100.0 * c.value),
                 ),
-                None => Default::default(),
+                None => footprint_check(&c.name).map_or_else(Default::default, |what| {
+                    (
+                        escape(what),
+                        String::new(),
+                        String::new(),
+                        format!("{:+.1} %", -100.0 * c.value),
+                    )
+                }),
             };
             row(
                 &mut s,
@@ -458,8 +468,10 @@ pub fn report_html(rf: &DesignFile, e: &Evaluation, parts: &Parts<'_>) -> String
                     super::summary::rank_cell(c),
                     escape(c.motors.drive_motor.as_deref().unwrap_or("-")),
                     escape(c.motors.steer_motor.as_deref().unwrap_or("-")),
-                    c.objective
-                        .map_or_else(|| super::summary::status_cell(c), |o| num(o, 10)),
+                    c.objective.map_or_else(
+                        || super::summary::status_cell(c),
+                        |o| num(o, 10) + &escape(&super::summary::tie_break_cell(c)),
+                    ),
                     super::summary::feasible_cell(c, "no"),
                     tight,
                 ],
@@ -538,8 +550,39 @@ fn derived_check(name: &str, g: f64, kappa_limit: Option<f64>) -> Option<(&'stat
     }
 }
 
+/// What the footprint constraints bound, for the constraint table (their
+/// `g` is relative to the swept circle, so no one value and limit stand
+/// for them; the margin is `-g`).
+fn footprint_check(name: &str) -> Option<&'static str> {
+    match name {
+        "caster_inside" => Some(
+            "every swept circle (radius s) with the clearance c inside the outline: (s + c - distance to the outline) / (s + c) <= 0, worst caster",
+        ),
+        "caster_clearance" => Some(
+            "neighbouring swept circles clear of each other by c: (2 s + c - distance of the steering axes) / (2 s + c) <= 0, closest pair",
+        ),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    /// The footprint rows say what they bound; other names get nothing.
+    #[test]
+    fn footprint_rows_say_what_they_bound() {
+        assert!(
+            super::footprint_check("caster_inside")
+                .unwrap()
+                .contains("outline")
+        );
+        assert!(
+            super::footprint_check("caster_clearance")
+                .unwrap()
+                .contains("clear of each other")
+        );
+        assert!(super::footprint_check("upright").is_none());
+    }
+
     /// `kappa_max` and `upright` rows get their value and limit back from
     /// `g` (limit 1.8 and g = -0.25: kappa 1.35; g = -0.0375: d_min = 0.0375 h).
     #[test]

@@ -448,7 +448,7 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "\nMotor combinations, best first (each optimised over the continuous variables; only finished ones are ranked; a skipped one's objective is at least its bound):"
+        "\nMotor combinations, best first (each optimised over the continuous variables; only finished ones are ranked; a skipped one's objective is at least its bound; ties with the best ranked by objective.tie_break when it is set):"
     );
     let mut t = Table::new(CANDIDATE_COLUMNS)
         .align(1, super::table::Align::Left)
@@ -464,8 +464,10 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
                 .steer_motor
                 .clone()
                 .unwrap_or_else(|| "(fixed)".into()),
-            x.objective
-                .map_or_else(|| status_cell(x), |o| with_unit(num(o, 8), unit)),
+            x.objective.map_or_else(
+                || status_cell(x),
+                |o| with_unit(num(o, 8), unit) + &tie_break_cell(x),
+            ),
             feasible_cell(x, "NO"),
             match (&x.tightest_constraint, x.tightest_value) {
                 (Some(n), Some(g)) => format!("{n} (g = {})", num(g, 3)),
@@ -475,6 +477,15 @@ pub fn candidates_text(c: &[crate::optimize::choice::CandidateSummary], unit: &s
     }
     s.push_str(&t.render_indented(2));
     s
+}
+
+/// What follows the objective of a candidate that tied with the chosen
+/// one under `objective.tie_break`: ` (tie-break 0.5196)`; empty for the
+/// others.
+#[must_use]
+pub fn tie_break_cell(x: &crate::optimize::choice::CandidateSummary) -> String {
+    x.tie_break
+        .map_or_else(String::new, |t| format!(" (tie-break {})", num(t, 8)))
 }
 
 /// The rank of a candidate ("-" for one that did not finish).

@@ -684,6 +684,11 @@ pub struct CandidateSummary {
     /// to `objective` when the relaxed optimum satisfied every constraint.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bound: Option<f64>,
+    /// With `objective.tie_break`, for a combination that tied with the
+    /// chosen one: its tie-break objective (the tied ones are ranked by
+    /// it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tie_break: Option<f64>,
 }
 
 /// The status of a candidate written before statuses existed.

@@ -248,6 +248,7 @@ fn maximal(drive_motor: MotorSpec, steer_motor: MotorSpec) -> DesignFile {
                 tightest_constraint: Some("drive_speed".into()),
                 tightest_value: Some(-0.1),
                 bound: Some(1.05),
+                tie_break: Some(0.6),
             }],
             tie_break: Some(isocaster::spec::TieBreakSummary {
                 objective: "motor_torque".into(),

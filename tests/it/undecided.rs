@@ -181,7 +181,45 @@ fn an_isotropic_curve_leaves_b_and_r_undecided() {
         .filter(|n| n.contains("does not decide"))
         .collect();
     assert_eq!(notes.len(), 1, "{notes:?}");
-    assert!(notes[0].contains("b and r"), "{}", notes[0]);
+    let fmt = |v: f64| isocaster::format::table(v, 4);
+    let limit = |l: Limit| match l {
+        Limit::Constraint(k) => format!("{} beyond", k.name()),
+        other => panic!("{other:?}"),
+    };
+    let b_text = format!(
+        "b from {} m ({}) to {} m ({}), with r from {} m to {} m",
+        fmt(b.range[0]),
+        limit(b.limits[0]),
+        fmt(b.range[1]),
+        limit(b.limits[1]),
+        fmt(b.ends[0][1]),
+        fmt(b.ends[1][1])
+    );
+    assert!(
+        notes[0].starts_with(&format!("the optimum does not decide b and r: {b_text}, ")),
+        "{}\n{b_text}",
+        notes[0]
+    );
+    assert!(notes[0].contains("objective.tie_break"), "{}", notes[0]);
+    // Each entry explains its own variable.
+    assert!(
+        r.active[0].explanation.contains(&b_text),
+        "{}",
+        r.active[0].explanation
+    );
+    assert!(
+        r.active[1].explanation.contains("r from ")
+            && r.active[1].explanation.contains("with b from"),
+        "{}",
+        r.active[1].explanation
+    );
+    assert_eq!(r.active[0].value, x[0]);
+    assert_eq!(r.active[1].value, x[1]);
+}
+
+/// The optimum of plan result `pr`'s chosen job.
+fn f0_tb(pr: &PlanResult) -> f64 {
+    pr.results[pr.best].best().assessment.objective
 }
 
 /// The thesis's four-wheel optimum is a point (b and m3 at their bounds,
@@ -202,9 +240,31 @@ fn a_point_optimum_leaves_nothing_undecided() {
     let (rf, _, _) = isocaster::optimize::choice::result_file(&plan, &pr);
     let (rf_tb, _, _) = isocaster::optimize::choice::result_file(&plan_tb, &pr_tb);
     assert_eq!(rf.design, rf_tb.design);
-    let s = rf_tb.result.unwrap().tie_break.unwrap();
+    let r = rf_tb.result.unwrap();
+    let s = r.tie_break.clone().unwrap();
     assert!(!s.decided);
     assert_eq!(s.value, s.before);
+    assert!(
+        r.notes.iter().any(|n| n.starts_with(
+            "objective.tie_break motor_torque: the design stays the optimiser's: no design within 1e-9 (relative)"
+        )),
+        "{:?}",
+        r.notes
+    );
+    // A plan that was interrupted, or found nothing feasible, gets no
+    // tie-break.
+    let shared = JobMonitor::new();
+    let mut interrupted = pr_tb.clone();
+    interrupted.tie_break = None;
+    interrupted.interrupted = true;
+    break_ties(&plan_tb, &mut interrupted, &shared);
+    assert!(interrupted.tie_break.is_none());
+    v["constraints"]["stability_margin_min"] = 0.99.into();
+    let (plan_bad, mut pr_bad) = solve(&v);
+    assert!(!pr_bad.results[pr_bad.best].feasible());
+    assert!(pr_bad.tie_break.is_none());
+    break_ties(&plan_bad, &mut pr_bad, &shared);
+    assert!(pr_bad.tie_break.is_none());
 }
 
 /// With `tie_break: motor_torque` the physical template's result is the
@@ -238,8 +298,25 @@ fn tie_break_chooses_the_least_loaded_design_on_the_curve() {
         "{torque} against {}",
         tb.after
     );
-    let s = rf.result.unwrap().tie_break.unwrap();
+    let r = rf.result.unwrap();
+    let s = r.tie_break.clone().unwrap();
     assert_eq!((s.objective.as_str(), s.value), ("motor_torque", tb.after));
+    assert_eq!(
+        (s.before, s.optimum, s.decided),
+        (tb.before, f0_tb(&pr_tb), true)
+    );
+    let note = format!(
+        "objective.tie_break motor_torque: among the designs within 1e-9 (relative) of the optimum objective {}, this one has the least motor_torque: {} (the optimiser's design: {})",
+        isocaster::format::table(s.optimum, 10),
+        isocaster::format::table(tb.after, 6),
+        isocaster::format::table(tb.before, 6)
+    );
+    assert!(r.notes.contains(&note), "{:?}\n{note}", r.notes);
+    // The evaluations of both stages count.
+    assert_eq!(
+        r.evaluations,
+        pr_tb.results[pr_tb.best].evaluations + tb.result.evaluations
+    );
     // The reference: the curve by golden section, b over its range.
     let job = job(&plan);
     let mut best = f64::INFINITY;
@@ -375,13 +452,96 @@ fn a_tie_break_that_ignores_the_set_decides_nothing() {
         .map(|u| names[u.index].as_str())
         .collect();
     assert_eq!(found, ["steer_ratio"]);
+    // Nothing else moves along it.
+    assert!(pr.undecided[0].followers(job(&plan)).is_empty());
     let (rf, _, _) = isocaster::optimize::choice::result_file(&plan, &pr);
     let notes = rf.result.unwrap().notes;
     assert!(
-        notes
-            .iter()
-            .any(|n| n.contains("steer_ratio")
-                && n.contains("motor_torque does not decide it either")),
+        notes.iter().any(|n| n
+            .starts_with("the optimum does not decide steer_ratio: steer_ratio from ")
+            && n.contains("the others staying")
+            && n.contains("motor_torque does not decide it either")),
         "{notes:?}"
+    );
+}
+
+/// With motors as variables, the combinations whose objective ties with
+/// the chosen one go through the tie-break too, and the least loaded wins.
+/// The thesis base at 0.3 m/s with a steering motor far from its limits:
+/// the optimum does not touch the drive motor's ratings (the thesis model
+/// has no rotors), so NEO, CIM and Kraken X60 tie and, without a
+/// tie-break, NEO (listed first) is chosen; `motor_torque` is then the
+/// drive's peak torque over its rating, and the Kraken X60 (listed last,
+/// the strongest) has the least. Each tied candidate's value is its
+/// design's motor_torque, computed apart.
+#[test]
+fn tie_break_chooses_among_tied_motor_combinations() {
+    let text = std::fs::read_to_string(root().join("problems/catalogue-motors.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    v["variables"]["drive_motor"] = serde_json::json!(["NEO", "CIM", "Kraken X60"]);
+    v["sizing"]["drive"]["v_max"] = 0.3.into();
+    v["sizing"]["steer"]["motor"] =
+        serde_json::json!({"rated_torque": 50.0, "peak_torque": 50.0, "max_speed_rpm": 20000});
+    let drive =
+        |plan: &Plan, pr: &PlanResult| plan.entries[pr.best].motors.drive_motor.clone().unwrap();
+    let (plan, pr) = solve(&v);
+    assert_eq!(drive(&plan, &pr), "NEO");
+    assert!(pr.tie_break.is_none());
+    v["objective"]["tie_break"] = "motor_torque".into();
+    let (plan, pr) = solve(&v);
+    assert_eq!(drive(&plan, &pr), "Kraken X60");
+    let tb = pr.tie_break.as_ref().unwrap();
+    assert_eq!(tb.among, 3);
+    let ranked: Vec<(Option<usize>, String, f64)> = pr
+        .candidates
+        .iter()
+        .map(|c| {
+            (
+                c.rank,
+                c.motors.drive_motor.clone().unwrap(),
+                c.tie_break.unwrap(),
+            )
+        })
+        .collect();
+    let names: Vec<&str> = ranked.iter().map(|r| r.1.as_str()).collect();
+    assert_eq!(names, ["Kraken X60", "CIM", "NEO"]);
+    assert_eq!(
+        ranked.iter().map(|r| r.0).collect::<Vec<_>>(),
+        [Some(1), Some(2), Some(3)]
+    );
+    for w in ranked.windows(2) {
+        assert!(w[0].2 < w[1].2 * (1.0 - 1e-6), "{ranked:?}");
+    }
+    for (_, name, value) in &ranked {
+        let i = plan
+            .entries
+            .iter()
+            .position(|e| e.motors.drive_motor.as_deref() == Some(name.as_str()))
+            .unwrap();
+        let job = &plan.entries[i].job;
+        let a = evaluate::assess_once(&job.design_at(&pr.results[i].best().x));
+        let torque = evaluate::motor_torque_ratio(a.sizing.as_ref().unwrap());
+        assert!(
+            (torque - value).abs() <= 1e-12 * value,
+            "{name}: {torque} against {value}"
+        );
+    }
+    let (rf, e, _) = isocaster::optimize::choice::result_file(&plan, &pr);
+    assert!(e.feasible);
+    let r = rf.result.unwrap();
+    assert_eq!(r.candidates, pr.candidates);
+    assert!(
+        r.notes
+            .iter()
+            .any(|n| n.contains("The motors too: of the 3 motor combinations")),
+        "{:?}",
+        r.notes
+    );
+    assert!(
+        r.notes
+            .iter()
+            .any(|n| n.contains("motors chosen from 3 combinations: Kraken X60 / (fixed)")),
+        "{:?}",
+        r.notes
     );
 }
