@@ -99,7 +99,8 @@ fn stage(
         })
         .collect();
     let result = run_warm(&tb, shared, &from);
-    if result.interrupted || shared.interrupted() || !result.feasible() {
+    // `result.interrupted` includes an interrupt of `shared` during the run.
+    if result.interrupted || !result.feasible() {
         return None;
     }
     let before = super::problem::Evaluator::new(&tb, shared)
@@ -310,6 +311,8 @@ mod tests {
             assert!(!decides(before, before), "{before}");
             assert!(!decides(before, before + step), "{before}");
         }
+        // No improvement of a zero objective decides nothing.
+        assert!(!decides(0.0, 0.0));
         assert!(!decides(0.5, f64::NAN));
         assert!(!decides(f64::NAN, 0.5));
     }

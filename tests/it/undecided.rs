@@ -545,3 +545,27 @@ fn tie_break_chooses_among_tied_motor_combinations() {
         r.notes
     );
 }
+
+/// Only the starts that reached the tie seed the tie-break: with a short
+/// search and no polish the four starts end at different objectives, and
+/// the tie-break runs one warm start per start within the tolerance of the
+/// best (feasible), here fewer than four.
+#[test]
+fn only_the_starts_that_tie_seed_the_tie_break() {
+    let v = physical(|v| {
+        v["solver"]["iterations"] = 3.into();
+        v["solver"]["patience"] = 0.into();
+        v["solver"]["polish"] = false.into();
+    });
+    let (_, pr) = solve(&v);
+    let res = &pr.results[pr.best];
+    let f0 = res.best().assessment.objective;
+    let tied = res
+        .starts
+        .iter()
+        .filter(|s| s.assessment.feasible() && s.assessment.objective <= f0 * (1.0 + 1e-9))
+        .count();
+    assert!((1..4).contains(&tied), "{tied} of 4 starts tie");
+    let tb = pr.tie_break.as_ref().expect("the tie-break ran");
+    assert_eq!(tb.result.starts.len(), tied);
+}
