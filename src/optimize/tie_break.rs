@@ -202,15 +202,16 @@ pub fn break_ties(plan: &Plan, pr: &mut PlanResult, shared: &JobMonitor) {
             )
         })
         .collect();
-    if shared.interrupted() || stages.iter().any(Option::is_none) {
+    // A stage is `None` when the interrupt stopped it.
+    if stages.iter().any(Option::is_none) {
         return;
     }
     let mut stages: Vec<TieBreak> = stages.into_iter().flatten().collect();
     let values: Vec<f64> = stages.iter().map(TieBreak::value).collect();
     let order = order_of(&values);
     let pick = order[0];
-    if tied.len() > 1 {
-        // Re-rank the tied prefix in that order.
+    if !tied.is_empty() {
+        // Re-rank the tied prefix in that order, each with its value.
         let old: Vec<_> = tied
             .iter()
             .map(|&(k, _)| pr.candidates[k].clone())

@@ -452,8 +452,30 @@ fn a_tie_break_that_ignores_the_set_decides_nothing() {
         .map(|u| names[u.index].as_str())
         .collect();
     assert_eq!(found, ["steer_ratio"]);
-    // Nothing else moves along it.
-    assert!(pr.undecided[0].followers(job(&plan)).is_empty());
+    // Nothing else moves along it: the flat b is held where it is, and
+    // both ends are feasible designs at the optimum.
+    let u = &pr.undecided[0];
+    assert!(u.followers(job(&plan)).is_empty());
+    let res = &pr.results[pr.best];
+    let f0 = res.best().assessment.objective;
+    let (x, _) = isocaster::optimize::result::result_x(job(&plan), res);
+    for end in &u.ends {
+        assert_eq!(end.len(), x.len());
+        // b (coordinate 0, flat) exactly; the drive ratio, re-optimised,
+        // to its polish's spread.
+        assert_eq!(end[0], x[0], "{end:?} against {x:?}");
+        for j in (1..x.len()).filter(|&j| j != u.index) {
+            assert!(
+                (end[j] - x[j]).abs() <= 1e-9 * x[j],
+                "{j}: {end:?} against {x:?}"
+            );
+        }
+        let a = evaluate::assess_once(&job(&plan).design_at(end));
+        assert!(
+            a.feasible() && a.objective.value <= f0 * (1.0 + UNDECIDED_TOL),
+            "{end:?}"
+        );
+    }
     let (rf, _, _) = isocaster::optimize::choice::result_file(&plan, &pr);
     let notes = rf.result.unwrap().notes;
     assert!(
@@ -467,19 +489,20 @@ fn a_tie_break_that_ignores_the_set_decides_nothing() {
 
 /// With motors as variables, the combinations whose objective ties with
 /// the chosen one go through the tie-break too, and the least loaded wins.
-/// The thesis base at 0.3 m/s with a steering motor far from its limits:
-/// the optimum does not touch the drive motor's ratings (the thesis model
-/// has no rotors), so NEO, CIM and Kraken X60 tie and, without a
-/// tie-break, NEO (listed first) is chosen; `motor_torque` is then the
-/// drive's peak torque over its rating, and the Kraken X60 (listed last,
-/// the strongest) has the least. Each tied candidate's value is its
-/// design's motor_torque, computed apart.
+/// The thesis base with a steering motor far from its limits, at 2.2 m/s:
+/// NEO, Kraken X60 and Kraken X60 FOC reach the same optimum (the thesis
+/// model has no rotors, and their speed limits do not bind), CIM's speed
+/// limit binds and its optimum is worse. Without a tie-break NEO (listed
+/// first) is chosen; `motor_torque` is then the drive's peak torque over
+/// its rating, least for the FOC. Each tied candidate's value is its
+/// design's motor_torque, computed apart; CIM takes no part.
 #[test]
 fn tie_break_chooses_among_tied_motor_combinations() {
     let text = std::fs::read_to_string(root().join("problems/catalogue-motors.json")).unwrap();
     let mut v: Value = serde_json::from_str(&text).unwrap();
-    v["variables"]["drive_motor"] = serde_json::json!(["NEO", "CIM", "Kraken X60"]);
-    v["sizing"]["drive"]["v_max"] = 0.3.into();
+    v["variables"]["drive_motor"] =
+        serde_json::json!(["NEO", "CIM", "Kraken X60", "Kraken X60 FOC"]);
+    v["sizing"]["drive"]["v_max"] = 2.2.into();
     v["sizing"]["steer"]["motor"] =
         serde_json::json!({"rated_torque": 50.0, "peak_torque": 50.0, "max_speed_rpm": 20000});
     let drive =
@@ -489,30 +512,32 @@ fn tie_break_chooses_among_tied_motor_combinations() {
     assert!(pr.tie_break.is_none());
     v["objective"]["tie_break"] = "motor_torque".into();
     let (plan, pr) = solve(&v);
-    assert_eq!(drive(&plan, &pr), "Kraken X60");
+    assert_eq!(drive(&plan, &pr), "Kraken X60 FOC");
     let tb = pr.tie_break.as_ref().unwrap();
     assert_eq!(tb.among, 3);
-    let ranked: Vec<(Option<usize>, String, f64)> = pr
+    let ranked: Vec<(Option<usize>, String, Option<f64>)> = pr
         .candidates
         .iter()
-        .map(|c| {
-            (
-                c.rank,
-                c.motors.drive_motor.clone().unwrap(),
-                c.tie_break.unwrap(),
-            )
-        })
+        .map(|c| (c.rank, c.motors.drive_motor.clone().unwrap(), c.tie_break))
         .collect();
     let names: Vec<&str> = ranked.iter().map(|r| r.1.as_str()).collect();
-    assert_eq!(names, ["Kraken X60", "CIM", "NEO"]);
+    assert_eq!(names, ["Kraken X60 FOC", "Kraken X60", "NEO", "CIM"]);
     assert_eq!(
         ranked.iter().map(|r| r.0).collect::<Vec<_>>(),
-        [Some(1), Some(2), Some(3)]
+        [Some(1), Some(2), Some(3), Some(4)]
     );
-    for w in ranked.windows(2) {
-        assert!(w[0].2 < w[1].2 * (1.0 - 1e-6), "{ranked:?}");
+    assert_eq!(ranked[3].2, None, "CIM does not tie");
+    let f0 = f0_tb(&pr);
+    let cim = pr.candidates[3].objective.unwrap();
+    assert!(cim > f0 * (1.0 + 1e-6), "{cim} against {f0}");
+    for w in ranked[..3].windows(2) {
+        assert!(
+            w[0].2.unwrap() < w[1].2.unwrap() * (1.0 - 1e-6),
+            "{ranked:?}"
+        );
     }
-    for (_, name, value) in &ranked {
+    for (_, name, value) in &ranked[..3] {
+        let value = value.unwrap();
         let i = plan
             .entries
             .iter()
@@ -540,7 +565,7 @@ fn tie_break_chooses_among_tied_motor_combinations() {
     assert!(
         r.notes
             .iter()
-            .any(|n| n.contains("motors chosen from 3 combinations: Kraken X60 / (fixed)")),
+            .any(|n| n.contains("motors chosen from 4 combinations: Kraken X60 FOC / (fixed)")),
         "{:?}",
         r.notes
     );
@@ -568,4 +593,36 @@ fn only_the_starts_that_tie_seed_the_tie_break() {
     assert!((1..4).contains(&tied), "{tied} of 4 starts tie");
     let tb = pr.tie_break.as_ref().expect("the tie-break ran");
     assert_eq!(tb.result.starts.len(), tied);
+}
+
+/// `followers`: a variable moves along the range when it changes by more
+/// than 1e-3 of its range between the ends (r's range is 0.07 m: 7e-5 m).
+#[test]
+fn followers_are_the_variables_that_move_by_a_thousandth_of_their_range() {
+    let path = root().join("problems/undecided.json");
+    let v = physical(without_tie_break);
+    let pf = spec::parse(&serde_json::to_string(&v).unwrap(), &path).unwrap();
+    let plan = Plan::prepare(&pf, &path, &Overrides::default()).unwrap();
+    let job = job(&plan);
+    let u = |dr: f64| isocaster::optimize::undecided::Undecided {
+        index: 0,
+        range: [0.02, 0.03],
+        ends: [vec![0.02, 0.05], vec![0.03, 0.05 + dr]],
+        limits: [Limit::Bound, Limit::Objective],
+    };
+    assert_eq!(u(7.1e-5).followers(job), [(1, [0.05, 0.05 + 7.1e-5])]);
+    assert!(u(6.9e-5).followers(job).is_empty());
+    assert_eq!(u(-7.1e-5).followers(job).len(), 1);
+    assert!(u(0.0).followers(job).is_empty());
+    assert!(
+        u(7.1e-5)
+            .describe(job)
+            .contains("with r from 0.05 m to 0.05007 m")
+    );
+    assert!(u(0.0).describe(job).ends_with(", the others staying"));
+    assert!(
+        u(0.0)
+            .describe(job)
+            .starts_with("b from 0.02 m (its bound) to 0.03 m (the objective rising beyond)")
+    );
 }
