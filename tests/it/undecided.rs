@@ -626,3 +626,39 @@ fn followers_are_the_variables_that_move_by_a_thousandth_of_their_range() {
             .starts_with("b from 0.02 m (its bound) to 0.03 m (the objective rising beyond)")
     );
 }
+
+/// Without motors the curve runs on until r reaches its bound (the
+/// objective rises beyond, no constraint active) and until the casters
+/// leave the outline (`caster_inside`): each end of b's range names what
+/// ends it. An infeasible design is not probed.
+#[test]
+fn each_end_of_a_range_names_what_ends_it() {
+    let v = physical(|v| {
+        without_tie_break(v);
+        let s = v["sizing"].as_object_mut().unwrap();
+        s["drive"].as_object_mut().unwrap().remove("motor");
+        s["steer"].as_object_mut().unwrap().remove("motor");
+    });
+    let (plan, pr) = solve(&v);
+    let b = &pr.undecided[0];
+    assert_eq!(job(&plan).space.names()[b.index], "b");
+    assert_eq!(
+        b.limits,
+        [
+            Limit::Objective,
+            Limit::Constraint(isocaster::constraint::ConstraintKind::CasterInside)
+        ]
+    );
+    // At the lower end r is at its bound.
+    assert!((b.ends[0][1] - 0.03).abs() < 1e-3, "{:?}", b.ends[0]);
+    // An infeasible design (b and r at 0.1 m: the swept circles leave the
+    // outline) has nothing undecided.
+    let x = [0.1, 0.1];
+    let shared = JobMonitor::new();
+    assert!(
+        !isocaster::optimize::problem::Evaluator::new(job(&plan), &shared)
+            .assess(&x)
+            .feasible()
+    );
+    assert!(isocaster::optimize::undecided::undecided(job(&plan), &x, &[], &shared).is_empty());
+}
