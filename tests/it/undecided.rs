@@ -651,14 +651,16 @@ fn each_end_of_a_range_names_what_ends_it() {
     );
     // At the lower end r is at its bound.
     assert!((b.ends[0][1] - 0.03).abs() < 1e-3, "{:?}", b.ends[0]);
-    // An infeasible design (b and r at 0.1 m: the swept circles leave the
-    // outline) has nothing undecided.
-    let x = [0.1, 0.1];
-    let shared = JobMonitor::new();
+    // An infeasible design has nothing undecided, even on the curve
+    // (b = 0.086 m, r where kappa = 1: the swept circles leave the outline),
+    // where feasible designs of the same objective lie near.
+    let (r, a) = valley_r(job(&plan), 0.086);
     assert!(
-        !isocaster::optimize::problem::Evaluator::new(job(&plan), &shared)
-            .assess(&x)
-            .feasible()
+        !a.feasible() && a.objective.value < 1.0 + 1e-9,
+        "{}",
+        a.objective.value
     );
+    let x = [0.086, r];
+    let shared = JobMonitor::new();
     assert!(isocaster::optimize::undecided::undecided(job(&plan), &x, &[], &shared).is_empty());
 }
