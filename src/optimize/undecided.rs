@@ -306,7 +306,9 @@ pub fn undecided(job: &Job, x: &[f64], flat: &[Flat], shared: &JobMonitor) -> Ve
             }))
         })
         .collect();
-    if shared.interrupted() || found.iter().any(Option::is_none) {
+    // A probe is `None` when the interrupt stopped it: then nothing (a
+    // half-probed answer could be wrong); probes that all finished stand.
+    if found.iter().any(Option::is_none) {
         return Vec::new();
     }
     found.into_iter().flatten().flatten().collect()
