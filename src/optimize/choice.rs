@@ -209,7 +209,7 @@ pub fn run_plan_exhaustive(plan: &Plan, shared: &JobMonitor) -> PlanResult {
 /// it: [`deciding`]) and keeps them in
 /// `pr.undecided`, for the result file and the report. Nothing for an
 /// interrupted plan (its design is a best so far), nor when `shared` is
-/// interrupted during the probes.
+/// interrupted during the probes (then `pr.interrupted` is set).
 pub fn find_undecided(plan: &Plan, pr: &mut PlanResult, shared: &JobMonitor) {
     if pr.interrupted {
         return;
@@ -217,6 +217,10 @@ pub fn find_undecided(plan: &Plan, pr: &mut PlanResult, shared: &JobMonitor) {
     let (job, res) = deciding(plan, pr);
     let (x, flat) = super::result::result_x(job, res);
     pr.undecided = super::undecided::undecided(job, &x, &flat, shared);
+    if shared.interrupted() {
+        // The probes may not have finished: say so.
+        pr.interrupted = true;
+    }
 }
 
 /// The job that decided the chosen design, and its result: the
@@ -370,6 +374,14 @@ pub fn result_file<'a>(
     let res = &pr.results[pr.best];
     let (mut rf, e) =
         super::result::result_file(pf, job, res, pr.tie_break.as_ref(), &pr.undecided);
+    if pr.interrupted && !res.interrupted {
+        if let Some(r) = rf.result.as_mut() {
+            r.interrupted = true;
+            r.notes.push(
+                "interrupted after the job had finished: the tie-break or the probes for undecided variables did not finish; the design is the job's optimum".to_string(),
+            );
+        }
+    }
     if plan.is_choice() {
         if let Some(v) = rf.variables.as_mut() {
             v.drive_motor = None;

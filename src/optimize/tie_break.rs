@@ -160,8 +160,8 @@ pub fn order_of(values: &[f64]) -> Vec<usize> {
 /// ranking of the tied combinations
 /// in `pr.candidates` follow (each tied candidate gets its
 /// `tie_break` value). Nothing when the plan was interrupted or found
-/// nothing feasible, or when `shared` is interrupted during the stage
-/// (the optimiser's design and choice stand then).
+/// nothing feasible; when `shared` is interrupted during the stage the
+/// optimiser's design and choice stand and `pr.interrupted` is set.
 pub fn break_ties(plan: &Plan, pr: &mut PlanResult, shared: &JobMonitor) {
     let Some((criterion, tolerance)) = plan.entries[pr.best].job.tie_break else {
         return;
@@ -202,8 +202,10 @@ pub fn break_ties(plan: &Plan, pr: &mut PlanResult, shared: &JobMonitor) {
             )
         })
         .collect();
-    // A stage is `None` when the interrupt stopped it.
+    // A stage is `None` when the interrupt stopped it: the plan's answer
+    // is then the job's, marked interrupted.
     if stages.iter().any(Option::is_none) {
+        pr.interrupted = true;
         return;
     }
     let mut stages: Vec<TieBreak> = stages.into_iter().flatten().collect();

@@ -352,6 +352,16 @@ fn an_interrupt_leaves_nothing_half_probed() {
         .store(true, std::sync::atomic::Ordering::SeqCst);
     break_ties(&plan, &mut pr, &shared);
     assert!(pr.tie_break.is_none());
+    // The answer is the job's, marked interrupted (exit 1), not complete.
+    assert!(pr.interrupted);
+    let (rf, _, _) = isocaster::optimize::choice::result_file(&plan, &pr);
+    let r = rf.result.unwrap();
+    assert!(r.interrupted);
+    assert!(
+        r.notes
+            .iter()
+            .any(|n| n.starts_with("interrupted after the job had finished"))
+    );
     let job = job(&plan);
     let x = pr.results[0].best().x.clone();
     assert!(isocaster::optimize::undecided::undecided(job, &x, &[], &shared).is_empty());
