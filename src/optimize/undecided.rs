@@ -128,9 +128,16 @@ impl Undecided {
 
 /// The job with coordinate `i` fixed at `v` and the coordinates `held`
 /// at their values in `from` (a whole search vector, which also gives the
-/// others' start), and the start of its search; `None` when `i` cannot be
-/// fixed alone (a placement angle; a held angle stays free).
-fn fixed(job: &Job, i: usize, v: f64, held: &[usize], from: &[f64]) -> Option<(Job, Vec<f64>)> {
+/// others' start), the start of its search, and the coordinates of the
+/// whole vector it searches, in its order; `None` when `i` cannot be fixed
+/// alone (a placement angle; a held angle stays free).
+fn fixed(
+    job: &Job,
+    i: usize,
+    v: f64,
+    held: &[usize],
+    from: &[f64],
+) -> Option<(Job, Vec<f64>, Vec<usize>)> {
     job.space.without(i)?;
     let mut x = from.to_vec();
     x[i] = v;
@@ -139,15 +146,17 @@ fn fixed(job: &Job, i: usize, v: f64, held: &[usize], from: &[f64]) -> Option<(J
     let mut gone: Vec<usize> = held.iter().copied().filter(|&j| j != i).collect();
     gone.push(i);
     gone.sort_unstable();
+    let mut free: Vec<usize> = (0..x.len()).collect();
     for &j in gone.iter().rev() {
         if let Some(space) = sub.space.without(j) {
             sub.space = space;
             x.remove(j);
+            free.remove(j);
         }
     }
     sub.notes.clear();
     sub.x0.clone_from(&x);
-    Some((sub, x))
+    Some((sub, x, free))
 }
 
 /// One point of a profile ([`profile`]).
@@ -170,7 +179,7 @@ fn profile(
     from: &[f64],
     shared: &JobMonitor,
 ) -> Option<Profiled> {
-    let (sub, start) = fixed(job, i, v, held, from)?;
+    let (sub, start, free) = fixed(job, i, v, held, from)?;
     let (a, y) = if sub.space.dim() == 0 {
         // Nothing else is free: the profile is the design itself.
         let ev = Evaluator::new(&sub, shared);
@@ -198,16 +207,12 @@ fn profile(
         .iter()
         .filter(|(_, g)| !g.is_nan())
         .max_by(|p, q| p.1.total_cmp(&q.1));
-    // Back to the whole search vector: the free coordinates of the
-    // sub-job in order, the fixed ones from `from` (and `v`).
+    // Back to the whole search vector: the sub-job's coordinates where
+    // they belong, the fixed ones from `from` (and `v`).
     let mut x = from.to_vec();
     x[i] = v;
-    let mut free =
-        (0..x.len()).filter(|&j| j != i && !(held.contains(&j) && job.space.without(j).is_some()));
-    for yj in y {
-        if let Some(j) = free.next() {
-            x[j] = yj;
-        }
+    for (&j, yj) in free.iter().zip(y) {
+        x[j] = yj;
     }
     Some(Profiled {
         assessment: a,
